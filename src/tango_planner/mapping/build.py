@@ -308,7 +308,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("convex obstacles"):
             obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
                                        ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent))
+                                                       safe_weight="balanced", scale=extent,
+                                                       form=opts.hull_form))
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
@@ -325,7 +326,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             else:
                 # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
                 # cannot seed IRIS: the seed must be separable from every obstacle
-                seedable = ~obstacles.contains(draws.safe_points)
+                seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
+                             else obstacles.contains(draws.safe_points))
                 grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
                     iris_opts, build_set, opts, streams["iris"], prog)

@@ -45,6 +45,9 @@ class BuildOptions:
     cluster_k: int = _f(10, "RNN-DBSCAN neighbour count k")
     max_hull_safe_fraction: float = _f(0.05, "split a cluster whose hull swallows more safe "
                                        "samples than this fraction")
+    hull_form: Literal["auto", "facets", "vertices"] = _f(
+        "auto", "hull obstacles: facets (qhull), vertices (no facet enumeration: QP membership "
+        "and separation), auto: facets up to 5 joints, vertices above")
     seeding: Literal["coverage", "paper"] = _f(
         "coverage", "paper: grow from the k'_c best safe draws only; coverage: walk all safe "
         "draws best-p first, skipping covered ones, until max_regions are grown")
@@ -81,6 +84,9 @@ class BuildOptions:
                 raise ConfigError(f"{name} must be >= 1, got {v}")
         if self.sampler not in ("tt", "uniform"):
             raise ConfigError(f"sampler must be 'tt' or 'uniform', got {self.sampler!r}")
+        if self.hull_form not in ("auto", "facets", "vertices"):
+            raise ConfigError(f"hull_form must be 'auto', 'facets' or 'vertices', got "
+                              f"{self.hull_form!r}")
         if self.seeding not in ("coverage", "paper"):
             raise ConfigError(f"seeding must be 'coverage' or 'paper', got {self.seeding!r}")
         if self.max_regions is not None and self.max_regions < 1:

@@ -60,6 +60,7 @@ from tango_planner.regions.certify import (
     bisect_to_boundary,
     certify_region,
 )
+from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.mvie import MvieMethod, mvie
 from tango_planner.regions.polytope import Ellipsoid, Polytope, bounding_box
 
@@ -241,80 +242,6 @@ class ObstacleData:
         pts.setflags(write=False)
         return ObstacleData(points=pts, hull_vertices=self.hull_vertices,
                             hull_offsets=self.hull_offsets, lower=self.lower, upper=self.upper)
-
-
-def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, FloatArray]:
-    """Minimum-norm point of ``conv(P)`` by Wolfe's algorithm (exact up to round-off).
-
-    Solves ``min ‖Pᵀλ‖² s.t. λ ≥ 0, Σλ = 1``.
-
-    Parameters
-    ----------
-    P : ndarray of shape (k, n)
-    tol : float
-        Relative optimality tolerance on ``‖x‖² − min_j p_j·x``.
-
-    Returns
-    -------
-    x : ndarray of shape (n,)
-    weights : ndarray of shape (k,)
-        Convex weights with ``x = weightsᵀ P``.
-
-    Raises
-    ------
-    InputError
-        Empty ``P``.
-    """
-    k = P.shape[0]
-    if k == 0:
-        raise InputError("min_norm_point: empty point set")
-    sq = np.einsum("ij,ij->i", P, P)
-    j0 = int(np.argmin(sq))
-    S = [j0]
-    lam = np.array([1.0])
-    x = P[j0].copy()
-    scale = float(sq.max()) + 1e-300
-    for _ in range(50 * (k + 5)):
-        vals = P @ x
-        j = int(np.argmin(vals))
-        if float(x @ x) - float(vals[j]) <= tol * scale or j in S:
-            break
-        S.append(j)
-        lam = np.append(lam, 0.0)
-        while True:
-            Q = P[S]
-            G = Q @ Q.T
-            s = len(S)
-            K = np.zeros((s + 1, s + 1))
-            K[:s, :s] = G
-            K[:s, s] = 1.0
-            K[s, :s] = 1.0
-            rhs = np.zeros(s + 1)
-            rhs[s] = 1.0
-            sol = np.linalg.lstsq(K, rhs, rcond=None)[0]
-            alpha = sol[:s]
-            if np.all(alpha > 1e-14):
-                lam = alpha
-                x = alpha @ Q
-                break
-            mask = alpha <= 1e-14
-            denom = lam[mask] - alpha[mask]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratios = np.where(denom > 0, lam[mask] / denom, np.inf)
-            theta = float(min(1.0, ratios.min()))
-            lam = theta * alpha + (1.0 - theta) * lam
-            keep = lam > 1e-14
-            if not np.any(keep):  # pragma: no cover - numerical safety
-                keep[int(np.argmax(lam))] = True
-            S = [S[i] for i in range(s) if keep[i]]
-            lam = lam[keep]
-            lam = lam / lam.sum()
-            x = lam @ P[S]
-            if len(S) == 1:
-                break
-    w = np.zeros(k)
-    w[S] = lam
-    return x, w
 
 
 def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin: float

@@ -57,6 +57,7 @@ from numpy.typing import ArrayLike, DTypeLike, NDArray
 from scipy.spatial import ConvexHull, QhullError
 
 from tango_planner.errors import ConfigError, InputError, SolverError
+from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.polytope import Polytope
 
 __all__ = [
@@ -64,12 +65,15 @@ __all__ = [
     "ObstacleOptions",
     "ObstacleSet",
     "ObstacleStats",
+    "in_vertex_hull",
     "make_obstacles",
 ]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 BoolArray = NDArray[np.bool_]
+#: Hull representations (:class:`ObstacleOptions` ``form``).
+HullForm = Literal["auto", "facets", "vertices"]
 
 #: Target number of float64 entries per chunk of a (points × facets) product (≈32 MB).
 _CHUNK_ENTRIES = 1 << 22
@@ -96,8 +100,10 @@ def _max_violation(x: FloatArray, A: FloatArray, b: FloatArray) -> FloatArray:
 class ConvexObstacle:
     """The convex hull of (part of) one cluster of obstacle points (immutable).
 
-    The hull is ``{x | A x ≤ b, A_eq x = b_eq}`` and equals the convex hull of ``vertices``
-    (both up to ``atol``).
+    The hull is the convex hull of ``vertices``. In facet form (``form="facets"``) it is also
+    ``{x | A x ≤ b, A_eq x = b_eq}`` (up to ``atol``); in vertex form (``form="vertices"``,
+    high dimension) ``A``, ``b``, ``A_eq``, ``b_eq`` are empty, ``vertices`` holds all member
+    points and membership is decided by the minimum-norm point QP (:func:`in_vertex_hull`).
 
     Attributes
     ----------
@@ -121,11 +127,14 @@ class ConvexObstacle:
         Number of safe samples inside the hull.
     atol : float
         Absolute tolerance of :meth:`contains`.
+    form : {"facets", "vertices"}
+        The representation (see above).
 
     Raises
     ------
     InputError
-        Shapes that do not chain or non-finite entries.
+        Shapes that do not chain, non-finite entries, an unknown form, or constraints given
+        with ``form="vertices"``.
     """
 
     vertices: FloatArray
@@ -138,8 +147,12 @@ class ConvexObstacle:
     safe_fraction: float
     n_safe_inside: int
     atol: float
+    form: Literal["facets", "vertices"] = "facets"
 
     def __post_init__(self) -> None:
+        if self.form not in ("facets", "vertices"):
+            raise InputError(f"ConvexObstacle: form must be 'facets' or 'vertices', got "
+                             f"{self.form!r}")
         V = np.asarray(self.vertices, dtype=np.float64)
         A = np.asarray(self.A, dtype=np.float64)
         b = np.asarray(self.b, dtype=np.float64)
@@ -159,6 +172,8 @@ class ConvexObstacle:
             )
         if not all(np.all(np.isfinite(a)) for a in (V, A, b, A_eq, b_eq)):
             raise InputError("ConvexObstacle: vertices and constraints must be finite")
+        if self.form == "vertices" and (A.shape[0] or A_eq.shape[0]):
+            raise InputError("ConvexObstacle: a vertex-form hull has no facets or equalities")
         object.__setattr__(self, "vertices", _ro(V))
         object.__setattr__(self, "A", _ro(A))
         object.__setattr__(self, "b", _ro(b))
@@ -183,7 +198,14 @@ class ConvexObstacle:
 
     @property
     def is_full_dimensional(self) -> bool:
-        """True when the hull has nonempty interior (no equality constraints)."""
+        """True when the hull has nonempty interior (no equality constraints; in vertex form:
+        the centred vertices have full numerical rank)."""
+        if self.form == "vertices":
+            X = self.vertices - self.vertices.mean(axis=0)
+            if X.shape[0] <= self.n_dim:
+                return False
+            S = np.linalg.svd(X, compute_uv=False)
+            return bool(S[-1] > max(self.atol, 1e-12 * S[0]))
         return int(self.A_eq.shape[0]) == 0
 
     def contains(self, x: ArrayLike, tol: float | None = None) -> BoolArray:
@@ -206,13 +228,24 @@ class ConvexObstacle:
                 f"contains: expected points of shape (k, {self.n_dim}), got {pts.shape}"
             )
         t = self.atol if tol is None else float(tol)
+        if self.form == "vertices":
+            return in_vertex_hull(self.vertices, pts, t)
         ok = _max_violation(pts, self.A, self.b) <= t
         if self.A_eq.shape[0]:
             ok &= np.all(np.abs(pts @ self.A_eq.T - self.b_eq) <= t, axis=1)
         return ok
 
     def as_polytope(self) -> Polytope:
-        """The hull as an H-polytope (equalities become pairs of inequalities)."""
+        """The hull as an H-polytope (equalities become pairs of inequalities).
+
+        Raises
+        ------
+        InputError
+            A vertex-form hull (no facets are enumerated in high dimension).
+        """
+        if self.form == "vertices":
+            raise InputError("as_polytope: this hull is kept in vertex form (no facets); use "
+                             "contains(), or form='facets' in ObstacleOptions (low dimension)")
         A = np.vstack([self.A, self.A_eq, -self.A_eq])
         b = np.concatenate([self.b, self.b_eq, -self.b_eq])
         return Polytope(A, b)
@@ -244,6 +277,13 @@ class ObstacleOptions:
         Store only the hull vertices (True) or all member points (False) in ``vertices``.
     rtol : float
         Tolerance of the hull tests relative to the part's extent (``atol = rtol · extent``).
+    form : {"auto", "facets", "vertices"}
+        Representation of the hulls: ``"facets"`` (qhull facets ``A x ≤ b`` plus vertices),
+        ``"vertices"`` (vertex form only, no facet enumeration; membership by the minimum-norm
+        point QP), ``"auto"``: facets when ``d ≤ max_facet_dim``, vertices above.
+    max_facet_dim : int
+        Largest dimension (≥ 1) for which ``form="auto"`` enumerates facets (default 5: the
+        facet count of qhull grows exponentially with d; panda7 spent 11 minutes in qhull).
     """
 
     max_safe_fraction: float = 0.05
@@ -254,8 +294,16 @@ class ObstacleOptions:
     scale: tuple[float, ...] | None = None
     reduce_to_vertices: bool = True
     rtol: float = 1e-9
+    form: HullForm = "auto"
+    max_facet_dim: int = 5
 
     def __post_init__(self) -> None:
+        if self.form not in ("auto", "facets", "vertices"):
+            raise ConfigError(f"form: expected 'auto', 'facets' or 'vertices', got {self.form!r}")
+        if isinstance(self.max_facet_dim, bool) or not isinstance(
+            self.max_facet_dim, (int, np.integer)
+        ) or self.max_facet_dim < 1:
+            raise ConfigError(f"max_facet_dim: expected an integer ≥ 1, got {self.max_facet_dim!r}")
         if not 0.0 <= self.max_safe_fraction < 1.0:
             raise ConfigError(
                 f"max_safe_fraction: expected a value in [0, 1), got {self.max_safe_fraction}"
@@ -304,7 +352,10 @@ class ObstacleStats:
     safe_weight : float
         The weight ``w`` used (resolved when ``"balanced"``).
     n_safe_swallowed_initial : int
-        Safe samples inside at least one cluster's whole hull (before splitting).
+        Safe samples inside at least one cluster's whole hull (before splitting). In vertex
+        form the test of a hull that must be split stops once the split is certain: then this
+        counts the samples not proven outside (an upper bound) and ``initial_safe_fraction`` is
+        a lower bound (still above ``max_safe_fraction``).
     n_safe_swallowed : int
         Safe samples inside at least one final hull.
     elapsed_s : float
@@ -343,6 +394,9 @@ class ObstacleSet:
         Their indices into the points given to :func:`make_obstacles`.
     options : ObstacleOptions
     stats : ObstacleStats
+    safe_inside : ndarray of shape (m,), bool, or None
+        Per safe sample given to :func:`make_obstacles`: inside some hull (within its
+        ``atol``), i.e. ``contains(safe_points)`` without testing again.
 
     Raises
     ------
@@ -355,8 +409,11 @@ class ObstacleSet:
     point_indices: IntArray
     options: ObstacleOptions
     stats: ObstacleStats
+    safe_inside: BoolArray | None = None
 
     def __post_init__(self) -> None:
+        if self.safe_inside is not None:
+            object.__setattr__(self, "safe_inside", _ro(self.safe_inside, np.bool_))
         pts = np.asarray(self.points, dtype=np.float64)
         if pts.ndim != 2 or self.point_indices.shape != (pts.shape[0],):
             raise InputError(
@@ -549,6 +606,160 @@ def _inside(safe: FloatArray, h: _Hull, candidates: IntArray | None = None) -> I
     return cand
 
 
+def _inside_vertices(X: FloatArray, V: FloatArray, atol: float,
+                     candidates: IntArray | None = None,
+                     stop_after: int | None = None) -> tuple[IntArray, int]:
+    """Indices of the rows of ``X`` in ``conv(V)`` (within ``atol``), without facets.
+
+    Only ``candidates`` (default: all rows) are tested. Three exact filters, cheapest first:
+
+    1. the bounding box of ``V`` (``± atol``);
+    2. the *radial* direction ``u = (x − c)/‖x − c‖`` from the vertex mean ``c``: ``x`` is
+       outside when ``u·x − max_v u·v > atol`` (one matrix product for all candidates);
+    3. for each remaining ``x``: the minimum-norm point ``z`` of ``conv(V − x)`` (Wolfe's QP,
+       :func:`~tango_planner.regions.minnorm.min_norm_point`). ``x`` is outside iff ``z ≠ 0``;
+       the proof kept is ``min_v ẑ·(v − x) > atol`` (``ẑ = z/‖z‖``), and every other pending
+       candidate that the same plane ``ẑ`` separates by more than ``atol`` is decided with it.
+
+    A point is reported inside unless one of these planes separates it from ``conv(V)`` by
+    more than ``atol`` (conservative within the tolerance band).
+
+    Returns the indices reported inside and the number of them *proven* inside. With
+    ``stop_after`` the QP loop stops once more than that many points are proven inside; the
+    returned indices are then a superset of the inside points (those not yet proven outside).
+    """
+    cand = np.arange(X.shape[0], dtype=np.int64) if candidates is None else candidates
+    if cand.size == 0 or V.shape[0] == 0:
+        return cand[:0], 0
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    x = X[cand]
+    box = np.all((x >= lo - atol) & (x <= hi + atol), axis=1)
+    cand, x = cand[box], x[box]
+    if cand.size == 0:
+        return cand, 0
+    c = V.mean(axis=0)
+    U = x - c
+    nrm = np.linalg.norm(U, axis=1)
+    radial_out = np.zeros(cand.size, dtype=bool)
+    far = nrm > atol
+    if np.any(far):
+        fi = np.flatnonzero(far)
+        Ud = U[fi] / nrm[fi, None]
+        step = max(1, _CHUNK_ENTRIES // V.shape[0])
+        Vc = V - c
+        for s0 in range(0, fi.size, step):
+            blk = fi[s0 : s0 + step]
+            support = np.max(Ud[s0 : s0 + step] @ Vc.T, axis=1)
+            radial_out[blk] = nrm[blk] - support > atol
+    cand, x = cand[~radial_out], x[~radial_out]
+    inside = np.ones(cand.size, dtype=bool)
+    pending = np.ones(cand.size, dtype=bool)
+    d = V.shape[1]
+    n_in = 0
+    for i in range(cand.size):
+        if stop_after is not None and n_in > stop_after:
+            break
+        if not pending[i]:
+            continue
+        pending[i] = False
+        z, lam = min_norm_point(V - x[i])
+        zn = float(np.linalg.norm(z))
+        if zn > atol:
+            zh = z / zn
+            level = float(np.min(V @ zh))
+        if zn <= atol or level - float(x[i] @ zh) <= atol:
+            # inside (or within the tolerance band: counted as inside)
+            n_in += 1 + _share_simplex(V, lam, x, pending, d)
+            continue
+        inside[i] = False
+        rest = np.flatnonzero(pending)
+        if rest.size:
+            sep = level - x[rest] @ zh > atol
+            inside[rest[sep]] = False
+            pending[rest[sep]] = False
+    return cand[inside], n_in
+
+
+def _reduce_vertices(P: FloatArray) -> IntArray:
+    """Indices of a subset of the rows of ``P`` with the same convex hull, without facets.
+
+    ``S``: the maximisers of ``u·x`` over the radial directions ``u = p_i − c`` of all points and
+    the ± coordinate axes (each maximiser is a vertex of ``conv(P)``); a point proven inside
+    ``conv(S)`` (tolerance 0, :func:`_inside_vertices`) is dropped, all others are kept, so
+    ``conv(kept) = conv(P)`` up to round-off.
+    """
+    n, d = P.shape
+    if n <= d + 1:
+        return np.arange(n, dtype=np.int64)
+    c = P.mean(axis=0)
+    X = P - c
+    dirs = np.vstack([X, np.eye(d), -np.eye(d)])
+    step = max(1, _CHUNK_ENTRIES // n)
+    S = np.unique(np.concatenate([np.argmax(dirs[s : s + step] @ X.T, axis=1)
+                                  for s in range(0, dirs.shape[0], step)])).astype(np.int64)
+    rest = np.setdiff1d(np.arange(n, dtype=np.int64), S)
+    inner, _ = _inside_vertices(P, P[S], 0.0, rest)
+    return np.setdiff1d(np.arange(n, dtype=np.int64), inner)
+
+
+def _share_simplex(V: FloatArray, lam: FloatArray, x: FloatArray, pending: BoolArray,
+                   d: int) -> int:
+    """Mark as decided (inside) the pending rows of ``x`` inside the simplex of the support of
+    ``lam`` (barycentric coordinates ≥ 0 up to round-off), when that support has d + 1 points.
+
+    A point with nonnegative barycentric coordinates is a convex combination of vertices of
+    ``conv(V)``, hence inside: exact, no tolerance needed beyond round-off (−1e-12).
+    Returns the number of rows decided.
+    """
+    S = np.flatnonzero(lam > 0)
+    rest = np.flatnonzero(pending)
+    if S.size != d + 1 or rest.size == 0:
+        return 0
+    T = np.vstack([V[S].T, np.ones((1, d + 1))])  # (d+1, d+1)
+    if not np.isfinite(c := np.linalg.cond(T)) or c > 1e10:
+        return 0  # ill-conditioned simplex: decide the points one by one
+    B = np.linalg.inv(T) @ np.vstack([x[rest].T, np.ones((1, rest.size))])
+    good = np.all(B >= -1e-12, axis=0)
+    pending[rest[good]] = False
+    return int(np.count_nonzero(good))
+
+
+def in_vertex_hull(vertices: ArrayLike, x: ArrayLike, tol: float = 0.0) -> BoolArray:
+    """Flags ``x ∈ conv(vertices)`` (within ``tol``) without enumerating facets.
+
+    Exact up to round-off in any dimension: bounding box, radial separation and the
+    minimum-norm-point QP (Wolfe), see the module's vertex-form notes.
+
+    Parameters
+    ----------
+    vertices : ndarray of shape (v, d)
+    x : ndarray of shape (k, d) or (d,)
+    tol : float
+        Absolute tolerance (≥ 0): points within ``tol`` of the hull may count as inside.
+
+    Returns
+    -------
+    ndarray of shape (k,), bool
+
+    Raises
+    ------
+    InputError
+        Shapes that do not match, no vertices, non-finite values or a negative ``tol``.
+    """
+    V = np.asarray(vertices, dtype=np.float64)
+    pts = np.atleast_2d(np.asarray(x, dtype=np.float64))
+    if V.ndim != 2 or V.shape[0] < 1 or pts.ndim != 2 or pts.shape[1] != V.shape[1]:
+        raise InputError(f"in_vertex_hull: expected vertices (v, d), v ≥ 1, and points (k, d); "
+                         f"got {V.shape} and {pts.shape}")
+    if not (np.all(np.isfinite(V)) and np.all(np.isfinite(pts))):
+        raise InputError("in_vertex_hull: expected finite values")
+    if not (np.isfinite(tol) and tol >= 0):
+        raise InputError(f"in_vertex_hull: tol must be finite and ≥ 0, got {tol}")
+    out = np.zeros(pts.shape[0], dtype=bool)
+    out[_inside_vertices(pts, V, float(tol))[0]] = True
+    return out
+
+
 def _split(Y: FloatArray, iterations: int) -> BoolArray | None:
     """Two-way split of ``Y`` (n, d): principal-axis median cut refined by Lloyd iterations.
 
@@ -642,6 +853,7 @@ def make_obstacles(
         if scale.shape != (d,):
             raise ConfigError(f"ObstacleOptions.scale: expected {d} lengths, got {scale.shape[0]}")
     Y = P / scale
+    vertex_form = opts.form == "vertices" or (opts.form == "auto" and d > opts.max_facet_dim)
     if opts.safe_weight == "balanced":
         w = n / safe.shape[0] if safe.shape[0] else 1.0
     else:
@@ -672,15 +884,35 @@ def make_obstacles(
                 n_demoted += int(idx.size)
                 root = False
                 continue
-            h = _hull(P[idx], opts.rtol)
-            inside = _inside(safe, h, cand)
-            s = int(inside.size)
+            if vertex_form:
+                PP = P[idx]
+                vatol = opts.rtol * max(float(np.max(PP.max(axis=0) - PP.min(axis=0))),
+                                        float(np.max(np.abs(PP))), 1.0)
+                # stop proving points inside once the count forces a split: then `inside` is a
+                # superset (not proven outside) and only bounds the parts' candidates
+                limit = opts.max_safe_fraction * idx.size / (w * (1 - opts.max_safe_fraction))
+                inside, n_in = _inside_vertices(safe, PP, vatol, cand, int(limit))
+                s = n_in if n_in > limit else int(inside.size)
+            else:
+                h = _hull(P[idx], opts.rtol)
+                inside = _inside(safe, h, cand)
+                s = int(inside.size)
             frac = w * s / (w * s + idx.size)
             if root:
                 initial[ci] = frac
                 swallowed_initial[inside] = True
                 root = False
-            if frac <= opts.max_safe_fraction:
+            if frac <= opts.max_safe_fraction and vertex_form:
+                empty = np.zeros((0, d))
+                verts = PP[_reduce_vertices(PP)] if opts.reduce_to_vertices else PP
+                hulls.append(
+                    ConvexObstacle(
+                        vertices=verts, A=empty, b=np.zeros(0), A_eq=empty, b_eq=np.zeros(0),
+                        member_indices=idx, cluster=int(c), safe_fraction=float(frac),
+                        n_safe_inside=s, atol=vatol, form="vertices",
+                    )
+                )
+            elif frac <= opts.max_safe_fraction:
                 verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
                 hulls.append(
                     ConvexObstacle(
@@ -696,6 +928,7 @@ def make_obstacles(
                         atol=h.atol,
                     )
                 )
+            if frac <= opts.max_safe_fraction:
                 swallowed[inside] = True
                 final_max[ci] = frac if np.isnan(final_max[ci]) else max(final_max[ci], frac)
                 continue
@@ -725,5 +958,6 @@ def make_obstacles(
         elapsed_s=time.perf_counter() - t0,
     )
     return ObstacleSet(
-        hulls=tuple(hulls), points=P[pidx], point_indices=pidx, options=opts, stats=stats
+        hulls=tuple(hulls), points=P[pidx], point_indices=pidx, options=opts, stats=stats,
+        safe_inside=swallowed,
     )
