@@ -81,6 +81,16 @@ class _Progress:
         if self.bar is not None:
             self.bar.update(1)
 
+    def counter(self, desc: str, total: int, unit: str) -> Any:
+        """A second bar with counts inside a long stage (None when disabled)."""
+        if self.bar is None:
+            return None
+        from tqdm import tqdm
+
+        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
+                    bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}"
+                               "{postfix}]")
+
     def close(self) -> None:
         if self.bar is not None:
             self.bar.set_description_str("build: done")
@@ -192,6 +202,16 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     executor = ProcessPoolExecutor(opts.workers) if opts.workers > 1 else None
     ptr = 0
     rounds = 0
+    bar = prog.counter("  regions grown", max_regions, "region")
+    n_failed = [0]
+
+    def tick(part: Any) -> None:  # per finished chunk of seeds
+        ok = sum(1 for r in part if isinstance(r, Region))
+        n_failed[0] += len(part) - ok
+        if bar is not None:
+            bar.update(ok)
+            bar.set_postfix_str(f"{n_failed[0]} dropped", refresh=True)
+
     try:
         while len(regions) < max_regions and ptr < candidates.shape[0]:
             chunk: list[int] = []
@@ -209,7 +229,7 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                 break
             grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
                                  robot.upper, iris_opts, safe_set=safe_set, executor=executor,
-                                 rng=np.random.default_rng(stream.spawn(1)[0]))
+                                 rng=np.random.default_rng(stream.spawn(1)[0]), on_chunk=tick)
             rounds += 1
             n_dropped += grown.n_dropped
             for k, v in _reasons(grown.dropped).items():
@@ -224,6 +244,8 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     finally:
         if executor is not None:
             executor.shutdown()
+        if bar is not None:
+            bar.close()
     return regions, n_dropped, dropped, int(covered.sum())
 
 

@@ -43,7 +43,7 @@ import math
 import pickle
 import time
 import uuid
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
@@ -661,7 +661,9 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                  hull_obstacles: Sequence[ArrayLike], domain_lower: ArrayLike,
                  domain_upper: ArrayLike, options: IrisOptions | None = None, *,
                  safe_set: SafetyOracle | None = None, executor: Executor | None = None,
-                 rng: RngLike = None) -> RegionSet:
+                 rng: RngLike = None,
+                 on_chunk: Callable[[Sequence[Region | DroppedSeed]], None] | None = None
+                 ) -> RegionSet:
     """Grow certified IRIS regions from seeds, skipping seeds already covered.
 
     Seeds are taken in the given order (sort them best first) in batches of
@@ -692,6 +694,10 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         when 1).
     rng : Generator, int or None
         Seeds the per-seed certificate streams.
+    on_chunk : callable, optional
+        Called in the calling process with the results (``Region`` or ``DroppedSeed``) of each
+        finished chunk of seeds, in seed order (progress reporting; it cannot change the
+        result).
 
     Returns
     -------
@@ -740,13 +746,21 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                 continue
             items = [(i, S[i], seqs[i]) for i in idx]
             if pool is None:
-                results = _run_chunk(shared, items)
+                results = []
+                for item in items:  # one chunk per seed inline: progress after each region
+                    part = _run_chunk(shared, [item])
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             else:
                 # Two chunks per worker for load balance; chunking never changes the result.
                 size = max(1, math.ceil(len(items) / (2 * max(1, n_parallel))))
                 chunks = [items[j:j + size] for j in range(0, len(items), size)]
-                results = [r for part in pool.map(_run_chunk, [shared] * len(chunks), chunks)
-                           for r in part]
+                results = []
+                for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             new: list[Region] = []
             for res in results:
                 if isinstance(res, Region):
