@@ -17,7 +17,10 @@ Reshapes (all digits are **most-significant first**):
     ``k`` modes of size ``M`` with ``M^k = B^dof``. Equivalently ``m`` holds the base-``M``
     digits of the flat index ``F = Σ_j b_j B^{dof−1−j}``. By default ``M`` is the smallest
     size ``≥ 4`` with an integer ``k``, which reproduces the paper's choices
-    (``128³ → 8⁷``, ``128⁴ → 4¹⁴``).
+    (``128³ → 8⁷``, ``128⁴ → 4¹⁴``). When that rule gives no refinement (``M = B``, e.g.
+    ``128⁷ = 2⁴⁹``) or an explicit ``mode_size`` does not divide evenly, the digits are
+    *mixed radix*: ``k`` modes of size ``M`` then one last mode of size ``r < M`` with
+    ``M^k·r = B^dof`` (``128⁷ → 4²⁴·2``, 25 modes); ``m`` is still the C-order reshape.
 ``"binary"``
     Per-joint base-``M`` digits (``M = 2`` by default: bits), **joint-major**:
     ``m = (digits of b_1, digits of b_2, ...)``; needs ``B = M^L``. For ``B = 2^L`` and
@@ -63,6 +66,18 @@ def _integer_log(n: int, base: int) -> int | None:
         x //= base
         k += 1
     return k if x == 1 else None
+
+
+def _mixed_radix(n: int, m: int) -> tuple[int, int] | None:
+    """``(k, r)`` with ``m**k * r == n``, ``k ≥ 1`` and ``1 ≤ r < m`` an integer, or None."""
+    if m < 2 or n < m:
+        return None
+    k = 0
+    x = n
+    while x % m == 0:
+        x //= m
+        k += 1
+    return (k, x) if k >= 1 and x < m else None
 
 
 def paper_mode_size(bins: int, dof: int) -> int:
@@ -154,22 +169,25 @@ class JointGrid:
             shape = (bins,) * dof
         elif reshape == "paper":
             m = paper_mode_size(bins, dof) if mode_size is None else int(mode_size)
-            k = _integer_log(n_cells, m)
-            if k is None:
+            if mode_size is None and m == bins and dof > 1 and _mixed_radix(n_cells, 4):
+                m = 4  # 128^7 = 2^49: no uniform M ≥ 4 refines the grid; 4^24 · 2
+            mixed = _mixed_radix(n_cells, m)
+            if mixed is None:
                 raise ConfigError(
                     f"reshape 'paper' needs bins^dof = {bins}^{dof} = {n_cells} to be a power of "
-                    f"mode_size {m}; hint: use bins that are a power of {m}, or another mode_size")
-            digits = k
-            shape = (m,) * k
+                    f"mode_size {m} (times a last factor < {m}); hint: use bins that are a power "
+                    f"of {m}, or another mode_size")
+            digits, r = mixed
+            shape = (m,) * digits + ((r,) if r > 1 else ())
         else:
             m = 2 if mode_size is None else int(mode_size)
-            k = _integer_log(bins, m)
-            if k is None:
+            kb = _integer_log(bins, m)
+            if kb is None:
                 raise ConfigError(
                     f"reshape {reshape!r} needs bins = {bins} to be a power of mode_size {m}; "
                     f"hint: bins = {m ** max(1, round(math.log(bins, m)))} or reshape 'none'")
-            digits = k
-            shape = (m,) * (k * dof)
+            digits = kb
+            shape = (m,) * (kb * dof)
         lo.setflags(write=False)
         hi.setflags(write=False)
         object.__setattr__(self, "lower", lo)
@@ -340,8 +358,8 @@ class JointGrid:
             return b.copy()
         if self.reshape == "paper":
             flat = self._ravel_bins(b)
-            powers = m ** np.arange(k - 1, -1, -1, dtype=np.int64)
-            return (flat[:, None] // powers) % m
+            sizes = np.asarray(self._shape, dtype=np.int64)
+            return (flat[:, None] // self._paper_powers()) % sizes
         powers = m ** np.arange(k - 1, -1, -1, dtype=np.int64)
         dig = (b[:, :, None] // powers) % m  # (n, dof, k), MSB first
         if self.reshape == "interleaved":
@@ -372,15 +390,46 @@ class JointGrid:
         k = self._digits
         if self.reshape == "none":
             return mi.copy()
-        powers = m ** np.arange(k - 1, -1, -1, dtype=np.int64)
         if self.reshape == "paper":
-            flat = mi @ powers
+            flat = mi @ self._paper_powers()
             return self._unravel_flat(flat)
+        powers = m ** np.arange(k - 1, -1, -1, dtype=np.int64)
         if self.reshape == "interleaved":
             dig = mi.reshape(n, k, self.dof).transpose(0, 2, 1)
         else:
             dig = mi.reshape(n, self.dof, k)
         return dig @ powers
+
+    def _paper_powers(self) -> IntArray:
+        """Place values of the (mixed-radix) paper digits, most significant first."""
+        sizes = np.asarray(self._shape, dtype=np.int64)
+        return np.concatenate([np.cumprod(sizes[::-1])[::-1][1:], [1]]).astype(np.int64)
+
+    @property
+    def mode_joints(self) -> tuple[int, ...]:
+        """The joint each tensor mode depends on, or −1 for a mode whose digit mixes two joints
+        (``paper`` reshapes whose mode boundaries do not fall on joint boundaries)."""
+        if self.reshape == "none":
+            return tuple(range(self.dof))
+        k = self._digits
+        if self.reshape == "binary":
+            return tuple(j for j in range(self.dof) for _ in range(k))
+        if self.reshape == "interleaved":
+            return tuple(j for _ in range(k) for j in range(self.dof))
+        # paper: mode i covers the place values [p_i, p_i · M_i) of the flat index; joint j
+        # covers [B^{dof-1-j}, B^{dof-j}); a mode belongs to j when its range lies inside
+        # to joint j when B^{dof-1-j} divides p_i and p_i·M_i divides B^{dof-j} (then the digit
+        # (F // p_i) mod M_i is a digit of b_j alone)
+        out = []
+        for p, size in zip(self._paper_powers().tolist(), self._shape, strict=True):
+            owner = -1
+            for j in range(self.dof):
+                low, high = self.bins ** (self.dof - 1 - j), self.bins ** (self.dof - j)
+                if p % low == 0 and high % (p * size) == 0:
+                    owner = j
+                    break
+            out.append(owner)
+        return tuple(out)
 
     def _ravel_bins(self, b: IntArray) -> IntArray:
         powers = self.bins ** np.arange(self.dof - 1, -1, -1, dtype=np.int64)

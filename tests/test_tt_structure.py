@@ -1,0 +1,114 @@
+"""7-D reshapes (mixed-radix ``paper``, ``binary``) against a dense C-order ground truth on
+tiny grids, ``mode_joints``, and TT-cross over the joints a function depends on, extended by
+identity cores (exact against the dense tensor; the invariance check rejects a function that
+depends on a dropped joint; reshapes that mix joints are rejected)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tango_planner.errors import ConfigError
+from tango_planner.tt import JointGrid, cross_approximate
+from tango_planner.tt.structure import (
+    cross_approximate_invariant,
+    find_invariant_joints,
+    reduced_grid,
+)
+
+LO, HI = -np.ones(7), np.ones(7)
+
+
+def _all_bins(bins: int, dof: int) -> np.ndarray:
+    return np.indices((bins,) * dof).reshape(dof, -1).T
+
+
+@pytest.mark.parametrize(("bins", "reshape", "shape"), [
+    (8, "paper", (4,) * 10 + (2,)),   # 8^7 = 2^21 = 4^10 · 2 (mixed radix)
+    (4, "paper", (4,) * 7),
+    (4, "binary", (2,) * 14),
+    (4, "interleaved", (2,) * 14),
+])
+def test_7d_reshapes_match_dense_c_order(bins: int, reshape: str, shape: tuple[int, ...]) -> None:
+    g = JointGrid(LO, HI, bins, reshape)  # type: ignore[arg-type]
+    assert g.shape == shape
+    b = _all_bins(bins, 7)
+    if b.shape[0] > 20_000:  # 8^7 = 2M cells: a fixed random subset keeps the test fast
+        b = b[np.random.default_rng(0).choice(b.shape[0], 20_000, replace=False)]
+    mi = g.bins_to_multi(b)
+    np.testing.assert_array_equal(g.multi_to_bins(mi), b)
+    if reshape == "paper":  # the paper's reshape is the C-order reshape of the B^7 array
+        A = np.arange(bins**7).reshape((bins,) * 7)
+        np.testing.assert_array_equal(A.reshape(shape)[tuple(mi.T)], A[tuple(b.T)])
+    # every mode that mode_joints assigns to joint j is a function of b_j alone: the pairs
+    # (b_j, digit) take exactly as many values as b_j does
+    for i, j in enumerate(g.mode_joints):
+        if j >= 0:
+            assert np.unique(b[:, j] * 1024 + mi[:, i]).size == np.unique(b[:, j]).size
+        else:  # a mixing mode is not a function of any single joint
+            assert all(np.unique(b[:, k] * 1024 + mi[:, i]).size > np.unique(b[:, k]).size
+                       for k in range(7))
+
+
+def test_128_to_the_7_paper_is_4_to_the_24_times_2() -> None:
+    g = JointGrid(LO, HI, 128, "paper")
+    assert g.shape == (4,) * 24 + (2,)
+    assert -1 in g.mode_joints  # some digits mix two joints
+    assert JointGrid(LO[:4], HI[:4], 128, "paper").shape == (4,) * 14  # panda4 unchanged
+    assert JointGrid(LO[:3], HI[:3], 128, "paper").shape == (8,) * 7  # planar3 unchanged
+    rng = np.random.default_rng(0)
+    b = rng.integers(0, 128, (2000, 7))
+    np.testing.assert_array_equal(g.multi_to_bins(g.bins_to_multi(b)), b)
+    with pytest.raises(ConfigError, match="power of mode_size"):
+        JointGrid(LO, HI, 128, "paper", mode_size=3)
+
+
+def _f(q: np.ndarray) -> np.ndarray:
+    """Smooth, positive, depends on q2..q6 only (0-based 1..5)."""
+    x = q[:, 1:6]
+    return np.exp(-0.5 * np.sum(x**2, axis=1)) * (1.2 + 0.5 * np.sin(x[:, 0] * x[:, 2]))
+
+
+def test_invariant_cross_is_exact_on_the_full_grid() -> None:
+    g = JointGrid(LO, HI, 4, "binary")
+    drop, n_probe = find_invariant_joints(_f, g, rng=0)
+    assert drop == (0, 6) and n_probe == 2 * 256 * 7
+    tt, rep = cross_approximate_invariant(_f, g, drop, rng=1, rtol=1e-8, max_rank=32,
+                                          n_validation=500)
+    assert tt.shape == g.shape
+    b = _all_bins(4, 7)
+    truth = _f(g.bins_to_configs(b))
+    approx = tt.evaluate(g.bins_to_multi(b))
+    err = np.linalg.norm(approx - truth) / np.linalg.norm(truth)
+    assert err < 1e-6
+    assert rep.validation_error < 1e-6 and rep.converged
+    # cheaper than the full 7-D cross of the same function at the same target
+    _, full = cross_approximate(_f, g, rtol=1e-8, max_rank=32, rng=1, n_validation=500)
+    assert rep.n_evals - 2 * 256 - 500 < full.n_evals - 500
+
+
+def test_invariant_cross_with_paper_and_interleaved_reshapes() -> None:
+    for g in (JointGrid(LO, HI, 4, "paper", mode_size=2), JointGrid(LO, HI, 4, "interleaved")):
+        tt, _ = cross_approximate_invariant(_f, g, (0, 6), rng=2, rtol=1e-8, max_rank=32,
+                                              n_validation=500)
+        b = _all_bins(4, 7)
+        truth = _f(g.bins_to_configs(b))
+        approx = tt.evaluate(g.bins_to_multi(b))
+        assert np.linalg.norm(approx - truth) / np.linalg.norm(truth) < 1e-6
+
+
+def test_invariant_cross_error_paths() -> None:
+    g = JointGrid(LO, HI, 4, "binary")
+    with pytest.raises(ConfigError, match="cannot be dropped"):
+        cross_approximate_invariant(_f, g, (0, 1), rng=0, rtol=1e-6)
+    with pytest.raises(ConfigError, match="mix"):
+        reduced_grid(JointGrid(LO, HI, 8, "paper"), (0, 6))
+    with pytest.raises(ConfigError, match="drop"):
+        reduced_grid(g, (7,))
+    with pytest.raises(ConfigError, match="drop"):
+        reduced_grid(g, tuple(range(7)))
+    with pytest.raises(ConfigError, match="n_probe"):
+        find_invariant_joints(_f, g, n_probe=0)
+    # a constant function: one joint is kept
+    drop, _ = find_invariant_joints(lambda q: np.ones(q.shape[0]), g, n_probe=8, rng=0)
+    assert drop == tuple(range(1, 7))
