@@ -44,6 +44,9 @@ __all__ = ["build_map", "coverage", "format_summary", "package_versions"]
 FloatArray = NDArray[np.float64]
 STAGES = ("TT-cross", "inverse TT", "TT sampling", "classification", "clustering",
           "convex obstacles", "IRIS regions", "pruning", "region graph", "coverage")
+#: Regions over which coverage seeding measures the growth of the covered fraction
+#: (``BuildOptions.coverage_stall``).
+STALL_WINDOW = 40
 #: Uniform samples used for the coverage estimate in the build summary.
 N_COVERAGE = 20_000
 
@@ -183,13 +186,20 @@ def _reasons(dropped: Any) -> dict[str, int]:
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
-                       prog: _Progress) -> tuple[list[Region], int, dict[str, int], int]:
+                       prog: _Progress, trace: list[list[float]] | None = None
+                       ) -> tuple[list[Region], int, dict[str, int], int]:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
     Each round takes the next ``seed_chunk`` candidates that no region grown so far contains and
     that are at least ``seed_separation`` (fraction of the box diagonal) apart, grows them
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
+
+    Saturation stop (``opts.coverage_stall`` > 0): after each round, if the regions grown in the
+    last :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
+    ``coverage_stall`` of the candidates each, growth stops (the online coverage estimate has
+    saturated). ``trace`` receives ``[regions, covered fraction of candidates, seconds]`` per
+    round.
     """
     from concurrent.futures import ProcessPoolExecutor
 
@@ -212,6 +222,8 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
             bar.update(ok)
             bar.set_postfix_str(f"{n_failed[0]} dropped", refresh=True)
 
+    history: list[tuple[int, float]] = [(0, 0.0)]
+    t0 = time.perf_counter()
     try:
         while len(regions) < max_regions and ptr < candidates.shape[0]:
             chunk: list[int] = []
@@ -238,6 +250,15 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                 regions.append(reg)
                 rest = np.flatnonzero(~covered)
                 covered[rest] = reg.polytope.contains(candidates[rest])
+            frac = float(covered.mean())
+            history.append((len(regions), frac))
+            if trace is not None:
+                trace.append([len(regions), frac, time.perf_counter() - t0])
+            if opts.coverage_stall > 0:
+                back = [h for h in history if h[0] <= len(regions) - STALL_WINDOW]
+                if back and (frac - back[-1][1]) / (len(regions) - back[-1][0]) < \
+                        opts.coverage_stall:
+                    break
             if prog.bar is not None:
                 prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
                                          f"draws covered", refresh=True)
@@ -336,6 +357,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
                                            max_refinements=opts.max_refinements))
+        trace: list[list[float]] = []
         with prog.stage("IRIS regions"):
             hull_vertices = [h.vertices for h in obstacles.hulls]
             if opts.seeding == "paper":
@@ -352,7 +374,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                              else obstacles.contains(draws.safe_points))
                 grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
-                    iris_opts, build_set, opts, streams["iris"], prog)
+                    iris_opts, build_set, opts, streams["iris"], prog, trace)
         with prog.stage("pruning"):
             pruned = prune_regions(grown_regions,
                                    PruneOptions(max_covered_fraction=opts.prune_covered_fraction),
@@ -390,7 +412,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                     "n_pruned_contained": int(pruned.dropped_contained.size),
                     "n_pruned_covered": int(pruned.dropped_covered.size),
                     "n_refined": int(sum(1 for r in grown_regions
-                                         if r.certificate and r.certificate.n_refinements))},
+                                         if r.certificate and r.certificate.n_refinements)),
+                    "coverage_trace": [[int(a), round(b, 4)] for a, b, _ in trace]},
         "coverage": cov,
         "tau_build": build_set.tau,
     }

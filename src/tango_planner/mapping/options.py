@@ -53,6 +53,9 @@ class BuildOptions:
         "draws best-p first, skipping covered ones, until max_regions are grown")
     max_regions: int | None = _f(None, "coverage seeding: regions to grow at most "
                                  "(default 500 planar3, 300 panda)")
+    coverage_stall: float = _f(0.0, "coverage seeding: stop when the last 40 regions covered "
+                               "on average less than this fraction of the safe draws each "
+                               "(0 = off; grow max_regions)")
     seed_chunk: int = _f(8, "coverage seeding: seeds grown per round (fixed; not the worker "
                          "count, so results do not depend on it)")
     seed_separation: float = _f(0.05, "coverage seeding: minimum distance between seeds of one "
@@ -91,6 +94,8 @@ class BuildOptions:
             raise ConfigError(f"seeding must be 'coverage' or 'paper', got {self.seeding!r}")
         if self.max_regions is not None and self.max_regions < 1:
             raise ConfigError(f"max_regions must be >= 1, got {self.max_regions}")
+        if not 0.0 <= self.coverage_stall < 1.0:
+            raise ConfigError(f"coverage_stall must be in [0, 1), got {self.coverage_stall}")
         if self.seed_chunk < 1 or not 0.0 <= self.seed_separation < 1.0:
             raise ConfigError("seed_chunk must be >= 1 and seed_separation in [0, 1)")
         if self.iris_iterations < 1 or self.cluster_k < 1 or self.tt_max_sweeps < 1:

@@ -98,9 +98,11 @@ def clopper_pearson_upper(n_unsafe: int, n_samples: int, delta: float) -> float:
         return 1.0
     if n_unsafe == 0:
         return float(1.0 - delta ** (1.0 / n_samples))
-    from scipy.stats import beta
+    # the Beta(k + 1, m − k) quantile; scipy.special, not scipy.stats (which costs ~1 s of
+    # import in every worker process)
+    from scipy.special import betaincinv
 
-    return float(beta.ppf(1.0 - delta, n_unsafe + 1, n_samples - n_unsafe))
+    return float(betaincinv(n_unsafe + 1, n_samples - n_unsafe, 1.0 - delta))
 
 
 @dataclass(frozen=True)
