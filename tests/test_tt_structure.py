@@ -112,3 +112,26 @@ def test_invariant_cross_error_paths() -> None:
     # a constant function: one joint is kept
     drop, _ = find_invariant_joints(lambda q: np.ones(q.shape[0]), g, n_probe=8, rng=0)
     assert drop == tuple(range(1, 7))
+
+
+def test_build_with_dropped_joints_on_planar3() -> None:
+    """planar3's density does not depend on q1: the build detects it, the TT is the full grid's
+    shape and matches the density, and the provenance says which joints were dropped."""
+    from dataclasses import replace
+
+    from conftest import TINY_OPTIONS
+    from tango_planner.mapping import BuildOptions, build_map
+    from tango_planner.robots import get_robot
+
+    opts = replace(TINY_OPTIONS, reshape="binary", tt_drop_joints="auto", max_regions=5,
+                   n_good=1000, n_bad=1000, n_seeds=30, n_obstacles=500)
+    m = build_map(get_robot("planar3"), opts, rng=3)
+    tt = m.provenance["tt"]
+    assert tt["dropped_joints"] == [1]
+    assert tt["validation_error"] < 1e-2
+    with pytest.raises(ConfigError, match="tt_drop_joints"):
+        BuildOptions(tt_drop_joints="0")
+    with pytest.raises(ConfigError, match="tt_drop_joints"):
+        BuildOptions(tt_drop_joints="q1")
+    with pytest.raises(ConfigError, match="does not exist"):
+        build_map(get_robot("planar3"), replace(opts, tt_drop_joints="4"), rng=3)

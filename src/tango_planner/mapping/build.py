@@ -38,6 +38,7 @@ from tango_planner.robots.robot import Robot
 from tango_planner.sampling.draws import DrawOptions, classify_draws
 from tango_planner.tt import RESHAPES, JointGrid, cross_approximate, inverse_density, sample_configs
 from tango_planner.tt.grid import ReshapeName
+from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
 
 __all__ = ["build_map", "coverage", "format_summary", "package_versions"]
 
@@ -176,6 +177,18 @@ def _reshape(v: str) -> ReshapeName:
     return cast(ReshapeName, v)
 
 
+def _drop_joints(spec: str, density: Any, grid: JointGrid,
+                 gen: np.random.Generator) -> tuple[int, ...]:
+    """0-based joints to drop from the TT-cross: detected (``auto``) or listed (1-based)."""
+    if spec == "auto":
+        return find_invariant_joints(density, grid, rng=gen)[0]
+    joints = tuple(sorted({int(t) - 1 for t in spec.split(",")}))
+    if max(joints) >= grid.dof:
+        raise ConfigError(f"tt_drop_joints: joint {max(joints) + 1} does not exist "
+                          f"({grid.dof} joints)")
+    return joints
+
+
 def _reasons(dropped: Any) -> dict[str, int]:
     out: dict[str, int] = {}
     for d in dropped:
@@ -312,12 +325,21 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, opts.tau_margin)
-        grid = JointGrid(robot.lower, robot.upper, bins=opts.bins, reshape=_reshape(opts.reshape))
+        grid = JointGrid(robot.lower, robot.upper, bins=opts.bins,
+                         reshape=_reshape(str(opts.reshape)))
+        dropped: tuple[int, ...] = ()
         with prog.stage("TT-cross"):
-            tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
-                                           max_rank=opts.tt_max_rank,
-                                           max_sweeps=opts.tt_max_sweeps,
-                                           rng=np.random.default_rng(streams["tt"]))
+            tt_gen = np.random.default_rng(streams["tt"])
+            if opts.tt_drop_joints in (None, "none"):
+                tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
+                                               max_rank=int(_need(opts.tt_max_rank)),
+                                               max_sweeps=opts.tt_max_sweeps, rng=tt_gen)
+            else:
+                dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
+                tt, report = cross_approximate_invariant(
+                    density, grid, dropped, rtol=opts.tt_rtol,
+                    max_rank=int(_need(opts.tt_max_rank)), max_sweeps=opts.tt_max_sweeps,
+                    rng=tt_gen)
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
@@ -402,6 +424,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         "tt": {"n_evals": report.n_evals, "n_sweeps": report.n_sweeps, "ranks": list(report.ranks),
                "n_params": report.n_params, "validation_error": report.validation_error,
                "stop_reason": report.stop_reason, "inverse_params": inv.n_params,
+               "dropped_joints": [j + 1 for j in dropped],
                "shape": list(grid.shape)},
         "samples": draws.stats(),
         "clusters": {"n_clusters": int(clusters.n_clusters), "n_noise": int(clusters.n_noise)},
@@ -418,7 +441,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         "tau_build": build_set.tau,
     }
     return CSpaceMap(
-        robot=robot, safe_set=safe_set, bins=opts.bins, reshape=opts.reshape,
+        robot=robot, safe_set=safe_set, bins=opts.bins, reshape=str(opts.reshape),
         tt_cores=tuple(np.array(c) for c in tt.cores),
         obstacle_points=np.array(obstacles.points),
         obstacle_hulls=tuple(np.array(h.vertices) for h in obstacles.hulls),
@@ -461,7 +484,9 @@ def format_summary(m: CSpaceMap) -> str:
                          f"{m.tt_params} params, max rank {max(tt.get('ranks', [0]))}, "
                          f"{tt.get('n_evals', 0)} evals, val. err "
                          f"{tt.get('validation_error', float('nan')):.2e}, "
-                         f"{tt.get('stop_reason', '?')}"],
+                         f"{tt.get('stop_reason', '?')}"
+                         + (f", constant in joints {tt['dropped_joints']}"
+                            if tt.get("dropped_joints") else "")],
         ["draws", f"{s.get('n_good_draws', 0)} from {good_src} "
                   f"({s.get('good_draws_safe_fraction', 0):.1%}"
                   f" safe), {s.get('n_bad_draws', 0)} from {bad_src} "

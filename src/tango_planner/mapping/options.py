@@ -29,9 +29,14 @@ class BuildOptions:
     tau_margin: float = _f(1.5, "regions are built and certified at p ≥ tau_margin·τ, queries "
                            "verified at τ: a buffer for paths along region faces (≥ 1)")
     bins: int = _f(128, "grid bins per joint")
-    reshape: str = _f("paper", "tensor reshape: paper, none, binary, interleaved")
+    reshape: str | None = _f(None, "tensor reshape: paper, none, binary, interleaved "
+                             "(paper; none on panda7)")
     tt_rtol: float = _f(1e-3, "TT-cross relative validation error target")
-    tt_max_rank: int = _f(64, "TT-cross maximum rank")
+    tt_max_rank: int | None = _f(None, "TT-cross maximum rank (64; 128 on panda7)")
+    tt_drop_joints: str | None = _f(
+        None, "TT-cross over the joints the density depends on, constant cores for the others "
+        "(checked by probing): none, auto (detect), or 1-based joints like 1,7 (none; auto on "
+        "panda7)")
     tt_max_sweeps: int = _f(30, "TT-cross maximum sweeps (paper n_nswp = 30)")
     sampler: Literal["tt", "uniform"] = _f(
         "tt", "tt: draws from p_TT and 1 ⊖ p_TT (TANGO); uniform: ablation with uniform draws at "
@@ -87,6 +92,16 @@ class BuildOptions:
                 raise ConfigError(f"{name} must be >= 1, got {v}")
         if self.sampler not in ("tt", "uniform"):
             raise ConfigError(f"sampler must be 'tt' or 'uniform', got {self.sampler!r}")
+        if self.tt_max_rank is not None and self.tt_max_rank < 1:
+            raise ConfigError(f"tt_max_rank must be >= 1, got {self.tt_max_rank}")
+        if self.tt_drop_joints is not None and self.tt_drop_joints not in ("none", "auto"):
+            try:
+                joints = [int(t) for t in self.tt_drop_joints.split(",")]
+            except ValueError:
+                joints = []
+            if not joints or min(joints) < 1:
+                raise ConfigError(f"tt_drop_joints must be 'none', 'auto' or 1-based joints "
+                                  f"like '1,7', got {self.tt_drop_joints!r}")
         if self.hull_form not in ("auto", "facets", "vertices"):
             raise ConfigError(f"hull_form must be 'auto', 'facets' or 'vertices', got "
                               f"{self.hull_form!r}")
@@ -117,10 +132,17 @@ class BuildOptions:
 def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any]:
     """The paper's parameters: planar3 §VII-A, Panda §VII-B (γ, k_c, n_o, k'_c, n'_o), plus our
     ``max_regions`` for coverage seeding."""
+    tt = {"reshape": "paper", "tt_max_rank": 64, "tt_drop_joints": "none"}
     if robot_name.startswith("planar"):
         return {"gamma": 1.0 if metric == "riemannian" else 0.1, "n_good": 15_000,
-                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500}
+                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500,
+                **tt}
+    if robot_name == "panda7":
+        # measured (TT-cross, rtol 1e-3, seed 0): the 7-D cross stagnates at 2.4e-3 (reshape
+        # none, rank 64) or 1.1e-2 (paper 4^24·2); the density does not depend on q1 and q7,
+        # and the 5-D cross over q2..q6 with rank 128 reaches 8.5e-4
+        tt = {"reshape": "none", "tt_max_rank": 128, "tt_drop_joints": "auto"}
     # max_regions 300 (coverage seeding): measured on panda4, 200 / 350 / 574 grown regions
     # gave 85.2 / 86.3 / 86.7 % coverage for 27 / 41 / 85 s of build
     return {"gamma": 0.1, "n_good": 50_000, "n_bad": 50_000, "n_seeds": 1000,
-            "n_obstacles": 10_000, "max_regions": 300}
+            "n_obstacles": 10_000, "max_regions": 300, **tt}
