@@ -378,7 +378,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
-                                           max_refinements=opts.max_refinements))
+                                           max_refinements=int(_need(opts.max_refinements)),
+                                           refine_samples=int(_need(opts.refine_samples))))
         trace: list[list[float]] = []
         with prog.stage("IRIS regions"):
             hull_vertices = [h.vertices for h in obstacles.hulls]

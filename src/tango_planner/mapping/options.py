@@ -57,7 +57,7 @@ class BuildOptions:
         "coverage", "paper: grow from the k'_c best safe draws only; coverage: walk all safe "
         "draws best-p first, skipping covered ones, until max_regions are grown")
     max_regions: int | None = _f(None, "coverage seeding: regions to grow at most "
-                                 "(default 500 planar3, 300 panda)")
+                                 "(default 500 planar3, 180 panda4, 300 panda7)")
     coverage_stall: float = _f(0.0, "coverage seeding: stop when the last 40 regions covered "
                                "on average less than this fraction of the safe draws each "
                                "(0 = off; grow max_regions)")
@@ -68,7 +68,11 @@ class BuildOptions:
     iris_iterations: int = _f(2, "n_IRIS: IRIS iterations per region (paper 2)")
     epsilon: float = _f(0.01, "certificate: maximum unsafe volume fraction ε")
     delta: float = _f(0.05, "certificate: confidence 1 − δ")
-    max_refinements: int = _f(3, "regrow a region at most this many times with found unsafe points")
+    max_refinements: int | None = _f(None, "regrow a region at most this many times with found "
+                                     "unsafe points (3 planar3, 1 panda4, 8 panda7)")
+    refine_samples: int | None = _f(None, "extra uniform samples drawn in a region that failed "
+                                    "its test, to find unsafe points for the regrowth (0; 3000 "
+                                    "on panda7)")
     prune_covered_fraction: float = _f(0.9, "drop a region covered more than this by larger ones")
     min_edge_radius: float = _f(1e-3, "minimum Chebyshev radius (rad) of an edge's intersection")
     workers: int = _f(2, "worker processes for region growing (results do not depend on it)")
@@ -92,6 +96,10 @@ class BuildOptions:
                 raise ConfigError(f"{name} must be >= 1, got {v}")
         if self.sampler not in ("tt", "uniform"):
             raise ConfigError(f"sampler must be 'tt' or 'uniform', got {self.sampler!r}")
+        if self.max_refinements is not None and self.max_refinements < 0:
+            raise ConfigError(f"max_refinements must be >= 0, got {self.max_refinements}")
+        if self.refine_samples is not None and self.refine_samples < 0:
+            raise ConfigError(f"refine_samples must be >= 0, got {self.refine_samples}")
         if self.tt_max_rank is not None and self.tt_max_rank < 1:
             raise ConfigError(f"tt_max_rank must be >= 1, got {self.tt_max_rank}")
         if self.tt_drop_joints is not None and self.tt_drop_joints not in ("none", "auto"):
@@ -136,13 +144,21 @@ def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any
     if robot_name.startswith("planar"):
         return {"gamma": 1.0 if metric == "riemannian" else 0.1, "n_good": 15_000,
                 "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500,
-                **tt}
+                "max_refinements": 3, "refine_samples": 0, **tt}
+    # panda4 (seed 0, coverage of uniform safe configurations, regions kept after pruning):
+    # 300 regions / 3 refinements 85.6 % (121 kept); 180 / 1 refinement 85.7 % (98 kept) for
+    # ~0.6x the IRIS work; 150 / 1 85.2 %; 120 / 3 82.8 %; 150 / 0 85.0 %
+    grow = {"max_regions": 180, "max_refinements": 1, "refine_samples": 0}
     if robot_name == "panda7":
         # measured (TT-cross, rtol 1e-3, seed 0): the 7-D cross stagnates at 2.4e-3 (reshape
         # none, rank 64) or 1.1e-2 (paper 4^24·2); the density does not depend on q1 and q7,
         # and the 5-D cross over q2..q6 with rank 128 reaches 8.5e-4
         tt = {"reshape": "none", "tt_max_rank": 128, "tt_drop_joints": "auto"}
-    # max_regions 300 (coverage seeding): measured on panda4, 200 / 350 / 574 grown regions
-    # gave 85.2 / 86.3 / 86.7 % coverage for 27 / 41 / 85 s of build
+        # 7-D regions from 10^4 obstacle points are too large to certify with 1 refinement:
+        # measured on the 6 best seeds, 3 refinements leave 13-31 of 437 samples unsafe;
+        # 8 refinements with 3000 extra samples each certify 1 of 6 (others 1-3 of 517 unsafe)
+        grow = {"max_regions": 300, "max_refinements": 8, "refine_samples": 3000}
+    # (earlier, 3 refinements: 200 / 350 / 574 grown regions gave 85.2 / 86.3 / 86.7 %
+    # coverage for 27 / 41 / 85 s of build)
     return {"gamma": 0.1, "n_good": 50_000, "n_bad": 50_000, "n_seeds": 1000,
-            "n_obstacles": 10_000, "max_regions": 300, **tt}
+            "n_obstacles": 10_000, **grow, **tt}

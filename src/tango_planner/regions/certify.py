@@ -127,6 +127,11 @@ class CertificateOptions:
         safe/unsafe transition, so the new planes cut closer to the unsafe set's boundary.
     max_draws : int
         Budget of box draws for the rejection sampler per test (bounds the cost of thin regions).
+    refine_samples : int
+        Extra uniform samples (≥ 0) drawn in a region that failed its test, to find more unsafe
+        points for the regrowth (IrisZo-style particles; in 7-D the test's few unsafe samples
+        cut too little per refinement). They shape the next region only; every test draws
+        fresh samples, so the certificate's meaning is unchanged.
     """
 
     epsilon: float = 0.01
@@ -135,8 +140,12 @@ class CertificateOptions:
     max_refinements: int = 5
     bisection_steps: int = 8
     max_draws: int = 2_000_000
+    refine_samples: int = 0
 
     def __post_init__(self) -> None:
+        if self.refine_samples < 0:
+            raise ConfigError(f"certificate: refine_samples must be >= 0, got "
+                              f"{self.refine_samples}")
         required_samples(self.epsilon, self.delta)  # validates epsilon, delta
         if self.n_samples is not None and self.n_samples < 1:
             raise ConfigError(f"certificate: n_samples must be >= 1 or None, got {self.n_samples}")

@@ -59,6 +59,7 @@ from tango_planner.regions.certify import (
     SafetyOracle,
     bisect_to_boundary,
     certify_region,
+    sample_uniform,
 )
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.mvie import MvieMethod, mvie
@@ -641,6 +642,15 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                                cert.epsilon, cert.delta, True, refinement, added,
                                cert.test_delta)
             return Region(P, E, seed, index, n_it, lo, hi, cert, t_iris, t_cert)
+        if copts.refine_samples and refinement < copts.max_refinements:
+            try:
+                extra = sample_uniform(P, copts.refine_samples, gen, box=(lo, hi),
+                                       max_draws=copts.max_draws)
+            except SolverError:
+                extra = np.empty((0, seed.shape[0]))
+            if extra.shape[0]:
+                bad = ~np.asarray(safe_set(extra), dtype=bool)
+                unsafe = np.concatenate([unsafe, extra[bad]])
         if copts.bisection_steps:
             unsafe = bisect_to_boundary(safe_set, seed, unsafe, copts.bisection_steps)
         obs = obs.with_points(unsafe)
