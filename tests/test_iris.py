@@ -367,3 +367,41 @@ def test_lazy_hull_order_matches_eager_reference() -> None:
     assert A.shape == (len(ref_A), 3)
     np.testing.assert_allclose(A, np.array(ref_A), atol=1e-8)
     np.testing.assert_allclose(b, np.array(ref_b), atol=1e-8)
+
+
+def test_on_chunk_progress_callback_and_refine_samples() -> None:
+    """on_chunk sees every grown or dropped seed once (inline and in a thread pool) and does not
+    change the result; refine_samples finds more unsafe points so fewer refinements are needed,
+    and the kept region is still certified."""
+    from tango_planner.regions.iris import DroppedSeed, Region
+
+    lo, hi = _box(2)
+    safe = BallsUnsafe(np.array([[1.5, 0.0], [-1.5, 1.5]]), np.array([0.8, 0.6]))
+    seeds = np.array([[-1.0, 0.0], [0.5, 2.0], [2.5, -2.5], [-2.5, -2.5], [0.0, -1.5]])
+    opts = IrisOptions(n_workers=1, batch_size=2,
+                       certificate=CertificateOptions(max_refinements=5))
+    ref = grow_regions(seeds, None, [], lo, hi, opts, safe_set=safe, rng=1)
+    for executor in (None, ThreadPoolExecutor(2)):
+        seen: list[object] = []
+        rs = grow_regions(seeds, None, [], lo, hi, opts, safe_set=safe, rng=1,
+                          executor=executor, on_chunk=seen.extend)
+        assert all(isinstance(x, (Region, DroppedSeed)) for x in seen)
+        assert len(seen) == len(rs.regions) + rs.n_dropped == k_done(rs)
+        assert [r.seed_index for r in rs.regions] == [r.seed_index for r in ref.regions]
+        if executor is not None:
+            executor.shutdown()
+    more = IrisOptions(n_workers=1, batch_size=2, certificate=CertificateOptions(
+        max_refinements=5, refine_samples=2000))
+    rs2 = grow_regions(seeds[:1], None, [], lo, hi, more, safe_set=safe, rng=1)
+    base = grow_regions(seeds[:1], None, [], lo, hi, opts, safe_set=safe, rng=1)
+    c2, c1 = rs2.regions[0].certificate, base.regions[0].certificate
+    assert c2 is not None and c1 is not None and c2.certified
+    assert c2.n_added_obstacles > c1.n_added_obstacles
+    assert c2.n_refinements <= c1.n_refinements
+    with pytest.raises(ConfigError, match="refine_samples"):
+        CertificateOptions(refine_samples=-1)
+
+
+def k_done(rs: object) -> int:
+    """Seeds that were grown (not skipped as covered)."""
+    return int(rs.n_seeds - rs.skipped_covered.size)  # type: ignore[attr-defined]
