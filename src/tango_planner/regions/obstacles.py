@@ -5,8 +5,26 @@ hull of its points, held in vertex form (``vertices``, shape ``(v, d)``) togethe
 inequalities ``A x ≤ b`` of its facets and, for a flat cluster, the equalities
 ``A_eq x = b_eq`` of its affine hull. Noise points (label ``-1``) stay point obstacles.
 
-Hulls. scipy's :class:`~scipy.spatial.ConvexHull` (qhull) gives the vertex indices and unit facet
-normals in any dimension used here (d ≤ 7 is fine; the paper's cases are d = 3 and d = 4). A
+Two representations (``ObstacleOptions.form``; ``"auto"`` = facets for d ≤ ``max_facet_dim``
+= 5, vertices above).
+
+Vertex form (high dimension). The facet count of a hull grows exponentially with d (on panda7,
+qhull took 11 minutes for the clusters of 10⁴ points), so above 5 joints a hull is kept as its
+member points only (reduced exactly by :func:`_reduce_vertices`: points proven inside the hull
+of directional extreme points are dropped) and no facet is ever enumerated. Membership
+``x ∈ conv(V)`` (the swallowing test, :meth:`ConvexObstacle.contains`) is decided exactly by the
+minimum-norm point of ``conv(V − x)`` (Wolfe's QP, :mod:`tango_planner.regions.minnorm`) after a
+bounding-box and a radial-plane filter; each QP's separating plane (x outside) or simplex (x
+inside) decides the other pending points it covers in one matrix product. The test of a hull
+that must be split stops once the count of swallowed samples forces the split. IRIS separates
+vertex-form hulls exactly as before: by the minimum-norm point of the hull in the ellipsoid's
+metric (Deits & Tedrake; Drake's ``Iris`` does the same for a ``VPolytope``). Measured on the
+panda4 build (seed 0): the vertex form gives exactly the facet form's 123 hulls, regions and
+coverage, at 18.6 s for the stage instead of 2.1 s (facets are cheap in 4-D, hence ``auto``);
+on panda7 the stage took 136 s on a loaded machine (qhull: 11 minutes).
+
+Facet form. scipy's :class:`~scipy.spatial.ConvexHull` (qhull) gives the vertex indices and unit
+facet normals (the paper's cases are d = 3 and d = 4). A
 cluster whose points span only an r-dimensional affine subspace (r < d) is hulled inside that
 subspace (SVD basis) and lifted back; qhull precision failures are retried with joggle ('QJ').
 Facet offsets are then widened until every member point satisfies ``A x ≤ b`` exactly, and every
