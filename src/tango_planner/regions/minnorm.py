@@ -60,10 +60,9 @@ def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, Float
             Q = P[S]
             G = Q @ Q.T
             s = len(S)
-            K = np.zeros((s + 1, s + 1))
+            K = np.ones((s + 1, s + 1))
             K[:s, :s] = G
-            K[:s, s] = 1.0
-            K[s, :s] = 1.0
+            K[s, s] = 0.0
             rhs = np.zeros(s + 1)
             rhs[s] = 1.0
             try:  # affinely independent support (Wolfe's invariant): a direct solve
@@ -79,9 +78,8 @@ def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, Float
                 break
             mask = alpha <= 1e-14
             denom = lam[mask] - alpha[mask]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratios = np.where(denom > 0, lam[mask] / denom, np.inf)
-            theta = float(min(1.0, ratios.min()))
+            pos = denom > 0  # no np.errstate: it costs more than the whole step here
+            theta = float(min(1.0, (lam[mask][pos] / denom[pos]).min())) if pos.any() else 1.0
             lam = theta * alpha + (1.0 - theta) * lam
             keep = lam > 1e-14
             if not np.any(keep):  # pragma: no cover - numerical safety
