@@ -417,11 +417,14 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         epsilon=opts.epsilon, delta=opts.delta)
     iris_times = (np.array([r.iris_time_s for r in grown_regions]) if grown_regions
                   else np.full(1, np.nan))
+    cert_times = (np.array([r.certify_time_s for r in grown_regions]) if grown_regions
+                  else np.full(1, np.nan))
     provenance: dict[str, Any] = {
         "options": opts.to_dict(),
         "versions": package_versions(),
         "timings_s": {**prog.times, "total": time.perf_counter() - t_total,
-                      "median_iris_region": float(np.median(iris_times))},
+                      "median_iris_region": float(np.median(iris_times)),
+                      "median_certify_region": float(np.median(cert_times))},
         "tt": {"n_evals": report.n_evals, "n_sweeps": report.n_sweeps, "ranks": list(report.ranks),
                "n_params": report.n_params, "validation_error": report.validation_error,
                "stop_reason": report.stop_reason, "inverse_params": inv.n_params,
@@ -465,6 +468,9 @@ def format_summary(m: CSpaceMap) -> str:
         rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
         med = t.get("median_iris_region", float("nan"))
         rows.append(["(median IRIS per region)", f"{med:.4f}"])
+        if "median_certify_region" in t:
+            rows.append(["(median certificate per region, all tests)",
+                         f"{t['median_certify_region']:.4f}"])
         rows.append(["total", f"{t.get('total', float('nan')):.2f}"])
         out.append(format_table(["stage", "time [s]"], rows))
     else:
