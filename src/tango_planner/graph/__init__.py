@@ -1,5 +1,7 @@
-"""Region graph: safe regions and their intersections."""
+"""Region graph: safe regions, their intersections, and the edits a query makes."""
 
-from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.graph.build import build_graph
+from tango_planner.graph.edges import candidate_pairs, edges_to
+from tango_planner.graph.region_graph import RegionGraph, StackedInequalities
 
-__all__ = ["RegionGraph"]
+__all__ = ["RegionGraph", "StackedInequalities", "build_graph", "candidate_pairs", "edges_to"]

@@ -2,7 +2,7 @@
 
 Layout (schema ``tango-map`` version :data:`FORMAT_VERSION`)::
 
-    manifest.json        {"format": "tango-map", "version": 1, "meta": {...},
+    manifest.json        {"format": "tango-map", "version": 2, "meta": {...},
                           "arrays": {name: {"file", "shape", "dtype", "sha256"}}}
     arrays/<name>.npy    one array each, written with ``allow_pickle=False``
 
@@ -38,7 +38,7 @@ from tango_planner.errors import MapFormatError
 __all__ = ["FORMAT_NAME", "FORMAT_VERSION", "read_archive", "write_archive"]
 
 FORMAT_NAME = "tango-map"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 _EPOCH = (1980, 1, 1, 0, 0, 0)
 
 

@@ -11,8 +11,8 @@ from typing import Any
 
 __all__ = [
     "BuildOptions",
+    "BuildReport",
     "CSpaceMap",
-    "RegionCertificate",
     "build_map",
     "coverage",
     "format_summary",
@@ -23,7 +23,7 @@ __all__ = [
 
 _WHERE = {
     "BuildOptions": "options", "paper_defaults": "options",
-    "CSpaceMap": "cspace_map", "RegionCertificate": "cspace_map", "load_map": "cspace_map",
+    "CSpaceMap": "cspace_map", "load_map": "cspace_map", "BuildReport": "report",
     "save_map": "cspace_map",
     "build_map": "build", "coverage": "build", "format_summary": "build",
 }

@@ -26,8 +26,17 @@ from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
 from tango_planner.errors import ConfigError
 from tango_planner.graph.build import build_graph
-from tango_planner.mapping.cspace_map import CSpaceMap, RegionCertificate
+from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.report import (
+    BuildReport,
+    ClusterSummary,
+    CoverageSummary,
+    ObstacleSummary,
+    RegionSummary,
+    SampleSummary,
+    TTSummary,
+)
 from tango_planner.metrics.density import DensityOptions, make_density
 from tango_planner.metrics.safety import SafeSet, make_safe_set
 from tango_planner.regions.certify import CertificateOptions
@@ -340,46 +349,36 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             cov = coverage(graph.regions, safe_set, rng=np.random.default_rng(streams["cover"]))
     finally:
         prog.close()
-    certs = [r.certificate for r in regions]
-    cert = RegionCertificate(
-        n_samples=np.array([c.n_samples if c else 0 for c in certs], dtype=np.int64),
-        n_unsafe=np.array([c.n_unsafe if c else 0 for c in certs], dtype=np.int64),
-        upper_bound=np.array([c.unsafe_upper_bound if c else 1.0 for c in certs]),
-        epsilon=opts.epsilon, delta=opts.delta)
     iris_times = (np.array([r.iris_time_s for r in grown_regions]) if grown_regions
                   else np.full(1, np.nan))
-    provenance: dict[str, Any] = {
-        "options": opts.to_dict(),
-        "versions": package_versions(),
-        "timings_s": {**prog.times, "total": time.perf_counter() - t_total,
-                      "median_iris_region": float(np.median(iris_times))},
-        "tt": {"n_evals": report.n_evals, "n_sweeps": report.n_sweeps, "ranks": list(report.ranks),
-               "n_params": report.n_params, "validation_error": report.validation_error,
-               "stop_reason": report.stop_reason, "inverse_params": inv.n_params,
-               "shape": list(grid.shape)},
-        "samples": draws.stats(),
-        "clusters": {"n_clusters": int(clusters.n_clusters), "n_noise": int(clusters.n_noise)},
-        "obstacles": {"n_hulls": len(obstacles.hulls), "n_points": int(obstacles.points.shape[0])},
-        "regions": {"n_grown": len(grown_regions), "seeding": opts.seeding,
-                    "n_skipped_covered": n_skipped,
-                    "n_dropped": n_dropped, "dropped_reasons": dropped_reasons,
-                    "n_pruned_contained": int(pruned.dropped_contained.size),
-                    "n_pruned_covered": int(pruned.dropped_covered.size),
-                    "n_refined": int(sum(1 for r in grown_regions
-                                         if r.certificate and r.certificate.n_refinements))},
-        "coverage": cov,
-        "tau_build": build_set.tau,
-    }
+    build_report = BuildReport(
+        tt=TTSummary(n_evals=report.n_evals, n_sweeps=report.n_sweeps, ranks=report.ranks,
+                     n_params=report.n_params, validation_error=report.validation_error,
+                     stop_reason=report.stop_reason, inverse_params=inv.n_params,
+                     shape=tuple(grid.shape)),
+        samples=SampleSummary(**draws.stats()),  # type: ignore[arg-type]
+        clusters=ClusterSummary(n_clusters=int(clusters.n_clusters),
+                                n_noise=int(clusters.n_noise)),
+        obstacles=ObstacleSummary(n_hulls=len(obstacles.hulls),
+                                  n_points=int(obstacles.points.shape[0])),
+        regions=RegionSummary(
+            n_grown=len(grown_regions), seeding=opts.seeding, n_skipped_covered=n_skipped,
+            n_dropped=n_dropped, dropped_reasons=dropped_reasons,
+            n_pruned_contained=int(pruned.dropped_contained.size),
+            n_pruned_covered=int(pruned.dropped_covered.size),
+            n_refined=int(sum(1 for r in grown_regions
+                              if r.certificate and r.certificate.n_refinements))),
+        coverage=CoverageSummary(**cov),  # type: ignore[arg-type]
+        versions=package_versions(),
+        timings_s={**prog.times, "total": time.perf_counter() - t_total,
+                   "median_iris_region": float(np.median(iris_times))},
+    )
     return CSpaceMap(
-        robot=robot, safe_set=safe_set, bins=opts.bins, reshape=opts.reshape,
+        robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,
         tt_cores=tuple(np.array(c) for c in tt.cores),
         obstacle_points=np.array(obstacles.points),
         obstacle_hulls=tuple(np.array(h.vertices) for h in obstacles.hulls),
-        graph=graph, ellipsoids=tuple(r.ellipsoid for r in regions),
-        seeds=np.array([r.seed for r in regions]).reshape(len(regions), robot.dof),
-        box_lower=np.array([r.box_lower for r in regions]).reshape(len(regions), robot.dof),
-        box_upper=np.array([r.box_upper for r in regions]).reshape(len(regions), robot.dof),
-        certificate=cert, seed=seed_int, provenance=provenance,
+        regions=regions, graph=graph, report=build_report, seed=seed_int,
     )
 
 
@@ -387,57 +386,50 @@ def format_summary(m: CSpaceMap) -> str:
     """The build summary table: time per stage, counts, coverage, certificate results."""
     from tango_planner.cli._common import format_table
 
-    pv = m.provenance
-    t = pv.get("timings_s", {})
+    rep = m.report
+    t = rep.timings_s
     out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]
     if t:
         rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
-        med = t.get("median_iris_region", float("nan"))
-        rows.append(["(median IRIS per region)", f"{med:.4f}"])
-        rows.append(["total", f"{t.get('total', float('nan')):.2f}"])
+        rows.append(["(median IRIS per region)", f"{t['median_iris_region']:.4f}"])
+        rows.append(["total", f"{t['total']:.2f}"])
         out.append(format_table(["stage", "time [s]"], rows))
     else:
         out.append("(timings not stored in this map; build with --record-timings to keep them)")
-    tt = pv.get("tt", {})
-    s = pv.get("samples", {})
-    r = pv.get("regions", {})
-    cov = pv.get("coverage", {})
-    cert = m.certificate
-    uniform = pv.get("options", {}).get("sampler") == "uniform"
+    tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
+    uniform = m.options.sampler == "uniform"
     good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
+    ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
+    n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
     facts = [
         ["density", f"{m.density.metric}, γ = {m.density.gamma:g}, σ = {m.density.sigma:.4g} m, "
-                    f"τ = {m.safe_set.tau:.4g} (regions built at "
-                    f"{pv.get('tau_build', m.safe_set.tau):.4g})"
+                    f"τ = {m.safe_set.tau:.4g} (regions built at {m.tau_build:.4g})"
                     + (f" (q{m.safe_set.tau_quantile:g})" if m.safe_set.tau_quantile else "")],
-        ["tensor train", f"{m.bins} bins, reshape {m.reshape} {tt.get('shape', '')}, "
-                         f"{m.tt_params} params, max rank {max(tt.get('ranks', [0]))}, "
-                         f"{tt.get('n_evals', 0)} evals, val. err "
-                         f"{tt.get('validation_error', float('nan')):.2e}, "
-                         f"{tt.get('stop_reason', '?')}"],
-        ["draws", f"{s.get('n_good_draws', 0)} from {good_src} "
-                  f"({s.get('good_draws_safe_fraction', 0):.1%}"
-                  f" safe), {s.get('n_bad_draws', 0)} from {bad_src} "
-                  f"({s.get('bad_draws_unsafe_fraction', 0):.1%} unsafe), "
-                  f"{s.get('n_colliding', 0)} self-colliding"],
-        ["seeds / obstacles", f"{s.get('n_seeds', 0)} seeds, {s.get('n_obstacle_points', 0)} "
+        ["tensor train", f"{m.bins} bins, reshape {m.reshape} {list(tt.shape)}, "
+                         f"{m.tt_params} params, max rank {max(tt.ranks, default=0)}, "
+                         f"{tt.n_evals} evals, val. err {tt.validation_error:.2e}, "
+                         f"{tt.stop_reason}"],
+        ["draws", f"{s.n_good_draws} from {good_src} ({s.good_draws_safe_fraction:.1%}"
+                  f" safe), {s.n_bad_draws} from {bad_src} "
+                  f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
+                  f"{s.n_colliding} self-colliding"],
+        ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
                               f"obstacle points → {len(m.obstacle_hulls)} hulls + "
                               f"{m.obstacle_points.shape[0]} point obstacles"],
-        ["regions", f"{r.get('n_grown', 0)} certified ({r.get('seeding', '?')} seeding, "
-                    f"{r.get('n_skipped_covered', 0)} candidate seeds skipped as covered, "
-                    f"{r.get('n_dropped', 0)} dropped "
-                    f"{r.get('dropped_reasons', {})}, {r.get('n_refined', 0)} refined), "
+        ["regions", f"{r.n_grown} certified ({r.seeding} seeding, "
+                    f"{r.n_skipped_covered} candidate seeds skipped as covered, "
+                    f"{r.n_dropped} dropped {r.dropped_reasons}, {r.n_refined} refined), "
                     f"{m.graph.n_regions} after pruning"
                     + (f"; median IRIS {1e3 * t['median_iris_region']:.1f} ms/region"
                        if "median_iris_region" in t else "")],
-        ["certificate", f"every region: unsafe fraction ≤ {cert.epsilon:g} at confidence "
-                        f"{1 - cert.delta:g}; max upper bound "
-                        f"{(cert.upper_bound.max() if cert.upper_bound.size else np.nan):.4f},"
-                        f" unsafe samples found in final checks: {int(cert.n_unsafe.sum())}"],
+        ["certificate", f"every region: unsafe fraction ≤ {m.epsilon:g} at confidence "
+                        f"{1 - m.delta:g}; max upper bound "
+                        f"{(max(ubs) if ubs else np.nan):.4f},"
+                        f" unsafe samples found in final checks: {n_unsafe}"],
         ["graph", f"{m.graph.n_regions} regions, {m.graph.n_edges} edges"],
-        ["coverage", f"{cov.get('coverage', float('nan')):.1%} of uniform safe configurations "
-                     f"({cov.get('coverage_best_half', float('nan')):.1%} of the best-p half); "
-                     f"safe set = {cov.get('safe_fraction', float('nan')):.1%} of the box"],
+        ["coverage", f"{cov.coverage:.1%} of uniform safe configurations "
+                     f"({cov.coverage_best_half:.1%} of the best-p half); "
+                     f"safe set = {cov.safe_fraction:.1%} of the box"],
     ]
     out.append(format_table(["", ""], facts))
     return "\n".join(out)

@@ -1,59 +1,53 @@
-"""The C-space map: everything a query needs, as one immutable, shareable value.
+"""The C-space map: everything a query needs, as one immutable, shareable, typed value.
 
-A :class:`CSpaceMap` bundles the robot description, the density parameters (metric, γ, σ, τ), the
-grid and reshape, the tensor train ``p_TT``, the obstacles, the certified regions (polytope,
-inscribed ellipsoid, seed, certificate), the region graph and the provenance of the build. It is
-read-only: planning queries keep their scratch in a per-query workspace and never modify it.
+A :class:`CSpaceMap` bundles the robot description, the safe set (density: metric, γ, σ; and τ),
+the resolved :class:`~tango_planner.mapping.options.BuildOptions`, the stricter build threshold
+``tau_build``, the tensor train ``p_TT``, the obstacles, the certified regions as
+:class:`~tango_planner.regions.iris.Region` values (polytope, inscribed ellipsoid, seed, exact
+bounding box, certificate), the region graph and the typed
+:class:`~tango_planner.mapping.report.BuildReport`. Its invariants are checked on construction
+(:class:`~tango_planner.errors.MapFormatError` otherwise). It is read-only: planning queries
+keep their scratch in a per-query workspace and never modify it.
 
 :func:`save_map` / :func:`load_map` store it through :mod:`tango_planner.io.mapfile` (JSON
-manifest + ``.npy`` arrays, no pickle, atomic write, checksums).
+manifest + ``.npy`` arrays, no pickle, atomic write, checksums). Map file format **version 2**
+(:func:`map_payload` documents the layout); a version-1 file is refused with a one-line message
+to rebuild it with ``tango build``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import MapFormatError
+from tango_planner.errors import ConfigError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.io.mapfile import read_archive, write_archive
+from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.report import BuildReport
 from tango_planner.metrics.density import Density
 from tango_planner.metrics.safety import SafeSet
+from tango_planner.regions.certify import Certificate
+from tango_planner.regions.iris import Region
 from tango_planner.regions.polytope import Ellipsoid, Polytope
 from tango_planner.robots.registry import load_robot
 from tango_planner.robots.robot import Robot, RobotSpec
 
-__all__ = ["CSpaceMap", "RegionCertificate", "load_map", "save_map"]
+__all__ = ["CSpaceMap", "load_map", "map_payload", "save_map"]
 
 FloatArray = NDArray[np.float64]
 
-
-@dataclass(frozen=True, eq=False)
-class RegionCertificate:
-    """Sampling certificates of the map's regions (arrays of shape ``(n_regions,)``).
-
-    Attributes
-    ----------
-    n_samples : ndarray of int64
-        Uniform samples drawn inside each region for its final check.
-    n_unsafe : ndarray of int64
-        Unsafe samples among them (0 for a certified region).
-    upper_bound : ndarray of float
-        One-sided (1 − δ) upper confidence bound on each region's unsafe volume fraction.
-    epsilon, delta : float
-        Certificate parameters: every region has ``upper_bound ≤ epsilon`` at confidence 1 − δ.
-    """
-
-    n_samples: NDArray[np.int64]
-    n_unsafe: NDArray[np.int64]
-    upper_bound: FloatArray
-    epsilon: float
-    delta: float
+#: Build options that depend on the machine, not on the inputs: left out of the file by default
+#: so that the same seed gives a byte-identical map (any worker count).
+VOLATILE_OPTIONS = ("workers",)
+#: Options the resolved BuildOptions of a map must have filled in.
+_RESOLVED = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,59 +58,59 @@ class CSpaceMap:
     ----------
     robot : Robot
     safe_set : SafeSet
-        Density (metric, γ, σ) and τ; ``safe_set.density`` is the density.
-    bins : int
-        Grid bins per joint.
-    reshape : str
-        Tensor reshape of the grid (``paper``, ``none``, ...).
+        Density (metric, γ, σ) and τ; ``safe_set.density`` is the density. Queries verify at τ.
+    options : BuildOptions
+        The resolved build options (no ``None`` left). A loaded map reports the default
+        ``workers`` unless it was saved with ``include_timings`` (the worker count does not
+        change the content).
+    tau_build : float
+        The stricter threshold (``min(1, tau_margin·τ)``, ≥ τ) the regions were built and
+        certified against.
     tt_cores : tuple of ndarray
-        Cores ``(r_{k-1}, n_k, r_k)`` of ``p_TT`` (empty if the map was built without a TT).
+        Cores ``(r_{k-1}, n_k, r_k)`` of ``p_TT``.
     obstacle_points : ndarray of shape (p, dof)
         Point obstacles (noise points and split-off points).
     obstacle_hulls : tuple of ndarray
         Convex obstacles as vertex arrays ``(k_i, dof)``.
+    regions : tuple of Region
+        The certified regions: polytope, inscribed ellipsoid, seed, exact bounding box and
+        certificate (``n_samples``, ``n_unsafe``, ``unsafe_upper_bound``) of each.
     graph : RegionGraph
-        Certified regions and their intersections.
-    ellipsoids : tuple of Ellipsoid
-        The IRIS inscribed ellipsoid of each region.
-    seeds : ndarray of shape (n_regions, dof)
-        The seed each region was grown from.
-    box_lower, box_upper : ndarray of shape (n_regions, dof)
-        Exact axis-aligned bounding box of each region (graph pre-filter for queries).
-    certificate : RegionCertificate
+        The regions' polytopes (same order, same objects) and their intersections.
+    report : BuildReport
+        What the build did (counts, coverage, versions; timings when kept).
     seed : int or None
         Build seed.
-    provenance : dict
-        Options, timings, statistics, package versions (JSON-serialisable).
+
+    Raises
+    ------
+    MapFormatError
+        A violated invariant: a region, box, seed, ellipsoid or obstacle whose dimension is not
+        ``robot.dof``; a graph whose regions or edge radius differ from the map's; an
+        uncertified region or a certificate with other ε/δ than the options; ``tau_build < τ``;
+        unresolved options or options that disagree with the safe set.
     """
 
     robot: Robot
     safe_set: SafeSet
-    bins: int
-    reshape: str
+    options: BuildOptions
+    tau_build: float
     tt_cores: tuple[FloatArray, ...]
     obstacle_points: FloatArray
     obstacle_hulls: tuple[FloatArray, ...]
+    regions: tuple[Region, ...]
     graph: RegionGraph
-    ellipsoids: tuple[Ellipsoid, ...]
-    seeds: FloatArray
-    box_lower: FloatArray
-    box_upper: FloatArray
-    certificate: RegionCertificate
+    report: BuildReport
     seed: int | None
-    provenance: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        for arr in (self.obstacle_points, self.seeds, self.box_lower, self.box_upper,
-                    *self.obstacle_hulls, *self.tt_cores):
+        for arr in (self.obstacle_points, *self.obstacle_hulls, *self.tt_cores):
             arr.setflags(write=False)
-        n = self.graph.n_regions
-        if len(self.ellipsoids) != n or self.seeds.shape[0] != n:
-            raise MapFormatError(
-                f"map has {n} regions but {len(self.ellipsoids)} ellipsoids and "
-                f"{self.seeds.shape[0]} seeds"
-            )
+        _check_options(self)
+        _check_regions(self)
+        _check_graph(self)
 
+    # ------------------------------------------------------------------------ derived values
     @property
     def density(self) -> Density:
         """The map's density."""
@@ -124,25 +118,55 @@ class CSpaceMap:
 
     @property
     def build_safe_set(self) -> SafeSet:
-        """The stricter safe set the regions were built and certified against."""
-        tau_b = float(self.provenance.get("tau_build", self.safe_set.tau))
-        return SafeSet(density=self.density, tau=tau_b, tau_quantile=None)
+        """The stricter safe set ``p ≥ tau_build`` the regions were built and certified against."""
+        return SafeSet(density=self.density, tau=self.tau_build, tau_quantile=None)
 
     @property
-    def regions(self) -> tuple[Polytope, ...]:
-        """The certified regions."""
+    def bins(self) -> int:
+        """Grid bins per joint."""
+        return self.options.bins
+
+    @property
+    def reshape(self) -> str:
+        """Tensor reshape of the grid (``paper``, ``none``, ...)."""
+        return self.options.reshape
+
+    @property
+    def polytopes(self) -> tuple[Polytope, ...]:
+        """The regions' polytopes (``graph.regions``)."""
         return self.graph.regions
+
+    @property
+    def epsilon(self) -> float:
+        """Certificate: maximum unsafe volume fraction of every region."""
+        return self.options.epsilon
+
+    @property
+    def delta(self) -> float:
+        """Certificate: error probability (confidence ``1 − delta``)."""
+        return self.options.delta
 
     @property
     def tt_params(self) -> int:
         """Number of parameters of ``p_TT``."""
         return int(sum(c.size for c in self.tt_cores))
 
+    def certificate_of(self, k: int) -> Certificate:
+        """The certificate of region ``k`` (every map region has one)."""
+        cert = self.regions[k].certificate
+        assert cert is not None  # checked on construction
+        return cert
+
     def info(self) -> dict[str, Any]:
         """The ``tango info --json`` object (DESIGN §4)."""
         r = self.robot
         d = self.density
-        vols = np.array([e.volume() for e in self.ellipsoids]) if self.ellipsoids else np.zeros(0)
+        vols = np.array([reg.ellipsoid.volume() for reg in self.regions])
+        ubs = [self.certificate_of(k).unsafe_upper_bound for k in range(len(self.regions))]
+        provenance = {"options": self.options.to_dict(),
+                      **self.report.to_dict(include_timings=bool(self.report.timings_s)),
+                      "tau_build": self.tau_build}
+        provenance.pop("versions")
         return {
             "robot": r.name,
             "dof": r.dof,
@@ -157,7 +181,7 @@ class CSpaceMap:
             "sigma_auto": d.sigma_auto,
             "tau": self.safe_set.tau,
             "tau_quantile": self.safe_set.tau_quantile,
-            "tau_build": self.provenance.get("tau_build", self.safe_set.tau),
+            "tau_build": self.tau_build,
             "bins": self.bins,
             "reshape": self.reshape,
             "tt_params": self.tt_params,
@@ -166,21 +190,68 @@ class CSpaceMap:
             "n_edges": self.graph.n_edges,
             "n_obstacle_points": int(self.obstacle_points.shape[0]),
             "n_obstacle_hulls": len(self.obstacle_hulls),
-            "median_region_faces": float(np.median([P.n_faces for P in self.regions]))
-            if self.regions
-            else 0.0,
+            "median_region_faces": float(np.median([P.n_faces for P in self.polytopes]))
+            if self.regions else 0.0,
             "total_ellipsoid_volume": float(vols.sum()),
-            "certificate": {
-                "epsilon": self.certificate.epsilon,
-                "delta": self.certificate.delta,
-                "max_upper_bound": float(self.certificate.upper_bound.max())
-                if self.certificate.upper_bound.size
-                else None,
-            },
+            "certificate": {"epsilon": self.epsilon, "delta": self.delta,
+                            "max_upper_bound": float(max(ubs)) if ubs else None},
             "seed": self.seed,
-            "versions": self.provenance.get("versions", {}),
-            "provenance": {k: v for k, v in self.provenance.items() if k != "versions"},
+            "versions": dict(self.report.versions),
+            "provenance": provenance,
         }
+
+
+# ------------------------------------------------------------------------------ invariants
+def _check_options(m: CSpaceMap) -> None:
+    o = m.options
+    unresolved = [name for name in _RESOLVED if getattr(o, name) is None]
+    if unresolved:
+        raise MapFormatError(f"map: build options not resolved: {unresolved}")
+    if o.metric != m.density.metric:
+        raise MapFormatError(f"map: options say metric {o.metric!r}, the density "
+                             f"{m.density.metric!r}")
+    tau = m.safe_set.tau
+    if not (np.isfinite(m.tau_build) and tau <= m.tau_build <= 1.0):
+        raise MapFormatError(f"map: tau_build = {m.tau_build} must be in [tau, 1] = [{tau}, 1]")
+    if m.seed is not None and not isinstance(m.seed, int):
+        raise MapFormatError(f"map: seed must be an int or None, got {m.seed!r}")
+
+
+def _check_regions(m: CSpaceMap) -> None:
+    dof = m.robot.dof
+    if m.obstacle_points.ndim != 2 or m.obstacle_points.shape[1] != dof:
+        raise MapFormatError(f"map: obstacle points of shape {m.obstacle_points.shape}, expected "
+                             f"(p, {dof})")
+    if any(h.ndim != 2 or h.shape[1] != dof for h in m.obstacle_hulls):
+        raise MapFormatError(f"map: an obstacle hull is not a (k, {dof}) vertex array")
+    for k, reg in enumerate(m.regions):
+        shapes = (reg.polytope.n_dim, reg.ellipsoid.d.shape[0], reg.seed.shape[0],
+                  reg.box_lower.shape[0], reg.box_upper.shape[0])
+        if any(s != dof for s in shapes):
+            raise MapFormatError(f"map: region {k} has dimensions {shapes} (polytope, ellipsoid, "
+                                 f"seed, box), the robot has {dof} DoF")
+        c = reg.certificate
+        if c is None or not c.certified:
+            raise MapFormatError(f"map: region {k} is not certified")
+        if c.epsilon != m.options.epsilon or c.delta != m.options.delta:
+            raise MapFormatError(f"map: region {k} was certified at ε = {c.epsilon}, "
+                                 f"δ = {c.delta}; the options say {m.options.epsilon}, "
+                                 f"{m.options.delta}")
+
+
+def _check_graph(m: CSpaceMap) -> None:
+    g = m.graph
+    if g.n_regions != len(m.regions) or any(
+            P is not reg.polytope and not (np.array_equal(P.A, reg.polytope.A)
+                                           and np.array_equal(P.b, reg.polytope.b))
+            for P, reg in zip(g.regions, m.regions, strict=True)):
+        raise MapFormatError(f"map: the graph's {g.n_regions} regions are not the map's "
+                             f"{len(m.regions)} regions")
+    if g.min_radius != m.options.min_edge_radius:
+        raise MapFormatError(f"map: graph built with min_radius {g.min_radius}, the options say "
+                             f"{m.options.min_edge_radius}")
+    if not np.all(g.is_active):
+        raise MapFormatError("map: the graph has dropped regions")
 
 
 # ---------------------------------------------------------------------------------- file I/O
@@ -195,27 +266,57 @@ def _split_ragged(data: FloatArray, offsets: NDArray[np.int64]) -> list[FloatArr
     return [np.array(data[offsets[i] : offsets[i + 1]]) for i in range(len(offsets) - 1)]
 
 
-#: Provenance entries that depend on the machine, not on the inputs: left out of the file by
-#: default so that the same seed gives a byte-identical map (any worker count, any machine load).
-VOLATILE_PROVENANCE = ("timings_s",)
-VOLATILE_OPTIONS = ("workers",)
+def _region_arrays(m: CSpaceMap, include_timings: bool) -> dict[str, NDArray[Any]]:
+    dof = m.robot.dof
+    regs = m.regions
+    n = len(regs)
+    certs = [m.certificate_of(k) for k in range(n)]
+    A, a_off = _stack_ragged(tuple(r.polytope.A for r in regs), dof)
+    out: dict[str, NDArray[Any]] = {
+        "region_A": A,
+        "region_b": np.concatenate([r.polytope.b for r in regs]) if regs else np.zeros(0),
+        "region_offsets": a_off,
+        "ellipsoid_C": np.array([r.ellipsoid.C for r in regs]).reshape(n, dof, dof),
+        "ellipsoid_d": np.array([r.ellipsoid.d for r in regs]).reshape(n, dof),
+        "region_seed": np.array([r.seed for r in regs]).reshape(n, dof),
+        "region_seed_index": np.array([r.seed_index for r in regs], dtype=np.int64),
+        "region_n_iterations": np.array([r.n_iterations for r in regs], dtype=np.int64),
+        "box_lower": np.array([r.box_lower for r in regs]).reshape(n, dof),
+        "box_upper": np.array([r.box_upper for r in regs]).reshape(n, dof),
+        "cert_n_samples": np.array([c.n_samples for c in certs], dtype=np.int64),
+        "cert_n_unsafe": np.array([c.n_unsafe for c in certs], dtype=np.int64),
+        "cert_upper_bound": np.array([c.unsafe_upper_bound for c in certs], dtype=np.float64),
+        "cert_n_refinements": np.array([c.n_refinements for c in certs], dtype=np.int64),
+        "cert_n_added_obstacles": np.array([c.n_added_obstacles for c in certs], dtype=np.int64),
+        "cert_test_delta": np.array([c.test_delta for c in certs], dtype=np.float64),
+    }
+    if include_timings:
+        out["region_iris_time_s"] = np.array([r.iris_time_s for r in regs], dtype=np.float64)
+        out["region_certify_time_s"] = np.array([r.certify_time_s for r in regs],
+                                                dtype=np.float64)
+    return out
 
 
 def map_payload(m: CSpaceMap, *, include_timings: bool = False
                 ) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:
-    """The (metadata, arrays) pair stored in the map file.
+    """The (metadata, arrays) pair stored in the map file (format version 2).
 
-    Wall-clock timings and the worker count are left out unless ``include_timings``: they do not
-    affect the content, and leaving them out makes equal builds byte-identical.
+    Metadata: ``robot`` (spec), ``density`` (metric, γ, σ, σ auto, w_max), ``tau``,
+    ``tau_quantile``, ``tau_build``, ``options`` (resolved BuildOptions), ``seed``,
+    ``n_tt_cores``, ``report`` (the BuildReport). Arrays: the regions (``region_A`` /
+    ``region_b`` stacked with ``region_offsets``, ``ellipsoid_C``/``ellipsoid_d``,
+    ``region_seed``, ``region_seed_index``, ``region_n_iterations``, ``box_lower``/``box_upper``,
+    ``cert_*``), the graph (``edges``, ``edge_centers``, ``edge_radii``), the obstacles
+    (``obstacle_points``, ``hull_vertices`` + ``hull_offsets``) and ``tt_core_NNN``.
+
+    Wall-clock timings (stage timings, per-region IRIS/certificate times) and the worker count
+    are left out unless ``include_timings``: they do not affect the content, and leaving them
+    out makes equal builds byte-identical.
     """
-    prov = dict(m.provenance)
+    options = m.options.to_dict()
     if not include_timings:
-        for key in VOLATILE_PROVENANCE:
-            prov.pop(key, None)
-        if isinstance(prov.get("options"), dict):
-            prov["options"] = {k: v for k, v in prov["options"].items()
-                               if k not in VOLATILE_OPTIONS}
-    dof = m.robot.dof
+        for key in VOLATILE_OPTIONS:
+            options.pop(key)
     d = m.density
     meta = {
         "robot": m.robot.spec.to_dict(),
@@ -223,35 +324,22 @@ def map_payload(m: CSpaceMap, *, include_timings: bool = False
                     "sigma_auto": d.sigma_auto, "w_max": d.w_max},
         "tau": m.safe_set.tau,
         "tau_quantile": m.safe_set.tau_quantile,
-        "bins": m.bins,
-        "reshape": m.reshape,
-        "n_tt_cores": len(m.tt_cores),
-        "certificate": {"epsilon": m.certificate.epsilon, "delta": m.certificate.delta},
+        "tau_build": m.tau_build,
+        "options": options,
         "seed": m.seed,
-        "provenance": prov,
+        "n_tt_cores": len(m.tt_cores),
+        "report": m.report.to_dict(include_timings=include_timings),
     }
-    A, a_off = _stack_ragged(tuple(P.A for P in m.regions), dof)
-    b = np.concatenate([P.b for P in m.regions]) if m.regions else np.zeros(0)
-    H, h_off = _stack_ragged(m.obstacle_hulls, dof)
-    arrays: dict[str, NDArray[Any]] = {
-        "region_A": A,
-        "region_b": b,
-        "region_offsets": a_off,
-        "ellipsoid_C": np.array([e.C for e in m.ellipsoids]).reshape(-1, dof, dof),
-        "ellipsoid_d": np.array([e.d for e in m.ellipsoids]).reshape(-1, dof),
-        "seeds": m.seeds,
-        "box_lower": m.box_lower,
-        "box_upper": m.box_upper,
+    H, h_off = _stack_ragged(m.obstacle_hulls, m.robot.dof)
+    arrays = _region_arrays(m, include_timings)
+    arrays.update({
         "edges": m.graph.edges,
         "edge_centers": m.graph.centers,
         "edge_radii": m.graph.radii,
         "obstacle_points": m.obstacle_points,
         "hull_vertices": H,
         "hull_offsets": h_off,
-        "cert_n_samples": m.certificate.n_samples,
-        "cert_n_unsafe": m.certificate.n_unsafe,
-        "cert_upper_bound": m.certificate.upper_bound,
-    }
+    })
     for i, core in enumerate(m.tt_cores):
         arrays[f"tt_core_{i:03d}"] = core
     return meta, arrays
@@ -279,50 +367,91 @@ def save_map(m: CSpaceMap, path: str | os.PathLike[str], *, include_timings: boo
         return hashlib.sha256(fh.read()).hexdigest()
 
 
+def _load_options(raw: Any) -> BuildOptions:
+    if not isinstance(raw, dict):
+        raise MapFormatError("map: options must be an object")
+    names = {f.name for f in dataclasses.fields(BuildOptions)}
+    unknown = sorted(set(raw) - names)
+    missing = sorted(names - set(raw) - set(VOLATILE_OPTIONS))
+    if unknown or missing:
+        raise MapFormatError(f"map: build options with unknown keys {unknown} / missing keys "
+                             f"{missing}")
+    try:
+        return BuildOptions(**raw)
+    except ConfigError as exc:
+        raise MapFormatError(f"map: invalid build options ({exc})") from None
+
+
+def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions
+                  ) -> tuple[Region, ...]:
+    off = arrays["region_offsets"]
+    A_parts = _split_ragged(arrays["region_A"], off)
+    b_all = arrays["region_b"]
+    n = len(A_parts)
+    zeros = np.zeros(n)
+    iris_t = arrays.get("region_iris_time_s", zeros)  # optional: timings are volatile
+    cert_t = arrays.get("region_certify_time_s", zeros)
+    out = []
+    for i in range(n):
+        cert = Certificate(
+            n_samples=int(arrays["cert_n_samples"][i]), n_unsafe=int(arrays["cert_n_unsafe"][i]),
+            unsafe_upper_bound=float(arrays["cert_upper_bound"][i]), epsilon=options.epsilon,
+            delta=options.delta, certified=True,
+            n_refinements=int(arrays["cert_n_refinements"][i]),
+            n_added_obstacles=int(arrays["cert_n_added_obstacles"][i]),
+            test_delta=float(arrays["cert_test_delta"][i]))
+        if not cert.unsafe_upper_bound <= options.epsilon:
+            raise MapFormatError(f"map: region {i} has an unsafe upper bound "
+                                 f"{cert.unsafe_upper_bound} > ε = {options.epsilon}")
+        out.append(Region(
+            polytope=Polytope(A_parts[i], b_all[off[i] : off[i + 1]]),
+            ellipsoid=Ellipsoid(arrays["ellipsoid_C"][i], arrays["ellipsoid_d"][i]),
+            seed=arrays["region_seed"][i], seed_index=int(arrays["region_seed_index"][i]),
+            n_iterations=int(arrays["region_n_iterations"][i]),
+            box_lower=arrays["box_lower"][i], box_upper=arrays["box_upper"][i],
+            certificate=cert, iris_time_s=float(iris_t[i]), certify_time_s=float(cert_t[i])))
+    return tuple(out)
+
+
+def _load(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
+    robot = load_robot(RobotSpec.from_dict(meta["robot"]))
+    dens = meta["density"]
+    density = Density(robot=robot, metric=dens["metric"], gamma=float(dens["gamma"]),
+                      sigma=float(dens["sigma"]), w_max=dens["w_max"],
+                      sigma_auto=bool(dens["sigma_auto"]))
+    safe_set = SafeSet(density=density, tau=float(meta["tau"]),
+                       tau_quantile=meta["tau_quantile"])
+    options = _load_options(meta["options"])
+    regions = _load_regions(arrays, options)
+    graph = RegionGraph(regions=tuple(r.polytope for r in regions), edges=arrays["edges"],
+                        centers=arrays["edge_centers"], radii=arrays["edge_radii"],
+                        box_lower=np.array([r.box_lower for r in regions]
+                                           ).reshape(len(regions), robot.dof),
+                        box_upper=np.array([r.box_upper for r in regions]
+                                           ).reshape(len(regions), robot.dof),
+                        min_radius=options.min_edge_radius)
+    hulls = tuple(_split_ragged(arrays["hull_vertices"], arrays["hull_offsets"]))
+    cores = tuple(np.array(arrays[f"tt_core_{i:03d}"]) for i in range(int(meta["n_tt_cores"])))
+    return CSpaceMap(robot=robot, safe_set=safe_set, options=options,
+                     tau_build=float(meta["tau_build"]), tt_cores=cores,
+                     obstacle_points=np.array(arrays["obstacle_points"]), obstacle_hulls=hulls,
+                     regions=regions, graph=graph, report=BuildReport.from_dict(meta["report"]),
+                     seed=meta["seed"])
+
+
 def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
-    """Read a map written by :func:`save_map`.
+    """Read a map written by :func:`save_map` (format version 2).
 
     Raises
     ------
     MapFormatError
-        Truncated, corrupted, wrong version, or inconsistent content.
+        Truncated, corrupted, wrong version (a version-1 file must be rebuilt with
+        ``tango build``), or inconsistent content.
     """
     meta, arrays = read_archive(path)
     try:
-        spec = RobotSpec.from_dict(meta["robot"])
-        robot = load_robot(spec)
-        dens = meta["density"]
-        density = Density(robot=robot, metric=dens["metric"], gamma=float(dens["gamma"]),
-                          sigma=float(dens["sigma"]), w_max=dens["w_max"],
-                          sigma_auto=bool(dens["sigma_auto"]))
-        safe_set = SafeSet(density=density, tau=float(meta["tau"]),
-                           tau_quantile=meta["tau_quantile"])
-        A_parts = _split_ragged(arrays["region_A"], arrays["region_offsets"])
-        b_all = arrays["region_b"]
-        off = arrays["region_offsets"]
-        regions = tuple(Polytope(A_parts[i], b_all[off[i] : off[i + 1]])
-                        for i in range(len(A_parts)))
-        graph = RegionGraph(regions=regions, edges=arrays["edges"], centers=arrays["edge_centers"],
-                            radii=arrays["edge_radii"])
-        ells = tuple(Ellipsoid(C, d) for C, d in zip(arrays["ellipsoid_C"],
-                                                      arrays["ellipsoid_d"], strict=True))
-        hulls = tuple(_split_ragged(arrays["hull_vertices"], arrays["hull_offsets"]))
-        cores = tuple(np.array(arrays[f"tt_core_{i:03d}"]) for i in range(int(meta["n_tt_cores"])))
-        cert = RegionCertificate(
-            n_samples=np.array(arrays["cert_n_samples"]),
-            n_unsafe=np.array(arrays["cert_n_unsafe"]),
-            upper_bound=np.array(arrays["cert_upper_bound"]),
-            epsilon=float(meta["certificate"]["epsilon"]),
-            delta=float(meta["certificate"]["delta"]),
-        )
-        return CSpaceMap(
-            robot=robot, safe_set=safe_set, bins=int(meta["bins"]), reshape=str(meta["reshape"]),
-            tt_cores=cores, obstacle_points=np.array(arrays["obstacle_points"]),
-            obstacle_hulls=hulls, graph=graph, ellipsoids=ells, seeds=np.array(arrays["seeds"]),
-            box_lower=np.array(arrays["box_lower"]), box_upper=np.array(arrays["box_upper"]),
-            certificate=cert, seed=meta["seed"], provenance=dict(meta["provenance"]),
-        )
-    except MapFormatError:
-        raise
-    except (KeyError, TypeError, ValueError, IndexError) as exc:
+        return _load(meta, arrays)
+    except MapFormatError as exc:
+        raise MapFormatError(f"{os.fspath(path)!r}: {exc}") from None
+    except (KeyError, TypeError, ValueError, IndexError, ConfigError) as exc:
         raise MapFormatError(f"{os.fspath(path)!r}: inconsistent map content ({exc!r})") from None
