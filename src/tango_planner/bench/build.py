@@ -48,15 +48,15 @@ def independent_check(m: Any, n_points: int, seed: int = 12345) -> dict[str, flo
     rng = np.random.default_rng(seed)
     strict = m.build_safe_set
     fr_build, fr_tau = [], []
-    for P, lo, hi in zip(m.regions, m.box_lower, m.box_upper, strict=True):
-        x = sample_uniform(P, n_points, rng, box=(lo, hi))
+    for reg in m.regions:
+        x = sample_uniform(reg.polytope, n_points, rng, box=(reg.box_lower, reg.box_upper))
         rep = strict.classify(x)
         fr_build.append(1.0 - float(rep.safe.mean()))
         fr_tau.append(1.0 - float(np.mean(rep.in_limits & ~rep.collides
                                           & (rep.p >= m.safe_set.tau))))
     fb = np.asarray(fr_build)
     ft = np.asarray(fr_tau)
-    eps = m.certificate.epsilon
+    eps = m.epsilon
     return {"max_unsafe_build": float(fb.max()), "mean_unsafe_build": float(fb.mean()),
             "n_above_eps_build": int(np.sum(fb > eps)), "max_unsafe_tau": float(ft.max()),
             "n_above_eps_tau": int(np.sum(ft > eps)), "n_regions": len(fb)}
@@ -66,9 +66,9 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
     from tango_planner.mapping import build_map
 
     m = build_map(robot, opts, rng=seed)
-    pv = m.provenance
-    return {"seed": seed, "timings_s": pv["timings_s"], "regions": pv["regions"],
-            "coverage": pv["coverage"], "tt": pv["tt"], "samples": pv["samples"],
+    rep = m.report.to_dict()
+    return {"seed": seed, "timings_s": rep["timings_s"], "regions": rep["regions"],
+            "coverage": rep["coverage"], "tt": rep["tt"], "samples": rep["samples"],
             "n_regions": m.graph.n_regions, "n_edges": m.graph.n_edges,
             "check": independent_check(m, n_check)}
 

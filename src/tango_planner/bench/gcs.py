@@ -29,47 +29,17 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, as_generator
+from tango_planner.bench._baselines import exhaustive_restriction, k_shortest_sequences
+from tango_planner.graph.build import build_graph
 from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.planning.gcs import GcsOptions, GcsWorkspace, solve_shortest_path
+from tango_planner.planning.restriction import solve_restriction
 from tango_planner.regions.polytope import Polytope
 
-__all__ = ["DESCRIPTION", "add_arguments", "random_polytope_graph", "region_graph_from_polytopes",
-           "run"]
+__all__ = ["DESCRIPTION", "add_arguments", "random_polytope_graph", "run"]
 
 DESCRIPTION = ("GCS shortest path: our restriction solver vs exhaustive 20 sequences vs Drake "
                "relaxation")
-
-
-def region_graph_from_polytopes(regions: list[Polytope], min_radius: float = 1e-4) -> RegionGraph:
-    """Region graph of ``regions``: edges where the intersection's Chebyshev radius is above
-    ``min_radius``.
-
-    Pairs are pre-filtered by bounding boxes; one LP per remaining pair.
-
-    Parameters
-    ----------
-    regions : list of Polytope
-    min_radius : float
-
-    Returns
-    -------
-    RegionGraph
-    """
-    boxes = [P.bounding_box() for P in regions]
-    lo = np.array([b[0] for b in boxes])
-    hi = np.array([b[1] for b in boxes])
-    edges, centers, radii = [], [], []
-    for i in range(len(regions)):
-        cand = np.flatnonzero(np.all((lo[i + 1:] <= hi[i] - 2 * min_radius)
-                                     & (hi[i + 1:] >= lo[i] + 2 * min_radius), axis=1)) + i + 1
-        for j in cand.tolist():
-            c, r = regions[i].intersect(regions[j]).chebyshev()
-            if r > min_radius:
-                edges.append((i, j))
-                centers.append(c)
-                radii.append(r)
-    n = regions[0].n_dim
-    return RegionGraph(regions=tuple(regions), edges=np.array(edges, dtype=np.int64).reshape(-1, 2),
-                       centers=np.array(centers).reshape(-1, n), radii=np.array(radii))
 
 
 def random_polytope_graph(n_regions: int, n_dim: int, *, side: tuple[float, float] = (0.15, 0.45),
@@ -118,15 +88,12 @@ def random_polytope_graph(n_regions: int, n_dim: int, *, side: tuple[float, floa
             b = a @ c + gen.uniform(0.3, 0.9, n_cuts) * half
             P = Polytope(np.vstack([P.A, a]), np.concatenate([P.b, b]))
         regs.append(P)
-    return region_graph_from_polytopes(regs)
+    return build_graph(regs, min_radius=1e-4)
 
 
 def _random_query(graph: RegionGraph, gen: np.random.Generator,
                   min_dist: float) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
     """Start/goal: Chebyshev-ball-interior points of two random regions at least min_dist apart."""
-    from tango_planner.planning.gcs import GcsWorkspace
-
-    ws = GcsWorkspace.for_graph(graph)
     n = graph.regions[0].n_dim
     for _ in range(200):
         pts = []
@@ -140,7 +107,7 @@ def _random_query(graph: RegionGraph, gen: np.random.Generator,
             else:
                 x = c
             pts.append(x)
-        if np.linalg.norm(pts[0] - pts[1]) >= min_dist and np.any(ws.violation(pts[0][None]) <= 0):
+        if np.linalg.norm(pts[0] - pts[1]) >= min_dist and graph.containing(pts[0], 0.0).size > 0:
             return pts[0], pts[1]
     return None
 
@@ -181,13 +148,6 @@ def _pct(x: list[float], q: float) -> float:
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print Markdown tables."""
     from tango_planner.bench._machine import machine_line
-    from tango_planner.planning.gcs import (
-        GcsOptions,
-        exhaustive_restriction,
-        k_shortest_sequences,
-        solve_shortest_path,
-    )
-    from tango_planner.planning.restriction import solve_restriction
 
     gen = as_generator(args.seed)
     sizes = sorted(set(args.regions) | set(args.relax_regions))
@@ -197,8 +157,6 @@ def run(args: argparse.Namespace) -> int:
         graph = random_polytope_graph(n_reg, args.dim, side=(args.side[0], args.side[1]),
                                       n_cuts=args.cuts, n_obstacles=args.obstacles, rng=gen)
         t_build = time.perf_counter() - t_build
-        from tango_planner.planning.gcs import GcsWorkspace
-
         t_ws = time.perf_counter()
         GcsWorkspace.for_graph(graph)
         t_ws = time.perf_counter() - t_ws
@@ -312,17 +270,14 @@ def run(args: argparse.Namespace) -> int:
 
 def _trajectory_stats(graph: RegionGraph, sol: Any, stats: dict[str, list[float]]) -> None:
     """Durations and safety (samples inside the union of regions) of stop / blend / smooth."""
-    from tango_planner.planning.gcs import GcsWorkspace
     from tango_planner.planning.smooth import smooth_trajectory
     from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
 
     n = graph.regions[0].n_dim
     vel = np.full(n, 2.175)
     acc = np.resize(np.array([15.0, 7.5, 10.0, 12.5]), n)
-    ws = GcsWorkspace.for_graph(graph)
-
     def outside(P: NDArray[np.float64]) -> int:
-        return int(np.sum(np.all(ws.violation(P) > 1e-6, axis=1)))
+        return int(np.sum(np.all(graph.violation(P) > 1e-6, axis=1)))
 
     t0 = time.perf_counter()
     tr = time_parameterize(sol.waypoints, vel, acc)

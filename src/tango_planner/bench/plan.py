@@ -52,7 +52,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -617,42 +617,32 @@ def _pct(v: float) -> str:
 
 
 def map_facts(cspace_map: CSpaceMap) -> dict[str, Any]:
-    """Sampler, regions, edges, coverage and build time of a map (from its provenance)."""
-    pv = cspace_map.provenance
-    cov = pv.get("coverage", {})
-    total = pv.get("timings_s", {}).get("total")
-    sampler = pv.get("options", {}).get("sampler", "tt")
-    draws = (int(pv.get("samples", {}).get("n_good_draws", 0))
-             + int(pv.get("samples", {}).get("n_bad_draws", 0)))
+    """Sampler, regions, edges, coverage and build time of a map (from its build report)."""
+    rep = cspace_map.report
+    cov = rep.coverage
+    total = rep.timings_s.get("total")  # timings are kept only with --record-timings
+    sampler = cspace_map.options.sampler
+    draws = rep.samples.n_good_draws + rep.samples.n_bad_draws
     # the sampling budget: TT-cross evaluations + draws (tt), or the uniform draws alone
     # (the uniform build still runs the TT-cross, only to size its budget; not counted)
-    budget = draws + (int(pv.get("tt", {}).get("n_evals", 0)) if sampler == "tt" else 0)
+    budget = draws + (rep.tt.n_evals if sampler == "tt" else 0)
     return {"sampler": sampler,
             "seed": cspace_map.seed, "n_regions": int(cspace_map.graph.n_regions),
             "n_edges": int(cspace_map.graph.n_edges),
-            "coverage": float(cov.get("coverage", np.nan)),
-            "coverage_best_half": float(cov.get("coverage_best_half", np.nan)),
-            "safe_fraction": float(cov.get("safe_fraction", np.nan)),
+            "coverage": float(cov.coverage),
+            "coverage_best_half": float(cov.coverage_best_half),
+            "safe_fraction": float(cov.safe_fraction),
             "n_metric_evals": budget,
             "tau": float(cspace_map.safe_set.tau),
             "build_time_s": float(total) if total is not None else None}
 
 
 def _ablation_options(cspace_map: CSpaceMap, workers: int | None) -> BuildOptions:
-    from tango_planner.mapping.options import BuildOptions
-
-    stored = dict(cspace_map.provenance.get("options", {}))
-    if not stored:
-        raise ConfigError("the map's provenance has no build options, so the ablation map "
-                          "cannot be rebuilt; hint: pass --ablation-map PATH")
-    if stored.get("sampler", "tt") == "uniform":
+    if cspace_map.options.sampler == "uniform":
         raise ConfigError("MAP was built with sampler='uniform' (it is an ablation map); "
                           "expected a TT-sampler map")
-    known = {f.name for f in fields(BuildOptions)}
-    kw = {k: v for k, v in stored.items() if k in known}
-    kw["sampler"] = "uniform"
-    kw["workers"] = int(workers if workers is not None else kw.get("workers", 2))
-    return BuildOptions(**kw)
+    opts = replace(cspace_map.options, sampler="uniform")
+    return opts if workers is None else replace(opts, workers=int(workers))
 
 
 def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
@@ -688,8 +678,8 @@ def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
 
 
 def _option_mismatch(main: CSpaceMap, other: CSpaceMap) -> dict[str, Any]:
-    a = main.provenance.get("options", {})
-    b = other.provenance.get("options", {})
+    a = main.options.to_dict()
+    b = other.options.to_dict()
     skip = {"sampler", "workers"}
     return {k: [a.get(k), b.get(k)] for k in sorted(set(a) | set(b))
             if k not in skip and a.get(k) != b.get(k)}

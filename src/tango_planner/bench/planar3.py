@@ -834,12 +834,12 @@ def write_figures(study: Planar3Study, out_dir: Path) -> dict[str, str]:
     m = study.cspace_map
     r = study.query.result
     paths["regions"] = regions_3d(
-        m.regions, out_dir / FIGURES["regions"], hulls=m.obstacle_hulls,
+        m.polytopes, out_dir / FIGURES["regions"], hulls=m.obstacle_hulls,
         waypoints=r.waypoints if r.success else None, lower=m.robot.lower, upper=m.robot.upper,
         title=f"{m.graph.n_regions} safe regions (blue), {len(m.obstacle_hulls)} obstacle hulls "
               f"(red), path (white)")
     paths["projections"] = region_projections(
-        m.regions, out_dir / FIGURES["projections"], hulls=m.obstacle_hulls,
+        m.polytopes, out_dir / FIGURES["projections"], hulls=m.obstacle_hulls,
         waypoints=r.waypoints if r.success else None, lower=m.robot.lower, upper=m.robot.upper,
         title="the same regions, hulls and path projected on the joint-space coordinate planes")
     from tango_planner.robots.planar import PlanarKinematics

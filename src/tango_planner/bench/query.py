@@ -76,7 +76,9 @@ def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
     for s, g in pairs:
         ours = plan(rmap, s, g, solver_only(), workspace=ws)
         t0 = time.perf_counter()
-        rel = plan(rmap, s, g, replace(solver_only(), solver="gcs-relaxation"), workspace=ws)
+        base = solver_only()
+        rel = plan(rmap, s, g, replace(base, gcs=replace(base.gcs, solver="gcs-relaxation")),
+                   workspace=ws)
         rows.append({"ours_cost": ours.cost if ours.success else None,
                      "ours_time_s": ours.plan_time_s,
                      "relaxation_cost": rel.cost if rel.success else None,
@@ -89,11 +91,11 @@ def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
 def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
+    from tango_planner.bench._baselines import exhaustive_restriction, k_shortest_sequences
     from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.bench._pairs import random_pairs
     from tango_planner.cli._common import format_table, to_jsonable
     from tango_planner.mapping import load_map
-    from tango_planner.planning.gcs import exhaustive_restriction, k_shortest_sequences
     from tango_planner.planning.plan import PlanningWorkspace, plan
 
     m = load_map(args.map)

@@ -35,12 +35,13 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.cli._common import parse_vector, print_json
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanOptions, plan
+    from tango_planner.planning.solution import GcsOptions
     from tango_planner.planning.trajectory import TrajectoryOptions
 
     m = load_map(args.map)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
-    opts = PlanOptions(cost=args.cost, solver=args.solver, smooth=args.smooth,
+    opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
                        clearance=args.clearance,
                        trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
     res = plan(m, start, goal, opts)

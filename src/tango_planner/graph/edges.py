@@ -110,5 +110,6 @@ def edges_to(k: int, polytopes: Sequence[Polytope], box_lower: FloatArray, box_u
             nbrs.append(j)
             centers.append(np.asarray(c, dtype=np.float64))
             radii.append(float(rad))
-    return (np.asarray(nbrs, dtype=np.int64), np.asarray(centers, dtype=np.float64).reshape(-1, dim),
+    return (np.asarray(nbrs, dtype=np.int64),
+            np.asarray(centers, dtype=np.float64).reshape(-1, dim),
             np.asarray(radii, dtype=np.float64))

@@ -2,6 +2,8 @@
 
 * :mod:`~tango_planner.planning.gcs` — :func:`solve_shortest_path` (line-graph candidates + exact
   convex restriction + alternating improvement; or Drake's relaxation), :class:`PathSolution`.
+* :mod:`~tango_planner.planning.solution` — :class:`GcsOptions`, :class:`PathSolution`,
+  :class:`PathStatus` (shared by both solvers).
 * :mod:`~tango_planner.planning.restriction` — the convex restriction for a fixed region sequence.
 * :mod:`~tango_planner.planning.verify` — :func:`densify`, :func:`verify_path`.
 * :mod:`~tango_planner.planning.trajectory` — :func:`time_parameterize` (exact rest-to-rest
@@ -12,17 +14,10 @@
 Heavy dependencies (Drake, TOPPRA, SciPy's graph routines) are imported inside the functions.
 """
 
-from tango_planner.planning.gcs import (
-    GcsOptions,
-    GcsWorkspace,
-    PathSolution,
-    clean_waypoints,
-    exhaustive_restriction,
-    k_shortest_sequences,
-    solve_shortest_path,
-)
+from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
 from tango_planner.planning.restriction import RestrictionResult, path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, SmoothResult, smooth_trajectory
+from tango_planner.planning.solution import GcsOptions, PathSolution, PathStatus, clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
 
@@ -31,6 +26,7 @@ __all__ = [
     "GcsWorkspace",
     "PathCheck",
     "PathSolution",
+    "PathStatus",
     "RestrictionResult",
     "SmoothOptions",
     "SmoothResult",
@@ -38,8 +34,6 @@ __all__ = [
     "TrajectoryOptions",
     "clean_waypoints",
     "densify",
-    "exhaustive_restriction",
-    "k_shortest_sequences",
     "path_cost",
     "smooth_trajectory",
     "solve_restriction",

@@ -52,13 +52,13 @@ import time
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import InputError
 from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.planning.relaxation import solve_relaxation
 from tango_planner.planning.restriction import (
     CostName,
     RestrictionResult,
@@ -66,171 +66,39 @@ from tango_planner.planning.restriction import (
     solve_restriction,
     solve_restrictions,
 )
+from tango_planner.planning.solution import (
+    DEFAULT_K_NEAREST,
+    GcsOptions,
+    PathSolution,
+    PathStatus,
+    clean_waypoints,
+    collapse_sequence,
+)
 
 __all__ = [
+    "EPS_WEIGHT",
     "GcsOptions",
     "GcsWorkspace",
     "PathSolution",
+    "PathStatus",
     "clean_waypoints",
-    "k_shortest_sequences",
+    "path_cost",
+    "prepare_query",
     "solve_shortest_path",
 ]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-SolverName = Literal["restriction", "gcs-relaxation"]
 #: Small positive weight added to line-graph edges so that coincident centres remain edges.
-_EPS_W = 1e-12
-#: Default line-graph sparsification (nearest crossings per region; 0 = full line graph).
-DEFAULT_K_NEAREST = 12
+EPS_WEIGHT = 1e-12
 #: Relative cost difference under which two solutions tie (the solver is accurate to ~1e-8).
 _TIE_RTOL = 1e-7
 
 
-@dataclass(frozen=True)
-class GcsOptions:
-    """Options of :func:`solve_shortest_path`.
-
-    Attributes
-    ----------
-    cost : {"length", "energy"}
-        Edge cost: Euclidean segment length (default) or squared length.
-    solver : {"restriction", "gcs-relaxation"}
-        ``restriction``: line-graph candidates + exact convex restriction + alternating
-        improvement (fast). ``gcs-relaxation``: Drake's full convex relaxation with Clarabel and
-        random rounding (small graphs only; gives a lower bound).
-    n_candidates : int
-        Default 4 (and ``n_improve`` 1): on real maps (planar3, 23 regions; panda4, 97 regions;
-        40 pairs each) 10/2 gave the same costs (all within 1 % of the exhaustive restriction
-        over the 20 shortest sequences) at 1.6× the solve time (panda4: 54 → 35 ms median).
-        Number of distinct candidate region sequences from the centre line graph, each solved
-        exactly (≥ 1); one more candidate comes from the line graph pulled towards the straight
-        start–goal segment.
-    n_improve : int
-        Number of the best candidates that are then improved by alternating updates (≥ 1).
-    max_improve_iters : int
-        Budget of DP shortcut rounds per candidate (≥ 0).
-    max_point_updates : int
-        Budget of pulled-line-graph Dijkstra rounds per improved candidate (≥ 0).
-    k_nearest : int
-        Line-graph sparsification (see :meth:`GcsWorkspace.build`; 0 = full line graph).
-    pull_reach : float
-        Point updates move the line-graph nodes within ``pull_reach × path length`` of the
-        current path towards it (> 0).
-    line_candidate : bool
-        Add the candidate from the line graph pulled towards the straight start–goal segment.
-    rtol : float
-        Relative cost decrease below which the improvement stops (> 0).
-    containment_tol : float
-        Tolerance on ``A x ≤ b`` when deciding whether a point lies in a region (≥ 0).
-    max_rounded_paths : int
-        ``gcs-relaxation`` only: number of rounded paths tried (≥ 1).
-    relaxation_time_limit_s : float
-        ``gcs-relaxation`` only: Clarabel time limit in seconds for the relaxation (> 0).
-    preprocessing : bool
-        ``gcs-relaxation`` only: Drake's edge preprocessing before the relaxation.
-    """
-
-    cost: CostName = "length"
-    solver: SolverName = "restriction"
-    n_candidates: int = 4
-    n_improve: int = 1
-    max_improve_iters: int = 10
-    max_point_updates: int = 2
-    k_nearest: int = DEFAULT_K_NEAREST
-    pull_reach: float = 0.25
-    line_candidate: bool = True
-    rtol: float = 1e-6
-    containment_tol: float = 1e-7
-    max_rounded_paths: int = 10
-    relaxation_time_limit_s: float = 60.0
-    preprocessing: bool = False
-
-    def __post_init__(self) -> None:
-        if self.cost not in ("length", "energy"):
-            raise ConfigError(f"cost must be 'length' or 'energy', got {self.cost!r}")
-        if self.solver not in ("restriction", "gcs-relaxation"):
-            raise ConfigError(f"solver must be 'restriction' or 'gcs-relaxation', got "
-                              f"{self.solver!r}")
-        if self.n_candidates < 1:
-            raise ConfigError(f"n_candidates must be >= 1, got {self.n_candidates}")
-        if self.n_improve < 1:
-            raise ConfigError(f"n_improve must be >= 1, got {self.n_improve}")
-        if not self.pull_reach > 0:
-            raise ConfigError(f"pull_reach must be > 0, got {self.pull_reach}")
-        if self.k_nearest < 0:
-            raise ConfigError(f"k_nearest must be >= 0, got {self.k_nearest}")
-        if self.max_point_updates < 0:
-            raise ConfigError(f"max_point_updates must be >= 0, got {self.max_point_updates}")
-        if self.max_improve_iters < 0:
-            raise ConfigError(f"max_improve_iters must be >= 0, got {self.max_improve_iters}")
-        if not self.rtol > 0:
-            raise ConfigError(f"rtol must be > 0, got {self.rtol}")
-        if not self.containment_tol >= 0:
-            raise ConfigError(f"containment_tol must be >= 0, got {self.containment_tol}")
-        if self.max_rounded_paths < 1:
-            raise ConfigError(f"max_rounded_paths must be >= 1, got {self.max_rounded_paths}")
-        if not self.relaxation_time_limit_s > 0:
-            raise ConfigError("relaxation_time_limit_s must be > 0, got "
-                              f"{self.relaxation_time_limit_s}")
-
-
-@dataclass(frozen=True, eq=False)
-class PathSolution:
-    """Result of a shortest-path query (a status, never an exception for "no path").
-
-    Attributes
-    ----------
-    success : bool
-    status : str
-        ``"solved"``, ``"no_path"`` (start and goal in different components),
-        ``"solver_failed"`` (every candidate's convex program failed) or ``"timeout"``
-        (relaxation only).
-    message : str
-        One readable line.
-    waypoints : ndarray of shape (k, n_dim)
-        Vertices of the polyline, start first, goal last; coincident points merged and collinear
-        interior points dropped (the polyline as a set is unchanged). Empty ``(0, n_dim)`` on
-        failure.
-    points : ndarray of shape (K + 2, n_dim)
-        Raw solution ``s, x_1, …, x_K, t``: ``x_k`` is the crossing point in
-        ``regions[k-1] ∩ regions[k]`` (may contain duplicates).
-    regions : tuple of int
-        Region sequence ``R_0, …, R_K``; segment ``points[k] → points[k+1]`` lies in ``R_k``.
-    cost : float
-        Objective at ``points`` (``inf`` on failure).
-    lower_bound : float or None
-        A proven lower bound on the optimal cost, when one is known.
-    solve_time_s : float
-        Wall time of the query (attach + search + restriction solves).
-    n_solves : int
-        Number of convex programs solved.
-    solver : str
-        Solver that produced the result.
-    """
-
-    success: bool
-    status: str
-    message: str
-    waypoints: FloatArray
-    points: FloatArray
-    regions: tuple[int, ...]
-    cost: float
-    lower_bound: float | None
-    solve_time_s: float
-    n_solves: int = 0
-    solver: str = "restriction"
-
-    def __post_init__(self) -> None:
-        for name in ("waypoints", "points"):
-            arr = np.array(getattr(self, name), dtype=np.float64)
-            arr.setflags(write=False)
-            object.__setattr__(self, name, arr)
-
-
 @dataclass(eq=False)
 class GcsWorkspace:
-    """Per-graph scratch of the planner: line graph and stacked region inequalities.
+    """Per-graph scratch of the planner: the line graph (the stacked region inequalities are
+    the graph's own, :attr:`RegionGraph.stacked`).
 
     Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it weakly on the graph
     object, so a rebuilt graph gets a fresh workspace); read-only after construction.
@@ -244,14 +112,11 @@ class GcsWorkspace:
         CSR structure of the symmetric line graph (nodes = region-graph edges).
     lg_length, lg_energy : ndarray of float64
         Line-graph weights: centre distance and its square.
-    A_all, b_all : ndarray
-        All region inequalities stacked, shape ``(Σ m_r, n_dim)`` and ``(Σ m_r,)``.
-    row_start : ndarray of int64
-        First row of each region in ``A_all``, shape ``(n_regions,)``.
     lg_rows, lg_transpose : ndarray of int64
         Row of each line-graph entry, and the index of its transposed entry.
     node_rows, node_ptr : ndarray of int64
-        Rows of ``A_all`` of both regions of each line-graph node (CSR-like: node ``e`` owns
+        Rows of ``A_all`` (``graph.stacked.A``) of both regions of each line-graph node
+        (CSR-like: node ``e`` owns
         ``node_rows[node_ptr[e]:node_ptr[e+1]]``).
     adjacency : ndarray of bool, shape (n_regions, n_regions)
         Symmetric adjacency matrix of the region graph.
@@ -265,9 +130,6 @@ class GcsWorkspace:
     lg_indices: IntArray
     lg_length: FloatArray
     lg_energy: FloatArray
-    A_all: FloatArray
-    b_all: FloatArray
-    row_start: IntArray
     lg_rows: IntArray
     lg_transpose: IntArray
     node_rows: IntArray
@@ -294,71 +156,26 @@ class GcsWorkspace:
         """
         if graph.n_regions == 0:
             raise InputError("region graph has no regions; hint: build the map first")
-        nr = graph.n_regions
-        edges = graph.edges
-        inc_lists: list[list[int]] = [[] for _ in range(nr)]
-        for e, (i, j) in enumerate(edges.tolist()):
-            inc_lists[i].append(e)
-            inc_lists[j].append(e)
-        incident = tuple(np.asarray(lst, dtype=np.int64) for lst in inc_lists)
-        rows_l: list[IntArray] = []
-        cols_l: list[IntArray] = []
-        for inc in incident:
-            if inc.size < 2:
-                continue
-            if k_nearest <= 0 or inc.size <= k_nearest + 1:
-                iu, ju = np.triu_indices(inc.size, 1)
-            else:  # each crossing joined to its k nearest crossings of the same region
-                C = graph.centers[inc]
-                D = np.linalg.norm(C[:, None] - C[None], axis=2)
-                np.fill_diagonal(D, np.inf)
-                nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
-                a = np.repeat(np.arange(inc.size), k_nearest)
-                b = nn.reshape(-1)
-                iu, ju = np.minimum(a, b), np.maximum(a, b)
-            rows_l.append(inc[iu])
-            cols_l.append(inc[ju])
-        ne = graph.n_edges
-        if rows_l:
-            r = np.concatenate(rows_l)
-            c = np.concatenate(cols_l)
-            # unique pairs via one int64 key (np.unique(axis=0) sorts rows and was ~50 % of
-            # the build at 8k edges)
-            key0 = np.unique(r * max(ne, 1) + c)
-            r, c = key0 // max(ne, 1), key0 % max(ne, 1)
-            rows = np.concatenate([r, c])
-            cols = np.concatenate([c, r])
-        else:
-            rows = np.zeros(0, dtype=np.int64)
-            cols = np.zeros(0, dtype=np.int64)
-        order = np.argsort(rows * max(ne, 1) + cols, kind="stable")
-        rows, cols = rows[order], cols[order]
+        nr, ne, edges = graph.n_regions, graph.n_edges, graph.edges
+        incident = _incidence(graph)
+        rows, cols = _line_graph_entries(graph, incident, k_nearest)
         indptr = np.zeros(ne + 1, dtype=np.int64)
         np.add.at(indptr, rows + 1, 1)
         indptr = np.cumsum(indptr)
         d = np.linalg.norm(graph.centers[rows] - graph.centers[cols], axis=1)
-        A_all = np.vstack([P.A for P in graph.regions])
-        b_all = np.concatenate([P.b for P in graph.regions])
-        row_start = np.cumsum([0] + [P.n_faces for P in graph.regions[:-1]]).astype(np.int64)
-        faces = np.array([P.n_faces for P in graph.regions], dtype=np.int64)
-        per_node = [np.concatenate([np.arange(row_start[i], row_start[i] + faces[i]),
-                                    np.arange(row_start[j], row_start[j] + faces[j])])
-                    for i, j in edges.tolist()]
-        node_rows = np.concatenate(per_node) if per_node else np.zeros(0, dtype=np.int64)
-        node_ptr = np.cumsum([0] + [r.size for r in per_node]).astype(np.int64)
+        node_rows, node_ptr = _node_rows(graph)
         adjacency = np.zeros((nr, nr), dtype=bool)
         adjacency[edges[:, 0], edges[:, 1]] = True
         adjacency[edges[:, 1], edges[:, 0]] = True
         key = rows * max(ne, 1) + cols
         transpose = np.searchsorted(key, cols * max(ne, 1) + rows).astype(np.int64)
         ws = cls(graph=graph, incident=incident, lg_indptr=indptr, lg_indices=cols,
-                 lg_length=d + _EPS_W, lg_energy=d * d + _EPS_W, A_all=A_all, b_all=b_all,
-                 row_start=row_start, lg_rows=rows, lg_transpose=transpose,
-                 node_rows=node_rows, node_ptr=node_ptr, adjacency=adjacency,
-                 k_nearest=int(k_nearest),
+                 lg_length=d + EPS_WEIGHT, lg_energy=d * d + EPS_WEIGHT, lg_rows=rows,
+                 lg_transpose=transpose, node_rows=node_rows, node_ptr=node_ptr,
+                 adjacency=adjacency, k_nearest=int(k_nearest),
                  edge_index={(int(i), int(j)): e for e, (i, j) in enumerate(edges.tolist())})
-        for arr in (indptr, cols, ws.lg_length, ws.lg_energy, A_all, b_all, row_start, rows,
-                    transpose, node_rows, node_ptr, adjacency):
+        for arr in (indptr, cols, ws.lg_length, ws.lg_energy, rows, transpose, node_rows,
+                    node_ptr, adjacency):
             arr.setflags(write=False)
         return ws
 
@@ -380,20 +197,19 @@ class GcsWorkspace:
         """Number of line-graph nodes (= region-graph edges)."""
         return self.graph.n_edges
 
+    @property
+    def A_all(self) -> FloatArray:
+        """All region inequalities stacked, shape ``(Σ m_r, n_dim)`` (the graph's)."""
+        return self.graph.stacked.A
+
+    @property
+    def b_all(self) -> FloatArray:
+        """Right-hand sides, shape ``(Σ m_r,)``."""
+        return self.graph.stacked.b
+
     def violation(self, points: FloatArray) -> FloatArray:
-        """Largest constraint violation ``max_i (A_i x − b_i)`` of each point in each region.
-
-        Parameters
-        ----------
-        points : ndarray of shape (k, n_dim)
-
-        Returns
-        -------
-        ndarray of shape (k, n_regions)
-            ``≤ 0`` means inside.
-        """
-        v = points @ self.A_all.T - self.b_all
-        return np.maximum.reduceat(v, self.row_start, axis=1)
+        """Largest violation of each point in each region (:meth:`RegionGraph.violation`)."""
+        return self.graph.violation(points)
 
     def weights(self, cost: CostName) -> FloatArray:
         """Line-graph weights for ``cost``."""
@@ -403,11 +219,67 @@ class GcsWorkspace:
 _WORKSPACES: weakref.WeakKeyDictionary[RegionGraph, GcsWorkspace] = weakref.WeakKeyDictionary()
 
 
+def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
+    """``incident[r]`` = indices of the region-graph edges touching region ``r``."""
+    inc_lists: list[list[int]] = [[] for _ in range(graph.n_regions)]
+    for e, (i, j) in enumerate(graph.edges.tolist()):
+        inc_lists[i].append(e)
+        inc_lists[j].append(e)
+    return tuple(np.asarray(lst, dtype=np.int64) for lst in inc_lists)
+
+
+def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
+                        k_nearest: int) -> tuple[IntArray, IntArray]:
+    """Symmetric line-graph entries ``(rows, cols)``, sorted by row then column."""
+    rows_l: list[IntArray] = []
+    cols_l: list[IntArray] = []
+    for inc in incident:
+        if inc.size < 2:
+            continue
+        if k_nearest <= 0 or inc.size <= k_nearest + 1:
+            iu, ju = np.triu_indices(inc.size, 1)
+        else:  # each crossing joined to its k nearest crossings of the same region
+            C = graph.centers[inc]
+            D = np.linalg.norm(C[:, None] - C[None], axis=2)
+            np.fill_diagonal(D, np.inf)
+            nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
+            a = np.repeat(np.arange(inc.size), k_nearest)
+            b = nn.reshape(-1)
+            iu, ju = np.minimum(a, b), np.maximum(a, b)
+        rows_l.append(inc[iu])
+        cols_l.append(inc[ju])
+    ne = graph.n_edges
+    if not rows_l:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    r = np.concatenate(rows_l)
+    c = np.concatenate(cols_l)
+    # unique pairs via one int64 key (np.unique(axis=0) sorts rows and was ~50 % of the build
+    # at 8k edges)
+    key0 = np.unique(r * max(ne, 1) + c)
+    r, c = key0 // max(ne, 1), key0 % max(ne, 1)
+    rows = np.concatenate([r, c])
+    cols = np.concatenate([c, r])
+    order = np.argsort(rows * max(ne, 1) + cols, kind="stable")
+    return rows[order], cols[order]
+
+
+def _node_rows(graph: RegionGraph) -> tuple[IntArray, IntArray]:
+    """Rows of the stacked inequalities of both regions of each line-graph node (CSR-like)."""
+    st = graph.stacked
+    row_start, faces = st.row_start, st.n_faces
+    per_node = [np.concatenate([np.arange(row_start[i], row_start[i] + faces[i]),
+                                np.arange(row_start[j], row_start[j] + faces[j])])
+                for i, j in graph.edges.tolist()]
+    node_rows = np.concatenate(per_node) if per_node else np.zeros(0, dtype=np.int64)
+    node_ptr = np.cumsum([0] + [r.size for r in per_node]).astype(np.int64)
+    return node_rows.astype(np.int64), node_ptr
+
+
 # ----------------------------------------------------------------------------------------------
 # query preparation
 
 
-def _prepare(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
+def prepare_query(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
              start_regions: ArrayLike | None, goal_regions: ArrayLike | None,
              tol: float) -> tuple[FloatArray, FloatArray, IntArray, IntArray]:
     n = graph.regions[0].n_dim if graph.n_regions else 0
@@ -434,53 +306,12 @@ def _prepare(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
     return s, t, out[0], out[1]
 
 
-def _fail(status: str, message: str, n: int, t0: float, lower: float | None,
+def _fail(status: PathStatus, message: str, n: int, t0: float, lower: float | None,
           n_solves: int = 0, solver: str = "restriction") -> PathSolution:
     empty = np.zeros((0, n))
     return PathSolution(success=False, status=status, message=message, waypoints=empty,
                         points=empty, regions=(), cost=float("inf"), lower_bound=lower,
                         solve_time_s=time.perf_counter() - t0, n_solves=n_solves, solver=solver)
-
-
-def clean_waypoints(points: FloatArray, atol: float = 1e-9) -> FloatArray:
-    """Merge coincident consecutive points and drop collinear interior points.
-
-    Dropping a point that lies on the segment between its neighbours leaves the polyline (as a
-    set, and its length) unchanged, so safety established for the raw polyline carries over.
-
-    Parameters
-    ----------
-    points : ndarray of shape (k, n)
-    atol : float
-        Distance below which points coincide / a point counts as on the segment.
-
-    Returns
-    -------
-    ndarray of shape (k', n), k' ≤ k
-        First and last points are kept.
-    """
-    pts = np.asarray(points, dtype=np.float64)
-    if pts.shape[0] <= 2:
-        return pts.copy()
-    keep = [pts[0]]
-    for p in pts[1:]:
-        if np.linalg.norm(p - keep[-1]) > atol:
-            keep.append(p)
-    if np.linalg.norm(keep[-1] - pts[-1]) > 0:  # the goal itself ends the path
-        keep[-1] = pts[-1]
-    if len(keep) == 1:
-        keep.append(pts[-1])
-    out = [keep[0]]
-    for k in range(1, len(keep) - 1):
-        a, p, b = out[-1], keep[k], keep[k + 1]
-        ab = b - a
-        L2 = float(ab @ ab)
-        u = float((p - a) @ ab) / L2 if L2 > 0 else 0.0
-        if 0.0 <= u <= 1.0 and np.linalg.norm(a + u * ab - p) <= atol:
-            continue
-        out.append(p)
-    out.append(keep[-1])
-    return np.array(out)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -504,7 +335,7 @@ def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: Cos
         np.zeros(0, dtype=np.int64)
     centers = ws.graph.centers if pos is None else pos
     d = np.linalg.norm(centers[nodes] - x, axis=1)
-    w = (d if cost == "length" else d * d) + _EPS_W
+    w = (d if cost == "length" else d * d) + EPS_WEIGHT
     indptr = np.concatenate([ws.lg_indptr, [ws.lg_indptr[-1] + nodes.size]])
     indices = np.concatenate([ws.lg_indices, nodes])
     vals = np.concatenate([ws.weights(cost) if data is None else data, w])
@@ -528,14 +359,6 @@ def _shared(e1: NDArray[np.int64], e2: NDArray[np.int64]) -> int:
     return a if a in (int(e2[0]), int(e2[1])) else b
 
 
-def _collapse(seq: Sequence[int]) -> tuple[int, ...]:
-    out: list[int] = []
-    for r in seq:
-        if not out or out[-1] != r:
-            out.append(int(r))
-    return tuple(out)
-
-
 def _sequence_from_nodes(ws: GcsWorkspace, nodes: Sequence[int], start_set: set[int],
                          goal_set: set[int]) -> tuple[int, ...] | None:
     """Region sequence of a line-graph node path attached to start/goal regions."""
@@ -552,7 +375,7 @@ def _sequence_from_nodes(ws: GcsWorkspace, nodes: Sequence[int], start_set: set[
     r0 = next((r for r in first if r != nxt), first[0])
     prv = inner[-1] if inner else r0
     rk = next((r for r in last if r != prv), last[0])
-    return _collapse([r0, *inner, rk])
+    return collapse_sequence([r0, *inner, rk])
 
 
 def _candidate_sequences(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntArray,
@@ -669,7 +492,7 @@ def _improve_sequence(ws: GcsWorkspace, points: FloatArray, cost: CostName,
         i, s_prev = int(st_back[j][0][s_idx]), int(st_back[j][1][s_idx])
         j, s_idx = i, s_prev
     regs.reverse()
-    return _collapse(regs)
+    return collapse_sequence(regs)
 
 
 def _insert_regions(ws: GcsWorkspace, seq: tuple[int, ...], points: FloatArray,
@@ -784,13 +607,13 @@ def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int6
         ent = np.flatnonzero(mask[ws.lg_rows] | mask[ws.lg_indices])
         dv = pos[ws.lg_rows[ent]] - pos[ws.lg_indices[ent]]
         d2 = np.einsum("ij,ij->i", dv, dv)
-        data[ent] = (np.sqrt(d2) if cost == "length" else d2) + _EPS_W
+        data[ent] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
     ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
     goal_nodes = np.unique(np.concatenate([ws.incident[r] for r in T]))
     if goal_nodes.size == 0:
         return None
     dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
-    tot = ds[goal_nodes] + ((dg if cost == "length" else dg * dg) + _EPS_W)
+    tot = ds[goal_nodes] + ((dg if cost == "length" else dg * dg) + EPS_WEIGHT)
     if not np.any(np.isfinite(tot)):
         return None
     v = int(goal_nodes[int(np.argmin(tot))])
@@ -821,6 +644,20 @@ def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult
             break
         seq, res = cand_seq, cand
     return seq, res
+
+
+def _initial_candidates(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntArray,
+                        T: IntArray, opts: GcsOptions) -> list[tuple[int, ...]]:
+    """The centre line graph's candidates plus the one pulled towards the segment ``s t``."""
+    seqs = _candidate_sequences(ws, s, t, S, T, opts.cost, opts.n_candidates)
+    if seqs and ws.n_nodes and opts.line_candidate:
+        # one more candidate: nodes pulled towards the straight segment start → goal
+        pos, moved = _pulled_positions(ws, np.stack([s, t]),
+                                       opts.pull_reach * float(np.linalg.norm(t - s)))
+        line_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, opts.cost)
+        if line_seq is not None and line_seq not in seqs:
+            seqs.append(line_seq)
+    return seqs
 
 
 # ----------------------------------------------------------------------------------------------
@@ -865,36 +702,28 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
     opts = options or GcsOptions()
     if graph.n_regions == 0:
         raise InputError("region graph has no regions; hint: build the map first")
-    s, t, S, T = _prepare(graph, start, goal, start_regions, goal_regions, opts.containment_tol)
+    s, t, S, T = prepare_query(graph, start, goal, start_regions, goal_regions,
+                               opts.containment_tol)
     n = s.shape[0]
     lower = float(np.linalg.norm(t - s)) if opts.cost == "length" else None
     if S.size == 0 or T.size == 0:
         which = "start" if S.size == 0 else "goal"
-        return _fail("no_path", f"the {which} is not inside any region", n, t0, lower)
+        return _fail(PathStatus.NO_PATH, f"the {which} is not inside any region", n, t0, lower)
     if opts.solver == "gcs-relaxation":
-        from tango_planner.planning.relaxation import solve_relaxation
-
         return solve_relaxation(graph, s, t, S, T, opts, t0)
     ws = workspace if workspace is not None else GcsWorkspace.for_graph(graph, opts.k_nearest)
-    seqs = _candidate_sequences(ws, s, t, S, T, opts.cost, opts.n_candidates)
-    if seqs and ws.n_nodes and opts.line_candidate:
-        # one more candidate: nodes pulled towards the straight segment start → goal
-        pos, moved = _pulled_positions(ws, np.stack([s, t]),
-                                       opts.pull_reach * float(np.linalg.norm(t - s)))
-        line_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, opts.cost)
-        if line_seq is not None and line_seq not in seqs:
-            seqs.append(line_seq)
+    seqs = _initial_candidates(ws, s, t, S, T, opts)
     if not seqs:
-        return _fail("no_path", "start and goal are not connected in the region graph", n, t0,
-                     lower)
+        return _fail(PathStatus.NO_PATH, "start and goal are not connected in the region graph",
+                     n, t0, lower)
     cache: dict[tuple[int, ...], RestrictionResult] = {}
     for seq, res0 in zip(seqs, solve_restrictions(graph.regions, seqs, s, t, opts.cost),
                          strict=True):
         cache[seq] = res0
     ranked = sorted((q for q in seqs if cache[q].success), key=lambda q: cache[q].cost)
     if not ranked:
-        return _fail("solver_failed", f"all {len(cache)} convex restrictions failed", n, t0,
-                     lower, len(cache))
+        return _fail(PathStatus.SOLVER_FAILED, f"all {len(cache)} convex restrictions failed",
+                     n, t0, lower, len(cache))
     best: tuple[tuple[int, ...], RestrictionResult] | None = None
     for seq0 in ranked[: opts.n_improve]:
         q, r = _solve_and_improve(ws, seq0, s, t, opts, cache)
@@ -903,165 +732,9 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
             best = (q, r)
     assert best is not None
     seq, res = best
-    return PathSolution(success=True, status="solved",
+    return PathSolution(success=True, status=PathStatus.SOLVED,
                         message=f"path through {len(seq)} regions, cost {res.cost:.6g}",
                         waypoints=clean_waypoints(res.points), points=res.points, regions=seq,
                         cost=res.cost, lower_bound=lower,
                         solve_time_s=time.perf_counter() - t0, n_solves=len(cache),
                         solver="restriction")
-
-
-def k_shortest_sequences(graph: RegionGraph, start: ArrayLike, goal: ArrayLike, k: int,
-                         start_regions: ArrayLike | None = None,
-                         goal_regions: ArrayLike | None = None, cost: CostName = "length",
-                         max_paths: int | None = None) -> list[tuple[int, ...]]:
-    """The ``k`` shortest region sequences by centre-path cost (Yen's algorithm).
-
-    Yen's k-shortest loopless paths on the *directed* line graph whose states are "crossed the
-    intersection ``e`` into region ``r``" (two per region-graph edge), placed at the Chebyshev
-    centre of ``e``; a transition ``(e, r) → (e', r')`` with ``e' = (r, r')`` traverses region
-    ``r`` in a straight line. Paths of this graph and region sequences (without immediate
-    back-and-forth) correspond one to one, so each path is a distinct sequence. Slow (one
-    Dijkstra per spur node): the exhaustive baseline of the benchmark, not for queries.
-
-    Parameters
-    ----------
-    graph : RegionGraph
-    start, goal : array_like of shape (n_dim,)
-    k : int
-        Number of sequences wanted (≥ 1).
-    start_regions, goal_regions : array_like of int, optional
-    cost : {"length", "energy"}
-        Weights: centre distances or their squares.
-    max_paths : int, optional
-        Budget of paths enumerated (default ``k``; duplicates cannot occur).
-
-    Returns
-    -------
-    list of tuple of int
-        In order of increasing centre-path cost; fewer than ``k`` if the graph has fewer. The
-        single-region sequence comes first when start and goal share a region.
-
-    Raises
-    ------
-    InputError, ConfigError
-        As :func:`solve_shortest_path`; ``k < 1``.
-    """
-    from scipy.sparse import csr_matrix
-    from scipy.sparse.csgraph import dijkstra
-
-    if k < 1:
-        raise ConfigError(f"k must be >= 1, got {k}")
-    s, t, S, T = _prepare(graph, start, goal, start_regions, goal_regions, 1e-7)
-    ws = GcsWorkspace.for_graph(graph)
-    E = graph.edges
-    ne = graph.n_edges
-    # state 2e: crossed e = (i, j) into j;  state 2e + 1: crossed e into i
-    into = np.concatenate([E[:, 1:2], E[:, 0:1]], axis=1).reshape(-1)  # region entered
-    frm = np.concatenate([E[:, 0:1], E[:, 1:2]], axis=1).reshape(-1)  # region left
-    cpos = np.repeat(graph.centers, 2, axis=0)
-    rows_l, cols_l = [], []
-    for r, inc in enumerate(ws.incident):
-        if inc.size < 2:
-            continue
-        st_in = 2 * inc + (E[inc, 1] != r)  # states entering r
-        st_out = 2 * inc + (E[inc, 1] == r)  # states leaving r through e'
-        a, b = np.meshgrid(np.arange(inc.size), np.arange(inc.size), indexing="ij")
-        m = a != b
-        rows_l.append(st_in[a[m]])
-        cols_l.append(st_out[b[m]])
-    src, dst = 2 * ne, 2 * ne + 1
-    start_set = {int(r) for r in S}
-    goal_set = {int(r) for r in T}
-    st_start = np.flatnonzero(np.isin(frm, S))
-    st_goal = np.flatnonzero(np.isin(into, T))
-    rows_l += [np.full(st_start.size, src), st_goal]
-    cols_l += [st_start, np.full(st_goal.size, dst)]
-    R = np.concatenate(rows_l) if rows_l else np.zeros(0, dtype=np.int64)
-    C = np.concatenate(cols_l) if cols_l else np.zeros(0, dtype=np.int64)
-    pos = np.vstack([cpos, s, t])
-    d = np.linalg.norm(pos[R] - pos[C], axis=1)
-    D = (d if cost == "length" else d * d) + _EPS_W
-    n_states = 2 * ne + 2
-    wmap = {(int(a), int(b)): float(w) for a, b, w in zip(R, C, D, strict=True)}
-
-    def shortest(removed_nodes: set[int], removed_edges: set[tuple[int, int]],
-                 root: int) -> list[int] | None:
-        mask = np.ones(R.size, dtype=bool)
-        if removed_nodes:
-            rn = np.fromiter(removed_nodes, dtype=np.int64)
-            mask &= ~np.isin(R, rn) & ~np.isin(C, rn)
-        if removed_edges:
-            re_ = np.array(sorted(removed_edges), dtype=np.int64)
-            mask &= ~np.isin(R * n_states + C, re_[:, 0] * n_states + re_[:, 1])
-        mat = csr_matrix((D[mask], (R[mask], C[mask])), shape=(n_states, n_states))
-        dist, pred = dijkstra(mat, directed=True, indices=root, return_predecessors=True)
-        if not np.isfinite(dist[dst]):
-            return None
-        return [root, *_chain(np.asarray(pred, dtype=np.int64), dst, root)]
-
-    def cost_of(path: list[int]) -> float:
-        return sum(wmap[(a, b)] for a, b in itertools.pairwise(path))
-
-    def to_seq(path: list[int]) -> tuple[int, ...]:
-        states = path[1:-1]
-        return (int(frm[states[0]]), *(int(into[x]) for x in states))
-
-    out: list[tuple[int, ...]] = []
-    both = start_set & goal_set
-    if both:
-        out.append((min(both),))
-    if ne == 0 or len(out) >= k:
-        return out[:k]
-    first = shortest(set(), set(), src)
-    if first is None:
-        return out
-    A: list[list[int]] = [first]
-    out.append(to_seq(first))
-    B: list[tuple[float, list[int]]] = []
-    budget = max_paths if max_paths is not None else k
-    while len(out) < k and len(A) < budget:
-        last = A[-1]
-        for i in range(len(last) - 2):
-            spur, root_path = last[i], last[: i + 1]
-            rem_e = {(p[i], p[i + 1]) for p in A if len(p) > i + 1 and p[: i + 1] == root_path}
-            res = shortest(set(root_path[:-1]), rem_e, spur)
-            if res is None:
-                continue
-            cand = root_path[:-1] + res
-            if cand not in A and all(cand != b for _, b in B):
-                B.append((cost_of(cand), cand))
-        if not B:
-            break
-        B.sort(key=lambda cb: cb[0])
-        _, nxt = B.pop(0)
-        A.append(nxt)
-        out.append(to_seq(nxt))
-    return out[:k]
-
-
-def exhaustive_restriction(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
-                           sequences: Sequence[Sequence[int]],
-                           cost: CostName = "length") -> tuple[tuple[int, ...], RestrictionResult]:
-    """Best exact restriction over the given region sequences (benchmark baseline).
-
-    Raises
-    ------
-    InputError
-        No sequences, or bad sequences (see :func:`solve_restriction`).
-    """
-    if not sequences:
-        raise InputError("exhaustive_restriction: no sequences given")
-    s = np.asarray(start, dtype=np.float64)
-    t = np.asarray(goal, dtype=np.float64)
-    best: tuple[tuple[int, ...], RestrictionResult] | None = None
-    for seq in sequences:
-        q = tuple(int(r) for r in seq)
-        res = solve_restriction(graph.regions, q, s, t, cost)
-        if best is None or res.cost < best[1].cost:
-            best = (q, res)
-    assert best is not None
-    return best
-
-
-__all__ += ["exhaustive_restriction", "path_cost"]

@@ -1,22 +1,29 @@
 """Planning queries on a C-space map (paper §V-C, Alg. 2): attach, solve, verify, time-parameterize.
 
-:func:`plan` answers one start/goal query:
+:func:`plan` answers one start/goal query in three steps, each returning a small typed value:
 
-1. **validate** the input (wrong length, NaN, outside the limits → :class:`InputError`); an unsafe
-   start or goal (self-colliding, or ``p < τ``) is a status, not an exception;
-2. **attach** start and goal: a point inside a map region connects there; otherwise a region is
-   grown at the point with the map's obstacles (IRIS, certified exactly as in the build) *for this
-   query only* and joined to the overlapping map regions;
-3. **solve** the shortest path through the graph of convex sets
-   (:func:`~tango_planner.planning.gcs.solve_shortest_path`);
-4. **verify** the polyline densely (≤ ``max_step`` rad, ∞-norm) with the true metric,
+1. **attach** (:meth:`PlanningWorkspace.attach` → :class:`Attachment`): the input is validated
+   (wrong length, NaN, outside the limits → :class:`InputError`); an unsafe start or goal
+   (self-colliding, or ``p < τ``) is a status, not an exception. A point inside a map region
+   connects there; otherwise a region is grown at the point with the map's obstacles (IRIS,
+   certified as in the build) *for this query only* and added to a query-local copy of the region
+   graph (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`);
+   if no certified region can be grown, a straight, densely verified connector segment joins the
+   point to a nearby map region;
+2. **solve and repair** (:meth:`PlanningWorkspace.solve_and_repair` → :class:`VerifiedPath`):
+   the shortest path through the graph of convex sets
+   (:func:`~tango_planner.planning.gcs.solve_shortest_path`), optionally pushed away from region
+   faces (``clearance``), is verified densely (≤ ``max_step`` rad, ∞-norm) with the true metric,
    self-collision and limits. A failing path is never returned as a success: each region of the
    path that contains a violating sample is regrown with the violating samples as extra point
-   obstacles (query-local) and the query is solved again, up to ``max_repairs`` times;
-5. **time-parameterize** (TOPPRA, rest to rest, the robot's velocity and acceleration limits) and
-   re-check the trajectory samples; the PDF score is the minimum true ``p`` over them.
+   obstacles (query-local, :meth:`RegionGraph.replace_region`; dropped with
+   :meth:`RegionGraph.drop_region` if that fails) and the query is solved again, up to
+   ``max_repairs`` times;
+3. **parameterize** (:meth:`PlanningWorkspace.parameterize` → :class:`TimedPath`): TOPPRA, rest
+   to rest, the robot's velocity and acceleration limits (optionally the smooth Bézier
+   trajectory), re-checked; the PDF score is the minimum true ``p`` over the samples.
 
-The map is never modified: all query-local regions live in a :class:`PlanningWorkspace`.
+The map is never modified: the query-local graph lives in the step values.
 """
 
 from __future__ import annotations
@@ -24,6 +31,8 @@ from __future__ import annotations
 import threading
 import time
 from dataclasses import dataclass, field
+from dataclasses import replace as dc_replace
+from enum import StrEnum
 from typing import Any, Literal
 
 import numpy as np
@@ -32,18 +41,47 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import ConfigError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.mapping.cspace_map import CSpaceMap
-from tango_planner.planning.gcs import GcsOptions, PathSolution, solve_shortest_path
-from tango_planner.planning.restriction import path_cost
+from tango_planner.planning.gcs import solve_shortest_path
+from tango_planner.planning.restriction import path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
+from tango_planner.planning.solution import GcsOptions, PathSolution, clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
-from tango_planner.planning.verify import densify, verify_path
+from tango_planner.planning.verify import PathCheck, densify, verify_path
 from tango_planner.regions.certify import CertificateOptions
 from tango_planner.regions.iris import IrisOptions, grow_regions
 from tango_planner.regions.polytope import Polytope
 
-__all__ = ["PlanOptions", "PlanResult", "PlanningWorkspace", "plan"]
+__all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWorkspace",
+           "TimedPath", "VerifiedPath", "plan"]
 
 FloatArray = NDArray[np.float64]
+#: Containment tolerance of the attach step (on ``A x ≤ b``).
+_ATTACH_TOL = 1e-9
+
+
+class PlanStatus(StrEnum):
+    """Every status a query can end with (the values are the JSON strings of ``tango plan``)."""
+
+    #: A path was found, passed the dense verification, and its trajectory the re-check.
+    SOLVED = "solved"
+    #: The start is in self-collision or has ``p < τ``.
+    START_UNSAFE = "start_unsafe"
+    #: The goal is in self-collision or has ``p < τ``.
+    GOAL_UNSAFE = "goal_unsafe"
+    #: An endpoint is in no map region and neither a certified region nor a verified connector
+    #: segment could attach it (or ``attach=False``).
+    ATTACH_FAILED = "attach_failed"
+    #: Start and goal are not connected in the region graph (also: an endpoint lost its last
+    #: region during repair, or Drake's rounding found no path).
+    NO_PATH = "no_path"
+    #: Every convex program of the solver failed.
+    SOLVER_FAILED = "solver_failed"
+    #: ``solver="gcs-relaxation"`` only: the relaxation hit ``relaxation_time_limit_s``.
+    TIMEOUT = "timeout"
+    #: The path still failed the dense verification after ``max_repairs`` repairs.
+    VERIFICATION_FAILED = "verification_failed"
+    #: The path was verified but its time-parameterized trajectory left the safe set.
+    TRAJECTORY_FAILED = "trajectory_failed"
 
 
 @dataclass(frozen=True)
@@ -52,10 +90,10 @@ class PlanOptions:
 
     Attributes
     ----------
-    cost : {"length", "energy"}
-        Edge cost: Euclidean length (default) or squared length.
-    solver : {"restriction", "gcs-relaxation"}
-        Fast restriction-based solver, or Drake's convex relaxation + rounding (small maps).
+    gcs : GcsOptions
+        The shortest-path solver: which cost (``length``/``energy``) and which solver
+        (``restriction``/``gcs-relaxation``), and its tuning. The only place that says so;
+        :attr:`cost` and :attr:`solver` read it.
     smooth : bool
         Bézier trajectory through the chosen regions (Drake ``GcsTrajectoryOptimization``
         restriction, C¹), verified like the polyline; falls back to the polyline if it fails.
@@ -71,8 +109,6 @@ class PlanOptions:
         Re-solves after a failed verification (≥ 0).
     attach : bool
         Grow a query-local region at a safe start/goal outside every map region.
-    gcs : GcsOptions or None
-        Low-level solver options; ``None`` derives them from ``cost`` and ``solver``.
     clearance : float
         In [0, 1): after the graph search, re-solve the chosen region sequence with every
         crossing point kept this fraction of its regions' Chebyshev radii away from their faces
@@ -83,35 +119,34 @@ class PlanOptions:
         duration +0 %).
     """
 
-    cost: Literal["length", "energy"] = "length"
-    solver: Literal["restriction", "gcs-relaxation"] = "restriction"
+    gcs: GcsOptions = field(default_factory=GcsOptions)
     smooth: bool = False
     time_parameterize: bool = True
     trajectory: TrajectoryOptions = field(default_factory=TrajectoryOptions)
     max_step: float = 0.005
     max_repairs: int = 3
     attach: bool = True
-    gcs: GcsOptions | None = None
     clearance: float = 0.5
 
     def __post_init__(self) -> None:
+        if not isinstance(self.gcs, GcsOptions):
+            raise ConfigError(f"gcs must be a GcsOptions, got {type(self.gcs).__name__}")
         if not 0.0 <= self.clearance < 1.0:
             raise ConfigError(f"clearance must be in [0, 1), got {self.clearance}")
-        if self.cost not in ("length", "energy"):
-            raise ConfigError(f"cost must be 'length' or 'energy', got {self.cost!r}")
-        if self.solver not in ("restriction", "gcs-relaxation"):
-            raise ConfigError(f"solver must be 'restriction' or 'gcs-relaxation', got "
-                              f"{self.solver!r}")
         if not (np.isfinite(self.max_step) and self.max_step > 0):
             raise ConfigError(f"max_step must be > 0, got {self.max_step}")
         if self.max_repairs < 0:
             raise ConfigError(f"max_repairs must be >= 0, got {self.max_repairs}")
 
-    def gcs_options(self) -> GcsOptions:
-        """The solver options actually used."""
-        if self.gcs is not None:
-            return self.gcs
-        return GcsOptions(cost=self.cost, solver=self.solver)
+    @property
+    def cost(self) -> Literal["length", "energy"]:
+        """The path cost (``gcs.cost``)."""
+        return self.gcs.cost
+
+    @property
+    def solver(self) -> Literal["restriction", "gcs-relaxation"]:
+        """The shortest-path solver (``gcs.solver``)."""
+        return self.gcs.solver
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,10 +156,16 @@ class PlanResult:
     Attributes
     ----------
     success : bool
-        A path was found and passed the dense verification (and the trajectory its re-check).
-    status : str
-        ``solved``, ``start_unsafe``, ``goal_unsafe``, ``attach_failed``, ``no_path``,
-        ``solver_failed``, ``verification_failed`` or ``trajectory_failed``.
+        ``status == "solved"``: a path was found and passed the dense verification (and the
+        trajectory its re-check).
+    status : PlanStatus
+        One of (see :class:`PlanStatus`): ``solved``; ``start_unsafe`` / ``goal_unsafe`` (the
+        endpoint collides or has ``p < τ``); ``attach_failed`` (an endpoint outside every region
+        could not be attached); ``no_path`` (not connected, or an endpoint lost its region in a
+        repair, or the relaxation's rounding found no path); ``solver_failed`` (every convex
+        program failed); ``timeout`` (``gcs-relaxation`` hit its time limit);
+        ``verification_failed`` (still unsafe after ``max_repairs`` repairs);
+        ``trajectory_failed`` (the verified path's trajectory left the safe set).
     message : str
         One readable line (for unsafe endpoints: p and τ, or the colliding pair).
     start, goal : ndarray of shape (dof,)
@@ -148,7 +189,7 @@ class PlanResult:
         Per step, s.
     n_repairs : int
     attached : dict
-        ``{"start": "region" | "grown", "goal": ...}``.
+        ``{"start": "region" | "grown" | "connector", "goal": ...}``.
     n_verified : int
         Path samples checked by the final verification.
     smoothed : bool
@@ -156,7 +197,7 @@ class PlanResult:
     """
 
     success: bool
-    status: str
+    status: PlanStatus
     message: str
     start: FloatArray
     goal: FloatArray
@@ -174,6 +215,9 @@ class PlanResult:
     n_verified: int = 0
     smoothed: bool = False
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", PlanStatus(self.status))
+
     def to_json(self, *, trajectory_samples: bool = True) -> dict[str, Any]:
         """The ``tango plan --json`` object (DESIGN §4)."""
         traj: dict[str, Any] | None = None
@@ -186,7 +230,7 @@ class PlanResult:
                 traj["positions"] = t.positions.tolist()
         return {
             "success": self.success,
-            "status": self.status,
+            "status": self.status.value,
             "message": self.message,
             "start": self.start.tolist(),
             "goal": self.goal.tolist(),
@@ -207,12 +251,114 @@ class PlanResult:
         }
 
 
+@dataclass(frozen=True, eq=False)
+class Stop:
+    """A query that ends before success: its status, message and what is known so far."""
+
+    status: PlanStatus
+    message: str
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, eq=False)
+class Attachment:
+    """Result of the attach step.
+
+    Attributes
+    ----------
+    q_start, q_goal : ndarray of shape (dof,)
+        The query's start and goal configurations.
+    graph : RegionGraph
+        The map's graph, or a query-local copy with the regions grown at the endpoints.
+    seeds : tuple of ndarray
+        Seed of every region of ``graph`` (for regrowth during repair).
+    start, goal : ndarray of shape (dof,)
+        Where the graph search starts and ends (a connector's entry point, if any).
+    start_regions, goal_regions : ndarray of int64
+        Regions of ``graph`` containing them.
+    connectors : dict of str to ndarray
+        ``"start"``/``"goal"`` → entry point of a straight connector segment.
+    attached : dict of str to str
+        ``"region"``, ``"grown"`` or ``"connector"`` per endpoint.
+    """
+
+    q_start: FloatArray
+    q_goal: FloatArray
+    graph: RegionGraph
+    seeds: tuple[FloatArray, ...]
+    start: FloatArray
+    goal: FloatArray
+    start_regions: NDArray[np.int64]
+    goal_regions: NDArray[np.int64]
+    connectors: dict[str, FloatArray]
+    attached: dict[str, str]
+
+
+@dataclass(frozen=True, eq=False)
+class VerifiedPath:
+    """Result of the solve-and-repair step: a solution whose polyline passed verification.
+
+    Attributes
+    ----------
+    solution : PathSolution
+        The (clearance-adjusted) solution on ``graph``.
+    graph : RegionGraph
+        The graph it was solved on (query-local regions and repairs included).
+    waypoints : ndarray of shape (k, dof)
+        The verified polyline (connector segments included).
+    check : PathCheck
+        Its dense verification.
+    n_repairs : int
+    """
+
+    solution: PathSolution
+    graph: RegionGraph
+    waypoints: FloatArray
+    check: PathCheck
+    n_repairs: int
+
+
+@dataclass(frozen=True, eq=False)
+class TimedPath:
+    """Result of the parameterize step.
+
+    Attributes
+    ----------
+    trajectory : Trajectory or None
+        None when neither time parameterization nor smoothing was asked for.
+    pdf_score : float
+        Minimum true p over the trajectory samples (the path samples without a trajectory).
+    smoothed : bool
+    ok : bool
+        The trajectory passed its re-check.
+    message : str
+        Notes to append to the solver's message (or the failure, when not ``ok``).
+    """
+
+    trajectory: Trajectory | None
+    pdf_score: float
+    smoothed: bool
+    ok: bool
+    message: str
+
+
+@dataclass(eq=False)
+class _RepairState:
+    """Query-local state carried across repairs."""
+
+    graph: RegionGraph
+    seeds: tuple[FloatArray, ...]
+    extra: dict[int, list[FloatArray]] = field(default_factory=dict)
+    regrown: set[int] = field(default_factory=set)
+
+
 class PlanningWorkspace:
     """Per-query scratch on a read-only map (pinocchio's Model/Data split).
 
-    A workspace holds the query-local regions (attached start/goal, repaired regions) and the
-    graph built from them; the map itself is never modified. A workspace serves one thread at a
-    time (a lock enforces it); use one workspace per thread for parallel queries.
+    A workspace holds the options derived from the map for query-local region growth; the
+    query-local graph lives in the step values. The map itself is never modified. A workspace
+    serves one thread at a time (a lock enforces it); use one workspace per thread for parallel
+    queries.
 
     Parameters
     ----------
@@ -222,42 +368,14 @@ class PlanningWorkspace:
     def __init__(self, cspace_map: CSpaceMap) -> None:
         self.map = cspace_map
         self._lock = threading.Lock()
-        opts = cspace_map.provenance.get("options", {})
+        o = cspace_map.options
         self.iris_options = IrisOptions(
-            n_iterations=int(opts.get("iris_iterations", 2)), n_workers=1,
-            certificate=CertificateOptions(epsilon=cspace_map.certificate.epsilon,
-                                           delta=cspace_map.certificate.delta,
-                                           max_refinements=int(opts.get("max_refinements", 3))))
-        self.min_radius = float(opts.get("min_edge_radius", 1e-3))
+            n_iterations=o.iris_iterations, n_workers=1,
+            certificate=CertificateOptions(epsilon=o.epsilon, delta=o.delta,
+                                           max_refinements=o.max_refinements))
         self._hulls = list(cspace_map.obstacle_hulls)
-        regions = cspace_map.regions
-        self._A = np.vstack([P.A for P in regions]) if regions else np.zeros((0, 1))
-        self._b = np.concatenate([P.b for P in regions]) if regions else np.zeros(0)
-        self._row_start = np.cumsum([0] + [P.n_faces for P in regions[:-1]]).astype(np.int64)
-        g = cspace_map.graph
-        self._base_edges: dict[tuple[int, int], tuple[FloatArray, float]] = {
-            (int(a), int(b)): (c, float(r))
-            for (a, b), c, r in zip(g.edges.tolist(), g.centers, g.radii, strict=True)}
 
     # ------------------------------------------------------------------------- helpers
-    def _containing(self, polys: list[Polytope], lo: FloatArray, hi: FloatArray,
-                    x: FloatArray, tol: float, changed: set[int] | None = None) -> list[int]:
-        """Regions containing ``x``: one stacked product for the map's unchanged regions, a
-        loop over the query-local (added or regrown) ones."""
-        n_base = self.map.graph.n_regions
-        out: list[int] = []
-        if n_base:
-            ok = (self._A @ x - self._b <= tol).astype(np.int64)
-            full = np.add.reduceat(ok, self._row_start) == np.diff(
-                np.append(self._row_start, self._A.shape[0]))
-            out = [int(k) for k in np.flatnonzero(full) if not changed or k not in changed]
-        extra = set(range(n_base, len(polys))) | (changed or set())
-        for k in sorted(extra):
-            in_box = np.all(lo[k] <= x + tol) and np.all(hi[k] >= x - tol)
-            if in_box and polys[k].contains(x, tol)[0]:
-                out.append(k)
-        return sorted(out)
-
     def _grow(self, seed: FloatArray, extra: FloatArray, rng: int) -> Polytope | None:
         m = self.map
         points = m.obstacle_points if extra.size == 0 else np.vstack([m.obstacle_points, extra])
@@ -277,27 +395,15 @@ class PlanningWorkspace:
             return None
         return grown.regions[0].polytope
 
-    def _edges_for(self, k: int, polys: list[Polytope], lo: FloatArray, hi: FloatArray,
-                   alive: NDArray[np.bool_]) -> list[tuple[int, int, FloatArray, float]]:
-        out = []
-        overlap = np.all((lo <= hi[k]) & (hi >= lo[k]), axis=1) & alive
-        overlap[k] = False
-        for j in np.flatnonzero(overlap):
-            c, r = polys[k].intersect(polys[j]).chebyshev()
-            if r > self.min_radius:
-                i0, j0 = (int(j), k) if j < k else (k, int(j))
-                out.append((i0, j0, c, float(r)))
-        return out
-
     def _connector(self, x: FloatArray, max_step: float, n_try: int = 10) -> FloatArray | None:
         """Entry point of a verified straight segment from ``x`` into one of the nearest map
         regions (by distance to their inscribed-ellipsoid centre), or None."""
         m = self.map
-        if not m.ellipsoids:
+        if not m.regions:
             return None
-        centres = np.array([e.d for e in m.ellipsoids])
+        centres = np.array([r.ellipsoid.d for r in m.regions])
         for k in np.argsort(np.linalg.norm(centres - x, axis=1))[:n_try]:
-            P, d = m.regions[int(k)], centres[int(k)]
+            P, d = m.polytopes[int(k)], centres[int(k)]
             slack = P.A @ x - P.b                     # > 0 on the faces x violates
             rate = P.A @ (d - x)                      # < 0 where moving to d helps
             viol = slack > 0
@@ -311,6 +417,172 @@ class PlanningWorkspace:
                 return entry
         return None
 
+    # ------------------------------------------------------------------------- the steps
+    def check_endpoints(self, s: FloatArray, g: FloatArray) -> Stop | None:
+        """``start_unsafe`` / ``goal_unsafe`` with the reason, or None when both are safe."""
+        m = self.map
+        rep = m.safe_set.classify(np.vstack([s, g]))
+        for name, i in (("start", 0), ("goal", 1)):
+            if rep.safe[i]:
+                continue
+            if rep.collides[i]:
+                pairs = m.robot.colliding_pairs((s, g)[i])
+                why = ", ".join(f"{a}–{b}" for a, b in pairs[:3]) or "self-collision"
+                msg = f"{name} configuration is in self-collision ({why})"
+            else:
+                msg = (f"{name} configuration is not safe: p = {rep.p[i]:.4g} < τ = "
+                       f"{m.safe_set.tau:.4g} (too close to a singularity)")
+            return Stop(PlanStatus(f"{name}_unsafe"), msg)
+        return None
+
+    def attach(self, s: FloatArray, g: FloatArray, opts: PlanOptions) -> Attachment | Stop:
+        """Connect start and goal to the graph (see the module docstring, step 1)."""
+        graph = self.map.graph
+        seeds = tuple(np.array(r.seed) for r in self.map.regions)
+        attached: dict[str, str] = {}
+        connectors: dict[str, FloatArray] = {}
+        for name, x in (("start", s), ("goal", g)):
+            if graph.containing(x, _ATTACH_TOL).size:
+                attached[name] = "region"
+                continue
+            if not opts.attach:
+                return Stop(PlanStatus.ATTACH_FAILED,
+                            f"{name} is in no map region (attach disabled)", {"attached": attached})
+            P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
+            if P is None or not P.contains(x, _ATTACH_TOL)[0]:
+                # no certified region at the point: connect it by a straight, densely verified
+                # segment to the nearest map region it can see
+                entry = self._connector(x, opts.max_step)
+                if entry is None:
+                    return Stop(PlanStatus.ATTACH_FAILED,
+                                f"could not grow a certified region at the {name} and no "
+                                f"verified straight connection to a region exists",
+                                {"attached": attached})
+                connectors[name] = entry
+                attached[name] = "connector"
+                continue
+            graph = graph.add_region(P)
+            seeds = (*seeds, x.copy())
+            attached[name] = "grown"
+        # the points the graph search starts and ends at (a connector's entry point if any);
+        # a region grown for the start may also contain the goal (and vice versa)
+        s_eff, g_eff = connectors.get("start", s), connectors.get("goal", g)
+        return Attachment(q_start=s, q_goal=g, graph=graph, seeds=seeds, start=s_eff, goal=g_eff,
+                          start_regions=graph.containing(s_eff, _ATTACH_TOL),
+                          goal_regions=graph.containing(g_eff, _ATTACH_TOL),
+                          connectors=connectors, attached=attached)
+
+    def _repair(self, st: _RepairState, sol: PathSolution, pts: FloatArray,
+                n_repairs: int) -> None:
+        """Regrow each path region that contains an unsafe sample (query-local)."""
+        bad = pts[~self.map.safe_set(pts)]
+        for k in set(sol.regions):
+            hit = bad[st.graph.regions[k].contains(bad, 1e-9)]
+            if hit.shape[0] == 0:
+                continue
+            st.extra.setdefault(k, []).extend(hit)
+            if k in st.regrown or not st.graph.is_active[k]:
+                # regrown once and still crossed by an unsafe stretch: drop it (query-local)
+                st.graph = st.graph.drop_region(k)
+                continue
+            obstacles = np.array(st.extra[k])
+            P = self._grow(st.seeds[k], obstacles, rng=1 + n_repairs)
+            if P is None or np.any(P.contains(obstacles, 0.0)):
+                st.graph = st.graph.drop_region(k)
+                continue
+            st.graph = st.graph.replace_region(k, P)
+            st.regrown.add(k)
+
+    def solve_and_repair(self, att: Attachment, opts: PlanOptions,
+                         timings: dict[str, float]) -> VerifiedPath | Stop:
+        """Solve, verify, repair until the path verifies (see the module docstring, step 2)."""
+        m = self.map
+        st = _RepairState(graph=att.graph, seeds=att.seeds)
+        S, T = att.start_regions, att.goal_regions
+        n_repairs = 0
+        timings["solve"] = 0.0
+        timings["verify"] = 0.0
+        while True:
+            info: dict[str, Any] = {"attached": att.attached, "n_repairs": n_repairs}
+            if not S.size or not T.size:
+                return Stop(PlanStatus.NO_PATH, "an endpoint lost its region during repair", info)
+            t1 = time.perf_counter()
+            sol = solve_shortest_path(st.graph, att.start, att.goal, S, T, opts.gcs)
+            timings["solve"] += time.perf_counter() - t1
+            if not sol.success:
+                return Stop(PlanStatus(sol.status.value), sol.message,
+                            {**info, "lower_bound": sol.lower_bound})
+            if opts.clearance > 0.0:
+                sol = _with_clearance(sol, list(st.graph.regions), att.start, att.goal,
+                                      opts.clearance, opts.cost)
+            t2 = time.perf_counter()
+            wps = _with_connectors(np.array(sol.waypoints), att, m.robot.dof)
+            pts = densify(wps, opts.max_step)
+            check = verify_path(pts, m.safe_set)
+            timings["verify"] += time.perf_counter() - t2
+            if check.ok:
+                return VerifiedPath(sol, st.graph, wps, check, n_repairs)
+            if n_repairs >= opts.max_repairs:
+                return Stop(PlanStatus.VERIFICATION_FAILED,
+                            f"path still unsafe after {n_repairs} repairs: {check.message}",
+                            {**info, "waypoints": wps, "regions": sol.regions})
+            t3 = time.perf_counter()
+            self._repair(st, sol, pts, n_repairs)
+            S = st.graph.containing(att.start, _ATTACH_TOL)
+            T = st.graph.containing(att.goal, _ATTACH_TOL)
+            timings["repair"] = timings.get("repair", 0.0) + time.perf_counter() - t3
+            n_repairs += 1
+
+    def _smooth(self, vp: VerifiedPath, att: Attachment, opts: PlanOptions
+                ) -> tuple[Trajectory | None, float | None, str]:
+        """The verified smooth trajectory, its PDF score and a note (trajectory None if not)."""
+        robot = self.map.robot
+        sm = smooth_trajectory(list(vp.graph.regions), vp.solution.regions, att.q_start,
+                               att.q_goal, robot.velocity_limits, robot.acceleration_limits,
+                               SmoothOptions(), opts.trajectory)
+        if not (sm.success and sm.trajectory is not None):
+            return None, None, f"; smoothing failed ({sm.message})"
+        tc = verify_path(sm.trajectory.positions, self.map.safe_set)
+        if not tc.ok:
+            return None, None, f"; smooth trajectory rejected ({tc.message})"
+        return sm.trajectory, tc.min_p, ""
+
+    def _timed(self, vp: VerifiedPath, opts: PlanOptions) -> tuple[Trajectory, PathCheck]:
+        """TOPPRA trajectory of the verified polyline, re-checked (blend falls back to stop)."""
+        robot, safe_set = self.map.robot, self.map.safe_set
+        seq_polys = [vp.graph.regions[k] for k in vp.solution.regions]
+        traj = time_parameterize(vp.waypoints, robot.velocity_limits, robot.acceleration_limits,
+                                 opts.trajectory, regions=seq_polys)
+        tc = verify_path(traj.positions, safe_set)
+        if not tc.ok and opts.trajectory.method != "stop":
+            # a blended corner left the safe set: fall back to the exact polyline
+            traj = time_parameterize(vp.waypoints, robot.velocity_limits,
+                                     robot.acceleration_limits,
+                                     TrajectoryOptions(method="stop",
+                                                       max_step=opts.trajectory.max_step))
+            tc = verify_path(traj.positions, safe_set)
+        return traj, tc
+
+    def parameterize(self, vp: VerifiedPath, att: Attachment, opts: PlanOptions) -> TimedPath:
+        """Time-parameterize (optionally smooth) and re-check (module docstring, step 3)."""
+        pdf = vp.check.min_p
+        if not (opts.time_parameterize or opts.smooth):
+            return TimedPath(None, pdf, False, True, "")
+        traj: Trajectory | None = None
+        note = ""
+        if opts.smooth and att.connectors:
+            note = "; smoothing skipped (an endpoint is attached by a connector segment)"
+        elif opts.smooth:
+            traj, p_smooth, note = self._smooth(vp, att, opts)
+            if traj is not None and p_smooth is not None:
+                return TimedPath(traj, p_smooth, True, True, note)
+        if not opts.time_parameterize:
+            return TimedPath(None, pdf, False, True, note)
+        traj, tc = self._timed(vp, opts)
+        if not tc.ok:
+            return TimedPath(traj, tc.min_p, False, False, f"trajectory unsafe: {tc.message}")
+        return TimedPath(traj, tc.min_p, False, True, note)
+
     # ------------------------------------------------------------------------- the query
     def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None
              ) -> PlanResult:
@@ -320,199 +592,55 @@ class PlanningWorkspace:
 
     def _plan(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
         t0 = time.perf_counter()
-        m = self.map
-        robot = m.robot
+        robot = self.map.robot
         s = robot.check_configs(start)[0]
         g = robot.check_configs(goal)[0]
-        empty = np.zeros((0, robot.dof))
         timings: dict[str, float] = {}
 
-        def fail(status: str, message: str, **kw: Any) -> PlanResult:
-            return PlanResult(False, status, message, s, g, kw.pop("waypoints", empty),
+        def fail(stop: Stop) -> PlanResult:
+            kw = dict(stop.extra)
+            wps = kw.pop("waypoints", np.zeros((0, robot.dof)))
+            return PlanResult(False, stop.status, stop.message, s, g, wps,
                               plan_time_s=time.perf_counter() - t0, timings=timings, **kw)
 
-        # 1. endpoints must be safe
-        rep = m.safe_set.classify(np.vstack([s, g]))
-        for name, i in (("start", 0), ("goal", 1)):
-            if not rep.safe[i]:
-                if rep.collides[i]:
-                    pairs = robot.colliding_pairs((s, g)[i])
-                    why = ", ".join(f"{a}–{b}" for a, b in pairs[:3]) or "self-collision"
-                    msg = f"{name} configuration is in self-collision ({why})"
-                else:
-                    msg = (f"{name} configuration is not safe: p = {rep.p[i]:.4g} < τ = "
-                           f"{m.safe_set.tau:.4g} (too close to a singularity)")
-                return fail(f"{name}_unsafe", msg)
-
-        # 2. attach
+        stop = self.check_endpoints(s, g)
+        if stop is not None:
+            return fail(stop)
         ta = time.perf_counter()
-        polys = list(m.regions)
-        lo = np.array(m.box_lower).reshape(-1, robot.dof)
-        hi = np.array(m.box_upper).reshape(-1, robot.dof)
-        seeds = [np.array(x) for x in m.seeds]
-        alive = np.ones(len(polys), dtype=bool)
-        edges = dict(self._base_edges)  # shallow copy: query-local changes only
-        tol = 1e-9
-        attached: dict[str, str] = {}
-        endpoint_regions: dict[str, list[int]] = {}
-        connectors: dict[str, FloatArray] = {}
-        for name, x in (("start", s), ("goal", g)):
-            inside = self._containing(polys, lo, hi, x, tol)
-            if inside:
-                attached[name] = "region"
-                endpoint_regions[name] = inside
-                continue
-            if not opts.attach:
-                timings["attach"] = time.perf_counter() - ta
-                return fail("attach_failed", f"{name} is in no map region (attach disabled)",
-                            attached=attached)
-            P = self._grow(x, empty, rng=0)
-            if P is None or not P.contains(x, tol)[0]:
-                # no certified region at the point: connect it by a straight, densely verified
-                # segment to the nearest map region it can see
-                entry = self._connector(x, opts.max_step)
-                if entry is None:
-                    timings["attach"] = time.perf_counter() - ta
-                    return fail("attach_failed", f"could not grow a certified region at the "
-                                f"{name} and no verified straight connection to a region exists",
-                                attached=attached)
-                connectors[name] = entry
-                attached[name] = "connector"
-                continue
-            polys.append(P)
-            blo, bhi = _box(P)
-            lo, hi = np.vstack([lo, blo]), np.vstack([hi, bhi])
-            seeds.append(x.copy())
-            alive = np.append(alive, True)
-            k = len(polys) - 1
-            for i0, j0, c, r in self._edges_for(k, polys, lo, hi, alive):
-                edges[(i0, j0)] = (c, r)
-            attached[name] = "grown"
-            endpoint_regions[name] = [k]
-        # the points the graph search starts and ends at (a connector's entry point if any)
-        s_eff = connectors.get("start", s)
-        g_eff = connectors.get("goal", g)
-        # a region grown for the start may also contain the goal (and vice versa)
-        for name, x in (("start", s_eff), ("goal", g_eff)):
-            endpoint_regions[name] = self._containing(polys, lo, hi, x, tol)
-        regrown: set[int] = set()
+        att = self.attach(s, g, opts)
         timings["attach"] = time.perf_counter() - ta
-
-        # 3-4. solve, verify, repair
-        extra: dict[int, list[FloatArray]] = {}
-        n_repairs = 0
-        sol: PathSolution | None = None
-        gcs_opts = opts.gcs_options()
-        timings["solve"] = 0.0
-        timings["verify"] = 0.0
-        while True:
-            # an unchanged graph is the map's own, whose solver workspace is cached across queries
-            changed = len(polys) > m.graph.n_regions or n_repairs > 0
-            graph = _graph(polys, edges, alive) if changed else m.graph
-            S = [k for k in endpoint_regions["start"] if alive[k]]
-            T = [k for k in endpoint_regions["goal"] if alive[k]]
-            if not S or not T:
-                return fail("no_path", "an endpoint lost its region during repair",
-                            attached=attached, n_repairs=n_repairs)
-            t1 = time.perf_counter()
-            sol = solve_shortest_path(graph, s_eff, g_eff, S, T, gcs_opts)
-            timings["solve"] += time.perf_counter() - t1
-            if not sol.success:
-                return fail(sol.status, sol.message, attached=attached, n_repairs=n_repairs,
-                            lower_bound=sol.lower_bound)
-            if opts.clearance > 0.0:
-                sol = _with_clearance(sol, polys, s_eff, g_eff, opts.clearance, gcs_opts.cost)
-            t2 = time.perf_counter()
-            wps = _with_connectors(np.array(sol.waypoints), s, g, connectors)
-            pts = densify(wps, opts.max_step)
-            check = verify_path(pts, m.safe_set)
-            timings["verify"] += time.perf_counter() - t2
-            if check.ok:
-                break
-            if n_repairs >= opts.max_repairs:
-                return fail("verification_failed",
-                            f"path still unsafe after {n_repairs} repairs: {check.message}",
-                            waypoints=wps, regions=sol.regions,
-                            attached=attached, n_repairs=n_repairs)
-            # regrow each path region that contains an unsafe sample (query-local)
-            t3 = time.perf_counter()
-            bad = pts[~m.safe_set(pts)]
-            for k in set(sol.regions):
-                hit = bad[polys[k].contains(bad, 1e-9)]
-                if hit.shape[0] == 0:
-                    continue
-                extra.setdefault(k, []).extend(hit)
-                for key in [e for e in edges if k in e]:
-                    del edges[key]
-                if k in regrown:
-                    # regrown once and still crossed by an unsafe stretch: drop it (query-local)
-                    alive[k] = False
-                    continue
-                P = self._grow(seeds[k], np.array(extra[k]), rng=1 + n_repairs)
-                if P is None or np.any(P.contains(np.array(extra[k]), 0.0)):
-                    alive[k] = False
-                    continue
-                polys[k] = P
-                regrown.add(k)
-                lo[k], hi[k] = _box(P)
-                for i0, j0, c, r in self._edges_for(k, polys, lo, hi, alive):
-                    edges[(i0, j0)] = (c, r)
-            for name, x in (("start", s_eff), ("goal", g_eff)):
-                endpoint_regions[name] = self._containing(polys, lo, hi, x, tol, regrown)
-            timings["repair"] = timings.get("repair", 0.0) + time.perf_counter() - t3
-            n_repairs += 1
+        if isinstance(att, Stop):
+            return fail(att)
+        vp = self.solve_and_repair(att, opts, timings)
+        if isinstance(vp, Stop):
+            return fail(vp)
         plan_time = time.perf_counter() - t0
-        length = path_cost(wps, "length")
-        cost = sol.cost
-        if "start" in connectors:
-            cost += path_cost(np.vstack([s, connectors["start"]]), opts.cost)
-        if "goal" in connectors:
-            cost += path_cost(np.vstack([connectors["goal"], g]), opts.cost)
-        pdf = check.min_p
-        traj: Trajectory | None = None
-        smoothed = False
-        status, message = "solved", sol.message
-
-        # 5. trajectory (optionally smooth), re-checked
+        t4 = time.perf_counter()
+        timed = self.parameterize(vp, att, opts)
         if opts.time_parameterize or opts.smooth:
-            t4 = time.perf_counter()
-            seq_polys = [polys[k] for k in sol.regions]
-            if opts.smooth and connectors:
-                message += "; smoothing skipped (an endpoint is attached by a connector segment)"
-            elif opts.smooth:
-                sm = smooth_trajectory(polys, sol.regions, s, g, robot.velocity_limits,
-                                       robot.acceleration_limits, SmoothOptions(),
-                                       opts.trajectory)
-                if sm.success and sm.trajectory is not None:
-                    tc = verify_path(sm.trajectory.positions, m.safe_set)
-                    if tc.ok:
-                        traj, smoothed = sm.trajectory, True
-                        pdf = tc.min_p
-                    else:
-                        message += f"; smooth trajectory rejected ({tc.message})"
-                else:
-                    message += f"; smoothing failed ({sm.message})"
-            if traj is None and opts.time_parameterize:
-                traj = time_parameterize(wps, robot.velocity_limits, robot.acceleration_limits,
-                                         opts.trajectory, regions=seq_polys)
-                tc = verify_path(traj.positions, m.safe_set)
-                if not tc.ok and opts.trajectory.method != "stop":
-                    # a blended corner left the safe set: fall back to the exact polyline
-                    traj = time_parameterize(wps, robot.velocity_limits,
-                                             robot.acceleration_limits,
-                                             TrajectoryOptions(method="stop",
-                                                               max_step=opts.trajectory.max_step))
-                    tc = verify_path(traj.positions, m.safe_set)
-                if not tc.ok:
-                    status, message = "trajectory_failed", f"trajectory unsafe: {tc.message}"
-                pdf = tc.min_p
             timings["trajectory"] = time.perf_counter() - t4
-        return PlanResult(
-            success=status == "solved", status=status, message=message, start=s, goal=g,
-            waypoints=wps, regions=sol.regions, cost=cost, lower_bound=sol.lower_bound,
-            path_length=length, trajectory=traj, pdf_score=pdf, plan_time_s=plan_time,
-            timings=timings, n_repairs=n_repairs, attached=attached, n_verified=check.n_checked,
-            smoothed=smoothed)
+        return _result(vp, att, timed, opts, plan_time, timings)
+
+
+def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptions,
+            plan_time: float, timings: dict[str, float]) -> PlanResult:
+    """The PlanResult of a verified path."""
+    s, g = att.q_start, att.q_goal
+    sol = vp.solution
+    cost = sol.cost
+    if "start" in att.connectors:
+        cost += path_cost(np.vstack([s, att.connectors["start"]]), opts.cost)
+    if "goal" in att.connectors:
+        cost += path_cost(np.vstack([att.connectors["goal"], g]), opts.cost)
+    status = PlanStatus.SOLVED if timed.ok else PlanStatus.TRAJECTORY_FAILED
+    message = sol.message + timed.message if timed.ok else timed.message
+    return PlanResult(
+        success=timed.ok, status=status, message=message, start=s, goal=g,
+        waypoints=vp.waypoints, regions=sol.regions, cost=cost, lower_bound=sol.lower_bound,
+        path_length=path_cost(vp.waypoints, "length"), trajectory=timed.trajectory,
+        pdf_score=timed.pdf_score, plan_time_s=plan_time, timings=timings,
+        n_repairs=vp.n_repairs, attached=att.attached, n_verified=vp.check.n_checked,
+        smoothed=timed.smoothed)
 
 
 def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: FloatArray,
@@ -524,11 +652,6 @@ def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: 
     segments lie in the unshrunk end regions by convexity). Falls back to ``sol`` when the shrunk
     program is infeasible even at a quarter of the clearance.
     """
-    from dataclasses import replace as dc_replace
-
-    from tango_planner.planning.gcs import clean_waypoints
-    from tango_planner.planning.restriction import solve_restriction
-
     seq = list(sol.regions)
     if len(seq) < 2:
         return sol
@@ -543,15 +666,14 @@ def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: 
     return sol
 
 
-def _with_connectors(wps: FloatArray, s: FloatArray, g: FloatArray,
-                     connectors: dict[str, FloatArray]) -> FloatArray:
+def _with_connectors(wps: FloatArray, att: Attachment, dof: int) -> FloatArray:
     """Prepend/append the straight connector segments of endpoints attached by connector."""
     parts = []
-    if "start" in connectors:
-        parts.append(s[None])
-    parts.append(wps)
-    if "goal" in connectors:
-        parts.append(g[None])
+    if "start" in att.connectors:
+        parts.append(att.q_start[None])
+    parts.append(wps.reshape(-1, dof))
+    if "goal" in att.connectors:
+        parts.append(att.q_goal[None])
     return np.vstack(parts)
 
 
@@ -559,28 +681,12 @@ def _in_hull(vertices: FloatArray, x: FloatArray) -> bool:
     """Whether ``x`` lies in the convex hull of ``vertices`` (one small LP; box test first)."""
     if np.any(x < vertices.min(axis=0)) or np.any(x > vertices.max(axis=0)):
         return False
-    from scipy.optimize import linprog
+    from scipy.optimize import linprog  # SciPy loads lazily (only queries with hulls need it)
 
     k = vertices.shape[0]
     res = linprog(np.zeros(k), A_eq=np.vstack([vertices.T, np.ones((1, k))]),
                   b_eq=np.concatenate([x, [1.0]]), bounds=[(0, None)] * k, method="highs")
     return bool(res.status == 0)
-
-
-def _box(P: Polytope) -> tuple[FloatArray, FloatArray]:
-    from tango_planner.regions.polytope import bounding_box
-
-    lo, hi = bounding_box(P.A, P.b)
-    return np.asarray(lo), np.asarray(hi)
-
-
-def _graph(polys: list[Polytope], edges: dict[tuple[int, int], tuple[FloatArray, float]],
-           alive: NDArray[np.bool_]) -> RegionGraph:
-    keys = sorted(k for k in edges if alive[k[0]] and alive[k[1]])
-    n = polys[0].n_dim
-    return RegionGraph(regions=tuple(polys), edges=np.array(keys, dtype=np.int64).reshape(-1, 2),
-                       centers=np.array([edges[k][0] for k in keys]).reshape(-1, n),
-                       radii=np.array([edges[k][1] for k in keys]))
 
 
 def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,

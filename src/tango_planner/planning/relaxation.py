@@ -29,8 +29,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.graph.region_graph import RegionGraph
-from tango_planner.planning.gcs import GcsOptions, PathSolution, _collapse, clean_waypoints
 from tango_planner.planning.restriction import solve_restriction
+from tango_planner.planning.solution import (
+    GcsOptions,
+    PathSolution,
+    PathStatus,
+    clean_waypoints,
+    collapse_sequence,
+)
 
 __all__ = ["solve_relaxation"]
 
@@ -63,6 +69,80 @@ def _edge_cost(n: int, energy: bool) -> Any:
     return lambda vars_: Binding[Cost](L2NormCost(M, np.zeros(n)), vars_)
 
 
+def _build_gcs(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArray, T: IntArray,
+               energy: bool) -> tuple[Any, Any, Any, dict[int, tuple[int, int]]]:
+    """Drake ``GraphOfConvexSets`` of the query: (program, source, target, edge id → (u, v))."""
+    import pydrake.geometry.optimization as _opt
+    import pydrake.solvers as _solvers
+
+    do: Any = _opt  # pydrake's stubs reject plain float arrays
+    ds: Any = _solvers
+    Binding = ds.Binding
+    LinearConstraint, LinearEqualityConstraint = ds.LinearConstraint, ds.LinearEqualityConstraint
+    n = s.shape[0]
+    cost_of = _edge_cost(n, energy)
+    g: Any = do.GraphOfConvexSets()
+    verts = [g.AddVertex(do.HPolyhedron(P.A, P.b), f"r{i}") for i, P in enumerate(graph.regions)]
+    src = g.AddVertex(do.Point(s), "source")
+    dst = g.AddVertex(do.Point(t), "target")
+    edge_regions: dict[int, tuple[int, int]] = {}
+    for i, j in graph.edges.tolist():
+        for u, v in ((i, j), (j, i)):
+            e = g.AddEdge(verts[u], verts[v], f"{u}->{v}")
+            P = graph.regions[u]
+            e.AddConstraint(Binding[LinearConstraint](
+                LinearConstraint(P.A, np.full(P.n_faces, -np.inf), P.b), e.xv()))
+            e.AddCost(cost_of(np.concatenate([e.xu(), e.xv()])))
+            edge_regions[e.id().get_value()] = (u, v)
+    eq = np.hstack([np.eye(n), -np.eye(n)])
+    for r in S.tolist():
+        e = g.AddEdge(src, verts[r], f"s->{r}")
+        e.AddConstraint(Binding[LinearEqualityConstraint](
+            LinearEqualityConstraint(eq, np.zeros(n)), np.concatenate([e.xu(), e.xv()])))
+    for r in T.tolist():
+        e = g.AddEdge(verts[r], dst, f"{r}->t")
+        e.AddCost(cost_of(np.concatenate([e.xu(), e.xv()])))
+    return g, src, dst, edge_regions
+
+
+def _gcs_options(options: GcsOptions) -> Any:
+    """Relaxation options: Clarabel with the time limit, no rounding (done separately)."""
+    import pydrake.geometry.optimization as _opt
+    import pydrake.solvers as _solvers
+
+    do: Any = _opt
+    ds: Any = _solvers
+    solver = ds.ClarabelSolver()
+    sopts = ds.SolverOptions()
+    sopts.SetOption(solver.solver_id(), "time_limit", float(options.relaxation_time_limit_s))
+    gopts = do.GraphOfConvexSetsOptions()
+    gopts.convex_relaxation = True
+    gopts.max_rounded_paths = 0
+    gopts.preprocessing = bool(options.preprocessing)
+    gopts.solver = solver
+    gopts.solver_options = sopts
+    return gopts
+
+
+def _best_rounded(graph: RegionGraph, paths: Any, edge_regions: dict[int, tuple[int, int]],
+                  s: FloatArray, t: FloatArray, options: GcsOptions
+                  ) -> tuple[tuple[tuple[int, ...], Any] | None, int]:
+    """Solve the exact restriction of every rounded path; the best and the number of solves."""
+    best: tuple[tuple[int, ...], Any] | None = None
+    n_solves = 0
+    for path in paths:
+        seq = collapse_sequence([edge_regions[e.id().get_value()][1] for e in path
+                                 if e.id().get_value() in edge_regions])
+        first = next(iter(path)).v().name()
+        r0 = int(first[1:])
+        seq = collapse_sequence([r0, *seq])
+        res = solve_restriction(graph.regions, seq, s, t, options.cost)
+        n_solves += 1
+        if res.success and (best is None or res.cost < best[1].cost):
+            best = (seq, res)
+    return best, n_solves
+
+
 def solve_relaxation(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArray, T: IntArray,
                      options: GcsOptions, t0: float | None = None) -> PathSolution:
     """Solve with Drake's convex relaxation (Clarabel) and rounding.
@@ -83,64 +163,26 @@ def solve_relaxation(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArr
     -------
     PathSolution
         ``lower_bound`` = the relaxation optimum (when the relaxation solved);
-        ``status="timeout"`` / ``"solver_failed"`` / ``"no_path"`` otherwise.
+        status ``timeout`` (the relaxation ran into ``relaxation_time_limit_s``),
+        ``solver_failed`` (it failed otherwise, or no rounded path could be solved) or
+        ``no_path`` (rounding found no path) otherwise.
     """
-    import pydrake.geometry.optimization as _opt
-    import pydrake.solvers as _solvers
-
-    do: Any = _opt  # pydrake's stubs reject plain float arrays
-    ds: Any = _solvers
-    GraphOfConvexSets, GraphOfConvexSetsOptions = do.GraphOfConvexSets, do.GraphOfConvexSetsOptions
-    HPolyhedron, Point = do.HPolyhedron, do.Point
-    Binding, ClarabelSolver, SolverOptions = ds.Binding, ds.ClarabelSolver, ds.SolverOptions
-    LinearConstraint, LinearEqualityConstraint = ds.LinearConstraint, ds.LinearEqualityConstraint
-
     start_time = time.perf_counter() if t0 is None else t0
     n = s.shape[0]
-    energy = options.cost == "energy"
-    cost_of = _edge_cost(n, energy)
-    g: Any = GraphOfConvexSets()
-    verts = [g.AddVertex(HPolyhedron(P.A, P.b), f"r{i}") for i, P in enumerate(graph.regions)]
-    src = g.AddVertex(Point(s), "source")
-    dst = g.AddVertex(Point(t), "target")
-    edge_regions: dict[int, tuple[int, int]] = {}
-    for i, j in graph.edges.tolist():
-        for u, v in ((i, j), (j, i)):
-            e = g.AddEdge(verts[u], verts[v], f"{u}->{v}")
-            P = graph.regions[u]
-            e.AddConstraint(Binding[LinearConstraint](
-                LinearConstraint(P.A, np.full(P.n_faces, -np.inf), P.b), e.xv()))
-            e.AddCost(cost_of(np.concatenate([e.xu(), e.xv()])))
-            edge_regions[e.id().get_value()] = (u, v)
-    eq = np.hstack([np.eye(n), -np.eye(n)])
-    for r in S.tolist():
-        e = g.AddEdge(src, verts[r], f"s->{r}")
-        e.AddConstraint(Binding[LinearEqualityConstraint](
-            LinearEqualityConstraint(eq, np.zeros(n)), np.concatenate([e.xu(), e.xv()])))
-    for r in T.tolist():
-        e = g.AddEdge(verts[r], dst, f"{r}->t")
-        e.AddCost(cost_of(np.concatenate([e.xu(), e.xv()])))
-    solver = ClarabelSolver()
-    sopts = SolverOptions()
-    sopts.SetOption(solver.solver_id(), "time_limit", float(options.relaxation_time_limit_s))
-    gopts = GraphOfConvexSetsOptions()
-    gopts.convex_relaxation = True
-    gopts.max_rounded_paths = 0
-    gopts.preprocessing = bool(options.preprocessing)
-    gopts.solver = solver
-    gopts.solver_options = sopts
+    g, src, dst, edge_regions = _build_gcs(graph, s, t, S, T, options.cost == "energy")
+    gopts = _gcs_options(options)
     with _quiet_drake():
         result = g.SolveShortestPath(src, dst, gopts)
     empty = np.zeros((0, n))
 
-    def fail(status: str, msg: str, lower: float | None = None) -> PathSolution:
+    def fail(status: PathStatus, msg: str, lower: float | None = None) -> PathSolution:
         return PathSolution(False, status, msg, empty, empty, (), float("inf"), lower,
                             time.perf_counter() - start_time, 1, "gcs-relaxation")
 
     if not result.is_success():
         elapsed = time.perf_counter() - start_time
-        status = "timeout" if elapsed >= 0.95 * options.relaxation_time_limit_s else \
-            "solver_failed"
+        status = PathStatus.TIMEOUT if elapsed >= 0.95 * options.relaxation_time_limit_s else \
+            PathStatus.SOLVER_FAILED
         return fail(status, f"relaxation failed: {result.get_solution_result()} after "
                     f"{elapsed:.1f} s")
     lower = float(result.get_optimal_cost())
@@ -150,22 +192,12 @@ def solve_relaxation(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArr
         with _quiet_drake():
             paths = g.SamplePaths(src, dst, result, gopts)
     except RuntimeError as exc:
-        return fail("no_path", f"rounding found no path: {exc}", lower)
-    best: tuple[tuple[int, ...], Any] | None = None
-    n_solves = 1
-    for path in paths:
-        seq = _collapse([edge_regions[e.id().get_value()][1] for e in path
-                         if e.id().get_value() in edge_regions])
-        first = next(iter(path)).v().name()
-        r0 = int(first[1:])
-        seq = _collapse([r0, *seq])
-        res = solve_restriction(graph.regions, seq, s, t, options.cost)
-        n_solves += 1
-        if res.success and (best is None or res.cost < best[1].cost):
-            best = (seq, res)
+        return fail(PathStatus.NO_PATH, f"rounding found no path: {exc}", lower)
+    best, n_rounded = _best_rounded(graph, paths, edge_regions, s, t, options)
     if best is None:
-        return fail("solver_failed", "no rounded path could be solved", lower)
+        return fail(PathStatus.SOLVER_FAILED, "no rounded path could be solved", lower)
     seq, res = best
-    return PathSolution(True, "solved", f"relaxation LB {lower:.6g}, rounded cost {res.cost:.6g}",
+    return PathSolution(True, PathStatus.SOLVED,
+                        f"relaxation LB {lower:.6g}, rounded cost {res.cost:.6g}",
                         clean_waypoints(res.points), res.points, seq, res.cost, lower,
-                        time.perf_counter() - start_time, n_solves, "gcs-relaxation")
+                        time.perf_counter() - start_time, 1 + n_rounded, "gcs-relaxation")
