@@ -62,7 +62,7 @@ def _distance_to_polyline(points, W):
 
 def test_ablation_map_is_the_uniform_sampler_with_the_same_options(maps):
     m, ab = maps
-    a, b = m.provenance["options"], ab.provenance["options"]
+    a, b = m.options.to_dict(), ab.options.to_dict()
     assert a["sampler"] == "tt" and b["sampler"] == "uniform"
     assert {k: v for k, v in a.items() if k != "sampler"} == \
         {k: v for k, v in b.items() if k != "sampler"}

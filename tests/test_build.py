@@ -16,7 +16,8 @@ def test_regions_inside_box_and_free_of_obstacle_points(tiny_map):
     m = tiny_map
     r = m.robot
     assert m.graph.n_regions >= 3
-    for P, lo, hi in zip(m.regions, m.box_lower, m.box_upper, strict=True):
+    for reg in m.regions:
+        P, lo, hi = reg.polytope, reg.box_lower, reg.box_upper
         assert np.all(lo >= r.lower - 1e-9) and np.all(hi <= r.upper + 1e-9)
         assert not np.any(P.contains(m.obstacle_points, tol=0.0))
         for H in m.obstacle_hulls:  # no hull vertex inside a region
@@ -24,9 +25,9 @@ def test_regions_inside_box_and_free_of_obstacle_points(tiny_map):
 
 
 def test_regions_contain_their_seeds_and_ellipsoids(tiny_map):
-    for P, seed, E in zip(tiny_map.regions, tiny_map.seeds, tiny_map.ellipsoids, strict=True):
-        assert P.contains(seed)[0]
-        assert P.contains(E.d)[0]
+    for reg in tiny_map.regions:
+        assert reg.polytope.contains(reg.seed)[0]
+        assert reg.polytope.contains(reg.ellipsoid.d)[0]
 
 
 def test_edges_only_between_intersecting_regions(tiny_map):
@@ -51,8 +52,8 @@ def test_independent_brute_force_safety_check(tiny_map):
     rng = np.random.default_rng(11)
     worst = 0.0
     strict = tiny_map.build_safe_set
-    for P, lo, hi in zip(tiny_map.regions, tiny_map.box_lower, tiny_map.box_upper, strict=True):
-        x = sample_uniform(P, 10_000, rng, box=(lo, hi))
+    for reg in tiny_map.regions:
+        x = sample_uniform(reg.polytope, 10_000, rng, box=(reg.box_lower, reg.box_upper))
         worst = max(worst, 1.0 - float(np.mean(strict(x))))
         assert np.all(tiny_map.safe_set.density.robot.within_limits(x))
     # certified: unsafe fraction <= 1 % at 95 % confidence per region; allow sampling slack
@@ -60,9 +61,9 @@ def test_independent_brute_force_safety_check(tiny_map):
 
 
 def test_coverage_recorded(tiny_map):
-    cov = tiny_map.provenance["coverage"]
-    assert 0.5 < cov["coverage"] <= 1.0
-    assert cov["coverage_best_half"] >= cov["coverage"] - 0.05
+    cov = tiny_map.report.coverage
+    assert 0.5 < cov.coverage <= 1.0
+    assert cov.coverage_best_half >= cov.coverage - 0.05
 
 
 def test_byte_identical_for_any_worker_count(tmp_path):

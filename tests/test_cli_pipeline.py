@@ -37,7 +37,7 @@ def test_plan_json_contract_and_exit_codes(cli_map, capsys, tmp_path):
     from tango_planner.mapping import load_map
 
     m = load_map(cli_map)
-    s, g = m.seeds[0], m.seeds[-1]
+    s, g = m.regions[0].seed, m.regions[-1].seed
     fmt = ",".join
     csv = tmp_path / "traj.csv"
     png = tmp_path / "traj.png"

@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from tango_planner.bench.gcs import random_polytope_graph, region_graph_from_polytopes
+from tango_planner.bench.gcs import random_polytope_graph
+from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
 from tango_planner.errors import ConfigError, InputError
+from tango_planner.graph.build import build_graph
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning.gcs import (
     GcsOptions,
     GcsWorkspace,
     clean_waypoints,
-    exhaustive_restriction,
-    k_shortest_sequences,
     solve_shortest_path,
 )
 from tango_planner.planning.restriction import path_cost, solve_restriction
@@ -27,7 +27,7 @@ box = Polytope.from_box
 @pytest.fixture(scope="module")
 def l_graph() -> RegionGraph:
     # L-shaped corridor: A = [0,2]x[0,1], B = [1,2]x[0,3]
-    return region_graph_from_polytopes([box([0, 0], [2, 1]), box([1, 0], [2, 3])])
+    return build_graph([box([0, 0], [2, 1]), box([1, 0], [2, 3])], min_radius=1e-4)
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +43,7 @@ def z_graph() -> RegionGraph:
         box([4.5, 2.2, 0], [6, 3, 1]),  # 6: joins 5 and C
         box([10, 10, 10], [11, 11, 11]),  # 7: isolated
     ]
-    return region_graph_from_polytopes(regs)
+    return build_graph(regs, min_radius=1e-4)
 
 
 S_Z = np.array([0.5, 0.5, 0.5])
@@ -95,7 +95,7 @@ def test_z_corridor_3d_known_answer_ignores_detour(z_graph):
 def test_detour_taken_when_short_route_removed(z_graph):
     # drop region B: the only route is the long detour 0 -> 3 -> 4 -> 5 -> 6 -> 2
     regs = [P for i, P in enumerate(z_graph.regions) if i != 1]
-    g2 = region_graph_from_polytopes(regs)
+    g2 = build_graph(regs, min_radius=1e-4)
     sol = solve_shortest_path(g2, S_Z, T_Z)
     assert sol.success
     # the start is also in the detour region (now index 2), the goal on the boundary of 5:

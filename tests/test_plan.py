@@ -11,6 +11,7 @@ import pytest
 from tango_planner.bench._pairs import random_pairs
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.solution import GcsOptions
 from tango_planner.planning.verify import densify, verify_path
 
 
@@ -77,11 +78,11 @@ def test_safe_start_outside_regions_is_attached(tiny_map):
     q = rng.uniform(m.robot.lower, m.robot.upper, size=(20_000, 3))
     safe = m.safe_set(q)
     inside = np.zeros(len(q), dtype=bool)
-    for P in m.regions:
+    for P in m.polytopes:
         inside |= P.contains(q)
     outside = q[safe & ~inside]
     assert len(outside), "the tiny map covers everything; test needs an uncovered safe point"
-    goal = m.seeds[0]
+    goal = m.regions[0].seed
     res = plan(m, outside[0], goal)
     assert res.attached["start"] in ("grown", "connector")
     if res.success:
@@ -94,10 +95,10 @@ def test_safe_start_outside_regions_is_attached(tiny_map):
 
 def test_unsafe_start_is_a_status_not_an_exception(tiny_map):
     m = tiny_map
-    res = plan(m, np.zeros(3), m.seeds[0])  # the stretched arm is singular
+    res = plan(m, np.zeros(3), m.regions[0].seed)  # the stretched arm is singular
     assert not res.success and res.status == "start_unsafe"
     assert "p = " in res.message and "τ" in res.message
-    res = plan(m, m.seeds[0], np.array([0.3, 0.0, 0.0]))
+    res = plan(m, m.regions[0].seed, np.array([0.3, 0.0, 0.0]))
     assert res.status == "goal_unsafe"
 
 
@@ -111,7 +112,9 @@ def test_input_errors(tiny_map):
     with pytest.raises(ConfigError):
         PlanOptions(max_step=0.0)
     with pytest.raises(ConfigError):
-        PlanOptions(cost="time")  # type: ignore[arg-type]
+        PlanOptions(gcs=GcsOptions(cost="time"))  # type: ignore[arg-type]
+    with pytest.raises(ConfigError, match="GcsOptions"):
+        PlanOptions(gcs="restriction")  # type: ignore[arg-type]
 
 
 def test_map_file_unchanged_by_queries(tiny_map_path, pairs):
@@ -119,11 +122,11 @@ def test_map_file_unchanged_by_queries(tiny_map_path, pairs):
 
     before = tiny_map_path.read_bytes()
     m = load_map(tiny_map_path)
-    regions_before = [P.A.copy() for P in m.regions]
+    regions_before = [P.A.copy() for P in m.polytopes]
     for s, g in pairs[:3]:
         plan(m, s, g)
     assert tiny_map_path.read_bytes() == before
-    for P, A in zip(m.regions, regions_before, strict=True):
+    for P, A in zip(m.polytopes, regions_before, strict=True):
         np.testing.assert_array_equal(P.A, A)
 
 
@@ -155,11 +158,11 @@ def test_workspace_of_another_map_refused(tiny_map):
 
     m2 = copy.copy(tiny_map)
     with pytest.raises(ConfigError, match="another map"):
-        plan(m2, tiny_map.seeds[0], tiny_map.seeds[1], workspace=other)
+        plan(m2, tiny_map.regions[0].seed, tiny_map.regions[1].seed, workspace=other)
     assert load_map  # imported for symmetry with the other tests
 
 
 def test_verify_path_detects_violation(tiny_map):
-    bad = np.vstack([tiny_map.seeds[0], np.zeros(3)])  # ends at the singular configuration
+    bad = np.vstack([tiny_map.regions[0].seed, np.zeros(3)])  # ends at the singular configuration
     chk = verify_path(densify(bad, 0.01), tiny_map.safe_set)
     assert not chk.ok and chk.reason == "density"

@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, as_generator
-from tango_planner.bench._baselines import exhaustive_restriction, k_shortest_sequences
+from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
 from tango_planner.graph.build import build_graph
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning.gcs import GcsOptions, GcsWorkspace, solve_shortest_path
