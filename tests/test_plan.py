@@ -63,7 +63,7 @@ def test_waypoints_lie_in_consecutive_regions(tiny_map, pairs):
     res = plan(tiny_map, s, g, PlanOptions(time_parameterize=False))
     assert res.success, res.message
     if res.attached == {"start": "region", "goal": "region"}:
-        regs = [tiny_map.regions[k] for k in res.regions]
+        regs = [tiny_map.polytopes[k] for k in res.regions]
         # each segment of the densified polyline lies in some region of the sequence
         pts = densify(res.waypoints, 0.01)
         inside = np.zeros(len(pts), dtype=bool)
