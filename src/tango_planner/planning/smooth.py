@@ -109,6 +109,62 @@ class SmoothResult:
     solve_time_s: float
 
 
+def _check_inputs(n: int, start: ArrayLike, goal: ArrayLike, vel_limits: ArrayLike,
+                  acc_limits: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Start, goal and limits as arrays of shape ``(n,)`` (InputError otherwise)."""
+    s = np.asarray(start, dtype=np.float64)
+    t = np.asarray(goal, dtype=np.float64)
+    vel = np.asarray(vel_limits, dtype=np.float64).reshape(-1)
+    acc = np.asarray(acc_limits, dtype=np.float64).reshape(-1)
+    for name, arr in (("start", s), ("goal", t)):
+        if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+            raise InputError(f"smooth: {name} must be a finite vector of shape ({n},)")
+    for name, lim in (("vel_limits", vel), ("acc_limits", acc)):
+        if lim.shape != (n,) or not np.all(np.isfinite(lim)) or np.any(lim <= 0):
+            raise InputError(f"smooth: {name} must be {n} positive finite values")
+    return s, t, vel, acc
+
+
+def _control_points(normalized: Any, s: FloatArray, t: FloatArray) -> list[FloatArray]:
+    """Control points ``(order+1, n)`` of the non-degenerate segments of Drake's trajectory."""
+    cps: list[FloatArray] = []
+    for i in range(normalized.get_number_of_segments()):
+        seg = normalized.segment(i)
+        P = np.asarray(seg.control_points(), dtype=np.float64).T  # (order+1, n)
+        if P.shape[0] > 1 and np.max(np.linalg.norm(P - P[0], axis=1)) > 1e-12:
+            cps.append(P)
+    if not cps:  # start == goal
+        cps.append(np.stack([s, t]))
+    return cps
+
+
+def _restriction_program(regions: Sequence[Polytope], seq: list[int], s: FloatArray,
+                         t: FloatArray, vel: FloatArray, opts: SmoothOptions
+                         ) -> tuple[Any, Any, Any, Any]:
+    """Drake ``GcsTrajectoryOptimization`` through ``seq``: (program, source, main, target)."""
+    import pydrake.geometry.optimization as _opt
+    import pydrake.planning as _planning
+
+    do: Any = _opt  # pydrake's stubs reject plain float arrays
+    dp: Any = _planning
+    sets = [do.HPolyhedron(regions[r].A, regions[r].b) for r in seq]
+    gto = dp.GcsTrajectoryOptimization(s.shape[0])
+    main = gto.AddRegions(sets, [(k, k + 1) for k in range(len(seq) - 1)], opts.order,
+                          opts.h_min, opts.h_max, "main")
+    src = gto.AddRegions([do.Point(s)], 0, 0.0, opts.h_max, "source")
+    dst = gto.AddRegions([do.Point(t)], 0, 0.0, opts.h_max, "target")
+    gto.AddEdges(src, main)
+    gto.AddEdges(main, dst)
+    if opts.time_weight > 0:
+        gto.AddTimeCost(opts.time_weight)
+    if opts.length_weight > 0:
+        gto.AddPathLengthCost(opts.length_weight)
+    gto.AddVelocityBounds(-vel, vel)
+    if opts.continuity >= 1:
+        gto.AddPathContinuityConstraints(1)
+    return gto, src, main, dst
+
+
 def smooth_trajectory(regions: Sequence[Polytope], sequence: Sequence[int], start: ArrayLike,
                       goal: ArrayLike, vel_limits: ArrayLike, acc_limits: ArrayLike,
                       options: SmoothOptions | None = None,
@@ -153,31 +209,8 @@ def smooth_trajectory(regions: Sequence[Polytope], sequence: Sequence[int], star
         raise InputError(f"smooth: sequence must be non-empty indices into {len(regions)} "
                          f"regions, got {seq}")
     n = regions[seq[0]].n_dim
-    s = np.asarray(start, dtype=np.float64)
-    t = np.asarray(goal, dtype=np.float64)
-    vel = np.asarray(vel_limits, dtype=np.float64).reshape(-1)
-    acc = np.asarray(acc_limits, dtype=np.float64).reshape(-1)
-    for name, arr in (("start", s), ("goal", t)):
-        if arr.shape != (n,) or not np.all(np.isfinite(arr)):
-            raise InputError(f"smooth: {name} must be a finite vector of shape ({n},)")
-    for name, lim in (("vel_limits", vel), ("acc_limits", acc)):
-        if lim.shape != (n,) or not np.all(np.isfinite(lim)) or np.any(lim <= 0):
-            raise InputError(f"smooth: {name} must be {n} positive finite values")
-    sets = [do.HPolyhedron(regions[r].A, regions[r].b) for r in seq]
-    gto = dp.GcsTrajectoryOptimization(n)
-    main = gto.AddRegions(sets, [(k, k + 1) for k in range(len(seq) - 1)], opts.order,
-                          opts.h_min, opts.h_max, "main")
-    src = gto.AddRegions([do.Point(s)], 0, 0.0, opts.h_max, "source")
-    dst = gto.AddRegions([do.Point(t)], 0, 0.0, opts.h_max, "target")
-    gto.AddEdges(src, main)
-    gto.AddEdges(main, dst)
-    if opts.time_weight > 0:
-        gto.AddTimeCost(opts.time_weight)
-    if opts.length_weight > 0:
-        gto.AddPathLengthCost(opts.length_weight)
-    gto.AddVelocityBounds(-vel, vel)
-    if opts.continuity >= 1:
-        gto.AddPathContinuityConstraints(1)
+    s, t, vel, acc = _check_inputs(n, start, goal, vel_limits, acc_limits)
+    gto, src, main, dst = _restriction_program(regions, seq, s, t, vel, opts)
     gopts = do.GraphOfConvexSetsOptions()
     gopts.solver = ds.ClarabelSolver()
     gopts.restriction_solver = ds.ClarabelSolver()
@@ -188,15 +221,7 @@ def smooth_trajectory(regions: Sequence[Polytope], sequence: Sequence[int], star
                             f"Drake GCS restriction failed: {result.get_solution_result()}",
                             None, (), tuple(seq), float("nan"), time.perf_counter() - t0)
     drake_T = float(traj.end_time() - traj.start_time())
-    normalized = dp.GcsTrajectoryOptimization.NormalizeSegmentTimes(traj)
-    cps: list[FloatArray] = []
-    for i in range(normalized.get_number_of_segments()):
-        seg = normalized.segment(i)
-        P = np.asarray(seg.control_points(), dtype=np.float64).T  # (order+1, n)
-        if P.shape[0] > 1 and np.max(np.linalg.norm(P - P[0], axis=1)) > 1e-12:
-            cps.append(P)
-    if not cps:  # start == goal
-        cps.append(np.stack([s, t]))
+    cps = _control_points(dp.GcsTrajectoryOptimization.NormalizeSegmentTimes(traj), s, t)
     # one common parameter scale (keeps the normalized C¹ continuity) making |q'(s)| ≈ 1 on
     # average: TOPPRA is badly conditioned on slow parameterizations (huge ṡ²)
     chord = sum(float(np.sum(np.linalg.norm(np.diff(P, axis=0), axis=1))) for P in cps)
