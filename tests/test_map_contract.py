@@ -74,7 +74,8 @@ def test_info_keeps_design_keys(tiny_map):
                 "seed", "versions", "tau_build", "certificate", "provenance"):
         assert key in info, key
     prov = info["provenance"]
-    assert prov["options"] == tiny_map.options.to_dict()
+    assert prov["options"] == {k: v for k, v in tiny_map.options.to_dict().items()
+                               if k != "workers"}  # not stored without timings
     assert prov["coverage"]["coverage"] == tiny_map.report.coverage.coverage
     assert info["certificate"]["max_upper_bound"] <= info["certificate"]["epsilon"]
     json.dumps(info, allow_nan=False)

@@ -163,8 +163,10 @@ class CSpaceMap:
         d = self.density
         vols = np.array([reg.ellipsoid.volume() for reg in self.regions])
         ubs = [self.certificate_of(k).unsafe_upper_bound for k in range(len(self.regions))]
-        provenance = {"options": self.options.to_dict(),
-                      **self.report.to_dict(include_timings=bool(self.report.timings_s)),
+        timed = bool(self.report.timings_s)  # a map saved without timings has no worker count
+        options = {k: v for k, v in self.options.to_dict().items()
+                   if timed or k not in VOLATILE_OPTIONS}
+        provenance = {"options": options, **self.report.to_dict(include_timings=timed),
                       "tau_build": self.tau_build}
         provenance.pop("versions")
         return {
