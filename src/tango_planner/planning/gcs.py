@@ -264,15 +264,20 @@ def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
 
 
 def _node_rows(graph: RegionGraph) -> tuple[IntArray, IntArray]:
-    """Rows of the stacked inequalities of both regions of each line-graph node (CSR-like)."""
+    """Rows of the stacked inequalities of both regions of each line-graph node (CSR-like).
+
+    Node ``e = (i, j)`` owns the rows of region ``i`` followed by those of region ``j``.
+    """
     st = graph.stacked
-    row_start, faces = st.row_start, st.n_faces
-    per_node = [np.concatenate([np.arange(row_start[i], row_start[i] + faces[i]),
-                                np.arange(row_start[j], row_start[j] + faces[j])])
-                for i, j in graph.edges.tolist()]
-    node_rows = np.concatenate(per_node) if per_node else np.zeros(0, dtype=np.int64)
-    node_ptr = np.cumsum([0] + [r.size for r in per_node]).astype(np.int64)
-    return node_rows.astype(np.int64), node_ptr
+    ends = graph.edges.reshape(-1)  # i_0, j_0, i_1, j_1, ...: one block of rows per end
+    counts = st.n_faces[ends]
+    total = int(counts.sum())
+    block_start = np.repeat(st.row_start[ends], counts)
+    offset = np.arange(total, dtype=np.int64) - np.repeat(np.cumsum(counts) - counts, counts)
+    node_rows = (block_start + offset).astype(np.int64)
+    per_node = counts.reshape(-1, 2).sum(axis=1) if ends.size else np.zeros(0, dtype=np.int64)
+    node_ptr = np.concatenate([[0], np.cumsum(per_node)]).astype(np.int64)
+    return node_rows, node_ptr
 
 
 # ----------------------------------------------------------------------------------------------
