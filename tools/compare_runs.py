@@ -82,13 +82,14 @@ def compare_maps(before: Path, after: Path, rtol: float) -> tuple[bool, list[str
 
 def _pairs(kind: str, data: dict[str, Any]) -> list[dict[str, Any]]:
     if kind == "query":
-        return [{"success": r["success"], "status": r["status"], "value": r["cost"]}
-                for r in data["rows"]]
+        return [{"success": r["success"], "status": r["status"], "value": r["cost"],
+                 "repairs": r["n_repairs"], "attached": r["attached"]} for r in data["rows"]]
     out = []
     for p in data["pairs"]:
         t = p["planners"]["tango"]
         out.append({"success": t["success"], "status": t["status"],
-                    "value": t["path_length"]})
+                    "value": t["path_length"], "repairs": t["info"].get("n_repairs", 0),
+                    "attached": t["info"].get("attached", {})})
     return out
 
 
@@ -105,10 +106,14 @@ def compare_bench(kind: str, before: Path, after: Path, atol: float
     diffs = [abs(x["value"] - y["value"]) for x, y in zip(a, b, strict=True)
              if x["success"] and y["success"]]
     worst = max(diffs) if diffs else 0.0
-    ok = same_status and worst <= atol
+    same_path = all(x["repairs"] == y["repairs"] and x["attached"] == y["attached"]
+                    for x, y in zip(a, b, strict=True))
+    grown = sum(v != "region" for r in a for v in r["attached"].values())
+    ok = same_status and same_path and worst <= atol
     return ok, [f"  bench {kind}: {len(a)} pairs, successes {n_succ[0]} -> {n_succ[1]}, "
                 f"statuses identical: {same_status}, max |Δ {what}| = {worst:.3g} "
-                f"(tolerance {atol:g})"]
+                f"(tolerance {atol:g}); repairs ({sum(r['repairs'] for r in a)}) and "
+                f"attachments ({grown} endpoints not in a map region) identical: {same_path}"]
 
 
 def main(argv: list[str] | None = None) -> int:
