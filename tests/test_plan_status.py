@@ -7,9 +7,7 @@ import json
 from pathlib import Path
 
 import numpy as np
-import pytest
 
-from tango_planner.bench._pairs import random_pairs
 from tango_planner.planning.plan import PlanOptions, PlanResult, PlanStatus, plan
 from tango_planner.planning.solution import GcsOptions, PathStatus
 
@@ -31,7 +29,7 @@ def test_every_status_is_listed_and_documented():
 
 
 def test_status_json_is_the_plain_string(tiny_map):
-    s, g = random_pairs(tiny_map.safe_set, 1, rng=3)[0]
+    s, g = tiny_map.regions[0].seed, tiny_map.regions[-1].seed  # safe, inside map regions
     res = plan(tiny_map, s, g, PlanOptions(time_parameterize=False))
     assert res.status is PlanStatus.SOLVED and res.status == "solved"
     out = res.to_json(trajectory_samples=False)
@@ -41,12 +39,10 @@ def test_status_json_is_the_plain_string(tiny_map):
 
 
 def test_relaxation_timeout_is_a_documented_status(tiny_map):
-    s, g = random_pairs(tiny_map.safe_set, 1, rng=3)[0]
+    s, g = tiny_map.regions[0].seed, tiny_map.regions[-1].seed
     opts = PlanOptions(gcs=GcsOptions(solver="gcs-relaxation", relaxation_time_limit_s=1e-9),
                        time_parameterize=False, attach=False)
     res = plan(tiny_map, s, g, opts)
-    if res.status is PlanStatus.ATTACH_FAILED:
-        pytest.skip("pair outside the map's regions")
     assert not res.success and res.status is PlanStatus.TIMEOUT, res.message
     assert res.to_json()["status"] == "timeout"
 
