@@ -419,7 +419,17 @@ class PlanningWorkspace:
 
     # ------------------------------------------------------------------------- the steps
     def check_endpoints(self, s: FloatArray, g: FloatArray) -> Stop | None:
-        """``start_unsafe`` / ``goal_unsafe`` with the reason, or None when both are safe."""
+        """``start_unsafe`` / ``goal_unsafe`` with the reason, or None when both are safe.
+
+        Parameters
+        ----------
+        s, g : ndarray of shape (dof,)
+            Validated start and goal.
+
+        Returns
+        -------
+        Stop or None
+        """
         m = self.map
         rep = m.safe_set.classify(np.vstack([s, g]))
         for name, i in (("start", 0), ("goal", 1)):
@@ -436,7 +446,24 @@ class PlanningWorkspace:
         return None
 
     def attach(self, s: FloatArray, g: FloatArray, opts: PlanOptions) -> Attachment | Stop:
-        """Connect start and goal to the graph (see the module docstring, step 1)."""
+        """Connect start and goal to the graph (see the module docstring, step 1).
+
+        Parameters
+        ----------
+        s, g : ndarray of shape (dof,)
+            Safe start and goal.
+        opts : PlanOptions
+
+        Returns
+        -------
+        Attachment or Stop
+            ``attach_failed`` when an endpoint outside every region cannot be attached.
+
+        Raises
+        ------
+        SolverError
+            An LP of the region growth or of the edge builder failed.
+        """
         graph = self.map.graph
         seeds = tuple(np.array(r.seed) for r in self.map.regions)
         attached: dict[str, str] = {}
@@ -495,7 +522,20 @@ class PlanningWorkspace:
 
     def solve_and_repair(self, att: Attachment, opts: PlanOptions,
                          timings: dict[str, float]) -> VerifiedPath | Stop:
-        """Solve, verify, repair until the path verifies (see the module docstring, step 2)."""
+        """Solve, verify, repair until the path verifies (see the module docstring, step 2).
+
+        Parameters
+        ----------
+        att : Attachment
+        opts : PlanOptions
+        timings : dict of str to float
+            ``solve``, ``verify`` and ``repair`` times (s) are added to it.
+
+        Returns
+        -------
+        VerifiedPath or Stop
+            ``no_path``, ``solver_failed``, ``timeout`` or ``verification_failed``.
+        """
         m = self.map
         st = _RepairState(graph=att.graph, seeds=att.seeds)
         S, T = att.start_regions, att.goal_regions
@@ -564,7 +604,19 @@ class PlanningWorkspace:
         return traj, tc
 
     def parameterize(self, vp: VerifiedPath, att: Attachment, opts: PlanOptions) -> TimedPath:
-        """Time-parameterize (optionally smooth) and re-check (module docstring, step 3)."""
+        """Time-parameterize (optionally smooth) and re-check (module docstring, step 3).
+
+        Parameters
+        ----------
+        vp : VerifiedPath
+        att : Attachment
+        opts : PlanOptions
+
+        Returns
+        -------
+        TimedPath
+            ``ok`` False (status ``trajectory_failed``) when the trajectory left the safe set.
+        """
         pdf = vp.check.min_p
         if not (opts.time_parameterize or opts.smooth):
             return TimedPath(None, pdf, False, True, "")
