@@ -9,8 +9,9 @@ Checked, per robot:
 * the maps hold the same regions: region count, stacked ``A`` and ``b`` per region and seeds
   (relative difference ≤ ``--rtol``, default 1e-12), edge count and edge list; the edge
   centres and radii are reported too;
-* ``bench query``: same success and status per pair, costs within ``--cost-atol`` (1e-9);
-* ``bench plan``: same success and status per pair, path lengths within ``--cost-atol``.
+* ``bench query``: same success, status, repairs and attachments per pair, costs and the
+  exhaustive baseline's costs within ``--cost-atol`` (1e-9);
+* ``bench plan``: the same per pair, path lengths and PDF scores within ``--cost-atol``.
 
 The map files are read directly (zip + ``.npy``, no pickle) so that both format versions can be
 compared: a version-1 file stores the seeds as ``seeds``, a version-2 file as ``region_seed``.
@@ -83,12 +84,14 @@ def compare_maps(before: Path, after: Path, rtol: float) -> tuple[bool, list[str
 def _pairs(kind: str, data: dict[str, Any]) -> list[dict[str, Any]]:
     if kind == "query":
         return [{"success": r["success"], "status": r["status"], "value": r["cost"],
-                 "repairs": r["n_repairs"], "attached": r["attached"]} for r in data["rows"]]
+                 "other": r.get("exhaustive_cost", 0.0), "repairs": r["n_repairs"],
+                 "attached": r["attached"]} for r in data["rows"]]
     out = []
     for p in data["pairs"]:
         t = p["planners"]["tango"]
         out.append({"success": t["success"], "status": t["status"],
-                    "value": t["path_length"], "repairs": t["info"].get("n_repairs", 0),
+                    "value": t["path_length"], "other": t["pdf_score"] or 0.0,
+                    "repairs": t["info"].get("n_repairs", 0),
                     "attached": t["info"].get("attached", {})})
     return out
 
@@ -97,7 +100,7 @@ def compare_bench(kind: str, before: Path, after: Path, atol: float
                   ) -> tuple[bool, list[str]]:
     a = _pairs(kind, json.loads(before.read_text()))
     b = _pairs(kind, json.loads(after.read_text()))
-    what = "cost" if kind == "query" else "path length"
+    what, other = ("cost", "exhaustive cost") if kind == "query" else ("path length", "PDF score")
     if len(a) != len(b):
         return False, [f"  bench {kind}: {len(a)} vs {len(b)} pairs"]
     n_succ = (sum(r["success"] for r in a), sum(r["success"] for r in b))
@@ -106,13 +109,16 @@ def compare_bench(kind: str, before: Path, after: Path, atol: float
     diffs = [abs(x["value"] - y["value"]) for x, y in zip(a, b, strict=True)
              if x["success"] and y["success"]]
     worst = max(diffs) if diffs else 0.0
+    worst_other = max((abs(x["other"] - y["other"]) for x, y in zip(a, b, strict=True)
+                       if x["success"] and y["success"]), default=0.0)
     same_path = all(x["repairs"] == y["repairs"] and x["attached"] == y["attached"]
                     for x, y in zip(a, b, strict=True))
     grown = sum(v != "region" for r in a for v in r["attached"].values())
-    ok = same_status and same_path and worst <= atol
+    ok = same_status and same_path and max(worst, worst_other) <= atol
     return ok, [f"  bench {kind}: {len(a)} pairs, successes {n_succ[0]} -> {n_succ[1]}, "
-                f"statuses identical: {same_status}, max |Δ {what}| = {worst:.3g} "
-                f"(tolerance {atol:g}); repairs ({sum(r['repairs'] for r in a)}) and "
+                f"statuses identical: {same_status}, max |Δ {what}| = {worst:.3g}, "
+                f"max |Δ {other}| = {worst_other:.3g} (tolerance {atol:g}); repairs "
+                f"({sum(r['repairs'] for r in a)}) and "
                 f"attachments ({grown} endpoints not in a map region) identical: {same_path}"]
 
 
