@@ -13,6 +13,7 @@ __all__ = [
     "ConfigError",
     "ConvergenceWarning",
     "DependencyMissingError",
+    "ExecutorError",
     "InputError",
     "MapFormatError",
     "SolverError",
@@ -35,6 +36,10 @@ class InputError(TangoError, ValueError):
 
 class DependencyMissingError(TangoError, ImportError):
     """An optional dependency needed for the requested feature is not installed."""
+
+
+class ExecutorError(TangoError, RuntimeError):
+    """A worker process or the cluster running a parallel stage was lost; nothing was written."""
 
 
 class SolverError(TangoError, RuntimeError):

@@ -9,8 +9,11 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
+import threading
 from collections.abc import Sequence
+from types import FrameType
 
 from tango_planner import __version__
 from tango_planner.errors import TangoError
@@ -65,24 +68,58 @@ def _join_vector_values(argv: Sequence[str]) -> list[str]:
     return out
 
 
+class Terminated(BaseException):
+    """Raised in the main thread on SIGTERM, so cleanup (worker pools, temporary files) runs."""
+
+
+def _on_sigterm(signum: int, frame: FrameType | None) -> None:
+    raise Terminated
+
+
+def _quiet_signals() -> None:
+    """Ignore further Ctrl-C / SIGTERM while the exit message is written (no second traceback)."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of ``tango``; returns the exit code."""
+    """Entry point of ``tango``; returns the exit code.
+
+    SIGTERM is turned into an exception while a command runs (and Ctrl-C is Python's
+    ``KeyboardInterrupt``), so worker pools are stopped and temporary files removed; the command
+    then ends with one line on stderr ("tango: interrupted", exit 130, or "tango: terminated",
+    exit 143).
+    """
     parser = build_parser()
     args = parser.parse_args(_join_vector_values(sys.argv[1:] if argv is None else argv))
     if getattr(args, "handler", None) is None:
         parser.print_help()
         return 2
+    in_main = threading.current_thread() is threading.main_thread()
+    old_term = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
+    old_int = signal.getsignal(signal.SIGINT) if in_main else None
     try:
         code = int(args.handler(args))
     except TangoError as exc:
         sys.stderr.write(f"tango: {type(exc).__name__}: {exc}\n")
         return 2
     except KeyboardInterrupt:
+        _quiet_signals()
         sys.stderr.write("tango: interrupted\n")
         return 130
+    except Terminated:
+        _quiet_signals()
+        sys.stderr.write("tango: terminated\n")
+        return 143
     except BrokenPipeError:  # e.g. `tango info MAP | head`
         sys.stderr.close()
         return 0
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, old_term if old_term is not None else signal.SIG_DFL)
+            signal.signal(signal.SIGINT, old_int if old_int is not None else
+                          signal.default_int_handler)
     return code
 
 

@@ -11,20 +11,44 @@ from typing import Any
 from tango_planner.mapping.options import BuildOptions
 
 
+def _integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+
+
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+
+
+def _auto_or_number(text: str) -> float | str:
+    if text == "auto":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected 'auto' or a number, got {text!r}") from None
+
+
 def _converter(tp: Any) -> Any:
-    """argparse type for a BuildOptions field annotation."""
+    """argparse type for a BuildOptions field annotation (ranges are checked by BuildOptions,
+    before any work, with the field's limits)."""
     args = set(typing.get_args(tp)) - {type(None)}
     origin = typing.get_origin(tp)
     if origin is typing.Literal:
         return str
     if tp is int or args == {int}:
-        return int
+        return _integer
     if tp is float or args == {float}:
-        return float
+        return _number
     if args == {float, str}:
-        return lambda s: s if s == "auto" else float(s)
+        return _auto_or_number
     if origin in (typing.Union, types.UnionType) and int in args:
-        return int
+        return _integer
     return str
 
 
@@ -47,11 +71,34 @@ def options_from_args(args: argparse.Namespace) -> BuildOptions:
     return BuildOptions(**{f.name: getattr(args, f.name) for f in dataclasses.fields(BuildOptions)})
 
 
+#: Extensions accepted for a map file.
+MAP_SUFFIXES = (".tmap",)
+
+
 def register(sub: Any) -> None:
-    p = sub.add_parser("build", help="build a C-space map (TT, samples, obstacles, regions, graph)")
+    from tango_planner.cli._common import MAX_SEED, bounded_int
+
+    p = sub.add_parser(
+        "build", help="build a C-space map (TT, samples, obstacles, regions, graph)",
+        description="Build a C-space map. The output path is checked before any work: its "
+        "directory must exist, it must end in .tmap, and an existing file is refused unless "
+        "--force (then it is replaced atomically; a symlink is followed and its target "
+        "replaced). Temporary files left by a killed earlier run are removed. Parallel stages "
+        "run on local worker processes (--executor local) or on Dask (--executor dask); the "
+        "map bytes do not depend on the executor or the worker count.")
     p.add_argument("robot", help="built-in robot name (see 'tango robots')")
-    p.add_argument("-o", "--output", required=True, help="map file to write (atomically)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("-o", "--output", required=True,
+                   help="map file to write (.tmap; written atomically)")
+    p.add_argument("-f", "--force", action="store_true",
+                   help="replace an existing output file (default: refuse)")
+    p.add_argument("--seed", type=bounded_int(0, MAX_SEED), default=0,
+                   help="random seed, an integer in [0, 2^63 - 1] (default 0)")
+    p.add_argument("--executor", choices=["local", "dask"], default="local",
+                   help="where the parallel stages run: local worker processes (default) or a "
+                        "Dask cluster (needs pip install 'tango-planner[dask]')")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="with --executor dask: scheduler address (tcp://host:8786) or scheduler "
+                        "file (.json); default: a local Dask cluster of --workers processes")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--record-timings", action="store_true",
@@ -61,14 +108,25 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.cli._common import print_json
+    from tango_planner.cli._common import check_output_path, clean_stale_outputs, print_json
+    from tango_planner.errors import ConfigError
     from tango_planner.mapping.build import build_map, format_summary
     from tango_planner.mapping.cspace_map import save_map
     from tango_planner.robots import get_robot
 
     robot = get_robot(args.robot)
     options = options_from_args(args)
-    m = build_map(robot, options, rng=args.seed, progress=not args.quiet)
+    if args.scheduler is not None and args.executor != "dask":
+        raise ConfigError("--scheduler needs --executor dask")
+    check_output_path(args.output, MAP_SUFFIXES, force=args.force, what="map")
+    clean_stale_outputs(args.output)
+    if args.executor == "dask":
+        from tango_planner._parallel import dask_executor
+
+        with dask_executor(args.scheduler, options.workers) as ex:
+            m = build_map(robot, options, rng=args.seed, progress=not args.quiet, executor=ex)
+    else:
+        m = build_map(robot, options, rng=args.seed, progress=not args.quiet)
     digest = save_map(m, args.output, include_timings=args.record_timings)
     if args.json:
         out = m.info()

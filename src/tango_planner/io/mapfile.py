@@ -24,7 +24,6 @@ import hashlib
 import io
 import json
 import os
-import tempfile
 import zipfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -34,6 +33,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import MapFormatError
+from tango_planner.io.atomic import atomic_output
 
 __all__ = ["FORMAT_NAME", "FORMAT_VERSION", "read_archive", "write_archive"]
 
@@ -55,7 +55,8 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
     Parameters
     ----------
     path : path-like
-        Target file; its directory must exist.
+        Target file; its directory must exist. An existing file is replaced atomically; a
+        symlink is followed (its target is replaced, the link kept).
     meta : mapping
         JSON-serialisable metadata (stored under ``"meta"`` in the manifest).
     arrays : mapping of str to ndarray
@@ -65,6 +66,8 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
     ------
     MapFormatError
         An array has object dtype, or ``meta`` is not JSON-serialisable.
+    OSError
+        The directory does not exist or is not writable.
     """
     target = Path(path)
     entries: dict[str, bytes] = {}
@@ -84,24 +87,15 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
                               allow_nan=False)
     except (TypeError, ValueError) as exc:
         raise MapFormatError(f"map metadata is not JSON-serialisable: {exc}") from None
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                               dir=str(target.parent if str(target.parent) else "."))
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_DEFLATED) as zf:
-                for fname, data in [("manifest.json", manifest.encode()), *sorted(entries.items())]:
-                    info = zipfile.ZipInfo(fname, date_time=_EPOCH)
-                    info.compress_type = zipfile.ZIP_DEFLATED
-                    info.external_attr = 0o644 << 16
-                    zf.writestr(info, data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a map is a shareable artifact
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    # temporary file next to the real target (a symlink is followed and kept), fsynced, renamed
+    # over the target; removed on every exit path that runs Python (see tango_planner.io.atomic)
+    with atomic_output(target, mode=0o644) as fh:  # a map is a shareable artifact
+        with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+            for fname, data in [("manifest.json", manifest.encode()), *sorted(entries.items())]:
+                info = zipfile.ZipInfo(fname, date_time=_EPOCH)
+                info.compress_type = zipfile.ZIP_DEFLATED
+                info.external_attr = 0o644 << 16
+                zf.writestr(info, data)
 
 
 def read_archive(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Iterator
+from concurrent.futures import Executor
 from contextlib import contextmanager
 from importlib.metadata import PackageNotFoundError, version
 from typing import Any, Literal, cast
@@ -22,6 +23,7 @@ from typing import Any, Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._parallel import executor_failure, local_executor, terminate_executor
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
 from tango_planner.errors import ConfigError
@@ -173,7 +175,8 @@ def _reasons(dropped: Any) -> dict[str, int]:
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
-                       prog: _Progress) -> tuple[list[Region], int, dict[str, int], int]:
+                       prog: _Progress, executor: Executor | None
+                       ) -> tuple[list[Region], int, dict[str, int], int]:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
     Each round takes the next ``seed_chunk`` candidates that no region grown so far contains and
@@ -181,54 +184,47 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
     """
-    from concurrent.futures import ProcessPoolExecutor
-
     max_regions = int(opts.max_regions or opts.n_seeds or 1)
     sep = opts.seed_separation * float(np.linalg.norm(robot.extent))
     covered = np.zeros(candidates.shape[0], dtype=bool)
     regions: list[Region] = []
     dropped: dict[str, int] = {}
     n_dropped = 0
-    executor = ProcessPoolExecutor(opts.workers) if opts.workers > 1 else None
     ptr = 0
     rounds = 0
-    try:
-        while len(regions) < max_regions and ptr < candidates.shape[0]:
-            chunk: list[int] = []
-            while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
-                    ptr < candidates.shape[0]:
-                c = ptr
-                ptr += 1
-                if covered[c]:
-                    continue
-                gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
-                if gaps is not None and gaps.min() < sep:
-                    continue
-                chunk.append(c)
-            if not chunk:
-                break
-            grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
-                                 robot.upper, iris_opts, safe_set=safe_set, executor=executor,
-                                 rng=np.random.default_rng(stream.spawn(1)[0]))
-            rounds += 1
-            n_dropped += grown.n_dropped
-            for k, v in _reasons(grown.dropped).items():
-                dropped[k] = dropped.get(k, 0) + v
-            for reg in grown.regions:
-                regions.append(reg)
-                rest = np.flatnonzero(~covered)
-                covered[rest] = reg.polytope.contains(candidates[rest])
-            if prog.bar is not None:
-                prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
-                                         f"draws covered", refresh=True)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    while len(regions) < max_regions and ptr < candidates.shape[0]:
+        chunk: list[int] = []
+        while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
+                ptr < candidates.shape[0]:
+            c = ptr
+            ptr += 1
+            if covered[c]:
+                continue
+            gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
+            if gaps is not None and gaps.min() < sep:
+                continue
+            chunk.append(c)
+        if not chunk:
+            break
+        grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
+                             robot.upper, iris_opts, safe_set=safe_set, executor=executor,
+                             rng=np.random.default_rng(stream.spawn(1)[0]))
+        rounds += 1
+        n_dropped += grown.n_dropped
+        for k, v in _reasons(grown.dropped).items():
+            dropped[k] = dropped.get(k, 0) + v
+        for reg in grown.regions:
+            regions.append(reg)
+            rest = np.flatnonzero(~covered)
+            covered[rest] = reg.polytope.contains(candidates[rest])
+        if prog.bar is not None:
+            prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
+                                     f"draws covered", refresh=True)
     return regions, n_dropped, dropped, int(covered.sum())
 
 
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
-              progress: bool = False) -> CSpaceMap:
+              progress: bool = False, executor: Executor | None = None) -> CSpaceMap:
     """Run the offline pipeline and return the map.
 
     Parameters
@@ -240,6 +236,12 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         Build seed (an int is recorded in the map; default 0).
     progress : bool
         Show a progress bar over the stages on stderr.
+    executor : concurrent.futures.Executor, optional
+        Runs the parallel stages (classification of the draws, the hull swallowing tests, IRIS
+        growth + certification per seed chunk): any ``concurrent.futures``-style executor, e.g.
+        a Dask ``Client.get_executor()``; the caller owns it. Default: a local pool of
+        ``options.workers`` processes that die with this process (inline for 1 worker). The map
+        does not depend on the executor or the worker count.
 
     Returns
     -------
@@ -249,6 +251,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     ------
     ConfigError
         Invalid options (e.g. bins that do not factor into the reshape's modes).
+    ExecutorError
+        A worker process (or the Dask cluster) was lost; no map is returned.
 
     Notes
     -----
@@ -262,6 +266,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                        root.spawn(7), strict=True))
     prog = _Progress(progress)
     t_total = time.perf_counter()
+    own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
+    pool = executor if executor is not None else own_pool
     try:
         density = make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
                                                      sigma=_sigma(opts.sigma)))
@@ -300,7 +306,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                     robot.lower, robot.upper, size=(n_b, robot.dof))
         with prog.stage("classification"):
             draws = classify_draws(good, bad, build_set, draw_opts,
-                                   rng=np.random.default_rng(streams["classify"]))
+                                   rng=np.random.default_rng(streams["classify"]), executor=pool)
         extent = tuple(float(x) for x in robot.extent)
         with prog.stage("clustering"):
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
@@ -308,7 +314,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("convex obstacles"):
             obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
                                        ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent))
+                                                       safe_weight="balanced", scale=extent),
+                                       executor=pool)
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
@@ -317,7 +324,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             hull_vertices = [h.vertices for h in obstacles.hulls]
             if opts.seeding == "paper":
                 grown = grow_regions(draws.seeds, obstacles.points, hull_vertices, robot.lower,
-                                     robot.upper, iris_opts, safe_set=build_set,
+                                     robot.upper, iris_opts, safe_set=build_set, executor=pool,
                                      rng=np.random.default_rng(streams["iris"]))
                 grown_regions, n_dropped, dropped_reasons, n_skipped = (
                     list(grown.regions), grown.n_dropped, _reasons(grown.dropped),
@@ -328,7 +335,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                 seedable = ~obstacles.contains(draws.safe_points)
                 grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
-                    iris_opts, build_set, opts, streams["iris"], prog)
+                    iris_opts, build_set, opts, streams["iris"], prog, pool)
         with prog.stage("pruning"):
             pruned = prune_regions(grown_regions,
                                    PruneOptions(max_covered_fraction=opts.prune_covered_fraction),
@@ -338,7 +345,17 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             graph = build_graph(regions, min_radius=opts.min_edge_radius)
         with prog.stage("coverage"):
             cov = coverage(graph.regions, safe_set, rng=np.random.default_rng(streams["cover"]))
+    except BaseException as exc:
+        # Ctrl-C, SIGTERM (the CLI raises on it) or an error: stop the workers now
+        terminate_executor(own_pool)
+        own_pool = None
+        failure = executor_failure(exc)
+        if failure is not None:
+            raise failure from None
+        raise
     finally:
+        if own_pool is not None:
+            own_pool.shutdown()
         prog.close()
     certs = [r.certificate for r in regions]
     cert = RegionCertificate(

@@ -2,12 +2,31 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, Literal
 
 from tango_planner.errors import ConfigError
 
-__all__ = ["BuildOptions", "paper_defaults"]
+__all__ = ["LIMITS", "MAX_CERTIFICATE_SAMPLES", "BuildOptions", "paper_defaults"]
+
+#: Closed ranges of the numeric build options (None = the value may also be None). The draw
+#: counts are memory-implied: TT sampling and classification hold ≈ 60 bytes per draw and DoF
+#: (measured: 10⁹ panda draws asked 52 GiB), so 5·10⁶ draws per set stay under ≈ 2 GiB for a
+#: 7-DoF arm; the other caps keep TT cores (rank² · bins), the kNN graph of the obstacle
+#: points (n'_o · k) and the number of regions within a few GiB as well.
+LIMITS: dict[str, tuple[float, float]] = {
+    "gamma": (0.0, 1e3), "tau_margin": (1.0, 1e3), "bins": (2, 4096), "tt_rtol": (0.0, 1.0),
+    "tt_max_rank": (1, 512), "tt_max_sweeps": (1, 1000), "n_good": (1, 5_000_000),
+    "n_bad": (1, 5_000_000), "n_seeds": (1, 100_000), "n_obstacles": (1, 1_000_000),
+    "cluster_k": (1, 1000), "max_hull_safe_fraction": (0.0, 1.0), "max_regions": (1, 100_000),
+    "seed_chunk": (1, 10_000), "seed_separation": (0.0, 1.0), "iris_iterations": (1, 100),
+    "max_refinements": (0, 100), "prune_covered_fraction": (0.0, 1.0),
+    "min_edge_radius": (0.0, 1e3), "workers": (1, 1024),
+}
+#: Most uniform samples one region certificate may need (ε and δ imply the count, see
+#: :func:`tango_planner.regions.certify.required_samples`).
+MAX_CERTIFICATE_SAMPLES = 1_000_000
 
 
 def _f(default: Any, help: str) -> Any:
@@ -63,6 +82,27 @@ class BuildOptions:
     workers: int = _f(2, "worker processes for region growing (results do not depend on it)")
 
     def __post_init__(self) -> None:
+        for name, (lo, hi) in LIMITS.items():
+            v = getattr(self, name)
+            if v is None:
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
+                    or not lo <= v <= hi:
+                hint = (" (memory-implied cap: ≈ 60 bytes per draw and DoF)"
+                        if name in ("n_good", "n_bad") else "")
+                raise ConfigError(f"{name} must be a finite number in [{_num(lo)}, {_num(hi)}], "
+                                  f"got {v!r}{hint}")
+        if self.gamma is not None and not self.gamma > 0:
+            raise ConfigError(f"gamma must be > 0, got {self.gamma}")
+        if not self.tt_rtol > 0:
+            raise ConfigError(f"tt_rtol must be > 0, got {self.tt_rtol}")
+        if isinstance(self.sigma, str):
+            if self.sigma != "auto":
+                raise ConfigError(f"sigma must be 'auto' or a number in (0, 1000] m, got "
+                                  f"{self.sigma!r}")
+        elif not (math.isfinite(self.sigma) and 0 < self.sigma <= 1e3):
+            raise ConfigError(f"sigma must be 'auto' or a number in (0, 1000] m, got "
+                              f"{self.sigma!r}")
         if self.bins < 2:
             raise ConfigError(f"bins must be >= 2, got {self.bins}")
         if not 0.0 < self.tau_quantile < 1.0:
@@ -73,6 +113,15 @@ class BuildOptions:
             raise ConfigError(f"tau_margin must be >= 1, got {self.tau_margin}")
         if not 0.0 < self.epsilon < 1.0 or not 0.0 < self.delta < 1.0:
             raise ConfigError("epsilon and delta must be in (0, 1)")
+        # the certificate's sample count, per test (δ split over the refinements)
+        log_delta = math.log(self.delta / (self.max_refinements + 1))
+        n_cert = log_delta / math.log1p(-self.epsilon)
+        eps_min = -math.expm1(log_delta / MAX_CERTIFICATE_SAMPLES)
+        if n_cert > MAX_CERTIFICATE_SAMPLES:
+            raise ConfigError(
+                f"epsilon = {self.epsilon:g} with delta = {self.delta:g} needs {n_cert:.3g} "
+                f"uniform samples per region certificate; the limit is "
+                f"{MAX_CERTIFICATE_SAMPLES:.0e} (raise epsilon to at least {eps_min:.2g})")
         if self.workers < 1:
             raise ConfigError(f"workers must be >= 1, got {self.workers}")
         for name in ("n_good", "n_bad", "n_seeds", "n_obstacles"):
@@ -101,6 +150,10 @@ class BuildOptions:
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable form (recorded in the map's provenance)."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def _num(v: float) -> str:
+    return str(int(v)) if float(v).is_integer() and abs(v) < 1e7 else f"{v:g}"
 
 
 def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any]:

@@ -42,15 +42,14 @@ import heapq
 import math
 import pickle
 import time
-import uuid
 from collections.abc import Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tango_planner._parallel import SharedPayload, local_executor, needs_pickling, owned
 from tango_planner._rng import RngLike, spawn_seeds
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.certify import (
@@ -646,41 +645,6 @@ class RegionSet:
         return len(self.dropped)
 
 
-class _Shared:
-    """Large read-only task context, pickled once per process and cached in each worker.
-
-    Pickling sends a token and a pre-pickled blob; a worker unpickles the blob only the first
-    time it sees the token, so robots inside a safety oracle are rebuilt once per worker.
-    """
-
-    def __init__(self, payload: Any) -> None:
-        self.token = uuid.uuid4().hex
-        self.payload = payload
-        self._blob: bytes | None = None
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        if self._blob is None:
-            self._blob = pickle.dumps(self.payload, protocol=pickle.HIGHEST_PROTOCOL)
-        return (_restore_shared, (self.token, self._blob))
-
-
-_SHARED_CACHE: dict[str, _Shared] = {}
-
-
-def _restore_shared(token: str, blob: bytes) -> _Shared:
-    hit = _SHARED_CACHE.get(token)
-    if hit is not None:
-        return hit
-    obj = _Shared.__new__(_Shared)
-    obj.token = token
-    obj.payload = pickle.loads(blob)
-    obj._blob = blob
-    if len(_SHARED_CACHE) >= 4:
-        _SHARED_CACHE.clear()
-    _SHARED_CACHE[token] = obj
-    return obj
-
-
 def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                     options: IrisOptions, safe_set: SafetyOracle | None,
                     seq: np.random.SeedSequence) -> Region | DroppedSeed:
@@ -724,7 +688,7 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                        f"{copts.max_refinements} refinements")
 
 
-def _run_chunk(shared: _Shared, items: list[tuple[int, FloatArray, np.random.SeedSequence]]
+def _run_chunk(shared: SharedPayload, items: list[tuple[int, FloatArray, np.random.SeedSequence]]
                ) -> list[Region | DroppedSeed]:
     obstacles, options, safe_set = shared.payload
     return [_grow_certified(s, i, obstacles, options, safe_set, q) for i, s, q in items]
@@ -761,8 +725,9 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         Safety oracle ``(m, n) → (m,) bool`` (e.g. :class:`~tango_planner.metrics.safety.SafeSet`);
         must be picklable for a process pool. Without it regions are not certified.
     executor : concurrent.futures.Executor, optional
-        Runs the tasks; default a ``ProcessPoolExecutor`` with ``options.n_workers`` workers (inline
-        when 1).
+        Runs the tasks (any ``concurrent.futures``-style executor: a process pool, a Dask
+        ``Client.get_executor()``); default a local pool of ``options.n_workers`` workers that
+        die with this process (:func:`tango_planner._parallel.local_executor`; inline when 1).
     rng : Generator, int or None
         Seeds the per-seed certificate streams.
 
@@ -787,25 +752,23 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         raise InputError(f"iris: seeds must be a finite (k, {n}) array, got {S.shape}")
     k = S.shape[0]
     seqs = spawn_seeds(rng, k)
-    shared = _Shared((obstacles, opts, safe_set))
+    shared = SharedPayload((obstacles, opts, safe_set))
     use_own_pool = executor is None and opts.n_workers > 1 and k > 1
-    if use_own_pool or isinstance(executor, ProcessPoolExecutor):
+    if use_own_pool or needs_pickling(executor):
         try:
-            pickle.dumps(shared)  # caches the blob sent to the workers
+            shared.blob()  # caches the blob sent to the workers
         except (pickle.PicklingError, AttributeError, TypeError) as exc:
             raise InputError(f"iris: the task context cannot be pickled for a process pool "
                              f"({exc}); hint: define safe_set at module level, or use "
                              f"n_workers=1 or a ThreadPoolExecutor") from exc
-    own_pool: Executor | None = None
-    if use_own_pool:
-        own_pool = ProcessPoolExecutor(max_workers=opts.n_workers)
+    own_pool = local_executor(opts.n_workers) if use_own_pool else None
     pool = executor if executor is not None else own_pool
     n_parallel = int(getattr(pool, "_max_workers", opts.n_workers)) if pool else 1
     covered = np.zeros(k, dtype=bool)
     skipped: list[int] = []
     regions: list[Region] = []
     dropped: list[DroppedSeed] = []
-    try:
+    with owned(own_pool):
         for start in range(0, k, opts.batch_size):
             idx = [i for i in range(start, min(k, start + opts.batch_size)) if not covered[i]]
             skipped.extend(i for i in range(start, min(k, start + opts.batch_size)) if covered[i])
@@ -831,9 +794,6 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
             for reg in new:
                 if later.size:
                     covered[later] |= reg.polytope.contains(S[later], tol=0.0)
-    finally:
-        if own_pool is not None:
-            own_pool.shutdown()
     return RegionSet(regions=tuple(regions), n_seeds=k,
                      skipped_covered=np.asarray(skipped, dtype=np.int64),
                      dropped=tuple(dropped), options=opts,

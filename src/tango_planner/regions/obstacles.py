@@ -49,6 +49,7 @@ conv(parent)``), after a bounding-box prefilter, facet block by facet block with
 from __future__ import annotations
 
 import time
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -56,6 +57,7 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 from scipy.spatial import ConvexHull, QhullError
 
+from tango_planner._parallel import SharedPayload
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.polytope import Polytope
 
@@ -572,6 +574,93 @@ def _split(Y: FloatArray, iterations: int) -> BoolArray | None:
     return first
 
 
+#: Member points per swallowing-test task (clusters are grouped up to about this many).
+_TASK_POINTS = 1000
+
+
+@dataclass(frozen=True)
+class _ClusterResult:
+    """What one cluster contributes (computed in a worker)."""
+
+    hulls: list[ConvexObstacle]
+    point_idx: list[IntArray]
+    n_demoted: int
+    n_splits: int
+    initial: float
+    final_max: float
+    swallowed_initial: IntArray
+    swallowed: IntArray
+
+
+def _one_cluster(P: FloatArray, Y: FloatArray, safe: FloatArray, w: float,
+                 opts: ObstacleOptions, c: int, members: IntArray) -> _ClusterResult:
+    """Hull one cluster, splitting parts that swallow safe samples (module docstring)."""
+    hulls: list[ConvexObstacle] = []
+    point_idx: list[IntArray] = []
+    n_demoted = 0
+    n_splits = 0
+    initial = float("nan")
+    final_max = float("nan")
+    sw_initial = np.zeros(0, dtype=np.int64)
+    sw: list[IntArray] = []
+    # (member indices, depth, safe candidates): conv(part) ⊆ conv(parent), so a part only
+    # needs to test the safe samples inside its parent's hull.
+    stack: list[tuple[IntArray, int, IntArray | None]] = [(members, 0, None)]
+    root = True
+    while stack:
+        idx, depth, cand = stack.pop()
+        if idx.size < opts.min_hull_points:
+            point_idx.append(idx)
+            n_demoted += int(idx.size)
+            root = False
+            continue
+        h = _hull(P[idx], opts.rtol)
+        inside = _inside(safe, h, cand)
+        s = int(inside.size)
+        frac = w * s / (w * s + idx.size)
+        if root:
+            initial = frac
+            sw_initial = inside
+            root = False
+        if frac <= opts.max_safe_fraction:
+            verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
+            hulls.append(
+                ConvexObstacle(
+                    vertices=verts,
+                    A=h.A,
+                    b=h.b,
+                    A_eq=h.A_eq,
+                    b_eq=h.b_eq,
+                    member_indices=idx,
+                    cluster=int(c),
+                    safe_fraction=float(frac),
+                    n_safe_inside=s,
+                    atol=h.atol,
+                )
+            )
+            sw.append(inside)
+            final_max = frac if np.isnan(final_max) else max(final_max, frac)
+            continue
+        mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
+        if mask is None:
+            point_idx.append(idx)
+            n_demoted += int(idx.size)
+            continue
+        n_splits += 1
+        # Push the second part first so the first part is processed (and listed) first.
+        stack.append((idx[~mask], depth + 1, inside))
+        stack.append((idx[mask], depth + 1, inside))
+    swallowed = np.concatenate(sw) if sw else np.zeros(0, dtype=np.int64)
+    return _ClusterResult(hulls, point_idx, n_demoted, n_splits, initial, final_max,
+                          sw_initial, swallowed)
+
+
+def _swallow_task(shared: SharedPayload, items: list[tuple[int, IntArray]]
+                  ) -> list[_ClusterResult]:
+    P, Y, safe, w, opts = shared.payload
+    return [_one_cluster(P, Y, safe, w, opts, c, m) for c, m in items]
+
+
 # --------------------------------------------------------------------------------------------
 # Stage function
 # --------------------------------------------------------------------------------------------
@@ -593,6 +682,8 @@ def make_obstacles(
     labels: ArrayLike,
     safe_points: ArrayLike,
     options: ObstacleOptions | None = None,
+    *,
+    executor: Executor | None = None,
 ) -> ObstacleSet:
     """Convex obstacles from clustered obstacle points, split where hulls swallow safe samples.
 
@@ -606,6 +697,9 @@ def make_obstacles(
         Safe samples (m may be 0); used only to measure and limit what the hulls swallow.
     options : ObstacleOptions, optional
         Defaults to ``ObstacleOptions()``.
+    executor : concurrent.futures.Executor, optional
+        Runs the per-cluster hull and swallowing tests (groups of clusters of about
+        ``_TASK_POINTS`` points per task); default inline. The result does not depend on it.
 
     Returns
     -------
@@ -647,6 +741,25 @@ def make_obstacles(
     else:
         w = float(opts.safe_weight)
 
+    clusters = np.unique(lab[lab >= 0])
+    members = [np.flatnonzero(lab == c).astype(np.int64) for c in clusters]
+    # one task per group of clusters; a group's composition depends only on the data (about
+    # _TASK_POINTS member points each), never on the executor, and groups are collected in order
+    groups: list[list[int]] = [[]]
+    size = 0
+    for ci, m in enumerate(members):
+        if size >= _TASK_POINTS:
+            groups.append([])
+            size = 0
+        groups[-1].append(ci)
+        size += int(m.size)
+    shared = SharedPayload((P, Y, safe, w, opts))
+    tasks = [[(int(clusters[ci]), members[ci]) for ci in g] for g in groups if g]
+    if executor is None or len(tasks) <= 1:
+        outs = [_swallow_task(shared, t) for t in tasks]
+    else:
+        outs = list(executor.map(_swallow_task, [shared] * len(tasks), tasks))
+
     hulls: list[ConvexObstacle] = []
     point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
     n_noise = int(point_idx[0].size)
@@ -654,60 +767,20 @@ def make_obstacles(
     n_splits = 0
     swallowed_initial = np.zeros(safe.shape[0], dtype=bool)
     swallowed = np.zeros(safe.shape[0], dtype=bool)
-    clusters = np.unique(lab[lab >= 0])
     initial = np.full(clusters.size, np.nan)
     final_max = np.full(clusters.size, np.nan)
-
-    for ci, c in enumerate(clusters):
-        # (member indices, depth, safe candidates): conv(part) ⊆ conv(parent), so a part only
-        # needs to test the safe samples inside its parent's hull.
-        stack: list[tuple[IntArray, int, IntArray | None]] = [
-            (np.flatnonzero(lab == c).astype(np.int64), 0, None)
-        ]
-        root = True
-        while stack:
-            idx, depth, cand = stack.pop()
-            if idx.size < opts.min_hull_points:
-                point_idx.append(idx)
-                n_demoted += int(idx.size)
-                root = False
-                continue
-            h = _hull(P[idx], opts.rtol)
-            inside = _inside(safe, h, cand)
-            s = int(inside.size)
-            frac = w * s / (w * s + idx.size)
-            if root:
-                initial[ci] = frac
-                swallowed_initial[inside] = True
-                root = False
-            if frac <= opts.max_safe_fraction:
-                verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
-                hulls.append(
-                    ConvexObstacle(
-                        vertices=verts,
-                        A=h.A,
-                        b=h.b,
-                        A_eq=h.A_eq,
-                        b_eq=h.b_eq,
-                        member_indices=idx,
-                        cluster=int(c),
-                        safe_fraction=float(frac),
-                        n_safe_inside=s,
-                        atol=h.atol,
-                    )
-                )
-                swallowed[inside] = True
-                final_max[ci] = frac if np.isnan(final_max[ci]) else max(final_max[ci], frac)
-                continue
-            mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
-            if mask is None:
-                point_idx.append(idx)
-                n_demoted += int(idx.size)
-                continue
-            n_splits += 1
-            # Push the second part first so the first part is processed (and listed) first.
-            stack.append((idx[~mask], depth + 1, inside))
-            stack.append((idx[mask], depth + 1, inside))
+    ci = 0
+    for out in outs:
+        for res in out:
+            hulls.extend(res.hulls)
+            point_idx.extend(res.point_idx)
+            n_demoted += res.n_demoted
+            n_splits += res.n_splits
+            initial[ci] = res.initial
+            final_max[ci] = res.final_max
+            swallowed_initial[res.swallowed_initial] = True
+            swallowed[res.swallowed] = True
+            ci += 1
 
     pidx = np.concatenate(point_idx) if point_idx else np.zeros(0, dtype=np.int64)
     stats = ObstacleStats(

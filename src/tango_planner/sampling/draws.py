@@ -20,19 +20,25 @@ Stage (paper Alg. 1, lines 3–6, and DESIGN §2):
 from __future__ import annotations
 
 import time
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._parallel import SharedPayload
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError
-from tango_planner.metrics.safety import SafeSet
+from tango_planner.metrics.safety import SafeSet, SafetyReport
 
 __all__ = ["DrawOptions", "SampleSet", "classify_draws"]
 
 FloatArray = NDArray[np.float64]
+
+#: Draws per classification task. Fixed (never derived from the worker count), and used inline
+#: too, so the true p values are computed on the same row blocks whatever the executor.
+CLASSIFY_CHUNK = 8192
 
 
 @dataclass(frozen=True)
@@ -123,8 +129,28 @@ class SampleSet:
         }
 
 
+def _classify_task(shared: SharedPayload, q: FloatArray) -> SafetyReport:
+    safe_set: SafeSet = shared.payload
+    return safe_set.classify(q)
+
+
+def _classify(q: FloatArray, safe_set: SafeSet, executor: Executor | None) -> SafetyReport:
+    """``safe_set.classify(q)`` in blocks of :data:`CLASSIFY_CHUNK` rows, on ``executor``."""
+    blocks = [q[i:i + CLASSIFY_CHUNK] for i in range(0, q.shape[0], CLASSIFY_CHUNK)]
+    shared = SharedPayload(safe_set)
+    if executor is None or len(blocks) <= 1:
+        reps = [_classify_task(shared, b) for b in blocks]
+    else:
+        reps = list(executor.map(_classify_task, [shared] * len(blocks), blocks))
+    if not reps:
+        return safe_set.classify(q)
+    return SafetyReport(**{name: np.concatenate([getattr(r, name) for r in reps])
+                           for name in ("safe", "p", "cost", "in_limits", "collides")})
+
+
 def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
-                   options: DrawOptions, rng: RngLike = None) -> SampleSet:
+                   options: DrawOptions, rng: RngLike = None, *,
+                   executor: Executor | None = None) -> SampleSet:
     """Classify draws with the true safe set and select seeds and obstacle points.
 
     Parameters
@@ -138,6 +164,9 @@ def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
     options : DrawOptions
     rng : Generator, int or None
         Breaks ties between equal p values (deterministic given the seed).
+    executor : concurrent.futures.Executor, optional
+        Runs the classification in blocks of :data:`CLASSIFY_CHUNK` draws (default inline);
+        the result does not depend on it.
 
     Returns
     -------
@@ -147,7 +176,7 @@ def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
     gen = as_generator(rng)
     q = np.vstack([good, bad])
     n_good = good.shape[0]
-    rep = safe_set.classify(q)
+    rep = _classify(q, safe_set, executor)
     # SafeSet checks collision only where limits and p already pass (the expensive test); a
     # draw failing p is an obstacle point either way, so `collides` marks exactly the draws that
     # p alone would have kept ("self-colliding candidates reclassified as obstacles")

@@ -1,0 +1,277 @@
+"""Executors for the stages that parallelise: local worker pools that die with their parent, a
+Dask executor, and the shared-context wrapper that ships large read-only data once per worker.
+
+The build stages take any :class:`concurrent.futures.Executor` (``map`` and ``submit``); this
+module only makes the two executors the CLI offers:
+
+* :func:`local_executor` — a :class:`~concurrent.futures.ProcessPoolExecutor` whose workers
+  ignore SIGINT (Ctrl-C reaches the whole process group; only the parent reports it), reset
+  SIGTERM to its default action, ask the kernel to SIGKILL them when the parent dies
+  (``prctl(PR_SET_PDEATHSIG)``, Linux) and, as a portable fallback, watch their parent PID and
+  exit when it changes. So no worker outlives its parent, even after a SIGKILL of the parent.
+* :func:`dask_executor` — ``distributed.Client(...).get_executor()`` on an existing scheduler, or
+  on a :class:`distributed.LocalCluster` started (and stopped) for the build. Dask retries the
+  tasks of a worker that dies (up to ``distributed.scheduler.allowed-failures`` times, then
+  ``KilledWorker``); :func:`executor_failure` turns that, and a broken local pool, into one
+  :class:`~tango_planner.errors.ExecutorError`.
+
+Results never depend on the executor: every stage splits its work into tasks whose composition
+is fixed by the data (not by the worker count) and collects them in submission order.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import pickle
+import signal
+import sys
+import threading
+import time
+import uuid
+from collections.abc import Iterator
+from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import process as _cf_process
+from contextlib import contextmanager
+from typing import Any
+
+from tango_planner.errors import ConfigError, DependencyMissingError, ExecutorError
+
+__all__ = [
+    "PARENT_POLL_S",
+    "SharedPayload",
+    "dask_executor",
+    "executor_failure",
+    "local_executor",
+    "needs_pickling",
+    "terminate_executor",
+]
+
+#: Seconds between two parent-PID checks of a local worker (fallback where prctl is missing).
+PARENT_POLL_S = 0.5
+#: Seconds to wait for terminated local workers to exit before giving up on them.
+_JOIN_TIMEOUT_S = 5.0
+_PR_SET_PDEATHSIG = 1
+
+
+def _set_parent_death_signal() -> bool:
+    """Ask the kernel to SIGKILL this process when its parent dies (Linux only)."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        return int(libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)) == 0
+    except (OSError, AttributeError):  # pragma: no cover - no libc prctl
+        return False
+
+
+def _watch_parent(parent_pid: int) -> None:
+    while True:
+        if os.getppid() != parent_pid:
+            os._exit(1)
+        time.sleep(PARENT_POLL_S)
+
+
+def _worker_init(parent_pid: int) -> None:
+    """Initializer of every local worker (see the module docstring)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _set_parent_death_signal()
+    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+        os._exit(1)
+    threading.Thread(target=_watch_parent, args=(parent_pid,), name="tango-parent-watch",
+                     daemon=True).start()
+
+
+def local_executor(n_workers: int) -> ProcessPoolExecutor:
+    """A process pool of ``n_workers`` workers that die with this process and ignore Ctrl-C.
+
+    Uses the ``fork`` start method on Linux (workers inherit the imported robot libraries
+    instead of importing them again; the robots are not used by any thread at fork time) and
+    the platform default elsewhere.
+
+    Parameters
+    ----------
+    n_workers : int
+        ≥ 1.
+
+    Returns
+    -------
+    ProcessPoolExecutor
+
+    Raises
+    ------
+    ConfigError
+        ``n_workers < 1``.
+    """
+    if n_workers < 1:
+        raise ConfigError(f"workers must be >= 1, got {n_workers}")
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
+    return ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init,
+                               initargs=(os.getpid(),))
+
+
+def terminate_executor(executor: Executor | None) -> None:
+    """Stop an executor now: cancel queued tasks and kill local workers (bounded wait).
+
+    Used on Ctrl-C, SIGTERM and errors; a normal end calls ``executor.shutdown()`` instead.
+    """
+    if executor is None:
+        return
+    if isinstance(executor, ProcessPoolExecutor):
+        procs = list((getattr(executor, "_processes", None) or {}).values())
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+        executor.shutdown(wait=False, cancel_futures=True)
+        deadline = time.monotonic() + _JOIN_TIMEOUT_S
+        for p in procs:
+            p.join(max(0.0, deadline - time.monotonic()))
+            if p.is_alive():  # pragma: no cover - SIGTERM ignored
+                p.kill()
+                p.join(1.0)
+    else:
+        executor.shutdown(wait=False, cancel_futures=True)
+
+
+@contextmanager
+def owned(executor: Executor | None) -> Iterator[Executor | None]:
+    """Context manager: shut ``executor`` down normally, or terminate it on any exception."""
+    try:
+        yield executor
+    except BaseException:
+        terminate_executor(executor)
+        raise
+    if executor is not None:
+        executor.shutdown(wait=True)
+
+
+def needs_pickling(executor: Executor | None) -> bool:
+    """Whether tasks sent to ``executor`` are pickled (anything but inline or threads)."""
+    return executor is not None and not isinstance(executor, ThreadPoolExecutor)
+
+
+def executor_failure(exc: BaseException) -> ExecutorError | None:
+    """The :class:`ExecutorError` for a lost worker or cluster, or None for other errors."""
+    if isinstance(exc, _cf_process.BrokenProcessPool):
+        return ExecutorError(f"a worker process died during the build ({exc}); the build was "
+                             "stopped and no map was written; hint: check memory (the kernel's "
+                             "OOM killer) or run with --workers 1")
+    name = type(exc).__name__
+    if name == "KilledWorker":
+        return ExecutorError(f"Dask workers died while running a build task ({exc}); the "
+                             "build was stopped after Dask's retries and no map was written")
+    if name in ("CommClosedError", "FutureCancelledError") or (
+            name == "CancelledError" and type(exc).__module__.startswith("distributed")):
+        return ExecutorError(f"lost the Dask cluster during the build ({name}: {exc}); no map "
+                             "was written")
+    return None
+
+
+@contextmanager
+def dask_executor(scheduler: str | None, n_workers: int, *,
+                  timeout_s: float = 30.0) -> Iterator[Executor]:
+    """A ``concurrent.futures`` executor on a Dask cluster, closed on exit.
+
+    Parameters
+    ----------
+    scheduler : str or None
+        Scheduler address (``tcp://host:8786``, or a scheduler-file path ending in ``.json``).
+        ``None`` starts a :class:`distributed.LocalCluster` of ``n_workers`` single-threaded
+        worker processes on loopback, and stops it on exit.
+    n_workers : int
+        Workers of the local cluster (ignored with ``scheduler``).
+    timeout_s : float
+        Connection timeout.
+
+    Yields
+    ------
+    concurrent.futures.Executor
+        ``Client.get_executor()``; the workers must be able to import ``tango_planner``.
+
+    Raises
+    ------
+    DependencyMissingError
+        dask/distributed not installed.
+    ExecutorError
+        The scheduler cannot be reached.
+    """
+    try:
+        import distributed
+    except ImportError:
+        raise DependencyMissingError(
+            "--executor dask needs dask.distributed; install it with "
+            "pip install 'tango-planner[dask]' (dask==2026.8.0 distributed==2026.8.0)") from None
+    cluster: Any = None
+    client: Any = None
+    try:
+        try:
+            if scheduler is None:
+                cluster = distributed.LocalCluster(
+                    n_workers=n_workers, threads_per_worker=1, processes=True,
+                    host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
+                client = distributed.Client(cluster, timeout=timeout_s)
+            elif scheduler.endswith(".json"):
+                client = distributed.Client(scheduler_file=scheduler, timeout=timeout_s)
+            else:
+                client = distributed.Client(scheduler, timeout=timeout_s)
+        except (OSError, TimeoutError) as exc:
+            raise ExecutorError(f"cannot connect to the Dask scheduler {scheduler!r}: "
+                                f"{exc}") from None
+        yield client.get_executor()
+    finally:
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+class SharedPayload:
+    """Large read-only task context, pickled once per process and cached in each worker.
+
+    Pickling sends a token and a pre-pickled blob; a worker unpickles the blob only the first
+    time it sees the token, so e.g. the robots inside a safety oracle are rebuilt once per
+    worker, not once per task.
+
+    Attributes
+    ----------
+    token : str
+    payload : object
+    """
+
+    def __init__(self, payload: Any) -> None:
+        self.token = uuid.uuid4().hex
+        self.payload = payload
+        self._blob: bytes | None = None
+
+    def blob(self) -> bytes:
+        """The pickled payload (computed once)."""
+        if self._blob is None:
+            self._blob = pickle.dumps(self.payload, protocol=pickle.HIGHEST_PROTOCOL)
+        return self._blob
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (_restore_shared, (self.token, self.blob()))
+
+
+_SHARED_CACHE: dict[str, SharedPayload] = {}
+_SHARED_LOCK = threading.Lock()
+
+
+def _restore_shared(token: str, blob: bytes) -> SharedPayload:
+    with _SHARED_LOCK:
+        hit = _SHARED_CACHE.get(token)
+        if hit is not None:
+            return hit
+        obj = SharedPayload.__new__(SharedPayload)
+        obj.token = token
+        obj.payload = pickle.loads(blob)
+        obj._blob = blob
+        if len(_SHARED_CACHE) >= 4:
+            _SHARED_CACHE.clear()
+        _SHARED_CACHE[token] = obj
+        return obj
