@@ -132,9 +132,6 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
     if not path:
         raise InputError(f"{what} path is empty")
     given = Path(path)
-    if suffixes is not None and given.suffix.lower() not in {s.lower() for s in suffixes}:
-        raise InputError(f"{what} {path!r}: unsupported extension {given.suffix or '(none)'!r}; "
-                         f"expected {', '.join(suffixes)}")
     if given.is_symlink() and not given.exists():
         raise InputError(f"{what} {path!r} is a dangling symlink (to "
                          f"{os.readlink(given)!r}); not writing through it")
@@ -142,6 +139,9 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
     if target.is_dir():
         raise InputError(f"{what} {path!r} is a directory; give a file name, e.g. "
                          f"{os.path.join(path, 'out' + (suffixes[0] if suffixes else ''))!r}")
+    if suffixes is not None and given.suffix.lower() not in {s.lower() for s in suffixes}:
+        raise InputError(f"{what} {path!r}: unsupported extension {given.suffix or '(none)'!r}; "
+                         f"expected {', '.join(suffixes)}")
     parent = target.parent
     if not parent.is_dir():
         raise InputError(f"{what} {path!r}: directory {str(given.parent)!r} does not exist")

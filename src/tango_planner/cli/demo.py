@@ -25,17 +25,20 @@ DEFAULT_OUT = "tango-demo"
 
 
 def register(sub: Any) -> None:
+    from tango_planner.cli._common import MAX_SEED, bounded_int
+
     p = sub.add_parser("demo", help="run the whole pipeline on planar3 and write an HTML report")
     p.add_argument("--out", default=DEFAULT_OUT,
                    help=f"output folder, created if missing (default: {DEFAULT_OUT})")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--draws", type=int, default=None,
+    p.add_argument("--seed", type=bounded_int(0, MAX_SEED), default=0,
+                   help="random seed, an integer in [0, 2^63 - 1] (default 0)")
+    p.add_argument("--draws", type=bounded_int(1, 5_000_000), default=None,
                    help="draws per sampler for the singularity comparison (default 1e4; "
                         "--quick: 2000)")
     p.add_argument("--quick", action="store_true",
                    help="coarse 32-bin grid and a small map: a smoke run in seconds")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    p.add_argument("--samples", type=int, default=None, metavar="N",
+    p.add_argument("--samples", type=bounded_int(1, 10_000_000), default=None, metavar="N",
                    help="only print the planar3 density statistics over N uniform samples")
     p.set_defaults(handler=run)
 

@@ -5,18 +5,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from tango_planner.cli._common import parse_vector, print_json
+from tango_planner.cli._common import bounded_float, parse_vector, print_json
 
-
-def _sigma(text: str) -> float | str:
-    if text == "auto":
-        return "auto"
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"sigma must be 'auto' or a number, got {text!r}"
-        ) from None
+#: σ: 'auto' or a reference radius in m (same range as the build option).
+_sigma = bounded_float(0.0, 1e3, lo_open=True, allow=("auto",))
 
 
 def register(sub: Any) -> None:
@@ -26,7 +18,7 @@ def register(sub: Any) -> None:
     p.add_argument("--metric", choices=["riemannian", "yoshikawa"], default="riemannian")
     p.add_argument(
         "--gamma",
-        type=float,
+        type=bounded_float(0.0, 1e3, lo_open=True),
         default=None,
         help="density scale γ (default 0.1; 1.0 for planar3 Riemannian, as in the paper)",
     )

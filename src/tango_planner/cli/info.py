@@ -14,11 +14,11 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.cli._common import print_json
+    from tango_planner.cli._common import check_input_file, print_json
     from tango_planner.mapping.build import format_summary
     from tango_planner.mapping.cspace_map import load_map
 
-    m = load_map(args.map)
+    m = load_map(check_input_file(args.map, "map"))
     if args.json:
         print_json(m.info())
     else:

@@ -3,10 +3,18 @@
 from __future__ import annotations
 
 import argparse
+import os
 from typing import Any
+
+from tango_planner.errors import InputError
+
+#: Figure formats accepted by --plot (matplotlib backends available everywhere).
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
 
 
 def register(sub: Any) -> None:
+    from tango_planner.cli._common import bounded_float
+
     p = sub.add_parser("plan", help="plan a verified, time-parameterized path on a map")
     p.add_argument("map", help="map file written by 'tango build'")
     p.add_argument("--start", required=True, help="start configuration, e.g. '0.1,-0.5,1.2'")
@@ -20,23 +28,42 @@ def register(sub: Any) -> None:
                    help="Bézier trajectory through the regions (Drake GcsTrajectoryOptimization)")
     p.add_argument("--blend", action="store_true",
                    help="blend corners inside the regions instead of stopping at each vertex")
-    p.add_argument("--clearance", type=float, default=0.5,
+    p.add_argument("--clearance", type=bounded_float(0.0, 1.0, hi_open=True), default=0.5,
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--trajectory", metavar="CSV", help="write t, q1..qn, p to a CSV file")
-    p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t)")
+    p.add_argument("--trajectory", metavar="CSV",
+                   help="write t, q1..qn, p to a CSV file (.csv; written atomically)")
+    p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
+                   f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
+    p.add_argument("-f", "--force", action="store_true",
+                   help="replace existing --trajectory/--plot files (default: refuse); output "
+                        "paths are checked before planning")
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from tango_planner.cli._common import parse_vector, print_json
+    from tango_planner.cli._common import (
+        check_input_file,
+        check_output_path,
+        parse_vector,
+        print_json,
+    )
+    from tango_planner.io.atomic import atomic_output
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanOptions, plan
     from tango_planner.planning.trajectory import TrajectoryOptions
 
+    check_input_file(args.map, "map")
+    if args.trajectory:
+        check_output_path(args.trajectory, (".csv",), force=args.force, what="trajectory")
+    if args.plot:
+        check_output_path(args.plot, PLOT_SUFFIXES, force=args.force, what="plot")
+    if args.trajectory and args.plot and \
+            os.path.realpath(args.trajectory) == os.path.realpath(args.plot):
+        raise InputError("--trajectory and --plot name the same file")
     m = load_map(args.map)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
@@ -49,8 +76,9 @@ def run(args: argparse.Namespace) -> int:
         p = m.density(traj.positions)
         if args.trajectory:
             header = "t," + ",".join(m.robot.joint_names) + ",p"
-            np.savetxt(args.trajectory, np.column_stack([traj.times, traj.positions, p]),
-                       delimiter=",", header=header, comments="", fmt="%.9g")
+            with atomic_output(args.trajectory) as fh:
+                np.savetxt(fh, np.column_stack([traj.times, traj.positions, p]),
+                           delimiter=",", header=header, comments="", fmt="%.9g")
         if args.plot:
             _plot(args.plot, traj.times, traj.positions, p, m.safe_set.tau, m.robot.joint_names,
                   res.waypoints.shape[0])
@@ -94,5 +122,10 @@ def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,
     a2.set_xlabel("time [s]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    from tango_planner.io.atomic import atomic_output
+
+    try:
+        with atomic_output(path) as fh:
+            fig.savefig(fh, dpi=110, format=os.path.splitext(path)[1][1:].lower())
+    finally:
+        plt.close(fig)
