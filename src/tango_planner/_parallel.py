@@ -211,10 +211,15 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
     try:
         try:
             if scheduler is None:
-                cluster = distributed.LocalCluster(
-                    n_workers=n_workers, threads_per_worker=1, processes=True,
-                    host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
+                # worker processes started while SIGINT is ignored inherit that (through exec):
+                # Ctrl-C then reaches only this process, which closes the cluster
+                with _sigint_ignored():
+                    cluster = distributed.LocalCluster(
+                        n_workers=n_workers, threads_per_worker=1, processes=True,
+                        host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
                 client = distributed.Client(cluster, timeout=timeout_s)
+                # workers restarted later by their nanny: ignore SIGINT from the plugin
+                client.register_plugin(_quiet_worker_plugin(distributed), name="tango-quiet")
             elif scheduler.endswith(".json"):
                 client = distributed.Client(scheduler_file=scheduler, timeout=timeout_s)
             else:
@@ -228,6 +233,35 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
             client.close()
         if cluster is not None:
             cluster.close()
+
+
+@contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _ignore_sigint_in_worker() -> None:
+    try:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # pragma: no cover - not the worker's main thread
+        pass
+
+
+def _quiet_worker_plugin(distributed: Any) -> Any:
+    """A Dask worker plugin that makes a (local) worker ignore SIGINT."""
+
+    class QuietWorker(distributed.WorkerPlugin):
+        def setup(self, worker: Any) -> None:
+            _ignore_sigint_in_worker()
+
+    return QuietWorker()
 
 
 class SharedPayload:
