@@ -3,7 +3,8 @@
 OMPL's nanobind bindings print "leaked instances/functions" warnings at interpreter shutdown
 (harmless, see shared/notes/api-notes.md). Exiting with os._exit after pytest has printed its
 summary keeps pytest's closing line the last line of the output. pytest's exit code 5 (no tests
-collected) is passed through, so an empty suite fails.
+collected) is passed through, so an empty suite fails. The ``__main__`` guard matters: worker
+processes started with "spawn" (a Dask LocalCluster) import this module again.
 """
 
 import os
@@ -11,7 +12,8 @@ import sys
 
 import pytest
 
-code = int(pytest.main(sys.argv[1:]))
-sys.stdout.flush()
-sys.stderr.flush()
-os._exit(code)
+if __name__ == "__main__":
+    code = int(pytest.main(sys.argv[1:]))
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)

@@ -172,6 +172,16 @@ def executor_failure(exc: BaseException) -> ExecutorError | None:
     return None
 
 
+def _import_distributed() -> Any:
+    try:
+        import distributed
+    except ImportError:
+        raise DependencyMissingError(
+            "--executor dask needs dask.distributed; install it with "
+            "pip install 'tango-planner[dask]' (dask==2026.8.0 distributed==2026.8.0)") from None
+    return distributed
+
+
 @contextmanager
 def dask_executor(scheduler: str | None, n_workers: int, *,
                   timeout_s: float = 30.0) -> Iterator[Executor]:
@@ -200,29 +210,33 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
     ExecutorError
         The scheduler cannot be reached.
     """
-    try:
-        import distributed
-    except ImportError:
-        raise DependencyMissingError(
-            "--executor dask needs dask.distributed; install it with "
-            "pip install 'tango-planner[dask]' (dask==2026.8.0 distributed==2026.8.0)") from None
     cluster: Any = None
     client: Any = None
     try:
         try:
             if scheduler is None:
-                # worker processes started while SIGINT is ignored inherit that (through exec):
-                # Ctrl-C then reaches only this process, which closes the cluster
-                with _sigint_ignored():
+                # distributed's threads (created on import) and the workers they start inherit
+                # this thread's blocked SIGINT: Ctrl-C then reaches only this process, which
+                # closes the cluster (a Ctrl-C meanwhile is delivered when the block ends).
+                # The resource tracker is started first: starting it later from distributed's
+                # thread would unblock SIGINT there (multiprocessing.resource_tracker does)
+                from multiprocessing import resource_tracker
+
+                resource_tracker.ensure_running()
+                with _sigint_blocked():
+                    distributed = _import_distributed()
                     cluster = distributed.LocalCluster(
                         n_workers=n_workers, threads_per_worker=1, processes=True,
-                        host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
+                        host="127.0.0.1", dashboard_address="127.0.0.1:0",
+                        silence_logs=logging.ERROR)
                 client = distributed.Client(cluster, timeout=timeout_s)
                 # workers restarted later by their nanny: ignore SIGINT from the plugin
                 client.register_plugin(_quiet_worker_plugin(distributed), name="tango-quiet")
             elif scheduler.endswith(".json"):
+                distributed = _import_distributed()
                 client = distributed.Client(scheduler_file=scheduler, timeout=timeout_s)
             else:
+                distributed = _import_distributed()
                 client = distributed.Client(scheduler, timeout=timeout_s)
         except (OSError, TimeoutError) as exc:
             raise ExecutorError(f"cannot connect to the Dask scheduler {scheduler!r}: "
@@ -236,15 +250,21 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
 
 
 @contextmanager
-def _sigint_ignored() -> Iterator[None]:
-    if threading.current_thread() is not threading.main_thread():
+def _sigint_blocked() -> Iterator[None]:
+    """Block SIGINT in this thread while worker processes start.
+
+    The mask is inherited by threads created meanwhile (the cluster's event-loop thread) and by
+    the processes they start (through fork and exec), so those workers never see Ctrl-C; a Ctrl-C
+    that arrives meanwhile stays pending here and is delivered when the block ends.
+    """
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
         yield
         return
-    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, old)
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def _ignore_sigint_in_worker() -> None:
