@@ -287,9 +287,9 @@ def _quiet_worker_plugin(distributed: Any) -> Any:
 class SharedPayload:
     """Large read-only task context, pickled once per process and cached in each worker.
 
-    Pickling sends a token and a pre-pickled blob; a worker unpickles the blob only the first
-    time it sees the token, so e.g. the robots inside a safety oracle are rebuilt once per
-    worker, not once per task.
+    Pickling sends a token and a pre-pickled blob; a worker thread unpickles the blob only the
+    first time it sees the token, so e.g. the robots inside a safety oracle are rebuilt once per
+    worker thread, not once per task. (The blob itself still travels with every task.)
 
     Attributes
     ----------
@@ -312,20 +312,26 @@ class SharedPayload:
         return (_restore_shared, (self.token, self.blob()))
 
 
-_SHARED_CACHE: dict[str, SharedPayload] = {}
+#: Unpickled payloads by (token, thread): a worker running several threads (a Dask worker with
+#: ``--nthreads 2``) gives each thread its own copy, since robot models keep per-call scratch
+#: data and are not safe to share between threads.
+_SHARED_CACHE: dict[tuple[str, int], SharedPayload] = {}
 _SHARED_LOCK = threading.Lock()
+_SHARED_MAX = 16
 
 
 def _restore_shared(token: str, blob: bytes) -> SharedPayload:
+    key = (token, threading.get_ident())
     with _SHARED_LOCK:
-        hit = _SHARED_CACHE.get(token)
-        if hit is not None:
-            return hit
-        obj = SharedPayload.__new__(SharedPayload)
-        obj.token = token
-        obj.payload = pickle.loads(blob)
-        obj._blob = blob
-        if len(_SHARED_CACHE) >= 4:
+        hit = _SHARED_CACHE.get(key)
+    if hit is not None:
+        return hit
+    obj = SharedPayload.__new__(SharedPayload)
+    obj.token = token
+    obj.payload = pickle.loads(blob)
+    obj._blob = blob
+    with _SHARED_LOCK:
+        if len(_SHARED_CACHE) >= _SHARED_MAX:
             _SHARED_CACHE.clear()
-        _SHARED_CACHE[token] = obj
-        return obj
+        _SHARED_CACHE[key] = obj
+    return obj
