@@ -79,7 +79,8 @@ class BuildOptions:
     max_refinements: int = _f(3, "regrow a region at most this many times with found unsafe points")
     prune_covered_fraction: float = _f(0.9, "drop a region covered more than this by larger ones")
     min_edge_radius: float = _f(1e-3, "minimum Chebyshev radius (rad) of an edge's intersection")
-    workers: int = _f(2, "worker processes for region growing (results do not depend on it)")
+    workers: int = _f(2, "worker processes for classification, hull tests and region growing "
+                      "(local pool, or the local Dask cluster); results do not depend on it")
 
     def __post_init__(self) -> None:
         for name, (lo, hi) in LIMITS.items():
