@@ -314,3 +314,13 @@ def test_other_numeric_bounds(capsys, argv, needle):
     capsys.readouterr()
     assert _exit_code(argv) == 2
     _one_line_error(capsys, needle)
+
+
+def test_gamma_that_underflows_p_is_refused_before_the_tt(tmp_path, capsys):
+    capsys.readouterr()
+    t0 = time.perf_counter()
+    assert main(["build", "planar3", "-o", str(tmp_path / "x.tmap"), "--gamma", "1000",
+                 "--quiet"]) == 2
+    assert time.perf_counter() - t0 < 20
+    _one_line_error(capsys, "underflows")
+    assert not (tmp_path / "x.tmap").exists()
