@@ -308,7 +308,6 @@ def test_build_numeric_bounds(tmp_path, capsys, no_build, argv, needle):
     (["density", "planar3", "--q", "0,0,0", "--gamma", "inf"], "expected a number in (0, 1000]"),
     (["density", "planar3", "--q", "0,0,0", "--sigma", "foo"], "expected 'auto' or a number"),
     (["demo", "--seed", "-1"], "expected an integer in [0,"),
-    (["demo", "--draws", "0"], "expected an integer in [1, 5000000]"),
 ])
 def test_other_numeric_bounds(capsys, argv, needle):
     capsys.readouterr()

@@ -98,7 +98,8 @@ def register(sub: Any) -> None:
                         "Dask cluster (needs pip install 'tango-planner[dask]')")
     p.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="with --executor dask: scheduler address (tcp://host:8786) or scheduler "
-                        "file (.json); default: a local Dask cluster of --workers processes")
+                        "file (.json); default: a local Dask cluster of --workers processes "
+                        "(with a scheduler, --workers only sets how finely tasks are split)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--record-timings", action="store_true",

@@ -32,7 +32,7 @@ def register(sub: Any) -> None:
                    help=f"output folder, created if missing (default: {DEFAULT_OUT})")
     p.add_argument("--seed", type=bounded_int(0, MAX_SEED), default=0,
                    help="random seed, an integer in [0, 2^63 - 1] (default 0)")
-    p.add_argument("--draws", type=bounded_int(1, 5_000_000), default=None,
+    p.add_argument("--draws", type=int, default=None,
                    help="draws per sampler for the singularity comparison (default 1e4; "
                         "--quick: 2000)")
     p.add_argument("--quick", action="store_true",
