@@ -205,3 +205,30 @@ def test_classification_blocks_do_not_change_results():
     np.testing.assert_array_equal(a.obstacle_points, b.obstacle_points)
     rep = ss.classify(np.vstack([good, bad]))
     assert a.n_good_safe == int(rep.safe[: good.shape[0]].sum())
+
+
+def test_swallowing_tests_in_parallel_give_the_serial_result():
+    """A curved cluster that is split many times: the parts of each level run as parallel
+    tasks; hulls, point obstacles and statistics equal the inline run, in the same order."""
+    from tango_planner.regions.obstacles import ObstacleOptions, make_obstacles
+
+    rng = np.random.default_rng(0)
+    t = rng.uniform(0, 2 * np.pi, 3000)
+    ring = np.c_[np.cos(t), np.sin(t), 0.05 * rng.standard_normal(3000)]
+    ring += 0.02 * rng.standard_normal(ring.shape)
+    pts = np.vstack([ring, 3 + 0.1 * rng.standard_normal((500, 3)), rng.uniform(-4, 4, (20, 3))])
+    labels = np.r_[np.zeros(3000, int), np.ones(500, int), -np.ones(20, int)]
+    safe = rng.uniform(-1.5, 1.5, (4000, 3))
+    safe[:, 2] *= 0.02  # safe samples in the ring's plane: its hull swallows them
+    opts = ObstacleOptions(safe_weight="balanced")
+    a = make_obstacles(pts, labels, safe, opts)
+    with ThreadPoolExecutor(3) as ex:
+        b = make_obstacles(pts, labels, safe, opts, executor=ex)
+    assert a.stats.n_splits > 20 and a.stats.n_demoted_points > 0
+    assert len(a.hulls) == len(b.hulls)
+    for h1, h2 in zip(a.hulls, b.hulls, strict=True):
+        np.testing.assert_array_equal(h1.member_indices, h2.member_indices)
+        np.testing.assert_array_equal(h1.vertices, h2.vertices)
+    np.testing.assert_array_equal(a.point_indices, b.point_indices)
+    assert a.stats.n_safe_swallowed == b.stats.n_safe_swallowed
+    assert max(h.safe_fraction for h in a.hulls) <= opts.max_safe_fraction

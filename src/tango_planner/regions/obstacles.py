@@ -574,91 +574,79 @@ def _split(Y: FloatArray, iterations: int) -> BoolArray | None:
     return first
 
 
-#: Member points per swallowing-test task (clusters are grouped up to about this many).
+#: Member points per swallowing-test task (parts of one level are grouped up to about this many).
 _TASK_POINTS = 1000
 
 
 @dataclass(frozen=True)
-class _ClusterResult:
-    """What one cluster contributes (computed in a worker)."""
+class _Node:
+    """One part of a cluster to hull and test: ``path`` is its position in the split tree
+    (0 = first part, 1 = second), so sorting leaves by ``(cluster, path)`` is the depth-first
+    order of the serial recursion."""
 
-    hulls: list[ConvexObstacle]
-    point_idx: list[IntArray]
-    n_demoted: int
-    n_splits: int
-    initial: float
-    final_max: float
-    swallowed_initial: IntArray
-    swallowed: IntArray
-
-
-def _one_cluster(P: FloatArray, Y: FloatArray, safe: FloatArray, w: float,
-                 opts: ObstacleOptions, c: int, members: IntArray) -> _ClusterResult:
-    """Hull one cluster, splitting parts that swallow safe samples (module docstring)."""
-    hulls: list[ConvexObstacle] = []
-    point_idx: list[IntArray] = []
-    n_demoted = 0
-    n_splits = 0
-    initial = float("nan")
-    final_max = float("nan")
-    sw_initial = np.zeros(0, dtype=np.int64)
-    sw: list[IntArray] = []
-    # (member indices, depth, safe candidates): conv(part) ⊆ conv(parent), so a part only
-    # needs to test the safe samples inside its parent's hull.
-    stack: list[tuple[IntArray, int, IntArray | None]] = [(members, 0, None)]
-    root = True
-    while stack:
-        idx, depth, cand = stack.pop()
-        if idx.size < opts.min_hull_points:
-            point_idx.append(idx)
-            n_demoted += int(idx.size)
-            root = False
-            continue
-        h = _hull(P[idx], opts.rtol)
-        inside = _inside(safe, h, cand)
-        s = int(inside.size)
-        frac = w * s / (w * s + idx.size)
-        if root:
-            initial = frac
-            sw_initial = inside
-            root = False
-        if frac <= opts.max_safe_fraction:
-            verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
-            hulls.append(
-                ConvexObstacle(
-                    vertices=verts,
-                    A=h.A,
-                    b=h.b,
-                    A_eq=h.A_eq,
-                    b_eq=h.b_eq,
-                    member_indices=idx,
-                    cluster=int(c),
-                    safe_fraction=float(frac),
-                    n_safe_inside=s,
-                    atol=h.atol,
-                )
-            )
-            sw.append(inside)
-            final_max = frac if np.isnan(final_max) else max(final_max, frac)
-            continue
-        mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
-        if mask is None:
-            point_idx.append(idx)
-            n_demoted += int(idx.size)
-            continue
-        n_splits += 1
-        # Push the second part first so the first part is processed (and listed) first.
-        stack.append((idx[~mask], depth + 1, inside))
-        stack.append((idx[mask], depth + 1, inside))
-    swallowed = np.concatenate(sw) if sw else np.zeros(0, dtype=np.int64)
-    return _ClusterResult(hulls, point_idx, n_demoted, n_splits, initial, final_max,
-                          sw_initial, swallowed)
+    ci: int
+    cluster: int
+    path: tuple[int, ...]
+    idx: IntArray
+    cand: IntArray | None
 
 
-def _swallow_task(shared: SharedPayload, items: list[tuple[int, IntArray]]
-                  ) -> list[_ClusterResult]:
+@dataclass(frozen=True)
+class _Outcome:
+    """What testing one part gave (computed in a worker)."""
+
+    kind: Literal["demote", "keep", "split"]
+    frac: float = float("nan")
+    inside: IntArray | None = None
+    hull: ConvexObstacle | None = None
+    first: BoolArray | None = None  # split: mask of the first part
+
+
+def _test_part(P: FloatArray, Y: FloatArray, safe: FloatArray, w: float, opts: ObstacleOptions,
+               node: _Node) -> _Outcome:
+    """Hull one part and decide: keep it, split it in two, or demote it to points."""
+    idx = node.idx
+    if idx.size < opts.min_hull_points:
+        return _Outcome("demote")
+    h = _hull(P[idx], opts.rtol)
+    inside = _inside(safe, h, node.cand)
+    n_in = int(inside.size)
+    frac = w * n_in / (w * n_in + idx.size)
+    if frac <= opts.max_safe_fraction:
+        verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
+        hull = ConvexObstacle(vertices=verts, A=h.A, b=h.b, A_eq=h.A_eq, b_eq=h.b_eq,
+                              member_indices=idx, cluster=node.cluster,
+                              safe_fraction=float(frac), n_safe_inside=n_in, atol=h.atol)
+        return _Outcome("keep", frac, inside, hull)
+    depth = len(node.path)
+    mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
+    if mask is None:
+        return _Outcome("demote", frac, inside)
+    return _Outcome("split", frac, inside, first=mask)
+
+
+def _swallow_task(shared: SharedPayload, nodes: list[_Node]) -> list[_Outcome]:
     P, Y, safe, w, opts = shared.payload
-    return [_one_cluster(P, Y, safe, w, opts, c, m) for c, m in items]
+    return [_test_part(P, Y, safe, w, opts, n) for n in nodes]
+
+
+def _run_level(shared: SharedPayload, nodes: list[_Node],
+               executor: Executor | None) -> list[_Outcome]:
+    """Test all parts of one level; tasks of about ``_TASK_POINTS`` points, fixed by the data."""
+    groups: list[list[_Node]] = [[]]
+    size = 0
+    for node in nodes:
+        if size >= _TASK_POINTS:
+            groups.append([])
+            size = 0
+        groups[-1].append(node)
+        size += int(node.idx.size)
+    groups = [g for g in groups if g]
+    if executor is None or len(groups) <= 1:
+        outs = [_swallow_task(shared, g) for g in groups]
+    else:
+        outs = list(executor.map(_swallow_task, [shared] * len(groups), groups))
+    return [o for part in outs for o in part]
 
 
 # --------------------------------------------------------------------------------------------
@@ -742,45 +730,49 @@ def make_obstacles(
         w = float(opts.safe_weight)
 
     clusters = np.unique(lab[lab >= 0])
-    members = [np.flatnonzero(lab == c).astype(np.int64) for c in clusters]
-    # one task per group of clusters; a group's composition depends only on the data (about
-    # _TASK_POINTS member points each), never on the executor, and groups are collected in order
-    groups: list[list[int]] = [[]]
-    size = 0
-    for ci, m in enumerate(members):
-        if size >= _TASK_POINTS:
-            groups.append([])
-            size = 0
-        groups[-1].append(ci)
-        size += int(m.size)
+    # Level-synchronous recursion: every part of one level is tested in parallel (parts are
+    # independent: conv(part) ⊆ conv(parent), so a part only tests the safe samples inside its
+    # parent's hull); leaves are then put in the serial depth-first order, so the result is the
+    # same for any executor.
     shared = SharedPayload((P, Y, safe, w, opts))
-    tasks = [[(int(clusters[ci]), members[ci]) for ci in g] for g in groups if g]
-    if executor is None or len(tasks) <= 1:
-        outs = [_swallow_task(shared, t) for t in tasks]
-    else:
-        outs = list(executor.map(_swallow_task, [shared] * len(tasks), tasks))
-
-    hulls: list[ConvexObstacle] = []
-    point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
-    n_noise = int(point_idx[0].size)
+    level = [_Node(ci, int(c), (), np.flatnonzero(lab == c).astype(np.int64), None)
+             for ci, c in enumerate(clusters)]
+    leaves: list[tuple[tuple[int, tuple[int, ...]], ConvexObstacle | IntArray]] = []
     n_demoted = 0
     n_splits = 0
     swallowed_initial = np.zeros(safe.shape[0], dtype=bool)
     swallowed = np.zeros(safe.shape[0], dtype=bool)
     initial = np.full(clusters.size, np.nan)
     final_max = np.full(clusters.size, np.nan)
-    ci = 0
-    for out in outs:
-        for res in out:
-            hulls.extend(res.hulls)
-            point_idx.extend(res.point_idx)
-            n_demoted += res.n_demoted
-            n_splits += res.n_splits
-            initial[ci] = res.initial
-            final_max[ci] = res.final_max
-            swallowed_initial[res.swallowed_initial] = True
-            swallowed[res.swallowed] = True
-            ci += 1
+    while level:
+        nxt: list[_Node] = []
+        for node, out in zip(level, _run_level(shared, level, executor), strict=True):
+            key = (node.ci, node.path)
+            if not node.path and out.inside is not None:
+                initial[node.ci] = out.frac
+                swallowed_initial[out.inside] = True
+            if out.kind == "keep":
+                assert out.hull is not None and out.inside is not None
+                leaves.append((key, out.hull))
+                swallowed[out.inside] = True
+                fm = final_max[node.ci]
+                final_max[node.ci] = out.frac if np.isnan(fm) else max(fm, out.frac)
+            elif out.kind == "demote":
+                leaves.append((key, node.idx))
+                n_demoted += int(node.idx.size)
+            else:
+                assert out.first is not None
+                n_splits += 1
+                nxt.append(_Node(node.ci, node.cluster, (*node.path, 0), node.idx[out.first],
+                                 out.inside))
+                nxt.append(_Node(node.ci, node.cluster, (*node.path, 1), node.idx[~out.first],
+                                 out.inside))
+        level = nxt
+    leaves.sort(key=lambda kv: kv[0])
+    hulls = [v for _, v in leaves if isinstance(v, ConvexObstacle)]
+    point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
+    n_noise = int(point_idx[0].size)
+    point_idx += [v for _, v in leaves if not isinstance(v, ConvexObstacle)]
 
     pidx = np.concatenate(point_idx) if point_idx else np.zeros(0, dtype=np.int64)
     stats = ObstacleStats(
