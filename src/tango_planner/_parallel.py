@@ -289,32 +289,45 @@ class SharedPayload:
 
     Pickling sends a token and a pre-pickled blob; a worker thread unpickles the blob only the
     first time it sees the token, so e.g. the robots inside a safety oracle are rebuilt once per
-    worker thread, not once per task. (The blob itself still travels with every task.)
+    worker thread, not once per task. (The blob itself still travels with every task.) Read in
+    another thread of the creating process (a thread pool), :attr:`payload` is a per-thread copy
+    too, since robot models keep per-call scratch data and are not safe to share between
+    threads; a payload that cannot be pickled is shared as is.
 
     Attributes
     ----------
     token : str
-    payload : object
     """
 
     def __init__(self, payload: Any) -> None:
         self.token = uuid.uuid4().hex
-        self.payload = payload
+        self._payload = payload
+        self._owner = threading.get_ident()
         self._blob: bytes | None = None
+
+    @property
+    def payload(self) -> Any:
+        """The payload (this thread's copy)."""
+        if threading.get_ident() == self._owner:
+            return self._payload
+        try:
+            blob = self.blob()
+        except (pickle.PicklingError, AttributeError, TypeError):
+            return self._payload
+        return _restore_shared(self.token, blob).payload
 
     def blob(self) -> bytes:
         """The pickled payload (computed once)."""
         if self._blob is None:
-            self._blob = pickle.dumps(self.payload, protocol=pickle.HIGHEST_PROTOCOL)
+            self._blob = pickle.dumps(self._payload, protocol=pickle.HIGHEST_PROTOCOL)
         return self._blob
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (_restore_shared, (self.token, self.blob()))
 
 
-#: Unpickled payloads by (token, thread): a worker running several threads (a Dask worker with
-#: ``--nthreads 2``) gives each thread its own copy, since robot models keep per-call scratch
-#: data and are not safe to share between threads.
+#: Unpickled payloads by (token, thread): every thread (of a Dask worker with ``--nthreads 2``,
+#: of a thread pool) gets its own copy.
 _SHARED_CACHE: dict[tuple[str, int], SharedPayload] = {}
 _SHARED_LOCK = threading.Lock()
 _SHARED_MAX = 16
@@ -328,7 +341,8 @@ def _restore_shared(token: str, blob: bytes) -> SharedPayload:
         return hit
     obj = SharedPayload.__new__(SharedPayload)
     obj.token = token
-    obj.payload = pickle.loads(blob)
+    obj._payload = pickle.loads(blob)
+    obj._owner = threading.get_ident()
     obj._blob = blob
     with _SHARED_LOCK:
         if len(_SHARED_CACHE) >= _SHARED_MAX:
