@@ -44,6 +44,7 @@ __all__ = [
     "executor_failure",
     "local_executor",
     "needs_pickling",
+    "owned",
     "terminate_executor",
 ]
 
