@@ -79,6 +79,8 @@ def _worker_init(parent_pid: int) -> None:
     """Initializer of every local worker (see the module docstring)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if hasattr(signal, "pthread_sigmask"):  # forked while the parent blocked them
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
     _set_parent_death_signal()
     if os.getppid() != parent_pid:  # the parent died before prctl took effect
         os._exit(1)
@@ -112,8 +114,22 @@ def local_executor(n_workers: int) -> ProcessPoolExecutor:
     import multiprocessing as mp
 
     ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
-    return ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init,
-                               initargs=(os.getpid(),))
+    ex = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init,
+                             initargs=(os.getpid(),))
+    # start the workers now (with fork, the first task starts all of them) while Ctrl-C and
+    # SIGTERM are blocked, so none arrives between fork and the initializer; a signal that came
+    # meanwhile is delivered here when the block ends
+    try:
+        with _signals_blocked():
+            ex.submit(_ready).result()
+    except BaseException:
+        terminate_executor(ex)
+        raise
+    return ex
+
+
+def _ready() -> bool:
+    return True
 
 
 def terminate_executor(executor: Executor | None) -> None:
@@ -248,6 +264,19 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
             client.close()
         if cluster is not None:
             cluster.close()
+
+
+@contextmanager
+def _signals_blocked() -> Iterator[None]:
+    """Block SIGINT and SIGTERM in this thread (POSIX) for the duration of the block."""
+    if not hasattr(signal, "pthread_sigmask"):  # pragma: no cover - not POSIX
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 @contextmanager
