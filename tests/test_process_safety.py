@@ -323,3 +323,26 @@ def test_gamma_that_underflows_p_is_refused_before_the_tt(tmp_path, capsys):
     assert time.perf_counter() - t0 < 20
     _one_line_error(capsys, "underflows")
     assert not (tmp_path / "x.tmap").exists()
+
+
+@pytest.mark.parametrize("sig, code, line", [(signal.SIGINT, 130, "tango: interrupted\n"),
+                                             (signal.SIGTERM, 143, "tango: terminated\n")])
+def test_signal_turned_into_another_error_is_still_one_line(monkeypatch, capsys, sig, code,
+                                                            line):
+    """A C extension interrupted during its import raises ImportError, not KeyboardInterrupt."""
+    import tango_planner.cli.robots as robots_cli
+
+    def handler(args):
+        try:
+            os.kill(os.getpid(), sig)
+            time.sleep(5)
+        except BaseException:
+            raise ImportError("initialization failed") from None
+        return 0
+
+    monkeypatch.setattr(robots_cli, "run", handler)
+    capsys.readouterr()
+    assert main(["robots"]) == code
+    assert capsys.readouterr().err == line
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGTERM) == signal.SIG_DFL

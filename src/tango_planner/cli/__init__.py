@@ -72,8 +72,19 @@ class Terminated(BaseException):
     """Raised in the main thread on SIGTERM, so cleanup (worker pools, temporary files) runs."""
 
 
+#: The signal received while the current command ran (a C extension may turn the exception it
+#: raised into another one, e.g. ``ImportError: initialization failed`` during an import).
+_RECEIVED: list[int] = []
+
+
 def _on_sigterm(signum: int, frame: FrameType | None) -> None:
+    _RECEIVED.append(signum)
     raise Terminated
+
+
+def _on_sigint(signum: int, frame: FrameType | None) -> None:
+    _RECEIVED.append(signum)
+    raise KeyboardInterrupt
 
 
 def _quiet_signals() -> None:
@@ -97,8 +108,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     in_main = threading.current_thread() is threading.main_thread()
+    _RECEIVED.clear()
     old_term = signal.signal(signal.SIGTERM, _on_sigterm) if in_main else None
     old_int = signal.getsignal(signal.SIGINT) if in_main else None
+    if in_main and old_int is signal.default_int_handler:  # not when SIGINT is ignored
+        signal.signal(signal.SIGINT, _on_sigint)
     try:
         code = int(args.handler(args))
     except TangoError as exc:
@@ -115,6 +129,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # e.g. `tango info MAP | head`
         sys.stderr.close()
         return 0
+    except Exception:
+        # Ctrl-C / SIGTERM inside a C extension can surface as another exception
+        if not _RECEIVED:
+            raise
+        _quiet_signals()
+        if _RECEIVED[0] == signal.SIGTERM:
+            sys.stderr.write("tango: terminated\n")
+            return 143
+        sys.stderr.write("tango: interrupted\n")
+        return 130
     finally:
         if in_main:
             signal.signal(signal.SIGTERM, old_term if old_term is not None else signal.SIG_DFL)
