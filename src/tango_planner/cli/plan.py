@@ -48,6 +48,7 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.cli._common import (
         check_input_file,
         check_output_path,
+        clean_stale_outputs,
         parse_vector,
         print_json,
     )
@@ -64,6 +65,9 @@ def run(args: argparse.Namespace) -> int:
     if args.trajectory and args.plot and \
             os.path.realpath(args.trajectory) == os.path.realpath(args.plot):
         raise InputError("--trajectory and --plot name the same file")
+    for out in (args.trajectory, args.plot):
+        if out:
+            clean_stale_outputs(out)
     m = load_map(args.map)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
