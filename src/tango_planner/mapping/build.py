@@ -272,10 +272,9 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         density = make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
                                                      sigma=_sigma(opts.sigma)))
         safe_set = make_safe_set(density, opts.tau, quantile=opts.tau_quantile)
-        if not safe_set.tau > 0.0:
+        if opts.tau is None and not safe_set.tau > 0.0:
             raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
-                              f"γ = {density.gamma:g} (it underflows); lower --gamma or set "
-                              "--tau > 0")
+                              f"γ = {density.gamma:g} (it underflows); lower --gamma")
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, opts.tau_margin)
