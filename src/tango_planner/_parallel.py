@@ -211,7 +211,8 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
         ``None`` starts a :class:`distributed.LocalCluster` of ``n_workers`` single-threaded
         worker processes on loopback, and stops it on exit.
     n_workers : int
-        Workers of the local cluster (ignored with ``scheduler``).
+        Workers of the local cluster; with ``scheduler``, the smallest parallelism the stages
+        plan their task sizes for (the cluster's thread count when larger).
     timeout_s : float
         Connection timeout.
 
@@ -258,7 +259,15 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
         except (OSError, TimeoutError) as exc:
             raise ExecutorError(f"cannot connect to the Dask scheduler {scheduler!r}: "
                                 f"{exc}") from None
-        yield client.get_executor()
+        ex = client.get_executor()
+        # how finely the stages split their work (never changes results): the cluster's
+        # threads when they exceed the requested worker count
+        try:
+            n_threads = sum(client.nthreads().values())
+        except (OSError, TimeoutError):  # pragma: no cover - scheduler gone
+            n_threads = 0
+        ex._max_workers = max(n_workers, int(n_threads))
+        yield ex
     finally:
         if client is not None:
             client.close()

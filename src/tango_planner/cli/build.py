@@ -99,7 +99,8 @@ def register(sub: Any) -> None:
     p.add_argument("--scheduler", metavar="ADDRESS", default=None,
                    help="with --executor dask: scheduler address (tcp://host:8786) or scheduler "
                         "file (.json); default: a local Dask cluster of --workers processes "
-                        "(with a scheduler, --workers only sets how finely tasks are split)")
+                        "(with a scheduler, tasks are sized for the larger of --workers and "
+                        "the cluster's thread count; results do not depend on it)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--record-timings", action="store_true",
