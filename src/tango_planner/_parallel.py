@@ -243,10 +243,12 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
                 resource_tracker.ensure_running()
                 with _sigint_blocked():
                     distributed = _import_distributed()
+                    # CRITICAL: workers log heartbeat errors while the cluster shuts down on
+                    # Ctrl-C; task errors still reach the build as exceptions
                     cluster = distributed.LocalCluster(
                         n_workers=n_workers, threads_per_worker=1, processes=True,
                         host="127.0.0.1", dashboard_address="127.0.0.1:0",
-                        silence_logs=logging.ERROR)
+                        silence_logs=logging.CRITICAL)
                 client = distributed.Client(cluster, timeout=timeout_s)
                 # workers restarted later by their nanny: ignore SIGINT from the plugin
                 client.register_plugin(_quiet_worker_plugin(distributed), name="tango-quiet")
