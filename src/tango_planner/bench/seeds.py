@@ -1,0 +1,208 @@
+"""``tango bench seeds ROBOT --seeds 0 1 2``: build-dependent figures, median and range over seeds.
+
+A map built with one seed is byte-identical on one machine, but not across CPUs: OpenBLAS picks
+different kernels (AMD EPYC vs Intel Xeon with AVX-512), floating-point results differ in the
+last bits, and seeded builds then differ in their regions. A figure that depends on the build
+(region and edge counts, coverage, query success, PDF scores, durations) is therefore reported as
+the median and the range over several seeds, so that a reader on another machine lands inside
+the range.
+
+For every seed the benchmark runs, each in a fresh process (the same commands a user runs):
+
+1. ``tango build ROBOT -o DIR/ROBOT-seedS.tmap --seed S [--workers W]``;
+2. ``tango info MAP --json`` (regions, edges, coverage);
+3. ``tango bench query MAP --pairs P --seed S --json`` (warm query success and time);
+4. ``tango bench plan MAP --pairs P --seed S --json --quiet`` (TANGO vs OMPL and the ablation).
+
+and prints one table per step with ``median [min – max]`` over the seeds. JSON and Markdown are
+written to ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+DESCRIPTION = "build-dependent figures (regions, coverage, queries, PDF scores) over seeds"
+
+#: bench-plan summary fields reported per planner, with their labels and formats.
+PLAN_FIELDS = (
+    ("success_rate", "success", "pct"),
+    ("plan_time_s", "planning time [s]", "g3"),
+    ("duration_s", "duration [s]", "f2"),
+    ("pdf_score", "PDF score", "g3"),
+    ("n_waypoints", "waypoints", "f0"),
+    ("path_length", "length [rad]", "f2"),
+)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("robot", help="robot name (planar3, panda4, panda7)")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2],
+                   help="build seeds (default 0 1 2); at least 3 for a meaningful range")
+    p.add_argument("--pairs", type=int, default=100, help="query pairs per map (default 100)")
+    p.add_argument("--planners", nargs="+", default=None,
+                   help="planners of `tango bench plan` (default: all)")
+    p.add_argument("--workers", type=int, default=None, help="build workers")
+    p.add_argument("--skip-plan", action="store_true", help="skip `tango bench plan`")
+    p.add_argument("--out", default=None, help="output directory (default bench-out/seeds-ROBOT)")
+
+
+def _tango(args: list[str], log: Path) -> str:
+    """Run ``tango ARGS`` in a fresh process; its stdout (stderr goes to ``log``)."""
+    cmd = [sys.executable, "-m", "tango_planner.cli", *args]
+    with open(log, "a") as err:
+        err.write("$ tango " + " ".join(args) + "\n")
+        err.flush()
+        res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=err, text=True, check=False)
+    if res.returncode not in (0, 1):
+        raise RuntimeError(f"`tango {' '.join(args)}` exited {res.returncode}; see {log}")
+    return res.stdout
+
+
+def _span(values: Sequence[float | None], fmt: str) -> str:
+    """``median [min – max]`` of finite values, formatted."""
+    v = np.array([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return "–"
+
+    def f(x: float) -> str:
+        if fmt == "pct":
+            return f"{100 * x:.0f} %"
+        if fmt == "g3":
+            return f"{x:.3g}"
+        return f"{x:.{int(fmt[1:])}f}"
+
+    med, lo, hi = float(np.median(v)), float(v.min()), float(v.max())
+    return f(med) if lo == hi else f"{f(med)} [{f(lo)} – {f(hi)}]"
+
+
+def _table(headers: list[str], rows: list[list[str]]) -> str:
+    widths = [max(len(str(r[i])) for r in [headers, *rows]) for i in range(len(headers))]
+    line = "| " + " | ".join(h.ljust(w) for h, w in zip(headers, widths, strict=True)) + " |"
+    sep = "|" + "|".join("-" * (w + 2) for w in widths) + "|"
+    body = ["| " + " | ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)) + " |"
+            for r in rows]
+    return "\n".join([line, sep, *body])
+
+
+def _one_seed(args: argparse.Namespace, seed: int, out: Path, log: Path) -> dict[str, Any]:
+    path = out / f"{args.robot}-seed{seed}.tmap"
+    build = ["build", args.robot, "-o", str(path), "--seed", str(seed)]
+    if args.workers:
+        build += ["--workers", str(args.workers)]
+    if path.exists():
+        path.unlink()
+    t0 = time.perf_counter()
+    _tango(build, log)
+    build_s = time.perf_counter() - t0
+    info = json.loads(_tango(["info", str(path), "--json"], log))
+    query = json.loads(_tango(["bench", "query", str(path), "--pairs", str(args.pairs),
+                               "--seed", str(seed), "--json"], log))
+    plan: dict[str, Any] | None = None
+    if not args.skip_plan:
+        cmd = ["bench", "plan", str(path), "--pairs", str(args.pairs), "--seed", str(seed),
+               "--json", "--quiet", "--out", str(out / f"plan-seed{seed}")]
+        if args.planners:
+            cmd += ["--planners", *args.planners]
+        plan = json.loads(_tango(cmd, log))
+    return {"seed": seed, "build_wall_s": build_s, "info": info, "query": query, "plan": plan}
+
+
+def _coverage(obj: Any) -> float | None:
+    """Coverage of uniform safe configurations recorded by the build: the first numeric
+    ``coverage`` entry found in the ``tango info --json`` object (depth first)."""
+    if isinstance(obj, dict):
+        v = obj.get("coverage")
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            return float(v)
+        for item in obj.values():
+            found = _coverage(item)
+            if found is not None:
+                return found
+    return None
+
+
+def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -> str:
+    """Markdown tables, ``median [min – max]`` over the seeds."""
+    seeds = " ".join(str(r["seed"]) for r in runs)
+    lines = [f"## `{args.robot}`: build-dependent figures over seeds {seeds}", "",
+             f"Command: `tango bench seeds {args.robot} --seeds {seeds} --pairs {args.pairs}`"
+             + (f" `--planners {' '.join(args.planners)}`" if args.planners else ""),
+             f"({machine}). Each cell: median [min – max] over the seeds.", ""]
+    maps = [["regions", _span([r["info"]["n_regions"] for r in runs], "f0")],
+            ["edges", _span([r["info"]["n_edges"] for r in runs], "f0")],
+            ["coverage of uniform safe configurations",
+             _span([_coverage(r["info"]) for r in runs], "pct")],
+            ["build wall time [s]", _span([r["build_wall_s"] for r in runs], "f1")]]
+    lines += [_table(["map", "value"], maps), ""]
+    qs = [r["query"]["summary"] for r in runs]
+    qrows = [["success", _span([q["success_rate"] for q in qs], "pct")],
+             ["independent re-check pass", _span([q["recheck_pass_rate"] for q in qs], "pct")],
+             ["query median [ms]", _span([q["query_ms_p10_median_p90_max"][1] for q in qs],
+                                         "g3")],
+             ["query p90 [ms]", _span([q["query_ms_p10_median_p90_max"][2] for q in qs], "g3")]]
+    lines += [f"`tango bench query MAP --pairs {args.pairs}` (clearance 0, no trajectory):", "",
+              _table(["query", "value"], qrows), ""]
+    plans = [r["plan"] for r in runs if r["plan"] is not None]
+    if plans:
+        planners = list(plans[0]["summary"])
+        rows = []
+        for name in planners:
+            row = [plans[0]["summary"][name].get("label", name)]
+            for key, _, fmt in PLAN_FIELDS:
+                vals = []
+                for p in plans:
+                    v = p["summary"].get(name, {}).get(key)
+                    vals.append(v.get("median") if isinstance(v, dict) else v)
+                row.append(_span(vals, fmt))
+            rows.append(row)
+        lines += [f"`tango bench plan MAP --pairs {args.pairs}` (medians per run):", "",
+                  _table(["planner", *[lab for _, lab, _ in PLAN_FIELDS]], rows), ""]
+        comp_rows = []
+        for c0 in plans[0].get("comparisons", []):
+            b = c0["b"]
+            fr = [next((c["fraction_higher"] for c in p["comparisons"] if c["b"] == b), None)
+                  for p in plans]
+            nb = [next((c["n_both"] - c["n_equal"] for c in p["comparisons"] if c["b"] == b),
+                       None) for p in plans]
+            comp_rows.append([f"TANGO vs {plans[0]['summary'].get(b, {}).get('label', b)}",
+                              _span(fr, "pct"), _span(nb, "f0")])
+        if comp_rows:
+            lines += ["PDF score, TANGO higher (of the pairs both solve; the other column counts "
+                      "the pairs that do not tie):", "",
+                      _table(["comparison", "TANGO higher", "pairs not tied"], comp_rows), ""]
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    from tango_planner.bench._machine import machine_line
+
+    if len(args.seeds) < 1 or args.pairs < 1:
+        print("tango: error: need at least one seed and one pair", file=sys.stderr)
+        return 2
+    out = Path(args.out or f"bench-out/seeds-{args.robot}")
+    out.mkdir(parents=True, exist_ok=True)
+    log = out / "log.txt"
+    log.write_text("")
+    runs = []
+    for seed in args.seeds:
+        print(f"seed {seed} ...", file=sys.stderr, flush=True)
+        runs.append(_one_seed(args, seed, out, log))
+    md = report(runs, args, machine_line())
+    (out / "seeds.md").write_text(md + "\n")
+    (out / "seeds.json").write_text(json.dumps(
+        {"robot": args.robot, "seeds": args.seeds, "pairs": args.pairs, "runs": runs},
+        indent=1, default=str))
+    print(md)
+    print(f"written: {os.fspath(out / 'seeds.md')}, {os.fspath(out / 'seeds.json')}")
+    return 0
