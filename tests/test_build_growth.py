@@ -1,4 +1,4 @@
-"""Coverage seeding: the coverage trace in the provenance and the saturation stop."""
+"""Coverage seeding: the saturation stop, option bounds."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from tango_planner.mapping.build import STALL_WINDOW
 from tango_planner.robots import get_robot
 
 
-def test_coverage_stall_stops_growth_and_trace_is_recorded(
+def test_coverage_stall_stops_growth(
         monkeypatch: pytest.MonkeyPatch) -> None:
     import tango_planner.mapping.build as build
 
@@ -23,14 +23,10 @@ def test_coverage_stall_stops_growth_and_trace_is_recorded(
     # any gain per region below 0.9 counts as saturated: growth stops at the first round that
     # has 8 regions behind it
     m = build_map(get_robot("planar3"), replace(opts, coverage_stall=0.9), rng=7)
-    r = m.provenance["regions"]
-    trace = r["coverage_trace"]
-    assert 8 <= r["n_grown"] <= 8 + 4
-    assert trace[-1][0] == r["n_grown"]
-    counts = [t[0] for t in trace]
-    fracs = [t[1] for t in trace]
-    assert counts == sorted(counts) and fracs == sorted(fracs)
-    assert 0.0 < fracs[-1] <= 1.0
+    n_grown = m.report.regions.n_grown
+    assert 8 <= n_grown <= 8 + 4
+    full = build_map(get_robot("planar3"), opts, rng=7)
+    assert full.report.regions.n_grown > n_grown
     with pytest.raises(ConfigError, match="coverage_stall"):
         BuildOptions(coverage_stall=1.0)
     with pytest.raises(ConfigError, match="max_refinements"):

@@ -126,9 +126,18 @@ def test_build_with_dropped_joints_on_planar3() -> None:
     opts = replace(TINY_OPTIONS, reshape="binary", tt_drop_joints="auto", max_regions=5,
                    n_good=1000, n_bad=1000, n_seeds=30, n_obstacles=500)
     m = build_map(get_robot("planar3"), opts, rng=3)
-    tt = m.provenance["tt"]
-    assert tt["dropped_joints"] == [1]
-    assert tt["validation_error"] < 1e-2
+    assert m.report.tt.validation_error < 1e-2
+    # the train is constant along joint 1: moving only q1 does not change p_TT
+    from tango_planner.tt import JointGrid, TensorTrain
+
+    g = JointGrid(m.robot.lower, m.robot.upper, m.bins, "binary")
+    tt = TensorTrain(m.tt_cores)
+    rng = np.random.default_rng(0)
+    b = rng.integers(0, m.bins, (200, 3))
+    b2 = b.copy()
+    b2[:, 0] = rng.integers(0, m.bins, 200)
+    np.testing.assert_allclose(tt.evaluate(g.bins_to_multi(b)), tt.evaluate(g.bins_to_multi(b2)),
+                               rtol=1e-12, atol=1e-15)
     with pytest.raises(ConfigError, match="tt_drop_joints"):
         BuildOptions(tt_drop_joints="0")
     with pytest.raises(ConfigError, match="tt_drop_joints"):
