@@ -143,3 +143,34 @@ def test_input_and_config_errors():
         (tt - tt).normalized()
     with pytest.raises(InputError, match="small tensors"):
         ones((2,) * 30).full()
+
+
+def test_sum_error_bound_holds_and_decides_zero():
+    """The bound covers the true rounding error and scales with the cores, not absolutely."""
+    from fractions import Fraction
+
+    for seed, (shape, ranks) in enumerate((((3, 4, 5), (2, 3)), ((7, 2, 6, 3), (4, 5, 2)))):
+        tt = random_tt(shape, ranks, seed=10 + seed)
+        v = [Fraction(1)]  # exact rational contraction of the (exactly representable) cores
+        for c in tt.cores:
+            sk = [[sum(Fraction(float(x)) for x in c[a, :, b]) for b in range(c.shape[2])]
+                  for a in range(c.shape[0])]
+            v = [sum(v[a] * sk[a][b] for a in range(c.shape[0])) for b in range(c.shape[2])]
+        err = abs(float(Fraction(tt.sum()) - v[0]))
+        assert err <= tt.sum_error_bound()
+        assert tt.sum_error_bound() >= 0.0
+        abs_total = float(np.abs(tt.full()).sum())
+        n_ops = sum(n + r for n, r in zip(shape, (1, *ranks), strict=True))
+        assert tt.sum_error_bound() >= n_ops * np.finfo(float).eps * abs_total * (1 - 1e-12)
+        # relative, not absolute: a tiny train normalises, its difference with itself does not
+        tiny = tt * 1e-280
+        assert tiny.normalized().sum() == pytest.approx(1.0, rel=1e-12)
+        with pytest.raises(InputError, match="rounding bound"):
+            (tiny - tiny).normalized()
+        with pytest.raises(InputError, match="sum to zero"):
+            (tt - tt).normalized()
+    # an all-zero core sums to exactly zero with a zero bound
+    zero = TensorTrain([np.zeros((1, 3, 1)), np.ones((1, 2, 1))])
+    assert zero.sum_error_bound() == 0.0
+    with pytest.raises(InputError, match="sum to zero"):
+        zero.normalized()

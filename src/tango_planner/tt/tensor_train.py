@@ -226,7 +226,10 @@ class TensorTrain:
 
     # ------------------------------------------------------------------ reductions
     def sum(self) -> float:
-        """Sum of all entries (exact contraction with all-ones vectors, ``O(d n r²)``)."""
+        """Sum of all entries: contraction with all-ones vectors, ``O(d n r²)``, no dense tensor.
+
+        The rounding error is at most :meth:`sum_error_bound`.
+        """
         v = np.ones(1)
         for c in self.cores:
             v = v @ c.sum(axis=1)
@@ -253,17 +256,63 @@ class TensorTrain:
         cores = _left_orthogonalize(list(self.cores))
         return float(np.linalg.norm(cores[-1]))
 
+    def sum_error_bound(self) -> float:
+        """Bound on the rounding error of :meth:`sum`, and on ``Σ |entries|`` times ``N ε``.
+
+        Returns
+        -------
+        float
+            ``N ε a`` with ``a = 1ᵀ |G_1|_Σ ⋯ |G_d|_Σ 1``, where ``|G_k|_Σ = Σ_i |G_k[:, i, :]|``
+            (entrywise absolute values), ``N = Σ_k (n_k + r_{k-1})`` and ``ε`` the float64
+            machine epsilon; ``inf`` if ``a`` overflows.
+
+        Notes
+        -----
+        :meth:`sum` computes ``1ᵀ S_1 ⋯ S_d 1`` with ``S_k = Σ_i G_k[:, i, :]``. Every term of
+        the result passes through at most ``n_k`` additions (forming ``S_k``) and ``r_{k-1}``
+        multiply-adds (the row-vector product) per core, so by the standard bound for sums and
+        products (Higham, *Accuracy and Stability of Numerical Algorithms*, §3.1 and §3.5) the
+        computed sum ``ŝ`` satisfies ``|ŝ − s| ≤ γ_N a ≤ N ε a`` (with ``γ_N = N u/(1 − N u)``,
+        ``u = ε/2``), **whatever the summation order**, so for every BLAS kernel and CPU.
+        ``a`` is also an upper bound of ``Σ |A[i]|`` (triangle inequality on each entry's sum of
+        products), the magnitude against which "the sum is zero" is judged.
+        """
+        w = np.ones(1)
+        log2_scale = 0
+        for c in self.cores:
+            w = w @ np.abs(c).sum(axis=1)
+            top = float(w.max())
+            if top > 0.0 and np.isfinite(top):
+                _, e = math.frexp(top)  # rescale by a power of two: exact
+                w = np.ldexp(w, -e)
+                log2_scale += e
+        n_ops = sum(c.shape[1] + c.shape[0] for c in self.cores)
+        bound = n_ops * float(np.finfo(np.float64).eps) * float(w[0])
+        try:
+            return math.ldexp(bound, log2_scale)
+        except OverflowError:
+            return math.inf
+
     def normalized(self) -> TensorTrain:
         """The train divided by :meth:`sum`, so its entries sum to one.
+
+        The sum counts as zero when ``|sum| ≤`` :meth:`sum_error_bound`, i.e. when it is not
+        distinguishable from zero at float64 precision given the magnitude of the cores (e.g.
+        ``(tt - tt).sum()`` comes out as ±1e-17 rather than 0.0 on some BLAS kernels).
 
         Raises
         ------
         InputError
-            The sum is zero or not finite.
+            The sum is zero within :meth:`sum_error_bound`, or not finite.
         """
         s = self.sum()
-        if not np.isfinite(s) or s == 0.0:
+        if not np.isfinite(s):
             raise InputError(f"cannot normalise a tensor train whose entries sum to {s}")
+        bound = self.sum_error_bound()
+        if abs(s) <= bound:
+            raise InputError(
+                f"cannot normalise a tensor train whose entries sum to zero: |sum| = {abs(s):.3g} "
+                f"is within the rounding bound {bound:.3g} of its cores")
         return self * (1.0 / s)
 
     # ------------------------------------------------------------------ arithmetic
