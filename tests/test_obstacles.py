@@ -225,10 +225,15 @@ def test_inside_test_matches_delaunay_in_4d() -> None:
     ours = h.contains(queries)
     theirs = Delaunay(pts).find_simplex(queries) >= 0
     assert 0.1 < ours.mean() < 0.9
-    np.testing.assert_array_equal(ours, theirs)
+    # Two code paths (facet inequalities vs Delaunay simplices) may disagree on points within
+    # rounding of the boundary; compare away from it (relative to the point magnitude).
+    margin = np.max(queries @ h.A.T - h.b, axis=1)
+    clear = np.abs(margin) > 1e-9 * (1.0 + np.abs(queries).max(axis=1))
+    assert clear.mean() > 0.99
+    np.testing.assert_array_equal(ours[clear], theirs[clear])
     # The stored vertices are a subset of the members and their hull is the same set.
     theirs_v = Delaunay(h.vertices).find_simplex(queries) >= 0
-    np.testing.assert_array_equal(ours, theirs_v)
+    np.testing.assert_array_equal(ours[clear], theirs_v[clear])
     assert h.n_vertices < 400
 
 

@@ -228,7 +228,8 @@ def mvie_drake(A: FloatArray, b: FloatArray) -> Ellipsoid:
         raise SolverError(f"MVIE (drake) failed: {exc}") from exc
     Q = np.asarray(E.A())
     w, V = np.linalg.eigh(Q.T @ Q)
-    if np.any(w <= 0):
+    # eigh's eigenvalues carry an absolute error ~ n ε ‖QᵀQ‖: judge degeneracy relative to that
+    if np.any(w <= Q.shape[0] * np.finfo(np.float64).eps * max(float(w.max()), 0.0)):
         raise SolverError("MVIE (drake): degenerate ellipsoid")
     C = (V / np.sqrt(w)) @ V.T
     return Ellipsoid(0.5 * (C + C.T), np.asarray(E.center()))
