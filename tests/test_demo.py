@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tango_planner.bench.planar3 import FIGURES
 from tango_planner.cli import main
 from tango_planner.mapping import load_map
+from tango_planner.studies.planar3 import FIGURES
 
 SECTIONS = ("run", "plan", "map", "density", "singularity", "reproduce")
 

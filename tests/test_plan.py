@@ -8,10 +8,10 @@ import threading
 import numpy as np
 import pytest
 
-from tango_planner.bench._pairs import random_pairs
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
 from tango_planner.planning.verify import densify, verify_path
+from tango_planner.studies import random_pairs
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import pytest
 from tango_planner.errors import ConfigError, ConvergenceWarning, InputError
 from tango_planner.metrics import DensityOptions, make_density
 from tango_planner.robots import get_robot
-from tango_planner.tt import CrossReport, JointGrid, cross_approximate, cross_tensor
+from tango_planner.tt import CrossOptions, CrossReport, JointGrid, cross_approximate, cross_tensor
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def dense_on_grid(f, grid):
 @pytest.mark.parametrize("reshape", ["none", "paper", "binary"])
 def test_reproduces_dense_planar3(planar3_density, reshape):
     grid = JointGrid.for_robot(get_robot("planar3"), bins=32, reshape=reshape)
-    tt, rep = cross_approximate(planar3_density, grid, rtol=1e-3, rng=0)
+    tt, rep = cross_approximate(planar3_density, grid, CrossOptions(rtol=1e-3), rng=0)
     assert isinstance(rep, CrossReport)
     multi, exact = dense_on_grid(planar3_density, grid)
     err = np.linalg.norm(tt.evaluate(multi) - exact) / np.linalg.norm(exact)
@@ -56,7 +56,7 @@ def test_low_rank_functions_recover_exact_ranks():
         return sum(np.prod([funcs[(t + j) % 3][idx[:, j]] * coef[t, j, 0] for j in range(4)],
                            axis=0) for t in range(3))
 
-    tt, _rep = cross_tensor(rank3, (n,) * 4, rtol=1e-6, rng=1)
+    tt, _rep = cross_tensor(rank3, (n,) * 4, CrossOptions(rtol=1e-6), rng=1)
     assert tt.ranks == (1, 3, 3, 3, 1)
     idx = rng.integers(0, n, (2000, 4))
     np.testing.assert_allclose(tt.evaluate(idx), rank3(idx), rtol=1e-6)
@@ -64,7 +64,7 @@ def test_low_rank_functions_recover_exact_ranks():
     def rank1(idx):
         return np.prod(np.exp(0.3 * idx), axis=1)
 
-    tt1, _ = cross_tensor(rank1, (6,) * 5, rtol=1e-8, rng=2)
+    tt1, _ = cross_tensor(rank1, (6,) * 5, CrossOptions(rtol=1e-8), rng=2)
     assert tt1.ranks == (1,) * 6
     np.testing.assert_allclose(tt1.full(), np.exp(0.3 * np.indices((6,) * 5).sum(axis=0)),
                                rtol=1e-8)
@@ -78,7 +78,7 @@ def test_cache_never_evaluates_a_point_twice(planar3_density):
         seen.append(grid.flat_index(grid.configs_to_bins(q)))
         return planar3_density(q)
 
-    _, rep = cross_approximate(f, grid, rtol=1e-4, rng=5, n_validation=500)
+    _, rep = cross_approximate(f, grid, CrossOptions(rtol=1e-4, n_validation=500), rng=5)
     flat = np.concatenate(seen)
     assert flat.size == rep.n_evals
     assert np.unique(flat).size == flat.size
@@ -88,10 +88,12 @@ def test_cache_never_evaluates_a_point_twice(planar3_density):
 def test_budget_warns_and_reports(planar3_density):
     grid = JointGrid.for_robot(get_robot("planar3"), bins=64, reshape="none")
     with pytest.warns(ConvergenceWarning, match="max_sweeps"):
-        _, rep = cross_approximate(planar3_density, grid, rtol=1e-6, max_sweeps=1, rng=0)
+        _, rep = cross_approximate(planar3_density, grid, CrossOptions(rtol=1e-6, max_sweeps=1),
+                                   rng=0)
     assert rep.stop_reason == "max_sweeps" and not rep.converged and rep.n_sweeps == 1
     with pytest.warns(ConvergenceWarning, match="max_evals"):
-        _, rep = cross_approximate(planar3_density, grid, rtol=1e-6, max_evals=100, rng=0)
+        _, rep = cross_approximate(planar3_density, grid,
+                                   CrossOptions(rtol=1e-6, max_evals=100), rng=0)
     assert rep.stop_reason == "max_evals"
 
 
@@ -110,7 +112,9 @@ def test_errors(planar3_density):
                    dict(cross_rtol=2.0), dict(inner_rtol=0.0), dict(max_evals=0),
                    dict(max_rank=2.5)):
         with pytest.raises(ConfigError):
-            cross_approximate(planar3_density, grid, **kwargs)
+            CrossOptions(**kwargs)
+    with pytest.raises(ConfigError, match="CrossOptions"):
+        cross_approximate(planar3_density, grid, {"rtol": 1e-3})  # type: ignore[arg-type]
     with pytest.raises(ConfigError, match="JointGrid"):
         cross_approximate(planar3_density, "grid")  # type: ignore[arg-type]
     with pytest.raises(ConfigError, match="shape"):

@@ -10,6 +10,7 @@ from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics import DensityOptions, make_density
 from tango_planner.robots import get_robot
 from tango_planner.tt import (
+    CrossOptions,
     JointGrid,
     TensorTrain,
     cross_approximate,
@@ -26,7 +27,7 @@ def p_tt():
     robot = get_robot("planar3")
     grid = JointGrid.for_robot(robot, bins=8, reshape="binary")  # 2^9 = 512 cells
     f = make_density(robot, DensityOptions(gamma=1.0))
-    tt, _ = cross_approximate(f, grid, rtol=1e-4, rng=0)
+    tt, _ = cross_approximate(f, grid, CrossOptions(rtol=1e-4), rng=0)
     return tt, grid
 
 

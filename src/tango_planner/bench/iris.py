@@ -73,10 +73,11 @@ def _problem(args: argparse.Namespace) -> tuple[Any, np.ndarray, np.ndarray, np.
     else:
         from tango_planner.metrics.density import DensityOptions, make_density
         from tango_planner.metrics.safety import make_safe_set
-        from tango_planner.robots.registry import get_robot
+        from tango_planner.robots.registry import default_gamma, get_robot
 
         robot = get_robot(args.robot)
-        density = make_density(robot, DensityOptions(gamma=0.1 if "panda" in args.robot else 1.0))
+        density = make_density(robot, DensityOptions(metric="riemannian",
+                                                     gamma=default_gamma(robot, "riemannian")))
         safe = make_safe_set(density)
         lo, hi = np.asarray(robot.lower), np.asarray(robot.upper)
         q = rng.uniform(lo, hi, (max(100_000, 4 * args.n_obstacles), robot.dof))

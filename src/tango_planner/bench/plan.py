@@ -509,7 +509,7 @@ class BenchmarkResult:
 
     def to_markdown(self, *, command: str = "", machine: str = "") -> str:
         """The ``results.md`` report: summary tables, paired comparison, targets, maps."""
-        from tango_planner.cli._common import format_table
+        from tango_planner._format import format_table
 
         o = self.options
         summ = self.summary()
@@ -840,8 +840,8 @@ def run(args: argparse.Namespace) -> int:
     import os
     import shlex
 
+    from tango_planner._format import to_jsonable
     from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.cli._common import to_jsonable
     from tango_planner.mapping import load_map, save_map
 
     cmap = load_map(args.map)

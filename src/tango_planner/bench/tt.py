@@ -61,8 +61,9 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.errors import ConvergenceWarning
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import get_robot
+    from tango_planner.robots import default_gamma, get_robot
     from tango_planner.tt import (
+        CrossOptions,
         JointGrid,
         TensorTrain,
         cross_approximate,
@@ -73,8 +74,8 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.tt._blas import one_blas_thread
 
     robot = get_robot(args.robot)
-    gamma = args.gamma if args.gamma is not None else (1.0 if args.robot == "planar3" else 0.1)
-    density = make_density(robot, DensityOptions(gamma=gamma))
+    gamma = args.gamma if args.gamma is not None else default_gamma(robot, "riemannian")
+    density = make_density(robot, DensityOptions(metric="riemannian", gamma=gamma))
     rtol = float(args.rtol)
     reshapes = [r for r in args.reshapes.split(",") if r]
     out: dict[str, Any] = {"robot": args.robot, "gamma": gamma, "sigma": density.sigma,
@@ -109,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
         for t in range(args.trials):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", ConvergenceWarning)
-                tt, rep = cross_approximate(density, grids[r], rtol=rtol, rng=t)
+                tt, rep = cross_approximate(density, grids[r], CrossOptions(rtol=rtol), rng=t)
             rows.append({"params": tt.n_params, "time": rep.time_s, "evals": rep.n_evals,
                          "error": test_error(tt, grids[r]), "val": rep.validation_error,
                          "sweeps": rep.n_sweeps, "max_rank": max(tt.ranks),

@@ -1,11 +1,11 @@
 """``tango demo``: the whole TANGO pipeline on the built-in planar 3-DoF arm, with a fixed seed.
 
 It builds the default map (the same as ``tango build planar3 --seed S``), chooses one query by a
-fixed rule (see :func:`tango_planner.bench.planar3.choose_query`), plans it, runs the planar study
+fixed rule (see :func:`tango_planner.studies.planar3.choose_query`), plans it, runs the planar study
 (densities vs their tensor trains, draws near singularities) and writes a folder with the figures,
 ``summary.md``/``summary.json``, ``plan.json``, the map file and a self-contained
 ``report.html``, whose path is printed on the last line of stdout. The work is done by
-:mod:`tango_planner.bench.planar3` (one implementation for the demo and ``tango bench planar3``).
+:mod:`tango_planner.studies.planar3` (one implementation for the demo and ``tango bench planar3``).
 
 ``--quick`` runs the same pipeline on a coarse grid with a small map (a smoke test of the
 installation in seconds); ``--samples N`` only prints the density statistics over ``N`` uniform
@@ -41,7 +41,7 @@ def register(sub: Any) -> None:
 
 
 def demo_options(quick: bool = False, draws: int | None = None) -> Any:
-    """The :class:`~tango_planner.bench.planar3.StudyOptions` of the demo.
+    """The :class:`~tango_planner.studies.planar3.StudyOptions` of the demo.
 
     Full: the paper's planar3 parameters (128 bins, default map, 10⁴ draws per sampler), one
     timing repetition. Quick: 32 bins, a small map (3000 + 3000 draws, ≤ 24 regions) and 2000
@@ -52,8 +52,8 @@ def demo_options(quick: bool = False, draws: int | None = None) -> Any:
     ConfigError
         ``draws`` < 1.
     """
-    from tango_planner.bench.planar3 import StudyOptions
     from tango_planner.mapping import BuildOptions
+    from tango_planner.studies.planar3 import StudyOptions
 
     if not quick:
         return StudyOptions(n_draws=10_000 if draws is None else draws)
@@ -67,10 +67,9 @@ def _stats(samples: int, seed: int) -> int:
     import numpy as np
 
     from tango_planner.cli._common import format_table
-    from tango_planner.cli.density import default_gamma
     from tango_planner.errors import ConfigError
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import get_robot
+    from tango_planner.robots import default_gamma, get_robot
 
     if samples < 1:
         raise ConfigError(f"--samples must be >= 1, got {samples}")
@@ -79,7 +78,7 @@ def _stats(samples: int, seed: int) -> int:
     q = rng.uniform(robot.lower, robot.upper, size=(samples, robot.dof))
     rows = []
     for metric in ("riemannian", "yoshikawa"):
-        gamma = default_gamma(robot.name, metric)
+        gamma = default_gamma(robot, metric)
         dens = make_density(robot, DensityOptions(metric=metric, gamma=gamma))
         p = dens(q)
         qs = np.quantile(p, [0.1, 0.2, 0.5, 0.9])
@@ -98,7 +97,7 @@ def _stderr(line: str) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.samples is not None:
         return _stats(args.samples, args.seed)
-    from tango_planner.bench.planar3 import prepare_out_dir, run_study, write_outputs
+    from tango_planner.studies.planar3 import prepare_out_dir, run_study, write_outputs
 
     t0 = time.perf_counter()
     opts = demo_options(args.quick, args.draws)  # validate options before touching the disk

@@ -28,7 +28,8 @@ def register(sub: Any) -> None:
         "--gamma",
         type=float,
         default=None,
-        help="density scale γ (default 0.1; 1.0 for planar3 Riemannian, as in the paper)",
+        help="density scale γ (default: the robot's, as in the paper: 1.0 for planar3 "
+        "Riemannian, else 0.1; see 'tango robots --json')",
     )
     p.add_argument(
         "--sigma", type=_sigma, default="auto", help="reference radius σ in m, or 'auto'"
@@ -37,18 +38,13 @@ def register(sub: Any) -> None:
     p.set_defaults(handler=run)
 
 
-def default_gamma(robot_name: str, metric: str) -> float:
-    """The paper's γ: 1.0 for planar3 with the Riemannian metric, else 0.1."""
-    return 1.0 if robot_name.startswith("planar") and metric == "riemannian" else 0.1
-
-
 def run(args: argparse.Namespace) -> int:
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import get_robot
+    from tango_planner.robots import default_gamma, get_robot
 
     robot = get_robot(args.robot)
     q = robot.check_configs(parse_vector(args.q))
-    gamma = args.gamma if args.gamma is not None else default_gamma(robot.name, args.metric)
+    gamma = args.gamma if args.gamma is not None else default_gamma(robot, args.metric)
     density = make_density(robot, DensityOptions(metric=args.metric, gamma=gamma, sigma=args.sigma))
     vals = density.evaluate(q)
     colliding = robot.colliding_pairs(q[0])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from typing import Any
 
 from tango_planner.cli._common import format_table, print_json
@@ -18,9 +19,10 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.robots import BUILTIN_ROBOTS, get_robot
 
     infos = []
-    for name, (_, blurb) in BUILTIN_ROBOTS.items():
+    for name, entry in BUILTIN_ROBOTS.items():
         info = get_robot(name).describe()
-        info["description"] = blurb
+        info["description"] = entry.description
+        info["defaults"] = dataclasses.asdict(entry.defaults)
         infos.append(info)
     if args.json:
         print_json(infos)

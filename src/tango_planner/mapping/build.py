@@ -22,6 +22,7 @@ from typing import Any, Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._format import format_table
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
 from tango_planner.errors import ConfigError
@@ -255,7 +256,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     Guarantee: every region in the map passed the sampling certificate
     (``Pr[unsafe fraction > ε] ≤ δ`` per region); uncertified regions are dropped and counted.
     """
-    opts = (options or BuildOptions()).resolved(robot.name)
+    opts = (options or BuildOptions()).resolved(robot)
     seed_int = int(rng) if isinstance(rng, (int, np.integer)) else None
     root = np.random.SeedSequence(int(as_generator(rng).integers(0, 2**63 - 1)))
     streams = dict(zip(("tt", "draw_good", "draw_bad", "classify", "iris", "prune", "cover"),
@@ -271,9 +272,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         build_set = build_safe_set(safe_set, opts.tau_margin)
         grid = JointGrid(robot.lower, robot.upper, bins=opts.bins, reshape=_reshape(opts.reshape))
         with prog.stage("TT-cross"):
-            tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
-                                           max_rank=opts.tt_max_rank,
-                                           max_sweeps=opts.tt_max_sweeps,
+            tt, report = cross_approximate(density, grid, opts.cross_options(),
                                            rng=np.random.default_rng(streams["tt"]))
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
@@ -385,8 +384,6 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
 
 def format_summary(m: CSpaceMap) -> str:
     """The build summary table: time per stage, counts, coverage, certificate results."""
-    from tango_planner.cli._common import format_table
-
     pv = m.provenance
     t = pv.get("timings_s", {})
     out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]

@@ -1,4 +1,7 @@
-"""Options of the map build, with the paper's defaults per robot (paper §VII, Table I)."""
+"""Options of the map build; ``None`` fields take the robot's defaults (paper §VII, Table I).
+
+The per-robot values themselves live with the robots (:mod:`tango_planner.robots.defaults`).
+"""
 
 from __future__ import annotations
 
@@ -6,8 +9,14 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Literal
 
 from tango_planner.errors import ConfigError
+from tango_planner.robots.registry import robot_defaults
+from tango_planner.robots.robot import Robot
+from tango_planner.tt.cross import CrossOptions
 
 __all__ = ["BuildOptions", "paper_defaults"]
+
+#: Fields whose ``None`` means "the robot's default" (see :meth:`BuildOptions.resolved`).
+_DEFAULTED = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
 
 
 def _f(default: Any, help: str) -> Any:
@@ -22,7 +31,8 @@ class BuildOptions:
     """
 
     metric: Literal["riemannian", "yoshikawa"] = _f("riemannian", "density metric")
-    gamma: float | None = _f(None, "density scale γ > 0 (paper: 1.0 planar3, 0.1 panda)")
+    gamma: float | None = _f(None, "density scale γ > 0 (default per robot and metric: 1.0 planar "
+                             "Riemannian, 0.1 otherwise)")
     sigma: float | str = _f("auto", "reference radius σ in m, or 'auto' (geometric mean)")
     tau: float | None = _f(None, "absolute safety threshold on p in [0, 1] (default: quantile)")
     tau_quantile: float = _f(0.2, "τ as this quantile of p over uniform samples, in (0, 1)")
@@ -90,26 +100,71 @@ class BuildOptions:
         if self.iris_iterations < 1 or self.cluster_k < 1 or self.tt_max_sweeps < 1:
             raise ConfigError("iris_iterations, cluster_k and tt_max_sweeps must be >= 1")
 
-    def resolved(self, robot_name: str) -> BuildOptions:
-        """A copy with every ``None`` replaced by the paper's default for ``robot_name``."""
-        defaults = paper_defaults(robot_name, self.metric)
-        out = replace(self, **{k: v for k, v in defaults.items() if getattr(self, k) is None})
+    def resolved(self, robot: Robot | str) -> BuildOptions:
+        """A copy with every ``None`` replaced by the robot's default.
+
+        Parameters
+        ----------
+        robot : Robot or str
+            The robot (or a built-in name); its defaults come from
+            :func:`tango_planner.robots.robot_defaults` (the paper's values per robot and metric).
+
+        Raises
+        ------
+        ConfigError
+            A field is ``None`` and the robot has no defaults (a URDF robot): the message names
+            the fields to give (``max_regions`` falls back to ``n_seeds``).
+        """
+        missing = [k for k in _DEFAULTED if getattr(self, k) is None]
+        out = self
+        if missing:
+            defaults = robot_defaults(robot)
+            if defaults is None:
+                need = [k for k in missing if k != "max_regions"]
+                if need:
+                    name = robot if isinstance(robot, str) else robot.name
+                    raise ConfigError(
+                        f"robot {name!r} has no paper defaults (it is not a built-in or planar "
+                        f"arm): give {', '.join(need)} explicitly, e.g. "
+                        f"BuildOptions(**GENERIC_DEFAULTS.build_fields({self.metric!r})) from "
+                        "tango_planner.robots for the Panda's values as a starting point")
+            else:
+                fill = defaults.build_fields(self.metric)
+                out = replace(self, **{k: fill[k] for k in missing})
         if out.max_regions is None:
             out = replace(out, max_regions=out.n_seeds)
         return out
+
+    def cross_options(self) -> CrossOptions:
+        """The TT-cross options of this build (``tt_rtol``, ``tt_max_rank``, ``tt_max_sweeps``).
+
+        Raises
+        ------
+        ConfigError
+            One of them out of range.
+        """
+        return CrossOptions(rtol=self.tt_rtol, max_rank=self.tt_max_rank,
+                            max_sweeps=self.tt_max_sweeps)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable form (recorded in the map's provenance)."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
-def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any]:
-    """The paper's parameters: planar3 §VII-A, Panda §VII-B (γ, k_c, n_o, k'_c, n'_o), plus our
-    ``max_regions`` for coverage seeding."""
-    if robot_name.startswith("planar"):
-        return {"gamma": 1.0 if metric == "riemannian" else 0.1, "n_good": 15_000,
-                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500}
-    # max_regions 300 (coverage seeding): measured on panda4, 200 / 350 / 574 grown regions
-    # gave 85.2 / 86.3 / 86.7 % coverage for 27 / 41 / 85 s of build
-    return {"gamma": 0.1, "n_good": 50_000, "n_bad": 50_000, "n_seeds": 1000,
-            "n_obstacles": 10_000, "max_regions": 300}
+def paper_defaults(robot: Robot | str, metric: str = "riemannian") -> dict[str, Any]:
+    """The robot's default build fields (γ for ``metric``, k_c, n_o, k'_c, n'_o, max_regions).
+
+    A view of :func:`tango_planner.robots.robot_defaults` (where the values live) as the
+    :class:`BuildOptions` fields they fill.
+
+    Raises
+    ------
+    ConfigError
+        The robot has no defaults (a URDF robot), an unknown built-in name, or unknown metric.
+    """
+    defaults = robot_defaults(robot)
+    if defaults is None:
+        name = robot if isinstance(robot, str) else robot.name
+        raise ConfigError(f"robot {name!r} has no paper defaults (it is not a built-in or "
+                          "planar arm)")
+    return defaults.build_fields(metric)

@@ -1,17 +1,32 @@
-"""Built-in robots and :func:`load_robot`, which rebuilds any robot from its :class:`RobotSpec`."""
+"""Built-in robots, their defaults, and :func:`load_robot`, which rebuilds a robot from its spec.
+
+This module also registers how a :class:`Robot` is pickled (with :mod:`copyreg`): a robot is
+sent as its :class:`RobotSpec` and rebuilt by :func:`load_robot` on the other side (process
+pools), so its back ends (pinocchio/coal objects) never need to be picklable. The registration
+lives here, not in ``robot.py``, because rebuilding needs the constructors (``planar``, ``urdf``)
+that themselves import ``robot.py``; importing any ``tango_planner.robots`` module runs the
+package ``__init__``, which imports this module, so the registration is always in place.
+"""
 
 from __future__ import annotations
 
+import copyreg
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
 
 from tango_planner.errors import ConfigError
+from tango_planner.robots.defaults import PANDA_DEFAULTS, PLANAR_DEFAULTS, RobotDefaults
 from tango_planner.robots.planar import make_planar
 from tango_planner.robots.robot import Robot, RobotSpec
 
-__all__ = ["BUILTIN_ROBOTS", "builtin_names", "get_robot", "load_robot"]
+__all__ = ["BUILTIN_ROBOTS", "BuiltinRobot", "builtin_names", "default_gamma", "get_robot",
+           "load_robot", "robot_defaults"]
 
 
 def _panda4() -> Robot:
+    # urdf.py (pinocchio, coal, the meshes) is imported only when a Panda is built, so that
+    # ``tango robots --help`` and planar-only work do not pay for it; there is no cycle to dodge
     from tango_planner.robots.urdf import make_panda
 
     return make_panda(n_active=4)
@@ -23,10 +38,33 @@ def _panda7() -> Robot:
     return make_panda(n_active=7)
 
 
-BUILTIN_ROBOTS: dict[str, tuple[Callable[[], Robot], str]] = {
-    "planar3": (lambda: make_planar(3), "3R planar arm, unit links, ±2.8 rad, no collision model"),
-    "panda4": (_panda4, "Franka Panda, joints 5-7 locked at the SRDF default (0, π/2, π/4)"),
-    "panda7": (_panda7, "Franka Panda, all seven joints"),
+@dataclass(frozen=True)
+class BuiltinRobot:
+    """A built-in robot: how to make it, a one-line description and its paper defaults.
+
+    Attributes
+    ----------
+    factory : callable
+        Builds the robot (no arguments).
+    description : str
+        One line for ``tango robots``.
+    defaults : RobotDefaults
+        γ per metric and the draw/seed counts of the paper for this robot.
+    """
+
+    factory: Callable[[], Robot]
+    description: str
+    defaults: RobotDefaults
+
+
+BUILTIN_ROBOTS: dict[str, BuiltinRobot] = {
+    "planar3": BuiltinRobot(lambda: make_planar(3),
+                            "3R planar arm, unit links, ±2.8 rad, no collision model",
+                            PLANAR_DEFAULTS),
+    "panda4": BuiltinRobot(_panda4,
+                           "Franka Panda, joints 5-7 locked at the SRDF default (0, π/2, π/4)",
+                           PANDA_DEFAULTS),
+    "panda7": BuiltinRobot(_panda7, "Franka Panda, all seven joints", PANDA_DEFAULTS),
 }
 
 _CACHE: dict[RobotSpec, Robot] = {}
@@ -48,9 +86,60 @@ def get_robot(name: str) -> Robot:
     if name not in BUILTIN_ROBOTS:
         raise ConfigError(
             f"unknown robot {name!r}; built-in robots are {', '.join(BUILTIN_ROBOTS)} "
-            "(or load a URDF with tango_planner.robots.load_urdf_robot)"
+            "(or load a URDF with tango_planner.robots.urdf.load_urdf_robot)"
         )
     return load_robot(RobotSpec(name=name))
+
+
+def robot_defaults(robot: Robot | RobotSpec | str) -> RobotDefaults | None:
+    """The paper's defaults (γ per metric, draw and seed counts) for a robot, if it has any.
+
+    Parameters
+    ----------
+    robot : Robot, RobotSpec or str
+        A robot, its spec, or a built-in name.
+
+    Returns
+    -------
+    RobotDefaults or None
+        The built-in entry's defaults; :data:`~tango_planner.robots.defaults.PLANAR_DEFAULTS`
+        for any planar arm made by :func:`make_planar`; ``None`` for a URDF robot (the paper has
+        no parameters for it: give them explicitly, or start from
+        :data:`~tango_planner.robots.defaults.GENERIC_DEFAULTS`).
+
+    Raises
+    ------
+    ConfigError
+        A name that is not a built-in robot.
+    """
+    spec = robot.spec if isinstance(robot, Robot) else robot
+    if isinstance(spec, str):
+        if spec not in BUILTIN_ROBOTS:
+            raise ConfigError(f"unknown robot {spec!r}; built-in robots are "
+                              f"{', '.join(BUILTIN_ROBOTS)}")
+        return BUILTIN_ROBOTS[spec].defaults
+    if spec.kind == "planar":
+        return PLANAR_DEFAULTS
+    if spec.kind == "builtin" and spec.name in BUILTIN_ROBOTS:
+        return BUILTIN_ROBOTS[spec.name].defaults
+    return None
+
+
+def default_gamma(robot: Robot | RobotSpec | str, metric: str) -> float:
+    """The robot's density scale γ for ``metric`` (see :func:`robot_defaults`).
+
+    Raises
+    ------
+    ConfigError
+        The robot has no defaults (a URDF robot: give γ explicitly), an unknown built-in name,
+        or an unknown metric.
+    """
+    defaults = robot_defaults(robot)
+    if defaults is None:
+        name = robot if isinstance(robot, str) else robot.name
+        raise ConfigError(f"robot {name!r} has no default γ (it is not a built-in or planar "
+                          f"arm): give γ explicitly")
+    return defaults.gamma(metric)
 
 
 def load_robot(spec: RobotSpec) -> Robot:
@@ -67,7 +156,7 @@ def load_robot(spec: RobotSpec) -> Robot:
     if spec.kind == "builtin":
         if spec.name not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown built-in robot {spec.name!r}")
-        robot = BUILTIN_ROBOTS[spec.name][0]()
+        robot = BUILTIN_ROBOTS[spec.name].factory()
     elif spec.kind == "planar":
         p = dict(spec.params)
         dof = int(p["dof"])
@@ -80,10 +169,18 @@ def load_robot(spec: RobotSpec) -> Robot:
             name=spec.name,
         )
     elif spec.kind == "urdf":
-        from tango_planner.robots.urdf import robot_from_spec
+        from tango_planner.robots.urdf import robot_from_spec  # pinocchio only when needed
 
         robot = robot_from_spec(spec)
     else:
         raise ConfigError(f"unknown robot kind {spec.kind!r} (expected builtin, planar or urdf)")
     _CACHE[spec] = robot
     return robot
+
+
+def _reduce_robot(robot: Robot) -> tuple[Any, ...]:
+    """Pickle a robot as its spec; :func:`load_robot` rebuilds it (see the module docstring)."""
+    return (load_robot, (robot.spec,))
+
+
+copyreg.pickle(Robot, _reduce_robot)

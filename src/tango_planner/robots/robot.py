@@ -7,7 +7,9 @@ values, the tool-centre-point (TCP) frame, and two batched back ends:
 * an optional :class:`CollisionModel` back end giving self-collision flags for ``(n, dof)`` arrays.
 
 A robot is rebuilt from its :class:`RobotSpec` (what a map file stores) with
-:func:`tango_planner.robots.load_robot`; pickling a robot (for a process pool) sends only the spec.
+:func:`tango_planner.robots.load_robot`; pickling a robot (for a process pool) sends only the spec
+(the pickle reducer is registered by :mod:`tango_planner.robots.registry`, which can import the
+constructors without a cycle).
 """
 
 from __future__ import annotations
@@ -178,11 +180,6 @@ class Robot:
             )
         if np.any(self.velocity_limits <= 0) or np.any(self.acceleration_limits <= 0):
             raise InputError(f"robot {self.name!r}: velocity/acceleration limits must be > 0")
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        from tango_planner.robots.registry import load_robot
-
-        return (load_robot, (self.spec,))
 
     # ------------------------------------------------------------------ basic facts
     @property

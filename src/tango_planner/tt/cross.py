@@ -74,7 +74,7 @@ from tango_planner.tt.tensor_train import (
     _truncation_rank,
 )
 
-__all__ = ["CrossReport", "SweepRecord", "cross_approximate", "cross_tensor"]
+__all__ = ["CrossOptions", "CrossReport", "SweepRecord", "cross_approximate", "cross_tensor"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -120,6 +120,60 @@ class SweepRecord:
     n_params: int
     validation_error: float
     time_s: float
+
+
+@dataclass(frozen=True)
+class CrossOptions:
+    """Options of TT-cross (:func:`cross_approximate`, :func:`cross_tensor`).
+
+    Attributes
+    ----------
+    rtol : float
+        Target relative RMS error of the returned (rounded) train, in ``(0, 1)``.
+    max_rank : int
+        Cap on every rank during the cross (≥ 1).
+    max_sweeps : int
+        Budget of sweeps, one sweep = one pass over the cores in one direction (≥ 1).
+    n_validation : int
+        Held-out uniformly random grid points for the stopping test (≥ 1).
+    max_evals : int or None
+        Budget of distinct evaluations, checked after each sweep (≥ 1; ``None``: no budget).
+    kick : int
+        Extra pivots per bond and sweep on bonds that look resolved (≥ 0).
+    init_rank : int
+        Size of the random initial right index sets (≥ 1).
+    cross_rtol : float or None
+        Validation error at which the sweeps stop, in ``(0, 1)`` (``None``: ``rtol / 2``,
+        leaving room for the final rounding).
+    inner_rtol : float or None
+        Relative SVD truncation of each fibre, in ``(0, 1)`` (``None``: ``cross_rtol / 10``).
+    batch_size : int
+        Largest batch passed to the black box (≥ 1).
+    round_result : bool
+        Round the result to the validation target (default) or return the raw cross.
+
+    Raises
+    ------
+    ConfigError
+        A field out of its range (on construction).
+    """
+
+    rtol: float = 1e-3
+    max_rank: int = 128
+    max_sweeps: int = 30
+    n_validation: int = 10_000
+    max_evals: int | None = None
+    kick: int = 2
+    init_rank: int = 2
+    cross_rtol: float | None = None
+    inner_rtol: float | None = None
+    batch_size: int = 1 << 16
+    round_result: bool = True
+
+    def __post_init__(self) -> None:
+        _check_options(self.rtol, self.max_rank, self.max_sweeps, self.n_validation, self.kick,
+                       self.init_rank, self.cross_rtol, self.inner_rtol, self.max_evals,
+                       self.batch_size)
 
 
 @dataclass(frozen=True)
@@ -305,25 +359,16 @@ def _check_options(rtol: float, max_rank: int, max_sweeps: int, n_validation: in
 def cross_tensor(
     fun: Callable[[IntArray], FloatArray],
     shape: tuple[int, ...],
+    options: CrossOptions | None = None,
     *,
-    rtol: float = 1e-3,
-    max_rank: int = 128,
-    max_sweeps: int = 30,
     rng: RngLike = None,
-    n_validation: int = 10_000,
-    max_evals: int | None = None,
-    kick: int = 2,
-    init_rank: int = 2,
-    cross_rtol: float | None = None,
-    inner_rtol: float | None = None,
-    batch_size: int = 1 << 16,
     start: ArrayLike | None = None,
-    round_result: bool = True,
 ) -> tuple[TensorTrain, CrossReport]:
     """TT-cross of a black box defined on tensor multi-indices.
 
     Same algorithm and parameters as :func:`cross_approximate` (see the module docstring), but
-    ``fun`` receives int64 multi-indices of shape ``(m, d)`` and ``shape`` gives the modes.
+    ``fun`` receives int64 multi-indices of shape ``(m, d)``, ``shape`` gives the modes and
+    ``start`` is given as multi-indices of shape ``(m, d)``.
 
     Returns
     -------
@@ -343,8 +388,14 @@ def cross_tensor(
         The budget (``max_sweeps``, ``max_evals``) or the rank cap stopped the sweeps before the
         validation error reached ``cross_rtol``.
     """
-    _check_options(rtol, max_rank, max_sweeps, n_validation, kick, init_rank, cross_rtol,
-                   inner_rtol, max_evals, batch_size)
+    opts = CrossOptions() if options is None else options
+    if not isinstance(opts, CrossOptions):
+        raise ConfigError(f"options must be a CrossOptions, got {type(opts).__name__}")
+    rtol, max_rank, max_sweeps = opts.rtol, opts.max_rank, opts.max_sweeps
+    n_validation, max_evals, kick, init_rank = (opts.n_validation, opts.max_evals, opts.kick,
+                                                opts.init_rank)
+    cross_rtol, inner_rtol = opts.cross_rtol, opts.inner_rtol
+    batch_size, round_result = opts.batch_size, opts.round_result
     shape = tuple(int(n) for n in shape)
     if len(shape) == 0 or min(shape) < 1:
         raise ConfigError(f"shape must be non-empty with sizes >= 1, got {shape}")
@@ -582,20 +633,10 @@ def _round_to_validation(
 def cross_approximate(
     f: Callable[[FloatArray], ArrayLike],
     grid: JointGrid,
+    options: CrossOptions | None = None,
     *,
-    rtol: float = 1e-3,
-    max_rank: int = 128,
-    max_sweeps: int = 30,
     rng: RngLike = None,
-    n_validation: int = 10_000,
-    max_evals: int | None = None,
-    kick: int = 2,
-    init_rank: int = 2,
-    cross_rtol: float | None = None,
-    inner_rtol: float | None = None,
-    batch_size: int = 1 << 16,
     start: ArrayLike | None = None,
-    round_result: bool = True,
 ) -> tuple[TensorTrain, CrossReport]:
     """Tensor train of ``f`` on the bin centres of ``grid`` by rank-adaptive TT-cross.
 
@@ -606,29 +647,10 @@ def cross_approximate(
         shape ``(m,)``, finite. Called with batches of at most ``batch_size`` points.
     grid : JointGrid
         Bins and reshape; the train has shape ``grid.shape``.
-    rtol : float
-        Target relative RMS error of the returned (rounded) train, in ``(0, 1)``.
-    max_rank : int
-        Cap on every rank during the cross.
-    max_sweeps : int
-        Budget of sweeps (one sweep = one pass over the cores in one direction).
+    options : CrossOptions, optional
+        Tolerances, budgets and rank controls (default ``CrossOptions()``).
     rng : Generator, int or None
         Randomness of the initial index sets and the validation set.
-    n_validation : int
-        Held-out uniformly random grid points for the stopping test.
-    max_evals : int, optional
-        Budget of distinct evaluations (checked after each sweep).
-    kick : int
-        Extra pivots per bond and sweep on bonds that look resolved.
-    init_rank : int
-        Size of the random initial right index sets.
-    cross_rtol : float, optional
-        Validation error at which the sweeps stop (default ``rtol / 2``, leaving room for the
-        final rounding).
-    inner_rtol : float, optional
-        Relative SVD truncation of each fibre (default ``cross_rtol / 10``).
-    batch_size : int
-        Largest batch passed to ``f``.
     start : array_like of float, shape (m, dof), optional
         Configurations to seed the index sets with (e.g. a known high-density pose, useful when
         ``f`` is nearly zero almost everywhere).
@@ -645,7 +667,7 @@ def cross_approximate(
     Raises
     ------
     ConfigError
-        An option out of range.
+        ``grid`` is not a :class:`JointGrid` or ``options`` not a :class:`CrossOptions`.
     InputError
         ``f`` returned the wrong shape or non-finite values; ``start`` outside the limits.
 
@@ -668,8 +690,4 @@ def cross_approximate(
         q = grid.bins_to_configs(grid._multi_to_bins(idx))
         return np.asarray(f(q), dtype=np.float64)
 
-    return cross_tensor(
-        fun, grid.shape, rtol=rtol, max_rank=max_rank, max_sweeps=max_sweeps, rng=rng,
-        n_validation=n_validation, max_evals=max_evals, kick=kick, init_rank=init_rank,
-        cross_rtol=cross_rtol, inner_rtol=inner_rtol, batch_size=batch_size,
-        start=start_multi, round_result=round_result)
+    return cross_tensor(fun, grid.shape, options, rng=rng, start=start_multi)

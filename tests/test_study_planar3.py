@@ -7,17 +7,17 @@ import math
 import numpy as np
 import pytest
 
-from tango_planner.bench.planar3 import (
+from tango_planner.errors import ConfigError, InputError
+from tango_planner.metrics import DensityOptions, make_density, make_safe_set
+from tango_planner.robots import get_robot
+from tango_planner.studies.planar3 import (
     StudyOptions,
-    _wilson,
     choose_query,
     density_study,
     prepare_out_dir,
     singularity_stats,
+    wilson_interval,
 )
-from tango_planner.errors import ConfigError, InputError
-from tango_planner.metrics import DensityOptions, make_density, make_safe_set
-from tango_planner.robots import get_robot
 from tango_planner.tt import JointGrid
 from tango_planner.viz.report import Section, html_image, html_table, write_html_report
 
@@ -80,11 +80,11 @@ def test_singularity_fractions_match_brute_force(robot, safe_sets):
 
 def test_wilson_interval_known_values():
     z = 1.959963984540054
-    lo, hi = _wilson(0, 10_000)
+    lo, hi = wilson_interval(0, 10_000)
     assert lo == 0.0 and hi == pytest.approx(z * z / (10_000 + z * z))
-    lo, hi = _wilson(50, 100)
+    lo, hi = wilson_interval(50, 100)
     assert lo == pytest.approx(1 - hi) and 0.40 < lo < 0.41
-    lo, hi = _wilson(100, 100)
+    lo, hi = wilson_interval(100, 100)
     assert hi == 1.0 and lo == pytest.approx(100 / (100 + z * z))
 
 

@@ -1,0 +1,119 @@
+"""The paper's per-robot parameters: density scale γ per metric and the draw/seed counts.
+
+The paper (Reinerth et al., TANGO, §VII) fixes these per experiment, and this module is the one
+place that says so:
+
+=================  ===============  ===============  =====================  ===========
+robot               γ (Riemannian)   γ (Yoshikawa)    k_c / n_o (draws)       k'_c / n'_o
+=================  ===============  ===============  =====================  ===========
+planar arms          1.0              0.1              15 000 / 15 000         500 / 10 000
+Franka Panda         0.1              0.1              50 000 / 50 000         1000 / 10 000
+=================  ===============  ===============  =====================  ===========
+
+``max_regions`` (our coverage seeding, not in the paper) is 500 for planar arms and 300 for the
+Panda: on panda4, more grown regions add little coverage for a much longer build (the
+measurements are in docs/results.md).
+
+A robot loaded from a URDF has no paper parameters: :func:`robot_defaults` returns ``None`` for
+it, and the map build then asks for every such parameter explicitly (or for
+:data:`GENERIC_DEFAULTS`, the Panda's values offered as a documented starting point for a
+spatial arm).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from tango_planner.errors import ConfigError
+
+__all__ = ["GENERIC_DEFAULTS", "METRICS", "PANDA_DEFAULTS", "PLANAR_DEFAULTS", "RobotDefaults"]
+
+#: Density metrics the defaults are given for.
+METRICS = ("riemannian", "yoshikawa")
+
+
+@dataclass(frozen=True)
+class RobotDefaults:
+    """Per-robot defaults of the density and the map build.
+
+    Attributes
+    ----------
+    gamma_riemannian : float
+        γ of ``p = exp(−γ ξ)`` with the Riemannian index (> 0).
+    gamma_yoshikawa : float
+        γ of ``p = (w / w_max)^γ`` with Yoshikawa's manipulability (> 0).
+    n_good : int
+        k_c: draws from p_TT (≥ 1).
+    n_bad : int
+        n_o: draws from 1 ⊖ p_TT (≥ 1).
+    n_seeds : int
+        k'_c: best safe draws used as IRIS seeds (≥ 1).
+    n_obstacles : int
+        n'_o: unsafe draws kept as obstacles (≥ 1).
+    max_regions : int
+        Coverage seeding: regions grown at most (≥ 1).
+    source : str
+        Where the values come from (shown in messages and ``tango robots --json``).
+    """
+
+    gamma_riemannian: float
+    gamma_yoshikawa: float
+    n_good: int
+    n_bad: int
+    n_seeds: int
+    n_obstacles: int
+    max_regions: int
+    source: str
+
+    def __post_init__(self) -> None:
+        if not (self.gamma_riemannian > 0 and self.gamma_yoshikawa > 0):
+            raise ConfigError(f"γ must be > 0, got {self.gamma_riemannian}, "
+                              f"{self.gamma_yoshikawa}")
+        counts = (self.n_good, self.n_bad, self.n_seeds, self.n_obstacles, self.max_regions)
+        if min(counts) < 1:
+            raise ConfigError(f"draw, seed, obstacle and region counts must be >= 1, got {counts}")
+
+    def gamma(self, metric: str) -> float:
+        """γ for ``metric`` (``"riemannian"`` or ``"yoshikawa"``).
+
+        Raises
+        ------
+        ConfigError
+            Unknown metric.
+        """
+        if metric == "riemannian":
+            return self.gamma_riemannian
+        if metric == "yoshikawa":
+            return self.gamma_yoshikawa
+        raise ConfigError(f"unknown metric {metric!r}; expected one of {', '.join(METRICS)}")
+
+    def build_fields(self, metric: str) -> dict[str, Any]:
+        """The map-build fields these defaults fill for ``metric``: γ and the counts.
+
+        Raises
+        ------
+        ConfigError
+            Unknown metric.
+        """
+        return {"gamma": self.gamma(metric), "n_good": self.n_good, "n_bad": self.n_bad,
+                "n_seeds": self.n_seeds, "n_obstacles": self.n_obstacles,
+                "max_regions": self.max_regions}
+
+
+#: Planar arms: the paper's planar 3R study (§VII-A).
+PLANAR_DEFAULTS = RobotDefaults(
+    gamma_riemannian=1.0, gamma_yoshikawa=0.1, n_good=15_000, n_bad=15_000, n_seeds=500,
+    n_obstacles=10_000, max_regions=500, source="paper §VII-A (planar 3R arm)")
+
+#: The Franka Panda (panda4, panda7): the paper's §VII-B.
+PANDA_DEFAULTS = RobotDefaults(
+    gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
+    n_obstacles=10_000, max_regions=300, source="paper §VII-B (Franka Panda)")
+
+#: A documented starting point for a URDF arm without paper parameters: the Panda's values.
+#: Never applied silently; pass it explicitly (see :func:`tango_planner.robots.robot_defaults`).
+GENERIC_DEFAULTS = RobotDefaults(
+    gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
+    n_obstacles=10_000, max_regions=300,
+    source="generic (the Panda's values as a starting point for a spatial arm)")

@@ -1,0 +1,12 @@
+"""Studies: the experiments behind ``tango demo`` and the benchmarks, as library code.
+
+``planar3`` is the paper's planar 3-DoF study (densities vs tensor trains, draws near
+singularities, map, one query, figures and an HTML report); ``pairs`` draws the random start/goal
+pairs of the paper's query protocol; ``machine`` describes the machine a measurement ran on.
+These sit above every pipeline stage and ``viz``; ``bench`` and ``cli`` build on them.
+"""
+
+from tango_planner.studies.machine import machine_info, machine_line, time_runs
+from tango_planner.studies.pairs import MIN_DISTANCE_FRACTION, random_pairs
+
+__all__ = ["MIN_DISTANCE_FRACTION", "machine_info", "machine_line", "random_pairs", "time_runs"]
