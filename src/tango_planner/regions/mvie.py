@@ -32,7 +32,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import InputError, SolverError
+from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.polytope import Ellipsoid, chebyshev_ball, drake_hpolyhedron
 
 __all__ = ["MvieMethod", "mvie", "mvie_drake", "mvie_newton"]
@@ -262,6 +262,4 @@ def mvie(A: FloatArray, b: FloatArray, method: MvieMethod = "newton", *,
         return mvie_newton(A, b, interior_point=interior_point)
     if method == "drake":
         return mvie_drake(A, b)
-    from tango_planner.errors import ConfigError
-
     raise ConfigError(f"MVIE method must be 'newton' or 'drake', got {method!r}")
