@@ -1,0 +1,103 @@
+"""Per-robot defaults: one γ rule (per robot and metric), no silent Panda defaults for others."""
+
+from __future__ import annotations
+
+import dataclasses
+import pickle
+import subprocess
+import sys
+
+import pytest
+
+from tango_planner.errors import ConfigError
+from tango_planner.mapping import BuildOptions, paper_defaults
+from tango_planner.robots import (
+    BUILTIN_ROBOTS,
+    GENERIC_DEFAULTS,
+    PANDA_DEFAULTS,
+    PLANAR_DEFAULTS,
+    RobotDefaults,
+    RobotSpec,
+    default_gamma,
+    get_robot,
+    make_planar,
+    robot_defaults,
+)
+
+URDF_SPEC = RobotSpec(name="myarm", kind="urdf", urdf="myarm.urdf", tcp_frame="tool0")
+
+
+def _urdf_like_robot():
+    """A robot whose spec says it came from a URDF (its back ends are planar3's)."""
+    return dataclasses.replace(get_robot("planar3"), name="myarm", spec=URDF_SPEC)
+
+
+def test_the_papers_gamma_per_robot_and_metric():
+    assert default_gamma("planar3", "riemannian") == 1.0
+    assert default_gamma("planar3", "yoshikawa") == 0.1
+    for name in ("panda4", "panda7"):
+        assert default_gamma(name, "riemannian") == 0.1
+        assert default_gamma(name, "yoshikawa") == 0.1
+    assert robot_defaults(get_robot("planar3")) is PLANAR_DEFAULTS
+    assert robot_defaults("panda4") is PANDA_DEFAULTS
+    assert {k: e.defaults for k, e in BUILTIN_ROBOTS.items()} == {
+        "planar3": PLANAR_DEFAULTS, "panda4": PANDA_DEFAULTS, "panda7": PANDA_DEFAULTS}
+    # any planar arm gets the planar study's values, whatever its name
+    arm = make_planar(4, name="snake4")
+    assert robot_defaults(arm) is PLANAR_DEFAULTS and default_gamma(arm, "riemannian") == 1.0
+
+
+def test_resolved_fills_from_the_robot_and_the_metric():
+    r = BuildOptions().resolved(get_robot("planar3"))
+    assert (r.gamma, r.n_good, r.n_seeds, r.max_regions) == (1.0, 15_000, 500, 500)
+    y = BuildOptions(metric="yoshikawa").resolved("planar3")
+    assert y.gamma == 0.1
+    p = BuildOptions(gamma=0.3).resolved("panda4")
+    assert (p.gamma, p.n_good, p.max_regions) == (0.3, 50_000, 300)
+    assert paper_defaults("planar3", "yoshikawa")["gamma"] == 0.1
+
+
+def test_a_urdf_robot_does_not_silently_get_panda_defaults():
+    robot = _urdf_like_robot()
+    assert robot_defaults(robot) is None and robot_defaults(URDF_SPEC) is None
+    with pytest.raises(ConfigError, match=r"'myarm' has no paper defaults.*gamma, n_good, "
+                                          r"n_bad, n_seeds, n_obstacles"):
+        BuildOptions().resolved(robot)
+    with pytest.raises(ConfigError, match="no default γ"):
+        default_gamma(robot, "riemannian")
+    with pytest.raises(ConfigError, match="no paper defaults"):
+        paper_defaults(robot)
+    # given explicitly (here: the documented generic starting point) it resolves, and
+    # max_regions falls back to n_seeds when not given
+    fields = GENERIC_DEFAULTS.build_fields("riemannian")
+    full = BuildOptions(**fields).resolved(robot)
+    assert full.gamma == 0.1 and full.max_regions == 300
+    fields.pop("max_regions")
+    assert BuildOptions(**fields).resolved(robot).max_regions == fields["n_seeds"]
+
+
+def test_errors():
+    with pytest.raises(ConfigError, match="unknown robot 'nope'"):
+        robot_defaults("nope")
+    with pytest.raises(ConfigError, match="unknown robot"):
+        BuildOptions().resolved("nope")
+    with pytest.raises(ConfigError, match="unknown metric"):
+        default_gamma("planar3", "manhattan")
+    with pytest.raises(ConfigError, match="γ must be > 0"):
+        dataclasses.replace(PLANAR_DEFAULTS, gamma_yoshikawa=0.0)
+    with pytest.raises(ConfigError, match="counts must be >= 1"):
+        RobotDefaults(1.0, 0.1, 0, 1, 1, 1, 1, "test")
+
+
+def test_robot_pickles_as_its_spec_in_a_fresh_interpreter(tmp_path):
+    """The copyreg reducer is in place whichever robots module is imported first."""
+    arm = make_planar(3, link_lengths=(1.0, 0.5, 0.25), name="short3")
+    blob = tmp_path / "robot.pkl"
+    blob.write_bytes(pickle.dumps(arm))
+    assert b"load_robot" in blob.read_bytes()  # sent as (load_robot, spec), not its back ends
+    code = ("import pickle, sys; r = pickle.loads(open(sys.argv[1], 'rb').read()); "
+            "print(r.name, r.spec.kind, r.dof)")
+    out = subprocess.run([sys.executable, "-c", code, str(blob)], capture_output=True,
+                         text=True, timeout=60, check=True)
+    assert out.stdout.split() == ["short3", "planar", "3"]
+    assert pickle.loads(pickle.dumps(arm)).spec == arm.spec
