@@ -35,7 +35,7 @@ def safe_sets(robot):
 
 
 def _brute_force(robot, q, safe_r, safe_y, threshold):
-    """Per-configuration loop with numpy's SVD and the closed-form densities (DESIGN §3)."""
+    """Per-configuration loop with numpy's SVD and the closed-form densities (README)."""
     n_near = n_r = n_y = 0
     smins = []
     dr, dy = safe_r.density, safe_y.density

@@ -1,9 +1,9 @@
 """Run pytest and exit without interpreter teardown.
 
 OMPL's nanobind bindings print "leaked instances/functions" warnings at interpreter shutdown
-(harmless, see shared/notes/api-notes.md). Exiting with os._exit after pytest has printed its
-summary keeps pytest's closing line the last line of the output. pytest's exit code 5 (no tests
-collected) is passed through, so an empty suite fails.
+(harmless: the bindings report objects still alive when the interpreter exits). Exiting with
+os._exit after pytest has printed its summary keeps pytest's closing line the last line of the
+output. pytest's exit code 5 (no tests collected) is passed through, so an empty suite fails.
 """
 
 import os

@@ -1,4 +1,4 @@
-"""``tango info MAP``: what a map holds (DESIGN §4)."""
+"""``tango info MAP``: what a map holds (``--json``: the keys of :meth:`CSpaceMap.info`)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,7 @@
 """The safe set: inside the joint limits, free of self-collision, and ``p(q) ≥ τ``.
 
-τ is absolute or a quantile of ``p`` over uniform samples (default: the 0.2 quantile, DESIGN §3);
+τ is absolute or a quantile of ``p`` over uniform samples (default: the 0.2 quantile; see
+README, Definitions);
 :func:`make_safe_set` resolves it and records both the rule and the value.
 """
 

@@ -91,8 +91,8 @@ class IrisOptions:
     margin : float
         Obstacle clearance (rad, ≥ 0): each excluded obstacle lies this far beyond its plane.
     mvie_method : {"drake", "newton"}
-        MVIE solver: Drake's ``HPolyhedron`` SDP (Clarabel; default, measured 6.5 ms vs 32 ms
-        for ours on panda4 IRIS polytopes of ≈41 faces) or our barrier-Newton method.
+        MVIE solver: Drake's ``HPolyhedron`` SDP (Clarabel; default, the faster of the two on
+        the panda4 IRIS polytopes) or our barrier-Newton method (no Drake needed).
     relative_termination_threshold : float
         Stop early when the ellipsoid volume grows by less than this fraction (≥ 0).
     require_seed_contained : bool

@@ -26,7 +26,7 @@ volume (if no other cluster's points lie in H). The rule compares sample *counts
 on the sampling densities: when the safe samples are a subsample (by a factor α) of such a draw,
 use ``w = 1/α``; ``safe_weight="balanced"`` sets ``w = n_obstacle_points / n_safe_samples``, which
 weighs both sets by their totals and makes the result insensitive to the safe-sample budget
-(measured on panda4: 1000 safe samples with "balanced" ≈ 10 000 with w = 1). A hull is kept when
+(docs/results.md, "Design measurements", compares budgets on panda4). A hull is kept when
 ``safe_fraction ≤ max_safe_fraction``. Otherwise its points are split in two by 2-means,
 initialised with the median cut along the principal axis (deterministic Lloyd iterations, in the
 optionally scaled coordinates ``x / scale``), and each part is treated the same way, recursively.

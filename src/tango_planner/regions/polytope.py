@@ -104,7 +104,8 @@ class Polytope:
 
     def chebyshev(self) -> tuple[FloatArray, float]:
         """Chebyshev centre and radius (largest inscribed ball), by one LP
-        (:func:`chebyshev_ball`, Drake; ≈15× faster than ``scipy.optimize.linprog`` here).
+        (:func:`chebyshev_ball`, Drake's solver, which is faster here than
+        ``scipy.optimize.linprog``).
 
         Returns
         -------
@@ -173,8 +174,8 @@ class Ellipsoid:
 def chebyshev_ball(A: ArrayLike, b: ArrayLike) -> tuple[FloatArray, float]:
     """Chebyshev centre and radius of ``{x | A x ≤ b}`` (rows need not be normalised).
 
-    Uses Drake's ``HPolyhedron.ChebyshevCenter`` (one LP, ≈0.2 ms, about 10× faster than a
-    ``scipy.optimize.linprog`` call here); the radius is ``min_i (b_i − a_i·c) / ‖a_i‖``.
+    Uses Drake's ``HPolyhedron.ChebyshevCenter`` (one LP; cheaper per call than
+    ``scipy.optimize.linprog``, which matters in the region loops); the radius is ``min_i (b_i − a_i·c) / ‖a_i‖``.
 
     Parameters
     ----------
@@ -210,8 +211,8 @@ def chebyshev_ball(A: ArrayLike, b: ArrayLike) -> tuple[FloatArray, float]:
 def bounding_box(A: ArrayLike, b: ArrayLike) -> tuple[FloatArray, FloatArray]:
     """Exact axis-aligned bounding box of the bounded polytope ``{x | A x ≤ b}`` (2n LPs).
 
-    Uses Drake's ``Hyperrectangle.MaybeCalcAxisAlignedBoundingBox`` (≈1 ms for 4-D, versus ≈16 ms
-    for 8 ``scipy.optimize.linprog`` calls on this machine).
+    Uses Drake's ``Hyperrectangle.MaybeCalcAxisAlignedBoundingBox`` (one solver set-up for all
+    ``2n`` LPs, instead of ``2n`` separate ``scipy.optimize.linprog`` calls).
 
     Parameters
     ----------

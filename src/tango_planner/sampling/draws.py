@@ -1,6 +1,6 @@
 """Sample good and bad configurations from the TT density and classify them with the truth.
 
-Stage (paper Alg. 1, lines 3–6, and DESIGN §2):
+Stage (paper Alg. 1, lines 3–6):
 
 1. draw ``n_good`` configurations from ``p_TT`` and ``n_bad`` from ``1 ⊖ p_TT`` (grid indices drawn
    exactly from the TTs, then jittered uniformly inside their bins);

@@ -1,7 +1,9 @@
 """One BLAS thread for the small dense linear algebra of the TT code.
 
-On 2 cores, multithreaded BLAS was measured 2–250× slower than one thread on the small matrices
-of TT-cross and rounding (notes/tt-notes.md, pitfall 3). The controller is created lazily, after
+The matrices of TT-cross and rounding are small (at most a few hundred rows), where a
+multithreaded BLAS spends more time synchronising its threads than computing, and competes with
+the process pools of the map build for the cores; one thread is faster there (the measurement is
+in docs/results.md). The controller is created lazily, after
 numpy and scipy have loaded their BLAS, and reused (entering a limit costs microseconds).
 """
 

@@ -42,8 +42,9 @@ def _check_n(n: int) -> int:
 #: Samples per block when drawing from the conditional masses (keeps the (block, n_k) masses in
 #: cache).
 _DRAW_BLOCK = 8192
-#: Mode sizes up to which rows are re-sorted by their prefix after each step (measured on panda4:
-#: 5·10⁴ draws, paper 4^14 0.23 -> 0.18 s; for 128-wide modes re-sorting was slower).
+#: Mode sizes up to which rows are re-sorted by their prefix after each step: for small modes the
+#: sort pays for itself through contiguous slices; for wide modes (128 bins) a gather/scatter per
+#: slice is cheaper (timings in docs/results.md, "Design measurements").
 _RESORT_MAX_MODE = 16
 
 
