@@ -175,7 +175,8 @@ def chebyshev_ball(A: ArrayLike, b: ArrayLike) -> tuple[FloatArray, float]:
     """Chebyshev centre and radius of ``{x | A x ≤ b}`` (rows need not be normalised).
 
     Uses Drake's ``HPolyhedron.ChebyshevCenter`` (one LP; cheaper per call than
-    ``scipy.optimize.linprog``, which matters in the region loops); the radius is ``min_i (b_i − a_i·c) / ‖a_i‖``.
+    ``scipy.optimize.linprog``, which matters in the region loops); the radius is
+    ``min_i (b_i − a_i·c) / ‖a_i‖``.
 
     Parameters
     ----------
