@@ -101,3 +101,16 @@ def test_robot_pickles_as_its_spec_in_a_fresh_interpreter(tmp_path):
                          text=True, timeout=60, check=True)
     assert out.stdout.split() == ["short3", "planar", "3"]
     assert pickle.loads(pickle.dumps(arm)).spec == arm.spec
+
+
+def test_density_options_take_the_robots_gamma():
+    from tango_planner.metrics import DensityOptions, make_density
+
+    planar3 = get_robot("planar3")
+    assert DensityOptions().gamma is None
+    assert make_density(planar3).gamma == 1.0
+    assert make_density(planar3, DensityOptions(metric="yoshikawa")).gamma == 0.1
+    assert make_density(planar3, DensityOptions(gamma=0.5)).gamma == 0.5
+    with pytest.raises(ConfigError, match="no default γ"):
+        make_density(_urdf_like_robot())
+    assert make_density(_urdf_like_robot(), DensityOptions(gamma=0.2)).gamma == 0.2

@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError
+from tango_planner.robots.registry import default_gamma
 from tango_planner.robots.robot import Robot
 
 __all__ = [
@@ -58,21 +59,23 @@ class DensityOptions:
     ----------
     metric : {"riemannian", "yoshikawa"}
         Cost: the Riemannian singularity index ξ or the Yoshikawa cost −ln(w/w_max).
-    gamma : float
-        Scale γ > 0 of ``p = exp(−γ C)`` (paper: 0.1 panda4, 1.0 planar3 Riemannian).
+    gamma : float or None
+        Scale γ > 0 of ``p = exp(−γ C)``; ``None`` (default): the robot's value for the metric
+        (:func:`tango_planner.robots.default_gamma`: the paper's 1.0 for planar arms with the
+        Riemannian metric, 0.1 otherwise).
     sigma : float or "auto"
         Reference ellipsoid radius σ > 0 in m (Riemannian only); ``"auto"`` = geometric mean of
         singular values over uniform samples.
     """
 
     metric: MetricName = "riemannian"
-    gamma: float = 0.1
+    gamma: float | None = None
     sigma: float | Literal["auto"] = "auto"
 
     def __post_init__(self) -> None:
         if self.metric not in ("riemannian", "yoshikawa"):
             raise ConfigError(f"metric must be 'riemannian' or 'yoshikawa', got {self.metric!r}")
-        if not (np.isfinite(self.gamma) and self.gamma > 0):
+        if self.gamma is not None and not (np.isfinite(self.gamma) and self.gamma > 0):
             raise ConfigError(f"gamma must be a finite number > 0, got {self.gamma}")
         if self.sigma != "auto":
             if isinstance(self.sigma, str) or not (np.isfinite(self.sigma) and self.sigma > 0):
@@ -262,11 +265,16 @@ def make_density(robot: Robot, options: DensityOptions | None = None) -> Density
     ----------
     robot : Robot
     options : DensityOptions, optional
-        Default ``DensityOptions()`` (Riemannian, γ = 0.1, σ auto).
+        Default ``DensityOptions()`` (Riemannian, the robot's γ, σ auto).
 
     Returns
     -------
     Density
+
+    Raises
+    ------
+    ConfigError
+        ``options.gamma`` is ``None`` and the robot has no default γ (a URDF robot).
 
     Notes
     -----
@@ -280,7 +288,8 @@ def make_density(robot: Robot, options: DensityOptions | None = None) -> Density
     return Density(
         robot=robot,
         metric=options.metric,
-        gamma=float(options.gamma),
+        gamma=float(default_gamma(robot, options.metric) if options.gamma is None
+                    else options.gamma),
         sigma=sigma,
         w_max=w_max,
         sigma_auto=sigma_auto,

@@ -62,7 +62,7 @@ from tango_planner.mapping.options import BuildOptions
 from tango_planner.metrics import DensityOptions, make_density, make_safe_set
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.plan import PlanOptions, PlanResult, plan
-from tango_planner.robots import get_robot
+from tango_planner.robots import PLANAR_DEFAULTS, get_robot
 from tango_planner.robots.planar import PlanarKinematics
 from tango_planner.robots.robot import Robot
 from tango_planner.studies.machine import machine_line
@@ -152,8 +152,8 @@ class StudyOptions:
 
     bins: int = 128
     tt_rtol: float = 1e-3
-    yoshikawa_gamma: float = 0.1
-    riemannian_gamma: float = 1.0
+    yoshikawa_gamma: float = PLANAR_DEFAULTS.gamma_yoshikawa
+    riemannian_gamma: float = PLANAR_DEFAULTS.gamma_riemannian
     tau_quantile: float = 0.2
     n_draws: int = 10_000
     n_overlay: int = 2_000
