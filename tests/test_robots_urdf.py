@@ -123,14 +123,21 @@ def test_chunking_does_not_change_results(panda4: Any) -> None:
     q = _uniform(panda4, 1000, seed=3)
     kin = panda4.kinematics
     small = SerialChainKinematics(kin.joints, kin.tcp_translation, chunk=7)
-    np.testing.assert_array_equal(small.jacobian(q), kin.jacobian(q))
     pos, jac = kin.forward(q)
-    np.testing.assert_array_equal(pos, kin.tcp_position(q))
+    # Same operations on arrays of other lengths, or on scalars (the small-batch path): equal
+    # up to a few ulps of the magnitude (vectorised libm kernels may round differently on
+    # another CPU, so no bit-equality is asserted across paths).
+    ulps = 8 * np.finfo(np.float64).eps
+
+    def close(a: Any, b: Any) -> None:
+        np.testing.assert_allclose(a, b, rtol=ulps, atol=ulps * float(np.max(np.abs(b))))
+
+    close(small.jacobian(q), jac)
+    np.testing.assert_array_equal(pos, kin.tcp_position(q))  # one code path, same call
     np.testing.assert_array_equal(jac, kin.jacobian(q))
-    # small batches take the scalar path: still bit-identical to the batched rows
     for j in range(0, 40, 3):
-        np.testing.assert_array_equal(kin.jacobian(q[j : j + 3]), jac[j : j + 3])
-        np.testing.assert_array_equal(kin.tcp_position(q[j : j + 1]), pos[j : j + 1])
+        close(kin.jacobian(q[j : j + 3]), jac[j : j + 3])
+        close(kin.tcp_position(q[j : j + 1]), pos[j : j + 1])
 
 
 def test_generic_chain_with_unaligned_and_prismatic_joints() -> None:
