@@ -10,11 +10,12 @@ The same problem as :mod:`tango_planner.planning.gcs` written as a Drake ``Graph
 * ``source → v`` for the start regions with ``x_v = s``; ``v → target`` for the goal regions
   (``t ∈ R_v`` holds by construction).
 
-The relaxation is solved once with Clarabel (Mosek has no licence here and the default
-mixed-integer form fails, api-notes §1.4); its optimum is a **lower bound** on the optimal cost.
-Drake's randomized rounding (``SamplePaths``) then proposes up to ``max_rounded_paths`` paths,
-each solved by our exact restriction; the best is returned. Dense graphs make the relaxation
-very slow (DESIGN §5): use it on small graphs.
+The relaxation is solved once with Clarabel (Drake's default mixed-integer form needs a
+mixed-integer solver such as Mosek, which is not available); its optimum is a **lower bound** on
+the optimal cost. Drake's randomized rounding (``SamplePaths``) then proposes up to
+``max_rounded_paths`` paths, each solved by our exact restriction; the best is returned. The
+relaxation grows with the number of edges and is very slow on dense graphs: use it on small
+graphs.
 """
 
 from __future__ import annotations
