@@ -111,3 +111,33 @@ def test_usage_block_runs_in_order(tmp_path):
     # the files the lines promise exist
     for name in ("planar3.tmap", "traj.csv", "traj.png", "tango-demo-quick/report.html"):
         assert (tmp_path / name).is_file(), name
+
+
+# Documents that exist only outside the repository (a development workspace); a docstring that
+# cites them points nowhere for a user. Modules another branch is rewriting keep theirs until then
+# (each entry must still cite one: remove it once fixed).
+OUTSIDE_DOCS = re.compile(r"DESIGN(\.md)?\b|api-notes|tt-notes|shared/|notes/|STYLE\.md")
+PENDING_OUTSIDE = {"planning/plan.py", "planning/trajectory.py", "mapping/cspace_map.py"}
+
+
+def test_no_docstring_cites_a_document_outside_the_repository():
+    root = Path(__file__).resolve().parents[1]
+    citing = set()
+    for path in sorted((root / "src" / "tango_planner").rglob("*.py")):
+        if OUTSIDE_DOCS.search(path.read_text(encoding="utf-8")):
+            citing.add(path.relative_to(root / "src" / "tango_planner").as_posix())
+    for path in [root / "README.md", *sorted((root / "docs").glob("*.md")),
+                 *sorted((root / "tests").glob("*.py")), *sorted((root / "tools").glob("*.py"))]:
+        if path.name != "test_readme.py" and OUTSIDE_DOCS.search(path.read_text("utf-8")):
+            citing.add(path.relative_to(root).as_posix())
+    assert citing - PENDING_OUTSIDE == set()
+    assert PENDING_OUTSIDE <= citing, f"fixed, remove: {sorted(PENDING_OUTSIDE - citing)}"
+
+
+def test_readme_links_resolve():
+    root = README.parent
+    links = re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", README.read_text(encoding="utf-8"))
+    local = [link for link in links if "://" not in link]
+    assert local, "the README links to docs/results.md and its figures"
+    missing = [link for link in local if not (root / link).exists()]
+    assert missing == []
