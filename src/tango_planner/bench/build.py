@@ -99,7 +99,7 @@ def run(args: argparse.Namespace) -> int:
         return float(np.median([get(r) for r in rs]))
 
     print(f"tango bench build {args.robot} --runs {args.runs} --workers {args.workers} "
-          f"(paper parameters: {base.resolved(robot.name).to_dict()})")
+          f"(paper parameters: {base.resolved(robot).to_dict()})")
     rows = [[st, f"{med(lambda r, s=st: r['timings_s'].get(s, np.nan), runs):.2f}"]
             for st in STAGES]
     rows.append(["total", f"{med(lambda r: r['timings_s']['total'], runs):.2f}"])
