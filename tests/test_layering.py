@@ -34,11 +34,11 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 RANK = {pkg: i for i, group in enumerate(LAYERS) for pkg in group}
 
-# Violations in modules another branch is redesigning right now (helper A: planning/gcs.py ↔
-# planning/relaxation.py; bench/query.py still formats through cli._common). Each entry must
-# still be a violation — the test fails once it is fixed, so the entry is removed then.
+# Violations in modules another branch owns (bench/query.py still formats through cli._common).
+# Each entry must still be a violation — the test fails once it is fixed, so the entry is removed
+# then.
 PENDING_UPWARD = {("tango_planner.bench.query", "tango_planner.cli._common")}
-PENDING_CYCLES = {frozenset({"tango_planner.planning.gcs", "tango_planner.planning.relaxation"})}
+PENDING_CYCLES: set[frozenset[str]] = set()
 
 
 def _modules() -> dict[str, Path]:

@@ -533,7 +533,7 @@ def choose_query(cspace_map: CSpaceMap, n_candidates: int = 8, min_waypoints: in
                  rng: RngLike = 0) -> QueryChoice:
     """Plan seeded random safe pairs and keep the most telling successful one.
 
-    Rule: draw ``n_candidates`` pairs with :func:`~tango_planner.bench._pairs.random_pairs`
+    Rule: draw ``n_candidates`` pairs with :func:`~tango_planner.studies.pairs.random_pairs`
     (safe, ≥ 0.45 of the box diagonal apart), plan each with default options; among the
     successful plans with at least ``min_waypoints`` waypoints keep the one with the largest
     start–goal distance (the lowest index on ties); if none has that many waypoints, the
@@ -855,12 +855,12 @@ def write_figures(study: Planar3Study, out_dir: Path) -> dict[str, str]:
     m = study.cspace_map
     r = study.query.result
     paths["regions"] = regions_3d(
-        m.regions, out_dir / FIGURES["regions"], hulls=m.obstacle_hulls,
+        m.polytopes, out_dir / FIGURES["regions"], hulls=m.obstacle_hulls,
         waypoints=r.waypoints if r.success else None, lower=m.robot.lower, upper=m.robot.upper,
         title=f"{m.graph.n_regions} safe regions (blue), {len(m.obstacle_hulls)} obstacle hulls "
               f"(red), path (white)")
     paths["projections"] = region_projections(
-        m.regions, out_dir / FIGURES["projections"], hulls=m.obstacle_hulls,
+        m.polytopes, out_dir / FIGURES["projections"], hulls=m.obstacle_hulls,
         waypoints=r.waypoints if r.success else None, lower=m.robot.lower, upper=m.robot.upper,
         title="the same regions, hulls and path projected on the joint-space coordinate planes")
 
