@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tango_planner.errors import ConfigError
-from tango_planner.tt import JointGrid, cross_approximate
+from tango_planner.tt import CrossOptions, JointGrid, cross_approximate
 from tango_planner.tt.structure import (
     cross_approximate_invariant,
     find_invariant_joints,
@@ -73,8 +73,8 @@ def test_invariant_cross_is_exact_on_the_full_grid() -> None:
     g = JointGrid(LO, HI, 4, "binary")
     drop, n_probe = find_invariant_joints(_f, g, rng=0)
     assert drop == (0, 6) and n_probe == 2 * 256 * 7
-    tt, rep = cross_approximate_invariant(_f, g, drop, rng=1, rtol=1e-8, max_rank=32,
-                                          n_validation=500)
+    tt, rep = cross_approximate_invariant(
+        _f, g, drop, CrossOptions(rtol=1e-8, max_rank=32, n_validation=500), rng=1)
     assert tt.shape == g.shape
     b = _all_bins(4, 7)
     truth = _f(g.bins_to_configs(b))
@@ -83,14 +83,15 @@ def test_invariant_cross_is_exact_on_the_full_grid() -> None:
     assert err < 1e-6
     assert rep.validation_error < 1e-6 and rep.converged
     # cheaper than the full 7-D cross of the same function at the same target
-    _, full = cross_approximate(_f, g, rtol=1e-8, max_rank=32, rng=1, n_validation=500)
+    _, full = cross_approximate(_f, g, CrossOptions(rtol=1e-8, max_rank=32, n_validation=500),
+                                rng=1)
     assert rep.n_evals - 2 * 256 - 500 < full.n_evals - 500
 
 
 def test_invariant_cross_with_paper_and_interleaved_reshapes() -> None:
     for g in (JointGrid(LO, HI, 4, "paper", mode_size=2), JointGrid(LO, HI, 4, "interleaved")):
-        tt, _ = cross_approximate_invariant(_f, g, (0, 6), rng=2, rtol=1e-8, max_rank=32,
-                                              n_validation=500)
+        tt, _ = cross_approximate_invariant(
+            _f, g, (0, 6), CrossOptions(rtol=1e-8, max_rank=32, n_validation=500), rng=2)
         b = _all_bins(4, 7)
         truth = _f(g.bins_to_configs(b))
         approx = tt.evaluate(g.bins_to_multi(b))
@@ -100,7 +101,7 @@ def test_invariant_cross_with_paper_and_interleaved_reshapes() -> None:
 def test_invariant_cross_error_paths() -> None:
     g = JointGrid(LO, HI, 4, "binary")
     with pytest.raises(ConfigError, match="cannot be dropped"):
-        cross_approximate_invariant(_f, g, (0, 1), rng=0, rtol=1e-6)
+        cross_approximate_invariant(_f, g, (0, 1), CrossOptions(rtol=1e-6), rng=0)
     with pytest.raises(ConfigError, match="mix"):
         reduced_grid(JointGrid(LO, HI, 8, "paper"), (0, 6))
     with pytest.raises(ConfigError, match="drop"):

@@ -74,8 +74,8 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from tango_planner._format import format_table, to_jsonable
     from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.cli._common import format_table, to_jsonable
     from tango_planner.mapping import BuildOptions
     from tango_planner.mapping.build import STAGES
     from tango_planner.robots import get_robot
@@ -99,7 +99,7 @@ def run(args: argparse.Namespace) -> int:
         return float(np.median([get(r) for r in rs]))
 
     print(f"tango bench build {args.robot} --runs {args.runs} --workers {args.workers} "
-          f"(paper parameters: {base.resolved(robot.name).to_dict()})")
+          f"(paper parameters: {base.resolved(robot).to_dict()})")
     rows = [[st, f"{med(lambda r, s=st: r['timings_s'].get(s, np.nan), runs):.2f}"]
             for st in STAGES]
     rows.append(["total", f"{med(lambda r: r['timings_s']['total'], runs):.2f}"])

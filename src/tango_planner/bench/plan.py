@@ -4,7 +4,7 @@ Protocol
 --------
 * **Pairs.** ``n_pairs`` random start/goal pairs, both safe under the map's safe set (limits,
   self-collision, ``p ≥ τ``) and at least ``0.45 · ‖upper − lower‖₂`` apart
-  (:func:`tango_planner.bench._pairs.random_pairs`), drawn from the benchmark seed.
+  (:func:`tango_planner.studies.pairs.random_pairs`), drawn from the benchmark seed.
 * **Planners**, all on the same validity (the map's safe set) and the same checking resolution
   (0.01 rad, ∞-norm):
 
@@ -509,7 +509,7 @@ class BenchmarkResult:
 
     def to_markdown(self, *, command: str = "", machine: str = "") -> str:
         """The ``results.md`` report: summary tables, paired comparison, targets, maps."""
-        from tango_planner.cli._common import format_table
+        from tango_planner._format import format_table
 
         o = self.options
         summ = self.summary()
@@ -830,8 +830,8 @@ def run(args: argparse.Namespace) -> int:
     import os
     import shlex
 
+    from tango_planner._format import to_jsonable
     from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.cli._common import to_jsonable
     from tango_planner.mapping import load_map, save_map
 
     cmap = load_map(args.map)

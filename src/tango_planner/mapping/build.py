@@ -23,6 +23,7 @@ from typing import Any, Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._format import format_table
 from tango_planner._parallel import executor_failure, local_executor, terminate_executor
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
@@ -326,7 +327,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     Guarantee: every region in the map passed the sampling certificate
     (``Pr[unsafe fraction > ε] ≤ δ`` per region); uncertified regions are dropped and counted.
     """
-    opts = (options or BuildOptions()).resolved(robot.name)
+    opts = (options or BuildOptions()).resolved(robot)
     seed_int = int(rng) if isinstance(rng, (int, np.integer)) else None
     root = np.random.SeedSequence(int(as_generator(rng).integers(0, 2**63 - 1)))
     streams = dict(zip(("tt", "draw_good", "draw_bad", "classify", "iris", "prune", "cover"),
@@ -351,15 +352,11 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("TT-cross"):
             tt_gen = np.random.default_rng(streams["tt"])
             if opts.tt_drop_joints in (None, "none"):
-                tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
-                                               max_rank=int(_need(opts.tt_max_rank)),
-                                               max_sweeps=opts.tt_max_sweeps, rng=tt_gen)
+                tt, report = cross_approximate(density, grid, opts.cross_options(), rng=tt_gen)
             else:
                 dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
-                tt, report = cross_approximate_invariant(
-                    density, grid, dropped, rtol=opts.tt_rtol,
-                    max_rank=int(_need(opts.tt_max_rank)), max_sweeps=opts.tt_max_sweeps,
-                    rng=tt_gen)
+                tt, report = cross_approximate_invariant(density, grid, dropped,
+                                                         opts.cross_options(), rng=tt_gen)
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
@@ -477,8 +474,6 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
 
 def format_summary(m: CSpaceMap) -> str:
     """The build summary table: time per stage, counts, coverage, certificate results."""
-    from tango_planner.cli._common import format_table
-
     rep = m.report
     t = rep.timings_s
     out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]

@@ -1,4 +1,7 @@
-"""Options of the map build, with the paper's defaults per robot (paper §VII, Table I)."""
+"""Options of the map build; ``None`` fields take the robot's defaults (paper §VII, Table I).
+
+The per-robot values themselves live with the robots (:mod:`tango_planner.robots.defaults`).
+"""
 
 from __future__ import annotations
 
@@ -7,6 +10,9 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Literal
 
 from tango_planner.errors import ConfigError
+from tango_planner.robots.registry import robot_defaults
+from tango_planner.robots.robot import Robot
+from tango_planner.tt.cross import CrossOptions
 
 __all__ = ["LIMITS", "MAX_CERTIFICATE_SAMPLES", "BuildOptions", "paper_defaults"]
 
@@ -28,6 +34,12 @@ LIMITS: dict[str, tuple[float, float]] = {
 #: :func:`tango_planner.regions.certify.required_samples`).
 MAX_CERTIFICATE_SAMPLES = 1_000_000
 
+#: Fields whose ``None`` means "the robot's default" (see :meth:`BuildOptions.resolved`).
+_DEFAULTED = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
+#: Per-robot fields with a robot-independent fallback (a URDF robot gets these values).
+_TUNED: dict[str, Any] = {"max_refinements": 3, "refine_samples": 0, "reshape": "paper",
+                          "tt_max_rank": 64, "tt_drop_joints": "none"}
+
 
 def _f(default: Any, help: str) -> Any:
     return field(default=default, metadata={"help": help})
@@ -41,7 +53,8 @@ class BuildOptions:
     """
 
     metric: Literal["riemannian", "yoshikawa"] = _f("riemannian", "density metric")
-    gamma: float | None = _f(None, "density scale γ > 0 (paper: 1.0 planar3, 0.1 panda)")
+    gamma: float | None = _f(None, "density scale γ > 0 (default per robot and metric: 1.0 planar "
+                             "Riemannian, 0.1 otherwise)")
     sigma: float | str = _f("auto", "reference radius σ in m, or 'auto' (geometric mean)")
     tau: float | None = _f(None, "absolute safety threshold on p in [0, 1] (default: quantile)")
     tau_quantile: float = _f(0.2, "τ as this quantile of p over uniform samples, in (0, 1)")
@@ -176,13 +189,64 @@ class BuildOptions:
         if self.iris_iterations < 1 or self.cluster_k < 1 or self.tt_max_sweeps < 1:
             raise ConfigError("iris_iterations, cluster_k and tt_max_sweeps must be >= 1")
 
-    def resolved(self, robot_name: str) -> BuildOptions:
-        """A copy with every ``None`` replaced by the paper's default for ``robot_name``."""
-        defaults = paper_defaults(robot_name, self.metric)
-        out = replace(self, **{k: v for k, v in defaults.items() if getattr(self, k) is None})
+    def resolved(self, robot: Robot | str) -> BuildOptions:
+        """A copy with every ``None`` replaced by the robot's default.
+
+        The density and draw fields (γ, k_c, n_o, k'_c, n'_o) must come from the robot's
+        defaults or the caller; the certificate budget and the TT settings fall back to
+        robot-independent values (3 refinements, no extra samples, ``paper`` reshape, rank 64,
+        no dropped joints) for a robot without defaults.
+
+        Parameters
+        ----------
+        robot : Robot or str
+            The robot (or a built-in name); its defaults come from
+            :func:`tango_planner.robots.robot_defaults` (the paper's values per robot and metric).
+
+        Raises
+        ------
+        ConfigError
+            A field is ``None`` and the robot has no defaults (a URDF robot): the message names
+            the fields to give (``max_regions`` falls back to ``n_seeds``).
+        """
+        missing = [k for k in _DEFAULTED if getattr(self, k) is None]
+        tuned = [k for k in _TUNED if getattr(self, k) is None]
+        out = self
+        defaults = robot_defaults(robot) if missing or tuned else None
+        if tuned:
+            fill: dict[str, Any] = (defaults.build_fields(self.metric) if defaults is not None
+                                    else dict(_TUNED))
+            out = replace(out, **{k: fill[k] for k in tuned})
+        if missing:
+            if defaults is None:
+                need = [k for k in missing if k != "max_regions"]
+                if need:
+                    name = robot if isinstance(robot, str) else robot.name
+                    raise ConfigError(
+                        f"robot {name!r} has no paper defaults (it is not a built-in or planar "
+                        f"arm): give {', '.join(need)} explicitly, e.g. "
+                        f"BuildOptions(**GENERIC_DEFAULTS.build_fields({self.metric!r})) from "
+                        "tango_planner.robots for the Panda's values as a starting point")
+            else:
+                given = defaults.build_fields(self.metric)
+                out = replace(out, **{k: given[k] for k in missing})
         if out.max_regions is None:
             out = replace(out, max_regions=out.n_seeds)
         return out
+
+    def cross_options(self) -> CrossOptions:
+        """The TT-cross options of this build (``tt_rtol``, ``tt_max_rank``, ``tt_max_sweeps``).
+
+        Raises
+        ------
+        ConfigError
+            One of them out of range.
+        """
+        # an unresolved tt_max_rank (None = the robot's default, filled by resolved()) falls
+        # back to the paper's rank 64
+        return CrossOptions(rtol=self.tt_rtol,
+                            max_rank=self.tt_max_rank if self.tt_max_rank is not None else 64,
+                            max_sweeps=self.tt_max_sweeps)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable form (recorded in the map's provenance)."""
@@ -193,28 +257,20 @@ def _num(v: float) -> str:
     return str(int(v)) if float(v).is_integer() and abs(v) < 1e7 else f"{v:g}"
 
 
-def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any]:
-    """The paper's parameters: planar3 §VII-A, Panda §VII-B (γ, k_c, n_o, k'_c, n'_o), plus our
-    ``max_regions`` for coverage seeding."""
-    tt = {"reshape": "paper", "tt_max_rank": 64, "tt_drop_joints": "none"}
-    if robot_name.startswith("planar"):
-        return {"gamma": 1.0 if metric == "riemannian" else 0.1, "n_good": 15_000,
-                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500,
-                "max_refinements": 3, "refine_samples": 0, **tt}
-    # panda4 (seed 0, coverage of uniform safe configurations, regions kept after pruning):
-    # 300 regions / 3 refinements 85.6 % (121 kept); 180 / 1 refinement 85.7 % (98 kept) for
-    # ~0.6x the IRIS work; 150 / 1 85.2 %; 120 / 3 82.8 %; 150 / 0 85.0 %
-    grow = {"max_regions": 180, "max_refinements": 1, "refine_samples": 0}
-    if robot_name == "panda7":
-        # measured (TT-cross, rtol 1e-3, seed 0): the 7-D cross stagnates at 2.4e-3 (reshape
-        # none, rank 64) or 1.1e-2 (paper 4^24·2); the density does not depend on q1 and q7,
-        # and the 5-D cross over q2..q6 with rank 128 reaches 8.5e-4
-        tt = {"reshape": "none", "tt_max_rank": 128, "tt_drop_joints": "auto"}
-        # 7-D regions from 10^4 obstacle points are too large to certify with 1 refinement:
-        # measured on the 6 best seeds, 3 refinements leave 13-31 of 437 samples unsafe;
-        # 8 refinements with 3000 extra samples each certify 1 of 6 (others 1-3 of 517 unsafe)
-        grow = {"max_regions": 300, "max_refinements": 8, "refine_samples": 3000}
-    # (earlier, 3 refinements: 200 / 350 / 574 grown regions gave 85.2 / 86.3 / 86.7 %
-    # coverage for 27 / 41 / 85 s of build)
-    return {"gamma": 0.1, "n_good": 50_000, "n_bad": 50_000, "n_seeds": 1000,
-            "n_obstacles": 10_000, **grow, **tt}
+def paper_defaults(robot: Robot | str, metric: str = "riemannian") -> dict[str, Any]:
+    """The robot's default build fields (γ for ``metric``, k_c, n_o, k'_c, n'_o, max_regions).
+
+    A view of :func:`tango_planner.robots.robot_defaults` (where the values live) as the
+    :class:`BuildOptions` fields they fill.
+
+    Raises
+    ------
+    ConfigError
+        The robot has no defaults (a URDF robot), an unknown built-in name, or unknown metric.
+    """
+    defaults = robot_defaults(robot)
+    if defaults is None:
+        name = robot if isinstance(robot, str) else robot.name
+        raise ConfigError(f"robot {name!r} has no paper defaults (it is not a built-in or "
+                          "planar arm)")
+    return defaults.build_fields(metric)

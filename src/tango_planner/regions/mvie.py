@@ -32,7 +32,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import InputError, SolverError
+from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.polytope import Ellipsoid, chebyshev_ball, drake_hpolyhedron
 
 __all__ = ["MvieMethod", "mvie", "mvie_drake", "mvie_newton"]
@@ -228,7 +228,8 @@ def mvie_drake(A: FloatArray, b: FloatArray) -> Ellipsoid:
         raise SolverError(f"MVIE (drake) failed: {exc}") from exc
     Q = np.asarray(E.A())
     w, V = np.linalg.eigh(Q.T @ Q)
-    if np.any(w <= 0):
+    # eigh's eigenvalues carry an absolute error ~ n ε ‖QᵀQ‖: judge degeneracy relative to that
+    if np.any(w <= Q.shape[0] * np.finfo(np.float64).eps * max(float(w.max()), 0.0)):
         raise SolverError("MVIE (drake): degenerate ellipsoid")
     C = (V / np.sqrt(w)) @ V.T
     return Ellipsoid(0.5 * (C + C.T), np.asarray(E.center()))
@@ -261,6 +262,4 @@ def mvie(A: FloatArray, b: FloatArray, method: MvieMethod = "newton", *,
         return mvie_newton(A, b, interior_point=interior_point)
     if method == "drake":
         return mvie_drake(A, b)
-    from tango_planner.errors import ConfigError
-
     raise ConfigError(f"MVIE method must be 'newton' or 'drake', got {method!r}")

@@ -28,14 +28,13 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, InputError
-from tango_planner.tt.cross import CrossReport, cross_approximate
+from tango_planner.tt.cross import CrossOptions, CrossReport, cross_approximate
 from tango_planner.tt.grid import JointGrid
 from tango_planner.tt.tensor_train import TensorTrain
 
@@ -138,10 +137,9 @@ def reduced_grid(grid: JointGrid, drop: Sequence[int]) -> JointGrid:
 
 
 def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: JointGrid,
-                                drop: Sequence[int], *, rng: RngLike = None,
-                                n_probe: int = 256, probe_rtol: float = 1e-9,
-                                n_validation: int = 10_000, **cross_options: Any
-                                ) -> tuple[TensorTrain, CrossReport]:
+                                drop: Sequence[int], options: CrossOptions | None = None, *,
+                                rng: RngLike = None, n_probe: int = 256,
+                                probe_rtol: float = 1e-9) -> tuple[TensorTrain, CrossReport]:
     """TT-cross of ``f`` over the joints not in ``drop``, extended by identity cores.
 
     Parameters
@@ -153,16 +151,14 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         The full grid; the returned train has shape ``grid.shape``.
     drop : sequence of int
         0-based joints ``f`` does not depend on (e.g. from :func:`find_invariant_joints`).
+    options : CrossOptions, optional
+        TT-cross options of the reduced cross (:func:`~tango_planner.tt.cross.cross_approximate`);
+        ``options.n_validation`` is also the size of the full-grid check.
     rng : Generator, int or None
     n_probe : int
         Random cells of the invariance check (≥ 1).
     probe_rtol : float
         Largest accepted relative change of ``f`` in the check.
-    n_validation : int
-        Size of the validation set of the reduced cross and of the full-grid check.
-    **cross_options
-        Passed on to :func:`~tango_planner.tt.cross.cross_approximate` (``rtol``,
-        ``max_rank``, ``max_sweeps``, ...).
 
     Returns
     -------
@@ -182,6 +178,8 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         ``f`` returns a wrong shape or non-finite values.
     """
     t0 = time.perf_counter()
+    opts = options if options is not None else CrossOptions()
+    n_validation = opts.n_validation
     gen = as_generator(rng)
     sub = reduced_grid(grid, drop)
     dropped = sorted(set(int(j) for j in drop))
@@ -197,8 +195,7 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         q[:, kept] = qs
         return _values(f, q)
 
-    tt_sub, rep = cross_approximate(f_sub, sub, rng=gen, n_validation=n_validation,
-                                    **cross_options)
+    tt_sub, rep = cross_approximate(f_sub, sub, opts, rng=gen)
     cores = []
     it = iter(tt_sub.cores)
     r = 1
