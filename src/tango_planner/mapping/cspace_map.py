@@ -47,7 +47,8 @@ FloatArray = NDArray[np.float64]
 #: so that the same seed gives a byte-identical map (any worker count).
 VOLATILE_OPTIONS = ("workers",)
 #: Options the resolved BuildOptions of a map must have filled in.
-_RESOLVED = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
+_RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
+             "n_obstacles", "max_regions", "max_refinements", "refine_samples")
 
 
 @dataclass(frozen=True, eq=False)
