@@ -35,6 +35,7 @@ __all__ = [
     "auto_sigma",
     "make_density",
     "manipulability_eigenvalues",
+    "positive_finite",
     "riemannian_index",
     "yoshikawa",
 ]
@@ -77,6 +78,23 @@ class DensityOptions:
         if self.sigma != "auto":
             if isinstance(self.sigma, str) or not (np.isfinite(self.sigma) and self.sigma > 0):
                 raise ConfigError(f"sigma must be 'auto' or a number > 0, got {self.sigma!r}")
+
+
+def positive_finite(name: str, value: object) -> float:
+    """``value`` as a float, required to be a real, finite number > 0 (not a bool).
+
+    Raises
+    ------
+    ConfigError
+        Not a real number, a bool, not finite, or not > 0 (the message names ``name``).
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
+                                                                      np.floating)):
+        raise ConfigError(f"{name} must be a finite number > 0, got {value!r}")
+    v = float(value)
+    if not (np.isfinite(v) and v > 0):
+        raise ConfigError(f"{name} must be a finite number > 0, got {v!r}")
+    return v
 
 
 def manipulability_eigenvalues(jac: FloatArray) -> FloatArray:
@@ -197,7 +215,15 @@ class DensityValues:
 class Density:
     """A resolved density: callable ``p(q)`` on ``(n, dof)`` arrays.
 
-    Build with :func:`make_density`, which resolves σ ``"auto"`` and ``w_max``.
+    Build with :func:`make_density`, which resolves σ ``"auto"`` and ``w_max``. The constructor
+    validates every parameter (γ, σ and ``w_max`` finite and > 0), so a density read from a map
+    file or built by hand cannot hold values for which ``p`` is not a density in [0, 1].
+
+    Raises
+    ------
+    ConfigError
+        (Constructor) unknown metric, γ/σ/``w_max`` not finite numbers > 0, or a Yoshikawa
+        density without ``w_max``.
 
     Attributes
     ----------
@@ -219,9 +245,30 @@ class Density:
     w_max: float | None
     sigma_auto: bool = False
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.robot, Robot):
+            raise ConfigError(f"density: robot must be a Robot, got {type(self.robot).__name__}")
+        if self.metric not in ("riemannian", "yoshikawa"):
+            raise ConfigError(f"metric must be 'riemannian' or 'yoshikawa', got {self.metric!r}")
+        object.__setattr__(self, "gamma", positive_finite("gamma", self.gamma))
+        object.__setattr__(self, "sigma", positive_finite("sigma", self.sigma))
+        if self.w_max is not None:
+            object.__setattr__(self, "w_max", positive_finite("w_max", self.w_max))
+        elif self.metric == "yoshikawa":
+            raise ConfigError("the Yoshikawa density needs w_max (a finite number > 0)")
+        if not isinstance(self.sigma_auto, (bool, np.bool_)):
+            raise ConfigError(f"sigma_auto must be a bool, got {self.sigma_auto!r}")
+        object.__setattr__(self, "sigma_auto", bool(self.sigma_auto))
+
     def evaluate(self, q: ArrayLike) -> DensityValues:
-        """All metric values at ``q`` of shape ``(n, dof)`` (no limit check; hot path)."""
-        qa = np.atleast_2d(np.asarray(q, dtype=np.float64))
+        """All metric values at ``q`` of shape ``(dof,)`` or ``(n, dof)`` (no limit check).
+
+        Raises
+        ------
+        InputError
+            ``q`` of the wrong shape, not real numbers (bool, complex, object), or not finite.
+        """
+        qa = self.robot.check_configs(q, check_limits=False)
         lam = _eigs_chunked(self.robot, qa)
         w = yoshikawa(lam)
         xi: FloatArray | None
@@ -237,11 +284,11 @@ class Density:
         )
 
     def cost(self, q: ArrayLike) -> FloatArray:
-        """C(q), shape ``(n,)``."""
+        """C(q), shape ``(n,)``; raises InputError as :meth:`evaluate`."""
         return self.evaluate(q).cost
 
     def __call__(self, q: ArrayLike) -> FloatArray:
-        """p(q) = exp(−γ C(q)), shape ``(n,)``."""
+        """p(q) = exp(−γ C(q)), shape ``(n,)``; raises InputError as :meth:`evaluate`."""
         return self.evaluate(q).p
 
     def describe(self) -> dict[str, object]:

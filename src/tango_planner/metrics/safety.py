@@ -54,23 +54,54 @@ class SafeSet:
     ----------
     density : Density
     tau : float
-        Absolute threshold on p.
+        Absolute threshold on p, in (0, 1].
     tau_quantile : float or None
-        The quantile τ came from, if any.
+        The quantile τ came from (in (0, 1)), if any.
+
+    Raises
+    ------
+    ConfigError
+        (Constructor) τ not in (0, 1] or the quantile not in (0, 1).
     """
 
     density: Density
     tau: float
     tau_quantile: float | None = None
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.density, Density):
+            raise ConfigError(
+                f"safe set: density must be a Density, got {type(self.density).__name__}"
+            )
+        tau = self.tau
+        if isinstance(tau, (bool, np.bool_)) or not isinstance(
+            tau, (int, float, np.integer, np.floating)
+        ) or not (np.isfinite(tau) and 0.0 < tau <= 1.0):
+            raise ConfigError(f"tau must be a number in (0, 1], got {tau!r}")
+        object.__setattr__(self, "tau", float(tau))
+        tq = self.tau_quantile
+        if tq is not None:
+            if isinstance(tq, (bool, np.bool_)) or not isinstance(
+                tq, (int, float, np.integer, np.floating)
+            ) or not 0.0 < tq < 1.0:
+                raise ConfigError(f"tau_quantile must be None or a number in (0, 1), got {tq!r}")
+            object.__setattr__(self, "tau_quantile", float(tq))
+
     def classify(self, q: ArrayLike, *, check_collision: bool = True) -> SafetyReport:
-        """Classify configurations ``q`` of shape ``(n, dof)`` with the true metric and collision.
+        """Classify configurations ``q`` of shape ``(dof,)`` or ``(n, dof)`` with the true metric
+        and collision.
 
         Collision is checked only where the configuration is otherwise safe (it is the expensive
         test); ``collides`` is False elsewhere unless ``check_collision`` forces nothing more.
+        Configurations outside the joint limits are classified unsafe (not an error).
+
+        Raises
+        ------
+        InputError
+            ``q`` of the wrong shape, not real numbers (bool, complex, object), or not finite.
         """
-        qa = np.atleast_2d(np.asarray(q, dtype=np.float64))
         robot = self.density.robot
+        qa = robot.check_configs(q, check_limits=False)
         in_limits = robot.within_limits(qa)
         vals = self.density.evaluate(qa)
         ok = in_limits & (vals.p >= self.tau)
@@ -83,7 +114,7 @@ class SafeSet:
         )
 
     def __call__(self, q: ArrayLike) -> NDArray[np.bool_]:
-        """Safety flags, shape ``(n,)``."""
+        """Safety flags, shape ``(n,)``; raises InputError as :meth:`classify`."""
         return self.classify(q).safe
 
     def describe(self) -> dict[str, object]:
@@ -122,12 +153,15 @@ def make_safe_set(
         τ or quantile out of range.
     """
     if tau is not None:
-        if not (np.isfinite(tau) and 0.0 <= tau <= 1.0):
-            raise ConfigError(f"tau must be in [0, 1], got {tau}")
-        return SafeSet(density=density, tau=float(tau), tau_quantile=None)
+        return SafeSet(density=density, tau=tau, tau_quantile=None)
     if not 0.0 < quantile < 1.0:
         raise ConfigError(f"tau quantile must be in (0, 1), got {quantile}")
     robot = density.robot
     q = as_generator(rng).uniform(robot.lower, robot.upper, size=(n_samples, robot.dof))
     value = float(np.quantile(density(q), quantile))
+    if not value > 0.0:
+        raise ConfigError(
+            f"the {quantile} quantile of p over {n_samples} uniform samples is {value:.3g}: τ "
+            "must be > 0; hint: lower gamma or raise the quantile"
+        )
     return SafeSet(density=density, tau=value, tau_quantile=float(quantile))

@@ -322,8 +322,8 @@ class PlanningWorkspace:
         t0 = time.perf_counter()
         m = self.map
         robot = m.robot
-        s = robot.check_configs(start)[0]
-        g = robot.check_configs(goal)[0]
+        s = robot.check_config(start, what="start")
+        g = robot.check_config(goal, what="goal")
         empty = np.zeros((0, robot.dof))
         timings: dict[str, float] = {}
 
@@ -607,7 +607,8 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     Raises
     ------
     InputError
-        Start or goal of the wrong length, not finite, or outside the joint limits.
+        Start or goal not of shape (dof,), not real numbers (bool, complex, object), not
+        finite, or outside the joint limits.
     ConfigError
         Invalid options.
     """

@@ -201,6 +201,54 @@ class Robot:
         return self.upper - self.lower
 
     # ------------------------------------------------------------------ validation
+    def _as_real_array(self, q: ArrayLike, what: str) -> FloatArray:
+        """``q`` as a float64 array, refusing bool, complex, object and string data."""
+        if isinstance(q, (bool, np.bool_)):
+            raise InputError(f"robot {self.name!r}: {what} must be real numbers, got a boolean")
+        if isinstance(q, (list, tuple)):
+            try:
+                items = np.asarray(q, dtype=object).reshape(-1)
+            except (TypeError, ValueError):
+                items = np.zeros(0, dtype=object)
+            if any(isinstance(x, (bool, np.bool_)) for x in items):
+                raise InputError(
+                    f"robot {self.name!r}: {what} must be real numbers, got booleans"
+                )
+        try:
+            raw = np.asarray(q)
+        except (TypeError, ValueError) as exc:
+            raise InputError(
+                f"robot {self.name!r}: {what} is not a numeric array ({exc})"
+            ) from None
+        if raw.dtype.kind not in "iuf":
+            kind = {"b": "booleans", "c": "complex numbers", "O": "Python objects",
+                    "U": "strings", "S": "bytes", "M": "datetimes", "m": "timedeltas",
+                    "V": "structured values"}.get(raw.dtype.kind, f"dtype {raw.dtype}")
+            raise InputError(
+                f"robot {self.name!r}: {what} must be real numbers (int or float), got {kind} "
+                f"(dtype {raw.dtype})"
+            )
+        return np.asarray(raw, dtype=np.float64)
+
+    def _check_values(self, arr: FloatArray, what: str, check_limits: bool, atol: float) -> None:
+        if not np.all(np.isfinite(arr)):
+            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
+            raise InputError(
+                f"robot {self.name!r}: {what}"
+                + (f" {bad}" if arr.shape[0] > 1 else "")
+                + f" contains NaN or inf: {arr[bad].tolist()}"
+            )
+        if check_limits:
+            below = arr < self.lower - atol
+            above = arr > self.upper + atol
+            if np.any(below | above):
+                i, j = map(int, np.argwhere(below | above)[0])
+                raise InputError(
+                    f"robot {self.name!r}: joint {self.joint_names[j]} = {arr[i, j]:.6g} rad is "
+                    f"outside its limits [{self.lower[j]:.6g}, {self.upper[j]:.6g}]"
+                    + (f" ({what} {i})" if arr.shape[0] > 1 else f" ({what})")
+                )
+
     def check_configs(
         self, q: ArrayLike, *, check_limits: bool = True, atol: float = 1e-9
     ) -> FloatArray:
@@ -209,7 +257,8 @@ class Robot:
         Parameters
         ----------
         q : array_like of shape (dof,) or (n, dof)
-            Joint configurations in rad.
+            Joint configurations in rad: real numbers (int or float; not bool, complex, object
+            or string), finite.
         check_limits : bool
             Also require ``lower - atol <= q <= upper + atol``.
         atol : float
@@ -218,16 +267,15 @@ class Robot:
         Returns
         -------
         ndarray of shape (n, dof)
+            A new float64 array (``n = 1`` for a single configuration).
 
         Raises
         ------
         InputError
-            Wrong shape, NaN/inf, or outside the joint limits.
+            Wrong shape, non-real dtype (bool, complex, object, string), NaN/inf, or outside
+            the joint limits; the message names the robot, the expected shape and what came.
         """
-        try:
-            arr = np.asarray(q, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            raise InputError(f"robot {self.name!r}: configuration is not numeric ({exc})") from None
+        arr = self._as_real_array(q, "configuration")
         given = arr.shape
         if arr.ndim == 1:
             arr = arr[None, :]
@@ -238,22 +286,46 @@ class Robot:
                 f"expected shape ({self.dof},) or (n, {self.dof}), got shape {given} "
                 f"({got} value{'s' if got != 1 else ''} per configuration)"
             )
-        if not np.all(np.isfinite(arr)):
-            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
-            raise InputError(
-                f"robot {self.name!r}: configuration {bad} contains NaN or inf: {arr[bad].tolist()}"
-            )
-        if check_limits:
-            below = arr < self.lower - atol
-            above = arr > self.upper + atol
-            if np.any(below | above):
-                i, j = map(int, np.argwhere(below | above)[0])
-                raise InputError(
-                    f"robot {self.name!r}: joint {self.joint_names[j]} = {arr[i, j]:.6g} rad is "
-                    f"outside its limits [{self.lower[j]:.6g}, {self.upper[j]:.6g}]"
-                    + (f" (configuration {i})" if arr.shape[0] > 1 else "")
-                )
+        arr = np.array(arr, dtype=np.float64)
+        self._check_values(arr, "configuration", check_limits, atol)
         return arr
+
+    def check_config(
+        self, q: ArrayLike, *, what: str = "configuration", check_limits: bool = True,
+        atol: float = 1e-9,
+    ) -> FloatArray:
+        """Validate ONE configuration and return it as a float array of shape ``(dof,)``.
+
+        Parameters
+        ----------
+        q : array_like of shape (dof,)
+            One joint configuration in rad (real, finite). A batch ``(n, dof)`` is refused,
+            also for ``n = 1``: a single configuration is expected.
+        what : str
+            Name used in messages (e.g. ``"start"``).
+        check_limits : bool
+            Also require ``lower - atol <= q <= upper + atol``.
+        atol : float
+            Tolerance on the limits.
+
+        Returns
+        -------
+        ndarray of shape (dof,)
+
+        Raises
+        ------
+        InputError
+            Not of shape ``(dof,)``, non-real dtype, NaN/inf, or outside the joint limits.
+        """
+        arr = self._as_real_array(q, what)
+        if arr.shape != (self.dof,):
+            raise InputError(
+                f"robot {self.name!r} has {self.dof} joints ({', '.join(self.joint_names)}): "
+                f"{what} must have shape ({self.dof},), got shape {arr.shape}"
+            )
+        out = np.array(arr, dtype=np.float64)
+        self._check_values(out[None, :], what, check_limits, atol)
+        return out
 
     def within_limits(self, q: FloatArray, atol: float = 1e-9) -> NDArray[np.bool_]:
         """Flags ``(n,)``: which configurations of ``q`` ``(n, dof)`` are inside the limits."""
