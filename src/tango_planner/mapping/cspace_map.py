@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import MapFormatError
+from tango_planner.errors import MapFormatError, TangoError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.io.mapfile import read_archive, write_archive
 from tango_planner.metrics.density import Density
@@ -285,8 +285,12 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
     Raises
     ------
     MapFormatError
-        Truncated, corrupted, wrong version, or inconsistent content.
+        Truncated, corrupted, wrong version, or inconsistent content (values out of range,
+        shapes that do not match the robot, see :func:`~tango_planner.mapping.validate.check_map`),
+        or a robot whose URDF/SRDF/mesh files changed since the build.
     """
+    from tango_planner.mapping.validate import check_map
+
     meta, arrays = read_archive(path)
     try:
         spec = RobotSpec.from_dict(meta["robot"])
@@ -315,14 +319,18 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
             epsilon=float(meta["certificate"]["epsilon"]),
             delta=float(meta["certificate"]["delta"]),
         )
-        return CSpaceMap(
+        m = CSpaceMap(
             robot=robot, safe_set=safe_set, bins=int(meta["bins"]), reshape=str(meta["reshape"]),
             tt_cores=cores, obstacle_points=np.array(arrays["obstacle_points"]),
             obstacle_hulls=hulls, graph=graph, ellipsoids=ells, seeds=np.array(arrays["seeds"]),
             box_lower=np.array(arrays["box_lower"]), box_upper=np.array(arrays["box_upper"]),
             certificate=cert, seed=meta["seed"], provenance=dict(meta["provenance"]),
         )
-    except MapFormatError:
-        raise
-    except (KeyError, TypeError, ValueError, IndexError) as exc:
-        raise MapFormatError(f"{os.fspath(path)!r}: inconsistent map content ({exc!r})") from None
+        check_map(m)
+        return m
+    except MapFormatError as exc:
+        raise MapFormatError(f"{os.fspath(path)!r}: {exc}") from None
+    except Exception as exc:  # untrusted content: any failure is a bad map, never a traceback
+        what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else repr(exc)
+        msg = " ".join(f"{os.fspath(path)!r}: inconsistent map content ({what})".split())
+        raise MapFormatError(msg[:400]) from None

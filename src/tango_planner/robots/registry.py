@@ -56,11 +56,27 @@ def get_robot(name: str) -> Robot:
 def load_robot(spec: RobotSpec) -> Robot:
     """Rebuild a robot from its spec (built-in, planar or URDF); cached per spec.
 
+    A spec with ``fingerprints`` (as stored in a map) is also checked against the robot's files
+    as they are now (:func:`~tango_planner.robots.urdf.verify_fingerprints`).
+
     Raises
     ------
     ConfigError
-        Unknown built-in name or kind.
+        Unknown built-in name or kind, bad parameters, or a URDF/SRDF/mesh file that changed
+        since the fingerprint was taken (the message names it).
     """
+    robot = _build(spec.unchecked)
+    if spec.fingerprints:
+        if not robot.spec.fingerprints:
+            raise ConfigError(f"robot {spec.name!r} is not built from files, but the spec "
+                              "records file fingerprints")
+        from tango_planner.robots.urdf import verify_fingerprints
+
+        verify_fingerprints(spec, robot)
+    return robot
+
+
+def _build(spec: RobotSpec) -> Robot:
     if spec in _CACHE:
         return _CACHE[spec]
     robot: Robot
@@ -70,15 +86,21 @@ def load_robot(spec: RobotSpec) -> Robot:
         robot = BUILTIN_ROBOTS[spec.name][0]()
     elif spec.kind == "planar":
         p = dict(spec.params)
-        dof = int(p["dof"])
-        robot = make_planar(
-            dof,
-            link_lengths=tuple(p[f"l{i + 1}"] for i in range(dof)),
-            limit=p["limit"],
-            velocity_limit=p["velocity_limit"],
-            acceleration_limit=p["acceleration_limit"],
-            name=spec.name,
-        )
+        try:
+            dof = int(p["dof"])
+            if not (p["dof"] == dof and 1 <= dof <= 64):
+                raise ConfigError(f"planar robot {spec.name!r}: dof must be an integer in "
+                                  f"[1, 64], got {p['dof']}")
+            robot = make_planar(
+                dof,
+                link_lengths=tuple(p[f"l{i + 1}"] for i in range(dof)),
+                limit=p["limit"],
+                velocity_limit=p["velocity_limit"],
+                acceleration_limit=p["acceleration_limit"],
+                name=spec.name,
+            )
+        except KeyError as exc:
+            raise ConfigError(f"planar robot {spec.name!r}: parameter {exc} is missing") from None
     elif spec.kind == "urdf":
         from tango_planner.robots.urdf import robot_from_spec
 

@@ -13,13 +13,13 @@ A robot is rebuilt from its :class:`RobotSpec` (what a map file stores) with
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner.errors import InputError
+from tango_planner.errors import ConfigError, InputError
 
 __all__ = ["CollisionModel", "Kinematics", "Robot", "RobotSpec"]
 
@@ -62,6 +62,33 @@ class CollisionModel(Protocol):
         ...
 
 
+def _spec_str(d: Mapping[str, Any], key: str, *, optional: bool) -> str | None:
+    value = d.get(key)
+    if value is None and optional:
+        return None
+    if not isinstance(value, str) or not value or len(value) > 4096:
+        raise ConfigError(f"robot spec: {key!r} must be a non-empty string"
+                          + (" or null" if optional else "") + f", got {value!r:.80}")
+    return value
+
+
+def _spec_pairs(d: Mapping[str, Any], key: str) -> tuple[tuple[str, float], ...]:
+    value = d.get(key, [])
+    if not isinstance(value, list):
+        raise ConfigError(f"robot spec: {key!r} must be a list of [name, number] pairs")
+    out: list[tuple[str, float]] = []
+    for item in value:
+        if (not isinstance(item, list) or len(item) != 2 or not isinstance(item[0], str)
+                or isinstance(item[1], bool) or not isinstance(item[1], (int, float))
+                or not np.isfinite(item[1])):
+            raise ConfigError(
+                f"robot spec: {key!r} must be a list of [name, finite number] pairs, got "
+                f"{item!r:.80}"
+            )
+        out.append((item[0], float(item[1])))
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class RobotSpec:
     """How to rebuild a robot: a built-in name or a URDF/SRDF pair, plus the reduction choices.
@@ -71,7 +98,7 @@ class RobotSpec:
     name : str
         Built-in name (``planar3``, ``panda4``, ``panda7``) or a user label for a URDF robot.
     kind : str
-        ``"builtin"`` or ``"urdf"``.
+        ``"builtin"``, ``"planar"`` or ``"urdf"``.
     urdf : str or None
         Path to the URDF file (``kind == "urdf"`` only).
     srdf : str or None
@@ -82,6 +109,21 @@ class RobotSpec:
         Joints locked at fixed values, in the URDF's joint order. Empty means the default.
     params : tuple of (str, float)
         Extra numeric parameters of a built-in (e.g. planar link lengths), sorted by name.
+    fingerprints : tuple of (str, str)
+        SHA-256 (hex) of the files the robot was built from, by role: ``"urdf"``, ``"srdf"``
+        and ``"collision_meshes"`` (one digest over the collision mesh files in model order).
+        Set by :func:`~tango_planner.robots.load_urdf_robot` (also for the built-in Pandas,
+        which come from example-robot-data) and checked by
+        :func:`~tango_planner.robots.load_robot`: a robot whose files changed since the
+        fingerprint was taken is refused. Empty = not checked (a hand-written spec).
+
+    Notes
+    -----
+    Fingerprint, not embed: a URDF references its meshes (``package://`` URIs) and the SRDF, so
+    embedding the URDF text alone would not make a map self-contained, and embedding every
+    mesh would make small maps megabytes large and still depend on pinocchio resolving paths.
+    Fingerprinting records exactly which bytes the map was built from and refuses to pair the
+    map with other bytes (e.g. an edited URDF or another example-robot-data version).
     """
 
     name: str
@@ -91,6 +133,12 @@ class RobotSpec:
     tcp_frame: str | None = None
     locked: tuple[tuple[str, float], ...] = ()
     params: tuple[tuple[str, float], ...] = ()
+    fingerprints: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def unchecked(self) -> RobotSpec:
+        """This spec without fingerprints (what identifies the robot's construction)."""
+        return replace(self, fingerprints=()) if self.fingerprints else self
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable form (used by the map file)."""
@@ -102,19 +150,43 @@ class RobotSpec:
             "tcp_frame": self.tcp_frame,
             "locked": [[k, float(v)] for k, v in self.locked],
             "params": [[k, float(v)] for k, v in self.params],
+            "fingerprints": dict(self.fingerprints),
         }
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> RobotSpec:
-        """Inverse of :meth:`to_dict`."""
+        """Inverse of :meth:`to_dict`, with every field's type checked (the input is untrusted).
+
+        Raises
+        ------
+        ConfigError
+            A field is missing or of the wrong type.
+        """
+        if not isinstance(d, Mapping):
+            raise ConfigError(f"robot spec must be an object, got {type(d).__name__}")
+        unknown = set(d) - {"name", "kind", "urdf", "srdf", "tcp_frame", "locked", "params",
+                            "fingerprints"}
+        if unknown:
+            raise ConfigError(f"robot spec has unknown key(s) {', '.join(sorted(unknown))}")
+        fps = d.get("fingerprints", {})
+        if not isinstance(fps, Mapping) or not all(
+            isinstance(k, str) and isinstance(v, str) and len(v) == 64
+            and all(c in "0123456789abcdef" for c in v)
+            for k, v in fps.items()
+        ):
+            raise ConfigError("robot spec: 'fingerprints' must map file roles to SHA-256 hex")
+        name = _spec_str(d, "name", optional=False)
+        kind = _spec_str(d, "kind", optional=True) or "builtin"
+        assert name is not None
         return cls(
-            name=str(d["name"]),
-            kind=str(d.get("kind", "builtin")),
-            urdf=d.get("urdf"),
-            srdf=d.get("srdf"),
-            tcp_frame=d.get("tcp_frame"),
-            locked=tuple((str(k), float(v)) for k, v in d.get("locked", [])),
-            params=tuple((str(k), float(v)) for k, v in d.get("params", [])),
+            name=name,
+            kind=kind,
+            urdf=_spec_str(d, "urdf", optional=True),
+            srdf=_spec_str(d, "srdf", optional=True),
+            tcp_frame=_spec_str(d, "tcp_frame", optional=True),
+            locked=_spec_pairs(d, "locked"),
+            params=_spec_pairs(d, "params"),
+            fingerprints=tuple(sorted((str(k), str(v)) for k, v in fps.items())),
         )
 
 
@@ -204,7 +276,7 @@ class Robot:
     def _as_real_array(self, q: ArrayLike, what: str) -> FloatArray:
         """``q`` as a float64 array, refusing bool, complex, object and string data."""
         if isinstance(q, (bool, np.bool_)):
-            raise InputError(f"robot {self.name!r}: {what} must be real numbers, got a boolean")
+            raise InputError(f"robot {self.name!r}: {what} is not numeric: got a boolean")
         if isinstance(q, (list, tuple)):
             try:
                 items = np.asarray(q, dtype=object).reshape(-1)
@@ -212,7 +284,8 @@ class Robot:
                 items = np.zeros(0, dtype=object)
             if any(isinstance(x, (bool, np.bool_)) for x in items):
                 raise InputError(
-                    f"robot {self.name!r}: {what} must be real numbers, got booleans"
+                    f"robot {self.name!r}: {what} is not numeric: real numbers expected, got "
+                    "booleans"
                 )
         try:
             raw = np.asarray(q)
@@ -225,8 +298,8 @@ class Robot:
                     "U": "strings", "S": "bytes", "M": "datetimes", "m": "timedeltas",
                     "V": "structured values"}.get(raw.dtype.kind, f"dtype {raw.dtype}")
             raise InputError(
-                f"robot {self.name!r}: {what} must be real numbers (int or float), got {kind} "
-                f"(dtype {raw.dtype})"
+                f"robot {self.name!r}: {what} is not numeric: real numbers (int or float) "
+                f"expected, got {kind} (dtype {raw.dtype})"
             )
         return np.asarray(raw, dtype=np.float64)
 

@@ -17,6 +17,7 @@ rad/s (joints 1–4) and 2.61 rad/s (5–7), equal to the URDF's; acceleration 1
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import importlib.metadata
 import os
 import xml.etree.ElementTree as ET
@@ -38,11 +39,13 @@ __all__ = [
     "PANDA_TCP_FRAME",
     "PANDA_VELOCITY_LIMITS",
     "example_robot_data_share",
+    "file_sha256",
     "load_urdf_robot",
     "make_panda",
     "panda_files",
     "read_srdf_state",
     "robot_from_spec",
+    "verify_fingerprints",
 ]
 
 #: Franka Panda joint velocity limits in rad/s, joints 1–7 (Franka docs; equal to the URDF).
@@ -156,6 +159,107 @@ def read_srdf_state(srdf: str | os.PathLike[str], state: str = "default") -> dic
         f"SRDF {path} has no group_state {state!r}; "
         + (f"it has {', '.join(names)}" if names else "it has none")
     )
+
+
+def file_sha256(path: str | os.PathLike[str]) -> str:
+    """SHA-256 (hex) of a file's bytes, read in chunks.
+
+    Raises
+    ------
+    OSError
+        The file cannot be read.
+    """
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _mesh_paths(geom: Any) -> list[str]:
+    """Mesh files of a pinocchio geometry model, in model order (primitives have none)."""
+    if geom is None:
+        return []
+    return [str(o.meshPath) for o in geom.geometryObjects
+            if o.meshPath and Path(str(o.meshPath)).is_file()]
+
+
+def _meshes_sha256(paths: Sequence[str]) -> str:
+    h = hashlib.sha256()
+    for path in paths:
+        h.update(Path(path).name.encode() + b"\0" + bytes.fromhex(file_sha256(path)))
+    return h.hexdigest()
+
+
+def _fingerprints(urdf: Path, srdf: Path | None, geom: Any) -> tuple[tuple[str, str], ...]:
+    out = [("urdf", file_sha256(urdf))]
+    if srdf is not None:
+        out.append(("srdf", file_sha256(srdf)))
+    meshes = _mesh_paths(geom)
+    if meshes:
+        out.append(("collision_meshes", _meshes_sha256(meshes)))
+    return tuple(sorted(out))
+
+
+def verify_fingerprints(spec: RobotSpec, robot: Robot) -> None:
+    """Check that the files ``robot`` comes from still have the digests recorded in ``spec``.
+
+    The URDF and SRDF are hashed again now; the collision meshes are those of ``robot``'s
+    collision model, hashed again now. A spec without fingerprints is not checked.
+
+    Parameters
+    ----------
+    spec : RobotSpec
+        The recorded spec (e.g. from a map file).
+    robot : Robot
+        The robot rebuilt from ``spec`` (its ``spec.fingerprints`` were taken at construction).
+
+    Raises
+    ------
+    ConfigError
+        A file is missing or changed (the message names it), or the recorded fingerprints do
+        not cover the robot's files.
+    """
+    if not spec.fingerprints:
+        return
+    recorded = dict(spec.fingerprints)
+    built = dict(robot.spec.fingerprints)
+    if set(recorded) != set(built):
+        raise ConfigError(
+            f"robot {spec.name!r}: the recorded file fingerprints ({', '.join(sorted(recorded))})"
+            f" do not match the files the robot is built from ({', '.join(sorted(built))})"
+        )
+    if spec.kind == "urdf":
+        files = {"urdf": spec.urdf, "srdf": spec.srdf}
+    else:
+        urdf, srdf, _ = panda_files()
+        files = {"urdf": str(urdf), "srdf": str(srdf)}
+    for role in sorted(recorded):
+        if role == "collision_meshes":
+            coll = robot.collision
+            paths = _mesh_paths(getattr(coll, "geom_model", None))
+            try:
+                now = _meshes_sha256(paths)
+            except OSError:
+                now = ""
+            what = f"collision mesh files ({', '.join(Path(p).name for p in paths[:4])}" + (
+                ", ...)" if len(paths) > 4 else ")")
+        else:
+            path = files.get(role)
+            what = f"{role.upper()} file {path}"
+            try:
+                now = file_sha256(path) if path else ""
+            except OSError:
+                raise ConfigError(
+                    f"robot {spec.name!r}: {what} is missing or unreadable; the map was built "
+                    "from it"
+                ) from None
+        if now != recorded[role]:
+            raise ConfigError(
+                f"robot {spec.name!r}: {what} changed since the map was built (sha256 "
+                f"{recorded[role][:12]}... recorded, {now[:12] or 'none'}... now); restore it or "
+                "rebuild the map"
+            )
 
 
 def _package_dirs(urdf: Path, extra: Sequence[str | os.PathLike[str]] | None) -> list[str]:
@@ -396,6 +500,11 @@ def load_urdf_robot(
         (_PARAM_PKG + str(Path(d).resolve()), float(i))
         for i, d in enumerate(package_dirs or [])
     ]
+    try:
+        fingerprints = _fingerprints(urdf_path, srdf_path, rgeom if coll is not None else None)
+    except OSError as exc:
+        raise ConfigError(f"robot {name!r}: cannot read its files to fingerprint them: {exc}"
+                          ) from None
     spec = RobotSpec(
         name=name,
         kind="urdf",
@@ -404,6 +513,7 @@ def load_urdf_robot(
         tcp_frame=tcp_frame,
         locked=locked_items,
         params=tuple(sorted(params)),
+        fingerprints=fingerprints,
     )
     return Robot(
         name=name,
@@ -451,7 +561,11 @@ def robot_from_spec(spec: RobotSpec) -> Robot:
         collision=bool(params.get(_PARAM_COLLISION, 1.0)),
         collision_threads=int(params.get(_PARAM_THREADS, 1.0)),
     )
-    return dataclasses.replace(robot, spec=spec)
+    # keep the fingerprints of the files as they are now: load_robot compares them with the
+    # recorded ones (verify_fingerprints)
+    return dataclasses.replace(
+        robot, spec=dataclasses.replace(spec, fingerprints=robot.spec.fingerprints)
+    )
 
 
 def make_panda(n_active: int = 4) -> Robot:
@@ -466,7 +580,8 @@ def make_panda(n_active: int = 4) -> Robot:
     Returns
     -------
     Robot
-        With spec ``RobotSpec(name="panda4")`` (or ``"panda7"``), kind ``"builtin"``.
+        With spec ``RobotSpec(name="panda4")`` (or ``"panda7"``), kind ``"builtin"``, carrying
+        the fingerprints of the example-robot-data URDF, SRDF and collision meshes.
 
     Raises
     ------
@@ -491,5 +606,9 @@ def make_panda(n_active: int = 4) -> Robot:
         velocity_limits=PANDA_VELOCITY_LIMITS[:n_active],
         acceleration_limits=PANDA_ACCELERATION_LIMITS[:n_active],
     )
-    return dataclasses.replace(robot, spec=RobotSpec(name=name))
+    # the built-in's spec is its name, plus the fingerprints of the example-robot-data files it
+    # was built from (a map built with another version of that package is refused)
+    return dataclasses.replace(
+        robot, spec=RobotSpec(name=name, fingerprints=robot.spec.fingerprints)
+    )
 

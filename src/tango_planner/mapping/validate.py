@@ -1,0 +1,192 @@
+"""Consistency checks of a loaded :class:`~tango_planner.mapping.cspace_map.CSpaceMap`.
+
+The map file's checksums detect accidental damage only: whoever can edit a file can recompute
+them. :func:`load_map` therefore also runs :func:`check_map`, which refuses content that no build
+can produce:
+
+* **shapes**: every region, ellipsoid, seed, box, obstacle and edge array has the robot's number
+  of joints; the TT cores are 3-D with chained ranks starting and ending at 1 and mode sizes whose
+  product is ``bins ** dof``; certificate arrays have one entry per region;
+* **values**: everything finite, boxes ordered, edge indices in range, 0 ≤ n_unsafe ≤ n_samples,
+  upper bounds in [0, ε], ε and δ in (0, 1), ``bins ≥ 2``, a known reshape, τ ≤ τ_build ≤ 1
+  (the scalar ranges of γ, σ, τ are checked by the :class:`Density` and :class:`SafeSet`
+  constructors themselves);
+* **recomputable definitions**: σ ``"auto"`` and a quantile τ are deterministic functions of the
+  robot and the density (fixed seeds), so they are recomputed and compared; the density must make
+  every seed safe at τ_build and every collision-free point obstacle and hull vertex unsafe at
+  τ_build, as the build made them. An edited γ or σ moves the boundary obstacles (which lie just
+  below τ_build) or the seeds across τ_build, so it is refused.
+
+Recomputations are cached per (robot, density) in the process, so loading many maps of the same
+robot pays them once (about 0.15 s for planar3, 0.4 s for panda7).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.errors import MapFormatError
+from tango_planner.metrics.density import Density, auto_sigma
+from tango_planner.metrics.safety import make_safe_set
+from tango_planner.robots.robot import Robot, RobotSpec
+from tango_planner.tt.grid import RESHAPES
+
+if TYPE_CHECKING:
+    from tango_planner.mapping.cspace_map import CSpaceMap
+
+__all__ = ["check_map"]
+
+#: Relative tolerance of recomputed σ auto and quantile τ (they differ only in the last bits
+#: between CPUs).
+RECOMPUTE_RTOL = 1e-6
+
+
+def _bad(field: str, what: str) -> MapFormatError:
+    return MapFormatError(f"map field {field}: {what}")
+
+
+def _shape(field: str, arr: NDArray[Any], shape: tuple[int | None, ...]) -> None:
+    ok = arr.ndim == len(shape) and all(w is None or w == s for s, w in zip(arr.shape, shape,
+                                                                              strict=True))
+    if not ok:
+        want = "(" + ", ".join("n" if w is None else str(w) for w in shape) + ")"
+        raise _bad(field, f"expected shape {want}, got {arr.shape}")
+
+
+def _finite(field: str, arr: NDArray[Any]) -> None:
+    if arr.dtype.kind not in "iuf" or not np.all(np.isfinite(arr)):
+        raise _bad(field, "must hold finite real numbers")
+
+
+@functools.lru_cache(maxsize=16)
+def _auto_sigma(spec: RobotSpec, robot: Robot) -> float:
+    return auto_sigma(robot)
+
+
+@functools.lru_cache(maxsize=64)
+def _quantile_tau(spec: RobotSpec, density: Density, quantile: float) -> float:
+    return make_safe_set(density, quantile=quantile).tau
+
+
+def _close(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=RECOMPUTE_RTOL, abs_tol=1e-300)
+
+
+def check_map(m: CSpaceMap) -> None:
+    """Refuse a map whose content is inconsistent (see the module notes for the checks).
+
+    Parameters
+    ----------
+    m : CSpaceMap
+
+    Raises
+    ------
+    MapFormatError
+        The first inconsistency found, naming the field.
+    """
+    robot = m.robot
+    dof = robot.dof
+    n = m.graph.n_regions
+    if m.density.robot is not robot:
+        raise _bad("density.robot", "is not the map's robot")
+    # ---- regions, ellipsoids, seeds, boxes
+    for i, P in enumerate(m.regions):
+        if P.A.ndim != 2 or P.A.shape[1] != dof:
+            raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
+                       f"{robot.name!r} has {dof} joints")
+    for i, e in enumerate(m.ellipsoids):
+        _shape(f"ellipsoids[{i}].C", e.C, (dof, dof))
+        _finite(f"ellipsoids[{i}]", e.C)
+        _finite(f"ellipsoids[{i}]", e.d)
+    for field, arr in (("seeds", m.seeds), ("box_lower", m.box_lower),
+                       ("box_upper", m.box_upper)):
+        _shape(field, arr, (n, dof))
+        _finite(field, arr)
+    if np.any(m.box_lower > m.box_upper):
+        raise _bad("box_lower/box_upper", "a lower bound is above its upper bound")
+    # ---- obstacles
+    _shape("obstacle_points", m.obstacle_points, (None, dof))
+    _finite("obstacle_points", m.obstacle_points)
+    for i, H in enumerate(m.obstacle_hulls):
+        _shape(f"obstacle_hulls[{i}]", H, (None, dof))
+        _finite(f"obstacle_hulls[{i}]", H)
+    # ---- graph
+    g = m.graph
+    _shape("edges", g.edges, (None, 2))
+    _shape("edge_centers", g.centers, (g.edges.shape[0], dof))
+    _shape("edge_radii", g.radii, (g.edges.shape[0],))
+    _finite("edge_centers", g.centers)
+    _finite("edge_radii", g.radii)
+    if g.edges.size and (g.edges.min() < 0 or g.edges.max() >= n):
+        raise _bad("edges", f"region index out of range [0, {n})")
+    # ---- tensor train and grid
+    if not (isinstance(m.bins, int) and m.bins >= 2):
+        raise _bad("bins", f"must be an integer >= 2, got {m.bins!r}")
+    if m.reshape not in RESHAPES:
+        raise _bad("reshape", f"unknown reshape {m.reshape!r} (known: {', '.join(RESHAPES)})")
+    if m.tt_cores:
+        rank = 1
+        for k, core in enumerate(m.tt_cores):
+            if core.ndim != 3 or core.shape[0] != rank or core.shape[1] < 1:
+                raise _bad(f"tt_cores[{k}]", f"expected shape ({rank}, n_k, r_k), got "
+                           f"{core.shape}")
+            _finite(f"tt_cores[{k}]", core)
+            rank = core.shape[2]
+        if rank != 1:
+            raise _bad(f"tt_cores[{len(m.tt_cores) - 1}]", f"last rank must be 1, got {rank}")
+        modes = math.prod(int(c.shape[1]) for c in m.tt_cores)
+        if modes != m.bins**dof:
+            raise _bad("tt_cores", f"mode sizes multiply to {modes}, but the grid has "
+                       f"bins**dof = {m.bins}**{dof} = {m.bins**dof} cells")
+    # ---- certificate
+    c = m.certificate
+    for field, v in (("certificate.epsilon", c.epsilon), ("certificate.delta", c.delta)):
+        if not (math.isfinite(v) and 0.0 < v < 1.0):
+            raise _bad(field, f"must be in (0, 1), got {v!r}")
+    cert_arrays: tuple[tuple[str, NDArray[Any]], ...] = (
+        ("certificate.n_samples", c.n_samples), ("certificate.n_unsafe", c.n_unsafe),
+        ("certificate.upper_bound", c.upper_bound))
+    for field, arr in cert_arrays:
+        _shape(field, arr, (n,))
+        _finite(field, arr)
+    if np.any(c.n_unsafe < 0) or np.any(c.n_unsafe > c.n_samples):
+        raise _bad("certificate.n_unsafe", "must be in [0, n_samples]")
+    if np.any(c.upper_bound < 0) or np.any(c.upper_bound > c.epsilon * (1 + 1e-9)):
+        raise _bad("certificate.upper_bound", f"must be in [0, epsilon = {c.epsilon}] for "
+                   "certified regions")
+    if m.seed is not None and not (isinstance(m.seed, int) and not isinstance(m.seed, bool)
+                                   and m.seed >= 0):
+        raise _bad("seed", f"must be null or an integer >= 0, got {m.seed!r}")
+    # ---- thresholds and the density itself
+    tau = m.safe_set.tau
+    tau_build = m.provenance.get("tau_build", tau)
+    if (isinstance(tau_build, bool) or not isinstance(tau_build, int | float)
+            or not (tau <= tau_build <= 1.0)):
+        raise _bad("provenance.tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
+    d = m.density
+    if d.sigma_auto and not _close(d.sigma, _auto_sigma(robot.spec, robot)):
+        raise _bad("density.sigma", f"sigma = {d.sigma!r} is recorded as 'auto' but the robot's "
+                   f"auto sigma is {_auto_sigma(robot.spec, robot)!r}")
+    tq = m.safe_set.tau_quantile
+    if tq is not None and not _close(tau, _quantile_tau(robot.spec, d, tq)):
+        raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
+                   f"{_quantile_tau(robot.spec, d, tq)!r} for this density")
+    build = m.build_safe_set
+    if n:
+        rep = build.classify(m.seeds, check_collision=False)
+        if not np.all(rep.in_limits & (rep.p >= tau_build * (1 - 1e-9))):
+            raise _bad("density", "some region seeds are not safe at tau_build under the recorded "
+                       "density (gamma, sigma or tau changed?)")
+    pts = np.vstack([m.obstacle_points, *m.obstacle_hulls]) if m.obstacle_hulls else \
+        m.obstacle_points
+    if pts.shape[0]:
+        p = d(pts)
+        suspicious = np.flatnonzero(robot.within_limits(pts) & (p >= tau_build * (1 + 1e-9)))
+        if suspicious.size and not np.all(robot.in_collision(pts[suspicious])):
+            raise _bad("density", "some collision-free obstacles are safe at tau_build under the "
+                       "recorded density (gamma, sigma or tau changed?)")
