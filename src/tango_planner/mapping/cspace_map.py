@@ -279,6 +279,12 @@ def save_map(m: CSpaceMap, path: str | os.PathLike[str], *, include_timings: boo
         return hashlib.sha256(fh.read()).hexdigest()
 
 
+def _real(value: Any, field: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise MapFormatError(f"map field {field}: expected a number, got {value!r:.40}")
+    return float(value)
+
+
 def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
     """Read a map written by :func:`save_map`.
 
@@ -296,11 +302,11 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
         spec = RobotSpec.from_dict(meta["robot"])
         robot = load_robot(spec)
         dens = meta["density"]
-        density = Density(robot=robot, metric=dens["metric"], gamma=float(dens["gamma"]),
-                          sigma=float(dens["sigma"]), w_max=dens["w_max"],
-                          sigma_auto=bool(dens["sigma_auto"]))
-        safe_set = SafeSet(density=density, tau=float(meta["tau"]),
-                           tau_quantile=meta["tau_quantile"])
+        # no coercion: a value of the wrong type is refused by the constructors, naming it
+        density = Density(robot=robot, metric=dens["metric"], gamma=dens["gamma"],
+                          sigma=dens["sigma"], w_max=dens["w_max"],
+                          sigma_auto=dens["sigma_auto"])
+        safe_set = SafeSet(density=density, tau=meta["tau"], tau_quantile=meta["tau_quantile"])
         A_parts = _split_ragged(arrays["region_A"], arrays["region_offsets"])
         b_all = arrays["region_b"]
         off = arrays["region_offsets"]
@@ -316,11 +322,11 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
             n_samples=np.array(arrays["cert_n_samples"]),
             n_unsafe=np.array(arrays["cert_n_unsafe"]),
             upper_bound=np.array(arrays["cert_upper_bound"]),
-            epsilon=float(meta["certificate"]["epsilon"]),
-            delta=float(meta["certificate"]["delta"]),
+            epsilon=_real(meta["certificate"]["epsilon"], "certificate.epsilon"),
+            delta=_real(meta["certificate"]["delta"], "certificate.delta"),
         )
         m = CSpaceMap(
-            robot=robot, safe_set=safe_set, bins=int(meta["bins"]), reshape=str(meta["reshape"]),
+            robot=robot, safe_set=safe_set, bins=meta["bins"], reshape=meta["reshape"],
             tt_cores=cores, obstacle_points=np.array(arrays["obstacle_points"]),
             obstacle_hulls=hulls, graph=graph, ellipsoids=ells, seeds=np.array(arrays["seeds"]),
             box_lower=np.array(arrays["box_lower"]), box_upper=np.array(arrays["box_upper"]),

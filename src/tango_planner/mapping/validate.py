@@ -169,13 +169,6 @@ def check_map(m: CSpaceMap) -> None:
             or not (tau <= tau_build <= 1.0)):
         raise _bad("provenance.tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
     d = m.density
-    if d.sigma_auto and not _close(d.sigma, _auto_sigma(robot.spec, robot)):
-        raise _bad("density.sigma", f"sigma = {d.sigma!r} is recorded as 'auto' but the robot's "
-                   f"auto sigma is {_auto_sigma(robot.spec, robot)!r}")
-    tq = m.safe_set.tau_quantile
-    if tq is not None and not _close(tau, _quantile_tau(robot.spec, d, tq)):
-        raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
-                   f"{_quantile_tau(robot.spec, d, tq)!r} for this density")
     build = m.build_safe_set
     if n:
         rep = build.classify(m.seeds, check_collision=False)
@@ -190,3 +183,11 @@ def check_map(m: CSpaceMap) -> None:
         if suspicious.size and not np.all(robot.in_collision(pts[suspicious])):
             raise _bad("density", "some collision-free obstacles are safe at tau_build under the "
                        "recorded density (gamma, sigma or tau changed?)")
+    d = m.density
+    if d.sigma_auto and not _close(d.sigma, _auto_sigma(robot.spec, robot)):
+        raise _bad("density.sigma", f"sigma = {d.sigma!r} is recorded as 'auto' but the robot's "
+                   f"auto sigma is {_auto_sigma(robot.spec, robot)!r}")
+    tq = m.safe_set.tau_quantile
+    if tq is not None and not _close(tau, _quantile_tau(robot.spec, d, tq)):
+        raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
+                   f"{_quantile_tau(robot.spec, d, tq)!r} for this density")

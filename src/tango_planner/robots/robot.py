@@ -394,7 +394,8 @@ class Robot:
         if arr.shape != (self.dof,):
             raise InputError(
                 f"robot {self.name!r} has {self.dof} joints ({', '.join(self.joint_names)}): "
-                f"{what} must have shape ({self.dof},), got shape {arr.shape}"
+                f"{what}: expected shape ({self.dof},) (one configuration), got shape "
+                f"{arr.shape}"
             )
         out = np.array(arr, dtype=np.float64)
         self._check_values(out[None, :], what, check_limits, atol)
