@@ -10,6 +10,7 @@ import pytest
 
 from tango_planner.errors import MapFormatError
 from tango_planner.io import read_archive, write_archive
+from tango_planner.io.mapfile import FORMAT_VERSION, MAX_MANIFEST_BYTES, manifest_checksum
 
 
 @pytest.fixture()
@@ -61,11 +62,13 @@ def test_corrupted_array_bytes(archive, tmp_path):
         read_archive(bad)
 
 
-def _rewrite_manifest(path, tmp_path, change):
+def _rewrite_manifest(path, tmp_path, change, *, recompute=False):
     with zipfile.ZipFile(path) as zf:
         entries = {n: zf.read(n) for n in zf.namelist()}
     manifest = json.loads(entries["manifest.json"])
     change(manifest)
+    if recompute:
+        manifest["manifest_sha256"] = manifest_checksum(manifest)
     entries["manifest.json"] = json.dumps(manifest).encode()
     out = tmp_path / "changed.tmap"
     with zipfile.ZipFile(out, "w") as zf:
@@ -93,8 +96,67 @@ def test_missing_array(archive, tmp_path):
     def add_missing(m):
         m["arrays"]["Z"] = dict(m["arrays"]["A"], file="arrays/Z.npy")
 
+    out = _rewrite_manifest(path, tmp_path, add_missing, recompute=True)
+    with pytest.raises(MapFormatError, match="array 'Z' is missing"):
+        read_archive(out)
     out = _rewrite_manifest(path, tmp_path, add_missing)
-    with pytest.raises(MapFormatError, match="missing"):
+    with pytest.raises(MapFormatError, match="manifest checksum mismatch"):
+        read_archive(out)
+
+
+def test_manifest_is_checksummed_and_versioned(archive):
+    path, _ = archive
+    with zipfile.ZipFile(path) as zf:
+        manifest = json.loads(zf.read("manifest.json"))
+    assert manifest["version"] == FORMAT_VERSION == 2
+    assert manifest["manifest_sha256"] == manifest_checksum(manifest)
+    # the checksum is over everything but itself, independent of key order
+    shuffled = dict(reversed(list(manifest.items())))
+    assert manifest_checksum(shuffled) == manifest["manifest_sha256"]
+    assert manifest_checksum(dict(manifest, meta={"tau": 0.26})) != manifest["manifest_sha256"]
+
+
+def test_meta_value_change_detected(archive, tmp_path):
+    path, _ = archive
+    out = _rewrite_manifest(path, tmp_path, lambda m: m["meta"].update(tau=0.0))
+    with pytest.raises(MapFormatError, match="manifest checksum mismatch"):
+        read_archive(out)
+    # recomputed: the archive layer accepts it (values are the loader's job, test_hostile_maps)
+    out = _rewrite_manifest(path, tmp_path, lambda m: m["meta"].update(tau=0.0), recompute=True)
+    assert read_archive(out)[0]["tau"] == 0.0
+
+
+@pytest.mark.parametrize("arrays, match", [
+    ({"x": np.array(["a", "b"])}, "dtype '<U1'"),
+    ({"x": np.arange(3, dtype=">f8")}, "dtype '>f8'"),
+    ({"x": np.zeros(2, dtype=complex)}, "dtype '<c16'"),
+    ({"../x": np.zeros(2)}, "array name"),
+    ({"a b": np.zeros(2)}, "array name"),
+    ({"x": np.zeros((1,) * 9)}, "exceeds"),
+])
+def test_write_refuses_what_a_reader_would_refuse(tmp_path, arrays, match):
+    with pytest.raises(MapFormatError, match=match):
+        write_archive(tmp_path / "w.tmap", {}, arrays)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_all_allowed_dtypes_round_trip(tmp_path):
+    arrays = {f"a{i}": np.arange(6).reshape(2, 3).astype(dt)
+              for i, dt in enumerate(["<f8", "<f4", "<i8", "<i4", "<i2", "|i1", "<u8", "<u4",
+                                      "<u2", "|u1", "|b1"])}
+    arrays["empty"] = np.zeros((0, 3))
+    write_archive(tmp_path / "d.tmap", {"ok": True}, arrays)
+    _, got = read_archive(tmp_path / "d.tmap")
+    for k, v in arrays.items():
+        np.testing.assert_array_equal(got[k], v)
+        assert got[k].dtype == v.dtype and got[k].shape == v.shape
+
+
+def test_manifest_size_cap(archive, tmp_path):
+    path, _ = archive
+    big = "x" * (MAX_MANIFEST_BYTES + 1)
+    out = _rewrite_manifest(path, tmp_path, lambda m: m["meta"].update(pad=big), recompute=True)
+    with pytest.raises(MapFormatError, match=r"manifest\.json declares"):
         read_archive(out)
 
 
