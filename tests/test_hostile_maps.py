@@ -432,7 +432,8 @@ def test_manifest_values_validated(tiny_map_path, tmp_path, path, value, match):
 
 
 @pytest.mark.parametrize("path, factor", [(GAMMA, 1.05), (GAMMA, 0.95), (SIGMA, 1.02),
-                                          (TAU, 0.9), (TAU, 1.1), (TAU_BUILD, 0.9)])
+                                          (TAU, 0.9), (TAU, 1.1), (TAU_BUILD, 0.9),
+                                          (TAU_BUILD, 1.05)])
 def test_plausible_but_false_values_refused(tiny_map_path, tmp_path, path, factor):
     """In-range edits that would change which paths count as safe: recomputation refuses them."""
     manifest, _ = read_entries(tiny_map_path)
@@ -440,6 +441,17 @@ def test_plausible_but_false_values_refused(tiny_map_path, tmp_path, path, facto
     out = mutated(tiny_map_path, tmp_path / "p.tmap", path, value)
     refused_fast(lambda: load_map(out), r"map field (density|tau|provenance)", max_s=5.0,
                  max_mb=64.0)
+
+
+def test_absolute_tau_edited_is_refused(tiny_map_path, tmp_path):
+    """τ recorded as absolute (no quantile to recompute): τ_build = margin·τ still pins it."""
+    manifest, entries = read_entries(tiny_map_path)
+    set_key(manifest, TAU_QUANTILE, None)
+    out = write_entries(tmp_path / "abs.tmap", manifest, entries)
+    assert load_map(out).safe_set.tau_quantile is None  # consistent: accepted
+    set_key(manifest, TAU, get_key(manifest, TAU) * 0.9)
+    out = write_entries(tmp_path / "abs2.tmap", manifest, entries)
+    refused_fast(lambda: load_map(out), r"tau_build .* is not min\(1, tau_margin \* tau\)")
 
 
 def test_gamma_negative_no_longer_plans(tiny_map_path, tmp_path, capsys):

@@ -9,8 +9,8 @@ can produce:
   product is ``bins ** dof``; certificate arrays have one entry per region;
 * **values**: everything finite, boxes ordered, edge indices in range, 0 ≤ n_unsafe ≤ n_samples,
   upper bounds in [0, ε], ε and δ in (0, 1), ``bins ≥ 2``, a known reshape, τ ≤ τ_build ≤ 1
-  (the scalar ranges of γ, σ, τ are checked by the :class:`Density` and :class:`SafeSet`
-  constructors themselves);
+  and τ_build = min(1, tau_margin·τ) when the options are recorded (the scalar ranges of γ, σ
+  and τ are checked by the :class:`Density` and :class:`SafeSet` constructors themselves);
 * **recomputable definitions**: σ ``"auto"`` and a quantile τ are deterministic functions of the
   robot and the density (fixed seeds), so they are recomputed and compared; the density must make
   every seed safe at τ_build and every collision-free point obstacle and hull vertex unsafe at
@@ -168,6 +168,14 @@ def check_map(m: CSpaceMap) -> None:
     if (isinstance(tau_build, bool) or not isinstance(tau_build, int | float)
             or not (tau <= tau_build <= 1.0)):
         raise _bad("provenance.tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
+    options = m.provenance.get("options")
+    margin = options.get("tau_margin") if isinstance(options, dict) else None
+    if margin is not None:
+        if isinstance(margin, bool) or not isinstance(margin, int | float) or not margin >= 1:
+            raise _bad("provenance.options.tau_margin", f"must be a number >= 1, got {margin!r}")
+        if not _close(float(tau_build), min(1.0, margin * tau)):
+            raise _bad("provenance.tau_build", f"tau_build = {tau_build!r} is not min(1, "
+                       f"tau_margin * tau) = {min(1.0, margin * tau)!r}")
     d = m.density
     build = m.build_safe_set
     if n:
