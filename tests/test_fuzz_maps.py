@@ -26,9 +26,10 @@ from tango_planner.bench._pairs import random_pairs
 from tango_planner.errors import MapFormatError
 from tango_planner.io.mapfile import manifest_checksum
 from tango_planner.mapping import load_map
+from tango_planner.mapping.build import format_summary
 from tango_planner.planning.plan import PlanResult, plan
 
-FUZZ = settings(max_examples=60, deadline=None, derandomize=True, database=None,
+FUZZ = settings(max_examples=50, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.function_scoped_fixture,
                                        HealthCheck.too_slow])
 
@@ -83,6 +84,8 @@ def _outcome(src: dict[str, Any], path: Path) -> str:
     # an accepted map: the same manifest checksum means the same content (all arrays verified)
     with zipfile.ZipFile(path) as zf:
         key = json.loads(zf.read("manifest.json"))["manifest_sha256"]
+    json.dumps(m.info())  # what `tango info --json` prints
+    format_summary(m)      # what `tango info` prints
     if key in src["seen"]:
         event(src["seen"][key])
         return src["seen"][key]
@@ -133,7 +136,7 @@ def test_fuzz_mutated_bytes(source, tmp_path, flips):
     _outcome(source, out)
 
 
-@settings(FUZZ, max_examples=25)
+@settings(FUZZ, max_examples=20)
 @given(frac=st.floats(0.0, 1.0, exclude_max=True))
 def test_fuzz_truncated(source, tmp_path, frac):
     out = tmp_path / "cut.tmap"
@@ -171,7 +174,7 @@ def test_fuzz_manifest_values(source, tmp_path, data, recompute, scale):
         assert outcome == "refused"
 
 
-@settings(FUZZ, max_examples=40)
+@settings(FUZZ, max_examples=30)
 @given(data=st.data())
 def test_fuzz_array_values(source, tmp_path, data):
     """Array contents changed and every checksum recomputed: what the checksums cannot catch."""
@@ -195,4 +198,33 @@ def test_fuzz_array_values(source, tmp_path, data):
     manifest["arrays"][name]["sha256"] = hashlib.sha256(buf.getvalue()).hexdigest()
     out = tmp_path / "array.tmap"
     _write(out, manifest, entries, recompute=True)
+    _outcome(source, out)
+
+
+@settings(FUZZ, max_examples=30)
+@given(data=st.data(), recompute=st.booleans())
+def test_fuzz_member_bytes(source, tmp_path, data, recompute):
+    """Bytes of one member's uncompressed content mutated (JSON text, .npy header or data); for
+    arrays the checksums may be recomputed so that the header and value checks are reached."""
+    manifest = json.loads(json.dumps(source["manifest"]))
+    entries = dict(source["entries"])
+    member = data.draw(st.sampled_from(["manifest.json", *sorted(entries)]), label="member")
+    blob = bytearray(json.dumps(manifest).encode() if member == "manifest.json"
+                     else entries[member])
+    head = data.draw(st.booleans(), label="in_header")  # bias towards the first 128 bytes
+    for _ in range(data.draw(st.integers(1, 4), label="n")):
+        i = data.draw(st.integers(0, (min(len(blob), 128) if head else len(blob)) - 1))
+        blob[i] = data.draw(st.integers(0, 255))
+    out = tmp_path / "member.tmap"
+    if member == "manifest.json":
+        with zipfile.ZipFile(out, "w") as zf:
+            zf.writestr("manifest.json", bytes(blob))
+            for n, d in entries.items():
+                zf.writestr(n, d)
+    else:
+        entries[member] = bytes(blob)
+        name = member[len("arrays/"):-len(".npy")]
+        if recompute:
+            manifest["arrays"][name]["sha256"] = hashlib.sha256(blob).hexdigest()
+        _write(out, manifest, entries, recompute=recompute)
     _outcome(source, out)

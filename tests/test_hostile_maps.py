@@ -490,6 +490,18 @@ def test_robot_spec_types_checked(tiny_map_path, tmp_path, spec, match):
     refused_fast(lambda: load_map(out), match, max_mb=64.0)
 
 
+def test_provenance_types_checked(tiny_map_path, tmp_path, capsys):
+    """A provenance value of the wrong type used to fail only when `tango info` printed it."""
+    out = mutated(tiny_map_path, tmp_path / "prov.tmap", ("meta", "provenance", "samples"),
+                  {"good_draws_safe_fraction": "most"})
+    refused_fast(lambda: load_map(out), r"map field provenance: cannot be summarised")
+    out = mutated(tiny_map_path, tmp_path / "prov2.tmap", ("meta", "provenance"), [1])
+    refused_fast(lambda: load_map(out), r"inconsistent map content")
+    capsys.readouterr()
+    assert main(["info", str(out)]) == 2
+    assert len(capsys.readouterr().err.splitlines()) == 1
+
+
 def test_array_values_checked(parts, tmp_path):
     manifest, entries = parts
     seeds = np.frombuffer(entries[f"arrays/{SEEDS}.npy"][128:], dtype="<f8").reshape(-1, 3)

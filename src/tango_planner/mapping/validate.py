@@ -15,7 +15,9 @@ can produce:
   robot and the density (fixed seeds), so they are recomputed and compared; the density must make
   every seed safe at τ_build and every collision-free point obstacle and hull vertex unsafe at
   τ_build, as the build made them. An edited γ or σ moves the boundary obstacles (which lie just
-  below τ_build) or the seeds across τ_build, so it is refused.
+  below τ_build) or the seeds across τ_build, so it is refused;
+* **describable**: :meth:`CSpaceMap.info` and the ``tango info`` summary must be computable from
+  the free-form provenance (wrong types there would otherwise fail only when printed).
 
 Recomputations are cached per (robot, density) in the process, so loading many maps of the same
 robot pays them once (about 0.15 s for planar3, 0.4 s for panda7).
@@ -199,3 +201,11 @@ def check_map(m: CSpaceMap) -> None:
     if tq is not None and not _close(tau, _quantile_tau(robot.spec, d, tq)):
         raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
                    f"{_quantile_tau(robot.spec, d, tq)!r} for this density")
+    # ---- what `tango info` prints must be computable from the (free-form) provenance
+    from tango_planner.mapping.build import format_summary
+
+    try:
+        m.info()
+        format_summary(m)
+    except (TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
+        raise _bad("provenance", f"cannot be summarised ({type(exc).__name__}: {exc})") from None
