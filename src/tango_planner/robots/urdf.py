@@ -12,6 +12,12 @@ nothing is downloaded at run time. The Panda's limits are Franka's published one
 rad/s (joints 1–4) and 2.61 rad/s (5–7), equal to the URDF's; acceleration 15, 7.5, 10, 12.5, 15,
 20, 20 rad/s² (the URDF has none). ``panda4`` locks joints 5–7 at the SRDF ``default`` group state
 (0, 1.5707, 0.785398 — the SRDF's rounded π/2 and π/4) and both fingers at 0 m.
+
+Every robot built from files records the SHA-256 of its URDF, SRDF and collision meshes in its
+spec (:attr:`RobotSpec.fingerprints`, also for the built-in Pandas); :func:`load_robot` refuses a
+spec whose files changed since (:func:`verify_fingerprints`). A map therefore records which bytes
+it was built from instead of embedding them (a URDF alone is not self-contained: it references
+meshes and an SRDF).
 """
 
 from __future__ import annotations
