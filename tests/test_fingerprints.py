@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import shutil
 import zipfile
 
@@ -51,10 +52,11 @@ def test_changed_file_is_refused_naming_it(copied, which):
     robot, u, s = copied
     path = u if which == "urdf" else s
     path.write_text(path.read_text() + "\n<!-- edited after the build -->\n")
-    with pytest.raises(ConfigError, match=rf"{which.upper()} file {path}.* changed since the map"):
+    named = rf"{which.upper()} file {re.escape(str(path))}"
+    with pytest.raises(ConfigError, match=rf"{named} changed since the map"):
         load_robot(robot.spec)
     path.unlink()
-    with pytest.raises(ConfigError, match=rf"{which.upper()} file {path} is missing"):
+    with pytest.raises(ConfigError, match=rf"{named} is missing"):
         load_robot(robot.spec)
 
 
@@ -94,5 +96,6 @@ def test_map_with_an_edited_urdf_is_refused(copied, tiny_map_path, tmp_path):
     with pytest.raises(MapFormatError, match="has 4 joints"):
         load_map(out)
     u.write_text(u.read_text().replace("panda_link1", "panda_link1 "))
-    with pytest.raises(MapFormatError, match=rf"URDF file {u} changed since the map was built"):
+    named = rf"URDF file {re.escape(str(u))}"
+    with pytest.raises(MapFormatError, match=rf"{named} changed since the map was built"):
         load_map(out)
