@@ -95,6 +95,21 @@ def test_map_with_an_edited_urdf_is_refused(copied, tiny_map_path, tmp_path):
     # unedited: the fingerprint passes and the map is refused for its 3-D content
     with pytest.raises(MapFormatError, match="has 4 joints"):
         load_map(out)
+    # fingerprints stripped (checksum recomputed): refused, the check cannot be switched off
+    stripped = json.loads(json.dumps(manifest))
+    node = stripped
+    for key in ROBOT:
+        node = node[key]
+    node["fingerprints"] = {}
+    stripped["manifest_sha256"] = manifest_checksum(stripped)
+    out2 = tmp_path / "stripped.tmap"
+    with zipfile.ZipFile(out2, "w") as zf:
+        zf.writestr("manifest.json", json.dumps(stripped))
+        for n, d in entries.items():
+            zf.writestr(n, d)
+    with pytest.raises(MapFormatError, match="records no fingerprints"):
+        load_map(out2)
+    assert load_robot(RobotSpec.from_dict(node)).dof == 4  # the API may still build it
     u.write_text(u.read_text().replace("panda_link1", "panda_link1 "))
     named = rf"URDF file {re.escape(str(u))}"
     with pytest.raises(MapFormatError, match=rf"{named} changed since the map was built"):

@@ -464,8 +464,13 @@ def test_gamma_negative_no_longer_plans(tiny_map_path, tmp_path, capsys):
 
 def test_robot_spec_swapped_to_panda4(tiny_map_path, tmp_path, capsys):
     """Issue repro: info reported 4 DoF over 3-D regions and plan died with a ValueError."""
-    out = mutated(tiny_map_path, tmp_path / "r.tmap", ROBOT,
-                  {"name": "panda4", "kind": "builtin"})
+    from tango_planner.robots import get_robot
+
+    bare = mutated(tiny_map_path, tmp_path / "r0.tmap", ROBOT,
+                   {"name": "panda4", "kind": "builtin"})
+    refused_fast(lambda: load_map(bare), r"panda4.*records no fingerprints", max_s=10.0,
+                 max_mb=256.0)
+    out = mutated(tiny_map_path, tmp_path / "r.tmap", ROBOT, get_robot("panda4").spec.to_dict())
     refused_fast(lambda: load_map(out), r"regions\[0\].*robot 'panda4' has 4 joints",
                  max_s=10.0, max_mb=256.0)
     for argv in (["info", str(out)],

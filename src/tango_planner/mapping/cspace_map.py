@@ -300,7 +300,7 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
     meta, arrays = read_archive(path)
     try:
         spec = RobotSpec.from_dict(meta["robot"])
-        robot = load_robot(spec)
+        robot = load_robot(spec, require_fingerprints=True)
         dens = meta["density"]
         # no coercion: a value of the wrong type is refused by the constructors, naming it
         density = Density(robot=robot, metric=dens["metric"], gamma=dens["gamma"],

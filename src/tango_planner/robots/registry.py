@@ -53,19 +53,30 @@ def get_robot(name: str) -> Robot:
     return load_robot(RobotSpec(name=name))
 
 
-def load_robot(spec: RobotSpec) -> Robot:
+def load_robot(spec: RobotSpec, *, require_fingerprints: bool = False) -> Robot:
     """Rebuild a robot from its spec (built-in, planar or URDF); cached per spec.
 
     A spec with ``fingerprints`` (as stored in a map) is also checked against the robot's files
     as they are now (:func:`~tango_planner.robots.urdf.verify_fingerprints`).
 
+    Parameters
+    ----------
+    spec : RobotSpec
+    require_fingerprints : bool
+        Refuse a spec without fingerprints for a robot built from files (what a map loader
+        wants: a stripped fingerprint must not disable the check).
+
     Raises
     ------
     ConfigError
-        Unknown built-in name or kind, bad parameters, or a URDF/SRDF/mesh file that changed
-        since the fingerprint was taken (the message names it).
+        Unknown built-in name or kind, bad parameters, a URDF/SRDF/mesh file that changed
+        since the fingerprint was taken (the message names it), or missing fingerprints when
+        ``require_fingerprints``.
     """
     robot = _build(spec.unchecked)
+    if require_fingerprints and robot.spec.fingerprints and not spec.fingerprints:
+        raise ConfigError(f"robot {spec.name!r} is built from URDF/SRDF files, but the spec "
+                          "records no fingerprints of them")
     if spec.fingerprints:
         if not robot.spec.fingerprints:
             raise ConfigError(f"robot {spec.name!r} is not built from files, but the spec "
