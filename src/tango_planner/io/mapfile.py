@@ -505,7 +505,7 @@ def read_archive(path: str | os.PathLike[str], *, max_bytes: int = MAX_MAP_BYTES
     except MemoryError:
         raise MapFormatError(f"{where}: not enough memory to read the map") from None
     except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, ValueError,
-            RuntimeError, NotImplementedError, zlib.error, OverflowError, struct.error,
-            KeyError, TypeError, IndexError, RecursionError, UnicodeError) as exc:
+            RuntimeError, NotImplementedError, zlib.error, ArithmeticError, struct.error,
+            LookupError, TypeError, AttributeError, UnicodeError) as exc:
         raise MapFormatError(f"{where} is not a valid tango map ({type(exc).__name__}: "
                              f"{_one_line(exc, 160)}); it may be truncated or corrupted") from None
