@@ -227,4 +227,6 @@ def test_fuzz_member_bytes(source, tmp_path, data, recompute):
         if recompute:
             manifest["arrays"][name]["sha256"] = hashlib.sha256(blob).hexdigest()
         _write(out, manifest, entries, recompute=recompute)
-    _outcome(source, out)
+    outcome = _outcome(source, out)
+    if member != "manifest.json" and not recompute and bytes(blob) != source["entries"][member]:
+        assert outcome == "refused"  # array bytes changed, checksum kept
