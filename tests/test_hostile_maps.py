@@ -424,6 +424,12 @@ def test_tau_zero_no_longer_gives_solved(tiny_map, tiny_map_path, tmp_path, caps
     (TAU_BUILD, 2.0, r"tau_build"),
     (("meta", "seed"), -3, r"seed"),
     (("meta", "density", "metric"), "other", r"metric"),
+    (("meta", "provenance", "options", "iris_iterations"), 10**9, r"iris_iterations"),
+    (("meta", "provenance", "options", "iris_iterations"), None, r"provenance.options"),
+    (("meta", "provenance", "options", "max_refinements"), 2.5, r"max_refinements"),
+    (("meta", "provenance", "options", "min_edge_radius"), -1.0, r"min_edge_radius"),
+    (("meta", "provenance", "options", "warp_drive"), 1, r"provenance.options"),
+    (("meta", "provenance", "options"), [], r"provenance.options"),
 ])
 def test_manifest_values_validated(tiny_map_path, tmp_path, path, value, match):
     """Out-of-range values with a recomputed checksum: refused by validation, naming the field."""

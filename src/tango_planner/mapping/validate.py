@@ -16,6 +16,8 @@ can produce:
   every seed safe at τ_build and every collision-free point obstacle and hull vertex unsafe at
   τ_build, as the build made them. An edited γ or σ moves the boundary obstacles (which lie just
   below τ_build) or the seeds across τ_build, so it is refused;
+* **query options**: the recorded build options must be valid :class:`BuildOptions`, and those
+  that queries use (:data:`QUERY_OPTIONS`) within bounds;
 * **describable**: :meth:`CSpaceMap.info` and the ``tango info`` summary must be computable from
   the free-form provenance (wrong types there would otherwise fail only when printed).
 
@@ -33,6 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import MapFormatError
+from tango_planner.mapping.options import BuildOptions
 from tango_planner.metrics.density import Density, auto_sigma
 from tango_planner.metrics.safety import make_safe_set
 from tango_planner.robots.robot import Robot, RobotSpec
@@ -77,6 +80,34 @@ def _quantile_tau(spec: RobotSpec, density: Density, quantile: float) -> float:
 
 def _close(a: float, b: float) -> bool:
     return math.isclose(a, b, rel_tol=RECOMPUTE_RTOL, abs_tol=1e-300)
+
+
+#: Recorded build options that queries use (attach growing), with their accepted ranges: a
+#: hostile value must not make every query run for ever.
+QUERY_OPTIONS: dict[str, tuple[type, float, float]] = {
+    "iris_iterations": (int, 1, 100),
+    "max_refinements": (int, 0, 100),
+    "min_edge_radius": (float, 0.0, 1.0),
+}
+
+
+def _check_options(options: Any) -> None:
+    if not isinstance(options, dict):
+        raise _bad("provenance.options", f"must be an object, got {type(options).__name__}")
+    try:
+        BuildOptions(**options)
+    except (TypeError, ValueError) as exc:  # ConfigError is a ValueError
+        raise _bad("provenance.options", f"not valid build options ({exc})") from None
+    for key, (kind, lo, hi) in QUERY_OPTIONS.items():
+        if key not in options:
+            continue
+        v = options[key]
+        ok_type = (type(v) is int) if kind is int else (
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v))
+        if not ok_type or not lo <= v <= hi:
+            what = "an integer" if kind is int else "a number"
+            raise _bad(f"provenance.options.{key}", f"must be {what} in [{lo:g}, {hi:g}], got "
+                       f"{v!r}")
 
 
 def check_map(m: CSpaceMap) -> None:
@@ -171,6 +202,8 @@ def check_map(m: CSpaceMap) -> None:
             or not (tau <= tau_build <= 1.0)):
         raise _bad("provenance.tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
     options = m.provenance.get("options")
+    if options is not None:
+        _check_options(options)
     margin = options.get("tau_margin") if isinstance(options, dict) else None
     if margin is not None:
         if isinstance(margin, bool) or not isinstance(margin, int | float) or not margin >= 1:
