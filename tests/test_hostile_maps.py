@@ -258,6 +258,24 @@ def test_npy_header_dtype_and_order_checked(parts, tmp_path, descr, fortran):
         refused_fast(lambda: load_map(out), r"dtype")
 
 
+@pytest.mark.parametrize("text", [
+    b"{'descr': '<f8', " + b"'" * 3,
+    b"{'descr': '<f8', 'fortran_order': False, 'shape': (1e11, 3), }",
+    b"__import__('os').system('true')",
+    b"{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (2,)}",
+])
+def test_npy_header_text_is_untrusted(parts, tmp_path, text):
+    """Header text that numpy's parser chokes on (a tokenizer error was found by fuzzing)."""
+    manifest, entries = parts
+    member = f"arrays/{SEEDS}.npy"
+    body = text.ljust(117) + b"\n"
+    header = b"\x93NUMPY\x01\x00" + struct.pack("<H", len(body)) + body
+    entries[member] = header + entries[member][128:]
+    manifest["arrays"][SEEDS]["sha256"] = hashlib.sha256(entries[member]).hexdigest()
+    out = write_entries(tmp_path / "hdr.tmap", manifest, entries)
+    refused_fast(lambda: load_map(out), r"seeds.*(invalid \.npy header|does not match)")
+
+
 # --------------------------------------------------------- defect 5: archive-level errors
 def test_encrypted_flag(tiny_map_path, tmp_path):
     out = tmp_path / "enc.tmap"

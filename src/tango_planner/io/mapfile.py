@@ -42,10 +42,8 @@ import json
 import math
 import os
 import re
-import struct
 import tempfile
 import zipfile
-import zlib
 from collections.abc import Mapping
 from pathlib import Path
 from typing import IO, Any
@@ -354,8 +352,11 @@ def _read_npy(zf: zipfile.ZipFile, info: zipfile.ZipInfo, name: str,
                     fh, max_header_size=MAX_NPY_HEADER)
             else:
                 raise _Bad(f"array {name!r}: unsupported .npy version {version}")
-        except (ValueError, TypeError, SyntaxError, OverflowError) as exc:
-            raise _Bad(f"array {name!r}: invalid .npy header ({_one_line(exc, 120)})") from None
+        except _Bad:
+            raise
+        except Exception as exc:  # numpy parses the header text: ValueError, tokenize errors...
+            raise _Bad(f"array {name!r}: invalid .npy header ({type(exc).__name__}: "
+                       f"{_one_line(exc, 120)})") from None
         if dtype.str != entry["dtype"] or tuple(shape) != want_shape or fortran:
             raise _Bad(f"array {name!r}: .npy header (shape {tuple(shape)}, dtype {dtype.str}, "
                        f"fortran_order {fortran}) does not match the manifest (shape "
@@ -504,8 +505,7 @@ def read_archive(path: str | os.PathLike[str], *, max_bytes: int = MAX_MAP_BYTES
         raise MapFormatError(f"{where}: cannot read the map ({exc.strerror})") from None
     except MemoryError:
         raise MapFormatError(f"{where}: not enough memory to read the map") from None
-    except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, ValueError,
-            RuntimeError, NotImplementedError, zlib.error, ArithmeticError, struct.error,
-            LookupError, TypeError, AttributeError, UnicodeError) as exc:
+    except Exception as exc:  # untrusted bytes: whatever zipfile, zlib or numpy raise
+
         raise MapFormatError(f"{where} is not a valid tango map ({type(exc).__name__}: "
                              f"{_one_line(exc, 160)}); it may be truncated or corrupted") from None
