@@ -38,6 +38,8 @@ BINS = ("meta", "bins")
 RESHAPE = ("meta", "reshape")
 SEEDS = "seeds"            # an (n_regions, dof) float array
 TT_CORE = "tt_core_000"    # the first TT core, shape (1, n_1, r_1)
+REGION_A = "region_A"      # stacked face normals of all regions, (sum of faces, dof)
+REGION_OFFSETS = "region_offsets"  # int64 row offsets of each region in REGION_A
 
 BOMB_BYTES = 64 * 1024**2  # zeros inflated by the bomb members (compress to ~64 kB; > the
 #                            ratio-check threshold and > the 32 MB memory bound asserted)
@@ -542,6 +544,29 @@ def test_array_values_checked(parts, tmp_path):
     replace_array(manifest, entries, SEEDS, seeds[:-1].copy())
     out = write_entries(tmp_path / "short.tmap", manifest, entries)
     refused_fast(lambda: load_map(out), r"seeds")
+
+
+def test_region_geometry_checked(parts, tmp_path):
+    """Region arrays edited with recomputed checksums (found by fuzzing: plan then raised)."""
+    manifest, entries = parts
+    load = lambda name: np.load(io.BytesIO(entries[f"arrays/{name}.npy"]))  # noqa: E731
+    off = load(REGION_OFFSETS).copy()
+    off[1] = off[0]  # region 0 loses all its faces
+    m1, e1 = json.loads(json.dumps(manifest)), dict(entries)
+    replace_array(m1, e1, REGION_OFFSETS, off)
+    refused_fast(lambda: load_map(write_entries(tmp_path / "o.tmap", m1, e1)), r"faces")
+    A = load(REGION_A).copy()
+    A[: load(REGION_OFFSETS)[1]] = [1.0, 0.0, 0.0]  # region 0: every face the same
+    m2, e2 = json.loads(json.dumps(manifest)), dict(entries)
+    replace_array(m2, e2, REGION_A, A)
+    refused_fast(lambda: load_map(write_entries(tmp_path / "a.tmap", m2, e2)),
+                 r"regions\[0\]: is unbounded")
+    seeds = load(SEEDS).copy()
+    seeds[0] += 10.0
+    m3, e3 = json.loads(json.dumps(manifest)), dict(entries)
+    replace_array(m3, e3, SEEDS, seeds)
+    refused_fast(lambda: load_map(write_entries(tmp_path / "s.tmap", m3, e3)),
+                 r"seeds\[0\]: is not inside its region")
 
 
 def test_untouched_map_still_loads(tiny_map_path):

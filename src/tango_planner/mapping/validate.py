@@ -4,6 +4,8 @@ The map file's checksums detect accidental damage only: whoever can edit a file 
 them. :func:`load_map` therefore also runs :func:`check_map`, which refuses content that no build
 can produce:
 
+* **regions**: bounded polytopes (Stiemke's lemma, one small LP each) with at least dof + 1
+  faces, each containing its seed; every edge's centre lies in both of its regions;
 * **shapes**: every region, ellipsoid, seed, box, obstacle and edge array has the robot's number
   of joints; the TT cores are 3-D with chained ranks starting and ending at 1 and mode sizes whose
   product is ``bins ** dof``; certificate arrays have one entry per region;
@@ -110,6 +112,52 @@ def _check_options(options: Any) -> None:
                        f"{v!r}")
 
 
+def _bounded(A: NDArray[np.float64]) -> bool:
+    """Whether ``{x : A x <= b}`` is bounded (for any b): by Stiemke's lemma, iff A has full
+    column rank and some λ > 0 has Aᵀλ = 0 (one small LP)."""
+    from scipy.optimize import linprog
+
+    norms = np.linalg.norm(A, axis=1, keepdims=True)
+    if np.all(norms > 0):
+        An = A / norms  # fast path: the joint-box faces ±e_i are all present (IRIS keeps them)
+        if np.all(np.any(An > 1 - 1e-12, axis=0) & np.any(An < -1 + 1e-12, axis=0)):
+            return True
+    if np.linalg.matrix_rank(A) < A.shape[1]:
+        return False
+    res = linprog(np.zeros(A.shape[0]), A_eq=A.T, b_eq=np.zeros(A.shape[1]),
+                  bounds=[(1.0, None)] * A.shape[0], method="highs")
+    return bool(res.status == 0)
+
+
+def _check_regions(m: CSpaceMap, dof: int) -> None:
+    """Every region is a bounded polytope with at least dof + 1 faces containing its seed, and
+    every edge's centre lies in both of its regions."""
+    regions = m.regions
+    for i, P in enumerate(regions):
+        if P.A.ndim != 2 or P.A.shape[1] != dof:
+            raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
+                       f"{m.robot.name!r} has {dof} joints")
+        if P.A.shape[0] < dof + 1:
+            raise _bad(f"regions[{i}]", f"has {P.A.shape[0]} faces; a bounded region in "
+                       f"{dof} dimensions needs at least {dof + 1}")
+        if not _bounded(P.A):
+            raise _bad(f"regions[{i}]", "is unbounded")
+    tol = 1e-6
+    if m.seeds.shape == (len(regions), dof):
+        for i, (P, x) in enumerate(zip(regions, m.seeds, strict=True)):
+            if np.any(P.A @ x - P.b > tol * (1.0 + np.abs(P.b))):
+                raise _bad(f"seeds[{i}]", "is not inside its region")
+    g = m.graph
+    if g.edges.ndim == 2 and g.edges.shape[1] == 2 and g.centers.shape == (len(g.edges), dof):
+        for k, ((i, j), c) in enumerate(zip(g.edges.tolist(), g.centers, strict=True)):
+            if not (0 <= i < len(regions) and 0 <= j < len(regions)):
+                raise _bad("edges", f"edge {k} has a region index out of range")
+            for r in (i, j):
+                P = regions[r]
+                if np.any(P.A @ c - P.b > tol * (1.0 + np.abs(P.b))):
+                    raise _bad("edge_centers", f"centre of edge {k} is not inside region {r}")
+
+
 def check_map(m: CSpaceMap) -> None:
     """Refuse a map whose content is inconsistent (see the module notes for the checks).
 
@@ -128,10 +176,7 @@ def check_map(m: CSpaceMap) -> None:
     if m.density.robot is not robot:
         raise _bad("density.robot", "is not the map's robot")
     # ---- regions, ellipsoids, seeds, boxes
-    for i, P in enumerate(m.regions):
-        if P.A.ndim != 2 or P.A.shape[1] != dof:
-            raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
-                       f"{robot.name!r} has {dof} joints")
+    _check_regions(m, dof)
     for i, e in enumerate(m.ellipsoids):
         _shape(f"ellipsoids[{i}].C", e.C, (dof, dof))
         _finite(f"ellipsoids[{i}]", e.C)
