@@ -4,8 +4,10 @@ The map file's checksums detect accidental damage only: whoever can edit a file 
 them. :func:`load_map` therefore also runs :func:`check_map`, which refuses content that no build
 can produce:
 
-* **regions**: bounded polytopes (Stiemke's lemma, one small LP each) with at least dof + 1
-  faces, each containing its seed; every edge's centre lies in both of its regions;
+* **regions**: bounded polytopes (Stiemke's lemma, one small LP each unless the joint-box faces
+  are present) with at least dof + 1 faces, inside the joint limits, each containing its seed
+  and its ellipsoid's centre; every edge's centre lies in both of its regions; region boxes and
+  obstacles lie inside the joint limits (so no coordinate is absurdly large);
 * **shapes**: every region, ellipsoid, seed, box, obstacle and edge array has the robot's number
   of joints; the TT cores are 3-D with chained ranks starting and ending at 1 and mode sizes whose
   product is ``bins ** dof``; certificate arrays have one entry per region;
@@ -129,10 +131,30 @@ def _bounded(A: NDArray[np.float64]) -> bool:
     return bool(res.status == 0)
 
 
+def _box_faces_within(A: NDArray[np.float64], b: NDArray[np.float64], lower: NDArray[np.float64],
+                      upper: NDArray[np.float64], tol: float) -> bool:
+    """If the region has faces ±e_i (IRIS keeps the joint box), whether they lie within the
+    joint limits (so the region does); True when it has no such faces to check."""
+    norms = np.linalg.norm(A, axis=1)
+    if not np.all(norms > 0):
+        return True
+    An, bn = A / norms[:, None], b / norms
+    for i in range(A.shape[1]):
+        up, lo = An[:, i] > 1 - 1e-12, An[:, i] < -1 + 1e-12
+        if up.any() and bn[up].min() > upper[i] + tol:
+            return False
+        if lo.any() and -bn[lo].min() < lower[i] - tol:
+            return False
+    return True
+
+
 def _check_regions(m: CSpaceMap, dof: int) -> None:
-    """Every region is a bounded polytope with at least dof + 1 faces containing its seed, and
-    every edge's centre lies in both of its regions."""
+    """Every region is a bounded polytope with at least dof + 1 faces, inside the joint limits
+    (checked on its box faces), containing its seed and its ellipsoid's centre; every edge's
+    centre lies in both of its regions."""
     regions = m.regions
+    robot = m.robot
+    tol_box = 1e-6 * float(robot.extent.max()) + 1e-9
     for i, P in enumerate(regions):
         if P.A.ndim != 2 or P.A.shape[1] != dof:
             raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
@@ -142,11 +164,19 @@ def _check_regions(m: CSpaceMap, dof: int) -> None:
                        f"{dof} dimensions needs at least {dof + 1}")
         if not _bounded(P.A):
             raise _bad(f"regions[{i}]", "is unbounded")
+        if not _box_faces_within(P.A, P.b, robot.lower, robot.upper, tol_box):
+            raise _bad(f"regions[{i}]", "reaches outside the joint limits")
     tol = 1e-6
     if m.seeds.shape == (len(regions), dof):
         for i, (P, x) in enumerate(zip(regions, m.seeds, strict=True)):
             if np.any(P.A @ x - P.b > tol * (1.0 + np.abs(P.b))):
                 raise _bad(f"seeds[{i}]", "is not inside its region")
+    if len(m.ellipsoids) == len(regions):
+        for i, (P, e) in enumerate(zip(regions, m.ellipsoids, strict=True)):
+            if e.d.shape == (dof,) and np.any(P.A @ e.d - P.b > tol * (1.0 + np.abs(P.b))):
+                raise _bad(f"ellipsoids[{i}]", "centre is not inside its region")
+            if e.C.shape == (dof, dof) and np.abs(e.C).max(initial=0.0) > robot.extent.max():
+                raise _bad(f"ellipsoids[{i}]", "is larger than the joint box")
     g = m.graph
     if g.edges.ndim == 2 and g.edges.shape[1] == 2 and g.centers.shape == (len(g.edges), dof):
         for k, ((i, j), c) in enumerate(zip(g.edges.tolist(), g.centers, strict=True)):
@@ -187,12 +217,21 @@ def check_map(m: CSpaceMap) -> None:
         _finite(field, arr)
     if np.any(m.box_lower > m.box_upper):
         raise _bad("box_lower/box_upper", "a lower bound is above its upper bound")
+    tol_box = 1e-6 * float(robot.extent.max()) + 1e-9
+    if n and (np.any(m.box_lower < robot.lower - tol_box)
+              or np.any(m.box_upper > robot.upper + tol_box)):
+        raise _bad("box_lower/box_upper", "a region box reaches outside the joint limits")
     # ---- obstacles
     _shape("obstacle_points", m.obstacle_points, (None, dof))
     _finite("obstacle_points", m.obstacle_points)
     for i, H in enumerate(m.obstacle_hulls):
         _shape(f"obstacle_hulls[{i}]", H, (None, dof))
         _finite(f"obstacle_hulls[{i}]", H)
+    for field, pts in (("obstacle_points", m.obstacle_points),
+                       ("obstacle_hulls", np.vstack([np.zeros((0, dof)), *m.obstacle_hulls]))):
+        if pts.shape[0] and not np.all(robot.within_limits(pts, atol=tol_box)):
+            raise _bad(field, "a point lies outside the joint limits (obstacles are draws "
+                       "inside them)")
     # ---- graph
     g = m.graph
     _shape("edges", g.edges, (None, 2))
