@@ -43,6 +43,7 @@ import math
 import os
 import re
 import tempfile
+import warnings
 import zipfile
 from collections.abc import Mapping
 from pathlib import Path
@@ -336,6 +337,16 @@ def _read_exact(zf: zipfile.ZipFile, info: zipfile.ZipInfo, size: int) -> bytes:
     return bytes(buf)
 
 
+def _read_npy_header(fh: _HashingReader, name: str) -> tuple[Any, bool, np.dtype[Any]]:
+    """(shape, fortran_order, dtype) of a ``.npy`` header, versions 1.0 and 2.0 only."""
+    version = npy_format.read_magic(fh)
+    if version == (1, 0):
+        return npy_format.read_array_header_1_0(fh, max_header_size=MAX_NPY_HEADER)
+    if version == (2, 0):
+        return npy_format.read_array_header_2_0(fh, max_header_size=MAX_NPY_HEADER)
+    raise _Bad(f"array {name!r}: unsupported .npy version {version}")
+
+
 def _read_npy(zf: zipfile.ZipFile, info: zipfile.ZipInfo, name: str,
               entry: Mapping[str, Any], nbytes: int) -> NDArray[Any]:
     """Read one array member: header checked against ``entry`` before allocating the array."""
@@ -343,15 +354,10 @@ def _read_npy(zf: zipfile.ZipFile, info: zipfile.ZipInfo, name: str,
     with zf.open(info) as raw:
         fh = _HashingReader(raw)
         try:
-            version = npy_format.read_magic(fh)
-            if version == (1, 0):
-                shape, fortran, dtype = npy_format.read_array_header_1_0(
-                    fh, max_header_size=MAX_NPY_HEADER)
-            elif version == (2, 0):
-                shape, fortran, dtype = npy_format.read_array_header_2_0(
-                    fh, max_header_size=MAX_NPY_HEADER)
-            else:
-                raise _Bad(f"array {name!r}: unsupported .npy version {version}")
+            with warnings.catch_warnings():  # numpy parses the header text with ast
+                warnings.simplefilter("ignore", DeprecationWarning)
+                warnings.simplefilter("ignore", SyntaxWarning)
+                shape, fortran, dtype = _read_npy_header(fh, name)
         except _Bad:
             raise
         except Exception as exc:  # numpy parses the header text: ValueError, tokenize errors...

@@ -206,7 +206,10 @@ def check_map(m: CSpaceMap) -> None:
     if m.density.robot is not robot:
         raise _bad("density.robot", "is not the map's robot")
     # ---- regions, ellipsoids, seeds, boxes
-    _check_regions(m, dof)
+    for i, P in enumerate(m.regions):
+        if P.A.ndim != 2 or P.A.shape[1] != dof:
+            raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
+                       f"{robot.name!r} has {dof} joints")
     for i, e in enumerate(m.ellipsoids):
         _shape(f"ellipsoids[{i}].C", e.C, (dof, dof))
         _finite(f"ellipsoids[{i}]", e.C)
@@ -241,6 +244,8 @@ def check_map(m: CSpaceMap) -> None:
     _finite("edge_radii", g.radii)
     if g.edges.size and (g.edges.min() < 0 or g.edges.max() >= n):
         raise _bad("edges", f"region index out of range [0, {n})")
+    with np.errstate(all="ignore"):  # hostile magnitudes must not print numpy warnings
+        _check_regions(m, dof)
     # ---- tensor train and grid
     if not (isinstance(m.bins, int) and m.bins >= 2):
         raise _bad("bins", f"must be an integer >= 2, got {m.bins!r}")
