@@ -295,9 +295,9 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
         shapes that do not match the robot, see :func:`~tango_planner.mapping.validate.check_map`),
         or a robot whose URDF/SRDF/mesh files changed since the build.
     """
+    meta, arrays = read_archive(path)
     from tango_planner.mapping.validate import check_map
 
-    meta, arrays = read_archive(path)
     try:
         spec = RobotSpec.from_dict(meta["robot"])
         robot = load_robot(spec, require_fingerprints=True)
