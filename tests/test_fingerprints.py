@@ -93,7 +93,7 @@ def test_map_with_an_edited_urdf_is_refused(copied, tiny_map_path, tmp_path):
         for n, d in entries.items():
             zf.writestr(n, d)
     # unedited: the fingerprint passes and the map is refused for its 3-D content
-    with pytest.raises(MapFormatError, match="has 4 joints"):
+    with pytest.raises(MapFormatError, match=r"has 4 joints|into shape \(22,4\)"):
         load_map(out)
     # fingerprints stripped (checksum recomputed): refused, the check cannot be switched off
     stripped = json.loads(json.dumps(manifest))

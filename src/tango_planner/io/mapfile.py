@@ -42,7 +42,6 @@ import json
 import math
 import os
 import re
-import tempfile
 import warnings
 import zipfile
 from collections.abc import Mapping
@@ -54,6 +53,7 @@ import numpy.lib.format as npy_format
 from numpy.typing import NDArray
 
 from tango_planner.errors import MapFormatError
+from tango_planner.io.atomic import atomic_output
 
 __all__ = [
     "ALLOWED_DTYPES",
@@ -152,7 +152,8 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
     Parameters
     ----------
     path : path-like
-        Target file; its directory must exist.
+        Target file; its directory must exist. An existing file is replaced atomically; a
+        symlink is followed (its target is replaced, the link kept).
     meta : mapping
         JSON-serialisable metadata (stored under ``"meta"`` in the manifest; finite floats only).
     arrays : mapping of str to ndarray
@@ -163,6 +164,8 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
     MapFormatError
         An array has a dtype other than :data:`ALLOWED_DTYPES` (object, string, big-endian), a
         bad name, or exceeds the read caps; or ``meta`` is not JSON-serialisable.
+    OSError
+        The directory does not exist or is not writable.
     """
     target = Path(path)
     entries: dict[str, bytes] = {}
@@ -197,24 +200,15 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
         manifest = json.dumps(doc, indent=1, sort_keys=True, allow_nan=False)
     except (TypeError, ValueError, RecursionError) as exc:
         raise MapFormatError(f"map metadata is not JSON-serialisable: {exc}") from None
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                               dir=str(target.parent if str(target.parent) else "."))
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_DEFLATED) as zf:
-                for fname, data in [("manifest.json", manifest.encode()), *sorted(entries.items())]:
-                    info = zipfile.ZipInfo(fname, date_time=_EPOCH)
-                    info.compress_type = zipfile.ZIP_DEFLATED
-                    info.external_attr = 0o644 << 16
-                    zf.writestr(info, data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a map is a shareable artifact
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    # temporary file next to the real target (a symlink is followed and kept), fsynced, renamed
+    # over the target; removed on every exit path that runs Python (see tango_planner.io.atomic)
+    with atomic_output(target, mode=0o644) as fh:  # a map is a shareable artifact
+        with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+            for fname, data in [("manifest.json", manifest.encode()), *sorted(entries.items())]:
+                info = zipfile.ZipInfo(fname, date_time=_EPOCH)
+                info.compress_type = zipfile.ZIP_DEFLATED
+                info.external_attr = 0o644 << 16
+                zf.writestr(info, data)
 
 
 # ------------------------------------------------------------------------------------- reading

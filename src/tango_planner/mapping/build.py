@@ -15,6 +15,7 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Iterator
+from concurrent.futures import Executor
 from contextlib import contextmanager
 from importlib.metadata import PackageNotFoundError, version
 from typing import Any, Literal, cast
@@ -22,12 +23,22 @@ from typing import Any, Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._parallel import executor_failure, local_executor, terminate_executor
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
 from tango_planner.errors import ConfigError
 from tango_planner.graph.build import build_graph
-from tango_planner.mapping.cspace_map import CSpaceMap, RegionCertificate
+from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.report import (
+    BuildReport,
+    ClusterSummary,
+    CoverageSummary,
+    ObstacleSummary,
+    RegionSummary,
+    SampleSummary,
+    TTSummary,
+)
 from tango_planner.metrics.density import DensityOptions, make_density
 from tango_planner.metrics.safety import SafeSet, make_safe_set
 from tango_planner.regions.certify import CertificateOptions
@@ -173,7 +184,8 @@ def _reasons(dropped: Any) -> dict[str, int]:
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
-                       prog: _Progress) -> tuple[list[Region], int, dict[str, int], int]:
+                       prog: _Progress, executor: Executor | None
+                       ) -> tuple[list[Region], int, dict[str, int], int]:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
     Each round takes the next ``seed_chunk`` candidates that no region grown so far contains and
@@ -181,54 +193,47 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
     """
-    from concurrent.futures import ProcessPoolExecutor
-
     max_regions = int(opts.max_regions or opts.n_seeds or 1)
     sep = opts.seed_separation * float(np.linalg.norm(robot.extent))
     covered = np.zeros(candidates.shape[0], dtype=bool)
     regions: list[Region] = []
     dropped: dict[str, int] = {}
     n_dropped = 0
-    executor = ProcessPoolExecutor(opts.workers) if opts.workers > 1 else None
     ptr = 0
     rounds = 0
-    try:
-        while len(regions) < max_regions and ptr < candidates.shape[0]:
-            chunk: list[int] = []
-            while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
-                    ptr < candidates.shape[0]:
-                c = ptr
-                ptr += 1
-                if covered[c]:
-                    continue
-                gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
-                if gaps is not None and gaps.min() < sep:
-                    continue
-                chunk.append(c)
-            if not chunk:
-                break
-            grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
-                                 robot.upper, iris_opts, safe_set=safe_set, executor=executor,
-                                 rng=np.random.default_rng(stream.spawn(1)[0]))
-            rounds += 1
-            n_dropped += grown.n_dropped
-            for k, v in _reasons(grown.dropped).items():
-                dropped[k] = dropped.get(k, 0) + v
-            for reg in grown.regions:
-                regions.append(reg)
-                rest = np.flatnonzero(~covered)
-                covered[rest] = reg.polytope.contains(candidates[rest])
-            if prog.bar is not None:
-                prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
-                                         f"draws covered", refresh=True)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    while len(regions) < max_regions and ptr < candidates.shape[0]:
+        chunk: list[int] = []
+        while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
+                ptr < candidates.shape[0]:
+            c = ptr
+            ptr += 1
+            if covered[c]:
+                continue
+            gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
+            if gaps is not None and gaps.min() < sep:
+                continue
+            chunk.append(c)
+        if not chunk:
+            break
+        grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
+                             robot.upper, iris_opts, safe_set=safe_set, executor=executor,
+                             rng=np.random.default_rng(stream.spawn(1)[0]))
+        rounds += 1
+        n_dropped += grown.n_dropped
+        for k, v in _reasons(grown.dropped).items():
+            dropped[k] = dropped.get(k, 0) + v
+        for reg in grown.regions:
+            regions.append(reg)
+            rest = np.flatnonzero(~covered)
+            covered[rest] = reg.polytope.contains(candidates[rest])
+        if prog.bar is not None:
+            prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
+                                     f"draws covered", refresh=True)
     return regions, n_dropped, dropped, int(covered.sum())
 
 
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
-              progress: bool = False) -> CSpaceMap:
+              progress: bool = False, executor: Executor | None = None) -> CSpaceMap:
     """Run the offline pipeline and return the map.
 
     Parameters
@@ -240,6 +245,12 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         Build seed (an int is recorded in the map; default 0).
     progress : bool
         Show a progress bar over the stages on stderr.
+    executor : concurrent.futures.Executor, optional
+        Runs the parallel stages (classification of the draws, the hull swallowing tests, IRIS
+        growth + certification per seed chunk): any ``concurrent.futures``-style executor, e.g.
+        a Dask ``Client.get_executor()``; the caller owns it. Default: a local pool of
+        ``options.workers`` processes that die with this process (inline for 1 worker). The map
+        does not depend on the executor or the worker count.
 
     Returns
     -------
@@ -249,6 +260,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     ------
     ConfigError
         Invalid options (e.g. bins that do not factor into the reshape's modes).
+    ExecutorError
+        A worker process (or the Dask cluster) was lost; no map is returned.
 
     Notes
     -----
@@ -262,10 +275,15 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                        root.spawn(7), strict=True))
     prog = _Progress(progress)
     t_total = time.perf_counter()
+    own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
+    pool = executor if executor is not None else own_pool
     try:
         density = make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
                                                      sigma=_sigma(opts.sigma)))
         safe_set = make_safe_set(density, opts.tau, quantile=opts.tau_quantile)
+        if opts.tau is None and not safe_set.tau > 0.0:
+            raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
+                              f"γ = {density.gamma:g} (it underflows); lower --gamma")
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, opts.tau_margin)
@@ -300,7 +318,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                     robot.lower, robot.upper, size=(n_b, robot.dof))
         with prog.stage("classification"):
             draws = classify_draws(good, bad, build_set, draw_opts,
-                                   rng=np.random.default_rng(streams["classify"]))
+                                   rng=np.random.default_rng(streams["classify"]), executor=pool)
         extent = tuple(float(x) for x in robot.extent)
         with prog.stage("clustering"):
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
@@ -308,7 +326,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("convex obstacles"):
             obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
                                        ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent))
+                                                       safe_weight="balanced", scale=extent),
+                                       executor=pool)
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
@@ -317,7 +336,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             hull_vertices = [h.vertices for h in obstacles.hulls]
             if opts.seeding == "paper":
                 grown = grow_regions(draws.seeds, obstacles.points, hull_vertices, robot.lower,
-                                     robot.upper, iris_opts, safe_set=build_set,
+                                     robot.upper, iris_opts, safe_set=build_set, executor=pool,
                                      rng=np.random.default_rng(streams["iris"]))
                 grown_regions, n_dropped, dropped_reasons, n_skipped = (
                     list(grown.regions), grown.n_dropped, _reasons(grown.dropped),
@@ -328,7 +347,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                 seedable = ~obstacles.contains(draws.safe_points)
                 grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
-                    iris_opts, build_set, opts, streams["iris"], prog)
+                    iris_opts, build_set, opts, streams["iris"], prog, pool)
         with prog.stage("pruning"):
             pruned = prune_regions(grown_regions,
                                    PruneOptions(max_covered_fraction=opts.prune_covered_fraction),
@@ -338,48 +357,48 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             graph = build_graph(regions, min_radius=opts.min_edge_radius)
         with prog.stage("coverage"):
             cov = coverage(graph.regions, safe_set, rng=np.random.default_rng(streams["cover"]))
+    except BaseException as exc:
+        # Ctrl-C, SIGTERM (the CLI raises on it) or an error: stop the workers now
+        terminate_executor(own_pool)
+        own_pool = None
+        failure = executor_failure(exc)
+        if failure is not None:
+            raise failure from None
+        raise
     finally:
+        if own_pool is not None:
+            own_pool.shutdown()
         prog.close()
-    certs = [r.certificate for r in regions]
-    cert = RegionCertificate(
-        n_samples=np.array([c.n_samples if c else 0 for c in certs], dtype=np.int64),
-        n_unsafe=np.array([c.n_unsafe if c else 0 for c in certs], dtype=np.int64),
-        upper_bound=np.array([c.unsafe_upper_bound if c else 1.0 for c in certs]),
-        epsilon=opts.epsilon, delta=opts.delta)
     iris_times = (np.array([r.iris_time_s for r in grown_regions]) if grown_regions
                   else np.full(1, np.nan))
-    provenance: dict[str, Any] = {
-        "options": opts.to_dict(),
-        "versions": package_versions(),
-        "timings_s": {**prog.times, "total": time.perf_counter() - t_total,
-                      "median_iris_region": float(np.median(iris_times))},
-        "tt": {"n_evals": report.n_evals, "n_sweeps": report.n_sweeps, "ranks": list(report.ranks),
-               "n_params": report.n_params, "validation_error": report.validation_error,
-               "stop_reason": report.stop_reason, "inverse_params": inv.n_params,
-               "shape": list(grid.shape)},
-        "samples": draws.stats(),
-        "clusters": {"n_clusters": int(clusters.n_clusters), "n_noise": int(clusters.n_noise)},
-        "obstacles": {"n_hulls": len(obstacles.hulls), "n_points": int(obstacles.points.shape[0])},
-        "regions": {"n_grown": len(grown_regions), "seeding": opts.seeding,
-                    "n_skipped_covered": n_skipped,
-                    "n_dropped": n_dropped, "dropped_reasons": dropped_reasons,
-                    "n_pruned_contained": int(pruned.dropped_contained.size),
-                    "n_pruned_covered": int(pruned.dropped_covered.size),
-                    "n_refined": int(sum(1 for r in grown_regions
-                                         if r.certificate and r.certificate.n_refinements))},
-        "coverage": cov,
-        "tau_build": build_set.tau,
-    }
+    build_report = BuildReport(
+        tt=TTSummary(n_evals=report.n_evals, n_sweeps=report.n_sweeps, ranks=report.ranks,
+                     n_params=report.n_params, validation_error=report.validation_error,
+                     stop_reason=report.stop_reason, inverse_params=inv.n_params,
+                     shape=tuple(grid.shape)),
+        samples=SampleSummary(**draws.stats()),  # type: ignore[arg-type]
+        clusters=ClusterSummary(n_clusters=int(clusters.n_clusters),
+                                n_noise=int(clusters.n_noise)),
+        obstacles=ObstacleSummary(n_hulls=len(obstacles.hulls),
+                                  n_points=int(obstacles.points.shape[0])),
+        regions=RegionSummary(
+            n_grown=len(grown_regions), seeding=opts.seeding, n_skipped_covered=n_skipped,
+            n_dropped=n_dropped, dropped_reasons=dropped_reasons,
+            n_pruned_contained=int(pruned.dropped_contained.size),
+            n_pruned_covered=int(pruned.dropped_covered.size),
+            n_refined=int(sum(1 for r in grown_regions
+                              if r.certificate and r.certificate.n_refinements))),
+        coverage=CoverageSummary(**cov),  # type: ignore[arg-type]
+        versions=package_versions(),
+        timings_s={**prog.times, "total": time.perf_counter() - t_total,
+                   "median_iris_region": float(np.median(iris_times))},
+    )
     return CSpaceMap(
-        robot=robot, safe_set=safe_set, bins=opts.bins, reshape=opts.reshape,
+        robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,
         tt_cores=tuple(np.array(c) for c in tt.cores),
         obstacle_points=np.array(obstacles.points),
         obstacle_hulls=tuple(np.array(h.vertices) for h in obstacles.hulls),
-        graph=graph, ellipsoids=tuple(r.ellipsoid for r in regions),
-        seeds=np.array([r.seed for r in regions]).reshape(len(regions), robot.dof),
-        box_lower=np.array([r.box_lower for r in regions]).reshape(len(regions), robot.dof),
-        box_upper=np.array([r.box_upper for r in regions]).reshape(len(regions), robot.dof),
-        certificate=cert, seed=seed_int, provenance=provenance,
+        regions=regions, graph=graph, report=build_report, seed=seed_int,
     )
 
 
@@ -387,57 +406,50 @@ def format_summary(m: CSpaceMap) -> str:
     """The build summary table: time per stage, counts, coverage, certificate results."""
     from tango_planner.cli._common import format_table
 
-    pv = m.provenance
-    t = pv.get("timings_s", {})
+    rep = m.report
+    t = rep.timings_s
     out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]
     if t:
         rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
-        med = t.get("median_iris_region", float("nan"))
-        rows.append(["(median IRIS per region)", f"{med:.4f}"])
-        rows.append(["total", f"{t.get('total', float('nan')):.2f}"])
+        rows.append(["(median IRIS per region)", f"{t['median_iris_region']:.4f}"])
+        rows.append(["total", f"{t['total']:.2f}"])
         out.append(format_table(["stage", "time [s]"], rows))
     else:
         out.append("(timings not stored in this map; build with --record-timings to keep them)")
-    tt = pv.get("tt", {})
-    s = pv.get("samples", {})
-    r = pv.get("regions", {})
-    cov = pv.get("coverage", {})
-    cert = m.certificate
-    uniform = pv.get("options", {}).get("sampler") == "uniform"
+    tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
+    uniform = m.options.sampler == "uniform"
     good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
+    ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
+    n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
     facts = [
         ["density", f"{m.density.metric}, γ = {m.density.gamma:g}, σ = {m.density.sigma:.4g} m, "
-                    f"τ = {m.safe_set.tau:.4g} (regions built at "
-                    f"{pv.get('tau_build', m.safe_set.tau):.4g})"
+                    f"τ = {m.safe_set.tau:.4g} (regions built at {m.tau_build:.4g})"
                     + (f" (q{m.safe_set.tau_quantile:g})" if m.safe_set.tau_quantile else "")],
-        ["tensor train", f"{m.bins} bins, reshape {m.reshape} {tt.get('shape', '')}, "
-                         f"{m.tt_params} params, max rank {max(tt.get('ranks', [0]))}, "
-                         f"{tt.get('n_evals', 0)} evals, val. err "
-                         f"{tt.get('validation_error', float('nan')):.2e}, "
-                         f"{tt.get('stop_reason', '?')}"],
-        ["draws", f"{s.get('n_good_draws', 0)} from {good_src} "
-                  f"({s.get('good_draws_safe_fraction', 0):.1%}"
-                  f" safe), {s.get('n_bad_draws', 0)} from {bad_src} "
-                  f"({s.get('bad_draws_unsafe_fraction', 0):.1%} unsafe), "
-                  f"{s.get('n_colliding', 0)} self-colliding"],
-        ["seeds / obstacles", f"{s.get('n_seeds', 0)} seeds, {s.get('n_obstacle_points', 0)} "
+        ["tensor train", f"{m.bins} bins, reshape {m.reshape} {list(tt.shape)}, "
+                         f"{m.tt_params} params, max rank {max(tt.ranks, default=0)}, "
+                         f"{tt.n_evals} evals, val. err {tt.validation_error:.2e}, "
+                         f"{tt.stop_reason}"],
+        ["draws", f"{s.n_good_draws} from {good_src} ({s.good_draws_safe_fraction:.1%}"
+                  f" safe), {s.n_bad_draws} from {bad_src} "
+                  f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
+                  f"{s.n_colliding} self-colliding"],
+        ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
                               f"obstacle points → {len(m.obstacle_hulls)} hulls + "
                               f"{m.obstacle_points.shape[0]} point obstacles"],
-        ["regions", f"{r.get('n_grown', 0)} certified ({r.get('seeding', '?')} seeding, "
-                    f"{r.get('n_skipped_covered', 0)} candidate seeds skipped as covered, "
-                    f"{r.get('n_dropped', 0)} dropped "
-                    f"{r.get('dropped_reasons', {})}, {r.get('n_refined', 0)} refined), "
+        ["regions", f"{r.n_grown} certified ({r.seeding} seeding, "
+                    f"{r.n_skipped_covered} candidate seeds skipped as covered, "
+                    f"{r.n_dropped} dropped {r.dropped_reasons}, {r.n_refined} refined), "
                     f"{m.graph.n_regions} after pruning"
                     + (f"; median IRIS {1e3 * t['median_iris_region']:.1f} ms/region"
                        if "median_iris_region" in t else "")],
-        ["certificate", f"every region: unsafe fraction ≤ {cert.epsilon:g} at confidence "
-                        f"{1 - cert.delta:g}; max upper bound "
-                        f"{(cert.upper_bound.max() if cert.upper_bound.size else np.nan):.4f},"
-                        f" unsafe samples found in final checks: {int(cert.n_unsafe.sum())}"],
+        ["certificate", f"every region: unsafe fraction ≤ {m.epsilon:g} at confidence "
+                        f"{1 - m.delta:g}; max upper bound "
+                        f"{(max(ubs) if ubs else np.nan):.4f},"
+                        f" unsafe samples found in final checks: {n_unsafe}"],
         ["graph", f"{m.graph.n_regions} regions, {m.graph.n_edges} edges"],
-        ["coverage", f"{cov.get('coverage', float('nan')):.1%} of uniform safe configurations "
-                     f"({cov.get('coverage_best_half', float('nan')):.1%} of the best-p half); "
-                     f"safe set = {cov.get('safe_fraction', float('nan')):.1%} of the box"],
+        ["coverage", f"{cov.coverage:.1%} of uniform safe configurations "
+                     f"({cov.coverage_best_half:.1%} of the best-p half); "
+                     f"safe set = {cov.safe_fraction:.1%} of the box"],
     ]
     out.append(format_table(["", ""], facts))
     return "\n".join(out)

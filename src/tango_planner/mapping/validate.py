@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import functools
 import math
+from types import SimpleNamespace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -97,11 +98,11 @@ QUERY_OPTIONS: dict[str, tuple[type, float, float]] = {
 
 def _check_options(options: Any) -> None:
     if not isinstance(options, dict):
-        raise _bad("provenance.options", f"must be an object, got {type(options).__name__}")
+        raise _bad("options", f"must be an object, got {type(options).__name__}")
     try:
         BuildOptions(**options)
     except (TypeError, ValueError) as exc:  # ConfigError is a ValueError
-        raise _bad("provenance.options", f"not valid build options ({exc})") from None
+        raise _bad("options", f"not valid build options ({exc})") from None
     for key, (kind, lo, hi) in QUERY_OPTIONS.items():
         if key not in options:
             continue
@@ -110,7 +111,7 @@ def _check_options(options: Any) -> None:
             isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v))
         if not ok_type or not lo <= v <= hi:
             what = "an integer" if kind is int else "a number"
-            raise _bad(f"provenance.options.{key}", f"must be {what} in [{lo:g}, {hi:g}], got "
+            raise _bad(f"options.{key}", f"must be {what} in [{lo:g}, {hi:g}], got "
                        f"{v!r}")
 
 
@@ -148,11 +149,34 @@ def _box_faces_within(A: NDArray[np.float64], b: NDArray[np.float64], lower: NDA
     return True
 
 
-def _check_regions(m: CSpaceMap, dof: int) -> None:
+def _view(m: CSpaceMap) -> SimpleNamespace:
+    """The map's per-region values as stacked arrays (the names the checks use)."""
+    regs = m.regions
+    dof = m.robot.dof
+    certs = [m.certificate_of(k) for k in range(len(regs))]
+
+    def stack(values: list[Any], shape: tuple[int, ...]) -> NDArray[Any]:
+        return np.array(values, dtype=np.float64).reshape(shape) if values else np.zeros(shape)
+
+    return SimpleNamespace(
+        regions=m.polytopes,
+        ellipsoids=tuple(r.ellipsoid for r in regs),
+        seeds=stack([np.asarray(r.seed, dtype=np.float64) for r in regs], (len(regs), dof)),
+        box_lower=stack([np.asarray(r.box_lower) for r in regs], (len(regs), dof)),
+        box_upper=stack([np.asarray(r.box_upper) for r in regs], (len(regs), dof)),
+        certificate=SimpleNamespace(
+            n_samples=np.array([c.n_samples for c in certs], dtype=np.int64),
+            n_unsafe=np.array([c.n_unsafe for c in certs], dtype=np.int64),
+            upper_bound=np.array([c.unsafe_upper_bound for c in certs], dtype=np.float64),
+            epsilon=m.epsilon, delta=m.delta),
+    )
+
+
+def _check_regions(m: CSpaceMap, view: SimpleNamespace, dof: int) -> None:
     """Every region is a bounded polytope with at least dof + 1 faces, inside the joint limits
     (checked on its box faces), containing its seed and its ellipsoid's centre; every edge's
     centre lies in both of its regions."""
-    regions = m.regions
+    regions = view.regions
     robot = m.robot
     tol_box = 1e-6 * float(robot.extent.max()) + 1e-9
     for i, P in enumerate(regions):
@@ -167,12 +191,12 @@ def _check_regions(m: CSpaceMap, dof: int) -> None:
         if not _box_faces_within(P.A, P.b, robot.lower, robot.upper, tol_box):
             raise _bad(f"regions[{i}]", "reaches outside the joint limits")
     tol = 1e-6
-    if m.seeds.shape == (len(regions), dof):
-        for i, (P, x) in enumerate(zip(regions, m.seeds, strict=True)):
+    if view.seeds.shape == (len(regions), dof):
+        for i, (P, x) in enumerate(zip(regions, view.seeds, strict=True)):
             if np.any(P.A @ x - P.b > tol * (1.0 + np.abs(P.b))):
                 raise _bad(f"seeds[{i}]", "is not inside its region")
-    if len(m.ellipsoids) == len(regions):
-        for i, (P, e) in enumerate(zip(regions, m.ellipsoids, strict=True)):
+    if len(view.ellipsoids) == len(regions):
+        for i, (P, e) in enumerate(zip(regions, view.ellipsoids, strict=True)):
             if e.d.shape == (dof,) and np.any(P.A @ e.d - P.b > tol * (1.0 + np.abs(P.b))):
                 raise _bad(f"ellipsoids[{i}]", "centre is not inside its region")
             if e.C.shape == (dof, dof) and np.abs(e.C).max(initial=0.0) > robot.extent.max():
@@ -202,27 +226,28 @@ def check_map(m: CSpaceMap) -> None:
     """
     robot = m.robot
     dof = robot.dof
+    view = _view(m)
     n = m.graph.n_regions
     if m.density.robot is not robot:
         raise _bad("density.robot", "is not the map's robot")
     # ---- regions, ellipsoids, seeds, boxes
-    for i, P in enumerate(m.regions):
+    for i, P in enumerate(view.regions):
         if P.A.ndim != 2 or P.A.shape[1] != dof:
             raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
                        f"{robot.name!r} has {dof} joints")
-    for i, e in enumerate(m.ellipsoids):
+    for i, e in enumerate(view.ellipsoids):
         _shape(f"ellipsoids[{i}].C", e.C, (dof, dof))
         _finite(f"ellipsoids[{i}]", e.C)
         _finite(f"ellipsoids[{i}]", e.d)
-    for field, arr in (("seeds", m.seeds), ("box_lower", m.box_lower),
-                       ("box_upper", m.box_upper)):
+    for field, arr in (("seeds", view.seeds), ("box_lower", view.box_lower),
+                       ("box_upper", view.box_upper)):
         _shape(field, arr, (n, dof))
         _finite(field, arr)
-    if np.any(m.box_lower > m.box_upper):
+    if np.any(view.box_lower > view.box_upper):
         raise _bad("box_lower/box_upper", "a lower bound is above its upper bound")
     tol_box = 1e-6 * float(robot.extent.max()) + 1e-9
-    if n and (np.any(m.box_lower < robot.lower - tol_box)
-              or np.any(m.box_upper > robot.upper + tol_box)):
+    if n and (np.any(view.box_lower < robot.lower - tol_box)
+              or np.any(view.box_upper > robot.upper + tol_box)):
         raise _bad("box_lower/box_upper", "a region box reaches outside the joint limits")
     # ---- obstacles
     _shape("obstacle_points", m.obstacle_points, (None, dof))
@@ -245,7 +270,7 @@ def check_map(m: CSpaceMap) -> None:
     if g.edges.size and (g.edges.min() < 0 or g.edges.max() >= n):
         raise _bad("edges", f"region index out of range [0, {n})")
     with np.errstate(all="ignore"):  # hostile magnitudes must not print numpy warnings
-        _check_regions(m, dof)
+        _check_regions(m, view, dof)
     # ---- tensor train and grid
     if not (isinstance(m.bins, int) and m.bins >= 2):
         raise _bad("bins", f"must be an integer >= 2, got {m.bins!r}")
@@ -266,7 +291,7 @@ def check_map(m: CSpaceMap) -> None:
             raise _bad("tt_cores", f"mode sizes multiply to {modes}, but the grid has "
                        f"bins**dof = {m.bins}**{dof} = {m.bins**dof} cells")
     # ---- certificate
-    c = m.certificate
+    c = view.certificate
     for field, v in (("certificate.epsilon", c.epsilon), ("certificate.delta", c.delta)):
         if not (math.isfinite(v) and 0.0 < v < 1.0):
             raise _bad(field, f"must be in (0, 1), got {v!r}")
@@ -286,24 +311,24 @@ def check_map(m: CSpaceMap) -> None:
         raise _bad("seed", f"must be null or an integer >= 0, got {m.seed!r}")
     # ---- thresholds and the density itself
     tau = m.safe_set.tau
-    tau_build = m.provenance.get("tau_build", tau)
+    tau_build = m.tau_build
     if (isinstance(tau_build, bool) or not isinstance(tau_build, int | float)
             or not (tau <= tau_build <= 1.0)):
-        raise _bad("provenance.tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
-    options = m.provenance.get("options")
+        raise _bad("tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
+    options = m.options.to_dict()
     if options is not None:
         _check_options(options)
     margin = options.get("tau_margin") if isinstance(options, dict) else None
     if margin is not None:
         if isinstance(margin, bool) or not isinstance(margin, int | float) or not margin >= 1:
-            raise _bad("provenance.options.tau_margin", f"must be a number >= 1, got {margin!r}")
+            raise _bad("options.tau_margin", f"must be a number >= 1, got {margin!r}")
         if not _close(float(tau_build), min(1.0, margin * tau)):
-            raise _bad("provenance.tau_build", f"tau_build = {tau_build!r} is not min(1, "
+            raise _bad("tau_build", f"tau_build = {tau_build!r} is not min(1, "
                        f"tau_margin * tau) = {min(1.0, margin * tau)!r}")
     d = m.density
     build = m.build_safe_set
     if n:
-        rep = build.classify(m.seeds, check_collision=False)
+        rep = build.classify(view.seeds, check_collision=False)
         if not np.all(rep.in_limits & (rep.p >= tau_build * (1 - 1e-9))):
             raise _bad("density", "some region seeds are not safe at tau_build under the recorded "
                        "density (gamma, sigma or tau changed?)")
@@ -330,4 +355,4 @@ def check_map(m: CSpaceMap) -> None:
         m.info()
         format_summary(m)
     except (TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
-        raise _bad("provenance", f"cannot be summarised ({type(exc).__name__}: {exc})") from None
+        raise _bad("report", f"cannot be summarised ({type(exc).__name__}: {exc})") from None
