@@ -153,5 +153,5 @@ def test_safe_set_needs_a_density():
 def test_quantile_tau_of_zero_is_refused(planar_sets):
     d, _ = planar_sets
     steep = Density(robot=d.robot, metric="riemannian", gamma=1e300, sigma=1.0, w_max=None)
-    with pytest.raises(ConfigError, match=r"quantile of p .* is 0: τ must be > 0"):
+    with pytest.raises(ConfigError, match=r"quantile of p .* is 0 .*underflows.*: τ must be > 0"):
         make_safe_set(steep, n_samples=200)

@@ -11,6 +11,7 @@ import pytest
 
 from tango_planner.cli import main
 from tango_planner.errors import MapFormatError
+from tango_planner.io.mapfile import manifest_checksum
 from tango_planner.mapping import BuildReport, load_map, save_map
 from tango_planner.mapping.options import BuildOptions
 from tango_planner.regions.iris import Region
@@ -108,6 +109,8 @@ def _with_manifest(src, dst, edit) -> None:
             if info.filename == "manifest.json":
                 man = json.loads(data)
                 edit(man)
+                # a deliberate edit: recompute the manifest checksum so that validation is tested
+                man["manifest_sha256"] = manifest_checksum(man)
                 data = json.dumps(man).encode()
             zout.writestr(info, data)
 

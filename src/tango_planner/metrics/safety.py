@@ -161,7 +161,8 @@ def make_safe_set(
     value = float(np.quantile(density(q), quantile))
     if not value > 0.0:
         raise ConfigError(
-            f"the {quantile} quantile of p over {n_samples} uniform samples is {value:.3g}: τ "
-            "must be > 0; hint: lower gamma or raise the quantile"
+            f"the {quantile} quantile of p over {n_samples} uniform samples is {value:.3g} "
+            f"(p = exp(−γ·C) underflows at γ = {density.gamma:g}): τ must be > 0; hint: lower "
+            "gamma or raise the quantile"
         )
     return SafeSet(density=density, tau=value, tau_quantile=float(quantile))
