@@ -372,7 +372,8 @@ class PlanningWorkspace:
         self.iris_options = IrisOptions(
             n_iterations=o.iris_iterations, n_workers=1,
             certificate=CertificateOptions(epsilon=o.epsilon, delta=o.delta,
-                                           max_refinements=o.max_refinements))
+                                           max_refinements=int(o.max_refinements or 0),
+                                           refine_samples=int(o.refine_samples or 0)))
         self._hulls = list(cspace_map.obstacle_hulls)
 
     # ------------------------------------------------------------------------- helpers
