@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, MapFormatError
+from tango_planner.errors import ConfigError, MapFormatError, TangoError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.io.mapfile import read_archive, write_archive
 from tango_planner.mapping.options import BuildOptions
@@ -416,14 +416,20 @@ def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions
     return tuple(out)
 
 
+def _real(value: Any, field: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise MapFormatError(f"map field {field}: expected a number, got {value!r:.40}")
+    return float(value)
+
+
 def _load(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
-    robot = load_robot(RobotSpec.from_dict(meta["robot"]))
+    # a robot built from files must carry its fingerprints (checked against the files now)
+    robot = load_robot(RobotSpec.from_dict(meta["robot"]), require_fingerprints=True)
     dens = meta["density"]
-    density = Density(robot=robot, metric=dens["metric"], gamma=float(dens["gamma"]),
-                      sigma=float(dens["sigma"]), w_max=dens["w_max"],
-                      sigma_auto=bool(dens["sigma_auto"]))
-    safe_set = SafeSet(density=density, tau=float(meta["tau"]),
-                       tau_quantile=meta["tau_quantile"])
+    # no coercion: a value of the wrong type is refused by the constructors, naming it
+    density = Density(robot=robot, metric=dens["metric"], gamma=dens["gamma"],
+                      sigma=dens["sigma"], w_max=dens["w_max"], sigma_auto=dens["sigma_auto"])
+    safe_set = SafeSet(density=density, tau=meta["tau"], tau_quantile=meta["tau_quantile"])
     options = _load_options(meta["options"])
     regions = _load_regions(arrays, options)
     graph = RegionGraph(regions=tuple(r.polytope for r in regions), edges=arrays["edges"],
@@ -436,7 +442,7 @@ def _load(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
     hulls = tuple(_split_ragged(arrays["hull_vertices"], arrays["hull_offsets"]))
     cores = tuple(np.array(arrays[f"tt_core_{i:03d}"]) for i in range(int(meta["n_tt_cores"])))
     return CSpaceMap(robot=robot, safe_set=safe_set, options=options,
-                     tau_build=float(meta["tau_build"]), tt_cores=cores,
+                     tau_build=_real(meta["tau_build"], "tau_build"), tt_cores=cores,
                      obstacle_points=np.array(arrays["obstacle_points"]), obstacle_hulls=hulls,
                      regions=regions, graph=graph, report=BuildReport.from_dict(meta["report"]),
                      seed=meta["seed"])
@@ -449,12 +455,20 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
     ------
     MapFormatError
         Truncated, corrupted, wrong version (a version-1 file must be rebuilt with
-        ``tango build``), or inconsistent content.
+        ``tango build``), or inconsistent content (values out of range, shapes that do not
+        match the robot, see :func:`~tango_planner.mapping.validate.check_map`), or a robot
+        whose URDF/SRDF/mesh files changed since the build.
     """
     meta, arrays = read_archive(path)
+    from tango_planner.mapping.validate import check_map
+
     try:
-        return _load(meta, arrays)
+        m = _load(meta, arrays)
+        check_map(m)
+        return m
     except MapFormatError as exc:
         raise MapFormatError(f"{os.fspath(path)!r}: {exc}") from None
-    except (KeyError, TypeError, ValueError, IndexError, ConfigError) as exc:
-        raise MapFormatError(f"{os.fspath(path)!r}: inconsistent map content ({exc!r})") from None
+    except Exception as exc:  # untrusted content: any failure is a bad map, never a traceback
+        what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else repr(exc)
+        msg = " ".join(f"{os.fspath(path)!r}: inconsistent map content ({what})".split())
+        raise MapFormatError(msg[:400]) from None

@@ -646,8 +646,8 @@ class PlanningWorkspace:
     def _plan(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
         t0 = time.perf_counter()
         robot = self.map.robot
-        s = robot.check_configs(start)[0]
-        g = robot.check_configs(goal)[0]
+        s = robot.check_config(start, what="start")
+        g = robot.check_config(goal, what="goal")
         timings: dict[str, float] = {}
 
         def fail(stop: Stop) -> PlanResult:
@@ -766,7 +766,8 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     Raises
     ------
     InputError
-        Start or goal of the wrong length, not finite, or outside the joint limits.
+        Start or goal not of shape (dof,), not real numbers (bool, complex, object), not
+        finite, or outside the joint limits.
     ConfigError
         Invalid options.
     """

@@ -15,13 +15,13 @@ constructors without a cycle).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner.errors import InputError
+from tango_planner.errors import ConfigError, InputError
 
 __all__ = ["CollisionModel", "Kinematics", "Robot", "RobotSpec"]
 
@@ -64,6 +64,33 @@ class CollisionModel(Protocol):
         ...
 
 
+def _spec_str(d: Mapping[str, Any], key: str, *, optional: bool) -> str | None:
+    value = d.get(key)
+    if value is None and optional:
+        return None
+    if not isinstance(value, str) or not value or len(value) > 4096:
+        raise ConfigError(f"robot spec: {key!r} must be a non-empty string"
+                          + (" or null" if optional else "") + f", got {value!r:.80}")
+    return value
+
+
+def _spec_pairs(d: Mapping[str, Any], key: str) -> tuple[tuple[str, float], ...]:
+    value = d.get(key, [])
+    if not isinstance(value, list):
+        raise ConfigError(f"robot spec: {key!r} must be a list of [name, number] pairs")
+    out: list[tuple[str, float]] = []
+    for item in value:
+        if (not isinstance(item, list) or len(item) != 2 or not isinstance(item[0], str)
+                or isinstance(item[1], bool) or not isinstance(item[1], (int, float))
+                or not np.isfinite(item[1])):
+            raise ConfigError(
+                f"robot spec: {key!r} must be a list of [name, finite number] pairs, got "
+                f"{item!r:.80}"
+            )
+        out.append((item[0], float(item[1])))
+    return tuple(out)
+
+
 @dataclass(frozen=True)
 class RobotSpec:
     """How to rebuild a robot: a built-in name or a URDF/SRDF pair, plus the reduction choices.
@@ -73,7 +100,7 @@ class RobotSpec:
     name : str
         Built-in name (``planar3``, ``panda4``, ``panda7``) or a user label for a URDF robot.
     kind : str
-        ``"builtin"`` or ``"urdf"``.
+        ``"builtin"``, ``"planar"`` or ``"urdf"``.
     urdf : str or None
         Path to the URDF file (``kind == "urdf"`` only).
     srdf : str or None
@@ -84,6 +111,21 @@ class RobotSpec:
         Joints locked at fixed values, in the URDF's joint order. Empty means the default.
     params : tuple of (str, float)
         Extra numeric parameters of a built-in (e.g. planar link lengths), sorted by name.
+    fingerprints : tuple of (str, str)
+        SHA-256 (hex) of the files the robot was built from, by role: ``"urdf"``, ``"srdf"``
+        and ``"collision_meshes"`` (one digest over the collision mesh files in model order).
+        Set by :func:`~tango_planner.robots.load_urdf_robot` (also for the built-in Pandas,
+        which come from example-robot-data) and checked by
+        :func:`~tango_planner.robots.load_robot`: a robot whose files changed since the
+        fingerprint was taken is refused. Empty = not checked (a hand-written spec).
+
+    Notes
+    -----
+    Fingerprint, not embed: a URDF references its meshes (``package://`` URIs) and the SRDF, so
+    embedding the URDF text alone would not make a map self-contained, and embedding every
+    mesh would make small maps megabytes large and still depend on pinocchio resolving paths.
+    Fingerprinting records exactly which bytes the map was built from and refuses to pair the
+    map with other bytes (e.g. an edited URDF or another example-robot-data version).
     """
 
     name: str
@@ -93,6 +135,12 @@ class RobotSpec:
     tcp_frame: str | None = None
     locked: tuple[tuple[str, float], ...] = ()
     params: tuple[tuple[str, float], ...] = ()
+    fingerprints: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def unchecked(self) -> RobotSpec:
+        """This spec without fingerprints (what identifies the robot's construction)."""
+        return replace(self, fingerprints=()) if self.fingerprints else self
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable form (used by the map file)."""
@@ -104,19 +152,43 @@ class RobotSpec:
             "tcp_frame": self.tcp_frame,
             "locked": [[k, float(v)] for k, v in self.locked],
             "params": [[k, float(v)] for k, v in self.params],
+            "fingerprints": dict(self.fingerprints),
         }
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> RobotSpec:
-        """Inverse of :meth:`to_dict`."""
+        """Inverse of :meth:`to_dict`, with every field's type checked (the input is untrusted).
+
+        Raises
+        ------
+        ConfigError
+            A field is missing or of the wrong type.
+        """
+        if not isinstance(d, Mapping):
+            raise ConfigError(f"robot spec must be an object, got {type(d).__name__}")
+        unknown = set(d) - {"name", "kind", "urdf", "srdf", "tcp_frame", "locked", "params",
+                            "fingerprints"}
+        if unknown:
+            raise ConfigError(f"robot spec has unknown key(s) {', '.join(sorted(unknown))}")
+        fps = d.get("fingerprints", {})
+        if not isinstance(fps, Mapping) or not all(
+            isinstance(k, str) and isinstance(v, str) and len(v) == 64
+            and all(c in "0123456789abcdef" for c in v)
+            for k, v in fps.items()
+        ):
+            raise ConfigError("robot spec: 'fingerprints' must map file roles to SHA-256 hex")
+        name = _spec_str(d, "name", optional=False)
+        kind = _spec_str(d, "kind", optional=True) or "builtin"
+        assert name is not None
         return cls(
-            name=str(d["name"]),
-            kind=str(d.get("kind", "builtin")),
-            urdf=d.get("urdf"),
-            srdf=d.get("srdf"),
-            tcp_frame=d.get("tcp_frame"),
-            locked=tuple((str(k), float(v)) for k, v in d.get("locked", [])),
-            params=tuple((str(k), float(v)) for k, v in d.get("params", [])),
+            name=name,
+            kind=kind,
+            urdf=_spec_str(d, "urdf", optional=True),
+            srdf=_spec_str(d, "srdf", optional=True),
+            tcp_frame=_spec_str(d, "tcp_frame", optional=True),
+            locked=_spec_pairs(d, "locked"),
+            params=_spec_pairs(d, "params"),
+            fingerprints=tuple(sorted((str(k), str(v)) for k, v in fps.items())),
         )
 
 
@@ -198,6 +270,55 @@ class Robot:
         return self.upper - self.lower
 
     # ------------------------------------------------------------------ validation
+    def _as_real_array(self, q: ArrayLike, what: str) -> FloatArray:
+        """``q`` as a float64 array, refusing bool, complex, object and string data."""
+        if isinstance(q, (bool, np.bool_)):
+            raise InputError(f"robot {self.name!r}: {what} is not numeric: got a boolean")
+        if isinstance(q, (list, tuple)):
+            try:
+                items = np.asarray(q, dtype=object).reshape(-1)
+            except (TypeError, ValueError):
+                items = np.zeros(0, dtype=object)
+            if any(isinstance(x, (bool, np.bool_)) for x in items):
+                raise InputError(
+                    f"robot {self.name!r}: {what} is not numeric: real numbers expected, got "
+                    "booleans"
+                )
+        try:
+            raw = np.asarray(q)
+        except (TypeError, ValueError) as exc:
+            raise InputError(
+                f"robot {self.name!r}: {what} is not a numeric array ({exc})"
+            ) from None
+        if raw.dtype.kind not in "iuf":
+            kind = {"b": "booleans", "c": "complex numbers", "O": "Python objects",
+                    "U": "strings", "S": "bytes", "M": "datetimes", "m": "timedeltas",
+                    "V": "structured values"}.get(raw.dtype.kind, f"dtype {raw.dtype}")
+            raise InputError(
+                f"robot {self.name!r}: {what} is not numeric: real numbers (int or float) "
+                f"expected, got {kind} (dtype {raw.dtype})"
+            )
+        return np.asarray(raw, dtype=np.float64)
+
+    def _check_values(self, arr: FloatArray, what: str, check_limits: bool, atol: float) -> None:
+        if not np.all(np.isfinite(arr)):
+            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
+            raise InputError(
+                f"robot {self.name!r}: {what}"
+                + (f" {bad}" if arr.shape[0] > 1 else "")
+                + f" contains NaN or inf: {arr[bad].tolist()}"
+            )
+        if check_limits:
+            below = arr < self.lower - atol
+            above = arr > self.upper + atol
+            if np.any(below | above):
+                i, j = map(int, np.argwhere(below | above)[0])
+                raise InputError(
+                    f"robot {self.name!r}: joint {self.joint_names[j]} = {arr[i, j]:.6g} rad is "
+                    f"outside its limits [{self.lower[j]:.6g}, {self.upper[j]:.6g}]"
+                    + (f" ({what} {i})" if arr.shape[0] > 1 else f" ({what})")
+                )
+
     def check_configs(
         self, q: ArrayLike, *, check_limits: bool = True, atol: float = 1e-9
     ) -> FloatArray:
@@ -206,7 +327,8 @@ class Robot:
         Parameters
         ----------
         q : array_like of shape (dof,) or (n, dof)
-            Joint configurations in rad.
+            Joint configurations in rad: real numbers (int or float; not bool, complex, object
+            or string), finite.
         check_limits : bool
             Also require ``lower - atol <= q <= upper + atol``.
         atol : float
@@ -215,16 +337,15 @@ class Robot:
         Returns
         -------
         ndarray of shape (n, dof)
+            A new float64 array (``n = 1`` for a single configuration).
 
         Raises
         ------
         InputError
-            Wrong shape, NaN/inf, or outside the joint limits.
+            Wrong shape, non-real dtype (bool, complex, object, string), NaN/inf, or outside
+            the joint limits; the message names the robot, the expected shape and what came.
         """
-        try:
-            arr = np.asarray(q, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            raise InputError(f"robot {self.name!r}: configuration is not numeric ({exc})") from None
+        arr = self._as_real_array(q, "configuration")
         given = arr.shape
         if arr.ndim == 1:
             arr = arr[None, :]
@@ -235,22 +356,47 @@ class Robot:
                 f"expected shape ({self.dof},) or (n, {self.dof}), got shape {given} "
                 f"({got} value{'s' if got != 1 else ''} per configuration)"
             )
-        if not np.all(np.isfinite(arr)):
-            bad = int(np.argmax(~np.all(np.isfinite(arr), axis=1)))
-            raise InputError(
-                f"robot {self.name!r}: configuration {bad} contains NaN or inf: {arr[bad].tolist()}"
-            )
-        if check_limits:
-            below = arr < self.lower - atol
-            above = arr > self.upper + atol
-            if np.any(below | above):
-                i, j = map(int, np.argwhere(below | above)[0])
-                raise InputError(
-                    f"robot {self.name!r}: joint {self.joint_names[j]} = {arr[i, j]:.6g} rad is "
-                    f"outside its limits [{self.lower[j]:.6g}, {self.upper[j]:.6g}]"
-                    + (f" (configuration {i})" if arr.shape[0] > 1 else "")
-                )
+        arr = np.array(arr, dtype=np.float64)
+        self._check_values(arr, "configuration", check_limits, atol)
         return arr
+
+    def check_config(
+        self, q: ArrayLike, *, what: str = "configuration", check_limits: bool = True,
+        atol: float = 1e-9,
+    ) -> FloatArray:
+        """Validate ONE configuration and return it as a float array of shape ``(dof,)``.
+
+        Parameters
+        ----------
+        q : array_like of shape (dof,)
+            One joint configuration in rad (real, finite). A batch ``(n, dof)`` is refused,
+            also for ``n = 1``: a single configuration is expected.
+        what : str
+            Name used in messages (e.g. ``"start"``).
+        check_limits : bool
+            Also require ``lower - atol <= q <= upper + atol``.
+        atol : float
+            Tolerance on the limits.
+
+        Returns
+        -------
+        ndarray of shape (dof,)
+
+        Raises
+        ------
+        InputError
+            Not of shape ``(dof,)``, non-real dtype, NaN/inf, or outside the joint limits.
+        """
+        arr = self._as_real_array(q, what)
+        if arr.shape != (self.dof,):
+            raise InputError(
+                f"robot {self.name!r} has {self.dof} joints ({', '.join(self.joint_names)}): "
+                f"{what}: expected shape ({self.dof},) (one configuration), got shape "
+                f"{arr.shape}"
+            )
+        out = np.array(arr, dtype=np.float64)
+        self._check_values(out[None, :], what, check_limits, atol)
+        return out
 
     def within_limits(self, q: FloatArray, atol: float = 1e-9) -> NDArray[np.bool_]:
         """Flags ``(n,)``: which configurations of ``q`` ``(n, dof)`` are inside the limits."""
