@@ -16,7 +16,7 @@ def register(sub: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from tango_planner.cli._common import check_input_file, print_json
     from tango_planner.mapping.build import format_summary
-    from tango_planner.mapping.cspace_map import load_map
+    from tango_planner.mapping.loading import load_map
 
     m = load_map(check_input_file(args.map, "map"))
     if args.json:

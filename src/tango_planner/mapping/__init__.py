@@ -23,7 +23,7 @@ __all__ = [
 
 _WHERE = {
     "BuildOptions": "options", "paper_defaults": "options",
-    "CSpaceMap": "cspace_map", "load_map": "cspace_map", "BuildReport": "report",
+    "CSpaceMap": "cspace_map", "load_map": "loading", "BuildReport": "report",
     "save_map": "cspace_map",
     "build_map": "build", "coverage": "build", "format_summary": "build",
 }

@@ -23,7 +23,6 @@ from typing import Any, Literal, cast
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner._format import format_table
 from tango_planner._parallel import executor_failure, local_executor, terminate_executor
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import ClusterOptions, cluster
@@ -32,6 +31,7 @@ from tango_planner.graph.build import build_graph
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
 from tango_planner.mapping.report import (
+    STAGES,
     BuildReport,
     ClusterSummary,
     CoverageSummary,
@@ -52,11 +52,9 @@ from tango_planner.tt import RESHAPES, JointGrid, cross_approximate, inverse_den
 from tango_planner.tt.grid import ReshapeName
 from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
 
-__all__ = ["build_map", "coverage", "format_summary", "package_versions"]
+__all__ = ["STAGES", "build_map", "coverage", "format_summary", "package_versions"]
 
 FloatArray = NDArray[np.float64]
-STAGES = ("TT-cross", "inverse TT", "TT sampling", "classification", "clustering",
-          "convex obstacles", "IRIS regions", "pruning", "region graph", "coverage")
 #: Regions over which coverage seeding measures the growth of the covered fraction
 #: (``BuildOptions.coverage_stall``).
 STALL_WINDOW = 40
@@ -473,54 +471,5 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
 
 
 def format_summary(m: CSpaceMap) -> str:
-    """The build summary table: time per stage, counts, coverage, certificate results."""
-    rep = m.report
-    t = rep.timings_s
-    out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]
-    if t:
-        rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
-        rows.append(["(median IRIS per region)", f"{t['median_iris_region']:.4f}"])
-        if "median_certify_region" in t:
-            rows.append(["(median certificate per region, all tests)",
-                         f"{t['median_certify_region']:.4f}"])
-        rows.append(["total", f"{t['total']:.2f}"])
-        out.append(format_table(["stage", "time [s]"], rows))
-    else:
-        out.append("(timings not stored in this map; build with --record-timings to keep them)")
-    tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
-    uniform = m.options.sampler == "uniform"
-    good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
-    ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
-    n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
-    facts = [
-        ["density", f"{m.density.metric}, γ = {m.density.gamma:g}, σ = {m.density.sigma:.4g} m, "
-                    f"τ = {m.safe_set.tau:.4g} (regions built at {m.tau_build:.4g})"
-                    + (f" (q{m.safe_set.tau_quantile:g})" if m.safe_set.tau_quantile else "")],
-        ["tensor train", f"{m.bins} bins, reshape {m.reshape} {list(tt.shape)}, "
-                         f"{m.tt_params} params, max rank {max(tt.ranks, default=0)}, "
-                         f"{tt.n_evals} evals, val. err {tt.validation_error:.2e}, "
-                         f"{tt.stop_reason}"],
-        ["draws", f"{s.n_good_draws} from {good_src} ({s.good_draws_safe_fraction:.1%}"
-                  f" safe), {s.n_bad_draws} from {bad_src} "
-                  f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
-                  f"{s.n_colliding} self-colliding"],
-        ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
-                              f"obstacle points → {len(m.obstacle_hulls)} hulls + "
-                              f"{m.obstacle_points.shape[0]} point obstacles"],
-        ["regions", f"{r.n_grown} certified ({r.seeding} seeding, "
-                    f"{r.n_skipped_covered} candidate seeds skipped as covered, "
-                    f"{r.n_dropped} dropped {r.dropped_reasons}, {r.n_refined} refined), "
-                    f"{m.graph.n_regions} after pruning"
-                    + (f"; median IRIS {1e3 * t['median_iris_region']:.1f} ms/region"
-                       if "median_iris_region" in t else "")],
-        ["certificate", f"every region: unsafe fraction ≤ {m.epsilon:g} at confidence "
-                        f"{1 - m.delta:g}; max upper bound "
-                        f"{(max(ubs) if ubs else np.nan):.4f},"
-                        f" unsafe samples found in final checks: {n_unsafe}"],
-        ["graph", f"{m.graph.n_regions} regions, {m.graph.n_edges} edges"],
-        ["coverage", f"{cov.coverage:.1%} of uniform safe configurations "
-                     f"({cov.coverage_best_half:.1%} of the best-p half); "
-                     f"safe set = {cov.safe_fraction:.1%} of the box"],
-    ]
-    out.append(format_table(["", ""], facts))
-    return "\n".join(out)
+    """The build summary table of ``m`` (:meth:`CSpaceMap.summary`)."""
+    return m.summary()

@@ -26,11 +26,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, MapFormatError, TangoError
+from tango_planner._format import format_table
+from tango_planner.errors import ConfigError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
-from tango_planner.io.mapfile import read_archive, write_archive
+from tango_planner.io.mapfile import write_archive
 from tango_planner.mapping.options import BuildOptions
-from tango_planner.mapping.report import BuildReport
+from tango_planner.mapping.report import STAGES, BuildReport
 from tango_planner.metrics.density import Density
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.regions.certify import Certificate
@@ -39,7 +40,7 @@ from tango_planner.regions.polytope import Ellipsoid, Polytope
 from tango_planner.robots.registry import load_robot
 from tango_planner.robots.robot import Robot, RobotSpec
 
-__all__ = ["CSpaceMap", "load_map", "map_payload", "save_map"]
+__all__ = ["CSpaceMap", "map_from_payload", "map_payload", "save_map"]
 
 FloatArray = NDArray[np.float64]
 
@@ -157,6 +158,62 @@ class CSpaceMap:
         cert = self.regions[k].certificate
         assert cert is not None  # checked on construction
         return cert
+
+    def summary(self) -> str:
+        """The build summary table that ``tango build`` and ``tango info`` print: time per
+        stage, counts, coverage, certificate results."""
+        m = self
+        rep = m.report
+        t = rep.timings_s
+        out = [f"C-space map of {m.robot.name} ({m.robot.dof} DoF), seed {m.seed}"]
+        if t:
+            rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
+            rows.append(["(median IRIS per region)", f"{t['median_iris_region']:.4f}"])
+            if "median_certify_region" in t:
+                rows.append(["(median certificate per region, all tests)",
+                             f"{t['median_certify_region']:.4f}"])
+            rows.append(["total", f"{t['total']:.2f}"])
+            out.append(format_table(["stage", "time [s]"], rows))
+        else:
+            out.append("(timings not stored in this map; build with --record-timings to keep them)")
+        tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
+        uniform = m.options.sampler == "uniform"
+        good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
+        ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
+        n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
+        facts = [
+            ["density", f"{m.density.metric}, γ = {m.density.gamma:g}, "
+                        f"σ = {m.density.sigma:.4g} m, τ = {m.safe_set.tau:.4g} "
+                        f"(regions built at {m.tau_build:.4g})"
+                        + (f" (q{m.safe_set.tau_quantile:g})" if m.safe_set.tau_quantile else "")],
+            ["tensor train", f"{m.bins} bins, reshape {m.reshape} {list(tt.shape)}, "
+                             f"{m.tt_params} params, max rank {max(tt.ranks, default=0)}, "
+                             f"{tt.n_evals} evals, val. err {tt.validation_error:.2e}, "
+                             f"{tt.stop_reason}"],
+            ["draws", f"{s.n_good_draws} from {good_src} ({s.good_draws_safe_fraction:.1%}"
+                      f" safe), {s.n_bad_draws} from {bad_src} "
+                      f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
+                      f"{s.n_colliding} self-colliding"],
+            ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
+                                  f"obstacle points → {len(m.obstacle_hulls)} hulls + "
+                                  f"{m.obstacle_points.shape[0]} point obstacles"],
+            ["regions", f"{r.n_grown} certified ({r.seeding} seeding, "
+                        f"{r.n_skipped_covered} candidate seeds skipped as covered, "
+                        f"{r.n_dropped} dropped {r.dropped_reasons}, {r.n_refined} refined), "
+                        f"{m.graph.n_regions} after pruning"
+                        + (f"; median IRIS {1e3 * t['median_iris_region']:.1f} ms/region"
+                           if "median_iris_region" in t else "")],
+            ["certificate", f"every region: unsafe fraction ≤ {m.epsilon:g} at confidence "
+                            f"{1 - m.delta:g}; max upper bound "
+                            f"{(max(ubs) if ubs else np.nan):.4f},"
+                            f" unsafe samples found in final checks: {n_unsafe}"],
+            ["graph", f"{m.graph.n_regions} regions, {m.graph.n_edges} edges"],
+            ["coverage", f"{cov.coverage:.1%} of uniform safe configurations "
+                         f"({cov.coverage_best_half:.1%} of the best-p half); "
+                         f"safe set = {cov.safe_fraction:.1%} of the box"],
+        ]
+        out.append(format_table(["", ""], facts))
+        return "\n".join(out)
 
     def info(self) -> dict[str, Any]:
         """The ``tango info --json`` object (DESIGN §4)."""
@@ -422,7 +479,7 @@ def _real(value: Any, field: str) -> float:
     return float(value)
 
 
-def _load(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
+def map_from_payload(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
     # a robot built from files must carry its fingerprints (checked against the files now)
     robot = load_robot(RobotSpec.from_dict(meta["robot"]), require_fingerprints=True)
     dens = meta["density"]
@@ -448,27 +505,3 @@ def _load(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> CSpaceMap:
                      seed=meta["seed"])
 
 
-def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
-    """Read a map written by :func:`save_map` (format version 2).
-
-    Raises
-    ------
-    MapFormatError
-        Truncated, corrupted, wrong version (a version-1 file must be rebuilt with
-        ``tango build``), or inconsistent content (values out of range, shapes that do not
-        match the robot, see :func:`~tango_planner.mapping.validate.check_map`), or a robot
-        whose URDF/SRDF/mesh files changed since the build.
-    """
-    meta, arrays = read_archive(path)
-    from tango_planner.mapping.validate import check_map
-
-    try:
-        m = _load(meta, arrays)
-        check_map(m)
-        return m
-    except MapFormatError as exc:
-        raise MapFormatError(f"{os.fspath(path)!r}: {exc}") from None
-    except Exception as exc:  # untrusted content: any failure is a bad map, never a traceback
-        what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else repr(exc)
-        msg = " ".join(f"{os.fspath(path)!r}: inconsistent map content ({what})".split())
-        raise MapFormatError(msg[:400]) from None

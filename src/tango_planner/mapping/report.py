@@ -31,6 +31,10 @@ def _strict(cls: type[_T], data: Any, what: str) -> _T:
     return cls(**data)
 
 
+#: The build stages, in order (keys of :attr:`BuildReport.timings_s`).
+STAGES = ("TT-cross", "inverse TT", "TT sampling", "classification", "clustering",
+          "convex obstacles", "IRIS regions", "pruning", "region graph", "coverage")
+
 @dataclass(frozen=True)
 class TTSummary:
     """The TT-cross run (from :class:`~tango_planner.tt.cross.CrossReport`) and the inverse train.

@@ -349,10 +349,8 @@ def check_map(m: CSpaceMap) -> None:
         raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
                    f"{_quantile_tau(robot.spec, d, tq)!r} for this density")
     # ---- what `tango info` prints must be computable from the (free-form) provenance
-    from tango_planner.mapping.build import format_summary
-
     try:
         m.info()
-        format_summary(m)
+        m.summary()
     except (TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
         raise _bad("report", f"cannot be summarised ({type(exc).__name__}: {exc})") from None
