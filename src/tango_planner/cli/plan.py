@@ -24,38 +24,38 @@ def register(sub: Any) -> None:
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--trajectory", metavar="CSV", help="write t, q1..qn, p to a CSV file")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t)")
+    from tango_planner.cli import _execution
+
+    _execution.add_arguments(p)
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
+    from tango_planner.cli import _execution
     from tango_planner.cli._common import parse_vector, print_json
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanOptions, plan
-    from tango_planner.planning.trajectory import TrajectoryOptions
 
     m = load_map(args.map)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
+    _execution.validate(args, m, start, goal)
+    traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(cost=args.cost, solver=args.solver, smooth=args.smooth,
-                       clearance=args.clearance,
-                       trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
+                       clearance=args.clearance, trajectory=traj_opts)
     res = plan(m, start, goal, opts)
+    written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
         p = m.density(traj.positions)
-        if args.trajectory:
-            header = "t," + ",".join(m.robot.joint_names) + ",p"
-            np.savetxt(args.trajectory, np.column_stack([traj.times, traj.positions, p]),
-                       delimiter=",", header=header, comments="", fmt="%.9g")
+        written = _execution.write_files(args, m, res)
         if args.plot:
             _plot(args.plot, traj.times, traj.positions, p, m.safe_set.tau, m.robot.joint_names,
                   res.waypoints.shape[0])
     if args.json:
-        print_json({"robot": m.robot.name, **res.to_json()})
+        print_json({"robot": m.robot.name, **_execution.extend_json(res.to_json(), res),
+                    "written": written})
     else:
         print(f"{res.status}: {res.message}")
         if res.success:
@@ -65,9 +65,13 @@ def run(args: argparse.Namespace) -> int:
                   + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
                   + f", regions {list(res.regions)}")
             if t is not None:
-                print(f"trajectory {t.duration_s:.3f} s ({t.method}), PDF score "
-                      f"{res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
-                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}")
+                print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
+                      f"score {res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
+                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
+                      + ("" if t.max_jerk_ratio is None
+                         else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
+            for what, info in written.items():
+                print(f"wrote {what}: {info['file']}")  # type: ignore[index]
             print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
                   f"(attach {res.attached}, {res.n_repairs} repairs)")
             for i, w in enumerate(res.waypoints):

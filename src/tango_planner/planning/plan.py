@@ -496,7 +496,7 @@ class PlanningWorkspace:
                 traj = time_parameterize(wps, robot.velocity_limits, robot.acceleration_limits,
                                          opts.trajectory, regions=seq_polys)
                 tc = verify_path(traj.positions, m.safe_set)
-                if not tc.ok and opts.trajectory.method != "stop":
+                if not tc.ok and opts.trajectory.method == "blend":
                     # a blended corner left the safe set: fall back to the exact polyline
                     traj = time_parameterize(wps, robot.velocity_limits,
                                              robot.acceleration_limits,

@@ -1,6 +1,12 @@
-"""Time parameterization of a verified polyline within velocity and acceleration limits.
+"""Time parameterization of a verified polyline within velocity, acceleration (and jerk) limits.
 
-Two geometric choices, both rest to rest, both time-optimal for their geometric path:
+Three choices, all rest to rest, all time-optimal for their geometric path:
+
+* ``method="jerk"`` (what a controller needs): the polyline **exactly**, at rest at every vertex,
+  each segment timed by Ruckig's jerk-limited profile (:mod:`tango_planner.planning.execution`);
+  needs ``TrajectoryOptions.jerk_limits``. The result carries its analytic
+  :class:`~tango_planner.planning.execution.JerkLimitedProfile` (``Trajectory.profile``), which
+  :meth:`Trajectory.sample` evaluates at any times (e.g. uniformly at a controller's rate).
 
 * ``method="stop"`` (default, exact): the trajectory follows the polyline **exactly** and stops
   at every vertex (a polyline corner cannot be passed at non-zero speed with finite
@@ -23,6 +29,9 @@ result is post-checked at every output sample and the time axis is stretched uni
 ``c = max(1, max v/v_max, √(max a/a_max))`` when a limit is exceeded; the reported
 ``max_vel_ratio`` / ``max_acc_ratio`` are the sampled maxima after that scaling (≤ 1 + 1e-9).
 
+Speed: ``TrajectoryOptions.speed`` in (0, 1] multiplies the velocity, acceleration and jerk
+limits together for every method.
+
 Samples: the output is sampled in path position with at most ``max_step`` (rad, ∞-norm and
 2-norm) between consecutive positions; each position is exactly on the geometric path.
 """
@@ -38,6 +47,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError, InputError, SolverError
+from tango_planner.planning.execution import JerkLimitedProfile, jerk_limited_profile
 from tango_planner.regions.polytope import Polytope
 
 __all__ = ["Trajectory", "TrajectoryOptions", "time_parameterize"]
@@ -53,9 +63,10 @@ class TrajectoryOptions:
 
     Attributes
     ----------
-    method : {"stop", "blend"}
+    method : {"stop", "blend", "jerk"}
         ``stop``: exact polyline, rest at each vertex. ``blend``: corners blended inside a
-        convex region (needs ``regions``), TOPPRA along the blended path.
+        convex region (needs ``regions``), TOPPRA along the blended path. ``jerk``: exact
+        polyline, rest at each vertex, jerk-limited (Ruckig; needs ``jerk_limits``).
     max_step : float
         Largest spacing between consecutive output positions (rad), > 0.
     n_gridpoints : int
@@ -66,18 +77,32 @@ class TrajectoryOptions:
         Corners whose feasible ``δ`` is below this are stops (rad), ≥ 0.
     containment_tol : float
         Tolerance for "the corner lies in a region" (``A x ≤ b + tol``), ≥ 0.
+    jerk_limits : tuple of float or None
+        Joint jerk limits (rad/s³, > 0, one per joint) for ``method="jerk"``, e.g.
+        ``tuple(robot.jerk_limits)``; ignored by the other methods.
+    speed : float
+        In (0, 1]: velocity, acceleration and jerk limits are multiplied by it.
     """
 
-    method: Literal["stop", "blend"] = "stop"
+    method: Literal["stop", "blend", "jerk"] = "stop"
     max_step: float = 0.01
     n_gridpoints: int = 1000
     blend_max: float = 0.3
     min_blend: float = 1e-3
     containment_tol: float = 1e-7
+    jerk_limits: tuple[float, ...] | None = None
+    speed: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.method not in ("stop", "blend"):
-            raise ConfigError(f"method must be 'stop' or 'blend', got {self.method!r}")
+        if self.method not in ("stop", "blend", "jerk"):
+            raise ConfigError(f"method must be 'stop', 'blend' or 'jerk', got {self.method!r}")
+        if not (np.isfinite(self.speed) and 0.0 < self.speed <= 1.0):
+            raise ConfigError(f"speed must be in (0, 1], got {self.speed}")
+        if self.method == "jerk" and self.jerk_limits is None:
+            raise ConfigError("method='jerk' needs jerk_limits (e.g. tuple(robot.jerk_limits))")
+        if self.jerk_limits is not None and not all(
+                np.isfinite(j) and j > 0 for j in self.jerk_limits):
+            raise ConfigError(f"jerk_limits must be positive, got {self.jerk_limits}")
         if not self.max_step > 0:
             raise ConfigError(f"max_step must be > 0, got {self.max_step}")
         if self.n_gridpoints < 10:
@@ -109,6 +134,14 @@ class Trajectory:
         Number of interior vertices where the trajectory comes to rest.
     time_scale : float
         Uniform time stretch applied by the post-check (1.0 when none was needed).
+    jerks : ndarray of shape (T, n) or None
+        Exact jerk at ``times`` (``method="jerk"`` only).
+    max_jerk_ratio : float or None
+        ``max |q⃛_i| / j_i`` over the samples (``method="jerk"`` only, robot limits, not scaled).
+    speed : float
+        The speed factor the limits were scaled by.
+    profile : JerkLimitedProfile or None
+        The analytic motion (``method="jerk"``), for :meth:`sample`.
     """
 
     times: FloatArray
@@ -122,12 +155,58 @@ class Trajectory:
     max_acc_ratio: float
     n_stops: int
     time_scale: float
+    jerks: FloatArray | None = None
+    max_jerk_ratio: float | None = None
+    speed: float = 1.0
+    profile: JerkLimitedProfile | None = None
 
     def __post_init__(self) -> None:
-        for name in ("times", "positions", "velocities", "accelerations"):
+        for name in ("times", "positions", "velocities", "accelerations", "jerks"):
+            if getattr(self, name) is None:
+                continue
             arr = np.array(getattr(self, name), dtype=np.float64)
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
+
+    def sample(self, times: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Positions, velocities and accelerations at arbitrary ``times``.
+
+        Exact for ``jerk`` (the analytic profile) and for ``stop`` (constant acceleration
+        between consecutive samples, which holds on a straight segment); for ``blend`` the same
+        constant-acceleration extrapolation from the preceding sample is an approximation.
+        Times outside ``[0, duration_s]`` give the start or the goal at rest.
+
+        Parameters
+        ----------
+        times : array_like of shape (T,)
+
+        Returns
+        -------
+        q, qd, qdd : ndarray of shape (T, n)
+
+        Raises
+        ------
+        InputError
+            Non-finite times.
+        """
+        t = np.atleast_1d(np.asarray(times, dtype=np.float64))
+        if not np.all(np.isfinite(t)):
+            raise InputError("Trajectory.sample: times must be finite")
+        if self.profile is not None:
+            q, qd, qdd, _ = self.profile.evaluate(t)
+            return q, qd, qdd
+        tc = np.clip(t, 0.0, self.duration_s)
+        i = np.clip(np.searchsorted(self.times, tc, side="right") - 1, 0, len(self.times) - 1)
+        dt = (tc - self.times[i])[:, None]
+        qd = self.velocities[i] + self.accelerations[i] * dt
+        q = self.positions[i] + self.velocities[i] * dt + 0.5 * self.accelerations[i] * dt * dt
+        qdd = self.accelerations[i].copy()
+        rest = (t <= 0) | (t >= self.duration_s)
+        q[t >= self.duration_s] = self.positions[-1]
+        q[t <= 0] = self.positions[0]
+        qd[rest] = 0.0
+        qdd[rest] = 0.0
+        return q, qd, qdd
 
 
 # ----------------------------------------------------------------------------------------------
@@ -417,18 +496,62 @@ def time_parameterize(waypoints: ArrayLike, vel_limits: ArrayLike, acc_limits: A
                              f"got {lim.tolist()}")
     keep = np.concatenate([[True], np.linalg.norm(np.diff(W0, axis=0), axis=1) > 1e-12])
     W = W0[keep]
+    if opts.method == "jerk":
+        return _jerk_trajectory(W, vel, acc, opts)
     if W.shape[0] == 1:
         z = np.zeros((1, n))
         return Trajectory(np.zeros(1), W.copy(), z, z.copy(), 0.0, opts.method, 0.0, 0.0, 0.0,
-                          0, 1.0)
+                          0, 1.0, speed=opts.speed)
+    # speed scales the limits; the reported ratios stay relative to the robot's limits
+    vel_s, acc_s = vel * opts.speed, acc * opts.speed
     subpaths = _build_pieces(W, regions, opts)
     try:
-        return _retime(subpaths, vel, acc, opts, opts.method)
+        tr = _retime(subpaths, vel_s, acc_s, opts, opts.method)
     except SolverError:
         if opts.method != "blend":
             raise
         # TOPPRA failed on a blended sub-path: fall back to the exact stop-at-vertex profile
-        return _retime(_build_pieces(W, None, opts), vel, acc, opts, "stop")
+        tr = _retime(_build_pieces(W, None, opts), vel_s, acc_s, opts, "stop")
+    if opts.speed == 1.0:
+        return tr
+    from dataclasses import replace
+
+    return replace(tr, max_vel_ratio=tr.max_vel_ratio * opts.speed,
+                   max_acc_ratio=tr.max_acc_ratio * opts.speed, speed=opts.speed)
+
+
+def _jerk_trajectory(W: FloatArray, vel: FloatArray, acc: FloatArray,
+                     opts: TrajectoryOptions) -> Trajectory:
+    """``method="jerk"``: Ruckig per segment; samples ≤ ``max_step`` apart (2-norm) in time."""
+    n = W.shape[1]
+    assert opts.jerk_limits is not None  # checked by TrajectoryOptions
+    jl = np.asarray(opts.jerk_limits, dtype=np.float64)
+    if jl.shape != (n,):
+        raise InputError(f"time_parameterize: jerk_limits must have {n} values, got "
+                         f"{jl.size}")
+    prof = jerk_limited_profile(W, vel, acc, jl, speed=opts.speed)
+    parts = [np.zeros(1)]
+    for k in range(prof.n_segments):
+        t0, t1 = float(prof.t_breaks[k]), float(prof.t_breaks[k + 1])
+        vmax = float(np.max(np.abs(prof.v0[k]))) if prof.v0.size else 0.0
+        # ‖q(t) − q(t')‖₂ ≤ ṡ_max |t − t'|: uniform time samples of this spacing are ≤ max_step
+        # apart; the peak speed is reached inside a phase, so bound it by v_lim of the segment
+        au = np.abs(prof.directions[k])
+        nz = au > 1e-15
+        vbound = max(vmax, float(np.min(prof.vel_limits[nz] / au[nz])))
+        m = max(int(np.ceil((t1 - t0) * vbound / opts.max_step - 1e-12)), 1)
+        parts.append(np.linspace(t0, t1, m + 1)[1:])
+    times = np.concatenate(parts)
+    q, qd, qdd, qddd = prof.evaluate(times)
+    q[-1] = W[-1]
+    plen = float(np.sum(prof.lengths))
+    return Trajectory(times=times, positions=q, velocities=qd, accelerations=qdd,
+                      duration_s=prof.duration, method="jerk", path_length=plen,
+                      max_vel_ratio=float(np.max(np.abs(qd) / vel)),
+                      max_acc_ratio=float(np.max(np.abs(qdd) / acc)),
+                      n_stops=max(prof.n_segments - 1, 0), time_scale=1.0, jerks=qddd,
+                      max_jerk_ratio=float(np.max(np.abs(qddd) / jl)), speed=opts.speed,
+                      profile=prof)
 
 
 def _retime(subpaths: Sequence[Sequence[_Line | _Blend | _Bezier]], vel: FloatArray,

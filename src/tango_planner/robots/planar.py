@@ -2,7 +2,9 @@
 
 The paper cites Lück et al. (1993) for its planar arm; their link lengths and limits could not be
 found, so ``planar3`` uses unit links and symmetric limits of ±2.8 rad (our choice, configurable
-through :func:`make_planar`). It has no collision model, as in the paper's planar study.
+through :func:`make_planar`). It has no collision model, as in the paper's planar study. Its
+limits are our choice too: 2.175 rad/s (the Panda's joints 1–4), 10 rad/s² and a jerk limit of
+500 s⁻¹ × the acceleration limit = 5000 rad/s³ (the ratio of Franka's published Panda limits).
 
 The TCP is the end of the last link; with joint angles ``q`` and cumulative angles
 ``φ_k = q_1 + ... + q_k``, the TCP is ``p = Σ_k l_k (cos φ_k, sin φ_k)`` and column ``j`` of the

@@ -149,6 +149,10 @@ class Robot:
         planar arm, as in the paper's planar study) and every configuration is collision-free.
     spec : RobotSpec
         How to rebuild this robot.
+    jerk_limits : ndarray of shape (dof,)
+        Symmetric jerk limits in rad/s³ (read-only) for jerk-limited trajectories. ``None``
+        (default) derives them as ``500 s⁻¹ × acceleration_limits``, the ratio of Franka's
+        published Panda limits on every joint.
     """
 
     name: str
@@ -162,9 +166,18 @@ class Robot:
     kinematics: Kinematics = field(repr=False)
     collision: CollisionModel | None = field(repr=False)
     spec: RobotSpec = field(repr=False)
+    jerk_limits: FloatArray = field(default=None, repr=False)  # type: ignore[arg-type]
 
     def __post_init__(self) -> None:
         dof = len(self.joint_names)
+        if self.jerk_limits is None:
+            object.__setattr__(self, "jerk_limits",
+                               500.0 * np.asarray(self.acceleration_limits, dtype=np.float64))
+        jerk = _readonly(self.jerk_limits)
+        if jerk.shape != (dof,) or not np.all(np.isfinite(jerk)) or np.any(jerk <= 0):
+            raise InputError(f"robot {self.name!r}: jerk_limits must be {dof} positive values, "
+                             f"got {jerk.tolist()}")
+        object.__setattr__(self, "jerk_limits", jerk)
         for attr in ("lower", "upper", "velocity_limits", "acceleration_limits"):
             arr = _readonly(getattr(self, attr))
             if arr.shape != (dof,):
@@ -292,6 +305,7 @@ class Robot:
             "upper": self.upper.tolist(),
             "velocity_limits": self.velocity_limits.tolist(),
             "acceleration_limits": self.acceleration_limits.tolist(),
+            "jerk_limits": self.jerk_limits.tolist(),
             "locked": dict(self.locked),
             "tcp_frame": self.tcp_frame,
             "self_collision": self.collision is not None,

@@ -10,7 +10,8 @@ or at the SRDF's default pose), reduces the model with ``buildReducedModel`` and
 The Panda files come from the ``example-robot-data`` wheel (its ``cmeel.prefix/share`` folder);
 nothing is downloaded at run time. The Panda's limits are Franka's published ones: velocity 2.175
 rad/s (joints 1–4) and 2.61 rad/s (5–7), equal to the URDF's; acceleration 15, 7.5, 10, 12.5, 15,
-20, 20 rad/s² (the URDF has none). ``panda4`` locks joints 5–7 at the SRDF ``default`` group state
+20, 20 rad/s² (the URDF has none); jerk 7500, 3750, 5000, 6250, 7500, 10000, 10000 rad/s³.
+``panda4`` locks joints 5–7 at the SRDF ``default`` group state
 (0, 1.5707, 0.785398 — the SRDF's rounded π/2 and π/4) and both fingers at 0 m.
 """
 
@@ -35,6 +36,7 @@ from tango_planner.robots.robot import Robot, RobotSpec
 __all__ = [
     "DEFAULT_ACCELERATION_LIMIT",
     "PANDA_ACCELERATION_LIMITS",
+    "PANDA_JERK_LIMITS",
     "PANDA_TCP_FRAME",
     "PANDA_VELOCITY_LIMITS",
     "example_robot_data_share",
@@ -49,6 +51,8 @@ __all__ = [
 PANDA_VELOCITY_LIMITS = (2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61)
 #: Franka Panda joint acceleration limits in rad/s², joints 1–7 (Franka docs).
 PANDA_ACCELERATION_LIMITS = (15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0)
+#: Franka Panda joint jerk limits in rad/s³, joints 1–7 (Franka docs, "Limits for Panda").
+PANDA_JERK_LIMITS = (7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0)
 #: TCP frame of the Panda URDF (10.34 cm beyond the hand along its z axis).
 PANDA_TCP_FRAME = "panda_hand_tcp"
 PANDA_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
@@ -491,5 +495,6 @@ def make_panda(n_active: int = 4) -> Robot:
         velocity_limits=PANDA_VELOCITY_LIMITS[:n_active],
         acceleration_limits=PANDA_ACCELERATION_LIMITS[:n_active],
     )
-    return dataclasses.replace(robot, spec=RobotSpec(name=name))
+    return dataclasses.replace(robot, spec=RobotSpec(name=name),
+                               jerk_limits=np.array(PANDA_JERK_LIMITS[:n_active]))
 

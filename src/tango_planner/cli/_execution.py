@@ -1,0 +1,167 @@
+"""Execution options of ``tango plan``: timing, speed, trajectory file and rate, Meshcat view.
+
+Kept apart from :mod:`tango_planner.cli.plan` so that the planning command only registers these
+options (:func:`add_arguments`), validates them before planning (:func:`validate`), builds the
+trajectory options (:func:`trajectory_options`) and writes the files after a successful plan
+(:func:`write_files`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import TYPE_CHECKING, Any
+
+from tango_planner.errors import InputError
+
+if TYPE_CHECKING:
+    from tango_planner.mapping.cspace_map import CSpaceMap
+    from tango_planner.planning.plan import PlanResult
+    from tango_planner.planning.trajectory import TrajectoryOptions
+
+__all__ = ["add_arguments", "extend_json", "trajectory_options", "validate", "write_files"]
+
+#: Default controller rate of ``--rate`` (Hz): Franka's control loop.
+DEFAULT_RATE = 1000.0
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """Register ``--timing``, ``--speed``, ``--trajectory``, ``--rate`` and ``--view``."""
+    p.add_argument("--timing", choices=["jerk", "stop", "blend"], default=None,
+                   help="time parameterization: 'jerk' (default: jerk-limited, Ruckig, rest at "
+                        "each vertex), 'stop' (TOPPRA-equivalent trapezoids, unlimited jerk) or "
+                        "'blend' (TOPPRA through blended corners, same as --blend)")
+    p.add_argument("--speed", type=float, default=1.0,
+                   help="fraction in (0, 1] of the velocity, acceleration and jerk limits "
+                        "(default 1.0)")
+    p.add_argument("--trajectory", metavar="FILE",
+                   help="write uniformly sampled q, q̇, q̈ of every joint of the real robot "
+                        "(locked joints filled in): .csv, .json or .yaml (JointTrajectory)")
+    p.add_argument("--rate", type=float, default=DEFAULT_RATE,
+                   help=f"samples per second of --trajectory (default {DEFAULT_RATE:g})")
+    p.add_argument("--view", metavar="FILE.html",
+                   help="write a self-contained Meshcat page animating the robot along the "
+                        "trajectory")
+
+
+def validate(args: argparse.Namespace, cspace_map: CSpaceMap, start: Any, goal: Any) -> None:
+    """Check the execution options before planning.
+
+    Raises
+    ------
+    InputError
+        Unknown trajectory extension, ``--view`` not ``.html``, rate or speed out of range,
+        ``--blend`` with another ``--timing``, or more samples than the exporter accepts even
+        for the fastest possible motion from start to goal.
+    """
+    from tango_planner.io.trajectory_export import (
+        MAX_SAMPLES,
+        check_rate,
+        export_format,
+    )
+
+    if args.blend and args.timing not in (None, "blend"):
+        raise InputError(f"--blend contradicts --timing {args.timing}")
+    if not (math.isfinite(args.speed) and 0.0 < args.speed <= 1.0):
+        raise InputError(f"--speed must be in (0, 1], got {args.speed}")
+    if args.view is not None and not str(args.view).lower().endswith((".html", ".htm")):
+        raise InputError(f"--view file {args.view!r} must end in .html")
+    try:
+        check_rate(args.rate)
+    except InputError as exc:
+        raise InputError(f"--rate: {exc}") from None
+    if args.trajectory is None:
+        return
+    export_format(args.trajectory)
+    import numpy as np
+
+    from tango_planner.planning.execution import min_duration
+
+    robot = cspace_map.robot
+    try:
+        s = robot.check_configs(start)[0]
+        g = robot.check_configs(goal)[0]
+    except InputError:
+        return  # the planner reports bad endpoints itself
+    t_min = min_duration(s, g, robot.velocity_limits, robot.acceleration_limits,
+                         robot.jerk_limits, speed=args.speed)
+    n = int(np.ceil(t_min * args.rate)) + 1
+    if n > MAX_SAMPLES:
+        raise InputError(f"even the fastest motion from start to goal ({t_min:.4g} s) needs "
+                         f"{n} samples at {args.rate:g} Hz, more than {MAX_SAMPLES}; lower "
+                         "--rate or raise --speed")
+
+
+def timing(args: argparse.Namespace) -> str:
+    """The chosen time parameterization."""
+    return "blend" if args.blend else (args.timing or "jerk")
+
+
+def trajectory_options(args: argparse.Namespace, cspace_map: CSpaceMap,
+                       max_step: float) -> TrajectoryOptions:
+    """The :class:`TrajectoryOptions` for the chosen timing and speed.
+
+    ``max_step`` is the sample spacing of the trajectory that the planner re-checks (its own
+    verification spacing).
+    """
+    from tango_planner.planning.trajectory import TrajectoryOptions
+
+    method = timing(args)
+    jerk = tuple(float(j) for j in cspace_map.robot.jerk_limits) if method == "jerk" else None
+    return TrajectoryOptions(method=method, jerk_limits=jerk, speed=args.speed,  # type: ignore[arg-type]
+                             max_step=max_step)
+
+
+def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult
+                ) -> dict[str, Any]:
+    """Write ``--trajectory`` and ``--view`` for a successful plan.
+
+    Returns
+    -------
+    dict
+        What was written (``trajectory``: file, format, rate, samples, joints; ``view``: file),
+        for the JSON output.
+
+    Raises
+    ------
+    InputError
+        Too many samples, an unwritable file, or exported samples that fail the safety check
+        (never expected: the planner checked the same trajectory).
+    """
+    from tango_planner.io.trajectory_export import (
+        export_format,
+        sample_trajectory,
+        write_trajectory,
+    )
+    from tango_planner.planning.execution import verify_executed
+
+    out: dict[str, Any] = {}
+    traj = res.trajectory
+    if traj is None:
+        return out
+    if args.trajectory:
+        st = sample_trajectory(traj, cspace_map.robot, args.rate)
+        check = verify_executed(traj, cspace_map.safe_set, st.times)
+        if not check.ok:
+            raise InputError(f"the sampled trajectory failed the safety re-check "
+                             f"({check.message}); nothing written")
+        write_trajectory(args.trajectory, st)
+        out["trajectory"] = {"file": str(args.trajectory),
+                             "format": export_format(args.trajectory), "rate_hz": st.rate_hz,
+                             "n_samples": int(st.times.size), "joint_names": list(st.joint_names),
+                             "speed": st.speed, "checked": check.n_checked}
+    if args.view:
+        from tango_planner.viz.meshcat_view import write_view
+
+        write_view(args.view, cspace_map.robot, traj, title=f"tango plan: {cspace_map.robot.name}")
+        out["view"] = {"file": str(args.view)}
+    return out
+
+
+def extend_json(obj: dict[str, Any], res: PlanResult) -> dict[str, Any]:
+    """Add the speed and the jerk ratio to the ``trajectory`` object of ``tango plan --json``."""
+    t = res.trajectory
+    if t is not None and isinstance(obj.get("trajectory"), dict):
+        obj["trajectory"]["speed"] = t.speed
+        obj["trajectory"]["max_jerk_ratio"] = t.max_jerk_ratio
+    return obj

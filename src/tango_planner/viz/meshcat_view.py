@@ -1,0 +1,319 @@
+"""A self-contained Meshcat page: the robot animated along a trajectory, its TCP path, obstacles.
+
+:func:`write_view` uses Drake's :class:`~pydrake.geometry.Meshcat` (a local server on a free
+localhost port, started and stopped here) and writes :meth:`Meshcat.StaticHtml`: one HTML file
+with the viewer's JavaScript and every mesh embedded, which opens in a browser with no network.
+
+* **URDF robots** (the Panda): the URDF's visual meshes (Collada files from
+  ``example-robot-data``) are placed with pinocchio's forward kinematics of the *full* model
+  (locked joints at their locked values), one :class:`~pydrake.geometry.MeshcatAnimation`
+  key frame per frame. (Drake's own parser is not used: it rejects the Panda URDF's ``.stl``
+  collision meshes.)
+* **Planar arms**: links as cylinders, joints as spheres, in the ``z = 0`` plane.
+* The **TCP path** of the whole trajectory is drawn as a line (orange), start and goal as
+  small spheres (red, green).
+* **Obstacles**: :class:`ViewObstacle` values (boxes, spheres, cylinders with a pose) are drawn
+  as they are given; this is the hook for a scene embedded in the map.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.errors import DependencyMissingError, InputError
+
+if TYPE_CHECKING:
+    from tango_planner.planning.trajectory import Trajectory
+    from tango_planner.robots.robot import Robot
+
+__all__ = ["ViewObstacle", "view_html", "write_view"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class ViewObstacle:
+    """A workspace obstacle to draw.
+
+    Attributes
+    ----------
+    name : str
+        Unique name (letters, digits, ``_``, ``-``).
+    shape : {"box", "sphere", "cylinder"}
+    size : tuple of float
+        Box: full side lengths ``(x, y, z)`` in m; sphere: ``(radius,)``; cylinder:
+        ``(radius, length)`` along its z axis.
+    pose : tuple of float
+        Row-major 4×4 homogeneous transform world ← obstacle (16 values); default identity.
+    rgba : tuple of float
+        Colour, each in [0, 1].
+    """
+
+    name: str
+    shape: str
+    size: tuple[float, ...]
+    pose: tuple[float, ...] = field(default=tuple(np.eye(4).ravel().tolist()))
+    rgba: tuple[float, float, float, float] = (0.8, 0.2, 0.2, 0.6)
+
+    def __post_init__(self) -> None:
+        n = {"box": 3, "sphere": 1, "cylinder": 2}.get(self.shape)
+        if n is None:
+            raise InputError(f"obstacle {self.name!r}: shape must be box, sphere or cylinder, "
+                             f"got {self.shape!r}")
+        if len(self.size) != n or not all(np.isfinite(s) and s > 0 for s in self.size):
+            raise InputError(f"obstacle {self.name!r}: a {self.shape} needs {n} positive sizes, "
+                             f"got {self.size}")
+        if len(self.pose) != 16 or not all(np.isfinite(self.pose)):
+            raise InputError(f"obstacle {self.name!r}: pose must be 16 finite numbers (4×4)")
+
+
+def _drake() -> Any:
+    try:
+        import pydrake.geometry as geometry
+        import pydrake.math as dmath
+    except ImportError:  # pragma: no cover - drake is a hard dependency
+        raise DependencyMissingError("the Meshcat view needs drake; install it with "
+                                     "'pip install drake'") from None
+    return geometry, dmath
+
+
+def _urdf_path(robot: Robot) -> tuple[str, list[str]] | None:
+    if robot.spec.urdf:
+        pkgs = [k.split(":", 1)[1] for k, _ in robot.spec.params if k.startswith("package_dir:")]
+        return robot.spec.urdf, pkgs or [str(Path(robot.spec.urdf).parent)]
+    if robot.name in ("panda4", "panda7"):
+        from tango_planner.robots.urdf import panda_files
+
+        urdf, _, share = panda_files()
+        return str(urdf), [str(share)]
+    return None
+
+
+class _UrdfScene:
+    """Visual meshes of a URDF robot placed by pinocchio forward kinematics."""
+
+    def __init__(self, robot: Robot, urdf: str, package_dirs: list[str]) -> None:
+        import pinocchio as pin
+
+        self.pin = pin
+        self.model = pin.buildModelFromUrdf(urdf)
+        self.geom = pin.buildGeomFromUrdf(self.model, urdf, pin.VISUAL, package_dirs=package_dirs)
+        self.data = self.model.createData()
+        self.gdata = pin.GeometryData(self.geom)
+        q0 = pin.neutral(self.model)
+        locked = dict(robot.locked)
+        self.active_idx: list[int] = []
+        for name in robot.joint_names:
+            self.active_idx.append(int(self.model.joints[self.model.getJointId(name)].idx_q))
+        for name, v in locked.items():
+            if self.model.existJointName(name):
+                q0[self.model.joints[self.model.getJointId(name)].idx_q] = v
+        self.q0 = q0
+
+    def add_objects(self, meshcat: Any, geometry: Any, prefix: str) -> list[str]:
+        paths = []
+        for k, obj in enumerate(self.geom.geometryObjects):
+            mesh_path = getattr(obj, "meshPath", "")
+            if not mesh_path or not os.path.exists(mesh_path):
+                continue
+            path = f"{prefix}/{k:02d}_{obj.name}"
+            scale = float(np.mean(obj.meshScale)) if obj.meshScale is not None else 1.0
+            meshcat.SetObject(path, geometry.Mesh(mesh_path, scale),
+                              geometry.Rgba(*[float(c) for c in obj.meshColor]))
+            paths.append(path)
+        self._paths = paths
+        return paths
+
+    def poses(self, q: FloatArray) -> list[FloatArray]:
+        full = self.q0.copy()
+        full[self.active_idx] = q
+        self.pin.forwardKinematics(self.model, self.data, full)
+        self.pin.updateGeometryPlacements(self.model, self.data, self.geom, self.gdata)
+        out = []
+        for k, obj in enumerate(self.geom.geometryObjects):
+            mesh_path = getattr(obj, "meshPath", "")
+            if not mesh_path or not os.path.exists(mesh_path):
+                continue
+            out.append(np.asarray(self.gdata.oMg[k].homogeneous))
+        return out
+
+
+class _PlanarScene:
+    """Links as cylinders and joints as spheres in the z = 0 plane."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.kin = robot.kinematics
+        self.n = robot.dof
+
+    def add_objects(self, meshcat: Any, geometry: Any, prefix: str) -> list[str]:
+        lengths = np.asarray(self.kin.link_lengths)  # type: ignore[attr-defined]
+        paths = []
+        for k in range(self.n):
+            p = f"{prefix}/link{k + 1}"
+            meshcat.SetObject(p, geometry.Cylinder(0.04, float(lengths[k])),
+                              geometry.Rgba(0.25, 0.45, 0.8, 1.0))
+            paths.append(p)
+        for k in range(self.n + 1):
+            p = f"{prefix}/joint{k}"
+            meshcat.SetObject(p, geometry.Sphere(0.06 if k < self.n else 0.045),
+                              geometry.Rgba(0.15, 0.15, 0.15, 1.0))
+            paths.append(p)
+        return paths
+
+    def poses(self, q: FloatArray) -> list[FloatArray]:
+        pts = np.asarray(self.kin.joint_positions(q[None]))[0]  # type: ignore[attr-defined]
+        pts = pts.reshape(-1, 2)
+        out = []
+        for k in range(self.n):
+            a, b = pts[k], pts[k + 1]
+            phi = float(np.arctan2(b[1] - a[1], b[0] - a[0]))
+            c, s = np.cos(phi), np.sin(phi)
+            # cylinder axis z → link direction: R = Rz(φ) · Ry(π/2)
+            R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ np.array(
+                [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+            X = np.eye(4)
+            X[:3, :3] = R
+            X[:2, 3] = 0.5 * (a + b)
+            out.append(X)
+        for k in range(self.n + 1):
+            X = np.eye(4)
+            X[:2, 3] = pts[k]
+            out.append(X)
+        return out
+
+
+def _scene(robot: Robot) -> _UrdfScene | _PlanarScene:
+    if hasattr(robot.kinematics, "joint_positions") and robot.kinematics.n_task == 2:
+        return _PlanarScene(robot)
+    found = _urdf_path(robot)
+    if found is None:
+        raise InputError(f"robot {robot.name!r}: no URDF to draw it from")
+    return _UrdfScene(robot, *found)
+
+
+def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
+              obstacles: Sequence[ViewObstacle] = (), title: str = "") -> str:
+    """The self-contained Meshcat page of ``robot`` moving along ``trajectory``.
+
+    Parameters
+    ----------
+    robot : Robot
+    trajectory : Trajectory
+        Of the robot's active joints; sampled at ``fps`` with :meth:`Trajectory.sample`.
+    fps : float
+        Animation frames per second, in (0, 240].
+    obstacles : sequence of ViewObstacle
+        Workspace obstacles to draw (e.g. a scene's objects).
+    title : str
+        Page title (plain text).
+
+    Returns
+    -------
+    str
+        HTML with no network references needed to render it.
+
+    Raises
+    ------
+    InputError
+        Bad ``fps``, a trajectory of the wrong dimension, or a robot with nothing to draw.
+    DependencyMissingError
+        Drake is not installed.
+    """
+    if not (np.isfinite(fps) and 0 < fps <= 240):
+        raise InputError(f"fps must be in (0, 240], got {fps}")
+    if trajectory.positions.shape[1] != robot.dof:
+        raise InputError(f"trajectory has {trajectory.positions.shape[1]} joints, robot "
+                         f"{robot.name!r} has {robot.dof}")
+    geometry, dmath = _drake()
+    scene = _scene(robot)
+    import logging
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    meshcat = geometry.Meshcat()
+    try:
+        meshcat.Delete()
+        prefix = "/tango/robot"
+        paths = scene.add_objects(meshcat, geometry, prefix)
+        n_frames = max(int(np.ceil(trajectory.duration_s * fps)), 0) + 1
+        times = np.arange(n_frames) / fps
+        q, _, _ = trajectory.sample(times)
+        anim = geometry.MeshcatAnimation(fps)
+        for f in range(n_frames):
+            for path, X in zip(paths, scene.poses(q[f]), strict=True):
+                anim.SetTransform(f, path, dmath.RigidTransform(X))
+        # the first pose as the static state too (seen before the animation starts)
+        for path, X in zip(paths, scene.poses(q[0]), strict=True):
+            meshcat.SetTransform(path, dmath.RigidTransform(X))
+        anim.set_autoplay(True)
+        anim.set_loop_mode(geometry.MeshcatAnimation.LoopMode.kLoopRepeat)
+        meshcat.SetAnimation(anim)
+        # TCP path of the executed motion (dense samples)
+        dense = trajectory.sample(np.linspace(0.0, trajectory.duration_s,
+                                              max(200, 4 * n_frames)))[0]
+        tcp = np.asarray(robot.tcp_position(dense), dtype=np.float64)
+        if tcp.shape[1] == 2:
+            tcp = np.column_stack([tcp, np.full(tcp.shape[0], 0.002)])
+        meshcat.SetLine("/tango/tcp_path", tcp.T.copy(), 4.0, geometry.Rgba(1.0, 0.5, 0.0, 1.0))
+        for name, x, rgba in (("start", tcp[0], (0.85, 0.1, 0.1, 1.0)),
+                              ("goal", tcp[-1], (0.1, 0.7, 0.2, 1.0))):
+            meshcat.SetObject(f"/tango/{name}", geometry.Sphere(0.02), geometry.Rgba(*rgba))
+            meshcat.SetTransform(f"/tango/{name}", dmath.RigidTransform(x))
+        for ob in obstacles:
+            shape = {"box": lambda s: geometry.Box(*s), "sphere": lambda s: geometry.Sphere(*s),
+                     "cylinder": lambda s: geometry.Cylinder(*s)}[ob.shape](ob.size)
+            path = f"/tango/obstacles/{ob.name}"
+            meshcat.SetObject(path, shape, geometry.Rgba(*ob.rgba))
+            meshcat.SetTransform(path, dmath.RigidTransform(np.asarray(ob.pose).reshape(4, 4)))
+        if robot.kinematics.n_task == 2:
+            reach = float(np.sum(robot.kinematics.link_lengths))  # type: ignore[attr-defined]
+            meshcat.SetCameraPose(np.array([0.0, -0.2 * reach, 2.6 * reach]), np.zeros(3))
+        else:
+            centre = 0.5 * (tcp.min(axis=0) + tcp.max(axis=0))
+            target = np.array([0.5 * centre[0], 0.5 * centre[1], 0.45])
+            meshcat.SetCameraPose(target + np.array([1.1, -1.2, 0.55]), target)
+        html: str = meshcat.StaticHtml()
+    finally:
+        del meshcat
+    if title:
+        import html as html_mod
+
+        html = html.replace("<title>MeshCat</title>",
+                            f"<title>{html_mod.escape(title)}</title>", 1)
+    return html
+
+
+def write_view(path: str | os.PathLike[str], robot: Robot, trajectory: Trajectory, *,
+               fps: float = 30.0, obstacles: Sequence[ViewObstacle] = (), title: str = "") -> str:
+    """Write :func:`view_html` to ``path`` atomically.
+
+    Returns
+    -------
+    str
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        The folder does not exist or cannot be written; the errors of :func:`view_html`.
+    """
+    p = Path(path)
+    if not p.parent.is_dir():
+        raise InputError(f"folder {p.parent} of view file {p.name} does not exist")
+    text = view_html(robot, trajectory, fps=fps, obstacles=obstacles, title=title)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".view-", suffix=".html", dir=p.parent)
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, p)
+    except OSError as exc:
+        raise InputError(f"cannot write the view to {p}: {exc.strerror}") from None
+    return os.fspath(p)
