@@ -57,7 +57,7 @@ def test_plan_json_contract_and_exit_codes(cli_map, capsys, tmp_path):
         pos = np.array(t["positions"])
         assert np.max(np.abs(np.diff(pos, axis=0))) <= 0.01 + 1e-9
         data = np.loadtxt(csv, delimiter=",", skiprows=1)
-        assert data.shape[1] == 1 + 3 + 1 and png.stat().st_size > 1000
+        assert data.shape[1] == 1 + 3 * 3 and png.stat().st_size > 1000  # t, q, q̇, q̈
     # unsafe start: exit 1 with a status
     assert main(["plan", str(cli_map), "--start", "0,0,0", "--goal", fmt(map(str, g))]) == 1
     assert "start_unsafe" in capsys.readouterr().out

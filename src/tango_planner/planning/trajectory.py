@@ -195,12 +195,20 @@ class Trajectory:
         if self.profile is not None:
             q, qd, qdd, _ = self.profile.evaluate(t)
             return q, qd, qdd
+        if len(self.times) < 2:
+            return (np.broadcast_to(self.positions[0], (t.size, self.positions.shape[1])).copy(),
+                    np.zeros((t.size, self.positions.shape[1])),
+                    np.zeros((t.size, self.positions.shape[1])))
         tc = np.clip(t, 0.0, self.duration_s)
-        i = np.clip(np.searchsorted(self.times, tc, side="right") - 1, 0, len(self.times) - 1)
+        i = np.clip(np.searchsorted(self.times, tc, side="right") - 1, 0, len(self.times) - 2)
         dt = (tc - self.times[i])[:, None]
-        qd = self.velocities[i] + self.accelerations[i] * dt
-        q = self.positions[i] + self.velocities[i] * dt + 0.5 * self.accelerations[i] * dt * dt
-        qdd = self.accelerations[i].copy()
+        # the acceleration of cell i from its end velocities (the stored one is the left limit at
+        # a vertex where the motion stops and turns)
+        h = np.maximum(self.times[i + 1] - self.times[i], 1e-300)[:, None]
+        acc = (self.velocities[i + 1] - self.velocities[i]) / h
+        qd = self.velocities[i] + acc * dt
+        q = self.positions[i] + self.velocities[i] * dt + 0.5 * acc * dt * dt
+        qdd = acc
         rest = (t <= 0) | (t >= self.duration_s)
         q[t >= self.duration_s] = self.positions[-1]
         q[t <= 0] = self.positions[0]
