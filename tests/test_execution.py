@@ -68,7 +68,7 @@ def read_json(path):
 
 def read_yaml(path):
     yaml = pytest.importorskip("yaml")
-    d = yaml.safe_load(open(path).read())
+    d = yaml.load(open(path).read(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     pts = d["points"]
     t = np.array([p["time_from_start"]["sec"] + 1e-9 * p["time_from_start"]["nanosec"]
                   for p in pts])

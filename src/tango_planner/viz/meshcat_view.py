@@ -262,9 +262,11 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
         if tcp.shape[1] == 2:
             tcp = np.column_stack([tcp, np.full(tcp.shape[0], 0.002)])
         meshcat.SetLine("/tango/tcp_path", tcp.T.copy(), 4.0, geometry.Rgba(1.0, 0.5, 0.0, 1.0))
+        planar = robot.kinematics.n_task == 2
+        marker = 0.07 if planar else 0.02
         for name, x, rgba in (("start", tcp[0], (0.85, 0.1, 0.1, 1.0)),
                               ("goal", tcp[-1], (0.1, 0.7, 0.2, 1.0))):
-            meshcat.SetObject(f"/tango/{name}", geometry.Sphere(0.02), geometry.Rgba(*rgba))
+            meshcat.SetObject(f"/tango/{name}", geometry.Sphere(marker), geometry.Rgba(*rgba))
             meshcat.SetTransform(f"/tango/{name}", dmath.RigidTransform(x))
         for ob in obstacles:
             shape = {"box": lambda s: geometry.Box(*s), "sphere": lambda s: geometry.Sphere(*s),
@@ -272,21 +274,25 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
             path = f"/tango/obstacles/{ob.name}"
             meshcat.SetObject(path, shape, geometry.Rgba(*ob.rgba))
             meshcat.SetTransform(path, dmath.RigidTransform(np.asarray(ob.pose).reshape(4, 4)))
-        if robot.kinematics.n_task == 2:
+        # the camera (StaticHtml keeps scene-tree properties, not SetCameraPose): its position
+        # relative to /Cameras/default, in the viewer's y-up frame (x, z, −y)
+        if planar:
             reach = float(np.sum(robot.kinematics.link_lengths))  # type: ignore[attr-defined]
-            meshcat.SetCameraPose(np.array([0.0, -0.2 * reach, 2.6 * reach]), np.zeros(3))
+            offset = np.array([0.0, -0.35 * reach, 1.6 * reach])
         else:
-            centre = 0.5 * (tcp.min(axis=0) + tcp.max(axis=0))
-            target = np.array([0.5 * centre[0], 0.5 * centre[1], 0.45])
-            meshcat.SetCameraPose(target + np.array([1.1, -1.2, 0.55]), target)
+            offset = np.array([1.5, -1.5, 0.45])
+        meshcat.SetProperty("/Cameras/default/rotated/<object>", "position",
+                            [float(offset[0]), float(offset[2]), float(-offset[1])])
         html: str = meshcat.StaticHtml()
     finally:
         del meshcat
     if title:
         import html as html_mod
 
-        html = html.replace("<title>MeshCat</title>",
-                            f"<title>{html_mod.escape(title)}</title>", 1)
+        import re
+
+        html = re.sub(r"<title>[^<]*</title>", lambda _: f"<title>{html_mod.escape(title)}"
+                      "</title>", html, count=1)
     return html
 
 

@@ -1,0 +1,119 @@
+"""The Meshcat page: self-contained, loads in headless Chromium without errors, draws the robot.
+
+The browser tests need Debian's ``chromium`` (``.ci/run`` installs it when running as root); they
+are skipped only where it is not installed.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from tango_planner.errors import InputError
+from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
+from tango_planner.robots import get_robot
+from tango_planner.viz.meshcat_view import ViewObstacle, view_html, write_view
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed")
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                  "--no-first-run", "--disable-background-networking",
+                  "--disable-component-update", "--disable-sync", "--enable-logging=stderr",
+                  "--v=0", "--window-size=800,600", "--timeout=10000"]
+#: Console messages that are not errors of the page (software WebGL in a headless browser).
+BENIGN = ("Automatic fallback to software WebGL", "GL Driver Message", "ColladaLoader")
+
+
+def _trajectory(robot, W):
+    return time_parameterize(np.asarray(W), robot.velocity_limits, robot.acceleration_limits,
+                             TrajectoryOptions(method="jerk",
+                                               jerk_limits=tuple(robot.jerk_limits)))
+
+
+@pytest.fixture(scope="module")
+def pages(tmp_path_factory):
+    d = tmp_path_factory.mktemp("view")
+    planar = get_robot("planar3")
+    panda = get_robot("panda4")
+    out = {}
+    out["planar3"] = write_view(d / "planar3.html", planar,
+                                _trajectory(planar, [[0.3, 1.2, -0.8], [1.6, -0.9, 1.1]]))
+    box = ViewObstacle("table", "box", (0.6, 0.6, 0.05),
+                       tuple(np.array([[1, 0, 0, 0.55], [0, 1, 0, 0.0], [0, 0, 1, 0.2],
+                                       [0, 0, 0, 1.0]]).ravel().tolist()))
+    out["panda4"] = write_view(d / "panda4.html", panda,
+                               _trajectory(panda, [[0.0, -0.5, 0.0, -2.0], [1.0, 0.3, 0.5, -1.2]]),
+                               obstacles=[box], title="tango plan: panda4")
+    return out
+
+
+def test_page_is_self_contained(pages):
+    for path in pages.values():
+        text = open(path, encoding="utf-8").read()
+        # no script, style sheet or image is loaded from the network
+        remote = re.findall(r'(?:src|href)\s*=\s*["\']((?:https?:)?//[^"\']*)', text)
+        assert remote == [] or all("immersiveweb" in m for m in remote), remote
+        assert not re.search(r'<script[^>]+src=["\']https?://', text)
+        assert "<canvas" in text or "three" in text.lower()
+    assert "<title>tango plan: panda4</title>" in open(pages["panda4"], encoding="utf-8").read()
+
+
+def _shoot(tmp_path, page):
+    shot = tmp_path / "shot.png"
+    cmd = [CHROMIUM, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}",
+           f"--screenshot={shot}", f"file://{page}"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=180, check=False)
+    return proc, shot
+
+
+def _png(path):
+    from PIL import Image
+
+    return np.asarray(Image.open(path).convert("RGB"), dtype=np.int64)
+
+
+@needs_chromium
+@pytest.mark.parametrize("robot", ["planar3", "panda4"])
+def test_page_loads_in_chromium_without_errors_and_draws(pages, tmp_path, robot):
+    proc, shot = _shoot(tmp_path, pages[robot])
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    console = [ln for ln in proc.stderr.splitlines() if "CONSOLE" in ln]
+    errors = [ln for ln in console
+              if re.search(r"Uncaught|Error|Failed|net::ERR", ln) and not any(
+                  b in ln for b in BENIGN)]
+    print(f"{robot}: {len(console)} console lines, {len(errors)} errors")
+    assert errors == [], errors
+    img = _png(shot)
+    assert img.shape[0] >= 500 and img.shape[1] >= 700
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    n_colours = len(np.unique(img.reshape(-1, 3), axis=0))
+    # the start marker (red sphere) and, for planar3, the blue links are on screen
+    red = np.sum((r > 150) & (g < 80) & (b < 80))
+    print(f"{robot}: {n_colours} colours, {red} red pixels")
+    assert n_colours > 50 and red > 10
+    if robot == "planar3":
+        assert np.sum((b > r + 60) & (b > 120)) > 500  # the links
+    else:
+        # the robot's light meshes stand out from the background near the image centre
+        centre = img[150:450, 250:550].reshape(-1, 3)
+        assert np.sum(np.all(centre > 215, axis=1)) > 500
+
+
+def test_view_errors(tmp_path):
+    robot = get_robot("planar3")
+    tr = _trajectory(robot, [[0.3, 1.2, -0.8], [1.6, -0.9, 1.1]])
+    with pytest.raises(InputError, match="fps"):
+        view_html(robot, tr, fps=0.0)
+    with pytest.raises(InputError, match="joints"):
+        view_html(get_robot("panda4"), tr)
+    with pytest.raises(InputError, match="does not exist"):
+        write_view(tmp_path / "no" / "v.html", robot, tr)
+    with pytest.raises(InputError, match="shape"):
+        ViewObstacle("x", "cone", (1.0,))
+    with pytest.raises(InputError, match="positive sizes"):
+        ViewObstacle("x", "box", (1.0, 1.0))
