@@ -159,7 +159,7 @@ def test_speed_scales_all_three_limits(speed):
     W = np.array([[0.0, 0.0, 0.0], [2.0, -1.0, 0.5]])
     v, a, j = np.full(3, 2.0), np.full(3, 10.0), np.full(3, 5000.0)
     prof = jerk_limited_profile(W, v, a, j, speed=speed)
-    _, q, qd, qdd, qddd = sample_uniform(prof, 2000.0)
+    _, _q, qd, qdd, qddd = sample_uniform(prof, 2000.0)
     for x, lim in ((qd, v), (qdd, a), (qddd, j)):
         peak = np.max(np.abs(x[:, 0]))
         assert peak <= speed * lim[0] * (1 + 1e-9)
@@ -250,7 +250,7 @@ def test_panda4_export_passes_independent_check(panda4_case, tmp_path, speed, ex
 
 def test_independent_check_catches_a_violation(panda4_case, tmp_path):
     """The check can fail: an unlimited-jerk (trapezoid) trajectory violates the jerk limits."""
-    robot, safe, W = panda4_case
+    robot, _safe, W = panda4_case
     tr = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
                            TrajectoryOptions(method="stop", max_step=0.005))
     export_trajectory(tmp_path / "stop.json", tr, robot, rate=1000.0)

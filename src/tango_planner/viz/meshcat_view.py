@@ -288,7 +288,6 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
         del meshcat
     if title:
         import html as html_mod
-
         import re
 
         html = re.sub(r"<title>[^<]*</title>", lambda _: f"<title>{html_mod.escape(title)}"
