@@ -327,3 +327,14 @@ def test_cli_execution_option_errors_exit_2(tiny_map_path, tiny_map, tmp_path, c
     err = capsys.readouterr().err
     assert needle in err and len(err.strip().splitlines()) == 1, err
     assert not list(tmp_path.iterdir())  # nothing written before the error
+
+
+def test_bench_trajectory_runs_and_checks_files(tiny_map_path, capsys):
+    capsys.readouterr()
+    assert main(["bench", "trajectory", str(tiny_map_path), "--pairs", "2", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)["summary"]
+    assert d["robot"] == "planar3" and d["pairs"] == 2
+    assert d["export_check_passed"] == {"jerk_1.0": d["n_solved"], "jerk_0.5": d["n_solved"]}
+    if d["n_solved"]:
+        med = d["durations_median_min_max"]
+        assert med["jerk_0.5"][0] > med["jerk_1.0"][0] >= med["stop"][0] * 0.999
