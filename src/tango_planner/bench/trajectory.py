@@ -1,4 +1,4 @@
-"""``tango bench trajectory MAP --pairs N``: executable trajectories of N plans, checked from the file.
+"""``tango bench trajectory MAP --pairs N``: executable trajectories, checked from the file.
 
 For ``N`` seeded random safe start/goal pairs (as in ``tango bench query``), each verified plan's
 polyline is timed four ways:
