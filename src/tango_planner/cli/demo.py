@@ -37,6 +37,9 @@ def register(sub: Any) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.add_argument("--samples", type=int, default=None, metavar="N",
                    help="only print the planar3 density statistics over N uniform samples")
+    p.add_argument("--panda", action=argparse.BooleanOptionalAction, default=None,
+                   help="add a Panda plan (small panda4 map, ~25 s) to the report's execution "
+                        "section (default: on, off with --quick)")
     p.set_defaults(handler=run)
 
 
@@ -110,6 +113,12 @@ def run(args: argparse.Namespace) -> int:
                        + (["--quick"] if args.quick else [])
                        + ([f"--draws {args.draws}"] if args.draws is not None else []))
     paths = write_outputs(study, out_dir, command=command, started_at=t0)
+    from tango_planner.cli._demo_execution import write_execution
+
+    panda = (not args.quick) if args.panda is None else args.panda
+    paths.update(write_execution(out_dir, study.cspace_map, study.query.result.start,
+                                 study.query.result.goal, panda=panda, seed=args.seed,
+                                 report=paths["report"], log=None if args.quiet else _stderr))
     r = study.query.result
     m = study.cspace_map
     y, rr = study.densities

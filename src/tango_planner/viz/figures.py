@@ -6,7 +6,10 @@
   planned path (white) (paper Fig. 6);
 * :func:`planar_motion`: a planar arm's executed motion in the workspace from start (red) to goal
   (green) (paper Fig. 4);
-* :func:`box_plots`: per-planner box plots of benchmark metrics (paper Fig. 9).
+* :func:`box_plots`: per-planner box plots of benchmark metrics (paper Fig. 9), with a legend
+  that says what the box, line, triangle, whiskers and circles are;
+* :func:`trajectory_limits`: joint velocity, acceleration and jerk of a trajectory over time with
+  each joint's limits.
 """
 
 from __future__ import annotations
@@ -20,7 +23,8 @@ from numpy.typing import NDArray
 
 from tango_planner.regions.polytope import Polytope
 
-__all__ = ["box_plots", "density_slices", "planar_motion", "polytope_vertices", "regions_3d"]
+__all__ = ["box_plots", "density_slices", "planar_motion", "polytope_vertices", "regions_3d",
+           "trajectory_limits"]
 
 FloatArray = NDArray[np.float64]
 
@@ -139,7 +143,9 @@ def regions_3d(regions: Sequence[Polytope], path: str | os.PathLike[str], *,
 
     plt = _plt()
     fig = plt.figure(figsize=(7, 6))
-    ax = fig.add_subplot(projection="3d")
+    # computed_zorder=False: artists are drawn in the order given, so the path (added last)
+    # stays visible over the translucent regions
+    ax = fig.add_subplot(projection="3d", computed_zorder=False)
     ax.set_facecolor("#202020")
 
     def draw(vertices: FloatArray, colour: str, alpha: float) -> None:
@@ -158,20 +164,25 @@ def regions_3d(regions: Sequence[Polytope], path: str | os.PathLike[str], *,
     for H in hulls:
         draw(np.asarray(H), "tab:red", 0.25)
     if waypoints is not None and len(waypoints):
-        ax.plot(waypoints[:, 0], waypoints[:, 1], waypoints[:, 2], color="white", lw=2.5,
-                marker="o", ms=4, label="path")
-        ax.scatter(*waypoints[0], color="red", s=40)
-        ax.scatter(*waypoints[-1], color="lime", s=40)
+        import matplotlib.patheffects as pe
+
+        ax.plot(waypoints[:, 0], waypoints[:, 1], waypoints[:, 2], color="white", lw=2.8,
+                marker="o", ms=4, label="path", zorder=10,
+                path_effects=[pe.Stroke(linewidth=5.5, foreground="black"), pe.Normal()])
+        ax.scatter(*waypoints[0], color="red", s=60, zorder=11, edgecolors="black",
+                   depthshade=False)
+        ax.scatter(*waypoints[-1], color="lime", s=60, zorder=11, edgecolors="black",
+                   depthshade=False)
     if lower is not None and upper is not None:
         ax.set_xlim(lower[0], upper[0])
         ax.set_ylim(lower[1], upper[1])
         ax.set_zlim(lower[2], upper[2])
-    ax.set_xlabel(labels[0])
-    ax.set_ylabel(labels[1])
-    ax.set_zlabel(labels[2])
+    ax.set_xlabel(f"{labels[0]} [rad]")
+    ax.set_ylabel(f"{labels[1]} [rad]")
+    ax.set_zlabel(f"{labels[2]} [rad]")
     if title:
         ax.set_title(title)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.3)
     plt.close(fig)
     return os.fspath(path)
 
@@ -219,7 +230,7 @@ def planar_motion(tcp_and_joints: Callable[[FloatArray], FloatArray], positions:
     ax.set_ylabel("y [m]")
     if title:
         ax.set_title(title)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return os.fspath(path)
 
@@ -249,9 +260,82 @@ def box_plots(data: Mapping[str, Mapping[str, Sequence[float]]], path: str | os.
         ax.set_ylabel(label)
         ax.tick_params(axis="x", rotation=30)
         ax.grid(alpha=0.3, axis="y")
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    legend = [Patch(facecolor="white", edgecolor="black", label="box: 25–75 % of the runs"),
+              Line2D([], [], color="tab:orange", label="median"),
+              Line2D([], [], color="tab:green", marker="^", ls="none", label="mean"),
+              Line2D([], [], color="black", label="whiskers: data within 1.5 × box height"),
+              Line2D([], [], color="black", marker="o", mfc="none", ls="none",
+                     label="circles: runs beyond the whiskers")]
+    fig.legend(handles=legend, loc="lower center", ncol=len(legend), fontsize=8, frameon=False)
     if title:
         fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return os.fspath(path)
+
+
+def trajectory_limits(times: FloatArray, derivatives: Sequence[FloatArray | None],
+                      limits: Sequence[FloatArray], path: str | os.PathLike[str], *,
+                      names: Sequence[str], title: str = "") -> str:
+    """Velocity, acceleration and jerk of every joint over time, with the joint's ±limits.
+
+    Parameters
+    ----------
+    times : ndarray of shape (T,)
+    derivatives : three ndarrays of shape (T, n) (or None for a row not drawn)
+        Velocity (rad/s), acceleration (rad/s²), jerk (rad/s³).
+    limits : three ndarrays of shape (n,)
+        The limits the trajectory must respect (already scaled by the speed), drawn dashed in
+        the joint's colour.
+    path : path-like
+        Output PNG.
+    names : sequence of str
+        Joint names (legend).
+    title : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        Shapes that do not match.
+    """
+    from tango_planner.errors import InputError
+
+    rows = [(d, lim, lab) for d, lim, lab in zip(
+        derivatives, limits, ("velocity [rad/s]", "acceleration [rad/s²]", "jerk [rad/s³]"),
+        strict=True) if d is not None]
+    n = len(names)
+    for d, lim, _ in rows:
+        if d.shape != (times.size, n) or np.asarray(lim).shape != (n,):
+            raise InputError(f"trajectory_limits: expected ({times.size}, {n}) arrays and {n} "
+                             f"limits, got {d.shape} and {np.asarray(lim).shape}")
+    plt = _plt()
+    fig, axes = plt.subplots(len(rows), 1, figsize=(8, 2.4 * len(rows)), sharex=True,
+                             squeeze=False)
+    colours = plt.get_cmap("tab10")
+    for ax, (d, lim, label) in zip(axes[:, 0], rows, strict=True):
+        for j in range(n):
+            c = colours(j % 10)
+            ax.plot(times, d[:, j], color=c, lw=1.3, label=names[j])
+            ax.axhline(lim[j], color=c, ls="--", lw=0.9, alpha=0.8)
+            ax.axhline(-lim[j], color=c, ls="--", lw=0.9, alpha=0.8)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        top = 1.15 * float(np.max(lim))
+        ax.set_ylim(-top, top)
+    axes[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7,
+                      title="solid: joint\ndashed: its ± limit", title_fontsize=7)
+    axes[-1, 0].set_xlabel("time [s]")
+    if title:
+        axes[0, 0].set_title(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return os.fspath(path)

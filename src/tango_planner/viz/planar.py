@@ -120,7 +120,7 @@ def density_comparison(q2_axis: FloatArray, q3_axis: FloatArray, panels: Sequenc
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
     return os.fspath(path)
 
@@ -168,7 +168,7 @@ def singularity_histogram(sigma_min: Mapping[str, FloatArray], threshold: float,
     if title:
         ax.set_title(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
     return os.fspath(path)
 
@@ -248,9 +248,10 @@ def region_projections(regions: Sequence[Polytope], path: str | os.PathLike[str]
             ax.plot(waypoints[:, i], waypoints[:, j], color="black", lw=4.5, zorder=4)
             ax.plot(waypoints[:, i], waypoints[:, j], "-o", color="white", lw=2.2, ms=4,
                     zorder=5)
-            ax.scatter(waypoints[0, i], waypoints[0, j], color="red", s=70, zorder=6,
+            ax.scatter(waypoints[0, i], waypoints[0, j], color="red", s=70, zorder=6, clip_on=False,
                        edgecolor="white", label="start")
             ax.scatter(waypoints[-1, i], waypoints[-1, j], color="lime", s=70, zorder=6,
+                       clip_on=False,
                        edgecolor="black", label="goal")
         if lower is not None and upper is not None:
             ax.set_xlim(lower[i], upper[i])
@@ -264,6 +265,6 @@ def region_projections(regions: Sequence[Polytope], path: str | os.PathLike[str]
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
     plt.close(fig)
     return os.fspath(path)

@@ -19,8 +19,8 @@ from typing import Any
 
 from tango_planner.errors import InputError
 
-__all__ = ["Section", "html_image", "html_paragraph", "html_pre", "html_table",
-           "write_html_report"]
+__all__ = ["Section", "append_sections", "html_image", "html_link", "html_paragraph",
+           "html_pre", "html_table", "write_html_report"]
 
 _STYLE = """
 body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 2em auto;
@@ -36,6 +36,7 @@ figure { margin: 1em 0; }
 figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #555; margin-top: .3em; }
 .meta { color: #555; font-size: 0.92em; }
+table.kv td:first-child { background: #eef2f6; font-weight: 600; }
 """
 
 
@@ -58,14 +59,31 @@ class Section:
     anchor: str = ""
 
 
-def _cell(v: Any) -> str:
+def _plain(v: Any) -> str:
+    """Readable text for a value: no Python ``{...}``/``[...]`` reprs in a report."""
+    if isinstance(v, bool):
+        return "yes" if v else "no"
     if isinstance(v, float):
-        return html.escape(f"{v:.4g}")
-    return html.escape(str(v))
+        return f"{v:.4g}"
+    if isinstance(v, dict):
+        return "; ".join(f"{k}: {_plain(x)}" for k, x in v.items()) or "none"
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_plain(x) for x in v) or "none"
+    if v is None:
+        return "n/a"
+    return str(v)
+
+
+def _cell(v: Any) -> str:
+    return html.escape(_plain(v))
 
 
 def html_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
     """An HTML table; floats are shown with 4 significant digits, everything is escaped.
+
+    Dicts, lists and tuples in cells are written as readable text (``key: value; ...``,
+    ``a, b``), never as Python reprs. Headers that are all empty give a key/value table with no
+    header row.
 
     Parameters
     ----------
@@ -86,8 +104,11 @@ def html_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
         if len(r) != len(headers):
             raise InputError(f"table row {i} has {len(r)} cells, expected {len(headers)} "
                              f"(one per header)")
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in headers)
     body = "".join("<tr>" + "".join(f"<td>{_cell(c)}</td>" for c in r) + "</tr>" for r in rows)
+    if not any(h.strip() for h in headers):
+        # a key/value table: no header row at all (rather than a row of empty headers)
+        return f'<table class="kv"><tbody>{body}</tbody></table>'
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in headers)
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
@@ -137,6 +158,68 @@ def html_paragraph(text: str, *, css_class: str = "") -> str:
     return f"<p{cls}>{html.escape(text)}</p>"
 
 
+def html_link(href: str, text: str) -> str:
+    """A paragraph with one link (``href`` relative to the report, e.g. a Meshcat page)."""
+    return (f'<p><a href="{html.escape(href, quote=True)}">{html.escape(text)}</a></p>')
+
+
+def _section_html(s: Section) -> str:
+    anchor = f' id="{html.escape(s.anchor, quote=True)}"' if s.anchor else ""
+    return f"<h2{anchor}>{html.escape(s.title)}</h2>\n{s.body}"
+
+
+def _toc_item(s: Section) -> str:
+    return (f'<li><a href="#{html.escape(s.anchor, quote=True)}">{html.escape(s.title)}</a>'
+            "</li>")
+
+
+def _write_atomic(p: Path, text: str) -> None:
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".html", dir=p.parent)
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a report is meant to be shared
+        os.replace(tmp, p)
+    except OSError as exc:
+        raise InputError(f"cannot write the report to {p}: {exc.strerror}") from None
+
+
+def append_sections(path: str | os.PathLike[str], sections: Sequence[Section]) -> str:
+    """Append sections (and their table-of-contents entries) to a report written here.
+
+    Parameters
+    ----------
+    path : path-like
+        A report written by :func:`write_html_report`.
+    sections : sequence of Section
+
+    Returns
+    -------
+    str
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read or written, or was not written by :func:`write_html_report`.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"cannot read the report {p}: {exc.strerror}") from None
+    end = "</body></html>"
+    if end not in text:
+        raise InputError(f"{p} is not a report written by write_html_report")
+    toc = "".join(_toc_item(s) for s in sections if s.anchor)
+    if toc and "</ul></nav>" in text:
+        text = text.replace("</ul></nav>", toc + "</ul></nav>", 1)
+    body = "\n".join(_section_html(s) for s in sections)
+    text = text.replace(end, body + "\n" + end, 1)
+    _write_atomic(p, text)
+    return os.fspath(p)
+
+
 def write_html_report(path: str | os.PathLike[str], title: str, sections: Sequence[Section],
                       *, preamble: str = "") -> str:
     """Write a self-contained HTML report atomically (temp file in the same folder + rename).
@@ -164,9 +247,7 @@ def write_html_report(path: str | os.PathLike[str], title: str, sections: Sequen
     p = Path(path)
     if not p.parent.is_dir():
         raise InputError(f"report folder {p.parent} does not exist; create it first")
-    toc = "".join(
-        f'<li><a href="#{html.escape(s.anchor, quote=True)}">{html.escape(s.title)}</a></li>'
-        for s in sections if s.anchor)
+    toc = "".join(_toc_item(s) for s in sections if s.anchor)
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
@@ -176,17 +257,7 @@ def write_html_report(path: str | os.PathLike[str], title: str, sections: Sequen
         preamble,
         f"<nav><ul>{toc}</ul></nav>" if toc else "",
     ]
-    for s in sections:
-        anchor = f' id="{html.escape(s.anchor, quote=True)}"' if s.anchor else ""
-        parts.append(f"<h2{anchor}>{html.escape(s.title)}</h2>\n{s.body}")
+    parts += [_section_html(s) for s in sections]
     parts.append("</body></html>\n")
-    text = "\n".join(parts)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".html", dir=p.parent)
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a report is meant to be shared
-        os.replace(tmp, p)
-    except OSError as exc:
-        raise InputError(f"cannot write the report to {p}: {exc.strerror}") from None
+    _write_atomic(p, "\n".join(parts))
     return os.fspath(p)
