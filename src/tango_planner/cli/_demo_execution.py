@@ -73,7 +73,7 @@ def _panda_map(seed: int) -> CSpaceMap:
     from tango_planner.mapping import BuildOptions, build_map
     from tango_planner.robots import get_robot
 
-    return build_map(get_robot("panda4"), BuildOptions(**PANDA_DEMO_BUILD),  # type: ignore[arg-type]
+    return build_map(get_robot("panda4"), BuildOptions(**PANDA_DEMO_BUILD),
                      rng=seed)
 
 
