@@ -44,9 +44,12 @@ def test_report_is_self_contained_with_key_sections(demo_run):
     text = (out / "report.html").read_text(encoding="utf-8")
     for anchor in SECTIONS:
         assert f'id="{anchor}"' in text
-    # every figure embedded, no external references
-    assert text.count("data:image/png;base64,") == len(FIGURES)
-    assert not re.search(r'(src|href)="(?!data:|#)', text)
+    # every figure embedded (plus the execution section's limit plot), no external references
+    # except the demo's own Meshcat pages beside the report
+    assert text.count("data:image/png;base64,") == len(FIGURES) + 1
+    assert not re.search(r'(src|href)="(?!data:|#|view-[a-z0-9]+\.html")', text)
+    assert 'id="execution"' in text and 'href="view-planar3.html"' in text
+    assert (out / "view-planar3.html").is_file() and (out / "trajectory-planar3.csv").is_file()
     summary = json.loads((out / "summary.json").read_text())
     tau = summary["map"]["tau"]
     plan = summary["query"]["plan"]
