@@ -316,6 +316,8 @@ def test_cli_plan_exports_checked_trajectory(tiny_map_path, tiny_map, tmp_path, 
     (["--speed", "1.5"], "--speed"),
     (["--view", "v.png"], ".html"),
     (["--blend", "--timing", "jerk"], "--blend"),
+    (["--smooth", "--speed", "0.5"], "--smooth"),
+    (["--smooth", "--timing", "jerk"], "--smooth"),
     (["--trajectory", "t.csv", "--rate", "10000", "--speed", "1e-4"], "samples"),
 ])
 def test_cli_execution_option_errors_exit_2(tiny_map_path, tiny_map, tmp_path, capsys, argv,

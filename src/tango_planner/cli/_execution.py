@@ -62,6 +62,9 @@ def validate(args: argparse.Namespace, cspace_map: CSpaceMap, start: Any, goal: 
 
     if args.blend and args.timing not in (None, "blend"):
         raise InputError(f"--blend contradicts --timing {args.timing}")
+    if getattr(args, "smooth", False) and (args.timing == "jerk" or args.speed != 1.0):
+        raise InputError("--smooth trajectories are timed by TOPPRA at full speed (not "
+                         "jerk-limited); drop --timing jerk / --speed, or drop --smooth")
     if not (math.isfinite(args.speed) and 0.0 < args.speed <= 1.0):
         raise InputError(f"--speed must be in (0, 1], got {args.speed}")
     if args.view is not None and not str(args.view).lower().endswith((".html", ".htm")):
@@ -94,7 +97,11 @@ def validate(args: argparse.Namespace, cspace_map: CSpaceMap, start: Any, goal: 
 
 def timing(args: argparse.Namespace) -> str:
     """The chosen time parameterization."""
-    return "blend" if args.blend else (args.timing or "jerk")
+    if args.blend:
+        return "blend"
+    if args.timing is None and getattr(args, "smooth", False):
+        return "stop"  # the fallback when the smooth trajectory fails
+    return args.timing or "jerk"
 
 
 def trajectory_options(args: argparse.Namespace, cspace_map: CSpaceMap,
