@@ -340,3 +340,28 @@ def test_bench_trajectory_runs_and_checks_files(tiny_map_path, capsys):
     if d["n_solved"]:
         med = d["durations_median_min_max"]
         assert med["jerk_0.5"][0] > med["jerk_1.0"][0] >= med["stop"][0] * 0.999
+
+
+def test_panda7_export_all_joints_and_dense_recheck(tmp_path):
+    """panda7: no locked arm joint; at 1 kHz samples can be > 0.005 rad apart (2-norm of the
+    seven velocity limits ≈ 6.3 rad/s), so the re-check also runs on a denser sampling."""
+    from tango_planner.metrics import DensityOptions, make_density
+    from tango_planner.metrics.safety import make_safe_set
+
+    robot = get_robot("panda7")
+    safe = make_safe_set(make_density(robot, DensityOptions(gamma=0.1)), n_samples=2000)
+    W = np.array([[0.0, -0.5, 0.0, -2.0, 0.0, 1.57, 0.785],
+                  [0.8, 0.2, 0.4, -1.4, 0.6, 1.9, 0.2]])
+    assert verify_path(densify(W, 0.005), safe).ok
+    tr = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
+                           TrajectoryOptions(method="jerk", jerk_limits=tuple(robot.jerk_limits),
+                                             max_step=0.005))
+    st = export_trajectory(tmp_path / "t.json", tr, robot, rate=250.0)
+    assert np.max(np.linalg.norm(np.diff(st.positions, axis=0), axis=1)) > 0.005
+    check = verify_executed(tr, safe, st.times)
+    assert check.ok and check.n_checked > st.times.size  # the denser sampling was checked
+    names, t, P, V, A = read_json(tmp_path / "t.json")
+    assert names == [f"panda_joint{i}" for i in range(1, 8)]
+    independent_limit_check(names, t, P, V, A, rate=250.0, vel=PANDA_V, acc=PANDA_A,
+                            jerk=PANDA_J, active=list(range(7)), start=W[0], goal=W[-1],
+                            locked={}, safe_set=safe)
