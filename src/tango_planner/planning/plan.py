@@ -501,7 +501,8 @@ class PlanningWorkspace:
                     traj = time_parameterize(wps, robot.velocity_limits,
                                              robot.acceleration_limits,
                                              TrajectoryOptions(method="stop",
-                                                               max_step=opts.trajectory.max_step))
+                                                               max_step=opts.trajectory.max_step,
+                                                               speed=opts.trajectory.speed))
                     tc = verify_path(traj.positions, m.safe_set)
                 if not tc.ok:
                     status, message = "trajectory_failed", f"trajectory unsafe: {tc.message}"
