@@ -715,7 +715,7 @@ def _plan_rows(study: Planar3Study) -> list[list[Any]]:
         ["PDF score (min p on trajectory)", pdf],
         ["plan time [s]", f"{_med(study.plan_times_s):.4f}"
                           + (f" (median of {n})" if n > 1 else "")],
-        ["attached", str(r.attached)],
+        ["endpoints attached", "; ".join(f"{k}: {v}" for k, v in r.attached.items())],
         ["verified samples / repairs", f"{r.n_verified} / {r.n_repairs}"],
     ]
 
@@ -916,8 +916,8 @@ def write_report(study: Planar3Study, figures: dict[str, str], out_dir: Path, *,
             "<h3>Waypoints [rad]</h3>",
             html_table(["#", "q1", "q2", "q3"], wp_rows),
             "<h3>Candidate queries</h3>",
-            html_table(["#", "distance [rad]", "status", "waypoints", "path length [rad]", ""],
-                       cand_rows),
+            html_table(["#", "distance [rad]", "status", "waypoints", "path length [rad]",
+                        "chosen"], cand_rows),
         ]), "plan"),
         Section("C-space map", "".join([
             html_table(["", ""], [[k, str(info.get(k))] for k in info_keys]),
