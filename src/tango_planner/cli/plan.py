@@ -98,5 +98,5 @@ def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,
     a2.set_xlabel("time [s]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)

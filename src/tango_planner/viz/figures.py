@@ -107,7 +107,7 @@ def density_slices(grid_axes: Sequence[FloatArray], exact: FloatArray, approx: F
     fig.colorbar(im, ax=axes.ravel().tolist(), shrink=0.8, label="p")
     if title:
         fig.suptitle(title)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return os.fspath(path)
 
