@@ -289,14 +289,17 @@ def test_cli_plan_exports_checked_trajectory(tiny_map_path, tiny_map, tmp_path, 
     s, g = _pair(tiny_map)
     out = tmp_path / "t.csv"
     capsys.readouterr()
+    view = tmp_path / "v.html"
     code = main(["plan", str(tiny_map_path), "--start", s, "--goal", g, "--trajectory",
-                 str(out), "--rate", "500", "--speed", speed, "--json"])
+                 str(out), "--rate", "500", "--speed", speed, "--json", "--view", str(view)])
     d = json.loads(capsys.readouterr().out)
     assert code == (0 if d["success"] else 1)
     if not d["success"]:
         pytest.skip(f"query failed: {d['status']}")
     assert d["trajectory"]["method"] == "jerk" and d["trajectory"]["speed"] == float(speed)
     assert d["written"]["trajectory"]["rate_hz"] == 500.0
+    assert d["written"]["view"]["file"] == str(view)
+    assert "<title>tango plan: planar3</title>" in view.read_text(encoding="utf-8")
     r = tiny_map.robot
     names, t, P, V, A = read_csv(out)
     assert names == list(r.joint_names)
