@@ -368,3 +368,11 @@ def test_panda7_export_all_joints_and_dense_recheck(tmp_path):
     independent_limit_check(names, t, P, V, A, rate=250.0, vel=PANDA_V, acc=PANDA_A,
                             jerk=PANDA_J, active=list(range(7)), start=W[0], goal=W[-1],
                             locked={}, safe_set=safe)
+
+
+def test_bench_trajectory_needs_a_map_or_a_robot(tiny_map_path, capsys):
+    capsys.readouterr()
+    assert main(["bench", "trajectory", "--pairs", "1"]) == 2
+    assert main(["bench", "trajectory", str(tiny_map_path), "--robot", "planar3"]) == 2
+    assert main(["bench", "trajectory", "--robot", "planar3", "--pairs", "0"]) == 2
+    assert "either a map" in capsys.readouterr().err

@@ -17,6 +17,11 @@ jerk) within the limits × speed (the k-th difference quotient is a weighted mea
 derivative, so the limits hold without slack beyond float rounding), rest at both ends, start and
 goal, locked joints constant, and every sampled configuration safe (true metric, self-collision,
 limits). The table gives the pass counts and the durations (median, min, max).
+
+``--robot NAME`` instead of a map (e.g. ``panda7``, whose map takes long to build): the motions
+are straight start–goal segments of seeded random safe pairs (≥ 0.2 of the box diagonal apart)
+that pass the dense verification, timed and checked the same way (no planner, so ``blend`` equals
+``stop`` on a single segment).
 """
 
 from __future__ import annotations
@@ -43,7 +48,11 @@ FloatArray = NDArray[np.float64]
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("map", help="map file")
+    p.add_argument("map", nargs="?", default=None,
+                   help="map file (or --robot for straight segments without a map)")
+    p.add_argument("--robot", default=None,
+                   help="no map: time straight start-goal segments of this robot that verify "
+                        "safe (e.g. panda7, for which a map takes long to build)")
     p.add_argument("--pairs", type=int, default=20, help="random start/goal pairs (default 20)")
     p.add_argument("--seed", type=int, default=0, help="seed of the pairs (default 0)")
     p.add_argument("--rate", type=float, default=1000.0, help="export rate in Hz (default 1000)")
@@ -109,22 +118,44 @@ def run(args: argparse.Namespace) -> int:
 
     if args.pairs < 1:
         raise ConfigError(f"--pairs must be >= 1, got {args.pairs}")
+    if (args.map is None) == (args.robot is None):
+        raise ConfigError("give either a map file or --robot NAME")
     rate = check_rate(args.rate)
-    m = load_map(args.map)
-    r = m.robot
-    pairs = random_pairs(m.safe_set, args.pairs, rng=args.seed)
-    ws = PlanningWorkspace(m)
     step = PlanOptions().max_step
+    if args.map is not None:
+        m = load_map(args.map)
+        r, safe = m.robot, m.safe_set
+        ws = PlanningWorkspace(m)
+        pairs = random_pairs(safe, args.pairs, rng=args.seed)
+        source = args.map
+    else:
+        from tango_planner.metrics import make_density
+        from tango_planner.metrics.safety import make_safe_set
+        from tango_planner.planning.verify import densify
+        from tango_planner.robots import get_robot
+
+        r = get_robot(args.robot)
+        safe = make_safe_set(make_density(r))
+        cand = random_pairs(safe, 20 * args.pairs, rng=args.seed, min_fraction=0.2)
+        keep = [i for i, (s, g) in enumerate(cand)
+                if verify_path(densify(np.vstack([s, g]), step), safe).ok][:args.pairs]
+        pairs = cand[keep]
+        source = f"--robot {r.name} (straight verified segments, no map)"
     rows: list[dict[str, Any]] = []
     with tempfile.TemporaryDirectory(prefix="tango-bench-traj-") as tmp:
         for i, (s, g) in enumerate(tqdm(pairs, desc="plans", unit="pair")):
-            res = plan(m, s, g, PlanOptions(time_parameterize=False), workspace=ws)
-            row: dict[str, Any] = {"pair": i, "status": res.status,
-                                   "n_waypoints": int(res.waypoints.shape[0])}
+            row: dict[str, Any] = {"pair": i}
             rows.append(row)
-            if not res.success:
-                continue
-            W = res.waypoints
+            if args.map is not None:
+                res = plan(m, s, g, PlanOptions(time_parameterize=False), workspace=ws)
+                row.update(status=res.status, n_waypoints=int(res.waypoints.shape[0]))
+                if not res.success:
+                    continue
+                W, seq = res.waypoints, [m.regions[k] for k in res.regions
+                                         if k < len(m.regions)]
+            else:
+                row.update(status="solved", n_waypoints=2)
+                W, seq = np.vstack([s, g]), []
             for speed in (1.0, 0.5):
                 tr = time_parameterize(W, r.velocity_limits, r.acceleration_limits,
                                        TrajectoryOptions(method="jerk", max_step=step,
@@ -132,24 +163,23 @@ def run(args: argparse.Namespace) -> int:
                                                          speed=speed))
                 path = Path(tmp) / f"p{i}-{speed}.csv"
                 export_trajectory(path, tr, r, rate)
-                fails = check_exported(path, r, m.safe_set, s, g, rate=rate, speed=speed)
+                fails = check_exported(path, r, safe, s, g, rate=rate, speed=speed)
                 row[f"jerk_{speed}"] = {"duration_s": tr.duration_s, "fails": fails,
                                         "planner_recheck": bool(
-                                            verify_path(tr.positions, m.safe_set).ok)}
+                                            verify_path(tr.positions, safe).ok)}
             tr = time_parameterize(W, r.velocity_limits, r.acceleration_limits,
                                    TrajectoryOptions(method="stop", max_step=step))
             row["stop"] = {"duration_s": tr.duration_s}
-            regions = [m.regions[k] for k in res.regions if k < len(m.regions)]
             tb = time_parameterize(W, r.velocity_limits, r.acceleration_limits,
                                    TrajectoryOptions(method="blend", max_step=step),
-                                   regions=regions)
-            ok = verify_path(tb.positions, m.safe_set).ok
+                                   regions=seq)
+            ok = verify_path(tb.positions, safe).ok
             row["blend"] = {"duration_s": tb.duration_s if ok else tr.duration_s,
                             "fell_back": not ok or tb.method != "blend"}
     succ = [row for row in rows if row["status"] == "solved"]
     methods = ("jerk_1.0", "jerk_0.5", "stop", "blend")
     summary: dict[str, Any] = {
-        "map": args.map, "robot": r.name, "pairs": args.pairs, "seed": args.seed,
+        "map": source, "robot": r.name, "pairs": args.pairs, "seed": args.seed,
         "rate_hz": rate, "n_solved": len(succ),
         "durations_median_min_max": {k: _q([row[k]["duration_s"] for row in succ])
                                      for k in methods},
@@ -166,7 +196,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(to_jsonable({"summary": summary, "rows": rows}), indent=1))
         return 0
-    print(f"tango bench trajectory {args.map} --pairs {args.pairs} --seed {args.seed} "
+    print(f"tango bench trajectory {source} --pairs {args.pairs} --seed {args.seed} "
           f"--rate {rate:g}  ({r.name}: {len(succ)}/{len(rows)} plans solved)")
     labels = {"jerk_1.0": "jerk-limited (Ruckig), speed 1.0",
               "jerk_0.5": "jerk-limited (Ruckig), speed 0.5",
