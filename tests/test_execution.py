@@ -281,7 +281,7 @@ def test_export_errors(panda4_case, tmp_path):
 
 # ------------------------------------------------------------------------------ CLI, planar3
 def _pair(m):
-    return ",".join(map(str, m.seeds[0])), ",".join(map(str, m.seeds[-1]))
+    return ",".join(map(str, m.regions[0].seed)), ",".join(map(str, m.regions[-1].seed))
 
 
 @pytest.mark.parametrize("speed", ["1.0", "0.5"])

@@ -151,8 +151,8 @@ def run(args: argparse.Namespace) -> int:
                 row.update(status=res.status, n_waypoints=int(res.waypoints.shape[0]))
                 if not res.success:
                     continue
-                W, seq = res.waypoints, [m.regions[k] for k in res.regions
-                                         if k < len(m.regions)]
+                W, seq = res.waypoints, [m.graph.regions[k] for k in res.regions
+                                         if k < m.graph.n_regions]
             else:
                 row.update(status="solved", n_waypoints=2)
                 W, seq = np.vstack([s, g]), []
