@@ -33,11 +33,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import DependencyMissingError, InputError, SolverError
+from tango_planner.planning.verify import PathCheck, verify_path
 
 if TYPE_CHECKING:
     from tango_planner.metrics.safety import SafeSet
     from tango_planner.planning.trajectory import Trajectory
-    from tango_planner.planning.verify import PathCheck
 
 __all__ = ["JERK_PER_ACCELERATION", "JerkLimitedProfile", "jerk_limited_profile",
            "min_duration", "sample_uniform", "verify_executed"]
@@ -361,8 +361,6 @@ def verify_executed(traj: Trajectory, safe_set: SafeSet, times: ArrayLike, *,
     InputError
         Non-finite times or ``max_step ≤ 0``.
     """
-    from tango_planner.planning.verify import verify_path
-
     if not (np.isfinite(max_step) and max_step > 0):
         raise InputError(f"max_step must be > 0, got {max_step}")
     t = np.asarray(times, dtype=np.float64).reshape(-1)
