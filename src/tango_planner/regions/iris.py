@@ -42,7 +42,7 @@ import heapq
 import math
 import pickle
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
 
@@ -58,7 +58,9 @@ from tango_planner.regions.certify import (
     SafetyOracle,
     bisect_to_boundary,
     certify_region,
+    sample_uniform,
 )
+from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.mvie import MvieMethod, mvie
 from tango_planner.regions.polytope import Ellipsoid, Polytope, bounding_box
 
@@ -240,80 +242,6 @@ class ObstacleData:
         pts.setflags(write=False)
         return ObstacleData(points=pts, hull_vertices=self.hull_vertices,
                             hull_offsets=self.hull_offsets, lower=self.lower, upper=self.upper)
-
-
-def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, FloatArray]:
-    """Minimum-norm point of ``conv(P)`` by Wolfe's algorithm (exact up to round-off).
-
-    Solves ``min ‖Pᵀλ‖² s.t. λ ≥ 0, Σλ = 1``.
-
-    Parameters
-    ----------
-    P : ndarray of shape (k, n)
-    tol : float
-        Relative optimality tolerance on ``‖x‖² − min_j p_j·x``.
-
-    Returns
-    -------
-    x : ndarray of shape (n,)
-    weights : ndarray of shape (k,)
-        Convex weights with ``x = weightsᵀ P``.
-
-    Raises
-    ------
-    InputError
-        Empty ``P``.
-    """
-    k = P.shape[0]
-    if k == 0:
-        raise InputError("min_norm_point: empty point set")
-    sq = np.einsum("ij,ij->i", P, P)
-    j0 = int(np.argmin(sq))
-    S = [j0]
-    lam = np.array([1.0])
-    x = P[j0].copy()
-    scale = float(sq.max()) + 1e-300
-    for _ in range(50 * (k + 5)):
-        vals = P @ x
-        j = int(np.argmin(vals))
-        if float(x @ x) - float(vals[j]) <= tol * scale or j in S:
-            break
-        S.append(j)
-        lam = np.append(lam, 0.0)
-        while True:
-            Q = P[S]
-            G = Q @ Q.T
-            s = len(S)
-            K = np.zeros((s + 1, s + 1))
-            K[:s, :s] = G
-            K[:s, s] = 1.0
-            K[s, :s] = 1.0
-            rhs = np.zeros(s + 1)
-            rhs[s] = 1.0
-            sol = np.linalg.lstsq(K, rhs, rcond=None)[0]
-            alpha = sol[:s]
-            if np.all(alpha > 1e-14):
-                lam = alpha
-                x = alpha @ Q
-                break
-            mask = alpha <= 1e-14
-            denom = lam[mask] - alpha[mask]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratios = np.where(denom > 0, lam[mask] / denom, np.inf)
-            theta = float(min(1.0, ratios.min()))
-            lam = theta * alpha + (1.0 - theta) * lam
-            keep = lam > 1e-14
-            if not np.any(keep):  # pragma: no cover - numerical safety
-                keep[int(np.argmax(lam))] = True
-            S = [S[i] for i in range(s) if keep[i]]
-            lam = lam[keep]
-            lam = lam / lam.sum()
-            x = lam @ P[S]
-            if len(S) == 1:
-                break
-    w = np.zeros(k)
-    w[S] = lam
-    return x, w
 
 
 def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin: float
@@ -678,6 +606,15 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                                cert.epsilon, cert.delta, True, refinement, added,
                                cert.test_delta)
             return Region(P, E, seed, index, n_it, lo, hi, cert, t_iris, t_cert)
+        if copts.refine_samples and refinement < copts.max_refinements:
+            try:
+                extra = sample_uniform(P, copts.refine_samples, gen, box=(lo, hi),
+                                       max_draws=copts.max_draws)
+            except SolverError:
+                extra = np.empty((0, seed.shape[0]))
+            if extra.shape[0]:
+                bad = ~np.asarray(safe_set(extra), dtype=bool)
+                unsafe = np.concatenate([unsafe, extra[bad]])
         if copts.bisection_steps:
             unsafe = bisect_to_boundary(safe_set, seed, unsafe, copts.bisection_steps)
         obs = obs.with_points(unsafe)
@@ -698,7 +635,9 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                  hull_obstacles: Sequence[ArrayLike], domain_lower: ArrayLike,
                  domain_upper: ArrayLike, options: IrisOptions | None = None, *,
                  safe_set: SafetyOracle | None = None, executor: Executor | None = None,
-                 rng: RngLike = None) -> RegionSet:
+                 rng: RngLike = None,
+                 on_chunk: Callable[[Sequence[Region | DroppedSeed]], None] | None = None
+                 ) -> RegionSet:
     """Grow certified IRIS regions from seeds, skipping seeds already covered.
 
     Seeds are taken in the given order (sort them best first) in batches of
@@ -730,6 +669,10 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         die with this process (:func:`tango_planner._parallel.local_executor`; inline when 1).
     rng : Generator, int or None
         Seeds the per-seed certificate streams.
+    on_chunk : callable, optional
+        Called in the calling process with the results (``Region`` or ``DroppedSeed``) of each
+        finished chunk of seeds, in seed order (progress reporting; it cannot change the
+        result).
 
     Returns
     -------
@@ -776,13 +719,21 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                 continue
             items = [(i, S[i], seqs[i]) for i in idx]
             if pool is None:
-                results = _run_chunk(shared, items)
+                results = []
+                for item in items:  # one chunk per seed inline: progress after each region
+                    part = _run_chunk(shared, [item])
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             else:
                 # Two chunks per worker for load balance; chunking never changes the result.
                 size = max(1, math.ceil(len(items) / (2 * max(1, n_parallel))))
                 chunks = [items[j:j + size] for j in range(0, len(items), size)]
-                results = [r for part in pool.map(_run_chunk, [shared] * len(chunks), chunks)
-                           for r in part]
+                results = []
+                for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             new: list[Region] = []
             for res in results:
                 if isinstance(res, Region):
