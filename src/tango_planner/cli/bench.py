@@ -10,7 +10,8 @@ import importlib
 from typing import Any
 
 #: Benchmark modules in ``tango_planner.bench`` (missing ones are skipped).
-BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds")
+BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds",
+           "trajectory")
 
 
 def register(sub: Any) -> None:

@@ -32,19 +32,19 @@ def register(sub: Any) -> None:
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--trajectory", metavar="CSV",
-                   help="write t, q1..qn, p to a CSV file (.csv; written atomically)")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
                    f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
     p.add_argument("-f", "--force", action="store_true",
-                   help="replace existing --trajectory/--plot files (default: refuse); output "
-                        "paths are checked before planning")
+                   help="replace existing --trajectory/--plot/--view files (default: refuse); "
+                        "output paths are checked before planning")
+    from tango_planner.cli import _execution
+
+    _execution.add_arguments(p)
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
+    from tango_planner.cli import _execution
     from tango_planner.cli._common import (
         check_input_file,
         check_output_path,
@@ -52,43 +52,42 @@ def run(args: argparse.Namespace) -> int:
         parse_vector,
         print_json,
     )
-    from tango_planner.io.atomic import atomic_output
+    from tango_planner.io.trajectory_export import FORMATS
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanOptions, plan
     from tango_planner.planning.solution import GcsOptions
-    from tango_planner.planning.trajectory import TrajectoryOptions
 
     check_input_file(args.map, "map")
     if args.trajectory:
-        check_output_path(args.trajectory, (".csv",), force=args.force, what="trajectory")
+        check_output_path(args.trajectory, tuple(FORMATS), force=args.force, what="trajectory")
     if args.plot:
         check_output_path(args.plot, PLOT_SUFFIXES, force=args.force, what="plot")
-    if args.trajectory and args.plot and \
-            os.path.realpath(args.trajectory) == os.path.realpath(args.plot):
-        raise InputError("--trajectory and --plot name the same file")
-    for out in (args.trajectory, args.plot):
-        if out:
-            clean_stale_outputs(out)
+    if args.view:
+        check_output_path(args.view, (".html", ".htm"), force=args.force, what="view")
+    outs = [o for o in (args.trajectory, args.plot, args.view) if o]
+    if len({os.path.realpath(o) for o in outs}) < len(outs):
+        raise InputError("--trajectory, --plot and --view must name different files")
+    for out in outs:
+        clean_stale_outputs(out)
     m = load_map(args.map)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
+    _execution.validate(args, m, start, goal)
+    traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
-                       clearance=args.clearance,
-                       trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
+                       clearance=args.clearance, trajectory=traj_opts)
     res = plan(m, start, goal, opts)
+    written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
         p = m.density(traj.positions)
-        if args.trajectory:
-            header = "t," + ",".join(m.robot.joint_names) + ",p"
-            with atomic_output(args.trajectory) as fh:
-                np.savetxt(fh, np.column_stack([traj.times, traj.positions, p]),
-                           delimiter=",", header=header, comments="", fmt="%.9g")
+        written = _execution.write_files(args, m, res)
         if args.plot:
             _plot(args.plot, traj.times, traj.positions, p, m.safe_set.tau, m.robot.joint_names,
                   res.waypoints.shape[0])
     if args.json:
-        print_json({"robot": m.robot.name, **res.to_json()})
+        print_json({"robot": m.robot.name, **_execution.extend_json(res.to_json(), res),
+                    "written": written})
     else:
         print(f"{res.status}: {res.message}")
         if res.success:
@@ -98,9 +97,13 @@ def run(args: argparse.Namespace) -> int:
                   + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
                   + f", regions {list(res.regions)}")
             if t is not None:
-                print(f"trajectory {t.duration_s:.3f} s ({t.method}), PDF score "
-                      f"{res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
-                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}")
+                print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
+                      f"score {res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
+                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
+                      + ("" if t.max_jerk_ratio is None
+                         else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
+            for what, info in written.items():
+                print(f"wrote {what}: {info['file']}")  # type: ignore[index]
             print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
                   f"(attach {res.attached}, {res.n_repairs} repairs)")
             for i, w in enumerate(res.waypoints):

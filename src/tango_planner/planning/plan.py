@@ -595,12 +595,14 @@ class PlanningWorkspace:
         traj = time_parameterize(vp.waypoints, robot.velocity_limits, robot.acceleration_limits,
                                  opts.trajectory, regions=seq_polys)
         tc = verify_path(traj.positions, safe_set)
-        if not tc.ok and opts.trajectory.method != "stop":
-            # a blended corner left the safe set: fall back to the exact polyline
+        if not tc.ok and opts.trajectory.method == "blend":
+            # a blended corner left the safe set: fall back to the exact polyline (jerk and stop
+            # follow the polyline exactly; their failure is reported, not re-timed)
             traj = time_parameterize(vp.waypoints, robot.velocity_limits,
                                      robot.acceleration_limits,
                                      TrajectoryOptions(method="stop",
-                                                       max_step=opts.trajectory.max_step))
+                                                       max_step=opts.trajectory.max_step,
+                                                       speed=opts.trajectory.speed))
             tc = verify_path(traj.positions, safe_set)
         return traj, tc
 
