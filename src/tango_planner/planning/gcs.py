@@ -295,22 +295,26 @@ class GcsWorkspace:
         if graph.n_regions == 0:
             raise InputError("region graph has no regions; hint: build the map first")
         nr = graph.n_regions
-        edges = graph.edges
-        inc_lists: list[list[int]] = [[] for _ in range(nr)]
-        for e, (i, j) in enumerate(edges.tolist()):
-            inc_lists[i].append(e)
-            inc_lists[j].append(e)
-        incident = tuple(np.asarray(lst, dtype=np.int64) for lst in inc_lists)
+        ne = graph.n_edges
+        edges = np.asarray(graph.edges, dtype=np.int64).reshape(-1, 2)
+        base = max(ne, 1)
+        # incident edges of each region, in increasing edge order (one stable sort, no loop)
+        ends = edges.T.reshape(-1)
+        eids = np.tile(np.arange(ne, dtype=np.int64), 2)
+        by_region = eids[np.argsort(ends * base + eids, kind="stable")]
+        counts = np.bincount(ends, minlength=nr)
+        incident = tuple(np.split(by_region, np.cumsum(counts)[:-1]))
+        # line-graph pairs (r < c) of each region: all pairs, or each crossing's k nearest
         rows_l: list[IntArray] = []
         cols_l: list[IntArray] = []
+        centers = np.asarray(graph.centers, dtype=np.float64)
         for inc in incident:
             if inc.size < 2:
                 continue
             if k_nearest <= 0 or inc.size <= k_nearest + 1:
                 iu, ju = np.triu_indices(inc.size, 1)
             else:  # each crossing joined to its k nearest crossings of the same region
-                C = graph.centers[inc]
-                D = np.linalg.norm(C[:, None] - C[None], axis=2)
+                D = _pairwise_distances(centers[inc])
                 np.fill_diagonal(D, np.inf)
                 nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
                 a = np.repeat(np.arange(inc.size), k_nearest)
@@ -318,47 +322,51 @@ class GcsWorkspace:
                 iu, ju = np.minimum(a, b), np.maximum(a, b)
             rows_l.append(inc[iu])
             cols_l.append(inc[ju])
-        ne = graph.n_edges
         if rows_l:
-            r = np.concatenate(rows_l)
-            c = np.concatenate(cols_l)
-            # unique pairs via one int64 key (np.unique(axis=0) sorts rows and was ~50 % of
-            # the build at 8k edges)
-            key0 = np.unique(r * max(ne, 1) + c)
-            r, c = key0 // max(ne, 1), key0 % max(ne, 1)
-            rows = np.concatenate([r, c])
-            cols = np.concatenate([c, r])
+            # unique pairs via one int64 key and a sort (the incident lists are increasing, so
+            # r < c already)
+            key0 = np.sort(np.concatenate(rows_l) * base + np.concatenate(cols_l))
+            key0 = key0[np.concatenate([[True], key0[1:] != key0[:-1]])]
         else:
-            rows = np.zeros(0, dtype=np.int64)
-            cols = np.zeros(0, dtype=np.int64)
-        order = np.argsort(rows * max(ne, 1) + cols, kind="stable")
-        rows, cols = rows[order], cols[order]
-        indptr = np.zeros(ne + 1, dtype=np.int64)
-        np.add.at(indptr, rows + 1, 1)
-        indptr = np.cumsum(indptr)
-        d = np.linalg.norm(graph.centers[rows] - graph.centers[cols], axis=1)
+            key0 = np.zeros(0, dtype=np.int64)
+        r, c = key0 // base, key0 % base
+        n_half = key0.size
+        # symmetric CSR: both directions, sorted by (row, col); the transpose of entry p is
+        # found from the permutation instead of a search
+        order = np.argsort(np.concatenate([key0, c * base + r]), kind="stable")
+        rows = np.concatenate([r, c])[order]
+        cols = np.concatenate([c, r])[order]
+        position = np.empty_like(order)
+        position[order] = np.arange(order.size)
+        partner = np.where(order < n_half, order + n_half, order - n_half)
+        transpose = position[partner].astype(np.int64)
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=ne))]
+                                ).astype(np.int64)
+        d_half = np.linalg.norm(centers[r] - centers[c], axis=1)
+        d = np.concatenate([d_half, d_half])[order]
         A_all = np.vstack([P.A for P in graph.regions])
         b_all = np.concatenate([P.b for P in graph.regions])
-        row_start = np.cumsum([0] + [P.n_faces for P in graph.regions[:-1]]).astype(np.int64)
         faces = np.array([P.n_faces for P in graph.regions], dtype=np.int64)
-        per_node = [np.concatenate([np.arange(row_start[i], row_start[i] + faces[i]),
-                                    np.arange(row_start[j], row_start[j] + faces[j])])
-                    for i, j in edges.tolist()]
-        node_rows = np.concatenate(per_node) if per_node else np.zeros(0, dtype=np.int64)
-        node_ptr = np.cumsum([0] + [r.size for r in per_node]).astype(np.int64)
+        row_start = np.concatenate([[0], np.cumsum(faces[:-1])]).astype(np.int64)
+        # rows of both regions of each line-graph node, as concatenated ranges
+        starts = row_start[edges].reshape(-1)
+        lens = faces[edges].reshape(-1)
+        node_ptr = np.concatenate([[0], np.cumsum(lens.reshape(-1, 2).sum(axis=1))]
+                                  ).astype(np.int64)
+        offsets = (np.cumsum(lens) - lens).astype(np.int64)
+        node_rows = (np.repeat(starts - offsets, lens)
+                     + np.arange(int(lens.sum()), dtype=np.int64))
         adjacency = np.zeros((nr, nr), dtype=bool)
         adjacency[edges[:, 0], edges[:, 1]] = True
         adjacency[edges[:, 1], edges[:, 0]] = True
-        key = rows * max(ne, 1) + cols
-        transpose = np.searchsorted(key, cols * max(ne, 1) + rows).astype(np.int64)
         ws = cls(graph=graph, incident=incident, lg_indptr=indptr, lg_indices=cols,
                  lg_length=d + _EPS_W, lg_energy=d * d + _EPS_W, A_all=A_all, b_all=b_all,
                  row_start=row_start, lg_rows=rows, lg_transpose=transpose,
                  node_rows=node_rows, node_ptr=node_ptr, adjacency=adjacency,
                  k_nearest=int(k_nearest),
-                 edge_index={(int(i), int(j)): e for e, (i, j) in enumerate(edges.tolist())})
+                 edge_index={(i, j): e for e, (i, j) in enumerate(edges.tolist())})
         for arr in (indptr, cols, ws.lg_length, ws.lg_energy, A_all, b_all, row_start, rows,
-                    transpose, node_rows, node_ptr, adjacency):
+                    transpose, node_rows, node_ptr, adjacency, by_region):
             arr.setflags(write=False)
         return ws
 
@@ -398,6 +406,19 @@ class GcsWorkspace:
     def weights(self, cost: CostName) -> FloatArray:
         """Line-graph weights for ``cost``."""
         return self.lg_length if cost == "length" else self.lg_energy
+
+
+def _pairwise_distances(points: FloatArray) -> FloatArray:
+    """Euclidean distance matrix of ``points`` (shape ``(m, n)`` → ``(m, m)``).
+
+    Summed coordinate by coordinate, in the order ``np.linalg.norm(x[:, None] - x[None],
+    axis=2)`` sums (so the values are the same), without the ``(m, m, n)`` temporary.
+    """
+    D2 = np.zeros((points.shape[0], points.shape[0]))
+    for k in range(points.shape[1]):
+        dk = points[:, k, None] - points[None, :, k]
+        D2 += dk * dk
+    return np.sqrt(D2)
 
 
 _WORKSPACES: weakref.WeakKeyDictionary[RegionGraph, GcsWorkspace] = weakref.WeakKeyDictionary()
