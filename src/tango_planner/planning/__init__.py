@@ -6,6 +6,9 @@
 * :mod:`~tango_planner.planning.verify` — :func:`densify`, :func:`verify_path`.
 * :mod:`~tango_planner.planning.trajectory` — :func:`time_parameterize` (exact rest-to-rest
   polyline or blended corners + TOPPRA).
+* :mod:`~tango_planner.planning.session` — :class:`Planner` (load a map once, answer many
+  queries from many threads, with the verified RRT-Connect fallback of
+  :mod:`~tango_planner.planning.fallback`); imported on first use.
 * :mod:`~tango_planner.planning.smooth` — :func:`smooth_trajectory` (Drake
   ``GcsTrajectoryOptimization`` restriction, retimed with TOPPRA).
 
@@ -26,12 +29,29 @@ from tango_planner.planning.smooth import SmoothOptions, SmoothResult, smooth_tr
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
 
+#: Names resolved lazily (they import the map and planner modules).
+_LAZY = {"Planner": "session", "SessionResult": "session", "FallbackOptions": "fallback",
+         "FallbackPath": "fallback", "rrt_connect": "fallback"}
+
+
+def __getattr__(name: str) -> object:
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f"tango_planner.planning.{_LAZY[name]}"), name)
+    raise AttributeError(f"module 'tango_planner.planning' has no attribute {name!r}")
+
+
 __all__ = [
+    "FallbackOptions",
+    "FallbackPath",
     "GcsOptions",
     "GcsWorkspace",
     "PathCheck",
     "PathSolution",
+    "Planner",
     "RestrictionResult",
+    "SessionResult",
     "SmoothOptions",
     "SmoothResult",
     "Trajectory",
@@ -41,6 +61,7 @@ __all__ = [
     "exhaustive_restriction",
     "k_shortest_sequences",
     "path_cost",
+    "rrt_connect",
     "smooth_trajectory",
     "solve_restriction",
     "solve_shortest_path",

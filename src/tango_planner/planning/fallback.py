@@ -1,0 +1,300 @@
+"""A bounded, verified sampling-based fallback for queries the region graph misses.
+
+The graph of convex regions covers most, not all, of the safe set: an endpoint can sit in a
+pocket no certified region reaches (``attach_failed``), start and goal can lie in different
+components of the region graph (``no_path``), or repairs can run out (``verification_failed``).
+:func:`rrt_connect` answers such a query directly, start to goal, with OMPL's RRT-Connect on the
+**same validity as the map's safe set** (inside the joint limits, free of self-collision, true
+``p ≥ τ``, through :class:`~tango_planner.metrics.safety.SafeSet`), and returns a path only after
+it has passed the same dense verification as a graph path
+(:func:`~tango_planner.planning.verify.verify_path` at ``max_step`` rad).
+
+Guarantees and bounds:
+
+* **bounded**: the OMPL solve stops after ``time_limit_s`` seconds (or at the first exact
+  solution), the simplification after ``simplify_time_s``;
+* **verified**: motions are checked at ``resolution`` rad (∞-norm, the verification's spacing
+  rule; default 0.005 rad, the planner's ``max_step``), and the returned polyline is re-checked
+  densely before it is reported; a path that fails is never returned;
+* **seeded**: OMPL draws its random numbers from one global seed, so every call seeds it from
+  ``seed`` and the query itself (a hash of start and goal) and creates its planner afterwards.
+  Results therefore do not depend on the order of queries or on the thread that runs them (as
+  long as the time limit is not hit). OMPL's global seed is process-wide: calls are serialised
+  by a module lock (the fallback is rare; graph queries in other threads are not blocked).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+import zlib
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tango_planner.errors import ConfigError, DependencyMissingError, InputError
+from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning.verify import densify, verify_path
+
+__all__ = ["FallbackOptions", "FallbackPath", "rrt_connect"]
+
+FloatArray = NDArray[np.float64]
+
+#: OMPL's random seed is global to the process: one fallback solve at a time.
+_OMPL_LOCK = threading.Lock()
+
+
+@dataclass(frozen=True)
+class FallbackOptions:
+    """Options of the RRT-Connect fallback.
+
+    Attributes
+    ----------
+    enabled : bool
+        Run the fallback at all (``Planner`` only).
+    statuses : tuple of str
+        Graph-planner statuses that trigger the fallback (``Planner`` only); unsafe endpoints
+        never do (they have no valid path).
+    time_limit_s : float
+        Seconds for the OMPL solve, > 0 (it stops earlier at the first exact solution).
+    simplify_time_s : float
+        Seconds for OMPL's path simplification, ≥ 0 (0 = no simplification).
+    resolution : float
+        Motion-check spacing in rad (∞-norm), in (0, 0.01]; default 0.005, the planner's
+        verification spacing.
+    range : float or None
+        RRT-Connect's maximum extension in rad, > 0 (None = OMPL's default, 0.2 of the extent).
+    seed : int
+        Base seed; each query's OMPL seed is derived from it and the query's start and goal.
+    """
+
+    enabled: bool = True
+    statuses: tuple[str, ...] = ("no_path", "attach_failed", "verification_failed",
+                                 "solver_failed")
+    time_limit_s: float = 2.0
+    simplify_time_s: float = 0.5
+    resolution: float = 0.005
+    range: float | None = None
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.time_limit_s) and self.time_limit_s > 0):
+            raise ConfigError(f"fallback time_limit_s must be > 0, got {self.time_limit_s}")
+        if not (np.isfinite(self.simplify_time_s) and self.simplify_time_s >= 0):
+            raise ConfigError(f"fallback simplify_time_s must be >= 0, got "
+                              f"{self.simplify_time_s}")
+        if not (np.isfinite(self.resolution) and 0 < self.resolution <= 0.01):
+            raise ConfigError(f"fallback resolution must be in (0, 0.01] rad, got "
+                              f"{self.resolution}")
+        if self.range is not None and not (np.isfinite(self.range) and self.range > 0):
+            raise ConfigError(f"fallback range must be > 0, got {self.range}")
+        if self.seed < 0:
+            raise ConfigError(f"fallback seed must be >= 0, got {self.seed}")
+
+
+@dataclass(frozen=True, eq=False)
+class FallbackPath:
+    """Outcome of :func:`rrt_connect`.
+
+    Attributes
+    ----------
+    success : bool
+        A path was found and passed the dense verification.
+    status : str
+        ``"solved"``, ``"timeout"`` (no path within the time limit) or ``"verification_failed"``
+        (OMPL's path failed the dense re-check; never returned as a success).
+    message : str
+        One readable line.
+    waypoints : ndarray of shape (k, dof)
+        Vertices of the verified polyline, start first, goal last (empty on failure).
+    time_s : float
+        Wall time of the call (solve, simplification, verification).
+    n_verified : int
+        Samples checked by the final verification.
+    min_p : float or None
+        Minimum true p over the verified samples.
+    seed : int
+        The OMPL seed used.
+    """
+
+    success: bool
+    status: str
+    message: str
+    waypoints: FloatArray
+    time_s: float
+    n_verified: int = 0
+    min_p: float | None = None
+    seed: int = 0
+
+
+def query_seed(seed: int, start: FloatArray, goal: FloatArray) -> int:
+    """OMPL seed of one query: from ``seed`` and the bytes of ``start`` and ``goal``."""
+    h = zlib.crc32(np.ascontiguousarray(start, dtype=np.float64).tobytes())
+    h = zlib.crc32(np.ascontiguousarray(goal, dtype=np.float64).tobytes(), h)
+    ss = np.random.SeedSequence([int(seed), int(h)])
+    return int(ss.generate_state(1, dtype=np.uint32)[0] % (2**31 - 2)) + 1
+
+
+def _segment_points(a: FloatArray, b: FloatArray, step: float) -> FloatArray:
+    n = max(1, int(np.ceil(np.max(np.abs(b - a)) / step - 1e-12)))
+    return a + (np.arange(1, n + 1) / n)[:, None] * (b - a)
+
+
+class _OmplSpace:
+    """OMPL space information on a safe set (built once per safe set and resolution)."""
+
+    def __init__(self, safe_set: SafeSet, resolution: float) -> None:
+        try:
+            from ompl import base as ob
+            from ompl import geometric as og
+            from ompl import util as ou
+        except ImportError as exc:  # pragma: no cover - ompl is a pinned dependency
+            raise DependencyMissingError(f"OMPL is required for the fallback: {exc}") from None
+        self.ob, self.og, self.ou = ob, og, ou
+        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+        robot = safe_set.density.robot
+        dof = robot.dof
+        space = ob.RealVectorStateSpace(dof)
+        bounds = ob.RealVectorBounds(dof)
+        for i in range(dof):
+            bounds.setLow(i, float(robot.lower[i]))
+            bounds.setHigh(i, float(robot.upper[i]))
+        space.setBounds(bounds)
+        si = ob.SpaceInformation(space)
+
+        class _Validity(ob.StateValidityChecker):
+            def __init__(self, si_: Any) -> None:
+                super().__init__(si_)
+
+            def isValid(self, s: Any) -> bool:
+                return bool(safe_set(np.array(s[0:dof], dtype=np.float64)[None])[0])
+
+        class _Motion(ob.MotionValidator):
+            """All samples of the segment at ≤ resolution (∞-norm), classified in one batch."""
+
+            def __init__(self, si_: Any) -> None:
+                super().__init__(si_)
+
+            def checkMotion(self, s1: Any, s2: Any) -> bool:
+                a = np.array(s1[0:dof], dtype=np.float64)
+                b = np.array(s2[0:dof], dtype=np.float64)
+                return bool(np.all(safe_set(_segment_points(a, b, resolution))))
+
+        self._validity = _Validity(si)
+        self._motion = _Motion(si)
+        si.setStateValidityChecker(self._validity)
+        si.setMotionValidator(self._motion)
+        si.setup()
+        self.si = si
+        self.dof = dof
+
+    def state(self, q: FloatArray) -> Any:
+        s = self.si.allocState()
+        s[0 : self.dof] = [float(v) for v in q]
+        return s
+
+
+_SPACES: dict[tuple[int, float], tuple[SafeSet, _OmplSpace]] = {}
+
+
+def _space_for(safe_set: SafeSet, resolution: float) -> _OmplSpace:
+    """The cached OMPL space of ``safe_set`` (call with ``_OMPL_LOCK`` held)."""
+    key = (id(safe_set), float(resolution))
+    hit = _SPACES.get(key)
+    if hit is not None and hit[0] is safe_set:
+        return hit[1]
+    space = _OmplSpace(safe_set, resolution)
+    if len(_SPACES) > 8:  # a few maps per process at most; keep the cache small
+        _SPACES.clear()
+    _SPACES[key] = (safe_set, space)
+    return space
+
+
+def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
+                options: FallbackOptions | None = None, *, max_step: float = 0.005
+                ) -> FallbackPath:
+    """Plan start → goal with OMPL RRT-Connect on the safe set, verified densely.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+        The map's safe set (limits, self-collision, ``p ≥ τ``): the validity of every state
+        and of every motion sample.
+    start, goal : array_like of shape (dof,)
+        Safe configurations (rad).
+    options : FallbackOptions, optional
+    max_step : float
+        Spacing (rad, ∞-norm) of the final verification, > 0.
+
+    Returns
+    -------
+    FallbackPath
+        ``success`` only if the returned polyline passed :func:`verify_path` at ``max_step``.
+
+    Raises
+    ------
+    InputError
+        Start or goal of the wrong shape, not finite, or not safe.
+    ConfigError
+        ``max_step ≤ 0``.
+    DependencyMissingError
+        OMPL is not importable.
+    """
+    opts = options or FallbackOptions()
+    if not (np.isfinite(max_step) and max_step > 0):
+        raise ConfigError(f"max_step must be > 0, got {max_step}")
+    robot = safe_set.density.robot
+    s = np.asarray(start, dtype=np.float64).reshape(-1)
+    g = np.asarray(goal, dtype=np.float64).reshape(-1)
+    for name, x in (("start", s), ("goal", g)):
+        if x.shape != (robot.dof,) or not np.all(np.isfinite(x)):
+            raise InputError(f"fallback {name}: expected {robot.dof} finite values, got shape "
+                             f"{x.shape}")
+    ok = safe_set(np.vstack([s, g]))
+    if not ok.all():
+        which = "start" if not ok[0] else "goal"
+        raise InputError(f"fallback {which} is not safe; hint: check it with 'tango density'")
+    t0 = time.perf_counter()
+    seed = query_seed(opts.seed, s, g)
+    empty = np.zeros((0, robot.dof))
+    with _OMPL_LOCK:
+        sp = _space_for(safe_set, opts.resolution)
+        ob, og, ou = sp.ob, sp.og, sp.ou
+        # OMPL complains when the global seed changes after first use; the new seed does take
+        # effect for the planner and simplifier created below
+        ou.setLogLevel(ou.LogLevel.LOG_NONE)
+        ou.RNG.setSeed(seed)
+        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+        planner = og.RRTConnect(sp.si)
+        if opts.range is not None:
+            planner.setRange(float(opts.range))
+        pdef = ob.ProblemDefinition(sp.si)
+        pdef.setStartAndGoalStates(sp.state(s), sp.state(g))
+        planner.setProblemDefinition(pdef)
+        planner.setup()
+        ptc = ob.plannerOrTerminationCondition(
+            ob.timedPlannerTerminationCondition(float(opts.time_limit_s)),
+            ob.exactSolnPlannerTerminationCondition(pdef))
+        planner.solve(ptc)
+        if not pdef.hasExactSolution():
+            return FallbackPath(False, "timeout", f"RRT-Connect found no path within "
+                                f"{opts.time_limit_s:g} s", empty, time.perf_counter() - t0,
+                                seed=seed)
+        path = pdef.getSolutionPath()
+        if opts.simplify_time_s > 0:
+            og.PathSimplifier(sp.si).simplify(path, float(opts.simplify_time_s))
+        wps = np.array([path.getState(i)[0 : robot.dof] for i in range(path.getStateCount())],
+                       dtype=np.float64)
+    # the path is exactly start → … → goal (OMPL copies the states)
+    wps[0], wps[-1] = s, g
+    check = verify_path(densify(wps, max_step), safe_set)
+    dt = time.perf_counter() - t0
+    if not check.ok:
+        return FallbackPath(False, "verification_failed",
+                            f"RRT-Connect path failed the dense re-check: {check.message}",
+                            empty, dt, check.n_checked, check.min_p, seed)
+    return FallbackPath(True, "solved", f"RRT-Connect path with {wps.shape[0]} waypoints, "
+                        f"verified at {max_step:g} rad ({check.n_checked} samples)", wps, dt,
+                        check.n_checked, check.min_p, seed)
