@@ -1,0 +1,213 @@
+"""The Planner session and the RRT-Connect fallback on the tiny planar3 map."""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import json
+import threading
+
+import numpy as np
+import pytest
+
+from tango_planner.bench._pairs import random_pairs
+from tango_planner.errors import ConfigError, InputError, MapFormatError
+from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.planning import FallbackOptions, Planner, SessionResult, rrt_connect
+from tango_planner.planning.fallback import query_seed
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+
+
+@pytest.fixture(scope="module")
+def planner(tiny_map):
+    return Planner(tiny_map)
+
+
+@pytest.fixture(scope="module")
+def pairs(tiny_map):
+    return random_pairs(tiny_map.safe_set, 6, rng=11)
+
+
+@pytest.fixture(scope="module")
+def outside(tiny_map):
+    """Safe configurations outside every map region (the graph cannot reach them with attach
+    disabled), and safe ones inside."""
+    m = tiny_map
+    q = np.random.default_rng(3).uniform(m.robot.lower, m.robot.upper, size=(3000, m.robot.dof))
+    q = q[m.safe_set(q)]
+    inside = np.array([m.graph.containing(x).size > 0 for x in q])
+    assert (~inside).sum() >= 4 and inside.sum() >= 4
+    return q[~inside], q[inside]
+
+
+def _dense_recheck(m, waypoints, step=0.001):
+    """Independent check of a polyline: its own sampling (finer than the planner's 0.005 rad),
+    the density and the collision model called directly."""
+    pts = [waypoints[:1]]
+    for a, b in itertools.pairwise(waypoints):
+        k = max(1, int(np.ceil(np.max(np.abs(b - a)) / step)))
+        pts.append(a + np.linspace(0.0, 1.0, k + 1)[1:, None] * (b - a))
+    P = np.vstack(pts)
+    r = m.robot
+    assert np.all(r.within_limits(P))
+    p = m.density(P)
+    assert p.min() >= m.safe_set.tau, (p.min(), m.safe_set.tau)
+    if r.collision is not None:
+        assert not np.any(r.in_collision(P))
+    return P
+
+
+def test_session_answers_like_plan(tiny_map, planner, pairs):
+    ws = PlanningWorkspace(tiny_map)
+    for s, g in pairs:
+        ref = plan(tiny_map, s, g, workspace=ws)
+        res = planner.plan(s, g)
+        assert isinstance(res, SessionResult)
+        assert res.status == ref.status
+        if ref.success:
+            assert res.fallback is None
+            np.testing.assert_allclose(res.waypoints, ref.waypoints, rtol=1e-9, atol=1e-12)
+            np.testing.assert_allclose(res.cost, ref.cost, rtol=1e-9)
+    out = json.loads(json.dumps(planner.plan(*pairs[0]).to_json(), allow_nan=True))
+    assert out["fallback"] is None and "graph_status" not in out
+    for key in ("success", "status", "message", "waypoints", "trajectory", "pdf_score",
+                "path_length", "cost", "lower_bound", "plan_time_s", "regions"):
+        assert key in out
+    assert planner.n_queries >= len(pairs) + 1
+    assert "warmup_s" in planner.timings
+
+
+def test_threads_give_the_sequential_results(tiny_map, pairs, outside):
+    """4 threads × N queries on one shared session = the sequential answers (fallbacks too)."""
+    out, inside = outside
+    no_attach = PlanOptions(attach=False)
+    queries = [(s, g, None) for s, g in pairs]
+    queries += [(out[i], inside[i], no_attach) for i in range(3)]
+    queries += [(np.array(tiny_map.robot.lower) * 0.0, pairs[0][1], None)]  # maybe unsafe
+    seq_planner = Planner(tiny_map)
+    expected = [seq_planner.plan(s, g, o) for s, g, o in queries]
+    assert any(r.fallback for r in expected)
+    shared = Planner(tiny_map)
+    results: dict[tuple[int, int], SessionResult] = {}
+    errors: list[BaseException] = []
+
+    def worker(t: int) -> None:
+        try:
+            order = list(range(len(queries)))
+            np.random.default_rng(t).shuffle(order)  # each thread in its own order
+            for i in order:
+                s, g, o = queries[i]
+                results[(t, i)] = shared.plan(s, g, o)
+        except BaseException as exc:  # pragma: no cover - reported below
+            errors.append(exc)
+
+    threads = [threading.Thread(target=worker, args=(t,)) for t in range(4)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join(timeout=120)
+    assert not errors and not any(th.is_alive() for th in threads)
+    for (_, i), res in results.items():
+        ref = expected[i]
+        assert (res.status, res.fallback) == (ref.status, ref.fallback)
+        assert res.waypoints.shape == ref.waypoints.shape
+        np.testing.assert_allclose(res.waypoints, ref.waypoints, rtol=1e-9, atol=1e-12)
+    assert len(results) == 4 * len(queries)
+    assert shared.n_queries == 4 * len(queries)
+
+
+def test_fallback_answers_an_endpoint_outside_the_regions(tiny_map, planner, outside):
+    out, inside = outside
+    s, g = out[0], inside[0]
+    res = planner.plan(s, g, PlanOptions(attach=False))
+    assert res.graph_status == "attach_failed" and res.fallback == "rrtconnect"
+    assert res.success and res.status == "solved", res.message
+    np.testing.assert_array_equal(res.waypoints[0], s)
+    np.testing.assert_array_equal(res.waypoints[-1], g)
+    _dense_recheck(tiny_map, res.waypoints)
+    assert res.regions == () and "fallback" in res.timings
+    np.testing.assert_allclose(res.path_length, np.sum(np.linalg.norm(
+        np.diff(res.waypoints, axis=0), axis=1)), rtol=1e-12)
+    T = res.trajectory
+    assert T is not None and T.method == "stop"
+    assert np.all(tiny_map.safe_set(T.positions))
+    np.testing.assert_allclose(res.pdf_score, tiny_map.density(T.positions).min(), rtol=1e-12)
+    js = res.to_json()
+    assert js["fallback"] == "rrtconnect" and js["graph_status"] == "attach_failed"
+    # disabled: the graph planner's own answer
+    off = Planner(tiny_map, fallback=FallbackOptions(enabled=False))
+    res_off = off.plan(s, g, PlanOptions(attach=False))
+    assert res_off.status == "attach_failed" and res_off.fallback is None
+    assert not res_off.success
+
+
+def test_fallback_connects_disconnected_components(tiny_map, pairs):
+    """A map cut down to two regions without an edge: the graph says no_path, RRT-Connect
+    connects the pair and the path is verified independently."""
+    m = tiny_map
+    for s, g in pairs:
+        S, T = m.graph.containing(s), m.graph.containing(g)
+        if S.size and T.size and not set(S.tolist()) & set(T.tolist()):
+            break
+    else:  # pragma: no cover - the fixture's pairs always have such a pair
+        pytest.skip("no pair with endpoints in distinct regions")
+    keep = [int(S[0]), int(T[0])]
+    sub = RegionGraph(regions=tuple(m.regions[k] for k in keep),
+                      edges=np.zeros((0, 2), dtype=np.int64),
+                      centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0))
+    small = dataclasses.replace(
+        m, graph=sub, ellipsoids=tuple(m.ellipsoids[k] for k in keep), seeds=m.seeds[keep],
+        box_lower=m.box_lower[keep], box_upper=m.box_upper[keep])
+    p = Planner(small)
+    res = p.plan(s, g)
+    assert res.graph_status == "no_path" and res.fallback == "rrtconnect"
+    assert res.success, res.message
+    _dense_recheck(m, res.waypoints)
+    assert p.n_fallbacks == 1
+
+
+def test_unsafe_endpoint_is_a_status_without_fallback(tiny_map, planner):
+    m = tiny_map
+    q = np.random.default_rng(0).uniform(m.robot.lower, m.robot.upper, size=(2000, m.robot.dof))
+    ok = m.safe_set(q)
+    bad, good = q[~ok][0], q[ok][0]
+    res = planner.plan(bad, good)
+    assert res.status == "start_unsafe" and res.fallback is None and not res.success
+    with pytest.raises(InputError):
+        planner.plan(np.zeros(m.robot.dof + 1), good)
+    with pytest.raises(InputError):
+        rrt_connect(m.safe_set, bad, good)
+    with pytest.raises(InputError):
+        rrt_connect(m.safe_set, good[:2], good)
+
+
+def test_rrt_connect_is_seeded_and_bounded(tiny_map, outside):
+    out, inside = outside
+    s, g = out[1], inside[1]
+    a = rrt_connect(tiny_map.safe_set, s, g, FallbackOptions(seed=5))
+    b = rrt_connect(tiny_map.safe_set, s, g, FallbackOptions(seed=5))
+    assert a.success and b.success and a.seed == b.seed
+    np.testing.assert_array_equal(a.waypoints, b.waypoints)
+    assert query_seed(5, s, g) == a.seed != query_seed(6, s, g)
+    # a pair whose straight segment is unsafe cannot be solved in (almost) no time
+    pts = np.linspace(s, g, 400)
+    if not np.all(tiny_map.safe_set(pts)):
+        t = rrt_connect(tiny_map.safe_set, s, g, FallbackOptions(time_limit_s=1e-9))
+        assert not t.success and t.status == "timeout" and t.waypoints.shape == (0, 3)
+
+
+@pytest.mark.parametrize("kw", [{"time_limit_s": 0.0}, {"time_limit_s": float("nan")},
+                                {"resolution": 0.02}, {"resolution": 0.0},
+                                {"simplify_time_s": -1.0}, {"range": 0.0}, {"seed": -1}])
+def test_fallback_option_errors(kw):
+    with pytest.raises(ConfigError):
+        FallbackOptions(**kw)
+
+
+def test_planner_errors(tmp_path, tiny_map):
+    with pytest.raises(ConfigError):
+        Planner("not a map")  # type: ignore[arg-type]
+    with pytest.raises(MapFormatError):
+        Planner.from_file(tmp_path / "missing.tmap")
+    with pytest.raises(ConfigError):
+        rrt_connect(tiny_map.safe_set, tiny_map.seeds[0], tiny_map.seeds[1], max_step=0.0)
