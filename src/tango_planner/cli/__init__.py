@@ -18,7 +18,7 @@ from tango_planner.errors import TangoError
 __all__ = ["build_parser", "main"]
 
 #: Sub-command modules, in the order ``tango --help`` lists them.
-COMMANDS = ("robots", "density", "build", "info", "plan", "demo", "bench")
+COMMANDS = ("robots", "density", "build", "info", "plan", "serve", "demo", "bench")
 
 
 class _Parser(argparse.ArgumentParser):

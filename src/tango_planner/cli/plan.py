@@ -9,8 +9,13 @@ from typing import Any
 def register(sub: Any) -> None:
     p = sub.add_parser("plan", help="plan a verified, time-parameterized path on a map")
     p.add_argument("map", help="map file written by 'tango build'")
-    p.add_argument("--start", required=True, help="start configuration, e.g. '0.1,-0.5,1.2'")
-    p.add_argument("--goal", required=True, help="goal configuration")
+    p.add_argument("--start", help="start configuration, e.g. '0.1,-0.5,1.2'")
+    p.add_argument("--goal", help="goal configuration")
+    p.add_argument("--queries", metavar="FILE.jsonl",
+                   help="batch: one JSON object per line ({\"start\": [..], \"goal\": [..], "
+                        "\"id\": ..}; '-' = stdin), one JSON result per line out")
+    p.add_argument("--out", metavar="FILE", help="with --queries: write the results here "
+                   "instead of stdout")
     p.add_argument("--cost", choices=["length", "energy"], default="length",
                    help="edge cost: Euclidean length (default) or squared length")
     p.add_argument("--solver", choices=["restriction", "gcs-relaxation"], default="restriction",
@@ -33,17 +38,27 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
 
     from tango_planner.cli._common import parse_vector, print_json
+    from tango_planner.errors import InputError
     from tango_planner.mapping import load_map
-    from tango_planner.planning.plan import PlanOptions, plan
+    from tango_planner.planning.plan import PlanOptions
+    from tango_planner.planning.session import Planner
     from tango_planner.planning.trajectory import TrajectoryOptions
 
+    one = args.start is not None or args.goal is not None
+    if (args.queries is not None and one) or (args.queries is None and (
+            args.start is None or args.goal is None)):
+        raise InputError("give either --start and --goal, or --queries FILE.jsonl")
+    if args.queries is None and args.out:
+        raise InputError("--out goes with --queries (use --json and a redirect otherwise)")
     m = load_map(args.map)
-    start = parse_vector(args.start, "start")
-    goal = parse_vector(args.goal, "goal")
     opts = PlanOptions(cost=args.cost, solver=args.solver, smooth=args.smooth,
                        clearance=args.clearance,
                        trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
-    res = plan(m, start, goal, opts)
+    if args.queries is not None:
+        return _batch(args, Planner(m, opts))
+    start = parse_vector(args.start, "start")
+    goal = parse_vector(args.goal, "goal")
+    res = Planner(m, opts).plan(start, goal)
     if res.success and res.trajectory is not None:
         traj = res.trajectory
         p = m.density(traj.positions)
@@ -68,11 +83,38 @@ def run(args: argparse.Namespace) -> int:
                 print(f"trajectory {t.duration_s:.3f} s ({t.method}), PDF score "
                       f"{res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
                       f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}")
+            if res.fallback:
+                print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
             print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
                   f"(attach {res.attached}, {res.n_repairs} repairs)")
             for i, w in enumerate(res.waypoints):
                 print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
     return 0 if res.success else 1
+
+
+def _batch(args: argparse.Namespace, planner: Any) -> int:
+    import os
+    import sys
+
+    from tango_planner.cli._batch import run_batch
+    from tango_planner.errors import InputError
+
+    if args.trajectory or args.plot:
+        raise InputError("--trajectory/--plot are for one query, not with --queries")
+    if args.queries != "-" and not os.path.isfile(args.queries):
+        raise InputError(f"queries file {args.queries!r} does not exist")
+    try:
+        out = open(args.out, "w", encoding="utf-8") if args.out else sys.stdout
+    except OSError as exc:
+        raise InputError(f"cannot write {args.out!r}: {exc.strerror}") from None
+    try:
+        n, solved, invalid = run_batch(planner, args.queries, out)
+    finally:
+        if args.out:
+            out.close()
+    sys.stderr.write(f"tango plan: {n} queries, {solved} solved ({planner.n_fallbacks} by the "
+                     f"fallback), {invalid} invalid\n")
+    return 0 if solved == n else 1
 
 
 def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,

@@ -1,0 +1,130 @@
+"""``tango plan MAP --queries FILE.jsonl``: many queries in one process, one result per line.
+
+Input: one JSON object per line, ``{"start": [...], "goal": [...], "id": ...}`` (``id`` is
+optional and echoed back; ``start``/``goal`` may also be ``"q1,q2,..."`` strings); blank lines
+are skipped; ``-`` reads standard input. Output: one compact JSON object per query line, in input
+order, flushed as it is answered: the ``tango plan --json`` object plus ``id`` and ``line`` (the
+1-based input line number). A line that is not such an object, or whose configuration has the
+wrong length, is not finite or is outside the joint limits, gives a result with
+``"status": "invalid_input"`` and the message; the other lines go on.
+
+Exit code: 0 when every query was solved, 1 when some were not (invalid lines included), 2 only
+for bad arguments or an unreadable input file.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import sys
+import time
+from collections.abc import Iterator
+from typing import IO, Any
+
+import numpy as np
+
+from tango_planner.errors import ConfigError, InputError
+
+__all__ = ["parse_query", "run_batch"]
+
+
+#: The keys of a result for an invalid line (the same keys as a ``tango plan --json`` object).
+_INVALID: dict[str, Any] = {
+    "success": False, "status": "invalid_input", "message": "", "start": None, "goal": None,
+    "waypoints": [], "n_waypoints": 0, "trajectory": None, "pdf_score": None,
+    "path_length": None, "cost": None, "lower_bound": None, "plan_time_s": 0.0,
+    "timings_s": {}, "regions": [], "fallback": None}
+
+
+def _vector(value: Any, what: str) -> np.ndarray:
+    if isinstance(value, str):
+        from tango_planner.cli._common import parse_vector
+
+        return parse_vector(value, what)
+    if not isinstance(value, list) or not value:
+        raise InputError(f"{what} must be a non-empty list of numbers, got {value!r}"[:200])
+    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        raise InputError(f"{what} must contain only numbers, got {value!r}"[:200])
+    x = np.array(value, dtype=np.float64)
+    if not np.all(np.isfinite(x)):
+        raise InputError(f"{what} has non-finite values: {value!r}"[:200])
+    return x
+
+
+def parse_query(line: str) -> tuple[Any, np.ndarray, np.ndarray]:
+    """Parse one input line into ``(id, start, goal)``.
+
+    Raises
+    ------
+    InputError
+        Not JSON, not an object, or missing/invalid ``start``/``goal``.
+    """
+    try:
+        obj = json.loads(line)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"not valid JSON ({exc.msg} at column {exc.colno})") from None
+    if not isinstance(obj, dict):
+        raise InputError(f"expected a JSON object with 'start' and 'goal', got "
+                         f"{type(obj).__name__}")
+    qid = obj.get("id")
+    if not (qid is None or isinstance(qid, (str, int, float))) or isinstance(qid, bool):
+        raise InputError("'id' must be a string or a number")
+    unknown = sorted(set(obj) - {"start", "goal", "id"})
+    if unknown:
+        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' and optional 'id'")
+    for key in ("start", "goal"):
+        if key not in obj:
+            raise InputError(f"missing '{key}'")
+    return qid, _vector(obj["start"], "start"), _vector(obj["goal"], "goal")
+
+
+def _lines(path: str) -> Iterator[tuple[int, str]]:
+    try:
+        fh: IO[str] = (io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8") if path == "-"
+                       else open(path, encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(f"cannot read queries file {path!r}: {exc.strerror}") from None
+    try:
+        for i, line in enumerate(fh, start=1):
+            if line.strip():
+                yield i, line
+    except UnicodeDecodeError as exc:
+        raise InputError(f"queries file {path!r} is not UTF-8 text ({exc.reason})") from None
+    finally:
+        if path != "-":
+            fh.close()
+
+
+def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tuple[int, int, int]:
+    """Answer every query of ``path`` with ``planner``, writing one JSON line each to ``out``.
+
+    Returns
+    -------
+    (n_queries, n_solved, n_invalid)
+
+    Raises
+    ------
+    InputError
+        The file cannot be read (before any result is written, if it does not exist).
+    """
+    from tango_planner.planning.session import jsonable
+
+    robot = planner.map.robot.name
+    n = solved = invalid = 0
+    lines = _lines(path)
+    for i, line in lines:
+        n += 1
+        qid: Any = None
+        t0 = time.perf_counter()
+        try:
+            qid, s, g = parse_query(line)
+            res = planner.plan(s, g, options)
+            obj = {"id": qid, "line": i, "robot": robot, **res.to_json()}
+            solved += bool(res.success)
+        except (InputError, ConfigError) as exc:
+            invalid += 1
+            obj = {"id": qid, "line": i, "robot": robot, **_INVALID, "message": str(exc),
+                   "plan_time_s": time.perf_counter() - t0}
+        out.write(json.dumps(jsonable(obj), separators=(",", ":")) + "\n")
+        out.flush()
+    return n, solved, invalid

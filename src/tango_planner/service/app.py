@@ -1,0 +1,303 @@
+"""The HTTP JSON API of a planning session (FastAPI), and the server that runs it (uvicorn).
+
+Endpoints (DESIGN §4):
+
+* ``POST /plan`` — body ``{"start": [...], "goal": [...], "id": optional}``; answers the
+  ``tango plan --json`` object (plus ``robot``, ``id`` and ``fallback``) with status 200 for
+  every *valid* query, solved or not (an unsafe start is ``"status": "start_unsafe"``). Query
+  ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
+* ``GET /map`` — the ``tango info --json`` object of the served map.
+* ``GET /health`` — ``{"status": "ok", ...}``: robot, map size, queries answered, uptime.
+* ``GET /docs``, ``GET /openapi.json`` — the generated OpenAPI description.
+
+Errors: a body that is not JSON, misses a field or has a wrong type or a non-finite number, and a
+configuration of the wrong length or outside the joint limits → **422** with a readable
+``detail``; a body over ``max_body_bytes`` → **413**; an unexpected internal error → 500 with a
+one-line ``detail`` (never a traceback in the response).
+
+Concurrency: ``/plan`` is a plain (synchronous) endpoint, so FastAPI runs it in its threadpool;
+every worker thread uses the shared :class:`~tango_planner.planning.session.Planner` (one
+planning workspace per thread). ``max_threads`` bounds the pool.
+"""
+
+# no ``from __future__ import annotations``: FastAPI reads the endpoint annotations at run time,
+# and the request models are local to create_app (they carry the map's joint names)
+import ipaddress
+import json
+import socket
+import sys
+from typing import Annotated, Any
+
+from tango_planner.errors import ConfigError, InputError
+
+__all__ = ["DEFAULT_MAX_BODY_BYTES", "create_app", "is_loopback", "serve"]
+
+#: Largest accepted request body (a query is a few hundred bytes).
+DEFAULT_MAX_BODY_BYTES = 64 * 1024
+#: Longest joint vector accepted by the request model (the robot then checks its own length).
+MAX_DOF = 64
+
+
+class _BodyTooLarge(Exception):
+    pass
+
+
+class BodyLimit:
+    """ASGI middleware: reject request bodies over ``max_bytes`` with 413.
+
+    Checks ``Content-Length`` first; a body without it (chunked) is read up to the limit and
+    replayed to the application.
+    """
+
+    def __init__(self, app: Any, max_bytes: int) -> None:
+        self.app = app
+        self.max_bytes = int(max_bytes)
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        length = None
+        for name, value in scope.get("headers", []):
+            if name == b"content-length":
+                try:
+                    length = int(value)
+                except ValueError:
+                    length = None
+        if length is not None and length > self.max_bytes:
+            await self._reject(send)
+            return
+        chunks: list[bytes] = []
+        size = 0
+        more = True
+        while more:
+            message = await receive()
+            if message["type"] == "http.disconnect":
+                return
+            body = message.get("body", b"")
+            size += len(body)
+            if size > self.max_bytes:
+                await self._reject(send)
+                return
+            chunks.append(body)
+            more = bool(message.get("more_body", False))
+        done = False
+
+        async def replay() -> Any:
+            nonlocal done
+            if not done:
+                done = True
+                return {"type": "http.request", "body": b"".join(chunks), "more_body": False}
+            return await receive()
+
+        await self.app(scope, replay, send)
+
+    async def _reject(self, send: Any) -> None:
+        body = json.dumps({"detail": f"request body larger than {self.max_bytes} bytes"}
+                          ).encode()
+        await send({"type": "http.response.start", "status": 413,
+                    "headers": [(b"content-type", b"application/json"),
+                                (b"content-length", str(len(body)).encode()),
+                                (b"connection", b"close")]})
+        await send({"type": "http.response.body", "body": body})
+
+
+def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
+               max_threads: int | None = None) -> Any:
+    """The FastAPI application serving ``planner``.
+
+    Parameters
+    ----------
+    planner : Planner
+        The shared session (its map is served).
+    max_body_bytes : int
+        Request bodies above this size get 413 (> 0).
+    max_threads : int, optional
+        Size of the threadpool that runs the queries (≥ 1; default: anyio's 40).
+
+    Returns
+    -------
+    fastapi.FastAPI
+
+    Raises
+    ------
+    ConfigError
+        Non-positive limits.
+    DependencyMissingError
+        FastAPI is not installed.
+    """
+    if max_body_bytes <= 0:
+        raise ConfigError(f"max_body_bytes must be > 0, got {max_body_bytes}")
+    if max_threads is not None and max_threads < 1:
+        raise ConfigError(f"max_threads must be >= 1, got {max_threads}")
+    try:
+        from contextlib import asynccontextmanager
+
+        import numpy as np
+        from fastapi import FastAPI, Query, Request
+        from fastapi.exceptions import RequestValidationError
+        from fastapi.responses import JSONResponse
+        from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+    except ImportError as exc:  # pragma: no cover - pinned dependencies
+        from tango_planner.errors import DependencyMissingError
+
+        raise DependencyMissingError(f"the service needs fastapi and uvicorn: {exc}") from None
+
+    from tango_planner import __version__
+    from tango_planner.planning.session import jsonable
+
+    m = planner.map
+    robot = m.robot
+    Vector = Annotated[list[FiniteFloat], Field(min_length=1, max_length=MAX_DOF)]
+
+    class PlanRequest(BaseModel):
+        """One planning query."""
+
+        model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+            "start": [float(v) for v in m.seeds[0]] if m.graph.n_regions else [0.0],
+            "goal": [float(v) for v in m.seeds[-1]] if m.graph.n_regions else [0.0],
+            "id": "query-1"}]})
+        start: Vector = Field(description=f"start configuration, {robot.dof} joint values in "
+                              f"rad ({', '.join(robot.joint_names)})")
+        goal: Vector = Field(description="goal configuration (rad)")
+        id: str | int | None = Field(default=None, description="echoed back in the result")
+
+    class PlanResponse(BaseModel):
+        """The ``tango plan --json`` object (main fields; see DESIGN §4)."""
+
+        model_config = ConfigDict(extra="allow")
+        id: str | int | None = None
+        robot: str
+        success: bool
+        status: str
+        message: str
+        waypoints: list[list[float]]
+        trajectory: dict[str, Any] | None
+        pdf_score: float | None
+        path_length: float | None
+        cost: float | None
+        lower_bound: float | None
+        plan_time_s: float
+        regions: list[int]
+        fallback: str | None
+
+    class ErrorResponse(BaseModel):
+        """An error: what was wrong."""
+
+        detail: Any
+
+    @asynccontextmanager
+    async def lifespan(_app: Any) -> Any:
+        if max_threads is not None:
+            import anyio.to_thread
+
+            anyio.to_thread.current_default_thread_limiter().total_tokens = max_threads
+        yield
+
+    app = FastAPI(
+        title="tango-planner",
+        version=__version__,
+        summary="Singularity-aware motion planning on a TANGO C-space map",
+        description=f"Serving a `{robot.name}` map ({m.graph.n_regions} regions, "
+                    f"{robot.dof} joints: {', '.join(robot.joint_names)}). `POST /plan` answers "
+                    "a start/goal query with a densely verified, time-parameterized path.",
+        lifespan=lifespan,
+    )
+
+    @app.exception_handler(RequestValidationError)
+    async def _invalid(_request: Request, exc: RequestValidationError) -> Any:
+        errors = [{k: v for k, v in e.items() if k in ("type", "loc", "msg")}
+                  for e in exc.errors()]
+        return JSONResponse(status_code=422, content=jsonable({"detail": errors}))
+
+    @app.exception_handler(Exception)
+    async def _internal(_request: Request, exc: Exception) -> Any:
+        return JSONResponse(status_code=500, content={
+            "detail": f"internal error ({type(exc).__name__}); see the server log"})
+
+    @app.post("/plan", response_model=None, summary="Plan a path",
+              responses={200: {"model": PlanResponse}, 413: {"model": ErrorResponse},
+                         422: {"model": ErrorResponse}})
+    def plan(query: PlanRequest,
+             trajectory_samples: Annotated[bool, Query(
+                 description="include the trajectory's times and positions")] = True) -> Any:
+        """A verified path from ``start`` to ``goal``: status 200 whatever the planning status
+        (``solved``, ``start_unsafe``, ``no_path``, ...); 422 for invalid configurations."""
+        try:
+            res = planner.plan(np.asarray(query.start, dtype=np.float64),
+                               np.asarray(query.goal, dtype=np.float64))
+        except (InputError, ConfigError) as exc:
+            return JSONResponse(status_code=422, content={"detail": str(exc)})
+        body = {"id": query.id, "robot": robot.name,
+                **res.to_json(trajectory_samples=trajectory_samples)}
+        return JSONResponse(content=jsonable(body))
+
+    @app.get("/map", summary="Describe the served map")
+    def map_info() -> Any:
+        """The ``tango info --json`` object of the map."""
+        return JSONResponse(content=jsonable(planner.info()))
+
+    @app.get("/health", summary="Liveness and counters")
+    def health() -> Any:
+        """``status`` ``ok``, the robot, queries answered, uptime."""
+        return JSONResponse(content=jsonable(planner.health()))
+
+    app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
+    return app
+
+
+def is_loopback(host: str) -> bool:
+    """Whether ``host`` is a loopback address (``localhost`` counts)."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def serve(planner: Any, host: str = "127.0.0.1", port: int = 8000, *,
+          max_body_bytes: int = DEFAULT_MAX_BODY_BYTES, max_threads: int | None = None,
+          log_level: str = "warning", access_log: bool = False) -> int:
+    """Serve ``planner`` over HTTP until SIGINT/SIGTERM; returns 0 after a clean shutdown.
+
+    The socket is bound before the server starts, so ``port=0`` picks a free port; the address
+    is printed as one line on stderr (``tango serve: listening on http://HOST:PORT``).
+
+    Raises
+    ------
+    InputError
+        The address cannot be bound (in use, not a local address, bad port).
+    """
+    import uvicorn
+
+    if not 0 <= int(port) <= 65535:
+        raise InputError(f"port must be in 0..65535, got {port}")
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host, int(port)))
+    except (OSError, OverflowError) as exc:
+        sock.close()
+        raise InputError(f"cannot listen on {host}:{port}: {exc}") from None
+    sock.listen(2048)
+    bound = sock.getsockname()[1]
+    app = create_app(planner, max_body_bytes=max_body_bytes, max_threads=max_threads)
+    config = uvicorn.Config(app, log_level=log_level, access_log=access_log,
+                            timeout_graceful_shutdown=10)
+    server = uvicorn.Server(config)
+    shown = f"[{host}]" if family == socket.AF_INET6 else host
+    sys.stderr.write(f"tango serve: listening on http://{shown}:{bound} "
+                     f"({planner.map.robot.name}, {planner.map.graph.n_regions} regions; "
+                     "Ctrl-C stops)\n")
+    if not is_loopback(host):
+        sys.stderr.write("tango serve: warning: not a loopback address; the API has no "
+                         "authentication\n")
+    sys.stderr.flush()
+    try:
+        server.run(sockets=[sock])
+    finally:
+        sock.close()
+    sys.stderr.write("tango serve: stopped\n")
+    return 0
