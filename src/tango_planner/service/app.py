@@ -286,15 +286,29 @@ def serve(planner: Any, host: str = "127.0.0.1", port: int = 8000, *,
     app = create_app(planner, max_body_bytes=max_body_bytes, max_threads=max_threads)
     config = uvicorn.Config(app, log_level=log_level, access_log=access_log,
                             timeout_graceful_shutdown=10)
-    server = uvicorn.Server(config)
     shown = f"[{host}]" if family == socket.AF_INET6 else host
-    sys.stderr.write(f"tango serve: listening on http://{shown}:{bound} "
-                     f"({planner.map.robot.name}, {planner.map.graph.n_regions} regions; "
-                     "Ctrl-C stops)\n")
-    if not is_loopback(host):
-        sys.stderr.write("tango serve: warning: not a loopback address; the API has no "
-                         "authentication\n")
-    sys.stderr.flush()
+    banner = (f"tango serve: listening on http://{shown}:{bound} ({planner.map.robot.name}, "
+              f"{planner.map.graph.n_regions} regions; Ctrl-C stops)\n")
+
+    class _Server(uvicorn.Server):
+        async def startup(self, sockets: Any = None) -> None:
+            await super().startup(sockets=sockets)
+            if self.started:  # signal handlers are installed by now
+                sys.stderr.write(banner)
+                if not is_loopback(host):
+                    sys.stderr.write("tango serve: warning: not a loopback address; the API "
+                                     "has no authentication\n")
+                sys.stderr.flush()
+
+        def handle_exit(self, sig: int, frame: Any) -> None:
+            super().handle_exit(sig, frame)
+            # shut down gracefully and return (uvicorn would re-raise the signal afterwards,
+            # turning a requested stop into exit code 130 / a kill by SIGTERM)
+            captured = getattr(self, "_captured_signals", None)
+            if isinstance(captured, list):
+                captured.clear()
+
+    server = _Server(config)
     try:
         server.run(sockets=[sock])
     finally:
