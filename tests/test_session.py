@@ -211,3 +211,22 @@ def test_planner_errors(tmp_path, tiny_map):
         Planner.from_file(tmp_path / "missing.tmap")
     with pytest.raises(ConfigError):
         rrt_connect(tiny_map.safe_set, tiny_map.seeds[0], tiny_map.seeds[1], max_step=0.0)
+
+
+def test_query_local_solver_workspaces_are_freed(tiny_map):
+    """The cached solver workspace of a temporary graph dies with the graph (a long-running
+    service builds one per query that grows a region); the map graph's stays cached."""
+    import gc
+    import weakref
+
+    from tango_planner.planning.gcs import GcsWorkspace
+
+    g = tiny_map.graph
+    tmp = RegionGraph(regions=g.regions, edges=g.edges, centers=g.centers, radii=g.radii)
+    ws = GcsWorkspace.for_graph(tmp)
+    assert GcsWorkspace.for_graph(tmp) is ws
+    refs = weakref.ref(tmp), weakref.ref(ws)
+    del tmp, ws
+    gc.collect()
+    assert refs[0]() is None and refs[1]() is None
+    assert GcsWorkspace.for_graph(g) is GcsWorkspace.for_graph(g)

@@ -232,7 +232,7 @@ class PathSolution:
 class GcsWorkspace:
     """Per-graph scratch of the planner: line graph and stacked region inequalities.
 
-    Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it weakly on the graph
+    Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it on the graph
     object, so a rebuilt graph gets a fresh workspace); read-only after construction.
 
     Attributes
@@ -377,10 +377,10 @@ class GcsWorkspace:
         ``k_nearest = -1`` accepts whatever is cached (default sparsification otherwise); any
         other value rebuilds the cache entry if it was built with a different one.
         """
-        ws = _WORKSPACES.get(graph)
+        ws = _cached_workspace(graph)
         if ws is None or (k_nearest >= 0 and ws.k_nearest != k_nearest):
             ws = cls.build(graph, DEFAULT_K_NEAREST if k_nearest < 0 else k_nearest)
-            _WORKSPACES[graph] = ws
+            _cache_workspace(graph, ws)
         return ws
 
     @property
@@ -421,7 +421,25 @@ def _pairwise_distances(points: FloatArray) -> FloatArray:
     return np.sqrt(D2)
 
 
+#: Fallback cache for graph types that take no attributes. (A WeakKeyDictionary alone leaks:
+#: its values hold their keys through ``GcsWorkspace.graph``, so no entry is ever dropped.)
 _WORKSPACES: weakref.WeakKeyDictionary[RegionGraph, GcsWorkspace] = weakref.WeakKeyDictionary()
+#: Attribute under which a graph carries its cached workspace.
+_CACHE_ATTR = "_gcs_workspace"
+
+
+def _cached_workspace(graph: RegionGraph) -> GcsWorkspace | None:
+    ws = getattr(graph, "__dict__", {}).get(_CACHE_ATTR)
+    return ws if ws is not None else _WORKSPACES.get(graph)
+
+
+def _cache_workspace(graph: RegionGraph, ws: GcsWorkspace) -> None:
+    """Cache ``ws`` on ``graph`` itself: the pair is one reference cycle that the garbage
+    collector frees with the graph (query-local graphs of a long-running service included)."""
+    try:
+        object.__setattr__(graph, _CACHE_ATTR, ws)
+    except (AttributeError, TypeError):  # e.g. a graph class with __slots__
+        _WORKSPACES[graph] = ws
 
 
 # ----------------------------------------------------------------------------------------------
