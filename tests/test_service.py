@@ -268,3 +268,13 @@ def test_app_factory_errors_and_loopback(tiny_map):
         create_app(p, max_threads=0)
     assert is_loopback("127.0.0.1") and is_loopback("::1") and is_loopback("localhost")
     assert not is_loopback("0.0.0.0") and not is_loopback("example.org")
+
+
+def test_bench_serve_smoke(tiny_map_path, capsys):
+    """The load test runs end to end on loopback (a few queries; no timing asserted)."""
+    assert main(["bench", "serve", str(tiny_map_path), "--clients", "2", "--queries", "6",
+                 "--no-samples", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["sent"] == 6 and out["http_errors"] == 0 and out["server_exit_code"] == 0
+    assert sum(out["statuses"].values()) == 6
+    assert out["latency_ms"]["p50"] > 0 and out["rss_mib_after"] > 0
