@@ -278,3 +278,68 @@ def test_bench_serve_smoke(tiny_map_path, capsys):
     assert out["sent"] == 6 and out["http_errors"] == 0 and out["server_exit_code"] == 0
     assert sum(out["statuses"].values()) == 6
     assert out["latency_ms"]["p50"] > 0 and out["rss_mib_after"] > 0
+
+
+def test_internal_errors_are_reported_not_raised(tmp_path, tiny_map, pairs):
+    """A solver failure inside one query: the batch reports it and goes on; the service (real
+    uvicorn in a thread, real HTTP) answers 500 with a one-line detail, no traceback."""
+    import io
+    import socket
+    import threading
+
+    import uvicorn
+
+    from tango_planner.cli._batch import run_batch
+    from tango_planner.errors import SolverError
+
+    class Flaky:
+        """A planner whose first call fails with a library error, the second with a bug."""
+
+        map = tiny_map
+
+        def __init__(self) -> None:
+            self.inner = Planner(tiny_map)
+            self.calls = 0
+
+        def plan(self, s, g, options=None):
+            self.calls += 1
+            if self.calls == 1:
+                raise SolverError("LP failed (test)")
+            if self.calls == 2:
+                raise RuntimeError("boom")
+            return self.inner.plan(s, g, options)
+
+    src = tmp_path / "q.jsonl"
+    src.write_text("".join(json.dumps({"start": s.tolist(), "goal": g.tolist()}) + "\n"
+                           for s, g in pairs[:3]))
+    out = io.StringIO()
+    with pytest.raises(RuntimeError):  # not a library error: a bug, raised
+        run_batch(Flaky(), str(src), out)
+    first = json.loads(out.getvalue().splitlines()[0])
+    assert first["status"] == "error" and "SolverError: LP failed" in first["message"]
+
+    sock = socket.socket()
+    sock.bind(("127.0.0.1", 0))
+    sock.listen(16)
+    port = sock.getsockname()[1]
+    server = uvicorn.Server(uvicorn.Config(create_app(Flaky()), log_level="critical"))
+    th = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+    th.start()
+    try:
+        deadline = time.monotonic() + 30
+        while not server.started and time.monotonic() < deadline:
+            time.sleep(0.02)
+        body = {"start": pairs[0][0].tolist(), "goal": pairs[0][1].tolist()}
+        with httpx.Client(base_url=f"http://127.0.0.1:{port}", timeout=30) as client:
+            r = client.post("/plan", json=body)
+            assert r.status_code == 500 and "SolverError: LP failed (test)" in r.json()["detail"]
+            r = client.post("/plan", json=body)
+            assert r.status_code == 500
+            assert r.json()["detail"].startswith("internal error (RuntimeError)")
+            assert "Traceback" not in r.text and "boom" not in r.text
+            assert client.post("/plan", json=body).status_code == 200
+    finally:
+        server.should_exit = True
+        th.join(timeout=20)
+        sock.close()
+    assert not th.is_alive()

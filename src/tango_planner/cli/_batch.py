@@ -6,7 +6,8 @@ are skipped; ``-`` reads standard input. Output: one compact JSON object per que
 order, flushed as it is answered: the ``tango plan --json`` object plus ``id`` and ``line`` (the
 1-based input line number). A line that is not such an object, or whose configuration has the
 wrong length, is not finite or is outside the joint limits, gives a result with
-``"status": "invalid_input"`` and the message; the other lines go on.
+``"status": "invalid_input"`` and the message (an internal failure such as a solver error:
+``"status": "error"``); the other lines go on.
 
 Exit code: 0 when every query was solved, 1 when some were not (invalid lines included), 2 only
 for bad arguments or an unreadable input file.
@@ -23,7 +24,7 @@ from typing import IO, Any
 
 import numpy as np
 
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import ConfigError, InputError, TangoError
 
 __all__ = ["parse_query", "run_batch"]
 
@@ -124,6 +125,10 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
         except (InputError, ConfigError) as exc:
             invalid += 1
             obj = {"id": qid, "line": i, "robot": robot, **_INVALID, "message": str(exc),
+                   "plan_time_s": time.perf_counter() - t0}
+        except TangoError as exc:  # e.g. a solver failure: reported, the batch goes on
+            obj = {"id": qid, "line": i, "robot": robot, **_INVALID, "status": "error",
+                   "message": f"{type(exc).__name__}: {exc}",
                    "plan_time_s": time.perf_counter() - t0}
         out.write(json.dumps(jsonable(obj), separators=(",", ":")) + "\n")
         out.flush()

@@ -278,8 +278,8 @@ class Planner:
                                                        max_step=opts.trajectory.max_step))
             tc = verify_path(traj.positions, m.safe_set)
             if not tc.ok:
-                new_status, message = "trajectory_failed", f"{note}; trajectory unsafe: " \
-                    f"{tc.message}"
+                new_status = "trajectory_failed"
+                message = f"{note}; trajectory unsafe: {tc.message}"
             pdf = tc.min_p
             timings["trajectory"] = time.perf_counter() - t1
         return _wrap(res, success=new_status == "solved", status=new_status, message=message,

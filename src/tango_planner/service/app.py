@@ -24,13 +24,16 @@ planning workspace per thread). ``max_threads`` bounds the pool.
 # and the request models are local to create_app (they carry the map's joint names)
 import ipaddress
 import json
+import logging
 import socket
 import sys
 from typing import Annotated, Any
 
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import ConfigError, InputError, TangoError
 
 __all__ = ["DEFAULT_MAX_BODY_BYTES", "create_app", "is_loopback", "serve"]
+
+_LOG = logging.getLogger("tango_planner.service")
 
 #: Largest accepted request body (a query is a few hundred bytes).
 DEFAULT_MAX_BODY_BYTES = 64 * 1024
@@ -210,10 +213,18 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
                   for e in exc.errors()]
         return JSONResponse(status_code=422, content=jsonable({"detail": errors}))
 
+    def internal_error(exc: Exception) -> Any:
+        # the library's own errors carry a readable message; anything else only its type (the
+        # traceback goes to the server log, never into the response)
+        _LOG.error("internal error while answering a request", exc_info=exc)
+        what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else \
+            type(exc).__name__
+        return JSONResponse(status_code=500, content={
+            "detail": f"internal error ({what}); see the server log"})
+
     @app.exception_handler(Exception)
     async def _internal(_request: Request, exc: Exception) -> Any:
-        return JSONResponse(status_code=500, content={
-            "detail": f"internal error ({type(exc).__name__}); see the server log"})
+        return internal_error(exc)
 
     @app.post("/plan", response_model=None, summary="Plan a path",
               responses={200: {"model": PlanResponse}, 413: {"model": ErrorResponse},
@@ -228,6 +239,8 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
                                np.asarray(query.goal, dtype=np.float64))
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
+        except Exception as exc:  # answered here: a re-raised error would drop the connection
+            return internal_error(exc)
         body = {"id": query.id, "robot": robot.name,
                 **res.to_json(trajectory_samples=trajectory_samples)}
         return JSONResponse(content=jsonable(body))
