@@ -75,6 +75,11 @@ def test_session_answers_like_plan(tiny_map, planner, pairs):
         assert key in out
     assert planner.n_queries >= len(pairs) + 1
     assert "warmup_s" in planner.timings
+    n = planner.n_queries
+    assert planner.warm_query() > 0 and "warm_query_s" in planner.timings
+    assert planner.n_queries == n  # a throw-away query is not counted
+    assert planner.health()["status"] == "ok" and planner.info()["n_regions"] == \
+        tiny_map.graph.n_regions
 
 
 def test_threads_give_the_sequential_results(tiny_map, pairs, outside):

@@ -38,6 +38,7 @@ def run(args: argparse.Namespace) -> int:
     if not 0 <= args.port <= 65535:
         raise InputError(f"--port must be in 0..65535, got {args.port}")
     planner = Planner.from_file(args.map, fallback=FallbackOptions(enabled=not args.no_fallback))
+    planner.warm_query()  # first-call solver costs before the first request
     return serve(planner, args.host, args.port, max_body_bytes=args.max_body,
                  max_threads=args.threads, log_level=args.log_level,
                  access_log=args.access_log)

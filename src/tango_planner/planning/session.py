@@ -19,6 +19,7 @@ the HTTP service (``tango serve``) hold:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import threading
@@ -184,6 +185,19 @@ class Planner:
         import scipy.sparse.csgraph  # noqa: F401
 
         self.timings["warmup_s"] = self.timings.get("warmup_s", 0.0) + time.perf_counter() - t0
+
+    def warm_query(self) -> float:
+        """Answer one throw-away query between two region seeds (first-call costs of the
+        solvers, e.g. Clarabel's set-up, are then paid before real queries). Returns its wall
+        time in s (0 for a map without regions); never raises for a planning failure."""
+        if self.map.graph.n_regions == 0:
+            return 0.0
+        t0 = time.perf_counter()
+        opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)
+        plan(self.map, self.map.seeds[0], self.map.seeds[-1], opts, workspace=self.workspace())
+        dt = time.perf_counter() - t0
+        self.timings["warm_query_s"] = dt
+        return dt
 
     def workspace(self) -> PlanningWorkspace:
         """The calling thread's planning workspace (created on first use)."""
