@@ -269,6 +269,27 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+def _limit_malloc_arenas(n: int = 2) -> bool:
+    """Cap glibc's malloc arenas (``M_ARENA_MAX``) unless ``MALLOC_ARENA_MAX`` is set.
+
+    glibc gives each thread that allocates its own arena; with the threadpool's many threads the
+    server's RSS then keeps climbing for a while (measured on panda4, 8 clients × 1000
+    queries: 271 → 638 MiB by default, 271 → 502 MiB and flat from the first quarter on with
+    2 arenas). Returns whether the cap was set (False off glibc).
+    """
+    import ctypes
+    import ctypes.util
+    import os
+
+    if "MALLOC_ARENA_MAX" in os.environ:
+        return False
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        return bool(libc.mallopt(-8, int(n)))  # M_ARENA_MAX = -8
+    except (OSError, AttributeError):
+        return False
+
+
 def serve(planner: Any, host: str = "127.0.0.1", port: int = 8000, *,
           max_body_bytes: int = DEFAULT_MAX_BODY_BYTES, max_threads: int | None = None,
           log_level: str = "warning", access_log: bool = False) -> int:
@@ -284,6 +305,7 @@ def serve(planner: Any, host: str = "127.0.0.1", port: int = 8000, *,
     """
     import uvicorn
 
+    _limit_malloc_arenas()
     if not 0 <= int(port) <= 65535:
         raise InputError(f"port must be in 0..65535, got {port}")
     family = socket.AF_INET6 if ":" in host else socket.AF_INET
