@@ -55,7 +55,9 @@ def run(args: argparse.Namespace) -> int:
                        clearance=args.clearance,
                        trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
     if args.queries is not None:
-        return _batch(args, Planner(m, opts))
+        planner = Planner(m, opts)
+        planner.warm_query()
+        return _batch(args, planner)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
     res = Planner(m, opts).plan(start, goal)

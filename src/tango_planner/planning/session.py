@@ -187,12 +187,16 @@ class Planner:
         self.timings["warmup_s"] = self.timings.get("warmup_s", 0.0) + time.perf_counter() - t0
 
     def warm_query(self) -> float:
-        """Answer one throw-away query between two region seeds (first-call costs of the
-        solvers, e.g. Clarabel's set-up, are then paid before real queries). Returns its wall
-        time in s (0 for a map without regions); never raises for a planning failure."""
-        if self.map.graph.n_regions == 0:
-            return 0.0
+        """Answer one throw-away query between two region seeds, and import what growing a
+        query-local region needs, so that first-call costs (Clarabel's set-up, SciPy's LP
+        module) are paid before real queries (the service and the batch mode call it). Returns
+        the wall time in s; never raises for a planning failure."""
         t0 = time.perf_counter()
+        # growing a query-local region imports SciPy's LP solver on first use (≈0.1–0.3 s)
+        import scipy.optimize  # noqa: F401
+
+        if self.map.graph.n_regions == 0:
+            return time.perf_counter() - t0
         opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)
         plan(self.map, self.map.seeds[0], self.map.seeds[-1], opts, workspace=self.workspace())
         dt = time.perf_counter() - t0
