@@ -343,3 +343,36 @@ def test_internal_errors_are_reported_not_raised(tmp_path, tiny_map, pairs):
         th.join(timeout=20)
         sock.close()
     assert not th.is_alive()
+
+
+def test_plan_cli_reports_the_fallback(tmp_path, tiny_map, pairs, capsys):
+    """`tango plan --json` on a map whose graph misses the pair: the fallback answers and says
+    so; with --no-fallback the graph's own status comes back (exit 1)."""
+    import dataclasses
+
+    from tango_planner.graph.region_graph import RegionGraph
+    from tango_planner.mapping import save_map
+
+    m = tiny_map
+    for s, g in random_pairs(m.safe_set, 20, rng=9):
+        S, T = m.graph.containing(s), m.graph.containing(g)
+        if S.size and T.size and not set(S.tolist()) & set(T.tolist()):
+            break
+    keep = [int(S[0]), int(T[0])]
+    sub = RegionGraph(regions=tuple(m.regions[k] for k in keep),
+                      edges=np.zeros((0, 2), dtype=np.int64),
+                      centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0))
+    small = dataclasses.replace(
+        m, graph=sub, ellipsoids=tuple(m.ellipsoids[k] for k in keep), seeds=m.seeds[keep],
+        box_lower=m.box_lower[keep], box_upper=m.box_upper[keep])
+    path = tmp_path / "two_regions.tmap"
+    save_map(small, path)
+    argv = ["plan", str(path), "--start", ",".join(repr(float(v)) for v in s), "--goal",
+            ",".join(repr(float(v)) for v in g), "--json"]
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["fallback"] == "rrtconnect" and out["graph_status"] == "no_path"
+    assert out["success"] and out["status"] == "solved" and out["regions"] == []
+    assert main([*argv, "--no-fallback"]) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["fallback"] is None and out["status"] == "no_path" and not out["success"]

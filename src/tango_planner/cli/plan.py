@@ -16,6 +16,9 @@ def register(sub: Any) -> None:
                         "\"id\": ..}; '-' = stdin), one JSON result per line out")
     p.add_argument("--out", metavar="FILE", help="with --queries: write the results here "
                    "instead of stdout")
+    p.add_argument("--no-fallback", action="store_true",
+                   help="answer from the region graph only (no verified RRT-Connect fallback "
+                        "when the graph misses the query)")
     p.add_argument("--cost", choices=["length", "energy"], default="length",
                    help="edge cost: Euclidean length (default) or squared length")
     p.add_argument("--solver", choices=["restriction", "gcs-relaxation"], default="restriction",
@@ -40,6 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.cli._common import parse_vector, print_json
     from tango_planner.errors import InputError
     from tango_planner.mapping import load_map
+    from tango_planner.planning.fallback import FallbackOptions
     from tango_planner.planning.plan import PlanOptions
     from tango_planner.planning.session import Planner
     from tango_planner.planning.trajectory import TrajectoryOptions
@@ -54,13 +58,13 @@ def run(args: argparse.Namespace) -> int:
     opts = PlanOptions(cost=args.cost, solver=args.solver, smooth=args.smooth,
                        clearance=args.clearance,
                        trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
+    planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
     if args.queries is not None:
-        planner = Planner(m, opts)
         planner.warm_query()
         return _batch(args, planner)
     start = parse_vector(args.start, "start")
     goal = parse_vector(args.goal, "goal")
-    res = Planner(m, opts).plan(start, goal)
+    res = planner.plan(start, goal)
     if res.success and res.trajectory is not None:
         traj = res.trajectory
         p = m.density(traj.positions)
