@@ -104,7 +104,9 @@ def test_batch_exit_codes_and_stdout(tmp_path, tiny_map_path, pairs, capsys):
     ([], "either --start and --goal"),
     (["--start", "0,1,0", "--goal", "0,1,0", "--out", "x.jsonl"], "--out goes with --queries"),
     (["--queries", "Q", "--trajectory", "t.csv"], "not with --queries"),
-    (["--queries", "Q", "--out", "/nonexistent-dir/out.jsonl"], "cannot write"),
+    (["--queries", "Q", "--out", "/nonexistent-dir/out.jsonl"], "does not exist"),
+    (["--queries", "Q", "--out", "Q"], "--force"),
+    (["--queries", "Q", "--out", "results.csv"], "results"),
 ])
 def test_batch_bad_arguments_exit_2(tmp_path, tiny_map_path, capsys, argv, needle):
     q = tmp_path / "q.jsonl"
@@ -359,12 +361,11 @@ def test_plan_cli_reports_the_fallback(tmp_path, tiny_map, pairs, capsys):
         if S.size and T.size and not set(S.tolist()) & set(T.tolist()):
             break
     keep = [int(S[0]), int(T[0])]
-    sub = RegionGraph(regions=tuple(m.regions[k] for k in keep),
+    sub = RegionGraph(regions=tuple(m.graph.regions[k] for k in keep),
                       edges=np.zeros((0, 2), dtype=np.int64),
                       centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0))
     small = dataclasses.replace(
-        m, graph=sub, ellipsoids=tuple(m.ellipsoids[k] for k in keep), seeds=m.seeds[keep],
-        box_lower=m.box_lower[keep], box_upper=m.box_upper[keep])
+        m, graph=sub, regions=tuple(m.regions[k] for k in keep))
     path = tmp_path / "two_regions.tmap"
     save_map(small, path)
     argv = ["plan", str(path), "--start", ",".join(repr(float(v)) for v in s), "--goal",

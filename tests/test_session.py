@@ -157,12 +157,11 @@ def test_fallback_connects_disconnected_components(tiny_map, pairs):
     else:  # pragma: no cover - the fixture's pairs always have such a pair
         pytest.skip("no pair with endpoints in distinct regions")
     keep = [int(S[0]), int(T[0])]
-    sub = RegionGraph(regions=tuple(m.regions[k] for k in keep),
+    sub = RegionGraph(regions=tuple(m.graph.regions[k] for k in keep),
                       edges=np.zeros((0, 2), dtype=np.int64),
                       centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0))
     small = dataclasses.replace(
-        m, graph=sub, ellipsoids=tuple(m.ellipsoids[k] for k in keep), seeds=m.seeds[keep],
-        box_lower=m.box_lower[keep], box_upper=m.box_upper[keep])
+        m, graph=sub, regions=tuple(m.regions[k] for k in keep))
     p = Planner(small)
     res = p.plan(s, g)
     assert res.graph_status == "no_path" and res.fallback == "rrtconnect"
@@ -215,7 +214,8 @@ def test_planner_errors(tmp_path, tiny_map):
     with pytest.raises(MapFormatError):
         Planner.from_file(tmp_path / "missing.tmap")
     with pytest.raises(ConfigError):
-        rrt_connect(tiny_map.safe_set, tiny_map.seeds[0], tiny_map.seeds[1], max_step=0.0)
+        rrt_connect(tiny_map.safe_set, tiny_map.regions[0].seed, tiny_map.regions[1].seed,
+                    max_step=0.0)
 
 
 def test_query_local_solver_workspaces_are_freed(tiny_map):

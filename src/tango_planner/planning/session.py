@@ -198,7 +198,8 @@ class Planner:
         if self.map.graph.n_regions == 0:
             return time.perf_counter() - t0
         opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)
-        plan(self.map, self.map.seeds[0], self.map.seeds[-1], opts, workspace=self.workspace())
+        plan(self.map, self.map.regions[0].seed, self.map.regions[-1].seed, opts,
+             workspace=self.workspace())
         dt = time.perf_counter() - t0
         self.timings["warm_query_s"] = dt
         return dt

@@ -49,6 +49,7 @@ conv(parent)``), after a bounding-box prefilter, facet block by facet block with
 from __future__ import annotations
 
 import time
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -56,6 +57,7 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 from scipy.spatial import ConvexHull, QhullError
 
+from tango_planner._parallel import SharedPayload
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.polytope import Polytope
 
@@ -572,6 +574,81 @@ def _split(Y: FloatArray, iterations: int) -> BoolArray | None:
     return first
 
 
+#: Member points per swallowing-test task (parts of one level are grouped up to about this many).
+_TASK_POINTS = 1000
+
+
+@dataclass(frozen=True)
+class _Node:
+    """One part of a cluster to hull and test: ``path`` is its position in the split tree
+    (0 = first part, 1 = second), so sorting leaves by ``(cluster, path)`` is the depth-first
+    order of the serial recursion."""
+
+    ci: int
+    cluster: int
+    path: tuple[int, ...]
+    idx: IntArray
+    cand: IntArray | None
+
+
+@dataclass(frozen=True)
+class _Outcome:
+    """What testing one part gave (computed in a worker)."""
+
+    kind: Literal["demote", "keep", "split"]
+    frac: float = float("nan")
+    inside: IntArray | None = None
+    hull: ConvexObstacle | None = None
+    first: BoolArray | None = None  # split: mask of the first part
+
+
+def _test_part(P: FloatArray, Y: FloatArray, safe: FloatArray, w: float, opts: ObstacleOptions,
+               node: _Node) -> _Outcome:
+    """Hull one part and decide: keep it, split it in two, or demote it to points."""
+    idx = node.idx
+    if idx.size < opts.min_hull_points:
+        return _Outcome("demote")
+    h = _hull(P[idx], opts.rtol)
+    inside = _inside(safe, h, node.cand)
+    n_in = int(inside.size)
+    frac = w * n_in / (w * n_in + idx.size)
+    if frac <= opts.max_safe_fraction:
+        verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
+        hull = ConvexObstacle(vertices=verts, A=h.A, b=h.b, A_eq=h.A_eq, b_eq=h.b_eq,
+                              member_indices=idx, cluster=node.cluster,
+                              safe_fraction=float(frac), n_safe_inside=n_in, atol=h.atol)
+        return _Outcome("keep", frac, inside, hull)
+    depth = len(node.path)
+    mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
+    if mask is None:
+        return _Outcome("demote", frac, inside)
+    return _Outcome("split", frac, inside, first=mask)
+
+
+def _swallow_task(shared: SharedPayload, nodes: list[_Node]) -> list[_Outcome]:
+    P, Y, safe, w, opts = shared.payload
+    return [_test_part(P, Y, safe, w, opts, n) for n in nodes]
+
+
+def _run_level(shared: SharedPayload, nodes: list[_Node],
+               executor: Executor | None) -> list[_Outcome]:
+    """Test all parts of one level; tasks of about ``_TASK_POINTS`` points, fixed by the data."""
+    groups: list[list[_Node]] = [[]]
+    size = 0
+    for node in nodes:
+        if size >= _TASK_POINTS:
+            groups.append([])
+            size = 0
+        groups[-1].append(node)
+        size += int(node.idx.size)
+    groups = [g for g in groups if g]
+    if executor is None or len(groups) <= 1:
+        outs = [_swallow_task(shared, g) for g in groups]
+    else:
+        outs = list(executor.map(_swallow_task, [shared] * len(groups), groups))
+    return [o for part in outs for o in part]
+
+
 # --------------------------------------------------------------------------------------------
 # Stage function
 # --------------------------------------------------------------------------------------------
@@ -593,6 +670,8 @@ def make_obstacles(
     labels: ArrayLike,
     safe_points: ArrayLike,
     options: ObstacleOptions | None = None,
+    *,
+    executor: Executor | None = None,
 ) -> ObstacleSet:
     """Convex obstacles from clustered obstacle points, split where hulls swallow safe samples.
 
@@ -606,6 +685,9 @@ def make_obstacles(
         Safe samples (m may be 0); used only to measure and limit what the hulls swallow.
     options : ObstacleOptions, optional
         Defaults to ``ObstacleOptions()``.
+    executor : concurrent.futures.Executor, optional
+        Runs the per-cluster hull and swallowing tests (groups of clusters of about
+        ``_TASK_POINTS`` points per task); default inline. The result does not depend on it.
 
     Returns
     -------
@@ -647,67 +729,50 @@ def make_obstacles(
     else:
         w = float(opts.safe_weight)
 
-    hulls: list[ConvexObstacle] = []
-    point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
-    n_noise = int(point_idx[0].size)
+    clusters = np.unique(lab[lab >= 0])
+    # Level-synchronous recursion: every part of one level is tested in parallel (parts are
+    # independent: conv(part) ⊆ conv(parent), so a part only tests the safe samples inside its
+    # parent's hull); leaves are then put in the serial depth-first order, so the result is the
+    # same for any executor.
+    shared = SharedPayload((P, Y, safe, w, opts))
+    level = [_Node(ci, int(c), (), np.flatnonzero(lab == c).astype(np.int64), None)
+             for ci, c in enumerate(clusters)]
+    leaves: list[tuple[tuple[int, tuple[int, ...]], ConvexObstacle | IntArray]] = []
     n_demoted = 0
     n_splits = 0
     swallowed_initial = np.zeros(safe.shape[0], dtype=bool)
     swallowed = np.zeros(safe.shape[0], dtype=bool)
-    clusters = np.unique(lab[lab >= 0])
     initial = np.full(clusters.size, np.nan)
     final_max = np.full(clusters.size, np.nan)
-
-    for ci, c in enumerate(clusters):
-        # (member indices, depth, safe candidates): conv(part) ⊆ conv(parent), so a part only
-        # needs to test the safe samples inside its parent's hull.
-        stack: list[tuple[IntArray, int, IntArray | None]] = [
-            (np.flatnonzero(lab == c).astype(np.int64), 0, None)
-        ]
-        root = True
-        while stack:
-            idx, depth, cand = stack.pop()
-            if idx.size < opts.min_hull_points:
-                point_idx.append(idx)
-                n_demoted += int(idx.size)
-                root = False
-                continue
-            h = _hull(P[idx], opts.rtol)
-            inside = _inside(safe, h, cand)
-            s = int(inside.size)
-            frac = w * s / (w * s + idx.size)
-            if root:
-                initial[ci] = frac
-                swallowed_initial[inside] = True
-                root = False
-            if frac <= opts.max_safe_fraction:
-                verts = P[idx[h.vertex_idx]] if opts.reduce_to_vertices else P[idx]
-                hulls.append(
-                    ConvexObstacle(
-                        vertices=verts,
-                        A=h.A,
-                        b=h.b,
-                        A_eq=h.A_eq,
-                        b_eq=h.b_eq,
-                        member_indices=idx,
-                        cluster=int(c),
-                        safe_fraction=float(frac),
-                        n_safe_inside=s,
-                        atol=h.atol,
-                    )
-                )
-                swallowed[inside] = True
-                final_max[ci] = frac if np.isnan(final_max[ci]) else max(final_max[ci], frac)
-                continue
-            mask = _split(Y[idx], opts.kmeans_iterations) if depth < opts.max_depth else None
-            if mask is None:
-                point_idx.append(idx)
-                n_demoted += int(idx.size)
-                continue
-            n_splits += 1
-            # Push the second part first so the first part is processed (and listed) first.
-            stack.append((idx[~mask], depth + 1, inside))
-            stack.append((idx[mask], depth + 1, inside))
+    while level:
+        nxt: list[_Node] = []
+        for node, out in zip(level, _run_level(shared, level, executor), strict=True):
+            key = (node.ci, node.path)
+            if not node.path and out.inside is not None:
+                initial[node.ci] = out.frac
+                swallowed_initial[out.inside] = True
+            if out.kind == "keep":
+                assert out.hull is not None and out.inside is not None
+                leaves.append((key, out.hull))
+                swallowed[out.inside] = True
+                fm = final_max[node.ci]
+                final_max[node.ci] = out.frac if np.isnan(fm) else max(fm, out.frac)
+            elif out.kind == "demote":
+                leaves.append((key, node.idx))
+                n_demoted += int(node.idx.size)
+            else:
+                assert out.first is not None
+                n_splits += 1
+                nxt.append(_Node(node.ci, node.cluster, (*node.path, 0), node.idx[out.first],
+                                 out.inside))
+                nxt.append(_Node(node.ci, node.cluster, (*node.path, 1), node.idx[~out.first],
+                                 out.inside))
+        level = nxt
+    leaves.sort(key=lambda kv: kv[0])
+    hulls = [v for _, v in leaves if isinstance(v, ConvexObstacle)]
+    point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
+    n_noise = int(point_idx[0].size)
+    point_idx += [v for _, v in leaves if not isinstance(v, ConvexObstacle)]
 
     pidx = np.concatenate(point_idx) if point_idx else np.zeros(0, dtype=np.int64)
     stats = ObstacleStats(

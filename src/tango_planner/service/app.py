@@ -157,8 +157,8 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
         """One planning query."""
 
         model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
-            "start": [float(v) for v in m.seeds[0]] if m.graph.n_regions else [0.0],
-            "goal": [float(v) for v in m.seeds[-1]] if m.graph.n_regions else [0.0],
+            "start": [float(v) for v in m.regions[0].seed] if m.graph.n_regions else [0.0],
+            "goal": [float(v) for v in m.regions[-1].seed] if m.graph.n_regions else [0.0],
             "id": "query-1"}]})
         start: Vector = Field(description=f"start configuration, {robot.dof} joint values in "
                               f"rad ({', '.join(robot.joint_names)})")
