@@ -259,6 +259,28 @@ def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
     t0 = time.perf_counter()
     seed = query_seed(opts.seed, s, g)
     empty = np.zeros((0, robot.dof))
+    wps = _solve(safe_set, s, g, opts, seed)
+    if wps is None:
+        return FallbackPath(False, "timeout", f"RRT-Connect found no path within "
+                            f"{opts.time_limit_s:g} s", empty, time.perf_counter() - t0,
+                            seed=seed)
+    # the path is exactly start → … → goal (OMPL copies the states)
+    wps[0], wps[-1] = s, g
+    check = verify_path(densify(wps, max_step), safe_set)
+    dt = time.perf_counter() - t0
+    if not check.ok:
+        return FallbackPath(False, "verification_failed",
+                            f"RRT-Connect path failed the dense re-check: {check.message}",
+                            empty, dt, check.n_checked, check.min_p, seed)
+    return FallbackPath(True, "solved", f"RRT-Connect path with {wps.shape[0]} waypoints, "
+                        f"verified at {max_step:g} rad ({check.n_checked} samples)", wps, dt,
+                        check.n_checked, check.min_p, seed)
+
+
+def _solve(safe_set: SafeSet, s: FloatArray, g: FloatArray, opts: FallbackOptions,
+           seed: int) -> FloatArray | None:
+    """OMPL RRT-Connect (+ simplification) under the OMPL lock; the waypoints or None."""
+    dof = s.shape[0]
     with _OMPL_LOCK:
         sp = _space_for(safe_set, opts.resolution)
         ob, og, ou = sp.ob, sp.og, sp.ou
@@ -279,22 +301,9 @@ def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
             ob.exactSolnPlannerTerminationCondition(pdef))
         planner.solve(ptc)
         if not pdef.hasExactSolution():
-            return FallbackPath(False, "timeout", f"RRT-Connect found no path within "
-                                f"{opts.time_limit_s:g} s", empty, time.perf_counter() - t0,
-                                seed=seed)
+            return None
         path = pdef.getSolutionPath()
         if opts.simplify_time_s > 0:
             og.PathSimplifier(sp.si).simplify(path, float(opts.simplify_time_s))
-        wps = np.array([path.getState(i)[0 : robot.dof] for i in range(path.getStateCount())],
-                       dtype=np.float64)
-    # the path is exactly start → … → goal (OMPL copies the states)
-    wps[0], wps[-1] = s, g
-    check = verify_path(densify(wps, max_step), safe_set)
-    dt = time.perf_counter() - t0
-    if not check.ok:
-        return FallbackPath(False, "verification_failed",
-                            f"RRT-Connect path failed the dense re-check: {check.message}",
-                            empty, dt, check.n_checked, check.min_p, seed)
-    return FallbackPath(True, "solved", f"RRT-Connect path with {wps.shape[0]} waypoints, "
-                        f"verified at {max_step:g} rad ({check.n_checked} samples)", wps, dt,
-                        check.n_checked, check.min_p, seed)
+        return np.array([path.getState(i)[0:dof] for i in range(path.getStateCount())],
+                        dtype=np.float64)

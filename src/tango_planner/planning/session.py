@@ -33,8 +33,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from tango_planner.errors import ConfigError
-from tango_planner.mapping.cspace_map import CSpaceMap
+from tango_planner.mapping.cspace_map import CSpaceMap, load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
+from tango_planner.planning.gcs import GcsWorkspace
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, plan
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
@@ -162,8 +163,6 @@ class Planner:
         MapFormatError
             Not a valid map file (see :func:`~tango_planner.mapping.cspace_map.load_map`).
         """
-        from tango_planner.mapping.cspace_map import load_map
-
         t0 = time.perf_counter()
         m = load_map(Path(path))
         load_s = time.perf_counter() - t0
@@ -176,8 +175,6 @@ class Planner:
         """Build the map graph's solver workspace and import the solver modules (idempotent)."""
         t0 = time.perf_counter()
         if self._gcs_workspace is None and self.map.graph.n_regions > 0:
-            from tango_planner.planning.gcs import GcsWorkspace
-
             # cached weakly on the graph; the session also holds it
             self._gcs_workspace = GcsWorkspace.for_graph(self.map.graph)
         # modules the query path imports lazily (line-graph search, convex restriction)
