@@ -49,12 +49,16 @@ from tango_planner.robots.robot import Robot
 from tango_planner.sampling.draws import DrawOptions, classify_draws
 from tango_planner.tt import RESHAPES, JointGrid, cross_approximate, inverse_density, sample_configs
 from tango_planner.tt.grid import ReshapeName
+from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
 
 __all__ = ["build_map", "coverage", "format_summary", "package_versions"]
 
 FloatArray = NDArray[np.float64]
 STAGES = ("TT-cross", "inverse TT", "TT sampling", "classification", "clustering",
           "convex obstacles", "IRIS regions", "pruning", "region graph", "coverage")
+#: Regions over which coverage seeding measures the growth of the covered fraction
+#: (``BuildOptions.coverage_stall``).
+STALL_WINDOW = 40
 #: Uniform samples used for the coverage estimate in the build summary.
 N_COVERAGE = 20_000
 
@@ -91,6 +95,16 @@ class _Progress:
         self.times[name] = time.perf_counter() - t0
         if self.bar is not None:
             self.bar.update(1)
+
+    def counter(self, desc: str, total: int, unit: str) -> Any:
+        """A second bar with counts inside a long stage (None when disabled)."""
+        if self.bar is None:
+            return None
+        from tqdm import tqdm
+
+        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
+                    bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}"
+                               "{postfix}]")
 
     def close(self) -> None:
         if self.bar is not None:
@@ -174,6 +188,18 @@ def _reshape(v: str) -> ReshapeName:
     return cast(ReshapeName, v)
 
 
+def _drop_joints(spec: str, density: Any, grid: JointGrid,
+                 gen: np.random.Generator) -> tuple[int, ...]:
+    """0-based joints to drop from the TT-cross: detected (``auto``) or listed (1-based)."""
+    if spec == "auto":
+        return find_invariant_joints(density, grid, rng=gen)[0]
+    joints = tuple(sorted({int(t) - 1 for t in spec.split(",")}))
+    if max(joints) >= grid.dof:
+        raise ConfigError(f"tt_drop_joints: joint {max(joints) + 1} does not exist "
+                          f"({grid.dof} joints)")
+    return joints
+
+
 def _reasons(dropped: Any) -> dict[str, int]:
     out: dict[str, int] = {}
     for d in dropped:
@@ -184,7 +210,8 @@ def _reasons(dropped: Any) -> dict[str, int]:
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
-                       prog: _Progress, executor: Executor | None
+                       prog: _Progress, executor: Executor | None,
+                       trace: list[list[float]] | None = None
                        ) -> tuple[list[Region], int, dict[str, int], int]:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
@@ -192,6 +219,12 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     that are at least ``seed_separation`` (fraction of the box diagonal) apart, grows them
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
+
+    Saturation stop (``opts.coverage_stall`` > 0): after each round, if the regions grown in the
+    last :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
+    ``coverage_stall`` of the candidates each, growth stops (the online coverage estimate has
+    saturated). ``trace`` receives ``[regions, covered fraction of candidates, seconds]`` per
+    round.
     """
     max_regions = int(opts.max_regions or opts.n_seeds or 1)
     sep = opts.seed_separation * float(np.linalg.norm(robot.extent))
@@ -201,34 +234,59 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     n_dropped = 0
     ptr = 0
     rounds = 0
-    while len(regions) < max_regions and ptr < candidates.shape[0]:
-        chunk: list[int] = []
-        while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
-                ptr < candidates.shape[0]:
-            c = ptr
-            ptr += 1
-            if covered[c]:
-                continue
-            gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
-            if gaps is not None and gaps.min() < sep:
-                continue
-            chunk.append(c)
-        if not chunk:
-            break
-        grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
-                             robot.upper, iris_opts, safe_set=safe_set, executor=executor,
-                             rng=np.random.default_rng(stream.spawn(1)[0]))
-        rounds += 1
-        n_dropped += grown.n_dropped
-        for k, v in _reasons(grown.dropped).items():
-            dropped[k] = dropped.get(k, 0) + v
-        for reg in grown.regions:
-            regions.append(reg)
-            rest = np.flatnonzero(~covered)
-            covered[rest] = reg.polytope.contains(candidates[rest])
-        if prog.bar is not None:
-            prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
-                                     f"draws covered", refresh=True)
+    bar = prog.counter("  regions grown", max_regions, "region")
+    n_failed = [0]
+
+    def tick(part: Any) -> None:  # per finished chunk of seeds
+        ok = sum(1 for r in part if isinstance(r, Region))
+        n_failed[0] += len(part) - ok
+        if bar is not None:
+            bar.update(ok)
+            bar.set_postfix_str(f"{n_failed[0]} dropped", refresh=True)
+
+    history: list[tuple[int, float]] = [(0, 0.0)]
+    t0 = time.perf_counter()
+    try:
+        while len(regions) < max_regions and ptr < candidates.shape[0]:
+            chunk: list[int] = []
+            while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
+                    ptr < candidates.shape[0]:
+                c = ptr
+                ptr += 1
+                if covered[c]:
+                    continue
+                gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
+                if gaps is not None and gaps.min() < sep:
+                    continue
+                chunk.append(c)
+            if not chunk:
+                break
+            grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
+                                 robot.upper, iris_opts, safe_set=safe_set, executor=executor,
+                                 rng=np.random.default_rng(stream.spawn(1)[0]), on_chunk=tick)
+            rounds += 1
+            n_dropped += grown.n_dropped
+            for k, v in _reasons(grown.dropped).items():
+                dropped[k] = dropped.get(k, 0) + v
+            for reg in grown.regions:
+                regions.append(reg)
+                rest = np.flatnonzero(~covered)
+                covered[rest] = reg.polytope.contains(candidates[rest])
+            frac = float(covered.mean())
+            history.append((len(regions), frac))
+            if trace is not None:
+                trace.append([len(regions), frac, time.perf_counter() - t0])
+            if opts.coverage_stall > 0:
+                back = [h for h in history if h[0] <= len(regions) - STALL_WINDOW]
+                if back and (frac - back[-1][1]) / (len(regions) - back[-1][0]) < \
+                        opts.coverage_stall:
+                    break
+            if prog.bar is not None:
+                prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
+                                         f"draws covered", refresh=True)
+    finally:
+        if bar is not None:
+            bar.close()
     return regions, n_dropped, dropped, int(covered.sum())
 
 
@@ -287,12 +345,21 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, opts.tau_margin)
-        grid = JointGrid(robot.lower, robot.upper, bins=opts.bins, reshape=_reshape(opts.reshape))
+        grid = JointGrid(robot.lower, robot.upper, bins=opts.bins,
+                         reshape=_reshape(str(opts.reshape)))
+        dropped: tuple[int, ...] = ()
         with prog.stage("TT-cross"):
-            tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
-                                           max_rank=opts.tt_max_rank,
-                                           max_sweeps=opts.tt_max_sweeps,
-                                           rng=np.random.default_rng(streams["tt"]))
+            tt_gen = np.random.default_rng(streams["tt"])
+            if opts.tt_drop_joints in (None, "none"):
+                tt, report = cross_approximate(density, grid, rtol=opts.tt_rtol,
+                                               max_rank=int(_need(opts.tt_max_rank)),
+                                               max_sweeps=opts.tt_max_sweeps, rng=tt_gen)
+            else:
+                dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
+                tt, report = cross_approximate_invariant(
+                    density, grid, dropped, rtol=opts.tt_rtol,
+                    max_rank=int(_need(opts.tt_max_rank)), max_sweeps=opts.tt_max_sweeps,
+                    rng=tt_gen)
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
@@ -326,12 +393,14 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("convex obstacles"):
             obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
                                        ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent),
+                                                       safe_weight="balanced", scale=extent,
+                                                       form=opts.hull_form),
                                        executor=pool)
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
-                                           max_refinements=opts.max_refinements))
+                                           max_refinements=int(_need(opts.max_refinements)),
+                                           refine_samples=int(_need(opts.refine_samples))))
         with prog.stage("IRIS regions"):
             hull_vertices = [h.vertices for h in obstacles.hulls]
             if opts.seeding == "paper":
@@ -344,7 +413,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             else:
                 # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
                 # cannot seed IRIS: the seed must be separable from every obstacle
-                seedable = ~obstacles.contains(draws.safe_points)
+                seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
+                             else obstacles.contains(draws.safe_points))
                 grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
                     iris_opts, build_set, opts, streams["iris"], prog, pool)
@@ -371,6 +441,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         prog.close()
     iris_times = (np.array([r.iris_time_s for r in grown_regions]) if grown_regions
                   else np.full(1, np.nan))
+    cert_times = (np.array([r.certify_time_s for r in grown_regions]) if grown_regions
+                  else np.full(1, np.nan))
     build_report = BuildReport(
         tt=TTSummary(n_evals=report.n_evals, n_sweeps=report.n_sweeps, ranks=report.ranks,
                      n_params=report.n_params, validation_error=report.validation_error,
@@ -391,7 +463,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         coverage=CoverageSummary(**cov),  # type: ignore[arg-type]
         versions=package_versions(),
         timings_s={**prog.times, "total": time.perf_counter() - t_total,
-                   "median_iris_region": float(np.median(iris_times))},
+                   "median_iris_region": float(np.median(iris_times)),
+                   "median_certify_region": float(np.median(cert_times))},
     )
     return CSpaceMap(
         robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,
@@ -412,6 +485,9 @@ def format_summary(m: CSpaceMap) -> str:
     if t:
         rows = [[name, f"{t[name]:.2f}"] for name in STAGES if name in t]
         rows.append(["(median IRIS per region)", f"{t['median_iris_region']:.4f}"])
+        if "median_certify_region" in t:
+            rows.append(["(median certificate per region, all tests)",
+                         f"{t['median_certify_region']:.4f}"])
         rows.append(["total", f"{t['total']:.2f}"])
         out.append(format_table(["stage", "time [s]"], rows))
     else:

@@ -129,7 +129,7 @@ class CSpaceMap:
     @property
     def reshape(self) -> str:
         """Tensor reshape of the grid (``paper``, ``none``, ...)."""
-        return self.options.reshape
+        return str(self.options.reshape)  # resolved in every map (never None)
 
     @property
     def polytopes(self) -> tuple[Polytope, ...]:

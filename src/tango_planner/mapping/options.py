@@ -48,9 +48,14 @@ class BuildOptions:
     tau_margin: float = _f(1.5, "regions are built and certified at p ≥ tau_margin·τ, queries "
                            "verified at τ: a buffer for paths along region faces (≥ 1)")
     bins: int = _f(128, "grid bins per joint")
-    reshape: str = _f("paper", "tensor reshape: paper, none, binary, interleaved")
+    reshape: str | None = _f(None, "tensor reshape: paper, none, binary, interleaved "
+                             "(paper; none on panda7)")
     tt_rtol: float = _f(1e-3, "TT-cross relative validation error target")
-    tt_max_rank: int = _f(64, "TT-cross maximum rank")
+    tt_max_rank: int | None = _f(None, "TT-cross maximum rank (64; 128 on panda7)")
+    tt_drop_joints: str | None = _f(
+        None, "TT-cross over the joints the density depends on, constant cores for the others "
+        "(checked by probing): none, auto (detect), or 1-based joints like 1,7 (none; auto on "
+        "panda7)")
     tt_max_sweeps: int = _f(30, "TT-cross maximum sweeps (paper n_nswp = 30)")
     sampler: Literal["tt", "uniform"] = _f(
         "tt", "tt: draws from p_TT and 1 ⊖ p_TT (TANGO); uniform: ablation with uniform draws at "
@@ -64,11 +69,17 @@ class BuildOptions:
     cluster_k: int = _f(10, "RNN-DBSCAN neighbour count k")
     max_hull_safe_fraction: float = _f(0.05, "split a cluster whose hull swallows more safe "
                                        "samples than this fraction")
+    hull_form: Literal["auto", "facets", "vertices"] = _f(
+        "auto", "hull obstacles: facets (qhull), vertices (no facet enumeration: QP membership "
+        "and separation), auto: facets up to 5 joints, vertices above")
     seeding: Literal["coverage", "paper"] = _f(
         "coverage", "paper: grow from the k'_c best safe draws only; coverage: walk all safe "
         "draws best-p first, skipping covered ones, until max_regions are grown")
     max_regions: int | None = _f(None, "coverage seeding: regions to grow at most "
-                                 "(default 500 planar3, 300 panda)")
+                                 "(default 500 planar3, 180 panda4, 300 panda7)")
+    coverage_stall: float = _f(0.0, "coverage seeding: stop when the last 40 regions covered "
+                               "on average less than this fraction of the safe draws each "
+                               "(0 = off; grow max_regions)")
     seed_chunk: int = _f(8, "coverage seeding: seeds grown per round (fixed; not the worker "
                          "count, so results do not depend on it)")
     seed_separation: float = _f(0.05, "coverage seeding: minimum distance between seeds of one "
@@ -76,7 +87,11 @@ class BuildOptions:
     iris_iterations: int = _f(2, "n_IRIS: IRIS iterations per region (paper 2)")
     epsilon: float = _f(0.01, "certificate: maximum unsafe volume fraction ε")
     delta: float = _f(0.05, "certificate: confidence 1 − δ")
-    max_refinements: int = _f(3, "regrow a region at most this many times with found unsafe points")
+    max_refinements: int | None = _f(None, "regrow a region at most this many times with found "
+                                     "unsafe points (3 planar3, 1 panda4, 8 panda7)")
+    refine_samples: int | None = _f(None, "extra uniform samples drawn in a region that failed "
+                                    "its test, to find unsafe points for the regrowth (0; 3000 "
+                                    "on panda7)")
     prune_covered_fraction: float = _f(0.9, "drop a region covered more than this by larger ones")
     min_edge_radius: float = _f(1e-3, "minimum Chebyshev radius (rad) of an edge's intersection")
     workers: int = _f(2, "worker processes for classification, hull tests and region growing "
@@ -115,7 +130,9 @@ class BuildOptions:
         if not 0.0 < self.epsilon < 1.0 or not 0.0 < self.delta < 1.0:
             raise ConfigError("epsilon and delta must be in (0, 1)")
         # the certificate's sample count, per test (δ split over the refinements)
-        log_delta = math.log(self.delta / (self.max_refinements + 1))
+        # (None: the per-robot default, at most 8 refinements)
+        refinements = self.max_refinements if self.max_refinements is not None else 8
+        log_delta = math.log(self.delta / (refinements + 1))
         n_cert = log_delta / math.log1p(-self.epsilon)
         eps_min = -math.expm1(log_delta / MAX_CERTIFICATE_SAMPLES)
         if n_cert > MAX_CERTIFICATE_SAMPLES:
@@ -131,10 +148,29 @@ class BuildOptions:
                 raise ConfigError(f"{name} must be >= 1, got {v}")
         if self.sampler not in ("tt", "uniform"):
             raise ConfigError(f"sampler must be 'tt' or 'uniform', got {self.sampler!r}")
+        if self.max_refinements is not None and self.max_refinements < 0:
+            raise ConfigError(f"max_refinements must be >= 0, got {self.max_refinements}")
+        if self.refine_samples is not None and self.refine_samples < 0:
+            raise ConfigError(f"refine_samples must be >= 0, got {self.refine_samples}")
+        if self.tt_max_rank is not None and self.tt_max_rank < 1:
+            raise ConfigError(f"tt_max_rank must be >= 1, got {self.tt_max_rank}")
+        if self.tt_drop_joints is not None and self.tt_drop_joints not in ("none", "auto"):
+            try:
+                joints = [int(t) for t in self.tt_drop_joints.split(",")]
+            except ValueError:
+                joints = []
+            if not joints or min(joints) < 1:
+                raise ConfigError(f"tt_drop_joints must be 'none', 'auto' or 1-based joints "
+                                  f"like '1,7', got {self.tt_drop_joints!r}")
+        if self.hull_form not in ("auto", "facets", "vertices"):
+            raise ConfigError(f"hull_form must be 'auto', 'facets' or 'vertices', got "
+                              f"{self.hull_form!r}")
         if self.seeding not in ("coverage", "paper"):
             raise ConfigError(f"seeding must be 'coverage' or 'paper', got {self.seeding!r}")
         if self.max_regions is not None and self.max_regions < 1:
             raise ConfigError(f"max_regions must be >= 1, got {self.max_regions}")
+        if not 0.0 <= self.coverage_stall < 1.0:
+            raise ConfigError(f"coverage_stall must be in [0, 1), got {self.coverage_stall}")
         if self.seed_chunk < 1 or not 0.0 <= self.seed_separation < 1.0:
             raise ConfigError("seed_chunk must be >= 1 and seed_separation in [0, 1)")
         if self.iris_iterations < 1 or self.cluster_k < 1 or self.tt_max_sweeps < 1:
@@ -160,10 +196,25 @@ def _num(v: float) -> str:
 def paper_defaults(robot_name: str, metric: str = "riemannian") -> dict[str, Any]:
     """The paper's parameters: planar3 §VII-A, Panda §VII-B (γ, k_c, n_o, k'_c, n'_o), plus our
     ``max_regions`` for coverage seeding."""
+    tt = {"reshape": "paper", "tt_max_rank": 64, "tt_drop_joints": "none"}
     if robot_name.startswith("planar"):
         return {"gamma": 1.0 if metric == "riemannian" else 0.1, "n_good": 15_000,
-                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500}
-    # max_regions 300 (coverage seeding): measured on panda4, 200 / 350 / 574 grown regions
-    # gave 85.2 / 86.3 / 86.7 % coverage for 27 / 41 / 85 s of build
+                "n_bad": 15_000, "n_seeds": 500, "n_obstacles": 10_000, "max_regions": 500,
+                "max_refinements": 3, "refine_samples": 0, **tt}
+    # panda4 (seed 0, coverage of uniform safe configurations, regions kept after pruning):
+    # 300 regions / 3 refinements 85.6 % (121 kept); 180 / 1 refinement 85.7 % (98 kept) for
+    # ~0.6x the IRIS work; 150 / 1 85.2 %; 120 / 3 82.8 %; 150 / 0 85.0 %
+    grow = {"max_regions": 180, "max_refinements": 1, "refine_samples": 0}
+    if robot_name == "panda7":
+        # measured (TT-cross, rtol 1e-3, seed 0): the 7-D cross stagnates at 2.4e-3 (reshape
+        # none, rank 64) or 1.1e-2 (paper 4^24·2); the density does not depend on q1 and q7,
+        # and the 5-D cross over q2..q6 with rank 128 reaches 8.5e-4
+        tt = {"reshape": "none", "tt_max_rank": 128, "tt_drop_joints": "auto"}
+        # 7-D regions from 10^4 obstacle points are too large to certify with 1 refinement:
+        # measured on the 6 best seeds, 3 refinements leave 13-31 of 437 samples unsafe;
+        # 8 refinements with 3000 extra samples each certify 1 of 6 (others 1-3 of 517 unsafe)
+        grow = {"max_regions": 300, "max_refinements": 8, "refine_samples": 3000}
+    # (earlier, 3 refinements: 200 / 350 / 574 grown regions gave 85.2 / 86.3 / 86.7 %
+    # coverage for 27 / 41 / 85 s of build)
     return {"gamma": 0.1, "n_good": 50_000, "n_bad": 50_000, "n_seeds": 1000,
-            "n_obstacles": 10_000, "max_regions": 300}
+            "n_obstacles": 10_000, **grow, **tt}
