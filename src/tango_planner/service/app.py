@@ -37,6 +37,8 @@ _LOG = logging.getLogger("tango_planner.service")
 
 #: Largest accepted request body (a query is a few hundred bytes).
 DEFAULT_MAX_BODY_BYTES = 64 * 1024
+#: A rejected body up to this size is read to its end before the 413 goes out.
+_DRAIN_BYTES = 1 << 20
 #: Longest joint vector accepted by the request model (the robot then checks its own length).
 MAX_DOF = 64
 
@@ -68,6 +70,8 @@ class BodyLimit:
                 except ValueError:
                     length = None
         if length is not None and length > self.max_bytes:
+            if length <= _DRAIN_BYTES:  # let the client finish sending, then answer 413
+                await self._drain(receive)
             await self._reject(send)
             return
         chunks: list[bytes] = []
@@ -80,6 +84,8 @@ class BodyLimit:
             body = message.get("body", b"")
             size += len(body)
             if size > self.max_bytes:
+                if message.get("more_body", False):
+                    await self._drain(receive)
                 await self._reject(send)
                 return
             chunks.append(body)
@@ -94,6 +100,19 @@ class BodyLimit:
             return await receive()
 
         await self.app(scope, replay, send)
+
+    @staticmethod
+    async def _drain(receive: Any) -> None:
+        """Read and drop the rest of a rejected body, up to ``_DRAIN_BYTES`` (a client still
+        sending when the 413 comes would otherwise see a reset connection)."""
+        seen = 0
+        while seen <= _DRAIN_BYTES:
+            message = await receive()
+            if message["type"] != "http.request":
+                return
+            seen += len(message.get("body", b""))
+            if not message.get("more_body", False):
+                return
 
     async def _reject(self, send: Any) -> None:
         body = json.dumps({"detail": f"request body larger than {self.max_bytes} bytes"}
