@@ -11,7 +11,7 @@ from typing import Any
 
 #: Benchmark modules in ``tango_planner.bench`` (missing ones are skipped).
 BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds",
-           "trajectory")
+           "trajectory", "serve")
 
 
 def register(sub: Any) -> None:

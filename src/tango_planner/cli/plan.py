@@ -17,8 +17,16 @@ def register(sub: Any) -> None:
 
     p = sub.add_parser("plan", help="plan a verified, time-parameterized path on a map")
     p.add_argument("map", help="map file written by 'tango build'")
-    p.add_argument("--start", required=True, help="start configuration, e.g. '0.1,-0.5,1.2'")
-    p.add_argument("--goal", required=True, help="goal configuration")
+    p.add_argument("--start", help="start configuration, e.g. '0.1,-0.5,1.2'")
+    p.add_argument("--goal", help="goal configuration")
+    p.add_argument("--queries", metavar="FILE.jsonl",
+                   help="batch: one JSON object per line ({\"start\": [..], \"goal\": [..], "
+                        "\"id\": ..}; '-' = stdin), one JSON result per line out")
+    p.add_argument("--out", metavar="FILE", help="with --queries: write the results here "
+                   "instead of stdout")
+    p.add_argument("--no-fallback", action="store_true",
+                   help="answer from the region graph only (no verified RRT-Connect fallback "
+                        "when the graph misses the query)")
     p.add_argument("--cost", choices=["length", "energy"], default="length",
                    help="edge cost: Euclidean length (default) or squared length")
     p.add_argument("--solver", choices=["restriction", "gcs-relaxation"], default="restriction",
@@ -54,9 +62,17 @@ def run(args: argparse.Namespace) -> int:
     )
     from tango_planner.io.trajectory_export import FORMATS
     from tango_planner.mapping import load_map
-    from tango_planner.planning.plan import PlanOptions, plan
+    from tango_planner.planning.fallback import FallbackOptions
+    from tango_planner.planning.plan import PlanOptions
+    from tango_planner.planning.session import Planner
     from tango_planner.planning.solution import GcsOptions
 
+    one = args.start is not None or args.goal is not None
+    if (args.queries is not None and one) or (args.queries is None and (
+            args.start is None or args.goal is None)):
+        raise InputError("give either --start and --goal, or --queries FILE.jsonl")
+    if args.queries is None and args.out:
+        raise InputError("--out goes with --queries (use --json and a redirect otherwise)")
     check_input_file(args.map, "map")
     if args.trajectory:
         check_output_path(args.trajectory, tuple(FORMATS), force=args.force, what="trajectory")
@@ -70,13 +86,20 @@ def run(args: argparse.Namespace) -> int:
     for out in outs:
         clean_stale_outputs(out)
     m = load_map(args.map)
-    start = parse_vector(args.start, "start")
-    goal = parse_vector(args.goal, "goal")
-    _execution.validate(args, m, start, goal)
+    if args.queries is not None and outs:
+        raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
+                         "not with --queries")
     traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
                        clearance=args.clearance, trajectory=traj_opts)
-    res = plan(m, start, goal, opts)
+    planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
+    if args.queries is not None:
+        planner.warm_query()
+        return _batch(args, planner)
+    start = parse_vector(args.start, "start")
+    goal = parse_vector(args.goal, "goal")
+    _execution.validate(args, m, start, goal)
+    res = planner.plan(start, goal)
     written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
@@ -102,6 +125,8 @@ def run(args: argparse.Namespace) -> int:
                       f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
                       + ("" if t.max_jerk_ratio is None
                          else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
+            if res.fallback:
+                print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
             for what, info in written.items():
                 print(f"wrote {what}: {info['file']}")  # type: ignore[index]
             print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
@@ -109,6 +134,35 @@ def run(args: argparse.Namespace) -> int:
             for i, w in enumerate(res.waypoints):
                 print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
     return 0 if res.success else 1
+
+
+def _batch(args: argparse.Namespace, planner: Any) -> int:
+    import sys
+
+    from tango_planner.cli._batch import run_batch
+
+    if args.trajectory or args.plot:
+        raise InputError("--trajectory/--plot are for one query, not with --queries")
+    if args.queries != "-" and not os.path.isfile(args.queries):
+        raise InputError(f"queries file {args.queries!r} does not exist")
+    if args.out:
+        import io
+
+        from tango_planner.cli._common import check_output_path
+        from tango_planner.io.atomic import atomic_output
+
+        check_output_path(args.out, (".jsonl", ".ndjson", ".json"), force=args.force,
+                          what="results")
+        with atomic_output(args.out) as fh:  # replaced atomically when the batch is done
+            text = io.TextIOWrapper(fh, encoding="utf-8", write_through=True)
+            n, solved, invalid = run_batch(planner, args.queries, text)
+            text.flush()
+            text.detach()
+    else:
+        n, solved, invalid = run_batch(planner, args.queries, sys.stdout)
+    sys.stderr.write(f"tango plan: {n} queries, {solved} solved ({planner.n_fallbacks} by the "
+                     f"fallback), {invalid} invalid\n")
+    return 0 if solved == n else 1
 
 
 def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,

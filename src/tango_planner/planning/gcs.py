@@ -100,7 +100,7 @@ class GcsWorkspace:
     """Per-graph scratch of the planner: the line graph (the stacked region inequalities are
     the graph's own, :attr:`RegionGraph.stacked`).
 
-    Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it weakly on the graph
+    Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it on the graph
     object, so a rebuilt graph gets a fresh workspace); read-only after construction.
 
     Attributes
@@ -186,10 +186,10 @@ class GcsWorkspace:
         ``k_nearest = -1`` accepts whatever is cached (default sparsification otherwise); any
         other value rebuilds the cache entry if it was built with a different one.
         """
-        ws = _WORKSPACES.get(graph)
+        ws = _cached_workspace(graph)
         if ws is None or (k_nearest >= 0 and ws.k_nearest != k_nearest):
             ws = cls.build(graph, DEFAULT_K_NEAREST if k_nearest < 0 else k_nearest)
-            _WORKSPACES[graph] = ws
+            _cache_workspace(graph, ws)
         return ws
 
     @property
@@ -216,16 +216,50 @@ class GcsWorkspace:
         return self.lg_length if cost == "length" else self.lg_energy
 
 
+def _pairwise_distances(points: FloatArray) -> FloatArray:
+    """Euclidean distance matrix of ``points`` (shape ``(m, n)`` → ``(m, m)``).
+
+    Summed coordinate by coordinate, in the order ``np.linalg.norm(x[:, None] - x[None],
+    axis=2)`` sums (so the values are the same), without the ``(m, m, n)`` temporary.
+    """
+    D2 = np.zeros((points.shape[0], points.shape[0]))
+    for k in range(points.shape[1]):
+        dk = points[:, k, None] - points[None, :, k]
+        D2 += dk * dk
+    return np.sqrt(D2)
+
+
+#: Fallback cache for graph types that take no attributes. (A WeakKeyDictionary alone leaks:
+#: its values hold their keys through ``GcsWorkspace.graph``, so no entry is ever dropped.)
 _WORKSPACES: weakref.WeakKeyDictionary[RegionGraph, GcsWorkspace] = weakref.WeakKeyDictionary()
+#: Attribute under which a graph carries its cached workspace.
+_CACHE_ATTR = "_gcs_workspace"
+
+
+def _cached_workspace(graph: RegionGraph) -> GcsWorkspace | None:
+    ws = getattr(graph, "__dict__", {}).get(_CACHE_ATTR)
+    return ws if ws is not None else _WORKSPACES.get(graph)
+
+
+def _cache_workspace(graph: RegionGraph, ws: GcsWorkspace) -> None:
+    """Cache ``ws`` on ``graph`` itself: the pair is one reference cycle that the garbage
+    collector frees with the graph (query-local graphs of a long-running service included)."""
+    try:
+        object.__setattr__(graph, _CACHE_ATTR, ws)
+    except (AttributeError, TypeError):  # e.g. a graph class with __slots__
+        _WORKSPACES[graph] = ws
 
 
 def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
     """``incident[r]`` = indices of the region-graph edges touching region ``r``."""
-    inc_lists: list[list[int]] = [[] for _ in range(graph.n_regions)]
-    for e, (i, j) in enumerate(graph.edges.tolist()):
-        inc_lists[i].append(e)
-        inc_lists[j].append(e)
-    return tuple(np.asarray(lst, dtype=np.int64) for lst in inc_lists)
+    ne = graph.n_edges
+    edges = np.asarray(graph.edges, dtype=np.int64).reshape(-1, 2)
+    # one stable sort by (region, edge) instead of a Python loop over the edges
+    ends = edges.T.reshape(-1)
+    eids = np.tile(np.arange(ne, dtype=np.int64), 2)
+    by_region = eids[np.argsort(ends * max(ne, 1) + eids, kind="stable")]
+    counts = np.bincount(ends, minlength=graph.n_regions)
+    return tuple(np.split(by_region, np.cumsum(counts)[:-1]))
 
 
 def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
@@ -239,8 +273,7 @@ def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
         if k_nearest <= 0 or inc.size <= k_nearest + 1:
             iu, ju = np.triu_indices(inc.size, 1)
         else:  # each crossing joined to its k nearest crossings of the same region
-            C = graph.centers[inc]
-            D = np.linalg.norm(C[:, None] - C[None], axis=2)
+            D = _pairwise_distances(graph.centers[inc])
             np.fill_diagonal(D, np.inf)
             nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
             a = np.repeat(np.arange(inc.size), k_nearest)
@@ -255,7 +288,8 @@ def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
     c = np.concatenate(cols_l)
     # unique pairs via one int64 key (np.unique(axis=0) sorts rows and was ~50 % of the build
     # at 8k edges)
-    key0 = np.unique(r * max(ne, 1) + c)
+    key0 = np.sort(r * max(ne, 1) + c)  # a sort + neighbour test beats np.unique here
+    key0 = key0[np.concatenate([[True], key0[1:] != key0[:-1]])]
     r, c = key0 // max(ne, 1), key0 % max(ne, 1)
     rows = np.concatenate([r, c])
     cols = np.concatenate([c, r])
