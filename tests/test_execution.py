@@ -35,9 +35,12 @@ from tango_planner.planning.execution import (
     jerk_limited_profile,
     min_duration,
     sample_uniform,
+)
+from tango_planner.planning.trajectory import (
+    TrajectoryOptions,
+    time_parameterize,
     verify_executed,
 )
-from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import densify, verify_path
 from tango_planner.robots import get_robot
 

@@ -8,9 +8,10 @@ Layers, bottom to top (a package may import only packages of a lower rank, and i
 
     base modules (errors, _rng, _format, the package __init__)
     robots → metrics → tt → sampling → clustering → regions → graph → io → mapping → planning
-    → baselines, viz (independent of each other) → studies → bench → cli
+    → baselines, viz (independent of each other) → studies → service → bench → cli
 
-``io`` (the map-file format) sits below ``mapping`` because ``mapping`` saves and loads maps
+``service`` (the HTTP planning service) is library code on top of planning; ``io`` (the
+map-file format) sits below ``mapping`` because ``mapping`` saves and loads maps
 through it; ``studies`` (the experiments behind ``tango demo``) is library code above every
 stage; ``bench`` may import everything but ``cli``; ``cli`` may import anything.
 """
@@ -30,14 +31,14 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("",),  # base modules directly under tango_planner/
     ("robots",), ("metrics",), ("tt",), ("sampling",), ("clustering",), ("regions",),
     ("graph",), ("io",), ("mapping",), ("planning",), ("baselines", "viz"), ("studies",),
-    ("bench",), ("cli",),
+    ("service",), ("bench",), ("cli",),
 )
 RANK = {pkg: i for i, group in enumerate(LAYERS) for pkg in group}
 
 # Violations in modules another branch owns (bench/query.py still formats through cli._common).
 # Each entry must still be a violation — the test fails once it is fixed, so the entry is removed
 # then.
-PENDING_UPWARD = {("tango_planner.bench.query", "tango_planner.cli._common")}
+PENDING_UPWARD: set[tuple[str, str]] = set()
 PENDING_CYCLES: set[frozenset[str]] = set()
 
 

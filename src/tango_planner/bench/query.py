@@ -91,10 +91,10 @@ def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
 def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
+    from tango_planner._format import format_table, to_jsonable
     from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.bench._pairs import random_pairs
     from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
-    from tango_planner.cli._common import format_table, to_jsonable
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanningWorkspace, plan
 

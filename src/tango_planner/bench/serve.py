@@ -82,9 +82,9 @@ def _start(map_path: str, threads: int | None) -> tuple[subprocess.Popen[str], s
 def run(args: argparse.Namespace) -> int:
     import httpx
 
+    from tango_planner._format import format_table
     from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.bench._pairs import random_pairs
-    from tango_planner.cli._common import format_table
     from tango_planner.errors import InputError
     from tango_planner.mapping import load_map
 

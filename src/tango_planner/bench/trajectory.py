@@ -106,9 +106,9 @@ def _q(x: list[float]) -> list[float]:
 def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
+    from tango_planner._format import format_table, to_jsonable
     from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.bench._pairs import random_pairs
-    from tango_planner.cli._common import format_table, to_jsonable
     from tango_planner.errors import ConfigError
     from tango_planner.io.trajectory_export import check_rate, export_trajectory
     from tango_planner.mapping import load_map

@@ -140,7 +140,7 @@ def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult
         sample_trajectory,
         write_trajectory,
     )
-    from tango_planner.planning.execution import verify_executed
+    from tango_planner.planning.trajectory import verify_executed
 
     out: dict[str, Any] = {}
     traj = res.trajectory

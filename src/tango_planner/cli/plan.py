@@ -89,6 +89,10 @@ def run(args: argparse.Namespace) -> int:
     if args.queries is not None and outs:
         raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
                          "not with --queries")
+    if args.queries is None:
+        start = parse_vector(args.start, "start")
+        goal = parse_vector(args.goal, "goal")
+        _execution.validate(args, m, start, goal)
     traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
                        clearance=args.clearance, trajectory=traj_opts)
@@ -96,9 +100,6 @@ def run(args: argparse.Namespace) -> int:
     if args.queries is not None:
         planner.warm_query()
         return _batch(args, planner)
-    start = parse_vector(args.start, "start")
-    goal = parse_vector(args.goal, "goal")
-    _execution.validate(args, m, start, goal)
     res = planner.plan(start, goal)
     written: dict[str, object] = {}
     if res.success and res.trajectory is not None:

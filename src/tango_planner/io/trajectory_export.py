@@ -2,7 +2,7 @@
 
 :func:`export_trajectory` samples a :class:`~tango_planner.planning.trajectory.Trajectory` at
 ``t_k = k / rate`` (``k = 0..N``, the last tick at or after the end, where the robot rests at the
-goal) and writes, by the file's extension (DESIGN §4):
+goal) and writes, by the file's extension (the contract documented in docs/execution.md):
 
 * ``.csv``: a header row ``t,<joint>...,<joint>_vel...,<joint>_acc...`` and one row per sample;
 * ``.json``: ``joint_names``, ``times``, ``positions``, ``velocities``, ``accelerations`` (lists of
@@ -31,7 +31,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -39,8 +39,27 @@ from numpy.typing import NDArray
 from tango_planner.errors import InputError
 
 if TYPE_CHECKING:
-    from tango_planner.planning.trajectory import Trajectory
     from tango_planner.robots.robot import Robot
+
+
+class Trajectory(Protocol):
+    """What the exporter needs of a trajectory (``planning.trajectory.Trajectory`` has it): the
+    exporter sits below the planner in the layers and depends on this interface only."""
+
+    @property
+    def positions(self) -> NDArray[np.float64]: ...
+
+    @property
+    def duration_s(self) -> float: ...
+
+    @property
+    def speed(self) -> float: ...
+
+    @property
+    def method(self) -> str: ...
+
+    def sample(self, times: NDArray[np.float64]) -> tuple[
+            NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 
 __all__ = ["FORMATS", "MAX_RATE_HZ", "MAX_SAMPLES", "SampledTrajectory", "check_rate",
            "check_sample_count", "export_format", "export_trajectory", "joint_layout",

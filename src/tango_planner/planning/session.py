@@ -33,7 +33,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from tango_planner.errors import ConfigError
-from tango_planner.mapping.cspace_map import CSpaceMap, load_map
+from tango_planner.mapping.cspace_map import CSpaceMap
+from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, plan

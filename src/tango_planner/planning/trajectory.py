@@ -47,10 +47,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError, InputError, SolverError
+from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.execution import JerkLimitedProfile, jerk_limited_profile
+from tango_planner.planning.verify import PathCheck, verify_path
 from tango_planner.regions.polytope import Polytope
 
-__all__ = ["Trajectory", "TrajectoryOptions", "time_parameterize"]
+__all__ = ["Trajectory", "TrajectoryOptions", "time_parameterize", "verify_executed"]
 
 FloatArray = NDArray[np.float64]
 #: Relative tolerance under which a limit counts as respected after the post-check.
@@ -604,3 +606,49 @@ def _retime(subpaths: Sequence[Sequence[_Line | _Blend | _Bezier]], vel: FloatAr
                       duration_s=float(times[-1]), method=method, path_length=plen,
                       max_vel_ratio=vr, max_acc_ratio=ar, n_stops=len(subpaths) - 1,
                       time_scale=scale)
+
+
+def verify_executed(traj: Trajectory, safe_set: SafeSet, times: ArrayLike, *,
+                    max_step: float = 0.005) -> PathCheck:
+    """Check the configurations a controller will be sent, densely, with the true safe set.
+
+    The trajectory is evaluated at ``times`` (e.g. the exported ticks); when consecutive
+    samples can be more than ``max_step`` apart (2-norm), a denser uniform time grid of the same
+    trajectory is checked as well, with spacing ``max_step / ‖S v‖₂`` (``S v`` the scaled
+    velocity limits bound the joint speed), so no two checked configurations are more than
+    ``max_step`` apart.
+
+    Parameters
+    ----------
+    traj : Trajectory
+    safe_set : SafeSet
+        Limits, self-collision, ``p ≥ τ``.
+    times : array_like of shape (T,)
+    max_step : float
+        Largest spacing of the checked configurations (rad, 2-norm), > 0.
+
+    Returns
+    -------
+    PathCheck
+        Of the given samples and, if needed, the denser ones (the first failure of either).
+
+    Raises
+    ------
+    InputError
+        Non-finite times or ``max_step ≤ 0``.
+    """
+    if not (np.isfinite(max_step) and max_step > 0):
+        raise InputError(f"max_step must be > 0, got {max_step}")
+    t = np.asarray(times, dtype=np.float64).reshape(-1)
+    q, _, _ = traj.sample(t)
+    check = verify_path(q, safe_set)
+    if not check.ok or q.shape[0] < 2:
+        return check
+    spacing = float(np.max(np.linalg.norm(np.diff(q, axis=0), axis=1)))
+    if spacing <= max_step:
+        return check
+    robot = safe_set.density.robot
+    vbound = float(np.linalg.norm(robot.velocity_limits * traj.speed))
+    n = int(np.ceil(traj.duration_s * vbound / max_step)) + 1
+    q_dense, _, _ = traj.sample(np.linspace(0.0, traj.duration_s, max(n, 2)))
+    return verify_path(q_dense, safe_set)

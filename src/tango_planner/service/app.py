@@ -1,6 +1,6 @@
 """The HTTP JSON API of a planning session (FastAPI), and the server that runs it (uvicorn).
 
-Endpoints (DESIGN §4):
+Endpoints (the contract of the README's "Planning service" section):
 
 * ``POST /plan`` — body ``{"start": [...], "goal": [...], "id": optional}``; answers the
   ``tango plan --json`` object (plus ``robot``, ``id`` and ``fallback``) with status 200 for
@@ -185,7 +185,7 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
         id: str | int | None = Field(default=None, description="echoed back in the result")
 
     class PlanResponse(BaseModel):
-        """The ``tango plan --json`` object (main fields; see DESIGN §4)."""
+        """The ``tango plan --json`` object (main fields; see the README's usage section)."""
 
         model_config = ConfigDict(extra="allow")
         id: str | int | None = None
