@@ -6,14 +6,21 @@ os._exit after pytest has printed its summary keeps pytest's closing line the la
 output. pytest's exit code 5 (no tests collected) is passed through, so an empty suite fails. The
 ``__main__`` guard matters: worker processes started with "spawn" (a Dask LocalCluster) import
 this module again.
+
+Ctrl-C: a shell without job control (a CI runner, ``cmd &`` in a script, ``nohup``) starts
+background commands with SIGINT ignored, and Python then leaves it ignored, in itself and in every
+process it starts. The suite tests what `tango` does on Ctrl-C, so the default handler is
+restored first; the subprocesses the tests start then get SIGINT's default disposition again.
 """
 
 import os
+import signal
 import sys
 
 import pytest
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     code = int(pytest.main(sys.argv[1:]))
     sys.stdout.flush()
     sys.stderr.flush()
