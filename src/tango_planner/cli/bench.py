@@ -10,7 +10,7 @@ import importlib
 from typing import Any
 
 #: Benchmark modules in ``tango_planner.bench`` (missing ones are skipped).
-BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3")
+BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "study")
 
 
 def register(sub: Any) -> None:
