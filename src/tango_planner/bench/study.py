@@ -38,12 +38,14 @@ import os
 import sys
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.mapping.options import BuildOptions
 
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
@@ -206,14 +208,19 @@ def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any
     for r in recs:
         r.pop("waypoints", None)
     ok = [r["pdf_score"] for r in recs if r["success"]]
-    return {**map_facts(cmap), "success_rate": sum(r["success"] for r in recs) / len(recs),
+    pv = cmap.provenance
+    n_draws = (int(pv.get("samples", {}).get("n_good_draws", 0))
+               + int(pv.get("samples", {}).get("n_bad_draws", 0)))
+    return {**map_facts(cmap), "n_draws": n_draws,
+            "n_tt_evals": int(pv.get("tt", {}).get("n_evals", 0)),
+            "success_rate": sum(r["success"] for r in recs) / len(recs),
             "pdf_median": float(np.median(ok)) if ok else math.nan, "queries": recs}
 
 
 def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
            draws: Sequence[int | None], n_pairs: int = 30, pair_seed: int = 0,
-           workers: int = 2, progress: bool = False, checkpoint: str | None = None
-           ) -> dict[str, Any]:
+           workers: int = 2, progress: bool = False, checkpoint: str | None = None,
+           base_options: BuildOptions | None = None) -> dict[str, Any]:
     """Run question 1 for one robot.
 
     Parameters
@@ -236,6 +243,8 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
         One line per map on stderr.
     checkpoint : str, optional
         JSON file rewritten after every map (partial results survive an interrupted run).
+    base_options : BuildOptions, optional
+        Build options other than γ, draws and workers (default: the paper's for the robot).
 
     Returns
     -------
@@ -250,7 +259,6 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     """
     from tango_planner.bench.plan import build_ablation_map
     from tango_planner.mapping import build_map
-    from tango_planner.mapping.options import BuildOptions
     from tango_planner.robots import get_robot
 
     if not gammas or not seeds or not draws or n_pairs < 1:
@@ -258,6 +266,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     if any(not g > 0 for g in gammas) or any(d is not None and d < 1 for d in draws):
         raise ConfigError(f"γ must be > 0 and draws >= 1, got {list(gammas)}, {list(draws)}")
     robot = get_robot(robot_name)
+    base = base_options or BuildOptions()
     out: dict[str, Any] = {"question": "q1", "robot": robot_name, "dof": int(robot.dof),
                            "gammas": list(gammas), "seeds": list(seeds),
                            "draws": list(draws), "n_pairs": n_pairs, "pair_seed": pair_seed,
@@ -266,7 +275,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
         for d in draws:
             for seed in seeds:
                 t0 = time.perf_counter()
-                opts = BuildOptions(gamma=float(gamma), n_good=d, n_bad=d, workers=workers)
+                opts = replace(base, gamma=float(gamma), n_good=d, n_bad=d, workers=workers)
                 tt_map = build_map(robot, opts, rng=int(seed))
                 uni_map = build_ablation_map(tt_map, workers=workers)
                 pairs = _pairs(tt_map.safe_set, n_pairs, pair_seed, gi, int(seed))
