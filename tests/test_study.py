@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -42,7 +43,7 @@ def safe_set():
 def _independent_neglogp(density, W):
     """∫ −ln p ds by adaptive quadrature, segment by segment (not the module's trapezoid)."""
     total = 0.0
-    for a, b in zip(W[:-1], W[1:], strict=True):
+    for a, b in itertools.pairwise(W):
         L = float(np.linalg.norm(b - a))
         val, _ = integrate.quad(lambda t, a=a, b=b: -math.log(density((a + t * (b - a))[None])[0]),
                                 0.0, 1.0, limit=200)
@@ -63,12 +64,16 @@ def test_neglogp_cost_matches_an_independent_integral(safe_set):
 def test_minp_cost_is_minus_the_minimum_p(safe_set):
     d = safe_set.density
     fine = np.concatenate([a + np.linspace(0, 1, 4001)[:, None] * (b - a)
-                           for a, b in zip(PATH[:-1], PATH[1:], strict=True)])
+                           for a, b in itertools.pairwise(PATH)])
     ref = float(np.min(d(fine)))
     assert path_min_p(d, PATH, 0.01) == pytest.approx(ref, rel=2e-3)
     pl = DensityObjectivePlanner(safe_set, OptimalOptions(objective="minp"))
     assert pl.path_cost(PATH) == pytest.approx(-ref, rel=2e-3)
     assert path_min_p(d, PATH[:1]) == pytest.approx(float(d(PATH[:1])[0]))
+    # never "satisfied" (OMPL's default threshold 0 would stop RRT* at its first solution)
+    from ompl import base as ob
+
+    assert not pl.objective.isSatisfied(ob.Cost(-1.0))
 
 
 def test_planner_optimises_the_python_cost(safe_set):
@@ -160,9 +165,9 @@ def _arm(cov, regions, pdfs):
 
 def test_markdown_report_from_synthetic_results():
     q1 = {"question": "q1", "robot": "planar3", "seeds": [0, 1], "n_pairs": 3, "runs": [
-        {"gamma": 1.0, "draws": 50, "seed": 0, "equal_budget": True,
+        {"gamma": 1.0, "draws": 50, "seed": 0, "equal_budget": True, "tau": 0.2,
          "tt": _arm(0.9, 10, [0.5, 0.4, 0.3]), "uniform": _arm(0.8, 12, [0.4, 0.4, 0.2])},
-        {"gamma": 1.0, "draws": 50, "seed": 1, "equal_budget": True,
+        {"gamma": 1.0, "draws": 50, "seed": 1, "equal_budget": True, "tau": 0.3,
          "tt": _arm(0.7, 20, [0.2, 0.2, math.nan]), "uniform": _arm(0.8, 14, [0.1, 0.2, 0.6])},
     ]}
     (row,) = q1_summary(q1)
@@ -178,7 +183,7 @@ def test_markdown_report_from_synthetic_results():
                     "time_limit": 1.0, "n_pairs": 2,
                     "queries": [{**r, "cost": 2.0, "n_waypoints": 5} for r in _q([0.3, 0.4])]}]}
     md = render_markdown([q1, q2])
-    assert "Q1 — planar3" in md and "| 1 | 50 | 100 | 2 |" in md
+    assert "Q1 — planar3" in md and "| 1 | 0.25 | 50 | 100 | 2 |" in md
     assert "3/2/0" in md and "yes" in md
     assert "Q2 — planar3" in md and "`m.tmap`" in md
     # amortised: 10 s / N + 10 ms

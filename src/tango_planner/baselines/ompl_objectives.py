@@ -297,6 +297,9 @@ class DensityObjectivePlanner:
         self._si.setMotionValidator(self._motion)
         self._si.setup()
         self.objective = (_NegLogP if self.options.objective == "neglogp" else _MinP)(self._si)
+        # OMPL's default cost threshold is 0 and a planner stops as soon as its solution is
+        # "better" than it: every min-p cost (< 0) would stop RRT* at its first solution
+        self.objective.setCostThreshold(ob.Cost(-math.inf))
 
     def _state(self, q: FloatArray) -> Any:
         s = self._si.allocState()

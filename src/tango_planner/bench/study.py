@@ -268,6 +268,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     robot = get_robot(robot_name)
     base = base_options or BuildOptions()
     out: dict[str, Any] = {"question": "q1", "robot": robot_name, "dof": int(robot.dof),
+                           "tau_margin": base.tau_margin,
                            "gammas": list(gammas), "seeds": list(seeds),
                            "draws": list(draws), "n_pairs": n_pairs, "pair_seed": pair_seed,
                            "ci": "95 % Student-t interval over seeds", "runs": []}
@@ -329,6 +330,7 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
     for (gamma, d), runs in groups.items():
         row: dict[str, Any] = {"robot": result["robot"], "gamma": gamma, "draws": d,
                                "n_seeds": len(runs),
+                               "tau": float(np.mean([r.get("tau", math.nan) for r in runs])),
                                "equal_budget": all(r["equal_budget"] for r in runs),
                                "n_metric_evals": t_interval([r["tt"]["n_metric_evals"]
                                                              for r in runs])[0],
@@ -525,13 +527,16 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
         q = res.get("question")
         if q == "q1":
             rows = q1_summary(res)
+            margin = res.get("tau_margin")
             lines += [f"#### Q1 — {res['robot']}: TT vs uniform draws at equal metric "
-                      f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs; "
-                      f"mean [95 % t-interval over seeds])", ""]
+                      f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs"
+                      + (f", tau_margin {margin:g}" if margin is not None else "")
+                      + "; mean [95 % t-interval over seeds])", ""]
             table = []
             for r in rows:
                 pp = r["pdf_pairs"]
-                table.append([f"{r['gamma']:g}", r["draws"], f"{r['n_metric_evals']:.0f}",
+                table.append([f"{r['gamma']:g}", f"{r['tau']:.3g}", r["draws"],
+                              f"{r['n_metric_evals']:.0f}",
                               r["n_seeds"], _ci(r["coverage"]["tt"]),
                               _ci(r["coverage"]["uniform"]), _ci(r["coverage"]["diff"], 2),
                               _ci(r["n_regions"]["tt"]), _ci(r["n_regions"]["uniform"]),
@@ -541,7 +546,7 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               _ci(r["pdf_paired_diff"], 2),
                               f"{pp['tt_higher']}/{pp['equal']}/{pp['uniform_higher']}",
                               "yes" if r["equal_budget"] else "NO"])
-            lines += _table(["γ", "draws/set", "metric evals", "seeds", "coverage TT",
+            lines += _table(["γ", "τ", "draws/set", "metric evals", "seeds", "coverage TT",
                              "coverage unif.", "Δ cov.", "regions TT", "regions unif.",
                              "success TT", "success unif.", "med. PDF TT", "med. PDF unif.",
                              "paired Δ PDF", "pairs TT>/=/< unif.", "equal budget"], table)
@@ -672,6 +677,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                     help="draws per set (n_good = n_bad), or 'paper' for the robot's default")
     p1.add_argument("--pairs", type=int, default=30, help="query pairs per map")
     p1.add_argument("--workers", type=int, default=2)
+    p1.add_argument("--tau-margin", type=float, default=None,
+                    help="BuildOptions.tau_margin (default: the library default)")
     p1.add_argument("--out", default="bench-out/study", help="output directory")
     p1.add_argument("--json", action="store_true", help="print the result JSON on stdout")
     p2 = sub.add_parser("q2", help="OMPL optimal planners with a density objective vs TANGO")
@@ -712,10 +719,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("choose a subcommand: tango bench study {q1,q2,report}")
     os.makedirs(args.out, exist_ok=True)
     if cmd == "q1":
-        path = os.path.join(args.out, f"q1_{args.robot}.json")
+        tag = "" if args.tau_margin is None else f"_margin{args.tau_margin:g}"
+        path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
         res = run_q1(args.robot, args.gammas, list(range(args.seeds)), args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
-                     checkpoint=path)
+                     checkpoint=path, base_options=BuildOptions() if args.tau_margin is None
+                     else BuildOptions(tau_margin=args.tau_margin))
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
