@@ -298,12 +298,17 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     return out
 
 
+def _num(x: Any) -> float:
+    """A JSON number (``null``, written for NaN, read back as NaN)."""
+    return math.nan if x is None else float(x)
+
+
 def _paired_pdf(run: dict[str, Any]) -> tuple[float, int, int, int, int]:
     """Mean per-pair PDF difference TT − uniform over pairs both solved, and counts
     (n_both, n_higher, n_equal, n_lower) with a relative tie tolerance of 1e-9."""
     a = run["tt"]["queries"]
     b = run["uniform"]["queries"]
-    d = [(x["pdf_score"], y["pdf_score"]) for x, y in zip(a, b, strict=True)
+    d = [(_num(x["pdf_score"]), _num(y["pdf_score"])) for x, y in zip(a, b, strict=True)
          if x["success"] and y["success"]]
     if not d:
         return (math.nan, 0, 0, 0, 0)
@@ -338,8 +343,8 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
                                                                for r in runs])[0]
                                                 for a in ("tt", "uniform")}}
         for key, _ in Q1_METRICS:
-            tt = [float(r["tt"][key]) for r in runs]
-            un = [float(r["uniform"][key]) for r in runs]
+            tt = [_num(r["tt"][key]) for r in runs]
+            un = [_num(r["uniform"][key]) for r in runs]
             row[key] = {"tt": t_interval(tt), "uniform": t_interval(un),
                         "diff": t_interval(np.array(tt) - np.array(un))}
         paired = [_paired_pdf(r) for r in runs]
@@ -448,7 +453,7 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
 def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     """TANGO's row, one row per (planner, objective, budget), and the amortised TANGO times."""
     tq = result["tango"]["queries"]
-    t_ok = [r["pdf_score"] for r in tq if r["success"]]
+    t_ok = [_num(r["pdf_score"]) for r in tq if r["success"]]
     t_time = [r["plan_time_s"] for r in tq]
     build = result["map_facts"].get("build_time_s")
     tango = {"n_pairs": len(tq), "success_rate": sum(r["success"] for r in tq) / len(tq),
@@ -460,12 +465,12 @@ def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     for run in result["runs"]:
         q = run["queries"]
         n = len(q)
-        ok = [r["pdf_score"] for r in q if r["success"]]
-        both = [(tq[i]["pdf_score"], q[i]["pdf_score"]) for i in range(n)
+        ok = [_num(r["pdf_score"]) for r in q if r["success"]]
+        both = [(_num(tq[i]["pdf_score"]), _num(q[i]["pdf_score"])) for i in range(n)
                 if q[i]["success"] and tq[i]["success"]]
         diff = [a - b for a, b in both]
         tie = [abs(a - b) <= 1e-9 * max(abs(a), abs(b)) for a, b in both]
-        costs = [(tq[i]["cost"][run["objective"]], q[i]["cost"]) for i in range(n)
+        costs = [(_num(tq[i]["cost"][run["objective"]]), _num(q[i]["cost"])) for i in range(n)
                  if q[i]["success"] and tq[i]["success"]]
         rows.append({"label": run["label"], "planner": run["planner"],
                      "objective": run["objective"], "time_limit": run["time_limit"],
@@ -542,13 +547,14 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               _ci(r["n_regions"]["tt"]), _ci(r["n_regions"]["uniform"]),
                               _ci(r["success_rate"]["tt"], 2),
                               _ci(r["success_rate"]["uniform"], 2),
+                              _ci(r["success_rate"]["diff"], 2),
                               _ci(r["pdf_median"]["tt"]), _ci(r["pdf_median"]["uniform"]),
                               _ci(r["pdf_paired_diff"], 2),
                               f"{pp['tt_higher']}/{pp['equal']}/{pp['uniform_higher']}",
                               "yes" if r["equal_budget"] else "NO"])
             lines += _table(["γ", "τ", "draws/set", "metric evals", "seeds", "coverage TT",
                              "coverage unif.", "Δ cov.", "regions TT", "regions unif.",
-                             "success TT", "success unif.", "med. PDF TT", "med. PDF unif.",
+                             "success TT", "success unif.", "Δ success", "med. PDF TT", "med. PDF unif.",
                              "paired Δ PDF", "pairs TT>/=/< unif.", "equal budget"], table)
             lines.append("")
         elif q == "q2":
