@@ -554,8 +554,9 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               "yes" if r["equal_budget"] else "NO"])
             lines += _table(["γ", "τ", "draws/set", "metric evals", "seeds", "coverage TT",
                              "coverage unif.", "Δ cov.", "regions TT", "regions unif.",
-                             "success TT", "success unif.", "Δ success", "med. PDF TT", "med. PDF unif.",
-                             "paired Δ PDF", "pairs TT>/=/< unif.", "equal budget"], table)
+                             "success TT", "success unif.", "Δ success", "med. PDF TT",
+                             "med. PDF unif.", "paired Δ PDF", "pairs TT>/=/< unif.",
+                             "equal budget"], table)
             lines.append("")
         elif q == "q2":
             s = q2_summary(res)
