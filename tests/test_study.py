@@ -175,6 +175,9 @@ def test_markdown_report_from_synthetic_results():
     assert row["coverage"]["diff"][0] == pytest.approx(-0.05 + 0.05)
     # paired PDF: seed 0 mean(0.1, 0, 0.1) = 0.0667, seed 1 mean(0.1, 0) = 0.05
     assert row["pdf_paired_diff"][0] == pytest.approx((0.2 / 3 + 0.05) / 2)
+    lr0 = np.mean(np.log([0.5 / 0.4, 0.4 / 0.4, 0.3 / 0.2]))
+    lr1 = np.mean(np.log([0.2 / 0.1, 0.2 / 0.2]))
+    assert row["pdf_paired_logratio"][0] == pytest.approx((lr0 + lr1) / 2)
     assert row["pdf_pairs"] == {"n_both": 5, "tt_higher": 3, "equal": 2, "uniform_higher": 0}
     q2 = {"question": "q2", "robot": "planar3", "map": "/x/m.tmap",
           "map_facts": {"build_time_s": 10.0},

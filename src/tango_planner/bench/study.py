@@ -303,20 +303,24 @@ def _num(x: Any) -> float:
     return math.nan if x is None else float(x)
 
 
-def _paired_pdf(run: dict[str, Any]) -> tuple[float, int, int, int, int]:
-    """Mean per-pair PDF difference TT − uniform over pairs both solved, and counts
-    (n_both, n_higher, n_equal, n_lower) with a relative tie tolerance of 1e-9."""
+def _paired_pdf(run: dict[str, Any]) -> tuple[float, int, int, int, int, float]:
+    """Mean per-pair PDF difference TT − uniform over pairs both solved, counts
+    (n_both, n_higher, n_equal, n_lower) with a relative tie tolerance of 1e-9, and the mean
+    per-pair log ratio ``ln(pdf_TT / pdf_uniform)`` (scale-free across γ)."""
     a = run["tt"]["queries"]
     b = run["uniform"]["queries"]
     d = [(_num(x["pdf_score"]), _num(y["pdf_score"])) for x, y in zip(a, b, strict=True)
          if x["success"] and y["success"]]
     if not d:
-        return (math.nan, 0, 0, 0, 0)
+        return (math.nan, 0, 0, 0, 0, math.nan)
     arr = np.array(d)
     tie = np.abs(arr[:, 0] - arr[:, 1]) <= 1e-9 * np.max(np.abs(arr), axis=1)
     hi = int(np.sum((arr[:, 0] > arr[:, 1]) & ~tie))
     eq = int(np.sum(tie))
-    return (float(np.mean(arr[:, 0] - arr[:, 1])), arr.shape[0], hi, eq, arr.shape[0] - hi - eq)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lr = np.log(arr[:, 0] / arr[:, 1])
+    return (float(np.mean(arr[:, 0] - arr[:, 1])), arr.shape[0], hi, eq, arr.shape[0] - hi - eq,
+            float(np.mean(lr)))
 
 
 def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
@@ -349,6 +353,7 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
                         "diff": t_interval(np.array(tt) - np.array(un))}
         paired = [_paired_pdf(r) for r in runs]
         row["pdf_paired_diff"] = t_interval([p[0] for p in paired])
+        row["pdf_paired_logratio"] = t_interval([p[5] for p in paired])
         row["pdf_pairs"] = {"n_both": sum(p[1] for p in paired),
                             "tt_higher": sum(p[2] for p in paired),
                             "equal": sum(p[3] for p in paired),
@@ -550,12 +555,14 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               _ci(r["success_rate"]["diff"], 2),
                               _ci(r["pdf_median"]["tt"]), _ci(r["pdf_median"]["uniform"]),
                               _ci(r["pdf_paired_diff"], 2),
+                              _ci(r["pdf_paired_logratio"], 2),
                               f"{pp['tt_higher']}/{pp['equal']}/{pp['uniform_higher']}",
                               "yes" if r["equal_budget"] else "NO"])
             lines += _table(["γ", "τ", "draws/set", "metric evals", "seeds", "coverage TT",
                              "coverage unif.", "Δ cov.", "regions TT", "regions unif.",
                              "success TT", "success unif.", "Δ success", "med. PDF TT",
-                             "med. PDF unif.", "paired Δ PDF", "pairs TT>/=/< unif.",
+                             "med. PDF unif.", "paired Δ PDF", "paired ln(PDF TT/unif.)",
+                             "pairs TT>/=/< unif.",
                              "equal budget"], table)
             lines.append("")
         elif q == "q2":
@@ -613,15 +620,16 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
             for d in sorted({r["draws"] for r in rows}):
                 sel = [r for r in rows if r["draws"] == d]
                 x = [r["gamma"] for r in sel]
-                for ax, key in zip(axes, ("coverage", "success_rate", "pdf_paired_diff"),
+                for ax, key in zip(axes, ("coverage", "success_rate", "pdf_paired_logratio"),
                                    strict=True):
-                    v = [r[key]["diff"] if key != "pdf_paired_diff" else r[key] for r in sel]
+                    v = [r[key]["diff"] if key != "pdf_paired_logratio" else r[key]
+                         for r in sel]
                     m = np.array([a[0] for a in v])
                     err = np.array([[a[0] - a[1], a[2] - a[0]] for a in v]).T
                     ax.errorbar(x, m, yerr=np.nan_to_num(err), marker="o", capsize=3,
                                 label=f"{res['robot']}, {d} draws")
         for ax, title in zip(axes, ("Δ coverage (TT − uniform)", "Δ query success",
-                                    "paired Δ PDF score"), strict=True):
+                                    "paired ln(PDF TT / PDF uniform)"), strict=True):
             ax.axhline(0.0, color="k", lw=0.8)
             ax.set_xscale("log")
             ax.set_xlabel("γ")
