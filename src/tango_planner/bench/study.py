@@ -652,11 +652,17 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
                                                           r["pdf"][2] - r["pdf"][0]]
                                                          for r in sel]).T),
                             marker="o", capsize=3, label=lab)
-            ax.axhline(s["tango"]["pdf"][0], color="k", ls="--",
-                       label=f"TANGO ({1e3 * s['tango']['query_time_s']:.0f} ms/query)")
+            tq = res["tango"]["queries"]
+            same = {r["time_limit"]: float(np.median([_num(q["pdf_score"]) for q in
+                                                       tq[: r["n_pairs"]] if q["success"]]))
+                    for r in s["rows"]}
+            ax.plot(list(same), list(same.values()), "kx--", ms=9,
+                    label=f"TANGO, same attempted pairs ("
+                          f"{1e3 * s['tango']['query_time_s']:.0f} ms/query)")
+            ax.set_yscale("log")
             ax.set_xscale("log")
             ax.set_xlabel("planner time budget [s]")
-            ax.set_ylabel("median PDF score")
+            ax.set_ylabel("median PDF score (solved pairs)")
             ax.set_title(res["robot"])
             ax.legend(fontsize=7)
         fig.tight_layout()
