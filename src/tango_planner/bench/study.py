@@ -627,7 +627,9 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
                     m = np.array([a[0] for a in v])
                     err = np.array([[a[0] - a[1], a[2] - a[0]] for a in v]).T
                     ax.errorbar(x, m, yerr=np.nan_to_num(err), marker="o", capsize=3,
-                                label=f"{res['robot']}, {d} draws")
+                                label=f"{res['robot']}, {d} draws" + (
+                                    f", tau_margin {res['tau_margin']:g}"
+                                    if res.get("tau_margin") not in (None, 1.5) else ""))
         for ax, title in zip(axes, ("Δ coverage (TT − uniform)", "Δ query success",
                                     "paired ln(PDF TT / PDF uniform)"), strict=True):
             ax.axhline(0.0, color="k", lw=0.8)
