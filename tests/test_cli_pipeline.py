@@ -37,7 +37,7 @@ def test_plan_json_contract_and_exit_codes(cli_map, capsys, tmp_path):
     from tango_planner.mapping import load_map
 
     m = load_map(cli_map)
-    s, g = m.seeds[0], m.seeds[-1]
+    s, g = m.regions[0].seed, m.regions[-1].seed
     fmt = ",".join
     csv = tmp_path / "traj.csv"
     png = tmp_path / "traj.png"
@@ -57,7 +57,7 @@ def test_plan_json_contract_and_exit_codes(cli_map, capsys, tmp_path):
         pos = np.array(t["positions"])
         assert np.max(np.abs(np.diff(pos, axis=0))) <= 0.01 + 1e-9
         data = np.loadtxt(csv, delimiter=",", skiprows=1)
-        assert data.shape[1] == 1 + 3 + 1 and png.stat().st_size > 1000
+        assert data.shape[1] == 1 + 3 * 3 and png.stat().st_size > 1000  # t, q, q̇, q̈
     # unsafe start: exit 1 with a status
     assert main(["plan", str(cli_map), "--start", "0,0,0", "--goal", fmt(map(str, g))]) == 1
     assert "start_unsafe" in capsys.readouterr().out

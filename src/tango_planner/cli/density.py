@@ -5,18 +5,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from tango_planner.cli._common import parse_vector, print_json
+from tango_planner.cli._common import bounded_float, parse_vector, print_json
 
-
-def _sigma(text: str) -> float | str:
-    if text == "auto":
-        return "auto"
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"sigma must be 'auto' or a number, got {text!r}"
-        ) from None
+#: σ: 'auto' or a reference radius in m (same range as the build option).
+_sigma = bounded_float(0.0, 1e3, lo_open=True, allow=("auto",))
 
 
 def register(sub: Any) -> None:
@@ -26,9 +18,10 @@ def register(sub: Any) -> None:
     p.add_argument("--metric", choices=["riemannian", "yoshikawa"], default="riemannian")
     p.add_argument(
         "--gamma",
-        type=float,
+        type=bounded_float(0.0, 1e3, lo_open=True),
         default=None,
-        help="density scale γ (default 0.1; 1.0 for planar3 Riemannian, as in the paper)",
+        help="density scale γ (default: the robot's, as in the paper: 1.0 for planar3 "
+        "Riemannian, else 0.1; see 'tango robots --json')",
     )
     p.add_argument(
         "--sigma", type=_sigma, default="auto", help="reference radius σ in m, or 'auto'"
@@ -37,18 +30,13 @@ def register(sub: Any) -> None:
     p.set_defaults(handler=run)
 
 
-def default_gamma(robot_name: str, metric: str) -> float:
-    """The paper's γ: 1.0 for planar3 with the Riemannian metric, else 0.1."""
-    return 1.0 if robot_name.startswith("planar") and metric == "riemannian" else 0.1
-
-
 def run(args: argparse.Namespace) -> int:
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import get_robot
+    from tango_planner.robots import default_gamma, get_robot
 
     robot = get_robot(args.robot)
     q = robot.check_configs(parse_vector(args.q))
-    gamma = args.gamma if args.gamma is not None else default_gamma(robot.name, args.metric)
+    gamma = args.gamma if args.gamma is not None else default_gamma(robot, args.metric)
     density = make_density(robot, DensityOptions(metric=args.metric, gamma=gamma, sigma=args.sigma))
     vals = density.evaluate(q)
     colliding = robot.colliding_pairs(q[0])

@@ -1,4 +1,4 @@
-"""``tango info MAP``: what a map holds (DESIGN §4)."""
+"""``tango info MAP``: what a map holds (``--json``: the keys of :meth:`CSpaceMap.info`)."""
 
 from __future__ import annotations
 
@@ -14,11 +14,11 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.cli._common import print_json
+    from tango_planner.cli._common import check_input_file, print_json
     from tango_planner.mapping.build import format_summary
-    from tango_planner.mapping.cspace_map import load_map
+    from tango_planner.mapping.loading import load_map
 
-    m = load_map(args.map)
+    m = load_map(check_input_file(args.map, "map"))
     if args.json:
         print_json(m.info())
     else:

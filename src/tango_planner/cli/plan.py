@@ -3,14 +3,30 @@
 from __future__ import annotations
 
 import argparse
+import os
 from typing import Any
+
+from tango_planner.errors import InputError
+
+#: Figure formats accepted by --plot (matplotlib backends available everywhere).
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
 
 
 def register(sub: Any) -> None:
+    from tango_planner.cli._common import bounded_float
+
     p = sub.add_parser("plan", help="plan a verified, time-parameterized path on a map")
     p.add_argument("map", help="map file written by 'tango build'")
-    p.add_argument("--start", required=True, help="start configuration, e.g. '0.1,-0.5,1.2'")
-    p.add_argument("--goal", required=True, help="goal configuration")
+    p.add_argument("--start", help="start configuration, e.g. '0.1,-0.5,1.2'")
+    p.add_argument("--goal", help="goal configuration")
+    p.add_argument("--queries", metavar="FILE.jsonl",
+                   help="batch: one JSON object per line ({\"start\": [..], \"goal\": [..], "
+                        "\"id\": ..}; '-' = stdin), one JSON result per line out")
+    p.add_argument("--out", metavar="FILE", help="with --queries: write the results here "
+                   "instead of stdout")
+    p.add_argument("--no-fallback", action="store_true",
+                   help="answer from the region graph only (no verified RRT-Connect fallback "
+                        "when the graph misses the query)")
     p.add_argument("--cost", choices=["length", "energy"], default="length",
                    help="edge cost: Euclidean length (default) or squared length")
     p.add_argument("--solver", choices=["restriction", "gcs-relaxation"], default="restriction",
@@ -20,42 +36,82 @@ def register(sub: Any) -> None:
                    help="Bézier trajectory through the regions (Drake GcsTrajectoryOptimization)")
     p.add_argument("--blend", action="store_true",
                    help="blend corners inside the regions instead of stopping at each vertex")
-    p.add_argument("--clearance", type=float, default=0.5,
+    p.add_argument("--clearance", type=bounded_float(0.0, 1.0, hi_open=True), default=0.5,
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--trajectory", metavar="CSV", help="write t, q1..qn, p to a CSV file")
-    p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t)")
+    p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
+                   f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
+    p.add_argument("-f", "--force", action="store_true",
+                   help="replace existing --trajectory/--plot/--view files (default: refuse); "
+                        "output paths are checked before planning")
+    from tango_planner.cli import _execution
+
+    _execution.add_arguments(p)
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from tango_planner.cli._common import parse_vector, print_json
+    from tango_planner.cli import _execution
+    from tango_planner.cli._common import (
+        check_input_file,
+        check_output_path,
+        clean_stale_outputs,
+        parse_vector,
+        print_json,
+    )
+    from tango_planner.io.trajectory_export import FORMATS
     from tango_planner.mapping import load_map
-    from tango_planner.planning.plan import PlanOptions, plan
-    from tango_planner.planning.trajectory import TrajectoryOptions
+    from tango_planner.planning.fallback import FallbackOptions
+    from tango_planner.planning.plan import PlanOptions
+    from tango_planner.planning.session import Planner
+    from tango_planner.planning.solution import GcsOptions
 
+    one = args.start is not None or args.goal is not None
+    if (args.queries is not None and one) or (args.queries is None and (
+            args.start is None or args.goal is None)):
+        raise InputError("give either --start and --goal, or --queries FILE.jsonl")
+    if args.queries is None and args.out:
+        raise InputError("--out goes with --queries (use --json and a redirect otherwise)")
+    check_input_file(args.map, "map")
+    if args.trajectory:
+        check_output_path(args.trajectory, tuple(FORMATS), force=args.force, what="trajectory")
+    if args.plot:
+        check_output_path(args.plot, PLOT_SUFFIXES, force=args.force, what="plot")
+    if args.view:
+        check_output_path(args.view, (".html", ".htm"), force=args.force, what="view")
+    outs = [o for o in (args.trajectory, args.plot, args.view) if o]
+    if len({os.path.realpath(o) for o in outs}) < len(outs):
+        raise InputError("--trajectory, --plot and --view must name different files")
+    for out in outs:
+        clean_stale_outputs(out)
     m = load_map(args.map)
-    start = parse_vector(args.start, "start")
-    goal = parse_vector(args.goal, "goal")
-    opts = PlanOptions(cost=args.cost, solver=args.solver, smooth=args.smooth,
-                       clearance=args.clearance,
-                       trajectory=TrajectoryOptions(method="blend" if args.blend else "stop"))
-    res = plan(m, start, goal, opts)
+    if args.queries is not None and outs:
+        raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
+                         "not with --queries")
+    if args.queries is None:
+        start = parse_vector(args.start, "start")
+        goal = parse_vector(args.goal, "goal")
+        _execution.validate(args, m, start, goal)
+    traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
+    opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
+                       clearance=args.clearance, trajectory=traj_opts)
+    planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
+    if args.queries is not None:
+        planner.warm_query()
+        return _batch(args, planner)
+    res = planner.plan(start, goal)
+    written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
         p = m.density(traj.positions)
-        if args.trajectory:
-            header = "t," + ",".join(m.robot.joint_names) + ",p"
-            np.savetxt(args.trajectory, np.column_stack([traj.times, traj.positions, p]),
-                       delimiter=",", header=header, comments="", fmt="%.9g")
+        written = _execution.write_files(args, m, res)
         if args.plot:
             _plot(args.plot, traj.times, traj.positions, p, m.safe_set.tau, m.robot.joint_names,
                   res.waypoints.shape[0])
     if args.json:
-        print_json({"robot": m.robot.name, **res.to_json()})
+        print_json({"robot": m.robot.name, **_execution.extend_json(res.to_json(), res),
+                    "written": written})
     else:
         print(f"{res.status}: {res.message}")
         if res.success:
@@ -65,14 +121,49 @@ def run(args: argparse.Namespace) -> int:
                   + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
                   + f", regions {list(res.regions)}")
             if t is not None:
-                print(f"trajectory {t.duration_s:.3f} s ({t.method}), PDF score "
-                      f"{res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
-                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}")
+                print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
+                      f"score {res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
+                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
+                      + ("" if t.max_jerk_ratio is None
+                         else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
+            if res.fallback:
+                print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
+            for what, info in written.items():
+                print(f"wrote {what}: {info['file']}")  # type: ignore[index]
             print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
                   f"(attach {res.attached}, {res.n_repairs} repairs)")
             for i, w in enumerate(res.waypoints):
                 print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
     return 0 if res.success else 1
+
+
+def _batch(args: argparse.Namespace, planner: Any) -> int:
+    import sys
+
+    from tango_planner.cli._batch import run_batch
+
+    if args.trajectory or args.plot:
+        raise InputError("--trajectory/--plot are for one query, not with --queries")
+    if args.queries != "-" and not os.path.isfile(args.queries):
+        raise InputError(f"queries file {args.queries!r} does not exist")
+    if args.out:
+        import io
+
+        from tango_planner.cli._common import check_output_path
+        from tango_planner.io.atomic import atomic_output
+
+        check_output_path(args.out, (".jsonl", ".ndjson", ".json"), force=args.force,
+                          what="results")
+        with atomic_output(args.out) as fh:  # replaced atomically when the batch is done
+            text = io.TextIOWrapper(fh, encoding="utf-8", write_through=True)
+            n, solved, invalid = run_batch(planner, args.queries, text)
+            text.flush()
+            text.detach()
+    else:
+        n, solved, invalid = run_batch(planner, args.queries, sys.stdout)
+    sys.stderr.write(f"tango plan: {n} queries, {solved} solved ({planner.n_fallbacks} by the "
+                     f"fallback), {invalid} invalid\n")
+    return 0 if solved == n else 1
 
 
 def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,
@@ -94,5 +185,10 @@ def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,
     a2.set_xlabel("time [s]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    from tango_planner.io.atomic import atomic_output
+
+    try:
+        with atomic_output(path) as fh:
+            fig.savefig(fh, dpi=110, format=os.path.splitext(path)[1][1:].lower())
+    finally:
+        plt.close(fig)

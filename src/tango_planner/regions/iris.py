@@ -42,15 +42,14 @@ import heapq
 import math
 import pickle
 import time
-import uuid
-from collections.abc import Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tango_planner._parallel import SharedPayload, local_executor, needs_pickling, owned
 from tango_planner._rng import RngLike, spawn_seeds
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.certify import (
@@ -59,7 +58,9 @@ from tango_planner.regions.certify import (
     SafetyOracle,
     bisect_to_boundary,
     certify_region,
+    sample_uniform,
 )
+from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.mvie import MvieMethod, mvie
 from tango_planner.regions.polytope import Ellipsoid, Polytope, bounding_box
 
@@ -91,8 +92,8 @@ class IrisOptions:
     margin : float
         Obstacle clearance (rad, ≥ 0): each excluded obstacle lies this far beyond its plane.
     mvie_method : {"drake", "newton"}
-        MVIE solver: Drake's ``HPolyhedron`` SDP (Clarabel; default, measured 6.5 ms vs 32 ms
-        for ours on panda4 IRIS polytopes of ≈41 faces) or our barrier-Newton method.
+        MVIE solver: Drake's ``HPolyhedron`` SDP (Clarabel; default, the faster of the two on
+        the panda4 IRIS polytopes) or our barrier-Newton method (no Drake needed).
     relative_termination_threshold : float
         Stop early when the ellipsoid volume grows by less than this fraction (≥ 0).
     require_seed_contained : bool
@@ -241,80 +242,6 @@ class ObstacleData:
         pts.setflags(write=False)
         return ObstacleData(points=pts, hull_vertices=self.hull_vertices,
                             hull_offsets=self.hull_offsets, lower=self.lower, upper=self.upper)
-
-
-def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, FloatArray]:
-    """Minimum-norm point of ``conv(P)`` by Wolfe's algorithm (exact up to round-off).
-
-    Solves ``min ‖Pᵀλ‖² s.t. λ ≥ 0, Σλ = 1``.
-
-    Parameters
-    ----------
-    P : ndarray of shape (k, n)
-    tol : float
-        Relative optimality tolerance on ``‖x‖² − min_j p_j·x``.
-
-    Returns
-    -------
-    x : ndarray of shape (n,)
-    weights : ndarray of shape (k,)
-        Convex weights with ``x = weightsᵀ P``.
-
-    Raises
-    ------
-    InputError
-        Empty ``P``.
-    """
-    k = P.shape[0]
-    if k == 0:
-        raise InputError("min_norm_point: empty point set")
-    sq = np.einsum("ij,ij->i", P, P)
-    j0 = int(np.argmin(sq))
-    S = [j0]
-    lam = np.array([1.0])
-    x = P[j0].copy()
-    scale = float(sq.max()) + 1e-300
-    for _ in range(50 * (k + 5)):
-        vals = P @ x
-        j = int(np.argmin(vals))
-        if float(x @ x) - float(vals[j]) <= tol * scale or j in S:
-            break
-        S.append(j)
-        lam = np.append(lam, 0.0)
-        while True:
-            Q = P[S]
-            G = Q @ Q.T
-            s = len(S)
-            K = np.zeros((s + 1, s + 1))
-            K[:s, :s] = G
-            K[:s, s] = 1.0
-            K[s, :s] = 1.0
-            rhs = np.zeros(s + 1)
-            rhs[s] = 1.0
-            sol = np.linalg.lstsq(K, rhs, rcond=None)[0]
-            alpha = sol[:s]
-            if np.all(alpha > 1e-14):
-                lam = alpha
-                x = alpha @ Q
-                break
-            mask = alpha <= 1e-14
-            denom = lam[mask] - alpha[mask]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ratios = np.where(denom > 0, lam[mask] / denom, np.inf)
-            theta = float(min(1.0, ratios.min()))
-            lam = theta * alpha + (1.0 - theta) * lam
-            keep = lam > 1e-14
-            if not np.any(keep):  # pragma: no cover - numerical safety
-                keep[int(np.argmax(lam))] = True
-            S = [S[i] for i in range(s) if keep[i]]
-            lam = lam[keep]
-            lam = lam / lam.sum()
-            x = lam @ P[S]
-            if len(S) == 1:
-                break
-    w = np.zeros(k)
-    w[S] = lam
-    return x, w
 
 
 def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin: float
@@ -646,41 +573,6 @@ class RegionSet:
         return len(self.dropped)
 
 
-class _Shared:
-    """Large read-only task context, pickled once per process and cached in each worker.
-
-    Pickling sends a token and a pre-pickled blob; a worker unpickles the blob only the first
-    time it sees the token, so robots inside a safety oracle are rebuilt once per worker.
-    """
-
-    def __init__(self, payload: Any) -> None:
-        self.token = uuid.uuid4().hex
-        self.payload = payload
-        self._blob: bytes | None = None
-
-    def __reduce__(self) -> tuple[Any, ...]:
-        if self._blob is None:
-            self._blob = pickle.dumps(self.payload, protocol=pickle.HIGHEST_PROTOCOL)
-        return (_restore_shared, (self.token, self._blob))
-
-
-_SHARED_CACHE: dict[str, _Shared] = {}
-
-
-def _restore_shared(token: str, blob: bytes) -> _Shared:
-    hit = _SHARED_CACHE.get(token)
-    if hit is not None:
-        return hit
-    obj = _Shared.__new__(_Shared)
-    obj.token = token
-    obj.payload = pickle.loads(blob)
-    obj._blob = blob
-    if len(_SHARED_CACHE) >= 4:
-        _SHARED_CACHE.clear()
-    _SHARED_CACHE[token] = obj
-    return obj
-
-
 def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                     options: IrisOptions, safe_set: SafetyOracle | None,
                     seq: np.random.SeedSequence) -> Region | DroppedSeed:
@@ -714,6 +606,15 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                                cert.epsilon, cert.delta, True, refinement, added,
                                cert.test_delta)
             return Region(P, E, seed, index, n_it, lo, hi, cert, t_iris, t_cert)
+        if copts.refine_samples and refinement < copts.max_refinements:
+            try:
+                extra = sample_uniform(P, copts.refine_samples, gen, box=(lo, hi),
+                                       max_draws=copts.max_draws)
+            except SolverError:
+                extra = np.empty((0, seed.shape[0]))
+            if extra.shape[0]:
+                bad = ~np.asarray(safe_set(extra), dtype=bool)
+                unsafe = np.concatenate([unsafe, extra[bad]])
         if copts.bisection_steps:
             unsafe = bisect_to_boundary(safe_set, seed, unsafe, copts.bisection_steps)
         obs = obs.with_points(unsafe)
@@ -724,7 +625,7 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                        f"{copts.max_refinements} refinements")
 
 
-def _run_chunk(shared: _Shared, items: list[tuple[int, FloatArray, np.random.SeedSequence]]
+def _run_chunk(shared: SharedPayload, items: list[tuple[int, FloatArray, np.random.SeedSequence]]
                ) -> list[Region | DroppedSeed]:
     obstacles, options, safe_set = shared.payload
     return [_grow_certified(s, i, obstacles, options, safe_set, q) for i, s, q in items]
@@ -734,7 +635,9 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                  hull_obstacles: Sequence[ArrayLike], domain_lower: ArrayLike,
                  domain_upper: ArrayLike, options: IrisOptions | None = None, *,
                  safe_set: SafetyOracle | None = None, executor: Executor | None = None,
-                 rng: RngLike = None) -> RegionSet:
+                 rng: RngLike = None,
+                 on_chunk: Callable[[Sequence[Region | DroppedSeed]], None] | None = None
+                 ) -> RegionSet:
     """Grow certified IRIS regions from seeds, skipping seeds already covered.
 
     Seeds are taken in the given order (sort them best first) in batches of
@@ -761,10 +664,15 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         Safety oracle ``(m, n) → (m,) bool`` (e.g. :class:`~tango_planner.metrics.safety.SafeSet`);
         must be picklable for a process pool. Without it regions are not certified.
     executor : concurrent.futures.Executor, optional
-        Runs the tasks; default a ``ProcessPoolExecutor`` with ``options.n_workers`` workers (inline
-        when 1).
+        Runs the tasks (any ``concurrent.futures``-style executor: a process pool, a Dask
+        ``Client.get_executor()``); default a local pool of ``options.n_workers`` workers that
+        die with this process (:func:`tango_planner._parallel.local_executor`; inline when 1).
     rng : Generator, int or None
         Seeds the per-seed certificate streams.
+    on_chunk : callable, optional
+        Called in the calling process with the results (``Region`` or ``DroppedSeed``) of each
+        finished chunk of seeds, in seed order (progress reporting; it cannot change the
+        result).
 
     Returns
     -------
@@ -787,25 +695,23 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
         raise InputError(f"iris: seeds must be a finite (k, {n}) array, got {S.shape}")
     k = S.shape[0]
     seqs = spawn_seeds(rng, k)
-    shared = _Shared((obstacles, opts, safe_set))
+    shared = SharedPayload((obstacles, opts, safe_set))
     use_own_pool = executor is None and opts.n_workers > 1 and k > 1
-    if use_own_pool or isinstance(executor, ProcessPoolExecutor):
+    if use_own_pool or needs_pickling(executor):
         try:
-            pickle.dumps(shared)  # caches the blob sent to the workers
+            shared.blob()  # caches the blob sent to the workers
         except (pickle.PicklingError, AttributeError, TypeError) as exc:
             raise InputError(f"iris: the task context cannot be pickled for a process pool "
                              f"({exc}); hint: define safe_set at module level, or use "
                              f"n_workers=1 or a ThreadPoolExecutor") from exc
-    own_pool: Executor | None = None
-    if use_own_pool:
-        own_pool = ProcessPoolExecutor(max_workers=opts.n_workers)
+    own_pool = local_executor(opts.n_workers) if use_own_pool else None
     pool = executor if executor is not None else own_pool
     n_parallel = int(getattr(pool, "_max_workers", opts.n_workers)) if pool else 1
     covered = np.zeros(k, dtype=bool)
     skipped: list[int] = []
     regions: list[Region] = []
     dropped: list[DroppedSeed] = []
-    try:
+    with owned(own_pool):
         for start in range(0, k, opts.batch_size):
             idx = [i for i in range(start, min(k, start + opts.batch_size)) if not covered[i]]
             skipped.extend(i for i in range(start, min(k, start + opts.batch_size)) if covered[i])
@@ -813,13 +719,21 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                 continue
             items = [(i, S[i], seqs[i]) for i in idx]
             if pool is None:
-                results = _run_chunk(shared, items)
+                results = []
+                for item in items:  # one chunk per seed inline: progress after each region
+                    part = _run_chunk(shared, [item])
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             else:
                 # Two chunks per worker for load balance; chunking never changes the result.
                 size = max(1, math.ceil(len(items) / (2 * max(1, n_parallel))))
                 chunks = [items[j:j + size] for j in range(0, len(items), size)]
-                results = [r for part in pool.map(_run_chunk, [shared] * len(chunks), chunks)
-                           for r in part]
+                results = []
+                for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):
+                    results.extend(part)
+                    if on_chunk is not None:
+                        on_chunk(part)
             new: list[Region] = []
             for res in results:
                 if isinstance(res, Region):
@@ -831,9 +745,6 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
             for reg in new:
                 if later.size:
                     covered[later] |= reg.polytope.contains(S[later], tol=0.0)
-    finally:
-        if own_pool is not None:
-            own_pool.shutdown()
     return RegionSet(regions=tuple(regions), n_seeds=k,
                      skipped_covered=np.asarray(skipped, dtype=np.int64),
                      dropped=tuple(dropped), options=opts,
