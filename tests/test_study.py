@@ -200,3 +200,27 @@ def test_budget_parsing():
     assert _budgets(["0.1:20", "5:10"]) == [(0.1, 20), (5.0, 10)]
     with pytest.raises(InputError):
         _budgets(["5"])
+
+
+def test_cli_report_and_errors(tmp_path, capsys):
+    import json
+
+    from tango_planner.cli import main
+
+    q1 = {"question": "q1", "robot": "planar3", "seeds": [0], "n_pairs": 2, "runs": [
+        {"gamma": 0.3, "draws": 40, "seed": 0, "equal_budget": True, "tau": 0.2,
+         "tt": _arm(0.5, 3, [0.3, 0.2]), "uniform": _arm(0.4, 4, [0.3, 0.1])}]}
+    f = tmp_path / "q1_planar3.json"
+    f.write_text(json.dumps(q1))
+    out = tmp_path / "rep"
+    assert main(["bench", "study", "report", str(f), "--out", str(out)]) == 0
+    md = (out / "study.md").read_text()
+    assert "Q1 — planar3" in md and "| 0.3 | 0.2 | 40 |" in md
+    assert (out / "study_q1.png").stat().st_size > 0
+    capsys.readouterr()
+    assert main(["bench", "study", "report", str(tmp_path / "none.json"), "--out",
+                 str(out)]) == 2
+    assert main(["bench", "study"]) == 2
+    assert main(["bench", "study", "q2", str(f), "--budgets", "5", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "SECONDS:PAIRS" in err and "Traceback" not in err

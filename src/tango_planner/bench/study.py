@@ -208,11 +208,9 @@ def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any
     for r in recs:
         r.pop("waypoints", None)
     ok = [r["pdf_score"] for r in recs if r["success"]]
-    pv = cmap.provenance
-    n_draws = (int(pv.get("samples", {}).get("n_good_draws", 0))
-               + int(pv.get("samples", {}).get("n_bad_draws", 0)))
-    return {**map_facts(cmap), "n_draws": n_draws,
-            "n_tt_evals": int(pv.get("tt", {}).get("n_evals", 0)),
+    rep = cmap.report
+    n_draws = int(rep.samples.n_good_draws) + int(rep.samples.n_bad_draws)
+    return {**map_facts(cmap), "n_draws": n_draws, "n_tt_evals": int(rep.tt.n_evals),
             "success_rate": sum(r["success"] for r in recs) / len(recs),
             "pdf_median": float(np.median(ok)) if ok else math.nan, "queries": recs}
 
@@ -281,7 +279,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
                 uni_map = build_ablation_map(tt_map, workers=workers)
                 pairs = _pairs(tt_map.safe_set, n_pairs, pair_seed, gi, int(seed))
                 run: dict[str, Any] = {"gamma": float(gamma), "draws": d if d is not None else
-                       int(tt_map.provenance["options"]["n_good"]), "seed": int(seed),
+                       int(tt_map.options.n_good), "seed": int(seed),
                        "tau": float(tt_map.safe_set.tau),
                        "tt": _map_record(tt_map, pairs, "TANGO"),
                        "uniform": _map_record(uni_map, pairs, "TANGO-uniform")}
@@ -677,7 +675,7 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
 
 # ------------------------------------------------------------------------------ CLI
 def _write_json(path: str, obj: dict[str, Any]) -> None:
-    from tango_planner.cli._common import to_jsonable
+    from tango_planner._format import to_jsonable
 
     tmp = path + ".tmp"
     with open(tmp, "w") as fh:
@@ -751,9 +749,10 @@ def run(args: argparse.Namespace) -> int:
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
+        budgets = _budgets(args.budgets)
         cmap = load_map(args.map)
         path = os.path.join(args.out, f"q2_{cmap.robot.name}.json")
-        res = run_q2(cmap, _budgets(args.budgets), args.planners, args.objectives,
+        res = run_q2(cmap, budgets, args.planners, args.objectives,
                      map_path=args.map, progress=not args.quiet, checkpoint=path)
     else:
         results = []
