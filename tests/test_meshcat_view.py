@@ -24,7 +24,10 @@ needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not in
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                   "--no-first-run", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--enable-logging=stderr",
-                  "--v=0", "--window-size=800,600", "--timeout=10000"]
+                  "--v=0", "--window-size=800,600"]
+#: Milliseconds Chromium waits before the screenshot; a second, longer try when the first
+#: picture is not drawn yet (the Panda page is ~16 MB of meshes, slow to decode on a busy CPU).
+SHOT_TIMEOUTS_MS = (10_000, 40_000)
 #: Console messages that are not errors of the page (software WebGL in a headless browser).
 BENIGN = ("Automatic fallback to software WebGL", "GL Driver Message", "ColladaLoader")
 
@@ -63,9 +66,10 @@ def test_page_is_self_contained(pages):
     assert "<title>tango plan: panda4</title>" in open(pages["panda4"], encoding="utf-8").read()
 
 
-def _shoot(tmp_path, page):
-    shot = tmp_path / "shot.png"
-    cmd = [CHROMIUM, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}",
+def _shoot(tmp_path, page, timeout_ms=SHOT_TIMEOUTS_MS[0]):
+    shot = tmp_path / f"shot-{timeout_ms}.png"
+    cmd = [CHROMIUM, *CHROMIUM_FLAGS, f"--timeout={timeout_ms}",
+           f"--user-data-dir={tmp_path / f'profile-{timeout_ms}'}",
            f"--screenshot={shot}", f"file://{page}"]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=180, check=False)
     return proc, shot
@@ -80,28 +84,37 @@ def _png(path):
 @needs_chromium
 @pytest.mark.parametrize("robot", ["planar3", "panda4"])
 def test_page_loads_in_chromium_without_errors_and_draws(pages, tmp_path, robot):
-    proc, shot = _shoot(tmp_path, pages[robot])
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    console = [ln for ln in proc.stderr.splitlines() if "CONSOLE" in ln]
-    errors = [ln for ln in console
-              if re.search(r"Uncaught|Error|Failed|net::ERR", ln) and not any(
-                  b in ln for b in BENIGN)]
-    print(f"{robot}: {len(console)} console lines, {len(errors)} errors")
-    assert errors == [], errors
-    img = _png(shot)
+    for timeout_ms in SHOT_TIMEOUTS_MS:
+        proc, shot = _shoot(tmp_path, pages[robot], timeout_ms)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        console = [ln for ln in proc.stderr.splitlines() if "CONSOLE" in ln]
+        errors = [ln for ln in console
+                  if re.search(r"Uncaught|Error|Failed|net::ERR", ln) and not any(
+                      b in ln for b in BENIGN)]
+        print(f"{robot} ({timeout_ms} ms): {len(console)} console lines, {len(errors)} errors")
+        assert errors == [], errors
+        drawn = _drawn(_png(shot), robot)
+        if all(drawn.values()):
+            break
+    assert all(drawn.values()), drawn
+
+
+def _drawn(img, robot):
+    """Which of the expected things the screenshot shows."""
     assert img.shape[0] >= 500 and img.shape[1] >= 700
     r, g, b = img[..., 0], img[..., 1], img[..., 2]
     n_colours = len(np.unique(img.reshape(-1, 3), axis=0))
     # the start marker (red sphere) and, for planar3, the blue links are on screen
     red = np.sum((r > 150) & (g < 80) & (b < 80))
     print(f"{robot}: {n_colours} colours, {red} red pixels")
-    assert n_colours > 50 and red > 10
+    out = {"colours": bool(n_colours > 50), "start marker": bool(red > 10)}
     if robot == "planar3":
-        assert np.sum((b > r + 60) & (b > 120)) > 500  # the links
+        out["links"] = bool(np.sum((b > r + 60) & (b > 120)) > 500)
     else:
         # the robot's light meshes stand out from the background near the image centre
         centre = img[150:450, 250:550].reshape(-1, 3)
-        assert np.sum(np.all(centre > 215, axis=1)) > 500
+        out["meshes"] = bool(np.sum(np.all(centre > 215, axis=1)) > 500)
+    return out
 
 
 def test_view_errors(tmp_path):
