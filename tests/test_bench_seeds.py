@@ -31,7 +31,7 @@ def _run(seed: int, regions: int, success: float, pdf: float) -> dict:
                              "rrt": {"label": "RRT", "success_rate": 1.0,
                                      "pdf_score": {"median": pdf / 2}}},
                  "comparisons": [{"b": "rrt", "fraction_higher": 0.7 + 0.1 * seed,
-                                  "n_both": 10, "n_equal": seed}]},
+                                  "n_higher": 7, "n_both": 10, "n_equal": seed}]},
     }
 
 
@@ -46,3 +46,4 @@ def test_report_aggregates_over_seeds() -> None:
     assert "0.015 [0.01 – 0.02]" in md               # RRT PDF score
     assert "80 % [70 % – 90 %]" in md                # TANGO higher vs RRT
     assert "9 [8 – 10]" in md                        # pairs not tied
+    assert "78 % [70 % – 88 %]" in md                # higher of not tied: 7/10, 7/9, 7/8

@@ -175,12 +175,18 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
                   for p in plans]
             nb = [next((c["n_both"] - c["n_equal"] for c in p["comparisons"] if c["b"] == b),
                        None) for p in plans]
+            of_nt = [next((c["n_higher"] / (c["n_both"] - c["n_equal"])
+                           for c in p["comparisons"]
+                           if c["b"] == b and c["n_both"] > c["n_equal"]), None)
+                     for p in plans]
             comp_rows.append([f"TANGO vs {plans[0]['summary'].get(b, {}).get('label', b)}",
-                              _span(fr, "pct"), _span(nb, "f0")])
+                              _span(fr, "pct"), _span(nb, "f0"), _span(of_nt, "pct")])
         if comp_rows:
-            lines += ["PDF score, TANGO higher (of the pairs both solve; the other column counts "
-                      "the pairs that do not tie):", "",
-                      _table(["comparison", "TANGO higher", "pairs not tied"], comp_rows), ""]
+            lines += ["PDF score per pair, TANGO higher: of the pairs both solve, and of those "
+                      "that do not tie (a tie is forced when the worst point of every path is "
+                      "its start or goal):", "",
+                      _table(["comparison", "TANGO higher", "pairs not tied",
+                              "TANGO higher of not tied"], comp_rows), ""]
     return "\n".join(lines)
 
 
