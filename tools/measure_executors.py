@@ -94,7 +94,7 @@ def main() -> None:
                 out["task_compute_s"] = {k: {"n": len(v), "median": statistics.median(v),
                                              "total": sum(v)} for k, v in per.items()}
                 out["overhead_per_empty_task_ms"] = 1e3 * _overhead(dex)
-        t = m.provenance["timings_s"]
+        t = dict(m.report.timings_s)
         out["stages_s"] = {k: round(v, 3) for k, v in t.items()}
         if ex is not None:
             out["task_bytes"] = {k: {"n": len(v), "median": statistics.median(v),
