@@ -20,7 +20,6 @@ the HTTP service (``tango serve``) hold:
 from __future__ import annotations
 
 import dataclasses
-import math
 import os
 import threading
 import time
@@ -29,9 +28,9 @@ from enum import Enum
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from numpy.typing import ArrayLike
 
+from tango_planner._format import to_jsonable
 from tango_planner.errors import ConfigError
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
@@ -73,22 +72,8 @@ class SessionResult(PlanResult):
         return out
 
 
-def jsonable(obj: Any) -> Any:
-    """Plain JSON values: numpy arrays/scalars converted, non-finite floats → ``None``."""
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return jsonable(obj.tolist())
-    if isinstance(obj, (float, np.floating)):
-        f = float(obj)
-        return f if math.isfinite(f) else None
-    if isinstance(obj, np.integer):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    return obj
+#: Plain JSON values (numpy converted, non-finite floats → ``None``): the shared helper.
+jsonable = to_jsonable
 
 
 def _status(res: PlanResult) -> str:
