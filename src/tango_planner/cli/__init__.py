@@ -126,6 +126,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         _quiet_signals()
         sys.stderr.write("tango: terminated\n")
         return 143
+    except MemoryError:
+        sys.stderr.write("tango: out of memory: the options ask for more than this machine has "
+                         "(reduce the sizes or counts given)\n")
+        return 2
     except BrokenPipeError:  # e.g. `tango info MAP | head`
         sys.stderr.close()
         return 0
