@@ -29,18 +29,18 @@ __all__ = ["BUILTIN_ROBOTS", "BuiltinRobot", "builtin_names", "default_gamma", "
            "load_robot", "robot_defaults"]
 
 
-def _panda4() -> Robot:
+def _panda4(fingers: float = 0.0) -> Robot:
     # urdf.py (pinocchio, coal, the meshes) is imported only when a Panda is built, so that
     # ``tango robots --help`` and planar-only work do not pay for it; there is no cycle to dodge
     from tango_planner.robots.urdf import make_panda
 
-    return make_panda(n_active=4)
+    return make_panda(n_active=4, fingers=fingers)
 
 
-def _panda7() -> Robot:
+def _panda7(fingers: float = 0.0) -> Robot:
     from tango_planner.robots.urdf import make_panda
 
-    return make_panda(n_active=7)
+    return make_panda(n_active=7, fingers=fingers)
 
 
 @dataclass(frozen=True)
@@ -50,14 +50,15 @@ class BuiltinRobot:
     Attributes
     ----------
     factory : callable
-        Builds the robot (no arguments).
+        Builds the robot; keyword arguments are the spec's ``params`` (the Pandas take
+        ``fingers``, the opening of each finger in m).
     description : str
         One line for ``tango robots``.
     defaults : RobotDefaults
         γ per metric and the draw/seed counts of the paper for this robot.
     """
 
-    factory: Callable[[], Robot]
+    factory: Callable[..., Robot]
     description: str
     defaults: RobotDefaults
 
@@ -188,7 +189,11 @@ def _build(spec: RobotSpec) -> Robot:
     if spec.kind == "builtin":
         if spec.name not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown built-in robot {spec.name!r}")
-        robot = BUILTIN_ROBOTS[spec.name].factory()
+        params = dict(spec.params)
+        if params and (spec.name == "planar3" or set(params) != {"fingers"}):
+            raise ConfigError(f"built-in robot {spec.name!r} takes no parameter(s) "
+                              f"{', '.join(sorted(params))} (the Pandas take 'fingers')")
+        robot = BUILTIN_ROBOTS[spec.name].factory(**params)
     elif spec.kind == "planar":
         p = dict(spec.params)
         try:

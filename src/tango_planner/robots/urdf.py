@@ -66,6 +66,8 @@ PANDA_JERK_LIMITS = (7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0)
 PANDA_TCP_FRAME = "panda_hand_tcp"
 PANDA_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 PANDA_FINGERS = ("panda_finger_joint1", "panda_finger_joint2")
+#: Upper limit of each Panda finger joint in example-robot-data's URDF (m).
+PANDA_FINGER_MAX = 0.04
 #: Acceleration limit in rad/s² used for every joint when the caller gives none (URDFs have none).
 DEFAULT_ACCELERATION_LIMIT = 10.0
 _PARAM_VEL = "velocity_limit:"
@@ -578,14 +580,18 @@ def robot_from_spec(spec: RobotSpec) -> Robot:
     )
 
 
-def make_panda(n_active: int = 4) -> Robot:
+def make_panda(n_active: int = 4, fingers: float = 0.0) -> Robot:
     """The Franka Panda from ``example-robot-data`` with its first ``n_active`` joints active.
 
     Parameters
     ----------
     n_active : {4, 7}
-        4 → ``panda4`` (joints 5–7 locked at the SRDF default pose), 7 → ``panda7``. Both
-        fingers are locked at 0 m.
+        4 → ``panda4`` (joints 5–7 locked at the SRDF default pose), 7 → ``panda7``.
+    fingers : float
+        Opening of each finger in m, within the URDF's [0, 0.04] (default 0: closed). A value
+        other than 0 is recorded in the spec (``params = (("fingers", value),)``), so maps and
+        worker processes rebuild the same hand; grasp poses (e.g. MotionBenchMaker goals) need
+        the fingers open, or they collide with the grasped object.
 
     Returns
     -------
@@ -596,15 +602,20 @@ def make_panda(n_active: int = 4) -> Robot:
     Raises
     ------
     ConfigError
-        ``n_active`` is not 4 or 7.
+        ``n_active`` is not 4 or 7, or ``fingers`` is not a finite number in [0, 0.04].
     DependencyMissingError
         pinocchio or example-robot-data is missing.
     """
     if n_active not in (4, 7):
         raise ConfigError(f"n_active must be 4 or 7 (panda4 / panda7), got {n_active}")
+    if isinstance(fingers, bool) or not isinstance(fingers, (int, float, np.integer,
+                                                             np.floating)) \
+            or not (np.isfinite(fingers) and 0.0 <= fingers <= PANDA_FINGER_MAX):
+        raise ConfigError(f"fingers must be an opening in [0, {PANDA_FINGER_MAX}] m, got "
+                          f"{fingers!r}")
     urdf, srdf, share = panda_files()
     locked: dict[str, float | None] = {j: None for j in PANDA_JOINTS[n_active:]}
-    locked.update({f: 0.0 for f in PANDA_FINGERS})
+    locked.update({f: float(fingers) for f in PANDA_FINGERS})
     name = f"panda{n_active}"
     robot = load_urdf_robot(
         urdf,
@@ -618,7 +629,8 @@ def make_panda(n_active: int = 4) -> Robot:
     )
     # the built-in's spec is its name, plus the fingerprints of the example-robot-data files it
     # was built from (a map built with another version of that package is refused)
+    params = (("fingers", float(fingers)),) if fingers != 0.0 else ()
     return dataclasses.replace(
-        robot, spec=RobotSpec(name=name, fingerprints=robot.spec.fingerprints),
+        robot, spec=RobotSpec(name=name, params=params, fingerprints=robot.spec.fingerprints),
         jerk_limits=np.array(PANDA_JERK_LIMITS[:n_active]))
 
