@@ -9,6 +9,11 @@ discrete motion validator at that resolution, only batched.
 OMPL's random numbers come from its global seed (``ou.RNG.setSeed``); :class:`OmplPlanner` sets it
 from ``rng`` before each query and uses exact-solution termination for RRT/RRTConnect, so results
 are reproducible for a given seed (within one process) as long as the time limit is not hit.
+
+The asymptotically optimal planners (``rrtstar``: RRT*, ``bitstar``: BIT*) minimise path length
+(``PathLengthOptimizationObjective``) and, as they are meant to, use the whole ``time_limit``
+refining their path; their result is the best exact solution found by then (not reproducible:
+how far they get depends on the machine's speed).
 """
 
 from __future__ import annotations
@@ -27,7 +32,9 @@ from tango_planner.metrics.safety import SafeSet
 __all__ = ["BaselineResult", "OmplOptions", "OmplPlanner", "densify_segment_points"]
 
 FloatArray = NDArray[np.float64]
-PlannerName = Literal["rrt", "rrtconnect", "prm"]
+PlannerName = Literal["rrt", "rrtconnect", "prm", "rrtstar", "bitstar"]
+#: Planners that optimise path length over the whole time limit.
+OPTIMIZING = ("rrtstar", "bitstar")
 
 
 @dataclass(frozen=True)
@@ -36,10 +43,12 @@ class OmplOptions:
 
     Attributes
     ----------
-    planner : {"rrt", "rrtconnect", "prm"}
-        OMPL planner (PRM keeps its roadmap across queries: multi-query, like TANGO's map).
+    planner : {"rrt", "rrtconnect", "prm", "rrtstar", "bitstar"}
+        OMPL planner (PRM keeps its roadmap across queries: multi-query, like TANGO's map;
+        RRT* and BIT* minimise path length).
     time_limit : float
-        Seconds per query (> 0).
+        Seconds per query (> 0): the most RRT/RRTConnect/PRM may take (they stop at the first
+        solution), the time RRT*/BIT* spend refining.
     resolution : float
         Motion-checking spacing in rad (∞-norm), > 0.
     simplify : bool
@@ -58,15 +67,17 @@ class OmplOptions:
     range: float | None = None
 
     def __post_init__(self) -> None:
-        if self.planner not in ("rrt", "rrtconnect", "prm"):
-            raise ConfigError(f"planner must be rrt, rrtconnect or prm, got {self.planner!r}")
+        if self.planner not in ("rrt", "rrtconnect", "prm", *OPTIMIZING):
+            raise ConfigError(f"planner must be rrt, rrtconnect, prm, rrtstar or bitstar, got "
+                              f"{self.planner!r}")
         if not self.time_limit > 0 or not self.resolution > 0 or not self.roadmap_time > 0:
             raise ConfigError("time_limit, resolution and roadmap_time must be > 0")
 
     @property
     def label(self) -> str:
         """Display name, e.g. ``RRT+simplify``."""
-        base = {"rrt": "RRT", "rrtconnect": "RRTConnect", "prm": "PRM"}[self.planner]
+        base = {"rrt": "RRT", "rrtconnect": "RRTConnect", "prm": "PRM", "rrtstar": "RRT*",
+                "bitstar": "BIT*"}[self.planner]
         return base + ("+simplify" if self.simplify else "")
 
 
@@ -201,6 +212,10 @@ class OmplPlanner:
             else:
                 self._prm.clearQuery()
             return self._prm
+        if name == "rrtstar":
+            return og.RRTstar(self._si)
+        if name == "bitstar":
+            return og.BITstar(self._si)
         p = og.RRT(self._si) if name == "rrt" else og.RRTConnect(self._si)
         if self.options.range is not None:
             p.setRange(float(self.options.range))
@@ -233,13 +248,16 @@ class OmplPlanner:
         planner = self._make_planner()
         pdef = ob.ProblemDefinition(self._si)
         pdef.setStartAndGoalStates(self._state(s), self._state(g))
+        optimizing = self.options.planner in OPTIMIZING
+        if optimizing:
+            pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(self._si))
         planner.setProblemDefinition(pdef)
         if self.options.planner != "prm":
             planner.setup()
-        ptc = ob.plannerOrTerminationCondition(
-            ob.timedPlannerTerminationCondition(self.options.time_limit),
-            ob.exactSolnPlannerTerminationCondition(pdef),
-        )
+        ptc = (ob.timedPlannerTerminationCondition(self.options.time_limit) if optimizing
+               else ob.plannerOrTerminationCondition(
+                   ob.timedPlannerTerminationCondition(self.options.time_limit),
+                   ob.exactSolnPlannerTerminationCondition(pdef)))
         planner.solve(ptc)
         if not pdef.hasExactSolution():
             return BaselineResult(False, "timeout", np.empty((0, self.dof)),

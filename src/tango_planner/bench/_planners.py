@@ -126,7 +126,7 @@ class OmplAdapter:
     def __init__(self, safe_set: SafeSet, options: OmplOptions) -> None:
         self.options = options
         self.label = options.label
-        self.reproducible = options.planner != "prm"
+        self.reproducible = options.planner in ("rrt", "rrtconnect")
         self._planner = OmplPlanner(safe_set, options)
 
     def prepare(self) -> float:
