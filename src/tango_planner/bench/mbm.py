@@ -1,0 +1,656 @@
+"""``tango bench mbm DIR --robot panda7``: TANGO and OMPL on MotionBenchMaker problems.
+
+Problems: the MBM Panda problems in DIR (:mod:`tango_planner.bench.mbm_problems`: per scenario
+``sceneNNNN.yaml`` + ``requestNNNN.yaml``; start and goal of ``panda_joint1..7`` by name).
+
+Robot: ``panda7`` (all seven arm joints) with each finger locked at ``--fingers`` m (default
+0.04, the URDF's upper limit; MBM's start states say 0.065, beyond it). With the fingers closed
+every MBM goal collides with the object it grasps, so the benchmark opens them.
+
+Safe set (the validity of every planner and of every check): joint limits, no self-collision,
+no collision with the scene (exact, coal on the URDF's meshes), and ``p ≥ τ``. **How τ is
+chosen**: as a quantile of p over uniform joint samples (the project's definition), by
+default ``--tau-quantile 0.05``, not the build default 0.2: at 0.2 (τ = 0.389 for panda7) the
+safe set excludes 76 of the 140 MBM endpoints pairs (grasp poses near the wrist singularity:
+box 18 of 20, table_pick 17, table_under_pick 18), which are therefore counted apart
+(``low_density``), not as failures; at 0.05 (τ ≈ 0.150) it excludes 6. The usability table
+reports the counts at both.
+
+Protocols
+---------
+* **multi-query** (TANGO's purpose): per scenario, one scene (the scene of its first problem
+  read), one map built in it, and as queries the starts/goals of the scenario's problems that
+  are valid *in that scene* (objects move between problems, so some endpoints collide there).
+* **single-query**: for the first ``--single`` problems of each scenario, a map built in the
+  problem's own scene, then its one query; build time and query time are reported apart.
+
+Planners: TANGO (the map; attach, GCS shortest path, verification at ``--resolution``), OMPL
+RRTConnect and RRT (stop at the first solution, at most ``--time-limit`` s), and the
+asymptotically optimal RRT* / BIT* (path length, refining for ``--ao-time`` s), all on the same
+safe set with motions checked at the same ``--resolution`` (∞-norm).
+
+Every returned path is then treated alike (:func:`tango_planner.bench.plan.evaluate_path`):
+time-parameterized rest to rest along the polyline (TOPPRA per segment, Panda limits),
+PDF score = min true p over the trajectory samples, path length in joint space, and **re-checked
+at** ``--recheck`` **rad** (≤ 0.005, ∞-norm) against the scene: collision-free (limits + self +
+world) and safe (also ``p ≥ τ``). Planning time: TANGO's ``plan_time_s`` (the map build is
+offline, reported apart); OMPL's query time. "Warm" TANGO times exclude each map's first query.
+
+Outputs: ``results.json`` and ``results.md`` in ``--out`` (default ``bench-out/mbm-panda7``);
+maps in ``--out``/maps, reused on a rerun with the same scene, options and seed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.errors import ConfigError, InputError, TangoError
+
+if TYPE_CHECKING:
+    from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
+    from tango_planner.mapping.cspace_map import CSpaceMap
+    from tango_planner.mapping.options import BuildOptions
+    from tango_planner.robots.robot import Robot
+
+__all__ = ["DESCRIPTION", "PLANNERS", "BenchMbmOptions", "QueryRecord", "add_arguments",
+           "recheck_path", "run", "run_mbm"]
+
+DESCRIPTION = ("MotionBenchMaker problems: TANGO (multi- and single-query) vs OMPL RRTConnect, "
+               "RRT, RRT*/BIT* in the problems' scenes")
+
+FloatArray = NDArray[np.float64]
+#: Planner keys in run order.
+PLANNERS = ("tango", "rrtconnect", "rrt", "rrtstar", "bitstar")
+LABELS = {"tango": "TANGO", "rrtconnect": "RRTConnect", "rrt": "RRT", "rrtstar": "RRT*",
+          "bitstar": "BIT*"}
+_FAMILY = {k: i for i, k in enumerate(PLANNERS)}
+#: Relative tolerance under which two PDF scores tie.
+_TIE_RTOL = 1e-9
+
+
+@dataclass(frozen=True)
+class BenchMbmOptions:
+    """Options of :func:`run_mbm`.
+
+    Attributes
+    ----------
+    scenarios : tuple of str or None
+        Scenario names (None: all in the folder).
+    problems : int
+        Problems per scenario read for the multi-query protocol (≥ 1), lowest numbers first.
+    single : int
+        Problems per scenario for the single-query protocol (≥ 0; 0 skips it).
+    protocols : tuple of str
+        ``"multi"`` and/or ``"single"``.
+    planners : tuple of str
+        Keys from :data:`PLANNERS`.
+    time_limit : float
+        RRT / RRTConnect seconds per query (> 0).
+    ao_time : float
+        RRT* / BIT* seconds per query (> 0).
+    resolution : float
+        Motion-checking spacing of every planner, rad (∞-norm), > 0.
+    recheck : float
+        Re-check spacing, rad, in (0, 0.005].
+    tau_quantile : float
+        τ as this quantile of p over uniform samples, in (0, 1).
+    fingers : float
+        Finger opening in m, in [0, 0.04].
+    build : dict
+        Extra :class:`~tango_planner.mapping.options.BuildOptions` fields for every map.
+    seed : int
+        Build seed of the maps and root of the planners' per-query seeds (≥ 0).
+    progress : bool
+        Progress bars on stderr.
+    """
+
+    scenarios: tuple[str, ...] | None = None
+    problems: int = 5
+    single: int = 1
+    protocols: tuple[str, ...] = ("multi", "single")
+    planners: tuple[str, ...] = ("tango", "rrtconnect", "rrt", "bitstar")
+    time_limit: float = 5.0
+    ao_time: float = 1.0
+    resolution: float = 0.01
+    recheck: float = 0.005
+    tau_quantile: float = 0.05
+    fingers: float = 0.04
+    build: dict[str, Any] = field(default_factory=dict)
+    seed: int = 0
+    progress: bool = False
+
+    def __post_init__(self) -> None:
+        bad = [p for p in self.planners if p not in PLANNERS]
+        if bad or not self.planners or len(set(self.planners)) != len(self.planners):
+            raise ConfigError(f"planners must be distinct names from {list(PLANNERS)}, got "
+                              f"{list(self.planners)}")
+        if not self.protocols or any(p not in ("multi", "single") for p in self.protocols):
+            raise ConfigError(f"protocols must be 'multi' and/or 'single', got "
+                              f"{list(self.protocols)}")
+        if self.problems < 1 or self.single < 0 or self.seed < 0:
+            raise ConfigError("problems must be >= 1, single and seed >= 0")
+        for name in ("time_limit", "ao_time", "resolution"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ConfigError(f"{name} must be > 0, got {v}")
+        if not 0.0 < self.recheck <= 0.005:
+            raise ConfigError(f"recheck must be in (0, 0.005] rad, got {self.recheck}")
+        if not 0.0 < self.tau_quantile < 1.0:
+            raise ConfigError(f"tau_quantile must be in (0, 1), got {self.tau_quantile}")
+
+
+@dataclass(frozen=True)
+class QueryRecord:
+    """One planner on one problem.
+
+    Attributes
+    ----------
+    protocol, scenario, problem, planner : str
+    success : bool
+        A path was returned and time-parameterized.
+    status : str
+    plan_time_s : float
+    path_length, duration_s, pdf_score : float
+        NaN without a path.
+    n_waypoints : int
+    collision_free : bool or None
+        Re-check at ``recheck`` rad: no limit violation, no self or world collision.
+    safe : bool or None
+        Re-check: also ``p ≥ τ`` everywhere.
+    endpoint_p : float
+        ``min(p(start), p(goal))``: the bound every PDF score is under.
+    build_time_s : float or None
+        Single-query: the map build of this problem (TANGO only).
+    warm : bool
+        TANGO: not the first query on its map.
+    """
+
+    protocol: str
+    scenario: str
+    problem: str
+    planner: str
+    success: bool
+    status: str
+    plan_time_s: float
+    path_length: float
+    duration_s: float
+    pdf_score: float
+    n_waypoints: int
+    collision_free: bool | None
+    safe: bool | None
+    endpoint_p: float
+    build_time_s: float | None = None
+    warm: bool = True
+
+    def to_json(self) -> dict[str, Any]:
+        """JSON object of the record."""
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+def recheck_path(waypoints: FloatArray, robot: Robot, safe_set: Any, step: float
+                 ) -> tuple[bool, bool]:
+    """Re-check a polyline at ``step`` rad (∞-norm) against the robot's scene.
+
+    Returns
+    -------
+    collision_free : bool
+        Every sample within the limits and free of self and world collision.
+    safe : bool
+        Every sample also has ``p ≥ τ``.
+    """
+    from tango_planner.planning.verify import densify
+
+    pts = densify(waypoints, step)
+    free = bool(np.all(robot.within_limits(pts)) and not np.any(robot.in_collision(pts)))
+    safe = free and bool(np.all(safe_set.classify(pts, check_collision=False).safe))
+    return free, safe
+
+
+def _base_robot(fingers: float) -> Robot:
+    from tango_planner.robots import load_robot
+    from tango_planner.robots.robot import RobotSpec
+
+    params = (("fingers", float(fingers)),) if fingers else ()
+    return load_robot(RobotSpec(name="panda7", params=params))
+
+
+def _build_options(opts: BenchMbmOptions) -> BuildOptions:
+    from tango_planner.mapping.options import BuildOptions
+
+    try:
+        return BuildOptions(tau_quantile=opts.tau_quantile, **opts.build)
+    except TypeError as exc:
+        raise ConfigError(f"unknown build option: {exc}") from None
+
+
+def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
+             progress: bool) -> tuple[CSpaceMap, float, bool]:
+    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached)."""
+    from tango_planner.mapping import load_map, save_map
+    from tango_planner.mapping.build import build_map
+
+    key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(), "opts": bopts.to_dict(),
+                                     "seed": seed}, sort_keys=True, default=str).encode()
+                         ).hexdigest()[:12]
+    path = os.path.join(cache_dir, f"{tag}-{key}.tmap") if cache_dir else None
+    if path and os.path.exists(path):
+        m = load_map(path)
+        total = m.report.timings_s.get("total")
+        return m, float(total) if total is not None else float("nan"), True
+    t0 = time.perf_counter()
+    m = build_map(robot, bopts, rng=seed, progress=progress)
+    dt = time.perf_counter() - t0
+    if path:
+        os.makedirs(cache_dir or ".", exist_ok=True)
+        save_map(m, path, include_timings=True)
+    return m, dt, False
+
+
+def _seed(entropy: int, index: int, planner: str) -> int:
+    ss = np.random.SeedSequence(entropy, spawn_key=(index, _FAMILY[planner]))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])
+
+
+def _adapters(cmap: CSpaceMap, opts: BenchMbmOptions) -> dict[str, Any]:
+    from tango_planner.baselines import OmplOptions
+    from tango_planner.bench._planners import OmplAdapter, TangoAdapter
+    from tango_planner.planning.plan import PlanOptions
+
+    out: dict[str, Any] = {}
+    for k in opts.planners:
+        if k == "tango":
+            out[k] = TangoAdapter(cmap, LABELS[k], PlanOptions(max_step=opts.resolution))
+        else:
+            limit = opts.ao_time if k in ("rrtstar", "bitstar") else opts.time_limit
+            out[k] = OmplAdapter(cmap.safe_set, OmplOptions(
+                planner=k, time_limit=limit, resolution=opts.resolution))  # type: ignore[arg-type]
+    return out
+
+
+def _run_queries(protocol: str, scenario: str, problems: list[MbmProblem], cmap: CSpaceMap,
+                 opts: BenchMbmOptions, index0: int, bar: Any,
+                 build_time: float | None = None) -> list[QueryRecord]:
+    from tango_planner.bench.plan import evaluate_path
+
+    robot = cmap.robot
+    safe_set = cmap.safe_set
+    adapters = _adapters(cmap, opts)
+    recs: list[QueryRecord] = []
+    nan = float("nan")
+    for j, pr in enumerate(problems):
+        pend = float(np.min(safe_set.density(np.stack([pr.start, pr.goal]))))
+        for k, a in adapters.items():
+            out = a.query(pr.start, pr.goal, _seed(opts.seed, index0 + j, k))
+            common = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
+                      "planner": k, "endpoint_p": pend, "warm": j > 0 or k != "tango",
+                      "build_time_s": build_time if k == "tango" else None}
+            if not out.success or out.waypoints.shape[0] < 1:
+                recs.append(QueryRecord(success=False, status=out.status,
+                                        plan_time_s=out.plan_time_s, path_length=nan,
+                                        duration_s=nan, pdf_score=nan, n_waypoints=0,
+                                        collision_free=None, safe=None, **common))
+                continue
+            try:
+                ev = evaluate_path(out.waypoints, safe_set, 0.01)
+            except TangoError:
+                recs.append(QueryRecord(success=False, status="trajectory_failed",
+                                        plan_time_s=out.plan_time_s, path_length=nan,
+                                        duration_s=nan, pdf_score=nan, n_waypoints=0,
+                                        collision_free=None, safe=None, **common))
+                continue
+            free, safe = recheck_path(out.waypoints, robot, safe_set, opts.recheck)
+            recs.append(QueryRecord(success=True, status=out.status,
+                                    plan_time_s=out.plan_time_s, path_length=ev.path_length,
+                                    duration_s=ev.duration_s, pdf_score=ev.pdf_score,
+                                    n_waypoints=ev.n_waypoints, collision_free=free, safe=safe,
+                                    **common))
+        if bar is not None:
+            bar.update(1)
+    return recs
+
+
+def _usability(problems: list[MbmProblem], base: Robot, robot: Robot, safe_set: Any
+               ) -> list[ProblemUsability]:
+    from tango_planner.bench.mbm_problems import usability
+
+    return usability(problems, within_limits=robot.within_limits,
+                     self_collision=base.in_collision, world_collision=robot.world_collision,
+                     density=safe_set.density, tau=safe_set.tau)
+
+
+def _map_facts(m: CSpaceMap, build_s: float, cached: bool) -> dict[str, Any]:
+    from tango_planner.bench.plan import map_facts
+
+    facts = map_facts(m)
+    facts["build_time_s"] = build_s
+    facts["cached"] = cached
+    return facts
+
+
+def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
+            ) -> dict[str, Any]:
+    """Run the benchmark (see the module notes).
+
+    Parameters
+    ----------
+    root : str
+        MBM folder.
+    opts : BenchMbmOptions
+    cache_dir : str, optional
+        Folder where maps are saved and reused (None: neither).
+
+    Returns
+    -------
+    dict
+        JSON-ready: ``setup``, ``usability`` (per scenario: counts, per-problem flags),
+        ``maps``, ``records`` (list of :class:`QueryRecord` objects as JSON).
+
+    Raises
+    ------
+    InputError
+        Bad MBM folder or scenario names.
+    ConfigError
+        Bad build options.
+    """
+    from tango_planner.bench.mbm_problems import count_reasons, find_problems, scenario_dirs
+    from tango_planner.metrics.density import DensityOptions, make_density
+    from tango_planner.metrics.safety import make_safe_set
+    from tango_planner.scenes import load_scene
+
+    t_start = time.perf_counter()
+    names = list(opts.scenarios) if opts.scenarios else list(scenario_dirs(root))
+    n_read = max(opts.problems if "multi" in opts.protocols else 0,
+                 opts.single if "single" in opts.protocols else 0)
+    problems = {sc: list(find_problems(root, [sc], limit=max(1, n_read))) for sc in names}
+    base = _base_robot(opts.fingers)
+    bopts = _build_options(opts)
+    gamma = bopts.resolved(base).gamma
+    density = make_density(base, DensityOptions(metric=bopts.metric, gamma=float(gamma or 0.1),
+                                                sigma=bopts.sigma))  # type: ignore[arg-type]
+    tau_default = make_safe_set(density, quantile=0.2).tau
+    safe_base = make_safe_set(density, quantile=opts.tau_quantile)
+    usab: dict[str, Any] = {}
+    maps: dict[str, Any] = {}
+    records: list[QueryRecord] = []
+    n_multi = sum(len(v[:opts.problems]) for v in problems.values()) \
+        if "multi" in opts.protocols else 0
+    n_single = sum(len(v[:opts.single]) for v in problems.values()) \
+        if "single" in opts.protocols else 0
+    bar = None
+    if opts.progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n_multi + n_single, desc="bench mbm", unit="problem", file=sys.stderr)
+    try:
+        for si, sc in enumerate(names):
+            probs = problems[sc]
+            # usability in each problem's own scene (the dataset's protocol)
+            own = []
+            for pr in probs:
+                r = base.with_scene(load_scene(pr.scene_file))
+                own.extend(_usability([pr], base, r, safe_base))
+            own_default = [u for u in own if u.reason is None
+                           and u.start.p >= tau_default and u.goal.p >= tau_default]
+            usab[sc] = {"own_scene": count_reasons(own),
+                        "own_scene_usable_at_tau_0.2": len(own_default),
+                        "problems": [u.to_json() for u in own]}
+            if "multi" in opts.protocols:
+                mp = probs[:opts.problems]
+                scene = load_scene(mp[0].scene_file)
+                robot = base.with_scene(scene)
+                cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
+                                            f"{sc}-{mp[0].number:04d}", opts.progress)
+                shared = _usability(mp, base, robot, cmap.safe_set)
+                usab[sc]["shared_scene"] = count_reasons(shared)
+                usab[sc]["shared_scene_file"] = str(mp[0].scene_file)
+                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached)
+                ok = [pr for pr, u in zip(mp, shared, strict=True) if u.usable]
+                if bar is not None:
+                    bar.update(len(mp) - len(ok))
+                records += _run_queries("multi", sc, ok, cmap, opts, 1000 * si, bar)
+            if "single" in opts.protocols:
+                for j, pr in enumerate(probs[:opts.single]):
+                    u = next(x for x in own if x.problem == pr.id)
+                    if not u.usable:
+                        if bar is not None:
+                            bar.update(1)
+                        continue
+                    robot = base.with_scene(load_scene(pr.scene_file))
+                    cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
+                                                f"{sc}-{pr.number:04d}", opts.progress)
+                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached)
+                    records += _run_queries("single", sc, [pr], cmap, opts,
+                                            1000 * si + 500 + j, bar, build_time=bt)
+    finally:
+        if bar is not None:
+            bar.close()
+    return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
+                      "fingers_m": opts.fingers, "tau": safe_base.tau,
+                      "tau_quantile": opts.tau_quantile, "tau_at_quantile_0.2": tau_default,
+                      "options": {k: (list(v) if isinstance(v, tuple) else v)
+                                  for k, v in opts.__dict__.items()},
+                      "build_options": bopts.to_dict()},
+            "usability": usab, "maps": maps, "records": [r.to_json() for r in records],
+            "wall_time_s": time.perf_counter() - t_start}
+
+
+# ------------------------------------------------------------------------------- reporting
+def _med(v: list[float]) -> float:
+    a = np.array([x for x in v if x is not None and np.isfinite(x)], dtype=float)
+    return float(np.median(a)) if a.size else float("nan")
+
+
+def _f(v: float | None, nd: int = 3) -> str:
+    if v is None or not np.isfinite(v):
+        return "–"
+    return f"{v:.{nd}g}"
+
+
+def pdf_comparison(records: list[dict[str, Any]], a: str, b: str, protocol: str
+                   ) -> dict[str, int]:
+    """Problems where planner ``a``'s PDF score beats ``b``'s, both solved, ties apart.
+
+    A tie: both scores equal within a relative 1e-9 (typically both at the endpoint bound).
+
+    Returns
+    -------
+    dict
+        ``wins``, ``losses``, ``ties``, ``non_tied`` counts.
+    """
+    by: dict[tuple[str, str], dict[str, Any]] = {(r["problem"], r["planner"]): r
+                                                 for r in records if r["protocol"] == protocol}
+    out = {"wins": 0, "losses": 0, "ties": 0}
+    for (prob, pl), ra in by.items():
+        if pl != a or not ra["success"]:
+            continue
+        rb = by.get((prob, b))
+        if rb is None or not rb["success"]:
+            continue
+        x, y = ra["pdf_score"], rb["pdf_score"]
+        if abs(x - y) <= _TIE_RTOL * max(abs(x), abs(y)):
+            out["ties"] += 1
+        elif x > y:
+            out["wins"] += 1
+        else:
+            out["losses"] += 1
+    out["non_tied"] = out["wins"] + out["losses"]
+    return out
+
+
+def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> str:
+    """Markdown report of :func:`run_mbm`'s result."""
+    s = res["setup"]
+    lines = [f"# tango bench mbm: panda7, fingers {s['fingers_m']} m, τ = {s['tau']:.4g} "
+             f"(quantile {s['tau_quantile']} of p; the build default 0.2 gives "
+             f"{s['tau_at_quantile_0.2']:.4g})", ""]
+    if command:
+        lines += [f"`{command}`", ""]
+    lines += ["## Usable problems", "",
+              "Own scene: each problem in its own scene. Shared: the multi-query scene "
+              "(the scenario's first problem's). Reasons are counted by the first failing test "
+              "(limits, self-collision, world collision, p < τ).", "",
+              "| scenario | problems | usable (own) | outside limits | self-coll. | "
+              "world coll. | p < τ | usable at τ(0.2) | usable (shared scene) | "
+              "world coll. (shared) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for sc, u in res["usability"].items():
+        o = u["own_scene"]
+        n = sum(o[k] for k in ("usable", "outside_limits", "self_collision",
+                               "world_collision", "low_density"))
+        sh = u.get("shared_scene")
+        lines.append(f"| {sc} | {n} | {o['usable']} | {o['outside_limits']} | "
+                     f"{o['self_collision']} | {o['world_collision']} | {o['low_density']} | "
+                     f"{u['own_scene_usable_at_tau_0.2']} | "
+                     f"{sh['usable'] if sh else '–'} | {sh['world_collision'] if sh else '–'} |")
+    recs = res["records"]
+    for protocol in ("multi", "single"):
+        pr = [r for r in recs if r["protocol"] == protocol]
+        if not pr:
+            continue
+        title = "Multi-query (one map per scenario)" if protocol == "multi" else \
+            "Single-query (one map per problem)"
+        lines += ["", f"## {title}", "",
+                  "| scenario | planner | solved | re-checked collision-free | re-checked "
+                  "safe | planning time [s] median (warm) | path length [rad] | duration [s] "
+                  "| PDF score | build [s] |", "|---|---|---|---|---|---|---|---|---|---|"]
+        scen = list(dict.fromkeys(r["scenario"] for r in pr))
+        for sc in [*scen, "all"]:
+            rs = [r for r in pr if sc in ("all", r["scenario"])]
+            for pl in dict.fromkeys(r["planner"] for r in rs):
+                q = [r for r in rs if r["planner"] == pl]
+                ok = [r for r in q if r["success"]]
+                warm = [r["plan_time_s"] for r in q if r["warm"]]
+                bt = [r["build_time_s"] for r in q if r["build_time_s"] is not None]
+                t_all = _f(_med([r["plan_time_s"] for r in q]))
+                t_warm = f" ({_f(_med(warm))})" if pl == "tango" else ""
+                lines.append(
+                    f"| {sc} | {LABELS[pl]} | {len(ok)}/{len(q)} | "
+                    f"{sum(1 for r in ok if r['collision_free'])}/{len(ok)} | "
+                    f"{sum(1 for r in ok if r['safe'])}/{len(ok)} | {t_all}{t_warm} | "
+                    f"{_f(_med([r['path_length'] for r in ok]))} | "
+                    f"{_f(_med([r['duration_s'] for r in ok]))} | "
+                    f"{_f(_med([r['pdf_score'] for r in ok]))} | "
+                    f"{_f(_med(bt)) if bt else '–'} |")
+        planners = list(dict.fromkeys(r["planner"] for r in pr))
+        if "tango" in planners:
+            lines += ["", "PDF score, TANGO vs each baseline (both solved; ties apart):", ""]
+            for b in planners:
+                if b == "tango":
+                    continue
+                c = pdf_comparison(pr, "tango", b, protocol)
+                share = f"{100 * c['wins'] / c['non_tied']:.0f} %" if c["non_tied"] else "–"
+                lines.append(f"- vs {LABELS[b]}: TANGO higher on {c['wins']} of "
+                             f"{c['non_tied']} non-tied ({share}), {c['ties']} ties")
+    lines += ["", "## Maps", "", "| map | regions | edges | coverage | safe fraction | τ | "
+              "build [s] | cached |", "|---|---|---|---|---|---|---|---|"]
+    for k, m in res["maps"].items():
+        lines.append(f"| {k} | {m['n_regions']} | {m['n_edges']} | "
+                     f"{100 * m['coverage']:.1f} % | {100 * m['safe_fraction']:.1f} % | "
+                     f"{m['tau']:.4g} | {_f(m['build_time_s'])} | {m['cached']} |")
+    lines += ["", f"wall time {res['wall_time_s']:.0f} s"]
+    if machine:
+        lines.append(machine)
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------------------- CLI
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Command-line arguments of ``tango bench mbm``."""
+    parser.add_argument("dir", help="MotionBenchMaker folder (e.g. ../shared/mbm)")
+    parser.add_argument("--robot", choices=("panda7",), default="panda7",
+                        help="robot (MBM problems are for the 7-joint Panda)")
+    parser.add_argument("--scenarios", nargs="+", default=None,
+                        help="scenario names (default: all in DIR)")
+    parser.add_argument("--problems", type=int, default=5,
+                        help="problems per scenario for the multi-query protocol (default 5)")
+    parser.add_argument("--single", type=int, default=1,
+                        help="problems per scenario for the single-query protocol (default 1)")
+    parser.add_argument("--protocols", nargs="+", choices=("multi", "single"),
+                        default=["multi", "single"], help="protocols to run (default both)")
+    parser.add_argument("--planners", nargs="+", choices=PLANNERS,
+                        default=["tango", "rrtconnect", "rrt", "bitstar"],
+                        help="planners (default tango rrtconnect rrt bitstar)")
+    parser.add_argument("--time-limit", type=float, default=5.0,
+                        help="RRT/RRTConnect seconds per query (default 5)")
+    parser.add_argument("--ao-time", type=float, default=1.0,
+                        help="RRT*/BIT* seconds per query (default 1)")
+    parser.add_argument("--resolution", type=float, default=0.01,
+                        help="motion-checking spacing of every planner, rad (default 0.01)")
+    parser.add_argument("--recheck", type=float, default=0.005,
+                        help="re-check spacing of every returned path, rad, <= 0.005")
+    parser.add_argument("--tau-quantile", type=float, default=0.05,
+                        help="τ as this quantile of p over uniform samples (default 0.05; see "
+                             "the module notes for why not 0.2)")
+    parser.add_argument("--fingers", type=float, default=0.04,
+                        help="finger opening in m (default 0.04)")
+    parser.add_argument("--max-regions", type=int, default=None,
+                        help="map build: regions grown at most (default: panda7's)")
+    parser.add_argument("--build-option", action="append", default=[], metavar="NAME=VALUE",
+                        help="any other build option (tango build --help), repeatable; VALUE is "
+                             "JSON or a string")
+    parser.add_argument("--seed", type=int, default=0, help="build and planner seed")
+    parser.add_argument("--out", default=None, help="output folder (default bench-out/mbm-panda7)")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="do not reuse or save maps in OUT/maps")
+    parser.add_argument("--json", action="store_true", help="print results.json to stdout")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def _parse_build(items: list[str], max_regions: int | None) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for it in items:
+        if "=" not in it:
+            raise InputError(f"--build-option expects NAME=VALUE, got {it!r}")
+        k, v = it.split("=", 1)
+        try:
+            out[k.strip().replace("-", "_")] = json.loads(v)
+        except json.JSONDecodeError:
+            out[k.strip().replace("-", "_")] = v
+    if max_regions is not None:
+        out["max_regions"] = int(max_regions)
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the benchmark; print the Markdown report (or JSON) and write results.json/.md."""
+    import shlex
+
+    from tango_planner._format import to_jsonable
+    from tango_planner.bench._machine import machine_line
+
+    opts = BenchMbmOptions(
+        scenarios=tuple(args.scenarios) if args.scenarios else None, problems=args.problems,
+        single=args.single, protocols=tuple(args.protocols), planners=tuple(args.planners),
+        time_limit=args.time_limit, ao_time=args.ao_time, resolution=args.resolution,
+        recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
+        build=_parse_build(args.build_option, args.max_regions), seed=args.seed,
+        progress=not args.quiet)
+    out_dir = args.out or os.path.join("bench-out", "mbm-panda7")
+    os.makedirs(out_dir, exist_ok=True)
+    res = run_mbm(args.dir, opts, cache_dir=None if args.no_cache else
+                  os.path.join(out_dir, "maps"))
+    command = "tango bench mbm " + " ".join(map(shlex.quote, sys.argv[3:])) \
+        if sys.argv[1:3] == ["bench", "mbm"] else " ".join(map(shlex.quote, sys.argv))
+    res["command"] = command
+    res["machine"] = machine_line()
+    obj = to_jsonable(res)
+    with open(os.path.join(out_dir, "results.json"), "w") as fh:
+        json.dump(obj, fh, indent=1)
+    md = to_markdown(obj, command=command, machine=res["machine"])
+    with open(os.path.join(out_dir, "results.md"), "w") as fh:
+        fh.write(md + "\n")
+    if args.json:
+        print(json.dumps(obj))
+    else:
+        print(md)
+        print(f"\nwritten: {out_dir}/results.json, results.md")
+    return 0
