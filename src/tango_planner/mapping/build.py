@@ -47,7 +47,7 @@ from tango_planner.regions.iris import IrisOptions, Region, grow_regions
 from tango_planner.regions.obstacles import ObstacleOptions, make_obstacles
 from tango_planner.regions.prune import PruneOptions, prune_regions
 from tango_planner.robots.robot import Robot
-from tango_planner.sampling.draws import DrawOptions, classify_draws
+from tango_planner.sampling.draws import DrawOptions, add_uniform_draws, classify_draws
 from tango_planner.tt import RESHAPES, JointGrid, cross_approximate, inverse_density, sample_configs
 from tango_planner.tt.grid import ReshapeName
 from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
@@ -119,6 +119,25 @@ def _in_any(regions: tuple[Any, ...], q: FloatArray) -> NDArray[np.bool_]:
             break
         inside[todo] = P.contains(q[todo])
     return inside
+
+
+class WorldMaskedDensity:
+    """``q ↦ p(q) · 1[q free of collision with the robot's scene]`` (``BuildOptions.tt_world``).
+
+    Parameters
+    ----------
+    density : Density
+        The true density; its robot carries the scene.
+    """
+
+    def __init__(self, density: Any) -> None:
+        self.density = density
+        self.robot = density.robot
+
+    def __call__(self, q: FloatArray) -> FloatArray:
+        """Masked density, shape ``(m,)`` for bin centres ``q`` of shape ``(m, dof)``."""
+        p = np.asarray(self.density(q), dtype=np.float64)
+        return np.where(self.robot.world_collision(q), 0.0, p)
 
 
 def build_safe_set(safe_set: SafeSet, margin: float) -> SafeSet:
@@ -349,7 +368,13 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         dropped: tuple[int, ...] = ()
         with prog.stage("TT-cross"):
             tt_gen = np.random.default_rng(streams["tt"])
-            if opts.tt_drop_joints in (None, "none"):
+            if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
+                # scenes: compress p·1[no world collision] instead of p (the scene breaks the
+                # invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT then fall
+                # into the world obstacles as well as the low-density set
+                tt, report = cross_approximate(WorldMaskedDensity(density), grid,
+                                               opts.cross_options(), rng=tt_gen)
+            elif opts.tt_drop_joints in (None, "none"):
                 tt, report = cross_approximate(density, grid, opts.cross_options(), rng=tt_gen)
             else:
                 dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
@@ -381,6 +406,12 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         with prog.stage("classification"):
             draws = classify_draws(good, bad, build_set, draw_opts,
                                    rng=np.random.default_rng(streams["classify"]), executor=pool)
+            if opts.world_draws > 0:
+                # scenes: uniform draws so that large world obstacles get obstacle points where
+                # the TT draws are sparse (their own stream: the other stages are unchanged)
+                extra = np.random.default_rng(root.spawn(1)[0]).uniform(
+                    robot.lower, robot.upper, size=(int(opts.world_draws), robot.dof))
+                draws = add_uniform_draws(draws, extra, build_set, executor=pool)
         extent = tuple(float(x) for x in robot.extent)
         with prog.stage("clustering"):
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,

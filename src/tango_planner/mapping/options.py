@@ -28,7 +28,7 @@ LIMITS: dict[str, tuple[float, float]] = {
     "cluster_k": (1, 1000), "max_hull_safe_fraction": (0.0, 1.0), "max_regions": (1, 100_000),
     "seed_chunk": (1, 10_000), "seed_separation": (0.0, 1.0), "iris_iterations": (1, 100),
     "max_refinements": (0, 100), "prune_covered_fraction": (0.0, 1.0),
-    "min_edge_radius": (0.0, 1e3), "workers": (1, 1024),
+    "min_edge_radius": (0.0, 1e3), "workers": (1, 1024), "world_draws": (0, 5_000_000),
 }
 #: Most uniform samples one region certificate may need (ε and δ imply the count, see
 #: :func:`tango_planner.regions.certify.required_samples`).
@@ -79,6 +79,13 @@ class BuildOptions:
     n_obstacles: int | None = _f(None, "n'_o: worst unsafe draws kept as obstacles (1e4)")
     obstacle_selection: Literal["boundary", "worst"] = _f(
         "boundary", "which unsafe draws fill n'_o: nearest τ (boundary) or lowest p (worst)")
+    world_draws: int = _f(
+        0, "scenes: extra uniform draws checked against the scene; the ones in world collision "
+        "become obstacle points on top of n'_o, the safe ones seed candidates (0 = off: only "
+        "the TT draws that collide are reclassified as obstacles)")
+    tt_world: Literal["off", "indicator"] = _f(
+        "off", "scenes: off = TT-cross of p; indicator = of p·1[no world collision] (the world "
+        "obstacles then get draws from 1 ⊖ p_TT; costs one world check per TT evaluation)")
     cluster_k: int = _f(10, "RNN-DBSCAN neighbour count k")
     max_hull_safe_fraction: float = _f(0.05, "split a cluster whose hull swallows more safe "
                                        "samples than this fraction")
@@ -178,6 +185,8 @@ class BuildOptions:
         if self.hull_form not in ("auto", "facets", "vertices"):
             raise ConfigError(f"hull_form must be 'auto', 'facets' or 'vertices', got "
                               f"{self.hull_form!r}")
+        if self.tt_world not in ("off", "indicator"):
+            raise ConfigError(f"tt_world must be 'off' or 'indicator', got {self.tt_world!r}")
         if self.seeding not in ("coverage", "paper"):
             raise ConfigError(f"seeding must be 'coverage' or 'paper', got {self.seeding!r}")
         if self.max_regions is not None and self.max_regions < 1:

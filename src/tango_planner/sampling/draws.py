@@ -32,7 +32,7 @@ from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError
 from tango_planner.metrics.safety import SafeSet, SafetyReport
 
-__all__ = ["DrawOptions", "SampleSet", "classify_draws"]
+__all__ = ["DrawOptions", "SampleSet", "add_uniform_draws", "classify_draws"]
 
 FloatArray = NDArray[np.float64]
 
@@ -204,4 +204,50 @@ def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
         n_bad_unsafe=int(np.sum(unsafe[n_good:])),
         n_colliding=int(coll_idx.size),
         time_s=time.perf_counter() - t0,
+    )
+
+
+def add_uniform_draws(draws: SampleSet, q: FloatArray, safe_set: SafeSet, *,
+                      executor: Executor | None = None) -> SampleSet:
+    """Add extra draws (e.g. uniform ones, to represent large world obstacles) to a sample set.
+
+    The extra draws are classified like the others; the colliding ones (self or world, among
+    those with ``p ≥ τ`` inside the limits) become obstacle points *on top of* the ``n'_o``
+    budget, the safe ones join ``safe_points`` (merged by true p, best first; the existing
+    draws come first among equal p). Seeds are unchanged. Unsafe extra draws that do not collide
+    (``p < τ``) are dropped: the TT draws from ``1 ⊖ p_TT`` already represent low density.
+
+    Parameters
+    ----------
+    draws : SampleSet
+    q : ndarray of shape (n, dof)
+    safe_set : SafeSet
+    executor : concurrent.futures.Executor, optional
+
+    Returns
+    -------
+    SampleSet
+        With ``n_colliding`` counting the added obstacle points too.
+
+    Raises
+    ------
+    InputError
+        ``q`` of the wrong shape or not finite.
+    """
+    from dataclasses import replace
+
+    t0 = time.perf_counter()
+    rep = _classify(np.asarray(q, dtype=np.float64), safe_set, executor)
+    coll = np.flatnonzero(rep.collides)
+    safe = np.flatnonzero(rep.safe)
+    sp = np.concatenate([draws.safe_points, q[safe]])
+    spp = np.concatenate([draws.safe_p, rep.p[safe]])
+    order = np.lexsort((np.arange(spp.size), -spp))
+    return replace(
+        draws,
+        obstacle_points=np.concatenate([draws.obstacle_points, q[coll]]),
+        obstacle_p=np.concatenate([draws.obstacle_p, rep.p[coll]]),
+        safe_points=sp[order], safe_p=spp[order],
+        n_colliding=draws.n_colliding + int(coll.size),
+        time_s=draws.time_s + time.perf_counter() - t0,
     )
