@@ -42,3 +42,25 @@ def test_world_options_checked() -> None:
     with pytest.raises(ConfigError, match="world_draws"):
         BuildOptions(world_draws=-1)
     assert BuildOptions(world_draws=1000).world_draws == 1000
+
+
+@pytest.mark.filterwarnings("ignore::tango_planner.errors.ConvergenceWarning")
+def test_reuse_tt_gives_the_same_map() -> None:
+    from tango_planner.mapping.build import _TT_MEMO, build_map
+
+    robot = get_robot("planar3")
+    opts = BuildOptions(n_good=2000, n_bad=2000, n_seeds=50, n_obstacles=500, max_regions=8,
+                        workers=1, bins=32, tt_max_sweeps=4)
+    a = build_map(robot, opts, rng=3)
+    _TT_MEMO.clear()
+    b = build_map(robot, opts, rng=3, reuse_tt=True)
+    assert len(_TT_MEMO) == 1
+    c = build_map(robot, opts, rng=3, reuse_tt=True)  # from the memo
+    for m in (b, c):
+        assert len(m.tt_cores) == len(a.tt_cores)
+        assert all(np.array_equal(x, y) for x, y in zip(m.tt_cores, a.tt_cores, strict=True))
+        assert m.graph.n_regions == a.graph.n_regions
+        assert all(np.array_equal(r.polytope.A, s.polytope.A)
+                   for r, s in zip(m.regions, a.regions, strict=True))
+    d = build_map(robot, opts, rng=4, reuse_tt=True)  # another seed: not reused
+    assert not all(np.array_equal(x, y) for x, y in zip(d.tt_cores, a.tt_cores, strict=True))

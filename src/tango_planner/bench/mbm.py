@@ -248,7 +248,7 @@ def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None
         total = m.report.timings_s.get("total")
         return m, float(total) if total is not None else float("nan"), True
     t0 = time.perf_counter()
-    m = build_map(robot, bopts, rng=seed, progress=progress)
+    m = build_map(robot, bopts, rng=seed, progress=progress, reuse_tt=True)
     dt = time.perf_counter() - t0
     if path:
         os.makedirs(cache_dir or ".", exist_ok=True)

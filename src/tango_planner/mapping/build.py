@@ -12,6 +12,7 @@ the region stage derives per-seed streams (results do not depend on the worker c
 
 from __future__ import annotations
 
+import json
 import sys
 import time
 from collections.abc import Iterator
@@ -119,6 +120,23 @@ def _in_any(regions: tuple[Any, ...], q: FloatArray) -> NDArray[np.bool_]:
             break
         inside[todo] = P.contains(q[todo])
     return inside
+
+
+#: ``build_map(..., reuse_tt=True)``: the last TT-cross of this process, by its inputs.
+_TT_MEMO: dict[tuple[Any, ...], tuple[Any, Any, tuple[int, ...]]] = {}
+
+
+def _tt_key(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
+            stream: np.random.SeedSequence) -> tuple[Any, ...]:
+    """Everything the TT-cross of p depends on; the scene is not part of it (p ignores it)."""
+    spec = robot.spec
+    spec_key = json.dumps({k: v for k, v in spec.to_dict().items() if k != "scene"},
+                          sort_keys=True)
+    return (spec_key, density.metric, float(density.gamma), float(density.sigma),
+            density.w_max,
+            tuple(map(float, grid.lower)), tuple(map(float, grid.upper)), grid.bins,
+            str(opts.reshape), repr(opts.cross_options()), str(opts.tt_drop_joints),
+            repr(stream.entropy), tuple(stream.spawn_key))
 
 
 class WorldMaskedDensity:
@@ -309,7 +327,8 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
 
 
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
-              progress: bool = False, executor: Executor | None = None) -> CSpaceMap:
+              progress: bool = False, executor: Executor | None = None,
+              reuse_tt: bool = False) -> CSpaceMap:
     """Run the offline pipeline and return the map.
 
     Parameters
@@ -327,6 +346,11 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         a Dask ``Client.get_executor()``; the caller owns it. Default: a local pool of
         ``options.workers`` processes that die with this process (inline for 1 worker). The map
         does not depend on the executor or the worker count.
+    reuse_tt : bool
+        Reuse the previous build's TT-cross (kept in this process) when its inputs are equal:
+        same robot up to its scene, density, grid, TT options and seed. p does not depend on
+        the scene, so maps of one robot in several scenes share it (the benchmark of scenes
+        does); the map is the same as without reuse, only its TT-cross time is ≈ 0.
 
     Returns
     -------
@@ -374,12 +398,21 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                 # into the world obstacles as well as the low-density set
                 tt, report = cross_approximate(WorldMaskedDensity(density), grid,
                                                opts.cross_options(), rng=tt_gen)
-            elif opts.tt_drop_joints in (None, "none"):
-                tt, report = cross_approximate(density, grid, opts.cross_options(), rng=tt_gen)
             else:
-                dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
-                tt, report = cross_approximate_invariant(density, grid, dropped,
-                                                         opts.cross_options(), rng=tt_gen)
+                memo_key = (_tt_key(robot, density, grid, opts, streams["tt"])
+                            if reuse_tt else None)
+                if memo_key is not None and memo_key in _TT_MEMO:
+                    tt, report, dropped = _TT_MEMO[memo_key]
+                elif opts.tt_drop_joints in (None, "none"):
+                    tt, report = cross_approximate(density, grid, opts.cross_options(),
+                                                   rng=tt_gen)
+                else:
+                    dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
+                    tt, report = cross_approximate_invariant(density, grid, dropped,
+                                                             opts.cross_options(), rng=tt_gen)
+                if memo_key is not None:
+                    _TT_MEMO.clear()  # one entry: the last robot's
+                    _TT_MEMO[memo_key] = (tt, report, dropped)
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
