@@ -1,0 +1,92 @@
+"""`tango bench mbm` / `tango bench iriszo`: options, error paths, re-check, PDF comparison, report."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tango_planner.bench.mbm import (
+    BenchMbmOptions,
+    _parse_build,
+    pdf_comparison,
+    recheck_path,
+    to_markdown,
+)
+from tango_planner.cli import main
+from tango_planner.errors import ConfigError, InputError
+
+
+@pytest.mark.parametrize("kw", [{"planners": ("tango", "fmt")}, {"planners": ()},
+                                {"protocols": ("batch",)}, {"problems": 0},
+                                {"recheck": 0.01}, {"tau_quantile": 1.0},
+                                {"time_limit": float("nan")}])
+def test_options_checked(kw: dict[str, object]) -> None:
+    with pytest.raises(ConfigError):
+        BenchMbmOptions(**kw)  # type: ignore[arg-type]
+
+
+def test_parse_build() -> None:
+    assert _parse_build(["world-draws=2000", "tt_world=indicator"], 40) == {
+        "world_draws": 2000, "tt_world": "indicator", "max_regions": 40}
+    with pytest.raises(InputError):
+        _parse_build(["world_draws"], None)
+
+
+@pytest.mark.parametrize("argv", [["bench", "mbm", "/nonexistent/mbm", "--quiet"],
+                                  ["bench", "mbm", "/nonexistent/mbm", "--recheck", "0.02"],
+                                  ["bench", "iriszo", "/nonexistent/scene.yaml", "--regions",
+                                   "0"]])
+def test_cli_bad_input_is_one_line(argv: list[str], tmp_path, capsys) -> None:
+    capsys.readouterr()
+    code = main([*argv, "--out", str(tmp_path / "o")])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+
+
+def test_recheck_finds_a_collision_between_coarse_samples() -> None:
+    from tango_planner.metrics.density import DensityOptions, make_density
+    from tango_planner.metrics.safety import make_safe_set
+    from tango_planner.robots import get_robot
+
+    robot = get_robot("panda4")
+    safe = make_safe_set(make_density(robot, DensityOptions(metric="riemannian", gamma=0.1)),
+                         tau=1e-6)
+    rng = np.random.default_rng(5)
+    q = rng.uniform(robot.lower, robot.upper, size=(4000, 4))
+    bad = q[robot.in_collision(q)][0]
+    good = q[~robot.in_collision(q) & safe(q)][:1]
+    free, ok = recheck_path(np.stack([good[0], bad]), robot, safe, 0.005)
+    assert not free and not ok
+    free, ok = recheck_path(good, robot, safe, 0.005)
+    assert free and ok
+
+
+def _rec(problem: str, planner: str, pdf: float, success: bool = True) -> dict[str, object]:
+    return {"protocol": "multi", "scenario": "s", "problem": problem, "planner": planner,
+            "success": success, "status": "solved", "plan_time_s": 0.1, "path_length": 1.0,
+            "duration_s": 2.0, "pdf_score": pdf, "n_waypoints": 3, "collision_free": True,
+            "safe": True, "endpoint_p": 0.5, "build_time_s": None, "warm": True}
+
+
+def test_pdf_comparison_and_report() -> None:
+    recs = [_rec("a", "tango", 0.5), _rec("a", "rrtconnect", 0.3),
+            _rec("b", "tango", 0.4), _rec("b", "rrtconnect", 0.4),
+            _rec("c", "tango", 0.2), _rec("c", "rrtconnect", 0.3),
+            _rec("d", "tango", 0.9), _rec("d", "rrtconnect", 0.1, success=False)]
+    c = pdf_comparison(recs, "tango", "rrtconnect", "multi")
+    assert c == {"wins": 1, "losses": 1, "ties": 1, "non_tied": 2}
+    res = {"setup": {"fingers_m": 0.04, "tau": 0.15, "tau_quantile": 0.05,
+                     "tau_at_quantile_0.2": 0.39},
+           "usability": {"s": {"own_scene": {"usable": 4, "outside_limits": 1,
+                                             "self_collision": 0, "world_collision": 2,
+                                             "low_density": 1, "low_density_any": 1},
+                               "own_scene_usable_at_tau_0.2": 2}},
+           "maps": {"multi/s": {"n_regions": 5, "n_edges": 4, "coverage": 0.5,
+                                "safe_fraction": 0.6, "tau": 0.15, "build_time_s": 12.0,
+                                "cached": False}},
+           "records": recs, "wall_time_s": 3.0}
+    md = to_markdown(res)
+    assert "| s | 8 | 4 | 1 | 0 | 2 | 1 | 2 |" in md
+    assert "| s | TANGO | 4/4 |" in md and "| s | RRTConnect | 3/4 |" in md
+    assert "TANGO higher on 1 of 2 non-tied (50 %), 1 ties" in md
