@@ -7,8 +7,8 @@ to hide a cycle or an upward dependency is found as well.
 Layers, bottom to top (a package may import only packages of a lower rank, and itself)::
 
     base modules (errors, _rng, _format, the package __init__)
-    robots → metrics → tt → sampling → clustering → regions → graph → io → mapping → planning
-    → baselines, viz (independent of each other) → studies → service → bench → cli
+    scenes → robots → metrics → tt → sampling → clustering → regions → graph → io → mapping
+    → planning → baselines, viz (independent of each other) → studies → service → bench → cli
 
 ``service`` (the HTTP planning service) is library code on top of planning; ``io`` (the
 map-file format) sits below ``mapping`` because ``mapping`` saves and loads maps
@@ -29,7 +29,7 @@ PKG = "tango_planner"
 
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("",),  # base modules directly under tango_planner/
-    ("robots",), ("metrics",), ("tt",), ("sampling",), ("clustering",), ("regions",),
+    ("scenes",), ("robots",), ("metrics",), ("tt",), ("sampling",), ("clustering",), ("regions",),
     ("graph",), ("io",), ("mapping",), ("planning",), ("baselines", "viz"), ("studies",),
     ("service",), ("bench",), ("cli",),
 )

@@ -101,6 +101,11 @@ def register(sub: Any) -> None:
                         "file (.json); default: a local Dask cluster of --workers processes "
                         "(with a scheduler, tasks are sized for the larger of --workers and "
                         "the cluster's thread count; results do not depend on it)")
+    p.add_argument("--scene", metavar="FILE", default=None,
+                   help="obstacles in the robot's workspace (base frame): a MoveIt "
+                        "planning-scene YAML (e.g. MotionBenchMaker's sceneNNNN.yaml) or a "
+                        "tango scene YAML; embedded in the map, and part of the safe set "
+                        "(robots with collision geometry only: panda4, panda7)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--record-timings", action="store_true",
@@ -110,13 +115,23 @@ def register(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.cli._common import check_output_path, clean_stale_outputs, print_json
+    from tango_planner.cli._common import (
+        check_input_file,
+        check_output_path,
+        clean_stale_outputs,
+        print_json,
+    )
     from tango_planner.errors import ConfigError
     from tango_planner.mapping.build import build_map, format_summary
     from tango_planner.mapping.cspace_map import save_map
     from tango_planner.robots import get_robot
 
     robot = get_robot(args.robot)
+    if args.scene is not None:
+        from tango_planner.scenes import load_scene
+
+        robot = robot.with_scene(load_scene(check_input_file(args.scene, "scene"),
+                                            base_frame=robot.base_frame))
     options = options_from_args(args)
     if args.scheduler is not None and args.executor != "dask":
         raise ConfigError("--scheduler needs --executor dask")

@@ -39,6 +39,7 @@ from tango_planner.regions.iris import Region
 from tango_planner.regions.polytope import Ellipsoid, Polytope
 from tango_planner.robots.registry import load_robot
 from tango_planner.robots.robot import Robot, RobotSpec
+from tango_planner.scenes.scene import Scene
 
 __all__ = ["CSpaceMap", "map_from_payload", "map_payload", "save_map"]
 
@@ -193,7 +194,8 @@ class CSpaceMap:
             ["draws", f"{s.n_good_draws} from {good_src} ({s.good_draws_safe_fraction:.1%}"
                       f" safe), {s.n_bad_draws} from {bad_src} "
                       f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
-                      f"{s.n_colliding} self-colliding"],
+                      f"{s.n_colliding} colliding"
+                      + (" (self or scene)" if m.robot.scene is not None else "")],
             ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
                                   f"obstacle points → {len(m.obstacle_hulls)} hulls + "
                                   f"{m.obstacle_points.shape[0]} point obstacles"],
@@ -208,6 +210,8 @@ class CSpaceMap:
                             f"{(max(ubs) if ubs else np.nan):.4f},"
                             f" unsafe samples found in final checks: {n_unsafe}"],
             ["graph", f"{m.graph.n_regions} regions, {m.graph.n_edges} edges"],
+            ["scene", "none (self-collision only)" if m.robot.scene is None else
+             _scene_line(m.robot.scene)],
             ["coverage", f"{cov.coverage:.1%} of uniform safe configurations "
                          f"({cov.coverage_best_half:.1%} of the best-p half); "
                          f"safe set = {cov.safe_fraction:.1%} of the box"],
@@ -256,9 +260,18 @@ class CSpaceMap:
             "certificate": {"epsilon": self.epsilon, "delta": self.delta,
                             "max_upper_bound": float(max(ubs)) if ubs else None},
             "seed": self.seed,
+            "scene": None if r.scene is None else r.scene.summary(),
             "versions": dict(self.report.versions),
             "provenance": provenance,
         }
+
+
+def _scene_line(scene: Scene) -> str:
+    counts = ", ".join(f"{n} {t}{'es' if t == 'box' and n != 1 else 's' if n != 1 else ''}"
+                       for t, n in scene.counts().items() if n)
+    names = ", ".join(scene.names[:6]) + (", ..." if len(scene) > 6 else "")
+    return (f"{scene.name or '(unnamed)'}: {len(scene)} objects ({counts or 'none'}): {names}; "
+            f"sha256 {scene.fingerprint()[:16]}…")
 
 
 # ------------------------------------------------------------------------------ invariants

@@ -1,4 +1,5 @@
-"""The safe set: inside the joint limits, free of self-collision, and ``p(q) ≥ τ``.
+"""The safe set: inside the joint limits, free of self-collision, free of collision with the
+robot's scene (if it has one, :meth:`~tango_planner.robots.Robot.with_scene`), and ``p(q) ≥ τ``.
 
 τ is absolute or a quantile of ``p`` over uniform samples (default: the 0.2 quantile; see
 README, Definitions);
@@ -37,7 +38,12 @@ class SafetyReport:
         True cost C(q).
     in_limits : ndarray of bool
     collides : ndarray of bool
-        Self-collision (always False for robots without a collision model).
+        Any collision: self-collision or collision with the robot's scene (always False for
+        robots without a collision model). Checked only where ``in_limits & (p >= tau)``.
+    world_collides : ndarray of bool
+        Collision with the robot's scene, among the configurations free of self-collision
+        (so ``world_collides`` implies ``collides``; ``collides & ~world_collides`` is
+        self-collision). All False without a scene. Default (``None``): all False.
     """
 
     safe: NDArray[np.bool_]
@@ -45,6 +51,11 @@ class SafetyReport:
     cost: NDArray[np.float64]
     in_limits: NDArray[np.bool_]
     collides: NDArray[np.bool_]
+    world_collides: NDArray[np.bool_] = None  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        if self.world_collides is None:
+            object.__setattr__(self, "world_collides", np.zeros_like(self.collides, dtype=bool))
 
 
 @dataclass(frozen=True)
@@ -107,11 +118,17 @@ class SafeSet:
         vals = self.density.evaluate(qa)
         ok = in_limits & (vals.p >= self.tau)
         collides = np.zeros(qa.shape[0], dtype=bool)
-        if check_collision and robot.collision is not None and np.any(ok):
+        world = np.zeros(qa.shape[0], dtype=bool)
+        if check_collision and robot.has_collision_checks and np.any(ok):
             idx = np.flatnonzero(ok)
-            collides[idx] = robot.in_collision(qa[idx])
+            collides[idx] = robot.self_collision(qa[idx])
+            free = idx[~collides[idx]]
+            if free.size and robot.world is not None:
+                world[free] = robot.world_collision(qa[free])
+                collides[free] = world[free]
         return SafetyReport(
-            safe=ok & ~collides, p=vals.p, cost=vals.cost, in_limits=in_limits, collides=collides
+            safe=ok & ~collides, p=vals.p, cost=vals.cost, in_limits=in_limits, collides=collides,
+            world_collides=world,
         )
 
     def __call__(self, q: ArrayLike) -> NDArray[np.bool_]:

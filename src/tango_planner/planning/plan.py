@@ -436,7 +436,11 @@ class PlanningWorkspace:
         for name, i in (("start", 0), ("goal", 1)):
             if rep.safe[i]:
                 continue
-            if rep.collides[i]:
+            if rep.world_collides[i]:
+                objs = m.robot.colliding_objects((s, g)[i])
+                msg = (f"{name} configuration collides with the scene (object"
+                       f"{'s' if len(objs) > 1 else ''} {', '.join(objs[:3]) or '?'})")
+            elif rep.collides[i]:
                 pairs = m.robot.colliding_pairs((s, g)[i])
                 why = ", ".join(f"{a}–{b}" for a, b in pairs[:3]) or "self-collision"
                 msg = f"{name} configuration is in self-collision ({why})"

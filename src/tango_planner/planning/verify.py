@@ -90,7 +90,8 @@ class PathCheck:
     point : ndarray of shape (n,) or None
         The first unsafe sample.
     reason : str or None
-        ``"limits"``, ``"collision"`` or ``"density"`` (p < τ) for the first unsafe sample.
+        ``"limits"``, ``"collision"`` (self-collision), ``"world_collision"`` (collision with
+        the robot's scene) or ``"density"`` (p < τ) for the first unsafe sample.
     p : float or None
         True density at the first unsafe sample.
     min_p : float
@@ -126,15 +127,16 @@ def verify_path(points: ArrayLike, safe_set: SafeSet, *, check_collision: bool =
     points : array_like of shape (m, n)
         Samples of the path (e.g. from :func:`densify`), in path order.
     safe_set : SafeSet
-        Limits, self-collision and ``p ≥ τ``.
+        Limits, self-collision, collision with the robot's scene and ``p ≥ τ``.
     check_collision : bool
-        Check self-collision (the robot's collision model, if it has one).
+        Check collisions (the robot's self-collision model and its scene, if it has them).
 
     Returns
     -------
     PathCheck
         With the first violation (index, point, reason, p) when one exists. The reason is
-        ``"limits"`` before ``"density"`` before ``"collision"`` for a sample failing several.
+        ``"limits"`` before ``"density"`` before ``"collision"`` / ``"world_collision"`` for a
+        sample failing several.
 
     Raises
     ------
@@ -156,6 +158,6 @@ def verify_path(points: ArrayLike, safe_set: SafeSet, *, check_collision: bool =
     elif rep.p[i] < safe_set.tau:
         reason = "density"
     else:
-        reason = "collision"
+        reason = "world_collision" if rep.world_collides[i] else "collision"
     return PathCheck(False, P.shape[0], i, P[i].copy(), reason, float(rep.p[i]), min_p,
                      int(bad.size))

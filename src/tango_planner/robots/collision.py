@@ -468,6 +468,15 @@ class PinocchioCollision:
         return len(self._pairs)
 
     @property
+    def base_frame(self) -> str | None:
+        """Name of the root link (the first body frame fixed to the universe), if any."""
+        pin = self._pin
+        for f in self.model.frames:
+            if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
+                return str(f.name)
+        return None
+
+    @property
     def pairs(self) -> tuple[tuple[str, str], ...]:
         """Names of the checked geometry pairs, in pinocchio's order."""
         return self._pairs

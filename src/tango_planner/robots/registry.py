@@ -185,7 +185,10 @@ def _build(spec: RobotSpec) -> Robot:
     if spec in _CACHE:
         return _CACHE[spec]
     robot: Robot
-    if spec.kind == "builtin":
+    if spec.scene is not None:
+        # the robot without the scene (cached on its own), then the world model on top
+        robot = _build(spec.without_scene).with_scene(spec.scene)
+    elif spec.kind == "builtin":
         if spec.name not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown built-in robot {spec.name!r}")
         robot = BUILTIN_ROBOTS[spec.name].factory()

@@ -22,8 +22,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError, InputError
+from tango_planner.scenes.scene import Scene
 
-__all__ = ["CollisionModel", "Kinematics", "Robot", "RobotSpec"]
+__all__ = ["CollisionModel", "Kinematics", "Robot", "RobotSpec", "WorldCollisionModel"]
 
 FloatArray = NDArray[np.float64]
 
@@ -61,6 +62,24 @@ class CollisionModel(Protocol):
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
         """Names of the colliding geometry pairs at one configuration ``q`` of shape ``(dof,)``."""
+        ...
+
+
+@runtime_checkable
+class WorldCollisionModel(Protocol):
+    """Batched collision of the robot with the obstacles of a scene."""
+
+    @property
+    def n_pairs(self) -> int:
+        """Number of (robot geometry, scene object) pairs that are checked."""
+        ...
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """World-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``."""
+        ...
+
+    def colliding_objects(self, q: FloatArray) -> list[tuple[str, str]]:
+        """``(robot geometry, scene object)`` pairs in contact at one ``q`` of shape ``(dof,)``."""
         ...
 
 
@@ -118,6 +137,9 @@ class RobotSpec:
         which come from example-robot-data) and checked by
         :func:`~tango_planner.robots.load_robot`: a robot whose files changed since the
         fingerprint was taken is refused. Empty = not checked (a hand-written spec).
+    scene : Scene or None
+        Obstacles in the robot's base frame (:meth:`Robot.with_scene`); ``None`` = none. Stored
+        whole (meshes embedded) by :meth:`to_dict`, so a map or a pickled robot carries it.
 
     Notes
     -----
@@ -136,6 +158,12 @@ class RobotSpec:
     locked: tuple[tuple[str, float], ...] = ()
     params: tuple[tuple[str, float], ...] = ()
     fingerprints: tuple[tuple[str, str], ...] = ()
+    scene: Scene | None = None
+
+    @property
+    def without_scene(self) -> RobotSpec:
+        """This spec without its scene (the robot the scene is added to)."""
+        return replace(self, scene=None) if self.scene is not None else self
 
     @property
     def unchecked(self) -> RobotSpec:
@@ -143,8 +171,8 @@ class RobotSpec:
         return replace(self, fingerprints=()) if self.fingerprints else self
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-serialisable form (used by the map file)."""
-        return {
+        """JSON-serialisable form (used by the map file); ``"scene"`` only when there is one."""
+        out: dict[str, Any] = {
             "name": self.name,
             "kind": self.kind,
             "urdf": self.urdf,
@@ -154,6 +182,9 @@ class RobotSpec:
             "params": [[k, float(v)] for k, v in self.params],
             "fingerprints": dict(self.fingerprints),
         }
+        if self.scene is not None:
+            out["scene"] = self.scene.to_dict()
+        return out
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> RobotSpec:
@@ -162,12 +193,13 @@ class RobotSpec:
         Raises
         ------
         ConfigError
-            A field is missing or of the wrong type.
+            A field is missing or of the wrong type, or a bad scene (e.g. its recorded
+            fingerprint does not match its content).
         """
         if not isinstance(d, Mapping):
             raise ConfigError(f"robot spec must be an object, got {type(d).__name__}")
         unknown = set(d) - {"name", "kind", "urdf", "srdf", "tcp_frame", "locked", "params",
-                            "fingerprints"}
+                            "fingerprints", "scene"}
         if unknown:
             raise ConfigError(f"robot spec has unknown key(s) {', '.join(sorted(unknown))}")
         fps = d.get("fingerprints", {})
@@ -180,6 +212,16 @@ class RobotSpec:
         name = _spec_str(d, "name", optional=False)
         kind = _spec_str(d, "kind", optional=True) or "builtin"
         assert name is not None
+        scene = None
+        if d.get("scene") is not None:
+            raw = d["scene"]
+            if not isinstance(raw, Mapping) or "fingerprint" not in raw:
+                raise ConfigError("robot spec: 'scene' must be a scene object with its "
+                                  "fingerprint")
+            try:
+                scene = Scene.from_dict(raw)
+            except InputError as exc:
+                raise ConfigError(f"robot spec: {exc}") from None
         return cls(
             name=name,
             kind=kind,
@@ -189,6 +231,7 @@ class RobotSpec:
             locked=_spec_pairs(d, "locked"),
             params=_spec_pairs(d, "params"),
             fingerprints=tuple(sorted((str(k), str(v)) for k, v in fps.items())),
+            scene=scene,
         )
 
 
@@ -227,6 +270,13 @@ class Robot:
         Symmetric jerk limits in rad/s³ (read-only) for jerk-limited trajectories. ``None``
         (default) derives them as ``500 s⁻¹ × acceleration_limits``, the ratio of Franka's
         published Panda limits on every joint.
+    world : WorldCollisionModel or None
+        Batched collision with the obstacles of ``spec.scene`` (set by :meth:`with_scene`);
+        ``None`` without a scene.
+
+    Notes
+    -----
+    :meth:`in_collision` is *any* collision: self-collision or collision with the scene.
     """
 
     name: str
@@ -241,9 +291,13 @@ class Robot:
     collision: CollisionModel | None = field(repr=False)
     spec: RobotSpec = field(repr=False)
     jerk_limits: FloatArray = field(default=None, repr=False)  # type: ignore[arg-type]
+    world: WorldCollisionModel | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         dof = len(self.joint_names)
+        if (self.world is None) != (self.spec.scene is None):
+            raise InputError(f"robot {self.name!r}: a world collision model goes with a scene "
+                             "in the spec (use Robot.with_scene)")
         if self.jerk_limits is None:
             object.__setattr__(self, "jerk_limits",
                                500.0 * np.asarray(self.acceleration_limits, dtype=np.float64))
@@ -425,18 +479,112 @@ class Robot:
         """TCP positions, shape ``(n, n_task)``; no validation (hot path)."""
         return self.kinematics.tcp_position(np.atleast_2d(q))
 
-    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+    @property
+    def scene(self) -> Scene | None:
+        """The obstacles this robot is checked against (``None``: none)."""
+        return self.spec.scene
+
+    @property
+    def base_frame(self) -> str | None:
+        """The frame scene poses are given in (the root link, e.g. ``panda_link0``); ``None``
+        for a robot without collision geometry."""
+        frame = getattr(self.collision, "base_frame", None)
+        return frame if isinstance(frame, str) else None
+
+    @property
+    def has_collision_checks(self) -> bool:
+        """Whether :meth:`in_collision` can ever be ``True`` (self or world model present)."""
+        return self.collision is not None or self.world is not None
+
+    def with_scene(self, scene: Scene | None) -> Robot:
+        """This robot checked against ``scene`` (replacing any scene it had).
+
+        The new robot's :meth:`in_collision` is self-collision OR collision of the robot's
+        collision geometry with the scene's objects (exact, coal; see
+        :mod:`tango_planner.robots.world`), its spec carries the scene (so it pickles to
+        workers and the map fingerprint changes with it). ``None`` removes the scene.
+
+        Parameters
+        ----------
+        scene : Scene or None
+            Obstacles in the robot's base frame.
+
+        Returns
+        -------
+        Robot
+
+        Raises
+        ------
+        ConfigError
+            The robot has no collision geometry (the planar arms: their links are lines in a
+            plane, without a 3-D body to check against obstacles).
+        InputError
+            ``scene`` is not a Scene, or an object touches a link fixed to the base.
+        """
+        if scene is None:
+            if self.spec.scene is None:
+                return self
+            return replace(self, world=None, spec=self.spec.without_scene)
+        if not isinstance(scene, Scene):
+            raise InputError(f"with_scene expects a Scene, got {type(scene).__name__}")
+        from tango_planner.robots.collision import PinocchioCollision
+        from tango_planner.robots.world import WorldCollision
+
+        coll = self.collision
+        if not isinstance(coll, PinocchioCollision):
+            raise ConfigError(
+                f"robot {self.name!r} has no collision geometry, so it cannot be checked "
+                "against a scene; scenes need a robot with collision meshes (panda4, panda7 or "
+                "a URDF robot)"
+            )
+        world = WorldCollision(coll, scene, n_threads=coll.n_threads)
+        return replace(self, world=world, spec=replace(self.spec, scene=scene))
+
+    def self_collision(self, q: FloatArray) -> NDArray[np.bool_]:
         """Self-collision flags, shape ``(n,)``; all ``False`` without a collision model."""
         q = np.atleast_2d(q)
         if self.collision is None:
             return np.zeros(q.shape[0], dtype=bool)
         return self.collision.in_collision(q)
 
+    def world_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Collision with the scene, shape ``(n,)``; all ``False`` without a scene."""
+        q = np.atleast_2d(q)
+        if self.world is None:
+            return np.zeros(q.shape[0], dtype=bool)
+        return self.world.in_collision(q)
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Any collision (self or with the scene), shape ``(n,)``; no validation (hot path).
+
+        The scene is checked only for configurations free of self-collision.
+        """
+        q = np.atleast_2d(q)
+        out = self.self_collision(q)
+        if self.world is not None:
+            free = np.flatnonzero(~out)
+            if free.size:
+                out[free] = self.world.in_collision(q[free])
+        return out
+
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
-        """Colliding geometry pairs at one configuration of shape ``(dof,)``."""
-        if self.collision is None:
+        """Colliding pairs at one configuration of shape ``(dof,)``.
+
+        Self-collision pairs ``(geometry, geometry)`` first, then world pairs
+        ``(robot geometry, "scene:<object name>")``.
+        """
+        qv = np.asarray(q, dtype=np.float64).reshape(-1)
+        out = [] if self.collision is None else self.collision.colliding_pairs(qv)
+        if self.world is not None:
+            out += [(g, f"scene:{o}") for g, o in self.world.colliding_objects(qv)]
+        return out
+
+    def colliding_objects(self, q: FloatArray) -> list[str]:
+        """Names of the scene objects the robot touches at one ``q`` of shape ``(dof,)``."""
+        if self.world is None:
             return []
-        return self.collision.colliding_pairs(np.asarray(q, dtype=np.float64).reshape(-1))
+        hits = self.world.colliding_objects(np.asarray(q, dtype=np.float64).reshape(-1))
+        return list(dict.fromkeys(o for _, o in hits))
 
     def describe(self) -> dict[str, Any]:
         """A JSON-serialisable summary (what ``tango robots`` prints)."""
@@ -453,4 +601,5 @@ class Robot:
             "tcp_frame": self.tcp_frame,
             "self_collision": self.collision is not None,
             "collision_pairs": 0 if self.collision is None else self.collision.n_pairs,
+            "scene": None if self.scene is None else self.scene.summary(),
         }

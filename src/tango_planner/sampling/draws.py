@@ -145,7 +145,8 @@ def _classify(q: FloatArray, safe_set: SafeSet, executor: Executor | None) -> Sa
     if not reps:
         return safe_set.classify(q)
     return SafetyReport(**{name: np.concatenate([getattr(r, name) for r in reps])
-                           for name in ("safe", "p", "cost", "in_limits", "collides")})
+                           for name in ("safe", "p", "cost", "in_limits", "collides",
+                                        "world_collides")})
 
 
 def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,

@@ -1,0 +1,412 @@
+"""Batched robot–world collision checking: the robot's collision geometry against a scene.
+
+The check is built like the self-collision check of :mod:`tango_planner.robots.collision`:
+
+* **Geometry**: a pinocchio ``GeometryModel`` holding the robot's collision geometries (the URDF's
+  collision meshes, as loaded by pinocchio/coal; placements after the joint reduction) and one
+  ``GeometryObject`` per scene object, fixed to the universe at its pose (coal ``Box``,
+  ``Cylinder``, ``Sphere``, or an OBBRSS ``BVHModel`` for a mesh). The checked pairs are every
+  *movable* robot geometry × every scene object. Robot geometries fixed to the base (the Panda's
+  ``panda_link0``) never move, so their pairs are checked once at construction: a scene object
+  touching the robot's base would make every configuration collide, and is refused.
+* **Conservative pre-filter** (numpy, batched): each movable robot geometry is enclosed in the
+  same capsule as for self-collision (:func:`~tango_planner.robots.collision.bounding_capsule`),
+  each scene object in its oriented bounding box (exact for a box; the enclosing box of a
+  cylinder, sphere or mesh). A capsule of radius ``r`` can touch the box only if its segment
+  meets the box inflated by ``r + margin`` on every side (this inflated box contains every point
+  within ``r`` of the box), tested by the slab method in the object's frame, after a cull on
+  bounding spheres. Configurations where no capsule meets any inflated box are certainly free;
+  the rest go to the exact check.
+* **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool`` of
+  that geometry model (coal narrow phase, stopping at the first colliding pair).
+
+The answer of :meth:`WorldCollision.in_collision` therefore equals a per-configuration
+``computeCollisions`` loop over the same pairs (:meth:`WorldCollision.in_collision_loop`), for
+any thread count and chunk size. A mesh is a surface (coal/FCL semantics): a link strictly inside
+a closed scene mesh, touching none of its triangles, is not reported.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.errors import ConfigError, InputError
+from tango_planner.robots.collision import (
+    DEFAULT_COLLISION_CHUNK,
+    DEFAULT_MARGIN,
+    DEFAULT_MIN_FILTER_BATCH,
+    bounding_capsule,
+)
+from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
+
+if TYPE_CHECKING:
+    from tango_planner.robots.collision import PinocchioCollision
+    from tango_planner.robots.kinematics import SerialChainKinematics
+
+__all__ = ["WORLD_PREFIX", "WorldCollision", "coal_geometry"]
+
+FloatArray = NDArray[np.float64]
+#: Prefix of the scene objects' geometry names in the world geometry model.
+WORLD_PREFIX = "world/"
+
+
+def coal_geometry(obj: SceneObject) -> Any:
+    """The coal collision geometry of a scene object (in the object's own frame).
+
+    Raises
+    ------
+    InputError
+        An object type coal cannot represent here.
+    """
+    import coal
+
+    if isinstance(obj, Box):
+        return coal.Box(*(float(v) for v in obj.size))
+    if isinstance(obj, Cylinder):
+        return coal.Cylinder(obj.radius, obj.length)
+    if isinstance(obj, Sphere):
+        return coal.Sphere(obj.radius)
+    if isinstance(obj, Mesh):
+        assert obj.faces is not None
+        bvh = coal.BVHModelOBBRSS()
+        verts = obj.scaled_vertices
+        bvh.beginModel(int(obj.faces.shape[0]), int(verts.shape[0]))
+        bvh.addVertices(np.ascontiguousarray(verts))
+        bvh.addTriangles(np.ascontiguousarray(obj.faces, dtype=np.int64))
+        bvh.endModel()
+        return bvh
+    raise InputError(f"{obj.label}: unsupported scene object type {type(obj).__name__}")
+
+
+class _WorldFilter:
+    """Capsules of the movable robot geometries against the scene objects' inflated boxes."""
+
+    def __init__(self, kinematics: SerialChainKinematics, model: Any, geoms: list[Any],
+                 scene: Scene, margin: float) -> None:
+        chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
+        self.kinematics = kinematics
+        self.ok = True
+        frame, start, direction, radius = [], [], [], []
+        for g in geoms:
+            cap = bounding_capsule(g)
+            name = model.names[int(g.parentJoint)]
+            if cap is None or name not in chain_index:
+                self.ok = False
+                return
+            ci = chain_index[name]
+            r0 = kinematics.joints[ci].axis_frame
+            r0 = np.eye(3) if r0 is None else r0
+            a, b = r0.T @ cap.a, r0.T @ cap.b
+            frame.append(ci)
+            start.append(a)
+            direction.append(b - a)
+            radius.append(cap.radius)
+        self._frame = np.array(frame, dtype=np.intp)
+        self._start = np.array(start).reshape(-1, 3)
+        self._dir = np.array(direction).reshape(-1, 3)
+        self._radius = np.array(radius)
+        self._bound = self._radius + 0.5 * np.linalg.norm(self._dir, axis=1)
+        centres, rots, halves = [], [], []
+        for obj in scene.objects:
+            c, h = obj.local_box()
+            rot = obj.pose.rotation
+            centres.append(obj.pose.position + rot @ c)
+            rots.append(rot)
+            halves.append(h)
+        self._w_centre = np.array(centres).reshape(-1, 3)
+        self._w_rot = np.array(rots).reshape(-1, 3, 3)
+        self._w_half = np.array(halves).reshape(-1, 3)
+        self._w_bound = np.linalg.norm(self._w_half, axis=1)
+        self.margin = float(margin)
+        self._groups = [(int(f), np.flatnonzero(self._frame == f))
+                        for f in sorted(set(frame))]
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)``: ``False`` only where no capsule can touch any object's box."""
+        n = q.shape[0]
+        n_w = self._w_centre.shape[0]
+        out = np.zeros(n, dtype=bool)
+        if n == 0 or n_w == 0 or self._frame.size == 0:
+            return out
+        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
+        n_g = self._frame.size
+        start = np.empty((n_g, 3, n))
+        direction = np.empty((n_g, 3, n))
+        rot = np.empty((3, 3, n))
+        for f, idx in self._groups:
+            fr, fo = frames[f]
+            for r in range(3):
+                for c in range(3):
+                    rot[r, c] = fr[r][c]
+            # (k, 3) local points @ R^T for every configuration: placed[k, r, n]
+            start[idx] = np.einsum("kc,rcn->krn", self._start[idx], rot)
+            direction[idx] = np.einsum("kc,rcn->krn", self._dir[idx], rot)
+            for r in range(3):
+                start[idx, r] += fo[r]
+        centre = start + 0.5 * direction  # (G, 3, n)
+        # bounding-sphere cull over (geometry, object, configuration)
+        diff = centre[:, None, :, :] - self._w_centre[None, :, :, None]  # (G, W, 3, n)
+        dist2 = np.einsum("gwrn,gwrn->gwn", diff, diff)
+        reach = self._bound[:, None] + self._w_bound[None, :] + self.margin
+        gg, ww, bb = np.nonzero(dist2 <= (reach * reach)[:, :, None])
+        if gg.size == 0:
+            return out
+        # slab test of the segment against the inflated box, in the object's frame
+        rt = self._w_rot[ww]  # (m, 3, 3): columns = object axes in the base frame
+        p = np.einsum("mrc,mr->mc", rt, start[gg, :, bb] - self._w_centre[ww])
+        d = np.einsum("mrc,mr->mc", rt, direction[gg, :, bb])
+        h = self._w_half[ww] + (self._radius[gg] + self.margin)[:, None]
+        small = np.abs(d) < 1e-12
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv = 1.0 / np.where(small, 1.0, d)
+            t1 = (-h - p) * inv
+            t2 = (h - p) * inv
+        lo = np.where(small, -np.inf, np.minimum(t1, t2))
+        hi = np.where(small, np.inf, np.maximum(t1, t2))
+        inside_par = ~small | (np.abs(p) <= h)  # a parallel axis must already be in its slab
+        t_lo = np.maximum(lo.max(axis=1), 0.0)
+        t_hi = np.minimum(hi.min(axis=1), 1.0)
+        hit = np.all(inside_par, axis=1) & (t_lo <= t_hi)
+        out[bb[hit]] = True
+        return out
+
+
+class WorldCollision:
+    """Collision of a robot's geometry with a :class:`~tango_planner.scenes.Scene`.
+
+    Parameters
+    ----------
+    robot_collision : PinocchioCollision
+        The robot's self-collision model (its reduced pinocchio model, geometry and chain).
+    scene : Scene
+        The obstacles, in the robot's base frame.
+    n_threads : int
+        C++ threads per batched call (≥ 1; results do not depend on it).
+    chunk : int
+        Configurations per pre-filter pass and per C++ call (≥ 1).
+    margin : float
+        Inflation of the pre-filter's capsules and boxes in m (≥ 0; speed only, never the
+        answer).
+    min_filter_batch : int
+        Batches smaller than this skip the pre-filter.
+
+    Raises
+    ------
+    ConfigError
+        ``n_threads`` or ``chunk`` below 1, or a negative margin.
+    InputError
+        A scene object intersects a robot geometry fixed to the base (every configuration
+        would collide); the message names both.
+    """
+
+    def __init__(
+        self,
+        robot_collision: PinocchioCollision,
+        scene: Scene,
+        *,
+        n_threads: int = 1,
+        chunk: int = DEFAULT_COLLISION_CHUNK,
+        margin: float = DEFAULT_MARGIN,
+        min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+    ) -> None:
+        import coal
+        import pinocchio as pin
+
+        if n_threads < 1:
+            raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
+        if chunk < 1:
+            raise ConfigError(f"chunk must be >= 1, got {chunk}")
+        if not margin >= 0.0:
+            raise ConfigError(f"margin must be >= 0, got {margin}")
+        self._pin = pin
+        self.scene = scene
+        self.model = robot_collision.model
+        self.n_threads = int(n_threads)
+        self.chunk = int(chunk)
+        self.min_filter_batch = int(min_filter_batch)
+        self._dof = int(self.model.nq)
+        robot_geoms = list(robot_collision.geom_model.geometryObjects)
+        geom = pin.GeometryModel()
+        movable: list[int] = []
+        fixed: list[int] = []
+        for g in robot_geoms:
+            gid = geom.addGeometryObject(pin.GeometryObject(g))
+            (fixed if int(g.parentJoint) == 0 else movable).append(gid)
+        world: list[int] = []
+        for obj in scene.objects:
+            rot = obj.pose.rotation
+            placement = pin.SE3(rot, np.asarray(obj.pose.position, dtype=np.float64))
+            go = pin.GeometryObject(WORLD_PREFIX + obj.name, 0, 0, placement, coal_geometry(obj))
+            world.append(geom.addGeometryObject(go))
+        # pairs fixed to the base: checked once, now
+        for f in fixed:
+            for w, obj in zip(world, scene.objects, strict=True):
+                gf, gw = geom.geometryObjects[f], geom.geometryObjects[w]
+                req, res = coal.CollisionRequest(), coal.CollisionResult()
+                if coal.collide(gf.geometry, _transform(gf.placement), gw.geometry,
+                                _transform(gw.placement), req, res):
+                    raise InputError(
+                        f"scene {scene.name!r}: {obj.label} intersects the robot's base "
+                        f"geometry {gf.name!r}, which never moves: every configuration would "
+                        "collide; hint: move the object off the robot's base"
+                    )
+        for g in movable:
+            for w in world:
+                geom.addCollisionPair(pin.CollisionPair(g, w))
+        self.geom_model = geom
+        names = [g.name for g in geom.geometryObjects]
+        self._pairs: tuple[tuple[str, str], ...] = tuple(
+            (names[p.first], names[p.second].removeprefix(WORLD_PREFIX))
+            for p in geom.collisionPairs
+        )
+        kin = robot_collision.kinematics
+        self.filter: _WorldFilter | None = None
+        if kin is not None:
+            filt = _WorldFilter(kin, self.model, [geom.geometryObjects[g] for g in movable],
+                                scene, margin)
+            self.filter = filt if filt.ok else None
+        self._pool = pin.GeometryPool(self.model, geom, self.n_threads)
+        self._data = self.model.createData()
+        self._gdata = pin.GeometryData(geom)
+        self._lock = threading.Lock()
+
+    @property
+    def n_pairs(self) -> int:
+        """Number of (movable robot geometry, scene object) pairs checked."""
+        return len(self._pairs)
+
+    @property
+    def n_objects(self) -> int:
+        """Number of scene objects."""
+        return len(self.scene.objects)
+
+    @property
+    def pairs(self) -> tuple[tuple[str, str], ...]:
+        """``(robot geometry name, scene object name)`` of the checked pairs."""
+        return self._pairs
+
+    def _check(self, q: FloatArray) -> FloatArray:
+        q = np.asarray(q, dtype=np.float64)
+        if q.ndim != 2 or q.shape[1] != self._dof:
+            raise InputError(f"expected configurations of shape (n, {self._dof}), got {q.shape}")
+        if not np.all(np.isfinite(q)):
+            raise InputError("configurations contain NaN or inf")
+        return q
+
+    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
+        res = self._pin.computeCollisionsInParallel(
+            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
+        )
+        return np.asarray(res, dtype=bool)
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """The pre-filter alone: ``False`` only where no pair can touch, shape ``(n,)``.
+
+        All ``True`` when there is no filter (a geometry without a bounding capsule).
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        if self.filter is None:
+            return np.ones(q.shape[0], dtype=bool)
+        return np.concatenate([
+            self.filter.maybe_colliding(q[s : s + self.chunk])
+            for s in range(0, q.shape[0], self.chunk)
+        ] or [np.zeros(0, dtype=bool)])
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """World-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
+
+        Exact (coal narrow phase) on the configurations the pre-filter cannot prove free;
+        equal to :meth:`in_collision_loop`.
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        n = q.shape[0]
+        out = np.zeros(n, dtype=bool)
+        if self.n_pairs == 0 or n == 0:
+            return out
+        with self._lock:
+            if self.filter is None or n < self.min_filter_batch:
+                for s in range(0, n, self.chunk):
+                    out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
+                return out
+            todo = np.concatenate([
+                s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
+                for s in range(0, n, self.chunk)
+            ])
+            for s in range(0, todo.size, self.chunk):
+                idx = todo[s : s + self.chunk]
+                out[idx] = self._exact(q[idx])
+        return out
+
+    def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Like :meth:`in_collision` without the pre-filter (every configuration in C++).
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        out = np.zeros(q.shape[0], dtype=bool)
+        if self.n_pairs == 0:
+            return out
+        with self._lock:
+            for s in range(0, q.shape[0], self.chunk):
+                out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
+        return out
+
+    def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Reference: one ``pinocchio.computeCollisions`` call per configuration.
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        out = np.zeros(q.shape[0], dtype=bool)
+        if self.n_pairs == 0:
+            return out
+        with self._lock:
+            for i, qi in enumerate(q):
+                out[i] = self._pin.computeCollisions(
+                    self.model, self._data, self.geom_model, self._gdata, qi, False
+                )
+        return out
+
+    def colliding_objects(self, q: FloatArray) -> list[tuple[str, str]]:
+        """``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape ``(dof,)``.
+
+        Raises
+        ------
+        InputError
+            ``q`` does not have ``dof`` finite values.
+        """
+        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        if self.n_pairs == 0:
+            return []
+        with self._lock:
+            self._pin.computeCollisions(
+                self.model, self._data, self.geom_model, self._gdata, q2[0], False
+            )
+            return [self._pairs[k] for k, res in enumerate(self._gdata.collisionResults)
+                    if res.isCollision()]
+
+
+def _transform(placement: Any) -> Any:
+    import coal
+
+    return coal.Transform3s(np.asarray(placement.rotation), np.asarray(placement.translation))

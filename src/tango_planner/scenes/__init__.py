@@ -1,0 +1,19 @@
+"""Obstacles in the robot's workspace: boxes, cylinders, spheres and meshes, and their loaders.
+
+See :mod:`tango_planner.scenes.scene` (the values) and :mod:`tango_planner.scenes.loading`
+(MoveIt planning-scene YAML and the project scene YAML).
+"""
+
+from tango_planner.scenes.loading import load_scene, scene_from_moveit
+from tango_planner.scenes.scene import (
+    Box,
+    Cylinder,
+    Mesh,
+    Pose,
+    Scene,
+    SceneObject,
+    Sphere,
+)
+
+__all__ = ["Box", "Cylinder", "Mesh", "Pose", "Scene", "SceneObject", "Sphere", "load_scene",
+           "scene_from_moveit"]

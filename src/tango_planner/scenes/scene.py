@@ -1,0 +1,673 @@
+"""Scene values: rigid obstacles (box, cylinder, sphere, triangle mesh) in the robot's base frame.
+
+Every object has a :class:`Pose` in the robot's base frame (for the built-in Pandas
+``panda_link0``; for a URDF robot the frame of its root link): a position in m and a unit
+quaternion ``(x, y, z, w)`` (the order of ROS/MoveIt messages and of the MotionBenchMaker files;
+Drake and Eigen write ``w`` first). Geometry is given in the object's own frame, centred on its
+origin, as in MoveIt's ``shape_msgs/SolidPrimitive``: a box by its full side lengths, a cylinder
+by radius and full length along its local ``z`` axis, a sphere by its radius, a mesh by its
+vertices (m, after ``scale``) and triangles.
+
+Values are immutable (frozen dataclasses, read-only arrays) and checked on construction: every
+error is an :class:`~tango_planner.errors.InputError` naming the object. A :class:`Scene` has a
+canonical JSON-safe dictionary (:meth:`Scene.to_dict`, with mesh vertices and faces embedded, so
+a map that stores it needs no file) and a SHA-256 fingerprint of that dictionary.
+
+Semantics of meshes: a mesh is a *surface* (as in MoveIt/FCL and coal): a robot link strictly
+inside a closed mesh, without touching its triangles, is not in collision with it. Boxes,
+cylinders and spheres are solid.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from tango_planner.errors import InputError
+
+__all__ = [
+    "MESH_SUFFIXES",
+    "QUATERNION_TOLERANCE",
+    "SCENE_FORMAT",
+    "Box",
+    "Cylinder",
+    "Mesh",
+    "Pose",
+    "Scene",
+    "SceneObject",
+    "Sphere",
+]
+
+FloatArray = NDArray[np.float64]
+#: A quaternion whose norm differs from 1 by at most this is normalised; farther is an error.
+QUATERNION_TOLERANCE = 1e-3
+#: Norm deviations below this are left alone (so normalising is idempotent bit for bit).
+_NORM_EXACT = 1e-12
+#: Mesh file suffixes read by :class:`Mesh` (through coal's assimp loader).
+MESH_SUFFIXES = (".stl", ".obj")
+#: ``format`` tag of :meth:`Scene.to_dict` (and of the project scene YAML).
+SCENE_FORMAT = "tango-scene"
+#: Version of the scene dictionary.
+SCENE_VERSION = 1
+#: Largest mesh accepted (vertices, triangles): a map embeds the mesh in its JSON manifest.
+MAX_MESH_VERTICES = 50_000
+
+
+def _readonly(a: ArrayLike, dtype: Any = np.float64) -> NDArray[Any]:
+    arr = np.array(a, dtype=dtype)
+    arr.setflags(write=False)
+    return arr
+
+
+def _vector(value: Any, n: int, what: str, owner: str) -> FloatArray:
+    """``value`` as ``n`` finite real numbers, else InputError naming ``owner``."""
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise InputError(f"{owner}: {what} must be {n} finite numbers, got {value!r:.80}")
+    try:
+        items = list(np.asarray(value, dtype=object).reshape(-1))
+    except (TypeError, ValueError):
+        raise InputError(f"{owner}: {what} must be {n} finite numbers, got {value!r:.80}"
+                         ) from None
+    if len(items) != n or any(
+        isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating))
+        for x in items
+    ):
+        raise InputError(f"{owner}: {what} must be {n} finite numbers, got {value!r:.80}")
+    arr = np.array([float(x) for x in items], dtype=np.float64)
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{owner}: {what} must be finite, got {arr.tolist()}")
+    return arr
+
+
+def _positive(value: Any, what: str, owner: str) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, float, np.integer, np.floating)
+    ):
+        raise InputError(f"{owner}: {what} must be a number > 0, got {value!r:.80}")
+    v = float(value)
+    if not (math.isfinite(v) and v > 0.0):
+        raise InputError(f"{owner}: {what} must be finite and > 0, got {v}")
+    return v
+
+
+def quaternion_matrix(quat: FloatArray) -> FloatArray:
+    """Rotation matrix ``(3, 3)`` of a unit quaternion ``(x, y, z, w)``."""
+    x, y, z, w = (float(v) for v in quat)
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+@dataclass(frozen=True, eq=False)
+class Pose:
+    """A rigid placement in the robot's base frame.
+
+    Attributes
+    ----------
+    position : ndarray of shape (3,)
+        Origin of the object's frame, in m (read-only).
+    quaternion : ndarray of shape (4,)
+        Orientation as a unit quaternion ``(x, y, z, w)`` (read-only). A quaternion within
+        :data:`QUATERNION_TOLERANCE` of unit norm is normalised on construction.
+    owner : str
+        Name used in error messages (not part of the value: ignored by equality).
+
+    Raises
+    ------
+    InputError
+        (Constructor) not 3 / 4 finite numbers, or a quaternion norm farther than
+        :data:`QUATERNION_TOLERANCE` from 1.
+    """
+
+    position: FloatArray = field(default_factory=lambda: np.zeros(3))
+    quaternion: FloatArray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))
+    owner: str = field(default="pose", compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        pos = _vector(self.position, 3, "position", self.owner)
+        quat = _vector(self.quaternion, 4, "quaternion (x, y, z, w)", self.owner)
+        norm = float(np.linalg.norm(quat))
+        if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+            raise InputError(
+                f"{self.owner}: quaternion (x, y, z, w) = {quat.tolist()} has norm {norm:.6g}, "
+                f"not within {QUATERNION_TOLERANCE:g} of 1 (a rotation needs a unit quaternion)"
+            )
+        if abs(norm - 1.0) > _NORM_EXACT:
+            quat = quat / norm
+        object.__setattr__(self, "position", _readonly(pos))
+        object.__setattr__(self, "quaternion", _readonly(quat))
+
+    @property
+    def rotation(self) -> FloatArray:
+        """Rotation matrix, shape ``(3, 3)`` (object frame → base frame)."""
+        return quaternion_matrix(self.quaternion)
+
+    def transform(self, points: FloatArray) -> FloatArray:
+        """Points ``(k, 3)`` in the object's frame → base frame, shape ``(k, 3)``."""
+        return np.asarray(points, dtype=np.float64) @ self.rotation.T + self.position
+
+    def compose(self, inner: Pose) -> Pose:
+        """The pose ``self ∘ inner`` (``inner`` given in this pose's frame)."""
+        x1, y1, z1, w1 = self.quaternion
+        x2, y2, z2, w2 = inner.quaternion
+        quat = np.array([
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        ])
+        return Pose(self.position + self.rotation @ inner.position, quat, owner=inner.owner)
+
+    def to_dict(self) -> dict[str, list[float]]:
+        """``{"position": [x, y, z], "quaternion": [x, y, z, w]}``."""
+        return {"position": [float(v) for v in self.position],
+                "quaternion": [float(v) for v in self.quaternion]}
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Pose) and self.to_dict() == other.to_dict()
+
+    def __hash__(self) -> int:
+        return hash(json.dumps(self.to_dict()))
+
+
+@dataclass(frozen=True, eq=False)
+class SceneObject:
+    """Base of the obstacle types: a unique ``name`` and a ``pose`` in the base frame.
+
+    Equality and hashing are by :meth:`to_dict` (the canonical value).
+    """
+
+    type_name: ClassVar[str] = ""
+
+    name: str
+    pose: Pose
+
+    def _check_base(self) -> None:
+        if not isinstance(self.name, str) or not self.name or len(self.name) > 256:
+            raise InputError(f"scene object name must be a non-empty string (at most 256 "
+                             f"characters), got {self.name!r:.80}")
+        if not isinstance(self.pose, Pose):
+            raise InputError(f"{self.label}: pose must be a Pose, got {type(self.pose).__name__}")
+
+    @property
+    def label(self) -> str:
+        """``"<type> <name>"`` for messages."""
+        return f"{self.type_name} {self.name!r}"
+
+    def local_box(self) -> tuple[FloatArray, FloatArray]:
+        """Bounding box in the object's own frame: ``(centre (3,), half_extents (3,))`` in m."""
+        raise NotImplementedError
+
+    def aabb(self) -> FloatArray:
+        """Axis-aligned bounding box in the base frame, shape ``(2, 3)`` (lower; upper), in m."""
+        centre, half = self.local_box()
+        rot = self.pose.rotation
+        c = self.pose.position + rot @ centre
+        h = np.abs(rot) @ half
+        return np.array([c - h, c + h])
+
+    def _geometry_dict(self) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe canonical form: ``name``, ``type``, the geometry fields and the pose."""
+        return {"name": self.name, "type": self.type_name, **self._geometry_dict(),
+                **self.pose.to_dict()}
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, SceneObject) and self.to_dict() == other.to_dict()
+
+    def __hash__(self) -> int:
+        return hash(json.dumps(self.to_dict(), sort_keys=True))
+
+
+@dataclass(frozen=True, eq=False)
+class Box(SceneObject):
+    """A solid box centred on its frame's origin.
+
+    Attributes
+    ----------
+    size : ndarray of shape (3,)
+        Full side lengths along the local x, y, z axes, in m (each > 0; read-only).
+
+    Raises
+    ------
+    InputError
+        (Constructor) a side not finite or ≤ 0, or a bad name/pose.
+    """
+
+    type_name: ClassVar[str] = "box"
+    size: FloatArray = field(default_factory=lambda: np.ones(3))
+
+    def __post_init__(self) -> None:
+        self._check_base()
+        size = _vector(self.size, 3, "size", self.label)
+        if np.any(size <= 0):
+            raise InputError(f"{self.label}: size must be > 0 on every axis, got {size.tolist()}")
+        object.__setattr__(self, "size", _readonly(size))
+
+    def local_box(self) -> tuple[FloatArray, FloatArray]:
+        return np.zeros(3), 0.5 * self.size
+
+    def _geometry_dict(self) -> dict[str, Any]:
+        return {"size": [float(v) for v in self.size]}
+
+
+@dataclass(frozen=True, eq=False)
+class Cylinder(SceneObject):
+    """A solid cylinder centred on its frame's origin, axis along the local ``z``.
+
+    Attributes
+    ----------
+    radius : float
+        Radius in m (> 0).
+    length : float
+        Full length along the local z axis, in m (> 0). (MoveIt's ``dimensions`` are
+        ``[height, radius]``.)
+
+    Raises
+    ------
+    InputError
+        (Constructor) a dimension not finite or ≤ 0, or a bad name/pose.
+    """
+
+    type_name: ClassVar[str] = "cylinder"
+    radius: float = 1.0
+    length: float = 1.0
+
+    def __post_init__(self) -> None:
+        self._check_base()
+        object.__setattr__(self, "radius", _positive(self.radius, "radius", self.label))
+        object.__setattr__(self, "length", _positive(self.length, "length", self.label))
+
+    def local_box(self) -> tuple[FloatArray, FloatArray]:
+        return np.zeros(3), np.array([self.radius, self.radius, 0.5 * self.length])
+
+    def aabb(self) -> FloatArray:
+        # exact: extent along base axis i is |a_i| L/2 + r sqrt(1 - a_i²), a = the cylinder axis
+        axis = self.pose.rotation[:, 2]
+        h = np.abs(axis) * 0.5 * self.length + self.radius * np.sqrt(
+            np.clip(1.0 - axis * axis, 0.0, 1.0))
+        c = self.pose.position
+        return np.array([c - h, c + h])
+
+    def _geometry_dict(self) -> dict[str, Any]:
+        return {"radius": self.radius, "length": self.length}
+
+
+@dataclass(frozen=True, eq=False)
+class Sphere(SceneObject):
+    """A solid sphere centred on its frame's origin.
+
+    Attributes
+    ----------
+    radius : float
+        Radius in m (> 0).
+
+    Raises
+    ------
+    InputError
+        (Constructor) radius not finite or ≤ 0, or a bad name/pose.
+    """
+
+    type_name: ClassVar[str] = "sphere"
+    radius: float = 1.0
+
+    def __post_init__(self) -> None:
+        self._check_base()
+        object.__setattr__(self, "radius", _positive(self.radius, "radius", self.label))
+
+    def local_box(self) -> tuple[FloatArray, FloatArray]:
+        return np.zeros(3), np.full(3, self.radius)
+
+    def _geometry_dict(self) -> dict[str, Any]:
+        return {"radius": self.radius}
+
+
+def read_mesh_file(path: str | Path, owner: str) -> tuple[FloatArray, NDArray[np.int64]]:
+    """Vertices ``(k, 3)`` (file units) and triangles ``(f, 3)`` of an STL or OBJ file.
+
+    Read with coal's assimp loader (the one pinocchio uses for URDF meshes), unscaled.
+
+    Raises
+    ------
+    InputError
+        Not ``.stl``/``.obj``, missing or unreadable file, no triangles, too many vertices.
+    """
+    p = Path(path)
+    if p.suffix.lower() not in MESH_SUFFIXES:
+        raise InputError(f"{owner}: mesh file {str(p)!r} must be STL or OBJ "
+                         f"({', '.join(MESH_SUFFIXES)}), got suffix {p.suffix!r}")
+    if not p.is_file():
+        raise InputError(f"{owner}: mesh file not found: {str(p)!r}")
+    import coal
+
+    try:
+        with p.open("rb"):
+            pass
+        model = coal.MeshLoader().load(str(p), np.ones(3))
+    except (OSError, ValueError, RuntimeError) as exc:
+        first = str(exc).strip().splitlines()
+        why = next((ln for ln in first if "Unable" in ln or "Could not" in ln), first[-1]
+                   if first else type(exc).__name__)
+        raise InputError(f"{owner}: cannot read mesh file {str(p)!r}: {why.strip()}") from None
+    n_tris = int(model.num_tris)
+    verts = np.asarray(model.vertices(), dtype=np.float64).reshape(-1, 3)
+    faces = np.array([[model.tri_indices(i)[j] for j in range(3)] for i in range(n_tris)],
+                     dtype=np.int64).reshape(-1, 3)
+    if n_tris == 0 or verts.shape[0] < 3:
+        raise InputError(f"{owner}: mesh file {str(p)!r} has no triangles")
+    return verts, faces
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh(SceneObject):
+    """A triangle mesh (a surface; see the module notes), loaded from an STL or OBJ file.
+
+    Attributes
+    ----------
+    path : str
+        The file it was read from (provenance; empty when built from vertices directly).
+    scale : ndarray of shape (3,)
+        Scale applied to the file's coordinates per local axis (each > 0; read-only). MoveIt and
+        URDF meshes are in m with scale 1.
+    vertices : ndarray of shape (k, 3) or None
+        Unscaled vertices in the file's units (read-only). ``None`` (default) reads ``path``.
+    faces : ndarray of shape (f, 3) or None
+        Triangles as vertex indices (read-only); given together with ``vertices``.
+
+    Raises
+    ------
+    InputError
+        (Constructor) missing, unreadable or non-STL/OBJ file; vertices not finite, faces out of
+        range, fewer than one triangle, more than ``MAX_MESH_VERTICES`` vertices; a scale not
+        finite or ≤ 0; a bad name/pose.
+    """
+
+    type_name: ClassVar[str] = "mesh"
+    path: str = ""
+    scale: FloatArray = field(default_factory=lambda: np.ones(3))
+    vertices: FloatArray | None = field(default=None, repr=False)
+    faces: NDArray[np.int64] | None = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        self._check_base()
+        if not isinstance(self.path, str):
+            raise InputError(f"{self.label}: path must be a string, got {self.path!r:.80}")
+        scale = _vector(self.scale, 3, "scale", self.label)
+        if np.any(scale <= 0):
+            raise InputError(f"{self.label}: scale must be > 0 on every axis, got "
+                             f"{scale.tolist()}")
+        object.__setattr__(self, "scale", _readonly(scale))
+        if self.vertices is None or self.faces is None:
+            if self.vertices is not None or self.faces is not None:
+                raise InputError(f"{self.label}: give both vertices and faces, or neither")
+            if not self.path:
+                raise InputError(f"{self.label}: a mesh needs a file path or vertices and faces")
+            verts, faces = read_mesh_file(self.path, self.label)
+        else:
+            try:
+                verts = np.asarray(self.vertices, dtype=np.float64)
+                faces = np.asarray(self.faces)
+            except (TypeError, ValueError):
+                raise InputError(f"{self.label}: vertices and faces must be numeric arrays"
+                                 ) from None
+            if verts.ndim != 2 or verts.shape[1] != 3 or verts.shape[0] < 3:
+                raise InputError(f"{self.label}: vertices must have shape (k >= 3, 3), got "
+                                 f"{verts.shape}")
+            if not np.all(np.isfinite(verts)):
+                raise InputError(f"{self.label}: vertices must be finite")
+            if (faces.ndim != 2 or faces.shape[1] != 3 or faces.shape[0] < 1
+                    or faces.dtype.kind not in "iu"):
+                raise InputError(f"{self.label}: faces must be integers of shape (f >= 1, 3), "
+                                 f"got {faces.shape} {faces.dtype}")
+            if faces.min() < 0 or faces.max() >= verts.shape[0]:
+                raise InputError(f"{self.label}: face indices must be in [0, {verts.shape[0]})")
+        if verts.shape[0] > MAX_MESH_VERTICES:
+            raise InputError(f"{self.label}: {verts.shape[0]} vertices, at most "
+                             f"{MAX_MESH_VERTICES} are accepted (simplify the mesh)")
+        object.__setattr__(self, "vertices", _readonly(verts))
+        object.__setattr__(self, "faces", _readonly(faces, np.int64))
+
+    @property
+    def scaled_vertices(self) -> FloatArray:
+        """Vertices in m in the object's frame, ``(k, 3)``."""
+        assert self.vertices is not None
+        return self.vertices * self.scale
+
+    def local_box(self) -> tuple[FloatArray, FloatArray]:
+        v = self.scaled_vertices
+        lo, hi = v.min(axis=0), v.max(axis=0)
+        return 0.5 * (lo + hi), 0.5 * (hi - lo)
+
+    def aabb(self) -> FloatArray:
+        pts = self.pose.transform(self.scaled_vertices)
+        return np.array([pts.min(axis=0), pts.max(axis=0)])
+
+    def _geometry_dict(self) -> dict[str, Any]:
+        assert self.vertices is not None and self.faces is not None
+        return {"path": self.path, "scale": [float(v) for v in self.scale],
+                "vertices": self.vertices.tolist(), "faces": self.faces.tolist()}
+
+
+OBJECT_TYPES: dict[str, type[SceneObject]] = {
+    "box": Box, "cylinder": Cylinder, "sphere": Sphere, "mesh": Mesh,
+}
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """A set of rigid obstacles fixed in the robot's base frame.
+
+    Attributes
+    ----------
+    objects : tuple of SceneObject
+        The obstacles (:class:`Box`, :class:`Cylinder`, :class:`Sphere`, :class:`Mesh`), names
+        unique. May be empty.
+    name : str
+        A label (e.g. the file it came from); part of the value.
+
+    Raises
+    ------
+    InputError
+        (Constructor) an element that is not a scene object, or two objects with one name.
+
+    Notes
+    -----
+    Equality and hashing are by :meth:`fingerprint` (the canonical value), so a scene can be a
+    cache key and part of a :class:`~tango_planner.robots.RobotSpec`.
+    """
+
+    objects: tuple[SceneObject, ...] = ()
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise InputError(f"scene name must be a string, got {self.name!r:.80}")
+        objs = tuple(self.objects)
+        seen: set[str] = set()
+        for obj in objs:
+            if not isinstance(obj, SceneObject) or type(obj) not in OBJECT_TYPES.values():
+                raise InputError(f"scene {self.name!r}: objects must be Box, Cylinder, Sphere "
+                                 f"or Mesh, got {type(obj).__name__}")
+            if obj.name in seen:
+                raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
+                                 "(names must be unique)")
+            seen.add(obj.name)
+        object.__setattr__(self, "objects", objs)
+
+    def __len__(self) -> int:
+        return len(self.objects)
+
+    def __getitem__(self, name: str) -> SceneObject:
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        raise KeyError(name)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Object names, in order."""
+        return tuple(o.name for o in self.objects)
+
+    def counts(self) -> dict[str, int]:
+        """Number of objects per type (``box``, ``cylinder``, ``sphere``, ``mesh``)."""
+        return {t: sum(1 for o in self.objects if o.type_name == t) for t in OBJECT_TYPES}
+
+    def aabbs(self) -> FloatArray:
+        """Axis-aligned bounding boxes in the base frame, shape ``(m, 2, 3)`` (lower; upper)."""
+        if not self.objects:
+            return np.zeros((0, 2, 3))
+        return np.stack([o.aabb() for o in self.objects])
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe canonical form (meshes embedded), with its ``fingerprint``.
+
+        ``{"format": "tango-scene", "version": 1, "name": ..., "objects": [...],
+        "fingerprint": "<sha256 hex>"}``; :meth:`from_dict` is the inverse.
+        """
+        return {**self._canonical(), "fingerprint": self.fingerprint()}
+
+    def _canonical(self) -> dict[str, Any]:
+        return {"format": SCENE_FORMAT, "version": SCENE_VERSION, "name": self.name,
+                "objects": [o.to_dict() for o in self.objects]}
+
+    @cached_property
+    def _fingerprint(self) -> str:
+        text = json.dumps(self._canonical(), sort_keys=True, separators=(",", ":"),
+                          allow_nan=False)
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+    def fingerprint(self) -> str:
+        """SHA-256 (hex) of the canonical dictionary (sorted keys, compact JSON)."""
+        return self._fingerprint
+
+    def summary(self) -> dict[str, Any]:
+        """Short JSON-safe description (what ``tango info --json`` shows as ``scene``).
+
+        Keys: ``name``, ``n_objects``, ``counts`` (per type), ``objects`` (names),
+        ``sha256`` (the :meth:`fingerprint`).
+        """
+        return {"name": self.name, "n_objects": len(self.objects), "counts": self.counts(),
+                "objects": list(self.names), "sha256": self.fingerprint()}
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Scene) and self.fingerprint() == other.fingerprint()
+
+    def __hash__(self) -> int:
+        return hash(self.fingerprint())
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any], *, base_dir: str | Path | None = None) -> Scene:
+        """Build a scene from its dictionary (:meth:`to_dict`, or the project scene YAML).
+
+        Parameters
+        ----------
+        d : mapping
+            ``{"name": str, "objects": [...]}``; ``format``/``version`` and ``fingerprint``
+            optional (a given fingerprint must match the content). Each object has ``name``,
+            ``type`` (``box``: ``size``; ``cylinder``: ``radius``, ``length``; ``sphere``:
+            ``radius``; ``mesh``: ``path`` and/or ``vertices`` + ``faces``, optional ``scale``),
+            ``position`` (default origin) and ``quaternion`` ``[x, y, z, w]`` (default identity).
+        base_dir : path, optional
+            Folder that relative mesh paths are resolved against (the YAML file's folder).
+
+        Raises
+        ------
+        InputError
+            Not a mapping, unknown keys, wrong format or version, an object of unknown type or
+            with bad fields (the message names it), or a fingerprint that does not match.
+        """
+        if not isinstance(d, Mapping):
+            raise InputError(f"scene must be a mapping, got {type(d).__name__}")
+        unknown = set(d) - {"format", "version", "name", "objects", "fingerprint"}
+        if unknown:
+            raise InputError(f"scene has unknown key(s) {', '.join(sorted(map(str, unknown)))} "
+                             "(expected format, version, name, objects, fingerprint)")
+        if d.get("format", SCENE_FORMAT) != SCENE_FORMAT:
+            raise InputError(f"scene format must be {SCENE_FORMAT!r}, got {d.get('format')!r:.40}")
+        version = d.get("version", SCENE_VERSION)
+        if isinstance(version, bool) or version != SCENE_VERSION:
+            raise InputError(f"scene version {version!r:.20} is not supported (this "
+                             f"tango-planner reads version {SCENE_VERSION})")
+        name = d.get("name", "")
+        if not isinstance(name, str):
+            raise InputError(f"scene name must be a string, got {name!r:.80}")
+        raw = d.get("objects", [])
+        if not isinstance(raw, Sequence) or isinstance(raw, (str, bytes)):
+            raise InputError(f"scene {name!r}: 'objects' must be a list")
+        objects = tuple(object_from_dict(o, i, base_dir) for i, o in enumerate(raw))
+        scene = cls(objects=objects, name=name)
+        fp = d.get("fingerprint")
+        if fp is not None and fp != scene.fingerprint():
+            raise InputError(f"scene {name!r}: fingerprint mismatch (recorded {fp!s:.16}…, "
+                             f"content gives {scene.fingerprint()[:16]}…): the scene was edited")
+        return scene
+
+
+_OBJECT_KEYS: dict[str, frozenset[str]] = {
+    "box": frozenset({"size"}),
+    "cylinder": frozenset({"radius", "length"}),
+    "sphere": frozenset({"radius"}),
+    "mesh": frozenset({"path", "scale", "vertices", "faces"}),
+}
+_REQUIRED: dict[str, tuple[str, ...]] = {
+    "box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "mesh": (),
+}
+
+
+def object_from_dict(d: Any, index: int, base_dir: str | Path | None = None) -> SceneObject:
+    """One scene object from its dictionary (see :meth:`Scene.from_dict`).
+
+    Raises
+    ------
+    InputError
+        Not a mapping, missing name, unknown type or keys, missing or bad fields.
+    """
+    if not isinstance(d, Mapping):
+        raise InputError(f"scene object {index}: must be a mapping, got {type(d).__name__}")
+    name = d.get("name")
+    if not isinstance(name, str) or not name:
+        raise InputError(f"scene object {index}: needs a non-empty string 'name', got "
+                         f"{name!r:.80}")
+    kind = d.get("type")
+    if kind not in OBJECT_TYPES:
+        raise InputError(f"scene object {name!r}: unknown type {kind!r:.40} (expected one of "
+                         f"{', '.join(OBJECT_TYPES)})")
+    label = f"{kind} {name!r}"
+    allowed = _OBJECT_KEYS[kind] | {"name", "type", "position", "quaternion"}
+    unknown = set(d) - allowed
+    if unknown:
+        raise InputError(f"{label}: unknown key(s) {', '.join(sorted(map(str, unknown)))} "
+                         f"(a {kind} has {', '.join(sorted(allowed))})")
+    missing = [k for k in _REQUIRED[kind] if k not in d]
+    if missing:
+        raise InputError(f"{label}: missing {', '.join(missing)}")
+    pose = Pose(d.get("position", [0.0, 0.0, 0.0]), d.get("quaternion", [0.0, 0.0, 0.0, 1.0]),
+                owner=label)
+    if kind == "box":
+        return Box(name=name, pose=pose, size=d["size"])
+    if kind == "cylinder":
+        return Cylinder(name=name, pose=pose, radius=d["radius"], length=d["length"])
+    if kind == "sphere":
+        return Sphere(name=name, pose=pose, radius=d["radius"])
+    path = d.get("path", "")
+    if not isinstance(path, str):
+        raise InputError(f"{label}: path must be a string, got {path!r:.80}")
+    if "vertices" in d or "faces" in d:
+        return Mesh(name=name, pose=pose, path=path, scale=d.get("scale", [1.0, 1.0, 1.0]),
+                    vertices=d.get("vertices"), faces=d.get("faces"))
+    if path and base_dir is not None and not Path(path).is_absolute():
+        path = str(Path(base_dir) / path)
+    return Mesh(name=name, pose=pose, path=path, scale=d.get("scale", [1.0, 1.0, 1.0]))
