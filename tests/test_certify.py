@@ -53,6 +53,29 @@ def test_uniform_sampling_is_uniform_on_triangle() -> None:
     np.testing.assert_array_equal(sample_uniform(P, 10, 3), sample_uniform(P, 10, 3))
 
 
+def test_staged_face_tests_accept_exactly_the_full_test() -> None:
+    # a 7-D polytope with many faces (more than the first stage tests) in a box that some
+    # faces do not cut: the sampler must return the draws the one-shot test A x <= b accepts,
+    # in the same order, from the same stream
+    rng = np.random.default_rng(5)
+    n = 7
+    normals = rng.normal(size=(60, n))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    offsets = rng.uniform(0.3, 1.5, size=60)
+    A = np.vstack([np.eye(n), -np.eye(n), normals])
+    b = np.concatenate([np.ones(n), np.ones(n), offsets])
+    P = Polytope(A, b)
+    lo, hi = -np.ones(n), np.ones(n)
+    got = sample_uniform(P, 500, 11, box=(lo, hi))
+    gen = np.random.default_rng(11)
+    ref: list[np.ndarray] = []
+    while sum(r.shape[0] for r in ref) < 500:
+        x = gen.uniform(lo, hi, size=(200_000, n))
+        ref.append(x[np.all(x @ A.T <= b, axis=1)])
+    np.testing.assert_array_equal(got, np.concatenate(ref)[:500])
+    assert np.all(P.contains(got, tol=0.0))
+
+
 def test_certificate_guarantee_by_monte_carlo() -> None:
     # Unit square, unsafe where x > 1 - f: true unsafe fraction f.
     P = Polytope.from_box([0, 0], [1, 1])

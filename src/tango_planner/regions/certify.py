@@ -247,9 +247,10 @@ def sample_uniform(polytope: Polytope, n_samples: int, rng: RngLike = None, *,
     drawn = 0
     accepted = 0
     A, b = polytope.A, polytope.b
+    first, rest = _face_order(A, b, lo, hi)
     while have < n_samples:
         rate = (accepted + 1) / (drawn + 2)
-        batch = int(min(max(64, 1.3 * (n_samples - have) / rate), 200_000))
+        batch = int(min(max(64, 1.3 * (n_samples - have) / rate), _MAX_BATCH))
         if drawn + batch > max_draws:
             batch = max_draws - drawn
             if batch <= 0:
@@ -257,13 +258,56 @@ def sample_uniform(polytope: Polytope, n_samples: int, rng: RngLike = None, *,
                                   f"{n_samples} samples (acceptance {accepted / drawn:.2e}); "
                                   f"hint: the region is very thin, raise max_draws")
         x = gen.uniform(lo, hi, size=(batch, polytope.n_dim))
-        ok = np.all(x @ A.T <= b, axis=1)
+        ok = _inside(x, A, b, first, rest)
         drawn += batch
         accepted += int(ok.sum())
         good = x[ok]
         out.append(good)
         have += good.shape[0]
     return np.concatenate(out)[:n_samples] if out else np.empty((0, polytope.n_dim))
+
+
+#: Largest batch of box draws per round of the rejection sampler (bounds its temporaries).
+_MAX_BATCH = 200_000
+#: Faces tested on every box draw; the other faces only on the draws these accept.
+_FIRST_FACES = 16
+#: A face whose plane lies beyond the box by more than this fraction of the range of ``a·x``
+#: over the box holds for every box draw and is not tested.
+_NO_CUT = 1e-9
+
+
+def _face_order(A: FloatArray, b: FloatArray, lo: FloatArray, hi: FloatArray
+                ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Faces ordered by how much of the box ``[lo, hi]`` they cut off (most first), split into
+    the first :data:`_FIRST_FACES` and the rest.
+
+    The cut-off share is estimated by the position of ``b`` in the range ``[min, max]`` of
+    ``a·x`` over the box (closed form); faces that cut nothing (``b`` above the maximum by more
+    than :data:`_NO_CUT` of the range) are dropped. Only the order of the tests depends on it,
+    never which draws are accepted.
+    """
+    mid = 0.5 * (lo + hi)
+    half = 0.5 * np.abs(A) @ (hi - lo)
+    centre = A @ mid
+    share = (centre + half - b) / np.maximum(2.0 * half, 1e-300)  # > 0: cuts the box
+    order = np.argsort(-share, kind="stable")
+    # a face counts as cutting nothing only with a margin far above the round-off of a·x
+    cuts = share[order] > -_NO_CUT
+    order = order[cuts] if np.any(cuts) else order[:1]
+    return order[:_FIRST_FACES], order[_FIRST_FACES:]
+
+
+def _inside(x: FloatArray, A: FloatArray, b: FloatArray, first: NDArray[np.intp],
+            rest: NDArray[np.intp]) -> NDArray[np.bool_]:
+    """``A x ≤ b`` row-wise for draws ``x`` of the box: the most cutting faces on every draw,
+    the remaining cutting faces on the survivors (faces that cut nothing off the box hold for
+    every draw). Each face's test is the same comparison as on the full product."""
+    ok = np.all(x @ A[first].T <= b[first], axis=1)
+    if rest.size:
+        live = np.flatnonzero(ok)
+        if live.size:
+            ok[live] = np.all(x[live] @ A[rest].T <= b[rest], axis=1)
+    return ok
 
 
 def certify_region(polytope: Polytope, safe_set: SafetyOracle,

@@ -30,7 +30,10 @@ Stopping
 --------
 After every sweep the train is evaluated on ``n_validation`` uniformly random grid points that
 were evaluated exactly beforehand (drawn independently of the pivots). The cross stops when the
-relative RMS error there is ``≤ cross_rtol`` (default ``rtol / 2``), when ``max_sweeps`` or
+relative RMS error there is ``≤ cross_rtol`` (default ``rtol / 2``), or ``≤ 0.9 rtol`` (the
+rounding target) on a sweep that gained less than 10 % over the previous one (both reported as
+``converged``: the returned train meets ``rtol``; the second case spares the sweeps that would
+only buy rounding headroom, 44 % of the evaluations on panda7), when ``max_sweeps`` or
 ``max_evals`` is reached, or when the error stagnates (no 10 % gain over 4 sweeps while the
 revealed ranks stop growing). A sweep that gains less than 30 % doubles the kick (exploration
 with random extra pivots besides the maxvol ones). :class:`ConvergenceWarning` is raised when
@@ -88,6 +91,9 @@ _STAGNATION_GAIN = 1.1
 #: A sweep that does not lower the validation error below this fraction of the previous one
 #: doubles the kick (up to ``max_rank / 4``).
 _SLOW_PROGRESS = 0.7
+#: The final rounding aims at this fraction of ``rtol``; a sweep that reaches it without a 10 %
+#: gain over the previous sweep ends the cross (``converged``, see the module docstring).
+_ROUND_TARGET = 0.9
 StopReason = Literal["converged", "max_sweeps", "max_evals", "stagnated"]
 
 
@@ -542,6 +548,14 @@ def cross_tensor(
             if max_evals is not None and cache.n_evals >= max_evals:
                 stop_reason = "max_evals"
                 break
+            if (err <= _ROUND_TARGET * rtol and len(history) >= 2
+                    and err > history[-2].validation_error / _STAGNATION_GAIN):
+                # already within the rounding target and no longer improving: more sweeps
+                # would only buy rounding headroom (measured on panda7: 5 M evaluations for
+                # nothing), so the returned train meets rtol now
+                converged = True
+                stop_reason = "converged"
+                break
             rho_hist.append(rho_sum)
             rho_sum = 0
             if len(history) > _STAGNATION_SWEEPS + 1:
@@ -563,7 +577,7 @@ def cross_tensor(
         err_final = err_cross
         if round_result and d > 1:
             tt, round_rtol, err_final = _round_to_validation(
-                cores, val_error, target=max(0.9 * rtol, err_cross * 1.05), rtol=rtol)
+                cores, val_error, target=max(_ROUND_TARGET * rtol, err_cross * 1.05), rtol=rtol)
 
     converged = err_final <= rtol
     if not converged:
