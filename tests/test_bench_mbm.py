@@ -1,4 +1,4 @@
-"""`tango bench mbm` / `tango bench iriszo`: options, error paths, re-check, PDF comparison, report."""
+"""`tango bench mbm` / `iriszo`: options, error paths, re-check, PDF comparison, report."""
 
 from __future__ import annotations
 

@@ -91,7 +91,7 @@ def test_find_problems_errors(tmp_path: Path) -> None:
     sc = tmp_path / "panda" / "demo"
     sc.mkdir(parents=True)
     _good(sc)
-    with pytest.raises(InputError, match="scene0001.yaml is missing"):
+    with pytest.raises(InputError, match=r"scene0001\.yaml is missing"):
         find_problems(tmp_path)
     (sc / "scene0001.yaml").write_text("world: {}\n")
     probs = find_problems(tmp_path)

@@ -178,8 +178,11 @@ class DrakePanda:
 
 
 def _shape(obj: Any, tmp: Path, k: int) -> Any:
-    from pydrake.geometry import Box, Cylinder, Mesh, Sphere
+    import pydrake.geometry as geometry_module
 
+    geometry: Any = geometry_module  # the stubs are stricter than the bindings
+    Box, Cylinder, Mesh, Sphere = (geometry.Box, geometry.Cylinder, geometry.Mesh,
+                                   geometry.Sphere)
     kind = getattr(obj, "type_name", "")
     if kind == "box":
         return Box(*[float(s) for s in obj.size])
@@ -222,17 +225,25 @@ def make_collision_checker(scene: Any, tmp_dir: str | os.PathLike[str], *, finge
         As :func:`write_drake_panda_urdf`, or an object type without a Drake shape.
     """
     try:
-        from pydrake.math import RigidTransform, RotationMatrix
-        from pydrake.multibody.plant import CoulombFriction
-        from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
+        import pydrake.math as math_module
+        import pydrake.multibody.plant as plant_module
+        import pydrake.planning as planning_module
     except ImportError as exc:  # pragma: no cover - drake is pinned
         raise DependencyMissingError(f"Drake is required: {exc}") from None
+    # the stubs are stricter than the bindings (str paths, keyword constructors)
+    dmath: Any = math_module
+    dplant: Any = plant_module
+    dplanning: Any = planning_module
+    RigidTransform, RotationMatrix = dmath.RigidTransform, dmath.RotationMatrix
+    CoulombFriction = dplant.CoulombFriction
+    RobotDiagramBuilder = dplanning.RobotDiagramBuilder
+    SceneGraphCollisionChecker = dplanning.SceneGraphCollisionChecker
     from tango_planner.robots.urdf import panda_files
 
     tmp = Path(tmp_dir)
     urdf = write_drake_panda_urdf(tmp, fingers)
     builder = RobotDiagramBuilder(time_step=0.0)
-    plant = builder.plant()
+    plant: Any = builder.plant()
     parser = builder.parser()
     (inst,) = parser.AddModels(str(urdf))
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("panda_link0", inst))

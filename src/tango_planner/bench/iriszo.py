@@ -125,8 +125,8 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     DependencyMissingError
         Drake missing.
     """
-    from pydrake.geometry.optimization import HPolyhedron, Hyperellipsoid
-    from pydrake.planning import IrisZo, IrisZoOptions
+    import pydrake.geometry.optimization as optimization_module
+    import pydrake.planning as planning_module
 
     from tango_planner.bench.drake_panda import make_collision_checker
     from tango_planner.errors import InputError
@@ -137,6 +137,10 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     from tango_planner.robots.robot import RobotSpec
     from tango_planner.scenes import load_scene
 
+    dopt: Any = optimization_module  # the stubs are stricter than the bindings
+    dplan: Any = planning_module
+    HPolyhedron, Hyperellipsoid = dopt.HPolyhedron, dopt.Hyperellipsoid
+    IrisZo, IrisZoOptions = dplan.IrisZo, dplan.IrisZoOptions
     scene = load_scene(scene_path)
     params = (("fingers", float(fingers)),) if fingers else ()
     base = load_robot(RobotSpec(name="panda7", params=params))

@@ -291,7 +291,7 @@ def _run_queries(protocol: str, scenario: str, problems: list[MbmProblem], cmap:
         pend = float(np.min(safe_set.density(np.stack([pr.start, pr.goal]))))
         for k, a in adapters.items():
             out = a.query(pr.start, pr.goal, _seed(opts.seed, index0 + j, k))
-            common = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
+            common: dict[str, Any] = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
                       "planner": k, "endpoint_p": pend, "warm": j > 0 or k != "tango",
                       "build_time_s": build_time if k == "tango" else None}
             if not out.success or out.waypoints.shape[0] < 1:

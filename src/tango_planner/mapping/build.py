@@ -442,9 +442,9 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             if opts.world_draws > 0:
                 # scenes: uniform draws so that large world obstacles get obstacle points where
                 # the TT draws are sparse (their own stream: the other stages are unchanged)
-                extra = np.random.default_rng(root.spawn(1)[0]).uniform(
+                world_q = np.random.default_rng(root.spawn(1)[0]).uniform(
                     robot.lower, robot.upper, size=(int(opts.world_draws), robot.dof))
-                draws = add_uniform_draws(draws, extra, build_set, executor=pool)
+                draws = add_uniform_draws(draws, world_q, build_set, executor=pool)
         extent = tuple(float(x) for x in robot.extent)
         with prog.stage("clustering"):
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
