@@ -51,7 +51,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--map", default=None,
                         help="TANGO map built in the same scene (tango build panda7 --scene "
                              "SCENE ...): its regions are measured alongside")
-    parser.add_argument("--regions", type=int, default=20, help="IrisZo regions (seeds)")
+    parser.add_argument("--regions", type=int, default=20,
+                        help="IrisZo regions (seeds); 0 measures only the --map regions")
     parser.add_argument("--points", type=int, default=20_000,
                         help="independent uniform points for the coverage")
     parser.add_argument("--check-points", type=int, default=1000,
@@ -157,7 +158,10 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
         if mscene is None or mscene.fingerprint != scene.fingerprint:
             raise InputError(f"{map_path}: the map was not built in {scene_path} (scene "
                              "fingerprints differ); build it with --scene")
-    rng = np.random.default_rng(seed)
+    # separate streams: the independent points and checks do not depend on --regions
+    rng = np.random.default_rng([seed, 0])
+    rng_points = np.random.default_rng([seed, 1])
+    rng_check = np.random.default_rng([seed, 2])
 
     def collides(q: np.ndarray) -> np.ndarray:
         return np.asarray(~robot.within_limits(q) | robot.in_collision(q))
@@ -203,7 +207,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
             regions.append({"time_s": dt, "faces": int(A.shape[0]),
                             "contains_seed": bool(H.PointInSet(s, 1e-9)), "error": None})
         # coverage on independent points
-        q = rng.uniform(robot.lower, robot.upper, size=(n_points, robot.dof))
+        q = rng_points.uniform(robot.lower, robot.upper, size=(n_points, robot.dof))
         free = ~collides(q)
         safe = free & safe_set.classify(q, check_collision=False).safe
         t = time.perf_counter()
@@ -211,7 +215,8 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
         drake_rate = 2000 / (time.perf_counter() - t)
         agree = float(np.mean(drake_free == free[:2000]))
         cov_zo = _union_contains(polys, q)
-        checks = _check_regions(polys, check_points, rng, collides, unsafe, dp.collision_free)
+        checks = _check_regions(polys, check_points, rng_check, collides, unsafe,
+                                dp.collision_free)
     out: dict[str, Any] = {
         "setup": {"scene": os.path.abspath(scene_path), "scene_sha256": scene.fingerprint,
                   "n_objects": len(scene), "fingers_m": fingers, "tau": safe_set.tau,
@@ -226,9 +231,11 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
         "iriszo": {
             "regions": regions,
             "n_regions": len(polys),
-            "time_per_region_s": {"median": float(np.median([r["time_s"] for r in regions])),
-                                  "p90": float(np.percentile([r["time_s"] for r in regions],
-                                                             90))},
+            "time_per_region_s": {
+                "median": float(np.median([r["time_s"] for r in regions])) if regions
+                else float("nan"),
+                "p90": float(np.percentile([r["time_s"] for r in regions], 90)) if regions
+                else float("nan")},
             "faces_median": float(np.median([r["faces"] for r in regions if r["faces"]]))
             if polys else float("nan"),
             "seed_not_contained": int(sum(1 for r in regions if not r["contains_seed"])),
@@ -243,7 +250,8 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     if tango_map is not None:
         tpolys = [(np.array(r.polytope.A), np.array(r.polytope.b)) for r in tango_map.regions]
         cov_t = _union_contains(tpolys, q)
-        tchecks = _check_regions(tpolys, check_points, rng, collides, unsafe, None)
+        tchecks = _check_regions(tpolys, check_points, np.random.default_rng([seed, 3]),
+                                 collides, unsafe, None)
         rep = tango_map.report
         tot = rep.timings_s.get("total")
         out["tango"] = {
@@ -283,14 +291,15 @@ def to_markdown(res: dict[str, Any]) -> str:
              "seed outside | coverage of free | coverage of safe | over ε (collision) | "
              "over ε (safe set) |", "|---|---|---|---|---|---|---|---|---|"]
     zc = z["check"]
-    lines.append(
-        f"| Drake IrisZo | {z['n_regions']} | {f(z['time_per_region_s']['median'])}, "
-        f"{f(z['time_per_region_s']['p90'])} | {f(z['faces_median'])} | "
-        f"{z['seed_not_contained']} of {len(z['regions'])} | "
-        f"{100 * z['coverage_free']:.1f} % | {100 * z['coverage_safe']:.1f} % | "
-        f"{zc['collision']['over_eps']} of {zc['collision']['n']} (Drake's model: "
-        f"{zc['drake_collision']['over_eps']}) | {zc['unsafe']['over_eps']} of "
-        f"{zc['unsafe']['n']} |")
+    if z["regions"]:
+        lines.append(
+            f"| Drake IrisZo | {z['n_regions']} | {f(z['time_per_region_s']['median'])}, "
+            f"{f(z['time_per_region_s']['p90'])} | {f(z['faces_median'])} | "
+            f"{z['seed_not_contained']} of {len(z['regions'])} | "
+            f"{100 * z['coverage_free']:.1f} % | {100 * z['coverage_safe']:.1f} % | "
+            f"{zc['collision']['over_eps']} of {zc['collision']['n']} (Drake's model: "
+            f"{zc['drake_collision']['over_eps']}) | {zc['unsafe']['over_eps']} of "
+            f"{zc['unsafe']['n']} |")
     if t is not None:
         tc = t["check"]
         tt = t["iris_time_per_region_s"]
@@ -310,10 +319,12 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner._format import to_jsonable
     from tango_planner.bench._machine import machine_line
 
-    if args.regions < 1 or args.points < 1 or args.check_points < 1 or args.threads < 1:
+    if args.points < 1 or args.check_points < 1 or args.threads < 1 or \
+            (args.regions < 1 and not args.map):
         from tango_planner.errors import ConfigError
 
-        raise ConfigError("--regions, --points, --check-points and --threads must be >= 1")
+        raise ConfigError("--points, --check-points, --threads must be >= 1, and --regions "
+                          ">= 1 unless --map is given")
     res = run_iriszo(args.scene, n_regions=args.regions, n_points=args.points,
                      check_points=args.check_points, fingers=args.fingers,
                      tau_quantile=args.tau_quantile, threads=args.threads, seed=args.seed,
