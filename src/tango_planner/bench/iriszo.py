@@ -126,6 +126,8 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     DependencyMissingError
         Drake missing.
     """
+    import logging
+
     import pydrake.geometry.optimization as optimization_module
     import pydrake.planning as planning_module
 
@@ -138,6 +140,8 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     from tango_planner.robots.robot import RobotSpec
     from tango_planner.scenes import load_scene
 
+    # Drake logs every IrisZo iteration at INFO through Python's "drake" logger
+    logging.getLogger("drake").setLevel(logging.WARNING)
     dopt: Any = optimization_module  # the stubs are stricter than the bindings
     dplan: Any = planning_module
     HPolyhedron, Hyperellipsoid = dopt.HPolyhedron, dopt.Hyperellipsoid
