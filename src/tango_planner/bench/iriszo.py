@@ -47,6 +47,12 @@ EPSILON = 0.01
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``tango bench iriszo``."""
+    parser.description = (
+        "Drake IrisZo regions (SceneGraphCollisionChecker on the Panda's convex-hull meshes in "
+        "SCENE; seeds: uniform safe configurations) and, with --map, a TANGO map of the same "
+        "scene: time per region, faces, seed containment, coverage of independent "
+        "collision-free / safe points, and per-region unsafe fractions on i.i.d. points "
+        "inside each region (over epsilon = 0.01).")
     parser.add_argument("scene", help="scene file (MoveIt planning-scene YAML or project YAML)")
     parser.add_argument("--map", default=None,
                         help="TANGO map built in the same scene (tango build panda7 --scene "

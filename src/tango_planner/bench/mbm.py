@@ -565,6 +565,14 @@ def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> st
 # --------------------------------------------------------------------------------------- CLI
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Command-line arguments of ``tango bench mbm``."""
+    parser.description = (
+        "MotionBenchMaker Panda problems (DIR/<scenario>/sceneNNNN.yaml + requestNNNN.yaml). "
+        "multi-query: per scenario one scene (its first problem's), one TANGO map, the "
+        "scenario's valid starts/goals as queries; single-query: a map per problem's own "
+        "scene, build and query time apart. Baselines (OMPL) plan on the same safe set (limits, "
+        "self and world collision, p >= tau) at the same --resolution; every returned path is "
+        "re-checked at --recheck rad. Problems left out are counted by reason (outside the "
+        "URDF limits, self/world collision, p < tau). Maps are cached in OUT/maps.")
     parser.add_argument("dir", help="MotionBenchMaker folder (e.g. ../shared/mbm)")
     parser.add_argument("--robot", choices=("panda7",), default="panda7",
                         help="robot (MBM problems are for the 7-joint Panda)")
