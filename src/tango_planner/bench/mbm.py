@@ -48,6 +48,7 @@ import json
 import os
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -337,8 +338,8 @@ def _map_facts(m: CSpaceMap, build_s: float, cached: bool) -> dict[str, Any]:
     return facts
 
 
-def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
-            ) -> dict[str, Any]:
+def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
+            on_partial: Callable[[dict[str, Any]], object] | None = None) -> dict[str, Any]:
     """Run the benchmark (see the module notes).
 
     Parameters
@@ -348,6 +349,9 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
     opts : BenchMbmOptions
     cache_dir : str, optional
         Folder where maps are saved and reused (None: neither).
+    on_partial : callable, optional
+        Called with the result so far after every map's queries (e.g. to write it, so that an
+        interrupted run keeps what it measured).
 
     Returns
     -------
@@ -382,6 +386,17 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
     usab: dict[str, Any] = {}
     maps: dict[str, Any] = {}
     records: list[QueryRecord] = []
+
+    def result() -> dict[str, Any]:
+        return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
+                          "fingers_m": opts.fingers, "tau": safe_base.tau,
+                          "tau_quantile": opts.tau_quantile, "tau_at_quantile_0.2": tau_default,
+                          "options": {k: (list(v) if isinstance(v, tuple) else v)
+                                      for k, v in opts.__dict__.items()},
+                          "build_options": bopts.to_dict()},
+                "usability": usab, "maps": maps, "records": [r.to_json() for r in records],
+                "wall_time_s": time.perf_counter() - t_start}
+
     n_multi = sum(len(v[:opts.problems]) for v in problems.values()) \
         if "multi" in opts.protocols else 0
     n_single = sum(len(v[:opts.single]) for v in problems.values()) \
@@ -418,6 +433,8 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
                 if bar is not None:
                     bar.update(len(mp) - len(ok))
                 records += _run_queries("multi", sc, ok, cmap, opts, 1000 * si, bar)
+                if on_partial is not None:
+                    on_partial(result())
             if "single" in opts.protocols:
                 for j, pr in enumerate(probs[:opts.single]):
                     u = next(x for x in own if x.problem == pr.id)
@@ -431,17 +448,12 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None
                     maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached)
                     records += _run_queries("single", sc, [pr], cmap, opts,
                                             1000 * si + 500 + j, bar, build_time=bt)
+                    if on_partial is not None:
+                        on_partial(result())
     finally:
         if bar is not None:
             bar.close()
-    return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
-                      "fingers_m": opts.fingers, "tau": safe_base.tau,
-                      "tau_quantile": opts.tau_quantile, "tau_at_quantile_0.2": tau_default,
-                      "options": {k: (list(v) if isinstance(v, tuple) else v)
-                                  for k, v in opts.__dict__.items()},
-                      "build_options": bopts.to_dict()},
-            "usability": usab, "maps": maps, "records": [r.to_json() for r in records],
-            "wall_time_s": time.perf_counter() - t_start}
+    return result()
 
 
 # ------------------------------------------------------------------------------- reporting
@@ -644,18 +656,22 @@ def run(args: argparse.Namespace) -> int:
         progress=not args.quiet)
     out_dir = args.out or os.path.join("bench-out", "mbm-panda7")
     os.makedirs(out_dir, exist_ok=True)
-    res = run_mbm(args.dir, opts, cache_dir=None if args.no_cache else
-                  os.path.join(out_dir, "maps"))
     command = "tango bench mbm " + " ".join(map(shlex.quote, sys.argv[3:])) \
         if sys.argv[1:3] == ["bench", "mbm"] else " ".join(map(shlex.quote, sys.argv))
-    res["command"] = command
-    res["machine"] = machine_line()
-    obj = to_jsonable(res)
-    with open(os.path.join(out_dir, "results.json"), "w") as fh:
-        json.dump(obj, fh, indent=1)
-    md = to_markdown(obj, command=command, machine=res["machine"])
-    with open(os.path.join(out_dir, "results.md"), "w") as fh:
-        fh.write(md + "\n")
+    machine = machine_line()
+
+    def write(res: dict[str, Any]) -> tuple[dict[str, Any], str]:
+        obj = to_jsonable({**res, "command": command, "machine": machine})
+        with open(os.path.join(out_dir, "results.json"), "w") as fh:
+            json.dump(obj, fh, indent=1)
+        md = to_markdown(obj, command=command, machine=machine)
+        with open(os.path.join(out_dir, "results.md"), "w") as fh:
+            fh.write(md + "\n")
+        return obj, md
+
+    res = run_mbm(args.dir, opts, cache_dir=None if args.no_cache else
+                  os.path.join(out_dir, "maps"), on_partial=write)
+    obj, md = write(res)
     if args.json:
         print(json.dumps(obj))
     else:
