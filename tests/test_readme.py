@@ -117,7 +117,7 @@ def test_usage_block_runs_in_order(tmp_path):
 # cites them points nowhere for a user. Modules another branch is rewriting keep theirs until then
 # (each entry must still cite one: remove it once fixed).
 OUTSIDE_DOCS = re.compile(r"DESIGN(\.md)?\b|api-notes|tt-notes|shared/|notes/|STYLE\.md")
-PENDING_OUTSIDE = {"planning/plan.py", "planning/trajectory.py", "mapping/cspace_map.py"}
+PENDING_OUTSIDE: set[str] = set()
 
 
 def test_no_docstring_cites_a_document_outside_the_repository():

@@ -216,7 +216,7 @@ class CSpaceMap:
         return "\n".join(out)
 
     def info(self) -> dict[str, Any]:
-        """The ``tango info --json`` object (DESIGN §4)."""
+        """The ``tango info --json`` object (fields documented in docs/json.md)."""
         r = self.robot
         d = self.density
         vols = np.array([reg.ellipsoid.volume() for reg in self.regions])

@@ -102,7 +102,7 @@ class PlanOptions:
     trajectory : TrajectoryOptions
         Time-parameterization options (``stop`` at vertices or ``blend`` inside regions).
     max_step : float
-        Verification spacing in rad (∞-norm), > 0; DESIGN asks ≤ 0.01. The default 0.005 is
+        Verification spacing in rad (∞-norm), > 0 (at most 0.01 is sensible). The default 0.005 is
         finer because a self-collision sliver about 0.007 rad long was seen to slip between
         0.01-rad samples on panda4 (``tango bench plan``, pair 40).
     max_repairs : int
@@ -219,7 +219,7 @@ class PlanResult:
         object.__setattr__(self, "status", PlanStatus(self.status))
 
     def to_json(self, *, trajectory_samples: bool = True) -> dict[str, Any]:
-        """The ``tango plan --json`` object (DESIGN §4)."""
+        """The ``tango plan --json`` object (fields documented in docs/json.md)."""
         traj: dict[str, Any] | None = None
         if self.trajectory is not None:
             t = self.trajectory

@@ -24,8 +24,9 @@ Three choices, all rest to rest, all time-optimal for their geometric path:
   The path is C¹ (unit-speed parameterization across pieces) and is retimed with TOPPRA
   (``n_gridpoints`` grid, piece boundaries added to the grid).
 
-TOPPRA enforces the acceleration limits only at its grid points (api-notes §2, caveat 2), so the
-result is post-checked at every output sample and the time axis is stretched uniformly by
+TOPPRA enforces the acceleration limits only at its grid points (they can be exceeded between
+them), so the result is post-checked at every output sample and the time axis is stretched
+uniformly by
 ``c = max(1, max v/v_max, √(max a/a_max))`` when a limit is exceeded; the reported
 ``max_vel_ratio`` / ``max_acc_ratio`` are the sampled maxima after that scaling (≤ 1 + 1e-9).
 
