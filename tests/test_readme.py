@@ -8,6 +8,7 @@ in time. The helpers that read the README are tested too, so a block cannot sile
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shlex
@@ -141,3 +142,52 @@ def test_readme_links_resolve():
     assert local, "the README links to docs/results.md and its figures"
     missing = [link for link in local if not (root / link).exists()]
     assert missing == []
+
+
+# The README's other bash blocks (batch queries, Dask builds), run as a user would paste them:
+# in bash, in a fresh folder, with `tango` and `dask` on PATH. The set-up block (`make ...`) is
+# what .ci/run itself does, so it is not run again here.
+OTHER_BASH = [(head, code) for lang, code, head in BLOCKS
+              if lang == "bash" and head != "Usage" and not code.lstrip().startswith("make ")]
+#: Files each block promises (checked after it ran).
+OTHER_BASH_FILES = {"Planning service": ("results.jsonl",),
+                    "Parallel and distributed builds (local processes, Dask)":
+                        ("planar3-dask.tmap", "planar3-cluster.tmap")}
+
+
+def test_other_bash_blocks_are_known():
+    assert {head for head, _ in OTHER_BASH} == set(OTHER_BASH_FILES)
+
+
+@pytest.mark.parametrize("head, code", OTHER_BASH, ids=[h.split()[0] for h, _ in OTHER_BASH])
+def test_other_bash_block_runs(head, code, tmp_path):
+    import signal
+    import stat
+
+    bindir = tmp_path / "bin"
+    bindir.mkdir()
+    shim = bindir / "tango"
+    shim.write_text(f'#!/bin/sh\nexec "{sys.executable}" -m tango_planner.cli "$@"\n')
+    shim.chmod(shim.stat().st_mode | stat.S_IXUSR)
+    env = _env()
+    env["PATH"] = os.pathsep.join([str(bindir), str(Path(sys.executable).parent),
+                                   env.get("PATH", "")])
+    work = tmp_path / "work"
+    work.mkdir()
+    proc = subprocess.Popen(["bash", "-e", "-c", code], cwd=work, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        _out, err = proc.communicate(timeout=TIMEOUT_S)
+    finally:  # whatever the block started in the background goes with it
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    assert proc.returncode == 0, f"{head}: exit {proc.returncode}\n{err[-3000:]}"
+    for name in OTHER_BASH_FILES[head]:
+        assert (work / name).is_file(), name
+    if head == "Planning service":
+        lines = [json.loads(x) for x in (work / "results.jsonl").read_text().splitlines()]
+        assert [d["id"] for d in lines] == ["a", "b"]
+        assert all(d["status"] == "solved" for d in lines), [d["message"] for d in lines]
