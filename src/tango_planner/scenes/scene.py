@@ -331,6 +331,10 @@ class Sphere(SceneObject):
     def local_box(self) -> tuple[FloatArray, FloatArray]:
         return np.zeros(3), np.full(3, self.radius)
 
+    def aabb(self) -> FloatArray:
+        c = self.pose.position
+        return np.array([c - self.radius, c + self.radius])
+
     def _geometry_dict(self) -> dict[str, Any]:
         return {"radius": self.radius}
 

@@ -1,0 +1,180 @@
+"""Robot–world collision: exactness, the pre-filter, pickling, and the safe set downstream."""
+
+from __future__ import annotations
+
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tango_planner.errors import ConfigError, InputError
+from tango_planner.robots import RobotSpec, get_robot, load_robot
+from tango_planner.scenes import Box, Cylinder, Mesh, Pose, Scene, Sphere, load_scene
+
+MBM = Path("/work/shared/mbm/panda")
+needs_mbm = pytest.mark.skipif(not MBM.is_dir(), reason="MotionBenchMaker files not present")
+
+TETRA_V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+
+
+def mixed_scene() -> Scene:
+    """One object of each type, placed where the Panda reaches."""
+    rot = [0.0, 0.3826834323650898, 0.0, 0.9238795325112867]  # 45° about y
+    return Scene((
+        Box("block", Pose([0.5, 0.0, 0.3], rot), size=[0.1, 0.4, 0.2]),
+        Cylinder("post", Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0, 0.7071067811865476]),
+                 radius=0.05, length=0.5),
+        Sphere("ball", Pose([-0.4, -0.3, 0.6]), radius=0.12),
+        Mesh("tetra", Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
+             scale=[0.3, 0.3, 0.3]),
+    ), name="mixed")
+
+
+@pytest.fixture(scope="module")
+def panda7():
+    return get_robot("panda7")
+
+
+@pytest.fixture(scope="module")
+def scenes():
+    out = {"mixed": mixed_scene()}
+    if MBM.is_dir():
+        for sc in ("table_pick", "bookshelf_small", "cage"):
+            out[sc] = load_scene(MBM / sc / "scene0001.yaml")
+    return out
+
+
+def _boundary_configs(world, lo, hi, rng, n_pairs=60, iters=14):
+    """Configurations within ~1e-4 rad of a contact, by bisection between free and colliding."""
+    q = rng.uniform(lo, hi, size=(1500, lo.size))
+    hit = world.in_collision_exact(q)
+    free, coll = q[~hit], q[hit]
+    if len(free) == 0 or len(coll) == 0:
+        return np.zeros((0, lo.size))
+    a = free[rng.integers(0, len(free), n_pairs)]
+    b = coll[rng.integers(0, len(coll), n_pairs)]
+    for _ in range(iters):
+        m = 0.5 * (a + b)
+        c = world.in_collision_exact(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    return np.vstack([a, b])
+
+
+def test_prefilter_never_hides_a_collision(panda7, scenes):
+    rng = np.random.default_rng(11)
+    for name, scene in scenes.items():
+        world = panda7.with_scene(scene).world
+        q = rng.uniform(panda7.lower, panda7.upper, size=(2500, 7))
+        q = np.vstack([q, _boundary_configs(world, panda7.lower, panda7.upper, rng)])
+        exact = world.in_collision_exact(q)
+        maybe = world.maybe_colliding(q)
+        assert exact.any() and (~exact).any(), name
+        assert not np.any(exact & ~maybe), f"{name}: the filter hid {np.sum(exact & ~maybe)}"
+        assert maybe.mean() < 0.9, f"{name}: the filter prunes nothing"  # it does prune
+        assert np.array_equal(world.in_collision(q), exact)
+        assert np.array_equal(world.in_collision_loop(q[:300]), exact[:300])
+
+
+def _independent(robot, scene, q):
+    """Per-configuration world collision with pinocchio placements and hand-built coal shapes."""
+    import coal
+    import pinocchio as pin
+
+    coll = robot.collision
+    model, gmodel = coll.model, coll.geom_model
+    data, gdata = model.createData(), pin.GeometryData(gmodel)
+    shapes = []
+    for o in scene.objects:
+        x, y, z, w = o.pose.quaternion
+        rot = pin.Quaternion(w, x, y, z).toRotationMatrix()  # Eigen order: w first
+        tf = coal.Transform3s(rot, np.array(o.pose.position))
+        if isinstance(o, Box):
+            g = coal.Box(*o.size)
+        elif isinstance(o, Cylinder):
+            g = coal.Cylinder(o.radius, o.length)
+        elif isinstance(o, Sphere):
+            g = coal.Sphere(o.radius)
+        else:
+            g = coal.BVHModelOBBRSS()
+            g.beginModel(len(o.faces), len(o.vertices))
+            g.addVertices(o.vertices * o.scale)
+            g.addTriangles(o.faces)
+            g.endModel()
+        shapes.append((g, tf))
+    out = []
+    for qi in q:
+        pin.updateGeometryPlacements(model, data, gmodel, gdata, qi)
+        hit = False
+        for k, go in enumerate(gmodel.geometryObjects):
+            if go.parentJoint == 0:
+                continue
+            m = gdata.oMg[k]
+            tf_r = coal.Transform3s(m.rotation, m.translation)
+            for g, tf in shapes:
+                res = coal.CollisionResult()
+                if coal.collide(go.geometry, tf_r, g, tf, coal.CollisionRequest(), res):
+                    hit = True
+        out.append(hit)
+    return np.array(out)
+
+
+def test_world_collision_matches_an_independent_check(panda7, scenes):
+    rng = np.random.default_rng(5)
+    for name, scene in scenes.items():
+        robot = panda7.with_scene(scene)
+        q = rng.uniform(panda7.lower, panda7.upper, size=(600, 7))
+        flags = robot.world_collision(q)
+        pick = np.concatenate([np.flatnonzero(flags)[:8], np.flatnonzero(~flags)[:8]])
+        assert flags[pick].sum() >= 3, name
+        np.testing.assert_array_equal(_independent(robot, scene, q[pick]), flags[pick])
+        # names of what is hit
+        i = int(np.flatnonzero(flags)[0])
+        objs = robot.colliding_objects(q[i])
+        assert objs and set(objs) <= set(scene.names)
+        assert any(b == f"scene:{objs[0]}" for _, b in robot.colliding_pairs(q[i]))
+
+
+def test_in_collision_is_self_or_world(panda7, scenes):
+    robot = panda7.with_scene(scenes["mixed"])
+    q = np.random.default_rng(2).uniform(panda7.lower, panda7.upper, size=(3000, 7))
+    self_c = panda7.in_collision(q)
+    world_c = robot.world_collision(q)
+    np.testing.assert_array_equal(robot.in_collision(q), self_c | world_c)
+    np.testing.assert_array_equal(robot.self_collision(q), self_c)
+    assert world_c.any() and (world_c & ~self_c).any()
+    assert not panda7.world_collision(q).any() and panda7.scene is None and panda7.world is None
+    assert robot.scene == scenes["mixed"] and robot.describe()["scene"]["n_objects"] == 4
+    assert robot.with_scene(None).scene is None
+    assert np.array_equal(robot.with_scene(None).in_collision(q), self_c)
+
+
+def test_pickling_and_spec_carry_the_scene(panda7, scenes):
+    robot = panda7.with_scene(scenes["mixed"])
+    back = pickle.loads(pickle.dumps(robot))
+    assert back.scene == robot.scene and back.spec == robot.spec
+    q = np.random.default_rng(4).uniform(panda7.lower, panda7.upper, size=(500, 7))
+    np.testing.assert_array_equal(back.in_collision(q), robot.in_collision(q))
+    d = robot.spec.to_dict()
+    assert "scene" in d and "scene" not in panda7.spec.to_dict()
+    spec = RobotSpec.from_dict(d)
+    assert spec == robot.spec and hash(spec) == hash(robot.spec) and spec != panda7.spec
+    again = load_robot(spec, require_fingerprints=True)
+    np.testing.assert_array_equal(again.in_collision(q), robot.in_collision(q))
+    d["scene"]["objects"][0]["size"][0] = 0.5  # edited without a new fingerprint
+    with pytest.raises(ConfigError, match="fingerprint mismatch"):
+        RobotSpec.from_dict(d)
+
+
+def test_scene_errors(panda7):
+    with pytest.raises(ConfigError, match="no collision geometry"):
+        get_robot("planar3").with_scene(mixed_scene())
+    on_base = Scene((Box("plinth", Pose([0.0, 0.0, 0.05]), size=[0.3, 0.3, 0.1]),))
+    with pytest.raises(InputError, match="box 'plinth' intersects the robot's base"):
+        panda7.with_scene(on_base)
+    with pytest.raises(InputError, match="expects a Scene"):
+        panda7.with_scene("table.yaml")  # type: ignore[arg-type]
+    empty = panda7.with_scene(Scene())
+    assert not empty.world_collision(np.zeros((3, 7))).any()
