@@ -178,3 +178,79 @@ def test_scene_errors(panda7):
         panda7.with_scene("table.yaml")  # type: ignore[arg-type]
     empty = panda7.with_scene(Scene())
     assert not empty.world_collision(np.zeros((3, 7))).any()
+
+
+# ------------------------------------------------------------------------------ the safe set
+@pytest.fixture(scope="module")
+def wall_case():
+    """panda4 with a ball on the straight path between two free configurations."""
+    from tango_planner.metrics import DensityOptions, make_density
+    from tango_planner.metrics.safety import make_safe_set
+
+    base = get_robot("panda4")
+    qa = np.array([-1.0, 0.3, 0.0, -1.8])
+    qb = np.array([1.0, 0.3, 0.0, -1.8])
+    qm = 0.5 * (qa + qb)
+    centre = base.tcp_position(qm[None])[0]
+    scene = Scene((Sphere("ball", Pose(centre), radius=0.08),), name="ball")
+    robot = base.with_scene(scene)
+    density = make_density(robot, DensityOptions(gamma=0.1))
+    safe = make_safe_set(density, tau=1e-6)
+    safe_free = make_safe_set(make_density(base, DensityOptions(gamma=0.1)), tau=1e-6)
+    return robot, safe, safe_free, qa, qb, qm
+
+
+def test_safe_set_and_verification_reject_a_path_through_the_scene(wall_case):
+    from tango_planner.planning.verify import densify, verify_path
+
+    robot, safe, safe_free, qa, qb, qm = wall_case
+    rep = safe.classify(np.vstack([qa, qb, qm]))
+    np.testing.assert_array_equal(rep.safe, [True, True, False])
+    np.testing.assert_array_equal(rep.world_collides, [False, False, True])
+    np.testing.assert_array_equal(rep.collides, rep.world_collides)
+    pts = densify(np.vstack([qa, qb]), 0.005)
+    assert verify_path(pts, safe_free).ok  # ground truth: only the ball is in the way
+    check = verify_path(pts, safe)
+    assert not check.ok and check.reason == "world_collision"
+    assert robot.colliding_objects(check.point) == ["ball"]
+
+
+@pytest.mark.parametrize("kind", ["ompl", "optimal"])
+def test_baseline_validity_checkers_see_the_scene(wall_case, kind):
+    from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
+    from tango_planner.baselines.ompl_planners import OmplOptions, OmplPlanner
+    from tango_planner.planning.verify import densify, verify_path
+
+    _, safe, safe_free, qa, qb, qm = wall_case
+
+    def make(s):
+        if kind == "ompl":
+            return OmplPlanner(s, OmplOptions(planner="rrtconnect", time_limit=5.0,
+                                              resolution=0.01))
+        return DensityObjectivePlanner(s, OptimalOptions(planner="rrtstar", time_limit=0.5))
+
+    for s, expect in ((safe, False), (safe_free, True)):
+        p = make(s)
+        si = p._si
+        a, b, m = si.allocState(), si.allocState(), si.allocState()
+        a[0:4], b[0:4], m[0:4] = list(qa), list(qb), list(qm)
+        assert si.isValid(m) is expect
+        assert si.isValid(a) and si.isValid(b)
+        assert si.checkMotion(a, b) is expect
+    if kind == "ompl":
+        res = make(safe).plan(qa, qb, rng=0)
+        assert res.success
+        # the planner checks motions at 0.01 rad: the returned path is safe at that spacing
+        assert np.all(safe(densify(res.waypoints, 0.01)))
+        assert verify_path(densify(res.waypoints, 0.01), safe).ok
+
+
+def test_fallback_plans_around_the_scene(wall_case):
+    from tango_planner.planning.fallback import FallbackOptions, rrt_connect
+    from tango_planner.planning.verify import densify, verify_path
+
+    robot, safe, _, qa, qb, _ = wall_case
+    res = rrt_connect(safe, qa, qb, FallbackOptions(time_limit_s=5.0), max_step=0.005)
+    assert res.success, res.message
+    assert verify_path(densify(res.waypoints, 0.005), safe).ok
+    assert not robot.world_collision(densify(res.waypoints, 0.005)).any()
