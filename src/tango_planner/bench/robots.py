@@ -9,6 +9,11 @@ For each robot it times, in the same process and on the same uniform samples (fi
 * **self-collision checks/s** (robots with a collision model): our batched pinocchio/coal pool
   (1 and 2 C++ threads) vs a Python loop of ``pinocchio.computeCollisions``;
 
+* **world-collision checks/s** (with ``--scene FILE``, robots with a collision model): the
+  robot's geometry against the scene's objects (:meth:`Robot.with_scene
+  <tango_planner.robots.Robot.with_scene>`), exact pool vs conservative pre-filter + pool, vs
+  a Python loop of ``pinocchio.computeCollisions`` over the same (robot, object) pairs;
+
 and reports medians over ``--runs`` runs (after one warm-up), the largest disagreement between the
 two sides (they must agree), the fraction of uniform samples in self-collision and σ auto.
 Per-configuration loops run on a subset (``--loop-n``) because they are slow; rates are
@@ -43,6 +48,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="configurations per batched collision run (default 20000)")
     parser.add_argument("--threads", default="1,2",
                         help="C++ thread counts for the batched collision check (default 1,2)")
+    parser.add_argument("--scene", metavar="FILE", default=None,
+                        help="also time world-collision checks against this scene (MoveIt "
+                        "planning-scene or tango scene YAML, e.g. a MotionBenchMaker "
+                        "sceneNNNN.yaml); robots without collision geometry skip it")
     parser.add_argument("--runs", type=int, default=5, help="timed runs per row (median, ≥1)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the uniform samples")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -204,9 +213,13 @@ def _bench_robot(name: str, args: argparse.Namespace) -> dict[str, Any]:
                          "ours": rate(t_ours, len(qc)), "peer": rate(t_loop, len(q_cl)),
                          "peer_name": "pinocchio computeCollisions loop",
                          "max_abs_diff": float(mismatch)})
+    world = _bench_world(robot, q, args, rate) if coll is not None and args.scene else None
+    if world is not None:
+        rows += world.pop("rows")
     return {
         "robot": robot.name,
         "dof": robot.dof,
+        "world": world,
         "n": args.n,
         "loop_n": len(q_loop),
         "runs": args.runs,
@@ -216,6 +229,67 @@ def _bench_robot(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "self_collision_fraction": frac,
         "prefilter_pass_fraction": filter_pass,
         "collision_n": None if coll is None else min(args.collision_n, args.n),
+        "rows": rows,
+    }
+
+
+def _bench_world(robot: Any, q: Any, args: argparse.Namespace,
+                 rate: Callable[[list[float], int], float]) -> dict[str, Any]:
+    """World-collision rows: exact pool vs pre-filter + pool vs the computeCollisions loop."""
+    import numpy as np
+
+    from tango_planner.robots.world import WorldCollision
+    from tango_planner.scenes import load_scene
+
+    scene = load_scene(args.scene, base_frame=robot.base_frame)
+    ws = robot.with_scene(scene)
+    world = ws.world
+    assert isinstance(world, WorldCollision)
+    qc = q[: args.collision_n]
+    q_cl = q[: min(args.loop_n, args.collision_n)]
+    ref = world.in_collision_loop(q_cl)
+    exact_all = world.in_collision_exact(qc)
+    maybe = world.maybe_colliding(qc)
+    hidden = int(np.sum(exact_all & ~maybe))
+    threads = [int(t) for t in args.threads.split(",") if t.strip()]
+    variants = [("exact pool, no pre-filter, 1 thread", 1, False)]
+    variants += [(f"pre-filter + pool, {nt} thread{'s' if nt > 1 else ''}", nt, True)
+                 for nt in threads]
+    from tango_planner.robots.collision import PinocchioCollision
+
+    coll = robot.collision
+    assert isinstance(coll, PinocchioCollision)
+    models = []
+    for _, nt, filt in variants:
+        m = WorldCollision(coll, scene, n_threads=nt)
+        if not filt:
+            m.filter = None
+        models.append(m)
+    checks: list[Callable[[], Any]] = [lambda: world.in_collision_loop(q_cl)]
+    checks += [functools.partial(m_.in_collision, qc) for m_ in models]
+    checks.append(functools.partial(ws.in_collision, qc))
+    checks.append(functools.partial(robot.in_collision, qc))
+    t_loop, *t_rest = _interleaved(checks, args.runs)
+    t_variants, t_any, t_self = t_rest[:-2], t_rest[-2], t_rest[-1]
+    rows = []
+    for (label, _, _), model_t, t_ours in zip(variants, models, t_variants, strict=True):
+        mismatch = int(np.sum(model_t.in_collision(q_cl) != ref))
+        mismatch += int(np.sum(model_t.in_collision(qc) != exact_all))
+        rows.append({"what": f"world-collision checks/s ({label})",
+                     "ours": rate(t_ours, len(qc)), "peer": rate(t_loop, len(q_cl)),
+                     "peer_name": "pinocchio computeCollisions loop (world pairs)",
+                     "max_abs_diff": float(mismatch)})
+    any_ref = robot.in_collision(q_cl) | ref
+    rows.append({"what": "any collision checks/s (self, then world; robot.in_collision)",
+                 "ours": rate(t_any, len(qc)), "peer": rate(t_self, len(qc)),
+                 "peer_name": "self-collision only (same batch)",
+                 "max_abs_diff": float(np.sum(ws.in_collision(q_cl) != any_ref))})
+    return {
+        "scene": scene.summary(),
+        "world_pairs": world.n_pairs,
+        "world_collision_fraction": float(exact_all.mean()),
+        "prefilter_pass_fraction": float(maybe.mean()),
+        "prefilter_hidden": hidden,
         "rows": rows,
     }
 
@@ -253,6 +327,13 @@ def run(args: argparse.Namespace) -> int:
         if res["self_collision_fraction"] is not None:
             print(f"self-collision fraction of {res['n']} uniform samples (seed {res['seed']}): "
                   f"{100 * res['self_collision_fraction']:.2f} %")
+        w = res.get("world")
+        if w is not None:
+            print(f"scene {w['scene']['name']} ({w['scene']['n_objects']} objects, "
+                  f"{w['world_pairs']} robot-object pairs): world collision in "
+                  f"{100 * w['world_collision_fraction']:.2f} % of {res['collision_n']} uniform "
+                  f"samples; the pre-filter passes {100 * w['prefilter_pass_fraction']:.2f} % "
+                  f"to coal and hides {w['prefilter_hidden']} collisions (exact: 0)")
         if res["prefilter_pass_fraction"] is not None:
             print(f"configurations the capsule pre-filter cannot prove free (sent to coal): "
                   f"{100 * res['prefilter_pass_fraction']:.2f} %; batched collision n = "

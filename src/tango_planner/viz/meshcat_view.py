@@ -13,7 +13,9 @@ with the viewer's JavaScript and every mesh embedded, which opens in a browser w
 * The **TCP path** of the whole trajectory is drawn as a line (orange), start and goal as
   small spheres (red, green).
 * **Obstacles**: :class:`ViewObstacle` values (boxes, spheres, cylinders with a pose) are drawn
-  as they are given; this is the hook for a scene embedded in the map.
+  as they are given, and the robot's scene (:attr:`Robot.scene
+  <tango_planner.robots.Robot.scene>`, e.g. the one embedded in a map) is drawn with it: boxes,
+  spheres and cylinders through :func:`scene_obstacles`, meshes as triangle meshes.
 """
 
 from __future__ import annotations
@@ -33,8 +35,12 @@ from tango_planner.errors import DependencyMissingError, InputError
 if TYPE_CHECKING:
     from tango_planner.planning.trajectory import Trajectory
     from tango_planner.robots.robot import Robot
+    from tango_planner.scenes.scene import Scene
 
-__all__ = ["ViewObstacle", "view_html", "write_view"]
+__all__ = ["ViewObstacle", "scene_obstacles", "view_html", "write_view"]
+
+#: Colour of scene objects (grey-blue, translucent).
+SCENE_RGBA = (0.45, 0.55, 0.7, 0.55)
 
 FloatArray = NDArray[np.float64]
 
@@ -73,6 +79,36 @@ class ViewObstacle:
                              f"got {self.size}")
         if len(self.pose) != 16 or not all(np.isfinite(self.pose)):
             raise InputError(f"obstacle {self.name!r}: pose must be 16 finite numbers (4×4)")
+
+
+def _view_name(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "_-" else "_" for c in name) or "object"
+
+
+def scene_obstacles(scene: Scene) -> list[ViewObstacle]:
+    """The boxes, spheres and cylinders of ``scene`` as :class:`ViewObstacle` values.
+
+    Meshes are left out (:func:`view_html` draws them as triangle meshes); names are made of
+    letters, digits, ``_`` and ``-`` (other characters become ``_``), prefixed ``scene-``.
+    """
+    from tango_planner.scenes.scene import Box, Cylinder, Sphere
+
+    out = []
+    for obj in scene.objects:
+        pose = np.eye(4)
+        pose[:3, :3] = obj.pose.rotation
+        pose[:3, 3] = obj.pose.position
+        flat = tuple(float(v) for v in pose.ravel())
+        name = "scene-" + _view_name(obj.name)
+        if isinstance(obj, Box):
+            out.append(ViewObstacle(name, "box", tuple(float(v) for v in obj.size), flat,
+                                    SCENE_RGBA))
+        elif isinstance(obj, Sphere):
+            out.append(ViewObstacle(name, "sphere", (obj.radius,), flat, SCENE_RGBA))
+        elif isinstance(obj, Cylinder):
+            out.append(ViewObstacle(name, "cylinder", (obj.radius, obj.length), flat,
+                                    SCENE_RGBA))
+    return out
 
 
 def _drake() -> Any:
@@ -211,7 +247,7 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
     fps : float
         Animation frames per second, in (0, 240].
     obstacles : sequence of ViewObstacle
-        Workspace obstacles to draw (e.g. a scene's objects).
+        Workspace obstacles to draw, besides the robot's scene (drawn whenever it has one).
     title : str
         Page title (plain text).
 
@@ -268,7 +304,20 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
                               ("goal", tcp[-1], (0.1, 0.7, 0.2, 1.0))):
             meshcat.SetObject(f"/tango/{name}", geometry.Sphere(marker), geometry.Rgba(*rgba))
             meshcat.SetTransform(f"/tango/{name}", dmath.RigidTransform(x))
-        for ob in obstacles:
+        drawn = list(obstacles)
+        if robot.scene is not None:
+            drawn += scene_obstacles(robot.scene)
+            from tango_planner.scenes.scene import Mesh
+
+            for obj in robot.scene.objects:
+                if isinstance(obj, Mesh):
+                    assert obj.faces is not None
+                    verts = obj.pose.transform(obj.scaled_vertices)
+                    meshcat.SetTriangleMesh(
+                        f"/tango/obstacles/scene-{_view_name(obj.name)}",
+                        np.ascontiguousarray(verts.T), np.ascontiguousarray(obj.faces.T),
+                        geometry.Rgba(*SCENE_RGBA))
+        for ob in drawn:
             shape = {"box": lambda s: geometry.Box(*s), "sphere": lambda s: geometry.Sphere(*s),
                      "cylinder": lambda s: geometry.Cylinder(*s)}[ob.shape](ob.size)
             path = f"/tango/obstacles/{ob.name}"
