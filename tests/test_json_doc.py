@@ -74,8 +74,21 @@ def test_plan_fields_match_the_doc(tiny_map, tiny_map_path, capsys):
 
 def test_info_fields_match_the_doc(tiny_map_path, capsys):
     code, info = _run_json(["info", str(tiny_map_path), "--json"], capsys)
-    assert code == 0
-    assert fields_of(info, ("certificate",)) == DOCUMENTED["info"]
+    assert code == 0 and info["scene"] is None
+    scene_rows = {f for f in DOCUMENTED["info"] if f.startswith("scene.")}
+    assert scene_rows
+    assert fields_of(info, ("certificate", "scene")) == DOCUMENTED["info"] - scene_rows
+
+
+def test_info_scene_fields_match_the_doc():
+    from tango_planner.scenes import Box, Pose, Scene
+
+    scene = Scene(objects=(Box(name="table", size=(1.0, 2.0, 0.1),
+                               pose=Pose(position=(0.5, 0.0, -0.05))),), name="cell")
+    summary = scene.summary()
+    assert {f"scene.{k}" for k in summary} == {f for f in DOCUMENTED["info"]
+                                                if f.startswith("scene.")}
+    assert summary["n_objects"] == 1 and summary["sha256"] == scene.fingerprint()
 
 
 def test_density_fields_match_the_doc(capsys):
