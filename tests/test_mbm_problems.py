@@ -20,7 +20,7 @@ from tango_planner.bench.mbm_problems import (
 )
 from tango_planner.errors import ConfigError, InputError
 
-MBM = Path(os.environ.get("TANGO_MBM_DIR", "/work/shared/mbm"))
+MBM = Path(os.environ.get("TANGO_MBM_DIR", Path(__file__).resolve().parents[1] / "data" / "mbm"))
 needs_mbm = pytest.mark.skipif(not (MBM / "panda").is_dir(), reason="MBM files not present")
 
 REQUEST = """

@@ -24,7 +24,7 @@ Protocol
   regions (their certificate is on the safe set, ``p ≥ tau_margin·τ`` included; IrisZo's on
   collision alone).
 
-Run: ``tango bench iriszo ../shared/mbm/panda/table_pick/scene0001.yaml --regions 20``.
+Run: ``tango bench iriszo data/mbm/panda/table_pick/scene0001.yaml --regions 20``.
 """
 
 from __future__ import annotations

@@ -585,7 +585,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "self and world collision, p >= tau) at the same --resolution; every returned path is "
         "re-checked at --recheck rad. Problems left out are counted by reason (outside the "
         "URDF limits, self/world collision, p < tau). Maps are cached in OUT/maps.")
-    parser.add_argument("dir", help="MotionBenchMaker folder (e.g. ../shared/mbm)")
+    parser.add_argument("dir", help="MotionBenchMaker folder (e.g. data/mbm)")
     parser.add_argument("--robot", choices=("panda7",), default="panda7",
                         help="robot (MBM problems are for the 7-joint Panda)")
     parser.add_argument("--scenarios", nargs="+", default=None,
