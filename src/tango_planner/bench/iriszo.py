@@ -165,7 +165,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
 
         tango_map = load_map(map_path)
         mscene = getattr(tango_map.robot, "scene", None)
-        if mscene is None or mscene.fingerprint != scene.fingerprint:
+        if mscene is None or mscene.fingerprint() != scene.fingerprint():
             raise InputError(f"{map_path}: the map was not built in {scene_path} (scene "
                              "fingerprints differ); build it with --scene")
     # separate streams: the independent points and checks do not depend on --regions
@@ -228,7 +228,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
         checks = _check_regions(polys, check_points, rng_check, collides, unsafe,
                                 dp.collision_free)
     out: dict[str, Any] = {
-        "setup": {"scene": os.path.abspath(scene_path), "scene_sha256": scene.fingerprint,
+        "setup": {"scene": os.path.abspath(scene_path), "scene_sha256": scene.fingerprint(),
                   "n_objects": len(scene), "fingers_m": fingers, "tau": safe_set.tau,
                   "tau_quantile": tau_quantile, "n_points": n_points,
                   "collision_free_fraction": float(free.mean()),
