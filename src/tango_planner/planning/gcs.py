@@ -137,6 +137,11 @@ class GcsWorkspace:
     adjacency: NDArray[np.bool_]
     k_nearest: int
     edge_index: dict[tuple[int, int], int] = field(default_factory=dict, repr=False)
+    #: Per-region line-graph pairs (what :meth:`extend` carries over); None = recompute.
+    _pairs: list[tuple[IntArray, IntArray]] | None = field(default=None, repr=False,
+                                                          compare=False)
+    _node_ineq: tuple[FloatArray, FloatArray] | None = field(default=None, repr=False,
+                                                             compare=False)
 
     @classmethod
     def build(cls, graph: RegionGraph, k_nearest: int = DEFAULT_K_NEAREST) -> GcsWorkspace:
@@ -156,9 +161,73 @@ class GcsWorkspace:
         """
         if graph.n_regions == 0:
             raise InputError("region graph has no regions; hint: build the map first")
-        nr, ne, edges = graph.n_regions, graph.n_edges, graph.edges
         incident = _incidence(graph)
-        rows, cols = _line_graph_entries(graph, incident, k_nearest)
+        pairs = [_region_pairs(graph, inc, k_nearest) for inc in incident]
+        rows, cols = _symmetric_entries(pairs, graph.n_edges)
+        return cls._assemble(graph, incident, rows, cols, k_nearest, pairs)
+
+    def extend(self, graph: RegionGraph) -> GcsWorkspace:
+        """The workspace of ``graph``, a graph made from this one by appending regions.
+
+        ``graph`` must hold this workspace's regions (the same objects, in the same slots),
+        its edges and appended regions with their edges (what :meth:`RegionGraph.add_region`
+        returns, applied once or more). Only the line-graph entries of the regions whose edge
+        set changed (the appended regions and their neighbours) are recomputed; the others are
+        carried over, renumbered. The result equals :meth:`build` on ``graph`` (same arrays) and
+        is a new object: this workspace is never modified (it is shared between threads).
+
+        Parameters
+        ----------
+        graph : RegionGraph
+
+        Returns
+        -------
+        GcsWorkspace
+
+        Raises
+        ------
+        InputError
+            ``graph`` is not this workspace's graph with regions appended.
+        """
+        old = self.graph
+        n0, ne0 = old.n_regions, old.n_edges
+        if graph.n_regions < n0 or any(a is not b for a, b in zip(old.regions, graph.regions,
+                                                                     strict=False)):
+            raise InputError("extend: the graph does not start with this workspace's regions")
+        nr = max(graph.n_regions, 1)
+        E = graph.edges
+        key_new = E[:, 0] * nr + E[:, 1]
+        key_old = old.edges[:, 0] * nr + old.edges[:, 1]
+        perm = np.searchsorted(key_new, key_old).astype(np.int64)
+        if (np.any(perm >= key_new.size) or not np.array_equal(key_new[np.minimum(
+                perm, max(key_new.size - 1, 0))], key_old)
+                or int(np.count_nonzero(E[:, 1] < n0)) != ne0
+                or not np.array_equal(graph.is_active[:n0], old.is_active)):
+            raise InputError("extend: the graph's edges between the old regions differ from "
+                             "this workspace's (not a graph with regions appended)")
+        incident = _incidence(graph)
+        added = np.ones(graph.n_edges, dtype=bool)
+        added[perm] = False
+        changed = np.zeros(graph.n_regions, dtype=bool)
+        changed[E[added].reshape(-1)] = True
+        old_pairs = self._pairs if self._pairs is not None else [
+            _region_pairs(old, inc, self.k_nearest) for inc in self.incident]
+        pairs: list[tuple[IntArray, IntArray]] = []
+        for r, inc in enumerate(incident):
+            if changed[r] or r >= n0:
+                pairs.append(_region_pairs(graph, inc, self.k_nearest))
+            else:  # the same crossings, renumbered (perm keeps their order)
+                a, b = old_pairs[r]
+                pairs.append((perm[a], perm[b]))
+        rows, cols = _symmetric_entries(pairs, graph.n_edges)
+        return type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
+
+    @classmethod
+    def _assemble(cls, graph: RegionGraph, incident: tuple[IntArray, ...], rows: IntArray,
+                  cols: IntArray, k_nearest: int,
+                  pairs: list[tuple[IntArray, IntArray]] | None) -> GcsWorkspace:
+        """The workspace from its line-graph entries (sorted by row, then column)."""
+        nr, ne, edges = graph.n_regions, graph.n_edges, graph.edges
         indptr = np.zeros(ne + 1, dtype=np.int64)
         np.add.at(indptr, rows + 1, 1)
         indptr = np.cumsum(indptr)
@@ -174,6 +243,7 @@ class GcsWorkspace:
                  lg_transpose=transpose, node_rows=node_rows, node_ptr=node_ptr,
                  adjacency=adjacency, k_nearest=int(k_nearest),
                  edge_index={(int(i), int(j)): e for e, (i, j) in enumerate(edges.tolist())})
+        ws._pairs = pairs
         for arr in (indptr, cols, ws.lg_length, ws.lg_energy, rows, transpose, node_rows,
                     node_ptr, adjacency):
             arr.setflags(write=False)
@@ -192,10 +262,52 @@ class GcsWorkspace:
             _cache_workspace(graph, ws)
         return ws
 
+    @classmethod
+    def for_extended(cls, graph: RegionGraph, base: RegionGraph,
+                     k_nearest: int = -1) -> GcsWorkspace:
+        """The cached workspace of ``graph``, a graph made from ``base`` by appending regions
+        (:meth:`RegionGraph.add_region`): :meth:`extend` of ``base``'s workspace, not a rebuild.
+
+        Raises
+        ------
+        InputError
+            ``graph`` is not ``base`` with regions appended.
+        """
+        if graph is base:
+            return cls.for_graph(graph, k_nearest)
+        ws = _cached_workspace(graph)
+        if ws is None or (k_nearest >= 0 and ws.k_nearest != k_nearest):
+            ws = cls.for_graph(base, k_nearest).extend(graph)
+            _cache_workspace(graph, ws)
+        return ws
+
     @property
     def n_nodes(self) -> int:
         """Number of line-graph nodes (= region-graph edges)."""
         return self.graph.n_edges
+
+    @property
+    def node_inequalities(self) -> tuple[FloatArray, FloatArray]:
+        """Rows of both regions of each line-graph node and their slack at its centre.
+
+        ``(A, slack)`` of shapes ``(len(node_rows), n_dim)`` and ``(len(node_rows),)``:
+        ``A = A_all[node_rows]``, ``slack = max(b − A c_e, 0)`` with ``c_e`` the node's
+        Chebyshev centre (the ray casts of the point updates read them). Computed on first use
+        (idempotent, so concurrent first calls are harmless).
+        """
+        cached = self._node_ineq
+        if cached is None:
+            counts = np.diff(self.node_ptr)
+            owner = np.repeat(np.arange(self.n_nodes), counts)
+            A = np.ascontiguousarray(self.A_all[self.node_rows])
+            slack = self.b_all[self.node_rows] - np.einsum("ij,ij->i", A,
+                                                           self.graph.centers[owner])
+            slack = np.maximum(slack, 0.0)
+            A.setflags(write=False)
+            slack.setflags(write=False)
+            cached = (A, slack)
+            self._node_ineq = cached
+        return cached
 
     @property
     def A_all(self) -> FloatArray:
@@ -262,30 +374,37 @@ def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
     return tuple(np.split(by_region, np.cumsum(counts)[:-1]))
 
 
-def _line_graph_entries(graph: RegionGraph, incident: tuple[IntArray, ...],
-                        k_nearest: int) -> tuple[IntArray, IntArray]:
-    """Symmetric line-graph entries ``(rows, cols)``, sorted by row then column."""
-    rows_l: list[IntArray] = []
-    cols_l: list[IntArray] = []
-    for inc in incident:
-        if inc.size < 2:
-            continue
-        if k_nearest <= 0 or inc.size <= k_nearest + 1:
-            iu, ju = np.triu_indices(inc.size, 1)
-        else:  # each crossing joined to its k nearest crossings of the same region
-            D = _pairwise_distances(graph.centers[inc])
-            np.fill_diagonal(D, np.inf)
-            nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
-            a = np.repeat(np.arange(inc.size), k_nearest)
-            b = nn.reshape(-1)
-            iu, ju = np.minimum(a, b), np.maximum(a, b)
-        rows_l.append(inc[iu])
-        cols_l.append(inc[ju])
-    ne = graph.n_edges
-    if not rows_l:
+def _region_pairs(graph: RegionGraph, inc: IntArray,
+                  k_nearest: int) -> tuple[IntArray, IntArray]:
+    """Line-graph pairs ``(a, b)``, ``a < b``, of the crossings ``inc`` of one region.
+
+    Each crossing is joined to its ``k_nearest`` nearest crossings of the region (all of them
+    when ``k_nearest <= 0`` or the region has at most ``k_nearest + 1``); may hold duplicates.
+    """
+    if inc.size < 2:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty
+    if k_nearest <= 0 or inc.size <= k_nearest + 1:
+        iu, ju = np.triu_indices(inc.size, 1)
+    else:  # each crossing joined to its k nearest crossings of the same region
+        D = _pairwise_distances(graph.centers[inc])
+        np.fill_diagonal(D, np.inf)
+        nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
+        a = np.repeat(np.arange(inc.size), k_nearest)
+        b = nn.reshape(-1)
+        iu, ju = np.minimum(a, b), np.maximum(a, b)
+    return inc[iu], inc[ju]
+
+
+def _symmetric_entries(pairs: Sequence[tuple[IntArray, IntArray]],
+                       ne: int) -> tuple[IntArray, IntArray]:
+    """Symmetric line-graph entries ``(rows, cols)`` of the per-region pairs, deduplicated,
+    sorted by row then column. (Two crossings share at most one region, so only the pairs of
+    one region can repeat.)"""
+    if not any(a.size for a, _ in pairs):
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    r = np.concatenate(rows_l)
-    c = np.concatenate(cols_l)
+    r = np.concatenate([a for a, _ in pairs])
+    c = np.concatenate([b for _, b in pairs])
     # unique pairs via one int64 key (np.unique(axis=0) sorts rows and was ~50 % of the build
     # at 8k edges)
     key0 = np.sort(r * max(ne, 1) + c)  # a sort + neighbour test beats np.unique here
@@ -616,15 +735,15 @@ def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
     if near.size == 0:
         return pos, near
     d = diff[near, k[near]]  # (M, n)
+    node_A, node_slack = ws.node_inequalities
     counts = ws.node_ptr[near + 1] - ws.node_ptr[near]
     starts = np.repeat(ws.node_ptr[near], counts)
     offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-    idx = ws.node_rows[starts + offs]
+    idx = starts + offs
     owner = np.repeat(np.arange(near.size), counts)
-    A = ws.A_all[idx]
-    ad = np.einsum("ij,ij->i", A, d[owner])
-    slack = ws.b_all[idx] - np.einsum("ij,ij->i", A, c[near][owner])
-    ratio = np.where(ad > 1e-15, np.maximum(slack, 0.0) / np.maximum(ad, 1e-300), np.inf)
+    ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
+    slack = node_slack[idx]
+    ratio = np.where(ad > 1e-15, slack / np.maximum(ad, 1e-300), np.inf)
     seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
     lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
     pos[near] = c[near] + (0.999 * lam)[:, None] * d
@@ -641,9 +760,15 @@ def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int6
     N = ws.n_nodes
     data = np.array(ws.weights(cost), dtype=np.float64)
     if moved.size:
-        mask = np.zeros(N, dtype=bool)
-        mask[moved] = True
-        ent = np.flatnonzero(mask[ws.lg_rows] | mask[ws.lg_indices])
+        # entries in the moved nodes' rows (CSR ranges) and their transposes
+        lo, hi = ws.lg_indptr[moved], ws.lg_indptr[moved + 1]
+        cnt = hi - lo
+        own = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
+        in_rows = own + np.arange(int(cnt.sum()))
+        hit = np.zeros(ws.lg_indices.size, dtype=bool)
+        hit[in_rows] = True
+        hit[ws.lg_transpose[in_rows]] = True
+        ent = np.flatnonzero(hit)
         dv = pos[ws.lg_rows[ent]] - pos[ws.lg_indices[ent]]
         d2 = np.einsum("ij,ij->i", dv, dv)
         data[ent] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT

@@ -41,7 +41,7 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import ConfigError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.mapping.cspace_map import CSpaceMap
-from tango_planner.planning.gcs import solve_shortest_path
+from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
 from tango_planner.planning.restriction import path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
 from tango_planner.planning.solution import GcsOptions, PathSolution, clean_waypoints
@@ -492,6 +492,9 @@ class PlanningWorkspace:
             graph = graph.add_region(P)
             seeds = (*seeds, x.copy())
             attached[name] = "grown"
+        if graph is not self.map.graph:
+            # the query-local graph's solver workspace extends the map's (no rebuild)
+            GcsWorkspace.for_extended(graph, self.map.graph, opts.gcs.k_nearest)
         # the points the graph search starts and ends at (a connector's entry point if any);
         # a region grown for the start may also contain the goal (and vice versa)
         s_eff, g_eff = connectors.get("start", s), connectors.get("goal", g)

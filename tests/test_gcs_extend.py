@@ -1,0 +1,97 @@
+"""The solver workspace of a query-local graph extends the map's: same arrays, same solution."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tango_planner.errors import InputError
+from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.solution import GcsOptions
+
+_INT_FIELDS = ("lg_indptr", "lg_indices", "lg_rows", "lg_transpose", "node_rows", "node_ptr",
+               "adjacency")
+
+
+def _grown(m, n: int, rng: int = 5):
+    """The map graph with ``n`` regions grown at safe points outside every map region."""
+    q = np.random.default_rng(rng).uniform(m.robot.lower, m.robot.upper, (4000, m.robot.dof))
+    q = q[m.safe_set(q)]
+    ws = PlanningWorkspace(m)
+    g, seeds = m.graph, []
+    for x in q:
+        if g.containing(x).size:
+            continue
+        P = ws._grow(x, np.zeros((0, m.robot.dof)), rng=0)
+        if P is None or not P.contains(x, 1e-9)[0]:
+            continue
+        g = g.add_region(P)
+        seeds.append(x)
+        if len(seeds) == n:
+            return g, np.array(seeds)
+    pytest.skip("not enough points to grow regions at")  # pragma: no cover
+
+
+def _assert_same(a: GcsWorkspace, b: GcsWorkspace) -> None:
+    for name in _INT_FIELDS:
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    for name in ("lg_length", "lg_energy"):
+        x, y = getattr(a, name), getattr(b, name)
+        np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(y).max()))
+    assert len(a.incident) == len(b.incident)
+    for x, y in zip(a.incident, b.incident, strict=True):
+        np.testing.assert_array_equal(x, y)
+    assert a.edge_index == b.edge_index and a.k_nearest == b.k_nearest
+
+
+@pytest.mark.parametrize("k_nearest", [12, 2, 0])
+def test_extended_workspace_equals_a_rebuild(tiny_map, k_nearest):
+    m = tiny_map
+    g, seeds = _grown(m, 2)
+    assert g.n_edges > m.graph.n_edges  # the grown regions touch the map's
+    base = GcsWorkspace.build(m.graph, k_nearest)
+    ext = base.extend(g)
+    ref = GcsWorkspace.build(g, k_nearest)
+    _assert_same(ext, ref)
+    # extending step by step (one region at a time) gives the same workspace
+    g1 = RegionGraph.add_region(m.graph, g.regions[m.graph.n_regions])
+    two = base.extend(g1).extend(g1.add_region(g.regions[-1]))
+    _assert_same(two, GcsWorkspace.build(g1.add_region(g.regions[-1]), k_nearest))
+    # the shared workspace is not modified
+    _assert_same(base, GcsWorkspace.build(m.graph, k_nearest))
+    # and the solver answers the same on both, between the grown regions and a map region
+    opts = GcsOptions(k_nearest=k_nearest)
+    for s, t in ((seeds[0], seeds[1]), (seeds[0], m.regions[0].seed)):
+        a = solve_shortest_path(g, s, t, options=opts, workspace=ext)
+        b = solve_shortest_path(g, s, t, options=opts, workspace=ref)
+        assert a.status == b.status
+        if a.success:
+            assert a.regions == b.regions
+            np.testing.assert_allclose(a.cost, b.cost, rtol=1e-9)
+            np.testing.assert_allclose(a.waypoints, b.waypoints, atol=1e-7)
+
+
+def test_queries_use_the_extended_workspace(tiny_map):
+    """A query whose endpoint needs a grown region answers as before, on an extended
+    workspace cached on its query-local graph."""
+    m = tiny_map
+    _, seeds = _grown(m, 1, rng=9)
+    res = plan(m, seeds[0], m.regions[0].seed, PlanOptions(time_parameterize=False))
+    assert res.attached["start"] == "grown"
+    ws = PlanningWorkspace(m)
+    att = ws.attach(res.start, res.goal, PlanOptions())
+    cached = GcsWorkspace.for_graph(att.graph)
+    _assert_same(cached, GcsWorkspace.build(att.graph))
+
+
+def test_extend_rejects_other_graphs(tiny_map):
+    m = tiny_map
+    base = GcsWorkspace.for_graph(m.graph)
+    with pytest.raises(InputError):  # fewer regions
+        base.extend(RegionGraph(regions=m.graph.regions[:2], edges=np.zeros((0, 2), np.int64),
+                                centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0)))
+    with pytest.raises(InputError):  # an old edge dropped
+        base.extend(m.graph.drop_region(int(m.graph.edges[0, 0])))
+    assert GcsWorkspace.for_extended(m.graph, m.graph) is base
