@@ -31,8 +31,13 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The full argument parser, with every available sub-command registered."""
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The argument parser with every available sub-command registered (or just ``only``).
+
+    ``main`` registers only the sub-command it runs: each ``register`` imports its module's
+    option types (``build`` the build options and the tensor-train code, ``bench`` every
+    benchmark module), which a ``tango plan`` would otherwise pay for on every call.
+    """
     parser = _Parser(
         prog="tango",
         description="TANGO: singularity-aware motion planning with tensor trains and graphs of "
@@ -40,7 +45,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"tango-planner {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for name in COMMANDS:
+    for name in COMMANDS if only is None else (only,):
         try:
             module = importlib.import_module(f"tango_planner.cli.{name}")
         except ModuleNotFoundError as exc:
@@ -102,8 +107,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     then ends with one line on stderr ("tango: interrupted", exit 130, or "tango: terminated",
     exit 143).
     """
-    parser = build_parser()
-    args = parser.parse_args(_join_vector_values(sys.argv[1:] if argv is None else argv))
+    argv = list(sys.argv[1:] if argv is None else argv)
+    # `tango COMMAND ...`: register that sub-command only (`tango --help` lists them all)
+    parser = build_parser(argv[0] if argv and argv[0] in COMMANDS else None)
+    args = parser.parse_args(_join_vector_values(argv))
     if getattr(args, "handler", None) is None:
         parser.print_help()
         return 2

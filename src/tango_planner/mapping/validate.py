@@ -118,8 +118,6 @@ def _check_options(options: Any) -> None:
 def _bounded(A: NDArray[np.float64]) -> bool:
     """Whether ``{x : A x <= b}`` is bounded (for any b): by Stiemke's lemma, iff A has full
     column rank and some λ > 0 has Aᵀλ = 0 (one small LP)."""
-    from scipy.optimize import linprog
-
     norms = np.linalg.norm(A, axis=1, keepdims=True)
     if np.all(norms > 0):
         An = A / norms  # fast path: the joint-box faces ±e_i are all present (IRIS keeps them)
@@ -127,6 +125,8 @@ def _bounded(A: NDArray[np.float64]) -> bool:
             return True
     if np.linalg.matrix_rank(A) < A.shape[1]:
         return False
+    from scipy.optimize import linprog  # only off the fast path (loading a map stays light)
+
     res = linprog(np.zeros(A.shape[0]), A_eq=A.T, b_eq=np.zeros(A.shape[1]),
                   bounds=[(1.0, None)] * A.shape[0], method="highs")
     return bool(res.status == 0)

@@ -713,7 +713,7 @@ def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: 
     seq = list(sol.regions)
     if len(seq) < 2:
         return sol
-    radius = {k: max(polys[k].chebyshev()[1], 0.0) for k in set(seq)}
+    radius = {k: max(_chebyshev_radius(polys[k]), 0.0) for k in set(seq)}
     # the full clearance can empty an intersection: halve it until the program is feasible
     for c in (clearance, clearance / 2, clearance / 4):
         local = [Polytope(polys[k].A, polys[k].b - c * radius[k]) for k in seq]
@@ -722,6 +722,27 @@ def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: 
             return dc_replace(sol, points=res.points, waypoints=clean_waypoints(res.points),
                               cost=res.cost)
     return sol
+
+
+def _chebyshev_radius(P: Polytope) -> float:
+    """Chebyshev radius of ``P`` (``-inf`` if empty; ``≤ 0`` if flat): the LP of :meth:`Polytope.chebyshev`
+    solved with CLP through ``pydrake.solvers``, which the query has loaded already (the
+    polytope method goes through ``pydrake.geometry.optimization``, ~0.2 s more to import in a
+    fresh ``tango plan``; same radius to ~1e-15)."""
+    from pydrake.solvers import ClpSolver, MathematicalProgram
+
+    norms = np.linalg.norm(P.A, axis=1)
+    An, bn = P.A / norms[:, None], P.b / norms
+    prog: Any = MathematicalProgram()
+    x = prog.NewContinuousVariables(P.n_dim, "x")
+    r = prog.NewContinuousVariables(1, "r")
+    prog.AddLinearConstraint(np.hstack([An, np.ones((An.shape[0], 1))]),
+                             np.full(bn.size, -np.inf), bn, np.concatenate([x, r]))
+    prog.AddLinearCost(np.array([-1.0]), 0.0, r)
+    res = ClpSolver().Solve(prog)
+    if not res.is_success():  # empty or degenerate: the polytope's own method decides
+        return P.chebyshev()[1]
+    return float(np.min(bn - An @ np.asarray(res.GetSolution(x))))
 
 
 def _with_connectors(wps: FloatArray, att: Attachment, dof: int) -> FloatArray:
