@@ -725,10 +725,13 @@ def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: 
 
 
 def _chebyshev_radius(P: Polytope) -> float:
-    """Chebyshev radius of ``P`` (``-inf`` if empty; ``≤ 0`` if flat): the LP of
-    :meth:`Polytope.chebyshev <tango_planner.regions.polytope.Polytope.chebyshev>` solved with CLP through ``pydrake.solvers``, which the query has loaded already (the
+    """Chebyshev radius of ``P`` (``-inf`` if empty; ``≤ 0`` if flat).
+
+    The LP of :meth:`Polytope.chebyshev <tango_planner.regions.polytope.Polytope.chebyshev>`,
+    solved with CLP through ``pydrake.solvers``, which the query has loaded already (the
     polytope method goes through ``pydrake.geometry.optimization``, ~0.2 s more to import in a
-    fresh ``tango plan``; same radius to ~1e-15)."""
+    fresh ``tango plan``); the same radius to ~1e-15 on the panda4 map's regions.
+    """
     from pydrake.solvers import ClpSolver, MathematicalProgram
 
     norms = np.linalg.norm(P.A, axis=1)
