@@ -232,7 +232,23 @@ def test_server_body_limit_and_docs(server):
     spec = client.get("/openapi.json").json()
     assert {"/plan", "/map", "/health"} <= set(spec["paths"])
     assert "PlanRequest" in json.dumps(spec["components"])
-    assert client.get("/docs").status_code == 200
+    docs = client.get("/docs")
+    assert docs.status_code == 200
+    # offline docs: the page loads nothing from another host, and every asset it names is served
+    assert "http://" not in docs.text and "https://" not in docs.text and "//cdn" not in docs.text
+    assets = re.findall(r'(?:src|href)="([^"]+)"', docs.text)
+    assert {a.rsplit("/", 1)[-1] for a in assets} == {"swagger-ui.css", "favicon-32x32.png",
+                                                      "swagger-ui-bundle.js"}
+    for a in assets:
+        assert a.startswith("/static/swagger-ui/")
+        r = client.get(a)
+        assert r.status_code == 200 and len(r.content) > 100, a
+    assert "javascript" in client.get(assets[-1]).headers["content-type"] or \
+        any("javascript" in client.get(a).headers["content-type"] for a in assets)
+    assert "SwaggerUIBundle" in client.get("/static/swagger-ui/swagger-ui-bundle.js").text
+    assert client.get("/docs/oauth2-redirect").status_code == 200
+    assert client.get("/static/swagger-ui/nope.js").status_code == 404
+    assert "/static/swagger-ui/swagger-ui.css" not in spec["paths"]
     assert client.get("/nope").status_code == 404
     assert client.get("/plan").status_code == 405
     assert proc.poll() is None

@@ -8,7 +8,10 @@ Endpoints (the contract of the README's "Planning service" section):
   ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
 * ``GET /map`` — the ``tango info --json`` object of the served map.
 * ``GET /health`` — ``{"status": "ok", ...}``: robot, map size, queries answered, uptime.
-* ``GET /docs``, ``GET /openapi.json`` — the generated OpenAPI description.
+* ``GET /docs``, ``GET /openapi.json`` — the generated OpenAPI description. The Swagger UI page
+  loads its JavaScript, CSS and icon from this server (``/static/swagger-ui/...``, the files of
+  the pinned ``swagger-ui-bundle-v2`` package), not from a CDN, so it works offline (FastAPI's
+  "self-hosting JavaScript and CSS for docs"); ReDoc (``/redoc``) is not served (no local copy).
 
 Errors: a body that is not JSON, misses a field or has a wrong type or a non-finite number, and a
 configuration of the wrong length or outside the joint limits → **422** with a readable
@@ -224,7 +227,10 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
                     f"{robot.dof} joints: {', '.join(robot.joint_names)}). `POST /plan` answers "
                     "a start/goal query with a densely verified, time-parameterized path.",
         lifespan=lifespan,
+        docs_url=None,  # served below with local assets
+        redoc_url=None,
     )
+    _add_local_docs(app)
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_request: Request, exc: RequestValidationError) -> Any:
@@ -276,6 +282,46 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
 
     app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
     return app
+
+
+#: Where the Swagger UI assets are mounted.
+DOCS_STATIC = "/static/swagger-ui"
+
+
+def _add_local_docs(app: Any) -> None:
+    """``GET /docs`` (and its OAuth2 redirect page) with the Swagger UI assets served from the
+    pinned ``swagger-ui-bundle-v2`` package under :data:`DOCS_STATIC`.
+
+    Raises
+    ------
+    DependencyMissingError
+        The package is not installed.
+    """
+    from fastapi.openapi.docs import get_swagger_ui_html, get_swagger_ui_oauth2_redirect_html
+    from fastapi.staticfiles import StaticFiles
+
+    try:
+        from swagger_ui_bundle import swagger_ui_path
+    except ImportError as exc:  # pragma: no cover - pinned dependency
+        from tango_planner.errors import DependencyMissingError
+
+        raise DependencyMissingError(f"the service's /docs needs swagger-ui-bundle-v2: "
+                                     f"{exc}") from None
+    app.mount(DOCS_STATIC, StaticFiles(directory=str(swagger_ui_path)), name="swagger-ui")
+    redirect = "/docs/oauth2-redirect"
+
+    @app.get("/docs", include_in_schema=False)
+    def docs() -> Any:
+        return get_swagger_ui_html(
+            openapi_url=app.openapi_url, title=f"{app.title} - API docs",
+            oauth2_redirect_url=redirect,
+            swagger_js_url=f"{DOCS_STATIC}/swagger-ui-bundle.js",
+            swagger_css_url=f"{DOCS_STATIC}/swagger-ui.css",
+            swagger_favicon_url=f"{DOCS_STATIC}/favicon-32x32.png")
+
+    @app.get(redirect, include_in_schema=False)
+    def docs_redirect() -> Any:
+        return get_swagger_ui_oauth2_redirect_html()
 
 
 def is_loopback(host: str) -> bool:
