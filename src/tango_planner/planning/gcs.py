@@ -228,16 +228,17 @@ class GcsWorkspace:
                   pairs: list[tuple[IntArray, IntArray]] | None) -> GcsWorkspace:
         """The workspace from its line-graph entries (sorted by row, then column)."""
         nr, ne, edges = graph.n_regions, graph.n_edges, graph.edges
-        indptr = np.zeros(ne + 1, dtype=np.int64)
-        np.add.at(indptr, rows + 1, 1)
-        indptr = np.cumsum(indptr)
+        indptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=ne))]).astype(
+            np.int64)
         d = np.linalg.norm(graph.centers[rows] - graph.centers[cols], axis=1)
         node_rows, node_ptr = _node_rows(graph)
         adjacency = np.zeros((nr, nr), dtype=bool)
         adjacency[edges[:, 0], edges[:, 1]] = True
         adjacency[edges[:, 1], edges[:, 0]] = True
-        key = rows * max(ne, 1) + cols
-        transpose = np.searchsorted(key, cols * max(ne, 1) + rows).astype(np.int64)
+        # the entries sorted by (col, row) are the transposes of the entries sorted by
+        # (row, col) (the pattern is symmetric); cols is sorted inside each row, so a stable
+        # sort by col gives that order
+        transpose = np.argsort(cols, kind="stable").astype(np.int64)
         ws = cls(graph=graph, incident=incident, lg_indptr=indptr, lg_indices=cols,
                  lg_length=d + EPS_WEIGHT, lg_energy=d * d + EPS_WEIGHT, lg_rows=rows,
                  lg_transpose=transpose, node_rows=node_rows, node_ptr=node_ptr,
