@@ -388,8 +388,9 @@ def test_plan_cli_reports_the_fallback(tmp_path, tiny_map, pairs, capsys):
             ",".join(repr(float(v)) for v in g), "--json"]
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["fallback"] == "rrtconnect" and out["graph_status"] == "no_path"
-    assert out["success"] and out["status"] == "solved" and out["regions"] == []
+    assert out["fallback"] == "rrtconnect-bridge" and out["graph_status"] == "no_path"
+    assert out["success"] and out["status"] == "solved"
+    assert set(out["regions"]) <= {0, 1}
     assert main([*argv, "--no-fallback"]) == 1
     out = json.loads(capsys.readouterr().out)
     assert out["fallback"] is None and out["status"] == "no_path" and not out["success"]

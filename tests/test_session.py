@@ -125,12 +125,18 @@ def test_fallback_answers_an_endpoint_outside_the_regions(tiny_map, planner, out
     out, inside = outside
     s, g = out[0], inside[0]
     res = planner.plan(s, g, PlanOptions(attach=False))
-    assert res.graph_status == "attach_failed" and res.fallback == "rrtconnect"
+    # the endpoint variant: RRT-Connect from the start to a region's seed, the graph the rest
+    assert res.graph_status == "attach_failed" and res.fallback == "rrtconnect-endpoint"
     assert res.success and res.status == "solved", res.message
     np.testing.assert_array_equal(res.waypoints[0], s)
     np.testing.assert_array_equal(res.waypoints[-1], g)
     _dense_recheck(tiny_map, res.waypoints)
-    assert res.regions == () and "fallback" in res.timings
+    assert len(res.regions) >= 1 and "fallback" in res.timings
+    assert tiny_map.graph.containing(g)[0] in res.regions or any(
+        tiny_map.graph.regions[k].contains(g, 1e-9)[0] for k in res.regions)
+    # a waypoint of the path is the seed of a map region (where the RRT leg meets the graph)
+    seeds = np.array([r.seed for r in tiny_map.regions])
+    assert min(np.min(np.max(np.abs(seeds - w), axis=1)) for w in res.waypoints) == 0.0
     np.testing.assert_allclose(res.path_length, np.sum(np.linalg.norm(
         np.diff(res.waypoints, axis=0), axis=1)), rtol=1e-12)
     T = res.trajectory
@@ -138,7 +144,12 @@ def test_fallback_answers_an_endpoint_outside_the_regions(tiny_map, planner, out
     assert np.all(tiny_map.safe_set(T.positions))
     np.testing.assert_allclose(res.pdf_score, tiny_map.density(T.positions).min(), rtol=1e-12)
     js = res.to_json()
-    assert js["fallback"] == "rrtconnect" and js["graph_status"] == "attach_failed"
+    assert js["fallback"] == "rrtconnect-endpoint" and js["graph_status"] == "attach_failed"
+    # only the direct variant: RRT-Connect start → goal, no regions
+    direct = Planner(tiny_map, fallback=FallbackOptions(variants=("direct",)))
+    res_d = direct.plan(s, g, PlanOptions(attach=False))
+    assert res_d.fallback == "rrtconnect" and res_d.success and res_d.regions == ()
+    _dense_recheck(tiny_map, res_d.waypoints)
     # disabled: the graph planner's own answer
     off = Planner(tiny_map, fallback=FallbackOptions(enabled=False))
     res_off = off.plan(s, g, PlanOptions(attach=False))
@@ -164,10 +175,53 @@ def test_fallback_connects_disconnected_components(tiny_map, pairs):
         m, graph=sub, regions=tuple(m.regions[k] for k in keep))
     p = Planner(small)
     res = p.plan(s, g)
-    assert res.graph_status == "no_path" and res.fallback == "rrtconnect"
+    assert res.graph_status == "no_path" and res.fallback == "rrtconnect-bridge"
     assert res.success, res.message
     _dense_recheck(m, res.waypoints)
     assert p.n_fallbacks == 1
+    # without the bridge variant the direct one answers
+    q = Planner(small, fallback=FallbackOptions(variants=("endpoint", "direct")))
+    res_d = q.plan(s, g)
+    assert res_d.fallback == "rrtconnect" and res_d.success
+    _dense_recheck(m, res_d.waypoints)
+
+
+def test_bridge_across_dropped_regions(tiny_map):
+    """The edges of the start regions' neighbours removed (RegionGraph.drop_region) cut the
+    start's regions off: the bridge variant joins the two components and the graph plans both ends."""
+    m = tiny_map
+    g0 = m.graph
+    for s, g in random_pairs(m.safe_set, 40, rng=21):
+        S, T = g0.containing(s), g0.containing(g)
+        if not (S.size and T.size) or set(S.tolist()) & set(T.tolist()):
+            continue
+        nb = {int(k) for r in S for k in g0.neighbors(int(r))} - set(S.tolist())
+        if nb & set(T.tolist()) or not nb:
+            continue
+        break
+    else:  # pragma: no cover - the fixture's map always has such a pair
+        pytest.skip("no suitable pair")
+    cut = g0
+    for k in sorted(nb):
+        cut = cut.drop_region(k)
+    # a map keeps every region active: the cut regions stay, without edges
+    cut = RegionGraph(regions=g0.regions, edges=cut.edges, centers=cut.centers,
+                      radii=cut.radii, box_lower=g0.lower, box_upper=g0.upper,
+                      min_radius=g0.min_radius)
+    assert cut.n_edges < g0.n_edges and cut.containing(s).size
+    small = dataclasses.replace(m, graph=cut)
+    p = Planner(small)
+    graph_only = plan(small, s, g, PlanOptions(attach=False))
+    assert graph_only.status == "no_path"
+    res = p.plan(s, g)
+    assert res.graph_status == "no_path" and res.fallback == "rrtconnect-bridge", res.message
+    assert res.success, res.message
+    np.testing.assert_array_equal(res.waypoints[0], s)
+    np.testing.assert_array_equal(res.waypoints[-1], g)
+    _dense_recheck(m, res.waypoints)
+    assert "bridged regions" in res.message
+    np.testing.assert_allclose(res.path_length, np.sum(np.linalg.norm(
+        np.diff(res.waypoints, axis=0), axis=1)), rtol=1e-12)
 
 
 def test_unsafe_endpoint_is_a_status_without_fallback(tiny_map, planner):
@@ -202,7 +256,10 @@ def test_rrt_connect_is_seeded_and_bounded(tiny_map, outside):
 
 @pytest.mark.parametrize("kw", [{"time_limit_s": 0.0}, {"time_limit_s": float("nan")},
                                 {"resolution": 0.02}, {"resolution": 0.0},
-                                {"simplify_time_s": -1.0}, {"range": 0.0}, {"seed": -1}])
+                                {"simplify_time_s": -1.0}, {"range": 0.0}, {"seed": -1},
+                                {"variants": ()}, {"variants": ("direct", "direct")},
+                                {"variants": ("nearest",)}, {"max_targets": 0},
+                                {"max_targets": 1.5}])
 def test_fallback_option_errors(kw):
     with pytest.raises(ConfigError):
         FallbackOptions(**kw)

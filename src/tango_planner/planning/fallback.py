@@ -38,9 +38,12 @@ from tango_planner.errors import ConfigError, DependencyMissingError, InputError
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.verify import densify, verify_path
 
-__all__ = ["FallbackOptions", "FallbackPath", "rrt_connect"]
+__all__ = ["VARIANTS", "FallbackOptions", "FallbackPath", "rrt_connect"]
 
 FloatArray = NDArray[np.float64]
+
+#: The fallback variants (:attr:`FallbackOptions.variants`).
+VARIANTS = ("endpoint", "bridge", "direct")
 
 #: OMPL's random seed is global to the process: one fallback solve at a time.
 _OMPL_LOCK = threading.Lock()
@@ -68,6 +71,17 @@ class FallbackOptions:
         RRT-Connect's maximum extension in rad, > 0 (None = OMPL's default, 0.2 of the extent).
     seed : int
         Base seed; each query's OMPL seed is derived from it and the query's start and goal.
+    variants : tuple of str
+        Which fallbacks ``Planner`` tries, in this order, each only where it applies (the
+        result's ``fallback`` names the one that answered): ``"endpoint"`` — an endpoint in no
+        map region is joined by RRT-Connect to a nearby region's seed, then the graph plans the
+        rest; ``"bridge"`` — start and goal lie in different components of the region graph:
+        RRT-Connect joins a region of one to a region of the other, the graph plans both ends;
+        ``"direct"`` — RRT-Connect start → goal (the last resort).
+    max_targets : int
+        Target regions (endpoint) or region pairs (bridge) tried per variant, ≥ 1 (the
+        nearest ones first); bounds the fallback's time to about
+        ``max_targets × time_limit_s`` per variant.
     """
 
     enabled: bool = True
@@ -78,8 +92,17 @@ class FallbackOptions:
     resolution: float = 0.005
     range: float | None = None
     seed: int = 0
+    variants: tuple[str, ...] = ("endpoint", "bridge", "direct")
+    max_targets: int = 3
 
     def __post_init__(self) -> None:
+        bad = [v for v in self.variants if v not in VARIANTS]
+        if bad or not self.variants or len(set(self.variants)) != len(self.variants):
+            raise ConfigError(f"fallback variants must be distinct values of {VARIANTS}, got "
+                              f"{self.variants!r}")
+        if not (isinstance(self.max_targets, int) and self.max_targets >= 1):
+            raise ConfigError(f"fallback max_targets must be an integer >= 1, got "
+                              f"{self.max_targets!r}")
         if not (np.isfinite(self.time_limit_s) and self.time_limit_s > 0):
             raise ConfigError(f"fallback time_limit_s must be > 0, got {self.time_limit_s}")
         if not (np.isfinite(self.simplify_time_s) and self.simplify_time_s >= 0):

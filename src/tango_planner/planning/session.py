@@ -13,8 +13,21 @@ the HTTP service (``tango serve``) hold:
   the map, the solver workspace and the robot's collision model (which has its own lock) are
   shared. Results do not depend on the thread or on the order of queries;
 * a query the region graph misses (``no_path``, ``attach_failed``, ``verification_failed``,
-  ``solver_failed``) is answered by the bounded, verified RRT-Connect fallback
-  (:mod:`~tango_planner.planning.fallback`); the result says so (``fallback = "rrtconnect"``).
+  ``solver_failed``) is answered by a bounded, verified RRT-Connect fallback
+  (:mod:`~tango_planner.planning.fallback`), in up to three variants tried in this order, each
+  only where it applies; the result's ``fallback`` names the one that answered:
+
+  - ``"rrtconnect-endpoint"``: an endpoint lies in no map region; RRT-Connect joins it to the
+    seed of a nearby region (regions of the other endpoint's graph component first), and the
+    graph plans the rest;
+  - ``"rrtconnect-bridge"``: start and goal lie in regions of different components of the
+    region graph; RRT-Connect joins the seeds of the nearest region pair of the two components
+    and the graph plans start → bridge and bridge → goal;
+  - ``"rrtconnect"``: RRT-Connect start → goal (the last resort, and the only variant for
+    ``verification_failed`` / ``solver_failed``).
+
+  Every fallback path is the polyline of its pieces, re-verified densely as a whole before it
+  is returned; its trajectory stops at each vertex.
 """
 
 from __future__ import annotations
@@ -28,7 +41,8 @@ from enum import Enum
 from pathlib import Path
 from typing import Any
 
-from numpy.typing import ArrayLike
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._format import to_jsonable
 from tango_planner.errors import ConfigError
@@ -39,12 +53,26 @@ from tango_planner.planning.gcs import GcsWorkspace
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, plan
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
-from tango_planner.planning.verify import verify_path
+from tango_planner.planning.verify import densify, verify_path
 
 __all__ = ["Planner", "SessionResult", "jsonable"]
 
-#: Name of the fallback in results.
-RRTCONNECT = "rrtconnect"
+#: ``fallback`` value of each variant in results (``None``: the graph's own answer).
+FALLBACK_NAMES = {"endpoint": "rrtconnect-endpoint", "bridge": "rrtconnect-bridge",
+                  "direct": "rrtconnect"}
+#: Name of the direct (start → goal) fallback in results.
+RRTCONNECT = FALLBACK_NAMES["direct"]
+
+
+@dataclass(frozen=True, eq=False)
+class _Attempt:
+    """One fallback variant's outcome: a polyline start → goal (not yet re-verified) or why
+    not."""
+
+    success: bool
+    message: str
+    waypoints: NDArray[np.float64] | None = None
+    regions: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,8 +82,9 @@ class SessionResult(PlanResult):
     Attributes
     ----------
     fallback : str or None
-        ``None``: the graph planner's own answer; ``"rrtconnect"``: the graph missed the query
-        and the verified RRT-Connect fallback answered it (successfully or not).
+        ``None``: the graph planner's own answer; otherwise the graph missed the query and this
+        fallback answered it (successfully or not): ``"rrtconnect-endpoint"``,
+        ``"rrtconnect-bridge"`` or ``"rrtconnect"`` (see the module docstring).
     graph_status : str or None
         The graph planner's status when the fallback ran (e.g. ``"no_path"``).
     """
@@ -136,6 +165,7 @@ class Planner:
         self._n_fallbacks = 0
         self._started = time.time()
         self._gcs_workspace: Any = None
+        self._labels: NDArray[np.int64] | None = None
         if warm:
             self.warm_up()
 
@@ -255,22 +285,181 @@ class Planner:
             self._n_fallbacks += out.fallback is not None
         return out
 
+    # ---------------------------------------------------------------------------- fallback
+    def _components(self) -> NDArray[np.int64]:
+        """Connected-component label of every map region (inactive regions: their own)."""
+        labels = self._labels
+        if labels is None:
+            from scipy.sparse import coo_matrix
+            from scipy.sparse.csgraph import connected_components
+
+            g = self.map.graph
+            n = g.n_regions
+            e = g.edges
+            adj = coo_matrix((np.ones(e.shape[0]), (e[:, 0], e[:, 1])), shape=(n, n))
+            labels = np.asarray(connected_components(adj, directed=False)[1], dtype=np.int64)
+            self._labels = labels  # idempotent: a race computes the same array
+        return labels
+
+    def _seeds(self, regions: NDArray[np.int64], x: NDArray[np.float64]) -> list[int]:
+        """Active map regions of ``regions`` with a safe seed, nearest seed to ``x`` first."""
+        m = self.map
+        regions = regions[m.graph.is_active[regions]]
+        if regions.size == 0:
+            return []
+        seeds = np.array([m.regions[int(k)].seed for k in regions])
+        order = np.argsort(np.linalg.norm(seeds - x, axis=1), kind="stable")
+        safe = m.safe_set(seeds[order])
+        return [int(regions[j]) for j, ok in zip(order, safe, strict=True) if ok]
+
+    def _graph_piece(self, a: NDArray[np.float64], b: NDArray[np.float64], opts: PlanOptions
+                     ) -> PlanResult | None:
+        """The graph's verified polyline a → b (None if it has none; a == b is one point)."""
+        if np.array_equal(a, b):
+            return None
+        sub = dataclasses.replace(opts, time_parameterize=False, smooth=False)
+        return plan(self.map, a, b, sub, workspace=self.workspace())
+
+    def _rrt(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step: float
+             ) -> FallbackPath:
+        return rrt_connect(self.map.safe_set, a, b, self.fallback_options, max_step=max_step)
+
+    def _via_endpoints(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
+        """Variant ``endpoint``: each endpoint in no map region → RRT-Connect to a nearby
+        region's seed; the graph plans between the two (None: both are in regions)."""
+        m = self.map
+        s, g = res.start, res.goal
+        inside = [m.graph.containing(x).size > 0 for x in (s, g)]
+        if all(inside):
+            return None
+        labels = self._components()
+        ends: list[NDArray[np.float64]] = [s, g]
+        legs: list[NDArray[np.float64] | None] = [None, None]
+        for i, x in enumerate((s, g)):
+            if inside[i]:
+                continue
+            cand = np.flatnonzero(m.graph.is_active).astype(np.int64)
+            other = m.graph.containing((s, g)[1 - i])
+            if other.size:  # regions of the other endpoint's component first
+                same = np.isin(labels[cand], labels[other])
+                cand = np.concatenate([cand[same], cand[~same]])
+                ranked = self._seeds(cand[: int(same.sum())], x) + self._seeds(
+                    cand[int(same.sum()):], x)
+            else:
+                ranked = self._seeds(cand, x)
+            name = ("start", "goal")[i]
+            for k in ranked[: self.fallback_options.max_targets]:
+                path = self._rrt(x, m.regions[k].seed, opts.max_step)
+                if path.success:
+                    legs[i] = path.waypoints if i == 0 else path.waypoints[::-1]
+                    ends[i] = np.array(m.regions[k].seed, dtype=np.float64)
+                    break
+            else:
+                return _Attempt(False, f"no RRT-Connect path from the {name} to the "
+                                f"{min(len(ranked), self.fallback_options.max_targets)} "
+                                f"nearest regions")
+        mid = self._graph_piece(ends[0], ends[1], opts)
+        if mid is not None and not mid.success:
+            return _Attempt(False, f"graph between the connected endpoints: {_status(mid)} "
+                            f"({mid.message})")
+        parts = [legs[0]] if legs[0] is not None else [s[None]]
+        if mid is not None:
+            parts.append(mid.waypoints[1:])
+        if legs[1] is not None:
+            parts.append(legs[1][1:])
+        wps = np.vstack(parts)
+        joined = " and ".join(n for n, ok in zip(("start", "goal"), inside, strict=True)
+                              if not ok)
+        return _Attempt(True, f"RRT-Connect joined the {joined} to a region, the graph planned "
+                        "the rest", wps, tuple(mid.regions) if mid is not None else ())
+
+    def _bridge(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
+        """Variant ``bridge``: start and goal in different graph components → RRT-Connect
+        between the nearest region pair of the two components (None: not that case)."""
+        m = self.map
+        s, g = res.start, res.goal
+        S, T = m.graph.containing(s), m.graph.containing(g)
+        if not S.size or not T.size:
+            return None
+        labels = self._components()
+        if set(labels[S].tolist()) & set(labels[T].tolist()):
+            return None
+        act = m.graph.is_active
+        A = np.flatnonzero(np.isin(labels, labels[S]) & act)
+        B = np.flatnonzero(np.isin(labels, labels[T]) & act)
+        seeds = np.array([r.seed for r in m.regions])
+        D = np.linalg.norm(seeds[A][:, None, :] - seeds[B][None, :, :], axis=2)
+        ok_a, ok_b = m.safe_set(seeds[A]), m.safe_set(seeds[B])
+        D[~ok_a, :] = np.inf
+        D[:, ~ok_b] = np.inf
+        order = np.argsort(D, axis=None, kind="stable")
+        tried = 0
+        for flat in order[: self.fallback_options.max_targets]:
+            ia, ib = np.unravel_index(int(flat), D.shape)
+            if not np.isfinite(D[ia, ib]):
+                break
+            tried += 1
+            a, b = seeds[A[ia]], seeds[B[ib]]
+            path = self._rrt(a, b, opts.max_step)
+            if not path.success:
+                continue
+            head = self._graph_piece(s, a, opts)
+            tail = self._graph_piece(b, g, opts)
+            if (head is not None and not head.success) or (tail is not None and
+                                                           not tail.success):
+                continue
+            parts = [head.waypoints if head is not None else s[None], path.waypoints[1:]]
+            if tail is not None:
+                parts.append(tail.waypoints[1:])
+            regions = (tuple(head.regions) if head is not None else ()) + (
+                tuple(tail.regions) if tail is not None else ())
+            return _Attempt(True, f"RRT-Connect bridged regions {int(A[ia])} and {int(B[ib])} "
+                            "of two graph components", np.vstack(parts), regions)
+        return _Attempt(False, f"no bridge between the graph components ({tried} region "
+                        "pairs tried)")
+
+    def _direct(self, res: PlanResult, opts: PlanOptions) -> _Attempt:
+        """Variant ``direct``: RRT-Connect start → goal."""
+        path = self._rrt(res.start, res.goal, opts.max_step)
+        return _Attempt(path.success, path.message,
+                        path.waypoints if path.success else None)
+
     def _fallback(self, res: PlanResult, status: str, opts: PlanOptions) -> SessionResult:
         m = self.map
         robot = m.robot
         t0 = time.perf_counter()
-        path: FallbackPath = rrt_connect(m.safe_set, res.start, res.goal, self.fallback_options,
-                                         max_step=opts.max_step)
+        notes: list[str] = []
+        name = RRTCONNECT
+        found: _Attempt | None = None
+        check = None
+        for variant in self.fallback_options.variants:
+            if variant != "direct" and status not in ("no_path", "attach_failed"):
+                continue  # repairs or the solver failed: only the direct variant applies
+            att = (self._via_endpoints(res, opts) if variant == "endpoint" else
+                   self._bridge(res, opts) if variant == "bridge" else self._direct(res, opts))
+            if att is None:
+                continue
+            name = FALLBACK_NAMES[variant]
+            if att.success and att.waypoints is not None:
+                # the whole polyline, pieces and joints, is verified again before it is used
+                check = verify_path(densify(att.waypoints, opts.max_step), m.safe_set)
+                if check.ok:
+                    found = att
+                    notes.append(f"{name}: {att.message}")
+                    break
+                notes.append(f"{name}: path failed the dense re-check ({check.message})")
+                continue
+            notes.append(f"{name}: {att.message}")
         timings = dict(res.timings)
         timings["fallback"] = time.perf_counter() - t0
         plan_time = res.plan_time_s + timings["fallback"]
-        note = f"graph: {status} ({res.message}); fallback: {path.message}"
-        if not path.success:
+        note = f"graph: {status} ({res.message}); fallback: {'; '.join(notes) or 'none applied'}"
+        if found is None or found.waypoints is None or check is None:
             return _wrap(res, message=note, timings=timings, plan_time_s=plan_time,
-                         fallback=RRTCONNECT, graph_status=status)
-        wps = path.waypoints
+                         fallback=name, graph_status=status)
+        wps = found.waypoints  # start and goal exactly (every piece keeps its ends)
         traj: Trajectory | None = None
-        pdf = path.min_p
+        pdf = check.min_p
         new_status, message = "solved", note
         if opts.time_parameterize:
             t1 = time.perf_counter()
@@ -285,7 +474,7 @@ class Planner:
             pdf = tc.min_p
             timings["trajectory"] = time.perf_counter() - t1
         return _wrap(res, success=new_status == "solved", status=new_status, message=message,
-                     waypoints=wps, regions=(), cost=path_cost(wps, opts.cost),
+                     waypoints=wps, regions=found.regions, cost=path_cost(wps, opts.cost),
                      path_length=path_cost(wps, "length"), trajectory=traj, pdf_score=pdf,
-                     plan_time_s=plan_time, timings=timings, n_verified=path.n_verified,
-                     smoothed=False, fallback=RRTCONNECT, graph_status=status)
+                     plan_time_s=plan_time, timings=timings, n_verified=check.n_checked,
+                     smoothed=False, fallback=name, graph_status=status)
