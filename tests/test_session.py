@@ -188,7 +188,8 @@ def test_fallback_connects_disconnected_components(tiny_map, pairs):
 
 def test_bridge_across_dropped_regions(tiny_map):
     """The edges of the start regions' neighbours removed (RegionGraph.drop_region) cut the
-    start's regions off: the bridge variant joins the two components and the graph plans both ends."""
+    start's regions off: the bridge variant joins the two components and the graph plans both
+    ends."""
     m = tiny_map
     g0 = m.graph
     for s, g in random_pairs(m.safe_set, 40, rng=21):
