@@ -227,3 +227,35 @@ def test_cli_run_writes_outputs(maps, tmp_path, capsys):
     assert obj["maps"]["main"]["build_time_s"] is None  # saved without timings: offline
     assert (out / "results.md").read_text().startswith("## tango bench plan")
     assert (out / "figure.png").stat().st_size > 1000
+
+
+def test_tango_runs_the_session_with_its_fallback(maps):
+    """TANGO in the benchmark is the `tango plan` session: on a map whose graph has lost its
+    edges, the fallback answers, and the report lists those pairs."""
+    import dataclasses
+
+    from tango_planner.graph.region_graph import RegionGraph
+
+    m, _ = maps
+    g = m.graph
+    cut = RegionGraph(regions=g.regions, edges=np.zeros((0, 2), dtype=np.int64),
+                      centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0),
+                      box_lower=g.lower, box_upper=g.upper, min_radius=g.min_radius)
+    bare = dataclasses.replace(m, graph=cut)
+    res = run_benchmark(bare, BenchPlanOptions(n_pairs=3, time_limit=0.5,
+                                               planners=("tango", "rrtconnect")), rng=1)
+    fb = res.fallback_pairs()
+    recs = res.records["tango"]
+    used = [r for r in recs if r.info["fallback"]]
+    assert [f[0] for f in fb] == [r.pair for r in used] and used
+    for r in used:
+        assert r.info["graph_status"] in ("no_path", "attach_failed")
+        assert r.info["fallback"].startswith("rrtconnect")
+        if r.success:  # the benchmark's own re-check of the returned path passed
+            assert r.trajectory_safe is not False
+    assert all(r.info["fallback"] is None for r in recs if r.info["graph_status"] is None)
+    md = res.to_markdown()
+    assert "answered by a fallback" in md and used[0].info["fallback"] in md
+    tgt = [t for t in res.targets() if "every pair a baseline solves" in t.name]
+    assert len(tgt) == 1
+    assert tgt[0].met == (not res.missed_pairs(["rrtconnect"]))

@@ -25,7 +25,9 @@ from numpy.typing import NDArray
 from tango_planner.baselines import OmplOptions, OmplPlanner
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.metrics.safety import SafeSet
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.fallback import FallbackOptions
+from tango_planner.planning.plan import PlanOptions
+from tango_planner.planning.session import Planner
 
 __all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "TangoAdapter"]
 
@@ -83,32 +85,41 @@ class TangoAdapter:
     label : str
     options : PlanOptions, optional
         ``time_parameterize`` is forced off (the benchmark parameterizes every path itself).
+    fallback : FallbackOptions, optional
+        The session's fallback (default: on, as ``tango plan`` runs it), so the benchmark
+        measures what a user gets; ``FallbackOptions(enabled=False)`` measures the graph alone.
     """
 
     reproducible = True
 
     def __init__(self, cspace_map: CSpaceMap, label: str = "TANGO",
-                 options: PlanOptions | None = None) -> None:
+                 options: PlanOptions | None = None,
+                 fallback: FallbackOptions | None = None) -> None:
         self.options = replace(options or PlanOptions(), smooth=False, time_parameterize=False)
         self.map = cspace_map
         self.label = label
-        self._workspace = PlanningWorkspace(cspace_map)
+        # the session of `tango plan` / `tango serve`: graph planner, then the fallback
+        self._planner = Planner(cspace_map, self.options, fallback)
 
     def prepare(self) -> float:
         """Nothing to prepare online (the map is built offline); returns 0."""
         return 0.0
 
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
-        """Plan with :func:`~tango_planner.planning.plan.plan` (deterministic; ``seed`` unused).
+        """Plan with the :class:`~tango_planner.planning.session.Planner` session, fallback
+        included (deterministic; ``seed`` unused: the fallback seeds itself from the query).
 
         Returns
         -------
         QueryOutcome
+            ``info["fallback"]``: ``None`` or the fallback that answered (with
+            ``info["graph_status"]``, the graph planner's own status).
         """
-        res = plan(self.map, start, goal, self.options, workspace=self._workspace)
+        res = self._planner.plan(start, goal)
         info = {"message": res.message, "planner_pdf_score": res.pdf_score,
                 "n_repairs": res.n_repairs, "attached": dict(res.attached),
-                "regions": list(res.regions), "timings_s": dict(res.timings)}
+                "regions": list(res.regions), "timings_s": dict(res.timings),
+                "fallback": res.fallback, "graph_status": res.graph_status}
         wps = np.array(res.waypoints, dtype=np.float64) if res.success else np.zeros(
             (0, self.map.robot.dof))
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), info)

@@ -474,7 +474,26 @@ class BenchmarkResult:
                                   f"{self.options.time_limit:g} s < 1 s: not applicable", None))
             else:
                 out.append(Target(name, measured, bool(sr >= 0.95)))
+        name = "TANGO (with its fallback) solves every pair a baseline solves"
+        others = [k for k in self.planners if k not in ("tango", "ablation")]
+        if "tango" in have and others:
+            missed = self.missed_pairs(others)
+            out.append(Target(name, "all" if not missed else f"missed pairs {missed}",
+                              not missed))
+        else:
+            out.append(Target(name, "not run", None))
         return out
+
+    def missed_pairs(self, others: list[str]) -> list[int]:
+        """Pairs some planner of ``others`` solved and TANGO did not."""
+        tango = {r.pair: r.success for r in self.records.get("tango", ())}
+        return sorted({r.pair for k in others for r in self.records[k]
+                       if r.success and not tango.get(r.pair, False)})
+
+    def fallback_pairs(self) -> list[tuple[int, str, str, bool]]:
+        """TANGO's pairs answered by a fallback: ``(pair, fallback, graph status, success)``."""
+        return [(r.pair, str(r.info["fallback"]), str(r.info.get("graph_status")), r.success)
+                for r in self.records.get("tango", ()) if r.info.get("fallback")]
 
     # ----------------------------------------------------------------------------- outputs
     def to_json(self, *, command: str = "", machine: dict[str, Any] | None = None
@@ -565,6 +584,11 @@ class BenchmarkResult:
         rows = [[t.name, t.measured, {True: "met", False: "NOT met", None: "n/a"}[t.met]]
                 for t in self.targets()]
         lines += ["### Targets", "", format_table(["target", "measured", "status"], rows), ""]
+        if "tango" in self.records:
+            fb = self.fallback_pairs()
+            lines += ["### TANGO pairs answered by a fallback (the graph missed them)", "",
+                      format_table(["pair", "fallback", "graph status", "solved"],
+                                   [list(f) for f in fb]) if fb else "none", ""]
         if self.maps:
             rows = []
             for name, mp in self.maps.items():
