@@ -193,6 +193,7 @@ class Planner:
         if self._gcs_workspace is None and self.map.graph.n_regions > 0:
             # cached weakly on the graph; the session also holds it
             self._gcs_workspace = GcsWorkspace.for_graph(self.map.graph)
+            self._gcs_workspace.node_inequalities  # noqa: B018  (the point updates' ray casts)
         # modules the query path imports lazily (line-graph search, convex restriction)
         import pydrake.solvers  # noqa: F401
         import scipy.sparse.csgraph  # noqa: F401
