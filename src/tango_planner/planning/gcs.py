@@ -142,6 +142,9 @@ class GcsWorkspace:
                                                           compare=False)
     _node_ineq: tuple[FloatArray, FloatArray] | None = field(default=None, repr=False,
                                                              compare=False)
+    #: Made by :meth:`extend` (a query-local graph, used by one query): the point updates then
+    #: compute the rows they need instead of :attr:`node_inequalities` for every node.
+    _query_local: bool = field(default=False, repr=False, compare=False)
 
     @classmethod
     def build(cls, graph: RegionGraph, k_nearest: int = DEFAULT_K_NEAREST) -> GcsWorkspace:
@@ -220,7 +223,9 @@ class GcsWorkspace:
                 a, b = old_pairs[r]
                 pairs.append((perm[a], perm[b]))
         rows, cols = _symmetric_entries(pairs, graph.n_edges)
-        return type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
+        ws = type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
+        ws._query_local = True
+        return ws
 
     @classmethod
     def _assemble(cls, graph: RegionGraph, incident: tuple[IntArray, ...], rows: IntArray,
@@ -736,14 +741,20 @@ def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
     if near.size == 0:
         return pos, near
     d = diff[near, k[near]]  # (M, n)
-    node_A, node_slack = ws.node_inequalities
     counts = ws.node_ptr[near + 1] - ws.node_ptr[near]
     starts = np.repeat(ws.node_ptr[near], counts)
     offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
     idx = starts + offs
     owner = np.repeat(np.arange(near.size), counts)
-    ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
-    slack = node_slack[idx]
+    if ws._node_ineq is not None or not ws._query_local:
+        node_A, node_slack = ws.node_inequalities
+        ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
+        slack = node_slack[idx]
+    else:  # a query-local workspace: only the rows of the near nodes (same values)
+        A = ws.A_all[ws.node_rows[idx]]
+        ad = np.einsum("ij,ij->i", A, d[owner])
+        slack = np.maximum(ws.b_all[ws.node_rows[idx]]
+                           - np.einsum("ij,ij->i", A, c[near][owner]), 0.0)
     ratio = np.where(ad > 1e-15, slack / np.maximum(ad, 1e-300), np.inf)
     seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
     lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
