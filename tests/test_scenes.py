@@ -13,10 +13,10 @@ from tango_planner.errors import InputError
 from tango_planner.scenes import Box, Cylinder, Mesh, Pose, Scene, Sphere, load_scene
 from tango_planner.scenes.scene import quaternion_matrix
 
-MBM = Path("/work/shared/mbm/panda")
+#: The MotionBenchMaker problems shipped with the repository (data/mbm, licences there).
+MBM = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
 SCENARIOS = ("bookshelf_small", "bookshelf_tall", "bookshelf_thin", "box", "cage", "table_pick",
              "table_under_pick")
-needs_mbm = pytest.mark.skipif(not MBM.is_dir(), reason="MotionBenchMaker files not present")
 
 TETRA_V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
 TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
@@ -41,7 +41,6 @@ def write_stl(path: Path) -> Path:
 
 
 # ------------------------------------------------------------------------------ MotionBenchMaker
-@needs_mbm
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_every_mbm_scene_parses(scenario):
     files = sorted((MBM / scenario).glob("scene*.yaml"))
@@ -55,7 +54,6 @@ def test_every_mbm_scene_parses(scenario):
             assert abs(np.linalg.norm(o.pose.quaternion) - 1.0) < 1e-12
 
 
-@needs_mbm
 def test_mbm_values_match_the_file():
     scene = load_scene(MBM / "box" / "scene0001.yaml")
     assert scene.names == ("Can1", "base", "side_back", "side_cap", "side_front", "side_left",

@@ -12,8 +12,8 @@ from tango_planner.errors import ConfigError, InputError
 from tango_planner.robots import RobotSpec, get_robot, load_robot
 from tango_planner.scenes import Box, Cylinder, Mesh, Pose, Scene, Sphere, load_scene
 
-MBM = Path("/work/shared/mbm/panda")
-needs_mbm = pytest.mark.skipif(not MBM.is_dir(), reason="MotionBenchMaker files not present")
+#: The MotionBenchMaker problems shipped with the repository (data/mbm, licences there).
+MBM = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
 
 TETRA_V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
 TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
