@@ -254,3 +254,16 @@ def test_fallback_plans_around_the_scene(wall_case):
     assert res.success, res.message
     assert verify_path(densify(res.waypoints, 0.005), safe).ok
     assert not robot.world_collision(densify(res.waypoints, 0.005)).any()
+
+
+def test_scene_is_drawn_in_the_view(panda7):
+    from tango_planner.viz.meshcat_view import scene_obstacles
+
+    scene = Scene((*mixed_scene().objects, Box("shelf/0", Pose([1, 0, 0]), size=[1, 2, 3])))
+    obs = scene_obstacles(scene)
+    assert [o.name for o in obs] == ["scene-block", "scene-post", "scene-ball", "scene-shelf_0"]
+    assert [o.shape for o in obs] == ["box", "cylinder", "sphere", "box"]
+    assert obs[1].size == (0.05, 0.5) and obs[2].size == (0.12,)
+    pose = np.asarray(obs[0].pose).reshape(4, 4)
+    np.testing.assert_allclose(pose[:3, :3], scene["block"].pose.rotation)
+    np.testing.assert_allclose(pose[:3, 3], [0.5, 0.0, 0.3])

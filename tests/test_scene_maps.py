@@ -1,0 +1,107 @@
+"""A map built in a scene: embedded, fingerprinted, reloaded, and every returned path re-checked."""
+
+from __future__ import annotations
+
+import json
+import zipfile
+
+import numpy as np
+import pytest
+
+from tango_planner.cli import main
+from tango_planner.errors import MapFormatError
+from tango_planner.io.mapfile import manifest_checksum
+from tango_planner.mapping import BuildOptions, build_map, load_map, save_map
+from tango_planner.robots import get_robot
+from tango_planner.scenes import Box, Pose, Scene, Sphere
+
+#: Small panda4 build (every stage runs, a few regions certified at ε = 0.05); the obstacles
+#: are small (large world obstacles are the subject of ``tango bench mbm``).
+OPTIONS = BuildOptions(bins=32, n_good=6000, n_bad=6000, n_seeds=10, n_obstacles=6000,
+                       seeding="paper", epsilon=0.05, max_refinements=3, workers=1)
+
+
+def _scene() -> Scene:
+    return Scene((Sphere("ball", Pose([0.45, 0.25, 0.45]), radius=0.07),
+                  Box("plate", Pose([-0.45, -0.3, 0.3]), size=[0.12, 0.12, 0.02])),
+                 name="ball-and-plate")
+
+
+@pytest.fixture(scope="module")
+def scene_map(tmp_path_factory):
+    robot = get_robot("panda4").with_scene(_scene())
+    m = build_map(robot, OPTIONS, rng=3, progress=False)
+    path = tmp_path_factory.mktemp("scene_maps") / "ball.tmap"
+    save_map(m, path)
+    return m, path
+
+
+def test_map_embeds_and_reloads_the_scene(scene_map, capsys):
+    m, path = scene_map
+    back = load_map(path)
+    assert back.robot.scene == _scene() and m.robot.scene == _scene()
+    info = back.info()
+    assert info["scene"]["n_objects"] == 2
+    assert info["scene"]["sha256"] == _scene().fingerprint()
+    q = np.random.default_rng(0).uniform(back.robot.lower, back.robot.upper, size=(2000, 4))
+    np.testing.assert_array_equal(back.robot.in_collision(q), m.robot.in_collision(q))
+    assert back.robot.world_collision(q).any()
+    with zipfile.ZipFile(path) as zf:
+        meta = json.loads(zf.read("manifest.json"))["meta"]
+    assert meta["robot"]["scene"]["fingerprint"] == _scene().fingerprint()
+    # tango info shows it
+    assert main(["info", str(path), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["scene"]["objects"] == ["ball", "plate"]
+    assert main(["info", str(path)]) == 0
+    assert "ball-and-plate: 2 objects (1 box, 1 sphere)" in capsys.readouterr().out
+
+
+def test_edited_scene_in_a_map_is_refused(scene_map, tmp_path):
+    _, path = scene_map
+    with zipfile.ZipFile(path) as zf:
+        entries = {n: zf.read(n) for n in zf.namelist()}
+    manifest = json.loads(entries.pop("manifest.json"))
+    manifest["meta"]["robot"]["scene"]["objects"][0]["radius"] = 0.01  # shrink the ball
+    manifest["manifest_sha256"] = manifest_checksum(manifest)  # checksums made consistent
+    out = tmp_path / "edited.tmap"
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        zf.writestr("manifest.json", json.dumps(manifest).encode())
+        for name, data in entries.items():
+            zf.writestr(name, data)
+    with pytest.raises(MapFormatError, match="scene.*fingerprint mismatch"):
+        load_map(out)
+
+
+def test_every_returned_path_passes_the_scene_recheck(scene_map):
+    from tango_planner.planning.plan import plan
+    from tango_planner.planning.verify import densify, verify_path
+
+    m, _ = scene_map
+    robot = m.robot
+    rng = np.random.default_rng(8)
+    q = rng.uniform(robot.lower, robot.upper, size=(400, 4))
+    safe = q[m.safe_set(q)]
+    # endpoints on both sides of the objects: pairs of safe configurations far apart in joint 1
+    pairs = [(a, b) for a, b in zip(safe[0::2], safe[1::2], strict=False)
+             if abs(a[0] - b[0]) > 1.0][:6]
+    assert len(pairs) >= 4
+    n_ok = 0
+    for a, b in pairs:
+        res = plan(m, a, b)
+        if not res.success:
+            continue
+        n_ok += 1
+        pts = densify(res.waypoints, 0.005)
+        assert verify_path(pts, m.safe_set).ok
+        assert not robot.world_collision(pts).any()
+        assert not robot.world_collision(res.trajectory.positions).any()
+    assert n_ok >= 2
+    # an endpoint in the ball: the unsafe-endpoint status names the object
+    inside = q[robot.world_collision(q) & ~robot.self_collision(q)
+               & robot.within_limits(q)]
+    assert inside.size
+    res = plan(m, inside[0], pairs[0][1])
+    assert not res.success and res.status == "start_unsafe"
+    assert "collides with the scene" in res.message
+    assert any(name in res.message for name in ("ball", "plate"))
