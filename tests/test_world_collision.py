@@ -267,3 +267,21 @@ def test_scene_is_drawn_in_the_view(panda7):
     pose = np.asarray(obs[0].pose).reshape(4, 4)
     np.testing.assert_allclose(pose[:3, :3], scene["block"].pose.rotation)
     np.testing.assert_allclose(pose[:3, 3], [0.5, 0.0, 0.3])
+
+
+def test_cli_build_scene_errors(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    out = str(tmp_path / "m.tmap")
+    assert main(["build", "planar3", "--scene", str(tmp_path / "none.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "scene file" in err and "does not exist" in err
+    (tmp_path / "s.yaml").write_text("objects:\n  - {name: b, type: box, size: [1, 1, 1]}\n")
+    assert main(["build", "planar3", "--scene", str(tmp_path / "s.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "no collision geometry" in err
+    (tmp_path / "bad.yaml").write_text("objects:\n  - {name: b, type: box, size: [1, 0, 1]}\n")
+    assert main(["build", "panda4", "--scene", str(tmp_path / "bad.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "box 'b'" in err
+    assert not (tmp_path / "m.tmap").exists()

@@ -203,7 +203,8 @@ class DensityObjectivePlanner:
     Parameters
     ----------
     safe_set : SafeSet
-        Validity (limits, self-collision, ``p ≥ τ``); ``safe_set.density`` is the cost's p.
+        Validity (limits, self-collision, the robot's scene, ``p ≥ τ``); ``safe_set.density``
+        is the cost's p.
     options : OptimalOptions, optional
 
     Raises

@@ -4,9 +4,11 @@ Stage (paper Alg. 1, lines 3–6):
 
 1. draw ``n_good`` configurations from ``p_TT`` and ``n_bad`` from ``1 ⊖ p_TT`` (grid indices drawn
    exactly from the TTs, then jittered uniformly inside their bins);
-2. evaluate every draw with the **true** metric and self-collision (never the TT);
+2. evaluate every draw with the **true** metric and collision (self-collision, and collision
+   with the robot's scene if it has one; never the TT);
 3. seeds = the ``n_seeds`` safe draws with the highest true p (from either set);
-4. obstacle points = every self-colliding draw (reclassified as an obstacle whatever its p), then
+4. obstacle points = every colliding draw (self or scene; reclassified as an obstacle whatever
+   its p), then
    the remaining unsafe draws up to ``n_obstacles`` in total, chosen by ``selection``:
    ``"boundary"`` (default) keeps those with the highest true p, i.e. nearest the threshold τ,
    which are the ones that shape IRIS regions (a deep obstacle point is shadowed by a nearer
@@ -84,7 +86,7 @@ class SampleSet:
         Safe configurations sorted by true p, best first (k ≤ n_seeds).
     seed_p : ndarray of shape (k,)
     obstacle_points : ndarray of shape (m, dof)
-        Unsafe configurations (self-colliding first, then lowest p).
+        Unsafe configurations (colliding first, then by p as ``selection`` says).
     obstacle_p : ndarray of shape (m,)
     safe_points : ndarray of shape (s, dof)
         All safe draws (including the seeds), sorted by true p, best first.
@@ -93,7 +95,7 @@ class SampleSet:
         Numbers of draws from p_TT and from 1 ⊖ p_TT.
     n_good_safe, n_bad_unsafe, n_colliding : int
         Safe draws among the p_TT draws, unsafe draws among the 1 ⊖ p_TT draws, and draws with
-        p ≥ τ that self-collide.
+        p ≥ τ that collide (with the robot itself or with its scene).
     time_s : float
         Wall time of classification.
     """
@@ -161,7 +163,7 @@ def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
     bad : ndarray of shape (n_bad, dof)
         Draws from 1 ⊖ p_TT.
     safe_set : SafeSet
-        True metric, τ and self-collision.
+        True metric, τ, self-collision and the robot's scene.
     options : DrawOptions
     rng : Generator, int or None
         Breaks ties between equal p values (deterministic given the seed).
