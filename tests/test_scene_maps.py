@@ -22,8 +22,8 @@ OPTIONS = BuildOptions(bins=32, n_good=6000, n_bad=6000, n_seeds=10, n_obstacles
 
 
 def _scene() -> Scene:
-    return Scene((Sphere("ball", Pose([0.45, 0.25, 0.45]), radius=0.07),
-                  Box("plate", Pose([-0.45, -0.3, 0.3]), size=[0.12, 0.12, 0.02])),
+    return Scene((Sphere("ball", pose=Pose([0.45, 0.25, 0.45]), radius=0.07),
+                  Box("plate", pose=Pose([-0.45, -0.3, 0.3]), size=[0.12, 0.12, 0.02])),
                  name="ball-and-plate")
 
 
@@ -69,7 +69,7 @@ def test_edited_scene_in_a_map_is_refused(scene_map, tmp_path):
         zf.writestr("manifest.json", json.dumps(manifest).encode())
         for name, data in entries.items():
             zf.writestr(name, data)
-    with pytest.raises(MapFormatError, match="scene.*fingerprint mismatch"):
+    with pytest.raises(MapFormatError, match=r"scene.*fingerprint mismatch"):
         load_map(out)
 
 

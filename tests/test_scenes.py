@@ -105,19 +105,19 @@ objects:
 
 def test_dict_round_trip_is_self_contained_and_fingerprinted(tmp_path):
     write_obj(tmp_path / "tetra.obj")
-    scene = Scene((Box("b", Pose([0.1, 0.2, 0.3], [0, 0, 0.38268343236508984,
+    scene = Scene((Box("b", pose=Pose([0.1, 0.2, 0.3], [0, 0, 0.38268343236508984,
                                                      0.9238795325112867]), size=[1, 2, 3]),
-                   Cylinder("c", Pose([0, 0, 1]), radius=0.1, length=0.5),
-                   Sphere("s", Pose([1, 0, 0]), radius=0.2),
-                   Mesh("m", Pose(), path=str(tmp_path / "tetra.obj"))), name="round")
+                   Cylinder("c", pose=Pose([0, 0, 1]), radius=0.1, length=0.5),
+                   Sphere("s", pose=Pose([1, 0, 0]), radius=0.2),
+                   Mesh("m", pose=Pose(), path=str(tmp_path / "tetra.obj"))), name="round")
     d = json.loads(json.dumps(scene.to_dict(), allow_nan=False))
     (tmp_path / "tetra.obj").unlink()  # the dictionary embeds the mesh: no file needed
     back = Scene.from_dict(d)
     assert back == scene and back.fingerprint() == scene.fingerprint() == d["fingerprint"]
     assert back.to_dict() == scene.to_dict()
     assert len(scene.fingerprint()) == 64
-    moved = Scene((Box("b", Pose([0.1, 0.2, 0.30001]), size=[1, 2, 3]),), name="round")
-    assert moved.fingerprint() != Scene((Box("b", Pose([0.1, 0.2, 0.3]), size=[1, 2, 3]),),
+    moved = Scene((Box("b", pose=Pose([0.1, 0.2, 0.30001]), size=[1, 2, 3]),), name="round")
+    assert moved.fingerprint() != Scene((Box("b", pose=Pose([0.1, 0.2, 0.3]), size=[1, 2, 3]),),
                                         name="round").fingerprint()
     d["objects"][0]["size"][0] = 1.5  # edited content with the old fingerprint
     with pytest.raises(InputError, match="fingerprint mismatch"):
@@ -130,10 +130,10 @@ def test_aabbs_contain_the_objects_and_are_tight():
         quat = rng.normal(size=4)
         quat /= np.linalg.norm(quat)
         pose = Pose(rng.normal(size=3), quat)
-        for obj in (Box("b", pose, size=rng.uniform(0.1, 1, 3)),
-                    Cylinder("c", pose, radius=float(rng.uniform(0.05, 0.5)),
+        for obj in (Box("b", pose=pose, size=rng.uniform(0.1, 1, 3)),
+                    Cylinder("c", pose=pose, radius=float(rng.uniform(0.05, 0.5)),
                              length=float(rng.uniform(0.1, 1))),
-                    Sphere("s", pose, radius=0.3)):
+                    Sphere("s", pose=pose, radius=0.3)):
             # dense surface samples of the object, in the base frame
             u = rng.uniform(-1, 1, size=(20000, 3))
             if isinstance(obj, Box):
@@ -153,7 +153,7 @@ def test_aabbs_contain_the_objects_and_are_tight():
             tol = 0.01 * (box[1] - box[0]).max()
             assert np.all(world.min(axis=0) <= box[0] + tol)
             assert np.all(world.max(axis=0) >= box[1] - tol)
-    scene = Scene((Sphere("a", Pose([1, 2, 3]), radius=0.5),))
+    scene = Scene((Sphere("a", pose=Pose([1, 2, 3]), radius=0.5),))
     np.testing.assert_allclose(scene.aabbs(), [[[0.5, 1.5, 2.5], [1.5, 2.5, 3.5]]])
     assert Scene().aabbs().shape == (0, 2, 3)
 
@@ -278,17 +278,17 @@ world:
 
 def test_value_errors():
     with pytest.raises(InputError, match="name"):
-        Box("", Pose(), size=[1, 1, 1])
+        Box("", pose=Pose(), size=[1, 1, 1])
     with pytest.raises(InputError, match="must be Box"):
         Scene(("not an object",))  # type: ignore[arg-type]
     with pytest.raises(InputError, match="vertices"):
-        Mesh("m", Pose(), vertices=np.zeros((2, 3)), faces=np.array([[0, 1, 1]]))
+        Mesh("m", pose=Pose(), vertices=np.zeros((2, 3)), faces=np.array([[0, 1, 1]]))
     with pytest.raises(InputError, match="face indices"):
-        Mesh("m", Pose(), vertices=TETRA_V, faces=np.array([[0, 1, 4]]))
+        Mesh("m", pose=Pose(), vertices=TETRA_V, faces=np.array([[0, 1, 4]]))
     with pytest.raises(InputError, match="both vertices and faces"):
-        Mesh("m", Pose(), vertices=TETRA_V)
+        Mesh("m", pose=Pose(), vertices=TETRA_V)
     with pytest.raises(InputError, match="scale"):
-        Mesh("m", Pose(), vertices=TETRA_V, faces=TETRA_F, scale=[1, 0, 1])
+        Mesh("m", pose=Pose(), vertices=TETRA_V, faces=TETRA_F, scale=[1, 0, 1])
     with pytest.raises(InputError, match="unknown key"):
         Scene.from_dict({"objects": [], "colour": 1})
     with pytest.raises(InputError, match="version"):
@@ -296,6 +296,6 @@ def test_value_errors():
     with pytest.raises(InputError, match="not found"):
         load_scene("/nonexistent/scene.yaml")
     # equal values are equal and hash alike (scenes are cache keys)
-    a = Scene((Sphere("s", Pose([1, 0, 0]), radius=0.2),), name="x")
-    b = Scene((Sphere("s", Pose([1.0, 0.0, 0.0]), radius=0.2),), name="x")
+    a = Scene((Sphere("s", pose=Pose([1, 0, 0]), radius=0.2),), name="x")
+    b = Scene((Sphere("s", pose=Pose([1.0, 0.0, 0.0]), radius=0.2),), name="x")
     assert a == b and hash(a) == hash(b) and a != Scene(a.objects, name="y")

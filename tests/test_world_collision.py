@@ -23,11 +23,11 @@ def mixed_scene() -> Scene:
     """One object of each type, placed where the Panda reaches."""
     rot = [0.0, 0.3826834323650898, 0.0, 0.9238795325112867]  # 45° about y
     return Scene((
-        Box("block", Pose([0.5, 0.0, 0.3], rot), size=[0.1, 0.4, 0.2]),
-        Cylinder("post", Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0, 0.7071067811865476]),
+        Box("block", pose=Pose([0.5, 0.0, 0.3], rot), size=[0.1, 0.4, 0.2]),
+        Cylinder("post", pose=Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0, 0.7071067811865476]),
                  radius=0.05, length=0.5),
-        Sphere("ball", Pose([-0.4, -0.3, 0.6]), radius=0.12),
-        Mesh("tetra", Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
+        Sphere("ball", pose=Pose([-0.4, -0.3, 0.6]), radius=0.12),
+        Mesh("tetra", pose=Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
              scale=[0.3, 0.3, 0.3]),
     ), name="mixed")
 
@@ -171,7 +171,7 @@ def test_pickling_and_spec_carry_the_scene(panda7, scenes):
 def test_scene_errors(panda7):
     with pytest.raises(ConfigError, match="no collision geometry"):
         get_robot("planar3").with_scene(mixed_scene())
-    on_base = Scene((Box("plinth", Pose([0.0, 0.0, 0.05]), size=[0.3, 0.3, 0.1]),))
+    on_base = Scene((Box("plinth", pose=Pose([0.0, 0.0, 0.05]), size=[0.3, 0.3, 0.1]),))
     with pytest.raises(InputError, match="box 'plinth' intersects the robot's base"):
         panda7.with_scene(on_base)
     with pytest.raises(InputError, match="expects a Scene"):
@@ -192,7 +192,7 @@ def wall_case():
     qb = np.array([1.0, 0.3, 0.0, -1.8])
     qm = 0.5 * (qa + qb)
     centre = base.tcp_position(qm[None])[0]
-    scene = Scene((Sphere("ball", Pose(centre), radius=0.08),), name="ball")
+    scene = Scene((Sphere("ball", pose=Pose(centre), radius=0.08),), name="ball")
     robot = base.with_scene(scene)
     density = make_density(robot, DensityOptions(gamma=0.1))
     safe = make_safe_set(density, tau=1e-6)
@@ -259,7 +259,7 @@ def test_fallback_plans_around_the_scene(wall_case):
 def test_scene_is_drawn_in_the_view(panda7):
     from tango_planner.viz.meshcat_view import scene_obstacles
 
-    scene = Scene((*mixed_scene().objects, Box("shelf/0", Pose([1, 0, 0]), size=[1, 2, 3])))
+    scene = Scene((*mixed_scene().objects, Box("shelf/0", pose=Pose([1, 0, 0]), size=[1, 2, 3])))
     obs = scene_obstacles(scene)
     assert [o.name for o in obs] == ["scene-block", "scene-post", "scene-ball", "scene-shelf_0"]
     assert [o.shape for o in obs] == ["box", "cylinder", "sphere", "box"]

@@ -1,10 +1,11 @@
 """OMPL 2.0 planners (RRT, RRTConnect, PRM) on TANGO's safe set, for side-by-side comparison.
 
 Validity is exactly TANGO's: inside the joint limits, free of self-collision and of collision with
-the robot's scene (if it has one), and true ``p ≥ τ`` (a :class:`~tango_planner.metrics.SafeSet`). Motions are checked by a batched
-``ob.MotionValidator`` that samples each segment at ``resolution`` rad (∞-norm spacing, the same
-as TANGO's path verification) and classifies all samples in one call; this is equivalent to OMPL's
-discrete motion validator at that resolution, only batched.
+the robot's scene (if it has one), and true ``p ≥ τ`` (a :class:`~tango_planner.metrics.SafeSet`).
+Motions are checked by a batched ``ob.MotionValidator`` that samples each segment at
+``resolution`` rad (∞-norm spacing, the same as TANGO's path verification) and classifies all
+samples in one call; this is equivalent to OMPL's discrete motion validator at that resolution,
+only batched.
 
 OMPL's random numbers come from its global seed (``ou.RNG.setSeed``); :class:`OmplPlanner` sets it
 from ``rng`` before each query and uses exact-solution termination for RRT/RRTConnect, so results

@@ -181,7 +181,6 @@ class Pose:
         return hash(json.dumps(self.to_dict()))
 
 
-@dataclass(frozen=True, eq=False)
 class SceneObject:
     """Base of the obstacle types: a unique ``name`` and a ``pose`` in the base frame.
 
@@ -189,7 +188,6 @@ class SceneObject:
     """
 
     type_name: ClassVar[str] = ""
-
     name: str
     pose: Pose
 
@@ -238,8 +236,12 @@ class Box(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene (1–256 characters).
     size : ndarray of shape (3,)
         Full side lengths along the local x, y, z axes, in m (each > 0; read-only).
+    pose : Pose
+        Placement of the box's centre in the base frame (default: identity).
 
     Raises
     ------
@@ -248,7 +250,9 @@ class Box(SceneObject):
     """
 
     type_name: ClassVar[str] = "box"
-    size: FloatArray = field(default_factory=lambda: np.ones(3))
+    name: str
+    size: FloatArray
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -270,11 +274,15 @@ class Cylinder(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     radius : float
         Radius in m (> 0).
     length : float
         Full length along the local z axis, in m (> 0). (MoveIt's ``dimensions`` are
         ``[height, radius]``.)
+    pose : Pose
+        Placement of the cylinder's centre in the base frame (default: identity).
 
     Raises
     ------
@@ -283,8 +291,10 @@ class Cylinder(SceneObject):
     """
 
     type_name: ClassVar[str] = "cylinder"
-    radius: float = 1.0
-    length: float = 1.0
+    name: str
+    radius: float
+    length: float
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -312,8 +322,12 @@ class Sphere(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     radius : float
         Radius in m (> 0).
+    pose : Pose
+        Placement of the centre in the base frame (default: identity).
 
     Raises
     ------
@@ -322,7 +336,9 @@ class Sphere(SceneObject):
     """
 
     type_name: ClassVar[str] = "sphere"
-    radius: float = 1.0
+    name: str
+    radius: float
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -381,11 +397,15 @@ class Mesh(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     path : str
         The file it was read from (provenance; empty when built from vertices directly).
     scale : ndarray of shape (3,)
         Scale applied to the file's coordinates per local axis (each > 0; read-only). MoveIt and
         URDF meshes are in m with scale 1.
+    pose : Pose
+        Placement of the mesh's frame in the base frame (default: identity).
     vertices : ndarray of shape (k, 3) or None
         Unscaled vertices in the file's units (read-only). ``None`` (default) reads ``path``.
     faces : ndarray of shape (f, 3) or None
@@ -400,8 +420,10 @@ class Mesh(SceneObject):
     """
 
     type_name: ClassVar[str] = "mesh"
+    name: str
     path: str = ""
     scale: FloatArray = field(default_factory=lambda: np.ones(3))
+    pose: Pose = field(default_factory=Pose)
     vertices: FloatArray | None = field(default=None, repr=False)
     faces: NDArray[np.int64] | None = field(default=None, repr=False)
 
