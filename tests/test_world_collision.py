@@ -285,3 +285,31 @@ def test_cli_build_scene_errors(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and "box 'b'" in err
     assert not (tmp_path / "m.tmap").exists()
+
+
+@needs_mbm
+def test_finger_opening_decides_grasp_goals(panda7):
+    """MotionBenchMaker goals are grasps: they collide with closed fingers, not with open ones."""
+    import yaml
+
+    from tango_planner.robots.urdf import make_panda
+
+    open7 = make_panda(7, finger_opening=0.04)
+    assert open7.spec.params == (("finger_opening", 0.04),) and not panda7.spec.params
+    assert dict(open7.locked)["panda_finger_joint1"] == 0.04
+    assert load_robot(open7.spec) is not panda7
+    assert pickle.loads(pickle.dumps(open7)).locked == open7.locked
+    for k in ("0001", "0002", "0003"):
+        req = yaml.safe_load((MBM / "table_pick" / f"request{k}.yaml").read_text())
+        goal = {c["joint_name"]: c["position"]
+                for c in req["goal_constraints"][0]["joint_constraints"]}
+        q = np.array([goal[n] for n in panda7.joint_names])
+        scene = load_scene(MBM / "table_pick" / f"scene{k}.yaml")
+        closed, opened = panda7.with_scene(scene), open7.with_scene(scene)
+        assert closed.world_collision(q)[0] and not opened.in_collision(q)[0]
+        hit = {g for g, _ in closed.world.colliding_objects(q)}
+        assert hit and all("finger" in g for g in hit)
+    with pytest.raises(ConfigError, match="finger_opening"):
+        make_panda(7, finger_opening=0.05)
+    with pytest.raises(ConfigError, match="unknown parameter"):
+        load_robot(RobotSpec("planar3", params=(("finger_opening", 0.01),)))

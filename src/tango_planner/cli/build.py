@@ -106,6 +106,9 @@ def register(sub: Any) -> None:
                         "planning-scene YAML (e.g. MotionBenchMaker's sceneNNNN.yaml) or a "
                         "tango scene YAML; embedded in the map, and part of the safe set "
                         "(robots with collision geometry only: panda4, panda7)")
+    p.add_argument("--finger-opening", metavar="M", type=float, default=None,
+                   help="panda4/panda7: lock both fingers at this opening in m, in [0, 0.04] "
+                        "(default 0: closed; grasp goals of a scene usually need 0.04)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.add_argument("--record-timings", action="store_true",
@@ -127,6 +130,14 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.robots import get_robot
 
     robot = get_robot(args.robot)
+    if args.finger_opening is not None:
+        if robot.spec.kind != "builtin" or robot.name not in ("panda4", "panda7"):
+            raise ConfigError(f"--finger-opening applies to panda4 and panda7, not "
+                              f"{args.robot!r}")
+        from tango_planner.robots import RobotSpec, load_robot
+
+        robot = load_robot(RobotSpec(name=robot.name,
+                                     params=(("finger_opening", args.finger_opening),)))
     if args.scene is not None:
         from tango_planner.scenes import load_scene
 

@@ -29,18 +29,18 @@ __all__ = ["BUILTIN_ROBOTS", "BuiltinRobot", "builtin_names", "default_gamma", "
            "load_robot", "robot_defaults"]
 
 
-def _panda4() -> Robot:
+def _panda4(finger_opening: float = 0.0) -> Robot:
     # urdf.py (pinocchio, coal, the meshes) is imported only when a Panda is built, so that
     # ``tango robots --help`` and planar-only work do not pay for it; there is no cycle to dodge
     from tango_planner.robots.urdf import make_panda
 
-    return make_panda(n_active=4)
+    return make_panda(n_active=4, finger_opening=finger_opening)
 
 
-def _panda7() -> Robot:
+def _panda7(finger_opening: float = 0.0) -> Robot:
     from tango_planner.robots.urdf import make_panda
 
-    return make_panda(n_active=7)
+    return make_panda(n_active=7, finger_opening=finger_opening)
 
 
 @dataclass(frozen=True)
@@ -191,7 +191,14 @@ def _build(spec: RobotSpec) -> Robot:
     elif spec.kind == "builtin":
         if spec.name not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown built-in robot {spec.name!r}")
-        robot = BUILTIN_ROBOTS[spec.name].factory()
+        params = dict(spec.params)
+        if not params:
+            robot = BUILTIN_ROBOTS[spec.name].factory()
+        elif spec.name in ("panda4", "panda7") and set(params) == {"finger_opening"}:
+            robot = (_panda4 if spec.name == "panda4" else _panda7)(params["finger_opening"])
+        else:
+            raise ConfigError(f"built-in robot {spec.name!r}: unknown parameter(s) "
+                              f"{', '.join(sorted(params))} (the Pandas take finger_opening)")
     elif spec.kind == "planar":
         p = dict(spec.params)
         try:

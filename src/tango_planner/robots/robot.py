@@ -520,6 +520,16 @@ class Robot:
             plane, without a 3-D body to check against obstacles).
         InputError
             ``scene`` is not a Scene, or an object touches a link fixed to the base.
+
+        Notes
+        -----
+        Every collision geometry of the robot is checked against every object (MoveIt's
+        allowed-collision matrix in a planning-scene file is not read). The built-in ``panda4``
+        and ``panda7`` lock both finger joints at 0 m (fingers closed, touching): a grasp pose
+        whose object sits between open fingers (MotionBenchMaker's ``cage`` goals) collides
+        with the closed fingers. For another opening, load the arm with
+        :func:`~tango_planner.robots.urdf.load_urdf_robot` and lock ``panda_finger_joint1`` /
+        ``panda_finger_joint2`` at the wanted value (0.04 m = fully open).
         """
         if scene is None:
             if self.spec.scene is None:

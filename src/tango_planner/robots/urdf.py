@@ -578,33 +578,48 @@ def robot_from_spec(spec: RobotSpec) -> Robot:
     )
 
 
-def make_panda(n_active: int = 4) -> Robot:
+#: Spec parameter of the built-in Pandas: both fingers' opening in m (absent = 0, closed).
+FINGER_PARAM = "finger_opening"
+#: Largest finger opening (the URDF's limit of each finger joint), in m.
+MAX_FINGER_OPENING = 0.04
+
+
+def make_panda(n_active: int = 4, *, finger_opening: float = 0.0) -> Robot:
     """The Franka Panda from ``example-robot-data`` with its first ``n_active`` joints active.
 
     Parameters
     ----------
     n_active : {4, 7}
-        4 → ``panda4`` (joints 5–7 locked at the SRDF default pose), 7 → ``panda7``. Both
-        fingers are locked at 0 m.
+        4 → ``panda4`` (joints 5–7 locked at the SRDF default pose), 7 → ``panda7``.
+    finger_opening : float
+        Both finger joints are locked at this value, in m, in ``[0, 0.04]``. 0 (default, the
+        built-in robots) = closed, the fingers touching; 0.04 = fully open. It matters only
+        for collisions (e.g. a grasped object between the fingers in a scene).
 
     Returns
     -------
     Robot
         With spec ``RobotSpec(name="panda4")`` (or ``"panda7"``), kind ``"builtin"``, carrying
-        the fingerprints of the example-robot-data URDF, SRDF and collision meshes.
+        the fingerprints of the example-robot-data URDF, SRDF and collision meshes; a non-zero
+        opening is recorded as the spec parameter ``finger_opening`` (so it pickles and is
+        stored in maps).
 
     Raises
     ------
     ConfigError
-        ``n_active`` is not 4 or 7.
+        ``n_active`` is not 4 or 7, or the opening is not in ``[0, 0.04]``.
     DependencyMissingError
         pinocchio or example-robot-data is missing.
     """
     if n_active not in (4, 7):
         raise ConfigError(f"n_active must be 4 or 7 (panda4 / panda7), got {n_active}")
+    opening = float(finger_opening)
+    if not (np.isfinite(opening) and 0.0 <= opening <= MAX_FINGER_OPENING):
+        raise ConfigError(f"finger_opening must be in [0, {MAX_FINGER_OPENING}] m, got "
+                          f"{finger_opening!r}")
     urdf, srdf, share = panda_files()
     locked: dict[str, float | None] = {j: None for j in PANDA_JOINTS[n_active:]}
-    locked.update({f: 0.0 for f in PANDA_FINGERS})
+    locked.update({f: opening for f in PANDA_FINGERS})
     name = f"panda{n_active}"
     robot = load_urdf_robot(
         urdf,
@@ -618,7 +633,8 @@ def make_panda(n_active: int = 4) -> Robot:
     )
     # the built-in's spec is its name, plus the fingerprints of the example-robot-data files it
     # was built from (a map built with another version of that package is refused)
+    params = ((FINGER_PARAM, opening),) if opening != 0.0 else ()
     return dataclasses.replace(
-        robot, spec=RobotSpec(name=name, fingerprints=robot.spec.fingerprints),
+        robot, spec=RobotSpec(name=name, params=params, fingerprints=robot.spec.fingerprints),
         jerk_limits=np.array(PANDA_JERK_LIMITS[:n_active]))
 
