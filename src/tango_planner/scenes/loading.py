@@ -97,7 +97,8 @@ def load_scene(path: str | os.PathLike[str], *, base_frame: str | None = None) -
     import yaml
 
     try:
-        doc = yaml.safe_load(text)
+        # libyaml's parser when PyYAML has it (same safe subset, ~10x faster on large scenes)
+        doc = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
