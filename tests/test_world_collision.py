@@ -40,9 +40,8 @@ def panda7():
 @pytest.fixture(scope="module")
 def scenes():
     out = {"mixed": mixed_scene()}
-    if MBM.is_dir():
-        for sc in ("table_pick", "bookshelf_small", "cage"):
-            out[sc] = load_scene(MBM / sc / "scene0001.yaml")
+    for sc in ("table_pick", "bookshelf_small", "cage"):
+        out[sc] = load_scene(MBM / sc / "scene0001.yaml")
     return out
 
 
@@ -287,7 +286,6 @@ def test_cli_build_scene_errors(tmp_path, capsys):
     assert not (tmp_path / "m.tmap").exists()
 
 
-@needs_mbm
 def test_finger_opening_decides_grasp_goals(panda7):
     """MotionBenchMaker goals are grasps: they collide with closed fingers, not with open ones."""
     import yaml

@@ -1,6 +1,7 @@
 """CPU-time rates of world collision for panda7 in MotionBenchMaker scenes (one thread).
 
 Usage: PYTHONPATH=src python tools/measure_world_collision.py [MBM_DIR] [N]
+(MBM_DIR defaults to data/mbm/panda of the repository.)
 
 Process CPU time (not wall time), so the figures hold on a shared, loaded machine: world check
 (pre-filter + exact), exact pool without the filter, the per-configuration computeCollisions
@@ -27,7 +28,8 @@ def _rate(fn, n: int) -> float:
 
 
 def main() -> None:
-    mbm = Path(sys.argv[1] if len(sys.argv) > 1 else "/work/shared/mbm/panda")
+    default = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
+    mbm = Path(sys.argv[1]) if len(sys.argv) > 1 else default
     n = int(sys.argv[2]) if len(sys.argv) > 2 else 20000
     base = get_robot("panda7")
     q = np.random.default_rng(0).uniform(base.lower, base.upper, size=(n, 7))
