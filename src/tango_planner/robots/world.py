@@ -147,12 +147,14 @@ class _WorldFilter:
             direction[idx] = np.einsum("kc,rcn->krn", self._dir[idx], rot)
             for r in range(3):
                 start[idx, r] += fo[r]
-        centre = start + 0.5 * direction  # (G, 3, n)
-        # bounding-sphere cull over (geometry, object, configuration)
-        diff = centre[:, None, :, :] - self._w_centre[None, :, :, None]  # (G, W, 3, n)
-        dist2 = np.einsum("gwrn,gwrn->gwn", diff, diff)
+        centre = (start + 0.5 * direction).transpose(0, 2, 1).reshape(n_g * n, 3)  # (G n, 3)
+        # bounding-sphere cull over (geometry, configuration, object): |c - w|² expanded into
+        # one matrix product; the expansion's round-off (~1e-15 m²) is covered by the 1e-9 slack
+        wc = self._w_centre
+        dist2 = (np.einsum("ij,ij->i", centre, centre)[:, None] - 2.0 * (centre @ wc.T)
+                 + np.einsum("ij,ij->i", wc, wc)[None, :]).reshape(n_g, n, n_w)
         reach = self._bound[:, None] + self._w_bound[None, :] + self.margin
-        gg, ww, bb = np.nonzero(dist2 <= (reach * reach)[:, :, None])
+        gg, bb, ww = np.nonzero(dist2 <= (reach * reach + 1e-9)[:, None, :])
         if gg.size == 0:
             return out
         # slab test of the segment against the inflated box, in the object's frame
