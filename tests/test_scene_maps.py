@@ -57,20 +57,51 @@ def test_map_embeds_and_reloads_the_scene(scene_map, capsys):
     assert "ball-and-plate: 2 objects (1 box, 1 sphere)" in capsys.readouterr().out
 
 
-def test_edited_scene_in_a_map_is_refused(scene_map, tmp_path):
-    _, path = scene_map
+def _edited(path, out, edit):
     with zipfile.ZipFile(path) as zf:
         entries = {n: zf.read(n) for n in zf.namelist()}
     manifest = json.loads(entries.pop("manifest.json"))
-    manifest["meta"]["robot"]["scene"]["objects"][0]["radius"] = 0.01  # shrink the ball
+    edit(manifest["meta"]["robot"])
     manifest["manifest_sha256"] = manifest_checksum(manifest)  # checksums made consistent
-    out = tmp_path / "edited.tmap"
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as zf:
         zf.writestr("manifest.json", json.dumps(manifest).encode())
         for name, data in entries.items():
             zf.writestr(name, data)
+    return out
+
+
+def test_edited_scene_in_a_map_is_refused(scene_map, tmp_path):
+    _, path = scene_map
+
+    def shrink(robot):
+        robot["scene"]["objects"][0]["radius"] = 0.01  # the ball, fingerprint kept
+
     with pytest.raises(MapFormatError, match=r"scene.*fingerprint mismatch"):
-        load_map(out)
+        load_map(_edited(path, tmp_path / "edited.tmap", shrink))
+
+
+def _set(key, value):
+    def edit(robot):
+        node = robot
+        for k in key[:-1]:
+            node = node[k]
+        node[key[-1]] = value
+    return edit
+
+
+@pytest.mark.parametrize(("edit", "match"), [
+    (_set(("scene",), [1, 2]), "scene"),
+    (_set(("scene",), {"objects": []}), "fingerprint"),
+    (_set(("scene", "objects", 0, "type"), "cone"), "unknown type 'cone'"),
+    (_set(("scene", "objects", 0, "radius"), -1.0), "radius"),
+    (_set(("scene", "objects", 1, "quaternion"), [0, 0, 0, 3]), "norm"),
+    (_set(("scene", "version"), 9), "version"),
+])
+def test_hostile_scene_in_a_map_is_one_line(scene_map, tmp_path, edit, match):
+    _, path = scene_map
+    with pytest.raises(MapFormatError, match=match) as info:
+        load_map(_edited(path, tmp_path / "hostile.tmap", edit))
+    assert "\n" not in str(info.value)
 
 
 def test_every_returned_path_passes_the_scene_recheck(scene_map):
