@@ -170,9 +170,12 @@ def test_pickling_and_spec_carry_the_scene(panda7, scenes):
 def test_scene_errors(panda7):
     with pytest.raises(ConfigError, match="no collision geometry"):
         get_robot("planar3").with_scene(mixed_scene())
-    on_base = Scene((Box("plinth", pose=Pose([0.0, 0.0, 0.05]), size=[0.3, 0.3, 0.1]),))
-    with pytest.raises(InputError, match="box 'plinth' intersects the robot's base"):
-        panda7.with_scene(on_base)
+    # a table the robot stands on touches its fixed base: recorded, not a collision
+    table = Scene((Box("table", pose=Pose([0.3, 0.0, -0.02]), size=[1.0, 1.0, 0.04]),))
+    stands = panda7.with_scene(table)
+    assert stands.world.base_contacts and stands.world.base_contacts[0][1] == "table"
+    assert not stands.world_collision(np.zeros((1, 7)))[0]
+    assert panda7.with_scene(mixed_scene()).world.base_contacts == ()
     with pytest.raises(InputError, match="expects a Scene"):
         panda7.with_scene("table.yaml")  # type: ignore[arg-type]
     empty = panda7.with_scene(Scene())

@@ -519,12 +519,15 @@ class Robot:
             The robot has no collision geometry (the planar arms: their links are lines in a
             plane, without a 3-D body to check against obstacles).
         InputError
-            ``scene`` is not a Scene, or an object touches a link fixed to the base.
+            ``scene`` is not a Scene.
 
         Notes
         -----
-        Every collision geometry of the robot is checked against every object (MoveIt's
-        allowed-collision matrix in a planning-scene file is not read). The built-in ``panda4``
+        Every movable collision geometry of the robot is checked against every object
+        (MoveIt's allowed-collision matrix in a planning-scene file is not read). Geometries
+        fixed to the base are not checked: their contact with the scene is the same for every
+        configuration (a table the robot stands on touches its base); such contacts are listed
+        in ``robot.world.base_contacts``. The built-in ``panda4``
         and ``panda7`` lock both finger joints at 0 m (fingers closed, touching): a grasp pose
         whose object sits between open fingers (MotionBenchMaker's ``cage`` goals) collides
         with the closed fingers. For another opening, load the arm with

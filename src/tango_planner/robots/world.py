@@ -7,8 +7,10 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   ``GeometryObject`` per scene object, fixed to the universe at its pose (coal ``Box``,
   ``Cylinder``, ``Sphere``, or an OBBRSS ``BVHModel`` for a mesh). The checked pairs are every
   *movable* robot geometry × every scene object. Robot geometries fixed to the base (the Panda's
-  ``panda_link0``) never move, so their pairs are checked once at construction: a scene object
-  touching the robot's base would make every configuration collide, and is refused.
+  ``panda_link0``) never move, so their pairs would give the same answer for every
+  configuration: they are not checked (what a MoveIt allowed-collision entry for the base does;
+  a table the robot stands on touches its base). The contacts found there at construction are
+  recorded in :attr:`WorldCollision.base_contacts`.
 * **Conservative pre-filter** (numpy, batched): each movable robot geometry is enclosed in the
   same capsule as for self-collision (:func:`~tango_planner.robots.collision.bounding_capsule`),
   each scene object in its oriented bounding box (exact for a box; the enclosing box of a
@@ -200,9 +202,12 @@ class WorldCollision:
     ------
     ConfigError
         ``n_threads`` or ``chunk`` below 1, or a negative margin.
-    InputError
-        A scene object intersects a robot geometry fixed to the base (every configuration
-        would collide); the message names both.
+
+    Attributes
+    ----------
+    base_contacts : tuple of (str, str)
+        ``(robot geometry, scene object)`` pairs in contact with the robot's fixed base (not
+        checked per configuration; see the module notes).
     """
 
     def __init__(
@@ -244,18 +249,16 @@ class WorldCollision:
             placement = pin.SE3(rot, np.asarray(obj.pose.position, dtype=np.float64))
             go = pin.GeometryObject(WORLD_PREFIX + obj.name, 0, 0, placement, coal_geometry(obj))
             world.append(geom.addGeometryObject(go))
-        # pairs fixed to the base: checked once, now
+        # pairs fixed to the base never change: not checked, contacts recorded once
+        contacts = []
         for f in fixed:
             for w, obj in zip(world, scene.objects, strict=True):
                 gf, gw = geom.geometryObjects[f], geom.geometryObjects[w]
                 req, res = coal.CollisionRequest(), coal.CollisionResult()
                 if coal.collide(gf.geometry, _transform(gf.placement), gw.geometry,
                                 _transform(gw.placement), req, res):
-                    raise InputError(
-                        f"scene {scene.name!r}: {obj.label} intersects the robot's base "
-                        f"geometry {gf.name!r}, which never moves: every configuration would "
-                        "collide; hint: move the object off the robot's base"
-                    )
+                    contacts.append((str(gf.name), obj.name))
+        self.base_contacts: tuple[tuple[str, str], ...] = tuple(contacts)
         for g in movable:
             for w in world:
                 geom.addCollisionPair(pin.CollisionPair(g, w))

@@ -22,7 +22,7 @@ self-collision; every robot link is checked against every object).
     version: 1                   # optional
     name: table-and-post
     objects:
-      - {name: table, type: box, size: [1.0, 0.8, 0.04], position: [0.5, 0.0, -0.02]}
+      - {name: table, type: box, size: [1.0, 0.8, 0.04], position: [0.5, 0.0, -0.03]}
       - {name: post, type: cylinder, radius: 0.03, length: 0.6,
          position: [0.45, 0.3, 0.3], quaternion: [0, 0, 0, 1]}     # x, y, z, w
       - {name: ball, type: sphere, radius: 0.05, position: [0.4, -0.3, 0.5]}
