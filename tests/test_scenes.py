@@ -297,3 +297,21 @@ def test_value_errors():
     a = Scene((Sphere("s", pose=Pose([1, 0, 0]), radius=0.2),), name="x")
     b = Scene((Sphere("s", pose=Pose([1.0, 0.0, 0.0]), radius=0.2),), name="x")
     assert a == b and hash(a) == hash(b) and a != Scene(a.objects, name="y")
+
+
+def test_mesh_size_caps_keep_maps_readable():
+    from tango_planner.scenes.scene import MAX_MESH_FACES, MAX_MESH_VERTICES
+
+    k = MAX_MESH_VERTICES // 2 + 1
+    verts = np.random.default_rng(0).uniform(size=(k, 3))
+    faces = np.array([[0, 1, 2]])
+    a = Mesh("a", vertices=verts, faces=faces)
+    with pytest.raises(InputError, match=r"meshes have .* vertices"):
+        Scene((a, Mesh("b", vertices=verts, faces=faces)))
+    with pytest.raises(InputError, match=r"mesh 'c'.*triangles"):
+        Mesh("c", vertices=verts, faces=np.zeros((MAX_MESH_FACES + 1, 3), dtype=int))
+    # the largest accepted scene fits the map manifest (4 MiB) as JSON
+    big = Scene((Mesh("m", vertices=np.random.default_rng(1).uniform(-1, 1, (MAX_MESH_VERTICES, 3)),
+                      faces=np.random.default_rng(2).integers(0, MAX_MESH_VERTICES,
+                                                              (MAX_MESH_FACES, 3))),))
+    assert len(json.dumps(big.to_dict())) < 4 * 1024**2 * 0.9

@@ -58,8 +58,10 @@ MESH_SUFFIXES = (".stl", ".obj")
 SCENE_FORMAT = "tango-scene"
 #: Version of the scene dictionary.
 SCENE_VERSION = 1
-#: Largest mesh accepted (vertices, triangles): a map embeds the mesh in its JSON manifest.
-MAX_MESH_VERTICES = 50_000
+#: Most mesh vertices / triangles in one scene (all meshes together): a map embeds them in its
+#: JSON manifest, which is capped at 4 MiB.
+MAX_MESH_VERTICES = 20_000
+MAX_MESH_FACES = 40_000
 
 
 def _readonly(a: ArrayLike, dtype: Any = np.float64) -> NDArray[Any]:
@@ -460,9 +462,10 @@ class Mesh(SceneObject):
                                  f"got {faces.shape} {faces.dtype}")
             if faces.min() < 0 or faces.max() >= verts.shape[0]:
                 raise InputError(f"{self.label}: face indices must be in [0, {verts.shape[0]})")
-        if verts.shape[0] > MAX_MESH_VERTICES:
-            raise InputError(f"{self.label}: {verts.shape[0]} vertices, at most "
-                             f"{MAX_MESH_VERTICES} are accepted (simplify the mesh)")
+        if verts.shape[0] > MAX_MESH_VERTICES or faces.shape[0] > MAX_MESH_FACES:
+            raise InputError(f"{self.label}: {verts.shape[0]} vertices and {faces.shape[0]} "
+                             f"triangles; at most {MAX_MESH_VERTICES} and {MAX_MESH_FACES} are "
+                             "accepted (a map embeds them; simplify the mesh)")
         object.__setattr__(self, "vertices", _readonly(verts))
         object.__setattr__(self, "faces", _readonly(faces, np.int64))
 
@@ -531,6 +534,14 @@ class Scene:
                 raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
                                  "(names must be unique)")
             seen.add(obj.name)
+        meshes = [o for o in objs if isinstance(o, Mesh)]
+        n_v = sum(int(m.vertices.shape[0]) for m in meshes if m.vertices is not None)
+        n_f = sum(int(m.faces.shape[0]) for m in meshes if m.faces is not None)
+        if n_v > MAX_MESH_VERTICES or n_f > MAX_MESH_FACES:
+            raise InputError(f"scene {self.name!r}: its meshes have {n_v} vertices and {n_f} "
+                             f"triangles in all; at most {MAX_MESH_VERTICES} and "
+                             f"{MAX_MESH_FACES} are accepted (a map embeds them; simplify the "
+                             "meshes)")
         object.__setattr__(self, "objects", objs)
 
     def __len__(self) -> int:
