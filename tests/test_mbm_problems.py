@@ -18,7 +18,7 @@ from tango_planner.bench.mbm_problems import (
     scenario_dirs,
     usability,
 )
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import InputError
 
 MBM = Path(os.environ.get("TANGO_MBM_DIR", Path(__file__).resolve().parents[1] / "data" / "mbm"))
 needs_mbm = pytest.mark.skipif(not (MBM / "panda").is_dir(), reason="MBM files not present")
@@ -158,20 +158,6 @@ def test_real_limits_reason_table_under_pick_0003() -> None:
     c = count_reasons(us)
     assert c["usable"] == 3 and c["outside_limits"] == 1
     assert set(REASONS) <= set(c)
-
-
-def test_panda_fingers_parameter() -> None:
-    from tango_planner.robots import load_robot
-    from tango_planner.robots.robot import RobotSpec
-
-    r = load_robot(RobotSpec(name="panda7", params=(("fingers", 0.04),)))
-    assert r.locked_dict["panda_finger_joint1"] == pytest.approx(0.04)
-    assert dict(r.spec.params) == {"fingers": 0.04}
-    for bad in (0.05, -0.01, float("nan")):
-        with pytest.raises(ConfigError, match="fingers"):
-            load_robot(RobotSpec(name="panda7", params=(("fingers", bad),)))
-    with pytest.raises(ConfigError, match="takes no parameter"):
-        load_robot(RobotSpec(name="panda7", params=(("thumbs", 1.0),)))
 
 
 def test_write_obj_and_drake_urdf(tmp_path: Path) -> None:

@@ -23,11 +23,11 @@ def mixed_scene() -> Scene:
     """One object of each type, placed where the Panda reaches."""
     rot = [0.0, 0.3826834323650898, 0.0, 0.9238795325112867]  # 45° about y
     return Scene((
-        Box("block", Pose([0.5, 0.0, 0.3], rot), size=[0.1, 0.4, 0.2]),
-        Cylinder("post", Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0, 0.7071067811865476]),
+        Box("block", pose=Pose([0.5, 0.0, 0.3], rot), size=[0.1, 0.4, 0.2]),
+        Cylinder("post", pose=Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0, 0.7071067811865476]),
                  radius=0.05, length=0.5),
-        Sphere("ball", Pose([-0.4, -0.3, 0.6]), radius=0.12),
-        Mesh("tetra", Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
+        Sphere("ball", pose=Pose([-0.4, -0.3, 0.6]), radius=0.12),
+        Mesh("tetra", pose=Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
              scale=[0.3, 0.3, 0.3]),
     ), name="mixed")
 
@@ -40,9 +40,8 @@ def panda7():
 @pytest.fixture(scope="module")
 def scenes():
     out = {"mixed": mixed_scene()}
-    if MBM.is_dir():
-        for sc in ("table_pick", "bookshelf_small", "cage"):
-            out[sc] = load_scene(MBM / sc / "scene0001.yaml")
+    for sc in ("table_pick", "bookshelf_small", "cage"):
+        out[sc] = load_scene(MBM / sc / "scene0001.yaml")
     return out
 
 
@@ -171,9 +170,12 @@ def test_pickling_and_spec_carry_the_scene(panda7, scenes):
 def test_scene_errors(panda7):
     with pytest.raises(ConfigError, match="no collision geometry"):
         get_robot("planar3").with_scene(mixed_scene())
-    on_base = Scene((Box("plinth", Pose([0.0, 0.0, 0.05]), size=[0.3, 0.3, 0.1]),))
-    with pytest.raises(InputError, match="box 'plinth' intersects the robot's base"):
-        panda7.with_scene(on_base)
+    # a table the robot stands on touches its fixed base: recorded, not a collision
+    table = Scene((Box("table", pose=Pose([0.3, 0.0, -0.02]), size=[1.0, 1.0, 0.04]),))
+    stands = panda7.with_scene(table)
+    assert stands.world.base_contacts and stands.world.base_contacts[0][1] == "table"
+    assert not stands.world_collision(np.zeros((1, 7)))[0]
+    assert panda7.with_scene(mixed_scene()).world.base_contacts == ()
     with pytest.raises(InputError, match="expects a Scene"):
         panda7.with_scene("table.yaml")  # type: ignore[arg-type]
     empty = panda7.with_scene(Scene())
@@ -192,7 +194,7 @@ def wall_case():
     qb = np.array([1.0, 0.3, 0.0, -1.8])
     qm = 0.5 * (qa + qb)
     centre = base.tcp_position(qm[None])[0]
-    scene = Scene((Sphere("ball", Pose(centre), radius=0.08),), name="ball")
+    scene = Scene((Sphere("ball", pose=Pose(centre), radius=0.08),), name="ball")
     robot = base.with_scene(scene)
     density = make_density(robot, DensityOptions(gamma=0.1))
     safe = make_safe_set(density, tau=1e-6)
@@ -254,3 +256,61 @@ def test_fallback_plans_around_the_scene(wall_case):
     assert res.success, res.message
     assert verify_path(densify(res.waypoints, 0.005), safe).ok
     assert not robot.world_collision(densify(res.waypoints, 0.005)).any()
+
+
+def test_scene_is_drawn_in_the_view(panda7):
+    from tango_planner.viz.meshcat_view import scene_obstacles
+
+    scene = Scene((*mixed_scene().objects, Box("shelf/0", pose=Pose([1, 0, 0]), size=[1, 2, 3])))
+    obs = scene_obstacles(scene)
+    assert [o.name for o in obs] == ["scene-block", "scene-post", "scene-ball", "scene-shelf_0"]
+    assert [o.shape for o in obs] == ["box", "cylinder", "sphere", "box"]
+    assert obs[1].size == (0.05, 0.5) and obs[2].size == (0.12,)
+    pose = np.asarray(obs[0].pose).reshape(4, 4)
+    np.testing.assert_allclose(pose[:3, :3], scene["block"].pose.rotation)
+    np.testing.assert_allclose(pose[:3, 3], [0.5, 0.0, 0.3])
+
+
+def test_cli_build_scene_errors(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    out = str(tmp_path / "m.tmap")
+    assert main(["build", "planar3", "--scene", str(tmp_path / "none.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "scene file" in err and "does not exist" in err
+    (tmp_path / "s.yaml").write_text("objects:\n  - {name: b, type: box, size: [1, 1, 1]}\n")
+    assert main(["build", "planar3", "--scene", str(tmp_path / "s.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "no collision geometry" in err
+    (tmp_path / "bad.yaml").write_text("objects:\n  - {name: b, type: box, size: [1, 0, 1]}\n")
+    assert main(["build", "panda4", "--scene", str(tmp_path / "bad.yaml"), "-o", out]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "box 'b'" in err
+    assert not (tmp_path / "m.tmap").exists()
+
+
+def test_finger_opening_decides_grasp_goals(panda7):
+    """MotionBenchMaker goals are grasps: they collide with closed fingers, not with open ones."""
+    import yaml
+
+    from tango_planner.robots.urdf import make_panda
+
+    open7 = make_panda(7, finger_opening=0.04)
+    assert open7.spec.params == (("finger_opening", 0.04),) and not panda7.spec.params
+    assert dict(open7.locked)["panda_finger_joint1"] == 0.04
+    assert load_robot(open7.spec) is not panda7
+    assert pickle.loads(pickle.dumps(open7)).locked == open7.locked
+    for k in ("0001", "0002", "0003"):
+        req = yaml.safe_load((MBM / "table_pick" / f"request{k}.yaml").read_text())
+        goal = {c["joint_name"]: c["position"]
+                for c in req["goal_constraints"][0]["joint_constraints"]}
+        q = np.array([goal[n] for n in panda7.joint_names])
+        scene = load_scene(MBM / "table_pick" / f"scene{k}.yaml")
+        closed, opened = panda7.with_scene(scene), open7.with_scene(scene)
+        assert closed.world_collision(q)[0] and not opened.in_collision(q)[0]
+        hit = {g for g, _ in closed.world.colliding_objects(q)}
+        assert hit and all("finger" in g for g in hit)
+    with pytest.raises(ConfigError, match="finger_opening"):
+        make_panda(7, finger_opening=0.05)
+    with pytest.raises(ConfigError, match="unknown parameter"):
+        load_robot(RobotSpec("planar3", params=(("finger_opening", 0.01),)))

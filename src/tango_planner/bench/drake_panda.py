@@ -103,13 +103,13 @@ def write_drake_panda_urdf(out_dir: str | os.PathLike[str], fingers: float = 0.0
     DependencyMissingError
         example-robot-data or coal is missing.
     """
-    from tango_planner.robots.urdf import PANDA_FINGER_MAX, PANDA_FINGERS, panda_files
+    from tango_planner.robots.urdf import MAX_FINGER_OPENING, PANDA_FINGERS, panda_files
 
     out = Path(out_dir)
     if not out.is_dir():
         raise InputError(f"not a folder: {out}")
-    if not (np.isfinite(fingers) and 0.0 <= fingers <= PANDA_FINGER_MAX):
-        raise InputError(f"fingers must be in [0, {PANDA_FINGER_MAX}] m, got {fingers}")
+    if not (np.isfinite(fingers) and 0.0 <= fingers <= MAX_FINGER_OPENING):
+        raise InputError(f"fingers must be in [0, {MAX_FINGER_OPENING}] m, got {fingers}")
     urdf, _srdf, share = panda_files()
     tree = ET.parse(urdf)
     root = tree.getroot()

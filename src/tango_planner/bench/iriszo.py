@@ -144,6 +144,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     from tango_planner.robots import load_robot
     from tango_planner.robots.defaults import PANDA7_DEFAULTS
     from tango_planner.robots.robot import RobotSpec
+    from tango_planner.robots.urdf import FINGER_PARAM
     from tango_planner.scenes import load_scene
 
     # Drake logs every IrisZo iteration at INFO through Python's "drake" logger
@@ -153,7 +154,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     HPolyhedron, Hyperellipsoid = dopt.HPolyhedron, dopt.Hyperellipsoid
     IrisZo, IrisZoOptions = dplan.IrisZo, dplan.IrisZoOptions
     scene = load_scene(scene_path)
-    params = (("fingers", float(fingers)),) if fingers else ()
+    params = ((FINGER_PARAM, float(fingers)),) if fingers else ()
     base = load_robot(RobotSpec(name="panda7", params=params))
     robot = base.with_scene(scene)
     density = make_density(robot, DensityOptions(metric="riemannian",

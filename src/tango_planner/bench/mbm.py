@@ -220,8 +220,9 @@ def recheck_path(waypoints: FloatArray, robot: Robot, safe_set: Any, step: float
 def _base_robot(fingers: float) -> Robot:
     from tango_planner.robots import load_robot
     from tango_planner.robots.robot import RobotSpec
+    from tango_planner.robots.urdf import FINGER_PARAM
 
-    params = (("fingers", float(fingers)),) if fingers else ()
+    params = ((FINGER_PARAM, float(fingers)),) if fingers else ()
     return load_robot(RobotSpec(name="panda7", params=params))
 
 

@@ -58,8 +58,10 @@ MESH_SUFFIXES = (".stl", ".obj")
 SCENE_FORMAT = "tango-scene"
 #: Version of the scene dictionary.
 SCENE_VERSION = 1
-#: Largest mesh accepted (vertices, triangles): a map embeds the mesh in its JSON manifest.
-MAX_MESH_VERTICES = 50_000
+#: Most mesh vertices / triangles in one scene (all meshes together): a map embeds them in its
+#: JSON manifest, which is capped at 4 MiB.
+MAX_MESH_VERTICES = 20_000
+MAX_MESH_FACES = 40_000
 
 
 def _readonly(a: ArrayLike, dtype: Any = np.float64) -> NDArray[Any]:
@@ -181,7 +183,6 @@ class Pose:
         return hash(json.dumps(self.to_dict()))
 
 
-@dataclass(frozen=True, eq=False)
 class SceneObject:
     """Base of the obstacle types: a unique ``name`` and a ``pose`` in the base frame.
 
@@ -189,7 +190,6 @@ class SceneObject:
     """
 
     type_name: ClassVar[str] = ""
-
     name: str
     pose: Pose
 
@@ -238,8 +238,12 @@ class Box(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene (1–256 characters).
     size : ndarray of shape (3,)
         Full side lengths along the local x, y, z axes, in m (each > 0; read-only).
+    pose : Pose
+        Placement of the box's centre in the base frame (default: identity).
 
     Raises
     ------
@@ -248,7 +252,9 @@ class Box(SceneObject):
     """
 
     type_name: ClassVar[str] = "box"
-    size: FloatArray = field(default_factory=lambda: np.ones(3))
+    name: str
+    size: FloatArray
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -270,11 +276,15 @@ class Cylinder(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     radius : float
         Radius in m (> 0).
     length : float
         Full length along the local z axis, in m (> 0). (MoveIt's ``dimensions`` are
         ``[height, radius]``.)
+    pose : Pose
+        Placement of the cylinder's centre in the base frame (default: identity).
 
     Raises
     ------
@@ -283,8 +293,10 @@ class Cylinder(SceneObject):
     """
 
     type_name: ClassVar[str] = "cylinder"
-    radius: float = 1.0
-    length: float = 1.0
+    name: str
+    radius: float
+    length: float
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -312,8 +324,12 @@ class Sphere(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     radius : float
         Radius in m (> 0).
+    pose : Pose
+        Placement of the centre in the base frame (default: identity).
 
     Raises
     ------
@@ -322,7 +338,9 @@ class Sphere(SceneObject):
     """
 
     type_name: ClassVar[str] = "sphere"
-    radius: float = 1.0
+    name: str
+    radius: float
+    pose: Pose = field(default_factory=Pose)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -381,11 +399,15 @@ class Mesh(SceneObject):
 
     Attributes
     ----------
+    name : str
+        Unique name within the scene.
     path : str
         The file it was read from (provenance; empty when built from vertices directly).
     scale : ndarray of shape (3,)
         Scale applied to the file's coordinates per local axis (each > 0; read-only). MoveIt and
         URDF meshes are in m with scale 1.
+    pose : Pose
+        Placement of the mesh's frame in the base frame (default: identity).
     vertices : ndarray of shape (k, 3) or None
         Unscaled vertices in the file's units (read-only). ``None`` (default) reads ``path``.
     faces : ndarray of shape (f, 3) or None
@@ -400,8 +422,10 @@ class Mesh(SceneObject):
     """
 
     type_name: ClassVar[str] = "mesh"
+    name: str
     path: str = ""
     scale: FloatArray = field(default_factory=lambda: np.ones(3))
+    pose: Pose = field(default_factory=Pose)
     vertices: FloatArray | None = field(default=None, repr=False)
     faces: NDArray[np.int64] | None = field(default=None, repr=False)
 
@@ -438,9 +462,10 @@ class Mesh(SceneObject):
                                  f"got {faces.shape} {faces.dtype}")
             if faces.min() < 0 or faces.max() >= verts.shape[0]:
                 raise InputError(f"{self.label}: face indices must be in [0, {verts.shape[0]})")
-        if verts.shape[0] > MAX_MESH_VERTICES:
-            raise InputError(f"{self.label}: {verts.shape[0]} vertices, at most "
-                             f"{MAX_MESH_VERTICES} are accepted (simplify the mesh)")
+        if verts.shape[0] > MAX_MESH_VERTICES or faces.shape[0] > MAX_MESH_FACES:
+            raise InputError(f"{self.label}: {verts.shape[0]} vertices and {faces.shape[0]} "
+                             f"triangles; at most {MAX_MESH_VERTICES} and {MAX_MESH_FACES} are "
+                             "accepted (a map embeds them; simplify the mesh)")
         object.__setattr__(self, "vertices", _readonly(verts))
         object.__setattr__(self, "faces", _readonly(faces, np.int64))
 
@@ -509,6 +534,14 @@ class Scene:
                 raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
                                  "(names must be unique)")
             seen.add(obj.name)
+        meshes = [o for o in objs if isinstance(o, Mesh)]
+        n_v = sum(int(m.vertices.shape[0]) for m in meshes if m.vertices is not None)
+        n_f = sum(int(m.faces.shape[0]) for m in meshes if m.faces is not None)
+        if n_v > MAX_MESH_VERTICES or n_f > MAX_MESH_FACES:
+            raise InputError(f"scene {self.name!r}: its meshes have {n_v} vertices and {n_f} "
+                             f"triangles in all; at most {MAX_MESH_VERTICES} and "
+                             f"{MAX_MESH_FACES} are accepted (a map embeds them; simplify the "
+                             "meshes)")
         object.__setattr__(self, "objects", objs)
 
     def __len__(self) -> int:
