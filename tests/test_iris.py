@@ -262,6 +262,21 @@ def test_refinement_adds_unsafe_samples() -> None:
                        safe_set=safe, rng=1)
     assert len(rs0.regions) == 0 and rs0.n_dropped == 1
     assert rs0.dropped[0].reason == "uncertified"
+    # the points the refinements added are returned: verified unsafe, as many as the
+    # certificate counts (a dropped seed's last failed test adds its points too)
+    assert rs.unsafe_points.shape == (cert.n_added_obstacles, 2)
+    assert not np.any(safe(rs.unsafe_points))
+    assert rs0.unsafe_points.shape[0] >= 1 and not np.any(safe(rs0.unsafe_points))
+    # handed to a second seed as point obstacles they shape its first region: it excludes them
+    # and needs no more refinements than without them
+    seed2 = np.array([[-1.0, 0.4]])
+    opts = IrisOptions(n_workers=1, certificate=CertificateOptions(max_refinements=5))
+    alone = grow_regions(seed2, None, [], lo, hi, opts, safe_set=safe, rng=2)
+    shared = grow_regions(seed2, rs.unsafe_points, [], lo, hi, opts, safe_set=safe, rng=2)
+    c_alone, c_shared = alone.regions[0].certificate, shared.regions[0].certificate
+    assert c_alone is not None and c_shared is not None
+    assert not np.any(shared.regions[0].polytope.contains(rs.unsafe_points, tol=0.0))
+    assert c_shared.n_refinements <= c_alone.n_refinements
 
 
 def test_unsafe_seed_dropped_and_uncertified_mode() -> None:

@@ -263,6 +263,10 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
             grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
                                  robot.upper, iris_opts, safe_set=safe_set, executor=executor,
                                  rng=np.random.default_rng(stream.spawn(1)[0]), on_chunk=tick)
+            if opts.refinement_points == "shared" and grown.unsafe_points.shape[0]:
+                # verified-unsafe points near the boundary, found where regions grow: later
+                # rounds start from the denser obstacle set (in seed order: worker-independent)
+                point_obstacles = np.concatenate([point_obstacles, grown.unsafe_points])
             rounds += 1
             n_dropped += grown.n_dropped
             for k, v in _reasons(grown.dropped).items():
@@ -343,7 +347,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                               f"γ = {density.gamma:g} (it underflows); lower --gamma")
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
-        build_set = build_safe_set(safe_set, opts.tau_margin)
+        build_set = build_safe_set(safe_set, _need(opts.tau_margin))
         grid = JointGrid(robot.lower, robot.upper, bins=opts.bins,
                          reshape=_reshape(str(opts.reshape)))
         dropped: tuple[int, ...] = ()

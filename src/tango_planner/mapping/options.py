@@ -38,7 +38,8 @@ MAX_CERTIFICATE_SAMPLES = 1_000_000
 _DEFAULTED = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
 #: Per-robot fields with a robot-independent fallback (a URDF robot gets these values).
 _TUNED: dict[str, Any] = {"max_refinements": 3, "refine_samples": 0, "reshape": "paper",
-                          "tt_max_rank": 64, "tt_drop_joints": "none"}
+                          "tt_max_rank": 64, "tt_drop_joints": "none", "tau_margin": 1.5,
+                          "refinement_points": "own"}
 
 
 def _f(default: Any, help: str) -> Any:
@@ -58,8 +59,9 @@ class BuildOptions:
     sigma: float | str = _f("auto", "reference radius σ in m, or 'auto' (geometric mean)")
     tau: float | None = _f(None, "absolute safety threshold on p in [0, 1] (default: quantile)")
     tau_quantile: float = _f(0.2, "τ as this quantile of p over uniform samples, in (0, 1)")
-    tau_margin: float = _f(1.5, "regions are built and certified at p ≥ tau_margin·τ, queries "
-                           "verified at τ: a buffer for paths along region faces (≥ 1)")
+    tau_margin: float | None = _f(None, "regions are built and certified at p ≥ tau_margin·τ, "
+                                  "queries verified at τ: a buffer for paths along region faces "
+                                  "(≥ 1; 1.5, 1.2 on panda7)")
     bins: int = _f(128, "grid bins per joint")
     reshape: str | None = _f(None, "tensor reshape: paper, none, binary, interleaved "
                              "(paper; none on panda7)")
@@ -105,6 +107,10 @@ class BuildOptions:
     refine_samples: int | None = _f(None, "extra uniform samples drawn in a region that failed "
                                     "its test, to find unsafe points for the regrowth (0; 3000 "
                                     "on panda7)")
+    refinement_points: str | None = _f(
+        None, "unsafe points found by the certificate refinements: own (only the region that "
+        "found them) or shared (also obstacles of the regions grown in later rounds) (own; "
+        "shared on panda7)")
     prune_covered_fraction: float = _f(0.9, "drop a region covered more than this by larger ones")
     min_edge_radius: float = _f(1e-3, "minimum Chebyshev radius (rad) of an edge's intersection")
     workers: int = _f(2, "worker processes for classification, hull tests and region growing "
@@ -138,8 +144,11 @@ class BuildOptions:
             raise ConfigError(f"tau_quantile must be in (0, 1), got {self.tau_quantile}")
         if self.tau is not None and not 0.0 <= self.tau <= 1.0:
             raise ConfigError(f"tau must be in [0, 1], got {self.tau}")
-        if not self.tau_margin >= 1.0:
+        if self.tau_margin is not None and not self.tau_margin >= 1.0:
             raise ConfigError(f"tau_margin must be >= 1, got {self.tau_margin}")
+        if self.refinement_points not in (None, "own", "shared"):
+            raise ConfigError(f"refinement_points must be 'own' or 'shared', got "
+                              f"{self.refinement_points!r}")
         if not 0.0 < self.epsilon < 1.0 or not 0.0 < self.delta < 1.0:
             raise ConfigError("epsilon and delta must be in (0, 1)")
         # the certificate's sample count, per test (δ split over the refinements)
@@ -195,7 +204,7 @@ class BuildOptions:
         The density and draw fields (γ, k_c, n_o, k'_c, n'_o) must come from the robot's
         defaults or the caller; the certificate budget and the TT settings fall back to
         robot-independent values (3 refinements, no extra samples, ``paper`` reshape, rank 64,
-        no dropped joints) for a robot without defaults.
+        no dropped joints, τ margin 1.5, own refinement points) for a robot without defaults.
 
         Parameters
         ----------

@@ -546,6 +546,9 @@ class RegionSet:
     n_point_obstacles : int
     n_hull_obstacles : int
     wall_time_s : float
+    unsafe_points : ndarray of shape (u, n)
+        The verified-unsafe points the certificate refinements added as obstacles (bisected
+        towards their seeds), over all seeds in seed order, kept and dropped alike.
     """
 
     regions: tuple[Region, ...]
@@ -556,11 +559,15 @@ class RegionSet:
     n_point_obstacles: int
     n_hull_obstacles: int
     wall_time_s: float
+    unsafe_points: FloatArray = field(default_factory=lambda: np.empty((0, 0)))
 
     def __post_init__(self) -> None:
         sk = np.asarray(self.skipped_covered, dtype=np.int64)
         sk.setflags(write=False)
         object.__setattr__(self, "skipped_covered", sk)
+        up = np.array(self.unsafe_points, dtype=np.float64)
+        up.setflags(write=False)
+        object.__setattr__(self, "unsafe_points", up)
 
     @property
     def polytopes(self) -> tuple[Polytope, ...]:
@@ -575,13 +582,16 @@ class RegionSet:
 
 def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                     options: IrisOptions, safe_set: SafetyOracle | None,
-                    seq: np.random.SeedSequence) -> Region | DroppedSeed:
-    """Grow, certify and refine the region of one seed (runs in a worker)."""
+                    seq: np.random.SeedSequence) -> tuple[Region | DroppedSeed, FloatArray]:
+    """Grow, certify and refine the region of one seed (runs in a worker); also returns the
+    unsafe points its refinements added as obstacles."""
+    n0 = obstacles.points.shape[0]
+    obs = obstacles
     copts = options.certificate
     if safe_set is not None and not bool(np.asarray(safe_set(seed[None, :]))[0]):
-        return DroppedSeed(index, "unsafe_seed", message="the seed fails the safety oracle")
+        return (DroppedSeed(index, "unsafe_seed", message="the seed fails the safety oracle"),
+                obs.points[n0:])
     gen = np.random.Generator(np.random.PCG64(seq))
-    obs = obstacles
     added = 0
     t_cert = 0.0
     cert: Certificate | None = None
@@ -591,21 +601,22 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
             P, E, n_it = inflate_region(seed, obs, options)
             lo, hi = bounding_box(P.A, P.b)
         except (SolverError, InputError) as exc:
-            return DroppedSeed(index, "failed", refinement, message=str(exc))
+            return DroppedSeed(index, "failed", refinement, message=str(exc)), obs.points[n0:]
         t_iris = time.perf_counter() - t0
         if safe_set is None:
-            return Region(P, E, seed, index, n_it, lo, hi, None, t_iris, 0.0)
+            return Region(P, E, seed, index, n_it, lo, hi, None, t_iris, 0.0), obs.points[n0:]
         t0 = time.perf_counter()
         try:
             cert, unsafe = certify_region(P, safe_set, copts, gen, box=(lo, hi))
         except SolverError as exc:
-            return DroppedSeed(index, "failed", refinement, message=str(exc))
+            return DroppedSeed(index, "failed", refinement, message=str(exc)), obs.points[n0:]
         t_cert += time.perf_counter() - t0
         if cert.certified:
             cert = Certificate(cert.n_samples, cert.n_unsafe, cert.unsafe_upper_bound,
                                cert.epsilon, cert.delta, True, refinement, added,
                                cert.test_delta)
-            return Region(P, E, seed, index, n_it, lo, hi, cert, t_iris, t_cert)
+            return (Region(P, E, seed, index, n_it, lo, hi, cert, t_iris, t_cert),
+                    obs.points[n0:])
         if copts.refine_samples and refinement < copts.max_refinements:
             try:
                 extra = sample_uniform(P, copts.refine_samples, gen, box=(lo, hi),
@@ -620,13 +631,13 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
         obs = obs.with_points(unsafe)
         added += unsafe.shape[0]
     assert cert is not None
-    return DroppedSeed(index, "uncertified", copts.max_refinements, cert.unsafe_upper_bound,
+    return (DroppedSeed(index, "uncertified", copts.max_refinements, cert.unsafe_upper_bound,
                        f"{cert.n_unsafe} of {cert.n_samples} samples unsafe after "
-                       f"{copts.max_refinements} refinements")
+                       f"{copts.max_refinements} refinements"), obs.points[n0:])
 
 
 def _run_chunk(shared: SharedPayload, items: list[tuple[int, FloatArray, np.random.SeedSequence]]
-               ) -> list[Region | DroppedSeed]:
+               ) -> list[tuple[Region | DroppedSeed, FloatArray]]:
     obstacles, options, safe_set = shared.payload
     return [_grow_certified(s, i, obstacles, options, safe_set, q) for i, s, q in items]
 
@@ -711,6 +722,7 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
     skipped: list[int] = []
     regions: list[Region] = []
     dropped: list[DroppedSeed] = []
+    found: list[FloatArray] = [np.empty((0, n))]
     with owned(own_pool):
         for start in range(0, k, opts.batch_size):
             idx = [i for i in range(start, min(k, start + opts.batch_size)) if not covered[i]]
@@ -724,7 +736,7 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                     part = _run_chunk(shared, [item])
                     results.extend(part)
                     if on_chunk is not None:
-                        on_chunk(part)
+                        on_chunk([r for r, _ in part])
             else:
                 # Two chunks per worker for load balance; chunking never changes the result.
                 size = max(1, math.ceil(len(items) / (2 * max(1, n_parallel))))
@@ -733,9 +745,10 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                 for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):
                     results.extend(part)
                     if on_chunk is not None:
-                        on_chunk(part)
+                        on_chunk([r for r, _ in part])
             new: list[Region] = []
-            for res in results:
+            for res, pts in results:
+                found.append(pts)
                 if isinstance(res, Region):
                     new.append(res)
                 else:
@@ -750,5 +763,6 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                      dropped=tuple(dropped), options=opts,
                      n_point_obstacles=int(obstacles.points.shape[0]),
                      n_hull_obstacles=obstacles.n_hulls,
-                     wall_time_s=time.perf_counter() - t_start)
+                     wall_time_s=time.perf_counter() - t_start,
+                     unsafe_points=np.concatenate(found))
 

@@ -71,6 +71,11 @@ class RobotDefaults:
     tt_drop_joints : str
         ``none``, ``auto`` (joints the density does not depend on, found by probing) or a
         comma-separated list of 1-based joints.
+    tau_margin : float
+        Regions are built and certified at ``p ≥ tau_margin·τ`` (≥ 1).
+    refinement_points : str
+        ``own`` or ``shared``: whether the unsafe points a region's certificate refinements
+        found also become obstacles of the regions grown in later rounds.
     """
 
     gamma_riemannian: float
@@ -86,6 +91,8 @@ class RobotDefaults:
     reshape: str = "paper"
     tt_max_rank: int = 64
     tt_drop_joints: str = "none"
+    tau_margin: float = 1.5
+    refinement_points: str = "own"
 
     def __post_init__(self) -> None:
         if not (self.gamma_riemannian > 0 and self.gamma_yoshikawa > 0):
@@ -96,6 +103,9 @@ class RobotDefaults:
         if min(counts) < 1:
             raise ConfigError(f"counts must be >= 1 (draws, seeds, obstacles, regions, TT "
                               f"rank), got {counts}")
+        if not self.tau_margin >= 1.0 or self.refinement_points not in ("own", "shared"):
+            raise ConfigError(f"tau_margin must be >= 1 and refinement_points 'own' or "
+                              f"'shared', got {self.tau_margin}, {self.refinement_points!r}")
         if min(self.max_refinements, self.refine_samples) < 0:
             raise ConfigError(f"max_refinements and refine_samples must be >= 0, got "
                               f"{self.max_refinements}, {self.refine_samples}")
@@ -127,7 +137,8 @@ class RobotDefaults:
                 "n_seeds": self.n_seeds, "n_obstacles": self.n_obstacles,
                 "max_regions": self.max_regions, "max_refinements": self.max_refinements,
                 "refine_samples": self.refine_samples, "reshape": self.reshape,
-                "tt_max_rank": self.tt_max_rank, "tt_drop_joints": self.tt_drop_joints}
+                "tt_max_rank": self.tt_max_rank, "tt_drop_joints": self.tt_drop_joints,
+                "tau_margin": self.tau_margin, "refinement_points": self.refinement_points}
 
 
 #: Planar arms: the paper's planar 3R study (§VII-A).
