@@ -138,3 +138,25 @@ def test_constant_and_one_mode():
     tt1, rep1 = cross_tensor(lambda i: i[:, 0] + 1.0, (9,), rng=0)
     np.testing.assert_allclose(tt1.full(), np.arange(1.0, 10.0))
     assert rep1.converged
+
+
+@pytest.mark.parametrize("rtol", [3e-3, 1e-3, 3e-4])
+def test_sweep_callback_and_stopping_rule(planar3_density, rtol):
+    grid = JointGrid.for_robot(get_robot("planar3"), bins=32, reshape="none")
+    seen = []
+    _tt, rep = cross_approximate(planar3_density, grid, CrossOptions(rtol=rtol), rng=3,
+                                on_sweep=seen.append)
+    assert tuple(seen) == rep.history  # every sweep reported, in order
+    _, rep2 = cross_approximate(planar3_density, grid, CrossOptions(rtol=rtol), rng=3)
+    assert rep2.n_evals == rep.n_evals  # the callback changes nothing
+    assert rep.stop_reason == "converged" and rep.validation_error <= rtol
+    last = rep.history[-1].validation_error
+    # converged: at rtol / 2, or within the rounding target 0.9 rtol without a 10 % gain
+    early = (len(rep.history) >= 2 and last <= 0.9 * rtol
+             and last > rep.history[-2].validation_error / 1.1)
+    assert last <= rtol / 2 or early
+    # no earlier sweep met either rule
+    for prev, h in zip(rep.history[:-1], rep.history[1:-1], strict=False):
+        assert h.validation_error > rtol / 2
+        assert not (h.validation_error <= 0.9 * rtol
+                    and h.validation_error > prev.validation_error / 1.1)

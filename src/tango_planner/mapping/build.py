@@ -353,12 +353,27 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         dropped: tuple[int, ...] = ()
         with prog.stage("TT-cross"):
             tt_gen = np.random.default_rng(streams["tt"])
-            if opts.tt_drop_joints in (None, "none"):
-                tt, report = cross_approximate(density, grid, opts.cross_options(), rng=tt_gen)
-            else:
-                dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
-                tt, report = cross_approximate_invariant(density, grid, dropped,
-                                                         opts.cross_options(), rng=tt_gen)
+            sweeps = prog.counter("  TT-cross sweeps", opts.tt_max_sweeps, "sweep")
+
+            def on_sweep(rec: Any) -> None:
+                if sweeps is not None:
+                    sweeps.update(1)
+                    sweeps.set_postfix_str(f"{rec.n_evals / 1e6:.2f} M evals, rank "
+                                           f"{rec.max_rank}, error {rec.validation_error:.2g}",
+                                           refresh=True)
+
+            try:
+                if opts.tt_drop_joints in (None, "none"):
+                    tt, report = cross_approximate(density, grid, opts.cross_options(),
+                                                   rng=tt_gen, on_sweep=on_sweep)
+                else:
+                    dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
+                    tt, report = cross_approximate_invariant(density, grid, dropped,
+                                                             opts.cross_options(), rng=tt_gen,
+                                                             on_sweep=on_sweep)
+            finally:
+                if sweeps is not None:
+                    sweeps.close()
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),

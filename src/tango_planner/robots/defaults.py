@@ -159,8 +159,9 @@ PANDA_DEFAULTS = RobotDefaults(
 PANDA7_DEFAULTS = RobotDefaults(
     gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
     n_obstacles=10_000, max_regions=300, max_refinements=8, refine_samples=3000,
-    reshape="none", tt_max_rank=128, tt_drop_joints="auto",
-    source="paper §VII-B (Franka Panda), 7-D TT and certificate settings measured here")
+    reshape="none", tt_max_rank=128, tt_drop_joints="auto", tau_margin=1.2,
+    refinement_points="shared",
+    source="paper §VII-B (Franka Panda), 7-D TT, margin and certificate settings measured here")
 
 #: A documented starting point for a URDF arm without paper parameters: the Panda's values.
 #: Never applied silently; pass it explicitly (see :func:`tango_planner.robots.robot_defaults`).

@@ -369,12 +369,14 @@ def cross_tensor(
     *,
     rng: RngLike = None,
     start: ArrayLike | None = None,
+    on_sweep: Callable[[SweepRecord], None] | None = None,
 ) -> tuple[TensorTrain, CrossReport]:
     """TT-cross of a black box defined on tensor multi-indices.
 
     Same algorithm and parameters as :func:`cross_approximate` (see the module docstring), but
     ``fun`` receives int64 multi-indices of shape ``(m, d)``, ``shape`` gives the modes and
-    ``start`` is given as multi-indices of shape ``(m, d)``.
+    ``start`` is given as multi-indices of shape ``(m, d)``; ``on_sweep`` is called with the
+    :class:`SweepRecord` of every finished sweep (progress; it cannot change the result).
 
     Returns
     -------
@@ -541,6 +543,8 @@ def cross_tensor(
             history.append(SweepRecord(sweep, direction, cache.n_evals, max(ranks),
                                        int(sum(c.size for c in cores)), err,
                                        time.perf_counter() - t_start))
+            if on_sweep is not None:
+                on_sweep(history[-1])
             if err <= cross_rtol:
                 converged = True
                 stop_reason = "converged"
@@ -651,6 +655,7 @@ def cross_approximate(
     *,
     rng: RngLike = None,
     start: ArrayLike | None = None,
+    on_sweep: Callable[[SweepRecord], None] | None = None,
 ) -> tuple[TensorTrain, CrossReport]:
     """Tensor train of ``f`` on the bin centres of ``grid`` by rank-adaptive TT-cross.
 
@@ -668,8 +673,8 @@ def cross_approximate(
     start : array_like of float, shape (m, dof), optional
         Configurations to seed the index sets with (e.g. a known high-density pose, useful when
         ``f`` is nearly zero almost everywhere).
-    round_result : bool
-        Round the result to the validation target (default) or return the raw cross.
+    on_sweep : callable, optional
+        Called with the :class:`SweepRecord` of every finished sweep (progress reporting).
 
     Returns
     -------
@@ -704,4 +709,4 @@ def cross_approximate(
         q = grid.bins_to_configs(grid._multi_to_bins(idx))
         return np.asarray(f(q), dtype=np.float64)
 
-    return cross_tensor(fun, grid.shape, options, rng=rng, start=start_multi)
+    return cross_tensor(fun, grid.shape, options, rng=rng, start=start_multi, on_sweep=on_sweep)

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, InputError
-from tango_planner.tt.cross import CrossOptions, CrossReport, cross_approximate
+from tango_planner.tt.cross import CrossOptions, CrossReport, SweepRecord, cross_approximate
 from tango_planner.tt.grid import JointGrid
 from tango_planner.tt.tensor_train import TensorTrain
 
@@ -139,7 +139,9 @@ def reduced_grid(grid: JointGrid, drop: Sequence[int]) -> JointGrid:
 def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: JointGrid,
                                 drop: Sequence[int], options: CrossOptions | None = None, *,
                                 rng: RngLike = None, n_probe: int = 256,
-                                probe_rtol: float = 1e-9) -> tuple[TensorTrain, CrossReport]:
+                                probe_rtol: float = 1e-9,
+                                on_sweep: Callable[[SweepRecord], None] | None = None
+                                ) -> tuple[TensorTrain, CrossReport]:
     """TT-cross of ``f`` over the joints not in ``drop``, extended by identity cores.
 
     Parameters
@@ -159,6 +161,8 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         Random cells of the invariance check (≥ 1).
     probe_rtol : float
         Largest accepted relative change of ``f`` in the check.
+    on_sweep : callable, optional
+        Called with each sweep's :class:`~tango_planner.tt.cross.SweepRecord` (progress).
 
     Returns
     -------
@@ -195,7 +199,7 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         q[:, kept] = qs
         return _values(f, q)
 
-    tt_sub, rep = cross_approximate(f_sub, sub, opts, rng=gen)
+    tt_sub, rep = cross_approximate(f_sub, sub, opts, rng=gen, on_sweep=on_sweep)
     cores = []
     it = iter(tt_sub.cores)
     r = 1
