@@ -58,6 +58,11 @@ def test_resolved_fills_from_the_robot_and_the_metric():
     p7 = BuildOptions().resolved("panda7")
     assert (p7.reshape, p7.tt_max_rank, p7.tt_drop_joints, p7.max_refinements) == (
         "none", 128, "auto", 8)
+    # the margin and the refinement points per robot; an explicit value wins
+    assert (p7.tau_margin, p7.refinement_points) == (1.2, "shared")
+    assert (p.tau_margin, p.refinement_points) == (1.5, "own")
+    assert BuildOptions(tau_margin=1.5, refinement_points="own").resolved("panda7") \
+        .tau_margin == 1.5
     assert paper_defaults("planar3", "yoshikawa")["gamma"] == 0.1
 
 
@@ -82,7 +87,8 @@ def test_a_urdf_robot_does_not_silently_get_panda_defaults():
     core = {k: fields[k] for k in ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles")}
     bare = BuildOptions(**core).resolved(robot)
     assert (bare.reshape, bare.tt_max_rank, bare.max_refinements, bare.refine_samples,
-            bare.tt_drop_joints) == ("paper", 64, 3, 0, "none")
+            bare.tt_drop_joints, bare.tau_margin, bare.refinement_points) == (
+        "paper", 64, 3, 0, "none", 1.5, "own")
     fields.pop("max_regions")
     assert BuildOptions(**fields).resolved(robot).max_regions == fields["n_seeds"]
 
@@ -102,6 +108,14 @@ def test_errors():
         dataclasses.replace(PLANAR_DEFAULTS, tt_max_rank=0)
     with pytest.raises(ConfigError, match="refine_samples"):
         dataclasses.replace(PLANAR_DEFAULTS, refine_samples=-1)
+    with pytest.raises(ConfigError, match="tau_margin must be >= 1"):
+        dataclasses.replace(PLANAR_DEFAULTS, tau_margin=0.9)
+    with pytest.raises(ConfigError, match="refinement_points"):
+        dataclasses.replace(PLANAR_DEFAULTS, refinement_points="all")
+    with pytest.raises(ConfigError, match="refinement_points must be 'own' or 'shared'"):
+        BuildOptions(refinement_points="all")
+    with pytest.raises(ConfigError, match="tau_margin must be"):
+        BuildOptions(tau_margin=0.5)
 
 
 def test_robot_pickles_as_its_spec_in_a_fresh_interpreter(tmp_path):
