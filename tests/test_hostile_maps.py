@@ -572,3 +572,15 @@ def test_region_geometry_checked(parts, tmp_path):
 def test_untouched_map_still_loads(tiny_map_path):
     m = load_map(tiny_map_path)
     assert m.robot.name == "planar3" and m.graph.n_regions > 0
+
+
+def test_map_without_later_added_option_reads_with_the_old_behaviour(tiny_map_path, tmp_path):
+    """A map written before ``refinement_points`` existed lacks the key: it reads as ``own``
+    (what every such map was built with); a wrong value is still refused."""
+    manifest, entries = read_entries(tiny_map_path)
+    del manifest["meta"]["options"]["refinement_points"]
+    out = write_entries(tmp_path / "old.tmap", manifest, entries)
+    assert load_map(out).options.refinement_points == "own"
+    bad = mutated(tiny_map_path, tmp_path / "bad.tmap", ("meta", "options", "refinement_points"),
+                  "all")
+    refused_fast(lambda: load_map(bad), r"refinement_points", max_s=5.0, max_mb=64.0)

@@ -49,7 +49,11 @@ FloatArray = NDArray[np.float64]
 VOLATILE_OPTIONS = ("workers",)
 #: Options the resolved BuildOptions of a map must have filled in.
 _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
-             "n_obstacles", "max_regions", "max_refinements", "refine_samples")
+             "n_obstacles", "max_regions", "max_refinements", "refine_samples", "tau_margin",
+             "refinement_points")
+#: Options added to format version 2 later, with the value every map written before had used
+#: (such a map lacks the key and reads with this value).
+ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -431,6 +435,7 @@ def _load_options(raw: Any) -> BuildOptions:
     if not isinstance(raw, dict):
         raise MapFormatError("map: options must be an object")
     names = {f.name for f in dataclasses.fields(BuildOptions)}
+    raw = {**{k: v for k, v in ADDED_OPTIONS.items() if k not in raw}, **raw}
     unknown = sorted(set(raw) - names)
     missing = sorted(names - set(raw) - set(VOLATILE_OPTIONS))
     if unknown or missing:
