@@ -14,7 +14,11 @@ Franka Panda         0.1              0.1              50 000 / 50 000         1
 and 300 for panda7, with the certificate's refinement budget and the TT settings per robot:
 panda4 reaches the same coverage with 180 regions and one refinement as with 300 and three;
 the 7-D cross needs rank 128 and converges over the five joints the density depends on; 7-D
-regions need more refinements to certify (the measurements are in docs/results.md).
+regions need more refinements to certify. panda7 builds its regions at ``p ≥ 1.2 τ`` instead
+of ``1.5 τ``: its density is more concentrated, and at 1.5 only 69 % of the configurations
+safe at τ are safe at the build threshold (an upper bound on coverage), against 89 % at 1.2;
+and its regions share the unsafe points their refinements found with later rounds (the
+measurements are in docs/results.md §11).
 
 A robot loaded from a URDF has no paper parameters: :func:`robot_defaults` returns ``None`` for
 it, and the map build then asks for every such parameter explicitly (or for
