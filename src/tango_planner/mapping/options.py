@@ -91,7 +91,7 @@ class BuildOptions:
         "coverage", "paper: grow from the k'_c best safe draws only; coverage: walk all safe "
         "draws best-p first, skipping covered ones, until max_regions are grown")
     max_regions: int | None = _f(None, "coverage seeding: regions to grow at most "
-                                 "(default 500 planar3, 180 panda4, 300 panda7)")
+                                 "(default 500 planar3, 180 panda4, 200 panda7)")
     coverage_stall: float = _f(0.0, "coverage seeding: stop when the last 40 regions covered "
                                "on average less than this fraction of the safe draws each "
                                "(0 = off; grow max_regions)")

@@ -11,7 +11,8 @@ Franka Panda         0.1              0.1              50 000 / 50 000         1
 =================  ===============  ===============  =====================  ===========
 
 ``max_regions`` (our coverage seeding, not in the paper) is 500 for planar arms, 180 for panda4
-and 300 for panda7, with the certificate's refinement budget and the TT settings per robot:
+and 200 for panda7 (57 % coverage at seed 0; 300 would add about 2 points for half as much
+again of the region stage), with the certificate's refinement budget and the TT settings per robot:
 panda4 reaches the same coverage with 180 regions and one refinement as with 300 and three;
 the 7-D cross needs rank 128 and converges over the five joints the density depends on; 7-D
 regions need more refinements to certify. panda7 builds its regions at ``p ≥ 1.2 τ`` instead
@@ -162,7 +163,7 @@ PANDA_DEFAULTS = RobotDefaults(
 #: since 7-D regions grown from 10⁴ obstacle points rarely certify at the first test.
 PANDA7_DEFAULTS = RobotDefaults(
     gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
-    n_obstacles=10_000, max_regions=300, max_refinements=8, refine_samples=3000,
+    n_obstacles=10_000, max_regions=200, max_refinements=8, refine_samples=3000,
     reshape="none", tt_max_rank=128, tt_drop_joints="auto", tau_margin=1.2,
     refinement_points="shared",
     source="paper §VII-B (Franka Panda), 7-D TT, margin and certificate settings measured here")
