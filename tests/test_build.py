@@ -66,15 +66,18 @@ def test_coverage_recorded(tiny_map):
     assert cov.coverage_best_half >= cov.coverage - 0.05
 
 
-def test_byte_identical_for_any_worker_count(tmp_path):
+@pytest.mark.parametrize("points", ["own", "shared"])
+def test_byte_identical_for_any_worker_count(tmp_path, points):
+    # with shared refinement points too: they are handed on in seed order, per round
     robot = get_robot("planar3")
     opts = BuildOptions(bins=32, n_good=2000, n_bad=2000, n_seeds=50, n_obstacles=1000,
-                        max_regions=12)
+                        max_regions=12, refinement_points=points)
     paths = []
     for workers in (1, 2):
         from dataclasses import replace
 
         m = build_map(robot, replace(opts, workers=workers), rng=3)
+        assert m.options.refinement_points == points
         paths.append(tmp_path / f"w{workers}.tmap")
         save_map(m, paths[-1])
     assert paths[0].read_bytes() == paths[1].read_bytes()
