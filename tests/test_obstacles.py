@@ -89,6 +89,14 @@ def test_banana_is_split_below_threshold(d: int) -> None:
     assert np.all(st.hull_safe_fraction <= 0.05), msg
     assert st.final_max_safe_fraction[0] <= 0.05, msg
     assert st.n_safe_swallowed < 0.1 * st.n_safe_swallowed_initial, msg
+    # progress per level of the split recursion: one call per level, the final hull count,
+    # and the same obstacles
+    calls: list[tuple[int, int, int]] = []
+    again = make_obstacles(pts, np.zeros(len(pts), dtype=int), safe, opts,
+                           on_level=lambda *a: calls.append(a))
+    assert [c[0] for c in calls] == list(range(1, len(calls) + 1)) and len(calls) >= 2
+    assert calls[0][1] == 1 and calls[-1][2] == obs.n_hulls == again.n_hulls
+    assert sum(c[1] for c in calls) == 1 + 2 * st.n_splits  # every tested part reported
     # Safe fractions recomputed from scratch agree with the stored ones.
     for h in obs.hulls:
         s = int(np.count_nonzero(h.contains(safe)))

@@ -95,12 +95,16 @@ class _Progress:
         if self.bar is not None:
             self.bar.update(1)
 
-    def counter(self, desc: str, total: int, unit: str) -> Any:
-        """A second bar with counts inside a long stage (None when disabled)."""
+    def counter(self, desc: str, total: int | None, unit: str) -> Any:
+        """A second bar with counts inside a long stage (None when disabled; ``total`` None:
+        a count without a bar)."""
         if self.bar is None:
             return None
         from tqdm import tqdm
 
+        if total is None:
+            return tqdm(desc=desc, unit=unit, file=sys.stderr, leave=False,
+                        bar_format="{desc:<28}{n_fmt} {unit}s [{elapsed}{postfix}]")
         return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
                     bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}"
                                "{postfix}]")
@@ -405,11 +409,23 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
                                                                      scale=extent))
         with prog.stage("convex obstacles"):
-            obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
-                                       ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent,
-                                                       form=opts.hull_form),
-                                       executor=pool)
+            levels = prog.counter("  hull split levels", None, "level")
+
+            def on_level(depth: int, parts: int, hulls: int) -> None:
+                if levels is not None:
+                    levels.update(1)
+                    levels.set_postfix_str(f"{parts} parts tested, {hulls} hulls kept",
+                                           refresh=True)
+
+            try:
+                obstacles = make_obstacles(
+                    draws.obstacle_points, clusters.labels, draws.safe_points,
+                    ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
+                                    safe_weight="balanced", scale=extent, form=opts.hull_form),
+                    executor=pool, on_level=on_level)
+            finally:
+                if levels is not None:
+                    levels.close()
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,

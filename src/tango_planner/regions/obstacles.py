@@ -67,6 +67,7 @@ conv(parent)``), after a bounding-box prefilter, facet block by facet block with
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -926,6 +927,7 @@ def make_obstacles(
     options: ObstacleOptions | None = None,
     *,
     executor: Executor | None = None,
+    on_level: Callable[[int, int, int], None] | None = None,
 ) -> ObstacleSet:
     """Convex obstacles from clustered obstacle points, split where hulls swallow safe samples.
 
@@ -942,6 +944,9 @@ def make_obstacles(
     executor : concurrent.futures.Executor, optional
         Runs the per-cluster hull and swallowing tests (groups of clusters of about
         ``_TASK_POINTS`` points per task); default inline. The result does not depend on it.
+    on_level : callable, optional
+        Called after each level of the split recursion with the level (1-based), the parts it
+        tested and the hulls kept so far (progress; it cannot change the result).
 
     Returns
     -------
@@ -998,6 +1003,7 @@ def make_obstacles(
     swallowed = np.zeros(safe.shape[0], dtype=bool)
     initial = np.full(clusters.size, np.nan)
     final_max = np.full(clusters.size, np.nan)
+    depth = 0
     while level:
         nxt: list[_Node] = []
         for node, out in zip(level, _run_level(shared, level, executor), strict=True):
@@ -1021,6 +1027,9 @@ def make_obstacles(
                                  out.inside))
                 nxt.append(_Node(node.ci, node.cluster, (*node.path, 1), node.idx[~out.first],
                                  out.inside))
+        depth += 1
+        if on_level is not None:
+            on_level(depth, len(level), sum(1 for _, v in leaves if isinstance(v, ConvexObstacle)))
         level = nxt
     leaves.sort(key=lambda kv: kv[0])
     hulls = [v for _, v in leaves if isinstance(v, ConvexObstacle)]
