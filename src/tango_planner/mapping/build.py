@@ -96,12 +96,16 @@ class _Progress:
         if self.bar is not None:
             self.bar.update(1)
 
-    def counter(self, desc: str, total: int, unit: str) -> Any:
-        """A second bar with counts inside a long stage (None when disabled)."""
+    def counter(self, desc: str, total: int | None, unit: str) -> Any:
+        """A second bar with counts inside a long stage (None when disabled; ``total`` None:
+        a count without a bar)."""
         if self.bar is None:
             return None
         from tqdm import tqdm
 
+        if total is None:
+            return tqdm(desc=desc, unit=unit, file=sys.stderr, leave=False,
+                        bar_format="{desc:<28}{n_fmt} {unit}s [{elapsed}{postfix}]")
         return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
                     bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}"
                                "{postfix}]")
@@ -300,6 +304,10 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
             grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
                                  robot.upper, iris_opts, safe_set=safe_set, executor=executor,
                                  rng=np.random.default_rng(stream.spawn(1)[0]), on_chunk=tick)
+            if opts.refinement_points == "shared" and grown.unsafe_points.shape[0]:
+                # verified-unsafe points near the boundary, found where regions grow: later
+                # rounds start from the denser obstacle set (in seed order: worker-independent)
+                point_obstacles = np.concatenate([point_obstacles, grown.unsafe_points])
             rounds += 1
             n_dropped += grown.n_dropped
             for k, v in _reasons(grown.dropped).items():
@@ -386,33 +394,48 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                               f"γ = {density.gamma:g} (it underflows); lower --gamma")
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
-        build_set = build_safe_set(safe_set, opts.tau_margin)
+        build_set = build_safe_set(safe_set, _need(opts.tau_margin))
         grid = JointGrid(robot.lower, robot.upper, bins=opts.bins,
                          reshape=_reshape(str(opts.reshape)))
         dropped: tuple[int, ...] = ()
         with prog.stage("TT-cross"):
             tt_gen = np.random.default_rng(streams["tt"])
-            if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
-                # scenes: compress p·1[no world collision] instead of p (the scene breaks the
-                # invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT then fall
-                # into the world obstacles as well as the low-density set
-                tt, report = cross_approximate(WorldMaskedDensity(density), grid,
-                                               opts.cross_options(), rng=tt_gen)
-            else:
-                memo_key = (_tt_key(robot, density, grid, opts, streams["tt"])
-                            if reuse_tt else None)
-                if memo_key is not None and memo_key in _TT_MEMO:
-                    tt, report, dropped = _TT_MEMO[memo_key]
-                elif opts.tt_drop_joints in (None, "none"):
-                    tt, report = cross_approximate(density, grid, opts.cross_options(),
-                                                   rng=tt_gen)
+            sweeps = prog.counter("  TT-cross sweeps", opts.tt_max_sweeps, "sweep")
+
+            def on_sweep(rec: Any) -> None:
+                if sweeps is not None:
+                    sweeps.update(1)
+                    sweeps.set_postfix_str(f"{rec.n_evals / 1e6:.2f} M evals, rank "
+                                           f"{rec.max_rank}, error {rec.validation_error:.2g}",
+                                           refresh=True)
+
+            try:
+                if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
+                    # scenes: compress p·1[no world collision] instead of p (the scene breaks
+                    # the invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT
+                    # then fall into the world obstacles as well as the low-density set
+                    tt, report = cross_approximate(WorldMaskedDensity(density), grid,
+                                                   opts.cross_options(), rng=tt_gen,
+                                                   on_sweep=on_sweep)
                 else:
-                    dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
-                    tt, report = cross_approximate_invariant(density, grid, dropped,
-                                                             opts.cross_options(), rng=tt_gen)
-                if memo_key is not None:
-                    _TT_MEMO.clear()  # one entry: the last robot's
-                    _TT_MEMO[memo_key] = (tt, report, dropped)
+                    memo_key = (_tt_key(robot, density, grid, opts, streams["tt"])
+                                if reuse_tt else None)
+                    if memo_key is not None and memo_key in _TT_MEMO:
+                        tt, report, dropped = _TT_MEMO[memo_key]
+                    elif opts.tt_drop_joints in (None, "none"):
+                        tt, report = cross_approximate(density, grid, opts.cross_options(),
+                                                       rng=tt_gen, on_sweep=on_sweep)
+                    else:
+                        dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
+                        tt, report = cross_approximate_invariant(density, grid, dropped,
+                                                                 opts.cross_options(),
+                                                                 rng=tt_gen, on_sweep=on_sweep)
+                    if memo_key is not None:
+                        _TT_MEMO.clear()  # one entry: the last robot's
+                        _TT_MEMO[memo_key] = (tt, report, dropped)
+            finally:
+                if sweeps is not None:
+                    sweeps.close()
         with prog.stage("inverse TT"):
             inv = inverse_density(tt)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
@@ -450,11 +473,23 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
                                                                      scale=extent))
         with prog.stage("convex obstacles"):
-            obstacles = make_obstacles(draws.obstacle_points, clusters.labels, draws.safe_points,
-                                       ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                                       safe_weight="balanced", scale=extent,
-                                                       form=opts.hull_form),
-                                       executor=pool)
+            levels = prog.counter("  hull split levels", None, "level")
+
+            def on_level(depth: int, parts: int, hulls: int) -> None:
+                if levels is not None:
+                    levels.update(1)
+                    levels.set_postfix_str(f"{parts} parts tested, {hulls} hulls kept",
+                                           refresh=True)
+
+            try:
+                obstacles = make_obstacles(
+                    draws.obstacle_points, clusters.labels, draws.safe_points,
+                    ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
+                                    safe_weight="balanced", scale=extent, form=opts.hull_form),
+                    executor=pool, on_level=on_level)
+            finally:
+                if levels is not None:
+                    levels.close()
         iris_opts = IrisOptions(
             n_iterations=opts.iris_iterations, n_workers=opts.workers,
             certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,

@@ -11,10 +11,15 @@ Franka Panda         0.1              0.1              50 000 / 50 000         1
 =================  ===============  ===============  =====================  ===========
 
 ``max_regions`` (our coverage seeding, not in the paper) is 500 for planar arms, 180 for panda4
-and 300 for panda7, with the certificate's refinement budget and the TT settings per robot:
+and 200 for panda7 (57 % coverage at seed 0; 300 would add about 2 points for half as much
+again of the region stage), with the certificate's refinement budget and the TT settings per robot:
 panda4 reaches the same coverage with 180 regions and one refinement as with 300 and three;
 the 7-D cross needs rank 128 and converges over the five joints the density depends on; 7-D
-regions need more refinements to certify (the measurements are in docs/results.md).
+regions need more refinements to certify. panda7 builds its regions at ``p ≥ 1.2 τ`` instead
+of ``1.5 τ``: its density is more concentrated, and at 1.5 only 69 % of the configurations
+safe at τ are safe at the build threshold (an upper bound on coverage), against 89 % at 1.2;
+and its regions share the unsafe points their refinements found with later rounds (the
+measurements are in docs/results.md §11).
 
 A robot loaded from a URDF has no paper parameters: :func:`robot_defaults` returns ``None`` for
 it, and the map build then asks for every such parameter explicitly (or for
@@ -71,6 +76,11 @@ class RobotDefaults:
     tt_drop_joints : str
         ``none``, ``auto`` (joints the density does not depend on, found by probing) or a
         comma-separated list of 1-based joints.
+    tau_margin : float
+        Regions are built and certified at ``p ≥ tau_margin·τ`` (≥ 1).
+    refinement_points : str
+        ``own`` or ``shared``: whether the unsafe points a region's certificate refinements
+        found also become obstacles of the regions grown in later rounds.
     """
 
     gamma_riemannian: float
@@ -86,6 +96,8 @@ class RobotDefaults:
     reshape: str = "paper"
     tt_max_rank: int = 64
     tt_drop_joints: str = "none"
+    tau_margin: float = 1.5
+    refinement_points: str = "own"
 
     def __post_init__(self) -> None:
         if not (self.gamma_riemannian > 0 and self.gamma_yoshikawa > 0):
@@ -96,6 +108,9 @@ class RobotDefaults:
         if min(counts) < 1:
             raise ConfigError(f"counts must be >= 1 (draws, seeds, obstacles, regions, TT "
                               f"rank), got {counts}")
+        if not self.tau_margin >= 1.0 or self.refinement_points not in ("own", "shared"):
+            raise ConfigError(f"tau_margin must be >= 1 and refinement_points 'own' or "
+                              f"'shared', got {self.tau_margin}, {self.refinement_points!r}")
         if min(self.max_refinements, self.refine_samples) < 0:
             raise ConfigError(f"max_refinements and refine_samples must be >= 0, got "
                               f"{self.max_refinements}, {self.refine_samples}")
@@ -127,7 +142,8 @@ class RobotDefaults:
                 "n_seeds": self.n_seeds, "n_obstacles": self.n_obstacles,
                 "max_regions": self.max_regions, "max_refinements": self.max_refinements,
                 "refine_samples": self.refine_samples, "reshape": self.reshape,
-                "tt_max_rank": self.tt_max_rank, "tt_drop_joints": self.tt_drop_joints}
+                "tt_max_rank": self.tt_max_rank, "tt_drop_joints": self.tt_drop_joints,
+                "tau_margin": self.tau_margin, "refinement_points": self.refinement_points}
 
 
 #: Planar arms: the paper's planar 3R study (§VII-A).
@@ -147,9 +163,10 @@ PANDA_DEFAULTS = RobotDefaults(
 #: since 7-D regions grown from 10⁴ obstacle points rarely certify at the first test.
 PANDA7_DEFAULTS = RobotDefaults(
     gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
-    n_obstacles=10_000, max_regions=300, max_refinements=8, refine_samples=3000,
-    reshape="none", tt_max_rank=128, tt_drop_joints="auto",
-    source="paper §VII-B (Franka Panda), 7-D TT and certificate settings measured here")
+    n_obstacles=10_000, max_regions=200, max_refinements=8, refine_samples=3000,
+    reshape="none", tt_max_rank=128, tt_drop_joints="auto", tau_margin=1.2,
+    refinement_points="shared",
+    source="paper §VII-B (Franka Panda), 7-D TT, margin and certificate settings measured here")
 
 #: A documented starting point for a URDF arm without paper parameters: the Panda's values.
 #: Never applied silently; pass it explicitly (see :func:`tango_planner.robots.robot_defaults`).
