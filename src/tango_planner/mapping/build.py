@@ -135,6 +135,37 @@ def build_safe_set(safe_set: SafeSet, margin: float) -> SafeSet:
                    tau_quantile=None)
 
 
+def check_build_threshold(tau: float, margin: float, gamma: float) -> None:
+    """Refuse a build whose regions would have to certify at ``p ≥ 1``.
+
+    ``p = exp(−γ·C) ≤ 1`` reaches 1 only where the cost ``C`` is 0 (a set of measure zero), so
+    with ``margin·τ ≥ 1`` every region fails its certificate and the build would spend its
+    whole budget to return a map without regions.
+
+    Parameters
+    ----------
+    tau : float
+        Safety threshold τ on p (after the quantile was resolved), in [0, 1].
+    margin : float
+        ``tau_margin`` (≥ 1).
+    gamma : float
+        Density scale γ (named in the message only).
+
+    Raises
+    ------
+    ConfigError
+        ``margin·τ ≥ 1``; the message names the values, the largest admissible margin ``1/τ``
+        and the alternatives (a lower τ, or a larger γ, which lowers the τ quantile).
+    """
+    if margin * tau >= 1.0:
+        fix = (f"--tau-margin in [1, {1.0 / tau:.3g}) (below 1/τ), " if tau < 1.0 else "")
+        raise ConfigError(
+            f"tau_margin·τ = {margin:g}·{tau:.3g} = {margin * tau:.3g} >= 1 at γ = {gamma:g}: "
+            f"regions would have to certify at p >= 1, so none can be built; use {fix}a lower "
+            f"--tau / --tau-quantile, or a larger --gamma (a sharper density lowers the τ "
+            f"quantile)")
+
+
 def coverage(regions: tuple[Any, ...], safe_set: SafeSet, n: int = N_COVERAGE,
              rng: RngLike = 0) -> dict[str, float]:
     """Fraction of uniform safe configurations inside some region.
@@ -341,6 +372,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         if opts.tau is None and not safe_set.tau > 0.0:
             raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
                               f"γ = {density.gamma:g} (it underflows); lower --gamma")
+        check_build_threshold(safe_set.tau, opts.tau_margin, density.gamma)
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, opts.tau_margin)
