@@ -20,6 +20,7 @@ from tango_planner.bench.study import (
     bootstrap_ci,
     equal_budget,
     q1_summary,
+    q2_summary,
     render_markdown,
     run_q1,
     t_interval,
@@ -87,6 +88,8 @@ def test_planner_optimises_the_python_cost(safe_set):
     np.testing.assert_allclose(res.waypoints[-1], g)
     assert res.cost == pytest.approx(path_neglogp(safe_set.density, res.waypoints), rel=1e-9)
     assert pl.n_cost_calls > 0
+    # the CPU the wall-clock budget bought: positive, and not more than the wall time allows
+    assert 0.0 < res.cpu_time_s <= 2.0 * res.plan_time_s + 0.1
 
 
 def test_objective_errors(safe_set):
@@ -184,8 +187,12 @@ def test_markdown_report_from_synthetic_results():
           "tango": {"queries": [{**r, "cost": {"neglogp": 1.0}} for r in _q([0.5, 0.4])]},
           "runs": [{"planner": "rrtstar", "objective": "neglogp", "label": "RRT*[-ln p]",
                     "time_limit": 1.0, "n_pairs": 2,
-                    "queries": [{**r, "cost": 2.0, "n_waypoints": 5} for r in _q([0.3, 0.4])]}]}
+                    "queries": [{**r, "cost": 2.0, "n_waypoints": 5, "cpu_time_s": c}
+                                for r, c in zip(_q([0.3, 0.4]), [0.25, 0.75], strict=True)]}]}
     md = render_markdown([q1, q2])
+    # the CPU column is the median over the pairs; TANGO's records carry none (older JSON): nan
+    assert q2_summary(q2)["rows"][0]["cpu_time_s"] == pytest.approx(0.5)
+    assert "| 5 | 0.01 | 0.50 |" in md and "(nan ms CPU)" in md
     assert "Q1 — planar3" in md and "| 1 | 0.25 | 50 | 100 | 2 |" in md
     assert "3/2/0" in md and "yes" in md
     assert "Q2 — planar3" in md and "`m.tmap`" in md

@@ -188,6 +188,9 @@ class OptimalResult:
         Wall time of the query (s).
     cost : float
         The objective's cost of the returned path as OMPL computes it (NaN on failure).
+    cpu_time_s : float
+        CPU time of this process during the query (s; NaN when not measured). On a shared
+        machine it is what the wall-clock budget actually bought.
     """
 
     success: bool
@@ -195,6 +198,7 @@ class OptimalResult:
     waypoints: FloatArray
     plan_time_s: float
     cost: float
+    cpu_time_s: float = math.nan
 
 
 class DensityObjectivePlanner:
@@ -353,7 +357,7 @@ class DensityObjectivePlanner:
             return OptimalResult(False, "invalid_endpoint", empty, 0.0, math.nan)
         ou.setLogLevel(ou.LogLevel.LOG_NONE)
         ou.RNG.setSeed(int(as_generator(rng).integers(1, 2**31 - 1)))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         planner = getattr(og, OPTIMAL_PLANNERS[self.options.planner])(self._si)
         pdef = ob.ProblemDefinition(self._si)
         pdef.setStartAndGoalStates(self._state(s), self._state(g))
@@ -361,15 +365,16 @@ class DensityObjectivePlanner:
         planner.setProblemDefinition(pdef)
         planner.setup()
         status = str(planner.solve(float(self.options.time_limit)))
-        elapsed = time.perf_counter() - t0
+        elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
         ou.setLogLevel(ou.LogLevel.LOG_ERROR)
         if not pdef.hasExactSolution():
             # no exact solution within the budget (OMPL: "Timeout" or "Approximate solution")
-            return OptimalResult(False, "timeout", empty, elapsed, math.nan)
+            return OptimalResult(False, "timeout", empty, elapsed, math.nan, cpu)
         path = pdef.getSolutionPath()
         wps = np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
                        dtype=np.float64).reshape(-1, self.dof)
         if wps.shape[0] < 2 or not (np.allclose(wps[0], s) and np.allclose(wps[-1], g)):
             # AORRTC with a Python objective can report a zero-length "solution"
-            return OptimalResult(False, status, empty, elapsed, math.nan)
-        return OptimalResult(True, "solved", wps, elapsed, float(path.cost(self.objective).value()))
+            return OptimalResult(False, status, empty, elapsed, math.nan, cpu)
+        return OptimalResult(True, "solved", wps, elapsed, float(path.cost(self.objective).value()),
+                             cpu)

@@ -174,10 +174,11 @@ def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: 
     """One query scored by the bench-plan protocol."""
     from tango_planner.bench.plan import evaluate_path
 
+    c0 = time.process_time()
     out = adapter.query(s, g, seed)
     rec: dict[str, Any] = {"status": out.status, "plan_time_s": float(out.plan_time_s),
-                           "success": False, "pdf_score": math.nan, "n_waypoints": 0,
-                           "duration_s": math.nan}
+                           "cpu_time_s": time.process_time() - c0, "success": False,
+                           "pdf_score": math.nan, "n_waypoints": 0, "duration_s": math.nan}
     if not out.success or out.waypoints.shape[0] < 1:
         return rec
     try:
@@ -428,8 +429,9 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
                     seed = int(np.random.SeedSequence([pair_seed, i, 7]).generate_state(1)[0])
                     res = planner.plan(pairs[i, 0], pairs[i, 1], rng=seed)
                     rec: dict[str, Any] = {"status": res.status, "plan_time_s": res.plan_time_s,
-                                           "success": False, "pdf_score": math.nan,
-                                           "cost": res.cost, "n_waypoints": 0}
+                                           "cpu_time_s": res.cpu_time_s, "success": False,
+                                           "pdf_score": math.nan, "cost": res.cost,
+                                           "n_waypoints": 0}
                     if res.success:
                         from tango_planner.bench.plan import evaluate_path
 
@@ -453,6 +455,13 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     return out
 
 
+def _median_cpu(queries: Sequence[dict[str, Any]]) -> float:
+    """Median CPU seconds of the queries (NaN if not recorded: results of older versions)."""
+    v = [_num(r["cpu_time_s"]) for r in queries if r.get("cpu_time_s") is not None]
+    v = [x for x in v if math.isfinite(x)]
+    return float(np.median(v)) if v else math.nan
+
+
 def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     """TANGO's row, one row per (planner, objective, budget), and the amortised TANGO times."""
     tq = result["tango"]["queries"]
@@ -461,6 +470,7 @@ def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     build = result["map_facts"].get("build_time_s")
     tango = {"n_pairs": len(tq), "success_rate": sum(r["success"] for r in tq) / len(tq),
              "pdf": bootstrap_ci(t_ok), "query_time_s": float(np.median(t_time)),
+             "cpu_time_s": _median_cpu(tq),
              "build_time_s": build,
              "amortised_s": {str(n): (float(build) / n + float(np.median(t_time)))
                              if build is not None else None for n in AMORTISE_N}}
@@ -493,7 +503,8 @@ def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
                      else math.nan,
                      "median_waypoints": float(np.median([r["n_waypoints"] for r in q
                                                           if r["success"]])) if ok else math.nan,
-                     "query_time_s": float(np.median([r["plan_time_s"] for r in q]))})
+                     "query_time_s": float(np.median([r["plan_time_s"] for r in q])),
+                     "cpu_time_s": _median_cpu(q)})
     return {"tango": tango, "rows": rows}
 
 
@@ -570,7 +581,8 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                       f"`{os.path.basename(res['map'])}` (median [95 % bootstrap over pairs])",
                       ""]
             lines += [f"TANGO on {t['n_pairs']} pairs: success {t['success_rate']:.0%}, PDF "
-                      f"{_ci(t['pdf'])}, median query {1e3 * t['query_time_s']:.1f} ms, build "
+                      f"{_ci(t['pdf'])}, median query {1e3 * t['query_time_s']:.1f} ms "
+                      f"({1e3 * t.get('cpu_time_s', math.nan):.1f} ms CPU), build "
                       + (f"{t['build_time_s']:.1f} s" if t["build_time_s"] is not None
                          else "not recorded") + ".", ""]
             if t["build_time_s"] is not None:
@@ -585,11 +597,12 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               f"{r['tango_pdf_same_pairs']:.3g}", _ci(r["tango_minus_pdf"], 2),
                               f"{r['tango_higher']}/{r['equal']}/{r['planner_higher']}",
                               f"{r['median_cost']:.3g} / {r['median_tango_cost']:.3g}",
-                              f"{r['median_waypoints']:g}", f"{r['query_time_s']:.2f}"])
+                              f"{r['median_waypoints']:g}", f"{r['query_time_s']:.2f}",
+                              f"{r.get('cpu_time_s', math.nan):.2f}"])
             lines += _table(["planner[objective]", "budget [s]", "pairs", "success",
                              "PDF score", "TANGO PDF (same pairs)", "TANGO − planner PDF",
                              "pairs TANGO>/=/<", "cost planner / TANGO", "waypoints",
-                             "query [s]"], table)
+                             "query [s]", "CPU [s]"], table)
             lines.append("")
         else:
             raise InputError(f"not a study result (question {q!r})")
