@@ -19,6 +19,7 @@ from tango_planner.bench.study import (
     _budgets,
     bootstrap_ci,
     equal_budget,
+    parse_option,
     q1_summary,
     q2_summary,
     render_markdown,
@@ -231,3 +232,24 @@ def test_cli_report_and_errors(tmp_path, capsys):
     assert main(["bench", "study", "q2", str(f), "--budgets", "5", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert "SECONDS:PAIRS" in err and "Traceback" not in err
+
+
+def test_parse_option_and_its_errors():
+    assert parse_option("max_regions=30") == ("max_regions", 30)
+    assert parse_option("tt-max-rank=64") == ("tt_max_rank", 64)
+    assert parse_option("tau_margin=1.1") == ("tau_margin", pytest.approx(1.1))
+    assert parse_option("reshape=paper") == ("reshape", "paper")
+    for bad, needle in (("max_regions", "NAME=VALUE"), ("nosuch=1", "NAME=VALUE"),
+                        ("gamma=0.3", "--gammas"), ("n_good=5", "--draws")):
+        with pytest.raises(InputError, match=needle):
+            parse_option(bad)
+
+
+def test_cli_q1_option_errors_exit_2(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    for opt, needle in (("nosuch=1", "NAME=VALUE"), ("max_regions=abc", "max_regions")):
+        assert main(["bench", "study", "q1", "--robot", "planar3", "--gammas", "1", "--seeds",
+                     "1", "--option", opt, "--out", str(tmp_path), "--quiet"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and needle in err and "Traceback" not in err

@@ -216,6 +216,58 @@ def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any
             "pdf_median": float(np.median(ok)) if ok else math.nan, "queries": recs}
 
 
+def _changed_options(opts: BuildOptions) -> dict[str, Any]:
+    """The fields of ``opts`` that differ from ``BuildOptions()`` (γ, draws, workers aside)."""
+    ref = BuildOptions().to_dict()
+    return {k: v for k, v in opts.to_dict().items()
+            if ref[k] != v and k not in ("gamma", "n_good", "n_bad", "workers")}
+
+
+def parse_option(spec: str) -> tuple[str, Any]:
+    """``NAME=VALUE`` of a :class:`BuildOptions` field (``-`` or ``_``); VALUE a number or text.
+
+    Parameters
+    ----------
+    spec : str
+        For example ``max_regions=30``, ``reshape=paper``, ``tt-max-rank=64``.
+
+    Returns
+    -------
+    tuple of (str, object)
+        The field name and its value: an int if VALUE parses as one, else a float, else the
+        text (``BuildOptions`` validates it).
+
+    Raises
+    ------
+    InputError
+        No ``=``, an unknown field, or one the study sets itself (γ, draws, workers).
+    """
+    name, sep, text = spec.partition("=")
+    name = name.strip().replace("-", "_")
+    known = set(BuildOptions().to_dict())
+    if not sep or name not in known:
+        raise InputError(f"--option {spec!r}: expected NAME=VALUE with NAME a build option "
+                         f"({', '.join(sorted(known))})")
+    if name in ("gamma", "n_good", "n_bad", "workers"):
+        raise InputError(f"--option {name}: set by the study itself (--gammas, --draws, "
+                         f"--workers)")
+    value: Any = text
+    for conv in (int, float):
+        try:
+            value = conv(text)
+            break
+        except ValueError:
+            continue
+    return name, value
+
+
+def _base_options(fields: dict[str, Any]) -> BuildOptions:
+    try:
+        return BuildOptions(**fields)
+    except TypeError as exc:  # a text where a number is compared against its range
+        raise InputError(f"--option: a value has the wrong type ({exc})") from None
+
+
 def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
            draws: Sequence[int | None], n_pairs: int = 30, pair_seed: int = 0,
            workers: int = 2, progress: bool = False, checkpoint: str | None = None,
@@ -268,6 +320,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     base = base_options or BuildOptions()
     out: dict[str, Any] = {"question": "q1", "robot": robot_name, "dof": int(robot.dof),
                            "tau_margin": base.tau_margin,
+                           "build_options": _changed_options(base),
                            "gammas": list(gammas), "seeds": list(seeds),
                            "draws": list(draws), "n_pairs": n_pairs, "pair_seed": pair_seed,
                            "ci": "95 % Student-t interval over seeds", "runs": []}
@@ -547,9 +600,11 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
         if q == "q1":
             rows = q1_summary(res)
             margin = res.get("tau_margin")
+            extra = "".join(f", {k} {v}" for k, v in res.get("build_options", {}).items()
+                            if k != "tau_margin")
             lines += [f"#### Q1 — {res['robot']}: TT vs uniform draws at equal metric "
                       f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs"
-                      + (f", tau_margin {margin:g}" if margin is not None else "")
+                      + (f", tau_margin {margin:g}" if margin is not None else "") + extra
                       + "; mean [95 % t-interval over seeds])", ""]
             table = []
             for r in rows:
@@ -713,6 +768,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p1.add_argument("--workers", type=int, default=2)
     p1.add_argument("--tau-margin", type=float, default=None,
                     help="BuildOptions.tau_margin (default: the library default)")
+    p1.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                    help="any other build option on both arms, e.g. max_regions=30 (repeatable)")
     p1.add_argument("--out", default="bench-out/study", help="output directory")
     p1.add_argument("--json", action="store_true", help="print the result JSON on stdout")
     p2 = sub.add_parser("q2", help="OMPL optimal planners with a density objective vs TANGO")
@@ -753,12 +810,15 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("choose a subcommand: tango bench study {q1,q2,report}")
     os.makedirs(args.out, exist_ok=True)
     if cmd == "q1":
+        base = dict(parse_option(o) for o in args.option)
+        if args.tau_margin is not None:
+            base["tau_margin"] = args.tau_margin
         tag = "" if args.tau_margin is None else f"_margin{args.tau_margin:g}"
+        tag += "".join(f"_{k}{v}" for k, v in base.items() if k != "tau_margin")
         path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
         res = run_q1(args.robot, args.gammas, list(range(args.seeds)), args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
-                     checkpoint=path, base_options=BuildOptions() if args.tau_margin is None
-                     else BuildOptions(tau_margin=args.tau_margin))
+                     checkpoint=path, base_options=_base_options(base))
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
