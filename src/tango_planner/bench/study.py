@@ -760,7 +760,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="study", metavar="{q1,q2,report}", parser_class=type(parser))
     p1 = sub.add_parser("q1", help="TT vs uniform draws at equal metric-evaluation budgets")
     p1.add_argument("--robot", default="planar3", help="built-in robot")
-    p1.add_argument("--gammas", type=float, nargs="+", default=[0.03, 0.1, 0.3, 1.0])
+    p1.add_argument("--gammas", type=float, nargs="+", default=[0.1, 0.3, 1.0],
+                    help="density scales γ (a flat density, e.g. γ = 0.03 on planar3, puts "
+                         "tau_margin·τ above 1: lower --tau-margin, the build says how far)")
     p1.add_argument("--seeds", type=int, default=5, help="build seeds 0..N-1")
     p1.add_argument("--draws", type=_draws, nargs="+", default=[None],
                     help="draws per set (n_good = n_bad), or 'paper' for the robot's default")
