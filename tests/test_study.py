@@ -253,3 +253,18 @@ def test_cli_q1_option_errors_exit_2(tmp_path, capsys):
                      "1", "--option", opt, "--out", str(tmp_path), "--quiet"]) == 2
         err = capsys.readouterr().err.strip()
         assert len(err.splitlines()) == 1 and needle in err and "Traceback" not in err
+
+
+def test_cli_q1_scene_on_a_robot_without_collision_geometry_exit_2(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    scene = tmp_path / "s.yaml"
+    scene.write_text("name: s\nobjects:\n  - {name: b, type: box, size: [0.1, 0.1, 0.1], "
+                     "position: [0.5, 0, 0.5]}\n")
+    assert main(["bench", "study", "q1", "--robot", "planar3", "--gammas", "1", "--seeds", "1",
+                 "--scene", str(scene), "--out", str(tmp_path), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert main(["bench", "study", "q1", "--robot", "panda4", "--seeds", "1", "--scene",
+                 str(tmp_path / "missing.yaml"), "--out", str(tmp_path), "--quiet"]) == 2
+    assert "not found" in capsys.readouterr().err

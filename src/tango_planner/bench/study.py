@@ -271,7 +271,8 @@ def _base_options(fields: dict[str, Any]) -> BuildOptions:
 def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
            draws: Sequence[int | None], n_pairs: int = 30, pair_seed: int = 0,
            workers: int = 2, progress: bool = False, checkpoint: str | None = None,
-           base_options: BuildOptions | None = None) -> dict[str, Any]:
+           base_options: BuildOptions | None = None, scene: str | None = None
+           ) -> dict[str, Any]:
     """Run question 1 for one robot.
 
     Parameters
@@ -296,6 +297,9 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
         JSON file rewritten after every map (partial results survive an interrupted run).
     base_options : BuildOptions, optional
         Build options other than γ, draws and workers (default: the paper's for the robot).
+    scene : str, optional
+        Scene file (MoveIt planning-scene or project YAML) checked by both arms' safe sets
+        (robots with collision geometry only).
 
     Returns
     -------
@@ -317,10 +321,15 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     if any(not g > 0 for g in gammas) or any(d is not None and d < 1 for d in draws):
         raise ConfigError(f"γ must be > 0 and draws >= 1, got {list(gammas)}, {list(draws)}")
     robot = get_robot(robot_name)
+    if scene is not None:
+        from tango_planner.scenes import load_scene
+
+        robot = robot.with_scene(load_scene(scene, base_frame=robot.base_frame))
     base = base_options or BuildOptions()
     out: dict[str, Any] = {"question": "q1", "robot": robot_name, "dof": int(robot.dof),
                            "tau_margin": base.tau_margin,
                            "build_options": _changed_options(base),
+                           "scene": os.path.basename(scene) if scene is not None else None,
                            "gammas": list(gammas), "seeds": list(seeds),
                            "draws": list(draws), "n_pairs": n_pairs, "pair_seed": pair_seed,
                            "ci": "95 % Student-t interval over seeds", "runs": []}
@@ -602,6 +611,8 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
             margin = res.get("tau_margin")
             extra = "".join(f", {k} {v}" for k, v in res.get("build_options", {}).items()
                             if k != "tau_margin")
+            if res.get("scene"):
+                extra += f", scene {res['scene']}"
             lines += [f"#### Q1 — {res['robot']}: TT vs uniform draws at equal metric "
                       f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs"
                       + (f", tau_margin {margin:g}" if margin is not None else "") + extra
@@ -770,6 +781,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p1.add_argument("--workers", type=int, default=2)
     p1.add_argument("--tau-margin", type=float, default=None,
                     help="BuildOptions.tau_margin (default: the library default)")
+    p1.add_argument("--scene", metavar="FILE", default=None,
+                    help="obstacles in the workspace (MoveIt planning-scene or tango scene YAML) "
+                         "on both arms (panda4, panda7)")
     p1.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
                     help="any other build option on both arms, e.g. max_regions=30 (repeatable)")
     p1.add_argument("--out", default="bench-out/study", help="output directory")
@@ -817,10 +831,12 @@ def run(args: argparse.Namespace) -> int:
             base["tau_margin"] = args.tau_margin
         tag = "" if args.tau_margin is None else f"_margin{args.tau_margin:g}"
         tag += "".join(f"_{k}{v}" for k, v in base.items() if k != "tau_margin")
+        if args.scene is not None:
+            tag += "_" + os.path.splitext(os.path.basename(args.scene))[0]
         path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
         res = run_q1(args.robot, args.gammas, list(range(args.seeds)), args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
-                     checkpoint=path, base_options=_base_options(base))
+                     checkpoint=path, base_options=_base_options(base), scene=args.scene)
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
