@@ -93,6 +93,16 @@ def test_planner_optimises_the_python_cost(safe_set):
     assert 0.0 < res.cpu_time_s <= 2.0 * res.plan_time_s + 0.1
 
 
+def test_cpu_clock_budget_is_spent_in_cpu_seconds(safe_set):
+    """With ``clock="cpu"`` the planner stops once it used the budget in CPU seconds."""
+    pl = DensityObjectivePlanner(safe_set, OptimalOptions(planner="rrtstar", objective="minp",
+                                                          time_limit=0.3, clock="cpu"))
+    res = pl.plan(PATH[1], PATH[2], rng=5)
+    assert res.success, res.status
+    assert 0.3 <= res.cpu_time_s <= 0.3 + 0.25  # stops within one planner iteration or so
+    assert res.plan_time_s >= 0.95 * res.cpu_time_s  # a single-threaded planner
+
+
 def test_objective_errors(safe_set):
     with pytest.raises(ConfigError):
         OptimalOptions(planner="rrt")  # type: ignore[arg-type]
@@ -100,6 +110,8 @@ def test_objective_errors(safe_set):
         OptimalOptions(objective="length")  # type: ignore[arg-type]
     with pytest.raises(ConfigError):
         OptimalOptions(time_limit=0.0)
+    with pytest.raises(ConfigError, match="clock"):
+        OptimalOptions(clock="gpu")  # type: ignore[arg-type]
     with pytest.raises(InputError):
         path_neglogp(safe_set.density, np.array([[np.nan, 0.0, 0.0]]))
     pl = DensityObjectivePlanner(safe_set, OptimalOptions())

@@ -147,12 +147,17 @@ class OptimalOptions:
         Seconds per query (> 0); these planners use the whole budget.
     resolution : float
         Motion-checking and cost-quadrature spacing in rad (∞-norm), > 0.
+    clock : {"wall", "cpu"}
+        What ``time_limit`` measures: wall-clock seconds (OMPL's ``solve(seconds)``) or CPU
+        seconds of this process (a termination condition on ``time.process_time``), which a
+        busy machine does not shrink.
     """
 
     planner: OptimalName = "rrtstar"
     objective: ObjectiveName = "neglogp"
     time_limit: float = 1.0
     resolution: float = 0.01
+    clock: Literal["wall", "cpu"] = "wall"
 
     def __post_init__(self) -> None:
         if self.planner not in OPTIMAL_PLANNERS:
@@ -164,6 +169,8 @@ class OptimalOptions:
         if not (math.isfinite(self.time_limit) and self.time_limit > 0
                 and math.isfinite(self.resolution) and self.resolution > 0):
             raise ConfigError("time_limit and resolution must be finite and > 0")
+        if self.clock not in ("wall", "cpu"):
+            raise ConfigError(f"clock must be 'wall' or 'cpu', got {self.clock!r}")
 
     @property
     def label(self) -> str:
@@ -364,7 +371,12 @@ class DensityObjectivePlanner:
         pdef.setOptimizationObjective(self.objective)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        status = str(planner.solve(float(self.options.time_limit)))
+        limit = float(self.options.time_limit)
+        if self.options.clock == "cpu":
+            ptc = ob.PlannerTerminationCondition(lambda: time.process_time() - c0 >= limit)
+            status = str(planner.solve(ptc))
+        else:
+            status = str(planner.solve(limit))
         elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
         ou.setLogLevel(ou.LogLevel.LOG_ERROR)
         if not pdef.hasExactSolution():

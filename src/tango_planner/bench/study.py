@@ -427,8 +427,8 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
 def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
            planners: Sequence[str] = ("rrtstar", "bitstar"),
            objectives: Sequence[str] = ("neglogp", "minp"), pair_seed: int = 0,
-           map_path: str = "", progress: bool = False, checkpoint: str | None = None
-           ) -> dict[str, Any]:
+           map_path: str = "", progress: bool = False, checkpoint: str | None = None,
+           clock: str = "wall") -> dict[str, Any]:
     """Run question 2 on one map.
 
     Parameters
@@ -446,6 +446,8 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     progress : bool
     checkpoint : str, optional
         JSON file rewritten after every (planner, objective, budget).
+    clock : {"wall", "cpu"}
+        What the budgets measure (see :class:`OptimalOptions`).
 
     Returns
     -------
@@ -479,13 +481,15 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     out: dict[str, Any] = {"question": "q2", "robot": cmap.robot.name, "dof": int(cmap.robot.dof),
                            "map": map_path, "map_facts": facts, "n_pairs": n_max,
                            "pair_seed": pair_seed, "budgets": [list(b) for b in budgets],
+                           "clock": clock,
                            "ci": "95 % percentile bootstrap over pairs (2000 resamples)",
                            "tango": {"queries": t_recs}, "runs": []}
     for pl in planners:
         for obj in objectives:
             for tl, n in budgets:
                 planner = DensityObjectivePlanner(safe_set, OptimalOptions(
-                    planner=pl, objective=obj, time_limit=float(tl)))  # type: ignore[arg-type]
+                    planner=pl, objective=obj, time_limit=float(tl),  # type: ignore[arg-type]
+                    clock=clock))  # type: ignore[arg-type]
                 recs = []
                 for i in range(n):
                     seed = int(np.random.SeedSequence([pair_seed, i, 7]).generate_state(1)[0])
@@ -643,9 +647,10 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
         elif q == "q2":
             s = q2_summary(res)
             t = s["tango"]
+            clock = res.get("clock", "wall")
             lines += [f"#### Q2 — {res['robot']}: density-objective planners vs TANGO on "
-                      f"`{os.path.basename(res['map'])}` (median [95 % bootstrap over pairs])",
-                      ""]
+                      f"`{os.path.basename(res['map'])}`, {clock}-clock budgets "
+                      f"(median [95 % bootstrap over pairs])", ""]
             lines += [f"TANGO on {t['n_pairs']} pairs: success {t['success_rate']:.0%}, PDF "
                       f"{_ci(t['pdf'])}, median query {1e3 * t['query_time_s']:.1f} ms "
                       f"({1e3 * t.get('cpu_time_s', math.nan):.1f} ms CPU), build "
@@ -665,7 +670,7 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               f"{r['median_cost']:.3g} / {r['median_tango_cost']:.3g}",
                               f"{r['median_waypoints']:g}", f"{r['query_time_s']:.2f}",
                               f"{r.get('cpu_time_s', math.nan):.2f}"])
-            lines += _table(["planner[objective]", "budget [s]", "pairs", "success",
+            lines += _table(["planner[objective]", f"budget [s {clock}]", "pairs", "success",
                              "PDF score", "TANGO PDF (same pairs)", "TANGO − planner PDF",
                              "pairs TANGO>/=/<", "cost planner / TANGO", "waypoints",
                              "query [s]", "CPU [s]"], table)
@@ -796,6 +801,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                     choices=["rrtstar", "bitstar", "aorrtc"])
     p2.add_argument("--objectives", nargs="+", default=["neglogp", "minp"],
                     choices=["neglogp", "minp"])
+    p2.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                    help="budgets in wall-clock or in CPU seconds of the planner's process")
     p2.add_argument("--out", default="bench-out/study", help="output directory")
     p2.add_argument("--json", action="store_true", help="print the result JSON on stdout")
     p3 = sub.add_parser("report", help="Markdown and figures from q1/q2 JSON files")
@@ -842,9 +849,11 @@ def run(args: argparse.Namespace) -> int:
 
         budgets = _budgets(args.budgets)
         cmap = load_map(args.map)
-        path = os.path.join(args.out, f"q2_{cmap.robot.name}.json")
+        tag = "" if args.clock == "wall" else "_cpu"
+        path = os.path.join(args.out, f"q2_{cmap.robot.name}{tag}.json")
         res = run_q2(cmap, budgets, args.planners, args.objectives,
-                     map_path=args.map, progress=not args.quiet, checkpoint=path)
+                     map_path=args.map, progress=not args.quiet, checkpoint=path,
+                     clock=args.clock)
     else:
         results = []
         for f in args.files:
