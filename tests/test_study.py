@@ -19,6 +19,7 @@ from tango_planner.bench.study import (
     _budgets,
     bootstrap_ci,
     equal_budget,
+    merge_q1,
     parse_option,
     q1_summary,
     q2_summary,
@@ -280,3 +281,23 @@ def test_cli_q1_scene_on_a_robot_without_collision_geometry_exit_2(tmp_path, cap
     assert main(["bench", "study", "q1", "--robot", "panda4", "--seeds", "1", "--scene",
                  str(tmp_path / "missing.yaml"), "--out", str(tmp_path), "--quiet"]) == 2
     assert "not found" in capsys.readouterr().err
+
+
+def test_merge_q1_over_disjoint_seeds():
+    def res(seeds, margin=1.5):
+        return {"question": "q1", "robot": "planar3", "tau_margin": margin, "gammas": [1.0],
+                "draws": [50], "n_pairs": 3, "pair_seed": 0, "seeds": seeds,
+                "runs": [{"gamma": 1.0, "draws": 50, "seed": s, "equal_budget": True,
+                          "tau": 0.2, "tt": _arm(0.9, 10, [0.5, 0.4, 0.3]),
+                          "uniform": _arm(0.8 + 0.01 * s, 12, [0.4, 0.4, 0.2])}
+                         for s in seeds]}
+    q2 = {"question": "q2"}
+    merged = merge_q1([res([2, 3]), q2, res([0, 1]), res([0], margin=1.1)])
+    assert len(merged) == 3 and merged[1] is q2
+    assert merged[0]["seeds"] == [0, 1, 2, 3]
+    assert [r["seed"] for r in merged[0]["runs"]] == [0, 1, 2, 3]
+    (row,) = q1_summary(merged[0])
+    assert row["n_seeds"] == 4
+    assert row["coverage"]["uniform"][0] == pytest.approx(0.8 + 0.01 * 1.5)
+    with pytest.raises(InputError, match="share seeds"):
+        merge_q1([res([0, 1]), res([1])])

@@ -521,6 +521,56 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     return out
 
 
+def _q1_key(res: dict[str, Any]) -> str:
+    keys = ("robot", "tau_margin", "build_options", "scene", "n_pairs", "pair_seed", "gammas",
+            "draws")
+    return json.dumps([res.get(k) for k in keys], sort_keys=True)
+
+
+def merge_q1(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Merge q1 results of one configuration run over disjoint seeds (``--seed-list``).
+
+    Results with the same robot, margin, build options, scene, pairs, γ and draws become one
+    (runs concatenated, sorted by γ, draws and seed, in the order of first appearance); q2
+    results and other q1 configurations pass through unchanged.
+
+    Parameters
+    ----------
+    results : sequence of dict
+
+    Returns
+    -------
+    list of dict
+
+    Raises
+    ------
+    InputError
+        Two results of one configuration share a seed.
+    """
+    out: list[dict[str, Any]] = []
+    index: dict[str, int] = {}
+    for res in results:
+        if res.get("question") != "q1":
+            out.append(res)
+            continue
+        k = _q1_key(res)
+        if k not in index:
+            index[k] = len(out)
+            out.append({**res, "runs": list(res["runs"]), "seeds": list(res["seeds"])})
+            continue
+        into = out[index[k]]
+        common = set(into["seeds"]) & set(res["seeds"])
+        if common:
+            raise InputError(f"q1 results of one configuration ({res['robot']}) share seeds "
+                             f"{sorted(common)}")
+        into["seeds"] = sorted(into["seeds"] + list(res["seeds"]))
+        order = {g: i for i, g in enumerate(into["gammas"])}
+        into["runs"] = sorted(into["runs"] + list(res["runs"]),
+                              key=lambda r: (order.get(r["gamma"], 0), int(r["draws"]),
+                                             r["seed"]))
+    return out
+
+
 def _median_cpu(queries: Sequence[dict[str, Any]]) -> float:
     """Median CPU seconds of the queries (NaN if not recorded: results of older versions)."""
     v = [_num(r["cpu_time_s"]) for r in queries if r.get("cpu_time_s") is not None]
@@ -780,6 +830,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                     help="density scales γ (a flat density, e.g. γ = 0.03 on planar3, puts "
                          "tau_margin·τ above 1: lower --tau-margin, the build says how far)")
     p1.add_argument("--seeds", type=int, default=5, help="build seeds 0..N-1")
+    p1.add_argument("--seed-list", type=int, nargs="+", default=None, metavar="SEED",
+                    help="these build seeds instead of 0..N-1 (split a run over processes; "
+                         "'report' merges the JSON files of one configuration)")
     p1.add_argument("--draws", type=_draws, nargs="+", default=[None],
                     help="draws per set (n_good = n_bad), or 'paper' for the robot's default")
     p1.add_argument("--pairs", type=int, default=30, help="query pairs per map")
@@ -841,7 +894,10 @@ def run(args: argparse.Namespace) -> int:
         if args.scene is not None:
             tag += "_" + os.path.splitext(os.path.basename(args.scene))[0]
         path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
-        res = run_q1(args.robot, args.gammas, list(range(args.seeds)), args.draws,
+        seeds = list(range(args.seeds)) if args.seed_list is None else list(args.seed_list)
+        if args.seed_list is not None:
+            tag += "_seeds" + "-".join(str(x) for x in seeds)
+        res = run_q1(args.robot, args.gammas, seeds, args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
                      checkpoint=path, base_options=_base_options(base), scene=args.scene)
     elif cmd == "q2":
@@ -862,6 +918,7 @@ def run(args: argparse.Namespace) -> int:
                     results.append(json.load(fh))
             except (OSError, json.JSONDecodeError) as exc:
                 raise InputError(f"cannot read {f}: {exc}") from None
+        results = merge_q1(results)
         md = render_markdown(results)
         with open(os.path.join(args.out, "study.md"), "w") as fh:
             fh.write(md + "\n")
