@@ -301,3 +301,6 @@ def test_merge_q1_over_disjoint_seeds():
     assert row["coverage"]["uniform"][0] == pytest.approx(0.8 + 0.01 * 1.5)
     with pytest.raises(InputError, match="share seeds"):
         merge_q1([res([0, 1]), res([1])])
+    # a stopped run's checkpoint asked for seeds 0-4 but finished 0-1: only those count
+    stopped = {**res([0, 1]), "seeds": [0, 1, 2, 3, 4]}
+    assert merge_q1([stopped, res([2])])[0]["seeds"] == [0, 1, 2]

@@ -527,6 +527,12 @@ def _q1_key(res: dict[str, Any]) -> str:
     return json.dumps([res.get(k) for k in keys], sort_keys=True)
 
 
+def _run_seeds(res: dict[str, Any]) -> set[int]:
+    """Seeds with at least one finished run (a checkpoint of a stopped run lists fewer runs
+    than seeds asked for)."""
+    return {int(r["seed"]) for r in res["runs"]}
+
+
 def merge_q1(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     """Merge q1 results of one configuration run over disjoint seeds (``--seed-list``).
 
@@ -556,14 +562,14 @@ def merge_q1(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         k = _q1_key(res)
         if k not in index:
             index[k] = len(out)
-            out.append({**res, "runs": list(res["runs"]), "seeds": list(res["seeds"])})
+            out.append({**res, "runs": list(res["runs"]), "seeds": sorted(_run_seeds(res))})
             continue
         into = out[index[k]]
-        common = set(into["seeds"]) & set(res["seeds"])
+        common = _run_seeds(into) & _run_seeds(res)
         if common:
             raise InputError(f"q1 results of one configuration ({res['robot']}) share seeds "
                              f"{sorted(common)}")
-        into["seeds"] = sorted(into["seeds"] + list(res["seeds"]))
+        into["seeds"] = sorted(_run_seeds(into) | _run_seeds(res))
         order = {g: i for i, g in enumerate(into["gammas"])}
         into["runs"] = sorted(into["runs"] + list(res["runs"]),
                               key=lambda r: (order.get(r["gamma"], 0), int(r["draws"]),
@@ -668,7 +674,7 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
             if res.get("scene"):
                 extra += f", scene {res['scene']}"
             lines += [f"#### Q1 — {res['robot']}: TT vs uniform draws at equal metric "
-                      f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs"
+                      f"evaluations ({len(_run_seeds(res))} seeds × {res['n_pairs']} pairs"
                       + (f", tau_margin {margin:g}" if margin is not None else "") + extra
                       + "; mean [95 % t-interval over seeds])", ""]
             table = []
