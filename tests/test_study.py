@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 
 import numpy as np
 import pytest
@@ -304,3 +305,26 @@ def test_merge_q1_over_disjoint_seeds():
     # a stopped run's checkpoint asked for seeds 0-4 but finished 0-1: only those count
     stopped = {**res([0, 1]), "seeds": [0, 1, 2, 3, 4]}
     assert merge_q1([stopped, res([2])])[0]["seeds"] == [0, 1, 2]
+
+
+def test_cli_seed_list_writes_its_own_file(tmp_path, monkeypatch):
+    """Processes splitting one configuration over seeds must not overwrite each other."""
+    from tango_planner.bench import study
+    from tango_planner.cli import main
+
+    calls = []
+
+    def fake_run_q1(robot, gammas, seeds, draws, **kw):
+        calls.append((kw["checkpoint"], list(seeds)))
+        return {"question": "q1", "robot": robot, "gammas": list(gammas), "seeds": list(seeds),
+                "draws": list(draws), "n_pairs": 1, "runs": []}
+
+    monkeypatch.setattr(study, "run_q1", fake_run_q1)
+    monkeypatch.setattr(study, "render_markdown", lambda results: "")
+    for extra in (["--seed-list", "3", "4"], ["--seed-list", "2"], ["--seeds", "2"]):
+        assert main(["bench", "study", "q1", "--robot", "panda4", "--out", str(tmp_path),
+                     "--quiet", *extra]) == 0
+    paths = [os.path.basename(p) for p, _ in calls]
+    assert paths == ["q1_panda4_seeds3-4.json", "q1_panda4_seeds2.json", "q1_panda4.json"]
+    assert [s for _, s in calls] == [[3, 4], [2], [0, 1]]
+    assert all((tmp_path / p).is_file() for p in paths)

@@ -899,10 +899,10 @@ def run(args: argparse.Namespace) -> int:
         tag += "".join(f"_{k}{v}" for k, v in base.items() if k != "tau_margin")
         if args.scene is not None:
             tag += "_" + os.path.splitext(os.path.basename(args.scene))[0]
-        path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
         seeds = list(range(args.seeds)) if args.seed_list is None else list(args.seed_list)
-        if args.seed_list is not None:
+        if args.seed_list is not None:  # one file per process: they may run at the same time
             tag += "_seeds" + "-".join(str(x) for x in seeds)
+        path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
         res = run_q1(args.robot, args.gammas, seeds, args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
                      checkpoint=path, base_options=_base_options(base), scene=args.scene)
