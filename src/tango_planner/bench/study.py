@@ -767,7 +767,8 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
                     ax.errorbar(x, m, yerr=np.nan_to_num(err), marker="o", capsize=3,
                                 label=f"{res['robot']}, {d} draws" + (
                                     f", tau_margin {res['tau_margin']:g}"
-                                    if res.get("tau_margin") not in (None, 1.5) else ""))
+                                    if res.get("tau_margin") not in (None, 1.5) else "")
+                                + (f", scene {res['scene']}" if res.get("scene") else ""))
         for ax, title in zip(axes, ("Δ coverage (TT − uniform)", "Δ query success",
                                     "paired ln(PDF TT / PDF uniform)"), strict=True):
             ax.axhline(0.0, color="k", lw=0.8)
@@ -796,14 +797,15 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
             same = {r["time_limit"]: float(np.median([_num(q["pdf_score"]) for q in
                                                        tq[: r["n_pairs"]] if q["success"]]))
                     for r in s["rows"]}
+            clock = res.get("clock", "wall")
+            q_ms = 1e3 * s["tango"]["cpu_time_s" if clock == "cpu" else "query_time_s"]
             ax.plot(list(same), list(same.values()), "kx--", ms=9,
-                    label=f"TANGO, same attempted pairs ("
-                          f"{1e3 * s['tango']['query_time_s']:.0f} ms/query)")
+                    label=f"TANGO, same attempted pairs ({q_ms:.0f} ms {clock}/query)")
             ax.set_yscale("log")
             ax.set_xscale("log")
-            ax.set_xlabel("planner time budget [s]")
+            ax.set_xlabel(f"planner time budget [s {clock}]")
             ax.set_ylabel("median PDF score (solved pairs)")
-            ax.set_title(res["robot"])
+            ax.set_title(f"{res['robot']}, {res.get('clock', 'wall')}-clock budgets")
             ax.legend(fontsize=7)
         fig.tight_layout()
         p = os.path.join(out_dir, "study_q2.png")
