@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import os
 
 import numpy as np
 import pytest
@@ -19,7 +20,10 @@ from tango_planner.bench.study import (
     _budgets,
     bootstrap_ci,
     equal_budget,
+    merge_q1,
+    parse_option,
     q1_summary,
+    q2_summary,
     render_markdown,
     run_q1,
     t_interval,
@@ -87,6 +91,18 @@ def test_planner_optimises_the_python_cost(safe_set):
     np.testing.assert_allclose(res.waypoints[-1], g)
     assert res.cost == pytest.approx(path_neglogp(safe_set.density, res.waypoints), rel=1e-9)
     assert pl.n_cost_calls > 0
+    # the CPU the wall-clock budget bought: positive, and not more than the wall time allows
+    assert 0.0 < res.cpu_time_s <= 2.0 * res.plan_time_s + 0.1
+
+
+def test_cpu_clock_budget_is_spent_in_cpu_seconds(safe_set):
+    """With ``clock="cpu"`` the planner stops once it used the budget in CPU seconds."""
+    pl = DensityObjectivePlanner(safe_set, OptimalOptions(planner="rrtstar", objective="minp",
+                                                          time_limit=0.3, clock="cpu"))
+    res = pl.plan(PATH[1], PATH[2], rng=5)
+    assert res.success, res.status
+    assert 0.3 <= res.cpu_time_s <= 0.3 + 0.25  # stops within one planner iteration or so
+    assert res.plan_time_s >= 0.95 * res.cpu_time_s  # a single-threaded planner
 
 
 def test_objective_errors(safe_set):
@@ -96,6 +112,8 @@ def test_objective_errors(safe_set):
         OptimalOptions(objective="length")  # type: ignore[arg-type]
     with pytest.raises(ConfigError):
         OptimalOptions(time_limit=0.0)
+    with pytest.raises(ConfigError, match="clock"):
+        OptimalOptions(clock="gpu")  # type: ignore[arg-type]
     with pytest.raises(InputError):
         path_neglogp(safe_set.density, np.array([[np.nan, 0.0, 0.0]]))
     pl = DensityObjectivePlanner(safe_set, OptimalOptions())
@@ -184,8 +202,12 @@ def test_markdown_report_from_synthetic_results():
           "tango": {"queries": [{**r, "cost": {"neglogp": 1.0}} for r in _q([0.5, 0.4])]},
           "runs": [{"planner": "rrtstar", "objective": "neglogp", "label": "RRT*[-ln p]",
                     "time_limit": 1.0, "n_pairs": 2,
-                    "queries": [{**r, "cost": 2.0, "n_waypoints": 5} for r in _q([0.3, 0.4])]}]}
+                    "queries": [{**r, "cost": 2.0, "n_waypoints": 5, "cpu_time_s": c}
+                                for r, c in zip(_q([0.3, 0.4]), [0.25, 0.75], strict=True)]}]}
     md = render_markdown([q1, q2])
+    # the CPU column is the median over the pairs; TANGO's records carry none (older JSON): nan
+    assert q2_summary(q2)["rows"][0]["cpu_time_s"] == pytest.approx(0.5)
+    assert "| 5 | 0.01 | 0.50 |" in md and "(nan ms CPU)" in md
     assert "Q1 — planar3" in md and "| 1 | 0.25 | 50 | 100 | 2 |" in md
     assert "3/2/0" in md and "yes" in md
     assert "Q2 — planar3" in md and "`m.tmap`" in md
@@ -224,3 +246,85 @@ def test_cli_report_and_errors(tmp_path, capsys):
     assert main(["bench", "study", "q2", str(f), "--budgets", "5", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert "SECONDS:PAIRS" in err and "Traceback" not in err
+
+
+def test_parse_option_and_its_errors():
+    assert parse_option("max_regions=30") == ("max_regions", 30)
+    assert parse_option("tt-max-rank=64") == ("tt_max_rank", 64)
+    assert parse_option("tau_margin=1.1") == ("tau_margin", pytest.approx(1.1))
+    assert parse_option("reshape=paper") == ("reshape", "paper")
+    for bad, needle in (("max_regions", "NAME=VALUE"), ("nosuch=1", "NAME=VALUE"),
+                        ("gamma=0.3", "--gammas"), ("n_good=5", "--draws")):
+        with pytest.raises(InputError, match=needle):
+            parse_option(bad)
+
+
+def test_cli_q1_option_errors_exit_2(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    for opt, needle in (("nosuch=1", "NAME=VALUE"), ("max_regions=abc", "max_regions")):
+        assert main(["bench", "study", "q1", "--robot", "planar3", "--gammas", "1", "--seeds",
+                     "1", "--option", opt, "--out", str(tmp_path), "--quiet"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and needle in err and "Traceback" not in err
+
+
+def test_cli_q1_scene_on_a_robot_without_collision_geometry_exit_2(tmp_path, capsys):
+    from tango_planner.cli import main
+
+    scene = tmp_path / "s.yaml"
+    scene.write_text("name: s\nobjects:\n  - {name: b, type: box, size: [0.1, 0.1, 0.1], "
+                     "position: [0.5, 0, 0.5]}\n")
+    assert main(["bench", "study", "q1", "--robot", "planar3", "--gammas", "1", "--seeds", "1",
+                 "--scene", str(scene), "--out", str(tmp_path), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert main(["bench", "study", "q1", "--robot", "panda4", "--seeds", "1", "--scene",
+                 str(tmp_path / "missing.yaml"), "--out", str(tmp_path), "--quiet"]) == 2
+    assert "not found" in capsys.readouterr().err
+
+
+def test_merge_q1_over_disjoint_seeds():
+    def res(seeds, margin=1.5):
+        return {"question": "q1", "robot": "planar3", "tau_margin": margin, "gammas": [1.0],
+                "draws": [50], "n_pairs": 3, "pair_seed": 0, "seeds": seeds,
+                "runs": [{"gamma": 1.0, "draws": 50, "seed": s, "equal_budget": True,
+                          "tau": 0.2, "tt": _arm(0.9, 10, [0.5, 0.4, 0.3]),
+                          "uniform": _arm(0.8 + 0.01 * s, 12, [0.4, 0.4, 0.2])}
+                         for s in seeds]}
+    q2 = {"question": "q2"}
+    merged = merge_q1([res([2, 3]), q2, res([0, 1]), res([0], margin=1.1)])
+    assert len(merged) == 3 and merged[1] is q2
+    assert merged[0]["seeds"] == [0, 1, 2, 3]
+    assert [r["seed"] for r in merged[0]["runs"]] == [0, 1, 2, 3]
+    (row,) = q1_summary(merged[0])
+    assert row["n_seeds"] == 4
+    assert row["coverage"]["uniform"][0] == pytest.approx(0.8 + 0.01 * 1.5)
+    with pytest.raises(InputError, match="share seeds"):
+        merge_q1([res([0, 1]), res([1])])
+    # a stopped run's checkpoint asked for seeds 0-4 but finished 0-1: only those count
+    stopped = {**res([0, 1]), "seeds": [0, 1, 2, 3, 4]}
+    assert merge_q1([stopped, res([2])])[0]["seeds"] == [0, 1, 2]
+
+
+def test_cli_seed_list_writes_its_own_file(tmp_path, monkeypatch):
+    """Processes splitting one configuration over seeds must not overwrite each other."""
+    from tango_planner.bench import study
+    from tango_planner.cli import main
+
+    calls = []
+
+    def fake_run_q1(robot, gammas, seeds, draws, **kw):
+        calls.append((kw["checkpoint"], list(seeds)))
+        return {"question": "q1", "robot": robot, "gammas": list(gammas), "seeds": list(seeds),
+                "draws": list(draws), "n_pairs": 1, "runs": []}
+
+    monkeypatch.setattr(study, "run_q1", fake_run_q1)
+    monkeypatch.setattr(study, "render_markdown", lambda results: "")
+    for extra in (["--seed-list", "3", "4"], ["--seed-list", "2"], ["--seeds", "2"]):
+        assert main(["bench", "study", "q1", "--robot", "panda4", "--out", str(tmp_path),
+                     "--quiet", *extra]) == 0
+    paths = [os.path.basename(p) for p, _ in calls]
+    assert paths == ["q1_panda4_seeds3-4.json", "q1_panda4_seeds2.json", "q1_panda4.json"]
+    assert [s for _, s in calls] == [[3, 4], [2], [0, 1]]
+    assert all((tmp_path / p).is_file() for p in paths)

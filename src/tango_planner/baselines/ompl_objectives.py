@@ -147,12 +147,17 @@ class OptimalOptions:
         Seconds per query (> 0); these planners use the whole budget.
     resolution : float
         Motion-checking and cost-quadrature spacing in rad (∞-norm), > 0.
+    clock : {"wall", "cpu"}
+        What ``time_limit`` measures: wall-clock seconds (OMPL's ``solve(seconds)``) or CPU
+        seconds of this process (a termination condition on ``time.process_time``), which a
+        busy machine does not shrink.
     """
 
     planner: OptimalName = "rrtstar"
     objective: ObjectiveName = "neglogp"
     time_limit: float = 1.0
     resolution: float = 0.01
+    clock: Literal["wall", "cpu"] = "wall"
 
     def __post_init__(self) -> None:
         if self.planner not in OPTIMAL_PLANNERS:
@@ -164,6 +169,8 @@ class OptimalOptions:
         if not (math.isfinite(self.time_limit) and self.time_limit > 0
                 and math.isfinite(self.resolution) and self.resolution > 0):
             raise ConfigError("time_limit and resolution must be finite and > 0")
+        if self.clock not in ("wall", "cpu"):
+            raise ConfigError(f"clock must be 'wall' or 'cpu', got {self.clock!r}")
 
     @property
     def label(self) -> str:
@@ -188,6 +195,9 @@ class OptimalResult:
         Wall time of the query (s).
     cost : float
         The objective's cost of the returned path as OMPL computes it (NaN on failure).
+    cpu_time_s : float
+        CPU time of this process during the query (s; NaN when not measured). On a shared
+        machine it is what the wall-clock budget actually bought.
     """
 
     success: bool
@@ -195,6 +205,7 @@ class OptimalResult:
     waypoints: FloatArray
     plan_time_s: float
     cost: float
+    cpu_time_s: float = math.nan
 
 
 class DensityObjectivePlanner:
@@ -203,7 +214,8 @@ class DensityObjectivePlanner:
     Parameters
     ----------
     safe_set : SafeSet
-        Validity (limits, self-collision, ``p ≥ τ``); ``safe_set.density`` is the cost's p.
+        Validity (limits, self-collision, the robot's scene, ``p ≥ τ``); ``safe_set.density``
+        is the cost's p.
     options : OptimalOptions, optional
 
     Raises
@@ -353,23 +365,29 @@ class DensityObjectivePlanner:
             return OptimalResult(False, "invalid_endpoint", empty, 0.0, math.nan)
         ou.setLogLevel(ou.LogLevel.LOG_NONE)
         ou.RNG.setSeed(int(as_generator(rng).integers(1, 2**31 - 1)))
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         planner = getattr(og, OPTIMAL_PLANNERS[self.options.planner])(self._si)
         pdef = ob.ProblemDefinition(self._si)
         pdef.setStartAndGoalStates(self._state(s), self._state(g))
         pdef.setOptimizationObjective(self.objective)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        status = str(planner.solve(float(self.options.time_limit)))
-        elapsed = time.perf_counter() - t0
+        limit = float(self.options.time_limit)
+        if self.options.clock == "cpu":
+            ptc = ob.PlannerTerminationCondition(lambda: time.process_time() - c0 >= limit)
+            status = str(planner.solve(ptc))
+        else:
+            status = str(planner.solve(limit))
+        elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
         ou.setLogLevel(ou.LogLevel.LOG_ERROR)
         if not pdef.hasExactSolution():
             # no exact solution within the budget (OMPL: "Timeout" or "Approximate solution")
-            return OptimalResult(False, "timeout", empty, elapsed, math.nan)
+            return OptimalResult(False, "timeout", empty, elapsed, math.nan, cpu)
         path = pdef.getSolutionPath()
         wps = np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
                        dtype=np.float64).reshape(-1, self.dof)
         if wps.shape[0] < 2 or not (np.allclose(wps[0], s) and np.allclose(wps[-1], g)):
             # AORRTC with a Python objective can report a zero-length "solution"
-            return OptimalResult(False, status, empty, elapsed, math.nan)
-        return OptimalResult(True, "solved", wps, elapsed, float(path.cost(self.objective).value()))
+            return OptimalResult(False, status, empty, elapsed, math.nan, cpu)
+        return OptimalResult(True, "solved", wps, elapsed, float(path.cost(self.objective).value()),
+                             cpu)

@@ -174,10 +174,11 @@ def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: 
     """One query scored by the bench-plan protocol."""
     from tango_planner.bench.plan import evaluate_path
 
+    c0 = time.process_time()
     out = adapter.query(s, g, seed)
     rec: dict[str, Any] = {"status": out.status, "plan_time_s": float(out.plan_time_s),
-                           "success": False, "pdf_score": math.nan, "n_waypoints": 0,
-                           "duration_s": math.nan}
+                           "cpu_time_s": time.process_time() - c0, "success": False,
+                           "pdf_score": math.nan, "n_waypoints": 0, "duration_s": math.nan}
     if not out.success or out.waypoints.shape[0] < 1:
         return rec
     try:
@@ -215,10 +216,63 @@ def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any
             "pdf_median": float(np.median(ok)) if ok else math.nan, "queries": recs}
 
 
+def _changed_options(opts: BuildOptions) -> dict[str, Any]:
+    """The fields of ``opts`` that differ from ``BuildOptions()`` (γ, draws, workers aside)."""
+    ref = BuildOptions().to_dict()
+    return {k: v for k, v in opts.to_dict().items()
+            if ref[k] != v and k not in ("gamma", "n_good", "n_bad", "workers")}
+
+
+def parse_option(spec: str) -> tuple[str, Any]:
+    """``NAME=VALUE`` of a :class:`BuildOptions` field (``-`` or ``_``); VALUE a number or text.
+
+    Parameters
+    ----------
+    spec : str
+        For example ``max_regions=30``, ``reshape=paper``, ``tt-max-rank=64``.
+
+    Returns
+    -------
+    tuple of (str, object)
+        The field name and its value: an int if VALUE parses as one, else a float, else the
+        text (``BuildOptions`` validates it).
+
+    Raises
+    ------
+    InputError
+        No ``=``, an unknown field, or one the study sets itself (γ, draws, workers).
+    """
+    name, sep, text = spec.partition("=")
+    name = name.strip().replace("-", "_")
+    known = set(BuildOptions().to_dict())
+    if not sep or name not in known:
+        raise InputError(f"--option {spec!r}: expected NAME=VALUE with NAME a build option "
+                         f"({', '.join(sorted(known))})")
+    if name in ("gamma", "n_good", "n_bad", "workers"):
+        raise InputError(f"--option {name}: set by the study itself (--gammas, --draws, "
+                         f"--workers)")
+    value: Any = text
+    for conv in (int, float):
+        try:
+            value = conv(text)
+            break
+        except ValueError:
+            continue
+    return name, value
+
+
+def _base_options(fields: dict[str, Any]) -> BuildOptions:
+    try:
+        return BuildOptions(**fields)
+    except TypeError as exc:  # a text where a number is compared against its range
+        raise InputError(f"--option: a value has the wrong type ({exc})") from None
+
+
 def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
            draws: Sequence[int | None], n_pairs: int = 30, pair_seed: int = 0,
            workers: int = 2, progress: bool = False, checkpoint: str | None = None,
-           base_options: BuildOptions | None = None) -> dict[str, Any]:
+           base_options: BuildOptions | None = None, scene: str | None = None
+           ) -> dict[str, Any]:
     """Run question 1 for one robot.
 
     Parameters
@@ -243,6 +297,9 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
         JSON file rewritten after every map (partial results survive an interrupted run).
     base_options : BuildOptions, optional
         Build options other than γ, draws and workers (default: the paper's for the robot).
+    scene : str, optional
+        Scene file (MoveIt planning-scene or project YAML) checked by both arms' safe sets
+        (robots with collision geometry only).
 
     Returns
     -------
@@ -264,9 +321,15 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
     if any(not g > 0 for g in gammas) or any(d is not None and d < 1 for d in draws):
         raise ConfigError(f"γ must be > 0 and draws >= 1, got {list(gammas)}, {list(draws)}")
     robot = get_robot(robot_name)
+    if scene is not None:
+        from tango_planner.scenes import load_scene
+
+        robot = robot.with_scene(load_scene(scene, base_frame=robot.base_frame))
     base = base_options or BuildOptions()
     out: dict[str, Any] = {"question": "q1", "robot": robot_name, "dof": int(robot.dof),
                            "tau_margin": base.tau_margin,
+                           "build_options": _changed_options(base),
+                           "scene": os.path.basename(scene) if scene is not None else None,
                            "gammas": list(gammas), "seeds": list(seeds),
                            "draws": list(draws), "n_pairs": n_pairs, "pair_seed": pair_seed,
                            "ci": "95 % Student-t interval over seeds", "runs": []}
@@ -364,8 +427,8 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
 def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
            planners: Sequence[str] = ("rrtstar", "bitstar"),
            objectives: Sequence[str] = ("neglogp", "minp"), pair_seed: int = 0,
-           map_path: str = "", progress: bool = False, checkpoint: str | None = None
-           ) -> dict[str, Any]:
+           map_path: str = "", progress: bool = False, checkpoint: str | None = None,
+           clock: str = "wall") -> dict[str, Any]:
     """Run question 2 on one map.
 
     Parameters
@@ -383,6 +446,8 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     progress : bool
     checkpoint : str, optional
         JSON file rewritten after every (planner, objective, budget).
+    clock : {"wall", "cpu"}
+        What the budgets measure (see :class:`OptimalOptions`).
 
     Returns
     -------
@@ -416,20 +481,23 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     out: dict[str, Any] = {"question": "q2", "robot": cmap.robot.name, "dof": int(cmap.robot.dof),
                            "map": map_path, "map_facts": facts, "n_pairs": n_max,
                            "pair_seed": pair_seed, "budgets": [list(b) for b in budgets],
+                           "clock": clock,
                            "ci": "95 % percentile bootstrap over pairs (2000 resamples)",
                            "tango": {"queries": t_recs}, "runs": []}
     for pl in planners:
         for obj in objectives:
             for tl, n in budgets:
                 planner = DensityObjectivePlanner(safe_set, OptimalOptions(
-                    planner=pl, objective=obj, time_limit=float(tl)))  # type: ignore[arg-type]
+                    planner=pl, objective=obj, time_limit=float(tl),  # type: ignore[arg-type]
+                    clock=clock))  # type: ignore[arg-type]
                 recs = []
                 for i in range(n):
                     seed = int(np.random.SeedSequence([pair_seed, i, 7]).generate_state(1)[0])
                     res = planner.plan(pairs[i, 0], pairs[i, 1], rng=seed)
                     rec: dict[str, Any] = {"status": res.status, "plan_time_s": res.plan_time_s,
-                                           "success": False, "pdf_score": math.nan,
-                                           "cost": res.cost, "n_waypoints": 0}
+                                           "cpu_time_s": res.cpu_time_s, "success": False,
+                                           "pdf_score": math.nan, "cost": res.cost,
+                                           "n_waypoints": 0}
                     if res.success:
                         from tango_planner.bench.plan import evaluate_path
 
@@ -453,6 +521,69 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     return out
 
 
+def _q1_key(res: dict[str, Any]) -> str:
+    keys = ("robot", "tau_margin", "build_options", "scene", "n_pairs", "pair_seed", "gammas",
+            "draws")
+    return json.dumps([res.get(k) for k in keys], sort_keys=True)
+
+
+def _run_seeds(res: dict[str, Any]) -> set[int]:
+    """Seeds with at least one finished run (a checkpoint of a stopped run lists fewer runs
+    than seeds asked for)."""
+    return {int(r["seed"]) for r in res["runs"]}
+
+
+def merge_q1(results: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Merge q1 results of one configuration run over disjoint seeds (``--seed-list``).
+
+    Results with the same robot, margin, build options, scene, pairs, γ and draws become one
+    (runs concatenated, sorted by γ, draws and seed, in the order of first appearance); q2
+    results and other q1 configurations pass through unchanged.
+
+    Parameters
+    ----------
+    results : sequence of dict
+
+    Returns
+    -------
+    list of dict
+
+    Raises
+    ------
+    InputError
+        Two results of one configuration share a seed.
+    """
+    out: list[dict[str, Any]] = []
+    index: dict[str, int] = {}
+    for res in results:
+        if res.get("question") != "q1":
+            out.append(res)
+            continue
+        k = _q1_key(res)
+        if k not in index:
+            index[k] = len(out)
+            out.append({**res, "runs": list(res["runs"]), "seeds": sorted(_run_seeds(res))})
+            continue
+        into = out[index[k]]
+        common = _run_seeds(into) & _run_seeds(res)
+        if common:
+            raise InputError(f"q1 results of one configuration ({res['robot']}) share seeds "
+                             f"{sorted(common)}")
+        into["seeds"] = sorted(_run_seeds(into) | _run_seeds(res))
+        order = {g: i for i, g in enumerate(into["gammas"])}
+        into["runs"] = sorted(into["runs"] + list(res["runs"]),
+                              key=lambda r: (order.get(r["gamma"], 0), int(r["draws"]),
+                                             r["seed"]))
+    return out
+
+
+def _median_cpu(queries: Sequence[dict[str, Any]]) -> float:
+    """Median CPU seconds of the queries (NaN if not recorded: results of older versions)."""
+    v = [_num(r["cpu_time_s"]) for r in queries if r.get("cpu_time_s") is not None]
+    v = [x for x in v if math.isfinite(x)]
+    return float(np.median(v)) if v else math.nan
+
+
 def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     """TANGO's row, one row per (planner, objective, budget), and the amortised TANGO times."""
     tq = result["tango"]["queries"]
@@ -461,6 +592,7 @@ def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
     build = result["map_facts"].get("build_time_s")
     tango = {"n_pairs": len(tq), "success_rate": sum(r["success"] for r in tq) / len(tq),
              "pdf": bootstrap_ci(t_ok), "query_time_s": float(np.median(t_time)),
+             "cpu_time_s": _median_cpu(tq),
              "build_time_s": build,
              "amortised_s": {str(n): (float(build) / n + float(np.median(t_time)))
                              if build is not None else None for n in AMORTISE_N}}
@@ -493,7 +625,8 @@ def q2_summary(result: dict[str, Any]) -> dict[str, Any]:
                      else math.nan,
                      "median_waypoints": float(np.median([r["n_waypoints"] for r in q
                                                           if r["success"]])) if ok else math.nan,
-                     "query_time_s": float(np.median([r["plan_time_s"] for r in q]))})
+                     "query_time_s": float(np.median([r["plan_time_s"] for r in q])),
+                     "cpu_time_s": _median_cpu(q)})
     return {"tango": tango, "rows": rows}
 
 
@@ -536,9 +669,13 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
         if q == "q1":
             rows = q1_summary(res)
             margin = res.get("tau_margin")
+            extra = "".join(f", {k} {v}" for k, v in res.get("build_options", {}).items()
+                            if k != "tau_margin")
+            if res.get("scene"):
+                extra += f", scene {res['scene']}"
             lines += [f"#### Q1 — {res['robot']}: TT vs uniform draws at equal metric "
-                      f"evaluations ({len(res['seeds'])} seeds × {res['n_pairs']} pairs"
-                      + (f", tau_margin {margin:g}" if margin is not None else "")
+                      f"evaluations ({len(_run_seeds(res))} seeds × {res['n_pairs']} pairs"
+                      + (f", tau_margin {margin:g}" if margin is not None else "") + extra
                       + "; mean [95 % t-interval over seeds])", ""]
             table = []
             for r in rows:
@@ -566,11 +703,13 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
         elif q == "q2":
             s = q2_summary(res)
             t = s["tango"]
+            clock = res.get("clock", "wall")
             lines += [f"#### Q2 — {res['robot']}: density-objective planners vs TANGO on "
-                      f"`{os.path.basename(res['map'])}` (median [95 % bootstrap over pairs])",
-                      ""]
+                      f"`{os.path.basename(res['map'])}`, {clock}-clock budgets "
+                      f"(median [95 % bootstrap over pairs])", ""]
             lines += [f"TANGO on {t['n_pairs']} pairs: success {t['success_rate']:.0%}, PDF "
-                      f"{_ci(t['pdf'])}, median query {1e3 * t['query_time_s']:.1f} ms, build "
+                      f"{_ci(t['pdf'])}, median query {1e3 * t['query_time_s']:.1f} ms "
+                      f"({1e3 * t.get('cpu_time_s', math.nan):.1f} ms CPU), build "
                       + (f"{t['build_time_s']:.1f} s" if t["build_time_s"] is not None
                          else "not recorded") + ".", ""]
             if t["build_time_s"] is not None:
@@ -585,11 +724,12 @@ def render_markdown(results: Sequence[dict[str, Any]]) -> str:
                               f"{r['tango_pdf_same_pairs']:.3g}", _ci(r["tango_minus_pdf"], 2),
                               f"{r['tango_higher']}/{r['equal']}/{r['planner_higher']}",
                               f"{r['median_cost']:.3g} / {r['median_tango_cost']:.3g}",
-                              f"{r['median_waypoints']:g}", f"{r['query_time_s']:.2f}"])
-            lines += _table(["planner[objective]", "budget [s]", "pairs", "success",
+                              f"{r['median_waypoints']:g}", f"{r['query_time_s']:.2f}",
+                              f"{r.get('cpu_time_s', math.nan):.2f}"])
+            lines += _table(["planner[objective]", f"budget [s {clock}]", "pairs", "success",
                              "PDF score", "TANGO PDF (same pairs)", "TANGO − planner PDF",
                              "pairs TANGO>/=/<", "cost planner / TANGO", "waypoints",
-                             "query [s]"], table)
+                             "query [s]", "CPU [s]"], table)
             lines.append("")
         else:
             raise InputError(f"not a study result (question {q!r})")
@@ -627,7 +767,8 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
                     ax.errorbar(x, m, yerr=np.nan_to_num(err), marker="o", capsize=3,
                                 label=f"{res['robot']}, {d} draws" + (
                                     f", tau_margin {res['tau_margin']:g}"
-                                    if res.get("tau_margin") not in (None, 1.5) else ""))
+                                    if res.get("tau_margin") not in (None, 1.5) else "")
+                                + (f", scene {res['scene']}" if res.get("scene") else ""))
         for ax, title in zip(axes, ("Δ coverage (TT − uniform)", "Δ query success",
                                     "paired ln(PDF TT / PDF uniform)"), strict=True):
             ax.axhline(0.0, color="k", lw=0.8)
@@ -656,14 +797,15 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
             same = {r["time_limit"]: float(np.median([_num(q["pdf_score"]) for q in
                                                        tq[: r["n_pairs"]] if q["success"]]))
                     for r in s["rows"]}
+            clock = res.get("clock", "wall")
+            q_ms = 1e3 * s["tango"]["cpu_time_s" if clock == "cpu" else "query_time_s"]
             ax.plot(list(same), list(same.values()), "kx--", ms=9,
-                    label=f"TANGO, same attempted pairs ("
-                          f"{1e3 * s['tango']['query_time_s']:.0f} ms/query)")
+                    label=f"TANGO, same attempted pairs ({q_ms:.0f} ms {clock}/query)")
             ax.set_yscale("log")
             ax.set_xscale("log")
-            ax.set_xlabel("planner time budget [s]")
+            ax.set_xlabel(f"planner time budget [s {clock}]")
             ax.set_ylabel("median PDF score (solved pairs)")
-            ax.set_title(res["robot"])
+            ax.set_title(f"{res['robot']}, {res.get('clock', 'wall')}-clock budgets")
             ax.legend(fontsize=7)
         fig.tight_layout()
         p = os.path.join(out_dir, "study_q2.png")
@@ -692,14 +834,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="study", metavar="{q1,q2,report}", parser_class=type(parser))
     p1 = sub.add_parser("q1", help="TT vs uniform draws at equal metric-evaluation budgets")
     p1.add_argument("--robot", default="planar3", help="built-in robot")
-    p1.add_argument("--gammas", type=float, nargs="+", default=[0.03, 0.1, 0.3, 1.0])
+    p1.add_argument("--gammas", type=float, nargs="+", default=[0.1, 0.3, 1.0],
+                    help="density scales γ (a flat density, e.g. γ = 0.03 on planar3, puts "
+                         "tau_margin·τ above 1: lower --tau-margin, the build says how far)")
     p1.add_argument("--seeds", type=int, default=5, help="build seeds 0..N-1")
+    p1.add_argument("--seed-list", type=int, nargs="+", default=None, metavar="SEED",
+                    help="these build seeds instead of 0..N-1 (split a run over processes; "
+                         "'report' merges the JSON files of one configuration)")
     p1.add_argument("--draws", type=_draws, nargs="+", default=[None],
                     help="draws per set (n_good = n_bad), or 'paper' for the robot's default")
     p1.add_argument("--pairs", type=int, default=30, help="query pairs per map")
     p1.add_argument("--workers", type=int, default=2)
     p1.add_argument("--tau-margin", type=float, default=None,
                     help="BuildOptions.tau_margin (default: the library default)")
+    p1.add_argument("--scene", metavar="FILE", default=None,
+                    help="obstacles in the workspace (MoveIt planning-scene or tango scene YAML) "
+                         "on both arms (panda4, panda7)")
+    p1.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
+                    help="any other build option on both arms, e.g. max_regions=30 (repeatable)")
     p1.add_argument("--out", default="bench-out/study", help="output directory")
     p1.add_argument("--json", action="store_true", help="print the result JSON on stdout")
     p2 = sub.add_parser("q2", help="OMPL optimal planners with a density objective vs TANGO")
@@ -710,6 +862,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                     choices=["rrtstar", "bitstar", "aorrtc"])
     p2.add_argument("--objectives", nargs="+", default=["neglogp", "minp"],
                     choices=["neglogp", "minp"])
+    p2.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                    help="budgets in wall-clock or in CPU seconds of the planner's process")
     p2.add_argument("--out", default="bench-out/study", help="output directory")
     p2.add_argument("--json", action="store_true", help="print the result JSON on stdout")
     p3 = sub.add_parser("report", help="Markdown and figures from q1/q2 JSON files")
@@ -740,20 +894,30 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("choose a subcommand: tango bench study {q1,q2,report}")
     os.makedirs(args.out, exist_ok=True)
     if cmd == "q1":
+        base = dict(parse_option(o) for o in args.option)
+        if args.tau_margin is not None:
+            base["tau_margin"] = args.tau_margin
         tag = "" if args.tau_margin is None else f"_margin{args.tau_margin:g}"
+        tag += "".join(f"_{k}{v}" for k, v in base.items() if k != "tau_margin")
+        if args.scene is not None:
+            tag += "_" + os.path.splitext(os.path.basename(args.scene))[0]
+        seeds = list(range(args.seeds)) if args.seed_list is None else list(args.seed_list)
+        if args.seed_list is not None:  # one file per process: they may run at the same time
+            tag += "_seeds" + "-".join(str(x) for x in seeds)
         path = os.path.join(args.out, f"q1_{args.robot}{tag}.json")
-        res = run_q1(args.robot, args.gammas, list(range(args.seeds)), args.draws,
+        res = run_q1(args.robot, args.gammas, seeds, args.draws,
                      n_pairs=args.pairs, workers=args.workers, progress=not args.quiet,
-                     checkpoint=path, base_options=BuildOptions() if args.tau_margin is None
-                     else BuildOptions(tau_margin=args.tau_margin))
+                     checkpoint=path, base_options=_base_options(base), scene=args.scene)
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
         budgets = _budgets(args.budgets)
         cmap = load_map(args.map)
-        path = os.path.join(args.out, f"q2_{cmap.robot.name}.json")
+        tag = "" if args.clock == "wall" else "_cpu"
+        path = os.path.join(args.out, f"q2_{cmap.robot.name}{tag}.json")
         res = run_q2(cmap, budgets, args.planners, args.objectives,
-                     map_path=args.map, progress=not args.quiet, checkpoint=path)
+                     map_path=args.map, progress=not args.quiet, checkpoint=path,
+                     clock=args.clock)
     else:
         results = []
         for f in args.files:
@@ -762,6 +926,7 @@ def run(args: argparse.Namespace) -> int:
                     results.append(json.load(fh))
             except (OSError, json.JSONDecodeError) as exc:
                 raise InputError(f"cannot read {f}: {exc}") from None
+        results = merge_q1(results)
         md = render_markdown(results)
         with open(os.path.join(args.out, "study.md"), "w") as fh:
             fh.write(md + "\n")
