@@ -380,7 +380,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         if opts.tau is None and not safe_set.tau > 0.0:
             raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
                               f"γ = {density.gamma:g} (it underflows); lower --gamma")
-        check_build_threshold(safe_set.tau, opts.tau_margin, density.gamma)
+        check_build_threshold(safe_set.tau, _need(opts.tau_margin), density.gamma)
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, _need(opts.tau_margin))
