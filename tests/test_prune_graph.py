@@ -8,7 +8,7 @@ import itertools
 import numpy as np
 import pytest
 
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.graph.build import build_graph, candidate_pairs
 from tango_planner.regions.certify import sample_uniform
 from tango_planner.regions.iris import IrisOptions, Region, grow_regions
@@ -140,3 +140,17 @@ def test_graph_disjoint_touching_and_polytopes() -> None:
         build_graph([a, b], min_radius=-1.0)
     with pytest.raises(InputError):
         build_graph([a, "x"])  # type: ignore[list-item]
+
+
+def test_a_region_too_thin_to_sample_is_kept_not_an_error() -> None:
+    # a diagonal slab 2e-5 wide sticking out of a big box: rejection from its 5 × 5 bounding box
+    # accepts ≈ 4e-6 of the draws, so 1000 samples exhaust the 2e6-draw budget
+    big = _box_region([0, 0], [4, 4])
+    A = np.array([[1.0, -1.0], [-1.0, 1.0], [-1, 0], [0, -1], [1, 0], [0, 1]])
+    b = np.array([1e-5, 1e-5, 0, 0, 5, 5])
+    thin = Region.from_polytope(Polytope(A, b))
+    with pytest.raises(SolverError, match="very thin"):
+        sample_uniform(thin.polytope, 1000, 0, box=(thin.box_lower, thin.box_upper))
+    res = prune_regions([big, thin], PruneOptions(), rng=0)
+    assert set(res.kept.tolist()) == {0, 1}
+    assert res.covered_fraction[0] == 0.0 and np.isnan(res.covered_fraction[1])

@@ -15,7 +15,8 @@ The covered fraction is estimated from ``n_samples`` exactly uniform samples of 
 the outcome is deterministic for a given ``rng``. The estimate has a standard error of at most
 ``0.5/√n_samples`` (≈0.016 for 1000 samples); a dropped region's true covered fraction exceeds
 ``max_covered_fraction − 3·se`` except with probability ≈0.1 %. Only kept regions whose bounding
-boxes overlap the region's box are tested.
+boxes overlap the region's box are tested. A region too thin to sample (rejection from its box
+exhausts the draw budget) is kept: its covered fraction cannot be estimated.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, spawn_seeds
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.certify import sample_uniform
 from tango_planner.regions.iris import Region
 from tango_planner.regions.polytope import drake_hpolyhedron
@@ -82,7 +83,8 @@ class PruneResult:
     dropped_covered : ndarray of int64
         Input indices dropped for their covered fraction.
     covered_fraction : ndarray of float, shape (n_input,)
-        Estimated covered fraction of each input region at the time it was visited.
+        Estimated covered fraction of each input region at the time it was visited (NaN: too
+        thin to sample, kept).
     options : PruneOptions
     """
 
@@ -158,9 +160,16 @@ def prune_regions(regions: Sequence[Region], options: PruneOptions | None = None
                 contained.append(i)
                 frac[i] = 1.0
                 continue
-            x = sample_uniform(reg.polytope, opts.n_samples,
-                               np.random.Generator(np.random.PCG64(seqs[i])),
-                               box=(reg.box_lower, reg.box_upper))
+            try:
+                x = sample_uniform(reg.polytope, opts.n_samples,
+                                   np.random.Generator(np.random.PCG64(seqs[i])),
+                                   box=(reg.box_lower, reg.box_upper))
+            except SolverError:
+                # too thin to sample within the draw budget: its covered fraction is unknown,
+                # so it is kept (pruning only ever drops what it has shown to be covered)
+                frac[i] = np.nan
+                kept.append(i)
+                continue
             inside = np.stack([regions[j].polytope.contains(x, tol=0.0) for j in cand])
             if opts.cover_by == "one":
                 frac[i] = float(inside.mean(axis=1).max())
