@@ -23,6 +23,7 @@ from tango_planner.cli import main
 from tango_planner.errors import MapFormatError
 from tango_planner.io.mapfile import manifest_checksum, read_archive
 from tango_planner.mapping import load_map
+from tango_planner.mapping.cspace_map import ADDED_OPTIONS
 
 # Manifest key paths and array names the tests mutate: the only places that know the payload
 # layout (adapt here if the layout changes).
@@ -574,13 +575,30 @@ def test_untouched_map_still_loads(tiny_map_path):
     assert m.robot.name == "planar3" and m.graph.n_regions > 0
 
 
-def test_map_without_later_added_option_reads_with_the_old_behaviour(tiny_map_path, tmp_path):
-    """A map written before ``refinement_points`` existed lacks the key: it reads as ``own``
-    (what every such map was built with); a wrong value is still refused."""
+@pytest.mark.parametrize("name", sorted(ADDED_OPTIONS))
+def test_map_without_later_added_option_reads_with_the_old_behaviour(name, tiny_map_path,
+                                                                     tmp_path):
+    """A map written before an option existed lacks its key: it reads with the value every such
+    map was built with (e.g. ``refinement_points = own``, no world draws)."""
     manifest, entries = read_entries(tiny_map_path)
-    del manifest["meta"]["options"]["refinement_points"]
+    del manifest["meta"]["options"][name]
     out = write_entries(tmp_path / "old.tmap", manifest, entries)
-    assert load_map(out).options.refinement_points == "own"
+    assert getattr(load_map(out).options, name) == ADDED_OPTIONS[name]
+
+
+def test_map_of_the_previous_release_loads_and_plans(tmp_path):
+    """tests/data/planar3-7ee575b.tmap was written by the previous release (commit 7ee575b, tiny
+    planar3 build); this release reads it and plans on it."""
+    from tango_planner.planning import Planner
+
+    path = Path(__file__).resolve().parent / "data" / "planar3-7ee575b.tmap"
+    m = load_map(path)
+    assert m.robot.name == "planar3" and m.graph.n_regions > 0
+    res = Planner(m).plan(m.regions[0].seed, m.regions[-1].seed)
+    assert res.success, res.message
+
+
+def test_bad_value_of_a_later_added_option_is_refused(tiny_map_path, tmp_path):
     bad = mutated(tiny_map_path, tmp_path / "bad.tmap", ("meta", "options", "refinement_points"),
                   "all")
     refused_fast(lambda: load_map(bad), r"refinement_points", max_s=5.0, max_mb=64.0)

@@ -54,7 +54,7 @@ _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_b
              "refinement_points")
 #: Options added to format version 2 later, with the value every map written before had used
 #: (such a map lacks the key and reads with this value).
-ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own"}
+ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off"}
 
 
 @dataclass(frozen=True, eq=False)
