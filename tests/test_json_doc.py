@@ -100,3 +100,4 @@ def test_density_fields_match_the_doc(capsys):
         assert set(d) <= DOCUMENTED["density"], set(d) - DOCUMENTED["density"]
         seen |= set(d)
     assert seen == DOCUMENTED["density"]
+

@@ -144,7 +144,7 @@ def run(args: argparse.Namespace) -> int:
         "n_compared_exhaustive": len(ratios),
         "attached": {k: sum(1 for r in rows if k in r["attached"].values())
                      for k in ("region", "grown", "connector")},
-        "statuses": {st: sum(1 for r in rows if r["status"] == st)
+        "statuses": {str(st): sum(1 for r in rows if r["status"] == st)
                      for st in sorted({r["status"] for r in rows})},
         "warmup_s": warmup_s,
         "machine": machine_info(),
@@ -158,7 +158,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"tango bench query {args.map} --pairs {args.pairs} --seed {args.seed}  "
           f"({m.robot.name}: {m.graph.n_regions} regions, {m.graph.n_edges} edges)")
     print(format_table(["metric", "value"], [
-        ["success", f"{summary['success_rate']:.1%} ({summary['statuses']})"],
+        ["success", f"{summary['success_rate']:.1%} ("
+                    + ", ".join(f"{k}: {n}" for k, n in summary["statuses"].items()) + ")"],
         ["independent re-check of successes",
          "n/a" if summary["recheck_pass_rate"] is None else f"{summary['recheck_pass_rate']:.1%}"],
         ["query ms (attach+solve+verify) p10 / median / p90 / max",

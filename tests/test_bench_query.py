@@ -1,0 +1,25 @@
+"""tango bench query: its table and JSON on the tiny map."""
+
+from __future__ import annotations
+
+import json
+
+from tango_planner.cli import main
+
+
+def _run_json(argv: list[str], capsys) -> tuple[int, dict]:
+    capsys.readouterr()
+    code = main(argv)
+    return code, json.loads(capsys.readouterr().out)
+
+
+def test_bench_query_table_names_statuses_plainly(tiny_map_path, capsys):
+    """The query benchmark's table shows statuses as their JSON strings, not enum reprs."""
+    capsys.readouterr()
+    assert main(["bench", "query", str(tiny_map_path), "--pairs", "4", "--seed", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "PlanStatus" not in out and "<" not in out.split("success", 1)[1].splitlines()[0]
+    code, data = _run_json(["bench", "query", str(tiny_map_path), "--pairs", "4", "--seed", "1",
+                            "--json"], capsys)
+    statuses = data["summary"]["statuses"] if "summary" in data else data["statuses"]
+    assert sum(statuses.values()) == 4 and all(isinstance(k, str) for k in statuses)
