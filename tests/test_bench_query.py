@@ -19,7 +19,7 @@ def test_bench_query_table_names_statuses_plainly(tiny_map_path, capsys):
     assert main(["bench", "query", str(tiny_map_path), "--pairs", "4", "--seed", "1"]) == 0
     out = capsys.readouterr().out
     assert "PlanStatus" not in out and "<" not in out.split("success", 1)[1].splitlines()[0]
-    code, data = _run_json(["bench", "query", str(tiny_map_path), "--pairs", "4", "--seed", "1",
-                            "--json"], capsys)
+    _code, data = _run_json(["bench", "query", str(tiny_map_path), "--pairs", "4", "--seed", "1",
+                             "--json"], capsys)
     statuses = data["summary"]["statuses"] if "summary" in data else data["statuses"]
     assert sum(statuses.values()) == 4 and all(isinstance(k, str) for k in statuses)
