@@ -169,7 +169,7 @@ def run(args: argparse.Namespace) -> int:
         ["within 2 % of exhaustive-20",
          "n/a" if summary["within_2pct_of_exhaustive"] is None
          else f"{summary['within_2pct_of_exhaustive']:.1%} of {len(ratios)}"],
-        ["endpoints attached (region / grown / connector)",
+        ["queries with an endpoint in a region / grown / connector",
          " / ".join(str(summary["attached"][k]) for k in ("region", "grown", "connector"))],
         ["one-off solver workspace build (first query) [s]", f"{warmup_s:.2f}"],
     ]))
