@@ -346,3 +346,34 @@ def test_signal_turned_into_another_error_is_still_one_line(monkeypatch, capsys,
     assert capsys.readouterr().err == line
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
     assert signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
+
+
+def test_terminated_pool_manager_thread_exception_not_printed(monkeypatch):
+    """What a pool's management thread raises while terminate_executor kills its workers is not
+    reported (Ctrl-C reaches the whole process group); other threads still report theirs."""
+    import threading
+
+    from tango_planner import _parallel
+
+    seen: list[str] = []
+    monkeypatch.setattr(threading, "excepthook",
+                        lambda args: seen.append(f"{args.thread.name}: {args.exc_value}"))
+    monkeypatch.setattr(_parallel, "_previous_hook", None)
+
+    def boom() -> None:
+        raise RuntimeError("queue closed under the manager")
+
+    quiet = threading.Thread(target=boom, name="manager-like")
+    _parallel._silence(quiet)
+    quiet.start()
+    quiet.join()
+    loud = threading.Thread(target=boom, name="ordinary")
+    loud.start()
+    loud.join()
+    assert seen == ["ordinary: queue closed under the manager"]
+
+    ex = _parallel.local_executor(1)
+    manager = ex._executor_manager_thread
+    _parallel.terminate_executor(ex)
+    assert manager is not None and manager in _parallel._SILENCED
+    assert not manager.is_alive()  # joined within the bound

@@ -29,6 +29,7 @@ import sys
 import threading
 import time
 import uuid
+import weakref
 from collections.abc import Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from concurrent.futures import process as _cf_process
@@ -132,14 +133,44 @@ def _ready() -> bool:
     return True
 
 
+#: Pool-management threads of executors being torn down: an exception they raise while their
+#: workers are killed (a closed queue, a broken pipe) is expected and not printed.
+_SILENCED: weakref.WeakSet[threading.Thread] = weakref.WeakSet()
+_HOOK_LOCK = threading.Lock()
+_previous_hook: Any = None
+
+
+def _excepthook(args: threading.ExceptHookArgs) -> None:
+    if args.thread is not None and args.thread in _SILENCED:
+        return
+    _previous_hook(args)
+
+
+def _silence(thread: threading.Thread | None) -> None:
+    """Do not print what ``thread`` raises from now on (installs the filter hook once)."""
+    global _previous_hook
+    if thread is None:
+        return
+    with _HOOK_LOCK:
+        if threading.excepthook is not _excepthook:
+            _previous_hook = threading.excepthook
+            threading.excepthook = _excepthook
+        _SILENCED.add(thread)
+
+
 def terminate_executor(executor: Executor | None) -> None:
     """Stop an executor now: cancel queued tasks and kill local workers (bounded wait).
 
     Used on Ctrl-C, SIGTERM and errors; a normal end calls ``executor.shutdown()`` instead.
+    The pool's management thread may raise while its workers are killed under it (Ctrl-C reaches
+    the whole process group); that exception is not printed, since the caller reports the
+    interruption itself.
     """
     if executor is None:
         return
     if isinstance(executor, ProcessPoolExecutor):
+        manager = getattr(executor, "_executor_manager_thread", None)
+        _silence(manager)
         procs = list((getattr(executor, "_processes", None) or {}).values())
         for p in procs:
             if p.is_alive():
@@ -151,6 +182,8 @@ def terminate_executor(executor: Executor | None) -> None:
             if p.is_alive():  # pragma: no cover - SIGTERM ignored
                 p.kill()
                 p.join(1.0)
+        if manager is not None and manager is not threading.current_thread():
+            manager.join(max(0.0, deadline - time.monotonic()))
     else:
         executor.shutdown(wait=False, cancel_futures=True)
 
