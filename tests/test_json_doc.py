@@ -76,8 +76,16 @@ def test_info_fields_match_the_doc(tiny_map_path, capsys):
     code, info = _run_json(["info", str(tiny_map_path), "--json"], capsys)
     assert code == 0 and info["scene"] is None
     scene_rows = {f for f in DOCUMENTED["info"] if f.startswith("scene.")}
-    assert scene_rows
-    assert fields_of(info, ("certificate", "scene")) == DOCUMENTED["info"] - scene_rows
+    report_rows = {f for f in DOCUMENTED["info"] if f.startswith("provenance.")}
+    assert scene_rows and report_rows
+    assert fields_of(info, ("certificate", "scene")) == \
+        DOCUMENTED["info"] - scene_rows - report_rows
+    prov = info["provenance"]
+    for stage in ("samples", "regions"):
+        assert {f"provenance.{stage}.{k}" for k in prov[stage]} == \
+            {f for f in report_rows if f.startswith(f"provenance.{stage}.")}
+    assert prov["samples"]["n_self_colliding"] + prov["samples"]["n_world_colliding"] == \
+        prov["samples"]["n_colliding"]
 
 
 def test_info_scene_fields_match_the_doc():

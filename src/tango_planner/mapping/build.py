@@ -18,6 +18,7 @@ import time
 from collections.abc import Iterator
 from concurrent.futures import Executor
 from contextlib import contextmanager
+from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
 from typing import Any, Literal, cast
 
@@ -278,12 +279,43 @@ def _reasons(dropped: Any) -> dict[str, int]:
     return out
 
 
+@dataclass(frozen=True)
+class CoverageGrowth:
+    """What coverage seeding grew (:func:`_grow_for_coverage`).
+
+    Attributes
+    ----------
+    regions : list of Region
+        Certified regions, in growth order.
+    n_dropped : int
+        Seeds that gave no certified region (failed seeds).
+    dropped_reasons : dict of str to int
+        ``n_dropped`` by :attr:`~tango_planner.regions.iris.DroppedSeed.reason`.
+    n_covered : int
+        Candidates inside some grown region.
+    stop_reason : str
+        ``max_regions``, ``max_failed_seeds``, ``coverage_stall`` or ``candidates``.
+    max_failed_seeds : int
+        The cap that applied (0: none).
+    failed_seeds_s : float
+        Wall time the failed seeds took in their workers (summed), s.
+    """
+
+    regions: list[Region]
+    n_dropped: int
+    dropped_reasons: dict[str, int]
+    n_covered: int
+    stop_reason: str
+    max_failed_seeds: int
+    failed_seeds_s: float
+
+
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
                        prog: _Progress, executor: Executor | None,
                        trace: list[list[float]] | None = None
-                       ) -> tuple[list[Region], int, dict[str, int], int]:
+                       ) -> CoverageGrowth:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
     Each round takes the next ``seed_chunk`` candidates that no region grown so far contains and
@@ -296,8 +328,16 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     ``coverage_stall`` of the candidates each, growth stops (the online coverage estimate has
     saturated). ``trace`` receives ``[regions, covered fraction of candidates, seconds]`` per
     round.
+
+    Failed seeds (no certified region: see :class:`~tango_planner.regions.iris.DroppedSeed`)
+    are counted; once ``opts.max_failed_seeds`` (> 0) seeds have failed, growth stops. A round
+    grows at most as many seeds as may still fail, so the cap is exact. Each failed seed costs
+    up to ``max_refinements + 1`` IRIS runs and certificates, and in a scene with large world
+    obstacles the candidates next to it tend to fail alike.
     """
     max_regions = int(opts.max_regions or opts.n_seeds or 1)
+    max_failed = int(opts.max_failed_seeds if opts.max_failed_seeds is not None
+                     else 2 * max_regions)
     sep = opts.seed_separation * float(np.linalg.norm(robot.extent))
     covered = np.zeros(candidates.shape[0], dtype=bool)
     regions: list[Region] = []
@@ -317,11 +357,23 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
 
     history: list[tuple[int, float]] = [(0, 0.0)]
     t0 = time.perf_counter()
+    failed_s = 0.0
+    stop = "candidates"
     try:
-        while len(regions) < max_regions and ptr < candidates.shape[0]:
+        while True:
+            if len(regions) >= max_regions:
+                stop = "max_regions"
+                break
+            if max_failed and n_dropped >= max_failed:
+                stop = "max_failed_seeds"
+                break
+            if ptr >= candidates.shape[0]:
+                break
             chunk: list[int] = []
-            while len(chunk) < min(opts.seed_chunk, max_regions - len(regions)) and \
-                    ptr < candidates.shape[0]:
+            # a round never grows more seeds than may still fail (the cap is exact)
+            room = min(opts.seed_chunk, max_regions - len(regions),
+                       max_failed - n_dropped if max_failed else opts.seed_chunk)
+            while len(chunk) < room and ptr < candidates.shape[0]:
                 c = ptr
                 ptr += 1
                 if covered[c]:
@@ -341,6 +393,7 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                 point_obstacles = np.concatenate([point_obstacles, grown.unsafe_points])
             rounds += 1
             n_dropped += grown.n_dropped
+            failed_s += sum(d.time_s for d in grown.dropped)
             for k, v in _reasons(grown.dropped).items():
                 dropped[k] = dropped.get(k, 0) + v
             for reg in grown.regions:
@@ -355,6 +408,7 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                 back = [h for h in history if h[0] <= len(regions) - STALL_WINDOW]
                 if back and (frac - back[-1][1]) / (len(regions) - back[-1][0]) < \
                         opts.coverage_stall:
+                    stop = "coverage_stall"
                     break
             if prog.bar is not None:
                 prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
@@ -362,7 +416,9 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     finally:
         if bar is not None:
             bar.close()
-    return regions, n_dropped, dropped, int(covered.sum())
+    return CoverageGrowth(regions=regions, n_dropped=n_dropped, dropped_reasons=dropped,
+                          n_covered=int(covered.sum()), stop_reason=stop,
+                          max_failed_seeds=max_failed, failed_seeds_s=failed_s)
 
 
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
@@ -536,14 +592,20 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                 grown_regions, n_dropped, dropped_reasons, n_skipped = (
                     list(grown.regions), grown.n_dropped, _reasons(grown.dropped),
                     int(grown.skipped_covered.size))
+                stop_reason, max_failed = "seeds", 0
+                failed_s = sum(d.time_s for d in grown.dropped)
             else:
                 # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
                 # cannot seed IRIS: the seed must be separable from every obstacle
                 seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
                              else obstacles.contains(draws.safe_points))
-                grown_regions, n_dropped, dropped_reasons, n_skipped = _grow_for_coverage(
+                cg = _grow_for_coverage(
                     draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
                     iris_opts, build_set, opts, streams["iris"], prog, pool)
+                grown_regions, n_dropped, dropped_reasons, n_skipped = (
+                    cg.regions, cg.n_dropped, cg.dropped_reasons, cg.n_covered)
+                stop_reason, max_failed, failed_s = (cg.stop_reason, cg.max_failed_seeds,
+                                                     cg.failed_seeds_s)
         with prog.stage("pruning"):
             pruned = prune_regions(grown_regions,
                                    PruneOptions(max_covered_fraction=opts.prune_covered_fraction),
@@ -585,12 +647,14 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
             n_pruned_contained=int(pruned.dropped_contained.size),
             n_pruned_covered=int(pruned.dropped_covered.size),
             n_refined=int(sum(1 for r in grown_regions
-                              if r.certificate and r.certificate.n_refinements))),
+                              if r.certificate and r.certificate.n_refinements)),
+            stop_reason=stop_reason, max_failed_seeds=max_failed),
         coverage=CoverageSummary(**cov),  # type: ignore[arg-type]
         versions=package_versions(),
         timings_s={**prog.times, "total": time.perf_counter() - t_total,
                    "median_iris_region": float(np.median(iris_times)),
-                   "median_certify_region": float(np.median(cert_times))},
+                   "median_certify_region": float(np.median(cert_times)),
+                   "failed_seeds_worker_s": float(failed_s)},
     )
     return CSpaceMap(
         robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,

@@ -51,10 +51,15 @@ VOLATILE_OPTIONS = ("workers",)
 #: Options the resolved BuildOptions of a map must have filled in.
 _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
              "n_obstacles", "max_regions", "max_refinements", "refine_samples", "tau_margin",
-             "refinement_points")
+             "refinement_points", "max_failed_seeds")
+#: Build summary wording of :attr:`~tango_planner.mapping.report.RegionSummary.stop_reason`.
+_STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed seeds reached",
+          "coverage_stall": "coverage stalled", "candidates": "no candidate seed left",
+          "seeds": "all seeds used"}
 #: Options added to format version 2 later, with the value every map written before had used
 #: (such a map lacks the key and reads with this value).
-ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off"}
+ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off",
+                                 "max_failed_seeds": 0}
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,6 +182,9 @@ class CSpaceMap:
             if "median_certify_region" in t:
                 rows.append(["(median certificate per region, all tests)",
                              f"{t['median_certify_region']:.4f}"])
+            if "failed_seeds_worker_s" in t:
+                rows.append(["(failed seeds, summed over workers)",
+                             f"{t['failed_seeds_worker_s']:.2f}"])
             rows.append(["total", f"{t['total']:.2f}"])
             out.append(format_table(["stage", "time [s]"], rows))
         else:
@@ -199,14 +207,20 @@ class CSpaceMap:
                       f" safe), {s.n_bad_draws} from {bad_src} "
                       f"({s.bad_draws_unsafe_fraction:.1%} unsafe), "
                       f"{s.n_colliding} colliding"
-                      + (" (self or scene)" if m.robot.scene is not None else "")],
+                      + ("" if s.n_self_colliding is None or m.robot.scene is None else
+                         f" ({s.n_self_colliding} self, {s.n_world_colliding} scene)")
+                      + (" (self or scene)" if m.robot.scene is not None
+                         and s.n_self_colliding is None else "")],
             ["seeds / obstacles", f"{s.n_seeds} seeds, {s.n_obstacle_points} "
                                   f"obstacle points → {len(m.obstacle_hulls)} hulls + "
                                   f"{m.obstacle_points.shape[0]} point obstacles"],
             ["regions", f"{r.n_grown} certified ({r.seeding} seeding, "
                         f"{r.n_skipped_covered} candidate seeds skipped as covered, "
-                        f"{r.n_dropped} dropped {r.dropped_reasons}, {r.n_refined} refined), "
-                        f"{m.graph.n_regions} after pruning"
+                        f"{r.n_dropped} seeds failed {r.dropped_reasons}, {r.n_refined} "
+                        f"refined), {m.graph.n_regions} after pruning"
+                        + (f"; stopped: {_STOPS.get(r.stop_reason, r.stop_reason)}"
+                           + (f" ({r.max_failed_seeds})" if r.stop_reason == "max_failed_seeds"
+                              else "") if r.stop_reason else "")
                         + (f"; median IRIS {1e3 * t['median_iris_region']:.1f} ms/region"
                            if "median_iris_region" in t else "")],
             ["certificate", f"every region: unsafe fraction ≤ {m.epsilon:g} at confidence "

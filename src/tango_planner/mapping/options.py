@@ -29,6 +29,7 @@ LIMITS: dict[str, tuple[float, float]] = {
     "seed_chunk": (1, 10_000), "seed_separation": (0.0, 1.0), "iris_iterations": (1, 100),
     "max_refinements": (0, 100), "prune_covered_fraction": (0.0, 1.0),
     "min_edge_radius": (0.0, 1e3), "workers": (1, 1024), "world_draws": (0, 5_000_000),
+    "max_failed_seeds": (0, 1_000_000),
 }
 #: Most uniform samples one region certificate may need (ε and δ imply the count, see
 #: :func:`tango_planner.regions.certify.required_samples`).
@@ -102,6 +103,10 @@ class BuildOptions:
     coverage_stall: float = _f(0.0, "coverage seeding: stop when the last 40 regions covered "
                                "on average less than this fraction of the safe draws each "
                                "(0 = off; grow max_regions)")
+    max_failed_seeds: int | None = _f(
+        None, "coverage seeding: stop after this many seeds gave no certified region (each costs "
+        "up to max_refinements + 1 IRIS runs and certificates); 0 = no cap (default: "
+        "2 × max_regions)")
     seed_chunk: int = _f(8, "coverage seeding: seeds grown per round (fixed; not the worker "
                          "count, so results do not depend on it)")
     seed_separation: float = _f(0.05, "coverage seeding: minimum distance between seeds of one "
@@ -250,6 +255,8 @@ class BuildOptions:
                 out = replace(out, **{k: given[k] for k in missing})
         if out.max_regions is None:
             out = replace(out, max_regions=out.n_seeds)
+        if out.max_failed_seeds is None:
+            out = replace(out, max_failed_seeds=2 * int(out.max_regions or 1))
         return out
 
     def cross_options(self) -> CrossOptions:

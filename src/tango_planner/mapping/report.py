@@ -19,13 +19,23 @@ __all__ = ["BuildReport", "ClusterSummary", "CoverageSummary", "ObstacleSummary"
 _T = TypeVar("_T")
 
 
+#: Report keys added after maps of format version 2 were first written: a map that lacks them
+#: reads with the field's default (``None``: not recorded, or ``""``).
+ADDED_REPORT_KEYS: dict[str, frozenset[str]] = {
+    "samples": frozenset({"n_self_colliding", "n_world_colliding"}),
+    "regions": frozenset({"stop_reason", "max_failed_seeds"}),
+}
+
+
 def _strict(cls: type[_T], data: Any, what: str) -> _T:
-    """``cls(**data)`` with exactly the dataclass's keys (MapFormatError otherwise)."""
+    """``cls(**data)`` with exactly the dataclass's keys (MapFormatError otherwise); the keys
+    of :data:`ADDED_REPORT_KEYS` may be absent."""
     if not isinstance(data, dict):
         raise MapFormatError(f"build report: {what} must be an object, got {type(data).__name__}")
     names = {f.name for f in fields(cls)}  # type: ignore[arg-type]
-    if set(data) != names:
-        missing, extra = sorted(names - set(data)), sorted(set(data) - names)
+    optional = ADDED_REPORT_KEYS.get(what, frozenset())
+    if not names - optional <= set(data) <= names:
+        missing, extra = sorted(names - optional - set(data)), sorted(set(data) - names)
         raise MapFormatError(f"build report: {what} has missing keys {missing} / unknown keys "
                              f"{extra}")
     return cls(**data)
@@ -83,8 +93,11 @@ class SampleSummary:
     good_draws_safe_fraction, bad_draws_unsafe_fraction : float
         In [0, 1].
     n_colliding : int
-        Self-colliding draws.
+        Draws with p ≥ τ inside the limits that collide (self or scene).
     n_seeds, n_obstacle_points, n_safe_points : int
+    n_self_colliding, n_world_colliding : int or None
+        ``n_colliding`` split into self-collision and collision with the scene only (they add
+        up to it); ``None`` in maps written before the split was recorded.
     """
 
     n_good_draws: int
@@ -95,6 +108,8 @@ class SampleSummary:
     n_seeds: int
     n_obstacle_points: int
     n_safe_points: int
+    n_self_colliding: int | None = None
+    n_world_colliding: int | None = None
 
 
 @dataclass(frozen=True)
@@ -126,12 +141,21 @@ class RegionSummary:
     n_skipped_covered : int
         Candidate seeds skipped because a region already contained them.
     n_dropped : int
-        Regions dropped (uncertified, ...); ``dropped_reasons`` counts them by reason.
+        Seeds that gave no kept region (the failed seeds); ``dropped_reasons`` counts them by
+        reason: ``uncertified`` (still over ε after the refinements), ``unsafe_seed``,
+        ``failed`` (IRIS or the sampler raised).
     dropped_reasons : dict of str to int
     n_pruned_contained, n_pruned_covered : int
         Regions pruned as contained in / covered by larger ones.
     n_refined : int
         Regions that needed at least one certificate refinement.
+    stop_reason : str
+        Why region growing stopped: ``max_regions`` (the budget was grown), ``max_failed_seeds``
+        (the cap on failed seeds was reached), ``coverage_stall``, ``candidates`` (every
+        candidate seed was covered or tried), ``seeds`` (paper seeding: the k'_c seeds were
+        used); ``""`` in maps written before it was recorded.
+    max_failed_seeds : int or None
+        The cap on failed seeds that applied (0: none); ``None`` in maps written before.
     """
 
     n_grown: int
@@ -142,6 +166,8 @@ class RegionSummary:
     n_pruned_contained: int
     n_pruned_covered: int
     n_refined: int
+    stop_reason: str = ""
+    max_failed_seeds: int | None = None
 
 
 @dataclass(frozen=True)

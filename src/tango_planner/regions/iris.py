@@ -44,7 +44,7 @@ import pickle
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -521,6 +521,8 @@ class DroppedSeed:
     unsafe_upper_bound : float
         Of the last test (NaN if none ran).
     message : str
+    time_s : float
+        Wall time spent on the seed (IRIS runs, certificates, refinement samples), s.
     """
 
     seed_index: int
@@ -528,6 +530,7 @@ class DroppedSeed:
     n_refinements: int = 0
     unsafe_upper_bound: float = float("nan")
     message: str = ""
+    time_s: float = field(default=0.0, compare=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -585,6 +588,17 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
                     seq: np.random.SeedSequence) -> tuple[Region | DroppedSeed, FloatArray]:
     """Grow, certify and refine the region of one seed (runs in a worker); also returns the
     unsafe points its refinements added as obstacles."""
+    t_seed = time.perf_counter()
+    res, pts = _grow_certified_inner(seed, index, obstacles, options, safe_set, seq)
+    if isinstance(res, DroppedSeed):
+        res = replace(res, time_s=time.perf_counter() - t_seed)
+    return res, pts
+
+
+def _grow_certified_inner(seed: FloatArray, index: int, obstacles: ObstacleData,
+                          options: IrisOptions, safe_set: SafetyOracle | None,
+                          seq: np.random.SeedSequence
+                          ) -> tuple[Region | DroppedSeed, FloatArray]:
     n0 = obstacles.points.shape[0]
     obs = obstacles
     copts = options.certificate

@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from tango_planner._parallel import SharedPayload
 from tango_planner._rng import RngLike, as_generator
-from tango_planner.errors import ConfigError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet, SafetyReport
 
 __all__ = ["DrawOptions", "SampleSet", "add_uniform_draws", "classify_draws"]
@@ -96,6 +96,10 @@ class SampleSet:
     n_good_safe, n_bad_unsafe, n_colliding : int
         Safe draws among the p_TT draws, unsafe draws among the 1 ⊖ p_TT draws, and draws with
         p ≥ τ that collide (with the robot itself or with its scene).
+    n_self_colliding, n_world_colliding : int
+        ``n_colliding`` split: self-collision, and collision with the scene only (a draw in
+        both counts as self-colliding: the scene is checked on self-collision-free draws).
+        ``n_self_colliding + n_world_colliding == n_colliding``.
     time_s : float
         Wall time of classification.
     """
@@ -112,8 +116,13 @@ class SampleSet:
     n_bad_unsafe: int
     n_colliding: int
     time_s: float
+    n_self_colliding: int = 0
+    n_world_colliding: int = 0
 
     def __post_init__(self) -> None:
+        if self.n_self_colliding + self.n_world_colliding != self.n_colliding:
+            raise InputError(f"draws: {self.n_self_colliding} self- + {self.n_world_colliding} "
+                             f"world-colliding draws != {self.n_colliding} colliding")
         for name in ("seeds", "seed_p", "obstacle_points", "obstacle_p", "safe_points", "safe_p"):
             getattr(self, name).setflags(write=False)
 
@@ -125,6 +134,8 @@ class SampleSet:
             "good_draws_safe_fraction": self.n_good_safe / max(self.n_good, 1),
             "bad_draws_unsafe_fraction": self.n_bad_unsafe / max(self.n_bad, 1),
             "n_colliding": self.n_colliding,
+            "n_self_colliding": self.n_self_colliding,
+            "n_world_colliding": self.n_world_colliding,
             "n_seeds": int(self.seeds.shape[0]),
             "n_obstacle_points": int(self.obstacle_points.shape[0]),
             "n_safe_points": int(self.safe_points.shape[0]),
@@ -207,6 +218,8 @@ def classify_draws(good: FloatArray, bad: FloatArray, safe_set: SafeSet,
         n_bad_unsafe=int(np.sum(unsafe[n_good:])),
         n_colliding=int(coll_idx.size),
         time_s=time.perf_counter() - t0,
+        n_self_colliding=int(np.sum(rep.collides & ~rep.world_collides)),
+        n_world_colliding=int(np.sum(rep.collides & rep.world_collides)),
     )
 
 
@@ -230,7 +243,7 @@ def add_uniform_draws(draws: SampleSet, q: FloatArray, safe_set: SafeSet, *,
     Returns
     -------
     SampleSet
-        With ``n_colliding`` counting the added obstacle points too.
+        With ``n_colliding`` (and its self/world split) counting the added obstacle points too.
 
     Raises
     ------
@@ -252,5 +265,8 @@ def add_uniform_draws(draws: SampleSet, q: FloatArray, safe_set: SafeSet, *,
         obstacle_p=np.concatenate([draws.obstacle_p, rep.p[coll]]),
         safe_points=sp[order], safe_p=spp[order],
         n_colliding=draws.n_colliding + int(coll.size),
+        n_self_colliding=draws.n_self_colliding + int(np.sum(rep.collides & ~rep.world_collides)),
+        n_world_colliding=draws.n_world_colliding + int(np.sum(rep.collides
+                                                              & rep.world_collides)),
         time_s=draws.time_s + time.perf_counter() - t0,
     )
