@@ -93,3 +93,39 @@ def test_build_bad_options_exit_2(tmp_path, capsys):
     assert "tau" in capsys.readouterr().err
     assert not out.exists()
     assert main(["build", "nobot", "-o", str(out)]) == 2
+
+
+def test_plan_attach_option(cli_map, capsys):
+    """--attach grow / connector: an uncovered safe start is attached as asked (a start where
+    a region can be grown gets one with --attach grow, and a segment by default); the answer's
+    waypoints start at the start; a bad value is exit 2 with one line."""
+    from tango_planner.mapping import load_map
+
+    m = load_map(cli_map)
+    q = np.random.default_rng(3).uniform(m.robot.lower, m.robot.upper, size=(20_000, 3))
+    inside = np.zeros(len(q), dtype=bool)
+    for P in m.polytopes:
+        inside |= P.contains(q)
+    g = m.regions[0].seed
+    fmt = ",".join
+    seen = []
+    for s in q[m.safe_set(q) & ~inside][:5]:
+        got = {}
+        for order in ("connector", "grow"):
+            capsys.readouterr()
+            code = main(["plan", str(cli_map), "--start", fmt(map(str, s)), "--goal",
+                         fmt(map(str, g)), "--json", "--no-fallback", "--attach", order])
+            d = json.loads(capsys.readouterr().out)
+            assert code == (0 if d["success"] else 1)
+            got[order] = d["attached"].get("start")
+            if d["success"]:
+                np.testing.assert_allclose(d["waypoints"][0], s)
+        seen.append(got)
+        if got["grow"] == "grown":
+            break
+    assert seen[-1] == {"connector": "connector", "grow": "grown"}, seen
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exc:
+        main(["plan", str(cli_map), "--start", "0,0,0", "--goal", "0,0,0", "--attach", "near"])
+    assert exc.value.code == 2
+    assert "invalid choice" in capsys.readouterr().err

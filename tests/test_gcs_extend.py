@@ -78,10 +78,11 @@ def test_queries_use_the_extended_workspace(tiny_map):
     workspace cached on its query-local graph."""
     m = tiny_map
     _, seeds = _grown(m, 1, rng=9)
-    res = plan(m, seeds[0], m.regions[0].seed, PlanOptions(time_parameterize=False))
+    opts = PlanOptions(time_parameterize=False, attach_order="grow")
+    res = plan(m, seeds[0], m.regions[0].seed, opts)
     assert res.attached["start"] == "grown"
     ws = PlanningWorkspace(m)
-    att = ws.attach(res.start, res.goal, PlanOptions())
+    att = ws.attach(res.start, res.goal, opts)
     cached = GcsWorkspace.for_graph(att.graph)
     _assert_same(cached, GcsWorkspace.build(att.graph))
 

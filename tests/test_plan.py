@@ -93,6 +93,70 @@ def test_safe_start_outside_regions_is_attached(tiny_map):
         assert res.status in ("attach_failed", "no_path")
 
 
+def _uncovered_safe_points(m, n=20_000, rng=5):
+    q = np.random.default_rng(rng).uniform(m.robot.lower, m.robot.upper, size=(n, m.robot.dof))
+    inside = np.zeros(len(q), dtype=bool)
+    for P in m.polytopes:
+        inside |= P.contains(q)
+    return q[m.safe_set(q) & ~inside]
+
+
+def test_connector_attach_enters_the_closest_region_point(tiny_map):
+    """attach_order="connector": the start is joined by a straight segment to (next to) the
+    closest point of a region (checked against a brute-force projection), the segment is free
+    at 0.005 rad, and the returned path starts with it."""
+    from tango_planner.planning.plan import _closest_point
+
+    m = tiny_map
+    outside = _uncovered_safe_points(m)
+    ws = PlanningWorkspace(m)
+    n_conn = 0
+    for x in outside[:8]:
+        att = ws.attach(x, m.regions[0].seed, PlanOptions())
+        if not hasattr(att, "connectors") or "start" not in att.connectors:
+            continue
+        n_conn += 1
+        e = att.connectors["start"]
+        assert att.attached["start"] == "connector"
+        assert att.start_regions.size and np.array_equal(att.start, e)
+        assert verify_path(densify(np.vstack([x, e]), 0.005), m.safe_set).ok
+        k = int(att.start_regions[0])
+        P = m.polytopes[k]
+        # brute force: no point of P among many rejection samples of its bounding box is
+        # closer to x than the QP's projection
+        lo, hi = P.bounding_box()
+        cand = np.random.default_rng(0).uniform(lo, hi, size=(200_000, m.robot.dof))
+        cand = cand[P.contains(cand)]
+        d_bf = np.min(np.linalg.norm(cand - x, axis=1))
+        y = _closest_point(P, x)
+        assert y is not None and P.contains(y, 1e-7)[0]
+        d_qp = float(np.linalg.norm(y - x))
+        assert d_qp <= d_bf + 1e-9
+        assert np.all(P.A @ y - P.b <= 1e-7)
+        # the entry is the projection moved slightly inwards, or a ray entry no shorter than it
+        assert np.linalg.norm(e - x) >= d_qp - 1e-9
+    assert n_conn >= 3, "too few uncovered points were attached by a connector"
+
+
+def test_attach_order_grow_grows_and_connector_falls_back(tiny_map):
+    """attach_order="grow" grows a certified query-local region where the connector-first order
+    uses a segment; both answers pass the independent re-check."""
+    m = tiny_map
+    outside = _uncovered_safe_points(m)
+    goal = m.regions[0].seed
+    seen = set()
+    for x in outside[:6]:
+        a = plan(m, x, goal, PlanOptions(attach_order="connector"))
+        b = plan(m, x, goal, PlanOptions(attach_order="grow"))
+        for res in (a, b):
+            if res.success:
+                _independent_recheck(m, res)
+        seen.add((a.attached.get("start"), b.attached.get("start")))
+    assert ("connector", "grown") in seen
+    with pytest.raises(ConfigError, match="attach_order"):
+        PlanOptions(attach_order="nearest")  # type: ignore[arg-type]
+
+
 def test_unsafe_start_is_a_status_not_an_exception(tiny_map):
     m = tiny_map
     res = plan(m, np.zeros(3), m.regions[0].seed)  # the stretched arm is singular

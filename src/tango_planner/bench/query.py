@@ -27,11 +27,12 @@ if TYPE_CHECKING:
 
 
 
-def solver_only() -> PlanOptions:
+def solver_only(attach_order: str = "connector") -> PlanOptions:
     """Query options of this benchmark: no time parameterization, exact shortest path."""
     from tango_planner.planning.plan import PlanOptions
 
-    return PlanOptions(time_parameterize=False, clearance=0.0)
+    return PlanOptions(time_parameterize=False, clearance=0.0,
+                       attach_order=attach_order)  # type: ignore[arg-type]
 
 DESCRIPTION = "query time, success and cost vs exhaustive restriction / Drake relaxation"
 
@@ -46,6 +47,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="also solve K pairs with Drake's relaxation + rounding (default 0)")
     p.add_argument("--relaxation-map", default=None,
                    help="smaller map for the relaxation comparison (default: MAP)")
+    p.add_argument("--attach", choices=["connector", "grow"], default="connector",
+                   help="attach order for endpoints outside every region (as tango plan)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
 
 
@@ -103,11 +106,11 @@ def run(args: argparse.Namespace) -> int:
     ws = PlanningWorkspace(m)
     # warm-up: the solver workspace of the map graph is built once per map (not per query)
     t0 = time.perf_counter()
-    plan(m, pairs[0, 0], pairs[0, 1], solver_only(), workspace=ws)
+    plan(m, pairs[0, 0], pairs[0, 1], solver_only(args.attach), workspace=ws)
     warmup_s = time.perf_counter() - t0
     rows: list[dict[str, Any]] = []
     for s, g in tqdm(pairs, desc="queries", unit="pair"):
-        res = plan(m, s, g, solver_only(), workspace=ws)
+        res = plan(m, s, g, solver_only(args.attach), workspace=ws)
         row: dict[str, Any] = {"success": res.success, "status": res.status,
                                "time_s": res.plan_time_s, "cost": res.cost,
                                "lower_bound": res.lower_bound, "attached": res.attached,
@@ -133,6 +136,8 @@ def run(args: argparse.Namespace) -> int:
     summary = {
         "map": args.map, "robot": m.robot.name, "n_regions": m.graph.n_regions,
         "n_edges": m.graph.n_edges, "pairs": args.pairs, "seed": args.seed,
+        "attach_order": args.attach,
+        "cost_median": (float(np.median([r["cost"] for r in succ])) if succ else None),
         "success_rate": len(succ) / len(rows),
         "recheck_pass_rate": (sum(r["recheck_ok"] for r in succ) / len(succ)) if succ else None,
         "query_ms_p10_median_p90_max": _q(times_ms),
@@ -155,7 +160,8 @@ def run(args: argparse.Namespace) -> int:
         return 0
     q = summary["query_ms_p10_median_p90_max"]
     c = summary["cost_ratio_vs_exhaustive_p10_median_p90_max"]
-    print(f"tango bench query {args.map} --pairs {args.pairs} --seed {args.seed}  "
+    print(f"tango bench query {args.map} --pairs {args.pairs} --seed {args.seed} "
+          f"--attach {args.attach}  "
           f"({m.robot.name}: {m.graph.n_regions} regions, {m.graph.n_edges} edges)")
     print(format_table(["metric", "value"], [
         ["success", f"{summary['success_rate']:.1%} ("
@@ -165,6 +171,8 @@ def run(args: argparse.Namespace) -> int:
         ["query ms (attach+solve+verify) p10 / median / p90 / max",
          " / ".join(f"{v:.1f}" for v in q)],
         ["median solve ms", f"{summary['solve_ms_median']:.1f}"],
+        ["median path cost (length, rad)", "n/a" if summary["cost_median"] is None
+         else f"{summary['cost_median']:.4f}"],
         ["cost / exhaustive-20 p10 / median / p90 / max", " / ".join(f"{v:.4f}" for v in c)],
         ["within 2 % of exhaustive-20",
          "n/a" if summary["within_2pct_of_exhaustive"] is None

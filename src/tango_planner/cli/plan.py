@@ -39,6 +39,10 @@ def register(sub: Any) -> None:
     p.add_argument("--clearance", type=bounded_float(0.0, 1.0, hi_open=True), default=0.5,
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
+    p.add_argument("--attach", choices=["connector", "grow"], default="connector",
+                   help="an endpoint outside every region: try a verified straight segment to "
+                        "the nearest region first (default, ~1 ms), or grow a certified "
+                        "query-local region first (slower, more room for the solver)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
                    f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
@@ -95,7 +99,8 @@ def run(args: argparse.Namespace) -> int:
         _execution.validate(args, m, start, goal)
     traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
-                       clearance=args.clearance, trajectory=traj_opts)
+                       clearance=args.clearance, attach_order=args.attach,
+                       trajectory=traj_opts)
     planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
     if args.queries is not None:
         planner.warm_query()

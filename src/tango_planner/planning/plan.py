@@ -5,11 +5,13 @@
 1. **attach** (:meth:`PlanningWorkspace.attach` → :class:`Attachment`): the input is validated
    (wrong length, NaN, outside the limits → :class:`InputError`); an unsafe start or goal
    (self-colliding, or ``p < τ``) is a status, not an exception. A point inside a map region
-   connects there; otherwise a region is grown at the point with the map's obstacles (IRIS,
-   certified as in the build) *for this query only* and added to a query-local copy of the region
-   graph (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`);
-   if no certified region can be grown, a straight, densely verified connector segment joins the
-   point to a nearby map region;
+   connects there. Otherwise (``attach_order="connector"``, the default) a straight connector
+   segment from the point to the closest point of one of the nearest map regions is verified
+   densely (≤ ``max_step`` rad) against the safe set and joins the path; if no such segment is
+   free, a region is grown at the point with the map's obstacles (IRIS, certified as in the
+   build) *for this query only* and added to a query-local copy of the region graph
+   (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`).
+   ``attach_order="grow"`` tries the region first and the connector second;
 2. **solve and repair** (:meth:`PlanningWorkspace.solve_and_repair` → :class:`VerifiedPath`):
    the shortest path through the graph of convex sets
    (:func:`~tango_planner.planning.gcs.solve_shortest_path`), optionally pushed away from region
@@ -108,7 +110,15 @@ class PlanOptions:
     max_repairs : int
         Re-solves after a failed verification (≥ 0).
     attach : bool
-        Grow a query-local region at a safe start/goal outside every map region.
+        Attach a safe start/goal outside every map region (by a connector segment or a
+        query-local region); False stops such a query with ``attach_failed``.
+    attach_order : {"connector", "grow"}
+        What is tried first for an endpoint outside every region. ``"connector"``: a straight,
+        densely verified segment to the closest point of a nearby region (about 1 ms; the
+        segment is checked, not certified, like every returned path), then a grown region.
+        ``"grow"``: a certified query-local region first (IRIS and its certificate: ~0.1 s per
+        endpoint on panda4 and ~0.8 s on panda7, the solver may then use the whole region),
+        then the connector. Measured with ``tango bench query`` (docs/results.md §13).
     clearance : float
         In [0, 1): after the graph search, re-solve the chosen region sequence with every
         crossing point kept this fraction of its regions' Chebyshev radii away from their faces
@@ -126,6 +136,7 @@ class PlanOptions:
     max_step: float = 0.005
     max_repairs: int = 3
     attach: bool = True
+    attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
 
     def __post_init__(self) -> None:
@@ -133,6 +144,9 @@ class PlanOptions:
             raise ConfigError(f"gcs must be a GcsOptions, got {type(self.gcs).__name__}")
         if not 0.0 <= self.clearance < 1.0:
             raise ConfigError(f"clearance must be in [0, 1), got {self.clearance}")
+        if self.attach_order not in ("connector", "grow"):
+            raise ConfigError(f"attach_order must be 'connector' or 'grow', got "
+                              f"{self.attach_order!r}")
         if not (np.isfinite(self.max_step) and self.max_step > 0):
             raise ConfigError(f"max_step must be > 0, got {self.max_step}")
         if self.max_repairs < 0:
@@ -375,6 +389,12 @@ class PlanningWorkspace:
                                            max_refinements=int(o.max_refinements or 0),
                                            refine_samples=int(o.refine_samples or 0)))
         self._hulls = list(cspace_map.obstacle_hulls)
+        # all regions' faces stacked, for the connector's distance lower bounds
+        polys = cspace_map.polytopes
+        if polys:
+            self._faces_A = np.vstack([P.A for P in polys])
+            self._faces_b = np.concatenate([P.b for P in polys])
+            self._face_start = np.cumsum([0] + [P.n_faces for P in polys[:-1]])
 
     # ------------------------------------------------------------------------- helpers
     def _grow(self, seed: FloatArray, extra: FloatArray, rng: int) -> Polytope | None:
@@ -396,26 +416,41 @@ class PlanningWorkspace:
             return None
         return grown.regions[0].polytope
 
-    def _connector(self, x: FloatArray, max_step: float, n_try: int = 10) -> FloatArray | None:
-        """Entry point of a verified straight segment from ``x`` into one of the nearest map
-        regions (by distance to their inscribed-ellipsoid centre), or None."""
+    def _connector(self, x: FloatArray, max_step: float, n_try: int = 8) -> FloatArray | None:
+        """Entry point of a verified straight segment from ``x`` into a nearby map region, or None.
+
+        The ``n_try`` regions with the smallest lower bound on their distance to ``x`` (the
+        largest violation of a face; rows have unit length) are tried in order of their true
+        distance: first the segment to the region's closest point (moved 0.1 % of the way to
+        its inscribed-ellipsoid centre, so strictly inside), then the segment towards that centre
+        (entering at the first face crossed). The first segment whose samples, ≤ ``max_step``
+        apart, are all in the safe set wins.
+        """
         m = self.map
         if not m.regions:
             return None
-        centres = np.array([r.ellipsoid.d for r in m.regions])
-        for k in np.argsort(np.linalg.norm(centres - x, axis=1))[:n_try]:
-            P, d = m.polytopes[int(k)], centres[int(k)]
+        lb = np.maximum.reduceat(self._faces_A @ x - self._faces_b, self._face_start)
+        cand = [int(k) for k in np.argsort(lb, kind="stable")[:n_try]]
+        entries: list[tuple[float, int, FloatArray]] = []
+        for k in cand:
+            P, d = m.polytopes[k], np.asarray(m.regions[k].ellipsoid.d, dtype=float)
+            y = _closest_point(P, x)
+            if y is not None:
+                e = y + 1e-3 * (d - y)
+                if P.contains(e, _ATTACH_TOL)[0]:
+                    entries.append((float(np.linalg.norm(e - x)), 0, e))
             slack = P.A @ x - P.b                     # > 0 on the faces x violates
             rate = P.A @ (d - x)                      # < 0 where moving to d helps
             viol = slack > 0
             if np.any(viol & (rate >= 0)):
                 continue
             t = float(np.max(slack[viol] / -rate[viol])) if viol.any() else 0.0
-            entry = x + min(1.0, t + 1e-6) * (d - x)
-            if not P.contains(entry, 1e-9)[0]:
-                continue
-            if verify_path(densify(np.vstack([x, entry]), max_step), m.safe_set).ok:
-                return entry
+            e = x + min(1.0, t + 1e-6) * (d - x)
+            if P.contains(e, _ATTACH_TOL)[0]:
+                entries.append((float(np.linalg.norm(e - x)), 1, e))
+        for _, _, e in sorted(entries, key=lambda r: (r[0], r[1])):
+            if verify_path(densify(np.vstack([x, e]), max_step), m.safe_set).ok:
+                return e
         return None
 
     # ------------------------------------------------------------------------- the steps
@@ -480,15 +515,22 @@ class PlanningWorkspace:
             if not opts.attach:
                 return Stop(PlanStatus.ATTACH_FAILED,
                             f"{name} is in no map region (attach disabled)", {"attached": attached})
-            P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
-            if P is None or not P.contains(x, _ATTACH_TOL)[0]:
-                # no certified region at the point: connect it by a straight, densely verified
-                # segment to the nearest map region it can see
-                entry = self._connector(x, opts.max_step)
+            entry = (self._connector(x, opts.max_step) if opts.attach_order == "connector"
+                     else None)
+            P = None
+            if entry is None:
+                P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
+                if P is None or not P.contains(x, _ATTACH_TOL)[0]:
+                    P = None
+                    if opts.attach_order == "grow":
+                        # no certified region at the point: connect it by a straight, densely
+                        # verified segment to a nearby map region
+                        entry = self._connector(x, opts.max_step)
+            if P is None:
                 if entry is None:
                     return Stop(PlanStatus.ATTACH_FAILED,
-                                f"could not grow a certified region at the {name} and no "
-                                f"verified straight connection to a region exists",
+                                f"no verified straight connection from the {name} to a map "
+                                f"region exists and no certified region could be grown there",
                                 {"attached": attached})
                 connectors[name] = entry
                 attached[name] = "connector"
@@ -750,6 +792,21 @@ def _chebyshev_radius(P: Polytope) -> float:
     if not res.is_success():  # empty or degenerate: the polytope's own method decides
         return P.chebyshev()[1]
     return float(np.min(bn - An @ np.asarray(res.GetSolution(x))))
+
+
+def _closest_point(P: Polytope, x: FloatArray) -> FloatArray | None:
+    """Euclidean projection of ``x`` onto ``P`` (a small QP, Clarabel), or None if it fails."""
+    from pydrake.solvers import ClarabelSolver, MathematicalProgram
+
+    n = x.shape[0]
+    prog: Any = MathematicalProgram()
+    y = prog.NewContinuousVariables(n, "y")
+    prog.AddLinearConstraint(P.A, np.full(P.n_faces, -np.inf), P.b, y)
+    prog.AddQuadraticErrorCost(np.eye(n), x, y)
+    res = ClarabelSolver().Solve(prog)
+    if not res.is_success():
+        return None
+    return np.asarray(res.GetSolution(y), dtype=float)
 
 
 def _with_connectors(wps: FloatArray, att: Attachment, dof: int) -> FloatArray:
