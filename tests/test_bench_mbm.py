@@ -84,9 +84,18 @@ def test_pdf_comparison_and_report() -> None:
                                "own_scene_usable_at_tau_0.2": 2}},
            "maps": {"multi/s": {"n_regions": 5, "n_edges": 4, "coverage": 0.5,
                                 "safe_fraction": 0.6, "tau": 0.15, "build_time_s": 12.0,
-                                "cached": False}},
+                                "cached": False},
+                    "single/s/0002": {"n_regions": 6, "n_edges": 5, "coverage": 0.4,
+                                      "safe_fraction": 0.6, "tau": 0.15, "build_time_s": 20.0,
+                                      "build_cpu_s": 31.5, "failed_seeds": 3,
+                                      "failed_seed_reasons": {"uncertified": 2, "failed": 1},
+                                      "region_stop_reason": "max_regions", "cached": False}},
            "records": recs, "wall_time_s": 3.0}
     md = to_markdown(res)
     assert "| s | 8 | 4 | 1 | 0 | 2 | 1 | 2 |" in md
     assert "| s | TANGO | 4/4 |" in md and "| s | RRTConnect | 3/4 |" in md
     assert "TANGO higher on 1 of 2 non-tied (50 %), 1 ties" in md
+    # maps of an older result (no CPU time, no failed seeds) and of this one
+    assert "| multi/s | 5 | 4 | 50.0 % | 60.0 % | 0.15 | 12 | – | – | – | False |" in md
+    assert ("| single/s/0002 | 6 | 5 | 40.0 % | 60.0 % | 0.15 | 20 | 31.5 | "
+            "3 (2 uncertified, 1 failed) | max_regions | False |") in md

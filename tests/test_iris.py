@@ -111,6 +111,23 @@ def test_min_norm_point_kkt_and_brute_force() -> None:
         assert x @ x <= res.fun + 1e-7
 
 
+def test_min_norm_point_degenerate_sets() -> None:
+    """Repeated and collinear points (singular KKT systems: the least-squares fallback) and an
+    origin inside the hull (min-norm point 0) in 7-D, where the point-in-hull test uses it."""
+    rng = np.random.default_rng(4)
+    a = rng.normal(size=7)
+    line = np.array([a * t for t in (1.0, 2.0, 2.0, 3.0)])  # collinear, away from 0
+    x, w = min_norm_point(line)
+    np.testing.assert_allclose(x, a, atol=1e-9)
+    assert abs(w.sum() - 1) < 1e-9 and np.all(w >= 0)
+    V = rng.normal(size=(60, 7))
+    z, w = min_norm_point(np.vstack([V, V[:5]]) - V.mean(axis=0))  # the mean is inside
+    assert np.linalg.norm(z) <= 1e-9 and abs(w.sum() - 1) < 1e-9
+    pt = V.max(axis=0) + 1.0  # outside: z separates the point from every vertex
+    z, _ = min_norm_point(V - pt)
+    assert np.linalg.norm(z) > 0.5 and np.all((V - pt) @ z >= z @ z - 1e-9)
+
+
 def test_min_norm_point_empty() -> None:
     with pytest.raises(InputError):
         min_norm_point(np.empty((0, 3)))

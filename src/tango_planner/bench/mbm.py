@@ -236,8 +236,9 @@ def _build_options(opts: BenchMbmOptions) -> BuildOptions:
 
 
 def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
-             progress: bool) -> tuple[CSpaceMap, float, bool]:
-    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached)."""
+             progress: bool) -> tuple[CSpaceMap, float, bool, float | None]:
+    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached,
+    build CPU s: user + system of this process and its reaped workers; None when cached)."""
     from tango_planner.mapping import load_map, save_map
     from tango_planner.mapping.build import build_map
 
@@ -248,14 +249,24 @@ def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None
     if path and os.path.exists(path):
         m = load_map(path)
         total = m.report.timings_s.get("total")
-        return m, float(total) if total is not None else float("nan"), True
+        return m, float(total) if total is not None else float("nan"), True, None
     t0 = time.perf_counter()
+    c0 = _cpu_s()
     m = build_map(robot, bopts, rng=seed, progress=progress, reuse_tt=True)
+    cpu = _cpu_s() - c0
     dt = time.perf_counter() - t0
     if path:
         os.makedirs(cache_dir or ".", exist_ok=True)
         save_map(m, path, include_timings=True)
-    return m, dt, False
+    return m, dt, False, cpu
+
+
+def _cpu_s() -> float:
+    """User + system CPU seconds of this process and its terminated children."""
+    import resource
+
+    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
 
 
 def _seed(entropy: int, index: int, planner: str) -> int:
@@ -330,12 +341,18 @@ def _usability(problems: list[MbmProblem], base: Robot, robot: Robot, safe_set: 
                      density=safe_set.density, tau=safe_set.tau)
 
 
-def _map_facts(m: CSpaceMap, build_s: float, cached: bool) -> dict[str, Any]:
+def _map_facts(m: CSpaceMap, build_s: float, cached: bool, build_cpu_s: float | None
+               ) -> dict[str, Any]:
     from tango_planner.bench.plan import map_facts
 
     facts = map_facts(m)
     facts["build_time_s"] = build_s
+    facts["build_cpu_s"] = build_cpu_s
     facts["cached"] = cached
+    r = m.report.regions
+    facts["failed_seeds"] = r.n_dropped
+    facts["failed_seed_reasons"] = dict(r.dropped_reasons)
+    facts["region_stop_reason"] = r.stop_reason
     return facts
 
 
@@ -424,12 +441,12 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                 mp = probs[:opts.problems]
                 scene = load_scene(mp[0].scene_file)
                 robot = base.with_scene(scene)
-                cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                            f"{sc}-{mp[0].number:04d}", opts.progress)
+                cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                                                f"{sc}-{mp[0].number:04d}", opts.progress)
                 shared = _usability(mp, base, robot, cmap.safe_set)
                 usab[sc]["shared_scene"] = count_reasons(shared)
                 usab[sc]["shared_scene_file"] = str(mp[0].scene_file)
-                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached)
+                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached, bc)
                 ok = [pr for pr, u in zip(mp, shared, strict=True) if u.usable]
                 if bar is not None:
                     bar.update(len(mp) - len(ok))
@@ -444,9 +461,9 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                             bar.update(1)
                         continue
                     robot = base.with_scene(load_scene(pr.scene_file))
-                    cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                                f"{sc}-{pr.number:04d}", opts.progress)
-                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached)
+                    cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                                                    f"{sc}-{pr.number:04d}", opts.progress)
+                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached, bc)
                     records += _run_queries("single", sc, [pr], cmap, opts,
                                             1000 * si + 500 + j, bar, build_time=bt)
                     if on_partial is not None:
@@ -564,11 +581,17 @@ def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> st
                 lines.append(f"- vs {LABELS[b]}: TANGO higher on {c['wins']} of "
                              f"{c['non_tied']} non-tied ({share}), {c['ties']} ties")
     lines += ["", "## Maps", "", "| map | regions | edges | coverage | safe fraction | τ | "
-              "build [s] | cached |", "|---|---|---|---|---|---|---|---|"]
+              "build [s] | build CPU [s] | failed seeds | stopped on | cached |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for k, m in res["maps"].items():
+        why = m.get("failed_seed_reasons") or {}
+        failed = (f"{m['failed_seeds']} ({', '.join(f'{n} {r}' for r, n in why.items())})"
+                  if m.get("failed_seeds") else str(m.get("failed_seeds", "–")))
         lines.append(f"| {k} | {m['n_regions']} | {m['n_edges']} | "
                      f"{100 * m['coverage']:.1f} % | {100 * m['safe_fraction']:.1f} % | "
-                     f"{m['tau']:.4g} | {_f(m['build_time_s'])} | {m['cached']} |")
+                     f"{m['tau']:.4g} | {_f(m['build_time_s'])} | "
+                     f"{_f(m.get('build_cpu_s'))} | {failed} | "
+                     f"{m.get('region_stop_reason') or '–'} | {m['cached']} |")
     lines += ["", f"wall time {res['wall_time_s']:.0f} s"]
     if machine:
         lines.append(machine)

@@ -10,12 +10,21 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg.lapack import dgesv as _dgesv
 
 from tango_planner.errors import InputError
 
 __all__ = ["min_norm_point"]
 
 FloatArray = NDArray[np.float64]
+
+_ZERO = np.zeros(1)
+
+
+def _gesv(K: FloatArray, rhs: FloatArray) -> tuple[FloatArray, int]:
+    """``K⁻¹ rhs`` by LAPACK ``dgesv`` (LU with partial pivoting); ``info != 0``: singular."""
+    _, _, sol, info = _dgesv(K, rhs)
+    return sol, int(info)
 
 
 def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, FloatArray]:
@@ -43,47 +52,48 @@ def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, Float
     k = P.shape[0]
     if k == 0:
         raise InputError("min_norm_point: empty point set")
+    # The loop runs ~10⁵ times per map build on supports of ≤ n + 1 points: every numpy call
+    # costs more than its arithmetic, so it uses LAPACK's gesv directly (the routine behind
+    # np.linalg.solve: the same numbers) and array methods instead of module functions.
     sq = np.einsum("ij,ij->i", P, P)
-    j0 = int(np.argmin(sq))
+    j0 = int(sq.argmin())
     S = [j0]
     lam = np.array([1.0])
     x = P[j0].copy()
     scale = float(sq.max()) + 1e-300
     for _ in range(50 * (k + 5)):
         vals = P @ x
-        j = int(np.argmin(vals))
+        j = int(vals.argmin())
         if float(x @ x) - float(vals[j]) <= tol * scale or j in S:
             break
         S.append(j)
-        lam = np.append(lam, 0.0)
+        lam = np.concatenate((lam, _ZERO))
         while True:
             Q = P[S]
-            G = Q @ Q.T
             s = len(S)
             K = np.ones((s + 1, s + 1))
-            K[:s, :s] = G
+            K[:s, :s] = Q @ Q.T
             K[s, s] = 0.0
             rhs = np.zeros(s + 1)
             rhs[s] = 1.0
-            try:  # affinely independent support (Wolfe's invariant): a direct solve
-                sol = np.linalg.solve(K, rhs)
-                if not np.all(np.isfinite(sol)):
-                    raise np.linalg.LinAlgError
-            except np.linalg.LinAlgError:
+            # affinely independent support (Wolfe's invariant): a direct solve
+            sol, info = _gesv(K, rhs)
+            if info != 0 or not np.isfinite(sol).all():
                 sol = np.linalg.lstsq(K, rhs, rcond=None)[0]
             alpha = sol[:s]
-            if np.all(alpha > 1e-14):
+            small = alpha <= 1e-14
+            if not small.any():
                 lam = alpha
                 x = alpha @ Q
                 break
-            mask = alpha <= 1e-14
-            denom = lam[mask] - alpha[mask]
+            denom = lam[small] - alpha[small]
             pos = denom > 0  # no np.errstate: it costs more than the whole step here
-            theta = float(min(1.0, (lam[mask][pos] / denom[pos]).min())) if pos.any() else 1.0
+            theta = (float(min(1.0, (lam[small][pos] / denom[pos]).min())) if pos.any()
+                     else 1.0)
             lam = theta * alpha + (1.0 - theta) * lam
             keep = lam > 1e-14
-            if not np.any(keep):  # pragma: no cover - numerical safety
-                keep[int(np.argmax(lam))] = True
+            if not keep.any():  # pragma: no cover - numerical safety
+                keep[int(lam.argmax())] = True
             S = [S[i] for i in range(s) if keep[i]]
             lam = lam[keep]
             lam = lam / lam.sum()
