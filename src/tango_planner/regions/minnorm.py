@@ -79,7 +79,7 @@ def min_norm_point(P: FloatArray, tol: float = 1e-12) -> tuple[FloatArray, Float
             # affinely independent support (Wolfe's invariant): a direct solve
             sol, info = _gesv(K, rhs)
             if info != 0 or not np.isfinite(sol).all():
-                sol = np.linalg.lstsq(K, rhs, rcond=None)[0]
+                sol = np.asarray(np.linalg.lstsq(K, rhs, rcond=None)[0], dtype=np.float64)
             alpha = sol[:s]
             small = alpha <= 1e-14
             if not small.any():
