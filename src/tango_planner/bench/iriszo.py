@@ -74,36 +74,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
-def _union_contains(polys: list[tuple[np.ndarray, np.ndarray]], q: np.ndarray) -> np.ndarray:
-    inside = np.zeros(q.shape[0], dtype=bool)
-    for A, b in polys:
-        todo = ~inside
-        if not todo.any():
-            break
-        inside[todo] = np.all(q[todo] @ A.T <= b + 1e-9, axis=1)
-    return inside
-
-
-def _check_regions(polys: list[tuple[np.ndarray, np.ndarray]], n: int, rng: np.random.Generator,
-                   collides: Any, unsafe: Any, drake_free: Any) -> list[dict[str, float]]:
-    from tango_planner.errors import SolverError
-    from tango_planner.regions.certify import sample_uniform
-    from tango_planner.regions.polytope import Polytope
-
-    out = []
-    for A, b in polys:
-        try:
-            x = sample_uniform(Polytope(A, b), n, rng)
-        except SolverError:
-            out.append({"collision": float("nan"), "unsafe": float("nan"),
-                        "drake_collision": float("nan")})
-            continue
-        row = {"collision": float(np.mean(collides(x))), "unsafe": float(np.mean(unsafe(x)))}
-        row["drake_collision"] = float(np.mean(~drake_free(x))) if drake_free else float("nan")
-        out.append(row)
-    return out
-
-
 def _summary(rows: list[dict[str, float]], key: str) -> dict[str, float]:
     v = np.array([r[key] for r in rows], dtype=float)
     v = v[np.isfinite(v)]
@@ -137,14 +107,18 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     import pydrake.geometry.optimization as optimization_module
     import pydrake.planning as planning_module
 
+    from tango_planner.bench._scene_checks import (
+        check_regions,
+        free_and_safe,
+        panda7,
+        sample_safe,
+        union_contains,
+    )
     from tango_planner.bench.drake_panda import make_collision_checker
     from tango_planner.errors import InputError
     from tango_planner.metrics.density import DensityOptions, make_density
     from tango_planner.metrics.safety import make_safe_set
-    from tango_planner.robots import load_robot
     from tango_planner.robots.defaults import PANDA7_DEFAULTS
-    from tango_planner.robots.robot import RobotSpec
-    from tango_planner.robots.urdf import FINGER_PARAM
     from tango_planner.scenes import load_scene
 
     # Drake logs every IrisZo iteration at INFO through Python's "drake" logger
@@ -154,9 +128,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     HPolyhedron, Hyperellipsoid = dopt.HPolyhedron, dopt.Hyperellipsoid
     IrisZo, IrisZoOptions = dplan.IrisZo, dplan.IrisZoOptions
     scene = load_scene(scene_path)
-    params = ((FINGER_PARAM, float(fingers)),) if fingers else ()
-    base = load_robot(RobotSpec(name="panda7", params=params))
-    robot = base.with_scene(scene)
+    robot = panda7(fingers).with_scene(scene)
     density = make_density(robot, DensityOptions(metric="riemannian",
                                                  gamma=PANDA7_DEFAULTS.gamma("riemannian")))
     safe_set = make_safe_set(density, quantile=tau_quantile)
@@ -174,18 +146,7 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     rng_points = np.random.default_rng([seed, 1])
     rng_check = np.random.default_rng([seed, 2])
 
-    def collides(q: np.ndarray) -> np.ndarray:
-        return np.asarray(~robot.within_limits(q) | robot.in_collision(q))
-
-    def unsafe(q: np.ndarray) -> np.ndarray:
-        return np.asarray(~safe_set(q))
-
-    # seeds: uniform safe samples
-    seeds: list[np.ndarray] = []
-    while len(seeds) < n_regions:
-        q = rng.uniform(robot.lower, robot.upper, size=(max(64, 4 * n_regions), robot.dof))
-        seeds.extend(q[safe_set(q)])
-    seeds = seeds[:n_regions]
+    seeds = list(sample_safe(robot, safe_set, n_regions, rng))  # uniform safe samples
     with tempfile.TemporaryDirectory(prefix="tango-drake-") as tmp:
         t0 = time.perf_counter()
         dp = make_collision_checker(scene, tmp, fingers=fingers)
@@ -219,15 +180,14 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
                             "contains_seed": bool(H.PointInSet(s, 1e-9)), "error": None})
         # coverage on independent points
         q = rng_points.uniform(robot.lower, robot.upper, size=(n_points, robot.dof))
-        free = ~collides(q)
-        safe = free & safe_set.classify(q, check_collision=False).safe
+        free, safe = free_and_safe(q, robot, safe_set)
         t = time.perf_counter()
         drake_free = dp.collision_free(q[:2000])
         drake_rate = 2000 / (time.perf_counter() - t)
         agree = float(np.mean(drake_free == free[:2000]))
-        cov_zo = _union_contains(polys, q)
-        checks = _check_regions(polys, check_points, rng_check, collides, unsafe,
-                                dp.collision_free)
+        cov_zo = union_contains(polys, q)
+        checks = check_regions(polys, check_points, rng_check, robot, safe_set,
+                               dp.collision_free)
     out: dict[str, Any] = {
         "setup": {"scene": os.path.abspath(scene_path), "scene_sha256": scene.fingerprint(),
                   "n_objects": len(scene), "fingers_m": fingers, "tau": safe_set.tau,
@@ -260,9 +220,9 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     }
     if tango_map is not None:
         tpolys = [(np.array(r.polytope.A), np.array(r.polytope.b)) for r in tango_map.regions]
-        cov_t = _union_contains(tpolys, q)
-        tchecks = _check_regions(tpolys, check_points, np.random.default_rng([seed, 3]),
-                                 collides, unsafe, None)
+        cov_t = union_contains(tpolys, q)
+        tchecks = check_regions(tpolys, check_points, np.random.default_rng([seed, 3]), robot,
+                                safe_set)
         rep = tango_map.report
         tot = rep.timings_s.get("total")
         out["tango"] = {

@@ -55,6 +55,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner.bench._scene_checks import panda7, recheck_path
 from tango_planner.errors import ConfigError, InputError, TangoError
 
 if TYPE_CHECKING:
@@ -196,34 +197,6 @@ class QueryRecord:
     def to_json(self) -> dict[str, Any]:
         """JSON object of the record."""
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
-
-
-def recheck_path(waypoints: FloatArray, robot: Robot, safe_set: Any, step: float
-                 ) -> tuple[bool, bool]:
-    """Re-check a polyline at ``step`` rad (∞-norm) against the robot's scene.
-
-    Returns
-    -------
-    collision_free : bool
-        Every sample within the limits and free of self and world collision.
-    safe : bool
-        Every sample also has ``p ≥ τ``.
-    """
-    from tango_planner.planning.verify import densify
-
-    pts = densify(waypoints, step)
-    free = bool(np.all(robot.within_limits(pts)) and not np.any(robot.in_collision(pts)))
-    safe = free and bool(np.all(safe_set.classify(pts, check_collision=False).safe))
-    return free, safe
-
-
-def _base_robot(fingers: float) -> Robot:
-    from tango_planner.robots import load_robot
-    from tango_planner.robots.robot import RobotSpec
-    from tango_planner.robots.urdf import FINGER_PARAM
-
-    params = ((FINGER_PARAM, float(fingers)),) if fingers else ()
-    return load_robot(RobotSpec(name="panda7", params=params))
 
 
 def _build_options(opts: BenchMbmOptions) -> BuildOptions:
@@ -394,7 +367,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     n_read = max(opts.problems if "multi" in opts.protocols else 0,
                  opts.single if "single" in opts.protocols else 0)
     problems = {sc: list(find_problems(root, [sc], limit=max(1, n_read))) for sc in names}
-    base = _base_robot(opts.fingers)
+    base = panda7(opts.fingers)
     bopts = _build_options(opts)
     gamma = bopts.resolved(base).gamma
     density = make_density(base, DensityOptions(metric=bopts.metric, gamma=float(gamma or 0.1),
