@@ -77,6 +77,51 @@ def test_prefilter_never_hides_a_collision(panda7, scenes):
         assert np.array_equal(world.in_collision_loop(q[:300]), exact[:300])
 
 
+def test_world_batching_paths_agree(panda7, scenes):
+    """Small batches (no filter), other chunks and threads, no filter at all: one answer."""
+    from tango_planner.robots.world import WorldCollision
+
+    world = panda7.with_scene(scenes["mixed"]).world
+    rng = np.random.default_rng(23)
+    q = rng.uniform(panda7.lower, panda7.upper, size=(700, 7))
+    base = world.in_collision_exact(q)
+    assert base.any() and (~base).any()
+    small = np.concatenate([world.in_collision(q[s : s + 7]) for s in range(0, 700, 7)])
+    np.testing.assert_array_equal(small, base)  # below min_filter_batch: straight to C++
+    other = WorldCollision(panda7.collision, scenes["mixed"], n_threads=2, chunk=97)
+    np.testing.assert_array_equal(other.in_collision(q), base)
+    np.testing.assert_array_equal(other.in_collision_exact(q), base)
+    other.filter = None  # no pre-filter: every configuration exact, maybe_colliding all True
+    np.testing.assert_array_equal(other.in_collision(q), base)
+    assert other.maybe_colliding(q[:5]).all()
+    assert world.maybe_colliding(np.zeros((0, 7))).shape == (0,)
+    hit = int(np.flatnonzero(base)[0])
+    assert world.colliding_objects(q[hit]) and world.colliding_objects(q[~base][0]) == []
+
+
+def test_world_batching_errors_and_empty_scene(panda7):
+    from tango_planner.robots.world import WorldCollision
+
+    for kwargs, msg in (({"n_threads": 0}, "n_threads"), ({"chunk": 0}, "chunk"),
+                        ({"margin": -1.0}, "margin")):
+        with pytest.raises(ConfigError, match=msg):
+            WorldCollision(panda7.collision, mixed_scene(), **kwargs)
+    empty = WorldCollision(panda7.collision, Scene())
+    q = np.zeros((3, 7))
+    assert empty.n_pairs == 0 and empty.n_objects == 0 and empty.pairs == ()
+    for check in (empty.in_collision, empty.in_collision_exact, empty.in_collision_loop):
+        out = check(q)
+        assert out.shape == (3,) and not out.any()
+    assert empty.colliding_objects(q[0]) == []
+    world = panda7.with_scene(mixed_scene()).world
+    with pytest.raises(InputError, match="shape"):
+        world.in_collision(np.zeros((2, 4)))
+    with pytest.raises(InputError, match="NaN"):
+        world.in_collision_loop(np.full((1, 7), np.nan))
+    with pytest.raises(InputError, match="shape"):
+        world.colliding_objects(np.zeros(3))
+
+
 def _independent(robot, scene, q):
     """Per-configuration world collision with pinocchio placements and hand-built coal shapes."""
     import coal

@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import threading
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,6 +59,7 @@ __all__ = [
     "DEFAULT_COLLISION_CHUNK",
     "DEFAULT_MARGIN",
     "DEFAULT_MIN_FILTER_BATCH",
+    "BatchedCollisionCheck",
     "Capsule",
     "CapsuleFilter",
     "PinocchioCollision",
@@ -388,10 +389,186 @@ def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
     return removed
 
 
-class PinocchioCollision:
+class _PreFilter(Protocol):
+    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's box filter)."""
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``: ``False`` only where
+        certainly free."""
+        ...
+
+
+class BatchedCollisionCheck:
+    """Exact batched checking of a pinocchio geometry model's pairs behind an optional filter.
+
+    The batching shared by the self-collision model (:class:`PinocchioCollision`) and the
+    robot–world model (:class:`tango_planner.robots.world.WorldCollision`): input checks,
+    chunking, the pre-filter pass, the C++ ``computeCollisionsInParallel`` call on the
+    configurations the filter cannot prove free, and the per-configuration reference loop.
+    Subclasses validate with :meth:`_check_batching`, build their geometry model, then call
+    :meth:`_init_batching`.
+    """
+
+    model: Any
+    geom_model: Any
+    n_threads: int
+    chunk: int
+    min_filter_batch: int
+    filter: _PreFilter | None
+    _pairs: tuple[tuple[str, str], ...]
+
+    @staticmethod
+    def _check_batching(n_threads: int, chunk: int) -> None:
+        """Raise :class:`ConfigError` for ``n_threads`` or ``chunk`` below 1."""
+        if n_threads < 1:
+            raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
+        if chunk < 1:
+            raise ConfigError(f"chunk must be >= 1, got {chunk}")
+
+    def _init_batching(self, model: Any, geom_model: Any, pairs: tuple[tuple[str, str], ...],
+                       pre_filter: _PreFilter | None, *, n_threads: int, chunk: int,
+                       min_filter_batch: int) -> None:
+        """Keep the models and settings; allocate pinocchio's pool and scratch data."""
+        import pinocchio as pin
+
+        self._pin = pin
+        self.model = model
+        self.geom_model = geom_model
+        self._pairs = pairs
+        self.filter = pre_filter
+        self.n_threads = int(n_threads)
+        self.chunk = int(chunk)
+        self.min_filter_batch = int(min_filter_batch)
+        self._dof = int(model.nq)
+        self._pool = pin.GeometryPool(model, geom_model, self.n_threads)
+        self._data = model.createData()
+        self._gdata = pin.GeometryData(geom_model)
+        # pinocchio's pool and data are scratch space: serialise concurrent callers
+        self._lock = threading.Lock()
+
+    @property
+    def n_pairs(self) -> int:
+        """Number of geometry pairs checked."""
+        return len(self._pairs)
+
+    @property
+    def pairs(self) -> tuple[tuple[str, str], ...]:
+        """Names of the checked geometry pairs, in pinocchio's order."""
+        return self._pairs
+
+    def _check(self, q: FloatArray) -> FloatArray:
+        q = np.asarray(q, dtype=np.float64)
+        if q.ndim != 2 or q.shape[1] != self._dof:
+            raise InputError(
+                f"expected configurations of shape (n, {self._dof}), got {q.shape}"
+            )
+        if not np.all(np.isfinite(q)):
+            raise InputError("configurations contain NaN or inf")
+        return q
+
+    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
+        res = self._pin.computeCollisionsInParallel(
+            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
+        )
+        return np.asarray(res, dtype=bool)
+
+    def _exact_chunks(self, q: FloatArray, out: NDArray[np.bool_]) -> NDArray[np.bool_]:
+        """``out[:] =`` the exact flags of every configuration, chunk by chunk (lock held)."""
+        for s in range(0, q.shape[0], self.chunk):
+            out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
+        return out
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
+
+        Exact: configurations the pre-filter cannot prove free are checked by the coal narrow
+        phase on every checked pair; ``True`` when at least one pair is in contact or
+        penetrating. Equal to :meth:`in_collision_loop`.
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        n = q.shape[0]
+        out = np.zeros(n, dtype=bool)
+        if self.n_pairs == 0 or n == 0:
+            return out
+        with self._lock:
+            if self.filter is None or n < self.min_filter_batch:
+                return self._exact_chunks(q, out)
+            todo = np.concatenate([
+                s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
+                for s in range(0, n, self.chunk)
+            ])
+            # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
+            for s in range(0, todo.size, self.chunk):
+                idx = todo[s : s + self.chunk]
+                out[idx] = self._exact(q[idx])
+        return out
+
+    def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Like :meth:`in_collision` but without the pre-filter (every configuration in C++).
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        out = np.zeros(q.shape[0], dtype=bool)
+        if self.n_pairs == 0:
+            return out
+        with self._lock:
+            return self._exact_chunks(q, out)
+
+    def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Reference implementation: one ``pinocchio.computeCollisions`` call per configuration.
+
+        Same answer as :meth:`in_collision` (used by the tests and the benchmark).
+
+        Raises
+        ------
+        InputError
+            Wrong shape or non-finite values.
+        """
+        q = self._check(q)
+        out = np.zeros(q.shape[0], dtype=bool)
+        if self.n_pairs == 0:
+            return out
+        with self._lock:
+            for i, qi in enumerate(q):
+                out[i] = self._pin.computeCollisions(
+                    self.model, self._data, self.geom_model, self._gdata, qi, False
+                )
+        return out
+
+    def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
+        """Names of the checked pairs in collision at one configuration ``q`` of shape ``(dof,)``.
+
+        Raises
+        ------
+        InputError
+            ``q`` does not have ``dof`` finite values.
+        """
+        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        if self.n_pairs == 0:
+            return []
+        with self._lock:
+            self._pin.computeCollisions(
+                self.model, self._data, self.geom_model, self._gdata, q2[0], False
+            )
+            return [self._pairs[k] for k, res in enumerate(self._gdata.collisionResults)
+                    if res.isCollision()]
+
+
+class PinocchioCollision(BatchedCollisionCheck):
     """Self-collision model over the movable collision pairs of a reduced pinocchio model.
 
-    Implements the :class:`~tango_planner.robots.robot.CollisionModel` protocol.
+    Implements the :class:`~tango_planner.robots.robot.CollisionModel` protocol; the batched
+    checks (:meth:`in_collision`, :meth:`in_collision_exact`, :meth:`in_collision_loop`) and
+    :meth:`colliding_pairs` come from :class:`BatchedCollisionCheck`.
 
     Parameters
     ----------
@@ -419,6 +596,8 @@ class PinocchioCollision:
         (continuous joints).
     """
 
+    filter: CapsuleFilter | None
+
     def __init__(
         self,
         model: Any,
@@ -430,42 +609,20 @@ class PinocchioCollision:
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
     ) -> None:
-        import pinocchio as pin
-
-        if n_threads < 1:
-            raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
-        if chunk < 1:
-            raise ConfigError(f"chunk must be >= 1, got {chunk}")
+        self._check_batching(n_threads, chunk)
         if model.nq != model.nv:
             raise ConfigError(
                 f"collision model needs nq == nv, got nq={model.nq}, nv={model.nv}"
             )
-        self._pin = pin
-        self.model = model
-        self.geom_model = geom_model
-        self.n_threads = int(n_threads)
-        self.chunk = int(chunk)
-        self._dof = int(model.nq)
         names = [g.name for g in geom_model.geometryObjects]
-        self._pairs: tuple[tuple[str, str], ...] = tuple(
-            (names[p.first], names[p.second]) for p in geom_model.collisionPairs
-        )
+        pairs = tuple((names[p.first], names[p.second]) for p in geom_model.collisionPairs)
         self.kinematics = kinematics
-        self.min_filter_batch = int(min_filter_batch)
-        self.filter = (
+        pre_filter = (
             None if kinematics is None
             else CapsuleFilter(kinematics, model, geom_model, margin=margin)
         )
-        self._pool = pin.GeometryPool(model, geom_model, self.n_threads)
-        self._data = model.createData()
-        self._gdata = pin.GeometryData(geom_model)
-        # pinocchio's pool and data are scratch space: serialise concurrent callers
-        self._lock = threading.Lock()
-
-    @property
-    def n_pairs(self) -> int:
-        """Number of geometry pairs checked."""
-        return len(self._pairs)
+        self._init_batching(model, geom_model, pairs, pre_filter, n_threads=n_threads,
+                            chunk=chunk, min_filter_batch=min_filter_batch)
 
     @property
     def base_frame(self) -> str | None:
@@ -475,112 +632,3 @@ class PinocchioCollision:
             if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
                 return str(f.name)
         return None
-
-    @property
-    def pairs(self) -> tuple[tuple[str, str], ...]:
-        """Names of the checked geometry pairs, in pinocchio's order."""
-        return self._pairs
-
-    def _check(self, q: FloatArray) -> FloatArray:
-        q = np.asarray(q, dtype=np.float64)
-        if q.ndim != 2 or q.shape[1] != self._dof:
-            raise InputError(
-                f"expected configurations of shape (n, {self._dof}), got {q.shape}"
-            )
-        if not np.all(np.isfinite(q)):
-            raise InputError("configurations contain NaN or inf")
-        return q
-
-    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Self-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
-
-        Exact: configurations the capsule pre-filter cannot prove free are checked by the coal
-        narrow phase on every movable pair; ``True`` when at least one pair is in contact or
-        penetrating. Equal to :meth:`in_collision_loop`.
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        n = q.shape[0]
-        out = np.zeros(n, dtype=bool)
-        if self.n_pairs == 0 or n == 0:
-            return out
-        with self._lock:
-            if self.filter is None or n < self.min_filter_batch:
-                for s in range(0, n, self.chunk):
-                    out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-                return out
-            todo = np.concatenate([
-                s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
-                for s in range(0, n, self.chunk)
-            ])
-            # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
-            for s in range(0, todo.size, self.chunk):
-                idx = todo[s : s + self.chunk]
-                out[idx] = self._exact(q[idx])
-        return out
-
-    def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Like :meth:`in_collision` but without the pre-filter (every configuration in C++).
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        out = np.zeros(q.shape[0], dtype=bool)
-        if self.n_pairs == 0:
-            return out
-        with self._lock:
-            for s in range(0, q.shape[0], self.chunk):
-                out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-        return out
-
-    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
-        res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
-        )
-        return np.asarray(res, dtype=bool)
-
-    def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Reference implementation: one ``pinocchio.computeCollisions`` call per configuration.
-
-        Same answer as :meth:`in_collision` (used by the tests and the benchmark).
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        out = np.empty(q.shape[0], dtype=bool)
-        with self._lock:
-            for i, qi in enumerate(q):
-                out[i] = self._pin.computeCollisions(
-                    self.model, self._data, self.geom_model, self._gdata, qi, False
-                )
-        return out
-
-    def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
-        """Names of the geometry pairs in collision at one configuration ``q`` of shape ``(dof,)``.
-
-        Raises
-        ------
-        InputError
-            ``q`` does not have ``dof`` finite values.
-        """
-        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
-        with self._lock:
-            self._pin.computeCollisions(
-                self.model, self._data, self.geom_model, self._gdata, q2[0], False
-            )
-            hits = [
-                self._pairs[k]
-                for k, res in enumerate(self._gdata.collisionResults)
-                if res.isCollision()
-            ]
-        return hits

@@ -30,7 +30,6 @@ a closed scene mesh, touching none of its triangles, is not reported.
 
 from __future__ import annotations
 
-import threading
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -41,6 +40,7 @@ from tango_planner.robots.collision import (
     DEFAULT_COLLISION_CHUNK,
     DEFAULT_MARGIN,
     DEFAULT_MIN_FILTER_BATCH,
+    BatchedCollisionCheck,
     bounding_capsule,
 )
 from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
@@ -179,8 +179,12 @@ class _WorldFilter:
         return out
 
 
-class WorldCollision:
+class WorldCollision(BatchedCollisionCheck):
     """Collision of a robot's geometry with a :class:`~tango_planner.scenes.Scene`.
+
+    The batched checks (:meth:`in_collision`, :meth:`in_collision_exact`,
+    :meth:`in_collision_loop`) come from
+    :class:`~tango_planner.robots.collision.BatchedCollisionCheck`.
 
     Parameters
     ----------
@@ -223,19 +227,11 @@ class WorldCollision:
         import coal
         import pinocchio as pin
 
-        if n_threads < 1:
-            raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
-        if chunk < 1:
-            raise ConfigError(f"chunk must be >= 1, got {chunk}")
+        self._check_batching(n_threads, chunk)
         if not margin >= 0.0:
             raise ConfigError(f"margin must be >= 0, got {margin}")
-        self._pin = pin
         self.scene = scene
-        self.model = robot_collision.model
-        self.n_threads = int(n_threads)
-        self.chunk = int(chunk)
-        self.min_filter_batch = int(min_filter_batch)
-        self._dof = int(self.model.nq)
+        model = robot_collision.model
         robot_geoms = list(robot_collision.geom_model.geometryObjects)
         geom = pin.GeometryModel()
         movable: list[int] = []
@@ -262,51 +258,23 @@ class WorldCollision:
         for g in movable:
             for w in world:
                 geom.addCollisionPair(pin.CollisionPair(g, w))
-        self.geom_model = geom
         names = [g.name for g in geom.geometryObjects]
-        self._pairs: tuple[tuple[str, str], ...] = tuple(
-            (names[p.first], names[p.second].removeprefix(WORLD_PREFIX))
-            for p in geom.collisionPairs
-        )
+        # (robot geometry name, scene object name) of the checked pairs
+        pairs = tuple((names[p.first], names[p.second].removeprefix(WORLD_PREFIX))
+                      for p in geom.collisionPairs)
         kin = robot_collision.kinematics
-        self.filter: _WorldFilter | None = None
+        pre_filter: _WorldFilter | None = None
         if kin is not None:
-            filt = _WorldFilter(kin, self.model, [geom.geometryObjects[g] for g in movable],
+            filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
                                 scene, margin)
-            self.filter = filt if filt.ok else None
-        self._pool = pin.GeometryPool(self.model, geom, self.n_threads)
-        self._data = self.model.createData()
-        self._gdata = pin.GeometryData(geom)
-        self._lock = threading.Lock()
-
-    @property
-    def n_pairs(self) -> int:
-        """Number of (movable robot geometry, scene object) pairs checked."""
-        return len(self._pairs)
+            pre_filter = filt if filt.ok else None
+        self._init_batching(model, geom, pairs, pre_filter, n_threads=n_threads, chunk=chunk,
+                            min_filter_batch=min_filter_batch)
 
     @property
     def n_objects(self) -> int:
         """Number of scene objects."""
         return len(self.scene.objects)
-
-    @property
-    def pairs(self) -> tuple[tuple[str, str], ...]:
-        """``(robot geometry name, scene object name)`` of the checked pairs."""
-        return self._pairs
-
-    def _check(self, q: FloatArray) -> FloatArray:
-        q = np.asarray(q, dtype=np.float64)
-        if q.ndim != 2 or q.shape[1] != self._dof:
-            raise InputError(f"expected configurations of shape (n, {self._dof}), got {q.shape}")
-        if not np.all(np.isfinite(q)):
-            raise InputError("configurations contain NaN or inf")
-        return q
-
-    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
-        res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
-        )
-        return np.asarray(res, dtype=bool)
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """The pre-filter alone: ``False`` only where no pair can touch, shape ``(n,)``.
@@ -326,89 +294,9 @@ class WorldCollision:
             for s in range(0, q.shape[0], self.chunk)
         ] or [np.zeros(0, dtype=bool)])
 
-    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
-        """World-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
-
-        Exact (coal narrow phase) on the configurations the pre-filter cannot prove free;
-        equal to :meth:`in_collision_loop`.
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        n = q.shape[0]
-        out = np.zeros(n, dtype=bool)
-        if self.n_pairs == 0 or n == 0:
-            return out
-        with self._lock:
-            if self.filter is None or n < self.min_filter_batch:
-                for s in range(0, n, self.chunk):
-                    out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-                return out
-            todo = np.concatenate([
-                s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
-                for s in range(0, n, self.chunk)
-            ])
-            for s in range(0, todo.size, self.chunk):
-                idx = todo[s : s + self.chunk]
-                out[idx] = self._exact(q[idx])
-        return out
-
-    def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Like :meth:`in_collision` without the pre-filter (every configuration in C++).
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        out = np.zeros(q.shape[0], dtype=bool)
-        if self.n_pairs == 0:
-            return out
-        with self._lock:
-            for s in range(0, q.shape[0], self.chunk):
-                out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-        return out
-
-    def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Reference: one ``pinocchio.computeCollisions`` call per configuration.
-
-        Raises
-        ------
-        InputError
-            Wrong shape or non-finite values.
-        """
-        q = self._check(q)
-        out = np.zeros(q.shape[0], dtype=bool)
-        if self.n_pairs == 0:
-            return out
-        with self._lock:
-            for i, qi in enumerate(q):
-                out[i] = self._pin.computeCollisions(
-                    self.model, self._data, self.geom_model, self._gdata, qi, False
-                )
-        return out
-
-    def colliding_objects(self, q: FloatArray) -> list[tuple[str, str]]:
-        """``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape ``(dof,)``.
-
-        Raises
-        ------
-        InputError
-            ``q`` does not have ``dof`` finite values.
-        """
-        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
-        if self.n_pairs == 0:
-            return []
-        with self._lock:
-            self._pin.computeCollisions(
-                self.model, self._data, self.geom_model, self._gdata, q2[0], False
-            )
-            return [self._pairs[k] for k, res in enumerate(self._gdata.collisionResults)
-                    if res.isCollision()]
+    #: ``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape ``(dof,)``
+    #: (:meth:`~tango_planner.robots.collision.BatchedCollisionCheck.colliding_pairs`).
+    colliding_objects = BatchedCollisionCheck.colliding_pairs
 
 
 def _transform(placement: Any) -> Any:
