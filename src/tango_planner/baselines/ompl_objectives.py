@@ -33,8 +33,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, as_generator
-from tango_planner.baselines.ompl_planners import densify_segment_points
-from tango_planner.errors import ConfigError, DependencyMissingError, InputError
+from tango_planner.baselines.ompl_planners import OmplSafeSpace, densify_segment_points
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet
 
 __all__ = ["OBJECTIVES", "OPTIMAL_PLANNERS", "DensityObjectivePlanner", "OptimalOptions",
@@ -225,49 +225,19 @@ class DensityObjectivePlanner:
     """
 
     def __init__(self, safe_set: SafeSet, options: OptimalOptions | None = None) -> None:
-        try:
-            from ompl import base as ob
-            from ompl import geometric as og
-            from ompl import util as ou
-        except ImportError as exc:  # pragma: no cover - ompl is a pinned dependency
-            raise DependencyMissingError(f"OMPL is required for the baselines: {exc}") from None
-        self._ob, self._og, self._ou = ob, og, ou
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
         self.safe_set = safe_set
         self.options = options or OptimalOptions()
-        robot = safe_set.density.robot
-        self.dof = int(robot.dof)
-        space = ob.RealVectorStateSpace(self.dof)
-        bounds = ob.RealVectorBounds(self.dof)
-        for i in range(self.dof):
-            bounds.setLow(i, float(robot.lower[i]))
-            bounds.setHigh(i, float(robot.upper[i]))
-        space.setBounds(bounds)
-        self._space = space
-        self._si = ob.SpaceInformation(space)
+        self._ompl = OmplSafeSpace(safe_set, self.options.resolution)  # imports OMPL or raises
+        from ompl import base as ob
+
+        self._ob, self._og, self._ou = ob, self._ompl.og, self._ompl.ou
+        self._space, self._si = self._ompl.space, self._ompl.si
+        self.dof = self._ompl.dof
         self.n_cost_calls = 0
         outer = self
         res = self.options.resolution
         density = safe_set.density
-        dof = self.dof
-
-        def vec(s: Any) -> FloatArray:
-            return np.array(s[0:dof], dtype=np.float64)
-
-        class _Validity(ob.StateValidityChecker):
-            def __init__(self, si: Any) -> None:
-                super().__init__(si)
-
-            def isValid(self, s: Any) -> bool:
-                return bool(outer.safe_set(vec(s)[None])[0])
-
-        class _Motion(ob.MotionValidator):
-            def __init__(self, si: Any) -> None:
-                super().__init__(si)
-
-            def checkMotion(self, s1: Any, s2: Any) -> bool:
-                pts = densify_segment_points(vec(s1), vec(s2), res)[1:]
-                return bool(np.all(outer.safe_set(pts)))
+        vec = self._ompl.vec
 
         class _NegLogP(ob.OptimizationObjective):
             def __init__(self, si: Any) -> None:
@@ -303,20 +273,10 @@ class DensityObjectivePlanner:
             def infiniteCost(self) -> Any:
                 return ob.Cost(math.inf)
 
-        self._validity = _Validity(self._si)
-        self._motion = _Motion(self._si)
-        self._si.setStateValidityChecker(self._validity)
-        self._si.setMotionValidator(self._motion)
-        self._si.setup()
         self.objective = (_NegLogP if self.options.objective == "neglogp" else _MinP)(self._si)
         # OMPL's default cost threshold is 0 and a planner stops as soon as its solution is
         # "better" than it: every min-p cost (< 0) would stop RRT* at its first solution
         self.objective.setCostThreshold(ob.Cost(-math.inf))
-
-    def _state(self, q: FloatArray) -> Any:
-        s = self._si.allocState()
-        s[0 : self.dof] = [float(v) for v in q]
-        return s
 
     def path_cost(self, waypoints: FloatArray) -> float:
         """The objective's cost of a polyline, combined segment by segment as OMPL does.
@@ -340,7 +300,8 @@ class DensityObjectivePlanner:
         obj = self.objective
         c = obj.identityCost()
         for i in range(W.shape[0] - 1):
-            c = obj.combineCosts(c, obj.motionCost(self._state(W[i]), self._state(W[i + 1])))
+            step = obj.motionCost(self._ompl.state(W[i]), self._ompl.state(W[i + 1]))
+            c = obj.combineCosts(c, step)
         return float(c.value())
 
     def plan(self, start: FloatArray, goal: FloatArray, rng: RngLike = None) -> OptimalResult:
@@ -368,7 +329,7 @@ class DensityObjectivePlanner:
         t0, c0 = time.perf_counter(), time.process_time()
         planner = getattr(og, OPTIMAL_PLANNERS[self.options.planner])(self._si)
         pdef = ob.ProblemDefinition(self._si)
-        pdef.setStartAndGoalStates(self._state(s), self._state(g))
+        pdef.setStartAndGoalStates(self._ompl.state(s), self._ompl.state(g))
         pdef.setOptimizationObjective(self.objective)
         planner.setProblemDefinition(pdef)
         planner.setup()

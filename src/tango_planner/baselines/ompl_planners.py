@@ -30,7 +30,8 @@ from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, DependencyMissingError
 from tango_planner.metrics.safety import SafeSet
 
-__all__ = ["BaselineResult", "OmplOptions", "OmplPlanner", "densify_segment_points"]
+__all__ = ["BaselineResult", "OmplOptions", "OmplPlanner", "OmplSafeSpace",
+           "densify_segment_points"]
 
 FloatArray = NDArray[np.float64]
 PlannerName = Literal["rrt", "rrtconnect", "prm", "rrtstar", "bitstar"]
@@ -115,6 +116,95 @@ def densify_segment_points(a: FloatArray, b: FloatArray, resolution: float) -> F
     return a + t * (b - a)
 
 
+class OmplSafeSpace:
+    """OMPL space information on a safe set, shared by the baselines.
+
+    The state space is the robot's joint box; a state is valid when ``safe_set`` says so (joint
+    limits, self- and scene collision, ``p ≥ τ``); a motion is valid when every point of
+    :func:`densify_segment_points` at ``resolution`` after its start is (one batched call).
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    resolution : float
+        Motion-checking spacing in rad (∞-norm), > 0.
+
+    Attributes
+    ----------
+    ob, og, ou : module
+        OMPL's ``base``, ``geometric`` and ``util``.
+    space : ompl.base.RealVectorStateSpace
+    si : ompl.base.SpaceInformation
+        Set up, with the validity checker and the motion validator.
+    dof : int
+    n_state_checks, n_motion_checks : int
+        Calls of the validity checker and of the motion validator so far.
+
+    Raises
+    ------
+    DependencyMissingError
+        OMPL is not importable.
+    """
+
+    def __init__(self, safe_set: SafeSet, resolution: float) -> None:
+        try:
+            from ompl import base as ob
+            from ompl import geometric as og
+            from ompl import util as ou
+        except ImportError as exc:  # pragma: no cover - ompl is a pinned dependency
+            raise DependencyMissingError(f"OMPL is required for the baselines: {exc}") from None
+        self.ob, self.og, self.ou = ob, og, ou
+        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+        self.safe_set = safe_set
+        robot = safe_set.density.robot
+        self.dof = dof = int(robot.dof)
+        space = ob.RealVectorStateSpace(dof)
+        bounds = ob.RealVectorBounds(dof)
+        for i in range(dof):
+            bounds.setLow(i, float(robot.lower[i]))
+            bounds.setHigh(i, float(robot.upper[i]))
+        space.setBounds(bounds)
+        self.space = space
+        self.si = ob.SpaceInformation(space)
+        self.n_state_checks = 0
+        self.n_motion_checks = 0
+        owner = self
+
+        class _Validity(ob.StateValidityChecker):
+            def __init__(self, si: Any) -> None:
+                super().__init__(si)
+
+            def isValid(self, s: Any) -> bool:
+                owner.n_state_checks += 1
+                return bool(safe_set(owner.vec(s)[None])[0])
+
+        class _Motion(ob.MotionValidator):
+            def __init__(self, si: Any) -> None:
+                super().__init__(si)
+
+            def checkMotion(self, s1: Any, s2: Any) -> bool:
+                owner.n_motion_checks += 1
+                pts = densify_segment_points(owner.vec(s1), owner.vec(s2), resolution)[1:]
+                return bool(np.all(safe_set(pts)))
+
+        # kept referenced: OMPL holds them through the space information only
+        self._validity = _Validity(self.si)
+        self._motion = _Motion(self.si)
+        self.si.setStateValidityChecker(self._validity)
+        self.si.setMotionValidator(self._motion)
+        self.si.setup()
+
+    def vec(self, s: Any) -> FloatArray:
+        """The configuration of an OMPL state, shape ``(dof,)``."""
+        return np.array(s[0 : self.dof], dtype=np.float64)
+
+    def state(self, q: FloatArray) -> Any:
+        """A new OMPL state holding ``q`` (shape ``(dof,)``)."""
+        s = self.si.allocState()
+        s[0 : self.dof] = [float(v) for v in q]
+        return s
+
+
 class OmplPlanner:
     """An OMPL planner on the safe set ``safe_set``.
 
@@ -130,55 +220,23 @@ class OmplPlanner:
     """
 
     def __init__(self, safe_set: SafeSet, options: OmplOptions | None = None) -> None:
-        try:
-            from ompl import base as ob
-            from ompl import geometric as og
-            from ompl import util as ou
-        except ImportError as exc:  # pragma: no cover - ompl is a pinned dependency
-            raise DependencyMissingError(f"OMPL is required for the baselines: {exc}") from None
-        self._ob, self._og, self._ou = ob, og, ou
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
         self.safe_set = safe_set
         self.options = options or OmplOptions()
-        robot = safe_set.density.robot
-        self.dof = robot.dof
-        space = ob.RealVectorStateSpace(self.dof)
-        bounds = ob.RealVectorBounds(self.dof)
-        for i in range(self.dof):
-            bounds.setLow(i, float(robot.lower[i]))
-            bounds.setHigh(i, float(robot.upper[i]))
-        space.setBounds(bounds)
-        self._space = space
-        self._si = ob.SpaceInformation(space)
-        self.n_state_checks = 0
-        self.n_motion_checks = 0
-        planner = self
-
-        class _Validity(ob.StateValidityChecker):
-            def __init__(self, si: Any) -> None:
-                super().__init__(si)
-
-            def isValid(self, s: Any) -> bool:
-                planner.n_state_checks += 1
-                return bool(planner.safe_set(np.array(s[0 : planner.dof]))[0])
-
-        class _Motion(ob.MotionValidator):
-            def __init__(self, si: Any) -> None:
-                super().__init__(si)
-
-            def checkMotion(self, s1: Any, s2: Any) -> bool:
-                planner.n_motion_checks += 1
-                a = np.array(s1[0 : planner.dof])
-                b = np.array(s2[0 : planner.dof])
-                pts = densify_segment_points(a, b, planner.options.resolution)[1:]
-                return bool(np.all(planner.safe_set(pts)))
-
-        self._validity = _Validity(self._si)
-        self._motion = _Motion(self._si)
-        self._si.setStateValidityChecker(self._validity)
-        self._si.setMotionValidator(self._motion)
-        self._si.setup()
+        self._ompl = OmplSafeSpace(safe_set, self.options.resolution)
+        self._ob, self._og, self._ou = self._ompl.ob, self._ompl.og, self._ompl.ou
+        self._space, self._si = self._ompl.space, self._ompl.si
+        self.dof = self._ompl.dof
         self._prm: Any = None
+
+    @property
+    def n_state_checks(self) -> int:
+        """Validity-checker calls so far."""
+        return self._ompl.n_state_checks
+
+    @property
+    def n_motion_checks(self) -> int:
+        """Motion-validator calls so far."""
+        return self._ompl.n_motion_checks
 
     def prepare(self) -> dict[str, float]:
         """Do the one-off work before the first query (PRM: grow the roadmap once).
@@ -194,11 +252,6 @@ class OmplPlanner:
         prm = self._make_planner()
         return {"roadmap_time_s": time.perf_counter() - t0,
                 "milestones": float(prm.milestoneCount()), "edges": float(prm.edgeCount())}
-
-    def _state(self, q: FloatArray) -> Any:
-        s = self._si.allocState()
-        s[0 : self.dof] = [float(v) for v in q]
-        return s
 
     def _make_planner(self) -> Any:
         og = self._og
@@ -248,7 +301,7 @@ class OmplPlanner:
         t0 = time.perf_counter()
         planner = self._make_planner()
         pdef = ob.ProblemDefinition(self._si)
-        pdef.setStartAndGoalStates(self._state(s), self._state(g))
+        pdef.setStartAndGoalStates(self._ompl.state(s), self._ompl.state(g))
         optimizing = self.options.planner in OPTIMIZING
         if optimizing:
             pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(self._si))
