@@ -83,3 +83,40 @@ def test_box_plot_has_an_explaining_legend(tmp_path, monkeypatch):
     img = _png(out)
     for edge in (img[:2], img[-2:], img[:, :2], img[:, -2:]):
         assert np.all(edge > 240)
+
+
+def test_figures_and_reports_are_written_atomically(tmp_path):
+    """One writer for every figure and page: whole file or the old one, mode 0644, no temp."""
+    import os
+
+    from tango_planner.viz.figures import _plt, _save_figure
+    from tango_planner.viz.report import _write_atomic
+
+    plt = _plt()
+    fig, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    out = _save_figure(fig, tmp_path / "a.png", dpi=50)
+    data = (tmp_path / "a.png").read_bytes()
+    assert out == os.fspath(tmp_path / "a.png") and data.startswith(b"\x89PNG")
+    assert (os.stat(out).st_mode & 0o777) == 0o644
+    assert not plt.get_fignums()  # closed
+    fig, _ = plt.subplots()
+    _save_figure(fig, tmp_path / "b", dpi=50)  # no suffix: PNG
+    assert (tmp_path / "b").read_bytes().startswith(b"\x89PNG")
+    (tmp_path / "c.xyz").write_bytes(b"old")
+    fig, _ = plt.subplots()
+    with pytest.raises(ValueError, match="xyz"):
+        _save_figure(fig, tmp_path / "c.xyz")
+    assert (tmp_path / "c.xyz").read_bytes() == b"old" and not plt.get_fignums()
+    with pytest.raises(OSError):
+        _save_figure(plt.subplots()[0], tmp_path / "missing" / "d.png")
+    assert not plt.get_fignums()
+    _write_atomic(tmp_path / "v.html", "<p>é</p>", "the view")
+    assert (tmp_path / "v.html").read_text(encoding="utf-8") == "<p>é</p>"
+    (tmp_path / "dir.html").mkdir()
+    with pytest.raises(InputError, match="cannot write the view to"):
+        _write_atomic(tmp_path / "dir.html", "x", "the view")
+    with pytest.raises(InputError, match="cannot write the report to"):
+        write_html_report(tmp_path / "dir.html", "T", [])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.png", "b", "c.xyz", "dir.html",
+                                                          "v.html"]

@@ -38,6 +38,36 @@ def _plt() -> Any:
     return plt
 
 
+def _save_figure(fig: Any, path: str | os.PathLike[str], **savefig_kw: Any) -> str:
+    """Write ``fig`` to ``path`` atomically (:func:`~tango_planner.io.atomic.atomic_output`) and
+    close it.
+
+    The format comes from the file's suffix (PNG without one); ``savefig_kw`` go to
+    ``Figure.savefig`` (``dpi``, ``bbox_inches``, ...).
+
+    Returns
+    -------
+    str
+        ``path``.
+
+    Raises
+    ------
+    OSError
+        The folder does not exist or cannot be written (no partial file is left).
+    ValueError
+        A suffix matplotlib cannot write.
+    """
+    from tango_planner.io.atomic import atomic_output
+
+    fmt = os.path.splitext(os.fspath(path))[1][1:].lower() or "png"
+    try:
+        with atomic_output(path) as fh:
+            fig.savefig(fh, format=fmt, **savefig_kw)
+    finally:
+        _plt().close(fig)
+    return os.fspath(path)
+
+
 def polytope_vertices(P: Polytope) -> FloatArray:
     """Vertices of a bounded polytope, shape ``(k, n)`` (qhull half-space intersection).
 
@@ -107,9 +137,7 @@ def density_slices(grid_axes: Sequence[FloatArray], exact: FloatArray, approx: F
     fig.colorbar(im, ax=axes.ravel().tolist(), shrink=0.8, label="p")
     if title:
         fig.suptitle(title)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=110, bbox_inches="tight")
 
 
 def regions_3d(regions: Sequence[Polytope], path: str | os.PathLike[str], *,
@@ -182,9 +210,7 @@ def regions_3d(regions: Sequence[Polytope], path: str | os.PathLike[str], *,
     ax.set_zlabel(f"{labels[2]} [rad]")
     if title:
         ax.set_title(title)
-    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.3)
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=110, bbox_inches="tight", pad_inches=0.3)
 
 
 def planar_motion(tcp_and_joints: Callable[[FloatArray], FloatArray], positions: FloatArray,
@@ -230,9 +256,7 @@ def planar_motion(tcp_and_joints: Callable[[FloatArray], FloatArray], positions:
     ax.set_ylabel("y [m]")
     if title:
         ax.set_title(title)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=110, bbox_inches="tight")
 
 
 def box_plots(data: Mapping[str, Mapping[str, Sequence[float]]], path: str | os.PathLike[str],
@@ -273,9 +297,7 @@ def box_plots(data: Mapping[str, Mapping[str, Sequence[float]]], path: str | os.
     if title:
         fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.08, 1, 1))
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=110, bbox_inches="tight")
 
 
 def trajectory_limits(times: FloatArray, derivatives: Sequence[FloatArray | None],
@@ -336,6 +358,4 @@ def trajectory_limits(times: FloatArray, derivatives: Sequence[FloatArray | None
     if title:
         axes[0, 0].set_title(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=110, bbox_inches="tight")

@@ -21,7 +21,6 @@ with the viewer's JavaScript and every mesh embedded, which opens in a browser w
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import DependencyMissingError, InputError
+from tango_planner.viz.report import _write_atomic
 
 if TYPE_CHECKING:
     from tango_planner.planning.trajectory import Trajectory
@@ -362,12 +362,5 @@ def write_view(path: str | os.PathLike[str], robot: Robot, trajectory: Trajector
     if not p.parent.is_dir():
         raise InputError(f"folder {p.parent} of view file {p.name} does not exist")
     text = view_html(robot, trajectory, fps=fps, obstacles=obstacles, title=title)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".view-", suffix=".html", dir=p.parent)
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, p)
-    except OSError as exc:
-        raise InputError(f"cannot write the view to {p}: {exc.strerror}") from None
+    _write_atomic(p, text, "the view")
     return os.fspath(p)

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 
 from tango_planner.errors import InputError
 from tango_planner.regions.polytope import Polytope
-from tango_planner.viz.figures import _plt, polytope_vertices
+from tango_planner.viz.figures import _plt, _save_figure, polytope_vertices
 
 __all__ = ["DensityPanel", "density_comparison", "region_projections", "singularity_histogram"]
 
@@ -120,9 +120,7 @@ def density_comparison(q2_axis: FloatArray, q3_axis: FloatArray, panels: Sequenc
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=100, bbox_inches="tight", pad_inches=0.15)
 
 
 def singularity_histogram(sigma_min: Mapping[str, FloatArray], threshold: float,
@@ -168,9 +166,7 @@ def singularity_histogram(sigma_min: Mapping[str, FloatArray], threshold: float,
     if title:
         ax.set_title(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=100, bbox_inches="tight", pad_inches=0.15)
 
 
 def _hull_2d(points: FloatArray) -> FloatArray | None:
@@ -265,6 +261,4 @@ def region_projections(regions: Sequence[Polytope], path: str | os.PathLike[str]
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=100, bbox_inches="tight", pad_inches=0.15)
-    plt.close(fig)
-    return os.fspath(path)
+    return _save_figure(fig, path, dpi=100, bbox_inches="tight", pad_inches=0.15)

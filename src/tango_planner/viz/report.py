@@ -11,13 +11,13 @@ from __future__ import annotations
 import base64
 import html
 import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from tango_planner.errors import InputError
+from tango_planner.io.atomic import atomic_output
 
 __all__ = ["Section", "append_sections", "html_image", "html_link", "html_paragraph",
            "html_pre", "html_table", "write_html_report"]
@@ -173,15 +173,19 @@ def _toc_item(s: Section) -> str:
             "</li>")
 
 
-def _write_atomic(p: Path, text: str) -> None:
+def _write_atomic(p: Path, text: str, what: str = "the report") -> None:
+    """Write ``text`` (UTF-8) to ``p`` atomically, mode 0644 (a report is meant to be shared).
+
+    Raises
+    ------
+    InputError
+        The file cannot be written (the message names ``what``).
+    """
     try:
-        fd, tmp = tempfile.mkstemp(prefix=".report-", suffix=".html", dir=p.parent)
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; a report is meant to be shared
-        os.replace(tmp, p)
+        with atomic_output(p) as fh:
+            fh.write(text.encode("utf-8"))
     except OSError as exc:
-        raise InputError(f"cannot write the report to {p}: {exc.strerror}") from None
+        raise InputError(f"cannot write {what} to {p}: {exc.strerror}") from None
 
 
 def append_sections(path: str | os.PathLike[str], sections: Sequence[Section]) -> str:
