@@ -59,6 +59,7 @@ from tango_planner.errors import ConfigError, InputError, TangoError
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
+    from tango_planner.mapping.build import PrebuiltTT
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.mapping.options import BuildOptions
     from tango_planner.robots.robot import Robot
@@ -236,10 +237,15 @@ def _build_options(opts: BenchMbmOptions) -> BuildOptions:
 
 
 def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
-             progress: bool) -> tuple[CSpaceMap, float, bool]:
-    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached)."""
+             progress: bool, tt_slot: list[PrebuiltTT]) -> tuple[CSpaceMap, float, bool]:
+    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached).
+
+    ``tt_slot`` holds the TT-cross of the last map built here (p does not depend on the
+    scene): reused when it fits this build, else replaced; its time counts in the build that
+    ran it.
+    """
     from tango_planner.mapping import load_map, save_map
-    from tango_planner.mapping.build import build_map
+    from tango_planner.mapping.build import PrebuiltTT, build_map
 
     key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(), "opts": bopts.to_dict(),
                                      "seed": seed}, sort_keys=True, default=str).encode()
@@ -250,7 +256,10 @@ def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None
         total = m.report.timings_s.get("total")
         return m, float(total) if total is not None else float("nan"), True
     t0 = time.perf_counter()
-    m = build_map(robot, bopts, rng=seed, progress=progress, reuse_tt=True)
+    tt = tt_slot[0] if tt_slot and tt_slot[0].fits(robot, bopts, rng=seed) else None
+    m = build_map(robot, bopts, rng=seed, progress=progress, tt=tt)
+    if tt is None:
+        tt_slot[:] = [PrebuiltTT.from_map(m)]
     dt = time.perf_counter() - t0
     if path:
         os.makedirs(cache_dir or ".", exist_ok=True)
@@ -387,6 +396,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     usab: dict[str, Any] = {}
     maps: dict[str, Any] = {}
     records: list[QueryRecord] = []
+    tt_slot: list[PrebuiltTT] = []  # the TT-cross shared by the maps of every scene
 
     def result() -> dict[str, Any]:
         return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
@@ -425,7 +435,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                 scene = load_scene(mp[0].scene_file)
                 robot = base.with_scene(scene)
                 cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                            f"{sc}-{mp[0].number:04d}", opts.progress)
+                                            f"{sc}-{mp[0].number:04d}", opts.progress, tt_slot)
                 shared = _usability(mp, base, robot, cmap.safe_set)
                 usab[sc]["shared_scene"] = count_reasons(shared)
                 usab[sc]["shared_scene_file"] = str(mp[0].scene_file)
@@ -445,7 +455,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                         continue
                     robot = base.with_scene(load_scene(pr.scene_file))
                     cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                                f"{sc}-{pr.number:04d}", opts.progress)
+                                                f"{sc}-{pr.number:04d}", opts.progress, tt_slot)
                     maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached)
                     records += _run_queries("single", sc, [pr], cmap, opts,
                                             1000 * si + 500 + j, bar, build_time=bt)

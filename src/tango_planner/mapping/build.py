@@ -18,6 +18,7 @@ import time
 from collections.abc import Iterator
 from concurrent.futures import Executor
 from contextlib import contextmanager
+from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
 from typing import Any, Literal, cast
 
@@ -49,11 +50,19 @@ from tango_planner.regions.obstacles import ObstacleOptions, make_obstacles
 from tango_planner.regions.prune import PruneOptions, prune_regions
 from tango_planner.robots.robot import Robot
 from tango_planner.sampling.draws import DrawOptions, add_uniform_draws, classify_draws
-from tango_planner.tt import RESHAPES, JointGrid, cross_approximate, inverse_density, sample_configs
+from tango_planner.tt import (
+    RESHAPES,
+    JointGrid,
+    TensorTrain,
+    cross_approximate,
+    inverse_density,
+    sample_configs,
+)
 from tango_planner.tt.grid import ReshapeName
 from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
 
-__all__ = ["STAGES", "build_map", "coverage", "format_summary", "package_versions"]
+__all__ = ["STAGES", "PrebuiltTT", "build_map", "build_tt", "coverage", "format_summary",
+           "package_versions"]
 
 FloatArray = NDArray[np.float64]
 #: Regions over which coverage seeding measures the growth of the covered fraction
@@ -126,21 +135,164 @@ def _in_any(regions: tuple[Any, ...], q: FloatArray) -> NDArray[np.bool_]:
     return inside
 
 
-#: ``build_map(..., reuse_tt=True)``: the last TT-cross of this process, by its inputs.
-_TT_MEMO: dict[tuple[Any, ...], tuple[Any, Any, tuple[int, ...]]] = {}
+@dataclass(frozen=True)
+class PrebuiltTT:
+    """A TT-cross stage run on its own (:func:`build_tt`), for ``build_map(..., tt=...)``.
+
+    Attributes
+    ----------
+    tt : TensorTrain
+        The approximation of p (of ``p·1[no world collision]`` with ``tt_world="indicator"``
+        and a scene).
+    report : CrossReport or TTSummary
+        What the TT-cross did (recorded in every map built from it).
+    inputs : dict
+        Everything the TT-cross depended on: the robot without its scene (with it under
+        ``tt_world="indicator"``), density, grid, TT options and the build seed's TT stream.
+    time_s : float
+        Wall time of the TT-cross, s.
+    """
+
+    tt: Any
+    report: Any
+    inputs: dict[str, Any]
+    time_s: float
+
+    @classmethod
+    def from_map(cls, m: CSpaceMap) -> PrebuiltTT:
+        """The TT-cross of a built map, for more maps of its robot (other scenes), its options
+        and its seed.
+
+        Raises
+        ------
+        ConfigError
+            The map records no integer seed (built from a Generator).
+        """
+        if m.seed is None:
+            raise ConfigError("the map records no integer build seed: its TT-cross cannot be "
+                              "matched to another build")
+        opts = m.options.resolved(m.robot)
+        grid = _grid_of(m.robot, opts)
+        return cls(tt=TensorTrain(m.tt_cores), report=m.report.tt,
+                   inputs=_tt_inputs(m.robot, m.safe_set.density, grid, opts,
+                                     _streams(m.seed)[1]["tt"]),
+                   time_s=float(m.report.timings_s.get("TT-cross", float("nan"))))
+
+    def mismatch(self, robot: Robot, options: BuildOptions | None = None, *,
+                 rng: RngLike = 0) -> list[str]:
+        """The names of the inputs that differ from a build of ``robot`` with ``options`` and
+        ``rng`` (empty: ``build_map`` accepts this TT for it).
+
+        Raises
+        ------
+        ConfigError
+            Invalid options (as :func:`build_map`).
+        """
+        want = _tt_inputs_for(robot, options, rng)
+        return [k for k in want if self.inputs.get(k) != want[k]]
+
+    def fits(self, robot: Robot, options: BuildOptions | None = None, *,
+             rng: RngLike = 0) -> bool:
+        """Whether ``build_map(robot, options, rng=rng, tt=self)`` accepts this TT.
+
+        Raises
+        ------
+        ConfigError
+            Invalid options (as :func:`build_map`).
+        """
+        return not self.mismatch(robot, options, rng=rng)
 
 
-def _tt_key(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
-            stream: np.random.SeedSequence) -> tuple[Any, ...]:
-    """Everything the TT-cross of p depends on; the scene is not part of it (p ignores it)."""
-    spec = robot.spec
-    spec_key = json.dumps({k: v for k, v in spec.to_dict().items() if k != "scene"},
-                          sort_keys=True)
-    return (spec_key, density.metric, float(density.gamma), float(density.sigma),
-            density.w_max,
-            tuple(map(float, grid.lower)), tuple(map(float, grid.upper)), grid.bins,
-            str(opts.reshape), repr(opts.cross_options()), str(opts.tt_drop_joints),
-            repr(stream.entropy), tuple(stream.spawn_key))
+def _tt_inputs(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
+               stream: np.random.SeedSequence) -> dict[str, Any]:
+    """Everything the TT-cross depends on; the scene only when it is compressed with p."""
+    masked = opts.tt_world == "indicator" and getattr(robot, "world", None) is not None
+    spec = robot.spec.to_dict()
+    return {
+        "robot": json.dumps({k: v for k, v in spec.items() if masked or k != "scene"},
+                            sort_keys=True),
+        "density": (density.metric, float(density.gamma), float(density.sigma), density.w_max),
+        "grid": (tuple(map(float, grid.lower)), tuple(map(float, grid.upper)), grid.bins,
+                 str(opts.reshape)),
+        "tt options": (repr(opts.cross_options()), str(opts.tt_drop_joints), masked),
+        "seed": (repr(stream.entropy), tuple(stream.spawn_key)),
+    }
+
+
+def _streams(rng: RngLike) -> tuple[np.random.SeedSequence, dict[str, np.random.SeedSequence]]:
+    """The build's root seed sequence and its per-stage child streams."""
+    root = np.random.SeedSequence(int(as_generator(rng).integers(0, 2**63 - 1)))
+    streams = dict(zip(("tt", "draw_good", "draw_bad", "classify", "iris", "prune", "cover"),
+                       root.spawn(7), strict=True))
+    return root, streams
+
+
+def _density_of(robot: Robot, opts: BuildOptions) -> Any:
+    return make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
+                                              sigma=_sigma(opts.sigma)))
+
+
+def _grid_of(robot: Robot, opts: BuildOptions) -> JointGrid:
+    return JointGrid(robot.lower, robot.upper, bins=opts.bins, reshape=_reshape(str(opts.reshape)))
+
+
+def _tt_inputs_for(robot: Robot, options: BuildOptions | None, rng: RngLike) -> dict[str, Any]:
+    opts = (options or BuildOptions()).resolved(robot)
+    return _tt_inputs(robot, _density_of(robot, opts), _grid_of(robot, opts), opts,
+                      _streams(rng)[1]["tt"])
+
+
+def _cross(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
+           gen: np.random.Generator, on_sweep: Any) -> tuple[Any, Any]:
+    """The TT-cross stage: the approximation of p (or of the world-masked p) and its report."""
+    if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
+        # scenes: compress p·1[no world collision] instead of p (the scene breaks the
+        # invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT then fall into
+        # the world obstacles as well as the low-density set
+        return cross_approximate(WorldMaskedDensity(density), grid, opts.cross_options(),
+                                 rng=gen, on_sweep=on_sweep)
+    if opts.tt_drop_joints in (None, "none"):
+        return cross_approximate(density, grid, opts.cross_options(), rng=gen,
+                                 on_sweep=on_sweep)
+    dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, gen)
+    return cross_approximate_invariant(density, grid, dropped, opts.cross_options(), rng=gen,
+                                       on_sweep=on_sweep)
+
+
+def build_tt(robot: Robot, options: BuildOptions | None = None, *,
+             rng: RngLike = 0) -> PrebuiltTT:
+    """Run the TT-cross stage of ``build_map(robot, options, rng=rng)`` alone.
+
+    p does not depend on the robot's scene (unless ``tt_world="indicator"``), so maps of one
+    robot in several scenes can share one TT-cross: pass the result as ``build_map(...,
+    tt=...)``; the maps are the same as without it, only their TT-cross time is ≈ 0.
+
+    Parameters
+    ----------
+    robot : Robot
+    options : BuildOptions, optional
+    rng : int, Generator or None
+        The build seed of the maps it is for (an int; a generator is consumed as by
+        :func:`build_map`).
+
+    Returns
+    -------
+    PrebuiltTT
+
+    Raises
+    ------
+    ConfigError
+        Invalid options.
+    """
+    opts = (options or BuildOptions()).resolved(robot)
+    stream = _streams(rng)[1]["tt"]
+    density = _density_of(robot, opts)
+    grid = _grid_of(robot, opts)
+    t0 = time.perf_counter()
+    tt, report = _cross(robot, density, grid, opts, np.random.default_rng(stream), None)
+    return PrebuiltTT(tt=tt, report=report,
+                      inputs=_tt_inputs(robot, density, grid, opts, stream),
+                      time_s=time.perf_counter() - t0)
 
 
 class WorldMaskedDensity:
@@ -367,7 +519,7 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
 
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
               progress: bool = False, executor: Executor | None = None,
-              reuse_tt: bool = False) -> CSpaceMap:
+              tt: PrebuiltTT | None = None) -> CSpaceMap:
     """Run the offline pipeline and return the map.
 
     Parameters
@@ -385,11 +537,11 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         a Dask ``Client.get_executor()``; the caller owns it. Default: a local pool of
         ``options.workers`` processes that die with this process (inline for 1 worker). The map
         does not depend on the executor or the worker count.
-    reuse_tt : bool
-        Reuse the previous build's TT-cross (kept in this process) when its inputs are equal:
-        same robot up to its scene, density, grid, TT options and seed. p does not depend on
-        the scene, so maps of one robot in several scenes share it (the benchmark of scenes
-        does); the map is the same as without reuse, only its TT-cross time is ≈ 0.
+    tt : PrebuiltTT, optional
+        A TT-cross run by :func:`build_tt` for the same inputs (robot up to its scene,
+        density, grid, TT options, seed), used instead of running the stage: maps of one robot
+        in several scenes share it (the benchmark of scenes does); the map is the same as
+        without it, only its TT-cross time is ≈ 0.
 
     Returns
     -------
@@ -398,7 +550,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     Raises
     ------
     ConfigError
-        Invalid options (e.g. bins that do not factor into the reshape's modes).
+        Invalid options (e.g. bins that do not factor into the reshape's modes), or ``tt`` was
+        built for other inputs (the message names them).
     ExecutorError
         A worker process (or the Dask cluster) was lost; no map is returned.
 
@@ -409,16 +562,13 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     """
     opts = (options or BuildOptions()).resolved(robot)
     seed_int = int(rng) if isinstance(rng, (int, np.integer)) else None
-    root = np.random.SeedSequence(int(as_generator(rng).integers(0, 2**63 - 1)))
-    streams = dict(zip(("tt", "draw_good", "draw_bad", "classify", "iris", "prune", "cover"),
-                       root.spawn(7), strict=True))
+    root, streams = _streams(rng)
     prog = _Progress(progress)
     t_total = time.perf_counter()
     own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
     pool = executor if executor is not None else own_pool
     try:
-        density = make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
-                                                     sigma=_sigma(opts.sigma)))
+        density = _density_of(robot, opts)
         safe_set = make_safe_set(density, opts.tau, quantile=opts.tau_quantile)
         if opts.tau is None and not safe_set.tau > 0.0:
             raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
@@ -427,9 +577,14 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
         # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
         # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
         build_set = build_safe_set(safe_set, _need(opts.tau_margin))
-        grid = JointGrid(robot.lower, robot.upper, bins=opts.bins,
-                         reshape=_reshape(str(opts.reshape)))
-        dropped: tuple[int, ...] = ()
+        grid = _grid_of(robot, opts)
+        if tt is not None:
+            want = _tt_inputs(robot, density, grid, opts, streams["tt"])
+            differ = [k for k in want if tt.inputs.get(k) != want[k]]
+            if differ:
+                raise ConfigError(f"tt: the prebuilt TT-cross was built for other inputs "
+                                  f"({', '.join(differ)} differ); build it with build_tt for "
+                                  f"this robot, these options and this seed")
         with prog.stage("TT-cross"):
             tt_gen = np.random.default_rng(streams["tt"])
             sweeps = prog.counter("  TT-cross sweeps", opts.tt_max_sweeps, "sweep")
@@ -442,41 +597,20 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                                            refresh=True)
 
             try:
-                if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
-                    # scenes: compress p·1[no world collision] instead of p (the scene breaks
-                    # the invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT
-                    # then fall into the world obstacles as well as the low-density set
-                    tt, report = cross_approximate(WorldMaskedDensity(density), grid,
-                                                   opts.cross_options(), rng=tt_gen,
-                                                   on_sweep=on_sweep)
-                else:
-                    memo_key = (_tt_key(robot, density, grid, opts, streams["tt"])
-                                if reuse_tt else None)
-                    if memo_key is not None and memo_key in _TT_MEMO:
-                        tt, report, dropped = _TT_MEMO[memo_key]
-                    elif opts.tt_drop_joints in (None, "none"):
-                        tt, report = cross_approximate(density, grid, opts.cross_options(),
-                                                       rng=tt_gen, on_sweep=on_sweep)
-                    else:
-                        dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, tt_gen)
-                        tt, report = cross_approximate_invariant(density, grid, dropped,
-                                                                 opts.cross_options(),
-                                                                 rng=tt_gen, on_sweep=on_sweep)
-                    if memo_key is not None:
-                        _TT_MEMO.clear()  # one entry: the last robot's
-                        _TT_MEMO[memo_key] = (tt, report, dropped)
+                train, report = ((tt.tt, tt.report) if tt is not None else
+                                 _cross(robot, density, grid, opts, tt_gen, on_sweep))
             finally:
                 if sweeps is not None:
                     sweeps.close()
         with prog.stage("inverse TT"):
-            inv = inverse_density(tt)
+            inv = inverse_density(train)
         draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
                                 n_seeds=int(_need(opts.n_seeds)),
                                 n_obstacles=int(_need(opts.n_obstacles)),
                                 selection=opts.obstacle_selection)
         with prog.stage("TT sampling"):
             if opts.sampler == "tt":
-                good = sample_configs(tt, grid, draw_opts.n_good,
+                good = sample_configs(train, grid, draw_opts.n_good,
                                       np.random.default_rng(streams["draw_good"]))
                 bad = sample_configs(inv, grid, draw_opts.n_bad,
                                      np.random.default_rng(streams["draw_bad"]))
@@ -594,7 +728,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     )
     return CSpaceMap(
         robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,
-        tt_cores=tuple(np.array(c) for c in tt.cores),
+        tt_cores=tuple(np.array(c) for c in train.cores),
         obstacle_points=np.array(obstacles.points),
         obstacle_hulls=tuple(np.array(h.vertices) for h in obstacles.hulls),
         regions=regions, graph=graph, report=build_report, seed=seed_int,
