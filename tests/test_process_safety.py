@@ -72,8 +72,25 @@ def _wait_gone(pids: set[int], timeout: float = 10.0) -> set[int]:
     return {p for p in pids if _alive(p)}
 
 
+def _communicate(proc: subprocess.Popen[str], timeout: float = 90.0) -> tuple[str, str]:
+    """``proc.communicate`` with a bound; a process that does not end in time is sent SIGABRT
+    (faulthandler, enabled by :func:`_env`, prints every thread's stack) and the test fails
+    with that dump, so a rare hang on a loaded machine can be diagnosed from the CI log."""
+    try:
+        return proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.send_signal(signal.SIGABRT)
+        try:
+            _, err = proc.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            _, err = proc.communicate(timeout=30)
+        pytest.fail(f"the build did not end within {timeout} s; its threads:\n{err[-6000:]}")
+
+
 def _env() -> dict[str, str]:
     env = dict(os.environ)
+    env["PYTHONFAULTHANDLER"] = "1"  # stacks on SIGABRT (see _communicate)
     src = str(Path(__file__).resolve().parents[1] / "src")
     env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
     env.setdefault("OMP_NUM_THREADS", "1")
@@ -118,7 +135,7 @@ def test_signal_stops_workers_one_line_no_temp(tmp_path, sig, code, message):
         os.killpg(proc.pid, sig)  # Ctrl-C reaches the whole process group
     else:
         proc.send_signal(sig)
-    _, err = proc.communicate(timeout=60)
+    _, err = _communicate(proc)
     assert proc.returncode == code
     assert err == message  # exactly one line: no worker traceback
     assert not _wait_gone(kids), "worker processes survived their parent"
@@ -129,7 +146,7 @@ def test_sigkill_of_parent_kills_workers(tmp_path):
     out = tmp_path / "x.tmap"
     proc, kids = _start_build(out)
     proc.kill()
-    proc.communicate(timeout=60)
+    _communicate(proc)
     assert not _wait_gone(kids), "worker processes survived a SIGKILL of their parent"
 
 
@@ -137,7 +154,7 @@ def test_killed_local_worker_fails_cleanly(tmp_path):
     out = tmp_path / "x.tmap"
     proc, kids = _start_build(out)
     os.kill(min(kids), signal.SIGKILL)
-    _, err = proc.communicate(timeout=60)
+    _, err = _communicate(proc)
     assert proc.returncode == 2
     assert err.startswith("tango: ExecutorError: a worker process died") and err.count("\n") == 1
     assert not out.exists() and not _temp_files(out)
