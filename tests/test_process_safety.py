@@ -394,3 +394,17 @@ def test_terminated_pool_manager_thread_exception_not_printed(monkeypatch):
     _parallel.terminate_executor(ex)
     assert manager is not None and manager in _parallel._SILENCED
     assert not manager.is_alive()  # joined within the bound
+
+
+def test_pool_threads_alive_tracks_live_pools():
+    """entry() exits with os._exit while a pool's management thread lives (the interpreter's
+    exit hook would join it without a bound); the check sees a live pool and a shut one."""
+    from tango_planner import _parallel
+    from tango_planner.cli import _pool_threads_alive
+
+    before = _pool_threads_alive()  # another test's pool may still be alive
+    ex = _parallel.local_executor(1)
+    manager = ex._executor_manager_thread
+    assert _pool_threads_alive() and manager is not None and manager.is_alive()
+    ex.shutdown(wait=True)
+    assert not manager.is_alive() and _pool_threads_alive() == before

@@ -161,17 +161,27 @@ def main(argv: Sequence[str] | None = None) -> int:
 def entry() -> None:
     """Console-script entry point: :func:`main`, then exit.
 
-    When OMPL was used, exit with ``os._exit`` after flushing: its nanobind bindings otherwise
-    print harmless "leaked instances" warnings at interpreter shutdown.
+    Exit with ``os._exit`` after flushing when OMPL was used (its nanobind bindings otherwise
+    print harmless "leaked instances" warnings at interpreter shutdown) and when a worker pool's
+    management thread is still alive after the pool was torn down (a killed worker, Ctrl-C):
+    the interpreter's exit hook joins such threads without a bound, and a worker pool that was
+    stopped abnormally must not keep the command from ending.
     """
     import os
 
     code = main()
-    if "ompl" in sys.modules:
+    if "ompl" in sys.modules or _pool_threads_alive():
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)
     raise SystemExit(code)
+
+
+def _pool_threads_alive() -> bool:
+    """Whether a ``ProcessPoolExecutor`` management thread is still running."""
+    proc = sys.modules.get("concurrent.futures.process")
+    threads = getattr(proc, "_threads_wakeups", None) or {}
+    return any(t.is_alive() for t in list(threads))
 
 
 if __name__ == "__main__":  # pragma: no cover
