@@ -12,11 +12,13 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
-from dataclasses import fields
+from dataclasses import fields, replace
 
 import numpy as np
 import pytest
 
+from tango_planner.baselines import OmplOptions
+from tango_planner.bench._planners import OmplAdapter, shared_rrt_adapters
 from tango_planner.bench.plan import (
     LABELS,
     PLANNERS,
@@ -146,6 +148,44 @@ def test_same_seed_gives_identical_results(maps, result):
             assert b.n_waypoints <= a.n_waypoints
     other = run_benchmark(m, BenchPlanOptions(**{**FAST, "planners": ("tango",)}), rng=2)
     assert not np.array_equal(other.pairs, result.pairs)
+
+
+def test_shared_rrt_solve_equals_two_separate_runs(maps, result):
+    m, _ = maps
+    opts = OmplOptions(planner="rrt", time_limit=FAST["time_limit"], resolution=0.01)
+    raw_sep = OmplAdapter(m.safe_set, opts)
+    simp_sep = OmplAdapter(m.safe_set, replace(opts, simplify=True))
+    raw, simp = shared_rrt_adapters(m.safe_set, opts)
+    checked = 0
+    for i, (s, g) in enumerate(result.pairs):
+        seed = result.records["rrt"][i].seed
+        assert seed == result.records["rrt-simplify"][i].seed
+        # the simplified view first for odd pairs: the order of the two views does not matter
+        views = (simp, raw) if i % 2 else (raw, simp)
+        a, b = (v.query(s, g, seed) for v in views)
+        a, b = (a, b) if views[0] is raw else (b, a)
+        planner = raw._run.planner
+        checks = planner.n_state_checks + planner.n_motion_checks
+        # a second query of either view for the same pair and seed runs nothing
+        assert np.array_equal(simp.query(s, g, seed).waypoints, b.waypoints)
+        assert planner.n_state_checks + planner.n_motion_checks == checks
+        ra, rb = raw_sep.query(s, g, seed), simp_sep.query(s, g, seed)
+        assert (a.success, b.success) == (ra.success, rb.success)
+        if not ra.success:
+            continue
+        checked += 1
+        np.testing.assert_array_equal(a.waypoints, ra.waypoints)
+        np.testing.assert_array_equal(b.waypoints, rb.waypoints)
+        assert a.plan_time_s <= b.plan_time_s
+        # the benchmark's records are the shared solve's paths
+        np.testing.assert_array_equal(result.records["rrt"][i].waypoints, a.waypoints)
+        np.testing.assert_array_equal(result.records["rrt-simplify"][i].waypoints, b.waypoints)
+    assert checked, "no pair solved: the comparison above would be vacuous"
+    # another seed is a new solve
+    s, g = result.pairs[0]
+    before = raw._run.planner.n_state_checks
+    raw.query(s, g, result.records["rrt"][0].seed + 1)
+    assert raw._run.planner.n_state_checks > before
 
 
 def test_summary_targets_and_reports(maps, result):

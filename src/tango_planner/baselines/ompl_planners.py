@@ -95,12 +95,19 @@ class BaselineResult:
         Vertices of the returned piecewise-linear path (empty when unsuccessful).
     plan_time_s : float
         Wall time of the query (planning plus simplification; PRM excludes the roadmap).
+    raw_waypoints : ndarray of shape (k, dof) or None
+        The path as the planner returned it, before simplification (with ``simplify`` off:
+        ``waypoints``; None when unsuccessful).
+    raw_time_s : float
+        Wall time up to the raw path, without the simplification (NaN when unsuccessful).
     """
 
     success: bool
     status: str
     waypoints: FloatArray
     plan_time_s: float
+    raw_waypoints: FloatArray | None = None
+    raw_time_s: float = float("nan")
 
 
 def densify_segment_points(a: FloatArray, b: FloatArray, resolution: float) -> FloatArray:
@@ -264,7 +271,14 @@ class OmplPlanner:
             return BaselineResult(False, "timeout", np.empty((0, self.dof)),
                                   time.perf_counter() - t0)
         path = pdef.getSolutionPath()
-        if self.options.simplify:
-            og.PathSimplifier(self._si).simplifyMax(path)
-        wps = np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())])
-        return BaselineResult(True, "solved", wps, time.perf_counter() - t0)
+        raw = self._waypoints(path)
+        t_raw = time.perf_counter() - t0
+        if not self.options.simplify:
+            return BaselineResult(True, "solved", raw, t_raw, raw, t_raw)
+        og.PathSimplifier(self._si).simplifyMax(path)
+        wps = self._waypoints(path)
+        return BaselineResult(True, "solved", wps, time.perf_counter() - t0, raw, t_raw)
+
+    def _waypoints(self, path: Any) -> FloatArray:
+        return np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
+                        dtype=np.float64).reshape(-1, self.dof)

@@ -12,6 +12,10 @@ benchmark then time-parameterizes and scores every path in exactly the same way
   (limits, self-collision, ``p ≥ τ``, motions checked at the same resolution as TANGO's
   verification). For PRM the roadmap is grown once by :meth:`OmplAdapter.prepare` and its time is
   reported separately; each query's time excludes it.
+* :func:`shared_rrt_adapters`: RRT raw and RRT+simplify from **one** RRT solve per query (the
+  raw view reports the path and time before ``simplifyMax``, the simplified view the path after
+  it and the time including it). This is exactly what two separate runs with the same seed give
+  (OMPL draws the same random numbers up to the simplification), at half the RRT cost.
 """
 
 from __future__ import annotations
@@ -22,14 +26,15 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.baselines import OmplOptions, OmplPlanner
+from tango_planner.baselines import BaselineResult, OmplOptions, OmplPlanner
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.plan import PlanOptions
 from tango_planner.planning.session import Planner
 
-__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "TangoAdapter"]
+__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "SharedRrtAdapter", "TangoAdapter",
+           "shared_rrt_adapters"]
 
 FloatArray = NDArray[np.float64]
 
@@ -155,3 +160,83 @@ class OmplAdapter:
         res = self._planner.plan(start, goal, rng=seed)
         wps = np.array(res.waypoints, dtype=np.float64).reshape(-1, self._planner.dof)
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), {})
+
+
+class _SharedRrtRun:
+    """One OMPL RRT solve (with simplification) per query, kept for the query's second view."""
+
+    def __init__(self, safe_set: SafeSet, options: OmplOptions) -> None:
+        self.planner = OmplPlanner(safe_set, replace(options, planner="rrt", simplify=True))
+        self._key: tuple[bytes, bytes, int] | None = None
+        self._result: BaselineResult | None = None
+
+    def result(self, start: FloatArray, goal: FloatArray, seed: int) -> BaselineResult:
+        s = np.ascontiguousarray(start, dtype=np.float64)
+        g = np.ascontiguousarray(goal, dtype=np.float64)
+        key = (s.tobytes(), g.tobytes(), int(seed))
+        if self._result is None or key != self._key:
+            self._result = self.planner.plan(s, g, rng=int(seed))
+            self._key = key
+        return self._result
+
+
+class SharedRrtAdapter:
+    """RRT raw (``simplified=False``) or RRT+simplify, one view of a shared solve.
+
+    Build the pair with :func:`shared_rrt_adapters`; whichever view is queried first for a
+    ``(start, goal, seed)`` runs RRT and ``simplifyMax`` once, the other view reuses the result.
+
+    Parameters
+    ----------
+    run : _SharedRrtRun
+    simplified : bool
+    """
+
+    reproducible = True
+
+    def __init__(self, run: _SharedRrtRun, simplified: bool) -> None:
+        self._run = run
+        self.simplified = simplified
+        self.label = "RRT+simplify" if simplified else "RRT"
+
+    def prepare(self) -> float:
+        """Nothing to prepare (single-query planner); returns 0."""
+        return 0.0
+
+    def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
+        """The shared solve's raw or simplified path and its time.
+
+        Returns
+        -------
+        QueryOutcome
+            Raw view: time up to the raw path; simplified view: time including the
+            simplification (as a separate RRT+simplify run reports it).
+        """
+        res = self._run.result(start, goal, seed)
+        dof = self._run.planner.dof
+        if not res.success:
+            return QueryOutcome(False, res.status, np.zeros((0, dof)), float(res.plan_time_s),
+                                {})
+        if self.simplified:
+            return QueryOutcome(True, res.status, res.waypoints, float(res.plan_time_s), {})
+        raw = res.raw_waypoints if res.raw_waypoints is not None else res.waypoints
+        return QueryOutcome(True, res.status, raw, float(res.raw_time_s), {})
+
+
+def shared_rrt_adapters(safe_set: SafeSet, options: OmplOptions
+                        ) -> tuple[SharedRrtAdapter, SharedRrtAdapter]:
+    """RRT raw and RRT+simplify adapters that share one RRT solve per query.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    options : OmplOptions
+        Time limit, resolution and range of the RRT (``planner`` and ``simplify`` are set).
+
+    Returns
+    -------
+    (SharedRrtAdapter, SharedRrtAdapter)
+        The raw view and the simplified view.
+    """
+    run = _SharedRrtRun(safe_set, options)
+    return SharedRrtAdapter(run, False), SharedRrtAdapter(run, True)

@@ -11,7 +11,9 @@ Protocol
   - ``tango``: this project's planner on MAP (attach, GCS shortest path, dense verification);
   - ``rrt`` / ``rrt-simplify``: OMPL 2.0 RRT, raw (the paper's "standard RRT") and after
     ``PathSimplifier.simplifyMax``. Both get the *same* OMPL seed per pair, so the simplified path
-    is the simplification of the raw one (RRT with exact-solution termination is reproducible);
+    is the simplification of the raw one; when both run, RRT is solved once per pair and both
+    are read from that solve (raw: path and time before the simplification; simplified: after
+    it, time included), which is what two runs with the same seed give, at half the cost;
   - ``rrtconnect``: OMPL RRTConnect;
   - ``prm``: OMPL PRM with a roadmap grown once before the first query (multi-query, like the
     map); the roadmap time is reported separately and excluded from the query times;
@@ -741,7 +743,12 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
     """
     from tango_planner.baselines import OmplOptions
     from tango_planner.bench._pairs import MIN_DISTANCE_FRACTION, random_pairs
-    from tango_planner.bench._planners import OmplAdapter, PlannerAdapter, TangoAdapter
+    from tango_planner.bench._planners import (
+        OmplAdapter,
+        PlannerAdapter,
+        TangoAdapter,
+        shared_rrt_adapters,
+    )
     from tango_planner.planning.verify import densify, verify_path
 
     opts = options or BenchPlanOptions()
@@ -767,8 +774,16 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
     min_distance = MIN_DISTANCE_FRACTION * float(np.linalg.norm(robot.extent))
 
     adapters: dict[str, PlannerAdapter] = {}
+    shared: dict[str, PlannerAdapter] = {}
+    if set(_RRT_KEYS) <= set(opts.planners):
+        # one RRT solve per pair for both views (same seed: FAMILY puts them together)
+        raw, simplified = shared_rrt_adapters(safe_set, OmplOptions(
+            planner="rrt", time_limit=opts.time_limit, resolution=opts.resolution))
+        shared = {"rrt": raw, "rrt-simplify": simplified}
     for k in opts.planners:
-        if k == "tango":
+        if k in shared:
+            adapters[k] = shared[k]
+        elif k == "tango":
             adapters[k] = TangoAdapter(cspace_map, LABELS[k])
         elif k == "ablation" and ablation_map is not None:
             adapters[k] = TangoAdapter(ablation_map, LABELS[k])
