@@ -230,3 +230,30 @@ def test_verify_path_detects_violation(tiny_map):
     bad = np.vstack([tiny_map.regions[0].seed, np.zeros(3)])  # ends at the singular configuration
     chk = verify_path(densify(bad, 0.01), tiny_map.safe_set)
     assert not chk.ok and chk.reason == "density"
+
+
+def test_isolated_grown_region_falls_back_to_a_wider_connector(tiny_map, monkeypatch):
+    """A grown region that touches no map region would leave the endpoint cut off: it is
+    discarded and a connector looking at more regions attaches the endpoint instead."""
+    from tango_planner.planning import plan as plan_mod
+    from tango_planner.regions.polytope import Polytope
+
+    m = tiny_map
+    x = _uncovered_safe_points(m)[0]
+    ws = PlanningWorkspace(m)
+    tries: list[int] = []
+    real = PlanningWorkspace._connector
+
+    def connector(self, x, max_step, n_try=8):
+        tries.append(n_try)
+        return None if n_try == 8 else real(self, x, max_step, n_try)
+
+    # a tiny certified-looking box around x that intersects nothing of the map
+    box = Polytope.from_box(x - 1e-6, x + 1e-6)
+    monkeypatch.setattr(PlanningWorkspace, "_connector", connector)
+    monkeypatch.setattr(PlanningWorkspace, "_grow", lambda self, seed, extra, rng: box)
+    att = ws.attach(x, m.regions[0].seed, PlanOptions())
+    assert tries == [8, plan_mod._WIDE_CONNECTOR_TRY]
+    assert att.attached["start"] == "connector"
+    assert att.graph.n_regions == m.graph.n_regions  # the isolated region was not kept
+    assert verify_path(densify(np.vstack([x, att.connectors["start"]]), 0.005), m.safe_set).ok

@@ -11,6 +11,8 @@
    free, a region is grown at the point with the map's obstacles (IRIS, certified as in the
    build) *for this query only* and added to a query-local copy of the region graph
    (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`).
+   A grown region that intersects no other region is discarded (it would leave the endpoint cut
+   off); then a connector to any of the 32 nearest regions is the last try.
    ``attach_order="grow"`` tries the region first and the connector second;
 2. **solve and repair** (:meth:`PlanningWorkspace.solve_and_repair` → :class:`VerifiedPath`):
    the shortest path through the graph of convex sets
@@ -59,6 +61,9 @@ __all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWor
 FloatArray = NDArray[np.float64]
 #: Containment tolerance of the attach step (on ``A x ≤ b``).
 _ATTACH_TOL = 1e-9
+#: Regions a connector tries when neither the first connector nor a grown region attached the
+#: endpoint (the first try looks at 8).
+_WIDE_CONNECTOR_TRY = 32
 
 
 class PlanStatus(StrEnum):
@@ -517,25 +522,27 @@ class PlanningWorkspace:
                             f"{name} is in no map region (attach disabled)", {"attached": attached})
             entry = (self._connector(x, opts.max_step) if opts.attach_order == "connector"
                      else None)
-            P = None
+            grown: RegionGraph | None = None
             if entry is None:
                 P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
-                if P is None or not P.contains(x, _ATTACH_TOL)[0]:
-                    P = None
-                    if opts.attach_order == "grow":
-                        # no certified region at the point: connect it by a straight, densely
-                        # verified segment to a nearby map region
-                        entry = self._connector(x, opts.max_step)
-            if P is None:
+                if P is not None and P.contains(x, _ATTACH_TOL)[0]:
+                    grown = graph.add_region(P)
+                    if not np.any(grown.edges == grown.n_regions - 1):
+                        grown = None  # it touches no region: the endpoint would stay cut off
+            if grown is None and entry is None:
+                # no (connected) certified region at the point: a straight, densely verified
+                # segment to one of the nearest regions, looking further than the first try
+                entry = self._connector(x, opts.max_step, n_try=_WIDE_CONNECTOR_TRY)
+            if grown is None:
                 if entry is None:
                     return Stop(PlanStatus.ATTACH_FAILED,
                                 f"no verified straight connection from the {name} to a map "
-                                f"region exists and no certified region could be grown there",
-                                {"attached": attached})
+                                f"region exists and no certified region connected to the map "
+                                f"could be grown there", {"attached": attached})
                 connectors[name] = entry
                 attached[name] = "connector"
                 continue
-            graph = graph.add_region(P)
+            graph = grown
             seeds = (*seeds, x.copy())
             attached[name] = "grown"
         if graph is not self.map.graph:
