@@ -55,10 +55,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner.bench._scene_checks import panda7, recheck_path
 from tango_planner.errors import ConfigError, InputError, TangoError
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
+    from tango_planner.mapping.build import PrebuiltTT
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.mapping.options import BuildOptions
     from tango_planner.robots.robot import Robot
@@ -198,34 +200,6 @@ class QueryRecord:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
-def recheck_path(waypoints: FloatArray, robot: Robot, safe_set: Any, step: float
-                 ) -> tuple[bool, bool]:
-    """Re-check a polyline at ``step`` rad (∞-norm) against the robot's scene.
-
-    Returns
-    -------
-    collision_free : bool
-        Every sample within the limits and free of self and world collision.
-    safe : bool
-        Every sample also has ``p ≥ τ``.
-    """
-    from tango_planner.planning.verify import densify
-
-    pts = densify(waypoints, step)
-    free = bool(np.all(robot.within_limits(pts)) and not np.any(robot.in_collision(pts)))
-    safe = free and bool(np.all(safe_set.classify(pts, check_collision=False).safe))
-    return free, safe
-
-
-def _base_robot(fingers: float) -> Robot:
-    from tango_planner.robots import load_robot
-    from tango_planner.robots.robot import RobotSpec
-    from tango_planner.robots.urdf import FINGER_PARAM
-
-    params = ((FINGER_PARAM, float(fingers)),) if fingers else ()
-    return load_robot(RobotSpec(name="panda7", params=params))
-
-
 def _build_options(opts: BenchMbmOptions) -> BuildOptions:
     from tango_planner.mapping.options import BuildOptions
 
@@ -236,10 +210,17 @@ def _build_options(opts: BenchMbmOptions) -> BuildOptions:
 
 
 def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
-             progress: bool) -> tuple[CSpaceMap, float, bool]:
-    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached)."""
+             progress: bool, tt_slot: list[PrebuiltTT]
+             ) -> tuple[CSpaceMap, float, bool, float | None]:
+    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached,
+    build CPU s: user + system of this process and its reaped workers; None when cached).
+
+    ``tt_slot`` holds the TT-cross of the last map built here (p does not depend on the
+    scene): reused when it fits this build, else replaced; its time counts in the build that
+    ran it.
+    """
     from tango_planner.mapping import load_map, save_map
-    from tango_planner.mapping.build import build_map
+    from tango_planner.mapping.build import PrebuiltTT, build_map
 
     key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(), "opts": bopts.to_dict(),
                                      "seed": seed}, sort_keys=True, default=str).encode()
@@ -248,14 +229,27 @@ def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None
     if path and os.path.exists(path):
         m = load_map(path)
         total = m.report.timings_s.get("total")
-        return m, float(total) if total is not None else float("nan"), True
+        return m, float(total) if total is not None else float("nan"), True, None
     t0 = time.perf_counter()
-    m = build_map(robot, bopts, rng=seed, progress=progress, reuse_tt=True)
+    c0 = _cpu_s()
+    tt = tt_slot[0] if tt_slot and tt_slot[0].fits(robot, bopts, rng=seed) else None
+    m = build_map(robot, bopts, rng=seed, progress=progress, tt=tt)
+    cpu = _cpu_s() - c0
+    if tt is None:
+        tt_slot[:] = [PrebuiltTT.from_map(m)]
     dt = time.perf_counter() - t0
     if path:
         os.makedirs(cache_dir or ".", exist_ok=True)
         save_map(m, path, include_timings=True)
-    return m, dt, False
+    return m, dt, False, cpu
+
+
+def _cpu_s() -> float:
+    """User + system CPU seconds of this process and its terminated children."""
+    import resource
+
+    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
 
 
 def _seed(entropy: int, index: int, planner: str) -> int:
@@ -330,12 +324,18 @@ def _usability(problems: list[MbmProblem], base: Robot, robot: Robot, safe_set: 
                      density=safe_set.density, tau=safe_set.tau)
 
 
-def _map_facts(m: CSpaceMap, build_s: float, cached: bool) -> dict[str, Any]:
+def _map_facts(m: CSpaceMap, build_s: float, cached: bool, build_cpu_s: float | None
+               ) -> dict[str, Any]:
     from tango_planner.bench.plan import map_facts
 
     facts = map_facts(m)
     facts["build_time_s"] = build_s
+    facts["build_cpu_s"] = build_cpu_s
     facts["cached"] = cached
+    r = m.report.regions
+    facts["failed_seeds"] = r.n_dropped
+    facts["failed_seed_reasons"] = dict(r.dropped_reasons)
+    facts["region_stop_reason"] = r.stop_reason
     return facts
 
 
@@ -377,7 +377,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     n_read = max(opts.problems if "multi" in opts.protocols else 0,
                  opts.single if "single" in opts.protocols else 0)
     problems = {sc: list(find_problems(root, [sc], limit=max(1, n_read))) for sc in names}
-    base = _base_robot(opts.fingers)
+    base = panda7(opts.fingers)
     bopts = _build_options(opts)
     gamma = bopts.resolved(base).gamma
     density = make_density(base, DensityOptions(metric=bopts.metric, gamma=float(gamma or 0.1),
@@ -387,6 +387,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     usab: dict[str, Any] = {}
     maps: dict[str, Any] = {}
     records: list[QueryRecord] = []
+    tt_slot: list[PrebuiltTT] = []  # the TT-cross shared by the maps of every scene
 
     def result() -> dict[str, Any]:
         return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
@@ -424,12 +425,13 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                 mp = probs[:opts.problems]
                 scene = load_scene(mp[0].scene_file)
                 robot = base.with_scene(scene)
-                cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                            f"{sc}-{mp[0].number:04d}", opts.progress)
+                cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                                                f"{sc}-{mp[0].number:04d}", opts.progress,
+                                                tt_slot)
                 shared = _usability(mp, base, robot, cmap.safe_set)
                 usab[sc]["shared_scene"] = count_reasons(shared)
                 usab[sc]["shared_scene_file"] = str(mp[0].scene_file)
-                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached)
+                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached, bc)
                 ok = [pr for pr, u in zip(mp, shared, strict=True) if u.usable]
                 if bar is not None:
                     bar.update(len(mp) - len(ok))
@@ -444,9 +446,10 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                             bar.update(1)
                         continue
                     robot = base.with_scene(load_scene(pr.scene_file))
-                    cmap, bt, cached = _map_for(robot, bopts, opts.seed, cache_dir,
-                                                f"{sc}-{pr.number:04d}", opts.progress)
-                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached)
+                    cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                                                    f"{sc}-{pr.number:04d}", opts.progress,
+                                                    tt_slot)
+                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached, bc)
                     records += _run_queries("single", sc, [pr], cmap, opts,
                                             1000 * si + 500 + j, bar, build_time=bt)
                     if on_partial is not None:
@@ -564,11 +567,17 @@ def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> st
                 lines.append(f"- vs {LABELS[b]}: TANGO higher on {c['wins']} of "
                              f"{c['non_tied']} non-tied ({share}), {c['ties']} ties")
     lines += ["", "## Maps", "", "| map | regions | edges | coverage | safe fraction | τ | "
-              "build [s] | cached |", "|---|---|---|---|---|---|---|---|"]
+              "build [s] | build CPU [s] | failed seeds | stopped on | cached |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for k, m in res["maps"].items():
+        why = m.get("failed_seed_reasons") or {}
+        failed = (f"{m['failed_seeds']} ({', '.join(f'{n} {r}' for r, n in why.items())})"
+                  if m.get("failed_seeds") else str(m.get("failed_seeds", "–")))
         lines.append(f"| {k} | {m['n_regions']} | {m['n_edges']} | "
                      f"{100 * m['coverage']:.1f} % | {100 * m['safe_fraction']:.1f} % | "
-                     f"{m['tau']:.4g} | {_f(m['build_time_s'])} | {m['cached']} |")
+                     f"{m['tau']:.4g} | {_f(m['build_time_s'])} | "
+                     f"{_f(m.get('build_cpu_s'))} | {failed} | "
+                     f"{m.get('region_stop_reason') or '–'} | {m['cached']} |")
     lines += ["", f"wall time {res['wall_time_s']:.0f} s"]
     if machine:
         lines.append(machine)
