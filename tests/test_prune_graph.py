@@ -154,3 +154,54 @@ def test_a_region_too_thin_to_sample_is_kept_not_an_error() -> None:
     res = prune_regions([big, thin], PruneOptions(), rng=0)
     assert set(res.kept.tolist()) == {0, 1}
     assert res.covered_fraction[0] == 0.0 and np.isnan(res.covered_fraction[1])
+
+
+def _random_regions(seed: int, n_seeds: int) -> list[Region]:
+    rng = np.random.default_rng(seed)
+    lo, hi = -np.pi * np.ones(3), np.pi * np.ones(3)
+    rs = grow_regions(rng.uniform(lo, hi, (n_seeds, 3)), rng.uniform(lo, hi, (300, 3)), [], lo,
+                      hi, IrisOptions(n_workers=1, batch_size=n_seeds))
+    return list(rs.regions)
+
+
+def test_graph_on_a_process_pool_equals_inline() -> None:
+    from tango_planner._parallel import local_executor, terminate_executor
+
+    regs = _random_regions(3, 25)
+    g = build_graph(regs, min_radius=1e-3)
+    ex = local_executor(2)
+    try:
+        gp = build_graph(regs, min_radius=1e-3, executor=ex)
+    finally:
+        terminate_executor(ex)
+    assert g.n_edges > 10
+    np.testing.assert_array_equal(gp.edges, g.edges)
+    np.testing.assert_array_equal(gp.centers, g.centers)
+    np.testing.assert_array_equal(gp.radii, g.radii)
+
+
+def test_covered_fractions_equal_a_per_region_recount() -> None:
+    """The stacked membership test gives each region's covered fraction as a loop over its
+    candidate covers would (same samples: the region's own stream)."""
+    from tango_planner._rng import spawn_seeds
+
+    regs = _random_regions(7, 40)
+    res = prune_regions(regs, PruneOptions(max_covered_fraction=0.8), rng=4)
+    seqs = spawn_seeds(4, len(regs))
+    vols = np.array([r.volume_proxy for r in regs])
+    kept_so_far: list[int] = []
+    checked = 0
+    for i in sorted(range(len(regs)), key=lambda k: (-vols[k], k)):
+        reg = regs[i]
+        cand = [j for j in kept_so_far
+                if np.all(regs[j].box_lower <= reg.box_upper)
+                and np.all(regs[j].box_upper >= reg.box_lower)]
+        if cand and i not in res.dropped_contained:
+            x = sample_uniform(reg.polytope, 1000, np.random.Generator(np.random.PCG64(seqs[i])),
+                               box=(reg.box_lower, reg.box_upper))
+            inside = np.stack([regs[j].polytope.contains(x, tol=0.0) for j in cand])
+            assert res.covered_fraction[i] == pytest.approx(inside.mean(axis=1).max(), abs=1e-12)
+            checked += 1
+        if i in res.kept:
+            kept_so_far.append(i)
+    assert checked > 5 and res.dropped_covered.size > 0

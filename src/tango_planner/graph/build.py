@@ -7,11 +7,14 @@ pre-filter, then the Chebyshev radius of each candidate intersection must exceed
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from concurrent.futures import Executor
 
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner._parallel import SharedPayload
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.edges import candidate_pairs, edges_to
 from tango_planner.graph.region_graph import RegionGraph
@@ -20,7 +23,14 @@ from tango_planner.regions.polytope import Polytope, bounding_box
 __all__ = ["build_graph", "candidate_pairs"]
 
 
-def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3) -> RegionGraph:
+def _edges_task(shared: SharedPayload, items: list[tuple[int, NDArray[np.int64]]]
+                ) -> list[tuple[NDArray[np.int64], NDArray[np.float64], NDArray[np.float64]]]:
+    polys, lo, hi, min_radius = shared.payload
+    return [edges_to(i, polys, lo, hi, others, min_radius) for i, others in items]
+
+
+def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3,
+                executor: Executor | None = None) -> RegionGraph:
     """Graph of regions with an edge for each pair whose intersection has a large enough ball.
 
     Parameters
@@ -29,6 +39,9 @@ def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3) -> Regio
         Objects with ``polytope`` (and ideally ``box_lower``/``box_upper``), or ``Polytope``\\ s.
     min_radius : float
         Minimum Chebyshev radius (rad, ≥ 0) of ``P_i ∩ P_j`` for an edge.
+    executor : concurrent.futures.Executor, optional
+        Runs the Chebyshev LPs in chunks of regions (the map build passes its pool); the
+        graph is the same as without it. Default: inline.
 
     Returns
     -------
@@ -73,8 +86,26 @@ def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3) -> Regio
     radii: list[NDArray[np.float64]] = []
     firsts, starts = np.unique(pairs[:, 0], return_index=True)
     bounds = [*starts.tolist(), pairs.shape[0]]
-    for n, i in enumerate(firsts.tolist()):
-        nb, c, r = edges_to(i, polys, lo, hi, pairs[bounds[n]:bounds[n + 1], 1], min_radius)
+    items = [(i, pairs[bounds[n]:bounds[n + 1], 1]) for n, i in enumerate(firsts.tolist())]
+    if executor is None or len(items) < 2:
+        results = [edges_to(i, polys, lo, hi, others, min_radius) for i, others in items]
+    else:
+        # chunks of consecutive regions with about equal numbers of candidate pairs, four per
+        # worker; every LP is the one the inline loop solves, so the graph does not change
+        n_chunks = 4 * int(getattr(executor, "_max_workers", 2))
+        per = max(1, math.ceil(pairs.shape[0] / n_chunks))
+        chunks: list[list[tuple[int, NDArray[np.int64]]]] = [[]]
+        count = 0
+        for it in items:
+            if count >= per:
+                chunks.append([])
+                count = 0
+            chunks[-1].append(it)
+            count += it[1].size
+        shared = SharedPayload((polys, lo, hi, min_radius))
+        results = [res for part in executor.map(_edges_task, [shared] * len(chunks), chunks)
+                   for res in part]
+    for (i, _), (nb, c, r) in zip(items, results, strict=True):
         edges.append(np.stack([np.full(nb.size, i, dtype=np.int64), nb], axis=1))
         centers.append(c)
         radii.append(r)

@@ -684,7 +684,7 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                                    rng=np.random.default_rng(streams["prune"]))
         regions: tuple[Region, ...] = pruned.regions
         with prog.stage("region graph"):
-            graph = build_graph(regions, min_radius=opts.min_edge_radius)
+            graph = build_graph(regions, min_radius=opts.min_edge_radius, executor=pool)
         with prog.stage("coverage"):
             cov = coverage(graph.regions, safe_set, rng=np.random.default_rng(streams["cover"]))
     except BaseException as exc:

@@ -270,15 +270,17 @@ def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin
     rows: list[FloatArray] = []
     offs: list[float] = []
 
-    X = obstacles.points
-    if X.shape[0]:
-        U = (X - d) @ Cinv.T
-        dist2 = np.einsum("ij,ij->i", U, U)
-        order = np.argsort(dist2, kind="stable")
-        rem = order  # remaining point indices, ascending distance
+    # Remaining points, in index order: their rows ``Xr`` and metric distances ``dr``. The
+    # nearest one is found by argmin when a plane is due (its first minimum: ties go to the
+    # lower index, the order of a stable sort by distance), not by sorting all of them: most are
+    # excluded by the first few planes.
+    Xr = obstacles.points
+    if Xr.shape[0]:
+        U = (Xr - d) @ Cinv.T
+        dr = np.einsum("ij,ij->i", U, U)
     else:
-        dist2 = np.empty(0)
-        rem = np.empty(0, dtype=np.int64)
+        dr = np.empty(0)
+    nearest = int(np.argmin(dr)) if dr.size else -1
 
     V = obstacles.hull_vertices
     offsets = obstacles.hull_offsets
@@ -315,7 +317,7 @@ def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin
         # Smallest remaining point distance vs the top of the hull heap.
         while heap and not alive[heap[0][2]]:
             heapq.heappop(heap)
-        pd = float(dist2[rem[0]]) if rem.size else math.inf
+        pd = float(dr[nearest]) if dr.size else math.inf
         if heap and heap[0][0] < pd:
             _, exact, j = heap[0]
             if not exact:
@@ -331,18 +333,23 @@ def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin
             a0 = M @ (xstar - d)
             a0 = a0 / max(float(np.linalg.norm(a0)), 1e-300)
             a, off = add_plane(xstar, float(np.min(V[lo_:hi_] @ a0)))
-        elif rem.size:
-            xstar = X[rem[0]]
+        elif dr.size:
+            xstar = Xr[nearest]
             a, off = add_plane(xstar, None)
-            rem = rem[1:]
+            drop = np.ones(dr.size, dtype=bool)
+            drop[nearest] = False
+            Xr, dr = Xr[drop], dr[drop]
         else:
             break
         rows.append(a)
         offs.append(off)
         # An obstacle counts as excluded only once it is ``margin`` beyond the plane; one that is
         # beyond by less stays in the queue and later gets a plane of its own.
-        if rem.size:
-            rem = rem[X[rem] @ a < off + margin]
+        if dr.size:
+            keep = Xr @ a < off + margin
+            if not keep.all():
+                Xr, dr = Xr[keep], dr[keep]
+            nearest = int(np.argmin(dr)) if dr.size else -1
         if nh:
             mins = np.minimum.reduceat(V @ a, offsets)
             alive &= ~(mins >= off + margin)
@@ -738,8 +745,11 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                     if on_chunk is not None:
                         on_chunk([r for r, _ in part])
             else:
-                # Two chunks per worker for load balance; chunking never changes the result.
-                size = max(1, math.ceil(len(items) / (2 * max(1, n_parallel))))
+                # Four chunks per worker for load balance (one seed per task for the coverage
+                # rounds of 8 seeds on 2 workers: a seed's cost varies several-fold with its
+                # refinements, and two chunks per worker left a worker idle for much of a
+                # round). Chunking never changes the result.
+                size = max(1, math.ceil(len(items) / (4 * max(1, n_parallel))))
                 chunks = [items[j:j + size] for j in range(0, len(items), size)]
                 results = []
                 for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):

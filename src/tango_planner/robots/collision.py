@@ -22,8 +22,8 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
    cull over all pairs and configurations at once, then the segment test on the survivors). A
    configuration whose capsules are all apart is certainly free; the rest go to step 2. On
    uniform ``panda4`` samples about 10 % of configurations pass on (about 5 % collide). The
-   filter costs about 2–3 µs per configuration plus about 1 ms per call, so batches below
-   ``min_filter_batch`` skip it.
+   filter costs about 2–3 µs per configuration plus about 0.7 ms per call, the exact check about
+   0.15 ms per configuration (panda4), so batches below ``min_filter_batch`` (8) skip it.
 2. **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool``
    (stopping at the first colliding pair of each configuration): no Python call per
    configuration.
@@ -72,8 +72,9 @@ FloatArray = NDArray[np.float64]
 DEFAULT_COLLISION_CHUNK = 4096
 #: Inflation of the pre-filter capsules in m (only affects speed, never the answer).
 DEFAULT_MARGIN = 1e-3
-#: Batches smaller than this go straight to the exact check (the filter has a fixed cost).
-DEFAULT_MIN_FILTER_BATCH = 32
+#: Batches smaller than this go straight to the exact check (the filter has a fixed cost of
+#: about five exact checks; the certificate's bisection steps classify batches of 5-30).
+DEFAULT_MIN_FILTER_BATCH = 8
 #: Capsule half-lengths tried per geometry, as fractions of its half-extent along its main axis.
 _N_HALF_LENGTHS = 25
 #: Segments are treated as parallel below this ``sin² θ``.
@@ -586,7 +587,7 @@ class PinocchioCollision(BatchedCollisionCheck):
     margin : float
         Inflation of the pre-filter capsules in m (≥ 0; speed only, never the answer).
     min_filter_batch : int
-        Batches smaller than this skip the pre-filter (its fixed cost, about 1 ms per call,
+        Batches smaller than this skip the pre-filter (its fixed cost, about 0.7 ms per call,
         exceeds the exact check of a few configurations).
 
     Raises
