@@ -245,6 +245,23 @@ def test_inside_test_matches_delaunay_in_4d() -> None:
     assert h.n_vertices < 400
 
 
+def test_swallowing_test_in_row_blocks_matches_all_facets_at_once() -> None:
+    """More safe points than one row block: the blocked test keeps exactly the points within
+    atol of every facet (checked against the full product), in their order."""
+    from tango_planner.regions import obstacles as ob
+
+    rng = np.random.default_rng(12)
+    pts = rng.normal(size=(600, 4))
+    h = ob._hull(pts, 1e-9)
+    safe = rng.normal(size=(3 * ob._ROW_BLOCK + 17, 4)) * 1.1
+    cand = np.flatnonzero(rng.random(safe.shape[0]) < 0.9).astype(np.int64)
+    got = ob._inside(safe, h, cand)
+    want = cand[np.max(safe[cand] @ h.A.T - h.b, axis=1) <= h.atol]
+    assert cand.size > 2 * ob._ROW_BLOCK and 0 < want.size < cand.size
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(ob._inside(safe, h, cand[:50]), want[want < cand[50]])
+
+
 def test_pipeline_cluster_then_obstacles_3d() -> None:
     rng = np.random.default_rng(9)
     t = rng.uniform(0, np.pi, 1500)

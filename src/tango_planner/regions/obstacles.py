@@ -113,7 +113,9 @@ def _max_violation(x: FloatArray, A: FloatArray, b: FloatArray) -> FloatArray:
         return out
     step = max(1, _CHUNK_ENTRIES // A.shape[0])
     for s in range(0, x.shape[0], step):
-        out[s : s + step] = np.max(x[s : s + step] @ A.T - b, axis=1)
+        v = x[s : s + step] @ A.T
+        v -= b  # in place: the same differences without a second temporary
+        out[s : s + step] = v.max(axis=1)
     return out
 
 
@@ -618,13 +620,31 @@ def _inside(safe: FloatArray, h: _Hull, candidates: IntArray | None = None) -> I
     if h.A_eq.shape[0] and cand.size:
         on = np.all(np.abs(x @ h.A_eq.T - h.b_eq) <= h.atol, axis=1)
         cand, x = cand[on], x[on]
+    if cand.size <= _ROW_BLOCK:
+        return cand[_inside_facets(x, h)]
+    # many points: blocks of rows, so each (rows × facets) product stays in cache; a point's
+    # test is the same comparison whichever block it is in
+    keep = [cand[s : s + _ROW_BLOCK][_inside_facets(x[s : s + _ROW_BLOCK], h)]
+            for s in range(0, cand.size, _ROW_BLOCK)]
+    return np.concatenate(keep)
+
+
+#: Points per block of the point-in-hull test (a block's products fit in a core's cache).
+_ROW_BLOCK = 2048
+
+
+def _inside_facets(x: FloatArray, h: _Hull) -> IntArray:
+    """Positions of the rows of ``x`` within ``h.atol`` of every facet of ``h``: the facets in
+    blocks of :data:`_FACET_BLOCK`, dropping rows as soon as they violate one."""
+    pos = np.arange(x.shape[0], dtype=np.int64)
     for s in range(0, h.A.shape[0], _FACET_BLOCK):
-        if cand.size == 0:
+        if pos.size == 0:
             break
         A, b = h.A[s : s + _FACET_BLOCK], h.b[s : s + _FACET_BLOCK]
         ok = _max_violation(x, A, b) <= h.atol
-        cand, x = cand[ok], x[ok]
-    return cand
+        if not ok.all():
+            pos, x = pos[ok], x[ok]
+    return pos
 
 
 def _inside_vertices(X: FloatArray, V: FloatArray, atol: float,
