@@ -408,3 +408,15 @@ def test_pool_threads_alive_tracks_live_pools():
     assert _pool_threads_alive() and manager is not None and manager.is_alive()
     ex.shutdown(wait=True)
     assert not manager.is_alive() and _pool_threads_alive() == before
+
+
+def test_group_by_size_closes_groups_at_the_target() -> None:
+    from tango_planner._parallel import group_by_size
+    from tango_planner.errors import ConfigError
+
+    assert group_by_size(list("abcde"), [3, 1, 5, 1, 1], 4) == [["a", "b"], ["c"], ["d", "e"]]
+    assert group_by_size([], [], 10) == []
+    assert group_by_size([1, 2], [0, 0], 1) == [[1, 2]]
+    for bad in ((["a"], [1], 0), (["a", "b"], [1], 3)):
+        with pytest.raises(ConfigError, match="group_by_size"):
+            group_by_size(*bad)

@@ -30,11 +30,11 @@ import threading
 import time
 import uuid
 import weakref
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from concurrent.futures import process as _cf_process
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, TypeVar
 
 from tango_planner.errors import ConfigError, DependencyMissingError, ExecutorError
 
@@ -43,17 +43,57 @@ __all__ = [
     "SharedPayload",
     "dask_executor",
     "executor_failure",
+    "group_by_size",
     "local_executor",
     "needs_pickling",
     "owned",
     "terminate_executor",
 ]
 
+T = TypeVar("T")
 #: Seconds between two parent-PID checks of a local worker (fallback where prctl is missing).
 PARENT_POLL_S = 0.5
 #: Seconds to wait for terminated local workers to exit before giving up on them.
 _JOIN_TIMEOUT_S = 5.0
 _PR_SET_PDEATHSIG = 1
+
+
+def group_by_size(items: Sequence[T], sizes: Sequence[int], target: int) -> list[list[T]]:
+    """Consecutive items in groups of about ``target`` total size (tasks for an executor).
+
+    A group is closed once its size reaches ``target``; the grouping depends only on the sizes,
+    never on the executor, so results assembled in item order do not depend on it.
+
+    Parameters
+    ----------
+    items : sequence
+    sizes : sequence of int
+        Size of each item (same length as ``items``).
+    target : int
+        Size at which a group is closed (≥ 1).
+
+    Returns
+    -------
+    list of list
+        Non-empty groups, in item order (none for no items).
+
+    Raises
+    ------
+    ConfigError
+        ``target < 1`` or ``sizes`` of another length than ``items``.
+    """
+    if target < 1 or len(sizes) != len(items):
+        raise ConfigError(f"group_by_size: target must be >= 1 and one size per item, got "
+                          f"target {target}, {len(sizes)} sizes for {len(items)} items")
+    groups: list[list[T]] = [[]]
+    size = 0
+    for item, n in zip(items, sizes, strict=True):
+        if size >= target:
+            groups.append([])
+            size = 0
+        groups[-1].append(item)
+        size += int(n)
+    return [g for g in groups if g]
 
 
 def _set_parent_death_signal() -> bool:

@@ -14,7 +14,7 @@ from concurrent.futures import Executor
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner._parallel import SharedPayload
+from tango_planner._parallel import SharedPayload, group_by_size
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.edges import candidate_pairs, edges_to
 from tango_planner.graph.region_graph import RegionGraph
@@ -93,15 +93,8 @@ def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3,
         # chunks of consecutive regions with about equal numbers of candidate pairs, four per
         # worker; every LP is the one the inline loop solves, so the graph does not change
         n_chunks = 4 * int(getattr(executor, "_max_workers", 2))
-        per = max(1, math.ceil(pairs.shape[0] / n_chunks))
-        chunks: list[list[tuple[int, NDArray[np.int64]]]] = [[]]
-        count = 0
-        for it in items:
-            if count >= per:
-                chunks.append([])
-                count = 0
-            chunks[-1].append(it)
-            count += it[1].size
+        chunks = group_by_size(items, [it[1].size for it in items],
+                               max(1, math.ceil(pairs.shape[0] / n_chunks)))
         shared = SharedPayload((polys, lo, hi, min_radius))
         results = [res for part in executor.map(_edges_task, [shared] * len(chunks), chunks)
                    for res in part]

@@ -76,7 +76,7 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 from scipy.spatial import ConvexHull, QhullError
 
-from tango_planner._parallel import SharedPayload
+from tango_planner._parallel import SharedPayload, group_by_size
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.polytope import Polytope
@@ -908,15 +908,7 @@ def _swallow_task(shared: SharedPayload, nodes: list[_Node]) -> list[_Outcome]:
 def _run_level(shared: SharedPayload, nodes: list[_Node],
                executor: Executor | None) -> list[_Outcome]:
     """Test all parts of one level; tasks of about ``_TASK_POINTS`` points, fixed by the data."""
-    groups: list[list[_Node]] = [[]]
-    size = 0
-    for node in nodes:
-        if size >= _TASK_POINTS:
-            groups.append([])
-            size = 0
-        groups[-1].append(node)
-        size += int(node.idx.size)
-    groups = [g for g in groups if g]
+    groups = group_by_size(nodes, [int(node.idx.size) for node in nodes], _TASK_POINTS)
     if executor is None or len(groups) <= 1:
         outs = [_swallow_task(shared, g) for g in groups]
     else:
