@@ -22,8 +22,8 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
    cull over all pairs and configurations at once, then the segment test on the survivors). A
    configuration whose capsules are all apart is certainly free; the rest go to step 2. On
    uniform ``panda4`` samples about 10 % of configurations pass on (about 5 % collide). The
-   filter costs about 2–3 µs per configuration plus about 1 ms per call, so batches below
-   ``min_filter_batch`` skip it.
+   filter costs about 2–3 µs per configuration plus about 0.7 ms per call, the exact check about
+   0.15 ms per configuration (panda4), so batches below ``min_filter_batch`` (8) skip it.
 2. **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool``
    (stopping at the first colliding pair of each configuration): no Python call per
    configuration.
@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import threading
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,6 +59,7 @@ __all__ = [
     "DEFAULT_COLLISION_CHUNK",
     "DEFAULT_MARGIN",
     "DEFAULT_MIN_FILTER_BATCH",
+    "BatchedCollisionCheck",
     "Capsule",
     "CapsuleFilter",
     "PinocchioCollision",
@@ -71,8 +72,9 @@ FloatArray = NDArray[np.float64]
 DEFAULT_COLLISION_CHUNK = 4096
 #: Inflation of the pre-filter capsules in m (only affects speed, never the answer).
 DEFAULT_MARGIN = 1e-3
-#: Batches smaller than this go straight to the exact check (the filter has a fixed cost).
-DEFAULT_MIN_FILTER_BATCH = 32
+#: Batches smaller than this go straight to the exact check (the filter has a fixed cost of
+#: about five exact checks; the certificate's bisection steps classify batches of 5-30).
+DEFAULT_MIN_FILTER_BATCH = 8
 #: Capsule half-lengths tried per geometry, as fractions of its half-extent along its main axis.
 _N_HALF_LENGTHS = 25
 #: Segments are treated as parallel below this ``sin² θ``.
@@ -388,74 +390,57 @@ def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
     return removed
 
 
-class PinocchioCollision:
-    """Self-collision model over the movable collision pairs of a reduced pinocchio model.
+class _PreFilter(Protocol):
+    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's box filter)."""
 
-    Implements the :class:`~tango_planner.robots.robot.CollisionModel` protocol.
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``: ``False`` only where
+        certainly free."""
+        ...
 
-    Parameters
-    ----------
-    model : pinocchio.Model
-        Reduced kinematic model; its configuration is the robot's active joints (``nq == dof``).
-    geom_model : pinocchio.GeometryModel
-        Reduced collision geometry with the pairs to check (see :func:`select_collision_pairs`).
-    kinematics : SerialChainKinematics, optional
-        The reduced model's chain; enables the conservative capsule pre-filter (same answers,
-        faster). ``None`` checks every configuration exactly.
-    n_threads : int
-        C++ threads used by :meth:`in_collision` (≥ 1). Results do not depend on it.
-    chunk : int
-        Configurations per pre-filter pass and per C++ call (≥ 1).
-    margin : float
-        Inflation of the pre-filter capsules in m (≥ 0; speed only, never the answer).
-    min_filter_batch : int
-        Batches smaller than this skip the pre-filter (its fixed cost, about 1 ms per call,
-        exceeds the exact check of a few configurations).
 
-    Raises
-    ------
-    ConfigError
-        ``n_threads`` or ``chunk`` below 1, negative ``margin``, or a model with ``nq != nv``
-        (continuous joints).
+class BatchedCollisionCheck:
+    """Exact batched checking of a pinocchio geometry model's pairs behind an optional filter.
+
+    The batching shared by the self-collision model (:class:`PinocchioCollision`) and the
+    robot–world model (:class:`tango_planner.robots.world.WorldCollision`): input checks,
+    chunking, the pre-filter pass, the C++ ``computeCollisionsInParallel`` call on the
+    configurations the filter cannot prove free, and the per-configuration reference loop.
+    Subclasses validate with :meth:`_check_batching`, build their geometry model, then call
+    :meth:`_init_batching`.
     """
 
-    def __init__(
-        self,
-        model: Any,
-        geom_model: Any,
-        *,
-        kinematics: SerialChainKinematics | None = None,
-        n_threads: int = 1,
-        chunk: int = DEFAULT_COLLISION_CHUNK,
-        margin: float = DEFAULT_MARGIN,
-        min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
-    ) -> None:
-        import pinocchio as pin
+    model: Any
+    geom_model: Any
+    n_threads: int
+    chunk: int
+    min_filter_batch: int
+    filter: _PreFilter | None
+    _pairs: tuple[tuple[str, str], ...]
 
+    @staticmethod
+    def _check_batching(n_threads: int, chunk: int) -> None:
+        """Raise :class:`ConfigError` for ``n_threads`` or ``chunk`` below 1."""
         if n_threads < 1:
             raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
         if chunk < 1:
             raise ConfigError(f"chunk must be >= 1, got {chunk}")
-        if model.nq != model.nv:
-            raise ConfigError(
-                f"collision model needs nq == nv, got nq={model.nq}, nv={model.nv}"
-            )
+
+    def _init_batching(self, model: Any, geom_model: Any, pairs: tuple[tuple[str, str], ...],
+                       pre_filter: _PreFilter | None, *, n_threads: int, chunk: int,
+                       min_filter_batch: int) -> None:
+        """Keep the models and settings; allocate pinocchio's pool and scratch data."""
+        import pinocchio as pin
+
         self._pin = pin
         self.model = model
         self.geom_model = geom_model
+        self._pairs = pairs
+        self.filter = pre_filter
         self.n_threads = int(n_threads)
         self.chunk = int(chunk)
-        self._dof = int(model.nq)
-        names = [g.name for g in geom_model.geometryObjects]
-        self._pairs: tuple[tuple[str, str], ...] = tuple(
-            (names[p.first], names[p.second]) for p in geom_model.collisionPairs
-        )
-        self.kinematics = kinematics
         self.min_filter_batch = int(min_filter_batch)
-        self.filter = (
-            None if kinematics is None
-            else CapsuleFilter(kinematics, model, geom_model, margin=margin)
-        )
+        self._dof = int(model.nq)
         self._pool = pin.GeometryPool(model, geom_model, self.n_threads)
         self._data = model.createData()
         self._gdata = pin.GeometryData(geom_model)
@@ -466,15 +451,6 @@ class PinocchioCollision:
     def n_pairs(self) -> int:
         """Number of geometry pairs checked."""
         return len(self._pairs)
-
-    @property
-    def base_frame(self) -> str | None:
-        """Name of the root link (the first body frame fixed to the universe), if any."""
-        pin = self._pin
-        for f in self.model.frames:
-            if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
-                return str(f.name)
-        return None
 
     @property
     def pairs(self) -> tuple[tuple[str, str], ...]:
@@ -491,11 +467,23 @@ class PinocchioCollision:
             raise InputError("configurations contain NaN or inf")
         return q
 
-    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Self-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
+    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
+        res = self._pin.computeCollisionsInParallel(
+            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
+        )
+        return np.asarray(res, dtype=bool)
 
-        Exact: configurations the capsule pre-filter cannot prove free are checked by the coal
-        narrow phase on every movable pair; ``True`` when at least one pair is in contact or
+    def _exact_chunks(self, q: FloatArray, out: NDArray[np.bool_]) -> NDArray[np.bool_]:
+        """``out[:] =`` the exact flags of every configuration, chunk by chunk (lock held)."""
+        for s in range(0, q.shape[0], self.chunk):
+            out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
+        return out
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
+
+        Exact: configurations the pre-filter cannot prove free are checked by the coal narrow
+        phase on every checked pair; ``True`` when at least one pair is in contact or
         penetrating. Equal to :meth:`in_collision_loop`.
 
         Raises
@@ -510,9 +498,7 @@ class PinocchioCollision:
             return out
         with self._lock:
             if self.filter is None or n < self.min_filter_batch:
-                for s in range(0, n, self.chunk):
-                    out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-                return out
+                return self._exact_chunks(q, out)
             todo = np.concatenate([
                 s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
                 for s in range(0, n, self.chunk)
@@ -536,15 +522,7 @@ class PinocchioCollision:
         if self.n_pairs == 0:
             return out
         with self._lock:
-            for s in range(0, q.shape[0], self.chunk):
-                out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
-        return out
-
-    def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
-        res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
-        )
-        return np.asarray(res, dtype=bool)
+            return self._exact_chunks(q, out)
 
     def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
         """Reference implementation: one ``pinocchio.computeCollisions`` call per configuration.
@@ -557,7 +535,9 @@ class PinocchioCollision:
             Wrong shape or non-finite values.
         """
         q = self._check(q)
-        out = np.empty(q.shape[0], dtype=bool)
+        out = np.zeros(q.shape[0], dtype=bool)
+        if self.n_pairs == 0:
+            return out
         with self._lock:
             for i, qi in enumerate(q):
                 out[i] = self._pin.computeCollisions(
@@ -566,7 +546,7 @@ class PinocchioCollision:
         return out
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
-        """Names of the geometry pairs in collision at one configuration ``q`` of shape ``(dof,)``.
+        """Names of the checked pairs in collision at one configuration ``q`` of shape ``(dof,)``.
 
         Raises
         ------
@@ -574,13 +554,82 @@ class PinocchioCollision:
             ``q`` does not have ``dof`` finite values.
         """
         q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        if self.n_pairs == 0:
+            return []
         with self._lock:
             self._pin.computeCollisions(
                 self.model, self._data, self.geom_model, self._gdata, q2[0], False
             )
-            hits = [
-                self._pairs[k]
-                for k, res in enumerate(self._gdata.collisionResults)
-                if res.isCollision()
-            ]
-        return hits
+            return [self._pairs[k] for k, res in enumerate(self._gdata.collisionResults)
+                    if res.isCollision()]
+
+
+class PinocchioCollision(BatchedCollisionCheck):
+    """Self-collision model over the movable collision pairs of a reduced pinocchio model.
+
+    Implements the :class:`~tango_planner.robots.robot.CollisionModel` protocol; the batched
+    checks (:meth:`in_collision`, :meth:`in_collision_exact`, :meth:`in_collision_loop`) and
+    :meth:`colliding_pairs` come from :class:`BatchedCollisionCheck`.
+
+    Parameters
+    ----------
+    model : pinocchio.Model
+        Reduced kinematic model; its configuration is the robot's active joints (``nq == dof``).
+    geom_model : pinocchio.GeometryModel
+        Reduced collision geometry with the pairs to check (see :func:`select_collision_pairs`).
+    kinematics : SerialChainKinematics, optional
+        The reduced model's chain; enables the conservative capsule pre-filter (same answers,
+        faster). ``None`` checks every configuration exactly.
+    n_threads : int
+        C++ threads used by :meth:`in_collision` (≥ 1). Results do not depend on it.
+    chunk : int
+        Configurations per pre-filter pass and per C++ call (≥ 1).
+    margin : float
+        Inflation of the pre-filter capsules in m (≥ 0; speed only, never the answer).
+    min_filter_batch : int
+        Batches smaller than this skip the pre-filter (its fixed cost, about 0.7 ms per call,
+        exceeds the exact check of a few configurations).
+
+    Raises
+    ------
+    ConfigError
+        ``n_threads`` or ``chunk`` below 1, negative ``margin``, or a model with ``nq != nv``
+        (continuous joints).
+    """
+
+    filter: CapsuleFilter | None
+
+    def __init__(
+        self,
+        model: Any,
+        geom_model: Any,
+        *,
+        kinematics: SerialChainKinematics | None = None,
+        n_threads: int = 1,
+        chunk: int = DEFAULT_COLLISION_CHUNK,
+        margin: float = DEFAULT_MARGIN,
+        min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+    ) -> None:
+        self._check_batching(n_threads, chunk)
+        if model.nq != model.nv:
+            raise ConfigError(
+                f"collision model needs nq == nv, got nq={model.nq}, nv={model.nv}"
+            )
+        names = [g.name for g in geom_model.geometryObjects]
+        pairs = tuple((names[p.first], names[p.second]) for p in geom_model.collisionPairs)
+        self.kinematics = kinematics
+        pre_filter = (
+            None if kinematics is None
+            else CapsuleFilter(kinematics, model, geom_model, margin=margin)
+        )
+        self._init_batching(model, geom_model, pairs, pre_filter, n_threads=n_threads,
+                            chunk=chunk, min_filter_batch=min_filter_batch)
+
+    @property
+    def base_frame(self) -> str | None:
+        """Name of the root link (the first body frame fixed to the universe), if any."""
+        pin = self._pin
+        for f in self.model.frames:
+            if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
+                return str(f.name)
+        return None
