@@ -80,6 +80,7 @@ __all__ = [
     "PairRecord",
     "PathEvaluation",
     "Target",
+    "ablation_obstacle_cap",
     "add_arguments",
     "build_ablation_map",
     "evaluate_path",
@@ -663,16 +664,32 @@ def map_facts(cspace_map: CSpaceMap) -> dict[str, Any]:
             "build_time_s": float(total) if total is not None else None}
 
 
-def _ablation_options(cspace_map: CSpaceMap, workers: int | None) -> BuildOptions:
+def _ablation_options(cspace_map: CSpaceMap, workers: int | None,
+                      obstacle_safe_samples: int | None = None) -> BuildOptions:
     if cspace_map.options.sampler == "uniform":
         raise ConfigError("MAP was built with sampler='uniform' (it is an ablation map); "
                           "expected a TT-sampler map")
     opts = replace(cspace_map.options, sampler="uniform")
+    if obstacle_safe_samples is not None:
+        opts = replace(opts, obstacle_safe_samples=int(obstacle_safe_samples))
     return opts if workers is None else replace(opts, workers=int(workers))
 
 
+def ablation_obstacle_cap(cspace_map: CSpaceMap) -> int:
+    """The obstacle stage's safe-draw cap ``tango bench plan`` gives the ablation map.
+
+    ``max(200 000, 2 (n_good + n_bad))``: above every safe-draw count of the TT maps and of the
+    planar3 / panda4 ablations (at most ≈ 150 000), so those are unchanged, while the panda7
+    ablation (the TT-cross's 9.5 M evaluations become ≈ 7 M safe uniform draws, whose one-cluster
+    hull needs a QP per swallowed point) finishes: docs/results.md §11.
+    """
+    o = cspace_map.options
+    return max(200_000, 2 * (int(o.n_good or 0) + int(o.n_bad or 0)))
+
+
 def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
-                       progress: bool = False) -> CSpaceMap:
+                       progress: bool = False,
+                       obstacle_safe_samples: int | None = None) -> CSpaceMap:
     """Build the uniform-sampler ablation of ``cspace_map``: same options and seed,
     ``sampler="uniform"``.
 
@@ -684,6 +701,9 @@ def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
         Region-growing workers (results do not depend on it); default: the stored value or 2.
     progress : bool
         Stage progress bar on stderr.
+    obstacle_safe_samples : int, optional
+        ``BuildOptions.obstacle_safe_samples`` of the ablation (default: the map's own, 0 = all
+        safe draws); ``tango bench plan`` passes :func:`ablation_obstacle_cap`.
 
     Returns
     -------
@@ -696,7 +716,7 @@ def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
     """
     from tango_planner.mapping.build import build_map
 
-    opts = _ablation_options(cspace_map, workers)
+    opts = _ablation_options(cspace_map, workers, obstacle_safe_samples)
     if cspace_map.seed is None:
         raise ConfigError("the map has no integer build seed, so the ablation map cannot be "
                           "rebuilt with the same seed; hint: pass --ablation-map PATH")
@@ -886,7 +906,8 @@ def run(args: argparse.Namespace) -> int:
             ablation = load_map(args.ablation_map)
         else:
             t0 = time.perf_counter()
-            ablation = build_ablation_map(cmap, workers=args.workers, progress=not args.quiet)
+            ablation = build_ablation_map(cmap, workers=args.workers, progress=not args.quiet,
+                                          obstacle_safe_samples=ablation_obstacle_cap(cmap))
             build_time = time.perf_counter() - t0
             save_map(ablation, os.path.join(out_dir, "ablation-uniform.tmap"),
                      include_timings=True)

@@ -702,9 +702,17 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                     levels.set_postfix_str(f"{parts} parts tested, {hulls} hulls kept",
                                            refresh=True)
 
+            safe_pts = draws.safe_points
+            cap = int(opts.obstacle_safe_samples)
+            if 0 < cap < safe_pts.shape[0]:
+                # a seeded uniform subset for the hull stage and the coverage seeding's
+                # candidates (its own stream: the other stages are unchanged)
+                pick = np.random.default_rng(root.spawn(1)[0]).choice(
+                    safe_pts.shape[0], size=cap, replace=False)
+                safe_pts = safe_pts[np.sort(pick)]
             try:
                 obstacles = make_obstacles(
-                    draws.obstacle_points, clusters.labels, draws.safe_points,
+                    draws.obstacle_points, clusters.labels, safe_pts,
                     ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
                                     safe_weight="balanced", scale=extent, form=opts.hull_form),
                     executor=pool, on_level=on_level)
@@ -731,9 +739,9 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
                 # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
                 # cannot seed IRIS: the seed must be separable from every obstacle
                 seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
-                             else obstacles.contains(draws.safe_points))
+                             else obstacles.contains(safe_pts))
                 cg = _grow_for_coverage(
-                    draws.safe_points[seedable], obstacles.points, hull_vertices, robot,
+                    safe_pts[seedable], obstacles.points, hull_vertices, robot,
                     iris_opts, build_set, opts, streams["iris"], prog, pool)
                 grown_regions, n_dropped, dropped_reasons, n_skipped = (
                     cg.regions, cg.n_dropped, cg.dropped_reasons, cg.n_covered)

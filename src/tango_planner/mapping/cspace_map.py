@@ -59,7 +59,7 @@ _STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed
 #: Options added to format version 2 later, with the value every map written before had used
 #: (such a map lacks the key and reads with this value).
 ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off",
-                                 "max_failed_seeds": 0}
+                                 "max_failed_seeds": 0, "obstacle_safe_samples": 0}
 
 
 @dataclass(frozen=True, eq=False)

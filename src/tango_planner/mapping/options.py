@@ -29,7 +29,7 @@ LIMITS: dict[str, tuple[float, float]] = {
     "seed_chunk": (1, 10_000), "seed_separation": (0.0, 1.0), "iris_iterations": (1, 100),
     "max_refinements": (0, 100), "prune_covered_fraction": (0.0, 1.0),
     "min_edge_radius": (0.0, 1e3), "workers": (1, 1024), "world_draws": (0, 5_000_000),
-    "max_failed_seeds": (0, 1_000_000),
+    "max_failed_seeds": (0, 1_000_000), "obstacle_safe_samples": (0, 100_000_000),
 }
 #: Most uniform samples one region certificate may need (ε and δ imply the count, see
 #: :func:`tango_planner.regions.certify.required_samples`).
@@ -89,6 +89,11 @@ class BuildOptions:
     tt_world: Literal["off", "indicator"] = _f(
         "off", "scenes: off = TT-cross of p; indicator = of p·1[no world collision] (the world "
         "obstacles then get draws from 1 ⊖ p_TT; costs one world check per TT evaluation)")
+    obstacle_safe_samples: int = _f(
+        0, "at most this many safe draws (a seeded uniform subset) are tested against the hull "
+        "obstacles and offered as coverage seeds (0 = all; the balanced safe weight makes the "
+        "hulls insensitive to it; for uniform-draw maps with millions of safe draws, e.g. the "
+        "panda7 ablation)")
     cluster_k: int = _f(10, "RNN-DBSCAN neighbour count k")
     max_hull_safe_fraction: float = _f(0.05, "split a cluster whose hull swallows more safe "
                                        "samples than this fraction")
