@@ -420,3 +420,51 @@ def test_group_by_size_closes_groups_at_the_target() -> None:
     for bad in ((["a"], [1], 0), (["a", "b"], [1], 3)):
         with pytest.raises(ConfigError, match="group_by_size"):
             group_by_size(*bad)
+
+
+def _square_after(x: float) -> float:
+    time.sleep(x)
+    return x * x
+
+
+def test_map_tasks_in_order_like_executor_map():
+    from concurrent.futures import ThreadPoolExecutor
+
+    from tango_planner import _parallel
+
+    xs = [0.2, 0.0, 0.1, 0.05]
+    ex = _parallel.local_executor(2)
+    try:
+        assert list(_parallel.map_tasks(ex, _square_after, xs)) == [x * x for x in xs]
+    finally:
+        ex.shutdown(wait=True)
+    with ThreadPoolExecutor(2) as tp:
+        assert list(_parallel.map_tasks(tp, _square_after, xs)) == [x * x for x in xs]
+
+
+def test_map_tasks_watchdog_raises_when_a_worker_died(monkeypatch):
+    """A pool whose management thread never marks it broken (a worker killed half-way through
+    a result) must not hang the build: the bounded wait sees the dead worker and raises."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    from tango_planner import _parallel
+
+    ex = _parallel.local_executor(1)
+    try:
+        # the real check sees a real SIGKILL
+        proc = next(iter(ex._processes.values()))
+        assert not _parallel._worker_died(ex)
+        # the watchdog path: a task that would run 30 s, a worker reported dead
+        monkeypatch.setattr(_parallel, "_worker_died", lambda executor: True)
+        t0 = time.monotonic()
+        with pytest.raises(BrokenProcessPool, match="exited while tasks were running"):
+            list(_parallel.map_tasks(ex, _square_after, [30.0]))
+        assert time.monotonic() - t0 < 5
+        monkeypatch.undo()
+        os.kill(proc.pid, signal.SIGKILL)
+        deadline = time.monotonic() + 10
+        while not _parallel._worker_died(ex) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert _parallel._worker_died(ex)
+    finally:
+        _parallel.terminate_executor(ex)

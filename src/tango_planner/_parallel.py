@@ -45,6 +45,7 @@ __all__ = [
     "executor_failure",
     "group_by_size",
     "local_executor",
+    "map_tasks",
     "needs_pickling",
     "owned",
     "terminate_executor",
@@ -226,6 +227,67 @@ def terminate_executor(executor: Executor | None) -> None:
             manager.join(max(0.0, deadline - time.monotonic()))
     else:
         executor.shutdown(wait=False, cancel_futures=True)
+
+
+def _worker_died(executor: ProcessPoolExecutor) -> bool:
+    """Whether a worker process of ``executor`` has exited (a pool's workers live until its
+    shutdown, so an exit while tasks are pending means it was killed or crashed)."""
+    procs = getattr(executor, "_processes", None) or {}
+    try:
+        return any(p.exitcode is not None for p in list(procs.values()))
+    except RuntimeError:  # the management thread changed the dict meanwhile: look next time
+        return False
+
+
+def map_tasks(executor: Executor, fn: Any, *iterables: Sequence[Any]) -> Iterator[Any]:
+    """``executor.map(fn, *iterables)``: results in order, with a watchdog for local pools.
+
+    A :class:`~concurrent.futures.ProcessPoolExecutor` can hang for good when a worker is
+    killed at the wrong moment: while holding the call queue's lock, or half-way through
+    writing a result (the pool's management thread then waits on the rest of that message and
+    never marks the pool broken; seen once in the test suite, a killed worker at load 14). So
+    every wait for a local pool's result is bounded by :data:`PARENT_POLL_S`, after which the
+    workers' exit codes are checked; a dead worker raises
+    :class:`~concurrent.futures.process.BrokenProcessPool` (→ :class:`ExecutorError` via
+    :func:`executor_failure`). Other executors (Dask, threads) are their own ``map``.
+
+    Parameters
+    ----------
+    executor : Executor
+    fn : callable
+    *iterables : sequence
+        Argument sequences of equal length.
+
+    Yields
+    ------
+    object
+        ``fn(*args)`` for each argument tuple, in order.
+
+    Raises
+    ------
+    BrokenProcessPool
+        A local worker died while tasks were pending.
+    """
+    if not isinstance(executor, ProcessPoolExecutor):
+        yield from executor.map(fn, *iterables)
+        return
+    futures = [executor.submit(fn, *args) for args in zip(*iterables, strict=True)]
+    try:
+        for fut in futures:
+            while True:
+                try:
+                    res = fut.result(timeout=PARENT_POLL_S)
+                except TimeoutError:
+                    if _worker_died(executor):
+                        raise _cf_process.BrokenProcessPool(
+                            "a worker process exited while tasks were running (killed?)"
+                        ) from None
+                    continue
+                break
+            yield res
+    finally:
+        for fut in futures:
+            fut.cancel()
 
 
 @contextmanager

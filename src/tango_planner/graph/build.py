@@ -14,7 +14,7 @@ from concurrent.futures import Executor
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner._parallel import SharedPayload, group_by_size
+from tango_planner._parallel import SharedPayload, group_by_size, map_tasks
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.edges import candidate_pairs, edges_to
 from tango_planner.graph.region_graph import RegionGraph
@@ -96,7 +96,7 @@ def build_graph(regions: Sequence[object], *, min_radius: float = 1e-3,
         chunks = group_by_size(items, [it[1].size for it in items],
                                max(1, math.ceil(pairs.shape[0] / n_chunks)))
         shared = SharedPayload((polys, lo, hi, min_radius))
-        results = [res for part in executor.map(_edges_task, [shared] * len(chunks), chunks)
+        results = [res for part in map_tasks(executor, _edges_task, [shared] * len(chunks), chunks)
                    for res in part]
     for (i, _), (nb, c, r) in zip(items, results, strict=True):
         edges.append(np.stack([np.full(nb.size, i, dtype=np.int64), nb], axis=1))

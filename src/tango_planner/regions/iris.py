@@ -49,7 +49,13 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner._parallel import SharedPayload, local_executor, needs_pickling, owned
+from tango_planner._parallel import (
+    SharedPayload,
+    local_executor,
+    map_tasks,
+    needs_pickling,
+    owned,
+)
 from tango_planner._rng import RngLike, spawn_seeds
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.certify import (
@@ -766,7 +772,7 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                 size = max(1, math.ceil(len(items) / (4 * max(1, n_parallel))))
                 chunks = [items[j:j + size] for j in range(0, len(items), size)]
                 results = []
-                for part in pool.map(_run_chunk, [shared] * len(chunks), chunks):
+                for part in map_tasks(pool, _run_chunk, [shared] * len(chunks), chunks):
                     results.extend(part)
                     if on_chunk is not None:
                         on_chunk([r for r, _ in part])

@@ -76,7 +76,7 @@ import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 from scipy.spatial import ConvexHull, QhullError
 
-from tango_planner._parallel import SharedPayload, group_by_size
+from tango_planner._parallel import SharedPayload, group_by_size, map_tasks
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.polytope import Polytope
@@ -912,7 +912,7 @@ def _run_level(shared: SharedPayload, nodes: list[_Node],
     if executor is None or len(groups) <= 1:
         outs = [_swallow_task(shared, g) for g in groups]
     else:
-        outs = list(executor.map(_swallow_task, [shared] * len(groups), groups))
+        outs = list(map_tasks(executor, _swallow_task, [shared] * len(groups), groups))
     return [o for part in outs for o in part]
 
 

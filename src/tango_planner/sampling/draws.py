@@ -29,7 +29,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner._parallel import SharedPayload
+from tango_planner._parallel import SharedPayload, map_tasks
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet, SafetyReport
@@ -154,7 +154,7 @@ def _classify(q: FloatArray, safe_set: SafeSet, executor: Executor | None) -> Sa
     if executor is None or len(blocks) <= 1:
         reps = [_classify_task(shared, b) for b in blocks]
     else:
-        reps = list(executor.map(_classify_task, [shared] * len(blocks), blocks))
+        reps = list(map_tasks(executor, _classify_task, [shared] * len(blocks), blocks))
     if not reps:
         return safe_set.classify(q)
     return SafetyReport(**{name: np.concatenate([getattr(r, name) for r in reps])
