@@ -51,8 +51,8 @@ def test_cap_on_failed_seeds_is_exact_and_reported(planar3):
     ru = uncapped.report.regions
     assert ru.stop_reason == "candidates" and ru.max_failed_seeds == 0
     assert ru.n_dropped > 10 * FAILING.max_regions
-    # the report survives its JSON form (a map without regions cannot be saved: see the map
-    # file tests; the file round trip is checked below on a map with regions)
+    # the report survives its JSON form (the file round trip of a map without regions is
+    # test_map_without_regions_round_trips)
     back = BuildReport.from_dict(capped.report.to_dict()).regions
     assert (back.stop_reason, back.max_failed_seeds, back.n_dropped) == (
         "max_failed_seeds", 3, 3)
@@ -136,3 +136,19 @@ def test_colliding_draws_split_into_self_and_world():
     s = d.stats()
     assert (s["n_self_colliding"], s["n_world_colliding"]) == (d.n_self_colliding,
                                                                d.n_world_colliding)
+
+
+@pytest.mark.filterwarnings("ignore::tango_planner.errors.ConvergenceWarning")
+def test_map_without_regions_round_trips(planar3, tmp_path):
+    """A build whose every seed failed still writes a map that loads (same dimension, no
+    regions); a query on it is a status, not an exception."""
+    from tango_planner.planning.plan import plan
+
+    m = build_map(planar3, replace(FAILING, max_failed_seeds=3), rng=3)
+    assert len(m.regions) == 0
+    save_map(m, tmp_path / "empty.tmap")
+    back = load_map(tmp_path / "empty.tmap")
+    assert len(back.regions) == 0 and back.graph.n_regions == 0
+    assert back.graph.lower.shape == (0, planar3.dof)
+    res = plan(back, [0.5, 1.2, 1.0], [-1.0, -1.4, -0.9])
+    assert not res.success and res.status in ("attach_failed", "start_unsafe", "goal_unsafe")
