@@ -107,7 +107,8 @@ class RegionGraph:
         if n:
             dim = self.regions[0].n_dim
         else:  # an empty graph keeps its dimension in its (0, dim) boxes (a map file's)
-            dim = int(np.shape(self.box_lower)[-1]) if np.ndim(self.box_lower) == 2 else 0
+            box = None if self.box_lower is None else np.asarray(self.box_lower)
+            dim = int(box.shape[-1]) if box is not None and box.ndim == 2 else 0
         if any(P.n_dim != dim for P in self.regions):
             raise InputError("region graph: all regions must have the same dimension")
         if not (np.isfinite(self.min_radius) and self.min_radius >= 0):
