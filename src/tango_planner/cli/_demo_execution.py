@@ -105,7 +105,8 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
     if panda:
         if log:
             log("panda4: small map for the execution section "
-                f"({PANDA_DEMO_BUILD['max_regions']} regions at most; seconds on a quiet machine, up to 40 s under load)")
+                f"({PANDA_DEMO_BUILD['max_regions']} regions at most; seconds on a quiet "
+                "machine, up to 40 s under load)")
         pm = _panda_map(seed)
         pairs = random_pairs(pm.safe_set, 4, rng=seed)
         best: dict[str, Any] | None = None
