@@ -116,7 +116,9 @@ def test_connector_attach_enters_the_closest_region_point(tiny_map):
         if not hasattr(att, "connectors") or "start" not in att.connectors:
             continue
         n_conn += 1
-        e = att.connectors["start"]
+        leg = att.connectors["start"]
+        assert leg.shape == (2, m.robot.dof) and np.array_equal(leg[0], x)
+        e = leg[-1]
         assert att.attached["start"] == "connector"
         assert att.start_regions.size and np.array_equal(att.start, e)
         assert verify_path(densify(np.vstack([x, e]), 0.005), m.safe_set).ok
@@ -232,28 +234,43 @@ def test_verify_path_detects_violation(tiny_map):
     assert not chk.ok and chk.reason == "density"
 
 
-def test_isolated_grown_region_falls_back_to_a_wider_connector(tiny_map, monkeypatch):
-    """A grown region that touches no map region would leave the endpoint cut off: it is
-    discarded and a connector looking at more regions attaches the endpoint instead."""
+def test_wide_connector_comes_before_growing_and_an_isolated_region_is_not_kept(tiny_map,
+                                                                                 monkeypatch):
+    """Without a scene the order is: connector to the 8 nearest regions, connector to the 9th to
+    32nd, then a grown region. A wide connector that works means no region is grown; a grown
+    region that touches no map region would leave the endpoint cut off, so it is discarded and
+    the endpoint is ``attach_failed``."""
     from tango_planner.planning import plan as plan_mod
     from tango_planner.regions.polytope import Polytope
 
     m = tiny_map
     x = _uncovered_safe_points(m)[0]
     ws = PlanningWorkspace(m)
-    tries: list[int] = []
+    tries: list[tuple[int, int]] = []
+    grown: list[int] = []
     real = PlanningWorkspace._connector
+    box = Polytope.from_box(x - 1e-6, x + 1e-6)  # certified-looking, intersects nothing
 
-    def connector(self, x, max_step, n_try=8):
-        tries.append(n_try)
-        return None if n_try == 8 else real(self, x, max_step, n_try)
+    def connector(self, x, max_step, n_try=8, skip=0):
+        tries.append((n_try, skip))
+        return None if skip == 0 else real(self, x, max_step, n_try, skip)
 
-    # a tiny certified-looking box around x that intersects nothing of the map
-    box = Polytope.from_box(x - 1e-6, x + 1e-6)
+    def grow(self, seed, extra, rng):
+        grown.append(1)
+        return box
+
     monkeypatch.setattr(PlanningWorkspace, "_connector", connector)
-    monkeypatch.setattr(PlanningWorkspace, "_grow", lambda self, seed, extra, rng: box)
+    monkeypatch.setattr(PlanningWorkspace, "_grow", grow)
     att = ws.attach(x, m.regions[0].seed, PlanOptions())
-    assert tries == [8, plan_mod._WIDE_CONNECTOR_TRY]
-    assert att.attached["start"] == "connector"
-    assert att.graph.n_regions == m.graph.n_regions  # the isolated region was not kept
-    assert verify_path(densify(np.vstack([x, att.connectors["start"]]), 0.005), m.safe_set).ok
+    assert tries == [(8, 0), (plan_mod._WIDE_CONNECTOR_TRY, 8)]
+    # the wide connector attached it (the first one was made to fail): nothing was grown
+    assert isinstance(att, plan_mod.Attachment)
+    assert att.attached["start"] == "connector" and not grown
+    assert verify_path(densify(att.connectors["start"], 0.005), m.safe_set).ok
+    monkeypatch.setattr(PlanningWorkspace, "_connector",
+                        lambda self, x, max_step, n_try=8, skip=0: None)
+    stop = ws.attach(x, m.regions[0].seed, PlanOptions())
+    assert isinstance(stop, plan_mod.Stop) and stop.status == "attach_failed"
+    assert grown  # the region was grown, then discarded as isolated
+    # without a scene there are no escape moves, and the message does not claim any
+    assert "escape" not in stop.message

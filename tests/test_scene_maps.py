@@ -136,3 +136,40 @@ def test_every_returned_path_passes_the_scene_recheck(scene_map):
     assert not res.success and res.status == "start_unsafe"
     assert "collides with the scene" in res.message
     assert any(name in res.message for name in ("ball", "plate"))
+
+
+def test_escape_attaches_an_endpoint_no_connector_reaches(scene_map, monkeypatch):
+    """Connectors are made to fail from the endpoint itself (as in a pocket of the scene): the
+    endpoint is attached by an escape move, the returned path starts with that polyline, and it
+    passes the independent re-check against the scene."""
+    from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.planning.verify import densify, verify_path
+
+    m, _ = scene_map
+    robot = m.robot
+    rng = np.random.default_rng(11)
+    q = rng.uniform(robot.lower, robot.upper, size=(3000, 4))
+    q = q[m.safe_set(q)]
+    outside = [x for x in q if m.graph.containing(x).size == 0]
+    assert len(outside) >= 5
+    real = PlanningWorkspace._connector
+    goal = m.regions[0].seed
+    n_escaped = 0
+    for x in outside[:10]:
+        def connector(self, y, max_step, n_try=8, skip=0, _x=x):
+            return None if np.array_equal(y, _x) else real(self, y, max_step, n_try, skip)
+
+        monkeypatch.setattr(PlanningWorkspace, "_connector", connector)
+        res = plan(m, x, goal)
+        if not res.success or res.attached.get("start") != "escape":
+            continue
+        n_escaped += 1
+        pts = densify(res.waypoints, 0.005)
+        assert np.array_equal(res.waypoints[0], x)
+        assert verify_path(pts, m.safe_set).ok
+        assert not robot.world_collision(pts).any() and not robot.self_collision(pts).any()
+        assert not robot.world_collision(res.trajectory.positions).any()
+        # the first steps move the TCP ~1 cm each, not a long joint-space jump
+        step = np.linalg.norm(np.diff(robot.tcp_position(res.waypoints[:3]), axis=0), axis=1)
+        assert np.all(step < 0.02)
+    assert n_escaped >= 2

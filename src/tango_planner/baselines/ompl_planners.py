@@ -192,7 +192,7 @@ class OmplSafeSpace:
             def checkMotion(self, s1: Any, s2: Any) -> bool:
                 owner.n_motion_checks += 1
                 pts = densify_segment_points(owner.vec(s1), owner.vec(s2), resolution)[1:]
-                return bool(np.all(safe_set(pts)))
+                return safe_set.all_safe(pts)
 
         # kept referenced: OMPL holds them through the space information only
         self._validity = _Validity(self.si)

@@ -24,6 +24,15 @@ TAU_SEED = 20260314
 TAU_SAMPLES = 100_000
 
 
+#: Batches of :meth:`SafeSet.all_safe` (coarse to fine).
+_STRIDE = 16
+
+
+def _bit_reversed(bits: int) -> list[int]:
+    """``0 … 2**bits − 1`` in bit-reversed order (0, 8, 4, 12, 2, … for 4 bits)."""
+    return [int(format(i, f"0{bits}b")[::-1], 2) if bits else 0 for i in range(1 << bits)]
+
+
 @dataclass(frozen=True)
 class SafetyReport:
     """Per-configuration safety classification (arrays of shape ``(n,)``).
@@ -134,6 +143,42 @@ class SafeSet:
     def __call__(self, q: ArrayLike) -> NDArray[np.bool_]:
         """Safety flags, shape ``(n,)``; raises InputError as :meth:`classify`."""
         return self.classify(q).safe
+
+    def all_safe(self, q: ArrayLike, *, stride: int = _STRIDE) -> bool:
+        """Whether every configuration of ``q`` (shape ``(n, dof)``) is safe, stopping at the
+        first unsafe batch.
+
+        The rows are classified in ``stride`` batches, coarse to fine (every ``stride``-th row
+        first, then the rows halfway between, in bit-reversed offset order), so an unsafe
+        stretch of a densely sampled segment is usually found by the first batch or two. The
+        answer is exactly ``bool(np.all(self(q)))``; only the work differs (up to ``stride``
+        calls instead of one for a safe ``q``).
+
+        Parameters
+        ----------
+        q : array_like of shape (n, dof)
+        stride : int
+            Number of batches, ≥ 1 (rounded up to a power of two); ``n ≤ 2·stride`` rows are
+            classified in one batch.
+
+        Raises
+        ------
+        InputError
+            As :meth:`classify`.
+        ConfigError
+            ``stride < 1``.
+        """
+        if not (isinstance(stride, (int, np.integer)) and stride >= 1):
+            raise ConfigError(f"stride must be an integer >= 1, got {stride!r}")
+        qa = self.density.robot.check_configs(q, check_limits=False)
+        n = qa.shape[0]
+        if n <= 2 * stride:
+            return bool(np.all(self.classify(qa).safe))
+        bits = max(0, int(np.ceil(np.log2(stride))))
+        for off in _bit_reversed(bits):
+            if not np.all(self.classify(qa[off :: 1 << bits]).safe):
+                return False
+        return True
 
     def describe(self) -> dict[str, object]:
         """JSON-serialisable parameters."""

@@ -203,7 +203,7 @@ class _OmplSpace:
             def checkMotion(self, s1: Any, s2: Any) -> bool:
                 a = np.array(s1[0:dof], dtype=np.float64)
                 b = np.array(s2[0:dof], dtype=np.float64)
-                return bool(np.all(safe_set(_segment_points(a, b, resolution))))
+                return safe_set.all_safe(_segment_points(a, b, resolution))
 
         self._validity = _Validity(si)
         self._motion = _Motion(si)

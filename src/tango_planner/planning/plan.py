@@ -6,14 +6,16 @@
    (wrong length, NaN, outside the limits → :class:`InputError`); an unsafe start or goal
    (self-colliding, or ``p < τ``) is a status, not an exception. A point inside a map region
    connects there. Otherwise (``attach_order="connector"``, the default) a straight connector
-   segment from the point to the closest point of one of the nearest map regions is verified
-   densely (≤ ``max_step`` rad) against the safe set and joins the path; if no such segment is
-   free, a region is grown at the point with the map's obstacles (IRIS, certified as in the
-   build) *for this query only* and added to a query-local copy of the region graph
+   segment from the point to the closest point of one of the 8 nearest map regions is verified
+   densely (≤ ``max_step`` rad) against the safe set and joins the path; if none is free and
+   the robot has a scene, *escape moves* (:mod:`~tango_planner.planning.escape`: the TCP
+   retreats along the tool axis or moves up, in Cartesian steps, until a region or a connector
+   is reached) come next, then connectors to the 9th–32nd nearest regions; last, a region is
+   grown at the point with the map's obstacles (IRIS, certified as in the build) *for this
+   query only* and added to a query-local copy of the region graph
    (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`).
    A grown region that intersects no other region is discarded (it would leave the endpoint cut
-   off); then a connector to any of the 32 nearest regions is the last try.
-   ``attach_order="grow"`` tries the region first and the connector second;
+   off). ``attach_order="grow"`` tries the region first and the connectors (32) second;
 2. **solve and repair** (:meth:`PlanningWorkspace.solve_and_repair` → :class:`VerifiedPath`):
    the shortest path through the graph of convex sets
    (:func:`~tango_planner.planning.gcs.solve_shortest_path`), optionally pushed away from region
@@ -45,6 +47,7 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import ConfigError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.mapping.cspace_map import CSpaceMap
+from tango_planner.planning.escape import escape_path
 from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
 from tango_planner.planning.restriction import path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
@@ -61,8 +64,9 @@ __all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWor
 FloatArray = NDArray[np.float64]
 #: Containment tolerance of the attach step (on ``A x ≤ b``).
 _ATTACH_TOL = 1e-9
-#: Regions a connector tries when neither the first connector nor a grown region attached the
-#: endpoint (the first try looks at 8).
+#: Regions the first connector tries, and all connectors together (the second try looks at the
+#: 9th to 32nd nearest).
+_CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
 
 
@@ -124,6 +128,11 @@ class PlanOptions:
         ``"grow"``: a certified query-local region first (IRIS and its certificate: ~0.1 s per
         endpoint on panda4 and ~0.8 s on panda7, the solver may then use the whole region),
         then the connector. Measured with ``tango bench query`` (docs/results.md §13).
+    escape_distance : float
+        Largest TCP travel in m, ≥ 0, of the escape moves that attach an endpoint in a pocket of
+        the scene (:mod:`~tango_planner.planning.escape`; robots with a scene and a serial-chain
+        TCP only; 0 = none). Default 0.3 m, measured with ``tango bench mbm``
+        (docs/results.md §12).
     clearance : float
         In [0, 1): after the graph search, re-solve the chosen region sequence with every
         crossing point kept this fraction of its regions' Chebyshev radii away from their faces
@@ -143,6 +152,7 @@ class PlanOptions:
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
+    escape_distance: float = 0.3
 
     def __post_init__(self) -> None:
         if not isinstance(self.gcs, GcsOptions):
@@ -156,6 +166,8 @@ class PlanOptions:
             raise ConfigError(f"max_step must be > 0, got {self.max_step}")
         if self.max_repairs < 0:
             raise ConfigError(f"max_repairs must be >= 0, got {self.max_repairs}")
+        if not (np.isfinite(self.escape_distance) and self.escape_distance >= 0):
+            raise ConfigError(f"escape_distance must be >= 0 (m), got {self.escape_distance}")
 
     @property
     def cost(self) -> Literal["length", "energy"]:
@@ -296,9 +308,11 @@ class Attachment:
     start_regions, goal_regions : ndarray of int64
         Regions of ``graph`` containing them.
     connectors : dict of str to ndarray
-        ``"start"``/``"goal"`` → entry point of a straight connector segment.
+        ``"start"``/``"goal"`` → the verified polyline of shape ``(k, dof)`` from the endpoint
+        (first row) to its entry point in a region (last row): one straight segment for a
+        connector, the steps of an escape move and its connector for an escape.
     attached : dict of str to str
-        ``"region"``, ``"grown"`` or ``"connector"`` per endpoint.
+        ``"region"``, ``"grown"``, ``"connector"`` or ``"escape"`` per endpoint.
     """
 
     q_start: FloatArray
@@ -421,11 +435,13 @@ class PlanningWorkspace:
             return None
         return grown.regions[0].polytope
 
-    def _connector(self, x: FloatArray, max_step: float, n_try: int = 8) -> FloatArray | None:
+    def _connector(self, x: FloatArray, max_step: float, n_try: int = _CONNECTOR_TRY,
+                   skip: int = 0) -> FloatArray | None:
         """Entry point of a verified straight segment from ``x`` into a nearby map region, or None.
 
-        The ``n_try`` regions with the smallest lower bound on their distance to ``x`` (the
-        largest violation of a face; rows have unit length) are tried in order of their true
+        The regions ranked ``skip`` to ``n_try − 1`` by the smallest lower bound on their
+        distance to ``x`` (the largest violation of a face; rows have unit length) are tried in
+        order of their true
         distance: first the segment to the region's closest point (moved 0.1 % of the way to
         its inscribed-ellipsoid centre, so strictly inside), then the segment towards that centre
         (entering at the first face crossed). The first segment whose samples, ≤ ``max_step``
@@ -435,7 +451,7 @@ class PlanningWorkspace:
         if not m.regions:
             return None
         lb = np.maximum.reduceat(self._faces_A @ x - self._faces_b, self._face_start)
-        cand = [int(k) for k in np.argsort(lb, kind="stable")[:n_try]]
+        cand = [int(k) for k in np.argsort(lb, kind="stable")[skip:n_try]]
         entries: list[tuple[float, int, FloatArray]] = []
         for k in cand:
             P, d = m.polytopes[k], np.asarray(m.regions[k].ellipsoid.d, dtype=float)
@@ -454,9 +470,29 @@ class PlanningWorkspace:
             if P.contains(e, _ATTACH_TOL)[0]:
                 entries.append((float(np.linalg.norm(e - x)), 1, e))
         for _, _, e in sorted(entries, key=lambda r: (r[0], r[1])):
-            if verify_path(densify(np.vstack([x, e]), max_step), m.safe_set).ok:
+            # early exit on the first unsafe batch: most candidates near objects fail
+            if m.safe_set.all_safe(densify(np.vstack([x, e]), max_step)):
                 return e
         return None
+
+    def _escape(self, x: FloatArray, opts: PlanOptions) -> FloatArray | None:
+        """The polyline of an escape move from ``x`` to a region (see
+        :mod:`~tango_planner.planning.escape`), or None (no scene, no tool frame, or no way
+        out within ``opts.escape_distance``)."""
+        robot = self.map.robot
+        tool_frame = getattr(robot.kinematics, "tool_frame", None)
+        if robot.world is None or tool_frame is None or opts.escape_distance <= 0:
+            return None
+        graph = self.map.graph
+
+        def entry(q: FloatArray) -> FloatArray | None:
+            if graph.containing(q, _ATTACH_TOL).size:
+                return q
+            return self._connector(q, opts.max_step)
+
+        out = escape_path(x, tool_frame, robot.lower, robot.upper, self.map.safe_set, entry,
+                          distance=opts.escape_distance, max_step=opts.max_step)
+        return None if out is None else out[0]
 
     # ------------------------------------------------------------------------- the steps
     def check_endpoints(self, s: FloatArray, g: FloatArray) -> Stop | None:
@@ -520,28 +556,17 @@ class PlanningWorkspace:
             if not opts.attach:
                 return Stop(PlanStatus.ATTACH_FAILED,
                             f"{name} is in no map region (attach disabled)", {"attached": attached})
-            entry = (self._connector(x, opts.max_step) if opts.attach_order == "connector"
-                     else None)
-            grown: RegionGraph | None = None
-            if entry is None:
-                P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
-                if P is not None and P.contains(x, _ATTACH_TOL)[0]:
-                    grown = graph.add_region(P)
-                    if not np.any(grown.edges == grown.n_regions - 1):
-                        grown = None  # it touches no region: the endpoint would stay cut off
-            if grown is None and entry is None:
-                # no (connected) certified region at the point: a straight, densely verified
-                # segment to one of the nearest regions, looking further than the first try
-                entry = self._connector(x, opts.max_step, n_try=_WIDE_CONNECTOR_TRY)
-            if grown is None:
-                if entry is None:
-                    return Stop(PlanStatus.ATTACH_FAILED,
-                                f"no verified straight connection from the {name} to a map "
-                                f"region exists and no certified region connected to the map "
-                                f"could be grown there", {"attached": attached})
-                connectors[name] = entry
-                attached[name] = "connector"
+            leg, how, grown = self._attach_one(x, graph, opts)
+            if leg is not None:
+                connectors[name] = leg
+                attached[name] = how
                 continue
+            if grown is None:
+                return Stop(PlanStatus.ATTACH_FAILED,
+                            f"no verified connection from the {name} to a map region exists "
+                            f"(straight connectors{', escape moves' * self._can_escape(opts)}) "
+                            f"and no certified region connected to the map could be grown "
+                            f"there", {"attached": attached})
             graph = grown
             seeds = (*seeds, x.copy())
             attached[name] = "grown"
@@ -550,11 +575,53 @@ class PlanningWorkspace:
             GcsWorkspace.for_extended(graph, self.map.graph, opts.gcs.k_nearest)
         # the points the graph search starts and ends at (a connector's entry point if any);
         # a region grown for the start may also contain the goal (and vice versa)
-        s_eff, g_eff = connectors.get("start", s), connectors.get("goal", g)
+        s_eff = connectors["start"][-1] if "start" in connectors else s
+        g_eff = connectors["goal"][-1] if "goal" in connectors else g
         return Attachment(q_start=s, q_goal=g, graph=graph, seeds=seeds, start=s_eff, goal=g_eff,
                           start_regions=graph.containing(s_eff, _ATTACH_TOL),
                           goal_regions=graph.containing(g_eff, _ATTACH_TOL),
                           connectors=connectors, attached=attached)
+
+    def _can_escape(self, opts: PlanOptions) -> bool:
+        robot = self.map.robot
+        return (robot.world is not None and opts.escape_distance > 0
+                and hasattr(robot.kinematics, "tool_frame"))
+
+    def _attach_one(self, x: FloatArray, graph: RegionGraph, opts: PlanOptions
+                    ) -> tuple[FloatArray | None, str, RegionGraph | None]:
+        """Attach one endpoint outside every region: ``(polyline, how, None)`` for a connector
+        or an escape move, ``(None, "grown", graph with the grown region)``, or
+        ``(None, "", None)`` when nothing attaches it."""
+        step = opts.max_step
+
+        def grow() -> RegionGraph | None:
+            P = self._grow(x, np.zeros((0, x.shape[0])), rng=0)
+            if P is None or not P.contains(x, _ATTACH_TOL)[0]:
+                return None
+            g2 = graph.add_region(P)
+            # a region touching no other would leave the endpoint cut off
+            return g2 if np.any(g2.edges == g2.n_regions - 1) else None
+
+        def seg(e: FloatArray | None) -> FloatArray | None:
+            return None if e is None else np.vstack([x, e])
+
+        if opts.attach_order == "grow":
+            grown = grow()
+            if grown is not None:
+                return None, "grown", grown
+            leg = seg(self._connector(x, step, n_try=_WIDE_CONNECTOR_TRY))
+            return (leg, "connector", None) if leg is not None else (None, "", None)
+        leg = seg(self._connector(x, step))
+        if leg is not None:
+            return leg, "connector", None
+        leg = seg(self._connector(x, step, n_try=_WIDE_CONNECTOR_TRY, skip=_CONNECTOR_TRY))
+        if leg is not None:
+            return leg, "connector", None
+        leg = self._escape(x, opts)
+        if leg is not None:
+            return leg, "escape", None
+        grown = grow()
+        return (None, "grown", grown) if grown is not None else (None, "", None)
 
     def _repair(self, st: _RepairState, sol: PathSolution, pts: FloatArray,
                 n_repairs: int) -> None:
@@ -739,10 +806,8 @@ def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptio
     s, g = att.q_start, att.q_goal
     sol = vp.solution
     cost = sol.cost
-    if "start" in att.connectors:
-        cost += path_cost(np.vstack([s, att.connectors["start"]]), opts.cost)
-    if "goal" in att.connectors:
-        cost += path_cost(np.vstack([att.connectors["goal"], g]), opts.cost)
+    for leg in att.connectors.values():
+        cost += path_cost(leg, opts.cost)
     status = PlanStatus.SOLVED if timed.ok else PlanStatus.TRAJECTORY_FAILED
     message = sol.message + timed.message if timed.ok else timed.message
     return PlanResult(
@@ -817,13 +882,14 @@ def _closest_point(P: Polytope, x: FloatArray) -> FloatArray | None:
 
 
 def _with_connectors(wps: FloatArray, att: Attachment, dof: int) -> FloatArray:
-    """Prepend/append the straight connector segments of endpoints attached by connector."""
+    """Prepend/append the connector polylines (endpoint → entry) of endpoints attached by a
+    connector or an escape move; ``wps`` runs from the start's entry to the goal's."""
     parts = []
     if "start" in att.connectors:
-        parts.append(att.q_start[None])
+        parts.append(att.connectors["start"][:-1])
     parts.append(wps.reshape(-1, dof))
     if "goal" in att.connectors:
-        parts.append(att.q_goal[None])
+        parts.append(att.connectors["goal"][::-1][1:])
     return np.vstack(parts)
 
 

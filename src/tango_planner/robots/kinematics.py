@@ -499,6 +499,44 @@ class SerialChainKinematics:
                     blk[:, r, i] = col[r]
         return pos, jac
 
+    def tool_frame(self, q: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """TCP position, tool axis and geometric Jacobian of one configuration.
+
+        Parameters
+        ----------
+        q : ndarray of shape (dof,)
+
+        Returns
+        -------
+        position : ndarray of shape (3,)
+            TCP position in m (world frame).
+        axis : ndarray of shape (3,)
+            Unit direction of the TCP offset from the last joint, in the world frame (for the
+            Panda the hand's z axis: the approach direction of a grasp); zeros when the TCP
+            sits on the last joint's origin.
+        jacobian : ndarray of shape (6, dof)
+            Rows 0–2: translational velocity of the TCP; rows 3–5: angular velocity of the
+            last frame (revolute joints' world axes; zero for prismatic joints).
+
+        Raises
+        ------
+        InputError
+            ``q`` is not of shape ``(dof,)``.
+        """
+        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        pos, jv = self.forward(q2)
+        frames = self._prog_frames(list(q2[0]))
+        jac = np.zeros((6, self._dof))
+        jac[:3] = jv[0]
+        for (revolute, _, _, qi), (rot, _) in zip(self._consts, frames, strict=True):
+            if revolute:
+                jac[3:, qi] = [float(rot[r][2]) for r in range(3)]
+        rot_last = np.array(frames[-1][0], dtype=np.float64)
+        t = np.asarray(self._t, dtype=np.float64)
+        norm = float(np.linalg.norm(t))
+        axis = rot_last @ t / norm if norm > 0 else np.zeros(3)
+        return pos[0], axis, jac
+
     # ------------------------------------------------------------------ core
     def _check(self, q: FloatArray) -> FloatArray:
         q = np.asarray(q, dtype=np.float64)

@@ -1,0 +1,131 @@
+"""Tool-frame escape moves: how an endpoint in a pocket of the scene reaches the region graph.
+
+A grasp inside a shelf or a box is a safe configuration that no map region reaches: the regions
+are convex and the pocket is thin, and a straight joint-space segment to the nearest region
+sweeps the hand through the shelf board. The way out is the way in, reversed: a straight
+Cartesian motion of the TCP along the tool axis (a *retreat*, as MoveIt's pick pipeline does
+after a grasp), or upwards, with the tool's orientation held. :func:`escape_path` walks such
+motions in small TCP steps, resolved with damped least squares on the 6-D geometric Jacobian
+(:meth:`~tango_planner.robots.kinematics.SerialChainKinematics.tool_frame`), checks every step
+densely against the true safe set, and at regular distances asks the caller whether the current
+configuration can enter the graph (it is in a region, or a straight connector reaches one).
+
+The returned polyline is checked at ``max_step`` rad like every other piece of a returned path,
+and the planner verifies the whole path again before reporting it. Robots whose kinematics has no
+``tool_frame`` (the planar arms) have no escape moves.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning.verify import densify
+
+__all__ = ["ESCAPE_DIRECTIONS", "escape_directions", "escape_path"]
+
+FloatArray = NDArray[np.float64]
+
+#: The directions tried, in this order (see :func:`escape_directions`).
+ESCAPE_DIRECTIONS = ("retreat", "up", "retreat+up")
+
+#: TCP travel per step (m), damping of the least-squares step, weight of the orientation rows
+#: (m per rad: translation comes first where the arm cannot hold both), largest joint step (rad).
+#: The orientation is held by feeding the rotation accumulated so far back into the next step.
+_STEP_M = 0.01
+_DAMPING = 0.02
+_ROT_WEIGHT = 0.5
+_MAX_JOINT_STEP = 0.1
+#: Ask for an entry every this many steps (3 cm of travel), from the first such distance on.
+_CHECK_EVERY = 3
+
+
+def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
+    """The escape directions of a tool with unit ``axis`` (world frame), as unit 3-vectors.
+
+    ``retreat`` is ``−axis`` (back along the approach), ``up`` the base frame's +z,
+    ``retreat+up`` their normalised sum. A zero ``axis`` (no tool offset) gives ``up`` only;
+    ``retreat+up`` is left out when the two nearly cancel.
+
+    Parameters
+    ----------
+    axis : ndarray of shape (3,)
+
+    Returns
+    -------
+    list of (str, ndarray of shape (3,))
+    """
+    up = np.array([0.0, 0.0, 1.0])
+    if not np.linalg.norm(axis) > 0.5:
+        return [("up", up)]
+    out = [("retreat", -axis), ("up", up)]
+    mix = up - axis
+    if np.linalg.norm(mix) > 0.5:
+        out.append(("retreat+up", mix / np.linalg.norm(mix)))
+    return out
+
+
+def escape_path(x: FloatArray, tool_frame: Callable[[FloatArray], tuple[FloatArray, FloatArray,
+                                                                           FloatArray]],
+                lower: FloatArray, upper: FloatArray, safe_set: SafeSet,
+                entry: Callable[[FloatArray], FloatArray | None], *, distance: float,
+                max_step: float) -> tuple[FloatArray, str] | None:
+    """Walk the TCP out of a pocket until the graph can be entered.
+
+    Parameters
+    ----------
+    x : ndarray of shape (dof,)
+        A safe endpoint.
+    tool_frame : callable
+        ``q → (position (3,), axis (3,), jacobian (6, dof))``, as
+        :meth:`~tango_planner.robots.kinematics.SerialChainKinematics.tool_frame`.
+    lower, upper : ndarray of shape (dof,)
+        Joint limits (steps are clipped to them).
+    safe_set : SafeSet
+        Every step is checked against it at ``max_step`` rad (∞-norm).
+    entry : callable
+        ``q → e or None``: a point of a map region that ``q`` reaches safely (``q`` itself if it
+        is in a region, or a connector's entry point), asked every 3 cm of travel.
+    distance : float
+        Largest TCP travel per direction in m (> 0).
+    max_step : float
+        Check spacing in rad (> 0).
+
+    Returns
+    -------
+    (ndarray of shape (k, dof), str) or None
+        The polyline from ``x`` (first row) through the steps to the entry point (last row) and
+        the direction's name; None when no direction leads to an entry within ``distance``.
+    """
+    _, axis, _ = tool_frame(x)
+    n_steps = int(np.floor(distance / _STEP_M + 1e-9))
+    weights = np.array([1.0, 1.0, 1.0, _ROT_WEIGHT, _ROT_WEIGHT, _ROT_WEIGHT])
+    for name, d in escape_directions(axis):
+        q = np.array(x, dtype=np.float64)
+        path = [q.copy()]
+        turned = np.zeros(3)  # the tool's rotation so far (first order), corrected each step
+        for k in range(1, n_steps + 1):
+            _, _, jac = tool_frame(q)
+            jw = jac * weights[:, None]
+            twist = np.concatenate([d * _STEP_M, -turned]) * weights
+            dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
+            big = float(np.max(np.abs(dq)))
+            if big > _MAX_JOINT_STEP:
+                dq *= _MAX_JOINT_STEP / big
+            qn = np.clip(q + dq, lower, upper)
+            turned = turned + jac[3:] @ (qn - q)
+            if np.array_equal(qn, q) or not safe_set.all_safe(
+                    densify(np.vstack([q, qn]), max_step)[1:]):
+                break
+            q = qn
+            path.append(q.copy())
+            if k % _CHECK_EVERY == 0:
+                e = entry(q)
+                if e is not None:
+                    if not np.array_equal(e, q):
+                        path.append(np.asarray(e, dtype=np.float64))
+                    return np.vstack(path), name
+    return None
