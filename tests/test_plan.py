@@ -274,3 +274,35 @@ def test_wide_connector_comes_before_growing_and_an_isolated_region_is_not_kept(
     assert grown  # the region was grown, then discarded as isolated
     # without a scene there are no escape moves, and the message does not claim any
     assert "escape" not in stop.message
+
+
+def test_connector_prefers_segments_that_keep_p(tiny_map):
+    """PDF first: the chosen connector's minimum p (sampled at 2 max_step) is at least that of
+    the plain closest-point segment to the nearest region whenever that segment is free."""
+    from tango_planner.planning.plan import _closest_point
+
+    m = tiny_map
+    ws = PlanningWorkspace(m)
+    step = 0.005
+    dens = m.safe_set.density
+    n_cmp = 0
+    for x in _uncovered_safe_points(m)[:10]:
+        e = ws._connector(x, step)
+        if e is None:
+            continue
+        lb = [float(np.max(P.A @ x - P.b)) for P in m.polytopes]
+        k0 = int(np.argmin(lb))
+        P = m.polytopes[k0]
+        y = _closest_point(P, x)
+        if y is None:
+            continue
+        y = y + 1e-3 * (np.asarray(m.regions[k0].ellipsoid.d) - y)
+        plain = densify(np.vstack([x, y]), step)
+        if not verify_path(plain, m.safe_set).ok:
+            continue
+        n_cmp += 1
+        low_chosen = dens(densify(np.vstack([x, e]), 2 * step)).min()
+        low_plain = dens(densify(np.vstack([x, y]), 2 * step)).min()
+        assert low_chosen >= low_plain - 1e-12 * max(1.0, abs(low_plain))
+        assert verify_path(densify(np.vstack([x, e]), step), m.safe_set).ok
+    assert n_cmp >= 3

@@ -440,12 +440,13 @@ class PlanningWorkspace:
         """Entry point of a verified straight segment from ``x`` into a nearby map region, or None.
 
         The regions ranked ``skip`` to ``n_try − 1`` by the smallest lower bound on their
-        distance to ``x`` (the largest violation of a face; rows have unit length) are tried in
-        order of their true
-        distance: first the segment to the region's closest point (moved 0.1 % of the way to
-        its inscribed-ellipsoid centre, so strictly inside), then the segment towards that centre
-        (entering at the first face crossed). The first segment whose samples, ≤ ``max_step``
-        apart, are all in the safe set wins.
+        distance to ``x`` (the largest violation of a face; rows have unit length) give two
+        candidate segments each: to the region's closest point (moved 0.1 % of the way to its
+        inscribed-ellipsoid centre, so strictly inside) and towards that centre (entering at the
+        first face crossed). They are tried PDF first: segments along which p does not fall
+        below ``p(x)`` (sampled at ``2 max_step``), shortest first, then the others, highest
+        minimum p first. The first segment whose samples, ≤ ``max_step`` apart, are all in the
+        safe set wins.
         """
         m = self.map
         if not m.regions:
@@ -469,7 +470,16 @@ class PlanningWorkspace:
             e = x + min(1.0, t + 1e-6) * (d - x)
             if P.contains(e, _ATTACH_TOL)[0]:
                 entries.append((float(np.linalg.norm(e - x)), 1, e))
-        for _, _, e in sorted(entries, key=lambda r: (r[0], r[1])):
+        # PDF first: segments along which p stays at least p(x) come first, shortest first;
+        # then the others, the highest minimum p first (p alone is cheap: about 1.5 µs per
+        # configuration on panda7 against 26 µs for the collision checks)
+        density = m.safe_set.density
+        p_x = float(density(x[None])[0]) * (1.0 - 1e-6)
+        ranked = []
+        for dist, kind, e in entries:
+            low = float(np.min(density(densify(np.vstack([x, e]), 2.0 * max_step))))
+            ranked.append(((low < p_x, -low if low < p_x else 0.0, dist, kind), e))
+        for _, e in sorted(ranked, key=lambda r: r[0]):
             # early exit on the first unsafe batch: most candidates near objects fail
             if m.safe_set.all_safe(densify(np.vstack([x, e]), max_step)):
                 return e
