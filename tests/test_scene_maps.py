@@ -173,3 +173,27 @@ def test_escape_attaches_an_endpoint_no_connector_reaches(scene_map, monkeypatch
         step = np.linalg.norm(np.diff(robot.tcp_position(res.waypoints[:3]), axis=0), axis=1)
         assert np.all(step < 0.02)
     assert n_escaped >= 2
+
+
+def test_escape_distance_option(scene_map, capsys):
+    """``--escape-distance`` reaches the planner (0 turns escape moves off); a bad value is exit 2
+    with one line."""
+    from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+
+    m, path = scene_map
+    ws = PlanningWorkspace(m)
+    assert ws._can_escape(PlanOptions()) and not ws._can_escape(PlanOptions(escape_distance=0))
+    assert ws._escape(m.regions[0].seed, PlanOptions(escape_distance=0)) is None
+    a, b = m.regions[0].seed, m.regions[-1].seed
+    fmt = ",".join
+    capsys.readouterr()
+    code = main(["plan", str(path), "--start", fmt(map(str, a)), "--goal", fmt(map(str, b)),
+                 "--json", "--escape-distance", "0"])
+    d = json.loads(capsys.readouterr().out)
+    assert code == (0 if d["success"] else 1) and "escape" not in d["attached"].values()
+    with pytest.raises(SystemExit) as exc:
+        main(["plan", str(path), "--start", fmt(map(str, a)), "--goal", fmt(map(str, b)),
+              "--escape-distance", "-1"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "escape-distance" in err[-1]

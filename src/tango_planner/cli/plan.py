@@ -43,6 +43,11 @@ def register(sub: Any) -> None:
                    help="an endpoint outside every region: try a verified straight segment to "
                         "the nearest region first (default, ~1 ms), or grow a certified "
                         "query-local region first (slower, more room for the solver)")
+    p.add_argument("--escape-distance", type=bounded_float(0.0, 2.0), default=0.3,
+                   metavar="M",
+                   help="maps with a scene: how far (m) the TCP may retreat along the tool axis "
+                        "or move up to bring an endpoint in a pocket to a region (default 0.3; "
+                        "0 = never)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
                    f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
@@ -100,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
     traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
     opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
                        clearance=args.clearance, attach_order=args.attach,
-                       trajectory=traj_opts)
+                       escape_distance=args.escape_distance, trajectory=traj_opts)
     planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
     if args.queries is not None:
         planner.warm_query()
