@@ -282,6 +282,32 @@ def test_export_errors(panda4_case, tmp_path):
     assert np.isnan(values[active]).all()
 
 
+def test_export_is_atomic_and_follows_a_symlink(panda4_case, tmp_path, monkeypatch):
+    """The shared atomic writer: a symlink's target is replaced (the link kept), and a write
+    that fails half-way leaves the old file and no temporary file behind."""
+    import tango_planner.io.trajectory_export as te
+
+    robot, _, W = panda4_case
+    tr = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
+                           TrajectoryOptions(method="stop", max_step=0.005))
+    real = tmp_path / "real.json"
+    real.write_text("old")
+    link = tmp_path / "link.json"
+    link.symlink_to(real)
+    export_trajectory(link, tr, robot, rate=200.0)
+    assert link.is_symlink() and read_json(real)[2].shape[1] == 7
+
+    def broken(st):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(te, "_json_text", broken)
+    before = real.read_text()
+    with pytest.raises(InputError, match="No space left"):
+        export_trajectory(real, tr, robot, rate=200.0)
+    assert real.read_text() == before
+    assert not [f for f in tmp_path.iterdir() if f.name.endswith(".tmp")]
+
+
 # ------------------------------------------------------------------------------ CLI, planar3
 def _pair(m):
     return ",".join(map(str, m.regions[0].seed)), ",".join(map(str, m.regions[-1].seed))

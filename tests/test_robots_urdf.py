@@ -429,3 +429,11 @@ def test_no_collision_model_when_disabled() -> None:
     robot = _load()
     assert robot.collision is None
     assert not robot.in_collision(np.array([[0.0, 1.0, 0.0, -3.0]]))[0]
+
+
+@pytest.mark.parametrize("margin", [-1e-3, float("nan"), True, "1"])
+def test_collision_margin_checked_with_or_without_kinematics(panda4: Any, margin: Any) -> None:
+    coll = panda4.collision
+    for kin in (None, coll.kinematics):
+        with pytest.raises(ConfigError, match="margin"):
+            PinocchioCollision(coll.model, coll.geom_model, kinematics=kin, margin=margin)

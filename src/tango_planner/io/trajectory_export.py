@@ -26,7 +26,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -37,6 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import InputError
+from tango_planner.io.atomic import atomic_output
 
 if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
@@ -320,21 +320,14 @@ def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory) -> str
     if not p.parent.is_dir():
         raise InputError(f"folder {p.parent} of trajectory file {p.name} does not exist")
     try:
-        fd, tmp = tempfile.mkstemp(prefix=".traj-", suffix=p.suffix, dir=p.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                if fmt == "json":
-                    fh.write(_json_text(st))
-                else:
-                    lines = _csv_lines(st) if fmt == "csv" else _yaml_lines(st)
-                    for line in lines:
-                        fh.write(line + "\n")
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, p)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        # the shared atomic writer (temp file beside the real target, fsync, rename; symlinks
+        # followed; stale temp files of killed writers found by io.atomic)
+        with atomic_output(p) as fh:
+            if fmt == "json":
+                fh.write(_json_text(st).encode("utf-8"))
+            else:
+                lines = _csv_lines(st) if fmt == "csv" else _yaml_lines(st)
+                fh.write("".join(line + "\n" for line in lines).encode("utf-8"))
     except OSError as exc:
         raise InputError(f"cannot write trajectory file {p}: {exc.strerror}") from None
     return fmt

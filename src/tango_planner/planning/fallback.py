@@ -29,13 +29,13 @@ import threading
 import time
 import zlib
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner.errors import ConfigError, DependencyMissingError, InputError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning.ompl_space import OmplSafeSpace
 from tango_planner.planning.verify import densify, verify_path
 
 __all__ = ["VARIANTS", "FallbackOptions", "FallbackPath", "rrt_connect"]
@@ -160,75 +160,16 @@ def query_seed(seed: int, start: FloatArray, goal: FloatArray) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0] % (2**31 - 2)) + 1
 
 
-def _segment_points(a: FloatArray, b: FloatArray, step: float) -> FloatArray:
-    n = max(1, int(np.ceil(np.max(np.abs(b - a)) / step - 1e-12)))
-    return a + (np.arange(1, n + 1) / n)[:, None] * (b - a)
+_SPACES: dict[tuple[int, float], tuple[SafeSet, OmplSafeSpace]] = {}
 
 
-class _OmplSpace:
-    """OMPL space information on a safe set (built once per safe set and resolution)."""
-
-    def __init__(self, safe_set: SafeSet, resolution: float) -> None:
-        try:
-            from ompl import base as ob
-            from ompl import geometric as og
-            from ompl import util as ou
-        except ImportError as exc:  # pragma: no cover - ompl is a pinned dependency
-            raise DependencyMissingError(f"OMPL is required for the fallback: {exc}") from None
-        self.ob, self.og, self.ou = ob, og, ou
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-        robot = safe_set.density.robot
-        dof = robot.dof
-        space = ob.RealVectorStateSpace(dof)
-        bounds = ob.RealVectorBounds(dof)
-        for i in range(dof):
-            bounds.setLow(i, float(robot.lower[i]))
-            bounds.setHigh(i, float(robot.upper[i]))
-        space.setBounds(bounds)
-        si = ob.SpaceInformation(space)
-
-        class _Validity(ob.StateValidityChecker):
-            def __init__(self, si_: Any) -> None:
-                super().__init__(si_)
-
-            def isValid(self, s: Any) -> bool:
-                return bool(safe_set(np.array(s[0:dof], dtype=np.float64)[None])[0])
-
-        class _Motion(ob.MotionValidator):
-            """All samples of the segment at ≤ resolution (∞-norm), classified in one batch."""
-
-            def __init__(self, si_: Any) -> None:
-                super().__init__(si_)
-
-            def checkMotion(self, s1: Any, s2: Any) -> bool:
-                a = np.array(s1[0:dof], dtype=np.float64)
-                b = np.array(s2[0:dof], dtype=np.float64)
-                return safe_set.all_safe(_segment_points(a, b, resolution))
-
-        self._validity = _Validity(si)
-        self._motion = _Motion(si)
-        si.setStateValidityChecker(self._validity)
-        si.setMotionValidator(self._motion)
-        si.setup()
-        self.si = si
-        self.dof = dof
-
-    def state(self, q: FloatArray) -> Any:
-        s = self.si.allocState()
-        s[0 : self.dof] = [float(v) for v in q]
-        return s
-
-
-_SPACES: dict[tuple[int, float], tuple[SafeSet, _OmplSpace]] = {}
-
-
-def _space_for(safe_set: SafeSet, resolution: float) -> _OmplSpace:
+def _space_for(safe_set: SafeSet, resolution: float) -> OmplSafeSpace:
     """The cached OMPL space of ``safe_set`` (call with ``_OMPL_LOCK`` held)."""
     key = (id(safe_set), float(resolution))
     hit = _SPACES.get(key)
     if hit is not None and hit[0] is safe_set:
         return hit[1]
-    space = _OmplSpace(safe_set, resolution)
+    space = OmplSafeSpace(safe_set, resolution)
     if len(_SPACES) > 8:  # a few maps per process at most; keep the cache small
         _SPACES.clear()
     _SPACES[key] = (safe_set, space)

@@ -615,6 +615,10 @@ class PinocchioCollision(BatchedCollisionCheck):
             raise ConfigError(
                 f"collision model needs nq == nv, got nq={model.nq}, nv={model.nv}"
             )
+        # checked here too: without kinematics there is no pre-filter to check it
+        if not (isinstance(margin, (int, float, np.integer, np.floating))
+                and not isinstance(margin, bool) and margin >= 0.0):
+            raise ConfigError(f"margin must be a number >= 0, got {margin!r}")
         names = [g.name for g in geom_model.geometryObjects]
         pairs = tuple((names[p.first], names[p.second]) for p in geom_model.collisionPairs)
         self.kinematics = kinematics
