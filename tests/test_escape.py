@@ -85,6 +85,9 @@ def test_escape_directions():
     # a tool pointing straight up: retreating is going down, retreat+up cancels out
     assert [n for n, _ in escape_directions(np.array([0.0, 0.0, 1.0]))] == ["retreat", "up"]
     assert [n for n, _ in escape_directions(np.zeros(3))] == ["up"]
+    # a tool pointing down (a grasp into a box): retreating is going up, walked once
+    assert [n for n, _ in escape_directions(np.array([0.05, 0.0, -1.0]) / np.hypot(0.05, 1))
+            ] == ["retreat"]
     with pytest.raises(ConfigError, match="escape_distance"):
         PlanOptions(escape_distance=-0.1)
 

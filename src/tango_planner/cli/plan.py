@@ -43,10 +43,10 @@ def register(sub: Any) -> None:
                    help="an endpoint outside every region: try a verified straight segment to "
                         "the nearest region first (default, ~1 ms), or grow a certified "
                         "query-local region first (slower, more room for the solver)")
-    p.add_argument("--escape-distance", type=bounded_float(0.0, 2.0), default=0.3,
+    p.add_argument("--escape-distance", type=bounded_float(0.0, 2.0), default=0.5,
                    metavar="M",
                    help="maps with a scene: how far (m) the TCP may retreat along the tool axis "
-                        "or move up to bring an endpoint in a pocket to a region (default 0.3; "
+                        "or move up to bring an endpoint in a pocket to a region (default 0.5; "
                         "0 = never)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "

@@ -39,8 +39,13 @@ _STEP_M = 0.01
 _DAMPING = 0.02
 _ROT_WEIGHT = 0.5
 _MAX_JOINT_STEP = 0.1
-#: Ask for an entry every this many steps (3 cm of travel), from the first such distance on.
-_CHECK_EVERY = 3
+#: Ask for an entry after these many steps (cm of travel; the gaps grow, since each ask costs a
+#: connector search), and at the end of the walk.
+_CHECKPOINTS = frozenset((3, 6, 10, 15, 21, 28, 36, 45, 55, 66, 78, 91))
+#: Cosine above which two escape directions count as one.
+_SAME_DIRECTION = 0.9
+#: No entry is asked for before this many steps (the endpoint's own connectors already failed).
+_MIN_ASK_STEPS = 3
 
 
 def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
@@ -48,7 +53,8 @@ def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
 
     ``retreat`` is ``−axis`` (back along the approach), ``up`` the base frame's +z,
     ``retreat+up`` their normalised sum. A zero ``axis`` (no tool offset) gives ``up`` only;
-    ``retreat+up`` is left out when the two nearly cancel.
+    ``retreat+up`` is left out when the two nearly cancel, and a direction within about 25° of
+    an earlier one is left out (a tool pointing down retreats upwards).
 
     Parameters
     ----------
@@ -61,10 +67,14 @@ def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
     up = np.array([0.0, 0.0, 1.0])
     if not np.linalg.norm(axis) > 0.5:
         return [("up", up)]
-    out = [("retreat", -axis), ("up", up)]
+    cands = [("retreat", -axis), ("up", up)]
     mix = up - axis
     if np.linalg.norm(mix) > 0.5:
-        out.append(("retreat+up", mix / np.linalg.norm(mix)))
+        cands.append(("retreat+up", mix / np.linalg.norm(mix)))
+    out: list[tuple[str, FloatArray]] = []
+    for name, d in cands:  # a tool pointing down retreats upwards: walk that way once
+        if all(float(np.dot(d, e)) < _SAME_DIRECTION for _, e in out):
+            out.append((name, d))
     return out
 
 
@@ -88,7 +98,8 @@ def escape_path(x: FloatArray, tool_frame: Callable[[FloatArray], tuple[FloatArr
         Every step is checked against it at ``max_step`` rad (∞-norm).
     entry : callable
         ``q → e or None``: a point of a map region that ``q`` reaches safely (``q`` itself if it
-        is in a region, or a connector's entry point), asked every 3 cm of travel.
+        is in a region, or a connector's entry point), asked after 3, 6, 10, 15, 21, 28, 36,
+        45, … cm of travel and where the walk ends (blocked, or at ``distance``).
     distance : float
         Largest TCP travel per direction in m (> 0).
     max_step : float
@@ -117,15 +128,21 @@ def escape_path(x: FloatArray, tool_frame: Callable[[FloatArray], tuple[FloatArr
                 dq *= _MAX_JOINT_STEP / big
             qn = np.clip(q + dq, lower, upper)
             turned = turned + jac[3:] @ (qn - q)
-            if np.array_equal(qn, q) or not safe_set.all_safe(
-                    densify(np.vstack([q, qn]), max_step)[1:]):
-                break
-            q = qn
-            path.append(q.copy())
-            if k % _CHECK_EVERY == 0:
+            blocked = np.array_equal(qn, q) or not safe_set.all_safe(
+                densify(np.vstack([q, qn]), max_step)[1:])
+            if not blocked:
+                q = qn
+                path.append(q.copy())
+            # ask at the checkpoints and where the walk ends, never twice for one q
+            asked = ((k in _CHECKPOINTS or blocked or k == n_steps)
+                     and len(path) - 1 >= _MIN_ASK_STEPS
+                     and not (blocked and k - 1 in _CHECKPOINTS))
+            if asked:
                 e = entry(q)
                 if e is not None:
                     if not np.array_equal(e, q):
                         path.append(np.asarray(e, dtype=np.float64))
                     return np.vstack(path), name
+            if blocked:
+                break
     return None

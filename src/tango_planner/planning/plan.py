@@ -131,7 +131,8 @@ class PlanOptions:
     escape_distance : float
         Largest TCP travel in m, ≥ 0, of the escape moves that attach an endpoint in a pocket of
         the scene (:mod:`~tango_planner.planning.escape`; robots with a scene and a serial-chain
-        TCP only; 0 = none). Default 0.3 m, measured with ``tango bench mbm``
+        TCP only; 0 = none). Default 0.5 m (a grasp deep in a MotionBenchMaker box needs ≈ 0.4 m),
+        measured with ``tango bench mbm``
         (docs/results.md §12).
     clearance : float
         In [0, 1): after the graph search, re-solve the chosen region sequence with every
@@ -152,7 +153,7 @@ class PlanOptions:
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
-    escape_distance: float = 0.3
+    escape_distance: float = 0.5
 
     def __post_init__(self) -> None:
         if not isinstance(self.gcs, GcsOptions):
