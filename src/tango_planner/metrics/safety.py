@@ -24,13 +24,8 @@ TAU_SEED = 20260314
 TAU_SAMPLES = 100_000
 
 
-#: Batches of :meth:`SafeSet.all_safe` (coarse to fine).
+#: Spacing of the first (coarse) batch of :meth:`SafeSet.all_safe`.
 _STRIDE = 16
-
-
-def _bit_reversed(bits: int) -> list[int]:
-    """``0 … 2**bits − 1`` in bit-reversed order (0, 8, 4, 12, 2, … for 4 bits)."""
-    return [int(format(i, f"0{bits}b")[::-1], 2) if bits else 0 for i in range(1 << bits)]
 
 
 @dataclass(frozen=True)
@@ -145,21 +140,20 @@ class SafeSet:
         return self.classify(q).safe
 
     def all_safe(self, q: ArrayLike, *, stride: int = _STRIDE) -> bool:
-        """Whether every configuration of ``q`` (shape ``(n, dof)``) is safe, stopping at the
-        first unsafe batch.
+        """Whether every configuration of ``q`` (shape ``(n, dof)``) is safe, stopping early when
+        a coarse subset is not.
 
-        The rows are classified in ``stride`` batches, coarse to fine (every ``stride``-th row
-        first, then the rows halfway between, in bit-reversed offset order), so an unsafe
-        stretch of a densely sampled segment is usually found by the first batch or two. The
-        answer is exactly ``bool(np.all(self(q)))``; only the work differs (up to ``stride``
-        calls instead of one for a safe ``q``).
+        Every ``stride``-th row is classified first, then (only if those are all safe) the rest
+        in one batch: an unsafe stretch of a densely sampled segment longer than ``stride``
+        samples is found by the first, small batch, and a safe ``q`` costs two batched calls
+        instead of one (the collision checks have a fixed cost per call). The answer is exactly
+        ``bool(np.all(self(q)))``.
 
         Parameters
         ----------
         q : array_like of shape (n, dof)
         stride : int
-            Number of batches, ≥ 1 (rounded up to a power of two); ``n ≤ 2·stride`` rows are
-            classified in one batch.
+            Spacing of the first batch, ≥ 1; ``n ≤ 2·stride`` rows are classified in one batch.
 
         Raises
         ------
@@ -174,11 +168,12 @@ class SafeSet:
         n = qa.shape[0]
         if n <= 2 * stride:
             return bool(np.all(self.classify(qa).safe))
-        bits = max(0, int(np.ceil(np.log2(stride))))
-        for off in _bit_reversed(bits):
-            if not np.all(self.classify(qa[off :: 1 << bits]).safe):
-                return False
-        return True
+        coarse = np.zeros(n, dtype=bool)
+        coarse[::stride] = True
+        coarse[-1] = True
+        if not np.all(self.classify(qa[coarse]).safe):
+            return False
+        return bool(np.all(self.classify(qa[~coarse]).safe))
 
     def describe(self) -> dict[str, object]:
         """JSON-serialisable parameters."""
