@@ -68,6 +68,8 @@ _ATTACH_TOL = 1e-9
 #: 9th to 32nd nearest).
 _CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
+#: Spacing (in samples) of the connectors' first, coarse safety check.
+_COARSE = 16
 
 
 class PlanStatus(StrEnum):
@@ -476,13 +478,31 @@ class PlanningWorkspace:
         # configuration on panda7 against 26 µs for the collision checks)
         density = m.safe_set.density
         p_x = float(density(x[None])[0]) * (1.0 - 1e-6)
+        if not entries:
+            return None
+        # p along every candidate in one batched call (small batches are slow per sample)
+        samples = [densify(np.vstack([x, e]), 2.0 * max_step) for _, _, e in entries]
+        p_all = density(np.vstack(samples))
+        cuts = np.cumsum([len(v) for v in samples])[:-1]
+        lows = [float(np.min(v)) for v in np.split(p_all, cuts)]
         ranked = []
-        for dist, kind, e in entries:
-            low = float(np.min(density(densify(np.vstack([x, e]), 2.0 * max_step))))
+        for (dist, kind, e), low in zip(entries, lows, strict=True):
             ranked.append(((low < p_x, -low if low < p_x else 0.0, dist, kind), e))
-        for _, e in sorted(ranked, key=lambda r: r[0]):
-            # early exit on the first unsafe batch: most candidates near objects fail
-            if m.safe_set.all_safe(densify(np.vstack([x, e]), max_step)):
+        ranked.sort(key=lambda r: r[0])
+        # every candidate's coarse samples (every 16th, and its end) in one batched call: the
+        # collision checks have a fixed cost per call, and most candidates near objects fail
+        # there; then the survivors in order, each checked in full
+        segs = [densify(np.vstack([x, e]), max_step) for _, e in ranked]
+        coarse = [np.r_[np.arange(0, len(sg), _COARSE), len(sg) - 1] for sg in segs]
+        flags = m.safe_set(np.vstack([sg[c] for sg, c in zip(segs, coarse, strict=True)]))
+        ends = np.cumsum([len(c) for c in coarse])
+        for (_, e), sg, c, ok in zip(ranked, segs, coarse, np.split(flags, ends[:-1]),
+                                     strict=True):
+            if not ok.all():
+                continue
+            rest = np.ones(len(sg), dtype=bool)
+            rest[c] = False
+            if not rest.any() or bool(np.all(m.safe_set(sg[rest]))):
                 return e
         return None
 
