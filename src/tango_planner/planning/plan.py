@@ -7,11 +7,11 @@
    (self-colliding, or ``p < τ``) is a status, not an exception. A point inside a map region
    connects there. Otherwise (``attach_order="connector"``, the default) a straight connector
    segment from the point to the closest point of one of the 8 nearest map regions is verified
-   densely (≤ ``max_step`` rad) against the safe set and joins the path; if none is free and
-   the robot has a scene, *escape moves* (:mod:`~tango_planner.planning.escape`: the TCP
-   retreats along the tool axis or moves up, in Cartesian steps, until a region or a connector
-   is reached) come next, then connectors to the 9th–32nd nearest regions; last, a region is
-   grown at the point with the map's obstacles (IRIS, certified as in the build) *for this
+   densely (≤ ``max_step`` rad) against the safe set and joins the path; if none is free,
+   connectors to the 9th–32nd nearest regions come next, then, if the robot has a scene,
+   *escape moves* (:mod:`~tango_planner.planning.escape`: the TCP retreats along the tool axis
+   or moves up, in Cartesian steps, until a region or a connector is reached); last, a region
+   is grown at the point with the map's obstacles (IRIS, certified as in the build) *for this
    query only* and added to a query-local copy of the region graph
    (:meth:`RegionGraph.add_region <tango_planner.graph.region_graph.RegionGraph.add_region>`).
    A grown region that intersects no other region is discarded (it would leave the endpoint cut
@@ -133,9 +133,8 @@ class PlanOptions:
     escape_distance : float
         Largest TCP travel in m, ≥ 0, of the escape moves that attach an endpoint in a pocket of
         the scene (:mod:`~tango_planner.planning.escape`; robots with a scene and a serial-chain
-        TCP only; 0 = none). Default 0.5 m (a grasp deep in a MotionBenchMaker box needs ≈ 0.4 m),
-        measured with ``tango bench mbm``
-        (docs/results.md §12).
+        TCP only; 0 = none). Default 0.5 m (a grasp deep in a MotionBenchMaker box needs
+        ≈ 0.4 m), measured with ``tango bench mbm`` (docs/results.md §12).
     clearance : float
         In [0, 1): after the graph search, re-solve the chosen region sequence with every
         crossing point kept this fraction of its regions' Chebyshev radii away from their faces
@@ -476,10 +475,10 @@ class PlanningWorkspace:
         # PDF first: segments along which p stays at least p(x) come first, shortest first;
         # then the others, the highest minimum p first (p alone is cheap: about 1.5 µs per
         # configuration on panda7 against 26 µs for the collision checks)
-        density = m.safe_set.density
-        p_x = float(density(x[None])[0]) * (1.0 - 1e-6)
         if not entries:
             return None
+        density = m.safe_set.density
+        p_x = float(density(x[None])[0]) * (1.0 - 1e-6)
         # p along every candidate in one batched call (small batches are slow per sample)
         samples = [densify(np.vstack([x, e]), 2.0 * max_step) for _, _, e in entries]
         p_all = density(np.vstack(samples))
