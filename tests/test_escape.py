@@ -44,6 +44,14 @@ def test_all_safe_equals_the_full_classification():
             assert not ss.all_safe(bad)
             assert not ss.all_safe(bad, stride=3)
     assert ss.all_safe(safe[:200], stride=1)
+    # first_all_safe: the first array, in order, whose rows are all safe (brute force)
+    unsafe = q[~flags]
+    arrays = [np.vstack([safe[:40], unsafe[:1]]), unsafe[:3], safe[40:45], safe[45:400],
+              safe[:2]]
+    truth = next(i for i, a in enumerate(arrays) if ss(a).all())
+    assert truth == 2 and ss.first_all_safe(arrays) == truth
+    assert ss.first_all_safe(arrays[:2]) is None and ss.first_all_safe([]) is None
+    assert ss.first_all_safe([arrays[0], arrays[3]], stride=4) == 1
     with pytest.raises(ConfigError, match="stride"):
         ss.all_safe(safe[:10], stride=0)
     with pytest.raises(InputError):

@@ -8,6 +8,7 @@ README, Definitions);
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -141,19 +142,39 @@ class SafeSet:
 
     def all_safe(self, q: ArrayLike, *, stride: int = _STRIDE) -> bool:
         """Whether every configuration of ``q`` (shape ``(n, dof)``) is safe, stopping early when
-        a coarse subset is not.
+        a coarse subset is not (:meth:`first_all_safe` of the one array).
 
-        Every ``stride``-th row is classified first, then (only if those are all safe) the rest
-        in one batch: an unsafe stretch of a densely sampled segment longer than ``stride``
-        samples is found by the first, small batch, and a safe ``q`` costs two batched calls
-        instead of one (the collision checks have a fixed cost per call). The answer is exactly
-        ``bool(np.all(self(q)))``.
+        Raises
+        ------
+        InputError
+            As :meth:`classify`.
+        ConfigError
+            ``stride < 1``.
+        """
+        return self.first_all_safe([q], stride=stride) == 0
+
+    def first_all_safe(self, arrays: Sequence[ArrayLike], *, stride: int = _STRIDE
+                       ) -> int | None:
+        """Index of the first array of ``arrays`` whose rows are all safe, or None.
+
+        The coarse rows of every array (every ``stride``-th and its last; all of an array of at
+        most ``2·stride`` rows) are classified in one batched call first, then the other rows
+        of the arrays that passed, in order, one call each until one array is all safe. An
+        unsafe stretch of a densely sampled segment longer than ``stride`` samples is found by
+        the coarse batch, and the collision checks' fixed cost per call is paid about once per
+        array that is checked in full. The answer is exactly that of checking each array in
+        full, in order.
 
         Parameters
         ----------
-        q : array_like of shape (n, dof)
+        arrays : sequence of array_like of shape (n_i, dof)
+            E.g. the densely sampled candidate segments of a connector, in order of preference.
         stride : int
-            Spacing of the first batch, ≥ 1; ``n ≤ 2·stride`` rows are classified in one batch.
+            Spacing of the coarse rows, ≥ 1.
+
+        Returns
+        -------
+        int or None
 
         Raises
         ------
@@ -164,16 +185,26 @@ class SafeSet:
         """
         if not (isinstance(stride, (int, np.integer)) and stride >= 1):
             raise ConfigError(f"stride must be an integer >= 1, got {stride!r}")
-        qa = self.density.robot.check_configs(q, check_limits=False)
-        n = qa.shape[0]
-        if n <= 2 * stride:
-            return bool(np.all(self.classify(qa).safe))
-        coarse = np.zeros(n, dtype=bool)
-        coarse[::stride] = True
-        coarse[-1] = True
-        if not np.all(self.classify(qa[coarse]).safe):
-            return False
-        return bool(np.all(self.classify(qa[~coarse]).safe))
+        robot = self.density.robot
+        qs = [robot.check_configs(q, check_limits=False) for q in arrays]
+        if not qs:
+            return None
+        masks = []
+        for qa in qs:
+            coarse = np.ones(qa.shape[0], dtype=bool)
+            if qa.shape[0] > 2 * stride:
+                coarse[:] = False
+                coarse[::stride] = True
+                coarse[-1] = True
+            masks.append(coarse)
+        flags = self.classify(np.vstack([qa[c] for qa, c in zip(qs, masks, strict=True)])).safe
+        cuts = np.cumsum([int(c.sum()) for c in masks])[:-1]
+        for i, (qa, c, ok) in enumerate(zip(qs, masks, np.split(flags, cuts), strict=True)):
+            if not ok.all():
+                continue
+            if c.all() or bool(np.all(self.classify(qa[~c]).safe)):
+                return i
+        return None
 
     def describe(self) -> dict[str, object]:
         """JSON-serialisable parameters."""

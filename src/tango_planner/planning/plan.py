@@ -68,8 +68,6 @@ _ATTACH_TOL = 1e-9
 #: 9th to 32nd nearest).
 _CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
-#: Spacing (in samples) of the connectors' first, coarse safety check.
-_COARSE = 16
 
 
 class PlanStatus(StrEnum):
@@ -488,32 +486,21 @@ class PlanningWorkspace:
         for (dist, kind, e), low in zip(entries, lows, strict=True):
             ranked.append(((low < p_x, -low if low < p_x else 0.0, dist, kind), e))
         ranked.sort(key=lambda r: r[0])
-        # every candidate's coarse samples (every 16th, and its end) in one batched call: the
-        # collision checks have a fixed cost per call, and most candidates near objects fail
-        # there; then the survivors in order, each checked in full
+        # every candidate's coarse samples in one batched call (most candidates near objects
+        # fail there), then the survivors in order, each checked in full
         segs = [densify(np.vstack([x, e]), max_step) for _, e in ranked]
-        coarse = [np.r_[np.arange(0, len(sg), _COARSE), len(sg) - 1] for sg in segs]
-        flags = m.safe_set(np.vstack([sg[c] for sg, c in zip(segs, coarse, strict=True)]))
-        ends = np.cumsum([len(c) for c in coarse])
-        for (_, e), sg, c, ok in zip(ranked, segs, coarse, np.split(flags, ends[:-1]),
-                                     strict=True):
-            if not ok.all():
-                continue
-            rest = np.ones(len(sg), dtype=bool)
-            rest[c] = False
-            if not rest.any() or bool(np.all(m.safe_set(sg[rest]))):
-                return e
-        return None
+        first = m.safe_set.first_all_safe(segs)
+        return None if first is None else ranked[first][1]
 
     def _escape(self, x: FloatArray, opts: PlanOptions) -> FloatArray | None:
         """The polyline of an escape move from ``x`` to a region (see
         :mod:`~tango_planner.planning.escape`), or None (no scene, no tool frame, or no way
         out within ``opts.escape_distance``)."""
-        robot = self.map.robot
-        tool_frame = getattr(robot.kinematics, "tool_frame", None)
-        if robot.world is None or tool_frame is None or opts.escape_distance <= 0:
+        if not self._can_escape(opts):
             return None
+        robot = self.map.robot
         graph = self.map.graph
+        tool_frame = robot.kinematics.tool_frame  # type: ignore[attr-defined]
 
         def entry(q: FloatArray) -> FloatArray | None:
             if graph.containing(q, _ATTACH_TOL).size:
