@@ -1,8 +1,9 @@
 """Compare two runs of the baseline commands (``before`` and ``after`` directories).
 
-Each directory holds what ``/work/baseline/run.sh`` writes: ``planar3.tmap`` / ``panda4.tmap``
-(built with ``--seed 0``), ``query_<robot>.json`` (``tango bench query MAP --pairs 100 --json``)
-and ``plan_<robot>.json`` (``tango bench plan MAP --pairs 30 --planners tango --json --quiet``).
+Each directory holds what ``tools/baseline_run.sh`` writes: ``planar3.tmap`` / ``panda4.tmap``
+(built with ``--seed 0``), ``query_<robot>.json`` (``tango bench query MAP --pairs 100 --json``),
+``plan_<robot>.json`` (``tango bench plan MAP --pairs 30 --planners tango --json --quiet``) and
+``batch_<robot>.jsonl`` (``tango plan MAP --queries pairs_<robot>.jsonl``, the CLI's defaults).
 
 Checked, per robot:
 
@@ -11,7 +12,10 @@ Checked, per robot:
   centres and radii are reported too;
 * ``bench query``: same success, status, repairs and attachments per pair, costs and the
   exhaustive baseline's costs within ``--cost-atol`` (1e-9);
-* ``bench plan``: the same per pair, path lengths and PDF scores within ``--cost-atol``.
+* ``bench plan``: the same per pair, path lengths and PDF scores within ``--cost-atol``;
+* the CLI batch (when both runs have it): per line the same status, fallback and attachments,
+  cost, path length, PDF score and trajectory duration within ``--cost-atol``, waypoints within
+  ``--rtol`` relative to their magnitude.
 
 The map files are read directly (zip + ``.npy``, no pickle) so that both format versions can be
 compared: a version-1 file stores the seeds as ``seeds``, a version-2 file as ``region_seed``.
@@ -122,6 +126,35 @@ def compare_bench(kind: str, before: Path, after: Path, atol: float
                 f"attachments ({grown} endpoints not in a map region) identical: {same_path}"]
 
 
+def compare_batch(before: Path, after: Path, rtol: float, atol: float
+                  ) -> tuple[bool, list[str]]:
+    a = [json.loads(x) for x in before.read_text().splitlines() if x.strip()]
+    b = [json.loads(x) for x in after.read_text().splitlines() if x.strip()]
+    if len(a) != len(b):
+        return False, [f"  batch: {len(a)} vs {len(b)} lines"]
+    bad: list[str] = []
+    worst = 0.0
+    for x, y in zip(a, b, strict=True):
+        for key in ("status", "fallback", "attached", "n_waypoints"):
+            if x.get(key) != y.get(key):
+                bad.append(f"line {x.get('line')}: {key} {x.get(key)!r} -> {y.get(key)!r}")
+        for key in ("cost", "path_length", "pdf_score"):
+            u, v = x.get(key), y.get(key)
+            if (u is None) != (v is None) or (u is not None and abs(u - v) > atol):
+                bad.append(f"line {x.get('line')}: {key} {u!r} -> {v!r}")
+        tu, tv = x.get("trajectory") or {}, y.get("trajectory") or {}
+        du, dv = tu.get("duration_s"), tv.get("duration_s")
+        if (du is None) != (dv is None) or (du is not None and abs(du - dv) > atol):
+            bad.append(f"line {x.get('line')}: duration {du!r} -> {dv!r}")
+        wa, wb = np.asarray(x.get("waypoints") or []), np.asarray(y.get("waypoints") or [])
+        worst = max(worst, _rel(wa, wb))
+    ok = not bad and worst <= rtol
+    lines = [f"  batch: {len(a)} lines, solved {sum(r['success'] for r in a)} -> "
+             f"{sum(r['success'] for r in b)}, max rel. waypoint diff {worst:.3g}, "
+             f"{len(bad)} field differences"] + [f"    {m}" for m in bad[:10]]
+    return ok, lines
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("before", type=Path)
@@ -138,6 +171,11 @@ def main(argv: list[str] | None = None) -> int:
         for kind in ("query", "plan"):
             checks.append(compare_bench(kind, args.before / f"{kind}_{robot}.json",
                                         args.after / f"{kind}_{robot}.json", args.cost_atol))
+        if (args.before / f"batch_{robot}.jsonl").exists() and \
+                (args.after / f"batch_{robot}.jsonl").exists():
+            checks.append(compare_batch(args.before / f"batch_{robot}.jsonl",
+                                        args.after / f"batch_{robot}.jsonl", args.rtol,
+                                        args.cost_atol))
         for ok, lines in checks:
             print("\n".join(lines) + ("" if ok else "   <-- MISMATCH"))
             all_ok &= ok
