@@ -57,7 +57,7 @@ import math
 import time
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -362,6 +362,339 @@ def _check_options(rtol: float, max_rank: int, max_sweeps: int, n_validation: in
         raise ConfigError(f"max_evals must be an integer >= 1 or None, got {max_evals!r}")
 
 
+@dataclass(frozen=True)
+class _Validation:
+    """The held-out validation set of a cross and the errors of trains on it.
+
+    Attributes
+    ----------
+    idx : ndarray of int64, shape (n_val, d)
+        Grid multi-indices, drawn independently of the pivots (the whole grid if it is small).
+    y : ndarray of shape (n_val,)
+        Exact values of the black box there.
+    norm : float
+        ``‖y‖`` (1 for an all-zero sample: errors are then absolute).
+    n_quick : int
+        Size of the leading subset used for the quick look (an eighth, at least 1).
+    quick_norm : float
+        ``‖y[:n_quick]‖`` (1 if zero).
+    """
+
+    idx: IntArray
+    y: FloatArray
+    norm: float
+    n_quick: int
+    quick_norm: float
+
+    @classmethod
+    def draw(cls, cache: _Cache, shape: tuple[int, ...], n_validation: int,
+             gen: np.random.Generator) -> _Validation:
+        """Draw ``min(n_validation, prod(shape))`` points and evaluate them through ``cache``.
+
+        Draws ``n_val × d`` integers from ``gen`` unless the set is the whole grid.
+        """
+        n_val = int(min(n_validation, math.prod(shape)))
+        if n_val == math.prod(shape):
+            idx = np.stack(np.unravel_index(np.arange(n_val), shape), axis=1).astype(np.int64)
+        else:
+            idx = gen.integers(0, np.asarray(shape), size=(n_val, len(shape)), dtype=np.int64)
+        y = cache(idx)
+        norm = float(np.linalg.norm(y))
+        if norm == 0.0:
+            norm = 1.0  # an all-zero sample: report absolute errors
+        n_quick = max(1, n_val // 8)
+        return cls(idx, y, norm, n_quick, float(np.linalg.norm(y[:n_quick])) or 1.0)
+
+    def error(self, cores: list[FloatArray] | tuple[FloatArray, ...]) -> float:
+        """Relative RMS error ``‖tt(idx) − y‖ / ‖y‖`` of the train with these cores."""
+        return float(np.linalg.norm(_evaluate_unchecked(cores, self.idx) - self.y) / self.norm)
+
+    def sweep_error(self, cores: list[FloatArray], cross_rtol: float) -> float:
+        """:meth:`error`, or the error on the quick subset alone when that one is above
+        ``_QUICK_FACTOR · cross_rtol`` (far from the target: the full set is not needed)."""
+        yq = _evaluate_unchecked(cores, self.idx[: self.n_quick])
+        quick = float(np.linalg.norm(yq - self.y[: self.n_quick]) / self.quick_norm)
+        if quick > _QUICK_FACTOR * cross_rtol:
+            return quick
+        return self.error(cores)
+
+
+def _check_shape(shape: tuple[int, ...]) -> tuple[int, ...]:
+    """``shape`` as a tuple of ints, checked non-empty, positive and below 2^62 entries.
+
+    Raises
+    ------
+    ConfigError
+        An empty shape, a size < 1, or more than 2^62 entries.
+    """
+    shape = tuple(int(n) for n in shape)
+    if len(shape) == 0 or min(shape) < 1:
+        raise ConfigError(f"shape must be non-empty with sizes >= 1, got {shape}")
+    if math.prod(shape) > 2**62:
+        raise ConfigError(f"tensor of shape {shape} has more than 2^62 entries")
+    return shape
+
+
+def _start_indices(start: ArrayLike | None, shape: tuple[int, ...]) -> IntArray | None:
+    """``start`` as int64 multi-indices of shape ``(m, d)`` (one row may be given flat).
+
+    Raises
+    ------
+    InputError
+        Not integer, not ``d`` columns, or outside ``shape``.
+    """
+    if start is None:
+        return None
+    d = len(shape)
+    start_idx = np.asarray(start)
+    if start_idx.ndim == 1:
+        start_idx = start_idx[None, :]
+    if (start_idx.ndim != 2 or start_idx.shape[1] != d or start_idx.dtype.kind not in "iu"
+            or np.any(start_idx < 0) or np.any(start_idx >= np.asarray(shape))):
+        raise InputError(
+            f"start must be integer multi-indices of shape (m, {d}) inside {shape}, got "
+            f"array of shape {np.shape(start)}")
+    return start_idx.astype(np.int64)
+
+
+def _initial_right_sets(shape: tuple[int, ...], init_rank: int, max_rank: int,
+                        start_idx: IntArray | None, gen: np.random.Generator) -> list[IntArray]:
+    """Nested right index sets ``J[k]`` over modes ``k..d-1`` for ``k = d-1, …, 1``.
+
+    ``J[k]`` is ``min(init_rank, n_k R_{k+1}, max_rank)`` random extensions of ``J[k+1]``
+    (drawn from ``gen``, ``k`` descending) joined with the distinct tails of ``start_idx``,
+    deduplicated (sorted) and capped at ``max_rank`` rows. ``J[0]`` and ``J[d]`` are the
+    trivial one-row sets.
+
+    Returns
+    -------
+    list of ndarray of int64, length d + 1
+        ``right[k]`` of shape ``(R_k, d - k)``.
+    """
+    d = len(shape)
+    right: list[IntArray] = [np.zeros((1, d - k), dtype=np.int64) for k in range(d + 1)]
+    for k in range(d - 1, 0, -1):
+        nxt = right[k + 1]
+        cand = nxt.shape[0] * shape[k]
+        r = min(init_rank, cand, max_rank)
+        rows: list[IntArray] = []
+        if start_idx is not None:
+            rows.append(np.unique(start_idx[:, k:], axis=0)[:max_rank])
+        pick = gen.choice(cand, size=r, replace=False)
+        i, b = np.divmod(pick, nxt.shape[0])
+        rows.append(np.concatenate([i[:, None], nxt[b]], axis=1))
+        right[k] = np.unique(np.concatenate(rows, axis=0), axis=0)[:max_rank]
+    return right
+
+
+@dataclass
+class _CrossState:
+    """What the alternating cross carries from sweep to sweep.
+
+    Attributes
+    ----------
+    shape : tuple of int
+        Mode sizes ``(n_0, …, n_{d-1})``.
+    left, right : list of ndarray of int64, length d + 1
+        Nested index sets: ``left[k]`` of shape ``(R_k, k)``, ``right[k]`` of shape
+        ``(R_k, d - k)``.
+    cores : list of ndarray
+        Current cores, ``cores[k]`` of shape ``(R_k, n_k, R_{k+1})``.
+    inner_rtol : float
+        Relative SVD truncation of each fibre.
+    max_rank : int
+        Cap on every rank.
+    kick, kick_now : int
+        Base and current number of extra pivots per bond (doubled on slow progress).
+    rho_sum : int
+        Sum of the revealed SVD ranks in the running sweep.
+    rho_hist : list of int
+        ``rho_sum`` of every finished sweep that did not stop the cross.
+    history : list of SweepRecord
+        One record per finished sweep.
+    """
+
+    shape: tuple[int, ...]
+    left: list[IntArray]
+    right: list[IntArray]
+    cores: list[FloatArray]
+    inner_rtol: float
+    max_rank: int
+    kick: int
+    kick_now: int
+    rho_sum: int = 0
+    rho_hist: list[int] = field(default_factory=list)
+    history: list[SweepRecord] = field(default_factory=list)
+
+    def select(self, u: FloatArray, s: FloatArray, n_cols: int,
+               gen: np.random.Generator) -> tuple[IntArray, FloatArray]:
+        """Pivot rows of a fibre unfolding and the interpolation coefficients.
+
+        Parameters
+        ----------
+        u : ndarray of shape (n_rows_fibre, n_sv)
+            Left singular vectors of the unfolding.
+        s : ndarray of shape (n_sv,)
+            Its singular values.
+        n_cols : int
+            Columns of the unfolding (the size of the index set on the other side).
+        gen : Generator
+            Draws the exploration rows (only when some are due).
+
+        Returns
+        -------
+        sel : ndarray of int64, shape (n_sel,)
+            Selected rows: rectangular-maxvol rows of the numerical-rank part ``u[:, :ρ]``,
+            plus random exploration rows when the target exceeds ρ by more than 1.
+        coef : ndarray of shape (n_rows_fibre, n_sel)
+            ``u_ρ u_ρ[sel]^+``, exact on the selected rows.
+
+        Notes
+        -----
+        The target size is ``ρ + kick_now``, or ``max(2ρ, ρ + kick_now)`` when nothing was
+        discarded (the bond is limited by the other side), capped at ``max_rank`` and the
+        number of rows. Adds ρ to :attr:`rho_sum`.
+        """
+        n_avail = u.shape[0]
+        rho = _truncation_rank(s, self.inner_rtol * float(np.linalg.norm(s)), self.max_rank)
+        self.rho_sum += rho
+        if rho >= min(n_cols, s.size):  # nothing discarded: bond limited by the other side
+            target = max(2 * rho, rho + self.kick_now)
+        else:
+            target = rho + self.kick_now
+        n_rows = int(min(target, self.max_rank, n_avail))
+        n_rand = min((n_rows - rho) // 2, n_avail - n_rows)
+        sel, coef = rect_maxvol(u[:, :rho], n_rows - max(n_rand, 0))
+        if n_rand > 0:  # exploration: random rows besides the maxvol ones
+            free = np.setdiff1d(np.arange(n_avail), sel)
+            extra = gen.choice(free, size=min(n_rand, free.size), replace=False)
+            sel = np.concatenate([sel, extra])
+            coef = u[:, :rho] @ np.linalg.pinv(u[sel, :rho])
+        return sel, coef
+
+    def fibre(self, cache: _Cache, k: int) -> FloatArray:
+        """``F[a, i, b] = f(left[k][a], i, right[k+1][b])`` flattened C-order (one batch)."""
+        return cache(_fiber_indices(self.left[k], k, self.shape[k], self.right[k + 1]))
+
+    def sweep_left_to_right(self, cache: _Cache, gen: np.random.Generator) -> None:
+        """Update ``left[1..d-1]`` and every core, cores ``0..d-2`` as interpolations and the
+        last core as its fibre (module docstring, steps 1-3)."""
+        d = len(self.shape)
+        for k in range(d - 1):
+            n = self.shape[k]
+            fib = self.fibre(cache, k)
+            rl, rr = self.left[k].shape[0], self.right[k + 1].shape[0]
+            u, s, _ = _svd(fib.reshape(rl * n, rr))
+            sel, coef = self.select(u, s, rr, gen)
+            a, i = np.divmod(sel, n)
+            self.left[k + 1] = np.concatenate([self.left[k][a], i[:, None]], axis=1)
+            self.cores[k] = coef.reshape(rl, n, sel.size)
+        k = d - 1
+        self.cores[k] = self.fibre(cache, k).reshape(self.left[k].shape[0], self.shape[k], 1)
+
+    def sweep_right_to_left(self, cache: _Cache, gen: np.random.Generator) -> None:
+        """Mirror of :meth:`sweep_left_to_right`: update ``right[d-1..1]``, cores ``d-1..1``
+        as interpolations (of the transposed unfolding) and core 0 as its fibre."""
+        d = len(self.shape)
+        for k in range(d - 1, 0, -1):
+            n = self.shape[k]
+            fib = self.fibre(cache, k)
+            rl, rr = self.left[k].shape[0], self.right[k + 1].shape[0]
+            u, s, _ = _svd(fib.reshape(rl, n * rr).T)
+            sel, coef = self.select(u, s, rl, gen)
+            i, b = np.divmod(sel, rr)
+            self.right[k] = np.concatenate([i[:, None], self.right[k + 1][b]], axis=1)
+            self.cores[k] = coef.T.reshape(sel.size, n, rr)
+        self.cores[0] = self.fibre(cache, 0).reshape(1, self.shape[0], self.right[1].shape[0])
+
+    def record(self, sweep: int, direction: str, n_evals: int, err: float,
+               t_start: float) -> SweepRecord:
+        """Append (and return) the :class:`SweepRecord` of the sweep just finished."""
+        ranks = [1, *(c.shape[2] for c in self.cores)]
+        self.history.append(SweepRecord(sweep, direction, n_evals, max(ranks),
+                                        int(sum(c.size for c in self.cores)), err,
+                                        time.perf_counter() - t_start))
+        return self.history[-1]
+
+    def stop_reason(self, err: float, n_evals: int, rtol: float, cross_rtol: float,
+                    max_evals: int | None) -> StopReason | None:
+        """Why the cross stops after the sweep just recorded, or ``None`` to go on.
+
+        In this order: ``converged`` at ``err ≤ cross_rtol``; ``max_evals`` on the budget;
+        ``converged`` within the rounding target ``_ROUND_TARGET · rtol`` without a 10 % gain;
+        ``stagnated`` without a 10 % gain over ``_STAGNATION_SWEEPS`` sweeps while the revealed
+        ranks stopped growing. When it goes on, it files the sweep's revealed ranks in
+        :attr:`rho_hist` and sets :attr:`kick_now` (doubled on slow progress, else the base).
+        """
+        history = self.history
+        if err <= cross_rtol:
+            return "converged"
+        if max_evals is not None and n_evals >= max_evals:
+            return "max_evals"
+        if (err <= _ROUND_TARGET * rtol and len(history) >= 2
+                and err > history[-2].validation_error / _STAGNATION_GAIN):
+            # already within the rounding target and no longer improving: more sweeps
+            # would only buy rounding headroom (measured on panda7: 5 M evaluations for
+            # nothing), so the returned train meets rtol now
+            return "converged"
+        self.rho_hist.append(self.rho_sum)
+        self.rho_sum = 0
+        if len(history) > _STAGNATION_SWEEPS + 1:
+            best_before = min(h.validation_error for h in history[-_STAGNATION_SWEEPS - 1 : -1])
+            old_rho = self.rho_hist[-_STAGNATION_SWEEPS - 1]
+            if best_before <= _STAGNATION_GAIN * err and self.rho_hist[-1] <= 1.1 * old_rho:
+                return "stagnated"
+        # slow progress: explore more (double the kick); good progress: back to the base kick
+        if len(history) >= 2 and err > _SLOW_PROGRESS * history[-2].validation_error:
+            self.kick_now = min(2 * self.kick_now, max(self.kick, self.max_rank // 4))
+        else:
+            self.kick_now = self.kick
+        return None
+
+
+def _run_sweeps(state: _CrossState, cache: _Cache, val: _Validation, opts: CrossOptions,
+                cross_rtol: float, gen: np.random.Generator, t_start: float,
+                on_sweep: Callable[[SweepRecord], None] | None) -> tuple[float, int, StopReason]:
+    """Alternate sweeps (left-to-right first) until a stop reason or ``opts.max_sweeps``.
+
+    Returns
+    -------
+    err : float
+        Validation error after the last sweep (``inf`` if none ran).
+    n_sweeps : int
+    stop_reason : {"converged", "max_sweeps", "max_evals", "stagnated"}
+    """
+    err = math.inf
+    sweep = 0
+    while sweep < opts.max_sweeps:
+        direction = "lr" if sweep % 2 == 0 else "rl"
+        if direction == "lr":
+            state.sweep_left_to_right(cache, gen)
+        else:
+            state.sweep_right_to_left(cache, gen)
+        sweep += 1
+        err = val.sweep_error(state.cores, cross_rtol)
+        rec = state.record(sweep, direction, cache.n_evals, err, t_start)
+        if on_sweep is not None:
+            on_sweep(rec)
+        reason = state.stop_reason(err, cache.n_evals, opts.rtol, cross_rtol, opts.max_evals)
+        if reason is not None:
+            return err, sweep, reason
+    return err, sweep, "max_sweeps"
+
+
+def _one_mode(state: _CrossState, cache: _Cache, val: _Validation,
+              t_start: float) -> tuple[float, int, StopReason]:
+    """A one-mode tensor: its one core is the whole fibre (exact; one sweep, converged)."""
+    n = state.shape[0]
+    f0 = cache(_fiber_indices(state.left[0], 0, n, state.right[1]))
+    state.cores[0] = f0.reshape(1, n, 1)
+    err = val.error(state.cores)
+    state.history.append(SweepRecord(1, "lr", cache.n_evals, 1, n, err,
+                                     time.perf_counter() - t_start))
+    return err, 1, "converged"
+
+
 def cross_tensor(
     fun: Callable[[IntArray], FloatArray],
     shape: tuple[int, ...],
@@ -399,217 +732,46 @@ def cross_tensor(
     opts = CrossOptions() if options is None else options
     if not isinstance(opts, CrossOptions):
         raise ConfigError(f"options must be a CrossOptions, got {type(opts).__name__}")
-    rtol, max_rank, max_sweeps = opts.rtol, opts.max_rank, opts.max_sweeps
-    n_validation, max_evals, kick, init_rank = (opts.n_validation, opts.max_evals, opts.kick,
-                                                opts.init_rank)
-    cross_rtol, inner_rtol = opts.cross_rtol, opts.inner_rtol
-    batch_size, round_result = opts.batch_size, opts.round_result
-    shape = tuple(int(n) for n in shape)
-    if len(shape) == 0 or min(shape) < 1:
-        raise ConfigError(f"shape must be non-empty with sizes >= 1, got {shape}")
-    if math.prod(shape) > 2**62:
-        raise ConfigError(f"tensor of shape {shape} has more than 2^62 entries")
-    gen = as_generator(rng)
-    cross_rtol = 0.5 * rtol if cross_rtol is None else cross_rtol
-    inner_rtol = 0.1 * cross_rtol if inner_rtol is None else inner_rtol
+    rtol, shape, gen = opts.rtol, _check_shape(shape), as_generator(rng)
     t_start = time.perf_counter()
+    cross_rtol = 0.5 * rtol if opts.cross_rtol is None else opts.cross_rtol
+    inner_rtol = 0.1 * cross_rtol if opts.inner_rtol is None else opts.inner_rtol
     d = len(shape)
-    cache = _Cache(fun, shape, batch_size)
+    cache = _Cache(fun, shape, opts.batch_size)
 
     with one_blas_thread():
-        # held-out validation set, evaluated exactly first
-        n_val = int(min(n_validation, math.prod(shape)))
-        if n_val == math.prod(shape):
-            val_idx = np.stack(np.unravel_index(np.arange(n_val), shape), axis=1).astype(np.int64)
-        else:
-            val_idx = gen.integers(0, np.asarray(shape), size=(n_val, d), dtype=np.int64)
-        val_y = cache(val_idx)
-        val_norm = float(np.linalg.norm(val_y))
-        if val_norm == 0.0:
-            val_norm = 1.0  # an all-zero sample: report absolute errors
-
-        def val_error(cores: list[FloatArray] | tuple[FloatArray, ...]) -> float:
-            return float(np.linalg.norm(_evaluate_unchecked(cores, val_idx) - val_y) / val_norm)
-
-        # a quick look at a subset first: far from the target, skip the full validation
-        n_quick = max(1, n_val // 8)
-        quick_norm = float(np.linalg.norm(val_y[:n_quick])) or 1.0
-
-        def sweep_error(cores: list[FloatArray]) -> float:
-            yq = _evaluate_unchecked(cores, val_idx[:n_quick])
-            quick = float(np.linalg.norm(yq - val_y[:n_quick]) / quick_norm)
-            if quick > _QUICK_FACTOR * cross_rtol:
-                return quick
-            return val_error(cores)
-
-        # initial nested right index sets J[k], k = 1..d-1, over modes k..d-1
-        start_idx = None
-        if start is not None:
-            start_idx = np.asarray(start)
-            if start_idx.ndim == 1:
-                start_idx = start_idx[None, :]
-            if (start_idx.ndim != 2 or start_idx.shape[1] != d or start_idx.dtype.kind not in "iu"
-                    or np.any(start_idx < 0) or np.any(start_idx >= np.asarray(shape))):
-                raise InputError(
-                    f"start must be integer multi-indices of shape (m, {d}) inside {shape}, got "
-                    f"array of shape {np.shape(start)}")
-            start_idx = start_idx.astype(np.int64)
-        left: list[IntArray] = [np.zeros((1, k), dtype=np.int64) for k in range(d + 1)]
-        right: list[IntArray] = [np.zeros((1, d - k), dtype=np.int64) for k in range(d + 1)]
-        for k in range(d - 1, 0, -1):
-            nxt = right[k + 1]
-            cand = nxt.shape[0] * shape[k]
-            r = min(init_rank, cand, max_rank)
-            rows: list[IntArray] = []
-            if start_idx is not None:
-                rows.append(np.unique(start_idx[:, k:], axis=0)[:max_rank])
-            pick = gen.choice(cand, size=r, replace=False)
-            i, b = np.divmod(pick, nxt.shape[0])
-            rows.append(np.concatenate([i[:, None], nxt[b]], axis=1))
-            right[k] = np.unique(np.concatenate(rows, axis=0), axis=0)[:max_rank]
-
-        cores: list[FloatArray] = [np.zeros((1, n, 1)) for n in shape]
-        history: list[SweepRecord] = []
-        rho_hist: list[int] = []
-        stop_reason: StopReason = "max_sweeps"
-        err = math.inf
-        sweep = 0
-        converged = False
-
-        kick_now = kick
-        rho_sum = 0
-
-        def select(u: FloatArray, s: FloatArray, n_cols: int) -> tuple[IntArray, FloatArray]:
-            """Pivot rows of ``u`` (fibre rows) and interpolation coefficients."""
-            nonlocal rho_sum
-            n_avail = u.shape[0]
-            rho = _truncation_rank(s, inner_rtol * float(np.linalg.norm(s)), max_rank)
-            rho_sum += rho
-            if rho >= min(n_cols, s.size):  # nothing discarded: bond limited by the other side
-                target = max(2 * rho, rho + kick_now)
-            else:
-                target = rho + kick_now
-            n_rows = int(min(target, max_rank, n_avail))
-            n_rand = min((n_rows - rho) // 2, n_avail - n_rows)
-            sel, coef = rect_maxvol(u[:, :rho], n_rows - max(n_rand, 0))
-            if n_rand > 0:  # exploration: random rows besides the maxvol ones
-                free = np.setdiff1d(np.arange(n_avail), sel)
-                extra = gen.choice(free, size=min(n_rand, free.size), replace=False)
-                sel = np.concatenate([sel, extra])
-                coef = u[:, :rho] @ np.linalg.pinv(u[sel, :rho])
-            return sel, coef
-
+        val = _Validation.draw(cache, shape, opts.n_validation, gen)
+        start_idx = _start_indices(start, shape)
+        state = _CrossState(
+            shape=shape, left=[np.zeros((1, k), dtype=np.int64) for k in range(d + 1)],
+            right=_initial_right_sets(shape, opts.init_rank, opts.max_rank, start_idx, gen),
+            cores=[np.zeros((1, n, 1)) for n in shape], inner_rtol=inner_rtol,
+            max_rank=opts.max_rank, kick=opts.kick, kick_now=opts.kick)
         if d == 1:
-            f0 = cache(_fiber_indices(left[0], 0, shape[0], right[1]))
-            cores[0] = f0.reshape(1, shape[0], 1)
-            err = val_error(cores)
-            history.append(SweepRecord(1, "lr", cache.n_evals, 1, shape[0], err,
-                                       time.perf_counter() - t_start))
-            sweep = 1
-            converged = True
-            stop_reason = "converged"
-        while not converged and sweep < max_sweeps:
-            direction = "lr" if sweep % 2 == 0 else "rl"
-            if direction == "lr":
-                for k in range(d - 1):
-                    n = shape[k]
-                    fib = cache(_fiber_indices(left[k], k, n, right[k + 1]))
-                    rl, rr = left[k].shape[0], right[k + 1].shape[0]
-                    mat = fib.reshape(rl * n, rr)
-                    u, s, _ = _svd(mat)
-                    sel, coef = select(u, s, rr)
-                    a, i = np.divmod(sel, n)
-                    left[k + 1] = np.concatenate([left[k][a], i[:, None]], axis=1)
-                    cores[k] = coef.reshape(rl, n, sel.size)
-                k = d - 1
-                fib = cache(_fiber_indices(left[k], k, shape[k], right[k + 1]))
-                cores[k] = fib.reshape(left[k].shape[0], shape[k], 1)
-            else:
-                for k in range(d - 1, 0, -1):
-                    n = shape[k]
-                    fib = cache(_fiber_indices(left[k], k, n, right[k + 1]))
-                    rl, rr = left[k].shape[0], right[k + 1].shape[0]
-                    mat_t = fib.reshape(rl, n * rr).T
-                    u, s, _ = _svd(mat_t)
-                    sel, coef = select(u, s, rl)
-                    i, b = np.divmod(sel, rr)
-                    right[k] = np.concatenate([i[:, None], right[k + 1][b]], axis=1)
-                    cores[k] = coef.T.reshape(sel.size, n, rr)
-                fib = cache(_fiber_indices(left[0], 0, shape[0], right[1]))
-                cores[0] = fib.reshape(1, shape[0], right[1].shape[0])
-            sweep += 1
-            err = sweep_error(cores)
-            ranks = [1, *(c.shape[2] for c in cores)]
-            history.append(SweepRecord(sweep, direction, cache.n_evals, max(ranks),
-                                       int(sum(c.size for c in cores)), err,
-                                       time.perf_counter() - t_start))
-            if on_sweep is not None:
-                on_sweep(history[-1])
-            if err <= cross_rtol:
-                converged = True
-                stop_reason = "converged"
-                break
-            if max_evals is not None and cache.n_evals >= max_evals:
-                stop_reason = "max_evals"
-                break
-            if (err <= _ROUND_TARGET * rtol and len(history) >= 2
-                    and err > history[-2].validation_error / _STAGNATION_GAIN):
-                # already within the rounding target and no longer improving: more sweeps
-                # would only buy rounding headroom (measured on panda7: 5 M evaluations for
-                # nothing), so the returned train meets rtol now
-                converged = True
-                stop_reason = "converged"
-                break
-            rho_hist.append(rho_sum)
-            rho_sum = 0
-            if len(history) > _STAGNATION_SWEEPS + 1:
-                best_before = min(h.validation_error for h in history[-_STAGNATION_SWEEPS - 1 : -1])
-                old_rho = rho_hist[-_STAGNATION_SWEEPS - 1]
-                if best_before <= _STAGNATION_GAIN * err and rho_hist[-1] <= 1.1 * old_rho:
-                    stop_reason = "stagnated"
-                    break
-            # slow progress: explore more (double the kick); good progress: back to the base kick
-            if len(history) >= 2 and err > _SLOW_PROGRESS * history[-2].validation_error:
-                kick_now = min(2 * kick_now, max(kick, max_rank // 4))
-            else:
-                kick_now = kick
-
-        tt_cross = TensorTrain(cores)
-        err_cross = err
-        round_rtol = 0.0
-        tt = tt_cross
-        err_final = err_cross
-        if round_result and d > 1:
+            err_cross, sweep, stop_reason = _one_mode(state, cache, val, t_start)
+        else:
+            err_cross, sweep, stop_reason = _run_sweeps(state, cache, val, opts, cross_rtol,
+                                                        gen, t_start, on_sweep)
+        tt_cross = TensorTrain(state.cores)
+        tt, round_rtol, err_final = tt_cross, 0.0, err_cross
+        if opts.round_result and d > 1:
             tt, round_rtol, err_final = _round_to_validation(
-                cores, val_error, target=max(_ROUND_TARGET * rtol, err_cross * 1.05), rtol=rtol)
+                state.cores, val.error, target=max(_ROUND_TARGET * rtol, err_cross * 1.05),
+                rtol=rtol)
 
-    converged = err_final <= rtol
-    if not converged:
+    if not err_final <= rtol:
         warnings.warn(
             f"TT-cross stopped on {stop_reason} after {sweep} sweeps and {cache.n_evals} "
             f"evaluations with validation error {err_final:.3g} > rtol {rtol:.3g}; "
             "hint: raise max_sweeps, max_evals or max_rank, or loosen rtol",
             ConvergenceWarning, stacklevel=3)
     report = CrossReport(
-        n_evals=cache.n_evals,
-        n_requested=cache.n_requested,
-        n_validation=n_val,
-        n_sweeps=sweep,
-        time_s=time.perf_counter() - t_start,
-        time_eval_s=cache.time_eval,
-        ranks=tt.ranks,
-        n_params=tt.n_params,
-        ranks_cross=tt_cross.ranks,
-        n_params_cross=tt_cross.n_params,
-        validation_error=err_final,
-        validation_error_cross=err_cross,
-        round_rtol=round_rtol,
-        converged=converged,
-        stop_reason=stop_reason,
-        rtol=rtol,
-        max_rank=max_rank,
-        history=tuple(history),
-    )
+        n_evals=cache.n_evals, n_requested=cache.n_requested, n_validation=val.idx.shape[0],
+        n_sweeps=sweep, time_s=time.perf_counter() - t_start, time_eval_s=cache.time_eval,
+        ranks=tt.ranks, n_params=tt.n_params, ranks_cross=tt_cross.ranks,
+        n_params_cross=tt_cross.n_params, validation_error=err_final,
+        validation_error_cross=err_cross, round_rtol=round_rtol, converged=err_final <= rtol,
+        stop_reason=stop_reason, rtol=rtol, max_rank=opts.max_rank, history=tuple(state.history))
     return tt, report
 
 

@@ -38,7 +38,8 @@ from tango_planner.tt.cross import CrossOptions, CrossReport, SweepRecord, cross
 from tango_planner.tt.grid import JointGrid
 from tango_planner.tt.tensor_train import TensorTrain
 
-__all__ = ["cross_approximate_invariant", "find_invariant_joints", "reduced_grid"]
+__all__ = ["cross_approximate_invariant", "extend_with_identity", "find_invariant_joints",
+           "reduced_grid"]
 
 FloatArray = NDArray[np.float64]
 
@@ -136,6 +137,40 @@ def reduced_grid(grid: JointGrid, drop: Sequence[int]) -> JointGrid:
     return sub
 
 
+def extend_with_identity(tt_sub: TensorTrain, grid: JointGrid, kept: Sequence[int]
+                         ) -> TensorTrain:
+    """The train on ``grid`` that equals ``tt_sub`` and is constant along the other joints.
+
+    Parameters
+    ----------
+    tt_sub : TensorTrain
+        A train on the reduced grid of the ``kept`` joints (:func:`reduced_grid`), its cores in
+        the order of those joints' modes in ``grid``.
+    grid : JointGrid
+        The full grid.
+    kept : sequence of int
+        0-based joints of ``grid`` that ``tt_sub`` covers, ascending.
+
+    Returns
+    -------
+    TensorTrain
+        Shape ``grid.shape``: the cores of ``tt_sub`` on the kept joints' modes, and at every
+        mode of a dropped joint an identity core ``I_r`` repeated over the mode (``r`` the
+        rank at that bond), so ``full[i] = tt_sub[i restricted to the kept modes]``.
+    """
+    cores = []
+    it = iter(tt_sub.cores)
+    r = 1
+    for i, j in enumerate(grid.mode_joints):
+        if j in kept:
+            c = next(it)
+            r = int(c.shape[2])
+            cores.append(np.asarray(c))
+        else:
+            cores.append(np.repeat(np.eye(r)[:, None, :], grid.shape[i], axis=1))
+    return TensorTrain(cores)
+
+
 def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: JointGrid,
                                 drop: Sequence[int], options: CrossOptions | None = None, *,
                                 rng: RngLike = None, n_probe: int = 256,
@@ -200,17 +235,7 @@ def cross_approximate_invariant(f: Callable[[FloatArray], ArrayLike], grid: Join
         return _values(f, q)
 
     tt_sub, rep = cross_approximate(f_sub, sub, opts, rng=gen, on_sweep=on_sweep)
-    cores = []
-    it = iter(tt_sub.cores)
-    r = 1
-    for i, j in enumerate(grid.mode_joints):
-        if j in kept:
-            c = next(it)
-            r = int(c.shape[2])
-            cores.append(np.asarray(c))
-        else:
-            cores.append(np.repeat(np.eye(r)[:, None, :], grid.shape[i], axis=1))
-    full = TensorTrain(cores)
+    full = extend_with_identity(tt_sub, grid, kept)
     mi = grid.random_multi(n_validation, gen)
     y = _values(f, grid.multi_to_configs(mi))
     err = float(np.linalg.norm(full.evaluate(mi) - y) / max(float(np.linalg.norm(y)), 1e-300))
