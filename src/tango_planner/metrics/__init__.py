@@ -1,27 +1,14 @@
-"""Manipulability metrics (Riemannian index, Yoshikawa) and the density p = exp(−γ C)."""
+"""Manipulability metrics (Riemannian index, Yoshikawa) and the density p = exp(−γ C).
 
-from tango_planner.metrics.density import (
-    Density,
-    DensityOptions,
-    DensityValues,
-    auto_sigma,
-    make_density,
-    manipulability_eigenvalues,
-    riemannian_index,
-    yoshikawa,
-)
+Exports the public names (``__all__``) of :mod:`~tango_planner.metrics.density` and
+:mod:`~tango_planner.metrics.safety`.
+"""
 
-__all__ = [
-    "Density",
-    "DensityOptions",
-    "DensityValues",
-    "auto_sigma",
-    "make_density",
-    "manipulability_eigenvalues",
-    "riemannian_index",
-    "yoshikawa",
-]
+from tango_planner.metrics import density as _density
+from tango_planner.metrics import safety as _safety
+from tango_planner.metrics.density import *  # noqa: F403  (the names of _density.__all__)
+from tango_planner.metrics.safety import *  # noqa: F403  (the names of _safety.__all__)
 
-from tango_planner.metrics.safety import SafeSet, SafetyReport, make_safe_set
-
-__all__ += ["SafeSet", "SafetyReport", "make_safe_set"]
+__all__: list[str] = []
+__all__ += _density.__all__
+__all__ += _safety.__all__
