@@ -932,6 +932,147 @@ def _as_points(name: str, a: ArrayLike, d: int | None) -> FloatArray:
     return arr
 
 
+def _check_labels(labels: ArrayLike, n: int) -> IntArray:
+    """Cluster labels as int64, shape ``(n,)``, each ``≥ −1`` (−1: noise).
+
+    Raises
+    ------
+    InputError
+        Wrong shape, non-integer values or labels below −1.
+    """
+    lab = np.asarray(labels)
+    if lab.shape != (n,):
+        raise InputError(f"labels: expected shape ({n},), got {lab.shape}")
+    if lab.size and not np.issubdtype(lab.dtype, np.integer):
+        if not np.all(np.isfinite(lab)) or not np.all(lab == np.round(lab)):
+            raise InputError("labels: expected integer cluster labels (−1 for noise)")
+    lab = lab.astype(np.int64)
+    if lab.size and lab.min() < -1:
+        raise InputError(f"labels: expected labels ≥ −1, got {lab.min()}")
+    return lab
+
+
+def _scaled_points(P: FloatArray, opts: ObstacleOptions) -> FloatArray:
+    """``P / scale`` (``scale`` of :class:`ObstacleOptions`, 1 when unset): the coordinates the
+    splits are computed in.
+
+    Raises
+    ------
+    ConfigError
+        ``opts.scale`` not of length ``d``.
+    """
+    d = P.shape[1]
+    scale = np.ones(d)
+    if opts.scale is not None:
+        scale = np.asarray(opts.scale, dtype=np.float64)
+        if scale.shape != (d,):
+            raise ConfigError(f"ObstacleOptions.scale: expected {d} lengths, got {scale.shape[0]}")
+    return P / scale
+
+
+@dataclass
+class _Split:
+    """What the level-synchronous split recursion of :func:`make_obstacles` accumulates.
+
+    Attributes
+    ----------
+    leaves : list of ((int, tuple of int), ConvexObstacle or ndarray of int64)
+        Finished parts keyed by ``(cluster position, split path)``: a kept hull, or the indices
+        of a part demoted to point obstacles.
+    n_demoted, n_splits : int
+        Points demoted to point obstacles; parts split in two.
+    swallowed_initial, swallowed : ndarray of bool, shape (m,)
+        Safe samples inside some cluster's first hull; inside some kept hull.
+    initial, final_max : ndarray of shape (n_clusters,)
+        Per cluster: safe fraction of its first hull; largest safe fraction of its kept hulls
+        (NaN where none).
+    """
+
+    leaves: list[tuple[tuple[int, tuple[int, ...]], ConvexObstacle | IntArray]]
+    n_demoted: int
+    n_splits: int
+    swallowed_initial: BoolArray
+    swallowed: BoolArray
+    initial: FloatArray
+    final_max: FloatArray
+
+    @classmethod
+    def empty(cls, n_safe: int, n_clusters: int) -> _Split:
+        """Nothing decided yet for ``n_clusters`` clusters and ``n_safe`` safe samples."""
+        return cls([], 0, 0, np.zeros(n_safe, dtype=bool), np.zeros(n_safe, dtype=bool),
+                   np.full(n_clusters, np.nan), np.full(n_clusters, np.nan))
+
+    @property
+    def n_hulls(self) -> int:
+        """Hulls kept so far."""
+        return sum(1 for _, v in self.leaves if isinstance(v, ConvexObstacle))
+
+    def absorb(self, node: _Node, out: _Outcome) -> list[_Node]:
+        """File the outcome of one tested part; return its two halves when it was split."""
+        key = (node.ci, node.path)
+        if not node.path and out.inside is not None:
+            self.initial[node.ci] = out.frac
+            self.swallowed_initial[out.inside] = True
+        if out.kind == "keep":
+            assert out.hull is not None and out.inside is not None
+            self.leaves.append((key, out.hull))
+            self.swallowed[out.inside] = True
+            fm = self.final_max[node.ci]
+            self.final_max[node.ci] = out.frac if np.isnan(fm) else max(fm, out.frac)
+            return []
+        if out.kind == "demote":
+            self.leaves.append((key, node.idx))
+            self.n_demoted += int(node.idx.size)
+            return []
+        assert out.first is not None
+        self.n_splits += 1
+        return [_Node(node.ci, node.cluster, (*node.path, 0), node.idx[out.first], out.inside),
+                _Node(node.ci, node.cluster, (*node.path, 1), node.idx[~out.first], out.inside)]
+
+    def sorted_leaves(self, lab: IntArray) -> tuple[list[ConvexObstacle], IntArray, int]:
+        """The leaves in the serial depth-first order.
+
+        Returns
+        -------
+        hulls : list of ConvexObstacle
+        point_idx : ndarray of int64
+            Indices of the point obstacles: the noise points, then the demoted parts.
+        n_noise : int
+        """
+        self.leaves.sort(key=lambda kv: kv[0])
+        hulls = [v for _, v in self.leaves if isinstance(v, ConvexObstacle)]
+        point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
+        n_noise = int(point_idx[0].size)
+        point_idx += [v for _, v in self.leaves if not isinstance(v, ConvexObstacle)]
+        pidx = np.concatenate(point_idx) if point_idx else np.zeros(0, dtype=np.int64)
+        return hulls, pidx, n_noise
+
+
+def _split_clusters(shared: SharedPayload, lab: IntArray, clusters: IntArray, n_safe: int,
+                    executor: Executor | None,
+                    on_level: Callable[[int, int, int], None] | None) -> _Split:
+    """Hull every cluster and split the parts that swallow too much, level by level.
+
+    Every part of one level is tested in parallel (parts are independent: ``conv(part) ⊆
+    conv(parent)``, so a part only tests the safe samples inside its parent's hull); the
+    leaves are keyed so that sorting them gives the serial depth-first order, so the result is
+    the same for any executor.
+    """
+    split = _Split.empty(n_safe, clusters.size)
+    level = [_Node(ci, int(c), (), np.flatnonzero(lab == c).astype(np.int64), None)
+             for ci, c in enumerate(clusters)]
+    depth = 0
+    while level:
+        nxt: list[_Node] = []
+        for node, out in zip(level, _run_level(shared, level, executor), strict=True):
+            nxt += split.absorb(node, out)
+        depth += 1
+        if on_level is not None:
+            on_level(depth, len(level), split.n_hulls)
+        level = nxt
+    return split
+
+
 def make_obstacles(
     points: ArrayLike,
     labels: ArrayLike,
@@ -979,92 +1120,32 @@ def make_obstacles(
     opts = options if options is not None else ObstacleOptions()
     P = _as_points("points", points, None)
     n, d = P.shape
-    lab = np.asarray(labels)
-    if lab.shape != (n,):
-        raise InputError(f"labels: expected shape ({n},), got {lab.shape}")
-    if lab.size and not np.issubdtype(lab.dtype, np.integer):
-        if not np.all(np.isfinite(lab)) or not np.all(lab == np.round(lab)):
-            raise InputError("labels: expected integer cluster labels (−1 for noise)")
-    lab = lab.astype(np.int64)
-    if lab.size and lab.min() < -1:
-        raise InputError(f"labels: expected labels ≥ −1, got {lab.min()}")
+    lab = _check_labels(labels, n)
     safe = _as_points("safe_points", safe_points, d) if np.size(safe_points) else np.zeros((0, d))
-    scale = np.ones(d)
-    if opts.scale is not None:
-        scale = np.asarray(opts.scale, dtype=np.float64)
-        if scale.shape != (d,):
-            raise ConfigError(f"ObstacleOptions.scale: expected {d} lengths, got {scale.shape[0]}")
-    Y = P / scale
+    Y = _scaled_points(P, opts)
     if opts.safe_weight == "balanced":
         w = n / safe.shape[0] if safe.shape[0] else 1.0
     else:
         w = float(opts.safe_weight)
-
     clusters = np.unique(lab[lab >= 0])
-    # Level-synchronous recursion: every part of one level is tested in parallel (parts are
-    # independent: conv(part) ⊆ conv(parent), so a part only tests the safe samples inside its
-    # parent's hull); leaves are then put in the serial depth-first order, so the result is the
-    # same for any executor.
-    shared = SharedPayload((P, Y, safe, w, opts))
-    level = [_Node(ci, int(c), (), np.flatnonzero(lab == c).astype(np.int64), None)
-             for ci, c in enumerate(clusters)]
-    leaves: list[tuple[tuple[int, tuple[int, ...]], ConvexObstacle | IntArray]] = []
-    n_demoted = 0
-    n_splits = 0
-    swallowed_initial = np.zeros(safe.shape[0], dtype=bool)
-    swallowed = np.zeros(safe.shape[0], dtype=bool)
-    initial = np.full(clusters.size, np.nan)
-    final_max = np.full(clusters.size, np.nan)
-    depth = 0
-    while level:
-        nxt: list[_Node] = []
-        for node, out in zip(level, _run_level(shared, level, executor), strict=True):
-            key = (node.ci, node.path)
-            if not node.path and out.inside is not None:
-                initial[node.ci] = out.frac
-                swallowed_initial[out.inside] = True
-            if out.kind == "keep":
-                assert out.hull is not None and out.inside is not None
-                leaves.append((key, out.hull))
-                swallowed[out.inside] = True
-                fm = final_max[node.ci]
-                final_max[node.ci] = out.frac if np.isnan(fm) else max(fm, out.frac)
-            elif out.kind == "demote":
-                leaves.append((key, node.idx))
-                n_demoted += int(node.idx.size)
-            else:
-                assert out.first is not None
-                n_splits += 1
-                nxt.append(_Node(node.ci, node.cluster, (*node.path, 0), node.idx[out.first],
-                                 out.inside))
-                nxt.append(_Node(node.ci, node.cluster, (*node.path, 1), node.idx[~out.first],
-                                 out.inside))
-        depth += 1
-        if on_level is not None:
-            on_level(depth, len(level), sum(1 for _, v in leaves if isinstance(v, ConvexObstacle)))
-        level = nxt
-    leaves.sort(key=lambda kv: kv[0])
-    hulls = [v for _, v in leaves if isinstance(v, ConvexObstacle)]
-    point_idx: list[IntArray] = [np.flatnonzero(lab == -1).astype(np.int64)]
-    n_noise = int(point_idx[0].size)
-    point_idx += [v for _, v in leaves if not isinstance(v, ConvexObstacle)]
-
-    pidx = np.concatenate(point_idx) if point_idx else np.zeros(0, dtype=np.int64)
+    split = _split_clusters(SharedPayload((P, Y, safe, w, opts)), lab, clusters,
+                            safe.shape[0], executor, on_level)
+    hulls, pidx, n_noise = split.sorted_leaves(lab)
     stats = ObstacleStats(
         cluster_labels=clusters,
-        initial_safe_fraction=initial,
-        final_max_safe_fraction=final_max,
+        initial_safe_fraction=split.initial,
+        final_max_safe_fraction=split.final_max,
         hull_safe_fraction=np.array([h.safe_fraction for h in hulls]),
-        n_splits=n_splits,
+        n_splits=split.n_splits,
         n_noise_points=n_noise,
-        n_demoted_points=n_demoted,
+        n_demoted_points=split.n_demoted,
         n_safe=int(safe.shape[0]),
         safe_weight=w,
-        n_safe_swallowed_initial=int(np.count_nonzero(swallowed_initial)),
-        n_safe_swallowed=int(np.count_nonzero(swallowed)),
+        n_safe_swallowed_initial=int(np.count_nonzero(split.swallowed_initial)),
+        n_safe_swallowed=int(np.count_nonzero(split.swallowed)),
         elapsed_s=time.perf_counter() - t0,
     )
     return ObstacleSet(
         hulls=tuple(hulls), points=P[pidx], point_indices=pidx, options=opts, stats=stats,
-        safe_inside=swallowed,
+        safe_inside=split.swallowed,
     )
