@@ -83,6 +83,173 @@ def _check(A: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
     return A / norms[:, None], b / norms
 
 
+def _start_ball(A: FloatArray, b: FloatArray,
+                interior_point: FloatArray | None) -> tuple[FloatArray, float]:
+    """Centre and radius of the start ball: the Chebyshev ball (one LP), or the largest ball
+    around ``interior_point`` (rows of ``A`` of unit length).
+
+    Raises
+    ------
+    SolverError
+        No interior point given and the polytope has an empty interior.
+    InputError
+        ``interior_point`` of the wrong shape or not strictly inside.
+    """
+    n = A.shape[1]
+    if interior_point is None:
+        x0, r0 = chebyshev_ball(A, b)
+        if not r0 > 0:
+            raise SolverError("MVIE: the polytope has an empty interior (Chebyshev radius "
+                              f"{r0:.3g}); hint: check the constraints")
+        return x0, r0
+    x0 = np.asarray(interior_point, dtype=np.float64)
+    if x0.shape != (n,):
+        raise InputError(f"MVIE: interior_point must have shape ({n},), got {x0.shape}")
+    r0 = float(np.min(b - A @ x0))
+    if not r0 > 0:
+        raise InputError(f"MVIE: interior_point is not strictly inside (slack {r0:.3g})")
+    return x0, r0
+
+
+class _Barrier:
+    """The log barrier ``F_t(c, d) = −t log det C − Σ log(bᵢ − aᵢᵀd − ‖C aᵢ‖)`` of the MVIE.
+
+    ``c`` holds the ``p = n(n+1)/2`` free entries of the symmetric ``C`` (:func:`_duplication`).
+
+    Attributes
+    ----------
+    A : ndarray of shape (m, n)
+        Rows of unit length.
+    b : ndarray of shape (m,)
+    D : ndarray of shape (n², p)
+        Duplication matrix.
+    M : ndarray of shape (m, n, p)
+        ``M[i] c = C aᵢ``: ``vec(C a) = (aᵀ ⊗ I) D c``.
+    MtM : ndarray of shape (m, p, p)
+        ``M[i]ᵀ M[i]``.
+    """
+
+    def __init__(self, A: FloatArray, b: FloatArray) -> None:
+        n = A.shape[1]
+        self.A, self.b, self.n = A, b, n
+        self.D = _duplication(n)
+        p = self.D.shape[1]
+        self.p = p
+        self.M = np.einsum("ij,jkq->ikq", A, self.D.reshape(n, n, p).transpose(1, 0, 2))
+        self.MtM = np.einsum("ikp,ikq->ipq", self.M, self.M)
+
+    def value(self, cv: FloatArray, dv: FloatArray, t: float) -> float:
+        """``F_t(cv, dv)``, ``inf`` outside the domain (``C`` not positive definite, or some
+        slack ``≤ 0``)."""
+        C = _sym_from_vec(cv, self.n)
+        try:
+            L = np.linalg.cholesky(C)
+        except np.linalg.LinAlgError:
+            return np.inf
+        w = np.einsum("ikp,p->ik", self.M, cv)
+        s = self.b - self.A @ dv - np.sqrt(np.sum(w * w, axis=1))
+        if np.any(s <= 0):
+            return np.inf
+        return float(-t * 2.0 * np.sum(np.log(np.diag(L))) - np.sum(np.log(s)))
+
+    def newton_step(self, c: FloatArray, d: FloatArray, t: float
+                    ) -> tuple[FloatArray, FloatArray]:
+        """Gradient and Newton step ``−H⁻¹ ∇F_t`` at ``(c, d)`` (inside the domain).
+
+        Returns
+        -------
+        grad, step : ndarray of shape (p + n,)
+            Entries ``[:p]`` for ``c``, ``[p:]`` for ``d``.
+
+        Raises
+        ------
+        SolverError
+            A singular Hessian (not expected: it is positive definite inside the domain).
+        """
+        A, b, D, M, n, p = self.A, self.b, self.D, self.M, self.n, self.p
+        C = _sym_from_vec(c, n)
+        Ci = np.linalg.inv(C)
+        w = np.einsum("ikp,p->ik", M, c)
+        r = np.sqrt(np.sum(w * w, axis=1))
+        s = b - A @ d - r
+        what = w / r[:, None]
+        Mtw = np.einsum("ikp,ik->ip", M, what)  # (m, p)
+        inv_s = 1.0 / s
+        grad = np.concatenate([-t * (D.T @ Ci.reshape(-1, order="F")) + Mtw.T @ inv_s,
+                               A.T @ inv_s])
+        G = np.hstack([Mtw, A])
+        H = (G.T * (inv_s * inv_s)) @ G
+        alpha = inv_s / r
+        kron = (Ci[:, None, :, None] * Ci[None, :, None, :]).reshape(n * n, n * n)
+        H[:p, :p] += (t * (D.T @ kron @ D)
+                      + np.einsum("i,ipq->pq", alpha, self.MtM) - (Mtw.T * alpha) @ Mtw)
+        try:
+            step = -np.linalg.solve(H, grad)
+        except np.linalg.LinAlgError as exc:  # pragma: no cover - H is positive definite
+            raise SolverError(f"MVIE: singular Newton system ({exc})") from exc
+        return grad, step
+
+
+def _line_search(bar: _Barrier, c: FloatArray, d: FloatArray, step: FloatArray, dec: float,
+                 f: float, t: float) -> tuple[float, float]:
+    """Backtracking (halving) until the Armijo condition ``F(x + h·step) ≤ F(x) − h·dec/4``.
+
+    Returns
+    -------
+    h : float
+        Accepted step length (the last tried, below ``1e-12``, when none was accepted).
+    f_new : float
+        ``F_t`` at ``x + h·step``.
+    """
+    p = bar.p
+    h = 1.0
+    while True:
+        f_new = bar.value(c + h * step[:p], d + h * step[p:], t)
+        if f_new <= f - 0.25 * h * dec:
+            break
+        h *= 0.5
+        if h < 1e-12:
+            break
+    return h, f_new
+
+
+def _centre(bar: _Barrier, c: FloatArray, d: FloatArray, f: float, t: float, steps: int,
+            max_newton: int) -> tuple[FloatArray, FloatArray, float, int]:
+    """Damped Newton on ``F_t`` (at most 100 steps) until the decrement is small.
+
+    Returns
+    -------
+    c, d : ndarray
+        The approximate minimiser of ``F_t``.
+    f : float
+        ``F_t`` there.
+    steps : int
+        Newton steps counted so far over all stages.
+
+    Raises
+    ------
+    SolverError
+        ``max_newton`` steps reached.
+    """
+    p = bar.p
+    for _ in range(100):
+        grad, step = bar.newton_step(c, d, t)
+        dec = float(-grad @ step)
+        steps += 1
+        if dec < 1e-10:
+            break
+        h, f_new = _line_search(bar, c, d, step, dec, f, t)
+        c = c + h * step[:p]
+        d = d + h * step[p:]
+        f = f_new
+        if steps >= max_newton:
+            raise SolverError(f"MVIE: Newton budget of {max_newton} steps exhausted "
+                              f"(barrier weight t={t:.3g}); hint: raise max_newton or tol")
+        if dec < 1e-7 or h < 1e-12:
+            break
+    return c, d, f, steps
+
+
 def mvie_newton(A: FloatArray, b: FloatArray, *, interior_point: FloatArray | None = None,
                 tol: float = 1e-7, mu: float = 40.0, max_newton: int = 400) -> Ellipsoid:
     """Maximum-volume inscribed ellipsoid by a log-barrier Newton method (numpy only).
@@ -116,87 +283,19 @@ def mvie_newton(A: FloatArray, b: FloatArray, *, interior_point: FloatArray | No
     """
     A, b = _check(A, b)
     m, n = A.shape
-    if interior_point is None:
-        x0, r0 = chebyshev_ball(A, b)
-        if not r0 > 0:
-            raise SolverError("MVIE: the polytope has an empty interior (Chebyshev radius "
-                              f"{r0:.3g}); hint: check the constraints")
-    else:
-        x0 = np.asarray(interior_point, dtype=np.float64)
-        if x0.shape != (n,):
-            raise InputError(f"MVIE: interior_point must have shape ({n},), got {x0.shape}")
-        r0 = float(np.min(b - A @ x0))
-        if not r0 > 0:
-            raise InputError(f"MVIE: interior_point is not strictly inside (slack {r0:.3g})")
-    D = _duplication(n)
-    p = D.shape[1]
-    # M[i] maps the free entries c of C to C a_i: vec(C a) = (aᵀ ⊗ I) D c.
-    M = np.einsum("ij,jkq->ikq", A, D.reshape(n, n, p).transpose(1, 0, 2))  # (m, n, p)
-    MtM = np.einsum("ikp,ikq->ipq", M, M)  # (m, p, p)
+    x0, r0 = _start_ball(A, b, interior_point)
+    bar = _Barrier(A, b)
     c = _vec_from_sym(np.eye(n) * (0.5 * r0))
     d = x0.copy()
-
-    def barrier(cv: FloatArray, dv: FloatArray, t: float) -> float:
-        C = _sym_from_vec(cv, n)
-        try:
-            L = np.linalg.cholesky(C)
-        except np.linalg.LinAlgError:
-            return np.inf
-        w = np.einsum("ikp,p->ik", M, cv)
-        s = b - A @ dv - np.sqrt(np.sum(w * w, axis=1))
-        if np.any(s <= 0):
-            return np.inf
-        return float(-t * 2.0 * np.sum(np.log(np.diag(L))) - np.sum(np.log(s)))
-
     t = 1.0
     steps = 0
-    f = barrier(c, d, t)
+    f = bar.value(c, d, t)
     while True:
-        for _ in range(100):
-            C = _sym_from_vec(c, n)
-            Ci = np.linalg.inv(C)
-            w = np.einsum("ikp,p->ik", M, c)
-            r = np.sqrt(np.sum(w * w, axis=1))
-            s = b - A @ d - r
-            what = w / r[:, None]
-            Mtw = np.einsum("ikp,ik->ip", M, what)  # (m, p)
-            inv_s = 1.0 / s
-            grad = np.concatenate([-t * (D.T @ Ci.reshape(-1, order="F")) + Mtw.T @ inv_s,
-                                   A.T @ inv_s])
-            G = np.hstack([Mtw, A])
-            H = (G.T * (inv_s * inv_s)) @ G
-            alpha = inv_s / r
-            kron = (Ci[:, None, :, None] * Ci[None, :, None, :]).reshape(n * n, n * n)
-            H[:p, :p] += (t * (D.T @ kron @ D)
-                          + np.einsum("i,ipq->pq", alpha, MtM) - (Mtw.T * alpha) @ Mtw)
-            try:
-                step = -np.linalg.solve(H, grad)
-            except np.linalg.LinAlgError as exc:  # pragma: no cover - H is positive definite
-                raise SolverError(f"MVIE: singular Newton system ({exc})") from exc
-            dec = float(-grad @ step)
-            steps += 1
-            if dec < 1e-10:
-                break
-            h = 1.0
-            while True:
-                f_new = barrier(c + h * step[:p], d + h * step[p:], t)
-                if f_new <= f - 0.25 * h * dec:
-                    break
-                h *= 0.5
-                if h < 1e-12:
-                    break
-            c = c + h * step[:p]
-            d = d + h * step[p:]
-            f = f_new
-            if steps >= max_newton:
-                raise SolverError(f"MVIE: Newton budget of {max_newton} steps exhausted "
-                                  f"(barrier weight t={t:.3g}); hint: raise max_newton or tol")
-            if dec < 1e-7 or h < 1e-12:
-                break
+        c, d, f, steps = _centre(bar, c, d, f, t, steps, max_newton)
         if m / t <= tol:
             break
         t *= mu
-        f = barrier(c, d, t)
+        f = bar.value(c, d, t)
     return Ellipsoid(_sym_from_vec(c, n), d)
 
 
