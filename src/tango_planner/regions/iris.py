@@ -45,6 +45,7 @@ import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -250,9 +251,142 @@ class ObstacleData:
                             hull_offsets=self.hull_offsets, lower=self.lower, upper=self.upper)
 
 
+def _tangent_plane(M: FloatArray, d: FloatArray, xstar: FloatArray, extra_min: float | None,
+                   margin: float) -> tuple[FloatArray, float]:
+    """The plane through ``xstar`` tangent to the level set of ``(x − d)ᵀ M (x − d)``,
+    moved back by ``margin`` (and to ``extra_min`` first when that is smaller).
+
+    Returns
+    -------
+    a : ndarray of shape (n,)
+        Unit normal ``M (xstar − d) / ‖·‖``.
+    offset : float
+        ``min(a·xstar, extra_min) − margin``.
+
+    Raises
+    ------
+    SolverError
+        ``xstar`` at the centre ``d`` (no tangent plane).
+    """
+    a = M @ (xstar - d)
+    nrm = float(np.linalg.norm(a))
+    if nrm <= 1e-300:  # obstacle at the centre: no tangent plane; cannot happen for seeds
+        raise SolverError("iris: an obstacle lies at the ellipsoid centre; hint: the seed is "
+                          "inside an obstacle")
+    a = a / nrm
+    off = float(a @ xstar)
+    if extra_min is not None:
+        off = min(off, extra_min)
+    return a, off - margin
+
+
+class _PointQueue:
+    """Point obstacles not yet excluded, in index order, with their metric distances.
+
+    The nearest one is found by argmin when a plane is due (its first minimum: ties go to the
+    lower index, the order of a stable sort by distance), not by sorting all of them: most are
+    excluded by the first few planes.
+    """
+
+    def __init__(self, points: FloatArray, d: FloatArray, Cinv: NDArray[np.floating[Any]]
+                 ) -> None:
+        self.X = points
+        if points.shape[0]:
+            U = (points - d) @ Cinv.T
+            self.dist = np.einsum("ij,ij->i", U, U)
+        else:
+            self.dist = np.empty(0)
+        self.nearest = int(np.argmin(self.dist)) if self.dist.size else -1
+
+    def nearest_distance(self) -> float:
+        """Squared metric distance ``‖C⁻¹(x − d)‖²`` of the nearest point (``inf`` if none)."""
+        return float(self.dist[self.nearest]) if self.dist.size else math.inf
+
+    def pop_nearest(self) -> FloatArray:
+        """Remove and return the nearest point, shape ``(n,)``."""
+        xstar = self.X[self.nearest]
+        drop = np.ones(self.dist.size, dtype=bool)
+        drop[self.nearest] = False
+        self.X, self.dist = self.X[drop], self.dist[drop]
+        return xstar
+
+    def drop_excluded(self, a: FloatArray, off: float, margin: float) -> None:
+        """Remove the points at least ``margin`` beyond the plane ``a·x ≤ off``."""
+        if self.dist.size:
+            keep = self.X @ a < off + margin
+            if not keep.all():
+                self.X, self.dist = self.X[keep], self.dist[keep]
+            self.nearest = int(np.argmin(self.dist)) if self.dist.size else -1
+
+
+class _HullQueue:
+    """Hull obstacles not yet excluded, in a heap keyed by squared metric distance.
+
+    A hull enters with a lower bound (its vertices projected on the direction of their mean,
+    in the whitened coordinates ``u = C⁻¹(x − d)``); when a bound comes to the top it is
+    replaced by the exact distance (:func:`min_norm_point`). Heap entries are ``(key, exact
+    flag 1 = exact / 0 = bound, hull index)``: bounds sort before equal exacts.
+    """
+
+    def __init__(self, obstacles: ObstacleData, d: FloatArray,
+                 Cinv: NDArray[np.floating[Any]]) -> None:
+        V = self.V = obstacles.hull_vertices
+        offsets = self.offsets = obstacles.hull_offsets
+        nh = self.n_hulls = offsets.shape[0]
+        self.heap: list[tuple[float, int, int]] = []
+        self.alive = np.ones(nh, dtype=bool)
+        self.closest: dict[int, FloatArray] = {}
+        self.UV = np.empty((0, d.shape[0]))
+        if nh:
+            UV = self.UV = (V - d) @ Cinv.T
+            counts = np.diff(np.append(offsets, V.shape[0]))
+            means = np.add.reduceat(UV, offsets, axis=0) / counts[:, None]
+            norms = np.linalg.norm(means, axis=1)
+            dirs = means / np.maximum(norms, 1e-300)[:, None]
+            seg = np.repeat(np.arange(nh), counts)
+            proj = np.einsum("ij,ij->i", UV, dirs[seg])
+            lb = np.maximum(np.minimum.reduceat(proj, offsets), 0.0)
+            self.heap = [(float(lb[j] ** 2), 0, j) for j in range(nh)]
+            heapq.heapify(self.heap)
+
+    def top_key(self) -> float:
+        """Key of the nearest hull still alive (``inf`` if none); drops excluded hulls."""
+        while self.heap and not self.alive[self.heap[0][2]]:
+            heapq.heappop(self.heap)
+        return self.heap[0][0] if self.heap else math.inf
+
+    def pop_closest(self, C: FloatArray, d: FloatArray, M: FloatArray
+                    ) -> tuple[FloatArray, float] | None:
+        """Take the top hull: ``None`` if its key was a bound (now replaced by the exact
+        distance), else its closest point ``x*`` and ``min_v a₀·v`` over its vertices, ``a₀``
+        the unit normal of the tangent plane at ``x*``."""
+        _, exact, j = heapq.heappop(self.heap)
+        lo_ = int(self.offsets[j])
+        hi_ = int(self.offsets[j + 1]) if j + 1 < self.n_hulls else self.V.shape[0]
+        if not exact:
+            u, _ = min_norm_point(self.UV[lo_:hi_])
+            self.closest[j] = u
+            heapq.heappush(self.heap, (float(u @ u), 1, j))
+            return None
+        xstar = C @ self.closest[j] + d
+        a0 = M @ (xstar - d)
+        a0 = a0 / max(float(np.linalg.norm(a0)), 1e-300)
+        return xstar, float(np.min(self.V[lo_:hi_] @ a0))
+
+    def drop_excluded(self, a: FloatArray, off: float, margin: float) -> None:
+        """Mark the hulls whose every vertex is at least ``margin`` beyond ``a·x ≤ off``."""
+        if self.n_hulls:
+            mins = np.minimum.reduceat(self.V @ a, self.offsets)
+            self.alive &= ~(mins >= off + margin)
+
+
 def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin: float
                            ) -> tuple[FloatArray, FloatArray]:
     """Deits–Tedrake separating hyperplanes of all obstacles from an ellipsoid.
+
+    Repeatedly takes the obstacle nearest to the ellipsoid in its metric (a point, or a hull's
+    closest point), adds the plane tangent to the scaled ellipsoid there, and removes every
+    obstacle at least ``margin`` beyond it, until none is left.
 
     Parameters
     ----------
@@ -267,6 +401,11 @@ def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin
         Unit normals.
     b : ndarray of shape (k,)
         The planes ``A x ≤ b`` (the box faces are not included).
+
+    Raises
+    ------
+    SolverError
+        An obstacle at the ellipsoid centre.
     """
     C = np.asarray(ellipsoid.C)
     d = np.asarray(ellipsoid.d)
@@ -275,90 +414,26 @@ def separating_hyperplanes(ellipsoid: Ellipsoid, obstacles: ObstacleData, margin
     M = Cinv.T @ Cinv  # metric: ‖C⁻¹(x − d)‖² = (x − d)ᵀ M (x − d)
     rows: list[FloatArray] = []
     offs: list[float] = []
-
-    # Remaining points, in index order: their rows ``Xr`` and metric distances ``dr``. The
-    # nearest one is found by argmin when a plane is due (its first minimum: ties go to the
-    # lower index, the order of a stable sort by distance), not by sorting all of them: most are
-    # excluded by the first few planes.
-    Xr = obstacles.points
-    if Xr.shape[0]:
-        U = (Xr - d) @ Cinv.T
-        dr = np.einsum("ij,ij->i", U, U)
-    else:
-        dr = np.empty(0)
-    nearest = int(np.argmin(dr)) if dr.size else -1
-
-    V = obstacles.hull_vertices
-    offsets = obstacles.hull_offsets
-    nh = offsets.shape[0]
-    heap: list[tuple[float, int, int]] = []
-    alive = np.ones(nh, dtype=bool)
-    closest: dict[int, FloatArray] = {}
-    if nh:
-        UV = (V - d) @ Cinv.T
-        counts = np.diff(np.append(offsets, V.shape[0]))
-        means = np.add.reduceat(UV, offsets, axis=0) / counts[:, None]
-        norms = np.linalg.norm(means, axis=1)
-        dirs = means / np.maximum(norms, 1e-300)[:, None]
-        seg = np.repeat(np.arange(nh), counts)
-        proj = np.einsum("ij,ij->i", UV, dirs[seg])
-        lb = np.maximum(np.minimum.reduceat(proj, offsets), 0.0)
-        # (key, exact flag 1 = exact / 0 = bound, hull index); bounds sort before equal exacts.
-        heap = [(float(lb[j] ** 2), 0, j) for j in range(nh)]
-        heapq.heapify(heap)
-
-    def add_plane(xstar: FloatArray, extra_min: float | None) -> tuple[FloatArray, float]:
-        a = M @ (xstar - d)
-        nrm = float(np.linalg.norm(a))
-        if nrm <= 1e-300:  # obstacle at the centre: no tangent plane; cannot happen for seeds
-            raise SolverError("iris: an obstacle lies at the ellipsoid centre; hint: the seed is "
-                              "inside an obstacle")
-        a = a / nrm
-        off = float(a @ xstar)
-        if extra_min is not None:
-            off = min(off, extra_min)
-        return a, off - margin
-
+    points = _PointQueue(obstacles.points, d, Cinv)
+    hulls = _HullQueue(obstacles, d, Cinv)
     while True:
-        # Smallest remaining point distance vs the top of the hull heap.
-        while heap and not alive[heap[0][2]]:
-            heapq.heappop(heap)
-        pd = float(dr[nearest]) if dr.size else math.inf
-        if heap and heap[0][0] < pd:
-            _, exact, j = heap[0]
-            if not exact:
-                heapq.heappop(heap)
-                lo_, hi_ = int(offsets[j]), int(offsets[j + 1]) if j + 1 < nh else V.shape[0]
-                u, _ = min_norm_point(UV[lo_:hi_])
-                closest[j] = u
-                heapq.heappush(heap, (float(u @ u), 1, j))
+        # smallest remaining point distance vs the top of the hull heap
+        pd = points.nearest_distance()
+        if hulls.top_key() < pd:
+            found = hulls.pop_closest(C, d, M)
+            if found is None:
                 continue
-            heapq.heappop(heap)
-            lo_, hi_ = int(offsets[j]), int(offsets[j + 1]) if j + 1 < nh else V.shape[0]
-            xstar = C @ closest[j] + d
-            a0 = M @ (xstar - d)
-            a0 = a0 / max(float(np.linalg.norm(a0)), 1e-300)
-            a, off = add_plane(xstar, float(np.min(V[lo_:hi_] @ a0)))
-        elif dr.size:
-            xstar = Xr[nearest]
-            a, off = add_plane(xstar, None)
-            drop = np.ones(dr.size, dtype=bool)
-            drop[nearest] = False
-            Xr, dr = Xr[drop], dr[drop]
+            a, off = _tangent_plane(M, d, found[0], found[1], margin)
+        elif points.dist.size:
+            a, off = _tangent_plane(M, d, points.pop_nearest(), None, margin)
         else:
             break
         rows.append(a)
         offs.append(off)
         # An obstacle counts as excluded only once it is ``margin`` beyond the plane; one that is
         # beyond by less stays in the queue and later gets a plane of its own.
-        if dr.size:
-            keep = Xr @ a < off + margin
-            if not keep.all():
-                Xr, dr = Xr[keep], dr[keep]
-            nearest = int(np.argmin(dr)) if dr.size else -1
-        if nh:
-            mins = np.minimum.reduceat(V @ a, offsets)
-            alive &= ~(mins >= off + margin)
+        points.drop_excluded(a, off, margin)
+        hulls.drop_excluded(a, off, margin)
     if not rows:
         return np.empty((0, n)), np.empty(0)
     return np.asarray(rows), np.asarray(offs)
@@ -669,6 +744,134 @@ def _run_chunk(shared: SharedPayload, items: list[tuple[int, FloatArray, np.rand
     return [_grow_certified(s, i, obstacles, options, safe_set, q) for i, s, q in items]
 
 
+def _check_seeds(seeds: ArrayLike, n: int) -> FloatArray:
+    """Seeds as a finite float array of shape ``(k, n)``.
+
+    Raises
+    ------
+    InputError
+        Wrong shape or non-finite values.
+    """
+    S = np.asarray(seeds, dtype=np.float64)
+    if S.ndim != 2 or S.shape[1] != n or not np.all(np.isfinite(S)):
+        raise InputError(f"iris: seeds must be a finite (k, {n}) array, got {S.shape}")
+    return S
+
+
+def _pools(shared: SharedPayload, executor: Executor | None, n_workers: int, k: int
+           ) -> tuple[Executor | None, Executor | None, int]:
+    """The executor the seeds run on.
+
+    Returns
+    -------
+    own_pool : Executor or None
+        A local pool of ``n_workers`` processes made here (the caller shuts it down), when no
+        executor is given, ``n_workers > 1`` and there is more than one seed.
+    pool : Executor or None
+        ``executor``, else ``own_pool`` (None: inline).
+    n_parallel : int
+        Its number of workers (1 inline).
+
+    Raises
+    ------
+    InputError
+        A process pool is used and the task context (typically ``safe_set``) cannot be pickled
+        (pickled once here: the blob is cached and sent to the workers).
+    """
+    use_own_pool = executor is None and n_workers > 1 and k > 1
+    if use_own_pool or needs_pickling(executor):
+        try:
+            shared.blob()
+        except (pickle.PicklingError, AttributeError, TypeError) as exc:
+            raise InputError(f"iris: the task context cannot be pickled for a process pool "
+                             f"({exc}); hint: define safe_set at module level, or use "
+                             f"n_workers=1 or a ThreadPoolExecutor") from exc
+    own_pool = local_executor(n_workers) if use_own_pool else None
+    pool = executor if executor is not None else own_pool
+    n_parallel = int(getattr(pool, "_max_workers", n_workers)) if pool else 1
+    return own_pool, pool, n_parallel
+
+
+_Item = tuple[int, FloatArray, np.random.SeedSequence]
+_Result = tuple[Region | DroppedSeed, FloatArray]
+
+
+def _run_batch(shared: SharedPayload, items: list[_Item], pool: Executor | None,
+               n_parallel: int,
+               on_chunk: Callable[[Sequence[Region | DroppedSeed]], None] | None
+               ) -> list[_Result]:
+    """Grow and certify the seeds of one batch; results in seed order.
+
+    Inline (``pool`` None) one chunk per seed, so progress is reported after each region; on a
+    pool four chunks per worker for load balance (one seed per task for the coverage rounds of
+    8 seeds on 2 workers: a seed's cost varies several-fold with its refinements, and two
+    chunks per worker left a worker idle for much of a round). Chunking never changes the
+    result.
+    """
+    results: list[_Result] = []
+    if pool is None:
+        for item in items:
+            part = _run_chunk(shared, [item])
+            results.extend(part)
+            if on_chunk is not None:
+                on_chunk([r for r, _ in part])
+        return results
+    size = max(1, math.ceil(len(items) / (4 * max(1, n_parallel))))
+    chunks = [items[j:j + size] for j in range(0, len(items), size)]
+    for part in map_tasks(pool, _run_chunk, [shared] * len(chunks), chunks):
+        results.extend(part)
+        if on_chunk is not None:
+            on_chunk([r for r, _ in part])
+    return results
+
+
+@dataclass
+class _Growth:
+    """What :func:`grow_regions` accumulates over the batches of seeds.
+
+    Attributes
+    ----------
+    covered : ndarray of bool, shape (k,)
+        Seeds inside a region of an earlier batch (skipped when their batch comes).
+    skipped : list of int
+        Indices of the skipped seeds.
+    regions : list of Region
+    dropped : list of DroppedSeed
+    found : list of ndarray of shape (u_i, n)
+        Unsafe points the refinements added as obstacles, per seed.
+    """
+
+    covered: NDArray[np.bool_]
+    skipped: list[int] = field(default_factory=list)
+    regions: list[Region] = field(default_factory=list)
+    dropped: list[DroppedSeed] = field(default_factory=list)
+    found: list[FloatArray] = field(default_factory=list)
+
+    def absorb(self, results: list[_Result], S: FloatArray, later: NDArray[np.int64]) -> None:
+        """File one batch's results and mark the ``later`` seeds inside its new regions."""
+        new: list[Region] = []
+        for res, pts in results:
+            self.found.append(pts)
+            if isinstance(res, Region):
+                new.append(res)
+            else:
+                self.dropped.append(res)
+        self.regions.extend(new)
+        for reg in new:
+            if later.size:
+                self.covered[later] |= reg.polytope.contains(S[later], tol=0.0)
+
+    def result(self, obstacles: ObstacleData, opts: IrisOptions, wall_time_s: float
+               ) -> RegionSet:
+        """The :class:`RegionSet` of all batches."""
+        return RegionSet(regions=tuple(self.regions), n_seeds=int(self.covered.shape[0]),
+                         skipped_covered=np.asarray(self.skipped, dtype=np.int64),
+                         dropped=tuple(self.dropped), options=opts,
+                         n_point_obstacles=int(obstacles.points.shape[0]),
+                         n_hull_obstacles=obstacles.n_hulls, wall_time_s=wall_time_s,
+                         unsafe_points=np.concatenate(self.found))
+
+
 def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
                  hull_obstacles: Sequence[ArrayLike], domain_lower: ArrayLike,
                  domain_upper: ArrayLike, options: IrisOptions | None = None, *,
@@ -727,72 +930,21 @@ def grow_regions(seeds: ArrayLike, point_obstacles: ArrayLike | None,
     t_start = time.perf_counter()
     opts = options or IrisOptions()
     obstacles = ObstacleData.build(point_obstacles, hull_obstacles, domain_lower, domain_upper)
-    S = np.asarray(seeds, dtype=np.float64)
     n = obstacles.n_dim
-    if S.ndim != 2 or S.shape[1] != n or not np.all(np.isfinite(S)):
-        raise InputError(f"iris: seeds must be a finite (k, {n}) array, got {S.shape}")
+    S = _check_seeds(seeds, n)
     k = S.shape[0]
     seqs = spawn_seeds(rng, k)
     shared = SharedPayload((obstacles, opts, safe_set))
-    use_own_pool = executor is None and opts.n_workers > 1 and k > 1
-    if use_own_pool or needs_pickling(executor):
-        try:
-            shared.blob()  # caches the blob sent to the workers
-        except (pickle.PicklingError, AttributeError, TypeError) as exc:
-            raise InputError(f"iris: the task context cannot be pickled for a process pool "
-                             f"({exc}); hint: define safe_set at module level, or use "
-                             f"n_workers=1 or a ThreadPoolExecutor") from exc
-    own_pool = local_executor(opts.n_workers) if use_own_pool else None
-    pool = executor if executor is not None else own_pool
-    n_parallel = int(getattr(pool, "_max_workers", opts.n_workers)) if pool else 1
-    covered = np.zeros(k, dtype=bool)
-    skipped: list[int] = []
-    regions: list[Region] = []
-    dropped: list[DroppedSeed] = []
-    found: list[FloatArray] = [np.empty((0, n))]
+    own_pool, pool, n_parallel = _pools(shared, executor, opts.n_workers, k)
+    growth = _Growth(covered=np.zeros(k, dtype=bool), found=[np.empty((0, n))])
     with owned(own_pool):
         for start in range(0, k, opts.batch_size):
-            idx = [i for i in range(start, min(k, start + opts.batch_size)) if not covered[i]]
-            skipped.extend(i for i in range(start, min(k, start + opts.batch_size)) if covered[i])
+            batch = range(start, min(k, start + opts.batch_size))
+            idx = [i for i in batch if not growth.covered[i]]
+            growth.skipped.extend(i for i in batch if growth.covered[i])
             if not idx:
                 continue
-            items = [(i, S[i], seqs[i]) for i in idx]
-            if pool is None:
-                results = []
-                for item in items:  # one chunk per seed inline: progress after each region
-                    part = _run_chunk(shared, [item])
-                    results.extend(part)
-                    if on_chunk is not None:
-                        on_chunk([r for r, _ in part])
-            else:
-                # Four chunks per worker for load balance (one seed per task for the coverage
-                # rounds of 8 seeds on 2 workers: a seed's cost varies several-fold with its
-                # refinements, and two chunks per worker left a worker idle for much of a
-                # round). Chunking never changes the result.
-                size = max(1, math.ceil(len(items) / (4 * max(1, n_parallel))))
-                chunks = [items[j:j + size] for j in range(0, len(items), size)]
-                results = []
-                for part in map_tasks(pool, _run_chunk, [shared] * len(chunks), chunks):
-                    results.extend(part)
-                    if on_chunk is not None:
-                        on_chunk([r for r, _ in part])
-            new: list[Region] = []
-            for res, pts in results:
-                found.append(pts)
-                if isinstance(res, Region):
-                    new.append(res)
-                else:
-                    dropped.append(res)
-            regions.extend(new)
-            later = np.arange(start + opts.batch_size, k)
-            for reg in new:
-                if later.size:
-                    covered[later] |= reg.polytope.contains(S[later], tol=0.0)
-    return RegionSet(regions=tuple(regions), n_seeds=k,
-                     skipped_covered=np.asarray(skipped, dtype=np.int64),
-                     dropped=tuple(dropped), options=opts,
-                     n_point_obstacles=int(obstacles.points.shape[0]),
-                     n_hull_obstacles=obstacles.n_hulls,
-                     wall_time_s=time.perf_counter() - t_start,
-                     unsafe_points=np.concatenate(found))
-
+            results = _run_batch(shared, [(i, S[i], seqs[i]) for i in idx], pool, n_parallel,
+                                 on_chunk)
+            growth.absorb(results, S, np.arange(start + opts.batch_size, k))
+    return growth.result(obstacles, opts, time.perf_counter() - t_start)
