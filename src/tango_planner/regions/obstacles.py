@@ -119,6 +119,20 @@ def _max_violation(x: FloatArray, A: FloatArray, b: FloatArray) -> FloatArray:
     return out
 
 
+def _query_points(x: ArrayLike, d: int) -> FloatArray:
+    """Points to test for containment, shape ``(k, d)`` (one point may be given as ``(d,)``).
+
+    Raises
+    ------
+    InputError
+        Wrong trailing dimension.
+    """
+    pts = np.atleast_2d(np.asarray(x, dtype=np.float64))
+    if pts.ndim != 2 or pts.shape[1] != d:
+        raise InputError(f"contains: expected points of shape (k, {d}), got {pts.shape}")
+    return pts
+
+
 @dataclass(frozen=True, eq=False)
 class ConvexObstacle:
     """The convex hull of (part of) one cluster of obstacle points (immutable).
@@ -245,11 +259,7 @@ class ConvexObstacle:
         InputError
             Wrong trailing dimension.
         """
-        pts = np.atleast_2d(np.asarray(x, dtype=np.float64))
-        if pts.ndim != 2 or pts.shape[1] != self.n_dim:
-            raise InputError(
-                f"contains: expected points of shape (k, {self.n_dim}), got {pts.shape}"
-            )
+        pts = _query_points(x, self.n_dim)
         t = self.atol if tol is None else float(tol)
         if self.form == "vertices":
             return in_vertex_hull(self.vertices, pts, t)
@@ -478,11 +488,7 @@ class ObstacleSet:
         InputError
             Wrong trailing dimension.
         """
-        pts = np.atleast_2d(np.asarray(x, dtype=np.float64))
-        if pts.ndim != 2 or pts.shape[1] != self.n_dim:
-            raise InputError(
-                f"contains: expected points of shape (k, {self.n_dim}), got {pts.shape}"
-            )
+        pts = _query_points(x, self.n_dim)
         out = np.zeros(pts.shape[0], dtype=bool)
         for h in self.hulls:
             out |= h.contains(pts)
