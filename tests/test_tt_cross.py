@@ -160,3 +160,127 @@ def test_sweep_callback_and_stopping_rule(planar3_density, rtol):
         assert h.validation_error > rtol / 2
         assert not (h.validation_error <= 0.9 * rtol
                     and h.validation_error > prev.validation_error / 1.1)
+
+
+# --------------------------------------------------------------------------------------------
+# The steps of cross_tensor, one by one
+# --------------------------------------------------------------------------------------------
+def _rank2_dense(shape):
+    """A dense tensor of TT rank 2 (sum of two products) and its black box."""
+    grids = np.meshgrid(*[np.arange(n, dtype=float) for n in shape], indexing="ij")
+    dense = np.exp(-0.3 * sum(grids)) + np.prod([np.cos(0.7 * g) + 1.5 for g in grids], axis=0)
+
+    def fun(idx):
+        return dense[tuple(idx.T)]
+
+    return dense, fun
+
+
+def _state(shape, fun, *, init_rank=3, max_rank=8, kick=2, rng=0):
+    from tango_planner.tt.cross import _Cache, _CrossState, _initial_right_sets
+
+    gen = np.random.default_rng(rng)
+    d = len(shape)
+    state = _CrossState(
+        shape=shape, left=[np.zeros((1, k), dtype=np.int64) for k in range(d + 1)],
+        right=_initial_right_sets(shape, init_rank, max_rank, None, gen),
+        cores=[np.zeros((1, n, 1)) for n in shape], inner_rtol=1e-12, max_rank=max_rank,
+        kick=kick, kick_now=kick)
+    return state, _Cache(fun, shape, 1 << 16), gen
+
+
+def _full(cores):
+    from tango_planner.tt import TensorTrain
+
+    return TensorTrain(cores).full()
+
+
+def _rows_in(rows, table):
+    """Whether every row of ``rows`` is a row of ``table``."""
+    return all(any(np.array_equal(r, t) for t in table) for r in rows)
+
+
+def test_initial_right_sets_are_nested_capped_and_hold_the_start():
+    from tango_planner.tt.cross import _initial_right_sets
+
+    shape = (4, 3, 5, 2)
+    start = np.array([[0, 2, 4, 1], [3, 1, 0, 0]])
+    right = _initial_right_sets(shape, 2, 3, start, np.random.default_rng(5))
+    assert right[0].shape == (1, 4) and right[4].shape == (1, 0)
+    for k in range(1, 4):
+        assert right[k].shape[1] == 4 - k and 1 <= right[k].shape[0] <= 3
+        assert np.all(right[k] < np.asarray(shape[k:]))
+        assert _rows_in(right[k][:, 1:], right[k + 1])  # nested: tails are in the next set
+        assert len(np.unique(right[k], axis=0)) == right[k].shape[0]
+    assert _rows_in(start[:, 3:], right[3])  # the start's tails seed the sets
+
+
+def test_one_sweep_each_way_is_exact_on_a_rank2_tensor():
+    shape = (4, 5, 3, 4)
+    dense, fun = _rank2_dense(shape)
+    state, cache, gen = _state(shape, fun)
+    state.sweep_left_to_right(cache, gen)
+    np.testing.assert_allclose(_full(state.cores), dense, rtol=1e-10, atol=1e-12)
+    for k in range(1, len(shape)):  # left sets nested: prefixes are in the previous set
+        assert _rows_in(state.left[k][:, :-1], state.left[k - 1])
+    state.sweep_right_to_left(cache, gen)
+    np.testing.assert_allclose(_full(state.cores), dense, rtol=1e-10, atol=1e-12)
+    for k in range(1, len(shape)):
+        assert _rows_in(state.right[k][:, 1:], state.right[k + 1])
+    assert max(c.shape[2] for c in state.cores) <= state.max_rank
+
+
+def test_select_interpolates_on_the_selected_rows():
+    rng = np.random.default_rng(2)
+    left = rng.standard_normal((30, 3))
+    for n_cols, kick, want in ((6, 0, 3), (6, 4, 7), (3, 0, 6), (3, 4, 7)):
+        # 6 columns: 3 singular values discarded (resolved bond: ρ + kick rows); 3 columns:
+        # none discarded (the bond is limited by the other side: max(2ρ, ρ + kick) rows)
+        mat = left @ rng.standard_normal((3, n_cols))
+        u, s, _ = np.linalg.svd(mat, full_matrices=False)
+        state, _, gen = _state((2, 2), lambda i: np.zeros(i.shape[0]), max_rank=10, kick=kick)
+        sel, coef = state.select(u, s, n_cols, gen)
+        assert sel.size == want and len(set(sel.tolist())) == sel.size
+        np.testing.assert_allclose(coef @ mat[sel], mat, atol=1e-9)  # exact cross of rank 3
+        assert state.rho_sum == 3
+
+
+def test_validation_set_is_the_whole_grid_when_small():
+    from tango_planner.tt.cross import _Cache, _Validation
+
+    shape = (3, 4, 2)
+    dense, fun = _rank2_dense(shape)
+    val = _Validation.draw(_Cache(fun, shape, 7), shape, 1000, np.random.default_rng(0))
+    np.testing.assert_array_equal(val.idx, np.stack(np.unravel_index(np.arange(24), shape), 1))
+    np.testing.assert_array_equal(val.y, dense.reshape(-1))
+    exact = [dense.reshape(1, 3, 8), np.eye(8).reshape(8, 4, 2), np.eye(2)[:, :, None]]
+    assert val.error(exact) < 1e-15 and val.sweep_error(exact, 1e-3) < 1e-15
+    zero = _Validation.draw(_Cache(lambda i: np.zeros(i.shape[0]), shape, 7), shape, 5,
+                            np.random.default_rng(0))
+    assert zero.norm == 1.0 and zero.quick_norm == 1.0 and zero.n_quick == 1  # absolute errors
+
+
+def test_stop_rule_order_and_kick_adaptation():
+    from tango_planner.tt.cross import SweepRecord
+
+    state, _, _ = _state((3, 3), lambda i: np.zeros(i.shape[0]), max_rank=32, kick=2)
+
+    def after(errs, *, rtol=1e-3, n_evals=10, max_evals=None, rho=5):
+        state.history.clear()
+        state.rho_hist.clear()
+        reason = None
+        for i, e in enumerate(errs):
+            state.history.append(SweepRecord(i + 1, "lr", n_evals, 2, 10, e, 0.0))
+            state.rho_sum = rho
+            reason = state.stop_reason(e, n_evals, rtol, rtol / 2, max_evals)
+        return reason
+
+    assert after([0.4e-3]) == "converged"  # ≤ cross_rtol
+    assert after([0.1], n_evals=50, max_evals=50) == "max_evals"
+    assert after([0.1, 0.8e-3]) is None  # within 0.9 rtol but a 10x gain: go on
+    assert after([0.85e-3, 0.8e-3]) == "converged"  # within 0.9 rtol, no 10 % gain
+    assert after([0.1] * 6) == "stagnated"
+    state.kick_now = 2
+    assert after([0.1, 0.09]) is None and state.kick_now == 4  # slow progress doubles
+    assert after([0.1, 0.01]) is None and state.kick_now == 2  # good progress: base kick
+    assert state.rho_hist == [5, 5] and state.rho_sum == 0

@@ -12,9 +12,11 @@ from tango_planner.errors import ConfigError
 from tango_planner.tt import CrossOptions, JointGrid, cross_approximate
 from tango_planner.tt.structure import (
     cross_approximate_invariant,
+    extend_with_identity,
     find_invariant_joints,
     reduced_grid,
 )
+from tango_planner.tt.tensor_train import TensorTrain
 
 LO, HI = -np.ones(7), np.ones(7)
 
@@ -145,3 +147,20 @@ def test_build_with_dropped_joints_on_planar3() -> None:
         BuildOptions(tt_drop_joints="q1")
     with pytest.raises(ConfigError, match="does not exist"):
         build_map(get_robot("planar3"), replace(opts, tt_drop_joints="4"), rng=3)
+
+
+@pytest.mark.parametrize("reshape", ["binary", "interleaved", "none"])
+def test_extend_with_identity_is_constant_along_the_dropped_joints(reshape: str) -> None:
+    g = JointGrid(-np.ones(3), np.ones(3), 4, reshape)
+    kept = [0, 2]
+    sub = reduced_grid(g, [1])
+    rng = np.random.default_rng(4)
+    ranks = [1, *rng.integers(1, 4, size=len(sub.shape) - 1), 1]
+    tt_sub = TensorTrain([rng.standard_normal((ranks[i], n, ranks[i + 1]))
+                          for i, n in enumerate(sub.shape)])
+    full = extend_with_identity(tt_sub, g, kept)
+    assert full.shape == g.shape
+    b = _all_bins(4, 3)  # every cell of the full grid against the dense reduced train
+    np.testing.assert_allclose(full.evaluate(g.bins_to_multi(b)),
+                               tt_sub.evaluate(sub.bins_to_multi(b[:, kept])), rtol=1e-12)
+    assert full.n_params >= tt_sub.n_params
