@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
@@ -437,3 +438,147 @@ def test_on_chunk_progress_callback_and_refine_samples() -> None:
 def k_done(rs: object) -> int:
     """Seeds that were grown (not skipped as covered)."""
     return int(rs.n_seeds - rs.skipped_covered.size)  # type: ignore[attr-defined]
+
+
+# --------------------------------------------------------------------------------------------
+# The steps of the MVIE Newton method and of the separating planes
+# --------------------------------------------------------------------------------------------
+def _random_polytope(seed: int, n: int = 3) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    A = rng.normal(size=(3 * n + 4, n))
+    A /= np.linalg.norm(A, axis=1)[:, None]
+    return A, rng.uniform(0.5, 1.5, A.shape[0])
+
+
+def test_mvie_barrier_gradient_and_newton_step_match_finite_differences() -> None:
+    from tango_planner.regions.mvie import _Barrier, _vec_from_sym
+
+    A, b = _random_polytope(3)
+    bar = _Barrier(A, b)
+    n, p = 3, 6
+    c = _vec_from_sym(np.diag([0.2, 0.25, 0.3]) + 0.02)
+    d = np.array([0.05, -0.02, 0.01])
+    t = 3.0
+    grad, step = bar.newton_step(c, d, t)
+    x = np.concatenate([c, d])
+
+    def F(z: np.ndarray) -> float:
+        return bar.value(z[:p], z[p:], t)
+
+    h = 1e-6
+    fd = np.array([(F(x + h * e) - F(x - h * e)) / (2 * h) for e in np.eye(p + n)])
+    np.testing.assert_allclose(grad, fd, rtol=1e-5, atol=1e-6)
+    # the step solves H step = −grad with H the finite-difference Hessian
+    H = np.array([[(F(x + h * ei + h * ej) - F(x + h * ei - h * ej) - F(x - h * ei + h * ej)
+                    + F(x - h * ei - h * ej)) / (4 * h * h) for ej in np.eye(p + n)]
+                  for ei in np.eye(p + n)])
+    np.testing.assert_allclose(H @ step, -grad, rtol=1e-3, atol=1e-3)
+    assert float(-grad @ step) > 0  # a descent direction (H positive definite)
+    assert bar.value(c, d + 10.0, t) == np.inf  # outside the polytope
+
+
+def test_mvie_line_search_and_centring_decrease_the_barrier() -> None:
+    from tango_planner.regions.mvie import _Barrier, _centre, _line_search, _vec_from_sym
+
+    A, b = _random_polytope(5)
+    bar = _Barrier(A, b)
+    c, d, t = _vec_from_sym(np.eye(3) * 0.1), np.zeros(3), 1.0
+    f = bar.value(c, d, t)
+    grad, step = bar.newton_step(c, d, t)
+    dec = float(-grad @ step)
+    h, f_new = _line_search(bar, c, d, step, dec, f, t)
+    assert 0 < h <= 1 and f_new <= f - 0.25 * h * dec  # Armijo
+    c2, d2, f2, steps = _centre(bar, c, d, f, t, 0, 400)
+    assert f2 < f and 1 <= steps <= 100 and f2 == bar.value(c2, d2, t)
+    g2, s2 = bar.newton_step(c2, d2, t)
+    assert float(-g2 @ s2) < 1e-7  # centred: the Newton decrement is small
+    with pytest.raises(SolverError, match="budget"):
+        _centre(bar, c, d, f, t, 0, 1)
+
+
+def test_point_queue_pops_in_metric_order_ties_to_the_lower_index() -> None:
+    from tango_planner.regions.iris import _PointQueue
+
+    C = np.diag([2.0, 0.5])
+    d = np.array([0.1, 0.0])
+    pts = np.array([[0.1, 1.0], [2.1, 0.0], [0.1, -1.0], [1.1, 0.0], [-3.0, 3.0]])
+    q = _PointQueue(pts, d, np.linalg.inv(C))
+    metric = np.sum(((pts - d) @ np.linalg.inv(C).T) ** 2, axis=1)  # 4, 1, 4, 0.25, ...
+    order = []
+    while q.dist.size:
+        assert q.nearest_distance() == pytest.approx(np.min(metric[[i for i in range(5)
+                                                                    if i not in order]]))
+        x = q.pop_nearest()
+        order.append(int(np.flatnonzero(np.all(pts == x, axis=1))[0]))
+        q.drop_excluded(np.array([1.0, 0.0]), 100.0, 0.0)  # a far plane: excludes nothing
+    assert order == [3, 1, 0, 2, 4]
+    assert q.nearest_distance() == np.inf
+
+
+def test_hull_queue_bounds_never_exceed_the_exact_distances() -> None:
+    from tango_planner.regions.iris import _HullQueue
+    from tango_planner.regions.polytope import Ellipsoid
+
+    rng = np.random.default_rng(8)
+    lo, hi = _box(3)
+    hulls = [ctr + rng.normal(scale=0.3, size=(6, 3)) for ctr in rng.uniform(-2, 2, (12, 3))]
+    obs = ObstacleData.build(None, hulls, lo, hi)
+    E = Ellipsoid(np.diag([0.3, 0.2, 0.4]), np.zeros(3))
+    Cinv = np.linalg.inv(E.C)
+    q = _HullQueue(obs, E.d, Cinv)
+    starts = [*obs.hull_offsets.tolist(), obs.hull_vertices.shape[0]]
+    exact = [float(np.sum(min_norm_point((obs.hull_vertices[s:e] - E.d) @ Cinv.T)[0] ** 2))
+             for s, e in itertools.pairwise(starts)]
+    for key, flag, j in q.heap:
+        assert flag == 0 and key <= exact[j] + 1e-12
+    M = Cinv.T @ Cinv
+    taken = []
+    while q.top_key() < np.inf:
+        got = q.pop_closest(E.C, E.d, M)
+        if got is None:
+            continue  # a bound was replaced by the exact distance
+        taken.append(got)
+        if len(taken) == 3:
+            q.alive[:] = False  # stop after three hulls
+    assert len(taken) == 3
+    dists = [float(np.sum(((x - E.d) @ Cinv.T) ** 2)) for x, _ in taken]
+    assert dists == sorted(dists) and dists[0] == pytest.approx(min(exact))
+
+
+def test_tangent_plane_touches_the_scaled_ellipsoid() -> None:
+    from tango_planner.regions.iris import _tangent_plane
+
+    rng = np.random.default_rng(1)
+    Q = rng.normal(size=(3, 3))
+    C = Q @ Q.T + np.eye(3)
+    d = rng.normal(size=3)
+    Cinv = np.linalg.inv(C)
+    M = Cinv.T @ Cinv
+    xstar = d + C @ np.array([0.6, -0.8, 0.0]) * 1.5  # on the ellipsoid scaled by 1.5
+    a, off = _tangent_plane(M, d, xstar, None, 0.01)
+    assert np.linalg.norm(a) == pytest.approx(1.0) and off == pytest.approx(a @ xstar - 0.01)
+    u = rng.normal(size=(2000, 3))
+    surface = d + 1.5 * (u / np.linalg.norm(u, axis=1)[:, None]) @ C.T
+    assert np.all(surface @ a <= a @ xstar + 1e-9)  # the scaled ellipsoid is on one side
+    _, off2 = _tangent_plane(M, d, xstar, float(a @ xstar) - 0.5, 0.01)
+    assert off2 == pytest.approx(a @ xstar - 0.51)
+    with pytest.raises(SolverError, match="centre"):
+        _tangent_plane(M, d, d.copy(), None, 0.0)
+
+
+def test_growth_marks_later_seeds_inside_new_regions() -> None:
+    from tango_planner.regions.iris import DroppedSeed, _Growth
+
+    lo, hi = _box(2)
+    S = np.array([[0.0, 0.0], [0.5, 0.5], [3.0, 3.0], [0.2, -0.1]])
+    obs = ObstacleData.build(None, [], lo, hi)
+    _, E, n_it = inflate_region(S[0], obs, IrisOptions())
+    g = _Growth(covered=np.zeros(4, dtype=bool), found=[np.empty((0, 2))])
+    small = Polytope.from_box([-0.3, -0.3], [0.3, 0.3])
+    reg = Region(small, E, S[0], 0, n_it, lo, hi, None, 0.0, 0.0)
+    g.absorb([(reg, np.ones((1, 2))), (DroppedSeed(1, "failed"), np.empty((0, 2)))], S,
+             np.arange(2, 4))
+    np.testing.assert_array_equal(g.covered, [False, False, False, True])  # only later seeds
+    res = g.result(obs, IrisOptions(), 0.5)
+    assert res.n_seeds == 4 and len(res.regions) == 1 and res.n_dropped == 1
+    np.testing.assert_array_equal(res.unsafe_points, np.ones((1, 2)))
