@@ -416,3 +416,60 @@ def test_balanced_weight_is_insensitive_to_the_safe_budget() -> None:
     assert np.all(part.stats.hull_safe_fraction <= 0.05)
     with pytest.raises(ConfigError):
         ObstacleOptions(safe_weight="equal")  # type: ignore[arg-type]
+
+
+# --------------------------------------------------------------------------------------------
+# The steps of make_obstacles
+# --------------------------------------------------------------------------------------------
+def test_split_bookkeeping_keeps_the_depth_first_order() -> None:
+    from tango_planner.regions.obstacles import _Node, _Outcome, _Split
+
+    split = _Split.empty(n_safe=5, n_clusters=2)
+    hull = ConvexObstacle(vertices=np.eye(2), A=np.zeros((0, 2)), b=np.zeros(0),
+                          A_eq=np.zeros((0, 2)), b_eq=np.zeros(0), member_indices=[0, 1],
+                          cluster=7, safe_fraction=0.1, n_safe_inside=1, atol=1e-9,
+                          form="vertices")
+    root = _Node(1, 7, (), np.array([0, 1, 2, 3]), None)
+    kids = split.absorb(root, _Outcome("split", 0.6, np.array([0, 4]),
+                                       first=np.array([True, True, False, False])))
+    assert [k.path for k in kids] == [(0,), (1,)] and split.n_splits == 1
+    np.testing.assert_array_equal(kids[1].idx, [2, 3])
+    assert split.initial[1] == 0.6 and split.swallowed_initial.tolist() == [1, 0, 0, 0, 1]
+    # the second half finishes first (as a level may): the order is still depth-first
+    assert split.absorb(kids[1], _Outcome("demote", 0.7, np.array([4]))) == []
+    assert split.absorb(kids[0], _Outcome("keep", 0.1, np.array([0]), hull)) == []
+    other = _Node(0, 3, (), np.array([4, 5]), None)
+    assert split.absorb(other, _Outcome("demote")) == []
+    assert split.n_demoted == 4 and split.n_hulls == 1
+    assert split.final_max[1] == 0.1 and np.isnan(split.final_max[0])
+    assert split.swallowed.tolist() == [1, 0, 0, 0, 0]
+    lab = np.array([7, 7, 7, 7, 3, 3, -1])
+    hulls, pidx, n_noise = split.sorted_leaves(lab)
+    assert hulls == [hull] and n_noise == 1
+    np.testing.assert_array_equal(pidx, [6, 4, 5, 2, 3])  # noise, cluster 0, then (1, (1,))
+
+
+def test_split_recursion_is_the_same_on_a_thread_pool() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    pts, safe = _banana(3)
+    lab = np.zeros(pts.shape[0], dtype=np.int64)
+    opts = ObstacleOptions(max_safe_fraction=0.05)
+    ref = make_obstacles(pts, lab, safe, opts)
+    with ThreadPoolExecutor(2) as pool:
+        par = make_obstacles(pts, lab, safe, opts, executor=pool)
+    assert ref.stats.n_splits > 0
+    assert len(par.hulls) == len(ref.hulls)
+    for a, b in zip(par.hulls, ref.hulls, strict=True):
+        np.testing.assert_array_equal(a.member_indices, b.member_indices)
+    np.testing.assert_array_equal(par.point_indices, ref.point_indices)
+    np.testing.assert_array_equal(par.safe_inside, ref.safe_inside)
+
+
+def test_query_points_accepts_one_point_and_checks_the_dimension() -> None:
+    from tango_planner.regions.obstacles import _query_points
+
+    assert _query_points([1.0, 2.0], 2).shape == (1, 2)
+    assert _query_points(np.zeros((4, 3)), 3).shape == (4, 3)
+    with pytest.raises(InputError, match=r"shape \(k, 3\)"):
+        _query_points(np.zeros((4, 2)), 3)
