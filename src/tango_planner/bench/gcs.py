@@ -118,16 +118,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="numbers of regions of the random maps")
     parser.add_argument("--dim", type=int, default=4, help="dimension of the maps")
     parser.add_argument("--queries", type=int, default=20, help="queries per map (>= 5)")
-    parser.add_argument("--cost", choices=["length", "energy"], default="length")
-    parser.add_argument("--n-candidates", type=int, default=10)
-    parser.add_argument("--n-improve", type=int, default=2)
+    parser.add_argument("--cost", choices=["length", "energy"], default="length",
+                        help="edge cost: Euclidean length or squared length (default: length)")
+    parser.add_argument("--n-candidates", type=int, default=10,
+                        help="cheapest distinct region sequences restricted (default 10)")
+    parser.add_argument("--n-improve", type=int, default=2,
+                        help="best candidates refined by alternating improvement (default 2)")
     parser.add_argument("--exhaustive", type=int, default=20,
                         help="number of shortest sequences for the exhaustive baseline (0: skip)")
     parser.add_argument("--relax-max-regions", type=int, default=30,
                         help="run Drake's relaxation on maps with at most this many regions")
     parser.add_argument("--relax-regions", type=int, nargs="*", default=[15, 25],
                         help="extra small maps on which the relaxation is compared")
-    parser.add_argument("--relax-time-limit", type=float, default=60.0)
+    parser.add_argument("--relax-time-limit", type=float, default=60.0,
+                        help="time limit of one relaxation solve, s (default 60)")
     parser.add_argument("--relax-queries", type=int, default=10,
                         help="at most this many queries per map run the relaxation")
     parser.add_argument("--side", type=float, nargs=2, default=[0.15, 0.45],
@@ -138,7 +142,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trajectory", action="store_true",
                         help="also time-parameterize each path (stop vs blend vs smooth) with "
                              "the Panda joint 1-4 limits and report durations")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of the random maps and queries (default 0)")
 
 
 def _pct(x: list[float], q: float) -> float:

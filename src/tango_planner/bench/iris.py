@@ -25,8 +25,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``tango bench iris``."""
     parser.add_argument("--robot", default="panda4", help="panda4, planar3 or 'balls'")
     parser.add_argument("--dim", type=int, default=4, help="dimension of the 'balls' problem")
-    parser.add_argument("--n-obstacles", type=int, default=10_000)
-    parser.add_argument("--n-seeds", type=int, default=1000)
+    parser.add_argument("--n-obstacles", type=int, default=10_000,
+                        help="unsafe uniform samples kept as obstacle points (default 10000)")
+    parser.add_argument("--n-seeds", type=int, default=1000,
+                        help="safe samples of highest density used as IRIS seeds (default 1000)")
     parser.add_argument("--n-iter", type=int, default=2, help="IRIS iterations (paper: 2)")
     parser.add_argument("--regions", type=int, default=40,
                         help="regions timed one by one for the per-region tables")
@@ -42,7 +44,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--obstacles", choices=("lowest", "random", "boundary"), default="lowest",
                         help="which unsafe samples become obstacle points: lowest density "
                              "(deepest), a random subset, or highest density (nearest tau)")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of the uniform samples (default 0)")
 
 
 class Balls:

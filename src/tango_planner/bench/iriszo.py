@@ -68,7 +68,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tau-quantile", type=float, default=0.2,
                         help="τ as this quantile of p over uniform samples (seeds need p ≥ τ)")
     parser.add_argument("--threads", type=int, default=1, help="IrisZo threads")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of the IrisZo seeds and the uniform points (default 0)")
     parser.add_argument("--out", default=None, help="write results.json here (a folder)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of Markdown")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")

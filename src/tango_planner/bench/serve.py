@@ -33,7 +33,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--queries", type=int, default=1000, help="requests in total (default 1000)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
     p.add_argument("--threads", type=int, default=None,
-                   help="server threadpool size (default: the server's default)")
+                   help="server threadpool size (default: the server's own)")
     p.add_argument("--no-samples", action="store_true",
                    help="ask for results without the trajectory samples (smaller responses)")
     p.add_argument("--request-timeout", type=float, default=60.0,

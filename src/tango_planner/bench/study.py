@@ -844,9 +844,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p1.add_argument("--draws", type=_draws, nargs="+", default=[None],
                     help="draws per set (n_good = n_bad), or 'paper' for the robot's default")
     p1.add_argument("--pairs", type=int, default=30, help="query pairs per map")
-    p1.add_argument("--workers", type=int, default=2)
+    p1.add_argument("--workers", type=int, default=2,
+                    help="build worker processes; results do not depend on it (default 2)")
     p1.add_argument("--tau-margin", type=float, default=None,
-                    help="BuildOptions.tau_margin (default: the library default)")
+                    help="BuildOptions.tau_margin (default: the library's, per robot)")
     p1.add_argument("--scene", metavar="FILE", default=None,
                     help="obstacles in the workspace (MoveIt planning-scene or tango scene YAML) "
                          "on both arms (panda4, panda7)")
@@ -859,9 +860,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     p2.add_argument("--budgets", nargs="+", default=["0.1:20", "1:20", "5:10"],
                     help="SECONDS:PAIRS per time budget")
     p2.add_argument("--planners", nargs="+", default=["rrtstar", "bitstar"],
-                    choices=["rrtstar", "bitstar", "aorrtc"])
+                    choices=["rrtstar", "bitstar", "aorrtc"],
+                    help="OMPL planners given the density as their cost (default: rrtstar bitstar)")
     p2.add_argument("--objectives", nargs="+", default=["neglogp", "minp"],
-                    choices=["neglogp", "minp"])
+                    choices=["neglogp", "minp"],
+                    help="path objectives: integral of −ln p, or −min p (default: both)")
     p2.add_argument("--clock", choices=["wall", "cpu"], default="wall",
                     help="budgets in wall-clock or in CPU seconds of the planner's process")
     p2.add_argument("--out", default="bench-out/study", help="output directory")

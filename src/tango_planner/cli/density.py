@@ -15,7 +15,9 @@ def register(sub: Any) -> None:
     p = sub.add_parser("density", help="print ξ or w and p = exp(−γ C) for one configuration")
     p.add_argument("robot", help="built-in robot name (see 'tango robots')")
     p.add_argument("--q", required=True, help="configuration in rad, e.g. '0.1,-0.5,1.2'")
-    p.add_argument("--metric", choices=["riemannian", "yoshikawa"], default="riemannian")
+    p.add_argument("--metric", choices=["riemannian", "yoshikawa"], default="riemannian",
+                   help="density metric: Riemannian singularity index ξ or Yoshikawa "
+                        "manipulability w (default: riemannian)")
     p.add_argument(
         "--gamma",
         type=bounded_float(0.0, 1e3, lo_open=True),
