@@ -1,4 +1,4 @@
-"""Measure the build on the local pool and on Dask (docs/results.md, "Executors").
+"""Measure the build on the local pool and on Dask (docs/results.md §7).
 
 Usage: python tools/measure_executors.py ROBOT MODE...   (MODE: local-1, local-2, dask-2)
 

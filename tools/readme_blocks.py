@@ -145,7 +145,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.list:
         for b in blocks:
             state = "not run" if b.kind is None else (f"skip: {b.skip}" if b.skip else "run")
-            print(f"line {b.line:4d}  {b.lang or '-':8s} {state:40s} [{b.heading}] {_first_line(b)}")
+            print(f"line {b.line:4d}  {b.lang or '-':8s} {state:40s} [{b.heading}] "
+                  f"{_first_line(b)}")
         return 0
     folder = Path(tempfile.mkdtemp(prefix="readme-blocks-"))
     print(f"folder: {folder}")
@@ -165,7 +166,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"FAIL line {b.line} [{b.heading}] after {dt:.1f} s, exit {res.returncode}:\n"
                   f"--- stdout ---\n{res.stdout[-3000:]}\n--- stderr ---\n{res.stderr[-3000:]}")
             return 1
-        print(f"ok   line {b.line} [{b.heading}] {dt:.1f} s: {_first_line(b)}")
+        last = (res.stdout.strip().splitlines() or [""])[-1][:70]
+        print(f"ok   line {b.line} [{b.heading}] {dt:.1f} s: {_first_line(b)}\n     -> {last}")
     print("all blocks ran" + ("" if args.keep else f"; removing {folder}"))
     if not args.keep:
         shutil.rmtree(folder, ignore_errors=True)
