@@ -12,7 +12,7 @@ import pytest
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.density import Density, DensityOptions, make_density
 from tango_planner.metrics.safety import SafeSet, make_safe_set
-from tango_planner.planning.plan import plan
+from tango_planner.planning.session import plan
 from tango_planner.robots import get_robot
 
 GOOD = [0.3, 1.0, 0.5]

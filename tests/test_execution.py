@@ -184,8 +184,8 @@ def test_profile_errors_and_degenerate_paths():
         jerk_limited_profile(np.zeros((2, 2)), v, a, [1.0, -1.0])
     with pytest.raises(InputError, match="finite"):
         jerk_limited_profile(np.array([[0.0, np.nan]]), v, a, j)
-    with pytest.raises(ConfigError, match="jerk_limits"):
-        TrajectoryOptions(method="jerk")
+    with pytest.raises(ConfigError, match="jerk_limits"):  # None: PlanOptions fills them in
+        time_parameterize(np.zeros((2, 2)), v, a, TrajectoryOptions(method="jerk"))
     with pytest.raises(ConfigError, match="speed"):
         TrajectoryOptions(speed=0.0)
     # a single point: zero duration, at rest

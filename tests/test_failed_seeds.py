@@ -142,7 +142,7 @@ def test_colliding_draws_split_into_self_and_world():
 def test_map_without_regions_round_trips(planar3, tmp_path):
     """A build whose every seed failed still writes a map that loads (same dimension, no
     regions); a query on it is a status, not an exception."""
-    from tango_planner.planning.plan import plan
+    from tango_planner.planning.session import plan
 
     m = build_map(planar3, replace(FAILING, max_failed_seeds=3), rng=3)
     assert len(m.regions) == 0

@@ -27,7 +27,8 @@ from tango_planner.errors import MapFormatError
 from tango_planner.io.mapfile import manifest_checksum
 from tango_planner.mapping import load_map
 from tango_planner.mapping.build import format_summary
-from tango_planner.planning.plan import PlanResult, plan
+from tango_planner.planning.plan import PlanResult
+from tango_planner.planning.session import plan
 
 FUZZ = settings(max_examples=50, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.function_scoped_fixture,

@@ -104,9 +104,11 @@ def test_detour_taken_when_short_route_removed(z_graph):
     _assert_feasible(g2, sol)
     expected = math.hypot(0.5, 3.5) + 4.0 + 5.2 + math.hypot(0.5, 0.3)
     assert sol.cost == pytest.approx(expected, abs=1e-6)
-    # a fresh workspace was built for the new graph
-    assert GcsWorkspace.for_graph(g2) is not GcsWorkspace.for_graph(z_graph)
-    assert GcsWorkspace.for_graph(g2) is GcsWorkspace.for_graph(g2)
+    # a workspace of the other graph is refused; the new graph's gives the same answer
+    with pytest.raises(InputError, match="another region graph"):
+        solve_shortest_path(g2, S_Z, T_Z, workspace=GcsWorkspace.build(z_graph))
+    again = solve_shortest_path(g2, S_Z, T_Z, workspace=GcsWorkspace.build(g2))
+    assert again.regions == sol.regions and again.cost == sol.cost
 
 
 def test_same_region_is_straight_line(z_graph):
@@ -139,10 +141,13 @@ def test_bad_inputs_and_options(z_graph):
         solve_shortest_path(z_graph, [0.0, 0.5], T_Z)
     with pytest.raises(InputError):
         solve_shortest_path(z_graph, [np.nan, 0.5, 0.5], T_Z)
-    for bad in ({"cost": "time"}, {"solver": "mip"}, {"n_candidates": 0}, {"rtol": 0.0},
+    for bad in ({"cost": "time"}, {"solver": ""}, {"n_candidates": 0}, {"rtol": 0.0},
                 {"max_rounded_paths": 0}, {"n_improve": 0}):
         with pytest.raises(ConfigError):
             GcsOptions(**bad)  # type: ignore[arg-type]
+    # a name outside the solver table: refused by the query (and by PlanOptions)
+    with pytest.raises(ConfigError, match="solver must be one of 'restriction'"):
+        solve_shortest_path(z_graph, S_Z, T_Z, options=GcsOptions(solver="mip"))
     with pytest.raises(InputError, match="consecutive"):
         solve_restriction(z_graph.regions, [0, 0], S_Z, T_Z)
     with pytest.raises(InputError, match="empty"):

@@ -8,7 +8,8 @@ import pytest
 from tango_planner.errors import InputError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+from tango_planner.planning.session import plan
 from tango_planner.planning.solution import GcsOptions
 
 _INT_FIELDS = ("lg_indptr", "lg_indices", "lg_rows", "lg_transpose", "node_rows", "node_ptr",
@@ -74,8 +75,8 @@ def test_extended_workspace_equals_a_rebuild(tiny_map, k_nearest):
 
 
 def test_queries_use_the_extended_workspace(tiny_map):
-    """A query whose endpoint needs a grown region answers as before, on an extended
-    workspace cached on its query-local graph."""
+    """A query whose endpoint needs a grown region answers as before, on the map's workspace
+    extended to its query-local graph (carried by the attachment, not by the graph)."""
     m = tiny_map
     _, seeds = _grown(m, 1, rng=9)
     opts = PlanOptions(time_parameterize=False, attach_order="grow")
@@ -83,16 +84,16 @@ def test_queries_use_the_extended_workspace(tiny_map):
     assert res.attached["start"] == "grown"
     ws = PlanningWorkspace(m)
     att = ws.attach(res.start, res.goal, opts)
-    cached = GcsWorkspace.for_graph(att.graph)
-    _assert_same(cached, GcsWorkspace.build(att.graph))
+    assert att.graph is not m.graph and att.solver_workspace is not None
+    assert att.solver_workspace.graph is att.graph
+    _assert_same(att.solver_workspace, GcsWorkspace.build(att.graph))
 
 
 def test_extend_rejects_other_graphs(tiny_map):
     m = tiny_map
-    base = GcsWorkspace.for_graph(m.graph)
+    base = GcsWorkspace.build(m.graph)
     with pytest.raises(InputError):  # fewer regions
         base.extend(RegionGraph(regions=m.graph.regions[:2], edges=np.zeros((0, 2), np.int64),
                                 centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0)))
     with pytest.raises(InputError):  # an old edge dropped
         base.extend(m.graph.drop_region(int(m.graph.edges[0, 0])))
-    assert GcsWorkspace.for_extended(m.graph, m.graph) is base

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from tango_planner.errors import ConfigError, InputError
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+from tango_planner.planning.session import plan
 from tango_planner.planning.solution import GcsOptions
 from tango_planner.planning.verify import densify, verify_path
 from tango_planner.studies import random_pairs

@@ -8,7 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from tango_planner.planning.plan import PlanOptions, PlanResult, PlanStatus, plan
+from tango_planner.planning.fallback import FallbackOptions
+from tango_planner.planning.plan import PlanOptions, PlanResult, PlanStatus
+from tango_planner.planning.session import plan
 from tango_planner.planning.solution import GcsOptions, PathStatus
 
 PLANNING = Path(__file__).resolve().parents[1] / "src" / "tango_planner" / "planning"
@@ -52,7 +54,9 @@ def test_attach_disabled_status(tiny_map):
     q = gen.uniform(tiny_map.robot.lower, tiny_map.robot.upper, size=(5000, 3))
     outside = [x for x in q[tiny_map.safe_set(q)] if not tiny_map.graph.containing(x).size]
     inside = tiny_map.regions[0].seed
-    res = plan(tiny_map, outside[0], inside, PlanOptions(attach=False, time_parameterize=False))
+    graph_only = FallbackOptions(enabled=False)  # the fallback would answer the query
+    res = plan(tiny_map, outside[0], inside, PlanOptions(attach=False, time_parameterize=False,
+                                                         fallback=graph_only))
     assert res.status is PlanStatus.ATTACH_FAILED and "attach disabled" in res.message
 
 

@@ -105,7 +105,7 @@ def test_hostile_scene_in_a_map_is_one_line(scene_map, tmp_path, edit, match):
 
 
 def test_every_returned_path_passes_the_scene_recheck(scene_map):
-    from tango_planner.planning.plan import plan
+    from tango_planner.planning.session import plan
     from tango_planner.planning.verify import densify, verify_path
 
     m, _ = scene_map
@@ -142,7 +142,8 @@ def test_escape_attaches_an_endpoint_no_connector_reaches(scene_map, monkeypatch
     """Connectors are made to fail from the endpoint itself (as in a pocket of the scene): the
     endpoint is attached by an escape move, the returned path starts with that polyline, and it
     passes the independent re-check against the scene."""
-    from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.planning.plan import PlanningWorkspace
+    from tango_planner.planning.session import plan
     from tango_planner.planning.verify import densify, verify_path
 
     m, _ = scene_map

@@ -15,7 +15,8 @@ from tango_planner.errors import ConfigError, InputError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning import FallbackOptions, Planner, SessionResult, rrt_connect
 from tango_planner.planning.fallback import query_seed
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+from tango_planner.planning.session import plan
 
 
 @pytest.fixture(scope="module")
@@ -68,8 +69,9 @@ def test_session_answers_like_plan(tiny_map, planner, pairs):
             assert res.fallback is None
             np.testing.assert_allclose(res.waypoints, ref.waypoints, rtol=1e-9, atol=1e-12)
             np.testing.assert_allclose(res.cost, ref.cost, rtol=1e-9)
-    out = json.loads(json.dumps(planner.plan(*pairs[0]).to_json(), allow_nan=True))
-    assert out["fallback"] is None and "graph_status" not in out
+    out = json.loads(json.dumps(planner.plan(*pairs[0]).to_json(), allow_nan=False))
+    assert out["fallback"] is None and out["graph_status"] is None
+    assert out["robot"] == tiny_map.robot.name
     for key in ("success", "status", "message", "waypoints", "trajectory", "pdf_score",
                 "path_length", "cost", "lower_bound", "plan_time_s", "regions"):
         assert key in out
@@ -146,13 +148,18 @@ def test_fallback_answers_an_endpoint_outside_the_regions(tiny_map, planner, out
     js = res.to_json()
     assert js["fallback"] == "rrtconnect-endpoint" and js["graph_status"] == "attach_failed"
     # only the direct variant: RRT-Connect start → goal, no regions
-    direct = Planner(tiny_map, fallback=FallbackOptions(variants=("direct",)))
-    res_d = direct.plan(s, g, PlanOptions(attach=False))
+    direct = Planner(tiny_map, PlanOptions(attach=False),
+                     fallback=FallbackOptions(variants=("direct",)))
+    res_d = direct.plan(s, g)
+    # per-query options carry their own fallback
+    res_q = planner.plan(s, g, PlanOptions(attach=False,
+                                           fallback=FallbackOptions(variants=("direct",))))
+    np.testing.assert_array_equal(res_q.waypoints, res_d.waypoints)
     assert res_d.fallback == "rrtconnect" and res_d.success and res_d.regions == ()
     _dense_recheck(tiny_map, res_d.waypoints)
     # disabled: the graph planner's own answer
-    off = Planner(tiny_map, fallback=FallbackOptions(enabled=False))
-    res_off = off.plan(s, g, PlanOptions(attach=False))
+    off = Planner(tiny_map, PlanOptions(attach=False, fallback=FallbackOptions(enabled=False)))
+    res_off = off.plan(s, g)
     assert res_off.status == "attach_failed" and res_off.fallback is None
     assert not res_off.success
 
@@ -212,7 +219,8 @@ def test_bridge_across_dropped_regions(tiny_map):
     assert cut.n_edges < g0.n_edges and cut.containing(s).size
     small = dataclasses.replace(m, graph=cut)
     p = Planner(small)
-    graph_only = plan(small, s, g, PlanOptions(attach=False))
+    graph_only = plan(small, s, g, PlanOptions(attach=False,
+                                               fallback=FallbackOptions(enabled=False)))
     assert graph_only.status == "no_path"
     res = p.plan(s, g)
     assert res.graph_status == "no_path" and res.fallback == "rrtconnect-bridge", res.message
@@ -276,20 +284,30 @@ def test_planner_errors(tmp_path, tiny_map):
                     max_step=0.0)
 
 
-def test_query_local_solver_workspaces_are_freed(tiny_map):
-    """The cached solver workspace of a temporary graph dies with the graph (a long-running
-    service builds one per query that grows a region); the map graph's stays cached."""
-    import gc
-    import weakref
-
+def test_solver_workspace_is_the_sessions_not_the_maps(tiny_map):
+    """The map graph carries no solver scratch: the session builds the solver workspace once
+    and shares it between its threads' planning workspaces (warm start stays warm)."""
     from tango_planner.planning.gcs import GcsWorkspace
 
     g = tiny_map.graph
-    tmp = RegionGraph(regions=g.regions, edges=g.edges, centers=g.centers, radii=g.radii)
-    ws = GcsWorkspace.for_graph(tmp)
-    assert GcsWorkspace.for_graph(tmp) is ws
-    refs = weakref.ref(tmp), weakref.ref(ws)
-    del tmp, ws
-    gc.collect()
-    assert refs[0]() is None and refs[1]() is None
-    assert GcsWorkspace.for_graph(g) is GcsWorkspace.for_graph(g)
+    before = dict(vars(g))
+    p = Planner(tiny_map)
+    shared = p._gcs_workspace
+    assert isinstance(shared, GcsWorkspace) and shared.graph is g
+    assert shared._node_ineq is not None  # warmed: the point updates' rows are ready
+    seen = []
+
+    def worker():
+        seen.append(p.workspace().gcs_workspace(p.options.gcs.k_nearest))
+
+    t = threading.Thread(target=worker)
+    t.start()
+    t.join()
+    assert seen[0] is shared and p.workspace().gcs_workspace(12) is shared
+    p.plan(tiny_map.regions[0].seed, tiny_map.regions[-1].seed)
+    assert p.workspace().gcs_workspace(12) is shared  # a query reuses it, builds nothing
+    assert vars(g).keys() == before.keys()  # nothing attached to the map's graph
+    # a workspace for another graph is refused
+    other = RegionGraph(regions=g.regions, edges=g.edges, centers=g.centers, radii=g.radii)
+    with pytest.raises(ConfigError, match="another region graph"):
+        PlanningWorkspace(tiny_map, gcs_workspace=GcsWorkspace.build(other))

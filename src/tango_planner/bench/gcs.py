@@ -158,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
                                       n_cuts=args.cuts, n_obstacles=args.obstacles, rng=gen)
         t_build = time.perf_counter() - t_build
         t_ws = time.perf_counter()
-        GcsWorkspace.for_graph(graph)
+        ws = GcsWorkspace.build(graph)
         t_ws = time.perf_counter() - t_ws
         opts = GcsOptions(cost=args.cost, n_candidates=args.n_candidates,
                           n_improve=args.n_improve)
@@ -168,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
             "t_smooth", "out_blend", "out_smooth")}
         warm = _random_query(graph, gen, 0.0)  # untimed warm-up (imports, caches)
         if warm is not None:
-            solve_shortest_path(graph, warm[0], warm[1], options=opts)
+            solve_shortest_path(graph, warm[0], warm[1], options=opts, workspace=ws)
         n_q = 0
         n_relax_ok = 0
         n_relax_try = 0
@@ -179,7 +179,7 @@ def run(args: argparse.Namespace) -> int:
                 continue
             s, t = q
             t0 = time.perf_counter()
-            ours = solve_shortest_path(graph, s, t, options=opts)
+            ours = solve_shortest_path(graph, s, t, options=opts, workspace=ws)
             t_ours = time.perf_counter() - t0
             if not ours.success:
                 continue
@@ -189,7 +189,7 @@ def run(args: argparse.Namespace) -> int:
             t0 = time.perf_counter()
             dseq = solve_shortest_path(graph, s, t, options=GcsOptions(
                 cost=args.cost, n_candidates=1, n_improve=1, max_improve_iters=0,
-                max_point_updates=0, line_candidate=False))
+                max_point_updates=0, line_candidate=False), workspace=ws)
             stats["t_dij"].append(time.perf_counter() - t0)
             refs = {"ours": ours.cost, "dij": dseq.cost}
             if args.exhaustive:
@@ -219,8 +219,8 @@ def run(args: argparse.Namespace) -> int:
             worst = max(worst, ours.cost / best_ref - 1.0)
             if args.trajectory:
                 _trajectory_stats(graph, ours, stats)
-        rows.append({"n": n_reg, "edges": graph.n_edges, "lg": int(GcsWorkspace.for_graph(
-            graph).lg_indices.size // 2), "build": t_build, "ws": t_ws, "q": n_q,
+        rows.append({"n": n_reg, "edges": graph.n_edges, "lg": int(
+            ws.lg_indices.size // 2), "build": t_build, "ws": t_ws, "q": n_q,
             "relax": f"{n_relax_ok}/{n_relax_try}", "worst": worst, **stats})
 
     print(f"## GCS shortest path, random {args.dim}-D polytope maps (box sides "

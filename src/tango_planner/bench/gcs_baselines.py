@@ -75,7 +75,7 @@ def k_shortest_sequences(graph: RegionGraph, start: ArrayLike, goal: ArrayLike, 
     if k < 1:
         raise ConfigError(f"k must be >= 1, got {k}")
     s, t, S, T = prepare_query(graph, start, goal, start_regions, goal_regions, 1e-7)
-    ws = GcsWorkspace.for_graph(graph)
+    ws = GcsWorkspace.build(graph)
     E = graph.edges
     ne = graph.n_edges
     # state 2e: crossed e = (i, j) into j;  state 2e + 1: crossed e into i

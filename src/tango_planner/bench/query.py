@@ -71,7 +71,8 @@ def recheck(m: Any, waypoints: np.ndarray, step: float = 0.002) -> bool:
 
 def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
     from tango_planner.bench._pairs import random_pairs
-    from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.planning.plan import PlanningWorkspace
+    from tango_planner.planning.session import plan
 
     pairs = random_pairs(rmap.safe_set, k, rng=seed + 1)
     ws = PlanningWorkspace(rmap)
@@ -99,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.bench._pairs import random_pairs
     from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
     from tango_planner.mapping import load_map
-    from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.planning.plan import PlanningWorkspace
+    from tango_planner.planning.session import plan
 
     m = load_map(args.map)
     pairs = random_pairs(m.safe_set, args.pairs, rng=args.seed)

@@ -112,7 +112,8 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.errors import ConfigError
     from tango_planner.io.trajectory_export import check_rate, export_trajectory
     from tango_planner.mapping import load_map
-    from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+    from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+    from tango_planner.planning.session import plan
     from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
     from tango_planner.planning.verify import verify_path
 

@@ -3,9 +3,11 @@
 Input: one JSON object per line, ``{"start": [...], "goal": [...], "id": ...}`` (``id`` is
 optional and echoed back; ``start``/``goal`` may also be ``"q1,q2,..."`` strings); blank lines
 are skipped; ``-`` reads standard input. Output: one compact JSON object per query line, in input
-order, flushed as it is answered: the ``tango plan --json`` object plus ``id`` and ``line`` (the
-1-based input line number). A line that is not such an object, or whose configuration has the
-wrong length, is not finite or is outside the joint limits, gives a result with
+order, flushed as it is answered: the ``tango plan --json`` object
+(:meth:`PlanResult.to_json <tango_planner.planning.plan.PlanResult.to_json>`) plus ``id`` and
+``line`` (the 1-based input line number). A line that is not such an object, or whose
+configuration has the wrong length, is not finite or is outside the joint limits, gives a
+result with
 ``"status": "invalid_input"`` and the message (an internal failure such as a solver error:
 ``"status": "error"``); the other lines go on.
 
@@ -29,12 +31,15 @@ from tango_planner.errors import ConfigError, InputError, TangoError
 __all__ = ["parse_query", "run_batch"]
 
 
-#: The keys of a result for an invalid line (the same keys as a ``tango plan --json`` object).
+#: A result for an invalid line: the keys of ``PlanResult.to_json()`` (a ``tango plan --json``
+#: object), with what is known (``robot``, ``status``, ``message`` and ``plan_time_s`` are set
+#: per line).
 _INVALID: dict[str, Any] = {
-    "success": False, "status": "invalid_input", "message": "", "start": None, "goal": None,
-    "waypoints": [], "n_waypoints": 0, "trajectory": None, "pdf_score": None,
+    "robot": "", "success": False, "status": "invalid_input", "message": "", "start": None,
+    "goal": None, "waypoints": [], "n_waypoints": 0, "trajectory": None, "pdf_score": None,
     "path_length": None, "cost": None, "lower_bound": None, "plan_time_s": 0.0,
-    "timings_s": {}, "regions": [], "fallback": None}
+    "timings_s": {}, "regions": [], "n_repairs": 0, "attached": {}, "n_verified_samples": 0,
+    "smoothed": False, "fallback": None, "graph_status": None}
 
 
 def _vector(value: Any, what: str) -> np.ndarray:
@@ -120,14 +125,14 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
         try:
             qid, s, g = parse_query(line)
             res = planner.plan(s, g, options)
-            obj = {"id": qid, "line": i, "robot": robot, **res.to_json()}
+            obj = {"id": qid, "line": i, **res.to_json()}
             solved += bool(res.success)
         except (InputError, ConfigError) as exc:
             invalid += 1
-            obj = {"id": qid, "line": i, "robot": robot, **_INVALID, "message": str(exc),
+            obj = {"id": qid, "line": i, **_INVALID, "robot": robot, "message": str(exc),
                    "plan_time_s": time.perf_counter() - t0}
         except TangoError as exc:  # e.g. a solver failure: reported, the batch goes on
-            obj = {"id": qid, "line": i, "robot": robot, **_INVALID, "status": "error",
+            obj = {"id": qid, "line": i, **_INVALID, "robot": robot, "status": "error",
                    "message": f"{type(exc).__name__}: {exc}",
                    "plan_time_s": time.perf_counter() - t0}
         out.write(json.dumps(jsonable(obj), separators=(",", ":")) + "\n")

@@ -38,7 +38,8 @@ def _case(m: CSpaceMap, start: Any, goal: Any, out_dir: Path, rate: float = 1000
           ) -> dict[str, Any]:
     """Plan with the jerk-limited timing and write the page, the plot and the CSV."""
     from tango_planner.io.trajectory_export import export_trajectory
-    from tango_planner.planning.plan import PlanOptions, plan
+    from tango_planner.planning.plan import PlanOptions
+    from tango_planner.planning.session import plan
     from tango_planner.planning.trajectory import TrajectoryOptions, verify_executed
     from tango_planner.viz.figures import trajectory_limits
     from tango_planner.viz.meshcat_view import write_view

@@ -1,9 +1,10 @@
 """Execution options of ``tango plan``: timing, speed, trajectory file and rate, Meshcat view.
 
 Kept apart from :mod:`tango_planner.cli.plan` so that the planning command only registers these
-options (:func:`add_arguments`), validates them before planning (:func:`validate`), builds the
-trajectory options (:func:`trajectory_options`) and writes the files after a successful plan
-(:func:`write_files`).
+options (:func:`add_arguments`), validates them before planning (:func:`validate`), parses them
+into trajectory options (:func:`trajectory_options`; the defaults are the library's,
+:meth:`PlanOptions.resolved <tango_planner.planning.plan.PlanOptions.resolved>`) and writes the
+files after a successful plan (:func:`write_files`).
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ if TYPE_CHECKING:
     from tango_planner.planning.plan import PlanResult
     from tango_planner.planning.trajectory import TrajectoryOptions
 
-__all__ = ["add_arguments", "extend_json", "trajectory_options", "validate", "write_files"]
+__all__ = ["add_arguments", "trajectory_options", "validate", "write_files"]
 
 #: Default controller rate of ``--rate`` (Hz): Franka's control loop.
 DEFAULT_RATE = 1000.0
@@ -95,28 +96,19 @@ def validate(args: argparse.Namespace, cspace_map: CSpaceMap, start: Any, goal: 
                          "--rate or raise --speed")
 
 
-def timing(args: argparse.Namespace) -> str:
-    """The chosen time parameterization."""
-    if args.blend:
-        return "blend"
-    if args.timing is None and getattr(args, "smooth", False):
-        return "stop"  # the fallback when the smooth trajectory fails
-    return args.timing or "jerk"
+def trajectory_options(args: argparse.Namespace) -> TrajectoryOptions | None:
+    """The trajectory options ``--timing``/``--blend`` and ``--speed`` ask for.
 
-
-def trajectory_options(args: argparse.Namespace, cspace_map: CSpaceMap,
-                       max_step: float) -> TrajectoryOptions:
-    """The :class:`TrajectoryOptions` for the chosen timing and speed.
-
-    ``max_step`` is the sample spacing of the trajectory that the planner re-checks (its own
-    verification spacing).
+    None when neither is given: the library's default (``PlanOptions.resolved``: jerk-limited,
+    or TOPPRA's ``stop`` with ``--smooth``). The robot's jerk limits and the sample spacing are
+    filled in by ``PlanOptions.resolved`` too.
     """
     from tango_planner.planning.trajectory import TrajectoryOptions
 
-    method = timing(args)
-    jerk = tuple(float(j) for j in cspace_map.robot.jerk_limits) if method == "jerk" else None
-    return TrajectoryOptions(method=method, jerk_limits=jerk, speed=args.speed,  # type: ignore[arg-type]
-                             max_step=max_step)
+    method = "blend" if args.blend else args.timing
+    if method is None and args.speed == 1.0:
+        return None
+    return TrajectoryOptions(method=method or "jerk", speed=args.speed)  # type: ignore[arg-type]
 
 
 def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult
@@ -163,12 +155,3 @@ def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult
         write_view(args.view, cspace_map.robot, traj, title=f"tango plan: {cspace_map.robot.name}")
         out["view"] = {"file": str(args.view)}
     return out
-
-
-def extend_json(obj: dict[str, Any], res: PlanResult) -> dict[str, Any]:
-    """Add the speed and the jerk ratio to the ``trajectory`` object of ``tango plan --json``."""
-    t = res.trajectory
-    if t is not None and isinstance(obj.get("trajectory"), dict):
-        obj["trajectory"]["speed"] = t.speed
-        obj["trajectory"]["max_jerk_ratio"] = t.max_jerk_ratio
-    return obj

@@ -29,9 +29,10 @@ def register(sub: Any) -> None:
                         "when the graph misses the query)")
     p.add_argument("--cost", choices=["length", "energy"], default="length",
                    help="edge cost: Euclidean length (default) or squared length")
-    p.add_argument("--solver", choices=["restriction", "gcs-relaxation"], default="restriction",
-                   help="fast convex-restriction search (default) or Drake's relaxation + "
-                        "rounding (small maps only)")
+    p.add_argument("--solver", type=_solver_name, default="restriction",
+                   help="query solver, a name of the library's solver table: 'restriction' "
+                        "(default: fast convex-restriction search) or 'gcs-relaxation' "
+                        "(Drake's relaxation + rounding, small maps only)")
     p.add_argument("--smooth", action="store_true",
                    help="Bézier trajectory through the regions (Drake GcsTrajectoryOptimization)")
     p.add_argument("--blend", action="store_true",
@@ -60,21 +61,81 @@ def register(sub: Any) -> None:
     p.set_defaults(handler=run)
 
 
+def _solver_name(text: str) -> str:
+    """argparse ``type`` of ``--solver``: a key of the solver table (imported only when the flag
+    is given, so that building the parser stays cheap)."""
+    from tango_planner.planning.gcs import SOLVERS
+
+    if text not in SOLVERS:
+        raise argparse.ArgumentTypeError(f"invalid choice: {text!r} (choose from "
+                                         f"{', '.join(repr(k) for k in SOLVERS)})")
+    return text
+
+
 def run(args: argparse.Namespace) -> int:
     from tango_planner.cli import _execution
-    from tango_planner.cli._common import (
-        check_input_file,
-        check_output_path,
-        clean_stale_outputs,
-        parse_vector,
-        print_json,
-    )
-    from tango_planner.io.trajectory_export import FORMATS
+    from tango_planner.cli._common import parse_vector, print_json
     from tango_planner.mapping import load_map
+    from tango_planner.planning.session import Planner
+
+    _check_arguments(args)
+    m = load_map(args.map)
+    if args.queries is not None and _outputs(args):
+        raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
+                         "not with --queries")
+    if args.queries is None:
+        start = parse_vector(args.start, "start")
+        goal = parse_vector(args.goal, "goal")
+        _execution.validate(args, m, start, goal)
+    planner = Planner(m, plan_options(args))
+    if args.queries is not None:
+        planner.warm_query()
+        return _batch(args, planner)
+    res = planner.plan(start, goal)
+    written: dict[str, object] = {}
+    if res.success and res.trajectory is not None:
+        traj = res.trajectory
+        written = _execution.write_files(args, m, res)
+        if args.plot:
+            _plot(args.plot, traj.times, traj.positions, m.density(traj.positions),
+                  m.safe_set.tau, m.robot.joint_names, res.waypoints.shape[0])
+    if args.json:
+        print_json({**res.to_json(), "written": written})
+    else:
+        _print_result(res, m.safe_set.tau, written)
+    return 0 if res.success else 1
+
+
+def plan_options(args: argparse.Namespace) -> Any:
+    """The :class:`~tango_planner.planning.plan.PlanOptions` the flags ask for (every default
+    not set by a flag is the library's)."""
+    from tango_planner.cli import _execution
     from tango_planner.planning.fallback import FallbackOptions
     from tango_planner.planning.plan import PlanOptions
-    from tango_planner.planning.session import Planner
     from tango_planner.planning.solution import GcsOptions
+
+    return PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
+                       clearance=args.clearance, attach_order=args.attach,
+                       escape_distance=args.escape_distance,
+                       trajectory=_execution.trajectory_options(args),
+                       fallback=FallbackOptions(enabled=not args.no_fallback))
+
+
+def _outputs(args: argparse.Namespace) -> list[str]:
+    return [o for o in (args.trajectory, args.plot, args.view) if o]
+
+
+def _check_arguments(args: argparse.Namespace) -> None:
+    """Argument combinations and output paths, before the map is loaded.
+
+    Raises
+    ------
+    InputError
+        Neither or both of --start/--goal and --queries, --out without --queries, a missing
+        map, unwritable or clashing output files.
+    """
+    from tango_planner.cli._common import check_input_file, check_output_path, clean_stale_outputs
+    from tango_planner.io.trajectory_export import FORMATS
 
     one = args.start is not None or args.goal is not None
     if (args.queries is not None and one) or (args.queries is None and (
@@ -89,62 +150,37 @@ def run(args: argparse.Namespace) -> int:
         check_output_path(args.plot, PLOT_SUFFIXES, force=args.force, what="plot")
     if args.view:
         check_output_path(args.view, (".html", ".htm"), force=args.force, what="view")
-    outs = [o for o in (args.trajectory, args.plot, args.view) if o]
+    outs = _outputs(args)
     if len({os.path.realpath(o) for o in outs}) < len(outs):
         raise InputError("--trajectory, --plot and --view must name different files")
     for out in outs:
         clean_stale_outputs(out)
-    m = load_map(args.map)
-    if args.queries is not None and outs:
-        raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
-                         "not with --queries")
-    if args.queries is None:
-        start = parse_vector(args.start, "start")
-        goal = parse_vector(args.goal, "goal")
-        _execution.validate(args, m, start, goal)
-    traj_opts = _execution.trajectory_options(args, m, PlanOptions().max_step)
-    opts = PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
-                       clearance=args.clearance, attach_order=args.attach,
-                       escape_distance=args.escape_distance, trajectory=traj_opts)
-    planner = Planner(m, opts, FallbackOptions(enabled=not args.no_fallback))
-    if args.queries is not None:
-        planner.warm_query()
-        return _batch(args, planner)
-    res = planner.plan(start, goal)
-    written: dict[str, object] = {}
-    if res.success and res.trajectory is not None:
-        traj = res.trajectory
-        p = m.density(traj.positions)
-        written = _execution.write_files(args, m, res)
-        if args.plot:
-            _plot(args.plot, traj.times, traj.positions, p, m.safe_set.tau, m.robot.joint_names,
-                  res.waypoints.shape[0])
-    if args.json:
-        print_json({"robot": m.robot.name, **_execution.extend_json(res.to_json(), res),
-                    "written": written})
-    else:
-        print(f"{res.status}: {res.message}")
-        if res.success:
-            t = res.trajectory
-            print(f"waypoints {res.waypoints.shape[0]}, path length {res.path_length:.4f} rad, "
-                  f"cost {res.cost:.4f}"
-                  + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
-                  + f", regions {list(res.regions)}")
-            if t is not None:
-                print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
-                      f"score {res.pdf_score:.4g} (τ = {m.safe_set.tau:.4g}), max |q̇|/v "
-                      f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
-                      + ("" if t.max_jerk_ratio is None
-                         else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
-            if res.fallback:
-                print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
-            for what, info in written.items():
-                print(f"wrote {what}: {info['file']}")  # type: ignore[index]
-            print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
-                  f"(attach {res.attached}, {res.n_repairs} repairs)")
-            for i, w in enumerate(res.waypoints):
-                print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
-    return 0 if res.success else 1
+
+
+def _print_result(res: Any, tau: float, written: dict[str, Any]) -> None:
+    """The human-readable answer of ``tango plan`` (without ``--json``)."""
+    print(f"{res.status}: {res.message}")
+    if not res.success:
+        return
+    t = res.trajectory
+    print(f"waypoints {res.waypoints.shape[0]}, path length {res.path_length:.4f} rad, "
+          f"cost {res.cost:.4f}"
+          + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
+          + f", regions {list(res.regions)}")
+    if t is not None:
+        print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
+              f"score {res.pdf_score:.4g} (τ = {tau:.4g}), max |q̇|/v "
+              f"{t.max_vel_ratio:.3f}, max |q̈|/a {t.max_acc_ratio:.3f}"
+              + ("" if t.max_jerk_ratio is None
+                 else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
+    if res.fallback:
+        print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
+    for what, info in written.items():
+        print(f"wrote {what}: {info['file']}")
+    print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
+          f"(attach {res.attached}, {res.n_repairs} repairs)")
+    for i, w in enumerate(res.waypoints):
+        print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
 
 
 def _batch(args: argparse.Namespace, planner: Any) -> int:

@@ -8,16 +8,20 @@
 * :mod:`~tango_planner.planning.verify` — :func:`densify`, :func:`verify_path`.
 * :mod:`~tango_planner.planning.trajectory` — :func:`time_parameterize` (exact rest-to-rest
   polyline or blended corners + TOPPRA).
-* :mod:`~tango_planner.planning.session` — :class:`Planner` (load a map once, answer many
-  queries from many threads, with the verified RRT-Connect fallback of
-  :mod:`~tango_planner.planning.fallback`); imported on first use.
+* :mod:`~tango_planner.planning.session` — :func:`~tango_planner.planning.session.plan` (one
+  query; not re-exported here, where ``plan`` is the module :mod:`tango_planner.planning.plan`)
+  and :class:`Planner` (load a map once, answer many queries from many threads), both with the
+  verified RRT-Connect fallback of :mod:`~tango_planner.planning.fallback`; imported on first
+  use, as are
+  :mod:`~tango_planner.planning.plan`'s :class:`PlanOptions`, :class:`PlanResult`,
+  :class:`PlanStatus` and :class:`PlanningWorkspace`.
 * :mod:`~tango_planner.planning.smooth` — :func:`smooth_trajectory` (Drake
   ``GcsTrajectoryOptimization`` restriction, retimed with TOPPRA).
 
 Heavy dependencies (Drake, TOPPRA, SciPy's graph routines) are imported inside the functions.
 """
 
-from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
+from tango_planner.planning.gcs import SOLVERS, GcsWorkspace, solve_shortest_path
 from tango_planner.planning.restriction import RestrictionResult, path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, SmoothResult, smooth_trajectory
 from tango_planner.planning.solution import GcsOptions, PathSolution, PathStatus, clean_waypoints
@@ -25,8 +29,10 @@ from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, tim
 from tango_planner.planning.verify import PathCheck, densify, verify_path
 
 #: Names resolved lazily (they import the map and planner modules).
-_LAZY = {"Planner": "session", "SessionResult": "session", "FallbackOptions": "fallback",
-         "FallbackPath": "fallback", "rrt_connect": "fallback"}
+_LAZY = {"Planner": "session", "SessionResult": "session",
+         "PlanOptions": "plan", "PlanResult": "plan", "PlanStatus": "plan",
+         "PlanningWorkspace": "plan", "FallbackOptions": "fallback", "FallbackPath": "fallback",
+         "rrt_connect": "fallback"}
 
 
 def __getattr__(name: str) -> object:
@@ -38,6 +44,7 @@ def __getattr__(name: str) -> object:
 
 
 __all__ = [
+    "SOLVERS",
     "FallbackOptions",
     "FallbackPath",
     "GcsOptions",
@@ -45,7 +52,11 @@ __all__ = [
     "PathCheck",
     "PathSolution",
     "PathStatus",
+    "PlanOptions",
+    "PlanResult",
+    "PlanStatus",
     "Planner",
+    "PlanningWorkspace",
     "RestrictionResult",
     "SessionResult",
     "SmoothOptions",

@@ -49,14 +49,14 @@ from __future__ import annotations
 
 import itertools
 import time
-import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from tango_planner.errors import InputError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning.relaxation import solve_relaxation
 from tango_planner.planning.restriction import (
@@ -77,14 +77,19 @@ from tango_planner.planning.solution import (
 
 __all__ = [
     "EPS_WEIGHT",
+    "SOLVERS",
     "GcsOptions",
     "GcsWorkspace",
     "PathSolution",
     "PathStatus",
+    "QuerySolver",
+    "SolverEntry",
     "clean_waypoints",
     "path_cost",
     "prepare_query",
+    "solve_restriction_search",
     "solve_shortest_path",
+    "solver_entry",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -100,8 +105,11 @@ class GcsWorkspace:
     """Per-graph scratch of the planner: the line graph (the stacked region inequalities are
     the graph's own, :attr:`RegionGraph.stacked`).
 
-    Built once per :class:`RegionGraph` (``GcsWorkspace.for_graph`` caches it on the graph
-    object, so a rebuilt graph gets a fresh workspace); read-only after construction.
+    Built once per :class:`RegionGraph` (:meth:`build`, or :meth:`extend` of the workspace of
+    the graph it was made from) and held by whoever plans on that graph (the
+    :class:`~tango_planner.planning.plan.PlanningWorkspace`; a session shares the map graph's
+    between its threads): never attached to the graph, which stays immutable. Read-only after
+    construction (:attr:`node_inequalities` is computed once, on first use).
 
     Attributes
     ----------
@@ -255,38 +263,6 @@ class GcsWorkspace:
             arr.setflags(write=False)
         return ws
 
-    @classmethod
-    def for_graph(cls, graph: RegionGraph, k_nearest: int = -1) -> GcsWorkspace:
-        """The cached workspace of ``graph`` (built on first use).
-
-        ``k_nearest = -1`` accepts whatever is cached (default sparsification otherwise); any
-        other value rebuilds the cache entry if it was built with a different one.
-        """
-        ws = _cached_workspace(graph)
-        if ws is None or (k_nearest >= 0 and ws.k_nearest != k_nearest):
-            ws = cls.build(graph, DEFAULT_K_NEAREST if k_nearest < 0 else k_nearest)
-            _cache_workspace(graph, ws)
-        return ws
-
-    @classmethod
-    def for_extended(cls, graph: RegionGraph, base: RegionGraph,
-                     k_nearest: int = -1) -> GcsWorkspace:
-        """The cached workspace of ``graph``, a graph made from ``base`` by appending regions
-        (:meth:`RegionGraph.add_region`): :meth:`extend` of ``base``'s workspace, not a rebuild.
-
-        Raises
-        ------
-        InputError
-            ``graph`` is not ``base`` with regions appended.
-        """
-        if graph is base:
-            return cls.for_graph(graph, k_nearest)
-        ws = _cached_workspace(graph)
-        if ws is None or (k_nearest >= 0 and ws.k_nearest != k_nearest):
-            ws = cls.for_graph(base, k_nearest).extend(graph)
-            _cache_workspace(graph, ws)
-        return ws
-
     @property
     def n_nodes(self) -> int:
         """Number of line-graph nodes (= region-graph edges)."""
@@ -345,27 +321,6 @@ def _pairwise_distances(points: FloatArray) -> FloatArray:
         dk = points[:, k, None] - points[None, :, k]
         D2 += dk * dk
     return np.sqrt(D2)
-
-
-#: Fallback cache for graph types that take no attributes. (A WeakKeyDictionary alone leaks:
-#: its values hold their keys through ``GcsWorkspace.graph``, so no entry is ever dropped.)
-_WORKSPACES: weakref.WeakKeyDictionary[RegionGraph, GcsWorkspace] = weakref.WeakKeyDictionary()
-#: Attribute under which a graph carries its cached workspace.
-_CACHE_ATTR = "_gcs_workspace"
-
-
-def _cached_workspace(graph: RegionGraph) -> GcsWorkspace | None:
-    ws = getattr(graph, "__dict__", {}).get(_CACHE_ATTR)
-    return ws if ws is not None else _WORKSPACES.get(graph)
-
-
-def _cache_workspace(graph: RegionGraph, ws: GcsWorkspace) -> None:
-    """Cache ``ws`` on ``graph`` itself: the pair is one reference cycle that the garbage
-    collector frees with the graph (query-local graphs of a long-running service included)."""
-    try:
-        object.__setattr__(graph, _CACHE_ATTR, ws)
-    except (AttributeError, TypeError):  # e.g. a graph class with __slots__
-        _WORKSPACES[graph] = ws
 
 
 def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
@@ -455,8 +410,7 @@ def prepare_query(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
     out = []
     for name, x, given in (("start", s, start_regions), ("goal", t, goal_regions)):
         if given is None:
-            ws = GcsWorkspace.for_graph(graph)
-            idx = np.flatnonzero(ws.violation(x[None, :])[0] <= tol).astype(np.int64)
+            idx = np.flatnonzero(graph.violation(x[None, :])[0] <= tol).astype(np.int64)
         else:
             idx = np.unique(np.asarray(given, dtype=np.int64).reshape(-1))
             if idx.size and (idx.min() < 0 or idx.max() >= graph.n_regions):
@@ -847,6 +801,9 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
                         workspace: GcsWorkspace | None = None) -> PathSolution:
     """Shortest path from ``start`` to ``goal`` through the graph of convex sets.
 
+    Checks the query, then hands it to the solver ``options.solver`` names (one of
+    :data:`SOLVERS`).
+
     Parameters
     ----------
     graph : RegionGraph
@@ -858,7 +815,8 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
         omitted.
     options : GcsOptions, optional
     workspace : GcsWorkspace, optional
-        Precomputed workspace of ``graph``; by default the cached one.
+        Precomputed workspace of ``graph`` (for solvers that use one); built for this call when
+        omitted (keep one per graph for many queries).
 
     Returns
     -------
@@ -870,24 +828,56 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
     ------
     InputError
         Wrong shapes, non-finite values, region indices out of range or not containing the
-        point, an empty graph.
+        point, an empty graph, a workspace of another graph.
     ConfigError
-        Invalid options.
+        Invalid options (an unknown solver).
     """
     t0 = time.perf_counter()
     opts = options or GcsOptions()
+    entry = solver_entry(opts.solver)
     if graph.n_regions == 0:
         raise InputError("region graph has no regions; hint: build the map first")
+    if workspace is not None and workspace.graph is not graph:
+        raise InputError("the solver workspace belongs to another region graph; hint: "
+                         "GcsWorkspace.build(graph)")
     s, t, S, T = prepare_query(graph, start, goal, start_regions, goal_regions,
                                opts.containment_tol)
-    n = s.shape[0]
     lower = float(np.linalg.norm(t - s)) if opts.cost == "length" else None
     if S.size == 0 or T.size == 0:
         which = "start" if S.size == 0 else "goal"
-        return _fail(PathStatus.NO_PATH, f"the {which} is not inside any region", n, t0, lower)
-    if opts.solver == "gcs-relaxation":
-        return solve_relaxation(graph, s, t, S, T, opts, t0)
-    ws = workspace if workspace is not None else GcsWorkspace.for_graph(graph, opts.k_nearest)
+        return _fail(PathStatus.NO_PATH, f"the {which} is not inside any region", s.shape[0],
+                     t0, lower)
+    return entry.solve(graph, s, t, S, T, opts, t0, workspace)
+
+
+def solve_restriction_search(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArray,
+                             T: IntArray, options: GcsOptions, t0: float | None = None,
+                             workspace: GcsWorkspace | None = None) -> PathSolution:
+    """Solver ``"restriction"``: line-graph candidates, exact convex restrictions, alternating
+    improvement (module docstring, steps 1–4).
+
+    Parameters
+    ----------
+    graph : RegionGraph
+    s, t : ndarray of shape (n_dim,)
+        Start and goal.
+    S, T : ndarray of int64
+        Regions containing start / goal (non-empty).
+    options : GcsOptions
+    t0 : float, optional
+        ``time.perf_counter()`` at the start of the query (for ``solve_time_s``).
+    workspace : GcsWorkspace, optional
+        The workspace of ``graph`` (built here when omitted).
+
+    Returns
+    -------
+    PathSolution
+    """
+    opts = options
+    t0 = time.perf_counter() if t0 is None else t0
+    n = s.shape[0]
+    lower = float(np.linalg.norm(t - s)) if opts.cost == "length" else None
+    ws = workspace if workspace is not None else GcsWorkspace.build(graph, opts.k_nearest)
     seqs = _initial_candidates(ws, s, t, S, T, opts)
     if not seqs:
         return _fail(PathStatus.NO_PATH, "start and goal are not connected in the region graph",
@@ -914,3 +904,60 @@ def solve_shortest_path(graph: RegionGraph, start: ArrayLike, goal: ArrayLike,
                         cost=res.cost, lower_bound=lower,
                         solve_time_s=time.perf_counter() - t0, n_solves=len(cache),
                         solver="restriction")
+
+
+# ----------------------------------------------------------------------------------------------
+# the query solvers
+
+
+class QuerySolver(Protocol):
+    """A query solver: ``(graph, s, t, S, T, options, t0, workspace) → PathSolution``, called by
+    :func:`solve_shortest_path` after the query was checked (``S``, ``T`` non-empty)."""
+
+    def __call__(self, graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArray,
+                 T: IntArray, options: GcsOptions, t0: float | None = None,
+                 workspace: GcsWorkspace | None = None) -> PathSolution: ...
+
+
+@dataclass(frozen=True)
+class SolverEntry:
+    """One registered query solver.
+
+    Attributes
+    ----------
+    solve : QuerySolver
+    uses_workspace : bool
+        Whether it reads the graph's :class:`GcsWorkspace` (planners then keep one per graph).
+    help : str
+        One line for ``tango plan --solver``.
+    """
+
+    solve: QuerySolver
+    uses_workspace: bool
+    help: str
+
+
+#: The query solvers by name (``GcsOptions.solver``, ``tango plan --solver``): the one table to
+#: extend. Adding a solver is its module (a :class:`QuerySolver`) plus one entry here.
+SOLVERS: dict[str, SolverEntry] = {
+    "restriction": SolverEntry(solve_restriction_search, True,
+                               "fast convex-restriction search (default)"),
+    "gcs-relaxation": SolverEntry(solve_relaxation, False,
+                                  "Drake's relaxation + rounding (small maps only; gives a lower "
+                                  "bound)"),
+}
+
+
+def solver_entry(name: str) -> SolverEntry:
+    """The registered solver ``name``.
+
+    Raises
+    ------
+    ConfigError
+        No solver of that name.
+    """
+    try:
+        return SOLVERS[name]
+    except (KeyError, TypeError):
+        raise ConfigError(f"solver must be one of {', '.join(repr(k) for k in SOLVERS)}, got "
+                          f"{name!r}") from None

@@ -1,6 +1,9 @@
 """Planning queries on a C-space map (paper §V-C, Alg. 2): attach, solve, verify, time-parameterize.
 
-:func:`plan` answers one start/goal query in three steps, each returning a small typed value:
+:meth:`PlanningWorkspace.plan` answers one start/goal query from the region graph in three steps,
+each returning a small typed value (the public :func:`~tango_planner.planning.session.plan` and
+:meth:`Planner.plan <tango_planner.planning.session.Planner.plan>` add the fallback for queries the
+graph misses):
 
 1. **attach** (:meth:`PlanningWorkspace.attach` → :class:`Attachment`): the input is validated
    (wrong length, NaN, outside the limits → :class:`InputError`); an unsafe start or goal
@@ -25,11 +28,18 @@
    obstacles (query-local, :meth:`RegionGraph.replace_region`; dropped with
    :meth:`RegionGraph.drop_region` if that fails) and the query is solved again, up to
    ``max_repairs`` times;
-3. **parameterize** (:meth:`PlanningWorkspace.parameterize` → :class:`TimedPath`): TOPPRA, rest
-   to rest, the robot's velocity and acceleration limits (optionally the smooth Bézier
-   trajectory), re-checked; the PDF score is the minimum true ``p`` over the samples.
+3. **parameterize** (:meth:`PlanningWorkspace.parameterize` → :class:`TimedPath`): by default
+   jerk-limited (Ruckig), rest to rest, within the robot's velocity, acceleration and jerk
+   limits (``stop``/``blend``: TOPPRA; optionally the smooth Bézier trajectory), re-checked; the
+   PDF score is the minimum true ``p`` over the samples.
 
-The map is never modified: the query-local graph lives in the step values.
+Options are resolved once per robot (:meth:`PlanOptions.resolved`: the default timing, the
+robot's jerk limits, one sample spacing ``max_step``), so every entry point (the function, the
+session, ``tango plan``, its batch mode and ``tango serve``) answers with the same options.
+
+The map is never modified: the query-local graph lives in the step values, and the solver
+workspace of the map's graph (:class:`~tango_planner.planning.gcs.GcsWorkspace`) is scratch held
+by the :class:`PlanningWorkspace` (shared read-only between a session's threads), not by the map.
 """
 
 from __future__ import annotations
@@ -39,16 +49,18 @@ import time
 from dataclasses import dataclass, field
 from dataclasses import replace as dc_replace
 from enum import StrEnum
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from tango_planner._format import to_jsonable
 from tango_planner.errors import ConfigError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.planning.escape import escape_path
-from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path
+from tango_planner.planning.fallback import FallbackOptions
+from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path, solver_entry
 from tango_planner.planning.restriction import path_cost, solve_restriction
 from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
 from tango_planner.planning.solution import GcsOptions, PathSolution, clean_waypoints
@@ -58,8 +70,11 @@ from tango_planner.regions.certify import CertificateOptions
 from tango_planner.regions.iris import IrisOptions, grow_regions
 from tango_planner.regions.polytope import Polytope
 
+if TYPE_CHECKING:
+    from tango_planner.robots.robot import Robot
+
 __all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWorkspace",
-           "TimedPath", "VerifiedPath", "plan"]
+           "TimedPath", "VerifiedPath"]
 
 FloatArray = NDArray[np.float64]
 #: Containment tolerance of the attach step (on ``A x ≤ b``).
@@ -107,15 +122,23 @@ class PlanOptions:
         :attr:`cost` and :attr:`solver` read it.
     smooth : bool
         Bézier trajectory through the chosen regions (Drake ``GcsTrajectoryOptimization``
-        restriction, C¹), verified like the polyline; falls back to the polyline if it fails.
+        restriction, C¹, timed by TOPPRA), verified like the polyline; falls back to the
+        polyline if it fails.
     time_parameterize : bool
-        Compute the TOPPRA trajectory (the benchmark of query time turns it off).
-    trajectory : TrajectoryOptions
-        Time-parameterization options (``stop`` at vertices or ``blend`` inside regions).
+        Compute the trajectory (the benchmark of query time turns it off).
+    trajectory : TrajectoryOptions or None
+        Time-parameterization options: ``jerk`` (Ruckig, jerk-limited, rest at each vertex),
+        ``stop`` (TOPPRA-equivalent trapezoids, rest at each vertex) or ``blend`` (corners
+        blended inside the regions, TOPPRA), and the ``speed`` fraction of the limits. None
+        (default): what :meth:`resolved` makes of it, ``jerk`` at full speed with the robot's
+        jerk limits (``stop`` with ``smooth``: the polyline's timing when smoothing fails).
+        ``method="jerk"`` without ``jerk_limits`` gets the robot's; the samples' spacing is
+        always :attr:`max_step` (the ``max_step`` of these options is replaced).
     max_step : float
-        Verification spacing in rad (∞-norm), > 0 (at most 0.01 is sensible). The default 0.005 is
-        finer because a self-collision sliver about 0.007 rad long was seen to slip between
-        0.01-rad samples on panda4 (``tango bench plan``, pair 40).
+        Verification spacing in rad (∞-norm), > 0 (at most 0.01 is sensible), of the path, of
+        the trajectory's samples (which are re-checked) and of connectors and escape moves. The
+        default 0.005 is finer because a self-collision sliver about 0.007 rad long was seen to
+        slip between 0.01-rad samples on panda4 (``tango bench plan``, pair 40).
     max_repairs : int
         Re-solves after a failed verification (≥ 0).
     attach : bool
@@ -141,22 +164,34 @@ class PlanOptions:
         path of the chosen sequence. Default 0.5, measured with ``tango bench plan`` (50 planar3
         pairs: median PDF score 0.0062 → 0.014, duration +7 %; 40 panda4 pairs: 0.333 → 0.42,
         duration +0 %).
+    fallback : FallbackOptions
+        The verified RRT-Connect fallback for queries the region graph misses
+        (:mod:`~tango_planner.planning.session`); ``FallbackOptions(enabled=False)`` answers
+        from the graph alone (:meth:`PlanningWorkspace.plan` never runs it).
     """
 
     gcs: GcsOptions = field(default_factory=GcsOptions)
     smooth: bool = False
     time_parameterize: bool = True
-    trajectory: TrajectoryOptions = field(default_factory=TrajectoryOptions)
+    trajectory: TrajectoryOptions | None = None
     max_step: float = 0.005
     max_repairs: int = 3
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
     escape_distance: float = 0.5
+    fallback: FallbackOptions = field(default_factory=FallbackOptions)
 
     def __post_init__(self) -> None:
         if not isinstance(self.gcs, GcsOptions):
             raise ConfigError(f"gcs must be a GcsOptions, got {type(self.gcs).__name__}")
+        solver_entry(self.gcs.solver)
+        if not isinstance(self.fallback, FallbackOptions):
+            raise ConfigError(f"fallback must be a FallbackOptions, got "
+                              f"{type(self.fallback).__name__}")
+        if self.trajectory is not None and not isinstance(self.trajectory, TrajectoryOptions):
+            raise ConfigError(f"trajectory must be a TrajectoryOptions or None, got "
+                              f"{type(self.trajectory).__name__}")
         if not 0.0 <= self.clearance < 1.0:
             raise ConfigError(f"clearance must be in [0, 1), got {self.clearance}")
         if self.attach_order not in ("connector", "grow"):
@@ -175,9 +210,48 @@ class PlanOptions:
         return self.gcs.cost
 
     @property
-    def solver(self) -> Literal["restriction", "gcs-relaxation"]:
+    def solver(self) -> str:
         """The shortest-path solver (``gcs.solver``)."""
         return self.gcs.solver
+
+    def resolved(self, robot_or_map: Robot | CSpaceMap) -> PlanOptions:
+        """These options with every per-robot default filled in (idempotent).
+
+        The trajectory options become concrete: None → ``jerk`` (``stop`` with ``smooth``) at
+        full speed; ``jerk`` without limits → the robot's jerk limits; the sample spacing →
+        :attr:`max_step`. Every entry point plans with the resolved options, so they answer
+        alike (``tango plan`` only parses its flags into a ``PlanOptions``).
+
+        Parameters
+        ----------
+        robot_or_map : Robot or CSpaceMap
+            The robot (or the map whose robot) the query runs on.
+
+        Returns
+        -------
+        PlanOptions
+        """
+        robot = robot_or_map.robot if isinstance(robot_or_map, CSpaceMap) else robot_or_map
+        traj = self.trajectory or TrajectoryOptions(method="stop" if self.smooth else "jerk")
+        jerk = traj.jerk_limits
+        if traj.method == "jerk" and jerk is None:
+            jerk = tuple(float(j) for j in robot.jerk_limits)
+        traj = dc_replace(traj, jerk_limits=jerk, max_step=self.max_step)
+        return self if traj == self.trajectory else dc_replace(self, trajectory=traj)
+
+    @property
+    def timing(self) -> TrajectoryOptions:
+        """The resolved trajectory options (after :meth:`resolved`).
+
+        Raises
+        ------
+        ConfigError
+            The options were not resolved.
+        """
+        if self.trajectory is None:
+            raise ConfigError("PlanOptions.trajectory is None; hint: plan with "
+                              "options.resolved(robot) (Planner and plan() do)")
+        return self.trajectory
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,6 +299,14 @@ class PlanResult:
         Path samples checked by the final verification.
     smoothed : bool
         Whether the trajectory is the smooth (Bézier) one.
+    robot : str
+        The map's robot.
+    fallback : str or None
+        ``None``: the region graph's own answer; otherwise the graph missed the query and this
+        fallback answered it (successfully or not): ``"rrtconnect-endpoint"``,
+        ``"rrtconnect-bridge"`` or ``"rrtconnect"`` (see :mod:`~tango_planner.planning.session`).
+    graph_status : str or None
+        The graph planner's status when the fallback ran (e.g. ``"no_path"``), else None.
     """
 
     success: bool
@@ -245,21 +327,39 @@ class PlanResult:
     attached: dict[str, str] = field(default_factory=dict)
     n_verified: int = 0
     smoothed: bool = False
+    robot: str = ""
+    fallback: str | None = None
+    graph_status: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", PlanStatus(self.status))
 
     def to_json(self, *, trajectory_samples: bool = True) -> dict[str, Any]:
-        """The ``tango plan --json`` object (fields documented in docs/json.md)."""
+        """The ``tango plan --json`` object: every field of docs/json.md, as plain JSON values
+        (numpy converted, a non-finite float as None). The entry points only add their envelope
+        (``written``; ``id`` and ``line``; ``id``).
+
+        Parameters
+        ----------
+        trajectory_samples : bool
+            Include the trajectory's ``times`` and ``positions`` (``POST
+            /plan?trajectory_samples=false`` leaves them out).
+
+        Returns
+        -------
+        dict
+        """
         traj: dict[str, Any] | None = None
         if self.trajectory is not None:
             t = self.trajectory
             traj = {"duration_s": t.duration_s, "method": t.method, "n_samples": len(t.times),
-                    "max_vel_ratio": t.max_vel_ratio, "max_acc_ratio": t.max_acc_ratio}
+                    "max_vel_ratio": t.max_vel_ratio, "max_acc_ratio": t.max_acc_ratio,
+                    "max_jerk_ratio": t.max_jerk_ratio, "speed": t.speed}
             if trajectory_samples:
                 traj["times"] = t.times.tolist()
                 traj["positions"] = t.positions.tolist()
-        return {
+        return to_jsonable({
+            "robot": self.robot,
             "success": self.success,
             "status": self.status.value,
             "message": self.message,
@@ -279,7 +379,9 @@ class PlanResult:
             "attached": self.attached,
             "n_verified_samples": self.n_verified,
             "smoothed": self.smoothed,
-        }
+            "fallback": self.fallback,
+            "graph_status": self.graph_status,
+        })
 
 
 @dataclass(frozen=True, eq=False)
@@ -313,6 +415,10 @@ class Attachment:
         connector, the steps of an escape move and its connector for an escape.
     attached : dict of str to str
         ``"region"``, ``"grown"``, ``"connector"`` or ``"escape"`` per endpoint.
+    solver_workspace : GcsWorkspace or None
+        The solver workspace of ``graph`` when it is a query-local graph (the map's, extended
+        by the grown regions; no rebuild), else None (the planning workspace holds the map
+        graph's).
     """
 
     q_start: FloatArray
@@ -325,6 +431,7 @@ class Attachment:
     goal_regions: NDArray[np.int64]
     connectors: dict[str, FloatArray]
     attached: dict[str, str]
+    solver_workspace: GcsWorkspace | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -388,17 +495,27 @@ class _RepairState:
 class PlanningWorkspace:
     """Per-query scratch on a read-only map (pinocchio's Model/Data split).
 
-    A workspace holds the options derived from the map for query-local region growth; the
-    query-local graph lives in the step values. The map itself is never modified. A workspace
-    serves one thread at a time (a lock enforces it); use one workspace per thread for parallel
-    queries.
+    A workspace holds the options derived from the map for query-local region growth and the
+    solver workspace of the map's region graph (built on first use, or given: a
+    :class:`~tango_planner.planning.session.Planner` builds one and shares it, read-only,
+    between the workspaces of its threads); the query-local graph lives in the step values. The
+    map itself is never modified and carries no scratch. A workspace serves one thread at a time
+    (a lock enforces it); use one workspace per thread for parallel queries.
 
     Parameters
     ----------
     cspace_map : CSpaceMap
+    gcs_workspace : GcsWorkspace, optional
+        The solver workspace of ``cspace_map.graph`` (e.g. shared by a session).
+
+    Raises
+    ------
+    ConfigError
+        ``gcs_workspace`` belongs to another graph.
     """
 
-    def __init__(self, cspace_map: CSpaceMap) -> None:
+    def __init__(self, cspace_map: CSpaceMap, *,
+                 gcs_workspace: GcsWorkspace | None = None) -> None:
         self.map = cspace_map
         self._lock = threading.Lock()
         o = cspace_map.options
@@ -414,6 +531,34 @@ class PlanningWorkspace:
             self._faces_A = np.vstack([P.A for P in polys])
             self._faces_b = np.concatenate([P.b for P in polys])
             self._face_start = np.cumsum([0] + [P.n_faces for P in polys[:-1]])
+        if gcs_workspace is not None and gcs_workspace.graph is not cspace_map.graph:
+            raise ConfigError("gcs_workspace belongs to another region graph than the map's")
+        self._gcs_workspace = gcs_workspace
+
+    def gcs_workspace(self, k_nearest: int) -> GcsWorkspace:
+        """The solver workspace of the map's graph for this line-graph sparsification (kept
+        for the next queries; rebuilt when ``k_nearest`` differs).
+
+        Raises
+        ------
+        InputError
+            The map has no regions.
+        """
+        ws = self._gcs_workspace
+        if ws is None or ws.k_nearest != k_nearest:
+            ws = GcsWorkspace.build(self.map.graph, k_nearest)
+            self._gcs_workspace = ws
+        return ws
+
+    def _solver_workspace(self, graph: RegionGraph, att: Attachment, opts: PlanOptions
+                          ) -> GcsWorkspace | None:
+        """The solver workspace of ``graph`` if the solver uses one and it is known (a graph
+        changed by a repair gets None: the solver builds its own)."""
+        if not solver_entry(opts.solver).uses_workspace:
+            return None
+        if graph is self.map.graph:
+            return self.gcs_workspace(opts.gcs.k_nearest)
+        return att.solver_workspace if graph is att.graph else None
 
     # ------------------------------------------------------------------------- helpers
     def _grow(self, seed: FloatArray, extra: FloatArray, rng: int) -> Polytope | None:
@@ -587,9 +732,10 @@ class PlanningWorkspace:
             graph = grown
             seeds = (*seeds, x.copy())
             attached[name] = "grown"
-        if graph is not self.map.graph:
+        ext = None
+        if graph is not self.map.graph and solver_entry(opts.solver).uses_workspace:
             # the query-local graph's solver workspace extends the map's (no rebuild)
-            GcsWorkspace.for_extended(graph, self.map.graph, opts.gcs.k_nearest)
+            ext = self.gcs_workspace(opts.gcs.k_nearest).extend(graph)
         # the points the graph search starts and ends at (a connector's entry point if any);
         # a region grown for the start may also contain the goal (and vice versa)
         s_eff = connectors["start"][-1] if "start" in connectors else s
@@ -597,7 +743,7 @@ class PlanningWorkspace:
         return Attachment(q_start=s, q_goal=g, graph=graph, seeds=seeds, start=s_eff, goal=g_eff,
                           start_regions=graph.containing(s_eff, _ATTACH_TOL),
                           goal_regions=graph.containing(g_eff, _ATTACH_TOL),
-                          connectors=connectors, attached=attached)
+                          connectors=connectors, attached=attached, solver_workspace=ext)
 
     def _can_escape(self, opts: PlanOptions) -> bool:
         robot = self.map.robot
@@ -688,7 +834,8 @@ class PlanningWorkspace:
             if not S.size or not T.size:
                 return Stop(PlanStatus.NO_PATH, "an endpoint lost its region during repair", info)
             t1 = time.perf_counter()
-            sol = solve_shortest_path(st.graph, att.start, att.goal, S, T, opts.gcs)
+            sol = solve_shortest_path(st.graph, att.start, att.goal, S, T, opts.gcs,
+                                      workspace=self._solver_workspace(st.graph, att, opts))
             timings["solve"] += time.perf_counter() - t1
             if not sol.success:
                 return Stop(PlanStatus(sol.status.value), sol.message,
@@ -720,7 +867,7 @@ class PlanningWorkspace:
         robot = self.map.robot
         sm = smooth_trajectory(list(vp.graph.regions), vp.solution.regions, att.q_start,
                                att.q_goal, robot.velocity_limits, robot.acceleration_limits,
-                               SmoothOptions(), opts.trajectory)
+                               SmoothOptions(), opts.timing)
         if not (sm.success and sm.trajectory is not None):
             return None, None, f"; smoothing failed ({sm.message})"
         tc = verify_path(sm.trajectory.positions, self.map.safe_set)
@@ -732,17 +879,17 @@ class PlanningWorkspace:
         """TOPPRA trajectory of the verified polyline, re-checked (blend falls back to stop)."""
         robot, safe_set = self.map.robot, self.map.safe_set
         seq_polys = [vp.graph.regions[k] for k in vp.solution.regions]
+        timing = opts.timing
         traj = time_parameterize(vp.waypoints, robot.velocity_limits, robot.acceleration_limits,
-                                 opts.trajectory, regions=seq_polys)
+                                 timing, regions=seq_polys)
         tc = verify_path(traj.positions, safe_set)
-        if not tc.ok and opts.trajectory.method == "blend":
+        if not tc.ok and timing.method == "blend":
             # a blended corner left the safe set: fall back to the exact polyline (jerk and stop
             # follow the polyline exactly; their failure is reported, not re-timed)
             traj = time_parameterize(vp.waypoints, robot.velocity_limits,
                                      robot.acceleration_limits,
-                                     TrajectoryOptions(method="stop",
-                                                       max_step=opts.trajectory.max_step,
-                                                       speed=opts.trajectory.speed))
+                                     TrajectoryOptions(method="stop", max_step=timing.max_step,
+                                                       speed=timing.speed))
             tc = verify_path(traj.positions, safe_set)
         return traj, tc
 
@@ -781,9 +928,31 @@ class PlanningWorkspace:
     # ------------------------------------------------------------------------- the query
     def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None
              ) -> PlanResult:
-        """Answer one query; see :func:`plan`."""
+        """Answer one query from the region graph alone (no fallback; the session's
+        :meth:`Planner.plan <tango_planner.planning.session.Planner.plan>` and
+        :func:`~tango_planner.planning.session.plan` add it).
+
+        Parameters
+        ----------
+        start, goal : array_like of shape (dof,)
+            Joint configurations in rad.
+        options : PlanOptions, optional
+            Resolved here for the map's robot (:meth:`PlanOptions.resolved`).
+
+        Returns
+        -------
+        PlanResult
+
+        Raises
+        ------
+        InputError
+            Start or goal not of shape (dof,), not finite, or outside the joint limits.
+        ConfigError
+            Invalid options.
+        """
+        opts = (options or PlanOptions()).resolved(self.map)
         with self._lock:
-            return self._plan(start, goal, options or PlanOptions())
+            return self._plan(start, goal, opts)
 
     def _plan(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
         t0 = time.perf_counter()
@@ -796,7 +965,8 @@ class PlanningWorkspace:
             kw = dict(stop.extra)
             wps = kw.pop("waypoints", np.zeros((0, robot.dof)))
             return PlanResult(False, stop.status, stop.message, s, g, wps,
-                              plan_time_s=time.perf_counter() - t0, timings=timings, **kw)
+                              plan_time_s=time.perf_counter() - t0, timings=timings,
+                              robot=robot.name, **kw)
 
         stop = self.check_endpoints(s, g)
         if stop is not None:
@@ -814,11 +984,11 @@ class PlanningWorkspace:
         timed = self.parameterize(vp, att, opts)
         if opts.time_parameterize or opts.smooth:
             timings["trajectory"] = time.perf_counter() - t4
-        return _result(vp, att, timed, opts, plan_time, timings)
+        return _result(vp, att, timed, opts, plan_time, timings, robot.name)
 
 
 def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptions,
-            plan_time: float, timings: dict[str, float]) -> PlanResult:
+            plan_time: float, timings: dict[str, float], robot: str) -> PlanResult:
     """The PlanResult of a verified path."""
     s, g = att.q_start, att.q_goal
     sol = vp.solution
@@ -833,7 +1003,7 @@ def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptio
         path_length=path_cost(vp.waypoints, "length"), trajectory=timed.trajectory,
         pdf_score=timed.pdf_score, plan_time_s=plan_time, timings=timings,
         n_repairs=vp.n_repairs, attached=att.attached, n_verified=vp.check.n_checked,
-        smoothed=timed.smoothed)
+        smoothed=timed.smoothed, robot=robot)
 
 
 def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: FloatArray,
@@ -921,37 +1091,3 @@ def _in_hull(vertices: FloatArray, x: FloatArray) -> bool:
                   b_eq=np.concatenate([x, [1.0]]), bounds=[(0, None)] * k, method="highs")
     return bool(res.status == 0)
 
-
-def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
-         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None
-         ) -> PlanResult:
-    """Plan a verified, time-parameterized path from ``start`` to ``goal`` on a map.
-
-    Parameters
-    ----------
-    cspace_map : CSpaceMap
-        Read-only; never modified.
-    start, goal : array_like of shape (dof,)
-        Joint configurations in rad.
-    options : PlanOptions, optional
-    workspace : PlanningWorkspace, optional
-        Reuse a workspace across queries (one per thread).
-
-    Returns
-    -------
-    PlanResult
-        ``success`` only if the returned polyline passed the dense verification with the true
-        metric, self-collision and limits (and the trajectory its re-check).
-
-    Raises
-    ------
-    InputError
-        Start or goal not of shape (dof,), not real numbers (bool, complex, object), not
-        finite, or outside the joint limits.
-    ConfigError
-        Invalid options.
-    """
-    ws = workspace if workspace is not None else PlanningWorkspace(cspace_map)
-    if ws.map is not cspace_map:
-        raise ConfigError("the workspace belongs to another map")
-    return ws.plan(start, goal, options)

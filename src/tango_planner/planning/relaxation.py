@@ -145,7 +145,8 @@ def _best_rounded(graph: RegionGraph, paths: Any, edge_regions: dict[int, tuple[
 
 
 def solve_relaxation(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArray, T: IntArray,
-                     options: GcsOptions, t0: float | None = None) -> PathSolution:
+                     options: GcsOptions, t0: float | None = None,
+                     workspace: object | None = None) -> PathSolution:
     """Solve with Drake's convex relaxation (Clarabel) and rounding.
 
     Parameters
@@ -159,6 +160,9 @@ def solve_relaxation(graph: RegionGraph, s: FloatArray, t: FloatArray, S: IntArr
         Uses ``cost``, ``max_rounded_paths``, ``relaxation_time_limit_s``, ``preprocessing``.
     t0 : float, optional
         ``time.perf_counter()`` at the start of the query (for ``solve_time_s``).
+    workspace : object, optional
+        Unused (the relaxation builds its own program); the query-solver signature of
+        :data:`tango_planner.planning.gcs.SOLVERS`.
 
     Returns
     -------

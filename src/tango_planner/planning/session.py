@@ -1,13 +1,17 @@
 """A planning session: load a map once, answer many queries, from many threads.
 
 :class:`Planner` is what a robot's control stack, the batch mode (``tango plan --queries``) and
-the HTTP service (``tango serve``) hold:
+the HTTP service (``tango serve``) hold, and :func:`plan` is one query of a fresh session
+(scikit-learn's ``k_means(X)`` is ``KMeans().fit(X)``), so every entry point gives the same
+answer:
 
 * the map is loaded once and is read-only (shared by every thread);
+* the options are resolved once for the map's robot
+  (:meth:`PlanOptions.resolved <tango_planner.planning.plan.PlanOptions.resolved>`);
 * the one-off work of a query — the solver workspace of the map's region graph
-  (:meth:`GcsWorkspace.for_graph <tango_planner.planning.gcs.GcsWorkspace.for_graph>`, cached on
-  the graph, which the session keeps alive) and the lazily imported solver modules — is done
-  when the session starts (``warm=True``), not inside the first query's timings;
+  (:class:`~tango_planner.planning.gcs.GcsWorkspace`, held by the session, not by the map) and
+  the lazily imported solver modules — is done when the session starts (``warm=True``), not
+  inside the first query's timings;
 * each thread gets its own :class:`~tango_planner.planning.plan.PlanningWorkspace` (query-local
   regions, repairs) through :class:`threading.local`, so concurrent queries never share scratch;
   the map, the solver workspace and the robot's collision model (which has its own lock) are
@@ -27,7 +31,8 @@ the HTTP service (``tango serve``) hold:
     ``verification_failed`` / ``solver_failed``).
 
   Every fallback path is the polyline of its pieces, re-verified densely as a whole before it
-  is returned; its trajectory stops at each vertex.
+  is returned; its trajectory stops at each vertex (``stop`` timing at the query's speed).
+  ``PlanOptions.fallback`` (``FallbackOptions(enabled=False)``) turns it off.
 """
 
 from __future__ import annotations
@@ -36,8 +41,7 @@ import dataclasses
 import os
 import threading
 import time
-from dataclasses import dataclass, fields
-from enum import Enum
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -50,12 +54,12 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, plan
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
-from tango_planner.planning.verify import densify, verify_path
+from tango_planner.planning.verify import PathCheck, densify, verify_path
 
-__all__ = ["Planner", "SessionResult", "jsonable"]
+__all__ = ["Planner", "SessionResult", "jsonable", "plan"]
 
 #: ``fallback`` value of each variant in results (``None``: the graph's own answer).
 FALLBACK_NAMES = {"endpoint": "rrtconnect-endpoint", "bridge": "rrtconnect-bridge",
@@ -75,30 +79,9 @@ class _Attempt:
     regions: tuple[int, ...] = ()
 
 
-@dataclass(frozen=True, eq=False)
-class SessionResult(PlanResult):
-    """A :class:`~tango_planner.planning.plan.PlanResult` with the fallback that produced it.
-
-    Attributes
-    ----------
-    fallback : str or None
-        ``None``: the graph planner's own answer; otherwise the graph missed the query and this
-        fallback answered it (successfully or not): ``"rrtconnect-endpoint"``,
-        ``"rrtconnect-bridge"`` or ``"rrtconnect"`` (see the module docstring).
-    graph_status : str or None
-        The graph planner's status when the fallback ran (e.g. ``"no_path"``).
-    """
-
-    fallback: str | None = None
-    graph_status: str | None = None
-
-    def to_json(self, *, trajectory_samples: bool = True) -> dict[str, Any]:
-        """The ``tango plan --json`` object plus ``fallback`` (and ``graph_status``)."""
-        out = super().to_json(trajectory_samples=trajectory_samples)
-        out["fallback"] = self.fallback
-        if self.graph_status is not None:
-            out["graph_status"] = self.graph_status
-        return out
+#: The session's result: a :class:`~tango_planner.planning.plan.PlanResult` (its ``fallback`` and
+#: ``graph_status`` name the fallback that answered, if any). Kept as a name for callers.
+SessionResult = PlanResult
 
 
 #: Plain JSON values (numpy converted, non-finite floats → ``None``): the shared helper.
@@ -111,14 +94,6 @@ def _status(res: PlanResult) -> str:
     return str(getattr(st, "value", st))
 
 
-def _wrap(res: PlanResult, **extra: Any) -> SessionResult:
-    values = {f.name: getattr(res, f.name) for f in fields(PlanResult)}
-    if "status" in extra and isinstance(res.status, Enum):
-        extra["status"] = type(res.status)(extra["status"])  # keep the planner's status type
-    values.update(extra)
-    return SessionResult(**values)
-
-
 class Planner:
     """A planning session on one map; safe to share between threads.
 
@@ -127,47 +102,69 @@ class Planner:
     cspace_map : CSpaceMap
         Read-only; never modified.
     options : PlanOptions, optional
-        Default query options (a query may pass its own).
+        Default query options (a query may pass its own); resolved for the map's robot.
     fallback : FallbackOptions, optional
-        The RRT-Connect fallback (``FallbackOptions(enabled=False)`` turns it off).
+        Shorthand for ``options.fallback`` (replaces it when given).
     warm : bool
         Build the solver workspace and import the solver modules now (default), so that the
         first query's timings contain only its own work.
+    workspace : PlanningWorkspace, optional
+        The calling thread's planning workspace, reused (what :func:`plan` passes on); it must
+        belong to ``cspace_map``.
 
     Attributes
     ----------
     map : CSpaceMap
     options : PlanOptions
-    fallback_options : FallbackOptions
+        The resolved default options.
     timings : dict of str to float
         ``warmup_s`` (and ``load_s`` for :meth:`from_file`), seconds.
+
+    Raises
+    ------
+    ConfigError
+        Not a map, invalid options, or a workspace of another map.
 
     Notes
     -----
     Thread safety: each thread lazily gets its own ``PlanningWorkspace`` (a
-    :class:`threading.local`); the map, the cached solver workspace and the collision model are
-    shared read-only (the collision model locks its scratch data). The fallback serialises its
-    OMPL calls (OMPL's seed is process-wide). ``n_queries`` is counted under a lock.
+    :class:`threading.local`); the map, the session's solver workspace of the map graph and the
+    collision model are shared read-only (the collision model locks its scratch data). The
+    fallback serialises its OMPL calls (OMPL's seed is process-wide). ``n_queries`` is counted
+    under a lock.
     """
 
     def __init__(self, cspace_map: CSpaceMap, options: PlanOptions | None = None,
-                 fallback: FallbackOptions | None = None, *, warm: bool = True) -> None:
+                 fallback: FallbackOptions | None = None, *, warm: bool = True,
+                 workspace: PlanningWorkspace | None = None) -> None:
         if not isinstance(cspace_map, CSpaceMap):
             raise ConfigError(f"Planner needs a CSpaceMap, got {type(cspace_map).__name__}; "
                               "hint: Planner.from_file(path) loads one")
+        if workspace is not None and workspace.map is not cspace_map:
+            raise ConfigError("the workspace belongs to another map")
         self.map = cspace_map
-        self.options = options or PlanOptions()
-        self.fallback_options = fallback or FallbackOptions()
+        opts = options or PlanOptions()
+        if fallback is not None:
+            opts = dataclasses.replace(opts, fallback=fallback)
+        self.options = opts.resolved(cspace_map)
         self.timings: dict[str, float] = {}
         self._local = threading.local()
+        if workspace is not None:
+            self._local.workspace = workspace
         self._count_lock = threading.Lock()
         self._n_queries = 0
         self._n_fallbacks = 0
         self._started = time.time()
-        self._gcs_workspace: Any = None
+        #: The map graph's solver workspace, shared by the threads' planning workspaces.
+        self._gcs_workspace: GcsWorkspace | None = None
         self._labels: NDArray[np.int64] | None = None
         if warm:
             self.warm_up()
+
+    @property
+    def fallback_options(self) -> FallbackOptions:
+        """The default options' fallback (``options.fallback``)."""
+        return self.options.fallback
 
     @classmethod
     def from_file(cls, path: str | os.PathLike[str], options: PlanOptions | None = None,
@@ -191,9 +188,10 @@ class Planner:
         """Build the map graph's solver workspace and import the solver modules (idempotent)."""
         t0 = time.perf_counter()
         if self._gcs_workspace is None and self.map.graph.n_regions > 0:
-            # cached weakly on the graph; the session also holds it
-            self._gcs_workspace = GcsWorkspace.for_graph(self.map.graph)
-            self._gcs_workspace.node_inequalities  # noqa: B018  (the point updates' ray casts)
+            # held by the session (never by the map), shared by every thread's workspace
+            ws = self.workspace().gcs_workspace(self.options.gcs.k_nearest)
+            ws.node_inequalities  # noqa: B018  (the point updates' ray casts)
+            self._gcs_workspace = ws
         # modules the query path imports lazily (line-graph search, convex restriction)
         import pydrake.solvers  # noqa: F401
         import scipy.sparse.csgraph  # noqa: F401
@@ -212,8 +210,7 @@ class Planner:
         if self.map.graph.n_regions == 0:
             return time.perf_counter() - t0
         opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)
-        plan(self.map, self.map.regions[0].seed, self.map.regions[-1].seed, opts,
-             workspace=self.workspace())
+        self.workspace().plan(self.map.regions[0].seed, self.map.regions[-1].seed, opts)
         dt = time.perf_counter() - t0
         self.timings["warm_query_s"] = dt
         return dt
@@ -222,7 +219,7 @@ class Planner:
         """The calling thread's planning workspace (created on first use)."""
         ws: PlanningWorkspace | None = getattr(self._local, "workspace", None)
         if ws is None:
-            ws = PlanningWorkspace(self.map)
+            ws = PlanningWorkspace(self.map, gcs_workspace=self._gcs_workspace)
             self._local.workspace = ws
         return ws
 
@@ -249,7 +246,7 @@ class Planner:
 
     # ------------------------------------------------------------------------------ queries
     def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None
-             ) -> SessionResult:
+             ) -> PlanResult:
         """Answer one query: the graph planner, then the fallback if the graph misses it.
 
         Parameters
@@ -257,11 +254,12 @@ class Planner:
         start, goal : array_like of shape (dof,)
             Joint configurations in rad.
         options : PlanOptions, optional
-            Defaults to the session's options.
+            Defaults to the session's options (resolved for the map's robot; ``fallback``
+            included).
 
         Returns
         -------
-        SessionResult
+        PlanResult
             ``success`` only for a densely verified path (graph or fallback). An unsafe start or
             goal is a status (``start_unsafe`` / ``goal_unsafe``), never sent to the fallback.
 
@@ -272,14 +270,12 @@ class Planner:
         ConfigError
             Invalid options.
         """
-        opts = options or self.options
-        res = plan(self.map, start, goal, opts, workspace=self.workspace())
+        opts = self.options if options is None else options.resolved(self.map)
+        res = self.workspace().plan(start, goal, opts)
         status = _status(res)
-        fb = self.fallback_options
-        out: SessionResult
-        if res.success or not fb.enabled or status not in fb.statuses:
-            out = _wrap(res)
-        else:
+        fb = opts.fallback
+        out = res
+        if not (res.success or not fb.enabled or status not in fb.statuses):
             out = self._fallback(res, status, opts)
         with self._count_lock:
             self._n_queries += 1
@@ -319,11 +315,11 @@ class Planner:
         if np.array_equal(a, b):
             return None
         sub = dataclasses.replace(opts, time_parameterize=False, smooth=False)
-        return plan(self.map, a, b, sub, workspace=self.workspace())
+        return self.workspace().plan(a, b, sub)
 
-    def _rrt(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step: float
+    def _rrt(self, a: NDArray[np.float64], b: NDArray[np.float64], opts: PlanOptions
              ) -> FallbackPath:
-        return rrt_connect(self.map.safe_set, a, b, self.fallback_options, max_step=max_step)
+        return rrt_connect(self.map.safe_set, a, b, opts.fallback, max_step=opts.max_step)
 
     def _via_endpoints(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
         """Variant ``endpoint``: each endpoint in no map region → RRT-Connect to a nearby
@@ -349,15 +345,15 @@ class Planner:
             else:
                 ranked = self._seeds(cand, x)
             name = ("start", "goal")[i]
-            for k in ranked[: self.fallback_options.max_targets]:
-                path = self._rrt(x, m.regions[k].seed, opts.max_step)
+            for k in ranked[: opts.fallback.max_targets]:
+                path = self._rrt(x, m.regions[k].seed, opts)
                 if path.success:
                     legs[i] = path.waypoints if i == 0 else path.waypoints[::-1]
                     ends[i] = np.array(m.regions[k].seed, dtype=np.float64)
                     break
             else:
                 return _Attempt(False, f"no RRT-Connect path from the {name} to the "
-                                f"{min(len(ranked), self.fallback_options.max_targets)} "
+                                f"{min(len(ranked), opts.fallback.max_targets)} "
                                 f"nearest regions")
         mid = self._graph_piece(ends[0], ends[1], opts)
         if mid is not None and not mid.success:
@@ -395,13 +391,13 @@ class Planner:
         D[:, ~ok_b] = np.inf
         order = np.argsort(D, axis=None, kind="stable")
         tried = 0
-        for flat in order[: self.fallback_options.max_targets]:
+        for flat in order[: opts.fallback.max_targets]:
             ia, ib = np.unravel_index(int(flat), D.shape)
             if not np.isfinite(D[ia, ib]):
                 break
             tried += 1
             a, b = seeds[A[ia]], seeds[B[ib]]
-            path = self._rrt(a, b, opts.max_step)
+            path = self._rrt(a, b, opts)
             if not path.success:
                 continue
             head = self._graph_piece(s, a, opts)
@@ -421,19 +417,18 @@ class Planner:
 
     def _direct(self, res: PlanResult, opts: PlanOptions) -> _Attempt:
         """Variant ``direct``: RRT-Connect start → goal."""
-        path = self._rrt(res.start, res.goal, opts.max_step)
+        path = self._rrt(res.start, res.goal, opts)
         return _Attempt(path.success, path.message,
                         path.waypoints if path.success else None)
 
-    def _fallback(self, res: PlanResult, status: str, opts: PlanOptions) -> SessionResult:
-        m = self.map
-        robot = m.robot
-        t0 = time.perf_counter()
+    def _try_variants(self, res: PlanResult, status: str, opts: PlanOptions
+                      ) -> tuple[str, _Attempt | None, PathCheck | None, list[str]]:
+        """Run the fallback variants in order: the name of the last one tried, the attempt
+        whose polyline passed the dense re-check (None if none did), that check, and a note
+        per variant."""
         notes: list[str] = []
         name = RRTCONNECT
-        found: _Attempt | None = None
-        check = None
-        for variant in self.fallback_options.variants:
+        for variant in opts.fallback.variants:
             if variant != "direct" and status not in ("no_path", "attach_failed"):
                 continue  # repairs or the solver failed: only the direct variant applies
             att = (self._via_endpoints(res, opts) if variant == "endpoint" else
@@ -441,41 +436,89 @@ class Planner:
             if att is None:
                 continue
             name = FALLBACK_NAMES[variant]
-            if att.success and att.waypoints is not None:
-                # the whole polyline, pieces and joints, is verified again before it is used
-                check = verify_path(densify(att.waypoints, opts.max_step), m.safe_set)
-                if check.ok:
-                    found = att
-                    notes.append(f"{name}: {att.message}")
-                    break
-                notes.append(f"{name}: path failed the dense re-check ({check.message})")
+            if not (att.success and att.waypoints is not None):
+                notes.append(f"{name}: {att.message}")
                 continue
-            notes.append(f"{name}: {att.message}")
+            # the whole polyline, pieces and joints, is verified again before it is used
+            check = verify_path(densify(att.waypoints, opts.max_step), self.map.safe_set)
+            if check.ok:
+                notes.append(f"{name}: {att.message}")
+                return name, att, check, notes
+            notes.append(f"{name}: path failed the dense re-check ({check.message})")
+        return name, None, None, notes
+
+    def _fallback(self, res: PlanResult, status: str, opts: PlanOptions) -> PlanResult:
+        t0 = time.perf_counter()
+        name, found, check, notes = self._try_variants(res, status, opts)
         timings = dict(res.timings)
         timings["fallback"] = time.perf_counter() - t0
         plan_time = res.plan_time_s + timings["fallback"]
         note = f"graph: {status} ({res.message}); fallback: {'; '.join(notes) or 'none applied'}"
         if found is None or found.waypoints is None or check is None:
-            return _wrap(res, message=note, timings=timings, plan_time_s=plan_time,
-                         fallback=name, graph_status=status)
+            return dataclasses.replace(res, message=note, timings=timings,
+                                       plan_time_s=plan_time, fallback=name,
+                                       graph_status=status)
         wps = found.waypoints  # start and goal exactly (every piece keeps its ends)
         traj: Trajectory | None = None
         pdf = check.min_p
         new_status, message = "solved", note
         if opts.time_parameterize:
             t1 = time.perf_counter()
+            robot = self.map.robot
             # the exact polyline, stopping at each vertex (no regions to blend corners in)
             traj = time_parameterize(wps, robot.velocity_limits, robot.acceleration_limits,
                                      TrajectoryOptions(method="stop",
-                                                       max_step=opts.trajectory.max_step))
-            tc = verify_path(traj.positions, m.safe_set)
+                                                       max_step=opts.timing.max_step,
+                                                       speed=opts.timing.speed))
+            tc = verify_path(traj.positions, self.map.safe_set)
             if not tc.ok:
                 new_status = "trajectory_failed"
                 message = f"{note}; trajectory unsafe: {tc.message}"
             pdf = tc.min_p
             timings["trajectory"] = time.perf_counter() - t1
-        return _wrap(res, success=new_status == "solved", status=new_status, message=message,
-                     waypoints=wps, regions=found.regions, cost=path_cost(wps, opts.cost),
-                     path_length=path_cost(wps, "length"), trajectory=traj, pdf_score=pdf,
-                     plan_time_s=plan_time, timings=timings, n_verified=check.n_checked,
-                     smoothed=False, fallback=name, graph_status=status)
+        return dataclasses.replace(
+            res, success=new_status == "solved", status=PlanStatus(new_status),
+            message=message, waypoints=wps, regions=found.regions,
+            cost=path_cost(wps, opts.cost), path_length=path_cost(wps, "length"),
+            trajectory=traj, pdf_score=pdf, plan_time_s=plan_time, timings=timings,
+            n_verified=check.n_checked, smoothed=False, fallback=name, graph_status=status)
+
+
+def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
+         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None
+         ) -> PlanResult:
+    """Plan a verified, time-parameterized path from ``start`` to ``goal`` on a map.
+
+    One query of a fresh :class:`Planner`: ``plan(m, s, g, opts)`` is
+    ``Planner(m, opts, warm=False).plan(s, g)`` (the fallback included unless
+    ``opts.fallback.enabled`` is False), the answer ``tango plan --json``, its batch mode and
+    ``POST /plan`` give. For many queries hold a :class:`Planner` (or pass the same
+    ``workspace``): the solver workspace of the map graph is then built once.
+
+    Parameters
+    ----------
+    cspace_map : CSpaceMap
+        Read-only; never modified.
+    start, goal : array_like of shape (dof,)
+        Joint configurations in rad.
+    options : PlanOptions, optional
+        Resolved for the map's robot (:meth:`PlanOptions.resolved
+        <tango_planner.planning.plan.PlanOptions.resolved>`).
+    workspace : PlanningWorkspace, optional
+        Reuse a planning workspace across queries (one per thread).
+
+    Returns
+    -------
+    PlanResult
+        ``success`` only if the returned polyline passed the dense verification with the true
+        metric, self-collision and limits (and the trajectory its re-check).
+
+    Raises
+    ------
+    InputError
+        Start or goal not of shape (dof,), not real numbers (bool, complex, object), not
+        finite, or outside the joint limits.
+    ConfigError
+        Invalid options, or a workspace of another map.
+    """
+    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(start, goal)

@@ -11,7 +11,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,7 +22,8 @@ __all__ = ["DEFAULT_K_NEAREST", "GcsOptions", "PathSolution", "PathStatus", "Sol
            "clean_waypoints", "collapse_sequence"]
 
 FloatArray = NDArray[np.float64]
-SolverName = Literal["restriction", "gcs-relaxation"]
+#: A query solver's name: a key of :data:`tango_planner.planning.gcs.SOLVERS`.
+SolverName = str
 #: Default line-graph sparsification (nearest crossings per region; 0 = full line graph).
 DEFAULT_K_NEAREST = 12
 
@@ -49,10 +49,12 @@ class GcsOptions:
     ----------
     cost : {"length", "energy"}
         Edge cost: Euclidean segment length (default) or squared length.
-    solver : {"restriction", "gcs-relaxation"}
-        ``restriction``: line-graph candidates + exact convex restriction + alternating
-        improvement (fast). ``gcs-relaxation``: Drake's full convex relaxation with Clarabel and
-        random rounding (small graphs only; gives a lower bound).
+    solver : str
+        A key of the solver table :data:`tango_planner.planning.gcs.SOLVERS` (checked there,
+        when a query is solved, and by ``PlanOptions``): ``restriction``: line-graph candidates
+        + exact convex restriction + alternating improvement (fast). ``gcs-relaxation``: Drake's
+        full convex relaxation with Clarabel and random rounding (small graphs only; gives a
+        lower bound).
     n_candidates : int
         Default 4 (and ``n_improve`` 1): on real maps (planar3, 23 regions; panda4, 97 regions;
         40 pairs each) 10/2 gave the same costs (all within 1 % of the exhaustive restriction
@@ -103,9 +105,8 @@ class GcsOptions:
     def __post_init__(self) -> None:
         if self.cost not in ("length", "energy"):
             raise ConfigError(f"cost must be 'length' or 'energy', got {self.cost!r}")
-        if self.solver not in ("restriction", "gcs-relaxation"):
-            raise ConfigError(f"solver must be 'restriction' or 'gcs-relaxation', got "
-                              f"{self.solver!r}")
+        if not (isinstance(self.solver, str) and self.solver):
+            raise ConfigError(f"solver must be a solver's name, got {self.solver!r}")
         if self.n_candidates < 1:
             raise ConfigError(f"n_candidates must be >= 1, got {self.n_candidates}")
         if self.n_improve < 1:

@@ -82,7 +82,10 @@ class TrajectoryOptions:
         Tolerance for "the corner lies in a region" (``A x ≤ b + tol``), ≥ 0.
     jerk_limits : tuple of float or None
         Joint jerk limits (rad/s³, > 0, one per joint) for ``method="jerk"``, e.g.
-        ``tuple(robot.jerk_limits)``; ignored by the other methods.
+        ``tuple(robot.jerk_limits)``; ignored by the other methods. None with ``"jerk"``: the
+        robot's, filled in by :meth:`PlanOptions.resolved
+        <tango_planner.planning.plan.PlanOptions.resolved>` (:func:`time_parameterize` itself
+        needs them).
     speed : float
         In (0, 1]: velocity, acceleration and jerk limits are multiplied by it.
     """
@@ -101,8 +104,6 @@ class TrajectoryOptions:
             raise ConfigError(f"method must be 'stop', 'blend' or 'jerk', got {self.method!r}")
         if not (np.isfinite(self.speed) and 0.0 < self.speed <= 1.0):
             raise ConfigError(f"speed must be in (0, 1], got {self.speed}")
-        if self.method == "jerk" and self.jerk_limits is None:
-            raise ConfigError("method='jerk' needs jerk_limits (e.g. tuple(robot.jerk_limits))")
         if self.jerk_limits is not None and not all(
                 np.isfinite(j) and j > 0 for j in self.jerk_limits):
             raise ConfigError(f"jerk_limits must be positive, got {self.jerk_limits}")
@@ -489,6 +490,8 @@ def time_parameterize(waypoints: ArrayLike, vel_limits: ArrayLike, acc_limits: A
     ------
     InputError
         Bad shapes, non-finite values, non-positive limits.
+    ConfigError
+        ``method="jerk"`` without ``jerk_limits``.
     SolverError
         Not raised for ``blend``: if TOPPRA fails on a blended sub-path the exact ``stop``
         profile is returned instead (``Trajectory.method == "stop"``).
@@ -535,7 +538,9 @@ def _jerk_trajectory(W: FloatArray, vel: FloatArray, acc: FloatArray,
                      opts: TrajectoryOptions) -> Trajectory:
     """``method="jerk"``: Ruckig per segment; samples ≤ ``max_step`` apart (2-norm) in time."""
     n = W.shape[1]
-    assert opts.jerk_limits is not None  # checked by TrajectoryOptions
+    if opts.jerk_limits is None:
+        raise ConfigError("method='jerk' needs jerk_limits (e.g. tuple(robot.jerk_limits), or "
+                          "PlanOptions(trajectory=...).resolved(robot) fills in the robot's)")
     jl = np.asarray(opts.jerk_limits, dtype=np.float64)
     if jl.shape != (n,):
         raise InputError(f"time_parameterize: jerk_limits must have {n} values, got "

@@ -3,7 +3,7 @@
 Endpoints (the contract of the README's "Planning service" section):
 
 * ``POST /plan`` — body ``{"start": [...], "goal": [...], "id": optional}``; answers the
-  ``tango plan --json`` object (plus ``robot``, ``id`` and ``fallback``) with status 200 for
+  ``tango plan --json`` object (``PlanResult.to_json()``) plus ``id`` with status 200 for
   every *valid* query, solved or not (an unsafe start is ``"status": "start_unsafe"``). Query
   ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
 * ``GET /map`` — the ``tango info --json`` object of the served map.
@@ -158,58 +158,16 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
     try:
         from contextlib import asynccontextmanager
 
-        import numpy as np
-        from fastapi import FastAPI, Query, Request
-        from fastapi.exceptions import RequestValidationError
-        from fastapi.responses import JSONResponse
-        from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+        from fastapi import FastAPI
     except ImportError as exc:  # pragma: no cover - pinned dependencies
         from tango_planner.errors import DependencyMissingError
 
         raise DependencyMissingError(f"the service needs fastapi and uvicorn: {exc}") from None
 
     from tango_planner import __version__
-    from tango_planner.planning.session import jsonable
 
     m = planner.map
     robot = m.robot
-    Vector = Annotated[list[FiniteFloat], Field(min_length=1, max_length=MAX_DOF)]
-
-    class PlanRequest(BaseModel):
-        """One planning query."""
-
-        model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
-            "start": [float(v) for v in m.regions[0].seed] if m.graph.n_regions else [0.0],
-            "goal": [float(v) for v in m.regions[-1].seed] if m.graph.n_regions else [0.0],
-            "id": "query-1"}]})
-        start: Vector = Field(description=f"start configuration, {robot.dof} joint values in "
-                              f"rad ({', '.join(robot.joint_names)})")
-        goal: Vector = Field(description="goal configuration (rad)")
-        id: str | int | None = Field(default=None, description="echoed back in the result")
-
-    class PlanResponse(BaseModel):
-        """The ``tango plan --json`` object (main fields; see the README's usage section)."""
-
-        model_config = ConfigDict(extra="allow")
-        id: str | int | None = None
-        robot: str
-        success: bool
-        status: str
-        message: str
-        waypoints: list[list[float]]
-        trajectory: dict[str, Any] | None
-        pdf_score: float | None
-        path_length: float | None
-        cost: float | None
-        lower_bound: float | None
-        plan_time_s: float
-        regions: list[int]
-        fallback: str | None
-
-    class ErrorResponse(BaseModel):
-        """An error: what was wrong."""
-
-        detail: Any
 
     @asynccontextmanager
     async def lifespan(_app: Any) -> Any:
@@ -231,25 +189,97 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
         redoc_url=None,
     )
     _add_local_docs(app)
+    _add_error_handlers(app)
+    _add_routes(app, planner, *_models(m))
+    app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
+    return app
+
+
+def _models(m: Any) -> tuple[Any, Any, Any]:
+    """The request and response models of the map ``m`` (``PlanRequest`` names its joints)."""
+    from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+
+    robot = m.robot
+    Vector = Annotated[list[FiniteFloat], Field(min_length=1, max_length=MAX_DOF)]
+
+    class PlanRequest(BaseModel):
+        """One planning query."""
+
+        model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{
+            "start": [float(v) for v in m.regions[0].seed] if m.graph.n_regions else [0.0],
+            "goal": [float(v) for v in m.regions[-1].seed] if m.graph.n_regions else [0.0],
+            "id": "query-1"}]})
+        start: Vector = Field(description=f"start configuration, {robot.dof} joint values in "
+                              f"rad ({', '.join(robot.joint_names)})")
+        goal: Vector = Field(description="goal configuration (rad)")
+        id: str | int | None = Field(default=None, description="echoed back in the result")
+
+    class PlanResponse(BaseModel):
+        """The ``tango plan --json`` object plus ``id`` (main fields; all in docs/json.md)."""
+
+        model_config = ConfigDict(extra="allow")
+        id: str | int | None = None
+        robot: str
+        success: bool
+        status: str
+        message: str
+        waypoints: list[list[float]]
+        trajectory: dict[str, Any] | None
+        pdf_score: float | None
+        path_length: float | None
+        cost: float | None
+        lower_bound: float | None
+        plan_time_s: float
+        regions: list[int]
+        fallback: str | None
+        graph_status: str | None
+
+    class ErrorResponse(BaseModel):
+        """An error: what was wrong."""
+
+        detail: Any
+
+    return PlanRequest, PlanResponse, ErrorResponse
+
+
+def _internal_error(exc: Exception) -> Any:
+    """A 500 answer: the library's own errors carry a readable message, anything else only its
+    type (the traceback goes to the server log, never into the response)."""
+    from fastapi.responses import JSONResponse
+
+    _LOG.error("internal error while answering a request", exc_info=exc)
+    what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else type(exc).__name__
+    return JSONResponse(status_code=500, content={
+        "detail": f"internal error ({what}); see the server log"})
+
+
+def _add_error_handlers(app: Any) -> None:
+    """422 with the validation errors (type, location, message); 500 for anything else."""
+    from fastapi import Request
+    from fastapi.exceptions import RequestValidationError
+    from fastapi.responses import JSONResponse
+
+    from tango_planner._format import to_jsonable
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_request: Request, exc: RequestValidationError) -> Any:
         errors = [{k: v for k, v in e.items() if k in ("type", "loc", "msg")}
                   for e in exc.errors()]
-        return JSONResponse(status_code=422, content=jsonable({"detail": errors}))
-
-    def internal_error(exc: Exception) -> Any:
-        # the library's own errors carry a readable message; anything else only its type (the
-        # traceback goes to the server log, never into the response)
-        _LOG.error("internal error while answering a request", exc_info=exc)
-        what = f"{type(exc).__name__}: {exc}" if isinstance(exc, TangoError) else \
-            type(exc).__name__
-        return JSONResponse(status_code=500, content={
-            "detail": f"internal error ({what}); see the server log"})
+        return JSONResponse(status_code=422, content=to_jsonable({"detail": errors}))
 
     @app.exception_handler(Exception)
     async def _internal(_request: Request, exc: Exception) -> Any:
-        return internal_error(exc)
+        return _internal_error(exc)
+
+
+def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
+                ErrorResponse: Any) -> None:
+    """``POST /plan``, ``GET /map`` and ``GET /health``."""
+    import numpy as np
+    from fastapi import Query
+    from fastapi.responses import JSONResponse
+
+    from tango_planner._format import to_jsonable
 
     @app.post("/plan", response_model=None, summary="Plan a path",
               responses={200: {"model": PlanResponse}, 413: {"model": ErrorResponse},
@@ -265,23 +295,20 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection
-            return internal_error(exc)
-        body = {"id": query.id, "robot": robot.name,
+            return _internal_error(exc)
+        body = {"id": query.id,
                 **res.to_json(trajectory_samples=trajectory_samples)}
-        return JSONResponse(content=jsonable(body))
+        return JSONResponse(content=body)
 
     @app.get("/map", summary="Describe the served map")
     def map_info() -> Any:
         """The ``tango info --json`` object of the map."""
-        return JSONResponse(content=jsonable(planner.info()))
+        return JSONResponse(content=to_jsonable(planner.info()))
 
     @app.get("/health", summary="Liveness and counters")
     def health() -> Any:
         """``status`` ``ok``, the robot, queries answered, uptime."""
-        return JSONResponse(content=jsonable(planner.health()))
-
-    app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
-    return app
+        return JSONResponse(content=to_jsonable(planner.health()))
 
 
 #: Where the Swagger UI assets are mounted.

@@ -61,7 +61,8 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
 from tango_planner.metrics import DensityOptions, make_density, make_safe_set
 from tango_planner.metrics.safety import SafeSet
-from tango_planner.planning.plan import PlanOptions, PlanResult, plan
+from tango_planner.planning.plan import PlanOptions, PlanResult
+from tango_planner.planning.session import plan
 from tango_planner.robots import PLANAR_DEFAULTS, get_robot
 from tango_planner.robots.planar import PlanarKinematics
 from tango_planner.robots.robot import Robot
