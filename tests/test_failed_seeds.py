@@ -151,4 +151,6 @@ def test_map_without_regions_round_trips(planar3, tmp_path):
     assert len(back.regions) == 0 and back.graph.n_regions == 0
     assert back.graph.lower.shape == (0, planar3.dof)
     res = plan(back, [0.5, 1.2, 1.0], [-1.0, -1.4, -0.9])
-    assert not res.success and res.status in ("attach_failed", "start_unsafe", "goal_unsafe")
+    # the graph has nothing to offer: its status, or the RRT-Connect fallback's answer
+    assert res.status in ("attach_failed", "start_unsafe", "goal_unsafe") or (
+        res.fallback == "rrtconnect" and res.graph_status == "attach_failed")

@@ -228,7 +228,7 @@ def no_build(monkeypatch):
         raise AssertionError("work started before the output path was checked")
 
     monkeypatch.setattr(mb, "build_map", fail)
-    monkeypatch.setattr(pp, "plan", fail)
+    monkeypatch.setattr(pp.PlanningWorkspace, "plan", fail)  # every entry point's query
 
 
 def _exit_code(argv: list[str]) -> int:
