@@ -307,3 +307,29 @@ def test_connector_prefers_segments_that_keep_p(tiny_map):
         assert low_chosen >= low_plain - 1e-12 * max(1.0, abs(low_plain))
         assert verify_path(densify(np.vstack([x, e]), step), m.safe_set).ok
     assert n_cmp >= 3
+
+
+def test_options_resolved_once_for_the_robot(tiny_map):
+    """``PlanOptions.resolved`` carries what ``tango plan`` used to set itself: jerk-limited
+    timing with the robot's jerk limits at full speed, the one verification spacing, ``stop``
+    under ``--smooth``; every entry point plans with it."""
+    from tango_planner.planning.session import Planner
+    from tango_planner.planning.trajectory import TrajectoryOptions
+
+    robot = tiny_map.robot
+    r = PlanOptions().resolved(tiny_map)
+    assert r.trajectory == TrajectoryOptions(
+        method="jerk", jerk_limits=tuple(float(j) for j in robot.jerk_limits), speed=1.0,
+        max_step=0.005)
+    assert r.resolved(robot) is r and PlanOptions().resolved(robot) == r  # idempotent
+    assert PlanOptions(smooth=True).resolved(robot).trajectory == TrajectoryOptions(
+        method="stop", max_step=0.005)
+    blend = PlanOptions(max_step=0.004, trajectory=TrajectoryOptions(method="blend",
+                                                                     max_step=0.01, speed=0.5))
+    assert blend.resolved(robot).trajectory == TrajectoryOptions(method="blend",
+                                                                 max_step=0.004, speed=0.5)
+    assert Planner(tiny_map, warm=False).options == r
+    with pytest.raises(ConfigError, match="resolved"):
+        _ = PlanOptions().timing
+    with pytest.raises(ConfigError, match="solver must be one of"):
+        PlanOptions(gcs=GcsOptions(solver="mip"))
