@@ -61,6 +61,7 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
 from tango_planner.metrics import DensityOptions, make_density, make_safe_set
 from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.plan import PlanOptions, PlanResult
 from tango_planner.planning.session import plan
 from tango_planner.robots import PLANAR_DEFAULTS, get_robot
@@ -565,7 +566,8 @@ def choose_query(cspace_map: CSpaceMap, n_candidates: int = 8, min_waypoints: in
         raise ConfigError(f"need n_candidates >= 1 and min_waypoints >= 2, got {n_candidates}, "
                           f"{min_waypoints}")
     pairs = random_pairs(cspace_map.safe_set, n_candidates, rng)
-    results = [plan(cspace_map, s, g, PlanOptions()) for s, g in pairs]
+    graph_only = PlanOptions(fallback=FallbackOptions(enabled=False))  # the map's own answers
+    results = [plan(cspace_map, s, g, graph_only) for s, g in pairs]
     dist = np.linalg.norm(pairs[:, 0] - pairs[:, 1], axis=1)
     cands = tuple({"start": s.tolist(), "goal": g.tolist(), "distance": float(d),
                    "status": r.status, "n_waypoints": int(r.waypoints.shape[0]),
