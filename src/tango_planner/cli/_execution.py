@@ -103,12 +103,14 @@ def trajectory_options(args: argparse.Namespace) -> TrajectoryOptions | None:
     or TOPPRA's ``stop`` with ``--smooth``). The robot's jerk limits and the sample spacing are
     filled in by ``PlanOptions.resolved`` too.
     """
+    from tango_planner.planning.plan import DEFAULT_TIMING
     from tango_planner.planning.trajectory import TrajectoryOptions
 
     method = "blend" if args.blend else args.timing
     if method is None and args.speed == 1.0:
         return None
-    return TrajectoryOptions(method=method or "jerk", speed=args.speed)  # type: ignore[arg-type]
+    return TrajectoryOptions(method=method or DEFAULT_TIMING,  # type: ignore[arg-type]
+                             speed=args.speed)
 
 
 def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult

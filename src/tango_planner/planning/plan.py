@@ -73,8 +73,8 @@ from tango_planner.regions.polytope import Polytope
 if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
 
-__all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWorkspace",
-           "TimedPath", "VerifiedPath"]
+__all__ = ["DEFAULT_TIMING", "Attachment", "PlanOptions", "PlanResult", "PlanStatus",
+           "PlanningWorkspace", "TimedPath", "VerifiedPath"]
 
 FloatArray = NDArray[np.float64]
 #: Containment tolerance of the attach step (on ``A x ≤ b``).
@@ -83,6 +83,10 @@ _ATTACH_TOL = 1e-9
 #: 9th to 32nd nearest).
 _CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
+#: The time parameterization of every entry point unless asked otherwise: jerk-limited (Ruckig),
+#: what a controller can follow (``smooth`` queries default to ``stop``, see
+#: :meth:`PlanOptions.resolved`).
+DEFAULT_TIMING: Literal["jerk"] = "jerk"
 
 
 class PlanStatus(StrEnum):
@@ -232,7 +236,8 @@ class PlanOptions:
         PlanOptions
         """
         robot = robot_or_map.robot if isinstance(robot_or_map, CSpaceMap) else robot_or_map
-        traj = self.trajectory or TrajectoryOptions(method="stop" if self.smooth else "jerk")
+        traj = self.trajectory or TrajectoryOptions(
+            method="stop" if self.smooth else DEFAULT_TIMING)
         jerk = traj.jerk_limits
         if traj.method == "jerk" and jerk is None:
             jerk = tuple(float(j) for j in robot.jerk_limits)
