@@ -17,8 +17,9 @@ def register(sub: Any) -> None:
 
     p = sub.add_parser("plan", help="plan a verified, time-parameterized path on a map")
     p.add_argument("map", help="map file written by 'tango build'")
-    p.add_argument("--start", help="start configuration, e.g. '0.1,-0.5,1.2'")
-    p.add_argument("--goal", help="goal configuration")
+    p.add_argument("--start", metavar="Q", help="start joint configuration in rad, "
+                   "comma-separated, one value per planned joint, e.g. '0.1,-0.5,1.2'")
+    p.add_argument("--goal", metavar="Q", help="goal joint configuration in rad (as --start)")
     p.add_argument("--queries", metavar="FILE.jsonl",
                    help="batch: one JSON object per line ({\"start\": [..], \"goal\": [..], "
                         "\"id\": ..}; '-' = stdin), one JSON result per line out")
