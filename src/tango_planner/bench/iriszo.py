@@ -289,6 +289,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the benchmark, print the table (or JSON), write results.json with ``--out``."""
     from tango_planner._format import to_jsonable
     from tango_planner.bench._machine import machine_line
+    from tango_planner.io.atomic import write_text
 
     if args.points < 1 or args.check_points < 1 or args.threads < 1 or \
             (args.regions < 1 and not args.map):
@@ -304,8 +305,7 @@ def run(args: argparse.Namespace) -> int:
     obj = to_jsonable(res)
     if args.out:
         os.makedirs(args.out, exist_ok=True)
-        with open(os.path.join(args.out, "results.json"), "w") as fh:
-            json.dump(obj, fh, indent=1)
+        write_text(os.path.join(args.out, "results.json"), json.dumps(obj, indent=1))
     if args.json:
         print(json.dumps(obj))
     else:

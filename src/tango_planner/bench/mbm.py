@@ -57,6 +57,7 @@ from numpy.typing import NDArray
 
 from tango_planner.bench._scene_checks import panda7, recheck_path
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.io.atomic import write_text
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
@@ -672,11 +673,9 @@ def run(args: argparse.Namespace) -> int:
 
     def write(res: dict[str, Any]) -> tuple[dict[str, Any], str]:
         obj = to_jsonable({**res, "command": command, "machine": machine})
-        with open(os.path.join(out_dir, "results.json"), "w") as fh:
-            json.dump(obj, fh, indent=1)
+        write_text(os.path.join(out_dir, "results.json"), json.dumps(obj, indent=1))
         md = to_markdown(obj, command=command, machine=machine)
-        with open(os.path.join(out_dir, "results.md"), "w") as fh:
-            fh.write(md + "\n")
+        write_text(os.path.join(out_dir, "results.md"), md + "\n")
         return obj, md
 
     res = run_mbm(args.dir, opts, cache_dir=None if args.no_cache else

@@ -62,6 +62,7 @@ from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, TangoError
+from tango_planner.io.atomic import write_text
 
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
@@ -923,11 +924,9 @@ def run(args: argparse.Namespace) -> int:
                               if rev else "")
     obj = to_jsonable(res.to_json(command=command, machine={**machine_info(), "line": mline,
                                                             "git": rev}))
-    with open(os.path.join(out_dir, "results.json"), "w") as fh:
-        json.dump(obj, fh, indent=1)
+    write_text(os.path.join(out_dir, "results.json"), json.dumps(obj, indent=1))
     md = res.to_markdown(command=command, machine=mline)
-    with open(os.path.join(out_dir, "results.md"), "w") as fh:
-        fh.write(md + "\n")
+    write_text(os.path.join(out_dir, "results.md"), md + "\n")
     fig = res.figure(os.path.join(out_dir, "figure.png"))
     if args.json:
         print(json.dumps(obj))

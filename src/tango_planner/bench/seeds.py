@@ -192,6 +192,7 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner.bench._machine import machine_line
+    from tango_planner.io.atomic import write_text
 
     if len(args.seeds) < 1 or args.pairs < 1:
         print("tango: error: need at least one seed and one pair", file=sys.stderr)
@@ -199,14 +200,14 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out or f"bench-out/seeds-{args.robot}")
     out.mkdir(parents=True, exist_ok=True)
     log = out / "log.txt"
-    log.write_text("")
+    write_text(log, "")
     runs = []
     for seed in args.seeds:
         print(f"seed {seed} ...", file=sys.stderr, flush=True)
         runs.append(_one_seed(args, seed, out, log))
     md = report(runs, args, machine_line())
-    (out / "seeds.md").write_text(md + "\n")
-    (out / "seeds.json").write_text(json.dumps(
+    write_text(out / "seeds.md", md + "\n")
+    write_text(out / "seeds.json", json.dumps(
         {"robot": args.robot, "seeds": args.seeds, "pairs": args.pairs, "runs": runs},
         indent=1, default=str))
     print(md)

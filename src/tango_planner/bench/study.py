@@ -45,6 +45,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.io.atomic import save_figure, write_text
 from tango_planner.mapping.options import BuildOptions
 
 if TYPE_CHECKING:
@@ -778,7 +779,7 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
         axes[0].legend(fontsize=7)
         fig.tight_layout()
         p = os.path.join(out_dir, "study_q1.png")
-        fig.savefig(p, dpi=110)
+        save_figure(fig, p, dpi=110)
         plt.close(fig)
         written.append(p)
     q2 = [r for r in results if r.get("question") == "q2"]
@@ -809,7 +810,7 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
             ax.legend(fontsize=7)
         fig.tight_layout()
         p = os.path.join(out_dir, "study_q2.png")
-        fig.savefig(p, dpi=110)
+        save_figure(fig, p, dpi=110)
         plt.close(fig)
         written.append(p)
     return written
@@ -819,10 +820,7 @@ def figures(results: Sequence[dict[str, Any]], out_dir: str) -> list[str]:
 def _write_json(path: str, obj: dict[str, Any]) -> None:
     from tango_planner._format import to_jsonable
 
-    tmp = path + ".tmp"
-    with open(tmp, "w") as fh:
-        json.dump(to_jsonable(obj), fh, indent=1)
-    os.replace(tmp, path)
+    write_text(path, json.dumps(to_jsonable(obj), indent=1))
 
 
 def _draws(v: str) -> int | None:
@@ -928,8 +926,7 @@ def run(args: argparse.Namespace) -> int:
                 raise InputError(f"cannot read {f}: {exc}") from None
         results = merge_q1(results)
         md = render_markdown(results)
-        with open(os.path.join(args.out, "study.md"), "w") as fh:
-            fh.write(md + "\n")
+        write_text(os.path.join(args.out, "study.md"), md + "\n")
         figs = figures(results, args.out)
         print(md)
         print(f"\nwritten: {os.path.join(args.out, 'study.md')}, " + ", ".join(figs))

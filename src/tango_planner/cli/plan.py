@@ -195,10 +195,9 @@ def _plot(path: str, times: Any, positions: Any, p: Any, tau: float, names: Any,
     a2.set_xlabel("time [s]")
     a2.legend(fontsize=8)
     fig.tight_layout()
-    from tango_planner.io.atomic import atomic_output
+    from tango_planner.io.atomic import save_figure
 
     try:
-        with atomic_output(path) as fh:
-            fig.savefig(fh, dpi=110, format=os.path.splitext(path)[1][1:].lower())
+        save_figure(fig, path, dpi=110)
     finally:
         plt.close(fig)

@@ -21,9 +21,10 @@ import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
-__all__ = ["atomic_output", "clean_stale_temp_files", "real_target", "stale_temp_files"]
+__all__ = ["atomic_output", "clean_stale_temp_files", "real_target", "save_figure",
+           "stale_temp_files", "write_bytes", "write_text"]
 
 #: A temporary file of a live writer is never older than this (s); older ones of dead writers
 #: are removed, older ones in the pre-PID naming (``.<name>.<random>.tmp``) are reported.
@@ -72,6 +73,62 @@ def atomic_output(path: str | os.PathLike[str], mode: int = 0o644) -> Iterator[I
         except FileNotFoundError:
             pass
         raise
+
+
+def write_bytes(path: str | os.PathLike[str], data: bytes, mode: int = 0o644) -> Path:
+    """Write ``data`` to ``path`` atomically (:func:`atomic_output`); the one byte writer.
+
+    Parameters
+    ----------
+    path : path-like
+        Target (its directory must exist); a symlink is followed.
+    data : bytes
+    mode : int
+        Permission bits of the final file (default 0644: outputs are meant to be shared).
+
+    Returns
+    -------
+    Path
+        ``path`` as given.
+
+    Raises
+    ------
+    OSError
+        The directory does not exist or is not writable (no partial file is left).
+    """
+    with atomic_output(path, mode=mode) as fh:
+        fh.write(data)
+    return Path(path)
+
+
+def write_text(path: str | os.PathLike[str], text: str, mode: int = 0o644) -> Path:
+    """Write ``text`` (UTF-8) to ``path`` atomically; see :func:`write_bytes`.
+
+    Raises
+    ------
+    OSError
+        The directory does not exist or is not writable (no partial file is left).
+    """
+    return write_bytes(path, text.encode("utf-8"), mode=mode)
+
+
+def save_figure(fig: Any, path: str | os.PathLike[str], **savefig_kw: Any) -> Path:
+    """Write a matplotlib figure to ``path`` atomically (it stays open; the caller closes it).
+
+    The format comes from the file's suffix (PNG without one); ``savefig_kw`` go to
+    ``Figure.savefig`` (``dpi``, ``bbox_inches``, ...).
+
+    Raises
+    ------
+    OSError
+        The directory does not exist or is not writable (no partial file is left).
+    ValueError
+        A suffix matplotlib cannot write.
+    """
+    fmt = os.path.splitext(os.fspath(path))[1][1:].lower() or "png"
+    with atomic_output(path) as fh:
+        fig.savefig(fh, format=fmt, **savefig_kw)
+    return Path(path)
 
 
 def _alive(pid: int) -> bool:

@@ -56,6 +56,7 @@ from tango_planner import __version__
 from tango_planner._format import format_table, to_jsonable
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, InputError
+from tango_planner.io.atomic import write_text
 from tango_planner.mapping import build_map, format_summary, save_map
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions
@@ -999,12 +1000,10 @@ def write_outputs(study: Planar3Study, out_dir: Path, *, command: str,
     files = {"summary_md": out_dir / "summary.md", "summary_json": out_dir / "summary.json",
              "plan_json": out_dir / "plan.json", "map": out_dir / "planar3.tmap"}
     try:
-        files["summary_md"].write_text(summary_markdown(study) + "\n", encoding="utf-8")
-        files["summary_json"].write_text(json.dumps(summary_json(study), indent=2) + "\n",
-                                         encoding="utf-8")
-        files["plan_json"].write_text(
-            json.dumps(to_jsonable(study.query.result.to_json()), indent=2) + "\n",
-            encoding="utf-8")
+        write_text(files["summary_md"], summary_markdown(study) + "\n")
+        write_text(files["summary_json"], json.dumps(summary_json(study), indent=2) + "\n")
+        write_text(files["plan_json"],
+                   json.dumps(to_jsonable(study.query.result.to_json()), indent=2) + "\n")
     except OSError as exc:
         raise InputError(f"cannot write into {out_dir}: {exc.strerror}") from None
     save_map(study.cspace_map, files["map"])

@@ -57,12 +57,10 @@ def _save_figure(fig: Any, path: str | os.PathLike[str], **savefig_kw: Any) -> s
     ValueError
         A suffix matplotlib cannot write.
     """
-    from tango_planner.io.atomic import atomic_output
+    from tango_planner.io.atomic import save_figure
 
-    fmt = os.path.splitext(os.fspath(path))[1][1:].lower() or "png"
     try:
-        with atomic_output(path) as fh:
-            fig.savefig(fh, format=fmt, **savefig_kw)
+        save_figure(fig, path, **savefig_kw)
     finally:
         _plt().close(fig)
     return os.fspath(path)

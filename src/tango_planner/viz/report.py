@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from tango_planner.errors import InputError
-from tango_planner.io.atomic import atomic_output
+from tango_planner.io.atomic import write_text
 
 __all__ = ["Section", "append_sections", "html_image", "html_link", "html_paragraph",
            "html_pre", "html_table", "write_html_report"]
@@ -182,8 +182,7 @@ def _write_atomic(p: Path, text: str, what: str = "the report") -> None:
         The file cannot be written (the message names ``what``).
     """
     try:
-        with atomic_output(p) as fh:
-            fh.write(text.encode("utf-8"))
+        write_text(p, text)
     except OSError as exc:
         raise InputError(f"cannot write {what} to {p}: {exc.strerror}") from None
 
