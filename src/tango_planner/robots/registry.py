@@ -6,11 +6,17 @@ pools), so its back ends (pinocchio/coal objects) never need to be picklable. Th
 lives here, not in ``robot.py``, because rebuilding needs the constructors (``planar``, ``urdf``)
 that themselves import ``robot.py``; importing any ``tango_planner.robots`` module runs the
 package ``__init__``, which imports this module, so the registration is always in place.
+
+Built robots are kept in :data:`ROBOT_CACHE`, an explicit bounded LRU cache (:class:`RobotCache`,
+at most :data:`DEFAULT_CACHE_SIZE` robots, ``ROBOT_CACHE.clear()`` empties it): the only state
+of this module besides the built-in table.
 """
 
 from __future__ import annotations
 
 import copyreg
+import threading
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -25,8 +31,11 @@ from tango_planner.robots.defaults import (
 from tango_planner.robots.planar import make_planar
 from tango_planner.robots.robot import Robot, RobotSpec
 
-__all__ = ["BUILTIN_ROBOTS", "BuiltinRobot", "builtin_names", "default_gamma", "get_robot",
-           "load_robot", "robot_defaults"]
+__all__ = ["BUILTIN_ROBOTS", "DEFAULT_CACHE_SIZE", "ROBOT_CACHE", "BuiltinRobot", "RobotCache",
+           "builtin_names", "default_gamma", "get_robot", "load_robot", "robot_defaults"]
+
+#: Robots kept by :data:`ROBOT_CACHE` (a robot with a scene holds its own collision pool).
+DEFAULT_CACHE_SIZE = 32
 
 
 def _panda4(finger_opening: float = 0.0) -> Robot:
@@ -72,7 +81,72 @@ BUILTIN_ROBOTS: dict[str, BuiltinRobot] = {
     "panda7": BuiltinRobot(_panda7, "Franka Panda, all seven joints", PANDA7_DEFAULTS),
 }
 
-_CACHE: dict[RobotSpec, Robot] = {}
+
+
+class RobotCache:
+    """A bounded, thread-safe least-recently-used cache of robots, keyed by their spec.
+
+    Building a robot (parsing a URDF, loading meshes, allocating collision pools) costs 0.1-1 s,
+    so :func:`load_robot` keeps the robots it built here: the same spec gives the same
+    :class:`Robot` object while it stays cached. A robot is immutable and shareable (its
+    per-call scratch lives in its collision back ends, per thread), so sharing it is safe.
+
+    Parameters
+    ----------
+    max_size : int
+        Most robots kept (≥ 1); the least recently used one is dropped first.
+
+    Raises
+    ------
+    ConfigError
+        ``max_size`` below 1.
+    """
+
+    def __init__(self, max_size: int = DEFAULT_CACHE_SIZE) -> None:
+        if isinstance(max_size, bool) or not isinstance(max_size, int) or max_size < 1:
+            raise ConfigError(f"robot cache max_size must be an integer >= 1, got {max_size!r}")
+        self.max_size = max_size
+        self._items: OrderedDict[RobotSpec, Robot] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def __contains__(self, spec: object) -> bool:
+        return spec in self._items
+
+    def get(self, spec: RobotSpec) -> Robot | None:
+        """The cached robot of ``spec`` (now the most recently used), or ``None``."""
+        with self._lock:
+            robot = self._items.get(spec)
+            if robot is not None:
+                self._items.move_to_end(spec)
+            return robot
+
+    def put(self, spec: RobotSpec, robot: Robot) -> Robot:
+        """Cache ``robot`` under ``spec``, evicting the least recently used beyond the bound.
+
+        Returns the cached robot: an earlier one for ``spec`` (built concurrently by another
+        thread) wins, so one spec keeps one robot object.
+        """
+        with self._lock:
+            held = self._items.get(spec)
+            if held is not None:
+                self._items.move_to_end(spec)
+                return held
+            self._items[spec] = robot
+            while len(self._items) > self.max_size:
+                self._items.popitem(last=False)
+            return robot
+
+    def clear(self) -> None:
+        """Drop every cached robot (the next :func:`load_robot` builds again)."""
+        with self._lock:
+            self._items.clear()
+
+
+#: The cache :func:`load_robot` and :func:`get_robot` use (``ROBOT_CACHE.clear()`` empties it).
+ROBOT_CACHE = RobotCache()
 
 
 def builtin_names() -> list[str]:
@@ -81,7 +155,7 @@ def builtin_names() -> list[str]:
 
 
 def get_robot(name: str) -> Robot:
-    """Return the built-in robot called ``name`` (cached: robots are immutable).
+    """Return the built-in robot called ``name`` (kept in :data:`ROBOT_CACHE`).
 
     Raises
     ------
@@ -148,7 +222,7 @@ def default_gamma(robot: Robot | RobotSpec | str, metric: str) -> float:
 
 
 def load_robot(spec: RobotSpec, *, require_fingerprints: bool = False) -> Robot:
-    """Rebuild a robot from its spec (built-in, planar or URDF); cached per spec.
+    """Rebuild a robot from its spec (built-in, planar or URDF), through :data:`ROBOT_CACHE`.
 
     A spec with ``fingerprints`` (as stored in a map) is also checked against the robot's files
     as they are now (:func:`~tango_planner.robots.urdf.verify_fingerprints`).
@@ -182,8 +256,14 @@ def load_robot(spec: RobotSpec, *, require_fingerprints: bool = False) -> Robot:
 
 
 def _build(spec: RobotSpec) -> Robot:
-    if spec in _CACHE:
-        return _CACHE[spec]
+    cached = ROBOT_CACHE.get(spec)
+    if cached is not None:
+        return cached
+    return ROBOT_CACHE.put(spec, _construct(spec))
+
+
+def _construct(spec: RobotSpec) -> Robot:
+    """A new robot for ``spec`` (no cache)."""
     robot: Robot
     if spec.scene is not None:
         # the robot without the scene (cached on its own), then the world model on top
@@ -222,7 +302,6 @@ def _build(spec: RobotSpec) -> Robot:
         robot = robot_from_spec(spec)
     else:
         raise ConfigError(f"unknown robot kind {spec.kind!r} (expected builtin, planar or urdf)")
-    _CACHE[spec] = robot
     return robot
 
 
