@@ -359,3 +359,34 @@ def test_finger_opening_decides_grasp_goals(panda7):
         make_panda(7, finger_opening=0.05)
     with pytest.raises(ConfigError, match="unknown parameter"):
         load_robot(RobotSpec("planar3", params=(("finger_opening", 0.01),)))
+
+
+def test_concurrent_callers_get_the_serial_answers_on_their_own_scratch(panda7, scenes):
+    """No lock and no shared scratch: threads checking at once give the one-thread answers."""
+    import threading
+
+    robot = panda7.with_scene(scenes["mixed"])
+    rng = np.random.default_rng(7)
+    batches = [rng.uniform(robot.lower, robot.upper, size=(300, robot.dof)) for _ in range(4)]
+    expected = [(robot.collision.in_collision_loop(q), robot.world.in_collision_loop(q))
+                for q in batches]
+    got: dict[int, tuple[np.ndarray, np.ndarray, object, object]] = {}
+
+    def work(i: int) -> None:
+        for _ in range(3):
+            self_hit = robot.collision.in_collision(batches[i])
+            world_hit = robot.world.in_collision(batches[i])
+        # the scratch objects themselves (held, so no id is reused by a later thread)
+        got[i] = (self_hit, world_hit, robot.collision._scratch(), robot.world._scratch())
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for i, (self_exp, world_exp) in enumerate(expected):
+        assert np.array_equal(got[i][0], self_exp)
+        assert np.array_equal(got[i][1], world_exp)
+    assert len({id(got[i][2]) for i in got}) == 4  # one scratch per thread
+    assert len({id(got[i][3]) for i in got}) == 4
+    assert any(e[0].any() for e in expected) and any(e[1].any() for e in expected)

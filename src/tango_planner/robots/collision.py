@@ -44,6 +44,7 @@ default ``margin`` of 1 mm, which also absorbs the narrow phase's tolerances.
 from __future__ import annotations
 
 import threading
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -62,6 +63,7 @@ __all__ = [
     "BatchedCollisionCheck",
     "Capsule",
     "CapsuleFilter",
+    "ChainCapsules",
     "PinocchioCollision",
     "bounding_capsule",
     "select_collision_pairs",
@@ -217,6 +219,117 @@ def _segment_d2_lower(
     return np.where(inside, np.minimum(best, _dot(e, e)), best)
 
 
+class ChainCapsules:
+    """Bounding capsules of geometries hung on a serial chain, placed for batches of ``q``.
+
+    The part of the pre-filters shared by self-collision (:class:`CapsuleFilter`) and the
+    robot–world check (:mod:`tango_planner.robots.world`): each geometry's
+    :func:`bounding_capsule`, expressed in the rotated joint frame ``F_i`` of its chain joint
+    (see :mod:`~tango_planner.robots.kinematics`), grouped by frame so that one matrix product
+    per frame places all its capsules.
+
+    Parameters
+    ----------
+    kinematics : SerialChainKinematics
+        Chain of the reduced model.
+    model : pinocchio.Model
+        Reduced model (for joint names).
+    objects : sequence of (key, pinocchio.GeometryObject)
+        The geometries, each under a sortable key (a geometry id, a position).
+
+    Attributes
+    ----------
+    keys : tuple
+        Keys of the geometries with a capsule on the chain (or the fixed base), grouped by frame:
+        row ``i`` of every array below is ``keys[i]``.
+    position : dict
+        Key → row.
+    missing : list
+        Keys of geometries without a bounding capsule (unsupported coal type).
+    off_chain : list of (key, str, str)
+        ``(key, geometry name, joint name)`` of geometries on a joint that is not in the chain.
+    frame : ndarray of int of shape (G,)
+        0 for the fixed base, ``i + 1`` for chain joint ``i``.
+    radius, len2, bound : ndarray of shape (G,)
+        Capsule radius, squared segment length, and radius of a bounding sphere about the
+        segment's midpoint (m, m², m).
+    """
+
+    def __init__(self, kinematics: SerialChainKinematics, model: Any,
+                 objects: Sequence[tuple[Any, Any]]) -> None:
+        self.kinematics = kinematics
+        chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
+        entries: dict[Any, tuple[int, FloatArray, FloatArray, float]] = {}
+        self.missing: list[Any] = []
+        self.off_chain: list[tuple[Any, str, str]] = []
+        for key, obj in objects:
+            cap = bounding_capsule(obj)
+            joint = int(obj.parentJoint)
+            if cap is None:
+                self.missing.append(key)
+            elif joint == 0:
+                entries[key] = (0, cap.a, cap.b - cap.a, cap.radius)
+            elif model.names[joint] not in chain_index:
+                self.off_chain.append((key, str(obj.name), str(model.names[joint])))
+            else:
+                ci = chain_index[model.names[joint]]
+                r0 = kinematics.joints[ci].axis_frame
+                r0 = np.eye(3) if r0 is None else r0
+                a, b = r0.T @ cap.a, r0.T @ cap.b
+                entries[key] = (ci + 1, a, b - a, cap.radius)
+        self.keys = tuple(sorted(entries, key=lambda k: (entries[k][0], k)))
+        self.position = {k: i for i, k in enumerate(self.keys)}
+        self.frame = np.array([entries[k][0] for k in self.keys], dtype=np.intp)
+        self.start = np.array([entries[k][1] for k in self.keys]).reshape(-1, 3)
+        self.direction = np.array([entries[k][2] for k in self.keys]).reshape(-1, 3)
+        self.len2 = np.einsum("ij,ij->i", self.direction, self.direction)
+        self.radius = np.array([entries[k][3] for k in self.keys], dtype=np.float64)
+        self.bound = self.radius + 0.5 * np.sqrt(self.len2)
+        # per frame: (frame, contiguous slice of rows, stacked local (start; direction))
+        self._groups: list[tuple[int, slice, FloatArray]] = []
+        for f in sorted(set(self.frame.tolist())):
+            idx = np.flatnonzero(self.frame == f)
+            sl = slice(int(idx[0]), int(idx[-1]) + 1)
+            self._groups.append((int(f), sl, np.vstack([self.start[sl], self.direction[sl]])))
+
+    def __len__(self) -> int:
+        return len(self.keys)
+
+    def place(self, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """World segment start points and directions, each of shape ``(G, 3, n)``.
+
+        Parameters
+        ----------
+        q : ndarray of shape (n, dof)
+            One chunk of configurations.
+        """
+        n = q.shape[0]
+        n_geoms = len(self.keys)
+        start = np.empty((n_geoms, 3, n))
+        direction = np.empty((n_geoms, 3, n))
+        if n_geoms == 0 or n == 0:
+            return start, direction
+        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
+        rot_t = np.empty((3, 3, n))  # rot_t[c, r] = R[r][c]
+        for f, sl, local in self._groups:
+            k = sl.stop - sl.start
+            if f == 0:  # fixed base: constant
+                start[sl] = local[:k, :, None]
+                direction[sl] = local[k:, :, None]
+                continue
+            fr, fo = frames[f - 1]
+            for r in range(3):
+                for c in range(3):
+                    rot_t[c, r] = fr[r][c]
+            # one gemm places all capsules of this frame: (2 G_f, 3) @ (3, 3 n)
+            placed = (local @ rot_t.reshape(3, 3 * n)).reshape(2 * k, 3, n)
+            start[sl] = placed[:k]
+            for r in range(3):
+                start[sl, r] += fo[r]
+            direction[sl] = placed[k:]
+        return start, direction
+
+
 class CapsuleFilter:
     """Conservative batched pre-filter: flags configurations whose capsules may touch.
 
@@ -244,65 +357,25 @@ class CapsuleFilter:
             raise ConfigError(f"margin must be >= 0, got {margin}")
         self.kinematics = kinematics
         self.margin = float(margin)
-        chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
         objs = geom_model.geometryObjects
-        # per geometry: (chain index or -1 for the fixed base, a_F, d_F, |d|², radius)
-        self._geoms: dict[int, tuple[int, FloatArray, FloatArray, float, float]] = {}
-        self.unfiltered_pairs: list[int] = []
-        pairs: list[tuple[int, int, int, float]] = []
-        for k, pair in enumerate(geom_model.collisionPairs):
-            ids = (int(pair.first), int(pair.second))
-            ok = True
-            for gid in ids:
-                if gid in self._geoms:
-                    continue
-                cap = bounding_capsule(objs[gid])
-                if cap is None:
-                    ok = False
-                    continue
-                joint = int(objs[gid].parentJoint)
-                if joint == 0:
-                    ci, a, b = -1, cap.a, cap.b
-                else:
-                    name = model.names[joint]
-                    if name not in chain_index:
-                        raise ConfigError(f"geometry {objs[gid].name!r} hangs on joint {name!r}, "
-                                          "which is not in the kinematic chain")
-                    ci = chain_index[name]
-                    r0 = kinematics.joints[ci].axis_frame
-                    r0 = np.eye(3) if r0 is None else r0
-                    a, b = r0.T @ cap.a, r0.T @ cap.b
-                d = b - a
-                self._geoms[gid] = (ci, a, d, float(d @ d), cap.radius)
-            if not ok or any(g not in self._geoms for g in ids):
-                self.unfiltered_pairs.append(k)
-                continue
-            reach = self._geoms[ids[0]][4] + self._geoms[ids[1]][4] + self.margin
-            pairs.append((k, ids[0], ids[1], reach * reach))
-        self._pairs = pairs
-        order = sorted(self._geoms, key=lambda g: (self._geoms[g][0], g))  # grouped by frame
-        pos = {gid: i for i, gid in enumerate(order)}
-        self._g_frame = np.array([self._geoms[g][0] + 1 for g in order], dtype=np.intp)
-        self._g_start = np.array([self._geoms[g][1] for g in order]).reshape(-1, 3)
-        self._g_dir = np.array([self._geoms[g][2] for g in order]).reshape(-1, 3)
-        self._g_len2 = np.array([self._geoms[g][3] for g in order])
-        self._p_first = np.array([pos[p[1]] for p in pairs], dtype=np.intp)
-        self._p_second = np.array([pos[p[2]] for p in pairs], dtype=np.intp)
-        self._p_reach2 = np.array([p[3] for p in pairs])
-        radius = np.array([self._geoms[g][4] for g in order])
-        bound = radius + 0.5 * np.sqrt(self._g_len2) if order else radius
-        sphere = (
-            bound[self._p_first] + bound[self._p_second] + self.margin
-            if pairs else np.zeros(0)
-        )
+        pair_ids = [(int(p.first), int(p.second)) for p in geom_model.collisionPairs]
+        gids = list(dict.fromkeys(g for ids in pair_ids for g in ids))
+        self.capsules = caps = ChainCapsules(kinematics, model, [(g, objs[g]) for g in gids])
+        if caps.off_chain:
+            _, geom_name, joint_name = caps.off_chain[0]
+            raise ConfigError(f"geometry {geom_name!r} hangs on joint {joint_name!r}, "
+                              "which is not in the kinematic chain")
+        pos = caps.position
+        self.unfiltered_pairs = [k for k, ids in enumerate(pair_ids)
+                                 if any(g not in pos for g in ids)]
+        pairs = [ids for ids in pair_ids if all(g in pos for g in ids)]
+        self._n_pairs = len(pairs)
+        self._p_first = np.array([pos[a] for a, _ in pairs], dtype=np.intp)
+        self._p_second = np.array([pos[b] for _, b in pairs], dtype=np.intp)
+        reach = caps.radius[self._p_first] + caps.radius[self._p_second] + self.margin
+        self._p_reach2 = reach * reach
+        sphere = caps.bound[self._p_first] + caps.bound[self._p_second] + self.margin
         self._p_sphere2 = sphere * sphere
-        # geometries grouped by frame (0 = fixed base; contiguous slices), stacked (start; dir)
-        self._frame_groups: list[tuple[int, slice, FloatArray]] = []
-        for f in sorted(set(self._g_frame.tolist())):
-            idx = np.flatnonzero(self._g_frame == f)
-            local = np.vstack([self._g_start[idx], self._g_dir[idx]])
-            sl = slice(int(idx[0]), int(idx[-1]) + 1)
-            self._frame_groups.append((int(f), sl, local))
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags, shape ``(n,)``: ``False`` only where no checked pair can be in contact.
@@ -316,30 +389,9 @@ class CapsuleFilter:
         if self.unfiltered_pairs:
             return np.ones(n, dtype=bool)
         out = np.zeros(n, dtype=bool)
-        if n == 0 or not self._pairs:
+        if n == 0 or not self._n_pairs:
             return out
-        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
-        n_geoms = len(self._g_len2)
-        # world capsules, geometry-major: start/direction[g, r, :]
-        start = np.empty((n_geoms, 3, n))
-        direction = np.empty((n_geoms, 3, n))
-        rot_t = np.empty((3, 3, n))  # rot_t[c, r] = R[r][c]
-        for f, sl, local in self._frame_groups:
-            k = sl.stop - sl.start
-            if f == 0:  # fixed base: constant
-                start[sl] = local[:k, :, None]
-                direction[sl] = local[k:, :, None]
-                continue
-            fr, fo = frames[f - 1]
-            for r in range(3):
-                for c in range(3):
-                    rot_t[c, r] = fr[r][c]
-            # one gemm places all capsules of this frame: (2 G_f, 3) @ (3, 3 n)
-            placed = (local @ rot_t.reshape(3, 3 * n)).reshape(2 * k, 3, n)
-            start[sl] = placed[:k]
-            for r in range(3):
-                start[sl, r] += fo[r]
-            direction[sl] = placed[k:]
+        start, direction = self.capsules.place(q)
         centre = start + 0.5 * direction
         # cheap cull on the capsules' bounding spheres, all pairs and configurations at once
         p1, p2 = self._p_first, self._p_second
@@ -350,13 +402,13 @@ class CapsuleFilter:
         if kk.size == 0:
             return out
         g1, g2 = p1[kk], p2[kk]
+        len2 = self.capsules.len2
         d2 = _segment_d2_lower(  # rows (m, 3) of the near (pair, configuration) entries
-            start[g1, :, bb], direction[g1, :, bb], self._g_len2[g1],
-            start[g2, :, bb], direction[g2, :, bb], self._g_len2[g2],
+            start[g1, :, bb], direction[g1, :, bb], len2[g1],
+            start[g2, :, bb], direction[g2, :, bb], len2[g2],
         )
         out[bb[d2 <= self._p_reach2[kk]]] = True
         return out
-
 
 
 def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
@@ -399,6 +451,15 @@ class _PreFilter(Protocol):
         ...
 
 
+@dataclass
+class _Scratch:
+    """One thread's pinocchio scratch: the pool of the parallel check, Data and GeometryData."""
+
+    pool: Any
+    data: Any
+    gdata: Any
+
+
 class BatchedCollisionCheck:
     """Exact batched checking of a pinocchio geometry model's pairs behind an optional filter.
 
@@ -408,6 +469,10 @@ class BatchedCollisionCheck:
     configurations the filter cannot prove free, and the per-configuration reference loop.
     Subclasses validate with :meth:`_check_batching`, build their geometry model, then call
     :meth:`_init_batching`.
+
+    Thread-safe without a lock, as pinocchio's Model/Data split: the models and the pre-filter
+    are shared and only read; each calling thread gets its own scratch (``GeometryPool``,
+    ``Data``, ``GeometryData``) on its first check, so concurrent callers never share one.
     """
 
     model: Any
@@ -429,7 +494,7 @@ class BatchedCollisionCheck:
     def _init_batching(self, model: Any, geom_model: Any, pairs: tuple[tuple[str, str], ...],
                        pre_filter: _PreFilter | None, *, n_threads: int, chunk: int,
                        min_filter_batch: int) -> None:
-        """Keep the models and settings; allocate pinocchio's pool and scratch data."""
+        """Keep the (shared, read-only) models and settings; scratch is made per thread."""
         import pinocchio as pin
 
         self._pin = pin
@@ -441,11 +506,20 @@ class BatchedCollisionCheck:
         self.chunk = int(chunk)
         self.min_filter_batch = int(min_filter_batch)
         self._dof = int(model.nq)
-        self._pool = pin.GeometryPool(model, geom_model, self.n_threads)
-        self._data = model.createData()
-        self._gdata = pin.GeometryData(geom_model)
-        # pinocchio's pool and data are scratch space: serialise concurrent callers
-        self._lock = threading.Lock()
+        # pinocchio's Model/Data split: the models above are shared by every caller; the pool
+        # and the Data/GeometryData written by each check are per-thread scratch
+        self._local = threading.local()
+
+    def _scratch(self) -> _Scratch:
+        """This thread's pinocchio scratch (made on its first check)."""
+        scratch: _Scratch | None = getattr(self._local, "scratch", None)
+        if scratch is None:
+            pin = self._pin
+            scratch = _Scratch(pool=pin.GeometryPool(self.model, self.geom_model, self.n_threads),
+                               data=self.model.createData(),
+                               gdata=pin.GeometryData(self.geom_model))
+            self._local.scratch = scratch
+        return scratch
 
     @property
     def n_pairs(self) -> int:
@@ -469,15 +543,23 @@ class BatchedCollisionCheck:
 
     def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
         res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._pool, np.asfortranarray(block.T), True, False
+            self.n_threads, self._scratch().pool, np.asfortranarray(block.T), True, False
         )
         return np.asarray(res, dtype=bool)
 
     def _exact_chunks(self, q: FloatArray, out: NDArray[np.bool_]) -> NDArray[np.bool_]:
-        """``out[:] =`` the exact flags of every configuration, chunk by chunk (lock held)."""
+        """``out[:] =`` the exact flags of every configuration, chunk by chunk."""
         for s in range(0, q.shape[0], self.chunk):
             out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
         return out
+
+    def _compute_one(self, qi: FloatArray) -> tuple[bool, Any]:
+        """``pinocchio.computeCollisions`` at one configuration: (any contact, this thread's
+        GeometryData holding the per-pair results)."""
+        sc = self._scratch()
+        hit = self._pin.computeCollisions(self.model, sc.data, self.geom_model, sc.gdata, qi,
+                                          False)
+        return bool(hit), sc.gdata
 
     def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
         """Collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``.
@@ -496,17 +578,16 @@ class BatchedCollisionCheck:
         out = np.zeros(n, dtype=bool)
         if self.n_pairs == 0 or n == 0:
             return out
-        with self._lock:
-            if self.filter is None or n < self.min_filter_batch:
-                return self._exact_chunks(q, out)
-            todo = np.concatenate([
-                s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
-                for s in range(0, n, self.chunk)
-            ])
-            # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
-            for s in range(0, todo.size, self.chunk):
-                idx = todo[s : s + self.chunk]
-                out[idx] = self._exact(q[idx])
+        if self.filter is None or n < self.min_filter_batch:
+            return self._exact_chunks(q, out)
+        todo = np.concatenate([
+            s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
+            for s in range(0, n, self.chunk)
+        ])
+        # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
+        for s in range(0, todo.size, self.chunk):
+            idx = todo[s : s + self.chunk]
+            out[idx] = self._exact(q[idx])
         return out
 
     def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
@@ -521,8 +602,7 @@ class BatchedCollisionCheck:
         out = np.zeros(q.shape[0], dtype=bool)
         if self.n_pairs == 0:
             return out
-        with self._lock:
-            return self._exact_chunks(q, out)
+        return self._exact_chunks(q, out)
 
     def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
         """Reference implementation: one ``pinocchio.computeCollisions`` call per configuration.
@@ -538,11 +618,8 @@ class BatchedCollisionCheck:
         out = np.zeros(q.shape[0], dtype=bool)
         if self.n_pairs == 0:
             return out
-        with self._lock:
-            for i, qi in enumerate(q):
-                out[i] = self._pin.computeCollisions(
-                    self.model, self._data, self.geom_model, self._gdata, qi, False
-                )
+        for i, qi in enumerate(q):
+            out[i] = self._compute_one(qi)[0]
         return out
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
@@ -556,12 +633,9 @@ class BatchedCollisionCheck:
         q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
         if self.n_pairs == 0:
             return []
-        with self._lock:
-            self._pin.computeCollisions(
-                self.model, self._data, self.geom_model, self._gdata, q2[0], False
-            )
-            return [self._pairs[k] for k, res in enumerate(self._gdata.collisionResults)
-                    if res.isCollision()]
+        _, gdata = self._compute_one(q2[0])
+        return [self._pairs[k] for k, res in enumerate(gdata.collisionResults)
+                if res.isCollision()]
 
 
 class PinocchioCollision(BatchedCollisionCheck):

@@ -41,7 +41,7 @@ from tango_planner.robots.collision import (
     DEFAULT_MARGIN,
     DEFAULT_MIN_FILTER_BATCH,
     BatchedCollisionCheck,
-    bounding_capsule,
+    ChainCapsules,
 )
 from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
 
@@ -89,29 +89,9 @@ class _WorldFilter:
 
     def __init__(self, kinematics: SerialChainKinematics, model: Any, geoms: list[Any],
                  scene: Scene, margin: float) -> None:
-        chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
-        self.kinematics = kinematics
-        self.ok = True
-        frame, start, direction, radius = [], [], [], []
-        for g in geoms:
-            cap = bounding_capsule(g)
-            name = model.names[int(g.parentJoint)]
-            if cap is None or name not in chain_index:
-                self.ok = False
-                return
-            ci = chain_index[name]
-            r0 = kinematics.joints[ci].axis_frame
-            r0 = np.eye(3) if r0 is None else r0
-            a, b = r0.T @ cap.a, r0.T @ cap.b
-            frame.append(ci)
-            start.append(a)
-            direction.append(b - a)
-            radius.append(cap.radius)
-        self._frame = np.array(frame, dtype=np.intp)
-        self._start = np.array(start).reshape(-1, 3)
-        self._dir = np.array(direction).reshape(-1, 3)
-        self._radius = np.array(radius)
-        self._bound = self._radius + 0.5 * np.linalg.norm(self._dir, axis=1)
+        self.capsules = ChainCapsules(kinematics, model, list(enumerate(geoms)))
+        # every movable geometry needs a capsule on the chain, else there is no filter
+        self.ok = not (self.capsules.missing or self.capsules.off_chain)
         centres, rots, halves = [], [], []
         for obj in scene.objects:
             c, h = obj.local_box()
@@ -124,46 +104,37 @@ class _WorldFilter:
         self._w_half = np.array(halves).reshape(-1, 3)
         self._w_bound = np.linalg.norm(self._w_half, axis=1)
         self.margin = float(margin)
-        self._groups = [(int(f), np.flatnonzero(self._frame == f))
-                        for f in sorted(set(frame))]
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)``: ``False`` only where no capsule can touch any object's box."""
         n = q.shape[0]
         n_w = self._w_centre.shape[0]
+        n_g = len(self.capsules)
         out = np.zeros(n, dtype=bool)
-        if n == 0 or n_w == 0 or self._frame.size == 0:
+        if n == 0 or n_w == 0 or n_g == 0:
             return out
-        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
-        n_g = self._frame.size
-        start = np.empty((n_g, 3, n))
-        direction = np.empty((n_g, 3, n))
-        rot = np.empty((3, 3, n))
-        for f, idx in self._groups:
-            fr, fo = frames[f]
-            for r in range(3):
-                for c in range(3):
-                    rot[r, c] = fr[r][c]
-            # (k, 3) local points @ R^T for every configuration: placed[k, r, n]
-            start[idx] = np.einsum("kc,rcn->krn", self._start[idx], rot)
-            direction[idx] = np.einsum("kc,rcn->krn", self._dir[idx], rot)
-            for r in range(3):
-                start[idx, r] += fo[r]
+        start, direction = self.capsules.place(q)
         centre = (start + 0.5 * direction).transpose(0, 2, 1).reshape(n_g * n, 3)  # (G n, 3)
         # bounding-sphere cull over (geometry, configuration, object): |c - w|² expanded into
         # one matrix product; the expansion's round-off (~1e-15 m²) is covered by the 1e-9 slack
         wc = self._w_centre
         dist2 = (np.einsum("ij,ij->i", centre, centre)[:, None] - 2.0 * (centre @ wc.T)
                  + np.einsum("ij,ij->i", wc, wc)[None, :]).reshape(n_g, n, n_w)
-        reach = self._bound[:, None] + self._w_bound[None, :] + self.margin
+        reach = self.capsules.bound[:, None] + self._w_bound[None, :] + self.margin
         gg, bb, ww = np.nonzero(dist2 <= (reach * reach + 1e-9)[:, None, :])
         if gg.size == 0:
             return out
-        # slab test of the segment against the inflated box, in the object's frame
+        out[bb[self._segment_meets_box(start[gg, :, bb], direction[gg, :, bb], gg, ww)]] = True
+        return out
+
+    def _segment_meets_box(self, p0: FloatArray, d0: FloatArray, gg: NDArray[np.intp],
+                           ww: NDArray[np.intp]) -> NDArray[np.bool_]:
+        """Slab test of segments ``p0 + t d0`` (rows ``(m, 3)``) against the boxes ``ww``
+        inflated by capsule radius ``gg`` plus the margin, in the object's frame."""
         rt = self._w_rot[ww]  # (m, 3, 3): columns = object axes in the base frame
-        p = np.einsum("mrc,mr->mc", rt, start[gg, :, bb] - self._w_centre[ww])
-        d = np.einsum("mrc,mr->mc", rt, direction[gg, :, bb])
-        h = self._w_half[ww] + (self._radius[gg] + self.margin)[:, None]
+        p = np.einsum("mrc,mr->mc", rt, p0 - self._w_centre[ww])
+        d = np.einsum("mrc,mr->mc", rt, d0)
+        h = self._w_half[ww] + (self.capsules.radius[gg] + self.margin)[:, None]
         small = np.abs(d) < 1e-12
         with np.errstate(divide="ignore", invalid="ignore"):
             inv = 1.0 / np.where(small, 1.0, d)
@@ -174,9 +145,8 @@ class _WorldFilter:
         inside_par = ~small | (np.abs(p) <= h)  # a parallel axis must already be in its slab
         t_lo = np.maximum(lo.max(axis=1), 0.0)
         t_hi = np.minimum(hi.min(axis=1), 1.0)
-        hit = np.all(inside_par, axis=1) & (t_lo <= t_hi)
-        out[bb[hit]] = True
-        return out
+        hit: NDArray[np.bool_] = np.all(inside_par, axis=1) & (t_lo <= t_hi)
+        return hit
 
 
 class WorldCollision(BatchedCollisionCheck):
