@@ -44,7 +44,7 @@ default ``margin`` of 1 mm, which also absorbs the narrow phase's tolerances.
 from __future__ import annotations
 
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -57,6 +57,7 @@ if TYPE_CHECKING:
     from tango_planner.robots.kinematics import SerialChainKinematics
 
 __all__ = [
+    "CAPSULE_FITS",
     "DEFAULT_COLLISION_CHUNK",
     "DEFAULT_MARGIN",
     "DEFAULT_MIN_FILTER_BATCH",
@@ -134,39 +135,61 @@ def _fit_capsule(points: FloatArray) -> Capsule:
     return best[1]
 
 
+def _points_capsule(points: Any) -> Capsule | None:
+    pts = np.asarray(points, dtype=np.float64)
+    return _fit_capsule(pts.reshape(-1, 3)) if pts.size else None
+
+
+def _box_capsule(g: Any) -> Capsule:
+    h = np.asarray(g.halfSide, dtype=np.float64)
+    return _fit_capsule(np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+                        * h)
+
+
+def _axis_capsule(g: Any) -> Capsule:
+    # a cylinder / cone of radius r lies inside the capsule of radius r on its axis segment
+    e = np.array([0.0, 0.0, float(g.halfLength)])
+    return Capsule(-e, e, float(g.radius))
+
+
+def _ball_capsule(radius: float) -> Capsule:
+    return Capsule(np.zeros(3), np.zeros(3), float(radius))
+
+
+#: How each coal geometry kind is enclosed, in its own frame: (coal class name, fit), tried in
+#: order (the first base class that matches wins); the one dispatch on coal geometry types.
+CAPSULE_FITS: tuple[tuple[str, Callable[[Any], Capsule | None]], ...] = (
+    ("BVHModelBase", lambda g: _points_capsule(g.vertices())),
+    ("ConvexBase", lambda g: _points_capsule(g.points())),
+    ("Box", _box_capsule),
+    ("Sphere", lambda g: _ball_capsule(g.radius)),
+    ("Capsule", _axis_capsule),
+    ("Cylinder", _axis_capsule),
+    ("Cone", _axis_capsule),
+    ("Ellipsoid", lambda g: _ball_capsule(float(np.max(g.radii)))),
+)
+
+
 def bounding_capsule(geometry_object: Any) -> Capsule | None:
     """A capsule containing a pinocchio ``GeometryObject``, in its parent joint's frame.
 
-    Supports coal meshes (``BVHModel*``), convex meshes, boxes, spheres, capsules, cylinders,
-    cones and ellipsoids; returns ``None`` for anything else (such pairs are never skipped).
+    Supports the coal geometry kinds of :data:`CAPSULE_FITS` (meshes ``BVHModel*``, convex
+    meshes, boxes, spheres, capsules, cylinders, cones and ellipsoids); returns ``None`` for
+    anything else (such pairs are never skipped).
     """
     import coal
 
     g = geometry_object.geometry
+    local: Capsule | None = None
+    for kind, fit in CAPSULE_FITS:
+        if isinstance(g, getattr(coal, kind)):
+            local = fit(g)
+            break
+    if local is None:
+        return None
     placement = geometry_object.placement
     rot = np.asarray(placement.rotation)
     trans = np.asarray(placement.translation)
-    local: Capsule | None = None
-    if isinstance(g, coal.BVHModelBase):
-        pts = np.asarray(g.vertices(), dtype=np.float64)
-        local = _fit_capsule(pts) if pts.size else None
-    elif isinstance(g, coal.ConvexBase):
-        pts = np.asarray(g.points(), dtype=np.float64)
-        local = _fit_capsule(pts) if pts.size else None
-    elif isinstance(g, coal.Box):
-        h = np.asarray(g.halfSide, dtype=np.float64)
-        corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
-        local = _fit_capsule(corners)
-    elif isinstance(g, coal.Sphere):
-        local = Capsule(np.zeros(3), np.zeros(3), float(g.radius))
-    elif isinstance(g, (coal.Capsule, coal.Cylinder, coal.Cone)):
-        # a cylinder / cone of radius r lies inside the capsule of radius r on its axis segment
-        e = np.array([0.0, 0.0, float(g.halfLength)])
-        local = Capsule(-e, e, float(g.radius))
-    elif isinstance(g, coal.Ellipsoid):
-        local = Capsule(np.zeros(3), np.zeros(3), float(np.max(g.radii)))
-    if local is None:
-        return None
     return Capsule(rot @ local.a + trans, rot @ local.b + trans, local.radius)
 
 

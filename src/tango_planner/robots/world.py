@@ -43,7 +43,7 @@ from tango_planner.robots.collision import (
     BatchedCollisionCheck,
     ChainCapsules,
 )
-from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
+from tango_planner.scenes.scene import Scene, SceneObject
 
 if TYPE_CHECKING:
     from tango_planner.robots.collision import PinocchioCollision
@@ -59,29 +59,19 @@ WORLD_PREFIX = "world/"
 def coal_geometry(obj: SceneObject) -> Any:
     """The coal collision geometry of a scene object (in the object's own frame).
 
+    Dispatched by the object's own class (:meth:`SceneObject.coal_geometry
+    <tango_planner.scenes.scene.SceneObject.coal_geometry>`).
+
     Raises
     ------
     InputError
         An object type coal cannot represent here.
     """
-    import coal
-
-    if isinstance(obj, Box):
-        return coal.Box(*(float(v) for v in obj.size))
-    if isinstance(obj, Cylinder):
-        return coal.Cylinder(obj.radius, obj.length)
-    if isinstance(obj, Sphere):
-        return coal.Sphere(obj.radius)
-    if isinstance(obj, Mesh):
-        assert obj.faces is not None
-        bvh = coal.BVHModelOBBRSS()
-        verts = obj.scaled_vertices
-        bvh.beginModel(int(obj.faces.shape[0]), int(verts.shape[0]))
-        bvh.addVertices(np.ascontiguousarray(verts))
-        bvh.addTriangles(np.ascontiguousarray(obj.faces, dtype=np.int64))
-        bvh.endModel()
-        return bvh
-    raise InputError(f"{obj.label}: unsupported scene object type {type(obj).__name__}")
+    try:
+        return obj.coal_geometry()
+    except NotImplementedError:
+        raise InputError(f"{obj.label}: unsupported scene object type {type(obj).__name__}"
+                         ) from None
 
 
 class _WorldFilter:

@@ -187,11 +187,48 @@ class SceneObject:
     """Base of the obstacle types: a unique ``name`` and a ``pose`` in the base frame.
 
     Equality and hashing are by :meth:`to_dict` (the canonical value).
+
+    Every shape is dispatched once, through its own class (as Drake's ``ShapeReifier``, but
+    with the shape knowing its back ends): the dictionary fields it reads
+    (:attr:`dict_keys`, :attr:`required_keys`, :meth:`from_fields`), its coal collision
+    geometry (:meth:`coal_geometry`, used by :mod:`tango_planner.robots.world`), how it is drawn
+    (:meth:`primitive` or :meth:`triangles`, used by :mod:`tango_planner.viz.meshcat_view`) and
+    its bounding box (:meth:`local_box`). A new shape is one subclass here plus its entry in
+    :data:`OBJECT_TYPES`.
     """
 
     type_name: ClassVar[str] = ""
+    #: Geometry keys of the shape's dictionary, and those it cannot do without.
+    dict_keys: ClassVar[frozenset[str]] = frozenset()
+    required_keys: ClassVar[tuple[str, ...]] = ()
     name: str
     pose: Pose
+
+    @classmethod
+    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
+                    base_dir: str | Path | None) -> SceneObject:
+        """The object from its dictionary's geometry fields (keys already checked)."""
+        raise NotImplementedError
+
+    def coal_geometry(self) -> Any:
+        """The coal collision geometry of the object, in its own frame."""
+        raise NotImplementedError
+
+    def primitive(self) -> tuple[str, tuple[float, ...]] | None:
+        """The shape as a primitive ``(kind, dimensions)`` for a viewer, in Drake's constructor
+        order (``("box", (x, y, z))``, ``("sphere", (r,))``, ``("cylinder", (r, length))``);
+        ``None`` for a triangle mesh (see :meth:`triangles`)."""
+        return None
+
+    def triangles(self) -> tuple[FloatArray, NDArray[np.int64]]:
+        """Vertices ``(k, 3)`` in m in the object's frame and triangles ``(f, 3)``, for a shape
+        without a :meth:`primitive`."""
+        raise NotImplementedError
+
+    @property
+    def embedded_size(self) -> tuple[int, int]:
+        """``(vertices, triangles)`` the object embeds in a map (0, 0 for a primitive)."""
+        return 0, 0
 
     def _check_base(self) -> None:
         if not isinstance(self.name, str) or not self.name or len(self.name) > 256:
@@ -252,9 +289,24 @@ class Box(SceneObject):
     """
 
     type_name: ClassVar[str] = "box"
+    dict_keys: ClassVar[frozenset[str]] = frozenset({"size"})
+    required_keys: ClassVar[tuple[str, ...]] = ("size",)
     name: str
     size: FloatArray
     pose: Pose = field(default_factory=Pose)
+
+    @classmethod
+    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
+                    base_dir: str | Path | None) -> Box:
+        return cls(name=name, pose=pose, size=d["size"])
+
+    def coal_geometry(self) -> Any:
+        import coal
+
+        return coal.Box(*(float(v) for v in self.size))
+
+    def primitive(self) -> tuple[str, tuple[float, ...]]:
+        return "box", tuple(float(v) for v in self.size)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -293,10 +345,25 @@ class Cylinder(SceneObject):
     """
 
     type_name: ClassVar[str] = "cylinder"
+    dict_keys: ClassVar[frozenset[str]] = frozenset({"radius", "length"})
+    required_keys: ClassVar[tuple[str, ...]] = ("radius", "length")
     name: str
     radius: float
     length: float
     pose: Pose = field(default_factory=Pose)
+
+    @classmethod
+    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
+                    base_dir: str | Path | None) -> Cylinder:
+        return cls(name=name, pose=pose, radius=d["radius"], length=d["length"])
+
+    def coal_geometry(self) -> Any:
+        import coal
+
+        return coal.Cylinder(self.radius, self.length)
+
+    def primitive(self) -> tuple[str, tuple[float, ...]]:
+        return "cylinder", (self.radius, self.length)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -338,9 +405,24 @@ class Sphere(SceneObject):
     """
 
     type_name: ClassVar[str] = "sphere"
+    dict_keys: ClassVar[frozenset[str]] = frozenset({"radius"})
+    required_keys: ClassVar[tuple[str, ...]] = ("radius",)
     name: str
     radius: float
     pose: Pose = field(default_factory=Pose)
+
+    @classmethod
+    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
+                    base_dir: str | Path | None) -> Sphere:
+        return cls(name=name, pose=pose, radius=d["radius"])
+
+    def coal_geometry(self) -> Any:
+        import coal
+
+        return coal.Sphere(self.radius)
+
+    def primitive(self) -> tuple[str, tuple[float, ...]]:
+        return "sphere", (self.radius,)
 
     def __post_init__(self) -> None:
         self._check_base()
@@ -422,6 +504,7 @@ class Mesh(SceneObject):
     """
 
     type_name: ClassVar[str] = "mesh"
+    dict_keys: ClassVar[frozenset[str]] = frozenset({"path", "scale", "vertices", "faces"})
     name: str
     path: str = ""
     scale: FloatArray = field(default_factory=lambda: np.ones(3))
@@ -469,6 +552,41 @@ class Mesh(SceneObject):
         object.__setattr__(self, "vertices", _readonly(verts))
         object.__setattr__(self, "faces", _readonly(faces, np.int64))
 
+    @classmethod
+    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
+                    base_dir: str | Path | None) -> Mesh:
+        path = d.get("path", "")
+        if not isinstance(path, str):
+            raise InputError(f"mesh {name!r}: path must be a string, got {path!r:.80}")
+        scale = d.get("scale", [1.0, 1.0, 1.0])
+        if "vertices" in d or "faces" in d:
+            return cls(name=name, pose=pose, path=path, scale=scale,
+                       vertices=d.get("vertices"), faces=d.get("faces"))
+        if path and base_dir is not None and not Path(path).is_absolute():
+            path = str(Path(base_dir) / path)
+        return cls(name=name, pose=pose, path=path, scale=scale)
+
+    def coal_geometry(self) -> Any:
+        """An OBBRSS ``BVHModel`` of the triangles (a surface; see the module notes)."""
+        import coal
+
+        verts, faces = self.triangles()
+        bvh = coal.BVHModelOBBRSS()
+        bvh.beginModel(int(faces.shape[0]), int(verts.shape[0]))
+        bvh.addVertices(np.ascontiguousarray(verts))
+        bvh.addTriangles(np.ascontiguousarray(faces, dtype=np.int64))
+        bvh.endModel()
+        return bvh
+
+    def triangles(self) -> tuple[FloatArray, NDArray[np.int64]]:
+        assert self.faces is not None
+        return self.scaled_vertices, self.faces
+
+    @property
+    def embedded_size(self) -> tuple[int, int]:
+        assert self.vertices is not None and self.faces is not None
+        return int(self.vertices.shape[0]), int(self.faces.shape[0])
+
     @property
     def scaled_vertices(self) -> FloatArray:
         """Vertices in m in the object's frame, ``(k, 3)``."""
@@ -490,8 +608,9 @@ class Mesh(SceneObject):
                 "vertices": self.vertices.tolist(), "faces": self.faces.tolist()}
 
 
+#: The registered shapes, by ``type_name`` (the dictionary's ``type``): the one table of them.
 OBJECT_TYPES: dict[str, type[SceneObject]] = {
-    "box": Box, "cylinder": Cylinder, "sphere": Sphere, "mesh": Mesh,
+    cls.type_name: cls for cls in (Box, Cylinder, Sphere, Mesh)
 }
 
 
@@ -528,15 +647,16 @@ class Scene:
         seen: set[str] = set()
         for obj in objs:
             if not isinstance(obj, SceneObject) or type(obj) not in OBJECT_TYPES.values():
-                raise InputError(f"scene {self.name!r}: objects must be Box, Cylinder, Sphere "
-                                 f"or Mesh, got {type(obj).__name__}")
+                kinds = [c.__name__ for c in OBJECT_TYPES.values()]
+                raise InputError(f"scene {self.name!r}: objects must be "
+                                 f"{', '.join(kinds[:-1])} or {kinds[-1]}, "
+                                 f"got {type(obj).__name__}")
             if obj.name in seen:
                 raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
                                  "(names must be unique)")
             seen.add(obj.name)
-        meshes = [o for o in objs if isinstance(o, Mesh)]
-        n_v = sum(int(m.vertices.shape[0]) for m in meshes if m.vertices is not None)
-        n_f = sum(int(m.faces.shape[0]) for m in meshes if m.faces is not None)
+        n_v = sum(o.embedded_size[0] for o in objs)
+        n_f = sum(o.embedded_size[1] for o in objs)
         if n_v > MAX_MESH_VERTICES or n_f > MAX_MESH_FACES:
             raise InputError(f"scene {self.name!r}: its meshes have {n_v} vertices and {n_f} "
                              f"triangles in all; at most {MAX_MESH_VERTICES} and "
@@ -653,17 +773,6 @@ class Scene:
         return scene
 
 
-_OBJECT_KEYS: dict[str, frozenset[str]] = {
-    "box": frozenset({"size"}),
-    "cylinder": frozenset({"radius", "length"}),
-    "sphere": frozenset({"radius"}),
-    "mesh": frozenset({"path", "scale", "vertices", "faces"}),
-}
-_REQUIRED: dict[str, tuple[str, ...]] = {
-    "box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "mesh": (),
-}
-
-
 def object_from_dict(d: Any, index: int, base_dir: str | Path | None = None) -> SceneObject:
     """One scene object from its dictionary (see :meth:`Scene.from_dict`).
 
@@ -683,28 +792,15 @@ def object_from_dict(d: Any, index: int, base_dir: str | Path | None = None) -> 
         raise InputError(f"scene object {name!r}: unknown type {kind!r:.40} (expected one of "
                          f"{', '.join(OBJECT_TYPES)})")
     label = f"{kind} {name!r}"
-    allowed = _OBJECT_KEYS[kind] | {"name", "type", "position", "quaternion"}
+    cls = OBJECT_TYPES[kind]
+    allowed = cls.dict_keys | {"name", "type", "position", "quaternion"}
     unknown = set(d) - allowed
     if unknown:
         raise InputError(f"{label}: unknown key(s) {', '.join(sorted(map(str, unknown)))} "
                          f"(a {kind} has {', '.join(sorted(allowed))})")
-    missing = [k for k in _REQUIRED[kind] if k not in d]
+    missing = [k for k in cls.required_keys if k not in d]
     if missing:
         raise InputError(f"{label}: missing {', '.join(missing)}")
     pose = Pose(d.get("position", [0.0, 0.0, 0.0]), d.get("quaternion", [0.0, 0.0, 0.0, 1.0]),
                 owner=label)
-    if kind == "box":
-        return Box(name=name, pose=pose, size=d["size"])
-    if kind == "cylinder":
-        return Cylinder(name=name, pose=pose, radius=d["radius"], length=d["length"])
-    if kind == "sphere":
-        return Sphere(name=name, pose=pose, radius=d["radius"])
-    path = d.get("path", "")
-    if not isinstance(path, str):
-        raise InputError(f"{label}: path must be a string, got {path!r:.80}")
-    if "vertices" in d or "faces" in d:
-        return Mesh(name=name, pose=pose, path=path, scale=d.get("scale", [1.0, 1.0, 1.0]),
-                    vertices=d.get("vertices"), faces=d.get("faces"))
-    if path and base_dir is not None and not Path(path).is_absolute():
-        path = str(Path(base_dir) / path)
-    return Mesh(name=name, pose=pose, path=path, scale=d.get("scale", [1.0, 1.0, 1.0]))
+    return cls.from_fields(name, pose, d, base_dir)

@@ -41,6 +41,9 @@ __all__ = ["ViewObstacle", "scene_obstacles", "view_html", "write_view"]
 
 #: Colour of scene objects (grey-blue, translucent).
 SCENE_RGBA = (0.45, 0.55, 0.7, 0.55)
+#: The primitives drawn, with their number of sizes; each is Drake's shape of that name
+#: (``box`` → ``pydrake.geometry.Box(x, y, z)``, ``capsule`` → ``Capsule(radius, length)``, ...).
+VIEW_PRIMITIVES = {"box": 3, "sphere": 1, "cylinder": 2, "capsule": 2, "ellipsoid": 3}
 
 FloatArray = NDArray[np.float64]
 
@@ -53,10 +56,11 @@ class ViewObstacle:
     ----------
     name : str
         Unique name (letters, digits, ``_``, ``-``).
-    shape : {"box", "sphere", "cylinder"}
+    shape : {"box", "sphere", "cylinder", "capsule", "ellipsoid"}
+        One of :data:`VIEW_PRIMITIVES`.
     size : tuple of float
-        Box: full side lengths ``(x, y, z)`` in m; sphere: ``(radius,)``; cylinder:
-        ``(radius, length)`` along its z axis.
+        Box: full side lengths ``(x, y, z)`` in m; sphere: ``(radius,)``; cylinder and capsule:
+        ``(radius, length)`` along its z axis; ellipsoid: the three semi-axes.
     pose : tuple of float
         Row-major 4×4 homogeneous transform world ← obstacle (16 values); default identity.
     rgba : tuple of float
@@ -70,10 +74,10 @@ class ViewObstacle:
     rgba: tuple[float, float, float, float] = (0.8, 0.2, 0.2, 0.6)
 
     def __post_init__(self) -> None:
-        n = {"box": 3, "sphere": 1, "cylinder": 2}.get(self.shape)
+        n = VIEW_PRIMITIVES.get(self.shape)
         if n is None:
-            raise InputError(f"obstacle {self.name!r}: shape must be box, sphere or cylinder, "
-                             f"got {self.shape!r}")
+            raise InputError(f"obstacle {self.name!r}: shape must be one of "
+                             f"{', '.join(VIEW_PRIMITIVES)}, got {self.shape!r}")
         if len(self.size) != n or not all(np.isfinite(s) and s > 0 for s in self.size):
             raise InputError(f"obstacle {self.name!r}: a {self.shape} needs {n} positive sizes, "
                              f"got {self.size}")
@@ -85,29 +89,30 @@ def _view_name(name: str) -> str:
     return "".join(c if c.isalnum() or c in "_-" else "_" for c in name) or "object"
 
 
+def _pose_matrix(pose: Any) -> FloatArray:
+    """The 4×4 homogeneous transform of a scene :class:`~tango_planner.scenes.scene.Pose`."""
+    out = np.eye(4)
+    out[:3, :3] = pose.rotation
+    out[:3, 3] = pose.position
+    return out
+
+
 def scene_obstacles(scene: Scene) -> list[ViewObstacle]:
-    """The boxes, spheres and cylinders of ``scene`` as :class:`ViewObstacle` values.
+    """The objects of ``scene`` drawn as primitives, as :class:`ViewObstacle` values.
 
-    Meshes are left out (:func:`view_html` draws them as triangle meshes); names are made of
-    letters, digits, ``_`` and ``-`` (other characters become ``_``), prefixed ``scene-``.
+    Each object says how it is drawn (:meth:`SceneObject.primitive
+    <tango_planner.scenes.scene.SceneObject.primitive>`); objects without a primitive (meshes)
+    are left out (:func:`view_html` draws their triangles). Names are made of letters, digits,
+    ``_`` and ``-`` (other characters become ``_``), prefixed ``scene-``.
     """
-    from tango_planner.scenes.scene import Box, Cylinder, Sphere
-
     out = []
     for obj in scene.objects:
-        pose = np.eye(4)
-        pose[:3, :3] = obj.pose.rotation
-        pose[:3, 3] = obj.pose.position
-        flat = tuple(float(v) for v in pose.ravel())
-        name = "scene-" + _view_name(obj.name)
-        if isinstance(obj, Box):
-            out.append(ViewObstacle(name, "box", tuple(float(v) for v in obj.size), flat,
-                                    SCENE_RGBA))
-        elif isinstance(obj, Sphere):
-            out.append(ViewObstacle(name, "sphere", (obj.radius,), flat, SCENE_RGBA))
-        elif isinstance(obj, Cylinder):
-            out.append(ViewObstacle(name, "cylinder", (obj.radius, obj.length), flat,
-                                    SCENE_RGBA))
+        prim = obj.primitive()
+        if prim is None:
+            continue
+        flat = tuple(float(v) for v in _pose_matrix(obj.pose).ravel())
+        out.append(ViewObstacle("scene-" + _view_name(obj.name), prim[0], prim[1], flat,
+                                SCENE_RGBA))
     return out
 
 
@@ -276,72 +281,90 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
     meshcat = geometry.Meshcat()
     try:
         meshcat.Delete()
-        prefix = "/tango/robot"
-        paths = scene.add_objects(meshcat, geometry, prefix)
-        n_frames = max(int(np.ceil(trajectory.duration_s * fps)), 0) + 1
-        times = np.arange(n_frames) / fps
-        q, _, _ = trajectory.sample(times)
-        anim = geometry.MeshcatAnimation(fps)
-        for f in range(n_frames):
-            for path, X in zip(paths, scene.poses(q[f]), strict=True):
-                anim.SetTransform(f, path, dmath.RigidTransform(X))
-        # the first pose as the static state too (seen before the animation starts)
-        for path, X in zip(paths, scene.poses(q[0]), strict=True):
-            meshcat.SetTransform(path, dmath.RigidTransform(X))
-        anim.set_autoplay(True)
-        anim.set_loop_mode(geometry.MeshcatAnimation.LoopMode.kLoopRepeat)
-        meshcat.SetAnimation(anim)
-        # TCP path of the executed motion (dense samples)
-        dense = trajectory.sample(np.linspace(0.0, trajectory.duration_s,
-                                              max(200, 4 * n_frames)))[0]
-        tcp = np.asarray(robot.tcp_position(dense), dtype=np.float64)
-        if tcp.shape[1] == 2:
-            tcp = np.column_stack([tcp, np.full(tcp.shape[0], 0.002)])
-        meshcat.SetLine("/tango/tcp_path", tcp.T.copy(), 4.0, geometry.Rgba(1.0, 0.5, 0.0, 1.0))
-        planar = robot.kinematics.n_task == 2
-        marker = 0.07 if planar else 0.02
-        for name, x, rgba in (("start", tcp[0], (0.85, 0.1, 0.1, 1.0)),
-                              ("goal", tcp[-1], (0.1, 0.7, 0.2, 1.0))):
-            meshcat.SetObject(f"/tango/{name}", geometry.Sphere(marker), geometry.Rgba(*rgba))
-            meshcat.SetTransform(f"/tango/{name}", dmath.RigidTransform(x))
+        n_frames = _animate_robot(meshcat, geometry, dmath, scene, trajectory, fps)
+        _draw_tcp_path(meshcat, geometry, dmath, robot, trajectory, n_frames)
         drawn = list(obstacles)
         if robot.scene is not None:
             drawn += scene_obstacles(robot.scene)
-            from tango_planner.scenes.scene import Mesh
-
-            for obj in robot.scene.objects:
-                if isinstance(obj, Mesh):
-                    assert obj.faces is not None
-                    verts = obj.pose.transform(obj.scaled_vertices)
-                    meshcat.SetTriangleMesh(
-                        f"/tango/obstacles/scene-{_view_name(obj.name)}",
-                        np.ascontiguousarray(verts.T), np.ascontiguousarray(obj.faces.T),
-                        geometry.Rgba(*SCENE_RGBA))
+            _draw_scene_triangles(meshcat, geometry, robot.scene)
         for ob in drawn:
-            shape = {"box": lambda s: geometry.Box(*s), "sphere": lambda s: geometry.Sphere(*s),
-                     "cylinder": lambda s: geometry.Cylinder(*s)}[ob.shape](ob.size)
             path = f"/tango/obstacles/{ob.name}"
-            meshcat.SetObject(path, shape, geometry.Rgba(*ob.rgba))
+            meshcat.SetObject(path, getattr(geometry, ob.shape.capitalize())(*ob.size),
+                              geometry.Rgba(*ob.rgba))
             meshcat.SetTransform(path, dmath.RigidTransform(np.asarray(ob.pose).reshape(4, 4)))
-        # the camera (StaticHtml keeps scene-tree properties, not SetCameraPose): its position
-        # relative to /Cameras/default, in the viewer's y-up frame (x, z, −y)
-        if planar:
-            reach = float(np.sum(robot.kinematics.link_lengths))  # type: ignore[attr-defined]
-            offset = np.array([0.0, -0.35 * reach, 1.6 * reach])
-        else:
-            offset = np.array([1.5, -1.5, 0.45])
-        meshcat.SetProperty("/Cameras/default/rotated/<object>", "position",
-                            [float(offset[0]), float(offset[2]), float(-offset[1])])
+        _set_camera(meshcat, robot)
         html: str = meshcat.StaticHtml()
     finally:
         del meshcat
-    if title:
-        import html as html_mod
-        import re
+    return _with_title(html, title) if title else html
 
-        html = re.sub(r"<title>[^<]*</title>", lambda _: f"<title>{html_mod.escape(title)}"
-                      "</title>", html, count=1)
-    return html
+
+def _animate_robot(meshcat: Any, geometry: Any, dmath: Any, scene: _UrdfScene | _PlanarScene,
+                   trajectory: Trajectory, fps: float) -> int:
+    """The robot's objects and one animation key frame per frame; returns the frame count."""
+    paths = scene.add_objects(meshcat, geometry, "/tango/robot")
+    n_frames = max(int(np.ceil(trajectory.duration_s * fps)), 0) + 1
+    q, _, _ = trajectory.sample(np.arange(n_frames) / fps)
+    anim = geometry.MeshcatAnimation(fps)
+    for f in range(n_frames):
+        for path, X in zip(paths, scene.poses(q[f]), strict=True):
+            anim.SetTransform(f, path, dmath.RigidTransform(X))
+    # the first pose as the static state too (seen before the animation starts)
+    for path, X in zip(paths, scene.poses(q[0]), strict=True):
+        meshcat.SetTransform(path, dmath.RigidTransform(X))
+    anim.set_autoplay(True)
+    anim.set_loop_mode(geometry.MeshcatAnimation.LoopMode.kLoopRepeat)
+    meshcat.SetAnimation(anim)
+    return n_frames
+
+
+def _draw_tcp_path(meshcat: Any, geometry: Any, dmath: Any, robot: Robot,
+                   trajectory: Trajectory, n_frames: int) -> None:
+    """The TCP path of the executed motion (dense samples) and start/goal markers."""
+    dense = trajectory.sample(np.linspace(0.0, trajectory.duration_s,
+                                          max(200, 4 * n_frames)))[0]
+    tcp = np.asarray(robot.tcp_position(dense), dtype=np.float64)
+    if tcp.shape[1] == 2:
+        tcp = np.column_stack([tcp, np.full(tcp.shape[0], 0.002)])
+    meshcat.SetLine("/tango/tcp_path", tcp.T.copy(), 4.0, geometry.Rgba(1.0, 0.5, 0.0, 1.0))
+    marker = 0.07 if robot.kinematics.n_task == 2 else 0.02
+    for name, x, rgba in (("start", tcp[0], (0.85, 0.1, 0.1, 1.0)),
+                          ("goal", tcp[-1], (0.1, 0.7, 0.2, 1.0))):
+        meshcat.SetObject(f"/tango/{name}", geometry.Sphere(marker), geometry.Rgba(*rgba))
+        meshcat.SetTransform(f"/tango/{name}", dmath.RigidTransform(x))
+
+
+def _draw_scene_triangles(meshcat: Any, geometry: Any, scene: Scene) -> None:
+    """The scene objects without a primitive (meshes), as triangle meshes in the base frame."""
+    for obj in scene.objects:
+        if obj.primitive() is not None:
+            continue
+        verts, faces = obj.triangles()
+        meshcat.SetTriangleMesh(
+            f"/tango/obstacles/scene-{_view_name(obj.name)}",
+            np.ascontiguousarray(obj.pose.transform(verts).T), np.ascontiguousarray(faces.T),
+            geometry.Rgba(*SCENE_RGBA))
+
+
+def _set_camera(meshcat: Any, robot: Robot) -> None:
+    """The camera (StaticHtml keeps scene-tree properties, not SetCameraPose): its position
+    relative to /Cameras/default, in the viewer's y-up frame (x, z, −y)."""
+    if robot.kinematics.n_task == 2:
+        reach = float(np.sum(robot.kinematics.link_lengths))  # type: ignore[attr-defined]
+        offset = np.array([0.0, -0.35 * reach, 1.6 * reach])
+    else:
+        offset = np.array([1.5, -1.5, 0.45])
+    meshcat.SetProperty("/Cameras/default/rotated/<object>", "position",
+                        [float(offset[0]), float(offset[2]), float(-offset[1])])
+
+
+def _with_title(html: str, title: str) -> str:
+    """``html`` with its ``<title>`` replaced by ``title`` (plain text, escaped)."""
+    import html as html_mod
+    import re
+
+    return re.sub(r"<title>[^<]*</title>", lambda _: f"<title>{html_mod.escape(title)}"
+                  "</title>", html, count=1)
 
 
 def write_view(path: str | os.PathLike[str], robot: Robot, trajectory: Trajectory, *,
