@@ -352,8 +352,6 @@ class SerialChainKinematics:
             Unknown frame; a joint of an unsupported type (continuous, spherical, free-flyer,
             helical, ...); a joint that does not move the TCP frame (lock it).
         """
-        import pinocchio as pin
-
         if not model.existFrame(tcp_frame):
             names = [f.name for f in model.frames]
             raise ConfigError(
@@ -361,70 +359,12 @@ class SerialChainKinematics:
                 + ", ".join(names)
             )
         frame = model.frames[model.getFrameId(tcp_frame)]
-        chain: list[int] = []
-        j = int(frame.parentJoint)
-        while j > 0:
-            chain.append(j)
-            j = int(model.parents[j])
-        chain.reverse()
-        off_chain = [model.names[i] for i in range(1, model.njoints) if i not in chain]
-        if off_chain:
-            raise ConfigError(
-                f"joints {', '.join(off_chain)} do not move the TCP frame {tcp_frame!r}; "
-                "hint: lock them (locked={name: value})"
-            )
-        if not chain:
-            raise ConfigError(f"no joint moves the TCP frame {tcp_frame!r}")
         joints: list[ChainJoint] = []
         r0_prev = np.eye(3)
-        for i in chain:
-            jm = model.joints[i]
-            name = model.names[i]
-            if jm.nq != 1 or jm.nv != 1:
-                raise ConfigError(
-                    f"joint {name!r} has type {jm.shortname()} (nq={jm.nq}, nv={jm.nv}); only "
-                    "one-DoF revolute and prismatic joints are supported (hint: continuous joints "
-                    "need a revolute joint with finite limits)"
-                )
-            jd = jm.createData()
-            qfull = np.zeros(model.nq)  # calc reads q[idx_q]
-            jm.calc(jd, qfull)
-            s = np.asarray(jd.S, dtype=np.float64).reshape(6)
-            lin, ang = s[:3], s[3:]
-            kind: Literal["revolute", "prismatic"]
-            if np.linalg.norm(lin) < 1e-12 and abs(np.linalg.norm(ang) - 1.0) < 1e-9:
-                kind, axis = "revolute", ang
-            elif np.linalg.norm(ang) < 1e-12 and abs(np.linalg.norm(lin) - 1.0) < 1e-9:
-                kind, axis = "prismatic", lin
-            else:
-                raise ConfigError(
-                    f"joint {name!r} of type {jm.shortname()} is neither a pure rotation nor a "
-                    "pure translation; only revolute and prismatic joints are supported"
-                )
-            # check the joint really is exp(S q) (guards against unexpected joint types)
-            qt = 0.7
-            qfull[jm.idx_q] = qt
-            jm.calc(jd, qfull)
-            expected = pin.exp6(pin.Motion(s * qt))
-            if not np.allclose(jd.M.homogeneous, expected.homogeneous, atol=1e-12):
-                raise ConfigError(
-                    f"joint {name!r} ({jm.shortname()}) is not a screw motion exp(S q)"
-                )
-            r0 = _axis_frame(axis)
-            placement = model.jointPlacements[i]
-            rot = r0_prev.T @ placement.rotation @ r0
-            trans = r0_prev.T @ placement.translation
-            joints.append(
-                ChainJoint(
-                    name=name,
-                    kind=kind,
-                    rotation=_readonly(_snap(rot)),
-                    translation=_readonly(_snap(trans)),
-                    q_index=int(jm.idx_q),
-                    axis_frame=_readonly(r0),
-                )
-            )
-            r0_prev = r0
+        for i in _tcp_chain(model, int(frame.parentJoint), tcp_frame):
+            joints.append(_chain_joint(model, i, r0_prev))
+            assert joints[-1].axis_frame is not None
+            r0_prev = joints[-1].axis_frame
         tcp = r0_prev.T @ frame.placement.translation
         return cls(joints, tcp, chunk=chunk)
 
@@ -613,6 +553,84 @@ class SerialChainKinematics:
                 ]
             )
         return tcp, cols
+
+
+def _tcp_chain(model: Any, parent_joint: int, tcp_frame: str) -> list[int]:
+    """Joint ids from the base to ``parent_joint``; every joint of ``model`` must be on it.
+
+    Raises
+    ------
+    ConfigError
+        A joint off the chain (it does not move the TCP), or no joint at all.
+    """
+    chain: list[int] = []
+    j = parent_joint
+    while j > 0:
+        chain.append(j)
+        j = int(model.parents[j])
+    chain.reverse()
+    off_chain = [model.names[i] for i in range(1, model.njoints) if i not in chain]
+    if off_chain:
+        raise ConfigError(
+            f"joints {', '.join(off_chain)} do not move the TCP frame {tcp_frame!r}; "
+            "hint: lock them (locked={name: value})"
+        )
+    if not chain:
+        raise ConfigError(f"no joint moves the TCP frame {tcp_frame!r}")
+    return chain
+
+
+def _chain_joint(model: Any, i: int, r0_prev: FloatArray) -> ChainJoint:
+    """Joint ``i`` of ``model`` folded into the chain after a frame rotated by ``r0_prev``.
+
+    Raises
+    ------
+    ConfigError
+        Not a one-DoF joint, neither a pure rotation nor a pure translation, or not a screw
+        motion ``exp(S q)``.
+    """
+    import pinocchio as pin
+
+    jm = model.joints[i]
+    name = model.names[i]
+    if jm.nq != 1 or jm.nv != 1:
+        raise ConfigError(
+            f"joint {name!r} has type {jm.shortname()} (nq={jm.nq}, nv={jm.nv}); only "
+            "one-DoF revolute and prismatic joints are supported (hint: continuous joints "
+            "need a revolute joint with finite limits)"
+        )
+    jd = jm.createData()
+    qfull = np.zeros(model.nq)  # calc reads q[idx_q]
+    jm.calc(jd, qfull)
+    s = np.asarray(jd.S, dtype=np.float64).reshape(6)
+    lin, ang = s[:3], s[3:]
+    kind: Literal["revolute", "prismatic"]
+    if np.linalg.norm(lin) < 1e-12 and abs(np.linalg.norm(ang) - 1.0) < 1e-9:
+        kind, axis = "revolute", ang
+    elif np.linalg.norm(ang) < 1e-12 and abs(np.linalg.norm(lin) - 1.0) < 1e-9:
+        kind, axis = "prismatic", lin
+    else:
+        raise ConfigError(
+            f"joint {name!r} of type {jm.shortname()} is neither a pure rotation nor a "
+            "pure translation; only revolute and prismatic joints are supported"
+        )
+    # check the joint really is exp(S q) (guards against unexpected joint types)
+    qt = 0.7
+    qfull[jm.idx_q] = qt
+    jm.calc(jd, qfull)
+    expected = pin.exp6(pin.Motion(s * qt))
+    if not np.allclose(jd.M.homogeneous, expected.homogeneous, atol=1e-12):
+        raise ConfigError(f"joint {name!r} ({jm.shortname()}) is not a screw motion exp(S q)")
+    r0 = _axis_frame(axis)
+    placement = model.jointPlacements[i]
+    return ChainJoint(
+        name=name,
+        kind=kind,
+        rotation=_readonly(_snap(r0_prev.T @ placement.rotation @ r0)),
+        translation=_readonly(_snap(r0_prev.T @ placement.translation)),
+        q_index=int(jm.idx_q),
+        axis_frame=_readonly(r0),
+    )
 
 
 def _readonly(a: FloatArray) -> FloatArray:

@@ -387,26 +387,139 @@ def load_urdf_robot(
     DependencyMissingError
         pinocchio is not installed.
     """
-    pin = _pin()
+    urdf_path, srdf_path = _existing_files(urdf, srdf)
+    model = _parse_urdf(urdf_path, tcp_frame)
+    locked_items = _resolve_locked(model, locked, urdf_path, srdf_path, srdf_state)
+    reduced, rgeom = _reduce(model, urdf_path, srdf_path, locked_items,
+                             _package_dirs(urdf_path, package_dirs) if collision else None)
+    kin = SerialChainKinematics.from_pinocchio(reduced, tcp_frame)
+    active, lower, upper, vel, acc = _active_limits(reduced, kin, name, velocity_limits,
+                                                    acceleration_limits)
+    coll = (PinocchioCollision(reduced, rgeom, kinematics=kin, n_threads=collision_threads)
+            if rgeom is not None and len(rgeom.collisionPairs) > 0 else None)
+    params = _spec_params(collision, collision_threads, active, vel, acc, package_dirs)
+    spec = _urdf_spec(name, urdf_path, srdf_path, tcp_frame, locked_items, params,
+                      rgeom if coll is not None else None)
+    return Robot(
+        name=name, joint_names=tuple(active), lower=lower, upper=upper, velocity_limits=vel,
+        acceleration_limits=acc, locked=locked_items, tcp_frame=tcp_frame, kinematics=kin,
+        collision=coll, spec=spec,
+    )
+
+
+def _existing_files(urdf: str | os.PathLike[str],
+                    srdf: str | os.PathLike[str] | None) -> tuple[Path, Path | None]:
+    """The URDF and SRDF paths, checked to be files (``ConfigError`` otherwise)."""
     urdf_path = Path(urdf)
     if not urdf_path.is_file():
         raise ConfigError(f"URDF file not found: {urdf_path}")
     srdf_path = None if srdf is None else Path(srdf)
     if srdf_path is not None and not srdf_path.is_file():
         raise ConfigError(f"SRDF file not found: {srdf_path}")
-    dirs = _package_dirs(urdf_path, package_dirs)
+    return urdf_path, srdf_path
+
+
+def _parse_urdf(urdf_path: Path, tcp_frame: str) -> Any:
+    """The full pinocchio model of the URDF, which must have the frame ``tcp_frame``.
+
+    Raises
+    ------
+    ConfigError
+        The URDF cannot be parsed, or it has no such frame (the message lists its links).
+    """
+    pin = _pin()
     try:
         model = pin.buildModelFromUrdf(str(urdf_path))
     except (RuntimeError, ValueError) as exc:
         raise ConfigError(f"could not parse URDF {urdf_path}: {exc}") from None
-    joint_names = [model.names[i] for i in range(1, model.njoints)]
     if not model.existFrame(tcp_frame):
         links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
         raise ConfigError(
             f"unknown TCP frame {tcp_frame!r} in {urdf_path.name}; links are: {', '.join(links)}"
         )
+    return model
 
-    # ---- resolve locked joints
+
+def _active_limits(
+    reduced: Any, kin: SerialChainKinematics, name: str,
+    velocity_limits: ArrayLike | Mapping[str, float] | None,
+    acceleration_limits: ArrayLike | Mapping[str, float] | None,
+) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Active joint names (in ``q`` order), position, velocity and acceleration limits.
+
+    Raises
+    ------
+    ConfigError
+        Infinite position limits, or bad velocity/acceleration limits (see :func:`_limits`).
+    """
+    active = [j.name for j in sorted(kin.joints, key=lambda j: j.q_index)]
+    lower = np.array(reduced.lowerPositionLimit, dtype=np.float64)
+    upper = np.array(reduced.upperPositionLimit, dtype=np.float64)
+    if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
+        raise ConfigError(f"robot {name!r}: every active joint needs finite URDF limits")
+    vel = _limits(
+        velocity_limits, active, np.array(reduced.velocityLimit, dtype=np.float64),
+        "velocity_limits",
+    )
+    acc = _limits(
+        acceleration_limits, active, np.full(len(active), DEFAULT_ACCELERATION_LIMIT),
+        "acceleration_limits",
+    )
+    return active, lower, upper, vel, acc
+
+
+def _spec_params(collision: bool, collision_threads: int, active: Sequence[str],
+                 vel: np.ndarray, acc: np.ndarray,
+                 package_dirs: Sequence[str | os.PathLike[str]] | None
+                 ) -> tuple[tuple[str, float], ...]:
+    """The spec's ``params``, sorted by name: they record every choice of the load, so that
+    :func:`robot_from_spec` (and so ``load_robot(spec)``) rebuilds the same robot."""
+    params: list[tuple[str, float]] = [(_PARAM_COLLISION, 1.0 if collision else 0.0)]
+    params += [(_PARAM_THREADS, float(collision_threads))]
+    params += [(_PARAM_VEL + j, float(v)) for j, v in zip(active, vel, strict=True)]
+    params += [(_PARAM_ACC + j, float(a)) for j, a in zip(active, acc, strict=True)]
+    params += [
+        (_PARAM_PKG + str(Path(d).resolve()), float(i))
+        for i, d in enumerate(package_dirs or [])
+    ]
+    return tuple(sorted(params))
+
+
+def _urdf_spec(name: str, urdf_path: Path, srdf_path: Path | None, tcp_frame: str,
+               locked_items: tuple[tuple[str, float], ...],
+               params: tuple[tuple[str, float], ...], geom: Any) -> RobotSpec:
+    """The ``"urdf"`` spec of a loaded robot, with the fingerprints of its files (the
+    collision meshes of ``geom`` when it has a collision model).
+
+    Raises
+    ------
+    ConfigError
+        A file cannot be read to fingerprint it.
+    """
+    try:
+        fingerprints = _fingerprints(urdf_path, srdf_path, geom)
+    except OSError as exc:
+        raise ConfigError(f"robot {name!r}: cannot read its files to fingerprint them: {exc}"
+                          ) from None
+    return RobotSpec(
+        name=name, kind="urdf", urdf=str(urdf_path.resolve()),
+        srdf=None if srdf_path is None else str(srdf_path.resolve()), tcp_frame=tcp_frame,
+        locked=locked_items, params=params, fingerprints=fingerprints,
+    )
+
+
+def _resolve_locked(model: Any, locked: Mapping[str, float | None] | Sequence[str] | None,
+                    urdf_path: Path, srdf_path: Path | None,
+                    srdf_state: str) -> tuple[tuple[str, float], ...]:
+    """The locked joints with their values (SRDF state for ``None``), in the URDF's order.
+
+    Raises
+    ------
+    ConfigError
+        Unknown joint, a value missing (no SRDF, or not in its state), a joint of more than one
+        coordinate, or a value outside the joint's URDF limits.
+    """
+    joint_names = [model.names[i] for i in range(1, model.njoints)]
     requested: dict[str, float | None]
     if locked is None:
         requested = {}
@@ -439,8 +552,7 @@ def load_urdf_robot(
                     f"({srdf_path.name}); hint: give a value explicitly"
                 )
             v = state[jn]
-        jid = model.getJointId(jn)
-        jm = model.joints[jid]
+        jm = model.joints[model.getJointId(jn)]
         if jm.nq != 1:
             raise ConfigError(f"cannot lock joint {jn!r} of type {jm.shortname()} (nq={jm.nq})")
         lo = float(model.lowerPositionLimit[jm.idx_q])
@@ -450,17 +562,31 @@ def load_urdf_robot(
                 f"locked joint {jn!r} = {v} is outside its URDF limits [{lo}, {hi}]"
             )
         values[jn] = float(v)
-    locked_items = tuple((jn, values[jn]) for jn in joint_names if jn in values)
+    return tuple((jn, values[jn]) for jn in joint_names if jn in values)
+
+
+def _reduce(model: Any, urdf_path: Path, srdf_path: Path | None,
+            locked_items: tuple[tuple[str, float], ...],
+            package_dirs: list[str] | None) -> tuple[Any, Any]:
+    """The reduced model and, with ``package_dirs`` (collision wanted), its collision geometry
+    with the pairs to check (SRDF's disabled pairs and rigid pairs removed; ``None`` when the
+    URDF has fewer than two collision geometries).
+
+    Raises
+    ------
+    ConfigError
+        The collision geometry cannot be loaded, or the SRDF cannot be applied.
+    """
+    pin = _pin()
     q_ref = pin.neutral(model)
     for jn, v in locked_items:
         q_ref[model.joints[model.getJointId(jn)].idx_q] = v
     lock_ids = [model.getJointId(jn) for jn, _ in locked_items]
-
-    # ---- geometry and reduction
     geom = None
-    if collision:
+    if package_dirs is not None:
         try:
-            geom = pin.buildGeomFromUrdf(model, str(urdf_path), pin.COLLISION, package_dirs=dirs)
+            geom = pin.buildGeomFromUrdf(model, str(urdf_path), pin.COLLISION,
+                                         package_dirs=package_dirs)
         except (RuntimeError, ValueError, OSError) as exc:
             raise ConfigError(
                 f"could not load the collision geometry of {urdf_path}: {exc}; hint: check "
@@ -468,76 +594,17 @@ def load_urdf_robot(
             ) from None
         if geom.ngeoms < 2:
             geom = None
-    if geom is not None:
-        geom.addAllCollisionPairs()
-        if srdf_path is not None:
-            try:
-                pin.removeCollisionPairs(model, geom, str(srdf_path))
-            except (RuntimeError, ValueError) as exc:
-                raise ConfigError(f"could not apply SRDF {srdf_path}: {exc}") from None
-        reduced, rgeom = pin.buildReducedModel(model, geom, lock_ids, q_ref)
-        select_collision_pairs(reduced, rgeom)
-    else:
-        reduced = pin.buildReducedModel(model, lock_ids, q_ref)
-        rgeom = None
-
-    kin = SerialChainKinematics.from_pinocchio(reduced, tcp_frame)
-    active = [j.name for j in sorted(kin.joints, key=lambda j: j.q_index)]
-    lower = np.array(reduced.lowerPositionLimit, dtype=np.float64)
-    upper = np.array(reduced.upperPositionLimit, dtype=np.float64)
-    if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
-        raise ConfigError(f"robot {name!r}: every active joint needs finite URDF limits")
-    vel = _limits(
-        velocity_limits, active, np.array(reduced.velocityLimit, dtype=np.float64),
-        "velocity_limits",
-    )
-    acc = _limits(
-        acceleration_limits, active, np.full(len(active), DEFAULT_ACCELERATION_LIMIT),
-        "acceleration_limits",
-    )
-    coll = None
-    if rgeom is not None and len(rgeom.collisionPairs) > 0:
-        coll = PinocchioCollision(
-            reduced, rgeom, kinematics=kin, n_threads=collision_threads
-        )
-
-    # the spec records every choice, so load_robot(spec) rebuilds this robot
-    params: list[tuple[str, float]] = [(_PARAM_COLLISION, 1.0 if collision else 0.0)]
-    params += [(_PARAM_THREADS, float(collision_threads))]
-    params += [(_PARAM_VEL + j, float(v)) for j, v in zip(active, vel, strict=True)]
-    params += [(_PARAM_ACC + j, float(a)) for j, a in zip(active, acc, strict=True)]
-    params += [
-        (_PARAM_PKG + str(Path(d).resolve()), float(i))
-        for i, d in enumerate(package_dirs or [])
-    ]
-    try:
-        fingerprints = _fingerprints(urdf_path, srdf_path, rgeom if coll is not None else None)
-    except OSError as exc:
-        raise ConfigError(f"robot {name!r}: cannot read its files to fingerprint them: {exc}"
-                          ) from None
-    spec = RobotSpec(
-        name=name,
-        kind="urdf",
-        urdf=str(urdf_path.resolve()),
-        srdf=None if srdf_path is None else str(srdf_path.resolve()),
-        tcp_frame=tcp_frame,
-        locked=locked_items,
-        params=tuple(sorted(params)),
-        fingerprints=fingerprints,
-    )
-    return Robot(
-        name=name,
-        joint_names=tuple(active),
-        lower=lower,
-        upper=upper,
-        velocity_limits=vel,
-        acceleration_limits=acc,
-        locked=locked_items,
-        tcp_frame=tcp_frame,
-        kinematics=kin,
-        collision=coll,
-        spec=spec,
-    )
+    if geom is None:
+        return pin.buildReducedModel(model, lock_ids, q_ref), None
+    geom.addAllCollisionPairs()
+    if srdf_path is not None:
+        try:
+            pin.removeCollisionPairs(model, geom, str(srdf_path))
+        except (RuntimeError, ValueError) as exc:
+            raise ConfigError(f"could not apply SRDF {srdf_path}: {exc}") from None
+    reduced, rgeom = pin.buildReducedModel(model, geom, lock_ids, q_ref)
+    select_collision_pairs(reduced, rgeom)
+    return reduced, rgeom
 
 
 def robot_from_spec(spec: RobotSpec) -> Robot:
