@@ -507,12 +507,16 @@ class BatchedCollisionCheck:
     _pairs: tuple[tuple[str, str], ...]
 
     @staticmethod
-    def _check_batching(n_threads: int, chunk: int) -> None:
-        """Raise :class:`ConfigError` for ``n_threads`` or ``chunk`` below 1."""
+    def _check_batching(n_threads: int, chunk: int, margin: float) -> None:
+        """Raise :class:`ConfigError` for ``n_threads`` or ``chunk`` below 1, or a ``margin``
+        that is not a number ≥ 0."""
         if n_threads < 1:
             raise ConfigError(f"n_threads must be >= 1, got {n_threads}")
         if chunk < 1:
             raise ConfigError(f"chunk must be >= 1, got {chunk}")
+        if not (isinstance(margin, (int, float, np.integer, np.floating))
+                and not isinstance(margin, bool) and margin >= 0.0):
+            raise ConfigError(f"margin must be a number >= 0, got {margin!r}")
 
     def _init_batching(self, model: Any, geom_model: Any, pairs: tuple[tuple[str, str], ...],
                        pre_filter: _PreFilter | None, *, n_threads: int, chunk: int,
@@ -571,7 +575,10 @@ class BatchedCollisionCheck:
         return np.asarray(res, dtype=bool)
 
     def _exact_chunks(self, q: FloatArray, out: NDArray[np.bool_]) -> NDArray[np.bool_]:
-        """``out[:] =`` the exact flags of every configuration, chunk by chunk."""
+        """``out[:] =`` the exact flags of every configuration, chunk by chunk (no pairs: no
+        call, ``out`` as given)."""
+        if self.n_pairs == 0:
+            return out
         for s in range(0, q.shape[0], self.chunk):
             out[s : s + self.chunk] = self._exact(q[s : s + self.chunk])
         return out
@@ -622,10 +629,7 @@ class BatchedCollisionCheck:
             Wrong shape or non-finite values.
         """
         q = self._check(q)
-        out = np.zeros(q.shape[0], dtype=bool)
-        if self.n_pairs == 0:
-            return out
-        return self._exact_chunks(q, out)
+        return self._exact_chunks(q, np.zeros(q.shape[0], dtype=bool))
 
     def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
         """Reference implementation: one ``pinocchio.computeCollisions`` call per configuration.
@@ -638,12 +642,9 @@ class BatchedCollisionCheck:
             Wrong shape or non-finite values.
         """
         q = self._check(q)
-        out = np.zeros(q.shape[0], dtype=bool)
         if self.n_pairs == 0:
-            return out
-        for i, qi in enumerate(q):
-            out[i] = self._compute_one(qi)[0]
-        return out
+            return np.zeros(q.shape[0], dtype=bool)
+        return np.array([self._compute_one(qi)[0] for qi in q], dtype=bool).reshape(-1)
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
         """Names of the checked pairs in collision at one configuration ``q`` of shape ``(dof,)``.
@@ -707,15 +708,11 @@ class PinocchioCollision(BatchedCollisionCheck):
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
     ) -> None:
-        self._check_batching(n_threads, chunk)
+        self._check_batching(n_threads, chunk, margin)
         if model.nq != model.nv:
             raise ConfigError(
                 f"collision model needs nq == nv, got nq={model.nq}, nv={model.nv}"
             )
-        # checked here too: without kinematics there is no pre-filter to check it
-        if not (isinstance(margin, (int, float, np.integer, np.floating))
-                and not isinstance(margin, bool) and margin >= 0.0):
-            raise ConfigError(f"margin must be a number >= 0, got {margin!r}")
         names = [g.name for g in geom_model.geometryObjects]
         pairs = tuple((names[p.first], names[p.second]) for p in geom_model.collisionPairs)
         self.kinematics = kinematics

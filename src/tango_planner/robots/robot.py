@@ -24,7 +24,8 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.scenes.scene import Scene
 
-__all__ = ["CollisionModel", "Kinematics", "Robot", "RobotSpec", "WorldCollisionModel"]
+__all__ = ["BatchedCheck", "CollisionModel", "Kinematics", "Robot", "RobotSpec",
+           "WorldCollisionModel"]
 
 FloatArray = NDArray[np.float64]
 
@@ -48,17 +49,22 @@ class Kinematics(Protocol):
 
 
 @runtime_checkable
-class CollisionModel(Protocol):
-    """Batched self-collision checking."""
+class BatchedCheck(Protocol):
+    """Batched collision checking over a set of geometry pairs (what both back ends share)."""
 
     @property
     def n_pairs(self) -> int:
-        """Number of collision pairs that are checked."""
+        """Number of geometry pairs that are checked."""
         ...
 
     def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Self-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``."""
+        """Collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``."""
         ...
+
+
+@runtime_checkable
+class CollisionModel(BatchedCheck, Protocol):
+    """Batched self-collision checking (pairs of the robot's own geometries)."""
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
         """Names of the colliding geometry pairs at one configuration ``q`` of shape ``(dof,)``."""
@@ -66,17 +72,9 @@ class CollisionModel(Protocol):
 
 
 @runtime_checkable
-class WorldCollisionModel(Protocol):
-    """Batched collision of the robot with the obstacles of a scene."""
-
-    @property
-    def n_pairs(self) -> int:
-        """Number of (robot geometry, scene object) pairs that are checked."""
-        ...
-
-    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
-        """World-collision flags, shape ``(n,)`` for ``q`` of shape ``(n, dof)``."""
-        ...
+class WorldCollisionModel(BatchedCheck, Protocol):
+    """Batched collision of the robot with the obstacles of a scene (pairs: robot geometry,
+    scene object)."""
 
     def colliding_objects(self, q: FloatArray) -> list[tuple[str, str]]:
         """``(robot geometry, scene object)`` pairs in contact at one ``q`` of shape ``(dof,)``."""

@@ -35,7 +35,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import InputError
 from tango_planner.robots.collision import (
     DEFAULT_COLLISION_CHUNK,
     DEFAULT_MARGIN,
@@ -187,9 +187,7 @@ class WorldCollision(BatchedCollisionCheck):
         import coal
         import pinocchio as pin
 
-        self._check_batching(n_threads, chunk)
-        if not margin >= 0.0:
-            raise ConfigError(f"margin must be >= 0, got {margin}")
+        self._check_batching(n_threads, chunk, margin)
         self.scene = scene
         model = robot_collision.model
         robot_geoms = list(robot_collision.geom_model.geometryObjects)

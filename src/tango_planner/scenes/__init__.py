@@ -5,15 +5,7 @@ See :mod:`tango_planner.scenes.scene` (the values) and :mod:`tango_planner.scene
 """
 
 from tango_planner.scenes.loading import load_scene, scene_from_moveit
-from tango_planner.scenes.scene import (
-    Box,
-    Cylinder,
-    Mesh,
-    Pose,
-    Scene,
-    SceneObject,
-    Sphere,
-)
+from tango_planner.scenes.scene import Box, Cylinder, Mesh, Pose, Scene, SceneObject, Sphere
 
 __all__ = ["Box", "Cylinder", "Mesh", "Pose", "Scene", "SceneObject", "Sphere", "load_scene",
            "scene_from_moveit"]

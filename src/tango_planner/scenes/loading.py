@@ -43,15 +43,7 @@ from typing import Any
 import numpy as np
 
 from tango_planner.errors import InputError
-from tango_planner.scenes.scene import (
-    Box,
-    Cylinder,
-    Mesh,
-    Pose,
-    Scene,
-    SceneObject,
-    Sphere,
-)
+from tango_planner.scenes.scene import Box, Cylinder, Mesh, Pose, Scene, SceneObject, Sphere
 
 __all__ = ["MAX_SCENE_FILE_BYTES", "load_scene", "scene_from_moveit"]
 

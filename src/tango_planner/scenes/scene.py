@@ -23,7 +23,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -62,6 +62,13 @@ SCENE_VERSION = 1
 #: JSON manifest, which is capped at 4 MiB.
 MAX_MESH_VERTICES = 20_000
 MAX_MESH_FACES = 40_000
+
+
+def _coal() -> Any:
+    """The coal module (imported when a collision geometry is first made)."""
+    import coal
+
+    return coal
 
 
 def _readonly(a: ArrayLike, dtype: Any = np.float64) -> NDArray[Any]:
@@ -207,8 +214,12 @@ class SceneObject:
     @classmethod
     def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
                     base_dir: str | Path | None) -> SceneObject:
-        """The object from its dictionary's geometry fields (keys already checked)."""
-        raise NotImplementedError
+        """The object from its dictionary's geometry fields (keys already checked).
+
+        By default each of :attr:`required_keys` is the constructor argument of that name.
+        """
+        make: Callable[..., SceneObject] = cls  # a dataclass subclass: (name, pose, fields)
+        return make(name=name, pose=pose, **{k: d[k] for k in cls.required_keys})
 
     def coal_geometry(self) -> Any:
         """The coal collision geometry of the object, in its own frame."""
@@ -295,15 +306,8 @@ class Box(SceneObject):
     size: FloatArray
     pose: Pose = field(default_factory=Pose)
 
-    @classmethod
-    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
-                    base_dir: str | Path | None) -> Box:
-        return cls(name=name, pose=pose, size=d["size"])
-
     def coal_geometry(self) -> Any:
-        import coal
-
-        return coal.Box(*(float(v) for v in self.size))
+        return _coal().Box(*(float(v) for v in self.size))
 
     def primitive(self) -> tuple[str, tuple[float, ...]]:
         return "box", tuple(float(v) for v in self.size)
@@ -352,15 +356,8 @@ class Cylinder(SceneObject):
     length: float
     pose: Pose = field(default_factory=Pose)
 
-    @classmethod
-    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
-                    base_dir: str | Path | None) -> Cylinder:
-        return cls(name=name, pose=pose, radius=d["radius"], length=d["length"])
-
     def coal_geometry(self) -> Any:
-        import coal
-
-        return coal.Cylinder(self.radius, self.length)
+        return _coal().Cylinder(self.radius, self.length)
 
     def primitive(self) -> tuple[str, tuple[float, ...]]:
         return "cylinder", (self.radius, self.length)
@@ -411,15 +408,8 @@ class Sphere(SceneObject):
     radius: float
     pose: Pose = field(default_factory=Pose)
 
-    @classmethod
-    def from_fields(cls, name: str, pose: Pose, d: Mapping[str, Any],
-                    base_dir: str | Path | None) -> Sphere:
-        return cls(name=name, pose=pose, radius=d["radius"])
-
     def coal_geometry(self) -> Any:
-        import coal
-
-        return coal.Sphere(self.radius)
+        return _coal().Sphere(self.radius)
 
     def primitive(self) -> tuple[str, tuple[float, ...]]:
         return "sphere", (self.radius,)
@@ -568,10 +558,8 @@ class Mesh(SceneObject):
 
     def coal_geometry(self) -> Any:
         """An OBBRSS ``BVHModel`` of the triangles (a surface; see the module notes)."""
-        import coal
-
         verts, faces = self.triangles()
-        bvh = coal.BVHModelOBBRSS()
+        bvh = _coal().BVHModelOBBRSS()
         bvh.beginModel(int(faces.shape[0]), int(verts.shape[0]))
         bvh.addVertices(np.ascontiguousarray(verts))
         bvh.addTriangles(np.ascontiguousarray(faces, dtype=np.int64))
