@@ -125,3 +125,23 @@ def test_scene_counts_embedded_mesh_size():
     ex = _examples()
     assert ex["mesh"].embedded_size == (4, 4)
     assert all(ex[k].embedded_size == (0, 0) for k in ("box", "cylinder", "sphere"))
+
+
+@pytest.mark.parametrize("kind", [k for k in sorted(OBJECT_TYPES)
+                                  if _examples()[k].primitive() is not None])
+def test_primitive_names_a_drake_shape_of_those_dimensions(kind):
+    """The viewer and the Drake benchmark build ``pydrake.geometry.<Kind>(*dimensions)``."""
+    geometry = pytest.importorskip("pydrake.geometry")
+
+    obj = _examples()[kind]
+    prim = obj.primitive()
+    assert prim is not None
+    shape = getattr(geometry, prim[0].capitalize())(*prim[1])
+    if kind == "box":
+        assert (shape.width(), shape.depth(), shape.height()) == tuple(obj.size)
+    elif kind == "cylinder":
+        assert (shape.radius(), shape.length()) == (obj.radius, obj.length)
+    elif kind == "sphere":
+        assert shape.radius() == obj.radius
+    else:  # a new primitive: add its check here
+        pytest.fail(f"no check for primitive {prim[0]!r}")

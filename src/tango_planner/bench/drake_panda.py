@@ -181,21 +181,13 @@ def _shape(obj: Any, tmp: Path, k: int) -> Any:
     import pydrake.geometry as geometry_module
 
     geometry: Any = geometry_module  # the stubs are stricter than the bindings
-    Box, Cylinder, Mesh, Sphere = (geometry.Box, geometry.Cylinder, geometry.Mesh,
-                                   geometry.Sphere)
-    kind = getattr(obj, "type_name", "")
-    if kind == "box":
-        return Box(*[float(s) for s in obj.size])
-    if kind == "cylinder":
-        return Cylinder(float(obj.radius), float(obj.length))
-    if kind == "sphere":
-        return Sphere(float(obj.radius))
-    if kind == "mesh":
-        path = tmp / f"scene_mesh_{k}.obj"
-        write_obj(obj.scaled_vertices, obj.faces, path)
-        return Mesh(str(path))
-    raise InputError(f"scene object {getattr(obj, 'name', k)!r}: type {kind!r} has no Drake "
-                     "shape here")
+    prim = obj.primitive()  # each scene shape says how it is drawn (Drake's constructor order)
+    if prim is not None:
+        return getattr(geometry, prim[0].capitalize())(*prim[1])
+    path = tmp / f"scene_mesh_{k}.obj"
+    verts, faces = obj.triangles()
+    write_obj(verts, faces, path)
+    return geometry.Mesh(str(path))
 
 
 def make_collision_checker(scene: Any, tmp_dir: str | os.PathLike[str], *, fingers: float = 0.0,
