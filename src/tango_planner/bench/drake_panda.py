@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from tango_planner.errors import DependencyMissingError, InputError
+from tango_planner.io.atomic import write_text
 
 __all__ = ["DrakePanda", "make_collision_checker", "write_drake_panda_urdf", "write_obj"]
 
@@ -59,7 +60,7 @@ def write_obj(vertices: Any, faces: Any, path: str | os.PathLike[str]) -> None:
         raise InputError(f"write_obj: faces must be (m, 3) indices into {len(v)} vertices")
     lines = [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in v]
     lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in f]
-    Path(path).write_text("\n".join(lines) + "\n", encoding="ascii")
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def _read_mesh(path: str, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -149,7 +150,7 @@ def write_drake_panda_urdf(out_dir: str | os.PathLike[str], fingers: float = 0.0
             if child.tag in ("transmission", "gazebo"):
                 el.remove(child)
     path = out / "panda_drake.urdf"
-    tree.write(path, encoding="unicode")
+    write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
     return path
 
 
