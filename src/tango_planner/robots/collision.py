@@ -17,7 +17,8 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
 1. **Conservative capsule pre-filter** (numpy, batched; optional). Every collision geometry is
    enclosed in a capsule fitted once to its vertices (box corners, mesh vertices; a capsule is
    convex, so it contains the hull of the points it contains), inflated by ``margin``. The
-   batched kinematic chain places the capsules, and a lower bound of the segment–segment distance
+   batched kinematic chain places the capsules (:class:`ChainCapsules`, shared with the
+   robot–world check), and a lower bound of the segment–segment distance
    decides, per configuration, whether some pair's capsules may touch (first a bounding-sphere
    cull over all pairs and configurations at once, then the segment test on the survivors). A
    configuration whose capsules are all apart is certainly free; the rest go to step 2. On
