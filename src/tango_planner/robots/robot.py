@@ -275,6 +275,13 @@ class Robot:
     Notes
     -----
     :meth:`in_collision` is *any* collision: self-collision or collision with the scene.
+
+    A robot is shareable (across threads, sessions and maps;
+    :func:`~tango_planner.robots.load_robot` hands out one robot per spec): as pinocchio's
+    ``Model``, it holds no per-call state. The
+    scratch of a check (pinocchio ``Data``/``GeometryData``, the parallel ``GeometryPool``) is
+    made per thread by the collision back ends
+    (:class:`~tango_planner.robots.collision.BatchedCollisionCheck`).
     """
 
     name: str
