@@ -11,6 +11,16 @@ from tango_planner.robots import load_robot, make_planar
 from tango_planner.robots.registry import DEFAULT_CACHE_SIZE, ROBOT_CACHE, RobotCache
 
 
+@pytest.fixture(autouse=True)
+def _keep_the_global_cache():
+    """These tests clear ROBOT_CACHE: put its robots back, so other modules keep theirs."""
+    held = ROBOT_CACHE.items()
+    yield
+    ROBOT_CACHE.clear()
+    for spec, robot in held:
+        ROBOT_CACHE.put(spec, robot)
+
+
 def _spec(dof: int):
     return make_planar(dof).spec
 
@@ -34,6 +44,7 @@ def test_bound_evicts_the_least_recently_used():
     assert cache.get(robots[2].spec) is robots[2]  # the 2-joint arm is now the most recently used
     cache.put(robots[4].spec, robots[4])
     assert len(cache) == 2
+    assert [s for s, _ in cache.items()] == [robots[2].spec, robots[4].spec]
     assert robots[3].spec not in cache  # the least recently used went
     assert cache.get(robots[2].spec) is robots[2]
     assert cache.get(robots[4].spec) is robots[4]

@@ -139,6 +139,11 @@ class RobotCache:
                 self._items.popitem(last=False)
             return robot
 
+    def items(self) -> list[tuple[RobotSpec, Robot]]:
+        """The cached ``(spec, robot)`` pairs, least recently used first (a copy)."""
+        with self._lock:
+            return list(self._items.items())
+
     def clear(self) -> None:
         """Drop every cached robot (the next :func:`load_robot` builds again)."""
         with self._lock:
