@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from tango_planner.errors import DependencyMissingError, InputError
+from tango_planner.io.atomic import write_text
 
 __all__ = ["DrakePanda", "make_collision_checker", "write_drake_panda_urdf", "write_obj"]
 
@@ -59,7 +60,7 @@ def write_obj(vertices: Any, faces: Any, path: str | os.PathLike[str]) -> None:
         raise InputError(f"write_obj: faces must be (m, 3) indices into {len(v)} vertices")
     lines = [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in v]
     lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in f]
-    Path(path).write_text("\n".join(lines) + "\n", encoding="ascii")
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def _read_mesh(path: str, scale: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -149,7 +150,7 @@ def write_drake_panda_urdf(out_dir: str | os.PathLike[str], fingers: float = 0.0
             if child.tag in ("transmission", "gazebo"):
                 el.remove(child)
     path = out / "panda_drake.urdf"
-    tree.write(path, encoding="unicode")
+    write_text(path, ET.tostring(tree.getroot(), encoding="unicode"))
     return path
 
 
@@ -181,21 +182,13 @@ def _shape(obj: Any, tmp: Path, k: int) -> Any:
     import pydrake.geometry as geometry_module
 
     geometry: Any = geometry_module  # the stubs are stricter than the bindings
-    Box, Cylinder, Mesh, Sphere = (geometry.Box, geometry.Cylinder, geometry.Mesh,
-                                   geometry.Sphere)
-    kind = getattr(obj, "type_name", "")
-    if kind == "box":
-        return Box(*[float(s) for s in obj.size])
-    if kind == "cylinder":
-        return Cylinder(float(obj.radius), float(obj.length))
-    if kind == "sphere":
-        return Sphere(float(obj.radius))
-    if kind == "mesh":
-        path = tmp / f"scene_mesh_{k}.obj"
-        write_obj(obj.scaled_vertices, obj.faces, path)
-        return Mesh(str(path))
-    raise InputError(f"scene object {getattr(obj, 'name', k)!r}: type {kind!r} has no Drake "
-                     "shape here")
+    prim = obj.primitive()  # each scene shape says how it is drawn (Drake's constructor order)
+    if prim is not None:
+        return getattr(geometry, prim[0].capitalize())(*prim[1])
+    path = tmp / f"scene_mesh_{k}.obj"
+    verts, faces = obj.triangles()
+    write_obj(verts, faces, path)
+    return geometry.Mesh(str(path))
 
 
 def make_collision_checker(scene: Any, tmp_dir: str | os.PathLike[str], *, fingers: float = 0.0,
