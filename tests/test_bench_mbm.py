@@ -104,7 +104,7 @@ def test_pdf_comparison_and_report() -> None:
 @pytest.mark.filterwarnings("ignore::tango_planner.errors.ConvergenceWarning")
 def test_maps_of_several_scenes_share_one_tt_cross() -> None:
     """The scene benchmark runs the TT-cross once per robot, options and seed: same maps."""
-    from tango_planner.bench.mbm import _map_for
+    from tango_planner.bench.mbm import cached_map
     from tango_planner.mapping.build import build_map
     from tango_planner.mapping.options import BuildOptions
     from tango_planner.robots import get_robot
@@ -116,15 +116,15 @@ def test_maps_of_several_scenes_share_one_tt_cross() -> None:
     a = panda.with_scene(Scene((Box("a", pose=Pose([0.5, 0.0, 0.3]), size=[0.1, 0.1, 0.1]),)))
     b = panda.with_scene(Scene((Box("b", pose=Pose([1.5, 1.5, 1.5]), size=[0.2, 0.1, 0.1]),)))
     slot: list = []
-    ma, _, cached, cpu = _map_for(a, opts, 2, None, "a", False, slot)
+    ma, _, cached, cpu = cached_map(a, opts, 2, None, "a", False, slot)
     assert not cached and cpu is not None and cpu > 0
     assert len(slot) == 1 and ma.report.timings_s["TT-cross"] > 0
     first = slot[0]
-    mb, _, _, _ = _map_for(b, opts, 2, None, "b", False, slot)
+    mb, _, _, _ = cached_map(b, opts, 2, None, "b", False, slot)
     assert slot[0] is first  # reused, not run again
     ref = build_map(b, opts, rng=2)
     assert all(np.array_equal(x, y) for x, y in zip(mb.tt_cores, ref.tt_cores, strict=True))
     assert mb.report.tt == ref.report.tt and len(mb.regions) == len(ref.regions) >= 1
     assert all(np.allclose(r.polytope.A, s.polytope.A)
                for r, s in zip(mb.regions, ref.regions, strict=True))
-    assert not first.fits(b, opts, rng=5)  # another seed: _map_for runs a new TT-cross
+    assert not first.fits(b, opts, rng=5)  # another seed: cached_map runs a new TT-cross

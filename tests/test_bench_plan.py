@@ -18,20 +18,20 @@ import numpy as np
 import pytest
 
 from tango_planner.baselines import OmplOptions
-from tango_planner.bench._planners import OmplAdapter, shared_rrt_adapters
 from tango_planner.bench.plan import (
     LABELS,
     PLANNERS,
     BenchPlanOptions,
     add_arguments,
     build_ablation_map,
-    evaluate_path,
     run,
     run_benchmark,
 )
 from tango_planner.errors import ConfigError
 from tango_planner.mapping import BuildOptions, build_map, save_map
 from tango_planner.robots import get_robot
+from tango_planner.studies.evaluation import evaluate_path
+from tango_planner.studies.planners import OmplAdapter, shared_rrt_adapters
 
 TINY = BuildOptions(bins=32, n_good=2000, n_bad=2000, n_seeds=60, n_obstacles=1500,
                     max_regions=20, workers=1)

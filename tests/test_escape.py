@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tango_planner.bench._scene_checks import panda7
 from tango_planner.bench.mbm_problems import find_problems
+from tango_planner.bench.scene_checks import panda7
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.density import DensityOptions, make_density
 from tango_planner.metrics.safety import SafeSet

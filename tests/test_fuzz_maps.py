@@ -22,12 +22,12 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from tango_planner.bench._pairs import random_pairs
 from tango_planner.errors import MapFormatError
 from tango_planner.io.mapfile import manifest_checksum
 from tango_planner.mapping import load_map
 from tango_planner.mapping.build import format_summary
 from tango_planner.planning.plan import PlanResult, plan
+from tango_planner.studies.pairs import random_pairs
 
 FUZZ = settings(max_examples=50, deadline=None, derandomize=True, database=None,
                 suppress_health_check=[HealthCheck.function_scoped_fixture,

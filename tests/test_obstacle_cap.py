@@ -41,10 +41,10 @@ def test_cap_is_validated_and_old_maps_read_zero(tiny_map):
 
 
 def test_bench_plan_ablation_cap(tiny_map):
-    from tango_planner.bench.plan import _ablation_options, ablation_obstacle_cap
+    from tango_planner.bench.plan import ablation_obstacle_cap, ablation_options
 
     o = tiny_map.options
     assert ablation_obstacle_cap(tiny_map) == max(200_000, 2 * (o.n_good + o.n_bad))
-    opts = _ablation_options(tiny_map, 1, ablation_obstacle_cap(tiny_map))
+    opts = ablation_options(tiny_map, 1, ablation_obstacle_cap(tiny_map))
     assert opts.sampler == "uniform" and opts.obstacle_safe_samples == 200_000
-    assert _ablation_options(tiny_map, 1).obstacle_safe_samples == 0
+    assert ablation_options(tiny_map, 1).obstacle_safe_samples == 0

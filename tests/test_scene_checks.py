@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tango_planner.bench._scene_checks import (
+from tango_planner.bench.scene_checks import (
     check_regions,
     free_and_safe,
     sample_safe,

@@ -19,12 +19,12 @@ import httpx
 import numpy as np
 import pytest
 
-from tango_planner.bench._pairs import random_pairs
 from tango_planner.cli import main
 from tango_planner.cli._batch import parse_query
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.planning import Planner
 from tango_planner.service.app import create_app, is_loopback
+from tango_planner.studies.pairs import random_pairs
 
 SRC = str(Path(__file__).resolve().parents[1] / "src")
 

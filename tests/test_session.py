@@ -10,12 +10,12 @@ import threading
 import numpy as np
 import pytest
 
-from tango_planner.bench._pairs import random_pairs
 from tango_planner.errors import ConfigError, InputError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning import FallbackOptions, Planner, SessionResult, rrt_connect
 from tango_planner.planning.fallback import query_seed
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
+from tango_planner.studies.pairs import random_pairs
 
 
 @pytest.fixture(scope="module")

@@ -75,10 +75,10 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner._format import format_table, to_jsonable
-    from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.mapping import BuildOptions
     from tango_planner.mapping.build import STAGES
     from tango_planner.robots import get_robot
+    from tango_planner.studies.machine import machine_info, machine_line
 
     robot = get_robot(args.robot)
     base = BuildOptions(workers=args.workers)

@@ -147,7 +147,7 @@ def _pct(x: list[float], q: float) -> float:
 
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print Markdown tables."""
-    from tango_planner.bench._machine import machine_line
+    from tango_planner.studies.machine import machine_line
 
     gen = as_generator(args.seed)
     sizes = sorted(set(args.regions) | set(args.relax_regions))

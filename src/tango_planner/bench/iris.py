@@ -105,13 +105,13 @@ def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print Markdown tables."""
     from concurrent.futures import ProcessPoolExecutor
 
-    from tango_planner.bench._machine import machine_line
     from tango_planner.graph.build import build_graph
     from tango_planner.regions.certify import certify_region
     from tango_planner.regions.iris import IrisOptions, ObstacleData, grow_regions, inflate_region
     from tango_planner.regions.mvie import mvie_drake, mvie_newton
     from tango_planner.regions.polytope import bounding_box
     from tango_planner.regions.prune import prune_regions
+    from tango_planner.studies.machine import machine_line
 
     safe, X, seeds, lo, hi, label = _problem(args)
     n = lo.shape[0]

@@ -107,14 +107,14 @@ def run_iriszo(scene_path: str, *, n_regions: int = 20, n_points: int = 20_000,
     import pydrake.geometry.optimization as optimization_module
     import pydrake.planning as planning_module
 
-    from tango_planner.bench._scene_checks import (
+    from tango_planner.bench.drake_panda import make_collision_checker
+    from tango_planner.bench.scene_checks import (
         check_regions,
         free_and_safe,
         panda7,
         sample_safe,
         union_contains,
     )
-    from tango_planner.bench.drake_panda import make_collision_checker
     from tango_planner.errors import InputError
     from tango_planner.metrics.density import DensityOptions, make_density
     from tango_planner.metrics.safety import make_safe_set
@@ -288,7 +288,7 @@ def to_markdown(res: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark, print the table (or JSON), write results.json with ``--out``."""
     from tango_planner._format import to_jsonable
-    from tango_planner.bench._machine import machine_line
+    from tango_planner.studies.machine import machine_line
 
     if args.points < 1 or args.check_points < 1 or args.threads < 1 or \
             (args.regions < 1 and not args.map):

@@ -29,7 +29,7 @@ RRTConnect and RRT (stop at the first solution, at most ``--time-limit`` s), and
 asymptotically optimal RRT* / BIT* (path length, refining for ``--ao-time`` s), all on the same
 safe set with motions checked at the same ``--resolution`` (∞-norm).
 
-Every returned path is then treated alike (:func:`tango_planner.bench.plan.evaluate_path`):
+Every returned path is then treated alike (:func:`tango_planner.studies.evaluation.evaluate_path`):
 time-parameterized rest to rest along the polyline (TOPPRA per segment, Panda limits),
 PDF score = min true p over the trajectory samples, path length in joint space, and **re-checked
 at** ``--recheck`` **rad** (≤ 0.005, ∞-norm) against the scene: collision-free (limits + self +
@@ -55,8 +55,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.bench._scene_checks import panda7, recheck_path
-from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.bench.scene_checks import panda7, recheck_path
+from tango_planner.errors import ConfigError, InputError
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
@@ -66,7 +66,7 @@ if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
 
 __all__ = ["DESCRIPTION", "PLANNERS", "BenchMbmOptions", "QueryRecord", "add_arguments",
-           "recheck_path", "run", "run_mbm"]
+           "cached_map", "recheck_path", "run", "run_mbm"]
 
 DESCRIPTION = ("MotionBenchMaker problems: TANGO (multi- and single-query) vs OMPL RRTConnect, "
                "RRT, RRT*/BIT* in the problems' scenes")
@@ -209,15 +209,35 @@ def _build_options(opts: BenchMbmOptions) -> BuildOptions:
         raise ConfigError(f"unknown build option: {exc}") from None
 
 
-def _map_for(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
-             progress: bool, tt_slot: list[PrebuiltTT]
-             ) -> tuple[CSpaceMap, float, bool, float | None]:
-    """Build (or load from the cache) the map of ``robot``; returns (map, build s, cached,
-    build CPU s: user + system of this process and its reaped workers; None when cached).
+def cached_map(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
+               progress: bool, tt_slot: list[PrebuiltTT]
+               ) -> tuple[CSpaceMap, float, bool, float | None]:
+    """Build (or load from the cache) the map of ``robot``.
 
-    ``tt_slot`` holds the TT-cross of the last map built here (p does not depend on the
-    scene): reused when it fits this build, else replaced; its time counts in the build that
-    ran it.
+    Parameters
+    ----------
+    robot : Robot
+    bopts : BuildOptions
+    seed : int
+        Build seed.
+    cache_dir : str or None
+        Directory of cached maps (keyed by robot spec, options and seed); None: no cache.
+    tag : str
+        File-name prefix of the cached map.
+    progress : bool
+        Stage progress bars on stderr.
+    tt_slot : list of PrebuiltTT
+        Holds the TT-cross of the last map built here (p does not depend on the scene):
+        reused when it fits this build, else replaced; its time counts in the build that ran it.
+
+    Returns
+    -------
+    cspace_map : CSpaceMap
+    build_s : float
+        Wall time of the build (a cached map: its recorded total, or NaN).
+    cached : bool
+    build_cpu_s : float or None
+        User + system CPU s of this process and its reaped workers; None when cached.
     """
     from tango_planner.mapping import load_map, save_map
     from tango_planner.mapping.build import PrebuiltTT, build_map
@@ -252,15 +272,10 @@ def _cpu_s() -> float:
     return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
 
 
-def _seed(entropy: int, index: int, planner: str) -> int:
-    ss = np.random.SeedSequence(entropy, spawn_key=(index, _FAMILY[planner]))
-    return int(ss.generate_state(1, dtype=np.uint32)[0])
-
-
 def _adapters(cmap: CSpaceMap, opts: BenchMbmOptions) -> dict[str, Any]:
     from tango_planner.baselines import OmplOptions
-    from tango_planner.bench._planners import OmplAdapter, TangoAdapter
     from tango_planner.planning.plan import PlanOptions
+    from tango_planner.studies.planners import OmplAdapter, TangoAdapter
 
     out: dict[str, Any] = {}
     for k in opts.planners:
@@ -276,7 +291,7 @@ def _adapters(cmap: CSpaceMap, opts: BenchMbmOptions) -> dict[str, Any]:
 def _run_queries(protocol: str, scenario: str, problems: list[MbmProblem], cmap: CSpaceMap,
                  opts: BenchMbmOptions, index0: int, bar: Any,
                  build_time: float | None = None) -> list[QueryRecord]:
-    from tango_planner.bench.plan import evaluate_path
+    from tango_planner.studies.evaluation import pair_seed, score_query
 
     robot = cmap.robot
     safe_set = cmap.safe_set
@@ -286,20 +301,14 @@ def _run_queries(protocol: str, scenario: str, problems: list[MbmProblem], cmap:
     for j, pr in enumerate(problems):
         pend = float(np.min(safe_set.density(np.stack([pr.start, pr.goal]))))
         for k, a in adapters.items():
-            out = a.query(pr.start, pr.goal, _seed(opts.seed, index0 + j, k))
+            sq = score_query(a, safe_set, pr.start, pr.goal,
+                             pair_seed(opts.seed, index0 + j, _FAMILY[k]), 0.01)
+            out, ev = sq.outcome, sq.evaluation
             common: dict[str, Any] = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
                       "planner": k, "endpoint_p": pend, "warm": j > 0 or k != "tango",
                       "build_time_s": build_time if k == "tango" else None}
-            if not out.success or out.waypoints.shape[0] < 1:
-                recs.append(QueryRecord(success=False, status=out.status,
-                                        plan_time_s=out.plan_time_s, path_length=nan,
-                                        duration_s=nan, pdf_score=nan, n_waypoints=0,
-                                        collision_free=None, safe=None, **common))
-                continue
-            try:
-                ev = evaluate_path(out.waypoints, safe_set, 0.01)
-            except TangoError:
-                recs.append(QueryRecord(success=False, status="trajectory_failed",
+            if ev is None:
+                recs.append(QueryRecord(success=False, status=sq.status,
                                         plan_time_s=out.plan_time_s, path_length=nan,
                                         duration_s=nan, pdf_score=nan, n_waypoints=0,
                                         collision_free=None, safe=None, **common))
@@ -425,7 +434,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                 mp = probs[:opts.problems]
                 scene = load_scene(mp[0].scene_file)
                 robot = base.with_scene(scene)
-                cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                cmap, bt, cached, bc = cached_map(robot, bopts, opts.seed, cache_dir,
                                                 f"{sc}-{mp[0].number:04d}", opts.progress,
                                                 tt_slot)
                 shared = _usability(mp, base, robot, cmap.safe_set)
@@ -446,7 +455,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                             bar.update(1)
                         continue
                     robot = base.with_scene(load_scene(pr.scene_file))
-                    cmap, bt, cached, bc = _map_for(robot, bopts, opts.seed, cache_dir,
+                    cmap, bt, cached, bc = cached_map(robot, bopts, opts.seed, cache_dir,
                                                     f"{sc}-{pr.number:04d}", opts.progress,
                                                     tt_slot)
                     maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached, bc)
@@ -655,7 +664,7 @@ def run(args: argparse.Namespace) -> int:
     import shlex
 
     from tango_planner._format import to_jsonable
-    from tango_planner.bench._machine import machine_line
+    from tango_planner.studies.machine import machine_line
 
     opts = BenchMbmOptions(
         scenarios=tuple(args.scenarios) if args.scenarios else None, problems=args.problems,

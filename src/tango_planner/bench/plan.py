@@ -4,7 +4,8 @@ Protocol
 --------
 * **Pairs.** ``n_pairs`` random start/goal pairs, both safe under the map's safe set (limits,
   self-collision, ``p ≥ τ``) and at least ``0.45 · ‖upper − lower‖₂`` apart
-  (:func:`tango_planner.studies.pairs.random_pairs`), drawn from the benchmark seed.
+  (:func:`tango_planner.studies.pairs.random_pairs`), drawn from the benchmark seed; the
+  evaluation below is :mod:`tango_planner.studies.evaluation`'s.
 * **Planners**, all on the same validity (the map's safe set) and the same checking resolution
   (0.01 rad, ∞-norm):
 
@@ -60,14 +61,14 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner._rng import RngLike, as_generator
-from tango_planner.errors import ConfigError, TangoError
+from tango_planner._rng import RngLike
+from tango_planner.errors import ConfigError
 
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.mapping.options import BuildOptions
-    from tango_planner.metrics.safety import SafeSet
     from tango_planner.planning.trajectory import Trajectory
+    from tango_planner.studies.evaluation import ScoredQuery
 
 __all__ = [
     "DESCRIPTION",
@@ -78,13 +79,13 @@ __all__ = [
     "BenchPlanOptions",
     "BenchmarkResult",
     "PairRecord",
-    "PathEvaluation",
     "Target",
     "ablation_obstacle_cap",
+    "ablation_options",
     "add_arguments",
     "build_ablation_map",
-    "evaluate_path",
     "main",
+    "map_facts",
     "run",
     "run_benchmark",
 ]
@@ -160,71 +161,6 @@ class BenchPlanOptions:
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise ConfigError(f"{name} must be > 0, got {v}")
-
-
-@dataclass(frozen=True, eq=False)
-class PathEvaluation:
-    """The common time parameterization and scores of one polyline.
-
-    Attributes
-    ----------
-    trajectory : Trajectory
-    duration_s : float
-    pdf_score : float
-        Minimum true p over ``trajectory.positions``.
-    safe : bool
-        Every trajectory sample is in the safe set.
-    n_unsafe : int
-        Unsafe trajectory samples.
-    unsafe_reason : str or None
-        Reason of the first unsafe sample (``limits``, ``density``, ``collision``).
-    path_length : float
-        Euclidean joint-space length of the polyline (rad).
-    n_waypoints : int
-    """
-
-    trajectory: Trajectory
-    duration_s: float
-    pdf_score: float
-    safe: bool
-    n_unsafe: int
-    unsafe_reason: str | None
-    path_length: float
-    n_waypoints: int
-
-
-def evaluate_path(waypoints: FloatArray, safe_set: SafeSet, max_step: float = 0.01
-                  ) -> PathEvaluation:
-    """Time-parameterize a polyline with the benchmark's settings and score it.
-
-    Parameters
-    ----------
-    waypoints : ndarray of shape (k, dof), k ≥ 1
-    safe_set : SafeSet
-        The benchmark's safe set; its robot's velocity and acceleration limits are used.
-    max_step : float
-        Trajectory sample spacing (rad, ∞- and 2-norm).
-
-    Returns
-    -------
-    PathEvaluation
-
-    Raises
-    ------
-    InputError
-        Waypoints that are not a finite ``(k, dof)`` array.
-    """
-    from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
-    from tango_planner.planning.verify import verify_path
-
-    robot = safe_set.density.robot
-    W = np.asarray(waypoints, dtype=np.float64)
-    traj = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
-                             TrajectoryOptions(method="stop", max_step=max_step))
-    check = verify_path(traj.positions, safe_set)
-    length = float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if W.shape[0] > 1 else 0.0
-    return PathEvaluation(traj, float(traj.duration_s), float(check.min_p), bool(check.ok),
-                          int(check.n_unsafe), check.reason, length, int(W.shape[0]))
 
 
 @dataclass(frozen=True, eq=False)
@@ -411,22 +347,17 @@ class BenchmarkResult:
             ``n_both_endpoint_bound`` (both at the endpoint bound: a tie forced by the score),
             ``fraction_higher`` (of ``n_both``; NaN if 0), and the medians over those pairs.
         """
+        from tango_planner.studies.evaluation import compare_scores
+
         both = [(x.pdf_score, y.pdf_score, self.endpoint_p[x.pair]) for x, y in
                 zip(self.records[a], self.records[b], strict=True) if x.success and y.success]
         arr = np.array(both, dtype=np.float64).reshape(-1, 3)
-        n = arr.shape[0]
-        bound = arr[:, 2] * (1.0 - _TIE_RTOL)
-        at_bound = (arr[:, 0] >= bound) & (arr[:, 1] >= bound)
-        tie = at_bound | (np.abs(arr[:, 0] - arr[:, 1])
-                          <= _TIE_RTOL * np.maximum(arr[:, 0], arr[:, 1]))
-        hi = int(np.sum((arr[:, 0] > arr[:, 1]) & ~tie))
-        eq = int(np.sum(tie))
-        forced = int(np.sum(at_bound))
-        return {"a": a, "b": b, "n_both": n, "n_higher": hi, "n_equal": eq,
-                "n_both_endpoint_bound": forced,
-                "n_lower": n - hi - eq, "fraction_higher": hi / n if n else float("nan"),
-                "median_a": float(np.median(arr[:, 0])) if n else float("nan"),
-                "median_b": float(np.median(arr[:, 1])) if n else float("nan")}
+        c = compare_scores(arr[:, 0], arr[:, 1], arr[:, 2], rtol=_TIE_RTOL)
+        n = c.n_both
+        return {"a": a, "b": b, "n_both": n, "n_higher": c.n_higher, "n_equal": c.n_equal,
+                "n_both_endpoint_bound": c.n_at_bound, "n_lower": c.n_lower,
+                "fraction_higher": c.n_higher / n if n else float("nan"),
+                "median_a": c.median_a, "median_b": c.median_b}
 
     def comparisons(self) -> list[dict[str, Any]]:
         """TANGO's paired PDF comparison against every other planner (if TANGO ran)."""
@@ -664,8 +595,29 @@ def map_facts(cspace_map: CSpaceMap) -> dict[str, Any]:
             "build_time_s": float(total) if total is not None else None}
 
 
-def _ablation_options(cspace_map: CSpaceMap, workers: int | None,
-                      obstacle_safe_samples: int | None = None) -> BuildOptions:
+def ablation_options(cspace_map: CSpaceMap, workers: int | None,
+                     obstacle_safe_samples: int | None = None) -> BuildOptions:
+    """The build options of the uniform-sampler ablation of ``cspace_map``.
+
+    Parameters
+    ----------
+    cspace_map : CSpaceMap
+        A TT-sampler map.
+    workers : int or None
+        Region-growing workers (None: the map's own).
+    obstacle_safe_samples : int, optional
+        The ablation's obstacle-stage safe-draw cap (None: the map's own).
+
+    Returns
+    -------
+    BuildOptions
+        The map's options with ``sampler="uniform"``.
+
+    Raises
+    ------
+    ConfigError
+        The map is itself a uniform-sampler map.
+    """
     if cspace_map.options.sampler == "uniform":
         raise ConfigError("MAP was built with sampler='uniform' (it is an ablation map); "
                           "expected a TT-sampler map")
@@ -716,7 +668,7 @@ def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
     """
     from tango_planner.mapping.build import build_map
 
-    opts = _ablation_options(cspace_map, workers, obstacle_safe_samples)
+    opts = ablation_options(cspace_map, workers, obstacle_safe_samples)
     if cspace_map.seed is None:
         raise ConfigError("the map has no integer build seed, so the ablation map cannot be "
                           "rebuilt with the same seed; hint: pass --ablation-map PATH")
@@ -731,9 +683,22 @@ def _option_mismatch(main: CSpaceMap, other: CSpaceMap) -> dict[str, Any]:
             if k not in skip and a.get(k) != b.get(k)}
 
 
-def _seed_for(entropy: int, pair: int, planner: str) -> int:
-    ss = np.random.SeedSequence(entropy, spawn_key=(pair, FAMILY[planner]))
-    return int(ss.generate_state(1, dtype=np.uint32)[0])
+def _record(planner: str, pair: int, seed: int, sq: ScoredQuery, keep_trajectory: bool,
+            dof: int) -> PairRecord:
+    """The record of one scored query (NaN metrics when it failed)."""
+    out, ev = sq.outcome, sq.evaluation
+    info = dict(out.info)
+    nan = float("nan")
+    if ev is None:
+        if sq.error is not None:
+            info["trajectory_error"] = sq.error
+        wps = out.waypoints if sq.error is not None else np.zeros((0, dof))
+        return PairRecord(planner, pair, seed, False, sq.status, out.plan_time_s, 0.0, nan, nan,
+                          nan, None, 0, None, wps, info)
+    return PairRecord(planner, pair, seed, True, out.status, out.plan_time_s,
+                      float(ev.n_waypoints), ev.path_length, ev.duration_s, ev.pdf_score,
+                      ev.safe, ev.n_unsafe, ev.unsafe_reason, out.waypoints, info,
+                      ev.trajectory if keep_trajectory else None)
 
 
 def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None, *,
@@ -762,14 +727,20 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
         or safety threshold; no pairs satisfying the distance rule found.
     """
     from tango_planner.baselines import OmplOptions
-    from tango_planner.bench._pairs import MIN_DISTANCE_FRACTION, random_pairs
-    from tango_planner.bench._planners import (
+    from tango_planner.studies.evaluation import (
+        direct_valid,
+        endpoint_bound,
+        pair_seed,
+        score_query,
+        seed_entropy,
+    )
+    from tango_planner.studies.pairs import MIN_DISTANCE_FRACTION, random_pairs
+    from tango_planner.studies.planners import (
         OmplAdapter,
         PlannerAdapter,
         TangoAdapter,
         shared_rrt_adapters,
     )
-    from tango_planner.planning.verify import densify, verify_path
 
     opts = options or BenchPlanOptions()
     t_start = time.perf_counter()
@@ -785,10 +756,7 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
         if not np.isclose(ablation_map.safe_set.tau, safe_set.tau, rtol=1e-9, atol=0.0):
             raise ConfigError(f"ablation map has τ = {ablation_map.safe_set.tau:.6g}, the main "
                               f"map τ = {safe_set.tau:.6g}; expected the same safe set")
-    if isinstance(rng, (int, np.integer)) and int(rng) >= 0:
-        entropy = int(rng)
-    else:
-        entropy = int(as_generator(rng).integers(0, 2**63 - 1))
+    entropy = seed_entropy(rng)
     pairs = random_pairs(safe_set, opts.n_pairs, np.random.default_rng(
         np.random.SeedSequence(entropy)))
     min_distance = MIN_DISTANCE_FRACTION * float(np.linalg.norm(robot.extent))
@@ -819,31 +787,12 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
         from tqdm import tqdm
 
         it = tqdm(it, desc=f"bench plan {robot.name}", unit="pair", file=sys.stderr)
-    empty = np.zeros((0, robot.dof))
-    nan = float("nan")
     for i in it:
         s, g = pairs[i]
         for k, a in adapters.items():
-            seed = _seed_for(entropy, i, k)
-            out = a.query(s, g, seed)
-            info = dict(out.info)
-            if not out.success or out.waypoints.shape[0] < 1:
-                recs[k].append(PairRecord(k, i, seed, False, out.status, out.plan_time_s, 0.0,
-                                          nan, nan, nan, None, 0, None, empty, info))
-                continue
-            try:
-                ev = evaluate_path(out.waypoints, safe_set, opts.max_step)
-            except TangoError as exc:
-                info["trajectory_error"] = str(exc)
-                recs[k].append(PairRecord(k, i, seed, False, "trajectory_failed",
-                                          out.plan_time_s, 0.0, nan, nan, nan, None, 0, None,
-                                          out.waypoints, info))
-                continue
-            recs[k].append(PairRecord(
-                k, i, seed, True, out.status, out.plan_time_s, float(ev.n_waypoints),
-                ev.path_length, ev.duration_s, ev.pdf_score, ev.safe, ev.n_unsafe,
-                ev.unsafe_reason, out.waypoints, info,
-                ev.trajectory if opts.keep_trajectories else None))
+            seed = pair_seed(entropy, i, FAMILY[k])
+            sq = score_query(a, safe_set, s, g, seed, opts.max_step)
+            recs[k].append(_record(k, i, seed, sq, opts.keep_trajectories, robot.dof))
     maps = {"main": map_facts(cspace_map)}
     if "ablation" in opts.planners and ablation_map is not None:
         maps["ablation"] = {**map_facts(ablation_map),
@@ -851,9 +800,8 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
     return BenchmarkResult(
         robot=robot.name, dof=robot.dof, seed_entropy=entropy, options=opts, pairs=pairs,
         min_distance=min_distance, tau=float(safe_set.tau),
-        direct_valid=np.array([verify_path(densify(P, opts.max_step), safe_set).ok
-                               for P in pairs], dtype=bool),
-        endpoint_p=np.min(safe_set.density(pairs.reshape(-1, robot.dof)).reshape(-1, 2), axis=1),
+        direct_valid=direct_valid(safe_set, pairs, opts.max_step),
+        endpoint_p=endpoint_bound(safe_set, pairs),
         records={k: tuple(v) for k, v in recs.items()}, prepare_time_s=prepare, maps=maps,
         wall_time_s=time.perf_counter() - t_start)
 
@@ -890,8 +838,8 @@ def run(args: argparse.Namespace) -> int:
     import shlex
 
     from tango_planner._format import to_jsonable
-    from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.mapping import load_map, save_map
+    from tango_planner.studies.machine import machine_info, machine_line
 
     cmap = load_map(args.map)
     out_dir = args.out or os.path.join("bench-out", f"plan-{cmap.robot.name}")

@@ -70,8 +70,8 @@ def recheck(m: Any, waypoints: np.ndarray, step: float = 0.002) -> bool:
 
 
 def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
-    from tango_planner.bench._pairs import random_pairs
     from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.studies.pairs import random_pairs
 
     pairs = random_pairs(rmap.safe_set, k, rng=seed + 1)
     ws = PlanningWorkspace(rmap)
@@ -95,11 +95,11 @@ def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from tango_planner._format import format_table, to_jsonable
-    from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.bench._pairs import random_pairs
     from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanningWorkspace, plan
+    from tango_planner.studies.machine import machine_info, machine_line
+    from tango_planner.studies.pairs import random_pairs
 
     m = load_map(args.map)
     pairs = random_pairs(m.safe_set, args.pairs, rng=args.seed)

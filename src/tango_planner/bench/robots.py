@@ -301,8 +301,8 @@ def _ratio(x: float) -> str:
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark and print a Markdown table (or JSON); returns the exit code."""
     from tango_planner._format import format_table, print_json
-    from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.errors import ConfigError
+    from tango_planner.studies.machine import machine_info, machine_line
 
     if args.runs < 1 or args.n < 1 or args.loop_n < 1 or args.collision_n < 1:
         raise ConfigError("--runs, --n, --loop-n and --collision-n must be >= 1")

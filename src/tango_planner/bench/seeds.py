@@ -191,7 +191,7 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.bench._machine import machine_line
+    from tango_planner.studies.machine import machine_line
 
     if len(args.seeds) < 1 or args.pairs < 1:
         print("tango: error: need at least one seed and one pair", file=sys.stderr)

@@ -83,10 +83,10 @@ def run(args: argparse.Namespace) -> int:
     import httpx
 
     from tango_planner._format import format_table
-    from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.bench._pairs import random_pairs
     from tango_planner.errors import InputError
     from tango_planner.mapping import load_map
+    from tango_planner.studies.machine import machine_info, machine_line
+    from tango_planner.studies.pairs import random_pairs
 
     if args.clients < 1 or args.queries < 1:
         raise InputError("--clients and --queries must be >= 1")

@@ -9,8 +9,8 @@ For every γ, draw budget and build seed, a TT map is built (``build_map`` with
 build_ablation_map`: the same options and seed, ``sampler="uniform"``, which spends the TT-cross's
 metric evaluations on extra uniform draws, so both arms evaluate the metric equally often; the
 count is recorded per map as ``n_metric_evals``). Both maps answer the same ``n_pairs`` random
-safe pairs (drawn from the seed's safe set, :func:`tango_planner.bench._pairs.random_pairs`); each
-path is scored by :func:`tango_planner.bench.plan.evaluate_path` (the bench plan protocol). Per
+safe pairs (drawn from the seed's safe set, :func:`tango_planner.studies.pairs.random_pairs`); each
+path is scored by :func:`tango_planner.studies.evaluation.evaluate_path` (the pair protocol). Per
 map: coverage, regions, query success (a path whose trajectory is entirely safe) and the median
 PDF score. Per seed the TT − uniform differences are formed (PDF: mean over the pairs both arms
 solved of the per-pair difference), and the **95 % t-interval over seeds** of each arm's mean and
@@ -163,7 +163,7 @@ def _git() -> dict[str, Any] | None:
 
 
 def _header(command: str) -> dict[str, Any]:
-    from tango_planner.bench._machine import machine_info, machine_line
+    from tango_planner.studies.machine import machine_info, machine_line
 
     return {"command": command, "date": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()),
             "machine": {**machine_info(), "line": machine_line()}, "git": _git()}
@@ -171,20 +171,18 @@ def _header(command: str) -> dict[str, Any]:
 
 def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: int
            ) -> dict[str, Any]:
-    """One query scored by the bench-plan protocol."""
-    from tango_planner.bench.plan import evaluate_path
+    """One query scored by the pair protocol (:func:`~tango_planner.studies.evaluation.
+    score_query`); success means an entirely safe trajectory."""
+    from tango_planner.studies.evaluation import score_query
 
-    c0 = time.process_time()
-    out = adapter.query(s, g, seed)
+    sq = score_query(adapter, safe_set, s, g, seed)
+    out, ev = sq.outcome, sq.evaluation
     rec: dict[str, Any] = {"status": out.status, "plan_time_s": float(out.plan_time_s),
-                           "cpu_time_s": time.process_time() - c0, "success": False,
+                           "cpu_time_s": sq.cpu_time_s, "success": False,
                            "pdf_score": math.nan, "n_waypoints": 0, "duration_s": math.nan}
-    if not out.success or out.waypoints.shape[0] < 1:
-        return rec
-    try:
-        ev = evaluate_path(out.waypoints, safe_set)
-    except TangoError as exc:
-        rec["status"] = f"trajectory_failed: {exc}"
+    if sq.error is not None:
+        rec["status"] = f"trajectory_failed: {sq.error}"
+    if ev is None:
         return rec
     rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
                n_waypoints=int(ev.n_waypoints), duration_s=float(ev.duration_s),
@@ -194,15 +192,15 @@ def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: 
 
 
 def _pairs(safe_set: SafeSet, n: int, *key: int) -> FloatArray:
-    from tango_planner.bench._pairs import random_pairs
+    from tango_planner.studies.pairs import random_pairs
 
     return random_pairs(safe_set, n, np.random.default_rng(np.random.SeedSequence(list(key))))
 
 
 # ------------------------------------------------------------------------------ q1
 def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any]:
-    from tango_planner.bench._planners import TangoAdapter
     from tango_planner.bench.plan import map_facts
+    from tango_planner.studies.planners import TangoAdapter
 
     adapter = TangoAdapter(cmap, label)
     recs = [_score(adapter, cmap.safe_set, p[0], p[1], 0) for p in pairs]
@@ -374,10 +372,11 @@ def _paired_pdf(run: dict[str, Any]) -> tuple[float, int, int, int, int, float]:
          if x["success"] and y["success"]]
     if not d:
         return (math.nan, 0, 0, 0, 0, math.nan)
+    from tango_planner.studies.evaluation import compare_scores
+
     arr = np.array(d)
-    tie = np.abs(arr[:, 0] - arr[:, 1]) <= 1e-9 * np.max(np.abs(arr), axis=1)
-    hi = int(np.sum((arr[:, 0] > arr[:, 1]) & ~tie))
-    eq = int(np.sum(tie))
+    c = compare_scores(arr[:, 0], arr[:, 1], rtol=1e-9)
+    hi, eq = c.n_higher, c.n_equal
     with np.errstate(divide="ignore", invalid="ignore"):
         lr = np.log(arr[:, 0] / arr[:, 1])
     return (float(np.mean(arr[:, 0] - arr[:, 1])), arr.shape[0], hi, eq, arr.shape[0] - hi - eq,
@@ -460,8 +459,8 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
         Empty budgets, a non-positive time or pair count, unknown planner or objective.
     """
     from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
-    from tango_planner.bench._planners import TangoAdapter
     from tango_planner.bench.plan import map_facts
+    from tango_planner.studies.planners import TangoAdapter
 
     if not budgets or any(not (t > 0 and n >= 1) for t, n in budgets):
         raise ConfigError(f"budgets must be (seconds > 0, n_pairs >= 1) pairs, got {budgets}")
@@ -499,7 +498,7 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
                                            "pdf_score": math.nan, "cost": res.cost,
                                            "n_waypoints": 0}
                     if res.success:
-                        from tango_planner.bench.plan import evaluate_path
+                        from tango_planner.studies.evaluation import evaluate_path
 
                         try:
                             ev = evaluate_path(res.waypoints, safe_set)

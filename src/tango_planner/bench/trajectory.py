@@ -107,14 +107,14 @@ def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from tango_planner._format import format_table, to_jsonable
-    from tango_planner.bench._machine import machine_info, machine_line
-    from tango_planner.bench._pairs import random_pairs
     from tango_planner.errors import ConfigError
     from tango_planner.io.trajectory_export import check_rate, export_trajectory
     from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, plan
     from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
     from tango_planner.planning.verify import verify_path
+    from tango_planner.studies.machine import machine_info, machine_line
+    from tango_planner.studies.pairs import random_pairs
 
     if args.pairs < 1:
         raise ConfigError(f"--pairs must be >= 1, got {args.pairs}")

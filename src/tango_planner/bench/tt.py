@@ -58,10 +58,10 @@ def _stats(x: list[float]) -> dict[str, float]:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from tango_planner.bench._machine import machine_info, machine_line
     from tango_planner.errors import ConvergenceWarning
     from tango_planner.metrics import DensityOptions, make_density
     from tango_planner.robots import default_gamma, get_robot
+    from tango_planner.studies.machine import machine_info, machine_line
     from tango_planner.tt import (
         CrossOptions,
         JointGrid,

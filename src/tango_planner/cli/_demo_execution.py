@@ -91,7 +91,7 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
     InputError
         A file cannot be written.
     """
-    from tango_planner.bench._pairs import random_pairs
+    from tango_planner.studies.pairs import random_pairs
     from tango_planner.viz.report import (
         Section,
         append_sections,

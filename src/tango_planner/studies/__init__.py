@@ -2,7 +2,9 @@
 
 ``planar3`` is the paper's planar 3-DoF study (densities vs tensor trains, draws near
 singularities, map, one query, figures and an HTML report); ``pairs`` draws the random start/goal
-pairs of the paper's query protocol; ``machine`` describes the machine a measurement ran on.
+pairs of the paper's query protocol, ``evaluation`` scores every planner's answer to a pair alike
+(per-query seeds, one time parameterization, PDF score) and ``planners`` adapts TANGO and the OMPL
+baselines to one query interface; ``machine`` describes the machine a measurement ran on.
 These sit above every pipeline stage and ``viz``; ``bench`` and ``cli`` build on them.
 """
 

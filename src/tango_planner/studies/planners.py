@@ -1,9 +1,10 @@
-"""Uniform adapters over the planners compared by ``tango bench plan``.
+"""Uniform adapters over the planners compared by the pair protocol (``tango bench plan``).
 
 Every adapter answers ``query(start, goal, seed) -> QueryOutcome`` with the **geometric** path
 only (waypoints of a piecewise-linear path, start first, goal last) and its planning time; the
 benchmark then time-parameterizes and scores every path in exactly the same way
-(:func:`tango_planner.bench.plan.evaluate_path`), so no planner's own trajectory code is used.
+(:func:`tango_planner.studies.evaluation.evaluate_path`), so no planner's own trajectory code is
+used.
 
 * :class:`TangoAdapter`: :func:`tango_planner.planning.plan.plan` on a C-space map with
   ``time_parameterize=False``; planning time is ``PlanResult.plan_time_s`` (attach + solve +
@@ -33,8 +34,8 @@ from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.plan import PlanOptions
 from tango_planner.planning.session import Planner
 
-__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "SharedRrtAdapter", "TangoAdapter",
-           "shared_rrt_adapters"]
+__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "SharedRrtAdapter", "SharedRrtRun",
+           "TangoAdapter", "shared_rrt_adapters"]
 
 FloatArray = NDArray[np.float64]
 
@@ -162,8 +163,15 @@ class OmplAdapter:
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), {})
 
 
-class _SharedRrtRun:
-    """One OMPL RRT solve (with simplification) per query, kept for the query's second view."""
+class SharedRrtRun:
+    """One OMPL RRT solve (with simplification) per query, kept for the query's second view.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    options : OmplOptions
+        ``planner`` and ``simplify`` are set to ``"rrt"`` and True.
+    """
 
     def __init__(self, safe_set: SafeSet, options: OmplOptions) -> None:
         self.planner = OmplPlanner(safe_set, replace(options, planner="rrt", simplify=True))
@@ -171,6 +179,7 @@ class _SharedRrtRun:
         self._result: BaselineResult | None = None
 
     def result(self, start: FloatArray, goal: FloatArray, seed: int) -> BaselineResult:
+        """The solve of ``(start, goal, seed)``: run once, then returned again for that key."""
         s = np.ascontiguousarray(start, dtype=np.float64)
         g = np.ascontiguousarray(goal, dtype=np.float64)
         key = (s.tobytes(), g.tobytes(), int(seed))
@@ -188,13 +197,13 @@ class SharedRrtAdapter:
 
     Parameters
     ----------
-    run : _SharedRrtRun
+    run : SharedRrtRun
     simplified : bool
     """
 
     reproducible = True
 
-    def __init__(self, run: _SharedRrtRun, simplified: bool) -> None:
+    def __init__(self, run: SharedRrtRun, simplified: bool) -> None:
         self._run = run
         self.simplified = simplified
         self.label = "RRT+simplify" if simplified else "RRT"
@@ -238,5 +247,5 @@ def shared_rrt_adapters(safe_set: SafeSet, options: OmplOptions
     (SharedRrtAdapter, SharedRrtAdapter)
         The raw view and the simplified view.
     """
-    run = _SharedRrtRun(safe_set, options)
+    run = SharedRrtRun(safe_set, options)
     return SharedRrtAdapter(run, False), SharedRrtAdapter(run, True)
