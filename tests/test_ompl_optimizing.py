@@ -1,4 +1,4 @@
-"""OMPL RRT* and BIT* baselines: valid paths on the safe set, the whole time budget used."""
+"""OMPL RRT*, BIT* and AORRTC baselines: valid paths on the safe set, the whole time budget used."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from tango_planner.robots import get_robot
 from tango_planner.studies.pairs import random_pairs
 
 
-@pytest.mark.parametrize("name", ["rrtstar", "bitstar"])
+@pytest.mark.parametrize("name", ["rrtstar", "bitstar", "aorrtc"])
 def test_optimizing_planners_return_safe_paths(name: str) -> None:
     robot = get_robot("planar3")
     safe = make_safe_set(make_density(robot, DensityOptions(metric="riemannian", gamma=1.0)))
@@ -28,7 +28,8 @@ def test_optimizing_planners_return_safe_paths(name: str) -> None:
     # a straight line is the shortest path: the optimiser's path is at least as long
     assert np.sum(np.linalg.norm(np.diff(res.waypoints, axis=0), axis=1)) >= \
         np.linalg.norm(g - s) * (1 - 1e-9)
-    assert OmplOptions(planner=name).label in ("RRT*", "BIT*")
+    assert OmplOptions(planner=name).label == {"rrtstar": "RRT*", "bitstar": "BIT*",
+                                               "aorrtc": "AORRTC"}[name]
 
 
 def test_unknown_planner() -> None:

@@ -25,7 +25,6 @@ Validity is the map's :class:`~tango_planner.metrics.SafeSet` with the batched m
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 from typing import Any, Literal
 
@@ -33,9 +32,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._rng import RngLike, as_generator
-from tango_planner.baselines.ompl_planners import OmplSafeSpace, densify_segment_points
+from tango_planner.baselines.ompl_planners import OMPL_PLANNERS, OPTIMIZING
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning.ompl_space import OmplSafeSpace, densify_segment_points
 
 __all__ = ["OBJECTIVES", "OPTIMAL_PLANNERS", "DensityObjectivePlanner", "OptimalOptions",
            "OptimalResult", "path_min_p", "path_neglogp", "segment_min_p", "segment_neglogp"]
@@ -46,9 +46,9 @@ OptimalName = Literal["rrtstar", "bitstar", "aorrtc"]
 
 #: Objective keys.
 OBJECTIVES: tuple[ObjectiveName, ...] = ("neglogp", "minp")
-#: Planner keys and OMPL class names.
-OPTIMAL_PLANNERS: dict[str, str] = {"rrtstar": "RRTstar", "bitstar": "BITstar",
-                                    "aorrtc": "AORRTC"}
+#: Planner keys and OMPL class names: the optimising planners of
+#: :data:`~tango_planner.baselines.ompl_planners.OMPL_PLANNERS`.
+OPTIMAL_PLANNERS: dict[str, str] = {k: OMPL_PLANNERS[k].ompl_class for k in OPTIMIZING}
 #: p below this is clamped before the logarithm (``p = 0`` would give an infinite cost).
 _P_FLOOR = 1e-300
 
@@ -175,7 +175,7 @@ class OptimalOptions:
     @property
     def label(self) -> str:
         """Display name, e.g. ``RRT*[-ln p]``."""
-        name = {"rrtstar": "RRT*", "bitstar": "BIT*", "aorrtc": "AORRTC"}[self.planner]
+        name = OMPL_PLANNERS[self.planner].label
         return f"{name}[{'-ln p' if self.objective == 'neglogp' else 'min p'}]"
 
 
@@ -230,8 +230,7 @@ class DensityObjectivePlanner:
         self._ompl = OmplSafeSpace(safe_set, self.options.resolution)  # imports OMPL or raises
         from ompl import base as ob
 
-        self._ob, self._og, self._ou = ob, self._ompl.og, self._ompl.ou
-        self._space, self._si = self._ompl.space, self._ompl.si
+        self._si = self._ompl.si  # OMPL's space information (tests probe its validity)
         self.dof = self._ompl.dof
         self.n_cost_calls = 0
         outer = self
@@ -318,37 +317,23 @@ class DensityObjectivePlanner:
         -------
         OptimalResult
         """
-        ob, og, ou = self._ob, self._og, self._ou
+        sp = self._ompl
         s = np.asarray(start, dtype=np.float64)
         g = np.asarray(goal, dtype=np.float64)
         empty = np.zeros((0, self.dof))
-        if not (self.safe_set(s[None])[0] and self.safe_set(g[None])[0]):
+        if not sp.endpoints_valid(s, g):
             return OptimalResult(False, "invalid_endpoint", empty, 0.0, math.nan)
-        ou.setLogLevel(ou.LogLevel.LOG_NONE)
-        ou.RNG.setSeed(int(as_generator(rng).integers(1, 2**31 - 1)))
-        t0, c0 = time.perf_counter(), time.process_time()
-        planner = getattr(og, OPTIMAL_PLANNERS[self.options.planner])(self._si)
-        pdef = ob.ProblemDefinition(self._si)
-        pdef.setStartAndGoalStates(self._ompl.state(s), self._ompl.state(g))
-        pdef.setOptimizationObjective(self.objective)
-        planner.setProblemDefinition(pdef)
-        planner.setup()
-        limit = float(self.options.time_limit)
-        if self.options.clock == "cpu":
-            ptc = ob.PlannerTerminationCondition(lambda: time.process_time() - c0 >= limit)
-            status = str(planner.solve(ptc))
-        else:
-            status = str(planner.solve(limit))
-        elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-        if not pdef.hasExactSolution():
+        make = getattr(sp.og, OPTIMAL_PLANNERS[self.options.planner])
+        run = sp.solve(lambda: make(sp.si), s, g,
+                       seed=int(as_generator(rng).integers(1, 2**31 - 1)),
+                       time_limit=self.options.time_limit, stop_at_exact=False,
+                       objective=self.objective, clock=self.options.clock, quiet=True)
+        if not run.solved:
             # no exact solution within the budget (OMPL: "Timeout" or "Approximate solution")
-            return OptimalResult(False, "timeout", empty, elapsed, math.nan, cpu)
-        path = pdef.getSolutionPath()
-        wps = np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
-                       dtype=np.float64).reshape(-1, self.dof)
+            return OptimalResult(False, "timeout", empty, run.time_s, math.nan, run.cpu_s)
+        wps = sp.waypoints(run.path)
         if wps.shape[0] < 2 or not (np.allclose(wps[0], s) and np.allclose(wps[-1], g)):
             # AORRTC with a Python objective can report a zero-length "solution"
-            return OptimalResult(False, status, empty, elapsed, math.nan, cpu)
-        return OptimalResult(True, "solved", wps, elapsed, float(path.cost(self.objective).value()),
-                             cpu)
+            return OptimalResult(False, run.status, empty, run.time_s, math.nan, run.cpu_s)
+        return OptimalResult(True, "solved", wps, run.time_s,
+                             float(run.path.cost(self.objective).value()), run.cpu_s)

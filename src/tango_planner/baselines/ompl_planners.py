@@ -31,13 +31,51 @@ from tango_planner.errors import ConfigError
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.ompl_space import OmplSafeSpace, densify_segment_points
 
-__all__ = ["BaselineResult", "OmplOptions", "OmplPlanner", "OmplSafeSpace",
-           "densify_segment_points"]
+__all__ = ["OMPL_PLANNERS", "OPTIMIZING", "BaselineResult", "OmplOptions", "OmplPlanner",
+           "OmplPlannerSpec", "OmplSafeSpace", "densify_segment_points"]
 
 FloatArray = NDArray[np.float64]
-PlannerName = Literal["rrt", "rrtconnect", "prm", "rrtstar", "bitstar"]
-#: Planners that optimise path length over the whole time limit.
-OPTIMIZING = ("rrtstar", "bitstar")
+PlannerName = Literal["rrt", "rrtconnect", "prm", "rrtstar", "bitstar", "aorrtc"]
+
+
+@dataclass(frozen=True)
+class OmplPlannerSpec:
+    """One OMPL planner of the baselines (a row of :data:`OMPL_PLANNERS`).
+
+    Attributes
+    ----------
+    ompl_class : str
+        Class name in ``ompl.geometric``.
+    label : str
+        Display name.
+    optimizing : bool
+        Minimises its objective over the whole time limit (no stop at the first solution).
+    has_range : bool
+        Takes a maximum extension length (:attr:`OmplOptions.range`).
+    roadmap : bool
+        Multi-query roadmap planner: grown once by :meth:`OmplPlanner.prepare` and kept
+        across queries (``growRoadmap``, ``clearQuery``, ``milestoneCount``, ``edgeCount``).
+    """
+
+    ompl_class: str
+    label: str
+    optimizing: bool = False
+    has_range: bool = False
+    roadmap: bool = False
+
+
+#: The OMPL planners of the baselines: adding one is one row here (and its name in
+#: :data:`PlannerName`).
+OMPL_PLANNERS: dict[str, OmplPlannerSpec] = {
+    "rrt": OmplPlannerSpec("RRT", "RRT", has_range=True),
+    "rrtconnect": OmplPlannerSpec("RRTConnect", "RRTConnect", has_range=True),
+    "prm": OmplPlannerSpec("PRM", "PRM", roadmap=True),
+    "rrtstar": OmplPlannerSpec("RRTstar", "RRT*", optimizing=True),
+    "bitstar": OmplPlannerSpec("BITstar", "BIT*", optimizing=True),
+    "aorrtc": OmplPlannerSpec("AORRTC", "AORRTC", optimizing=True),
+}
+#: Planners that optimise their objective over the whole time limit.
+OPTIMIZING = tuple(k for k, v in OMPL_PLANNERS.items() if v.optimizing)
 
 
 @dataclass(frozen=True)
@@ -46,9 +84,9 @@ class OmplOptions:
 
     Attributes
     ----------
-    planner : {"rrt", "rrtconnect", "prm", "rrtstar", "bitstar"}
-        OMPL planner (PRM keeps its roadmap across queries: multi-query, like TANGO's map;
-        RRT* and BIT* minimise path length).
+    planner : {"rrt", "rrtconnect", "prm", "rrtstar", "bitstar", "aorrtc"}
+        OMPL planner, a key of :data:`OMPL_PLANNERS` (PRM keeps its roadmap across queries:
+        multi-query, like TANGO's map; RRT*, BIT* and AORRTC minimise path length).
     time_limit : float
         Seconds per query (> 0): the most RRT/RRTConnect/PRM may take (they stop at the first
         solution), the time RRT*/BIT* spend refining.
@@ -70,8 +108,8 @@ class OmplOptions:
     range: float | None = None
 
     def __post_init__(self) -> None:
-        if self.planner not in ("rrt", "rrtconnect", "prm", *OPTIMIZING):
-            raise ConfigError(f"planner must be rrt, rrtconnect, prm, rrtstar or bitstar, got "
+        if self.planner not in OMPL_PLANNERS:
+            raise ConfigError(f"planner must be one of {list(OMPL_PLANNERS)}, got "
                               f"{self.planner!r}")
         if not self.time_limit > 0 or not self.resolution > 0 or not self.roadmap_time > 0:
             raise ConfigError("time_limit, resolution and roadmap_time must be > 0")
@@ -79,9 +117,7 @@ class OmplOptions:
     @property
     def label(self) -> str:
         """Display name, e.g. ``RRT+simplify``."""
-        base = {"rrt": "RRT", "rrtconnect": "RRTConnect", "prm": "PRM", "rrtstar": "RRT*",
-                "bitstar": "BIT*"}[self.planner]
-        return base + ("+simplify" if self.simplify else "")
+        return OMPL_PLANNERS[self.planner].label + ("+simplify" if self.simplify else "")
 
 
 @dataclass(frozen=True)
@@ -130,8 +166,7 @@ class OmplPlanner:
         self.safe_set = safe_set
         self.options = options or OmplOptions()
         self._ompl = OmplSafeSpace(safe_set, self.options.resolution)
-        self._ob, self._og, self._ou = self._ompl.ob, self._ompl.og, self._ompl.ou
-        self._space, self._si = self._ompl.space, self._ompl.si
+        self._si = self._ompl.si  # OMPL's space information (tests probe its validity)
         self.dof = self._ompl.dof
         self._prm: Any = None
 
@@ -146,14 +181,14 @@ class OmplPlanner:
         return self._ompl.n_motion_checks
 
     def prepare(self) -> dict[str, float]:
-        """Do the one-off work before the first query (PRM: grow the roadmap once).
+        """Do the one-off work before the first query (a roadmap planner: grow it once).
 
         Returns
         -------
         dict
             ``roadmap_time_s``, ``milestones`` and ``edges`` (zeros for single-query planners).
         """
-        if self.options.planner != "prm":
+        if not OMPL_PLANNERS[self.options.planner].roadmap:
             return {"roadmap_time_s": 0.0, "milestones": 0.0, "edges": 0.0}
         t0 = time.perf_counter()
         prm = self._make_planner()
@@ -161,24 +196,19 @@ class OmplPlanner:
                 "milestones": float(prm.milestoneCount()), "edges": float(prm.edgeCount())}
 
     def _make_planner(self) -> Any:
-        og = self._og
-        name = self.options.planner
-        if name == "prm":
+        spec = OMPL_PLANNERS[self.options.planner]
+        make = getattr(self._ompl.og, spec.ompl_class)
+        if spec.roadmap:
             if self._prm is None:
-                self._prm = og.PRM(self._si)
-                pdef = self._ob.ProblemDefinition(self._si)
-                self._prm.setProblemDefinition(pdef)
+                self._prm = make(self._ompl.si)
+                self._prm.setProblemDefinition(self._ompl.ob.ProblemDefinition(self._ompl.si))
                 self._prm.setup()
                 self._prm.growRoadmap(self.options.roadmap_time)
             else:
                 self._prm.clearQuery()
             return self._prm
-        if name == "rrtstar":
-            return og.RRTstar(self._si)
-        if name == "bitstar":
-            return og.BITstar(self._si)
-        p = og.RRT(self._si) if name == "rrt" else og.RRTConnect(self._si)
-        if self.options.range is not None:
+        p = make(self._ompl.si)
+        if spec.has_range and self.options.range is not None:
             p.setRange(float(self.options.range))
         return p
 
@@ -195,43 +225,23 @@ class OmplPlanner:
         -------
         BaselineResult
         """
-        ob, og, ou = self._ob, self._og, self._ou
+        sp = self._ompl
         s = np.asarray(start, dtype=np.float64)
         g = np.asarray(goal, dtype=np.float64)
-        if not (self.safe_set(s[None])[0] and self.safe_set(g[None])[0]):
+        if not sp.endpoints_valid(s, g):
             return BaselineResult(False, "invalid_endpoint", np.empty((0, self.dof)), 0.0)
-        # OMPL logs an error when the global seed is changed after first use; the new seed does
-        # take effect for planners created afterwards (checked: equal seeds give equal paths)
-        ou.setLogLevel(ou.LogLevel.LOG_NONE)
-        ou.RNG.setSeed(int(as_generator(rng).integers(1, 2**31 - 1)))
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-        t0 = time.perf_counter()
-        planner = self._make_planner()
-        pdef = ob.ProblemDefinition(self._si)
-        pdef.setStartAndGoalStates(self._ompl.state(s), self._ompl.state(g))
-        optimizing = self.options.planner in OPTIMIZING
-        if optimizing:
-            pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(self._si))
-        planner.setProblemDefinition(pdef)
-        if self.options.planner != "prm":
-            planner.setup()
-        ptc = (ob.timedPlannerTerminationCondition(self.options.time_limit) if optimizing
-               else ob.plannerOrTerminationCondition(
-                   ob.timedPlannerTerminationCondition(self.options.time_limit),
-                   ob.exactSolnPlannerTerminationCondition(pdef)))
-        planner.solve(ptc)
-        if not pdef.hasExactSolution():
+        spec = OMPL_PLANNERS[self.options.planner]
+        run = sp.solve(self._make_planner, s, g, seed=int(as_generator(rng).integers(1, 2**31 - 1)),
+                       time_limit=self.options.time_limit, stop_at_exact=not spec.optimizing,
+                       objective=(sp.ob.PathLengthOptimizationObjective(sp.si)
+                                  if spec.optimizing else None), setup=not spec.roadmap)
+        if not run.solved:
             return BaselineResult(False, "timeout", np.empty((0, self.dof)),
-                                  time.perf_counter() - t0)
-        path = pdef.getSolutionPath()
-        raw = self._waypoints(path)
-        t_raw = time.perf_counter() - t0
+                                  time.perf_counter() - run.t0)
+        raw = sp.waypoints(run.path)
+        t_raw = time.perf_counter() - run.t0
         if not self.options.simplify:
             return BaselineResult(True, "solved", raw, t_raw, raw, t_raw)
-        og.PathSimplifier(self._si).simplifyMax(path)
-        wps = self._waypoints(path)
-        return BaselineResult(True, "solved", wps, time.perf_counter() - t0, raw, t_raw)
-
-    def _waypoints(self, path: Any) -> FloatArray:
-        return np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
-                        dtype=np.float64).reshape(-1, self.dof)
+        sp.og.PathSimplifier(sp.si).simplifyMax(run.path)
+        return BaselineResult(True, "solved", sp.waypoints(run.path),
+                              time.perf_counter() - run.t0, raw, t_raw)

@@ -21,6 +21,11 @@ Guarantees and bounds:
   Results therefore do not depend on the order of queries or on the thread that runs them (as
   long as the time limit is not hit). OMPL's global seed is process-wide: calls are serialised
   by a module lock (the fallback is rare; graph queries in other threads are not blocked).
+
+The OMPL set-up and run are :class:`~tango_planner.planning.ompl_space.OmplSafeSpace`'s (shared
+with the baselines). A caller that plans many queries on one safe set passes an
+:class:`~tango_planner.planning.ompl_space.OmplSpaceCache` it owns (the
+:class:`~tango_planner.planning.session.Planner` does), so the space is set up once.
 """
 
 from __future__ import annotations
@@ -35,7 +40,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet
-from tango_planner.planning.ompl_space import OmplSafeSpace
+from tango_planner.planning.ompl_space import OmplSafeSpace, OmplSpaceCache
 from tango_planner.planning.verify import densify, verify_path
 
 __all__ = ["VARIANTS", "FallbackOptions", "FallbackPath", "rrt_connect"]
@@ -160,25 +165,9 @@ def query_seed(seed: int, start: FloatArray, goal: FloatArray) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0] % (2**31 - 2)) + 1
 
 
-_SPACES: dict[tuple[int, float], tuple[SafeSet, OmplSafeSpace]] = {}
-
-
-def _space_for(safe_set: SafeSet, resolution: float) -> OmplSafeSpace:
-    """The cached OMPL space of ``safe_set`` (call with ``_OMPL_LOCK`` held)."""
-    key = (id(safe_set), float(resolution))
-    hit = _SPACES.get(key)
-    if hit is not None and hit[0] is safe_set:
-        return hit[1]
-    space = OmplSafeSpace(safe_set, resolution)
-    if len(_SPACES) > 8:  # a few maps per process at most; keep the cache small
-        _SPACES.clear()
-    _SPACES[key] = (safe_set, space)
-    return space
-
-
 def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
-                options: FallbackOptions | None = None, *, max_step: float = 0.005
-                ) -> FallbackPath:
+                options: FallbackOptions | None = None, *, max_step: float = 0.005,
+                cache: OmplSpaceCache | None = None) -> FallbackPath:
     """Plan start → goal with OMPL RRT-Connect on the safe set, verified densely.
 
     Parameters
@@ -191,6 +180,8 @@ def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
     options : FallbackOptions, optional
     max_step : float
         Spacing (rad, ∞-norm) of the final verification, > 0.
+    cache : OmplSpaceCache, optional
+        The caller's cache of OMPL spaces (None: the space is set up for this call only).
 
     Returns
     -------
@@ -223,7 +214,7 @@ def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
     t0 = time.perf_counter()
     seed = query_seed(opts.seed, s, g)
     empty = np.zeros((0, robot.dof))
-    wps = _solve(safe_set, s, g, opts, seed)
+    wps = _solve(safe_set, s, g, opts, seed, cache)
     if wps is None:
         return FallbackPath(False, "timeout", f"RRT-Connect found no path within "
                             f"{opts.time_limit_s:g} s", empty, time.perf_counter() - t0,
@@ -242,32 +233,21 @@ def rrt_connect(safe_set: SafeSet, start: ArrayLike, goal: ArrayLike,
 
 
 def _solve(safe_set: SafeSet, s: FloatArray, g: FloatArray, opts: FallbackOptions,
-           seed: int) -> FloatArray | None:
+           seed: int, cache: OmplSpaceCache | None) -> FloatArray | None:
     """OMPL RRT-Connect (+ simplification) under the OMPL lock; the waypoints or None."""
-    dof = s.shape[0]
     with _OMPL_LOCK:
-        sp = _space_for(safe_set, opts.resolution)
-        ob, og, ou = sp.ob, sp.og, sp.ou
-        # OMPL complains when the global seed changes after first use; the new seed does take
-        # effect for the planner and simplifier created below
-        ou.setLogLevel(ou.LogLevel.LOG_NONE)
-        ou.RNG.setSeed(seed)
-        ou.setLogLevel(ou.LogLevel.LOG_ERROR)
-        planner = og.RRTConnect(sp.si)
-        if opts.range is not None:
-            planner.setRange(float(opts.range))
-        pdef = ob.ProblemDefinition(sp.si)
-        pdef.setStartAndGoalStates(sp.state(s), sp.state(g))
-        planner.setProblemDefinition(pdef)
-        planner.setup()
-        ptc = ob.plannerOrTerminationCondition(
-            ob.timedPlannerTerminationCondition(float(opts.time_limit_s)),
-            ob.exactSolnPlannerTerminationCondition(pdef))
-        planner.solve(ptc)
-        if not pdef.hasExactSolution():
+        sp = (cache.get(safe_set, opts.resolution) if cache is not None
+              else OmplSafeSpace(safe_set, opts.resolution))
+
+        def make() -> object:
+            planner = sp.og.RRTConnect(sp.si)
+            if opts.range is not None:
+                planner.setRange(float(opts.range))
+            return planner
+
+        run = sp.solve(make, s, g, seed=seed, time_limit=opts.time_limit_s)
+        if not run.solved:
             return None
-        path = pdef.getSolutionPath()
         if opts.simplify_time_s > 0:
-            og.PathSimplifier(sp.si).simplify(path, float(opts.simplify_time_s))
-        return np.array([path.getState(i)[0:dof] for i in range(path.getStateCount())],
-                        dtype=np.float64)
+            sp.og.PathSimplifier(sp.si).simplify(run.path, float(opts.simplify_time_s))
+        return sp.waypoints(run.path)

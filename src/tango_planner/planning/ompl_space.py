@@ -1,20 +1,61 @@
-"""OMPL's space information on a safe set: the joint box, the safe set as state validity, and
-motions checked densely (shared by :mod:`tango_planner.baselines` and the planning fallback,
-:mod:`tango_planner.planning.fallback`)."""
+"""OMPL on a safe set: one set-up and one run helper for every OMPL planner of the project.
+
+:class:`OmplSafeSpace` is OMPL's space information on a safe set (the joint box, the safe set as
+state validity, motions checked densely, as OMPL's one validity checker) and runs a planner on
+it (:meth:`OmplSafeSpace.solve`: seed OMPL, create the planner, one problem definition, the
+termination condition, solve). It serves the baselines (:mod:`tango_planner.baselines`: the RRT
+family and PRM, the density-objective planners) and the planning fallback
+(:mod:`tango_planner.planning.fallback`). :class:`OmplSpaceCache` is a bounded cache of spaces
+owned by its caller (the fallback's :class:`~tango_planner.planning.session.Planner`).
+"""
 
 from __future__ import annotations
 
-from typing import Any
+import threading
+import time
+from collections import OrderedDict
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import DependencyMissingError
+from tango_planner.errors import ConfigError, DependencyMissingError
 from tango_planner.metrics.safety import SafeSet
 
-__all__ = ["OmplSafeSpace", "densify_segment_points"]
+__all__ = ["OmplSafeSpace", "OmplSolve", "OmplSpaceCache", "densify_segment_points"]
 
 FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class OmplSolve:
+    """One run of :meth:`OmplSafeSpace.solve`.
+
+    Attributes
+    ----------
+    solved : bool
+        OMPL reports an exact solution.
+    status : str
+        OMPL's planner status (e.g. ``"Exact solution"``, ``"Timeout"``).
+    path : ompl.geometric.PathGeometric or None
+        The solution path (None unless ``solved``); the caller may simplify it in place.
+    planner : ompl.base.Planner
+        The planner that ran.
+    t0 : float
+        ``time.perf_counter()`` just before the planner was created (the caller's clock start).
+    time_s, cpu_s : float
+        Wall and process CPU seconds from ``t0`` to the end of the solve.
+    """
+
+    solved: bool
+    status: str
+    path: Any
+    planner: Any
+    t0: float
+    time_s: float
+    cpu_s: float
 
 
 def densify_segment_points(a: FloatArray, b: FloatArray, resolution: float) -> FloatArray:
@@ -117,3 +158,135 @@ class OmplSafeSpace:
         s = self.si.allocState()
         s[0 : self.dof] = [float(v) for v in q]
         return s
+
+    def endpoints_valid(self, start: FloatArray, goal: FloatArray) -> bool:
+        """Both endpoints (shape ``(dof,)`` each) are in the safe set."""
+        return bool(self.safe_set(np.asarray(start, dtype=np.float64)[None])[0]
+                    and self.safe_set(np.asarray(goal, dtype=np.float64)[None])[0])
+
+    def seed(self, seed: int, *, quiet: bool = False) -> None:
+        """Set OMPL's process-wide random seed (planners created afterwards draw from it).
+
+        OMPL logs an error when the global seed is changed after first use; the new seed does
+        take effect for planners created afterwards (equal seeds give equal paths), so the
+        message is silenced. ``quiet`` leaves OMPL's log off (the caller turns it back on).
+        """
+        ou = self.ou
+        ou.setLogLevel(ou.LogLevel.LOG_NONE)
+        ou.RNG.setSeed(int(seed))
+        if not quiet:
+            ou.setLogLevel(ou.LogLevel.LOG_ERROR)
+
+    def waypoints(self, path: Any) -> FloatArray:
+        """The vertices of an OMPL geometric path, shape ``(k, dof)``."""
+        return np.array([path.getState(i)[0 : self.dof] for i in range(path.getStateCount())],
+                        dtype=np.float64).reshape(-1, self.dof)
+
+    def solve(self, make_planner: Callable[[], Any], start: FloatArray, goal: FloatArray, *,
+              seed: int, time_limit: float, stop_at_exact: bool = True, objective: Any = None,
+              clock: Literal["wall", "cpu"] = "wall", setup: bool = True,
+              quiet: bool = False) -> OmplSolve:
+        """Seed OMPL, create a planner and solve start → goal on this space.
+
+        Parameters
+        ----------
+        make_planner : callable
+            ``make_planner() -> ompl.base.Planner`` on :attr:`si`, called after seeding (so that
+            the planner draws from the seed).
+        start, goal : ndarray of shape (dof,)
+        seed : int
+            OMPL's global seed for this run, in ``[1, 2**31 - 1)``.
+        time_limit : float
+            Seconds (> 0) of the solve.
+        stop_at_exact : bool
+            Also stop at the first exact solution (RRT family, PRM); off for planners that
+            refine their path over the whole time limit.
+        objective : ompl.base.OptimizationObjective, optional
+            The problem's objective (None: OMPL's default, path length).
+        clock : {"wall", "cpu"}
+            What ``time_limit`` measures: wall-clock seconds or this process's CPU seconds.
+        setup : bool
+            Call the planner's ``setup()`` (off for a roadmap planner already set up).
+        quiet : bool
+            Keep OMPL's log off during the solve.
+
+        Returns
+        -------
+        OmplSolve
+        """
+        ob = self.ob
+        self.seed(seed, quiet=quiet)
+        t0, c0 = time.perf_counter(), time.process_time()
+        planner = make_planner()
+        pdef = ob.ProblemDefinition(self.si)
+        pdef.setStartAndGoalStates(self.state(start), self.state(goal))
+        if objective is not None:
+            pdef.setOptimizationObjective(objective)
+        planner.setProblemDefinition(pdef)
+        if setup:
+            planner.setup()
+        limit = float(time_limit)
+        ptc = (ob.PlannerTerminationCondition(lambda: time.process_time() - c0 >= limit)
+               if clock == "cpu" else ob.timedPlannerTerminationCondition(limit))
+        if stop_at_exact:
+            ptc = ob.plannerOrTerminationCondition(ptc,
+                                                   ob.exactSolnPlannerTerminationCondition(pdef))
+        status = str(planner.solve(ptc))
+        dt, cpu = time.perf_counter() - t0, time.process_time() - c0
+        if quiet:
+            self.ou.setLogLevel(self.ou.LogLevel.LOG_ERROR)
+        solved = bool(pdef.hasExactSolution())
+        return OmplSolve(solved, status, pdef.getSolutionPath() if solved else None, planner,
+                         t0, dt, cpu)
+
+
+class OmplSpaceCache:
+    """A bounded cache of :class:`OmplSafeSpace` per ``(safe set, resolution)``, owned by its
+    caller (no module-level state).
+
+    Entries are found by the safe set's identity (``is``) and hold the safe set, so a cached
+    entry can never answer for another safe set; the least recently used entry is dropped beyond
+    ``max_size``. Thread-safe.
+
+    Parameters
+    ----------
+    max_size : int
+        Spaces kept, ≥ 1.
+
+    Raises
+    ------
+    ConfigError
+        ``max_size < 1``.
+    """
+
+    def __init__(self, max_size: int = 4) -> None:
+        if not (isinstance(max_size, int) and max_size >= 1):
+            raise ConfigError(f"OmplSpaceCache max_size must be an integer >= 1, got "
+                              f"{max_size!r}")
+        self.max_size = max_size
+        self._entries: OrderedDict[int, tuple[SafeSet, float, OmplSafeSpace]] = OrderedDict()
+        self._lock = threading.Lock()
+        self._next = 0
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def get(self, safe_set: SafeSet, resolution: float) -> OmplSafeSpace:
+        """The space of ``safe_set`` at ``resolution``: the cached one, or a new one (cached).
+
+        Raises
+        ------
+        DependencyMissingError
+            OMPL is not importable.
+        """
+        with self._lock:
+            for key, (ss, res, space) in self._entries.items():
+                if ss is safe_set and res == float(resolution):
+                    self._entries.move_to_end(key)
+                    return space
+            space = OmplSafeSpace(safe_set, resolution)
+            self._entries[self._next] = (safe_set, float(resolution), space)
+            self._next += 1
+            while len(self._entries) > self.max_size:
+                self._entries.popitem(last=False)
+            return space

@@ -50,6 +50,7 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
+from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, plan
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
@@ -166,6 +167,7 @@ class Planner:
         self._started = time.time()
         self._gcs_workspace: Any = None
         self._labels: NDArray[np.int64] | None = None
+        self._ompl_spaces = OmplSpaceCache(max_size=1)  # the fallback's OMPL space, set up once
         if warm:
             self.warm_up()
 
@@ -323,7 +325,8 @@ class Planner:
 
     def _rrt(self, a: NDArray[np.float64], b: NDArray[np.float64], max_step: float
              ) -> FallbackPath:
-        return rrt_connect(self.map.safe_set, a, b, self.fallback_options, max_step=max_step)
+        return rrt_connect(self.map.safe_set, a, b, self.fallback_options, max_step=max_step,
+                           cache=self._ompl_spaces)
 
     def _via_endpoints(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
         """Variant ``endpoint``: each endpoint in no map region → RRT-Connect to a nearby
