@@ -23,3 +23,20 @@ def test_bench_query_table_names_statuses_plainly(tiny_map_path, capsys):
                              "--json"], capsys)
     statuses = data["summary"]["statuses"] if "summary" in data else data["statuses"]
     assert sum(statuses.values()) == 4 and all(isinstance(k, str) for k in statuses)
+
+
+def test_library_call_gives_the_command_s_rows(tiny_map, tiny_map_path, capsys):
+    """``run_query_benchmark`` (what ``tango bench seeds`` calls) answers as the command does."""
+    from tango_planner._format import to_jsonable
+    from tango_planner.bench.query import run_query_benchmark
+
+    _code, data = _run_json(["bench", "query", str(tiny_map_path), "--pairs", "3", "--seed", "2",
+                             "--json"], capsys)
+    obj = to_jsonable(run_query_benchmark(tiny_map, 3, 2, progress=False))
+    timing = {"time_s", "timings_s"}
+    assert len(obj["rows"]) == len(data["rows"]) == 3
+    for a, b in zip(obj["rows"], data["rows"], strict=True):
+        assert {k: v for k, v in a.items() if k not in timing} == \
+            {k: v for k, v in b.items() if k not in timing}
+    for key in ("success_rate", "recheck_pass_rate", "statuses", "attached", "cost_median"):
+        assert obj["summary"][key] == data["summary"][key]

@@ -4,20 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-from tango_planner.bench.seeds import _coverage, _span, report
+from tango_planner.bench.seeds import report, span
 
 
 def test_span_median_and_range() -> None:
-    assert _span([3.0, 1.0, 2.0], "f0") == "2 [1 – 3]"
-    assert _span([0.5, 0.5], "pct") == "50 %"
-    assert _span([None, float("nan")], "g3") == "–"
-    assert _span([0.25, None, 0.75, 1.0], "pct") == "75 % [25 % – 100 %]"
-
-
-def test_coverage_found_at_any_depth() -> None:
-    assert _coverage({"provenance": {"coverage": {"coverage": 0.86, "n": 3}}}) == 0.86
-    assert _coverage({"build_report": {"coverage": 0.5}}) == 0.5
-    assert _coverage({"n_regions": 3}) is None
+    assert span([3.0, 1.0, 2.0], "f0") == "2 [1 – 3]"
+    assert span([0.5, 0.5], "pct") == "50 %"
+    assert span([None, float("nan")], "g3") == "–"
+    assert span([0.25, None, 0.75, 1.0], "pct") == "75 % [25 % – 100 %]"
 
 
 def _run(seed: int, regions: int, success: float, pdf: float) -> dict:

@@ -83,11 +83,13 @@ __all__ = [
     "ablation_obstacle_cap",
     "ablation_options",
     "add_arguments",
+    "benchmark_map",
     "build_ablation_map",
     "main",
     "map_facts",
     "run",
     "run_benchmark",
+    "write_results",
 ]
 
 DESCRIPTION = ("TANGO vs OMPL RRT (raw, simplified), RRTConnect, PRM and the uniform-sampler "
@@ -831,40 +833,65 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
-def run(args: argparse.Namespace) -> int:
-    """Run the benchmark, write results.json / results.md / figure.png, print the report."""
-    import json
+def benchmark_map(cmap: CSpaceMap, options: BenchPlanOptions, *, seed: int, out_dir: str,
+                  ablation_map: CSpaceMap | None = None, workers: int | None = None
+                  ) -> BenchmarkResult:
+    """:func:`run_benchmark` on ``cmap``, building the ablation map when it is needed.
+
+    Parameters
+    ----------
+    cmap : CSpaceMap
+    options : BenchPlanOptions
+    seed : int
+        Benchmark seed.
+    out_dir : str
+        Where a built ablation map is saved (``ablation-uniform.tmap``, with timings).
+    ablation_map : CSpaceMap, optional
+        A prebuilt uniform-sampler map (default: built from ``cmap``'s options and seed with
+        :func:`ablation_obstacle_cap`, when ``"ablation"`` is among the planners).
+    workers : int, optional
+        Workers of the ablation build.
+
+    Returns
+    -------
+    BenchmarkResult
+        With the ablation's build time and file in ``maps["ablation"]`` when built here.
+    """
     import os
-    import shlex
 
-    from tango_planner._format import to_jsonable
-    from tango_planner.mapping import load_map, save_map
-    from tango_planner.studies.machine import machine_info, machine_line
+    from tango_planner.mapping import save_map
 
-    cmap = load_map(args.map)
-    out_dir = args.out or os.path.join("bench-out", f"plan-{cmap.robot.name}")
-    os.makedirs(out_dir, exist_ok=True)
-    opts = BenchPlanOptions(n_pairs=args.pairs, planners=tuple(args.planners),
-                            time_limit=args.time_limit, roadmap_time=args.roadmap_time,
-                            progress=not args.quiet)
-    ablation = None
     build_time = None
-    if "ablation" in opts.planners:
-        if args.ablation_map:
-            ablation = load_map(args.ablation_map)
-        else:
-            t0 = time.perf_counter()
-            ablation = build_ablation_map(cmap, workers=args.workers, progress=not args.quiet,
+    path = os.path.join(out_dir, "ablation-uniform.tmap")
+    if "ablation" in options.planners and ablation_map is None:
+        t0 = time.perf_counter()
+        ablation_map = build_ablation_map(cmap, workers=workers, progress=options.progress,
                                           obstacle_safe_samples=ablation_obstacle_cap(cmap))
-            build_time = time.perf_counter() - t0
-            save_map(ablation, os.path.join(out_dir, "ablation-uniform.tmap"),
-                     include_timings=True)
-    res = run_benchmark(cmap, opts, rng=args.seed, ablation_map=ablation)
+        build_time = time.perf_counter() - t0
+        save_map(ablation_map, path, include_timings=True)
+    res = run_benchmark(cmap, options, rng=seed, ablation_map=ablation_map)
     if build_time is not None and "ablation" in res.maps:
         res.maps["ablation"]["build_time_s"] = build_time
-        res.maps["ablation"]["file"] = os.path.join(out_dir, "ablation-uniform.tmap")
-    command = " ".join(["tango bench plan", *map(shlex.quote, sys.argv[3:])]) \
-        if sys.argv[1:3] == ["bench", "plan"] else " ".join(map(shlex.quote, sys.argv))
+        res.maps["ablation"]["file"] = path
+    return res
+
+
+def write_results(res: BenchmarkResult, out_dir: str, command: str) -> tuple[dict[str, Any], str]:
+    """Write ``results.json``, ``results.md`` and ``figure.png`` of ``res`` to ``out_dir``.
+
+    Returns
+    -------
+    obj : dict
+        The JSON object written (plain JSON types).
+    markdown : str
+        The report written.
+    """
+    import json
+    import os
+
+    from tango_planner._format import to_jsonable
+    from tango_planner.studies.machine import machine_info, machine_line
+
     rev = _git_revision()
     mline = machine_line() + (f"; tango-planner git {rev['commit'][:10]}"
                               f"{' (uncommitted changes in src/)' if rev['dirty'] else ''}"
@@ -876,12 +903,37 @@ def run(args: argparse.Namespace) -> int:
     md = res.to_markdown(command=command, machine=mline)
     with open(os.path.join(out_dir, "results.md"), "w") as fh:
         fh.write(md + "\n")
-    fig = res.figure(os.path.join(out_dir, "figure.png"))
+    res.figure(os.path.join(out_dir, "figure.png"))
+    return obj, md
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the benchmark, write results.json / results.md / figure.png, print the report."""
+    import json
+    import os
+    import shlex
+
+    from tango_planner.mapping import load_map
+
+    cmap = load_map(args.map)
+    out_dir = args.out or os.path.join("bench-out", f"plan-{cmap.robot.name}")
+    os.makedirs(out_dir, exist_ok=True)
+    opts = BenchPlanOptions(n_pairs=args.pairs, planners=tuple(args.planners),
+                            time_limit=args.time_limit, roadmap_time=args.roadmap_time,
+                            progress=not args.quiet)
+    ablation = None
+    if "ablation" in opts.planners and args.ablation_map:
+        ablation = load_map(args.ablation_map)
+    res = benchmark_map(cmap, opts, seed=args.seed, out_dir=out_dir, ablation_map=ablation,
+                        workers=args.workers)
+    command = " ".join(["tango bench plan", *map(shlex.quote, sys.argv[3:])]) \
+        if sys.argv[1:3] == ["bench", "plan"] else " ".join(map(shlex.quote, sys.argv))
+    obj, md = write_results(res, out_dir, command)
     if args.json:
         print(json.dumps(obj))
     else:
         print(md)
-        print(f"\nwritten: {out_dir}/results.json, results.md, {os.path.basename(fig)}")
+        print(f"\nwritten: {out_dir}/results.json, results.md, figure.png")
     return 0
 
 

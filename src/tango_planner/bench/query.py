@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
+    from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.planning.plan import PlanOptions
 
 
@@ -91,26 +92,53 @@ def _relaxation_rows(rmap: Any, k: int, seed: int) -> list[dict[str, Any]]:
     return rows
 
 
-def run(args: argparse.Namespace) -> int:
+def run_query_benchmark(cspace_map: CSpaceMap, n_pairs: int, seed: int = 0, *,
+                        attach: str = "connector", k_sequences: int = 20,
+                        relaxation: int = 0, relaxation_map: CSpaceMap | None = None,
+                        map_path: str = "", progress: bool = True) -> dict[str, Any]:
+    """Time, check and compare ``n_pairs`` seeded queries on ``cspace_map``.
+
+    Parameters
+    ----------
+    cspace_map : CSpaceMap
+    n_pairs : int
+        Random safe pairs (≥ 1), drawn with ``seed``.
+    seed : int
+    attach : {"connector", "grow"}
+        Attach order for endpoints outside every region.
+    k_sequences : int
+        Region sequences of the exhaustive baseline.
+    relaxation : int
+        Also solve this many pairs with Drake's relaxation + rounding (0: none).
+    relaxation_map : CSpaceMap, optional
+        Smaller map for the relaxation comparison (default: ``cspace_map``).
+    map_path : str
+        Recorded in the summary.
+    progress : bool
+        tqdm bar over the queries on stderr.
+
+    Returns
+    -------
+    dict
+        ``{"summary": ..., "rows": [...], "relaxation": [...]}`` (the ``--json`` object).
+    """
     from tqdm import tqdm
 
-    from tango_planner._format import format_table, to_jsonable
     from tango_planner.bench.gcs_baselines import exhaustive_restriction, k_shortest_sequences
-    from tango_planner.mapping import load_map
     from tango_planner.planning.plan import PlanningWorkspace, plan
-    from tango_planner.studies.machine import machine_info, machine_line
+    from tango_planner.studies.machine import machine_info
     from tango_planner.studies.pairs import random_pairs
 
-    m = load_map(args.map)
-    pairs = random_pairs(m.safe_set, args.pairs, rng=args.seed)
+    m = cspace_map
+    pairs = random_pairs(m.safe_set, n_pairs, rng=seed)
     ws = PlanningWorkspace(m)
     # warm-up: the solver workspace of the map graph is built once per map (not per query)
     t0 = time.perf_counter()
-    plan(m, pairs[0, 0], pairs[0, 1], solver_only(args.attach), workspace=ws)
+    plan(m, pairs[0, 0], pairs[0, 1], solver_only(attach), workspace=ws)
     warmup_s = time.perf_counter() - t0
     rows: list[dict[str, Any]] = []
-    for s, g in tqdm(pairs, desc="queries", unit="pair"):
-        res = plan(m, s, g, solver_only(args.attach), workspace=ws)
+    for s, g in tqdm(pairs, desc="queries", unit="pair", disable=not progress):
+        res = plan(m, s, g, solver_only(attach), workspace=ws)
         row: dict[str, Any] = {"success": res.success, "status": res.status,
                                "time_s": res.plan_time_s, "cost": res.cost,
                                "lower_bound": res.lower_bound, "attached": res.attached,
@@ -120,23 +148,28 @@ def run(args: argparse.Namespace) -> int:
             row["recheck_ok"] = recheck(m, res.waypoints)
             if res.attached == {"start": "region", "goal": "region"}:
                 S, T = m.graph.containing(s), m.graph.containing(g)
-                seqs = k_shortest_sequences(m.graph, s, g, args.k_sequences, S, T)
+                seqs = k_shortest_sequences(m.graph, s, g, k_sequences, S, T)
                 if seqs:
                     _, best = exhaustive_restriction(m.graph, s, g, seqs)
                     row["exhaustive_cost"] = float(best.cost)
                     row["cost_ratio"] = float(res.cost / best.cost) if best.cost > 0 else 1.0
         rows.append(row)
+    rel_rows = _relaxation_rows(relaxation_map or m, relaxation, seed) if relaxation > 0 else []
+    summary = _summary(m, rows, warmup_s, map_path=map_path, n_pairs=n_pairs, seed=seed,
+                       attach=attach)
+    summary["machine"] = machine_info()
+    return {"summary": summary, "rows": rows, "relaxation": rel_rows}
+
+
+def _summary(m: CSpaceMap, rows: list[dict[str, Any]], warmup_s: float, *, map_path: str,
+             n_pairs: int, seed: int, attach: str) -> dict[str, Any]:
     succ = [r for r in rows if r["success"]]
     ratios = [r["cost_ratio"] for r in succ if "cost_ratio" in r]
     times_ms = [1e3 * r["time_s"] for r in rows]
-    rel_rows = []
-    if args.relaxation > 0:
-        rmap = load_map(args.relaxation_map) if args.relaxation_map else m
-        rel_rows = _relaxation_rows(rmap, args.relaxation, args.seed)
-    summary = {
-        "map": args.map, "robot": m.robot.name, "n_regions": m.graph.n_regions,
-        "n_edges": m.graph.n_edges, "pairs": args.pairs, "seed": args.seed,
-        "attach_order": args.attach,
+    return {
+        "map": map_path, "robot": m.robot.name, "n_regions": m.graph.n_regions,
+        "n_edges": m.graph.n_edges, "pairs": n_pairs, "seed": seed,
+        "attach_order": attach,
         "cost_median": (float(np.median([r["cost"] for r in succ])) if succ else None),
         "success_rate": len(succ) / len(rows),
         "recheck_pass_rate": (sum(r["recheck_ok"] for r in succ) / len(succ)) if succ else None,
@@ -152,11 +185,26 @@ def run(args: argparse.Namespace) -> int:
         "statuses": {str(st): sum(1 for r in rows if r["status"] == st)
                      for st in sorted({r["status"] for r in rows})},
         "warmup_s": warmup_s,
-        "machine": machine_info(),
     }
+
+
+def run(args: argparse.Namespace) -> int:
+    """``tango bench query``: run :func:`run_query_benchmark` and print its table or JSON."""
+    from tango_planner._format import format_table, to_jsonable
+    from tango_planner.mapping import load_map
+    from tango_planner.studies.machine import machine_line
+
+    m = load_map(args.map)
+    obj = run_query_benchmark(
+        m, args.pairs, args.seed, attach=args.attach, k_sequences=args.k_sequences,
+        relaxation=args.relaxation,
+        relaxation_map=load_map(args.relaxation_map) if args.relaxation_map else None,
+        map_path=args.map)
+    summary, rel_rows = obj["summary"], obj["relaxation"]
+    warmup_s = summary["warmup_s"]
+    ratios = summary["n_compared_exhaustive"]
     if args.json:
-        print(json.dumps(to_jsonable({"summary": summary, "rows": rows, "relaxation": rel_rows}),
-                         indent=1))
+        print(json.dumps(to_jsonable(obj), indent=1))
         return 0
     q = summary["query_ms_p10_median_p90_max"]
     c = summary["cost_ratio_vs_exhaustive_p10_median_p90_max"]
@@ -176,7 +224,7 @@ def run(args: argparse.Namespace) -> int:
         ["cost / exhaustive-20 p10 / median / p90 / max", " / ".join(f"{v:.4f}" for v in c)],
         ["within 2 % of exhaustive-20",
          "n/a" if summary["within_2pct_of_exhaustive"] is None
-         else f"{summary['within_2pct_of_exhaustive']:.1%} of {len(ratios)}"],
+         else f"{summary['within_2pct_of_exhaustive']:.1%} of {ratios}"],
         ["queries with an endpoint in a region / grown / connector",
          " / ".join(str(summary["attached"][k]) for k in ("region", "grown", "connector"))],
         ["one-off solver workspace build (first query) [s]", f"{warmup_s:.2f}"],

@@ -7,12 +7,15 @@ last bits, and seeded builds then differ in their regions. A figure that depends
 the median and the range over several seeds, so that a reader on another machine lands inside
 the range.
 
-For every seed the benchmark runs, each in a fresh process (the same commands a user runs):
+For every seed the benchmark calls the library and the benchmarks the commands below run:
 
-1. ``tango build ROBOT -o DIR/ROBOT-seedS.tmap --seed S [--workers W]``;
-2. ``tango info MAP --json`` (regions, edges, coverage);
-3. ``tango bench query MAP --pairs P --seed S --json`` (warm query success and time);
-4. ``tango bench plan MAP --pairs P --seed S --json --quiet`` (TANGO vs OMPL and the ablation).
+1. :func:`~tango_planner.mapping.build.build_map` (``tango build ROBOT --seed S [--workers W]``),
+   saved as ``DIR/ROBOT-seedS.tmap``;
+2. the map's regions, edges and coverage (``tango info MAP --json``);
+3. :func:`tango_planner.bench.query.run_query_benchmark` (``tango bench query MAP --pairs P
+   --seed S``: warm query success and time);
+4. :func:`tango_planner.bench.plan.benchmark_map` (``tango bench plan MAP --pairs P --seed S``:
+   TANGO vs OMPL and the ablation), its results written to ``DIR/plan-seedS``;
 
 and prints one table per step with ``median [min – max]`` over the seeds. JSON and Markdown are
 written to ``--out``.
@@ -23,7 +26,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import time
 from collections.abc import Sequence
@@ -57,20 +59,22 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="output directory (default bench-out/seeds-ROBOT)")
 
 
-def _tango(args: list[str], log: Path) -> str:
-    """Run ``tango ARGS`` in a fresh process; its stdout (stderr goes to ``log``)."""
-    cmd = [sys.executable, "-m", "tango_planner.cli", *args]
-    with open(log, "a") as err:
-        err.write("$ tango " + " ".join(args) + "\n")
-        err.flush()
-        res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=err, text=True, check=False)
-    if res.returncode not in (0, 1):
-        raise RuntimeError(f"`tango {' '.join(args)}` exited {res.returncode}; see {log}")
-    return res.stdout
+def span(values: Sequence[float | None], fmt: str) -> str:
+    """``median [min – max]`` of the finite values, formatted.
 
+    Parameters
+    ----------
+    values : sequence of float or None
+        None and non-finite values are left out.
+    fmt : str
+        ``"pct"`` (a fraction as a percentage), ``"g3"`` (3 significant digits) or ``"fN"``
+        (N decimals).
 
-def _span(values: Sequence[float | None], fmt: str) -> str:
-    """``median [min – max]`` of finite values, formatted."""
+    Returns
+    -------
+    str
+        ``"–"`` without finite values; the median alone when min = max.
+    """
     v = np.array([x for x in values if x is not None and np.isfinite(x)], dtype=float)
     if v.size == 0:
         return "–"
@@ -95,41 +99,33 @@ def _table(headers: list[str], rows: list[list[str]]) -> str:
     return "\n".join([line, sep, *body])
 
 
-def _one_seed(args: argparse.Namespace, seed: int, out: Path, log: Path) -> dict[str, Any]:
+def _one_seed(args: argparse.Namespace, seed: int, out: Path) -> dict[str, Any]:
+    from tango_planner._format import to_jsonable
+    from tango_planner.bench.plan import PLANNERS, BenchPlanOptions, benchmark_map, write_results
+    from tango_planner.bench.query import run_query_benchmark
+    from tango_planner.mapping import BuildOptions, build_map, save_map
+    from tango_planner.robots import get_robot
+
     path = out / f"{args.robot}-seed{seed}.tmap"
-    build = ["build", args.robot, "-o", str(path), "--seed", str(seed)]
-    if args.workers:
-        build += ["--workers", str(args.workers)]
-    if path.exists():
-        path.unlink()
+    opts = BuildOptions(workers=args.workers) if args.workers else BuildOptions()
     t0 = time.perf_counter()
-    _tango(build, log)
+    m = build_map(get_robot(args.robot), opts, rng=seed)
     build_s = time.perf_counter() - t0
-    info = json.loads(_tango(["info", str(path), "--json"], log))
-    query = json.loads(_tango(["bench", "query", str(path), "--pairs", str(args.pairs),
-                               "--seed", str(seed), "--json"], log))
+    save_map(m, path)
+    info = {"n_regions": int(m.graph.n_regions), "n_edges": int(m.graph.n_edges),
+            "coverage": float(m.report.coverage.coverage)}
+    query = to_jsonable(run_query_benchmark(m, args.pairs, seed, map_path=os.fspath(path),
+                                            progress=False))
     plan: dict[str, Any] | None = None
     if not args.skip_plan:
-        cmd = ["bench", "plan", str(path), "--pairs", str(args.pairs), "--seed", str(seed),
-               "--json", "--quiet", "--out", str(out / f"plan-seed{seed}")]
-        if args.planners:
-            cmd += ["--planners", *args.planners]
-        plan = json.loads(_tango(cmd, log))
+        plan_dir = out / f"plan-seed{seed}"
+        plan_dir.mkdir(parents=True, exist_ok=True)
+        popts = BenchPlanOptions(n_pairs=args.pairs,
+                                 planners=tuple(args.planners) if args.planners else PLANNERS)
+        res = benchmark_map(m, popts, seed=seed, out_dir=os.fspath(plan_dir))
+        plan, _ = write_results(res, os.fspath(plan_dir),
+                                f"tango bench plan {path} --pairs {args.pairs} --seed {seed}")
     return {"seed": seed, "build_wall_s": build_s, "info": info, "query": query, "plan": plan}
-
-
-def _coverage(obj: Any) -> float | None:
-    """Coverage of uniform safe configurations recorded by the build: the first numeric
-    ``coverage`` entry found in the ``tango info --json`` object (depth first)."""
-    if isinstance(obj, dict):
-        v = obj.get("coverage")
-        if isinstance(v, (int, float)) and not isinstance(v, bool):
-            return float(v)
-        for item in obj.values():
-            found = _coverage(item)
-            if found is not None:
-                return found
-    return None
 
 
 def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -> str:
@@ -139,18 +135,18 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
              f"Command: `tango bench seeds {args.robot} --seeds {seeds} --pairs {args.pairs}`"
              + (f" `--planners {' '.join(args.planners)}`" if args.planners else ""),
              f"({machine}). Each cell: median [min – max] over the seeds.", ""]
-    maps = [["regions", _span([r["info"]["n_regions"] for r in runs], "f0")],
-            ["edges", _span([r["info"]["n_edges"] for r in runs], "f0")],
+    maps = [["regions", span([r["info"]["n_regions"] for r in runs], "f0")],
+            ["edges", span([r["info"]["n_edges"] for r in runs], "f0")],
             ["coverage of uniform safe configurations",
-             _span([_coverage(r["info"]) for r in runs], "pct")],
-            ["build wall time [s]", _span([r["build_wall_s"] for r in runs], "f1")]]
+             span([r["info"]["coverage"] for r in runs], "pct")],
+            ["build wall time [s]", span([r["build_wall_s"] for r in runs], "f1")]]
     lines += [_table(["map", "value"], maps), ""]
     qs = [r["query"]["summary"] for r in runs]
-    qrows = [["success", _span([q["success_rate"] for q in qs], "pct")],
-             ["independent re-check pass", _span([q["recheck_pass_rate"] for q in qs], "pct")],
-             ["query median [ms]", _span([q["query_ms_p10_median_p90_max"][1] for q in qs],
+    qrows = [["success", span([q["success_rate"] for q in qs], "pct")],
+             ["independent re-check pass", span([q["recheck_pass_rate"] for q in qs], "pct")],
+             ["query median [ms]", span([q["query_ms_p10_median_p90_max"][1] for q in qs],
                                          "g3")],
-             ["query p90 [ms]", _span([q["query_ms_p10_median_p90_max"][2] for q in qs], "g3")]]
+             ["query p90 [ms]", span([q["query_ms_p10_median_p90_max"][2] for q in qs], "g3")]]
     lines += [f"`tango bench query MAP --pairs {args.pairs}` (clearance 0, no trajectory):", "",
               _table(["query", "value"], qrows), ""]
     plans = [r["plan"] for r in runs if r["plan"] is not None]
@@ -164,7 +160,7 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
                 for p in plans:
                     v = p["summary"].get(name, {}).get(key)
                     vals.append(v.get("median") if isinstance(v, dict) else v)
-                row.append(_span(vals, fmt))
+                row.append(span(vals, fmt))
             rows.append(row)
         lines += [f"`tango bench plan MAP --pairs {args.pairs}` (medians per run):", "",
                   _table(["planner", *[lab for _, lab, _ in PLAN_FIELDS]], rows), ""]
@@ -180,7 +176,7 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
                            if c["b"] == b and c["n_both"] > c["n_equal"]), None)
                      for p in plans]
             comp_rows.append([f"TANGO vs {plans[0]['summary'].get(b, {}).get('label', b)}",
-                              _span(fr, "pct"), _span(nb, "f0"), _span(of_nt, "pct")])
+                              span(fr, "pct"), span(nb, "f0"), span(of_nt, "pct")])
         if comp_rows:
             lines += ["PDF score per pair, TANGO higher: of the pairs both solve, and of those "
                       "that do not tie (a tie is forced when the worst point of every path is "
@@ -198,12 +194,10 @@ def run(args: argparse.Namespace) -> int:
         return 2
     out = Path(args.out or f"bench-out/seeds-{args.robot}")
     out.mkdir(parents=True, exist_ok=True)
-    log = out / "log.txt"
-    log.write_text("")
     runs = []
     for seed in args.seeds:
         print(f"seed {seed} ...", file=sys.stderr, flush=True)
-        runs.append(_one_seed(args, seed, out, log))
+        runs.append(_one_seed(args, seed, out))
     md = report(runs, args, machine_line())
     (out / "seeds.md").write_text(md + "\n")
     (out / "seeds.json").write_text(json.dumps(
