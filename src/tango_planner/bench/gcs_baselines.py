@@ -14,26 +14,16 @@ import itertools
 from collections.abc import Sequence
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.region_graph import RegionGraph
-from tango_planner.planning.gcs import EPS_WEIGHT, GcsWorkspace, prepare_query
+from tango_planner.planning.gcs import EPS_WEIGHT, GcsWorkspace, predecessor_chain, prepare_query
 from tango_planner.planning.restriction import CostName, RestrictionResult, solve_restriction
 
 __all__ = ["exhaustive_restriction", "k_shortest_sequences"]
-
-
-def _chain(pred: NDArray[np.int64], v: int, root: int) -> list[int]:
-    """Node chain root → … → v (excluding root) from a predecessor array."""
-    out = []
-    while v != root and v >= 0:
-        out.append(v)
-        v = int(pred[v])
-    out.reverse()
-    return out
 
 
 def k_shortest_sequences(graph: RegionGraph, start: ArrayLike, goal: ArrayLike, k: int,
@@ -120,7 +110,7 @@ def k_shortest_sequences(graph: RegionGraph, start: ArrayLike, goal: ArrayLike, 
         dist, pred = dijkstra(mat, directed=True, indices=root, return_predecessors=True)
         if not np.isfinite(dist[dst]):
             return None
-        return [root, *_chain(np.asarray(pred, dtype=np.int64), dst, root)]
+        return [root, *predecessor_chain(np.asarray(pred, dtype=np.int64), dst, root)]
 
     def cost_of(path: list[int]) -> float:
         return sum(wmap[(a, b)] for a, b in itertools.pairwise(path))

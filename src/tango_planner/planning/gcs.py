@@ -83,6 +83,7 @@ __all__ = [
     "PathStatus",
     "clean_waypoints",
     "path_cost",
+    "predecessor_chain",
     "prepare_query",
     "solve_shortest_path",
 ]
@@ -508,8 +509,9 @@ def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: Cos
     return np.asarray(dist), np.asarray(pred, dtype=np.int64), nodes
 
 
-def _chain(pred: IntArray, v: int, root: int) -> list[int]:
-    """Node chain root → … → v (excluding root) from a predecessor array."""
+def predecessor_chain(pred: IntArray, v: int, root: int) -> list[int]:
+    """Node chain root → … → v (excluding root) from a predecessor array (SciPy's
+    ``dijkstra(..., return_predecessors=True)``; a negative entry ends the chain)."""
     out = []
     while v != root and v >= 0:
         out.append(v)
@@ -562,8 +564,8 @@ def _candidate_sequences(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntA
     order = finite[np.argsort(total[finite], kind="stable")]
     seen = set(seqs)
     for v in order[: max(50 * k, 200)].tolist():
-        a = _chain(ps, v, N)
-        b = _chain(pt, v, N)
+        a = predecessor_chain(ps, v, N)
+        b = predecessor_chain(pt, v, N)
         b.reverse()  # v → … → goal node, b[0] == v
         nodes = a + b[1:]
         seq = _sequence_from_nodes(ws, nodes, start_set, goal_set)
@@ -793,7 +795,8 @@ def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int6
     if not np.any(np.isfinite(tot)):
         return None
     v = int(goal_nodes[int(np.argmin(tot))])
-    return _sequence_from_nodes(ws, _chain(ps, v, N), {int(r) for r in S}, {int(r) for r in T})
+    return _sequence_from_nodes(ws, predecessor_chain(ps, v, N), {int(r) for r in S},
+                                {int(r) for r in T})
 
 
 def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult, s: FloatArray,

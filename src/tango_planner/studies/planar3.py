@@ -357,6 +357,36 @@ class Planar3Study:
 
 
 # --------------------------------------------------------------------------------- stages
+def _timed_cross(density: Any, grid: JointGrid, cross: CrossOptions, seed: int, n_runs: int
+                 ) -> tuple[TensorTrain, Any, list[float]]:
+    """TT-cross of ``density`` on ``grid`` with ``seed``, run ``n_runs`` times (the same train
+    each time: the same seed) for its timings; the train, its report and the times (s)."""
+    times: list[float] = []
+    t0 = time.perf_counter()
+    tt, report = cross_approximate(density, grid, cross, rng=np.random.default_rng(seed))
+    times.append(time.perf_counter() - t0)
+    for _ in range(n_runs - 1):
+        t0 = time.perf_counter()
+        cross_approximate(density, grid, cross, rng=np.random.default_rng(seed))
+        times.append(time.perf_counter() - t0)
+    return tt, report, times
+
+
+def _grid_errors(plane: Callable[[int], tuple[FloatArray, FloatArray]], n_bins: int, centre: int,
+                 exact_c: FloatArray, tt_c: FloatArray) -> tuple[float, float, float]:
+    """Over every q1 plane of the grid: the TT's relative Frobenius error, its max absolute
+    error, and the exact density's max deviation from the centre plane ``centre``."""
+    num = den = 0.0
+    mx = var = 0.0
+    for b1 in range(n_bins):
+        ex, ap = (exact_c, tt_c) if b1 == centre else plane(b1)
+        num += float(np.sum((ap - ex) ** 2))
+        den += float(np.sum(ex**2))
+        mx = max(mx, float(np.max(np.abs(ap - ex))))
+        var = max(var, float(np.max(np.abs(ex - exact_c))))
+    return math.sqrt(num / den), mx, var
+
+
 def density_study(robot: Robot, metric: str, gamma: float, options: StudyOptions,
                   rng: RngLike = None) -> DensityStudy:
     """Exact density vs TT-cross approximation on the planar arm's (q2, q3) plane and grid.
@@ -400,15 +430,8 @@ def density_study(robot: Robot, metric: str, gamma: float, options: StudyOptions
                                                  gamma=gamma))
     safe = make_safe_set(density, quantile=options.tau_quantile)
     grid = JointGrid.for_robot(robot, bins=options.bins, reshape="paper")
-    times: list[float] = []
-    t0 = time.perf_counter()
-    cross = CrossOptions(rtol=options.tt_rtol)
-    tt, report = cross_approximate(density, grid, cross, rng=np.random.default_rng(cross_seed))
-    times.append(time.perf_counter() - t0)
-    for _ in range(options.n_timing_runs - 1):  # same seed: the same train, timed again
-        t0 = time.perf_counter()
-        cross_approximate(density, grid, cross, rng=np.random.default_rng(cross_seed))
-        times.append(time.perf_counter() - t0)
+    tt, report, times = _timed_cross(density, grid, CrossOptions(rtol=options.tt_rtol),
+                                     cross_seed, options.n_timing_runs)
     B = options.bins
     c = B // 2
     ar = np.arange(B)
@@ -423,15 +446,7 @@ def density_study(robot: Robot, metric: str, gamma: float, options: StudyOptions
     exact_c, tt_c = plane(c)
     full_rel = full_max = q1_var = None
     if options.full_grid_error:
-        num = den = 0.0
-        mx = var = 0.0
-        for b1 in range(B):
-            ex, ap = (exact_c, tt_c) if b1 == c else plane(b1)
-            num += float(np.sum((ap - ex) ** 2))
-            den += float(np.sum(ex**2))
-            mx = max(mx, float(np.max(np.abs(ap - ex))))
-            var = max(var, float(np.max(np.abs(ex - exact_c))))
-        full_rel, full_max, q1_var = math.sqrt(num / den), mx, var
+        full_rel, full_max, q1_var = _grid_errors(plane, B, c, exact_c, tt_c)
     t0 = time.perf_counter()
     draws = sample_configs(tt, grid, options.n_draws, np.random.default_rng(draw_seed))
     draw_time = time.perf_counter() - t0
@@ -582,6 +597,28 @@ def choose_query(cspace_map: CSpaceMap, n_candidates: int = 8, min_waypoints: in
     return QueryChoice(index=index, result=results[index], candidates=cands, rule=rule)
 
 
+def _singularity_comparison(robot: Robot, dens: tuple[DensityStudy, ...], opts: StudyOptions,
+                            gen: np.random.Generator
+                            ) -> tuple[list[SingularityStats], dict[str, FloatArray]]:
+    """Near-singular fractions of uniform draws (from ``gen``) and of both TTs' draws, with
+    every sample's smallest singular value per sampler name."""
+    safe_y = make_safe_set(make_density(robot, DensityOptions(metric="yoshikawa",
+                                                              gamma=opts.yoshikawa_gamma)),
+                           quantile=opts.tau_quantile)
+    safe_r = make_safe_set(make_density(robot, DensityOptions(metric="riemannian",
+                                                              gamma=opts.riemannian_gamma)),
+                           quantile=opts.tau_quantile)
+    uniform = gen.uniform(robot.lower, robot.upper, size=(opts.n_draws, robot.dof))
+    stats: list[SingularityStats] = []
+    smins: dict[str, FloatArray] = {}
+    for name, q in (("uniform", uniform), (f"TT {dens[0].label}", dens[0].draws),
+                    (f"TT {dens[1].label}", dens[1].draws)):
+        st, smin = singularity_stats(name, q, safe_r, safe_y, opts.smin_threshold)
+        stats.append(st)
+        smins[name] = smin
+    return stats, smins
+
+
 def run_study(options: StudyOptions | None = None, *, seed: int = 0, log: Log | None = None,
               progress: bool = False) -> Planar3Study:
     """Run the planar 3-DoF study: densities + TTs, singularity comparison, map, query.
@@ -626,21 +663,7 @@ def run_study(options: StudyOptions | None = None, *, seed: int = 0, log: Log | 
             + ("" if d.full_rel_error is None else f", grid error {d.full_rel_error:.2e}"))
 
     t0 = time.perf_counter()
-    safe_y = make_safe_set(make_density(robot, DensityOptions(metric="yoshikawa",
-                                                              gamma=opts.yoshikawa_gamma)),
-                           quantile=opts.tau_quantile)
-    safe_r = make_safe_set(make_density(robot, DensityOptions(metric="riemannian",
-                                                              gamma=opts.riemannian_gamma)),
-                           quantile=opts.tau_quantile)
-    uniform = np.random.default_rng(kids[2]).uniform(robot.lower, robot.upper,
-                                                     size=(opts.n_draws, robot.dof))
-    stats: list[SingularityStats] = []
-    smins: dict[str, FloatArray] = {}
-    for name, q in (("uniform", uniform), (f"TT {dens[0].label}", dens[0].draws),
-                    (f"TT {dens[1].label}", dens[1].draws)):
-        s, smin = singularity_stats(name, q, safe_r, safe_y, opts.smin_threshold)
-        stats.append(s)
-        smins[name] = smin
+    stats, smins = _singularity_comparison(robot, dens, opts, np.random.default_rng(kids[2]))
     timings["singularity"] = time.perf_counter() - t0
     say("near-singular draws: " + ", ".join(f"{s.sampler} {s.frac_near_singular:.2%}"
                                             for s in stats))
@@ -878,6 +901,42 @@ def write_figures(study: Planar3Study, out_dir: Path) -> dict[str, str]:
     return {k2: str(v) for k2, v in paths.items()}
 
 
+def _run_rows(study: Planar3Study, command: str, started_at: float | None
+              ) -> list[list[Any]]:
+    """The report's "Run" table: command, seed, version, machine, wall time, stage times."""
+    rows: list[list[Any]] = [
+        ["command", command], ["seed", study.seed], ["tango-planner", __version__],
+        ["machine", machine_line().removeprefix("machine: ")],
+    ]
+    if started_at is not None:
+        rows.append(["wall time up to this report [s]",
+                     f"{time.perf_counter() - started_at:.1f}"])
+    return rows + [[f"stage: {k}", f"{v:.2f} s"] for k, v in study.timings_s.items()]
+
+
+def _plan_section(study: Planar3Study, figures: dict[str, str]) -> Section:
+    """The report's "Planned query" section: choice, plan facts, figures, waypoints, candidates."""
+    cand_rows = [[i, f"{c['distance']:.3f}", c["status"], c["n_waypoints"],
+                  f"{c['path_length']:.3f}", "← chosen" if i == study.query.index else ""]
+                 for i, c in enumerate(study.query.candidates)]
+    wp_rows = [[i, *[f"{x:.4f}" for x in w]] for i, w in enumerate(study.query.result.waypoints)]
+    return Section("Planned query", "".join([
+        html_paragraph(f"Query choice: {study.query.rule}."),
+        html_table(["", ""], _plan_rows(study)),
+        html_image(figures["regions"], "Safe regions (blue), obstacle hulls (red) and the "
+                                       "planned path (white) in joint space (q1, q2, q3)."),
+        html_image(figures["projections"], "The same, projected on the coordinate planes "
+                                           "(exact outlines of the convex sets)."),
+        html_image(figures["motion"], "Executed arm motion in the workspace (TOPPRA "
+                                      "trajectory), start (red) to goal (green)."),
+        "<h3>Waypoints [rad]</h3>",
+        html_table(["#", "q1", "q2", "q3"], wp_rows),
+        "<h3>Candidate queries</h3>",
+        html_table(["#", "distance [rad]", "status", "waypoints", "path length [rad]",
+                    "chosen"], cand_rows),
+    ]), "plan")
+
+
 def write_report(study: Planar3Study, figures: dict[str, str], out_dir: Path, *,
                  command: str, started_at: float | None = None) -> str:
     """Write the self-contained ``report.html`` of the study into ``out_dir``.
@@ -894,40 +953,14 @@ def write_report(study: Planar3Study, figures: dict[str, str], out_dir: Path, *,
     m = study.cspace_map
     r = study.query.result
     info = m.info()
-    run_rows: list[list[Any]] = [
-        ["command", command], ["seed", study.seed], ["tango-planner", __version__],
-        ["machine", machine_line().removeprefix("machine: ")],
-    ]
-    if started_at is not None:
-        run_rows.append(["wall time up to this report [s]",
-                         f"{time.perf_counter() - started_at:.1f}"])
-    run_rows += [[f"stage: {k}", f"{v:.2f} s"] for k, v in study.timings_s.items()]
-    cand_rows = [[i, f"{c['distance']:.3f}", c["status"], c["n_waypoints"],
-                  f"{c['path_length']:.3f}", "← chosen" if i == study.query.index else ""]
-                 for i, c in enumerate(study.query.candidates)]
-    wp_rows = [[i, *[f"{x:.4f}" for x in w]] for i, w in enumerate(r.waypoints)]
     info_keys = ("robot", "dof", "metric", "gamma", "sigma", "tau", "bins", "reshape",
                  "tt_params", "n_regions", "n_edges", "seed")
     dh, dr = _density_rows(study)
     sh, sr = _singularity_rows(study)
     thr = study.options.smin_threshold
     sections = [
-        Section("Run", html_table(["", ""], run_rows), "run"),
-        Section("Planned query", "".join([
-            html_paragraph(f"Query choice: {study.query.rule}."),
-            html_table(["", ""], _plan_rows(study)),
-            html_image(figures["regions"], "Safe regions (blue), obstacle hulls (red) and the "
-                                           "planned path (white) in joint space (q1, q2, q3)."),
-            html_image(figures["projections"], "The same, projected on the coordinate planes "
-                                               "(exact outlines of the convex sets)."),
-            html_image(figures["motion"], "Executed arm motion in the workspace (TOPPRA "
-                                          "trajectory), start (red) to goal (green)."),
-            "<h3>Waypoints [rad]</h3>",
-            html_table(["#", "q1", "q2", "q3"], wp_rows),
-            "<h3>Candidate queries</h3>",
-            html_table(["#", "distance [rad]", "status", "waypoints", "path length [rad]",
-                        "chosen"], cand_rows),
-        ]), "plan"),
+        Section("Run", html_table(["", ""], _run_rows(study, command, started_at)), "run"),
+        _plan_section(study, figures),
         Section("C-space map", "".join([
             html_table(["", ""], [[k, str(info.get(k))] for k in info_keys]),
             html_pre(format_summary(m)),
