@@ -164,7 +164,7 @@ def test_shared_rrt_solve_equals_two_separate_runs(maps, result):
         views = (simp, raw) if i % 2 else (raw, simp)
         a, b = (v.query(s, g, seed) for v in views)
         a, b = (a, b) if views[0] is raw else (b, a)
-        planner = raw._run.planner
+        planner = raw.run.planner
         checks = planner.n_state_checks + planner.n_motion_checks
         # a second query of either view for the same pair and seed runs nothing
         assert np.array_equal(simp.query(s, g, seed).waypoints, b.waypoints)
@@ -183,9 +183,9 @@ def test_shared_rrt_solve_equals_two_separate_runs(maps, result):
     assert checked, "no pair solved: the comparison above would be vacuous"
     # another seed is a new solve
     s, g = result.pairs[0]
-    before = raw._run.planner.n_state_checks
+    before = raw.run.planner.n_state_checks
     raw.query(s, g, result.records["rrt"][0].seed + 1)
-    assert raw._run.planner.n_state_checks > before
+    assert raw.run.planner.n_state_checks > before
 
 
 def test_summary_targets_and_reports(maps, result):

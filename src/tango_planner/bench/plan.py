@@ -69,6 +69,7 @@ if TYPE_CHECKING:
     from tango_planner.mapping.options import BuildOptions
     from tango_planner.planning.trajectory import Trajectory
     from tango_planner.studies.evaluation import ScoredQuery
+    from tango_planner.studies.planners import PlannerAdapter
 
 __all__ = [
     "DESCRIPTION",
@@ -703,6 +704,48 @@ def _record(planner: str, pair: int, seed: int, sq: ScoredQuery, keep_trajectory
                       ev.trajectory if keep_trajectory else None)
 
 
+def _check_ablation_map(main: CSpaceMap, ablation_map: CSpaceMap | None) -> None:
+    """Raise ConfigError unless ``ablation_map`` is given, of the same robot and safe set."""
+    robot, tau = main.robot, main.safe_set.tau
+    if ablation_map is None:
+        raise ConfigError("planner 'ablation' needs the uniform-sampler map; build it with "
+                          "build_ablation_map(map) or drop 'ablation' from planners")
+    if ablation_map.robot.name != robot.name or ablation_map.robot.dof != robot.dof:
+        raise ConfigError(f"ablation map is for {ablation_map.robot.name!r} "
+                          f"({ablation_map.robot.dof} DoF), expected {robot.name!r}")
+    if not np.isclose(ablation_map.safe_set.tau, tau, rtol=1e-9, atol=0.0):
+        raise ConfigError(f"ablation map has τ = {ablation_map.safe_set.tau:.6g}, the main "
+                          f"map τ = {tau:.6g}; expected the same safe set")
+
+
+def _adapters(cspace_map: CSpaceMap, ablation_map: CSpaceMap | None, opts: BenchPlanOptions
+              ) -> dict[str, PlannerAdapter]:
+    """One adapter per planner key of ``opts``, in run order (RRT's two views share a solve)."""
+    from tango_planner.baselines import OmplOptions
+    from tango_planner.studies.planners import OmplAdapter, TangoAdapter, shared_rrt_adapters
+
+    safe_set = cspace_map.safe_set
+    adapters: dict[str, PlannerAdapter] = {}
+    shared: dict[str, PlannerAdapter] = {}
+    if set(_RRT_KEYS) <= set(opts.planners):
+        # one RRT solve per pair for both views (same seed: FAMILY puts them together)
+        raw, simplified = shared_rrt_adapters(safe_set, OmplOptions(
+            planner="rrt", time_limit=opts.time_limit, resolution=opts.resolution))
+        shared = {"rrt": raw, "rrt-simplify": simplified}
+    for k in opts.planners:
+        if k in shared:
+            adapters[k] = shared[k]
+        elif k == "tango":
+            adapters[k] = TangoAdapter(cspace_map, LABELS[k])
+        elif k == "ablation" and ablation_map is not None:
+            adapters[k] = TangoAdapter(ablation_map, LABELS[k])
+        else:
+            adapters[k] = OmplAdapter(safe_set, OmplOptions(
+                planner=_OMPL_NAME[k], time_limit=opts.time_limit, resolution=opts.resolution,
+                simplify=k == "rrt-simplify", roadmap_time=opts.roadmap_time))
+    return adapters
+
+
 def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None, *,
                   rng: RngLike = 0, ablation_map: CSpaceMap | None = None) -> BenchmarkResult:
     """Run the TANGO-vs-baselines protocol on ``cspace_map``.
@@ -728,7 +771,6 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
         ``"ablation"`` requested without an ablation map, or an ablation map of another robot
         or safety threshold; no pairs satisfying the distance rule found.
     """
-    from tango_planner.baselines import OmplOptions
     from tango_planner.studies.evaluation import (
         direct_valid,
         endpoint_bound,
@@ -737,50 +779,19 @@ def run_benchmark(cspace_map: CSpaceMap, options: BenchPlanOptions | None = None
         seed_entropy,
     )
     from tango_planner.studies.pairs import MIN_DISTANCE_FRACTION, random_pairs
-    from tango_planner.studies.planners import (
-        OmplAdapter,
-        PlannerAdapter,
-        TangoAdapter,
-        shared_rrt_adapters,
-    )
 
     opts = options or BenchPlanOptions()
     t_start = time.perf_counter()
     robot = cspace_map.robot
     safe_set = cspace_map.safe_set
     if "ablation" in opts.planners:
-        if ablation_map is None:
-            raise ConfigError("planner 'ablation' needs the uniform-sampler map; build it with "
-                              "build_ablation_map(map) or drop 'ablation' from planners")
-        if ablation_map.robot.name != robot.name or ablation_map.robot.dof != robot.dof:
-            raise ConfigError(f"ablation map is for {ablation_map.robot.name!r} "
-                              f"({ablation_map.robot.dof} DoF), expected {robot.name!r}")
-        if not np.isclose(ablation_map.safe_set.tau, safe_set.tau, rtol=1e-9, atol=0.0):
-            raise ConfigError(f"ablation map has τ = {ablation_map.safe_set.tau:.6g}, the main "
-                              f"map τ = {safe_set.tau:.6g}; expected the same safe set")
+        _check_ablation_map(cspace_map, ablation_map)
     entropy = seed_entropy(rng)
     pairs = random_pairs(safe_set, opts.n_pairs, np.random.default_rng(
         np.random.SeedSequence(entropy)))
     min_distance = MIN_DISTANCE_FRACTION * float(np.linalg.norm(robot.extent))
 
-    adapters: dict[str, PlannerAdapter] = {}
-    shared: dict[str, PlannerAdapter] = {}
-    if set(_RRT_KEYS) <= set(opts.planners):
-        # one RRT solve per pair for both views (same seed: FAMILY puts them together)
-        raw, simplified = shared_rrt_adapters(safe_set, OmplOptions(
-            planner="rrt", time_limit=opts.time_limit, resolution=opts.resolution))
-        shared = {"rrt": raw, "rrt-simplify": simplified}
-    for k in opts.planners:
-        if k in shared:
-            adapters[k] = shared[k]
-        elif k == "tango":
-            adapters[k] = TangoAdapter(cspace_map, LABELS[k])
-        elif k == "ablation" and ablation_map is not None:
-            adapters[k] = TangoAdapter(ablation_map, LABELS[k])
-        else:
-            adapters[k] = OmplAdapter(safe_set, OmplOptions(
-                planner=_OMPL_NAME[k], time_limit=opts.time_limit, resolution=opts.resolution,
-                simplify=k == "rrt-simplify", roadmap_time=opts.roadmap_time))
+    adapters = _adapters(cspace_map, ablation_map, opts)
     prepare = {k: a.prepare() for k, a in adapters.items()}
 
     recs: dict[str, list[PairRecord]] = {k: [] for k in opts.planners}

@@ -204,7 +204,7 @@ class SharedRrtAdapter:
     reproducible = True
 
     def __init__(self, run: SharedRrtRun, simplified: bool) -> None:
-        self._run = run
+        self.run = run
         self.simplified = simplified
         self.label = "RRT+simplify" if simplified else "RRT"
 
@@ -221,8 +221,8 @@ class SharedRrtAdapter:
             Raw view: time up to the raw path; simplified view: time including the
             simplification (as a separate RRT+simplify run reports it).
         """
-        res = self._run.result(start, goal, seed)
-        dof = self._run.planner.dof
+        res = self.run.result(start, goal, seed)
+        dof = self.run.planner.dof
         if not res.success:
             return QueryOutcome(False, res.status, np.zeros((0, dof)), float(res.plan_time_s),
                                 {})
