@@ -106,6 +106,7 @@ def path_neglogp(density: Any, waypoints: FloatArray, resolution: float = 0.01) 
     Returns
     -------
     float
+        ``∫ −ln p ds`` along the polyline, ≥ 0 (0 for a single waypoint).
 
     Raises
     ------

@@ -663,6 +663,7 @@ def build_ablation_map(cspace_map: CSpaceMap, *, workers: int | None = None,
     Returns
     -------
     CSpaceMap
+        The ablation map: uniform draws, otherwise built as ``cspace_map`` was.
 
     Raises
     ------
