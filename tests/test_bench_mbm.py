@@ -7,7 +7,7 @@ import pytest
 
 from tango_planner.bench.mbm import (
     BenchMbmOptions,
-    _parse_build,
+    parse_build_options,
     pdf_comparison,
     recheck_path,
     to_markdown,
@@ -25,11 +25,11 @@ def test_options_checked(kw: dict[str, object]) -> None:
         BenchMbmOptions(**kw)  # type: ignore[arg-type]
 
 
-def test_parse_build() -> None:
-    assert _parse_build(["world-draws=2000", "tt_world=indicator"], 40) == {
+def testparse_build_options() -> None:
+    assert parse_build_options(["world-draws=2000", "tt_world=indicator"], 40) == {
         "world_draws": 2000, "tt_world": "indicator", "max_regions": 40}
     with pytest.raises(InputError):
-        _parse_build(["world_draws"], None)
+        parse_build_options(["world_draws"], None)
 
 
 @pytest.mark.parametrize("argv", [["bench", "mbm", "/nonexistent/mbm", "--quiet"],

@@ -17,10 +17,10 @@ from tango_planner.baselines.ompl_objectives import (
     path_neglogp,
 )
 from tango_planner.bench.study import (
-    _budgets,
     bootstrap_ci,
     equal_budget,
     merge_q1,
+    parse_budgets,
     parse_option,
     q1_summary,
     q2_summary,
@@ -219,9 +219,9 @@ def test_markdown_report_from_synthetic_results():
 
 
 def test_budget_parsing():
-    assert _budgets(["0.1:20", "5:10"]) == [(0.1, 20), (5.0, 10)]
+    assert parse_budgets(["0.1:20", "5:10"]) == [(0.1, 20), (5.0, 10)]
     with pytest.raises(InputError):
-        _budgets(["5"])
+        parse_budgets(["5"])
 
 
 def test_cli_report_and_errors(tmp_path, capsys):

@@ -66,7 +66,7 @@ if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
 
 __all__ = ["DESCRIPTION", "PLANNERS", "BenchMbmOptions", "QueryRecord", "add_arguments",
-           "cached_map", "recheck_path", "run", "run_mbm"]
+           "cached_map", "parse_build_options", "recheck_path", "run", "run_mbm"]
 
 DESCRIPTION = ("MotionBenchMaker problems: TANGO (multi- and single-query) vs OMPL RRTConnect, "
                "RRT, RRT*/BIT* in the problems' scenes")
@@ -644,7 +644,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
-def _parse_build(items: list[str], max_regions: int | None) -> dict[str, Any]:
+def parse_build_options(items: list[str], max_regions: int | None) -> dict[str, Any]:
+    """``--build-option NAME=VALUE`` items as build keywords (``-`` in NAME read as ``_``).
+
+    Parameters
+    ----------
+    items : list of str
+        ``NAME=VALUE``; VALUE is read as JSON when it parses (numbers, booleans), else as text.
+    max_regions : int or None
+        ``--max-regions``, added as ``max_regions`` when given.
+
+    Returns
+    -------
+    dict
+        Keyword arguments of :class:`~tango_planner.mapping.options.BuildOptions`.
+
+    Raises
+    ------
+    InputError
+        An item without ``=``.
+    """
     out: dict[str, Any] = {}
     for it in items:
         if "=" not in it:
@@ -671,7 +690,7 @@ def run(args: argparse.Namespace) -> int:
         single=args.single, protocols=tuple(args.protocols), planners=tuple(args.planners),
         time_limit=args.time_limit, ao_time=args.ao_time, resolution=args.resolution,
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
-        build=_parse_build(args.build_option, args.max_regions), seed=args.seed,
+        build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
         progress=not args.quiet)
     out_dir = args.out or os.path.join("bench-out", "mbm-panda7")
     os.makedirs(out_dir, exist_ok=True)

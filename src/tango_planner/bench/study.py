@@ -52,7 +52,8 @@ if TYPE_CHECKING:
     from tango_planner.metrics.safety import SafeSet
 
 __all__ = ["DESCRIPTION", "Q1_METRICS", "add_arguments", "bootstrap_ci", "equal_budget",
-           "q1_summary", "render_markdown", "run", "run_q1", "run_q2", "t_interval"]
+           "parse_budgets", "q1_summary", "render_markdown", "run", "run_q1", "run_q2",
+           "t_interval"]
 
 DESCRIPTION = ("issue 16 study: TT vs uniform draws at equal metric budgets (q1); OMPL "
                "RRT*/BIT*/AORRTC with a density objective vs TANGO (q2); report")
@@ -872,7 +873,23 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         p.add_argument("--quiet", action="store_true", help="no progress lines")
 
 
-def _budgets(specs: Sequence[str]) -> list[tuple[float, int]]:
+def parse_budgets(specs: Sequence[str]) -> list[tuple[float, int]]:
+    """``SECONDS:PAIRS`` budgets of ``tango bench study q2``.
+
+    Parameters
+    ----------
+    specs : sequence of str
+        For example ``["0.1:20", "5:10"]``.
+
+    Returns
+    -------
+    list of (float, int)
+
+    Raises
+    ------
+    InputError
+        A spec that is not ``SECONDS:PAIRS``.
+    """
     out = []
     for s in specs:
         try:
@@ -910,7 +927,7 @@ def run(args: argparse.Namespace) -> int:
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
-        budgets = _budgets(args.budgets)
+        budgets = parse_budgets(args.budgets)
         cmap = load_map(args.map)
         tag = "" if args.clock == "wall" else "_cpu"
         path = os.path.join(args.out, f"q2_{cmap.robot.name}{tag}.json")
