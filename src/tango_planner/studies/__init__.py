@@ -8,7 +8,16 @@ baselines to one query interface; ``machine`` describes the machine a measuremen
 These sit above every pipeline stage and ``viz``; ``bench`` and ``cli`` build on them.
 """
 
+from tango_planner.studies.evaluation import (
+    PathEvaluation,
+    ScoredQuery,
+    evaluate_path,
+    pair_seed,
+    score_query,
+)
 from tango_planner.studies.machine import machine_info, machine_line, time_runs
 from tango_planner.studies.pairs import MIN_DISTANCE_FRACTION, random_pairs
 
-__all__ = ["MIN_DISTANCE_FRACTION", "machine_info", "machine_line", "random_pairs", "time_runs"]
+__all__ = ["MIN_DISTANCE_FRACTION", "PathEvaluation", "ScoredQuery", "evaluate_path",
+           "machine_info", "machine_line", "pair_seed", "random_pairs", "score_query",
+           "time_runs"]

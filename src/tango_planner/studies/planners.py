@@ -2,13 +2,13 @@
 
 Every adapter answers ``query(start, goal, seed) -> QueryOutcome`` with the **geometric** path
 only (waypoints of a piecewise-linear path, start first, goal last) and its planning time; the
-benchmark then time-parameterizes and scores every path in exactly the same way
-(:func:`tango_planner.studies.evaluation.evaluate_path`), so no planner's own trajectory code is
+protocol then time-parameterizes and scores every path in exactly the same way
+(:func:`tango_planner.studies.evaluation.score_query`), so no planner's own trajectory code is
 used.
 
-* :class:`TangoAdapter`: :func:`tango_planner.planning.plan.plan` on a C-space map with
-  ``time_parameterize=False``; planning time is ``PlanResult.plan_time_s`` (attach + solve +
-  verify; the offline map build is excluded).
+* :class:`TangoAdapter`: the :class:`~tango_planner.planning.session.Planner` session on a C-space
+  map (graph planner, then its fallback) with ``time_parameterize=False``; planning time is the
+  result's ``plan_time_s`` (attach + solve + verify; the offline map build is excluded).
 * :class:`OmplAdapter`: :class:`tango_planner.baselines.OmplPlanner` on the *benchmark's* safe set
   (limits, self-collision, ``p ≥ τ``, motions checked at the same resolution as TANGO's
   verification). For PRM the roadmap is grown once by :meth:`OmplAdapter.prepare` and its time is
