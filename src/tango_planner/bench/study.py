@@ -44,12 +44,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.mapping.options import BuildOptions
 
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.metrics.safety import SafeSet
+    from tango_planner.studies.evaluation import ScoredQuery
 
 __all__ = ["DESCRIPTION", "Q1_METRICS", "add_arguments", "bootstrap_ci", "equal_budget",
            "parse_budgets", "q1_summary", "render_markdown", "run", "run_q1", "run_q2",
@@ -424,6 +425,19 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 # ------------------------------------------------------------------------------ q2
+def _objective_record(sq: ScoredQuery) -> dict[str, Any]:
+    """One density-objective query's record (success: an entirely safe trajectory)."""
+    out, ev = sq.outcome, sq.evaluation
+    status = f"trajectory_failed: {sq.error}" if sq.error is not None else out.status
+    rec: dict[str, Any] = {"status": status, "plan_time_s": out.plan_time_s,
+                           "cpu_time_s": out.info["cpu_time_s"], "success": False,
+                           "pdf_score": math.nan, "cost": out.info["cost"], "n_waypoints": 0}
+    if ev is not None:
+        rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
+                   n_waypoints=int(ev.n_waypoints), duration_s=float(ev.duration_s))
+    return rec
+
+
 def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
            planners: Sequence[str] = ("rrtstar", "bitstar"),
            objectives: Sequence[str] = ("neglogp", "minp"), pair_seed: int = 0,
@@ -461,7 +475,8 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     """
     from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
     from tango_planner.bench.plan import map_facts
-    from tango_planner.studies.planners import TangoAdapter
+    from tango_planner.studies.evaluation import score_query
+    from tango_planner.studies.planners import DensityObjectiveAdapter, TangoAdapter
 
     if not budgets or any(not (t > 0 and n >= 1) for t, n in budgets):
         raise ConfigError(f"budgets must be (seconds > 0, n_pairs >= 1) pairs, got {budgets}")
@@ -487,29 +502,15 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     for pl in planners:
         for obj in objectives:
             for tl, n in budgets:
-                planner = DensityObjectivePlanner(safe_set, OptimalOptions(
+                adapter = DensityObjectiveAdapter(safe_set, OptimalOptions(
                     planner=pl, objective=obj, time_limit=float(tl),  # type: ignore[arg-type]
                     clock=clock))  # type: ignore[arg-type]
                 recs = []
                 for i in range(n):
                     seed = int(np.random.SeedSequence([pair_seed, i, 7]).generate_state(1)[0])
-                    res = planner.plan(pairs[i, 0], pairs[i, 1], rng=seed)
-                    rec: dict[str, Any] = {"status": res.status, "plan_time_s": res.plan_time_s,
-                                           "cpu_time_s": res.cpu_time_s, "success": False,
-                                           "pdf_score": math.nan, "cost": res.cost,
-                                           "n_waypoints": 0}
-                    if res.success:
-                        from tango_planner.studies.evaluation import evaluate_path
-
-                        try:
-                            ev = evaluate_path(res.waypoints, safe_set)
-                            rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
-                                       n_waypoints=int(ev.n_waypoints),
-                                       duration_s=float(ev.duration_s))
-                        except TangoError as exc:
-                            rec["status"] = f"trajectory_failed: {exc}"
-                    recs.append(rec)
-                run = {"planner": pl, "objective": obj, "label": planner.options.label,
+                    recs.append(_objective_record(score_query(adapter, safe_set, pairs[i, 0],
+                                                              pairs[i, 1], seed)))
+                run = {"planner": pl, "objective": obj, "label": adapter.label,
                        "time_limit": float(tl), "n_pairs": n, "queries": recs}
                 out["runs"].append(run)
                 if progress:

@@ -13,6 +13,9 @@ used.
   (limits, self-collision, ``p ≥ τ``, motions checked at the same resolution as TANGO's
   verification). For PRM the roadmap is grown once by :meth:`OmplAdapter.prepare` and its time is
   reported separately; each query's time excludes it.
+* :class:`DensityObjectiveAdapter`: an OMPL asymptotically optimal planner with a density cost
+  (:class:`tango_planner.baselines.ompl_objectives.DensityObjectivePlanner`); its path's cost and
+  the solve's CPU time are in ``info``.
 * :func:`shared_rrt_adapters`: RRT raw and RRT+simplify from **one** RRT solve per query (the
   raw view reports the path and time before ``simplifyMax``, the simplified view the path after
   it and the time including it). This is exactly what two separate runs with the same seed give
@@ -28,14 +31,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.baselines import BaselineResult, OmplOptions, OmplPlanner
+from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.plan import PlanOptions
 from tango_planner.planning.session import Planner
 
-__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "SharedRrtAdapter", "SharedRrtRun",
-           "TangoAdapter", "shared_rrt_adapters"]
+__all__ = ["DensityObjectiveAdapter", "OmplAdapter", "PlannerAdapter", "QueryOutcome",
+           "SharedRrtAdapter", "SharedRrtRun", "TangoAdapter", "shared_rrt_adapters"]
 
 FloatArray = NDArray[np.float64]
 
@@ -161,6 +165,41 @@ class OmplAdapter:
         res = self._planner.plan(start, goal, rng=seed)
         wps = np.array(res.waypoints, dtype=np.float64).reshape(-1, self._planner.dof)
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), {})
+
+
+class DensityObjectiveAdapter:
+    """An OMPL optimising planner with a density objective on the protocol's safe set.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    options : OptimalOptions
+    """
+
+    #: Time-limited refinement: not bit-reproducible.
+    reproducible = False
+
+    def __init__(self, safe_set: SafeSet, options: OptimalOptions) -> None:
+        self.options = options
+        self.label = options.label
+        self.planner = DensityObjectivePlanner(safe_set, options)
+
+    def prepare(self) -> float:
+        """Nothing to prepare (single-query planner); returns 0."""
+        return 0.0
+
+    def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
+        """Plan for the whole time budget, OMPL seeded by ``seed``.
+
+        Returns
+        -------
+        QueryOutcome
+            ``info["cost"]``: the objective's cost of the path (NaN on failure);
+            ``info["cpu_time_s"]``: CPU seconds of the solve.
+        """
+        res = self.planner.plan(start, goal, rng=seed)
+        return QueryOutcome(res.success, res.status, res.waypoints, float(res.plan_time_s),
+                            {"cost": res.cost, "cpu_time_s": res.cpu_time_s})
 
 
 class SharedRrtRun:
