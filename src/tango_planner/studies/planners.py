@@ -39,7 +39,8 @@ from tango_planner.planning.plan import PlanOptions
 from tango_planner.planning.session import Planner
 
 __all__ = ["DensityObjectiveAdapter", "OmplAdapter", "PlannerAdapter", "QueryOutcome",
-           "SharedRrtAdapter", "SharedRrtRun", "TangoAdapter", "shared_rrt_adapters"]
+           "SharedRrtAdapter", "SharedRrtRun", "SingleQueryAdapter", "TangoAdapter",
+           "shared_rrt_adapters"]
 
 FloatArray = NDArray[np.float64]
 
@@ -84,6 +85,14 @@ class PlannerAdapter(Protocol):
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
         """Plan one query with a per-query integer seed."""
         ...
+
+
+class SingleQueryAdapter:
+    """Base of the adapters of single-query planners: nothing to prepare."""
+
+    def prepare(self) -> float:
+        """Nothing to prepare (single-query planner); returns 0."""
+        return 0.0
 
 
 class TangoAdapter:
@@ -167,7 +176,7 @@ class OmplAdapter:
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), {})
 
 
-class DensityObjectiveAdapter:
+class DensityObjectiveAdapter(SingleQueryAdapter):
     """An OMPL optimising planner with a density objective on the protocol's safe set.
 
     Parameters
@@ -183,10 +192,6 @@ class DensityObjectiveAdapter:
         self.options = options
         self.label = options.label
         self.planner = DensityObjectivePlanner(safe_set, options)
-
-    def prepare(self) -> float:
-        """Nothing to prepare (single-query planner); returns 0."""
-        return 0.0
 
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
         """Plan for the whole time budget, OMPL seeded by ``seed``.
@@ -228,7 +233,7 @@ class SharedRrtRun:
         return self._result
 
 
-class SharedRrtAdapter:
+class SharedRrtAdapter(SingleQueryAdapter):
     """RRT raw (``simplified=False``) or RRT+simplify, one view of a shared solve.
 
     Build the pair with :func:`shared_rrt_adapters`; whichever view is queried first for a
@@ -246,10 +251,6 @@ class SharedRrtAdapter:
         self.run = run
         self.simplified = simplified
         self.label = "RRT+simplify" if simplified else "RRT"
-
-    def prepare(self) -> float:
-        """Nothing to prepare (single-query planner); returns 0."""
-        return 0.0
 
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
         """The shared solve's raw or simplified path and its time.
