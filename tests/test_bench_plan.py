@@ -18,20 +18,20 @@ import numpy as np
 import pytest
 
 from tango_planner.baselines import OmplOptions
-from tango_planner.bench._planners import OmplAdapter, shared_rrt_adapters
 from tango_planner.bench.plan import (
     LABELS,
     PLANNERS,
     BenchPlanOptions,
     add_arguments,
     build_ablation_map,
-    evaluate_path,
     run,
     run_benchmark,
 )
 from tango_planner.errors import ConfigError
 from tango_planner.mapping import BuildOptions, build_map, save_map
 from tango_planner.robots import get_robot
+from tango_planner.studies.evaluation import evaluate_path
+from tango_planner.studies.planners import OmplAdapter, shared_rrt_adapters
 
 TINY = BuildOptions(bins=32, n_good=2000, n_bad=2000, n_seeds=60, n_obstacles=1500,
                     max_regions=20, workers=1)
@@ -164,7 +164,7 @@ def test_shared_rrt_solve_equals_two_separate_runs(maps, result):
         views = (simp, raw) if i % 2 else (raw, simp)
         a, b = (v.query(s, g, seed) for v in views)
         a, b = (a, b) if views[0] is raw else (b, a)
-        planner = raw._run.planner
+        planner = raw.run.planner
         checks = planner.n_state_checks + planner.n_motion_checks
         # a second query of either view for the same pair and seed runs nothing
         assert np.array_equal(simp.query(s, g, seed).waypoints, b.waypoints)
@@ -183,9 +183,9 @@ def test_shared_rrt_solve_equals_two_separate_runs(maps, result):
     assert checked, "no pair solved: the comparison above would be vacuous"
     # another seed is a new solve
     s, g = result.pairs[0]
-    before = raw._run.planner.n_state_checks
+    before = raw.run.planner.n_state_checks
     raw.query(s, g, result.records["rrt"][0].seed + 1)
-    assert raw._run.planner.n_state_checks > before
+    assert raw.run.planner.n_state_checks > before
 
 
 def test_summary_targets_and_reports(maps, result):

@@ -9,8 +9,8 @@ For every γ, draw budget and build seed, a TT map is built (``build_map`` with
 build_ablation_map`: the same options and seed, ``sampler="uniform"``, which spends the TT-cross's
 metric evaluations on extra uniform draws, so both arms evaluate the metric equally often; the
 count is recorded per map as ``n_metric_evals``). Both maps answer the same ``n_pairs`` random
-safe pairs (drawn from the seed's safe set, :func:`tango_planner.bench._pairs.random_pairs`); each
-path is scored by :func:`tango_planner.bench.plan.evaluate_path` (the bench plan protocol). Per
+safe pairs (drawn from the seed's safe set, :func:`tango_planner.studies.pairs.random_pairs`); each
+path is scored by :func:`tango_planner.studies.evaluation.evaluate_path` (the pair protocol). Per
 map: coverage, regions, query success (a path whose trajectory is entirely safe) and the median
 PDF score. Per seed the TT − uniform differences are formed (PDF: mean over the pairs both arms
 solved of the per-pair difference), and the **95 % t-interval over seeds** of each arm's mean and
@@ -44,16 +44,18 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.io.atomic import save_figure, write_text
 from tango_planner.mapping.options import BuildOptions
 
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.metrics.safety import SafeSet
+    from tango_planner.studies.evaluation import ScoredQuery
 
 __all__ = ["DESCRIPTION", "Q1_METRICS", "add_arguments", "bootstrap_ci", "equal_budget",
-           "q1_summary", "render_markdown", "run", "run_q1", "run_q2", "t_interval"]
+           "parse_budgets", "q1_summary", "render_markdown", "run", "run_q1", "run_q2",
+           "t_interval"]
 
 DESCRIPTION = ("issue 16 study: TT vs uniform draws at equal metric budgets (q1); OMPL "
                "RRT*/BIT*/AORRTC with a density objective vs TANGO (q2); report")
@@ -164,7 +166,7 @@ def _git() -> dict[str, Any] | None:
 
 
 def _header(command: str) -> dict[str, Any]:
-    from tango_planner.bench._machine import machine_info, machine_line
+    from tango_planner.studies.machine import machine_info, machine_line
 
     return {"command": command, "date": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()),
             "machine": {**machine_info(), "line": machine_line()}, "git": _git()}
@@ -172,20 +174,18 @@ def _header(command: str) -> dict[str, Any]:
 
 def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: int
            ) -> dict[str, Any]:
-    """One query scored by the bench-plan protocol."""
-    from tango_planner.bench.plan import evaluate_path
+    """One query scored by the pair protocol (:func:`~tango_planner.studies.evaluation.
+    score_query`); success means an entirely safe trajectory."""
+    from tango_planner.studies.evaluation import score_query
 
-    c0 = time.process_time()
-    out = adapter.query(s, g, seed)
+    sq = score_query(adapter, safe_set, s, g, seed)
+    out, ev = sq.outcome, sq.evaluation
     rec: dict[str, Any] = {"status": out.status, "plan_time_s": float(out.plan_time_s),
-                           "cpu_time_s": time.process_time() - c0, "success": False,
+                           "cpu_time_s": sq.cpu_time_s, "success": False,
                            "pdf_score": math.nan, "n_waypoints": 0, "duration_s": math.nan}
-    if not out.success or out.waypoints.shape[0] < 1:
-        return rec
-    try:
-        ev = evaluate_path(out.waypoints, safe_set)
-    except TangoError as exc:
-        rec["status"] = f"trajectory_failed: {exc}"
+    if sq.error is not None:
+        rec["status"] = f"trajectory_failed: {sq.error}"
+    if ev is None:
         return rec
     rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
                n_waypoints=int(ev.n_waypoints), duration_s=float(ev.duration_s),
@@ -195,15 +195,15 @@ def _score(adapter: Any, safe_set: SafeSet, s: FloatArray, g: FloatArray, seed: 
 
 
 def _pairs(safe_set: SafeSet, n: int, *key: int) -> FloatArray:
-    from tango_planner.bench._pairs import random_pairs
+    from tango_planner.studies.pairs import random_pairs
 
     return random_pairs(safe_set, n, np.random.default_rng(np.random.SeedSequence(list(key))))
 
 
 # ------------------------------------------------------------------------------ q1
 def _map_record(cmap: CSpaceMap, pairs: FloatArray, label: str) -> dict[str, Any]:
-    from tango_planner.bench._planners import TangoAdapter
     from tango_planner.bench.plan import map_facts
+    from tango_planner.studies.planners import TangoAdapter
 
     adapter = TangoAdapter(cmap, label)
     recs = [_score(adapter, cmap.safe_set, p[0], p[1], 0) for p in pairs]
@@ -375,10 +375,11 @@ def _paired_pdf(run: dict[str, Any]) -> tuple[float, int, int, int, int, float]:
          if x["success"] and y["success"]]
     if not d:
         return (math.nan, 0, 0, 0, 0, math.nan)
+    from tango_planner.studies.evaluation import compare_scores
+
     arr = np.array(d)
-    tie = np.abs(arr[:, 0] - arr[:, 1]) <= 1e-9 * np.max(np.abs(arr), axis=1)
-    hi = int(np.sum((arr[:, 0] > arr[:, 1]) & ~tie))
-    eq = int(np.sum(tie))
+    c = compare_scores(arr[:, 0], arr[:, 1], rtol=1e-9)
+    hi, eq = c.n_higher, c.n_equal
     with np.errstate(divide="ignore", invalid="ignore"):
         lr = np.log(arr[:, 0] / arr[:, 1])
     return (float(np.mean(arr[:, 0] - arr[:, 1])), arr.shape[0], hi, eq, arr.shape[0] - hi - eq,
@@ -425,6 +426,19 @@ def q1_summary(result: dict[str, Any]) -> list[dict[str, Any]]:
 
 
 # ------------------------------------------------------------------------------ q2
+def _objective_record(sq: ScoredQuery) -> dict[str, Any]:
+    """One density-objective query's record (success: an entirely safe trajectory)."""
+    out, ev = sq.outcome, sq.evaluation
+    status = f"trajectory_failed: {sq.error}" if sq.error is not None else out.status
+    rec: dict[str, Any] = {"status": status, "plan_time_s": out.plan_time_s,
+                           "cpu_time_s": out.info["cpu_time_s"], "success": False,
+                           "pdf_score": math.nan, "cost": out.info["cost"], "n_waypoints": 0}
+    if ev is not None:
+        rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
+                   n_waypoints=int(ev.n_waypoints), duration_s=float(ev.duration_s))
+    return rec
+
+
 def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
            planners: Sequence[str] = ("rrtstar", "bitstar"),
            objectives: Sequence[str] = ("neglogp", "minp"), pair_seed: int = 0,
@@ -461,8 +475,9 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
         Empty budgets, a non-positive time or pair count, unknown planner or objective.
     """
     from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
-    from tango_planner.bench._planners import TangoAdapter
     from tango_planner.bench.plan import map_facts
+    from tango_planner.studies.evaluation import score_query
+    from tango_planner.studies.planners import DensityObjectiveAdapter, TangoAdapter
 
     if not budgets or any(not (t > 0 and n >= 1) for t, n in budgets):
         raise ConfigError(f"budgets must be (seconds > 0, n_pairs >= 1) pairs, got {budgets}")
@@ -488,29 +503,15 @@ def run_q2(cmap: CSpaceMap, budgets: Sequence[tuple[float, int]],
     for pl in planners:
         for obj in objectives:
             for tl, n in budgets:
-                planner = DensityObjectivePlanner(safe_set, OptimalOptions(
+                adapter = DensityObjectiveAdapter(safe_set, OptimalOptions(
                     planner=pl, objective=obj, time_limit=float(tl),  # type: ignore[arg-type]
                     clock=clock))  # type: ignore[arg-type]
                 recs = []
                 for i in range(n):
                     seed = int(np.random.SeedSequence([pair_seed, i, 7]).generate_state(1)[0])
-                    res = planner.plan(pairs[i, 0], pairs[i, 1], rng=seed)
-                    rec: dict[str, Any] = {"status": res.status, "plan_time_s": res.plan_time_s,
-                                           "cpu_time_s": res.cpu_time_s, "success": False,
-                                           "pdf_score": math.nan, "cost": res.cost,
-                                           "n_waypoints": 0}
-                    if res.success:
-                        from tango_planner.bench.plan import evaluate_path
-
-                        try:
-                            ev = evaluate_path(res.waypoints, safe_set)
-                            rec.update(success=bool(ev.safe), pdf_score=float(ev.pdf_score),
-                                       n_waypoints=int(ev.n_waypoints),
-                                       duration_s=float(ev.duration_s))
-                        except TangoError as exc:
-                            rec["status"] = f"trajectory_failed: {exc}"
-                    recs.append(rec)
-                run = {"planner": pl, "objective": obj, "label": planner.options.label,
+                    recs.append(_objective_record(score_query(adapter, safe_set, pairs[i, 0],
+                                                              pairs[i, 1], seed)))
+                run = {"planner": pl, "objective": obj, "label": adapter.label,
                        "time_limit": float(tl), "n_pairs": n, "queries": recs}
                 out["runs"].append(run)
                 if progress:
@@ -874,7 +875,23 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         p.add_argument("--quiet", action="store_true", help="no progress lines")
 
 
-def _budgets(specs: Sequence[str]) -> list[tuple[float, int]]:
+def parse_budgets(specs: Sequence[str]) -> list[tuple[float, int]]:
+    """``SECONDS:PAIRS`` budgets of ``tango bench study q2``.
+
+    Parameters
+    ----------
+    specs : sequence of str
+        For example ``["0.1:20", "5:10"]``.
+
+    Returns
+    -------
+    list of (float, int)
+
+    Raises
+    ------
+    InputError
+        A spec that is not ``SECONDS:PAIRS``.
+    """
     out = []
     for s in specs:
         try:
@@ -912,7 +929,7 @@ def run(args: argparse.Namespace) -> int:
     elif cmd == "q2":
         from tango_planner.mapping import load_map
 
-        budgets = _budgets(args.budgets)
+        budgets = parse_budgets(args.budgets)
         cmap = load_map(args.map)
         tag = "" if args.clock == "wall" else "_cpu"
         path = os.path.join(args.out, f"q2_{cmap.robot.name}{tag}.json")

@@ -54,6 +54,7 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
+from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
@@ -158,6 +159,7 @@ class Planner:
         #: The map graph's solver workspace, shared by the threads' planning workspaces.
         self._gcs_workspace: GcsWorkspace | None = None
         self._labels: NDArray[np.int64] | None = None
+        self._ompl_spaces = OmplSpaceCache(max_size=1)  # the fallback's OMPL space, set up once
         if warm:
             self.warm_up()
 
@@ -319,7 +321,8 @@ class Planner:
 
     def _rrt(self, a: NDArray[np.float64], b: NDArray[np.float64], opts: PlanOptions
              ) -> FallbackPath:
-        return rrt_connect(self.map.safe_set, a, b, opts.fallback, max_step=opts.max_step)
+        return rrt_connect(self.map.safe_set, a, b, opts.fallback, max_step=opts.max_step,
+                           cache=self._ompl_spaces)
 
     def _via_endpoints(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
         """Variant ``endpoint``: each endpoint in no map region → RRT-Connect to a nearby

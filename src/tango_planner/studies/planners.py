@@ -1,17 +1,21 @@
-"""Uniform adapters over the planners compared by ``tango bench plan``.
+"""Uniform adapters over the planners compared by the pair protocol (``tango bench plan``).
 
 Every adapter answers ``query(start, goal, seed) -> QueryOutcome`` with the **geometric** path
 only (waypoints of a piecewise-linear path, start first, goal last) and its planning time; the
-benchmark then time-parameterizes and scores every path in exactly the same way
-(:func:`tango_planner.bench.plan.evaluate_path`), so no planner's own trajectory code is used.
+protocol then time-parameterizes and scores every path in exactly the same way
+(:func:`tango_planner.studies.evaluation.score_query`), so no planner's own trajectory code is
+used.
 
-* :class:`TangoAdapter`: :func:`tango_planner.planning.plan.plan` on a C-space map with
-  ``time_parameterize=False``; planning time is ``PlanResult.plan_time_s`` (attach + solve +
-  verify; the offline map build is excluded).
+* :class:`TangoAdapter`: the :class:`~tango_planner.planning.session.Planner` session on a C-space
+  map (graph planner, then its fallback) with ``time_parameterize=False``; planning time is the
+  result's ``plan_time_s`` (attach + solve + verify; the offline map build is excluded).
 * :class:`OmplAdapter`: :class:`tango_planner.baselines.OmplPlanner` on the *benchmark's* safe set
   (limits, self-collision, ``p ≥ τ``, motions checked at the same resolution as TANGO's
   verification). For PRM the roadmap is grown once by :meth:`OmplAdapter.prepare` and its time is
   reported separately; each query's time excludes it.
+* :class:`DensityObjectiveAdapter`: an OMPL asymptotically optimal planner with a density cost
+  (:class:`tango_planner.baselines.ompl_objectives.DensityObjectivePlanner`); its path's cost and
+  the solve's CPU time are in ``info``.
 * :func:`shared_rrt_adapters`: RRT raw and RRT+simplify from **one** RRT solve per query (the
   raw view reports the path and time before ``simplifyMax``, the simplified view the path after
   it and the time including it). This is exactly what two separate runs with the same seed give
@@ -27,13 +31,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.baselines import BaselineResult, OmplOptions, OmplPlanner
+from tango_planner.baselines.ompl_objectives import DensityObjectivePlanner, OptimalOptions
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.plan import PlanOptions
 from tango_planner.planning.session import Planner
 
-__all__ = ["OmplAdapter", "PlannerAdapter", "QueryOutcome", "SharedRrtAdapter", "TangoAdapter",
+__all__ = ["DensityObjectiveAdapter", "OmplAdapter", "PlannerAdapter", "QueryOutcome",
+           "SharedRrtAdapter", "SharedRrtRun", "SingleQueryAdapter", "TangoAdapter",
            "shared_rrt_adapters"]
 
 FloatArray = NDArray[np.float64]
@@ -79,6 +85,14 @@ class PlannerAdapter(Protocol):
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
         """Plan one query with a per-query integer seed."""
         ...
+
+
+class SingleQueryAdapter:
+    """Base of the adapters of single-query planners: nothing to prepare."""
+
+    def prepare(self) -> float:
+        """Nothing to prepare (single-query planner); returns 0."""
+        return 0.0
 
 
 class TangoAdapter:
@@ -162,8 +176,46 @@ class OmplAdapter:
         return QueryOutcome(res.success, res.status, wps, float(res.plan_time_s), {})
 
 
-class _SharedRrtRun:
-    """One OMPL RRT solve (with simplification) per query, kept for the query's second view."""
+class DensityObjectiveAdapter(SingleQueryAdapter):
+    """An OMPL optimising planner with a density objective on the protocol's safe set.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    options : OptimalOptions
+    """
+
+    #: Time-limited refinement: not bit-reproducible.
+    reproducible = False
+
+    def __init__(self, safe_set: SafeSet, options: OptimalOptions) -> None:
+        self.options = options
+        self.label = options.label
+        self.planner = DensityObjectivePlanner(safe_set, options)
+
+    def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
+        """Plan for the whole time budget, OMPL seeded by ``seed``.
+
+        Returns
+        -------
+        QueryOutcome
+            ``info["cost"]``: the objective's cost of the path (NaN on failure);
+            ``info["cpu_time_s"]``: CPU seconds of the solve.
+        """
+        res = self.planner.plan(start, goal, rng=seed)
+        return QueryOutcome(res.success, res.status, res.waypoints, float(res.plan_time_s),
+                            {"cost": res.cost, "cpu_time_s": res.cpu_time_s})
+
+
+class SharedRrtRun:
+    """One OMPL RRT solve (with simplification) per query, kept for the query's second view.
+
+    Parameters
+    ----------
+    safe_set : SafeSet
+    options : OmplOptions
+        ``planner`` and ``simplify`` are set to ``"rrt"`` and True.
+    """
 
     def __init__(self, safe_set: SafeSet, options: OmplOptions) -> None:
         self.planner = OmplPlanner(safe_set, replace(options, planner="rrt", simplify=True))
@@ -171,6 +223,7 @@ class _SharedRrtRun:
         self._result: BaselineResult | None = None
 
     def result(self, start: FloatArray, goal: FloatArray, seed: int) -> BaselineResult:
+        """The solve of ``(start, goal, seed)``: run once, then returned again for that key."""
         s = np.ascontiguousarray(start, dtype=np.float64)
         g = np.ascontiguousarray(goal, dtype=np.float64)
         key = (s.tobytes(), g.tobytes(), int(seed))
@@ -180,7 +233,7 @@ class _SharedRrtRun:
         return self._result
 
 
-class SharedRrtAdapter:
+class SharedRrtAdapter(SingleQueryAdapter):
     """RRT raw (``simplified=False``) or RRT+simplify, one view of a shared solve.
 
     Build the pair with :func:`shared_rrt_adapters`; whichever view is queried first for a
@@ -188,20 +241,16 @@ class SharedRrtAdapter:
 
     Parameters
     ----------
-    run : _SharedRrtRun
+    run : SharedRrtRun
     simplified : bool
     """
 
     reproducible = True
 
-    def __init__(self, run: _SharedRrtRun, simplified: bool) -> None:
-        self._run = run
+    def __init__(self, run: SharedRrtRun, simplified: bool) -> None:
+        self.run = run
         self.simplified = simplified
         self.label = "RRT+simplify" if simplified else "RRT"
-
-    def prepare(self) -> float:
-        """Nothing to prepare (single-query planner); returns 0."""
-        return 0.0
 
     def query(self, start: FloatArray, goal: FloatArray, seed: int) -> QueryOutcome:
         """The shared solve's raw or simplified path and its time.
@@ -212,8 +261,8 @@ class SharedRrtAdapter:
             Raw view: time up to the raw path; simplified view: time including the
             simplification (as a separate RRT+simplify run reports it).
         """
-        res = self._run.result(start, goal, seed)
-        dof = self._run.planner.dof
+        res = self.run.result(start, goal, seed)
+        dof = self.run.planner.dof
         if not res.success:
             return QueryOutcome(False, res.status, np.zeros((0, dof)), float(res.plan_time_s),
                                 {})
@@ -238,5 +287,5 @@ def shared_rrt_adapters(safe_set: SafeSet, options: OmplOptions
     (SharedRrtAdapter, SharedRrtAdapter)
         The raw view and the simplified view.
     """
-    run = _SharedRrtRun(safe_set, options)
+    run = SharedRrtRun(safe_set, options)
     return SharedRrtAdapter(run, False), SharedRrtAdapter(run, True)
