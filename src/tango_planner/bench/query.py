@@ -29,11 +29,14 @@ if TYPE_CHECKING:
 
 
 def solver_only(attach_order: str = "connector") -> PlanOptions:
-    """Query options of this benchmark: no time parameterization, exact shortest path."""
+    """Query options of this benchmark: the region graph alone (no fallback), no time
+    parameterization, exact shortest path."""
+    from tango_planner.planning.fallback import FallbackOptions
     from tango_planner.planning.plan import PlanOptions
 
     return PlanOptions(time_parameterize=False, clearance=0.0,
-                       attach_order=attach_order)  # type: ignore[arg-type]
+                       attach_order=attach_order,  # type: ignore[arg-type]
+                       fallback=FallbackOptions(enabled=False))
 
 DESCRIPTION = "query time, success and cost vs exhaustive restriction / Drake relaxation"
 

@@ -110,6 +110,7 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner.errors import ConfigError
     from tango_planner.io.trajectory_export import check_rate, export_trajectory
     from tango_planner.mapping import load_map
+    from tango_planner.planning.fallback import FallbackOptions
     from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
     from tango_planner.planning.session import plan
     from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
@@ -148,7 +149,10 @@ def run(args: argparse.Namespace) -> int:
             row: dict[str, Any] = {"pair": i}
             rows.append(row)
             if args.map is not None:
-                res = plan(m, s, g, PlanOptions(time_parameterize=False), workspace=ws)
+                # the region graph's own paths (the fallback's would be another planner's)
+                res = plan(m, s, g, PlanOptions(time_parameterize=False,
+                                                fallback=FallbackOptions(enabled=False)),
+                           workspace=ws)
                 row.update(status=res.status, n_waypoints=int(res.waypoints.shape[0]))
                 if not res.success:
                     continue
