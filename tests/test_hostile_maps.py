@@ -35,7 +35,7 @@ SIGMA = ("meta", "density", "sigma")
 ROBOT = ("meta", "robot")
 EPSILON = ("meta", "options", "epsilon")
 DELTA = ("meta", "options", "delta")
-BINS = ("meta", "options", "bins")
+BINS = ("meta", "options", "tt", "bins")
 RESHAPE = ("meta", "options", "reshape")
 SEEDS = "region_seed"      # an (n_regions, dof) float array
 TT_CORE = "tt_core_000"    # the first TT core, shape (1, n_1, r_1)
@@ -396,7 +396,7 @@ def test_version_1_maps_are_refused_with_a_hint(parts, tmp_path):
     manifest, entries = parts
     manifest["version"] = 1
     out = write_entries(tmp_path / "v1.tmap", manifest, entries)
-    refused_fast(lambda: load_map(out), r"version 1; .* reads version 2 \(rebuild")
+    refused_fast(lambda: load_map(out), r"version 1; .* reads versions 2, 3 \(rebuild")
 
 
 def test_directory_is_not_a_map(tmp_path):
@@ -581,9 +581,43 @@ def test_map_without_later_added_option_reads_with_the_old_behaviour(name, tiny_
     """A map written before an option existed lacks its key: it reads with the value every such
     map was built with (e.g. ``refinement_points = own``, no world draws)."""
     manifest, entries = read_entries(tiny_map_path)
+    _as_version_2(manifest, load_map(tiny_map_path))
     del manifest["meta"]["options"][name]
     out = write_entries(tmp_path / "old.tmap", manifest, entries)
     assert getattr(load_map(out).options, name) == ADDED_OPTIONS[name]
+
+
+def _as_version_2(manifest: dict[str, Any], m: Any) -> None:
+    """Rewrite ``manifest`` in place as format version 2 wrote it: flat build options."""
+    flat = m.options.to_dict()
+    flat.pop("workers")
+    manifest["version"] = 2
+    manifest["meta"]["options"] = flat
+
+
+def test_version_2_map_loads_with_the_same_options_and_plans_alike(tiny_map_path, tmp_path):
+    """A map of format version 2 (flat options, as the previous release wrote them) reads as the
+    same map as its version-3 original: equal resolved options, the same plans."""
+    from tango_planner.planning import Planner
+
+    m3 = load_map(tiny_map_path)
+    manifest, entries = read_entries(tiny_map_path)
+    assert manifest["version"] == 3 and isinstance(manifest["meta"]["options"]["iris"], dict)
+    _as_version_2(manifest, m3)
+    m2 = load_map(write_entries(tmp_path / "v2.tmap", manifest, entries))
+    assert m2.options == m3.options and m2.options.robot_defaulted == frozenset()
+    for i, j in ((0, -1), (1, len(m3.regions) // 2)):
+        a = Planner(m3).plan(m3.regions[i].seed, m3.regions[j].seed)
+        b = Planner(m2).plan(m3.regions[i].seed, m3.regions[j].seed)
+        assert a.status == b.status and a.cost == b.cost
+        assert np.array_equal(a.waypoints, b.waypoints)
+
+
+def test_version_3_map_with_unknown_option_is_refused(tiny_map_path, tmp_path):
+    manifest, entries = read_entries(tiny_map_path)
+    manifest["meta"]["options"]["iris"]["certificate"]["max_samplez"] = 3
+    out = write_entries(tmp_path / "bad.tmap", manifest, entries)
+    refused_fast(lambda: load_map(out), r"iris.certificate with unknown keys \['max_samplez'\]")
 
 
 def test_map_of_the_previous_release_loads_and_plans(tmp_path):

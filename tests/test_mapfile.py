@@ -108,7 +108,7 @@ def test_manifest_is_checksummed_and_versioned(archive):
     path, _ = archive
     with zipfile.ZipFile(path) as zf:
         manifest = json.loads(zf.read("manifest.json"))
-    assert manifest["version"] == FORMAT_VERSION == 2
+    assert manifest["version"] == FORMAT_VERSION == 3
     assert manifest["manifest_sha256"] == manifest_checksum(manifest)
     # the checksum is over everything but itself, independent of key order
     shuffled = dict(reversed(list(manifest.items())))

@@ -381,7 +381,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     bopts = _build_options(opts)
     gamma = bopts.resolved(base).gamma
     density = make_density(base, DensityOptions(metric=bopts.metric, gamma=float(gamma or 0.1),
-                                                sigma=bopts.sigma))  # type: ignore[arg-type]
+                                                sigma=bopts.sigma))
     tau_default = make_safe_set(density, quantile=0.2).tau
     safe_base = make_safe_set(density, quantile=opts.tau_quantile)
     usab: dict[str, Any] = {}

@@ -669,9 +669,9 @@ def _ablation_options(cspace_map: CSpaceMap, workers: int | None,
     if cspace_map.options.sampler == "uniform":
         raise ConfigError("MAP was built with sampler='uniform' (it is an ablation map); "
                           "expected a TT-sampler map")
-    opts = replace(cspace_map.options, sampler="uniform")
+    opts = cspace_map.options.with_flat(sampler="uniform")
     if obstacle_safe_samples is not None:
-        opts = replace(opts, obstacle_safe_samples=int(obstacle_safe_samples))
+        opts = opts.with_flat(obstacle_safe_samples=int(obstacle_safe_samples))
     return opts if workers is None else replace(opts, workers=int(workers))
 
 

@@ -38,7 +38,6 @@ import os
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -337,7 +336,7 @@ def run_q1(robot_name: str, gammas: Sequence[float], seeds: Sequence[int],
         for d in draws:
             for seed in seeds:
                 t0 = time.perf_counter()
-                opts = replace(base, gamma=float(gamma), n_good=d, n_bad=d, workers=workers)
+                opts = base.with_flat(gamma=float(gamma), n_good=d, n_bad=d, workers=workers)
                 tt_map = build_map(robot, opts, rng=int(seed))
                 uni_map = build_ablation_map(tt_map, workers=workers)
                 pairs = _pairs(tt_map.safe_set, n_pairs, pair_seed, gi, int(seed))

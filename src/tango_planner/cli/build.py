@@ -8,7 +8,16 @@ import types
 import typing
 from typing import Any
 
-from tango_planner.mapping.options import BuildOptions
+from tango_planner.errors import ConfigError
+from tango_planner.mapping.options import (
+    FLAT,
+    OPTION_STAGES,
+    ROBOT_FIELDS,
+    BuildOptions,
+    get_path,
+    set_path,
+)
+from tango_planner.robots.defaults import per_robot_text
 
 
 def _integer(text: str) -> int:
@@ -52,23 +61,76 @@ def _converter(tp: Any) -> Any:
     return str
 
 
+def _flag_field(path: str) -> tuple[Any, dataclasses.Field[Any], Any]:
+    """(type hint, dataclass field, build default) of a nested option ``path``."""
+    owner_path, _, name = path.rpartition(".")
+    base = BuildOptions()
+    owner = get_path(base, owner_path) if owner_path else base
+    f = next(f for f in dataclasses.fields(owner) if f.name == name)
+    return typing.get_type_hints(type(owner))[name], f, getattr(owner, name)
+
+
+def _help(flat: str, f: dataclasses.Field[Any], default: Any) -> str:
+    """The field's one-line help and its default, shown once."""
+    text = str(f.metadata.get("help", ""))
+    if flat in ROBOT_FIELDS:
+        return f"{text} ({per_robot_text(flat)})"
+    return text if default is None else f"{text} (default: {default})"
+
+
 def add_build_options(p: argparse.ArgumentParser) -> None:
-    """Add one ``--option`` per :class:`BuildOptions` field, with its help and default."""
-    hints = typing.get_type_hints(BuildOptions)
+    """Add one ``--flag`` per flat build option (:data:`FLAT`, the CLI contract), generated
+    from the nested stage fields (type, help, default), and ``--build-option PATH=VALUE``."""
     g = p.add_argument_group("build options (defaults: the paper's parameters for the robot)")
-    for f in dataclasses.fields(BuildOptions):
-        tp = hints[f.name]
-        kw: dict[str, Any] = {"dest": f.name, "default": f.default, "type": _converter(tp),
-                              "help": f"{f.metadata.get('help', '')} (default: "
-                                      f"{'paper' if f.default is None else f.default})"}
+    for flat, path in FLAT.items():
+        tp, f, default = _flag_field(path)
+        kw: dict[str, Any] = {"dest": flat, "default": None, "type": _converter(tp),
+                              "help": _help(flat, f, default)}
         if typing.get_origin(tp) is typing.Literal:
             kw["choices"] = list(typing.get_args(tp))
-        g.add_argument("--" + f.name.replace("_", "-"), **kw)
+        g.add_argument("--" + flat.replace("_", "-"), **kw)
+    g.add_argument("--build-option", metavar="PATH=VALUE", action="append", default=[],
+                   dest="build_option",
+                   help="any nested stage option, e.g. iris.certificate.bisection_steps=4 or "
+                        "tt.cross.kick=3 (repeatable; names: the stage structs' fields)")
+
+
+def _nested_value(item: str) -> tuple[str, Any]:
+    """``PATH=VALUE`` of ``--build-option``, the value converted by the field's type."""
+    path, sep, text = item.partition("=")
+    if not sep:
+        raise ConfigError(f"--build-option: expected PATH=VALUE, got {item!r}")
+    try:
+        tp = _flag_field(path)[0]
+    except (AttributeError, StopIteration, KeyError):
+        raise ConfigError(f"--build-option: no build option {path!r} (stages: "
+                          f"{', '.join(OPTION_STAGES)})") from None
+    if tp is bool or (text in ("none", "None") and type(None) in typing.get_args(tp)):
+        return path, (None if text in ("none", "None") else text in ("1", "true", "True"))
+    try:
+        return path, _converter(tp)(text)
+    except argparse.ArgumentTypeError as exc:
+        raise ConfigError(f"--build-option {path}: {exc}") from None
 
 
 def options_from_args(args: argparse.Namespace) -> BuildOptions:
-    """Collect the BuildOptions fields from parsed arguments."""
-    return BuildOptions(**{f.name: getattr(args, f.name) for f in dataclasses.fields(BuildOptions)})
+    """The build options the arguments give (flags not given keep the library's defaults).
+
+    Raises
+    ------
+    ConfigError
+        An unknown ``--build-option`` path or a value out of range.
+    """
+    flat = {k: getattr(args, k) for k in FLAT if getattr(args, k, None) is not None}
+    options = BuildOptions(**flat)
+    for item in getattr(args, "build_option", []):
+        path, value = _nested_value(item)
+        stage, _, rest = path.partition(".")
+        if not rest:
+            raise ConfigError(f"--build-option: {path!r} is not a stage field")
+        options = dataclasses.replace(
+            options, **{stage: set_path(getattr(options, stage), rest, value)})
+    return options
 
 
 #: Extensions accepted for a map file.
@@ -124,7 +186,6 @@ def run(args: argparse.Namespace) -> int:
         clean_stale_outputs,
         print_json,
     )
-    from tango_planner.errors import ConfigError
     from tango_planner.mapping.build import build_map, format_summary
     from tango_planner.mapping.cspace_map import save_map
     from tango_planner.robots import get_robot

@@ -41,7 +41,7 @@ Cost: the k-NN query is ``O(n log n)`` (k-d tree, low dimension); everything els
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
@@ -187,7 +187,7 @@ class ClusterOptions:
         data's own per-axis extent (max − min; axes of zero extent are left unscaled), or None.
     """
 
-    k: int = 20
+    k: int = field(default=20, metadata={"help": "RNN-DBSCAN neighbour count k (≥ 1)"})
     scale: ScaleOption = None
 
     def __post_init__(self) -> None:

@@ -2,7 +2,7 @@
 
 Layout (schema ``tango-map`` version :data:`FORMAT_VERSION`)::
 
-    manifest.json        {"format": "tango-map", "version": 2, "meta": {...},
+    manifest.json        {"format": "tango-map", "version": 3, "meta": {...},
                           "arrays": {name: {"file", "shape", "dtype", "sha256"}},
                           "manifest_sha256": "<hex>"}
     arrays/<name>.npy    one array each, written with ``allow_pickle=False``
@@ -62,13 +62,16 @@ __all__ = [
     "MAX_ARRAY_BYTES",
     "MAX_MANIFEST_BYTES",
     "MAX_MAP_BYTES",
+    "READ_VERSIONS",
     "manifest_checksum",
     "read_archive",
     "write_archive",
 ]
 
 FORMAT_NAME = "tango-map"
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
+#: Versions this reader accepts (2: flat build options, converted on load; docs/map-file.md).
+READ_VERSIONS = (2, 3)
 _EPOCH = (1980, 1, 1, 0, 0, 0)
 
 #: Default cap on the total uncompressed size of a map's arrays, in bytes (2 GiB). The largest
@@ -417,9 +420,10 @@ def _read(p: Path, max_bytes: int) -> tuple[dict[str, Any], dict[str, NDArray[An
             found = manifest.get("format") if isinstance(manifest, dict) else "?"
             raise _Bad(f"not a tango map (format {_one_line(repr(found), 40)})")
         version = manifest.get("version")
-        if not _is_int(version) or version != FORMAT_VERSION:
+        if not _is_int(version) or version not in READ_VERSIONS:
             raise _Bad(f"has map format version {_one_line(repr(version), 20)}; this tango-planner "
-                       f"reads version {FORMAT_VERSION} (rebuild the map with 'tango build')")
+                       f"reads versions {', '.join(map(str, READ_VERSIONS))} (rebuild the map "
+                       f"with 'tango build')")
         stored = manifest.get("manifest_sha256")
         if not isinstance(stored, str) or stored != manifest_checksum(manifest):
             raise _Bad("manifest checksum mismatch (manifest_sha256); the manifest was changed "

@@ -18,20 +18,20 @@ import time
 from collections.abc import Iterator
 from concurrent.futures import Executor
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib.metadata import PackageNotFoundError, version
-from typing import Any, Literal, cast
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner._parallel import executor_failure, local_executor, terminate_executor
 from tango_planner._rng import RngLike, as_generator
-from tango_planner.clustering import ClusterOptions, cluster
+from tango_planner.clustering import cluster
 from tango_planner.errors import ConfigError
 from tango_planner.graph.build import build_graph
 from tango_planner.mapping.cspace_map import CSpaceMap
-from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.options import BuildOptions, GrowthOptions
 from tango_planner.mapping.report import (
     STAGES,
     BuildReport,
@@ -42,14 +42,13 @@ from tango_planner.mapping.report import (
     SampleSummary,
     TTSummary,
 )
-from tango_planner.metrics.density import DensityOptions, make_density
+from tango_planner.metrics.density import make_density
 from tango_planner.metrics.safety import SafeSet, make_safe_set
-from tango_planner.regions.certify import CertificateOptions
 from tango_planner.regions.iris import IrisOptions, Region, grow_regions
-from tango_planner.regions.obstacles import ObstacleOptions, make_obstacles
-from tango_planner.regions.prune import PruneOptions, prune_regions
+from tango_planner.regions.obstacles import make_obstacles
+from tango_planner.regions.prune import prune_regions
 from tango_planner.robots.robot import Robot
-from tango_planner.sampling.draws import DrawOptions, add_uniform_draws, classify_draws
+from tango_planner.sampling.draws import add_uniform_draws, classify_draws
 from tango_planner.tt import (
     RESHAPES,
     JointGrid,
@@ -206,15 +205,15 @@ class PrebuiltTT:
 def _tt_inputs(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
                stream: np.random.SeedSequence) -> dict[str, Any]:
     """Everything the TT-cross depends on; the scene only when it is compressed with p."""
-    masked = opts.tt_world == "indicator" and getattr(robot, "world", None) is not None
+    masked = opts.tt.world == "indicator" and getattr(robot, "world", None) is not None
     spec = robot.spec.to_dict()
     return {
         "robot": json.dumps({k: v for k, v in spec.items() if masked or k != "scene"},
                             sort_keys=True),
         "density": (density.metric, float(density.gamma), float(density.sigma), density.w_max),
         "grid": (tuple(map(float, grid.lower)), tuple(map(float, grid.upper)), grid.bins,
-                 str(opts.reshape)),
-        "tt options": (repr(opts.cross_options()), str(opts.tt_drop_joints), masked),
+                 str(opts.tt.reshape)),
+        "tt options": (repr(opts.tt.cross), str(opts.tt.drop_joints), masked),
         "seed": (repr(stream.entropy), tuple(stream.spawn_key)),
     }
 
@@ -228,12 +227,12 @@ def _streams(rng: RngLike) -> tuple[np.random.SeedSequence, dict[str, np.random.
 
 
 def _density_of(robot: Robot, opts: BuildOptions) -> Any:
-    return make_density(robot, DensityOptions(metric=opts.metric, gamma=_need(opts.gamma),
-                                              sigma=_sigma(opts.sigma)))
+    return make_density(robot, opts.density)
 
 
 def _grid_of(robot: Robot, opts: BuildOptions) -> JointGrid:
-    return JointGrid(robot.lower, robot.upper, bins=opts.bins, reshape=_reshape(str(opts.reshape)))
+    return JointGrid(robot.lower, robot.upper, bins=opts.tt.bins,
+                     reshape=_reshape(str(opts.tt.reshape)))
 
 
 def _tt_inputs_for(robot: Robot, options: BuildOptions | None, rng: RngLike) -> dict[str, Any]:
@@ -245,17 +244,17 @@ def _tt_inputs_for(robot: Robot, options: BuildOptions | None, rng: RngLike) -> 
 def _cross(robot: Robot, density: Any, grid: JointGrid, opts: BuildOptions,
            gen: np.random.Generator, on_sweep: Any) -> tuple[Any, Any]:
     """The TT-cross stage: the approximation of p (or of the world-masked p) and its report."""
-    if opts.tt_world == "indicator" and getattr(robot, "world", None) is not None:
+    if opts.tt.world == "indicator" and getattr(robot, "world", None) is not None:
         # scenes: compress p·1[no world collision] instead of p (the scene breaks the
         # invariance in q1, so no joint is dropped); the draws from 1 ⊖ p_TT then fall into
         # the world obstacles as well as the low-density set
-        return cross_approximate(WorldMaskedDensity(density), grid, opts.cross_options(),
+        return cross_approximate(WorldMaskedDensity(density), grid, opts.tt.cross,
                                  rng=gen, on_sweep=on_sweep)
-    if opts.tt_drop_joints in (None, "none"):
-        return cross_approximate(density, grid, opts.cross_options(), rng=gen,
+    if opts.tt.drop_joints in (None, "none"):
+        return cross_approximate(density, grid, opts.tt.cross, rng=gen,
                                  on_sweep=on_sweep)
-    dropped = _drop_joints(str(opts.tt_drop_joints), density, grid, gen)
-    return cross_approximate_invariant(density, grid, dropped, opts.cross_options(), rng=gen,
+    dropped = _drop_joints(str(opts.tt.drop_joints), density, grid, gen)
+    return cross_approximate_invariant(density, grid, dropped, opts.tt.cross, rng=gen,
                                        on_sweep=on_sweep)
 
 
@@ -397,14 +396,6 @@ def _need(v: float | None) -> float:
     return float(v)
 
 
-def _sigma(v: float | str) -> float | Literal["auto"]:
-    if v == "auto":
-        return "auto"
-    if isinstance(v, str):
-        raise ConfigError(f"sigma must be 'auto' or a number, got {v!r}")
-    return float(v)
-
-
 def _reshape(v: str) -> ReshapeName:
     if v not in RESHAPES:
         raise ConfigError(f"unknown reshape {v!r}; expected one of {', '.join(RESHAPES)}")
@@ -461,41 +452,64 @@ class CoverageGrowth:
     failed_seeds_s: float
 
 
+def _next_chunk(candidates: FloatArray, covered: NDArray[np.bool_], ptr: int, room: int,
+                sep: float) -> tuple[list[int], int]:
+    """The next round's seeds: up to ``room`` uncovered candidates from ``ptr`` on, at least
+    ``sep`` apart; and the new ``ptr``."""
+    chunk: list[int] = []
+    while len(chunk) < room and ptr < candidates.shape[0]:
+        c = ptr
+        ptr += 1
+        if covered[c]:
+            continue
+        gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
+        if gaps is not None and gaps.min() < sep:
+            continue
+        chunk.append(c)
+    return chunk, ptr
+
+
+def _stalled(history: list[tuple[int, float]], n_regions: int, frac: float,
+             stall: float) -> bool:
+    """Whether the regions of the last :data:`STALL_WINDOW` regions' worth of rounds covered on
+    average fewer than ``stall`` of the candidates each."""
+    back = [h for h in history if h[0] <= n_regions - STALL_WINDOW]
+    return bool(back) and (frac - back[-1][1]) / (n_regions - back[-1][0]) < stall
+
+
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
-                       safe_set: SafeSet, opts: BuildOptions, stream: np.random.SeedSequence,
+                       safe_set: SafeSet, growth: GrowthOptions, stream: np.random.SeedSequence,
                        prog: _Progress, executor: Executor | None,
                        trace: list[list[float]] | None = None
                        ) -> CoverageGrowth:
     """Coverage seeding: walk the safe draws best-p first, grow regions at uncovered ones.
 
-    Each round takes the next ``seed_chunk`` candidates that no region grown so far contains and
-    that are at least ``seed_separation`` (fraction of the box diagonal) apart, grows them
+    Each round takes the next ``growth.chunk`` candidates that no region grown so far contains
+    and that are at least ``growth.separation`` (fraction of the box diagonal) apart, grows them
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
 
-    Saturation stop (``opts.coverage_stall`` > 0): after each round, if the regions grown in the
-    last :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
+    Saturation stop (``growth.coverage_stall`` > 0): after each round, if the regions grown in
+    the last :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
     ``coverage_stall`` of the candidates each, growth stops (the online coverage estimate has
     saturated). ``trace`` receives ``[regions, covered fraction of candidates, seconds]`` per
     round.
 
     Failed seeds (no certified region: see :class:`~tango_planner.regions.iris.DroppedSeed`)
-    are counted; once ``opts.max_failed_seeds`` (> 0) seeds have failed, growth stops. A round
+    are counted; once ``growth.max_failed_seeds`` (> 0) seeds have failed, growth stops. A round
     grows at most as many seeds as may still fail, so the cap is exact. Each failed seed costs
     up to ``max_refinements + 1`` IRIS runs and certificates, and in a scene with large world
     obstacles the candidates next to it tend to fail alike.
     """
-    max_regions = int(opts.max_regions or opts.n_seeds or 1)
-    max_failed = int(opts.max_failed_seeds if opts.max_failed_seeds is not None
+    max_regions = int(growth.max_regions or 1)
+    max_failed = int(growth.max_failed_seeds if growth.max_failed_seeds is not None
                      else 2 * max_regions)
-    sep = opts.seed_separation * float(np.linalg.norm(robot.extent))
+    sep = growth.separation * float(np.linalg.norm(robot.extent))
     covered = np.zeros(candidates.shape[0], dtype=bool)
     regions: list[Region] = []
     dropped: dict[str, int] = {}
-    n_dropped = 0
-    ptr = 0
-    rounds = 0
+    n_dropped, ptr, failed_s, stop = 0, 0, 0.0, "candidates"
     bar = prog.counter("  regions grown", max_regions, "region")
     n_failed = [0]
 
@@ -508,8 +522,6 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
 
     history: list[tuple[int, float]] = [(0, 0.0)]
     t0 = time.perf_counter()
-    failed_s = 0.0
-    stop = "candidates"
     try:
         while True:
             if len(regions) >= max_regions:
@@ -518,31 +530,19 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
             if max_failed and n_dropped >= max_failed:
                 stop = "max_failed_seeds"
                 break
-            if ptr >= candidates.shape[0]:
-                break
-            chunk: list[int] = []
             # a round never grows more seeds than may still fail (the cap is exact)
-            room = min(opts.seed_chunk, max_regions - len(regions),
-                       max_failed - n_dropped if max_failed else opts.seed_chunk)
-            while len(chunk) < room and ptr < candidates.shape[0]:
-                c = ptr
-                ptr += 1
-                if covered[c]:
-                    continue
-                gaps = np.linalg.norm(candidates[chunk] - candidates[c], axis=1) if chunk else None
-                if gaps is not None and gaps.min() < sep:
-                    continue
-                chunk.append(c)
+            room = min(growth.chunk, max_regions - len(regions),
+                       max_failed - n_dropped if max_failed else growth.chunk)
+            chunk, ptr = _next_chunk(candidates, covered, ptr, room, sep)
             if not chunk:
                 break
             grown = grow_regions(candidates[chunk], point_obstacles, hull_vertices, robot.lower,
                                  robot.upper, iris_opts, safe_set=safe_set, executor=executor,
                                  rng=np.random.default_rng(stream.spawn(1)[0]), on_chunk=tick)
-            if opts.refinement_points == "shared" and grown.unsafe_points.shape[0]:
+            if growth.refinement_points == "shared" and grown.unsafe_points.shape[0]:
                 # verified-unsafe points near the boundary, found where regions grow: later
                 # rounds start from the denser obstacle set (in seed order: worker-independent)
                 point_obstacles = np.concatenate([point_obstacles, grown.unsafe_points])
-            rounds += 1
             n_dropped += grown.n_dropped
             failed_s += sum(d.time_s for d in grown.dropped)
             for k, v in _reasons(grown.dropped).items():
@@ -555,12 +555,10 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
             history.append((len(regions), frac))
             if trace is not None:
                 trace.append([len(regions), frac, time.perf_counter() - t0])
-            if opts.coverage_stall > 0:
-                back = [h for h in history if h[0] <= len(regions) - STALL_WINDOW]
-                if back and (frac - back[-1][1]) / (len(regions) - back[-1][0]) < \
-                        opts.coverage_stall:
-                    stop = "coverage_stall"
-                    break
+            if growth.coverage_stall > 0 and _stalled(history, len(regions), frac,
+                                                      growth.coverage_stall):
+                stop = "coverage_stall"
+                break
             if prog.bar is not None:
                 prog.bar.set_postfix_str(f"{len(regions)} regions, {covered.mean():.0%} of safe "
                                          f"draws covered", refresh=True)
@@ -572,6 +570,231 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                           max_failed_seeds=max_failed, failed_seeds_s=failed_s)
 
 
+@dataclass
+class _Run:
+    """What one build has computed so far (the stages below fill it in pipeline order)."""
+
+    robot: Robot
+    opts: BuildOptions
+    root: np.random.SeedSequence
+    streams: dict[str, np.random.SeedSequence]
+    prog: _Progress
+    pool: Executor | None
+    density: Any = None
+    safe_set: Any = None
+    build_set: Any = None
+    grid: Any = None
+    train: Any = None
+    tt_report: Any = None
+    inv: Any = None
+    draws: Any = None
+    clusters: Any = None
+    obstacles: Any = None
+    safe_pts: Any = None
+    growth: Any = None
+    pruned: Any = None
+    graph: Any = None
+    cov: Any = None
+
+
+@dataclass(frozen=True)
+class _Growth:
+    """The region stage's outcome, whichever the seeding."""
+
+    regions: list[Region]
+    n_dropped: int
+    dropped_reasons: dict[str, int]
+    n_skipped: int
+    stop_reason: str
+    max_failed_seeds: int
+    failed_seeds_s: float
+
+
+def _threshold_stage(run: _Run) -> None:
+    """The density, τ and the stricter build threshold ``tau_margin·τ``."""
+    opts, density = run.opts, _density_of(run.robot, run.opts)
+    safe_set = make_safe_set(density, opts.safety.tau, quantile=opts.safety.tau_quantile)
+    if opts.safety.tau is None and not safe_set.tau > 0.0:
+        raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
+                          f"γ = {density.gamma:g} (it underflows); lower --gamma")
+    margin = _need(opts.safety.tau_margin)
+    check_build_threshold(safe_set.tau, margin, density.gamma)
+    # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
+    # against τ, so a path that runs along a region face keeps a buffer (see SafetyOptions)
+    run.density, run.safe_set = density, safe_set
+    run.build_set = build_safe_set(safe_set, margin)
+    run.grid = _grid_of(run.robot, opts)
+
+
+def _tt_stage(run: _Run, tt: PrebuiltTT | None) -> None:
+    """TT-cross (or the prebuilt one, checked against this build's inputs) and 1 ⊖ p_TT."""
+    if tt is not None:
+        want = _tt_inputs(run.robot, run.density, run.grid, run.opts, run.streams["tt"])
+        differ = [k for k in want if tt.inputs.get(k) != want[k]]
+        if differ:
+            raise ConfigError(f"tt: the prebuilt TT-cross was built for other inputs "
+                              f"({', '.join(differ)} differ); build it with build_tt for "
+                              f"this robot, these options and this seed")
+    with run.prog.stage("TT-cross"):
+        tt_gen = np.random.default_rng(run.streams["tt"])
+        sweeps = run.prog.counter("  TT-cross sweeps", run.opts.tt.cross.max_sweeps, "sweep")
+
+        def on_sweep(rec: Any) -> None:
+            if sweeps is not None:
+                sweeps.update(1)
+                sweeps.set_postfix_str(f"{rec.n_evals / 1e6:.2f} M evals, rank "
+                                       f"{rec.max_rank}, error {rec.validation_error:.2g}",
+                                       refresh=True)
+
+        try:
+            run.train, run.tt_report = ((tt.tt, tt.report) if tt is not None else
+                                        _cross(run.robot, run.density, run.grid, run.opts,
+                                               tt_gen, on_sweep))
+        finally:
+            if sweeps is not None:
+                sweeps.close()
+    with run.prog.stage("inverse TT"):
+        run.inv = inverse_density(run.train)
+
+
+def _draw_stage(run: _Run) -> None:
+    """Draws from p_TT and 1 ⊖ p_TT (or uniform ones: the ablation), classified by the truth."""
+    robot, d, streams = run.robot, run.opts.draws, run.streams
+    with run.prog.stage("TT sampling"):
+        if d.sampler == "tt":
+            good = sample_configs(run.train, run.grid, d.n_good,
+                                  np.random.default_rng(streams["draw_good"]))
+            bad = sample_configs(run.inv, run.grid, d.n_bad,
+                                 np.random.default_rng(streams["draw_bad"]))
+        else:
+            # ablation: spend the TT-cross's metric evaluations on more uniform draws
+            # instead, split between the two sets like the TT draws
+            extra = run.tt_report.n_evals
+            n_g = d.n_good + extra * d.n_good // (d.n_good + d.n_bad)
+            n_b = d.n_good + d.n_bad + extra - n_g
+            good = np.random.default_rng(streams["draw_good"]).uniform(
+                robot.lower, robot.upper, size=(n_g, robot.dof))
+            bad = np.random.default_rng(streams["draw_bad"]).uniform(
+                robot.lower, robot.upper, size=(n_b, robot.dof))
+    with run.prog.stage("classification"):
+        draws = classify_draws(good, bad, run.build_set, d,
+                               rng=np.random.default_rng(streams["classify"]), executor=run.pool)
+        if d.world_draws > 0:
+            # scenes: uniform draws so that large world obstacles get obstacle points where
+            # the TT draws are sparse (their own stream: the other stages are unchanged)
+            world_q = np.random.default_rng(run.root.spawn(1)[0]).uniform(
+                robot.lower, robot.upper, size=(int(d.world_draws), robot.dof))
+            draws = add_uniform_draws(draws, world_q, run.build_set, executor=run.pool)
+        run.draws = draws
+
+
+def _scaled(opts: Any, robot: Robot) -> Any:
+    """Options whose split geometry is scaled by the joint ranges (unless given a scale)."""
+    if opts.scale is not None:
+        return opts
+    return replace(opts, scale=tuple(float(x) for x in robot.extent))
+
+
+def _obstacle_stage(run: _Run) -> None:
+    """RNN-DBSCAN of the unsafe draws and the convex hull obstacles."""
+    prog = run.prog
+    with prog.stage("clustering"):
+        run.clusters = cluster(run.draws.obstacle_points, _scaled(run.opts.clustering, run.robot))
+    with prog.stage("convex obstacles"):
+        levels = prog.counter("  hull split levels", None, "level")
+
+        def on_level(depth: int, parts: int, hulls: int) -> None:
+            if levels is not None:
+                levels.update(1)
+                levels.set_postfix_str(f"{parts} parts tested, {hulls} hulls kept",
+                                       refresh=True)
+
+        safe_pts = run.draws.safe_points
+        cap = int(run.opts.draws.obstacle_safe_samples)
+        if 0 < cap < safe_pts.shape[0]:
+            # a seeded uniform subset for the hull stage and the coverage seeding's
+            # candidates (its own stream: the other stages are unchanged)
+            pick = np.random.default_rng(run.root.spawn(1)[0]).choice(
+                safe_pts.shape[0], size=cap, replace=False)
+            safe_pts = safe_pts[np.sort(pick)]
+        run.safe_pts = safe_pts
+        try:
+            run.obstacles = make_obstacles(
+                run.draws.obstacle_points, run.clusters.labels, safe_pts,
+                _scaled(run.opts.obstacles, run.robot), executor=run.pool, on_level=on_level)
+        finally:
+            if levels is not None:
+                levels.close()
+
+
+def _region_stage(run: _Run) -> None:
+    """Certified IRIS regions (paper or coverage seeding), pruning, graph and coverage."""
+    opts, obstacles, robot = run.opts, run.obstacles, run.robot
+    with run.prog.stage("IRIS regions"):
+        hull_vertices = [h.vertices for h in obstacles.hulls]
+        if opts.growth.mode == "paper":
+            grown = grow_regions(run.draws.seeds, obstacles.points, hull_vertices, robot.lower,
+                                 robot.upper, opts.iris, safe_set=run.build_set,
+                                 executor=run.pool,
+                                 rng=np.random.default_rng(run.streams["iris"]))
+            run.growth = _Growth(list(grown.regions), grown.n_dropped, _reasons(grown.dropped),
+                                 int(grown.skipped_covered.size), "seeds", 0,
+                                 sum(d.time_s for d in grown.dropped))
+        else:
+            # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
+            # cannot seed IRIS: the seed must be separable from every obstacle
+            seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
+                         else obstacles.contains(run.safe_pts))
+            cg = _grow_for_coverage(
+                run.safe_pts[seedable], obstacles.points, hull_vertices, robot, opts.iris,
+                run.build_set, opts.growth, run.streams["iris"], run.prog, run.pool)
+            run.growth = _Growth(cg.regions, cg.n_dropped, cg.dropped_reasons, cg.n_covered,
+                                 cg.stop_reason, cg.max_failed_seeds, cg.failed_seeds_s)
+    with run.prog.stage("pruning"):
+        run.pruned = prune_regions(run.growth.regions, opts.prune,
+                                   rng=np.random.default_rng(run.streams["prune"]))
+    with run.prog.stage("region graph"):
+        run.graph = build_graph(run.pruned.regions, min_radius=opts.graph.min_edge_radius,
+                                executor=run.pool)
+    with run.prog.stage("coverage"):
+        run.cov = coverage(run.graph.regions, run.safe_set,
+                           rng=np.random.default_rng(run.streams["cover"]))
+
+
+def _build_report(run: _Run, total_s: float) -> BuildReport:
+    """What the build did (recorded in the map)."""
+    g, report, pruned = run.growth, run.tt_report, run.pruned
+    iris_times = (np.array([r.iris_time_s for r in g.regions]) if g.regions
+                  else np.full(1, np.nan))
+    cert_times = (np.array([r.certify_time_s for r in g.regions]) if g.regions
+                  else np.full(1, np.nan))
+    return BuildReport(
+        tt=TTSummary(n_evals=report.n_evals, n_sweeps=report.n_sweeps, ranks=report.ranks,
+                     n_params=report.n_params, validation_error=report.validation_error,
+                     stop_reason=report.stop_reason, inverse_params=run.inv.n_params,
+                     shape=tuple(run.grid.shape)),
+        samples=SampleSummary(**run.draws.stats()),
+        clusters=ClusterSummary(n_clusters=int(run.clusters.n_clusters),
+                                n_noise=int(run.clusters.n_noise)),
+        obstacles=ObstacleSummary(n_hulls=len(run.obstacles.hulls),
+                                  n_points=int(run.obstacles.points.shape[0])),
+        regions=RegionSummary(
+            n_grown=len(g.regions), seeding=run.opts.growth.mode, n_skipped_covered=g.n_skipped,
+            n_dropped=g.n_dropped, dropped_reasons=g.dropped_reasons,
+            n_pruned_contained=int(pruned.dropped_contained.size),
+            n_pruned_covered=int(pruned.dropped_covered.size),
+            n_refined=int(sum(1 for r in g.regions
+                              if r.certificate and r.certificate.n_refinements)),
+            stop_reason=g.stop_reason, max_failed_seeds=g.max_failed_seeds),
+        coverage=CoverageSummary(**run.cov),
+        versions=package_versions(),
+        timings_s={**run.prog.times, "total": total_s,
+                   "median_iris_region": float(np.median(iris_times)),
+                   "median_certify_region": float(np.median(cert_times)),
+                   "failed_seeds_worker_s": float(g.failed_seeds_s)},
+    )
+
+
 def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike = 0,
               progress: bool = False, executor: Executor | None = None,
               tt: PrebuiltTT | None = None) -> CSpaceMap:
@@ -581,7 +804,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     ----------
     robot : Robot
     options : BuildOptions, optional
-        ``None`` fields take the paper's defaults for the robot.
+        Per-robot fields left unset take the paper's defaults for the robot
+        (:meth:`BuildOptions.resolved`); the map stores the resolved options.
     rng : int, Generator or None
         Build seed (an int is recorded in the map; default 0).
     progress : bool
@@ -618,144 +842,16 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     opts = (options or BuildOptions()).resolved(robot)
     seed_int = int(rng) if isinstance(rng, (int, np.integer)) else None
     root, streams = _streams(rng)
-    prog = _Progress(progress)
     t_total = time.perf_counter()
     own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
-    pool = executor if executor is not None else own_pool
+    run = _Run(robot=robot, opts=opts, root=root, streams=streams, prog=_Progress(progress),
+               pool=executor if executor is not None else own_pool)
     try:
-        density = _density_of(robot, opts)
-        safe_set = make_safe_set(density, opts.tau, quantile=opts.tau_quantile)
-        if opts.tau is None and not safe_set.tau > 0.0:
-            raise ConfigError(f"τ = {safe_set.tau:g}: p = exp(−γ·C) is 0 on the τ quantile at "
-                              f"γ = {density.gamma:g} (it underflows); lower --gamma")
-        check_build_threshold(safe_set.tau, _need(opts.tau_margin), density.gamma)
-        # regions are built and certified against the stricter p ≥ tau_margin·τ; queries verify
-        # against τ, so a path that runs along a region face keeps a buffer (see BuildOptions)
-        build_set = build_safe_set(safe_set, _need(opts.tau_margin))
-        grid = _grid_of(robot, opts)
-        if tt is not None:
-            want = _tt_inputs(robot, density, grid, opts, streams["tt"])
-            differ = [k for k in want if tt.inputs.get(k) != want[k]]
-            if differ:
-                raise ConfigError(f"tt: the prebuilt TT-cross was built for other inputs "
-                                  f"({', '.join(differ)} differ); build it with build_tt for "
-                                  f"this robot, these options and this seed")
-        with prog.stage("TT-cross"):
-            tt_gen = np.random.default_rng(streams["tt"])
-            sweeps = prog.counter("  TT-cross sweeps", opts.tt_max_sweeps, "sweep")
-
-            def on_sweep(rec: Any) -> None:
-                if sweeps is not None:
-                    sweeps.update(1)
-                    sweeps.set_postfix_str(f"{rec.n_evals / 1e6:.2f} M evals, rank "
-                                           f"{rec.max_rank}, error {rec.validation_error:.2g}",
-                                           refresh=True)
-
-            try:
-                train, report = ((tt.tt, tt.report) if tt is not None else
-                                 _cross(robot, density, grid, opts, tt_gen, on_sweep))
-            finally:
-                if sweeps is not None:
-                    sweeps.close()
-        with prog.stage("inverse TT"):
-            inv = inverse_density(train)
-        draw_opts = DrawOptions(n_good=int(_need(opts.n_good)), n_bad=int(_need(opts.n_bad)),
-                                n_seeds=int(_need(opts.n_seeds)),
-                                n_obstacles=int(_need(opts.n_obstacles)),
-                                selection=opts.obstacle_selection)
-        with prog.stage("TT sampling"):
-            if opts.sampler == "tt":
-                good = sample_configs(train, grid, draw_opts.n_good,
-                                      np.random.default_rng(streams["draw_good"]))
-                bad = sample_configs(inv, grid, draw_opts.n_bad,
-                                     np.random.default_rng(streams["draw_bad"]))
-            else:
-                # ablation: spend the TT-cross's metric evaluations on more uniform draws
-                # instead, split between the two sets like the TT draws
-                extra = report.n_evals
-                n_g = draw_opts.n_good + extra * draw_opts.n_good // (draw_opts.n_good
-                                                                      + draw_opts.n_bad)
-                n_b = draw_opts.n_good + draw_opts.n_bad + extra - n_g
-                good = np.random.default_rng(streams["draw_good"]).uniform(
-                    robot.lower, robot.upper, size=(n_g, robot.dof))
-                bad = np.random.default_rng(streams["draw_bad"]).uniform(
-                    robot.lower, robot.upper, size=(n_b, robot.dof))
-        with prog.stage("classification"):
-            draws = classify_draws(good, bad, build_set, draw_opts,
-                                   rng=np.random.default_rng(streams["classify"]), executor=pool)
-            if opts.world_draws > 0:
-                # scenes: uniform draws so that large world obstacles get obstacle points where
-                # the TT draws are sparse (their own stream: the other stages are unchanged)
-                world_q = np.random.default_rng(root.spawn(1)[0]).uniform(
-                    robot.lower, robot.upper, size=(int(opts.world_draws), robot.dof))
-                draws = add_uniform_draws(draws, world_q, build_set, executor=pool)
-        extent = tuple(float(x) for x in robot.extent)
-        with prog.stage("clustering"):
-            clusters = cluster(draws.obstacle_points, ClusterOptions(k=opts.cluster_k,
-                                                                     scale=extent))
-        with prog.stage("convex obstacles"):
-            levels = prog.counter("  hull split levels", None, "level")
-
-            def on_level(depth: int, parts: int, hulls: int) -> None:
-                if levels is not None:
-                    levels.update(1)
-                    levels.set_postfix_str(f"{parts} parts tested, {hulls} hulls kept",
-                                           refresh=True)
-
-            safe_pts = draws.safe_points
-            cap = int(opts.obstacle_safe_samples)
-            if 0 < cap < safe_pts.shape[0]:
-                # a seeded uniform subset for the hull stage and the coverage seeding's
-                # candidates (its own stream: the other stages are unchanged)
-                pick = np.random.default_rng(root.spawn(1)[0]).choice(
-                    safe_pts.shape[0], size=cap, replace=False)
-                safe_pts = safe_pts[np.sort(pick)]
-            try:
-                obstacles = make_obstacles(
-                    draws.obstacle_points, clusters.labels, safe_pts,
-                    ObstacleOptions(max_safe_fraction=opts.max_hull_safe_fraction,
-                                    safe_weight="balanced", scale=extent, form=opts.hull_form),
-                    executor=pool, on_level=on_level)
-            finally:
-                if levels is not None:
-                    levels.close()
-        iris_opts = IrisOptions(
-            n_iterations=opts.iris_iterations, n_workers=opts.workers,
-            certificate=CertificateOptions(epsilon=opts.epsilon, delta=opts.delta,
-                                           max_refinements=int(_need(opts.max_refinements)),
-                                           refine_samples=int(_need(opts.refine_samples))))
-        with prog.stage("IRIS regions"):
-            hull_vertices = [h.vertices for h in obstacles.hulls]
-            if opts.seeding == "paper":
-                grown = grow_regions(draws.seeds, obstacles.points, hull_vertices, robot.lower,
-                                     robot.upper, iris_opts, safe_set=build_set, executor=pool,
-                                     rng=np.random.default_rng(streams["iris"]))
-                grown_regions, n_dropped, dropped_reasons, n_skipped = (
-                    list(grown.regions), grown.n_dropped, _reasons(grown.dropped),
-                    int(grown.skipped_covered.size))
-                stop_reason, max_failed = "seeds", 0
-                failed_s = sum(d.time_s for d in grown.dropped)
-            else:
-                # a safe draw inside a hull obstacle (a hull that swallowed some safe space)
-                # cannot seed IRIS: the seed must be separable from every obstacle
-                seedable = ~(obstacles.safe_inside if obstacles.safe_inside is not None
-                             else obstacles.contains(safe_pts))
-                cg = _grow_for_coverage(
-                    safe_pts[seedable], obstacles.points, hull_vertices, robot,
-                    iris_opts, build_set, opts, streams["iris"], prog, pool)
-                grown_regions, n_dropped, dropped_reasons, n_skipped = (
-                    cg.regions, cg.n_dropped, cg.dropped_reasons, cg.n_covered)
-                stop_reason, max_failed, failed_s = (cg.stop_reason, cg.max_failed_seeds,
-                                                     cg.failed_seeds_s)
-        with prog.stage("pruning"):
-            pruned = prune_regions(grown_regions,
-                                   PruneOptions(max_covered_fraction=opts.prune_covered_fraction),
-                                   rng=np.random.default_rng(streams["prune"]))
-        regions: tuple[Region, ...] = pruned.regions
-        with prog.stage("region graph"):
-            graph = build_graph(regions, min_radius=opts.min_edge_radius, executor=pool)
-        with prog.stage("coverage"):
-            cov = coverage(graph.regions, safe_set, rng=np.random.default_rng(streams["cover"]))
+        _threshold_stage(run)
+        _tt_stage(run, tt)
+        _draw_stage(run)
+        _obstacle_stage(run)
+        _region_stage(run)
     except BaseException as exc:
         # Ctrl-C, SIGTERM (the CLI raises on it) or an error: stop the workers now
         terminate_executor(own_pool)
@@ -767,42 +863,14 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     finally:
         if own_pool is not None:
             own_pool.shutdown()
-        prog.close()
-    iris_times = (np.array([r.iris_time_s for r in grown_regions]) if grown_regions
-                  else np.full(1, np.nan))
-    cert_times = (np.array([r.certify_time_s for r in grown_regions]) if grown_regions
-                  else np.full(1, np.nan))
-    build_report = BuildReport(
-        tt=TTSummary(n_evals=report.n_evals, n_sweeps=report.n_sweeps, ranks=report.ranks,
-                     n_params=report.n_params, validation_error=report.validation_error,
-                     stop_reason=report.stop_reason, inverse_params=inv.n_params,
-                     shape=tuple(grid.shape)),
-        samples=SampleSummary(**draws.stats()),  # type: ignore[arg-type]
-        clusters=ClusterSummary(n_clusters=int(clusters.n_clusters),
-                                n_noise=int(clusters.n_noise)),
-        obstacles=ObstacleSummary(n_hulls=len(obstacles.hulls),
-                                  n_points=int(obstacles.points.shape[0])),
-        regions=RegionSummary(
-            n_grown=len(grown_regions), seeding=opts.seeding, n_skipped_covered=n_skipped,
-            n_dropped=n_dropped, dropped_reasons=dropped_reasons,
-            n_pruned_contained=int(pruned.dropped_contained.size),
-            n_pruned_covered=int(pruned.dropped_covered.size),
-            n_refined=int(sum(1 for r in grown_regions
-                              if r.certificate and r.certificate.n_refinements)),
-            stop_reason=stop_reason, max_failed_seeds=max_failed),
-        coverage=CoverageSummary(**cov),  # type: ignore[arg-type]
-        versions=package_versions(),
-        timings_s={**prog.times, "total": time.perf_counter() - t_total,
-                   "median_iris_region": float(np.median(iris_times)),
-                   "median_certify_region": float(np.median(cert_times)),
-                   "failed_seeds_worker_s": float(failed_s)},
-    )
+        run.prog.close()
+    build_report = _build_report(run, time.perf_counter() - t_total)
     return CSpaceMap(
-        robot=robot, safe_set=safe_set, options=opts, tau_build=build_set.tau,
-        tt_cores=tuple(np.array(c) for c in train.cores),
-        obstacle_points=np.array(obstacles.points),
-        obstacle_hulls=tuple(np.array(h.vertices) for h in obstacles.hulls),
-        regions=regions, graph=graph, report=build_report, seed=seed_int,
+        robot=robot, safe_set=run.safe_set, options=opts, tau_build=run.build_set.tau,
+        tt_cores=tuple(np.array(c) for c in run.train.cores),
+        obstacle_points=np.array(run.obstacles.points),
+        obstacle_hulls=tuple(np.array(h.vertices) for h in run.obstacles.hulls),
+        regions=run.pruned.regions, graph=run.graph, report=build_report, seed=seed_int,
     )
 
 

@@ -10,7 +10,7 @@ bounding box, certificate), the region graph and the typed
 keep their scratch in a per-query workspace and never modify it.
 
 :func:`save_map` / :func:`load_map` store it through :mod:`tango_planner.io.mapfile` (JSON
-manifest + ``.npy`` arrays, no pickle, atomic write, checksums). Map file format **version 2**
+manifest + ``.npy`` arrays, no pickle, atomic write, checksums). Map file format **version 3**
 (:func:`map_payload` documents the layout); a version-1 file is refused with a one-line message
 to rebuild it with ``tango build``.
 """
@@ -30,7 +30,7 @@ from tango_planner._format import format_table
 from tango_planner.errors import ConfigError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.io.mapfile import write_archive
-from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.options import FLAT, OPTION_STAGES, BuildOptions
 from tango_planner.mapping.report import STAGES, BuildReport
 from tango_planner.metrics.density import Density
 from tango_planner.metrics.safety import SafeSet
@@ -46,8 +46,10 @@ __all__ = ["CSpaceMap", "map_from_payload", "map_payload", "save_map"]
 FloatArray = NDArray[np.float64]
 
 #: Build options that depend on the machine, not on the inputs: left out of the file by default
-#: so that the same seed gives a byte-identical map (any worker count).
+#: so that the same seed gives a byte-identical map (any worker count). Flat names (the
+#: ``info()`` view) and their nested paths (the file, format version 3).
 VOLATILE_OPTIONS = ("workers",)
+_VOLATILE_PATHS = (("workers",), ("iris", "n_workers"))
 #: Options the resolved BuildOptions of a map must have filled in.
 _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
              "n_obstacles", "max_regions", "max_refinements", "refine_samples", "tau_margin",
@@ -57,7 +59,9 @@ _STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed
           "coverage_stall": "coverage stalled", "candidates": "no candidate seed left",
           "seeds": "all seeds used"}
 #: Options added to format version 2 later, with the value every map written before had used
-#: (such a map lacks the key and reads with this value).
+#: (such a map lacks the key and reads with this value). Format version 3 stores the options
+#: nested by stage; a missing field there reads as the stage struct's default (a field is only
+#: ever added with the default that reproduces the maps written before it).
 ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off",
                                  "max_failed_seeds": 0, "obstacle_safe_samples": 0}
 
@@ -295,7 +299,8 @@ def _scene_line(scene: Scene) -> str:
 # ------------------------------------------------------------------------------ invariants
 def _check_options(m: CSpaceMap) -> None:
     o = m.options
-    unresolved = [name for name in _RESOLVED if getattr(o, name) is None]
+    unresolved = sorted({name for name in _RESOLVED if getattr(o, name) is None}
+                        | o.robot_defaulted)
     if unresolved:
         raise MapFormatError(f"map: build options not resolved: {unresolved}")
     if o.metric != m.density.metric:
@@ -390,7 +395,7 @@ def _region_arrays(m: CSpaceMap, include_timings: bool) -> dict[str, NDArray[Any
 
 def map_payload(m: CSpaceMap, *, include_timings: bool = False
                 ) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:
-    """The (metadata, arrays) pair stored in the map file (format version 2).
+    """The (metadata, arrays) pair stored in the map file (format version 3).
 
     Metadata: ``robot`` (spec), ``density`` (metric, γ, σ, σ auto, w_max), ``tau``,
     ``tau_quantile``, ``tau_build``, ``options`` (resolved BuildOptions), ``seed``,
@@ -404,10 +409,13 @@ def map_payload(m: CSpaceMap, *, include_timings: bool = False
     are left out unless ``include_timings``: they do not affect the content, and leaving them
     out makes equal builds byte-identical.
     """
-    options = m.options.to_dict()
+    options = m.options.to_nested()
     if not include_timings:
-        for key in VOLATILE_OPTIONS:
-            options.pop(key)
+        for path in _VOLATILE_PATHS:
+            node = options
+            for part in path[:-1]:
+                node = node[part]
+            node.pop(path[-1])
     d = m.density
     meta = {
         "robot": m.robot.spec.to_dict(),
@@ -459,19 +467,52 @@ def save_map(m: CSpaceMap, path: str | os.PathLike[str], *, include_timings: boo
 
 
 def _load_options(raw: Any) -> BuildOptions:
+    """The resolved options of a map: nested by stage (format 3) or flat (format 2)."""
     if not isinstance(raw, dict):
         raise MapFormatError("map: options must be an object")
-    names = {f.name for f in dataclasses.fields(BuildOptions)}
+    try:
+        if isinstance(raw.get("tt"), dict):
+            stages = {k: _load_stage(k, OPTION_STAGES[k](), raw.get(k, {}))
+                      for k in OPTION_STAGES}
+            unknown = sorted(set(raw) - set(OPTION_STAGES) - {"workers"})
+            if unknown:
+                raise MapFormatError(f"map: build options with unknown stages {unknown}")
+            workers = raw.get("workers", BuildOptions().workers)
+            return BuildOptions(**stages, workers=workers, robot_defaulted=frozenset())
+        return _load_flat_options(raw)
+    except (ConfigError, TypeError) as exc:
+        raise MapFormatError(f"map: invalid build options ({exc})") from None
+
+
+def _load_stage(name: str, default: Any, raw: Any) -> Any:
+    """One stage struct from its stored fields (missing ones: the struct's default)."""
+    if not isinstance(raw, dict):
+        raise MapFormatError(f"map: build options {name}: expected an object, got "
+                             f"{type(raw).__name__}")
+    names = {f.name for f in dataclasses.fields(default)}
+    unknown = sorted(set(raw) - names)
+    if unknown:
+        raise MapFormatError(f"map: build options {name} with unknown keys {unknown}")
+    given: dict[str, Any] = {}
+    for key, value in raw.items():
+        sub = getattr(default, key)
+        if dataclasses.is_dataclass(sub) and not isinstance(sub, type):
+            given[key] = _load_stage(f"{name}.{key}", sub, value)
+        else:
+            given[key] = tuple(value) if isinstance(value, list) else value
+    return dataclasses.replace(default, **given)
+
+
+def _load_flat_options(raw: dict[str, Any]) -> BuildOptions:
+    """Format version 2: the flat names of :data:`~tango_planner.mapping.options.FLAT`."""
+    names = set(FLAT)
     raw = {**{k: v for k, v in ADDED_OPTIONS.items() if k not in raw}, **raw}
     unknown = sorted(set(raw) - names)
     missing = sorted(names - set(raw) - set(VOLATILE_OPTIONS))
     if unknown or missing:
         raise MapFormatError(f"map: build options with unknown keys {unknown} / missing keys "
                              f"{missing}")
-    try:
-        return BuildOptions(**raw)
-    except ConfigError as exc:
-        raise MapFormatError(f"map: invalid build options ({exc})") from None
+    return BuildOptions(**raw, robot_defaulted=frozenset())
 
 
 def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions

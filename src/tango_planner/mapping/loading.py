@@ -21,7 +21,7 @@ __all__ = ["load_map"]
 
 
 def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
-    """Read a map written by :func:`save_map` (format version 2).
+    """Read a map written by :func:`save_map` (format version 3, or 2: see docs/map-file.md).
 
     Raises
     ------

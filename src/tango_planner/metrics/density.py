@@ -69,9 +69,10 @@ class DensityOptions:
         singular values over uniform samples.
     """
 
-    metric: MetricName = "riemannian"
-    gamma: float | None = None
-    sigma: float | Literal["auto"] = "auto"
+    metric: MetricName = field(default="riemannian", metadata={"help": "density metric"})
+    gamma: float | None = field(default=None, metadata={"help": "density scale γ > 0"})
+    sigma: float | Literal["auto"] = field(default="auto", metadata={
+        "help": "reference radius σ in m, or 'auto' (geometric mean)"})
 
     def __post_init__(self) -> None:
         if self.metric not in ("riemannian", "yoshikawa"):

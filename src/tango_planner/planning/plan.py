@@ -54,8 +54,7 @@ from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
 from tango_planner.planning.solution import GcsOptions, PathSolution, clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
-from tango_planner.regions.certify import CertificateOptions
-from tango_planner.regions.iris import IrisOptions, grow_regions
+from tango_planner.regions.iris import grow_regions
 from tango_planner.regions.polytope import Polytope
 
 __all__ = ["Attachment", "PlanOptions", "PlanResult", "PlanStatus", "PlanningWorkspace",
@@ -401,12 +400,8 @@ class PlanningWorkspace:
     def __init__(self, cspace_map: CSpaceMap) -> None:
         self.map = cspace_map
         self._lock = threading.Lock()
-        o = cspace_map.options
-        self.iris_options = IrisOptions(
-            n_iterations=o.iris_iterations, n_workers=1,
-            certificate=CertificateOptions(epsilon=o.epsilon, delta=o.delta,
-                                           max_refinements=int(o.max_refinements or 0),
-                                           refine_samples=int(o.refine_samples or 0)))
+        # certified as in the build: the map's own resolved IRIS options, grown inline
+        self.iris_options = dc_replace(cspace_map.options.iris, n_workers=1)
         self._hulls = list(cspace_map.obstacle_hulls)
         # all regions' faces stacked, for the connector's distance lower bounds
         polys = cspace_map.polytopes

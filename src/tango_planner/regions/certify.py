@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -134,13 +134,18 @@ class CertificateOptions:
         fresh samples, so the certificate's meaning is unchanged.
     """
 
-    epsilon: float = 0.01
-    delta: float = 0.05
+    epsilon: float = field(default=0.01, metadata={
+        "help": "certificate: maximum unsafe volume fraction ε, in (0, 1)"})
+    delta: float = field(default=0.05, metadata={
+        "help": "certificate: confidence 1 − δ, δ in (0, 1)"})
     n_samples: int | None = None
-    max_refinements: int = 5
+    max_refinements: int = field(default=5, metadata={
+        "help": "regrow a region at most this many times with found unsafe points (≥ 0)"})
     bisection_steps: int = 8
     max_draws: int = 2_000_000
-    refine_samples: int = 0
+    refine_samples: int = field(default=0, metadata={
+        "help": "extra uniform samples drawn in a region that failed its test, to find "
+                "unsafe points for the regrowth (≥ 0)"})
 
     def __post_init__(self) -> None:
         if self.refine_samples < 0:

@@ -112,7 +112,8 @@ class IrisOptions:
         Certificate ε, δ, sample count and refinement budget.
     """
 
-    n_iterations: int = 2
+    n_iterations: int = field(default=2, metadata={
+        "help": "n_IRIS: IRIS iterations per region (≥ 1; paper 2)"})
     initial_radius: float = 1e-2
     margin: float = 1e-6
     mvie_method: MvieMethod = "drake"

@@ -69,7 +69,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from concurrent.futures import Executor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
@@ -309,7 +309,9 @@ class ObstacleOptions:
         facet count of qhull grows exponentially with d; panda7 spent 11 minutes in qhull).
     """
 
-    max_safe_fraction: float = 0.05
+    max_safe_fraction: float = field(default=0.05, metadata={
+        "help": "split a cluster whose hull swallows more safe samples than this fraction, "
+                "in [0, 1)"})
     safe_weight: float | Literal["balanced"] = 1.0
     min_hull_points: int = 8
     max_depth: int = 12
@@ -317,7 +319,9 @@ class ObstacleOptions:
     scale: tuple[float, ...] | None = None
     reduce_to_vertices: bool = True
     rtol: float = 1e-9
-    form: HullForm = "auto"
+    form: HullForm = field(default="auto", metadata={
+        "help": "hull obstacles: facets (qhull), vertices (no facet enumeration: QP membership "
+                "and separation), auto: facets up to 5 joints, vertices above"})
     max_facet_dim: int = 5
 
     def __post_init__(self) -> None:

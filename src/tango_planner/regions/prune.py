@@ -22,7 +22,7 @@ exhausts the draw budget) is kept: its covered fraction cannot be estimated.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -53,7 +53,8 @@ class PruneOptions:
         Also test exact containment by LPs (drops contained regions whatever the estimate).
     """
 
-    max_covered_fraction: float = 0.9
+    max_covered_fraction: float = field(default=0.9, metadata={
+        "help": "drop a region covered more than this by larger ones, in (0, 1]"})
     cover_by: Literal["one", "union"] = "one"
     n_samples: int = 1000
     check_containment: bool = True

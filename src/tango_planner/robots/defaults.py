@@ -36,7 +36,7 @@ from tango_planner.errors import ConfigError
 
 __all__ = [
     "GENERIC_DEFAULTS", "METRICS", "PANDA7_DEFAULTS", "PANDA_DEFAULTS", "PLANAR_DEFAULTS",
-    "RobotDefaults",
+    "RobotDefaults", "per_robot_text",
 ]
 
 #: Density metrics the defaults are given for.
@@ -174,3 +174,33 @@ GENERIC_DEFAULTS = RobotDefaults(
     gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
     n_obstacles=10_000, max_regions=180, max_refinements=1,
     source="generic (the Panda's values as a starting point for a spatial arm)")
+
+
+def per_robot_text(name: str) -> str:
+    """The built-in robots' defaults of one map-build field, for help texts.
+
+    Parameters
+    ----------
+    name : str
+        A key of :meth:`RobotDefaults.build_fields` (``n_good``, ``tt_max_rank``, ...).
+
+    Returns
+    -------
+    str
+        ``"per robot: planar 15000, panda4 50000, panda7 50000"`` (γ with the Riemannian
+        metric, and its Yoshikawa value when it differs).
+
+    Raises
+    ------
+    ConfigError
+        Not a per-robot field.
+    """
+    rows = (("planar", PLANAR_DEFAULTS), ("panda4", PANDA_DEFAULTS), ("panda7", PANDA7_DEFAULTS))
+    if name not in PLANAR_DEFAULTS.build_fields("riemannian"):
+        raise ConfigError(f"{name!r} has no per-robot default")
+    text = ", ".join(f"{robot} {d.build_fields('riemannian')[name]:g}"
+                     if isinstance(d.build_fields("riemannian")[name], float)
+                     else f"{robot} {d.build_fields('riemannian')[name]}" for robot, d in rows)
+    if name == "gamma":
+        text += "; with --metric yoshikawa 0.1"
+    return f"per robot: {text}"

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import time
 from concurrent.futures import Executor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -45,7 +45,8 @@ CLASSIFY_CHUNK = 8192
 
 @dataclass(frozen=True)
 class DrawOptions:
-    """Sizes of the sampling stage (paper defaults are per robot, see ``BuildOptions``).
+    """Options of the sampling stage (the counts' paper defaults are per robot, see
+    :class:`tango_planner.mapping.BuildOptions`).
 
     Attributes
     ----------
@@ -59,17 +60,44 @@ class DrawOptions:
         n'_o, unsafe draws kept as obstacle points (≥ 1).
     selection : {"boundary", "worst"}
         Which unsafe draws fill the obstacle budget: nearest τ (highest p) or lowest p.
+    sampler : {"tt", "uniform"}
+        Where the map build draws from (``uniform``: the ablation).
+    world_draws : int
+        Scenes: extra uniform draws the map build checks against the scene (≥ 0).
+    obstacle_safe_samples : int
+        At most this many safe draws are tested against the hulls (≥ 0; 0 = all).
     """
 
-    n_good: int = 50_000
-    n_bad: int = 50_000
-    n_seeds: int = 1000
-    n_obstacles: int = 10_000
-    selection: Literal["boundary", "worst"] = "boundary"
+    n_good: int = field(default=50_000, metadata={"help": "k_c: draws from p_TT (≥ 1)"})
+    n_bad: int = field(default=50_000, metadata={"help": "n_o: draws from 1 ⊖ p_TT (≥ 1)"})
+    n_seeds: int = field(default=1000, metadata={
+        "help": "k'_c: best safe draws used as IRIS seeds (≥ 1)"})
+    n_obstacles: int = field(default=10_000, metadata={
+        "help": "n'_o: worst unsafe draws kept as obstacles (≥ 1)"})
+    selection: Literal["boundary", "worst"] = field(default="boundary", metadata={
+        "help": "which unsafe draws fill n'_o: nearest τ (boundary) or lowest p (worst)"})
+    sampler: Literal["tt", "uniform"] = field(default="tt", metadata={
+        "help": "tt: draws from p_TT and 1 ⊖ p_TT (TANGO); uniform: ablation with uniform draws "
+                "at the same number of metric evaluations (TT-cross evaluations included)"})
+    world_draws: int = field(default=0, metadata={
+        "help": "scenes: extra uniform draws checked against the scene; the ones in world "
+                "collision become obstacle points on top of n'_o, the safe ones seed "
+                "candidates (0 = off: only the TT draws that collide are reclassified as "
+                "obstacles)"})
+    obstacle_safe_samples: int = field(default=0, metadata={
+        "help": "at most this many safe draws (a seeded uniform subset) are tested against the "
+                "hull obstacles and offered as coverage seeds (0 = all; the balanced safe "
+                "weight makes the hulls insensitive to it; for uniform-draw maps with millions "
+                "of safe draws, e.g. the panda7 ablation)"})
 
     def __post_init__(self) -> None:
         if self.selection not in ("boundary", "worst"):
             raise ConfigError(f"selection must be 'boundary' or 'worst', got {self.selection!r}")
+        if self.sampler not in ("tt", "uniform"):
+            raise ConfigError(f"sampler must be 'tt' or 'uniform', got {self.sampler!r}")
+        if min(self.world_draws, self.obstacle_safe_samples) < 0:
+            raise ConfigError(f"world_draws and obstacle_safe_samples must be >= 0, got "
+                              f"{self.world_draws}, {self.obstacle_safe_samples}")
         for name in ("n_good", "n_bad", "n_seeds", "n_obstacles"):
             v = getattr(self, name)
             if not isinstance(v, (int, np.integer)) or v < 1:

@@ -57,7 +57,7 @@ import math
 import time
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -164,9 +164,11 @@ class CrossOptions:
         A field out of its range (on construction).
     """
 
-    rtol: float = 1e-3
-    max_rank: int = 128
-    max_sweeps: int = 30
+    rtol: float = field(default=1e-3, metadata={
+        "help": "TT-cross relative validation error target, in (0, 1)"})
+    max_rank: int = field(default=128, metadata={"help": "TT-cross maximum rank (≥ 1)"})
+    max_sweeps: int = field(default=30, metadata={
+        "help": "TT-cross maximum sweeps (≥ 1; paper n_nswp = 30)"})
     n_validation: int = 10_000
     max_evals: int | None = None
     kick: int = 2
