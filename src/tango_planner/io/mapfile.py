@@ -384,88 +384,103 @@ def _read_npy(zf: zipfile.ZipFile, info: zipfile.ZipInfo, name: str,
     return arr
 
 
+def _check_members(infos: list[zipfile.ZipInfo]) -> dict[str, zipfile.ZipInfo]:
+    """Members by name: each listed once, only the manifest and ``arrays/<name>.npy``, not
+    encrypted, stored or deflate only."""
+    if len(infos) > MAX_MEMBERS:
+        raise _Bad(f"archive has {len(infos)} members (at most {MAX_MEMBERS})")
+    seen: set[str] = set()
+    for info in infos:
+        fname = info.filename
+        if fname in seen:
+            raise _Bad(f"duplicate member {fname[:80]!r}")
+        seen.add(fname)
+        if fname != _MANIFEST and not _MEMBER_RE.fullmatch(fname):
+            raise _Bad(f"unexpected member {fname[:80]!r} (a map holds only manifest.json "
+                       "and arrays/<name>.npy)")
+        if info.flag_bits & 0x1:
+            raise _Bad(f"member {fname!r} is encrypted; maps are never encrypted")
+        if info.compress_type not in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED):
+            raise _Bad(f"member {fname!r} uses compression method {info.compress_type}; "
+                       "maps use only stored (0) or deflate (8)")
+    return {info.filename: info for info in infos}
+
+
+def _check_manifest(manifest: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(meta, array index) of a parsed manifest: format name, a readable version, checksum,
+    known top-level keys."""
+    if not isinstance(manifest, dict) or manifest.get("format") != FORMAT_NAME:
+        found = manifest.get("format") if isinstance(manifest, dict) else "?"
+        raise _Bad(f"not a tango map (format {_one_line(repr(found), 40)})")
+    version = manifest.get("version")
+    if not _is_int(version) or version not in READ_VERSIONS:
+        raise _Bad(f"has map format version {_one_line(repr(version), 20)}; this tango-planner "
+                   f"reads versions {', '.join(map(str, READ_VERSIONS))} (rebuild the map "
+                   f"with 'tango build')")
+    stored = manifest.get("manifest_sha256")
+    if not isinstance(stored, str) or stored != manifest_checksum(manifest):
+        raise _Bad("manifest checksum mismatch (manifest_sha256); the manifest was changed "
+                   "or corrupted")
+    unknown = set(manifest) - _TOP_KEYS
+    if unknown:
+        raise _Bad(f"manifest has unknown key(s) {', '.join(sorted(unknown))[:80]}")
+    meta = manifest.get("meta")
+    if not isinstance(meta, dict):
+        raise _Bad("manifest has no metadata object ('meta')")
+    return meta, _check_index(manifest.get("arrays"))
+
+
+def _check_sizes(index: dict[str, Any], by_name: dict[str, zipfile.ZipInfo],
+                 max_bytes: int) -> dict[str, int]:
+    """Declared bytes per array, before anything is inflated: within the caps, every member
+    listed, sizes consistent with the manifest, no decompression bomb."""
+    sizes: dict[str, int] = {}
+    total = 0
+    for name, entry in index.items():
+        nbytes = math.prod(entry["shape"]) * np.dtype(entry["dtype"]).itemsize
+        total += nbytes
+        if nbytes > MAX_ARRAY_BYTES:
+            raise _Bad(f"array {name!r} declares {nbytes} bytes (shape {entry['shape']}); "
+                       f"at most {MAX_ARRAY_BYTES} per array")
+        if total > max_bytes:
+            raise _Bad(f"arrays declare more than {max_bytes} bytes in total (max_bytes)")
+        sizes[name] = nbytes
+    listed = {entry["file"] for entry in index.values()}
+    extra = sorted(set(by_name) - listed - {_MANIFEST})
+    if extra:
+        raise _Bad(f"member {extra[0]!r} is not listed in the manifest")
+    for name in sorted(index):
+        member = by_name.get(index[name]["file"])
+        if member is None:
+            raise _Bad(f"array {name!r} is missing")
+        nbytes = sizes[name]
+        if not nbytes + 10 <= member.file_size <= nbytes + MAX_NPY_HEADER:
+            raise _Bad(f"array {name!r}: member declares {member.file_size} bytes, but the "
+                       f"manifest's shape {index[name]['shape']} and dtype "
+                       f"{index[name]['dtype']} need {nbytes} + header")
+        if (member.file_size > RATIO_CHECK_BYTES
+                and member.file_size > MAX_RATIO * max(member.compress_size, 1)):
+            raise _Bad(f"array {name!r} compresses {member.file_size} bytes into "
+                       f"{member.compress_size} (more than {MAX_RATIO}:1); refusing a "
+                       "decompression bomb")
+    return sizes
+
+
 def _read(p: Path, max_bytes: int) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:
     try:
         zf = zipfile.ZipFile(p, "r")
     except zipfile.BadZipFile as exc:
         raise _Bad(f"not a valid archive ({exc}); it may be truncated") from None
     with zf:
-        infos = zf.infolist()
-        if len(infos) > MAX_MEMBERS:
-            raise _Bad(f"archive has {len(infos)} members (at most {MAX_MEMBERS})")
-        seen: set[str] = set()
-        for info in infos:
-            fname = info.filename
-            if fname in seen:
-                raise _Bad(f"duplicate member {fname[:80]!r}")
-            seen.add(fname)
-            if fname != _MANIFEST and not _MEMBER_RE.fullmatch(fname):
-                raise _Bad(f"unexpected member {fname[:80]!r} (a map holds only manifest.json "
-                           "and arrays/<name>.npy)")
-            if info.flag_bits & 0x1:
-                raise _Bad(f"member {fname!r} is encrypted; maps are never encrypted")
-            if info.compress_type not in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED):
-                raise _Bad(f"member {fname!r} uses compression method {info.compress_type}; "
-                           "maps use only stored (0) or deflate (8)")
-        by_name = {info.filename: info for info in infos}
+        by_name = _check_members(zf.infolist())
         minfo = by_name.get(_MANIFEST)
         if minfo is None:
             raise _Bad("no manifest.json; not a tango map")
         if minfo.file_size > MAX_MANIFEST_BYTES:
             raise _Bad(f"manifest.json declares {minfo.file_size} bytes (at most "
                        f"{MAX_MANIFEST_BYTES})")
-        manifest = _parse_manifest(_read_exact(zf, minfo, minfo.file_size))
-
-        if not isinstance(manifest, dict) or manifest.get("format") != FORMAT_NAME:
-            found = manifest.get("format") if isinstance(manifest, dict) else "?"
-            raise _Bad(f"not a tango map (format {_one_line(repr(found), 40)})")
-        version = manifest.get("version")
-        if not _is_int(version) or version not in READ_VERSIONS:
-            raise _Bad(f"has map format version {_one_line(repr(version), 20)}; this tango-planner "
-                       f"reads versions {', '.join(map(str, READ_VERSIONS))} (rebuild the map "
-                       f"with 'tango build')")
-        stored = manifest.get("manifest_sha256")
-        if not isinstance(stored, str) or stored != manifest_checksum(manifest):
-            raise _Bad("manifest checksum mismatch (manifest_sha256); the manifest was changed "
-                       "or corrupted")
-        unknown = set(manifest) - _TOP_KEYS
-        if unknown:
-            raise _Bad(f"manifest has unknown key(s) {', '.join(sorted(unknown))[:80]}")
-        meta = manifest.get("meta")
-        if not isinstance(meta, dict):
-            raise _Bad("manifest has no metadata object ('meta')")
-        index = _check_index(manifest.get("arrays"))
-
-        # sizes, before anything is inflated
-        sizes: dict[str, int] = {}
-        total = 0
-        for name, entry in index.items():
-            nbytes = math.prod(entry["shape"]) * np.dtype(entry["dtype"]).itemsize
-            total += nbytes
-            if nbytes > MAX_ARRAY_BYTES:
-                raise _Bad(f"array {name!r} declares {nbytes} bytes (shape {entry['shape']}); "
-                           f"at most {MAX_ARRAY_BYTES} per array")
-            if total > max_bytes:
-                raise _Bad(f"arrays declare more than {max_bytes} bytes in total (max_bytes)")
-            sizes[name] = nbytes
-        listed = {entry["file"] for entry in index.values()}
-        extra = sorted(set(by_name) - listed - {_MANIFEST})
-        if extra:
-            raise _Bad(f"member {extra[0]!r} is not listed in the manifest")
-        for name in sorted(index):
-            member = by_name.get(index[name]["file"])
-            if member is None:
-                raise _Bad(f"array {name!r} is missing")
-            nbytes = sizes[name]
-            if not nbytes + 10 <= member.file_size <= nbytes + MAX_NPY_HEADER:
-                raise _Bad(f"array {name!r}: member declares {member.file_size} bytes, but the "
-                           f"manifest's shape {index[name]['shape']} and dtype "
-                           f"{index[name]['dtype']} need {nbytes} + header")
-            if (member.file_size > RATIO_CHECK_BYTES
-                    and member.file_size > MAX_RATIO * max(member.compress_size, 1)):
-                raise _Bad(f"array {name!r} compresses {member.file_size} bytes into "
-                           f"{member.compress_size} (more than {MAX_RATIO}:1); refusing a "
-                           "decompression bomb")
+        meta, index = _check_manifest(_parse_manifest(_read_exact(zf, minfo, minfo.file_size)))
+        sizes = _check_sizes(index, by_name, max_bytes)
         arrays = {name: _read_npy(zf, by_name[index[name]["file"]], name, index[name],
                                   sizes[name]) for name in sorted(index)}
     return meta, arrays

@@ -15,13 +15,20 @@ import os
 from tango_planner.errors import MapFormatError, TangoError
 from tango_planner.io.mapfile import read_archive
 from tango_planner.mapping.cspace_map import CSpaceMap, map_from_payload
-from tango_planner.mapping.validate import check_map
+from tango_planner.mapping.validate import RecomputeCache, check_map
 
 __all__ = ["load_map"]
 
 
-def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
+def load_map(path: str | os.PathLike[str], *, cache: RecomputeCache | None = None) -> CSpaceMap:
     """Read a map written by :func:`save_map` (format version 3, or 2: see docs/map-file.md).
+
+    Parameters
+    ----------
+    path : path-like
+    cache : RecomputeCache, optional
+        Memo of the recomputed σ auto and quantile τ for :func:`check_map` (default: the
+        module's bounded :data:`~tango_planner.mapping.validate.RECOMPUTED`).
 
     Raises
     ------
@@ -34,7 +41,7 @@ def load_map(path: str | os.PathLike[str]) -> CSpaceMap:
     meta, arrays = read_archive(path)
     try:
         m = map_from_payload(meta, arrays)
-        check_map(m)
+        check_map(m, cache=cache)
         return m
     except MapFormatError as exc:
         raise MapFormatError(f"{os.fspath(path)!r}: {exc}") from None

@@ -25,14 +25,16 @@ can produce:
 * **describable**: :meth:`CSpaceMap.info` and the ``tango info`` summary must be computable from
   the free-form provenance (wrong types there would otherwise fail only when printed).
 
-Recomputations are cached per (robot, density) in the process, so loading many maps of the same
-robot pays them once (about 0.15 s for planar3, 0.4 s for panda7).
+Recomputations are memoised per (robot, density) in an explicit bounded
+:class:`RecomputeCache` (:data:`RECOMPUTED` by default), so loading many maps of the same robot
+pays them once (about 0.15 s for planar3, 0.4 s for panda7).
 """
 
 from __future__ import annotations
 
-import functools
 import math
+from collections import OrderedDict
+from collections.abc import Callable
 from types import SimpleNamespace
 from typing import TYPE_CHECKING, Any
 
@@ -49,7 +51,7 @@ from tango_planner.tt.grid import RESHAPES
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
 
-__all__ = ["check_map"]
+__all__ = ["RECOMPUTED", "RecomputeCache", "check_map"]
 
 #: Relative tolerance of recomputed σ auto and quantile τ (they differ only in the last bits
 #: between CPUs).
@@ -73,14 +75,55 @@ def _finite(field: str, arr: NDArray[Any]) -> None:
         raise _bad(field, "must hold finite real numbers")
 
 
-@functools.lru_cache(maxsize=16)
-def _auto_sigma(spec: RobotSpec, robot: Robot) -> float:
-    return auto_sigma(robot)
+class RecomputeCache:
+    """Bounded memo of the recomputed σ auto and quantile τ (least recently used out first).
+
+    Loading many maps of one robot pays the recomputation once per (robot, density) while the
+    same cache is passed to :func:`check_map` (:func:`~tango_planner.mapping.load_map` uses
+    :data:`RECOMPUTED` unless given another one).
+
+    Parameters
+    ----------
+    maxsize : int
+        Most entries kept (≥ 1).
+    """
+
+    def __init__(self, maxsize: int = 64) -> None:
+        if maxsize < 1:
+            raise ValueError(f"maxsize must be >= 1, got {maxsize}")
+        self.maxsize = maxsize
+        self._values: OrderedDict[tuple[Any, ...], float] = OrderedDict()
+
+    def __len__(self) -> int:
+        return len(self._values)
+
+    def clear(self) -> None:
+        """Forget every entry."""
+        self._values.clear()
+
+    def get(self, key: tuple[Any, ...], compute: Callable[[], float]) -> float:
+        """The value stored under ``key``, computed by ``compute()`` on a miss."""
+        if key in self._values:
+            self._values.move_to_end(key)
+            return self._values[key]
+        value = compute()
+        self._values[key] = value
+        if len(self._values) > self.maxsize:
+            self._values.popitem(last=False)
+        return value
+
+    def auto_sigma(self, spec: RobotSpec, robot: Robot) -> float:
+        """σ ``"auto"`` of the robot."""
+        return self.get(("sigma", spec, robot), lambda: auto_sigma(robot))
+
+    def quantile_tau(self, spec: RobotSpec, density: Density, quantile: float) -> float:
+        """τ as the ``quantile`` of p under ``density`` (fixed seed)."""
+        return self.get(("tau", spec, density, quantile),
+                        lambda: make_safe_set(density, quantile=quantile).tau)
 
 
-@functools.lru_cache(maxsize=64)
-def _quantile_tau(spec: RobotSpec, density: Density, quantile: float) -> float:
-    return make_safe_set(density, quantile=quantile).tau
+#: The cache :func:`check_map` uses by default (explicit and bounded; ``RECOMPUTED.clear()``).
+RECOMPUTED = RecomputeCache(maxsize=64)
 
 
 def _close(a: float, b: float) -> bool:
@@ -212,25 +255,9 @@ def _check_regions(m: CSpaceMap, view: SimpleNamespace, dof: int) -> None:
                     raise _bad("edge_centers", f"centre of edge {k} is not inside region {r}")
 
 
-def check_map(m: CSpaceMap) -> None:
-    """Refuse a map whose content is inconsistent (see the module notes for the checks).
-
-    Parameters
-    ----------
-    m : CSpaceMap
-
-    Raises
-    ------
-    MapFormatError
-        The first inconsistency found, naming the field.
-    """
-    robot = m.robot
-    dof = robot.dof
-    view = _view(m)
-    n = m.graph.n_regions
-    if m.density.robot is not robot:
-        raise _bad("density.robot", "is not the map's robot")
-    # ---- regions, ellipsoids, seeds, boxes
+def _check_arrays(m: CSpaceMap, view: SimpleNamespace) -> None:
+    """Shapes and finiteness of regions, ellipsoids, seeds, boxes, obstacles and graph."""
+    robot, dof, n = m.robot, m.robot.dof, m.graph.n_regions
     for i, P in enumerate(view.regions):
         if P.A.ndim != 2 or P.A.shape[1] != dof:
             raise _bad(f"regions[{i}]", f"has dimension {P.A.shape[1:]} but the robot "
@@ -249,7 +276,6 @@ def check_map(m: CSpaceMap) -> None:
     if n and (np.any(view.box_lower < robot.lower - tol_box)
               or np.any(view.box_upper > robot.upper + tol_box)):
         raise _bad("box_lower/box_upper", "a region box reaches outside the joint limits")
-    # ---- obstacles
     _shape("obstacle_points", m.obstacle_points, (None, dof))
     _finite("obstacle_points", m.obstacle_points)
     for i, H in enumerate(m.obstacle_hulls):
@@ -260,7 +286,6 @@ def check_map(m: CSpaceMap) -> None:
         if pts.shape[0] and not np.all(robot.within_limits(pts, atol=tol_box)):
             raise _bad(field, "a point lies outside the joint limits (obstacles are draws "
                        "inside them)")
-    # ---- graph
     g = m.graph
     _shape("edges", g.edges, (None, 2))
     _shape("edge_centers", g.centers, (g.edges.shape[0], dof))
@@ -269,29 +294,34 @@ def check_map(m: CSpaceMap) -> None:
     _finite("edge_radii", g.radii)
     if g.edges.size and (g.edges.min() < 0 or g.edges.max() >= n):
         raise _bad("edges", f"region index out of range [0, {n})")
-    with np.errstate(all="ignore"):  # hostile magnitudes must not print numpy warnings
-        _check_regions(m, view, dof)
-    # ---- tensor train and grid
+
+
+def _check_tt(m: CSpaceMap, dof: int) -> None:
+    """The grid and the TT cores: chained ranks from 1 to 1, modes multiplying to bins**dof."""
     if not (isinstance(m.bins, int) and m.bins >= 2):
         raise _bad("bins", f"must be an integer >= 2, got {m.bins!r}")
     if m.reshape not in RESHAPES:
         raise _bad("reshape", f"unknown reshape {m.reshape!r} (known: {', '.join(RESHAPES)})")
-    if m.tt_cores:
-        rank = 1
-        for k, core in enumerate(m.tt_cores):
-            if core.ndim != 3 or core.shape[0] != rank or core.shape[1] < 1:
-                raise _bad(f"tt_cores[{k}]", f"expected shape ({rank}, n_k, r_k), got "
-                           f"{core.shape}")
-            _finite(f"tt_cores[{k}]", core)
-            rank = core.shape[2]
-        if rank != 1:
-            raise _bad(f"tt_cores[{len(m.tt_cores) - 1}]", f"last rank must be 1, got {rank}")
-        modes = math.prod(int(c.shape[1]) for c in m.tt_cores)
-        if modes != m.bins**dof:
-            raise _bad("tt_cores", f"mode sizes multiply to {modes}, but the grid has "
-                       f"bins**dof = {m.bins}**{dof} = {m.bins**dof} cells")
-    # ---- certificate
-    c = view.certificate
+    if not m.tt_cores:
+        return
+    rank = 1
+    for k, core in enumerate(m.tt_cores):
+        if core.ndim != 3 or core.shape[0] != rank or core.shape[1] < 1:
+            raise _bad(f"tt_cores[{k}]", f"expected shape ({rank}, n_k, r_k), got "
+                       f"{core.shape}")
+        _finite(f"tt_cores[{k}]", core)
+        rank = core.shape[2]
+    if rank != 1:
+        raise _bad(f"tt_cores[{len(m.tt_cores) - 1}]", f"last rank must be 1, got {rank}")
+    modes = math.prod(int(c.shape[1]) for c in m.tt_cores)
+    if modes != m.bins**dof:
+        raise _bad("tt_cores", f"mode sizes multiply to {modes}, but the grid has "
+                   f"bins**dof = {m.bins}**{dof} = {m.bins**dof} cells")
+
+
+def _check_certificates(m: CSpaceMap, view: SimpleNamespace) -> None:
+    """ε, δ in (0, 1); per region 0 ≤ n_unsafe ≤ n_samples and an upper bound in [0, ε]."""
+    c, n = view.certificate, m.graph.n_regions
     for field, v in (("certificate.epsilon", c.epsilon), ("certificate.delta", c.delta)):
         if not (math.isfinite(v) and 0.0 < v < 1.0):
             raise _bad(field, f"must be in (0, 1), got {v!r}")
@@ -309,26 +339,31 @@ def check_map(m: CSpaceMap) -> None:
     if m.seed is not None and not (isinstance(m.seed, int) and not isinstance(m.seed, bool)
                                    and m.seed >= 0):
         raise _bad("seed", f"must be null or an integer >= 0, got {m.seed!r}")
-    # ---- thresholds and the density itself
-    tau = m.safe_set.tau
-    tau_build = m.tau_build
+
+
+def _check_thresholds(m: CSpaceMap) -> None:
+    """τ ≤ τ_build ≤ 1, valid options, and τ_build = min(1, tau_margin·τ)."""
+    tau, tau_build = m.safe_set.tau, m.tau_build
     if (isinstance(tau_build, bool) or not isinstance(tau_build, int | float)
             or not (tau <= tau_build <= 1.0)):
         raise _bad("tau_build", f"must be in [tau = {tau}, 1], got {tau_build!r}")
     options = m.options.to_dict()
-    if options is not None:
-        _check_options(options)
-    margin = options.get("tau_margin") if isinstance(options, dict) else None
+    _check_options(options)
+    margin = options.get("tau_margin")
     if margin is not None:
         if isinstance(margin, bool) or not isinstance(margin, int | float) or not margin >= 1:
             raise _bad("options.tau_margin", f"must be a number >= 1, got {margin!r}")
         if not _close(float(tau_build), min(1.0, margin * tau)):
             raise _bad("tau_build", f"tau_build = {tau_build!r} is not min(1, "
                        f"tau_margin * tau) = {min(1.0, margin * tau)!r}")
-    d = m.density
-    build = m.build_safe_set
-    if n:
-        rep = build.classify(view.seeds, check_collision=False)
+
+
+def _check_density(m: CSpaceMap, view: SimpleNamespace, cache: RecomputeCache) -> None:
+    """Seeds safe and collision-free obstacles unsafe at τ_build; σ auto and a quantile τ
+    recomputed."""
+    robot, d, tau, tau_build = m.robot, m.density, m.safe_set.tau, m.tau_build
+    if m.graph.n_regions:
+        rep = m.build_safe_set.classify(view.seeds, check_collision=False)
         if not np.all(rep.in_limits & (rep.p >= tau_build * (1 - 1e-9))):
             raise _bad("density", "some region seeds are not safe at tau_build under the recorded "
                        "density (gamma, sigma or tau changed?)")
@@ -340,15 +375,44 @@ def check_map(m: CSpaceMap) -> None:
         if suspicious.size and not np.all(robot.in_collision(pts[suspicious])):
             raise _bad("density", "some collision-free obstacles are safe at tau_build under the "
                        "recorded density (gamma, sigma or tau changed?)")
-    d = m.density
-    if d.sigma_auto and not _close(d.sigma, _auto_sigma(robot.spec, robot)):
-        raise _bad("density.sigma", f"sigma = {d.sigma!r} is recorded as 'auto' but the robot's "
-                   f"auto sigma is {_auto_sigma(robot.spec, robot)!r}")
+    if d.sigma_auto:
+        sigma = cache.auto_sigma(robot.spec, robot)
+        if not _close(d.sigma, sigma):
+            raise _bad("density.sigma", f"sigma = {d.sigma!r} is recorded as 'auto' but the "
+                       f"robot's auto sigma is {sigma!r}")
     tq = m.safe_set.tau_quantile
-    if tq is not None and not _close(tau, _quantile_tau(robot.spec, d, tq)):
-        raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
-                   f"{_quantile_tau(robot.spec, d, tq)!r} for this density")
-    # ---- what `tango info` prints must be computable from the (free-form) provenance
+    if tq is not None:
+        want = cache.quantile_tau(robot.spec, d, tq)
+        if not _close(tau, want):
+            raise _bad("tau", f"tau = {tau!r} is recorded as the {tq} quantile of p, which is "
+                       f"{want!r} for this density")
+
+
+def check_map(m: CSpaceMap, *, cache: RecomputeCache | None = None) -> None:
+    """Refuse a map whose content is inconsistent (see the module notes for the checks).
+
+    Parameters
+    ----------
+    m : CSpaceMap
+    cache : RecomputeCache, optional
+        Memo of the recomputed σ auto and quantile τ (default :data:`RECOMPUTED`).
+
+    Raises
+    ------
+    MapFormatError
+        The first inconsistency found, naming the field.
+    """
+    if m.density.robot is not m.robot:
+        raise _bad("density.robot", "is not the map's robot")
+    view = _view(m)
+    _check_arrays(m, view)
+    with np.errstate(all="ignore"):  # hostile magnitudes must not print numpy warnings
+        _check_regions(m, view, m.robot.dof)
+    _check_tt(m, m.robot.dof)
+    _check_certificates(m, view)
+    _check_thresholds(m)
+    _check_density(m, view, RECOMPUTED if cache is None else cache)
+    # what `tango info` prints must be computable from the (free-form) provenance
     try:
         m.info()
         m.summary()
