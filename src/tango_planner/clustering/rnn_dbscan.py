@@ -188,7 +188,9 @@ class ClusterOptions:
     """
 
     k: int = field(default=20, metadata={"help": "RNN-DBSCAN neighbour count k (≥ 1)"})
-    scale: ScaleOption = None
+    scale: ScaleOption = field(default=None, metadata={
+        "help": "per-axis divisor of the distances: a tuple, 'range' or None (the map build: "
+                "the joint ranges)"})
 
     def __post_init__(self) -> None:
         _check_k(self.k)

@@ -477,6 +477,28 @@ def _stalled(history: list[tuple[int, float]], n_regions: int, frac: float,
     return bool(back) and (frac - back[-1][1]) / (n_regions - back[-1][0]) < stall
 
 
+def _cap_reached(n_regions: int, max_regions: int, n_dropped: int, max_failed: int) -> str:
+    """``max_regions`` or ``max_failed_seeds`` when that budget is spent, else ``""``."""
+    if n_regions >= max_regions:
+        return "max_regions"
+    if max_failed and n_dropped >= max_failed:
+        return "max_failed_seeds"
+    return ""
+
+
+def _add_round(grown: Any, regions: list[Region], covered: NDArray[np.bool_],
+               candidates: FloatArray, dropped: dict[str, int]) -> float:
+    """Append a round's regions, mark the candidates they contain and count its dropped seeds
+    by reason (in place); returns the failed seeds' worker time, s."""
+    for k, v in _reasons(grown.dropped).items():
+        dropped[k] = dropped.get(k, 0) + v
+    for reg in grown.regions:
+        regions.append(reg)
+        rest = np.flatnonzero(~covered)
+        covered[rest] = reg.polytope.contains(candidates[rest])
+    return float(sum(d.time_s for d in grown.dropped))
+
+
 def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                        hull_vertices: list[FloatArray], robot: Robot, iris_opts: IrisOptions,
                        safe_set: SafeSet, growth: GrowthOptions, stream: np.random.SeedSequence,
@@ -490,17 +512,15 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     (in parallel), and marks the candidates the new regions contain. Rounds have a fixed size
     and a fixed child seed each, so the result does not depend on the number of workers.
 
-    Saturation stop (``growth.coverage_stall`` > 0): after each round, if the regions grown in
-    the last :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
-    ``coverage_stall`` of the candidates each, growth stops (the online coverage estimate has
-    saturated). ``trace`` receives ``[regions, covered fraction of candidates, seconds]`` per
-    round.
+    Saturation stop (``growth.coverage_stall`` > 0): growth stops when the regions of the last
+    :data:`STALL_WINDOW` regions' worth of rounds covered on average fewer than
+    ``coverage_stall`` of the candidates each. ``trace`` receives ``[regions, covered
+    fraction of candidates, seconds]`` per round.
 
-    Failed seeds (no certified region: see :class:`~tango_planner.regions.iris.DroppedSeed`)
-    are counted; once ``growth.max_failed_seeds`` (> 0) seeds have failed, growth stops. A round
-    grows at most as many seeds as may still fail, so the cap is exact. Each failed seed costs
-    up to ``max_refinements + 1`` IRIS runs and certificates, and in a scene with large world
-    obstacles the candidates next to it tend to fail alike.
+    Failed seeds (no certified region: :class:`~tango_planner.regions.iris.DroppedSeed`) are
+    counted; once ``growth.max_failed_seeds`` (> 0) have failed, growth stops (a round grows at
+    most as many seeds as may still fail: the cap is exact). Each costs up to
+    ``max_refinements + 1`` IRIS runs and certificates.
     """
     max_regions = int(growth.max_regions or 1)
     max_failed = int(growth.max_failed_seeds if growth.max_failed_seeds is not None
@@ -509,9 +529,8 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     covered = np.zeros(candidates.shape[0], dtype=bool)
     regions: list[Region] = []
     dropped: dict[str, int] = {}
-    n_dropped, ptr, failed_s, stop = 0, 0, 0.0, "candidates"
+    n_dropped, ptr, failed_s, stop, n_failed = 0, 0, 0.0, "candidates", [0]
     bar = prog.counter("  regions grown", max_regions, "region")
-    n_failed = [0]
 
     def tick(part: Any) -> None:  # per finished chunk of seeds
         ok = sum(1 for r in part if isinstance(r, Region))
@@ -524,11 +543,9 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
     t0 = time.perf_counter()
     try:
         while True:
-            if len(regions) >= max_regions:
-                stop = "max_regions"
-                break
-            if max_failed and n_dropped >= max_failed:
-                stop = "max_failed_seeds"
+            cap = _cap_reached(len(regions), max_regions, n_dropped, max_failed)
+            if cap:
+                stop = cap
                 break
             # a round never grows more seeds than may still fail (the cap is exact)
             room = min(growth.chunk, max_regions - len(regions),
@@ -544,13 +561,7 @@ def _grow_for_coverage(candidates: FloatArray, point_obstacles: FloatArray,
                 # rounds start from the denser obstacle set (in seed order: worker-independent)
                 point_obstacles = np.concatenate([point_obstacles, grown.unsafe_points])
             n_dropped += grown.n_dropped
-            failed_s += sum(d.time_s for d in grown.dropped)
-            for k, v in _reasons(grown.dropped).items():
-                dropped[k] = dropped.get(k, 0) + v
-            for reg in grown.regions:
-                regions.append(reg)
-                rest = np.flatnonzero(~covered)
-                covered[rest] = reg.polytope.contains(candidates[rest])
+            failed_s += _add_round(grown, regions, covered, candidates, dropped)
             frac = float(covered.mean())
             history.append((len(regions), frac))
             if trace is not None:

@@ -138,11 +138,14 @@ class CertificateOptions:
         "help": "certificate: maximum unsafe volume fraction ε, in (0, 1)"})
     delta: float = field(default=0.05, metadata={
         "help": "certificate: confidence 1 − δ, δ in (0, 1)"})
-    n_samples: int | None = None
+    n_samples: int | None = field(default=None, metadata={
+        "help": "uniform samples per test (None: ⌈ln δ' / ln(1 − ε)⌉, δ' = δ / (refinements + 1))"})
     max_refinements: int = field(default=5, metadata={
         "help": "regrow a region at most this many times with found unsafe points (≥ 0)"})
-    bisection_steps: int = 8
-    max_draws: int = 2_000_000
+    bisection_steps: int = field(default=8, metadata={
+        "help": "bisection steps (≥ 0) moving unsafe samples towards the seed before a regrowth"})
+    max_draws: int = field(default=2_000_000, metadata={
+        "help": "budget of box draws of the rejection sampler per test (≥ 1)"})
     refine_samples: int = field(default=0, metadata={
         "help": "extra uniform samples drawn in a region that failed its test, to find "
                 "unsafe points for the regrowth (≥ 0)"})

@@ -114,14 +114,21 @@ class IrisOptions:
 
     n_iterations: int = field(default=2, metadata={
         "help": "n_IRIS: IRIS iterations per region (≥ 1; paper 2)"})
-    initial_radius: float = 1e-2
-    margin: float = 1e-6
-    mvie_method: MvieMethod = "drake"
-    relative_termination_threshold: float = 1e-3
-    require_seed_contained: bool = True
-    batch_size: int = 32
-    n_workers: int = 2
-    certificate: CertificateOptions = field(default_factory=CertificateOptions)
+    initial_radius: float = field(default=1e-2, metadata={
+        "help": "radius (rad, > 0) of the starting sphere at the seed"})
+    margin: float = field(default=1e-6, metadata={
+        "help": "obstacle clearance (rad, ≥ 0) beyond each separating plane"})
+    mvie_method: MvieMethod = field(default="drake", metadata={
+        "help": "MVIE solver: drake (SDP) or newton (barrier Newton, no Drake)"})
+    relative_termination_threshold: float = field(default=1e-3, metadata={
+        "help": "stop when the ellipsoid volume grows by less than this fraction (≥ 0)"})
+    require_seed_contained: bool = field(default=True, metadata={
+        "help": "keep the last polytope that contains the seed"})
+    batch_size: int = field(default=32, metadata={"help": "seeds grown per batch (≥ 1)"})
+    n_workers: int = field(default=2, metadata={
+        "help": "worker processes of the default executor (the map build: its workers)"})
+    certificate: CertificateOptions = field(default_factory=CertificateOptions, metadata={
+        "help": "the region certificate and its refinements"})
 
     def __post_init__(self) -> None:
         if self.n_iterations < 1:

@@ -312,17 +312,25 @@ class ObstacleOptions:
     max_safe_fraction: float = field(default=0.05, metadata={
         "help": "split a cluster whose hull swallows more safe samples than this fraction, "
                 "in [0, 1)"})
-    safe_weight: float | Literal["balanced"] = 1.0
-    min_hull_points: int = 8
-    max_depth: int = 12
-    kmeans_iterations: int = 10
-    scale: tuple[float, ...] | None = None
-    reduce_to_vertices: bool = True
-    rtol: float = 1e-9
+    safe_weight: float | Literal["balanced"] = field(default=1.0, metadata={
+        "help": "weight w > 0 of one safe sample against one obstacle point, or 'balanced'"})
+    min_hull_points: int = field(default=8, metadata={
+        "help": "fewest points (≥ 1) a hull is built from; smaller parts become points"})
+    max_depth: int = field(default=12, metadata={
+        "help": "most recursive splits (≥ 0) of one cluster along any branch"})
+    kmeans_iterations: int = field(default=10, metadata={
+        "help": "Lloyd iterations (≥ 0) refining a split's median cut"})
+    scale: tuple[float, ...] | None = field(default=None, metadata={
+        "help": "per-axis divisor for the split geometry only (the map build: the joint ranges)"})
+    reduce_to_vertices: bool = field(default=True, metadata={
+        "help": "store only the hull vertices (else all member points)"})
+    rtol: float = field(default=1e-9, metadata={
+        "help": "tolerance of the hull tests relative to the part's extent (≥ 0)"})
     form: HullForm = field(default="auto", metadata={
         "help": "hull obstacles: facets (qhull), vertices (no facet enumeration: QP membership "
                 "and separation), auto: facets up to 5 joints, vertices above"})
-    max_facet_dim: int = 5
+    max_facet_dim: int = field(default=5, metadata={
+        "help": "largest dimension (≥ 1) for which form=auto enumerates facets"})
 
     def __post_init__(self) -> None:
         if self.form not in ("auto", "facets", "vertices"):

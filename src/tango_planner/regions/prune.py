@@ -55,9 +55,12 @@ class PruneOptions:
 
     max_covered_fraction: float = field(default=0.9, metadata={
         "help": "drop a region covered more than this by larger ones, in (0, 1]"})
-    cover_by: Literal["one", "union"] = "one"
-    n_samples: int = 1000
-    check_containment: bool = True
+    cover_by: Literal["one", "union"] = field(default="one", metadata={
+        "help": "covered by the best larger region (one, paper) or the union of larger ones"})
+    n_samples: int = field(default=1000, metadata={
+        "help": "uniform samples per region for the covered fraction (≥ 1)"})
+    check_containment: bool = field(default=True, metadata={
+        "help": "also test exact containment by LPs"})
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_covered_fraction <= 1.0:

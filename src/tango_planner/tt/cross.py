@@ -169,14 +169,22 @@ class CrossOptions:
     max_rank: int = field(default=128, metadata={"help": "TT-cross maximum rank (≥ 1)"})
     max_sweeps: int = field(default=30, metadata={
         "help": "TT-cross maximum sweeps (≥ 1; paper n_nswp = 30)"})
-    n_validation: int = 10_000
-    max_evals: int | None = None
-    kick: int = 2
-    init_rank: int = 2
-    cross_rtol: float | None = None
-    inner_rtol: float | None = None
-    batch_size: int = 1 << 16
-    round_result: bool = True
+    n_validation: int = field(default=10_000, metadata={
+        "help": "held-out random grid points for the stopping test (≥ 1)"})
+    max_evals: int | None = field(default=None, metadata={
+        "help": "budget of distinct evaluations, checked after each sweep (≥ 1; None: none)"})
+    kick: int = field(default=2, metadata={
+        "help": "extra pivots per bond and sweep on bonds that look resolved (≥ 0)"})
+    init_rank: int = field(default=2, metadata={
+        "help": "size of the random initial right index sets (≥ 1)"})
+    cross_rtol: float | None = field(default=None, metadata={
+        "help": "validation error at which the sweeps stop, in (0, 1) (None: rtol / 2)"})
+    inner_rtol: float | None = field(default=None, metadata={
+        "help": "relative SVD truncation of each fibre, in (0, 1) (None: cross_rtol / 10)"})
+    batch_size: int = field(default=1 << 16, metadata={
+        "help": "largest batch passed to the black box (≥ 1)"})
+    round_result: bool = field(default=True, metadata={
+        "help": "round the result to the validation target (else the raw cross)"})
 
     def __post_init__(self) -> None:
         _check_options(self.rtol, self.max_rank, self.max_sweeps, self.n_validation, self.kick,
