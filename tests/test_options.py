@@ -176,3 +176,26 @@ def test_query_local_regions_use_the_maps_iris_options(tiny_map):
     ws = PlanningWorkspace(tiny_map)
     assert ws.iris_options == replace(tiny_map.options.iris, n_workers=1)
     assert ws.iris_options.certificate == tiny_map.options.iris.certificate
+
+
+def test_format_2_map_of_the_previous_commit_loads_and_plans_as_its_format_3_copy(tmp_path):
+    """tests/data/planar3-v2-d62a269.tmap: ``tango build planar3 --seed 0`` at commit d62a269
+    (format 2, flat options). It reads with the options a build now resolves, and a format-3
+    copy of it plans the same pairs to the same waypoints and cost."""
+    from pathlib import Path
+
+    import numpy as np
+
+    from tango_planner.mapping import load_map, save_map
+    from tango_planner.planning import Planner
+
+    m2 = load_map(Path(__file__).resolve().parent / "data" / "planar3-v2-d62a269.tmap")
+    assert m2.options == BuildOptions().resolved("planar3")
+    save_map(m2, tmp_path / "v3.tmap")
+    m3 = load_map(tmp_path / "v3.tmap")
+    assert m3.options == m2.options
+    for i, j in ((0, -1), (1, len(m2.regions) // 2)):
+        a = Planner(m2).plan(m2.regions[i].seed, m2.regions[j].seed)
+        b = Planner(m3).plan(m2.regions[i].seed, m2.regions[j].seed)
+        assert a.status == b.status and a.cost == b.cost
+        assert np.array_equal(a.waypoints, b.waypoints)
