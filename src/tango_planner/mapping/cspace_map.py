@@ -140,12 +140,12 @@ class CSpaceMap:
     @property
     def bins(self) -> int:
         """Grid bins per joint."""
-        return self.options.bins
+        return self.options.tt.bins
 
     @property
     def reshape(self) -> str:
         """Tensor reshape of the grid (``paper``, ``none``, ...)."""
-        return str(self.options.reshape)  # resolved in every map (never None)
+        return str(self.options.tt.reshape)  # resolved in every map (never None)
 
     @property
     def polytopes(self) -> tuple[Polytope, ...]:
@@ -155,12 +155,12 @@ class CSpaceMap:
     @property
     def epsilon(self) -> float:
         """Certificate: maximum unsafe volume fraction of every region."""
-        return self.options.epsilon
+        return self.options.iris.certificate.epsilon
 
     @property
     def delta(self) -> float:
         """Certificate: error probability (confidence ``1 − delta``)."""
-        return self.options.delta
+        return self.options.iris.certificate.delta
 
     @property
     def tt_params(self) -> int:
@@ -194,7 +194,7 @@ class CSpaceMap:
         else:
             out.append("(timings not stored in this map; build with --record-timings to keep them)")
         tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
-        uniform = m.options.sampler == "uniform"
+        uniform = m.options.draws.sampler == "uniform"
         good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
         ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
         n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
@@ -303,8 +303,8 @@ def _check_options(m: CSpaceMap) -> None:
                         | o.robot_defaulted)
     if unresolved:
         raise MapFormatError(f"map: build options not resolved: {unresolved}")
-    if o.metric != m.density.metric:
-        raise MapFormatError(f"map: options say metric {o.metric!r}, the density "
+    if o.density.metric != m.density.metric:
+        raise MapFormatError(f"map: options say metric {o.density.metric!r}, the density "
                              f"{m.density.metric!r}")
     tau = m.safe_set.tau
     if not (np.isfinite(m.tau_build) and tau <= m.tau_build <= 1.0):
@@ -329,10 +329,11 @@ def _check_regions(m: CSpaceMap) -> None:
         c = reg.certificate
         if c is None or not c.certified:
             raise MapFormatError(f"map: region {k} is not certified")
-        if c.epsilon != m.options.epsilon or c.delta != m.options.delta:
+        want = m.options.iris.certificate
+        if c.epsilon != want.epsilon or c.delta != want.delta:
             raise MapFormatError(f"map: region {k} was certified at ε = {c.epsilon}, "
-                                 f"δ = {c.delta}; the options say {m.options.epsilon}, "
-                                 f"{m.options.delta}")
+                                 f"δ = {c.delta}; the options say {want.epsilon}, "
+                                 f"{want.delta}")
 
 
 def _check_graph(m: CSpaceMap) -> None:
@@ -343,9 +344,9 @@ def _check_graph(m: CSpaceMap) -> None:
             for P, reg in zip(g.regions, m.regions, strict=True)):
         raise MapFormatError(f"map: the graph's {g.n_regions} regions are not the map's "
                              f"{len(m.regions)} regions")
-    if g.min_radius != m.options.min_edge_radius:
+    if g.min_radius != m.options.graph.min_edge_radius:
         raise MapFormatError(f"map: graph built with min_radius {g.min_radius}, the options say "
-                             f"{m.options.min_edge_radius}")
+                             f"{m.options.graph.min_edge_radius}")
     if not np.all(g.is_active):
         raise MapFormatError("map: the graph has dropped regions")
 
@@ -525,17 +526,18 @@ def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions
     iris_t = arrays.get("region_iris_time_s", zeros)  # optional: timings are volatile
     cert_t = arrays.get("region_certify_time_s", zeros)
     out = []
+    copts = options.iris.certificate
     for i in range(n):
         cert = Certificate(
             n_samples=int(arrays["cert_n_samples"][i]), n_unsafe=int(arrays["cert_n_unsafe"][i]),
-            unsafe_upper_bound=float(arrays["cert_upper_bound"][i]), epsilon=options.epsilon,
-            delta=options.delta, certified=True,
+            unsafe_upper_bound=float(arrays["cert_upper_bound"][i]), epsilon=copts.epsilon,
+            delta=copts.delta, certified=True,
             n_refinements=int(arrays["cert_n_refinements"][i]),
             n_added_obstacles=int(arrays["cert_n_added_obstacles"][i]),
             test_delta=float(arrays["cert_test_delta"][i]))
-        if not cert.unsafe_upper_bound <= options.epsilon:
+        if not cert.unsafe_upper_bound <= copts.epsilon:
             raise MapFormatError(f"map: region {i} has an unsafe upper bound "
-                                 f"{cert.unsafe_upper_bound} > ε = {options.epsilon}")
+                                 f"{cert.unsafe_upper_bound} > ε = {copts.epsilon}")
         out.append(Region(
             polytope=Polytope(A_parts[i], b_all[off[i] : off[i + 1]]),
             ellipsoid=Ellipsoid(arrays["ellipsoid_C"][i], arrays["ellipsoid_d"][i]),
@@ -568,7 +570,7 @@ def map_from_payload(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> C
                                            ).reshape(len(regions), robot.dof),
                         box_upper=np.array([r.box_upper for r in regions]
                                            ).reshape(len(regions), robot.dof),
-                        min_radius=options.min_edge_radius)
+                        min_radius=options.graph.min_edge_radius)
     hulls = tuple(_split_ragged(arrays["hull_vertices"], arrays["hull_offsets"]))
     cores = tuple(np.array(arrays[f"tt_core_{i:03d}"]) for i in range(int(meta["n_tt_cores"])))
     return CSpaceMap(robot=robot, safe_set=safe_set, options=options,
