@@ -47,6 +47,8 @@ def _converter(tp: Any) -> Any:
     """argparse type for a BuildOptions field annotation (ranges are checked by BuildOptions,
     before any work, with the field's limits)."""
     args = set(typing.get_args(tp)) - {type(None)}
+    # float | Literal["auto"] reads as float | str
+    args = {str if typing.get_origin(a) is typing.Literal else a for a in args}
     origin = typing.get_origin(tp)
     if origin is typing.Literal:
         return str

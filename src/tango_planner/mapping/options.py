@@ -464,6 +464,10 @@ def _check_flat(flat: dict[str, Any]) -> None:
         raise ConfigError(f"gamma must be > 0, got {flat['gamma']}")
     if "tt_rtol" in flat and not flat["tt_rtol"] > 0:
         raise ConfigError(f"tt_rtol must be > 0, got {flat['tt_rtol']}")
+    sigma = flat.get("sigma", "auto")
+    if sigma != "auto" and (isinstance(sigma, (str, bool)) or not isinstance(sigma, (int, float))
+                            or not (math.isfinite(sigma) and 0 < sigma <= 1e3)):
+        raise ConfigError(f"sigma must be 'auto' or a number in (0, 1000] m, got {sigma!r}")
 
 
 def _check_certificate(o: BuildOptions) -> None:
