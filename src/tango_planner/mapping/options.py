@@ -39,6 +39,7 @@ from tango_planner.regions.certify import CertificateOptions
 from tango_planner.regions.iris import IrisOptions
 from tango_planner.regions.obstacles import ObstacleOptions
 from tango_planner.regions.prune import PruneOptions
+from tango_planner.robots.defaults import RobotDefaults
 from tango_planner.robots.registry import robot_defaults
 from tango_planner.robots.robot import Robot
 from tango_planner.sampling.draws import DrawOptions
@@ -83,10 +84,10 @@ ROBOT_FIELDS = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regio
                 "tau_margin", "refinement_points")
 #: The ones every robot needs from its defaults or the caller (no robot-independent fallback).
 _CORE = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
-#: Robot-independent fallback of the others (a URDF robot without defaults gets these).
-_TUNED: dict[str, Any] = {"max_refinements": 3, "refine_samples": 0, "reshape": "paper",
-                          "tt_max_rank": 64, "tt_drop_joints": "none", "tau_margin": 1.5,
-                          "refinement_points": "own"}
+#: Robot-independent fallback of the others (a URDF robot without defaults gets these): the
+#: defaults of :class:`~tango_planner.robots.defaults.RobotDefaults`' tuned fields.
+_TUNED: dict[str, Any] = {f.name: f.default for f in fields(RobotDefaults)
+                          if f.name in ROBOT_FIELDS and f.default is not dataclasses.MISSING}
 
 
 def _f(default: Any, help: str) -> Any:
