@@ -10,7 +10,7 @@ bounding box, certificate), the region graph and the typed
 keep their scratch in a per-query workspace and never modify it.
 
 :func:`save_map` / :func:`load_map` store it through :mod:`tango_planner.io.mapfile` (JSON
-manifest + ``.npy`` arrays, no pickle, atomic write, checksums). Map file format **version 2**
+manifest + ``.npy`` arrays, no pickle, atomic write, checksums). Map file format **version 3**
 (:func:`map_payload` documents the layout); a version-1 file is refused with a one-line message
 to rebuild it with ``tango build``.
 """
@@ -30,7 +30,7 @@ from tango_planner._format import format_table
 from tango_planner.errors import ConfigError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.io.mapfile import write_archive
-from tango_planner.mapping.options import BuildOptions
+from tango_planner.mapping.options import FLAT, OPTION_STAGES, BuildOptions
 from tango_planner.mapping.report import STAGES, BuildReport
 from tango_planner.metrics.density import Density
 from tango_planner.metrics.safety import SafeSet
@@ -46,8 +46,10 @@ __all__ = ["CSpaceMap", "map_from_payload", "map_payload", "save_map"]
 FloatArray = NDArray[np.float64]
 
 #: Build options that depend on the machine, not on the inputs: left out of the file by default
-#: so that the same seed gives a byte-identical map (any worker count).
+#: so that the same seed gives a byte-identical map (any worker count). Flat names (the
+#: ``info()`` view) and their nested paths (the file, format version 3).
 VOLATILE_OPTIONS = ("workers",)
+_VOLATILE_PATHS = (("workers",), ("iris", "n_workers"))
 #: Options the resolved BuildOptions of a map must have filled in.
 _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
              "n_obstacles", "max_regions", "max_refinements", "refine_samples", "tau_margin",
@@ -57,7 +59,9 @@ _STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed
           "coverage_stall": "coverage stalled", "candidates": "no candidate seed left",
           "seeds": "all seeds used"}
 #: Options added to format version 2 later, with the value every map written before had used
-#: (such a map lacks the key and reads with this value).
+#: (such a map lacks the key and reads with this value). Format version 3 stores the options
+#: nested by stage; a missing field there reads as the stage struct's default (a field is only
+#: ever added with the default that reproduces the maps written before it).
 ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off",
                                  "max_failed_seeds": 0, "obstacle_safe_samples": 0}
 
@@ -136,12 +140,12 @@ class CSpaceMap:
     @property
     def bins(self) -> int:
         """Grid bins per joint."""
-        return self.options.bins
+        return self.options.tt.bins
 
     @property
     def reshape(self) -> str:
         """Tensor reshape of the grid (``paper``, ``none``, ...)."""
-        return str(self.options.reshape)  # resolved in every map (never None)
+        return str(self.options.tt.reshape)  # resolved in every map (never None)
 
     @property
     def polytopes(self) -> tuple[Polytope, ...]:
@@ -151,12 +155,12 @@ class CSpaceMap:
     @property
     def epsilon(self) -> float:
         """Certificate: maximum unsafe volume fraction of every region."""
-        return self.options.epsilon
+        return self.options.iris.certificate.epsilon
 
     @property
     def delta(self) -> float:
         """Certificate: error probability (confidence ``1 − delta``)."""
-        return self.options.delta
+        return self.options.iris.certificate.delta
 
     @property
     def tt_params(self) -> int:
@@ -190,7 +194,7 @@ class CSpaceMap:
         else:
             out.append("(timings not stored in this map; build with --record-timings to keep them)")
         tt, s, r, cov = rep.tt, rep.samples, rep.regions, rep.coverage
-        uniform = m.options.sampler == "uniform"
+        uniform = m.options.draws.sampler == "uniform"
         good_src, bad_src = ("uniform", "uniform") if uniform else ("p_TT", "1⊖p_TT")
         ubs = [m.certificate_of(k).unsafe_upper_bound for k in range(len(m.regions))]
         n_unsafe = sum(m.certificate_of(k).n_unsafe for k in range(len(m.regions)))
@@ -295,11 +299,12 @@ def _scene_line(scene: Scene) -> str:
 # ------------------------------------------------------------------------------ invariants
 def _check_options(m: CSpaceMap) -> None:
     o = m.options
-    unresolved = [name for name in _RESOLVED if getattr(o, name) is None]
+    unresolved = sorted({name for name in _RESOLVED if getattr(o, name) is None}
+                        | o.robot_defaulted)
     if unresolved:
         raise MapFormatError(f"map: build options not resolved: {unresolved}")
-    if o.metric != m.density.metric:
-        raise MapFormatError(f"map: options say metric {o.metric!r}, the density "
+    if o.density.metric != m.density.metric:
+        raise MapFormatError(f"map: options say metric {o.density.metric!r}, the density "
                              f"{m.density.metric!r}")
     tau = m.safe_set.tau
     if not (np.isfinite(m.tau_build) and tau <= m.tau_build <= 1.0):
@@ -324,10 +329,11 @@ def _check_regions(m: CSpaceMap) -> None:
         c = reg.certificate
         if c is None or not c.certified:
             raise MapFormatError(f"map: region {k} is not certified")
-        if c.epsilon != m.options.epsilon or c.delta != m.options.delta:
+        want = m.options.iris.certificate
+        if c.epsilon != want.epsilon or c.delta != want.delta:
             raise MapFormatError(f"map: region {k} was certified at ε = {c.epsilon}, "
-                                 f"δ = {c.delta}; the options say {m.options.epsilon}, "
-                                 f"{m.options.delta}")
+                                 f"δ = {c.delta}; the options say {want.epsilon}, "
+                                 f"{want.delta}")
 
 
 def _check_graph(m: CSpaceMap) -> None:
@@ -338,9 +344,9 @@ def _check_graph(m: CSpaceMap) -> None:
             for P, reg in zip(g.regions, m.regions, strict=True)):
         raise MapFormatError(f"map: the graph's {g.n_regions} regions are not the map's "
                              f"{len(m.regions)} regions")
-    if g.min_radius != m.options.min_edge_radius:
+    if g.min_radius != m.options.graph.min_edge_radius:
         raise MapFormatError(f"map: graph built with min_radius {g.min_radius}, the options say "
-                             f"{m.options.min_edge_radius}")
+                             f"{m.options.graph.min_edge_radius}")
     if not np.all(g.is_active):
         raise MapFormatError("map: the graph has dropped regions")
 
@@ -390,7 +396,7 @@ def _region_arrays(m: CSpaceMap, include_timings: bool) -> dict[str, NDArray[Any
 
 def map_payload(m: CSpaceMap, *, include_timings: bool = False
                 ) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:
-    """The (metadata, arrays) pair stored in the map file (format version 2).
+    """The (metadata, arrays) pair stored in the map file (format version 3).
 
     Metadata: ``robot`` (spec), ``density`` (metric, γ, σ, σ auto, w_max), ``tau``,
     ``tau_quantile``, ``tau_build``, ``options`` (resolved BuildOptions), ``seed``,
@@ -404,10 +410,13 @@ def map_payload(m: CSpaceMap, *, include_timings: bool = False
     are left out unless ``include_timings``: they do not affect the content, and leaving them
     out makes equal builds byte-identical.
     """
-    options = m.options.to_dict()
+    options = m.options.to_nested()
     if not include_timings:
-        for key in VOLATILE_OPTIONS:
-            options.pop(key)
+        for path in _VOLATILE_PATHS:
+            node = options
+            for part in path[:-1]:
+                node = node[part]
+            node.pop(path[-1])
     d = m.density
     meta = {
         "robot": m.robot.spec.to_dict(),
@@ -459,19 +468,52 @@ def save_map(m: CSpaceMap, path: str | os.PathLike[str], *, include_timings: boo
 
 
 def _load_options(raw: Any) -> BuildOptions:
+    """The resolved options of a map: nested by stage (format 3) or flat (format 2)."""
     if not isinstance(raw, dict):
         raise MapFormatError("map: options must be an object")
-    names = {f.name for f in dataclasses.fields(BuildOptions)}
+    try:
+        if isinstance(raw.get("tt"), dict):
+            stages = {k: _load_stage(k, OPTION_STAGES[k](), raw.get(k, {}))
+                      for k in OPTION_STAGES}
+            unknown = sorted(set(raw) - set(OPTION_STAGES) - {"workers"})
+            if unknown:
+                raise MapFormatError(f"map: build options with unknown stages {unknown}")
+            workers = raw.get("workers", BuildOptions().workers)
+            return BuildOptions(**stages, workers=workers, robot_defaulted=frozenset())
+        return _load_flat_options(raw)
+    except (ConfigError, TypeError) as exc:
+        raise MapFormatError(f"map: invalid build options ({exc})") from None
+
+
+def _load_stage(name: str, default: Any, raw: Any) -> Any:
+    """One stage struct from its stored fields (missing ones: the struct's default)."""
+    if not isinstance(raw, dict):
+        raise MapFormatError(f"map: build options {name}: expected an object, got "
+                             f"{type(raw).__name__}")
+    names = {f.name for f in dataclasses.fields(default)}
+    unknown = sorted(set(raw) - names)
+    if unknown:
+        raise MapFormatError(f"map: build options {name} with unknown keys {unknown}")
+    given: dict[str, Any] = {}
+    for key, value in raw.items():
+        sub = getattr(default, key)
+        if dataclasses.is_dataclass(sub) and not isinstance(sub, type):
+            given[key] = _load_stage(f"{name}.{key}", sub, value)
+        else:
+            given[key] = tuple(value) if isinstance(value, list) else value
+    return dataclasses.replace(default, **given)
+
+
+def _load_flat_options(raw: dict[str, Any]) -> BuildOptions:
+    """Format version 2: the flat names of :data:`~tango_planner.mapping.options.FLAT`."""
+    names = set(FLAT)
     raw = {**{k: v for k, v in ADDED_OPTIONS.items() if k not in raw}, **raw}
     unknown = sorted(set(raw) - names)
     missing = sorted(names - set(raw) - set(VOLATILE_OPTIONS))
     if unknown or missing:
         raise MapFormatError(f"map: build options with unknown keys {unknown} / missing keys "
                              f"{missing}")
-    try:
-        return BuildOptions(**raw)
-    except ConfigError as exc:
-        raise MapFormatError(f"map: invalid build options ({exc})") from None
+    return BuildOptions(**raw, robot_defaulted=frozenset())
 
 
 def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions
@@ -484,17 +526,18 @@ def _load_regions(arrays: dict[str, NDArray[Any]], options: BuildOptions
     iris_t = arrays.get("region_iris_time_s", zeros)  # optional: timings are volatile
     cert_t = arrays.get("region_certify_time_s", zeros)
     out = []
+    copts = options.iris.certificate
     for i in range(n):
         cert = Certificate(
             n_samples=int(arrays["cert_n_samples"][i]), n_unsafe=int(arrays["cert_n_unsafe"][i]),
-            unsafe_upper_bound=float(arrays["cert_upper_bound"][i]), epsilon=options.epsilon,
-            delta=options.delta, certified=True,
+            unsafe_upper_bound=float(arrays["cert_upper_bound"][i]), epsilon=copts.epsilon,
+            delta=copts.delta, certified=True,
             n_refinements=int(arrays["cert_n_refinements"][i]),
             n_added_obstacles=int(arrays["cert_n_added_obstacles"][i]),
             test_delta=float(arrays["cert_test_delta"][i]))
-        if not cert.unsafe_upper_bound <= options.epsilon:
+        if not cert.unsafe_upper_bound <= copts.epsilon:
             raise MapFormatError(f"map: region {i} has an unsafe upper bound "
-                                 f"{cert.unsafe_upper_bound} > ε = {options.epsilon}")
+                                 f"{cert.unsafe_upper_bound} > ε = {copts.epsilon}")
         out.append(Region(
             polytope=Polytope(A_parts[i], b_all[off[i] : off[i + 1]]),
             ellipsoid=Ellipsoid(arrays["ellipsoid_C"][i], arrays["ellipsoid_d"][i]),
@@ -527,7 +570,7 @@ def map_from_payload(meta: dict[str, Any], arrays: dict[str, NDArray[Any]]) -> C
                                            ).reshape(len(regions), robot.dof),
                         box_upper=np.array([r.box_upper for r in regions]
                                            ).reshape(len(regions), robot.dof),
-                        min_radius=options.min_edge_radius)
+                        min_radius=options.graph.min_edge_radius)
     hulls = tuple(_split_ragged(arrays["hull_vertices"], arrays["hull_offsets"]))
     cores = tuple(np.array(arrays[f"tt_core_{i:03d}"]) for i in range(int(meta["n_tt_cores"])))
     return CSpaceMap(robot=robot, safe_set=safe_set, options=options,

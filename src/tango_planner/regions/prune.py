@@ -22,7 +22,7 @@ exhausts the draw budget) is kept: its covered fraction cannot be estimated.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -53,10 +53,14 @@ class PruneOptions:
         Also test exact containment by LPs (drops contained regions whatever the estimate).
     """
 
-    max_covered_fraction: float = 0.9
-    cover_by: Literal["one", "union"] = "one"
-    n_samples: int = 1000
-    check_containment: bool = True
+    max_covered_fraction: float = field(default=0.9, metadata={
+        "help": "drop a region covered more than this by larger ones, in (0, 1]"})
+    cover_by: Literal["one", "union"] = field(default="one", metadata={
+        "help": "covered by the best larger region (one, paper) or the union of larger ones"})
+    n_samples: int = field(default=1000, metadata={
+        "help": "uniform samples per region for the covered fraction (≥ 1)"})
+    check_containment: bool = field(default=True, metadata={
+        "help": "also test exact containment by LPs"})
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_covered_fraction <= 1.0:
