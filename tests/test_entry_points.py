@@ -141,7 +141,7 @@ def test_five_entry_points_give_the_same_answer(case, tmp_path, capsys):
     for a in ref:
         assert a["robot"] == m.robot.name
         if a["trajectory"] is not None:
-            assert a["trajectory"]["speed"] == 1.0
+            assert a["trajectory"]["speed"] == 0.5  # the library's DEFAULT_SPEED
     envelopes = {"Planner.plan()": (), "tango plan --json": ("written",),
                  "tango plan --queries": ("id", "line"), "POST /plan": ("id",)}
     for name, envelope in envelopes.items():

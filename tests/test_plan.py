@@ -311,16 +311,18 @@ def test_connector_prefers_segments_that_keep_p(tiny_map):
 
 def test_options_resolved_once_for_the_robot(tiny_map):
     """``PlanOptions.resolved`` carries what ``tango plan`` used to set itself: jerk-limited
-    timing with the robot's jerk limits at full speed, the one verification spacing, ``stop``
+    timing with the robot's jerk limits at the default speed (0.5 of the limits, the one place
+    it is set), the one verification spacing, ``stop``
     under ``--smooth``; every entry point plans with it."""
     from tango_planner.planning.session import Planner
-    from tango_planner.planning.trajectory import TrajectoryOptions
+    from tango_planner.planning.trajectory import DEFAULT_SPEED, TrajectoryOptions
 
     robot = tiny_map.robot
     r = PlanOptions().resolved(tiny_map)
     assert r.trajectory == TrajectoryOptions(
-        method="jerk", jerk_limits=tuple(float(j) for j in robot.jerk_limits), speed=1.0,
+        method="jerk", jerk_limits=tuple(float(j) for j in robot.jerk_limits), speed=0.5,
         max_step=0.005)
+    assert DEFAULT_SPEED == 0.5 and r.trajectory.speed == DEFAULT_SPEED
     assert r.resolved(robot) is r and PlanOptions().resolved(robot) == r  # idempotent
     assert PlanOptions(smooth=True).resolved(robot).trajectory == TrajectoryOptions(
         method="stop", max_step=0.005)

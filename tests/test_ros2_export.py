@@ -13,7 +13,8 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from tango_planner.errors import InputError
 from tango_planner.io import ros2
 from tango_planner.io.trajectory_export import joint_layout, sample_trajectory
-from tango_planner.planning.plan import PlanOptions, plan
+from tango_planner.planning.plan import PlanOptions
+from tango_planner.planning.session import plan
 from tango_planner.robots import get_robot
 
 HUMBLE = get_typestore(Stores.ROS2_HUMBLE)

@@ -41,7 +41,7 @@ def test_stop_follows_polyline_exactly_and_matches_toppra():
     import toppra.algorithm as algo
     import toppra.constraint as constraint
 
-    tr = time_parameterize(W, VEL, ACC)
+    tr = time_parameterize(W, VEL, ACC, TrajectoryOptions(speed=1.0))  # TOPPRA at the limits
     _check_common(tr)
     assert np.max(_dist_to_polyline(tr.positions, W)) < 1e-12
     assert tr.n_stops == W.shape[0] - 2 and tr.time_scale == 1.0
@@ -64,11 +64,11 @@ def test_stop_follows_polyline_exactly_and_matches_toppra():
 
 def test_trapezoid_closed_form_single_segment():
     # 1-D: v = 2, a = 4, length 3: accelerate 0.5 s (0.5 rad), cruise 1 s (2 rad), brake 0.5 s
-    tr = time_parameterize([[0.0], [3.0]], [2.0], [4.0])
+    tr = time_parameterize([[0.0], [3.0]], [2.0], [4.0], TrajectoryOptions(speed=1.0))
     assert tr.duration_s == pytest.approx(2.0, abs=1e-12)
     assert tr.max_vel_ratio == pytest.approx(1.0) and tr.max_acc_ratio == pytest.approx(1.0)
     # short segment: triangle, peak at the middle, T = 2 sqrt(L/a)
-    tr = time_parameterize([[0.0], [0.25]], [2.0], [4.0])
+    tr = time_parameterize([[0.0], [0.25]], [2.0], [4.0], TrajectoryOptions(speed=1.0))
     assert tr.duration_s == pytest.approx(0.5, abs=1e-12)
 
 

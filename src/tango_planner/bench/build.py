@@ -31,7 +31,9 @@ VARIANTS: dict[str, dict[str, Any]] = {
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("robot", help="built-in robot name")
+    from tango_planner.bench._robot_arg import add_robot_argument
+
+    add_robot_argument(p, "built-in robot name")
     p.add_argument("--runs", type=int, default=3, help="builds with seeds 0..runs-1 (default 3)")
     p.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--check-points", type=int, default=10_000,
@@ -75,12 +77,13 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner._format import format_table, to_jsonable
+    from tango_planner.bench._robot_arg import robot_name
     from tango_planner.mapping import BuildOptions
     from tango_planner.mapping.build import STAGES
     from tango_planner.robots import get_robot
     from tango_planner.studies.machine import machine_info, machine_line
 
-    robot = get_robot(args.robot)
+    robot = get_robot(robot_name(args))
     base = BuildOptions(workers=args.workers)
     runs = [_one(robot, base, seed, args.check_points) for seed in range(args.runs)]
     variants = {}

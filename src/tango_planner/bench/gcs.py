@@ -285,11 +285,11 @@ def _trajectory_stats(graph: RegionGraph, sol: Any, stats: dict[str, list[float]
         return int(np.sum(np.all(graph.violation(P) > 1e-6, axis=1)))
 
     t0 = time.perf_counter()
-    tr = time_parameterize(sol.waypoints, vel, acc)
+    tr = time_parameterize(sol.waypoints, vel, acc, TrajectoryOptions(speed=1.0))
     stats["t_stop"].append(time.perf_counter() - t0)
     stats["T_stop"].append(tr.duration_s)
     t0 = time.perf_counter()
-    tb = time_parameterize(sol.waypoints, vel, acc, TrajectoryOptions(method="blend"),
+    tb = time_parameterize(sol.waypoints, vel, acc, TrajectoryOptions(method="blend", speed=1.0),
                            regions=graph.regions)
     stats["t_blend"].append(time.perf_counter() - t0)
     stats["T_blend"].append(tb.duration_s)

@@ -4,7 +4,8 @@ Protocol
 --------
 * **Scene and robot**: SCENE (MoveIt planning-scene YAML, e.g. an MBM ``sceneNNNN.yaml``, or the
   project's scene YAML), the Panda of example-robot-data with all seven arm joints free and the
-  fingers fixed at ``--fingers`` m. TANGO's collision model is the scene robot
+  fingers fixed at ``--finger-opening`` m (alias ``--fingers``). TANGO's collision model is the
+  scene robot
   (``Robot.with_scene``: coal on the URDF's meshes, self and world); Drake's is a
   ``SceneGraphCollisionChecker`` on the same URDF with the meshes' convex hulls
   (:mod:`tango_planner.bench.drake_panda`).
@@ -63,7 +64,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="independent uniform points for the coverage")
     parser.add_argument("--check-points", type=int, default=1000,
                         help="uniform points inside each region for the certificate check")
-    parser.add_argument("--fingers", type=float, default=0.04,
+    parser.add_argument("--finger-opening", "--fingers", dest="fingers", type=float,
+                        default=0.04, metavar="M",
                         help="finger opening in m, each finger (default 0.04: open)")
     parser.add_argument("--tau-quantile", type=float, default=0.2,
                         help="τ as this quantile of p over uniform samples (seeds need p ≥ τ)")

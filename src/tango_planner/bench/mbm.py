@@ -3,7 +3,7 @@
 Problems: the MBM Panda problems in DIR (:mod:`tango_planner.bench.mbm_problems`: per scenario
 ``sceneNNNN.yaml`` + ``requestNNNN.yaml``; start and goal of ``panda_joint1..7`` by name).
 
-Robot: ``panda7`` (all seven arm joints) with each finger locked at ``--fingers`` m (default
+Robot: ``panda7`` (all seven arm joints) with each finger locked at ``--finger-opening`` m (default
 0.04, the URDF's upper limit; MBM's start states say 0.065, beyond it). With the fingers closed
 every MBM goal collides with the object it grasps, so the benchmark opens them.
 
@@ -630,7 +630,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tau-quantile", type=float, default=0.05,
                         help="τ as this quantile of p over uniform samples (default 0.05; see "
                              "the module notes for why not 0.2)")
-    parser.add_argument("--fingers", type=float, default=0.04,
+    parser.add_argument("--finger-opening", "--fingers", dest="fingers", type=float,
+                        default=0.04, metavar="M",
                         help="finger opening in m (default 0.04)")
     parser.add_argument("--max-regions", type=int, default=None,
                         help="map build: regions grown at most (default: panda7's)")

@@ -48,7 +48,9 @@ PLAN_FIELDS = (
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("robot", help="robot name (planar3, panda4, panda7)")
+    from tango_planner.bench._robot_arg import add_robot_argument
+
+    add_robot_argument(p, "robot name (planar3, panda4, panda7)")
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2],
                    help="build seeds (default 0 1 2); at least 3 for a meaningful range")
     p.add_argument("--pairs", type=int, default=100, help="query pairs per map (default 100)")
@@ -187,9 +189,11 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
 
 
 def run(args: argparse.Namespace) -> int:
+    from tango_planner.bench._robot_arg import robot_name
     from tango_planner.io.atomic import write_text
     from tango_planner.studies.machine import machine_line
 
+    robot_name(args)
     if len(args.seeds) < 1 or args.pairs < 1:
         print("tango: error: need at least one seed and one pair", file=sys.stderr)
         return 2

@@ -173,10 +173,10 @@ def run(args: argparse.Namespace) -> int:
                                         "planner_recheck": bool(
                                             verify_path(tr.positions, safe).ok)}
             tr = time_parameterize(W, r.velocity_limits, r.acceleration_limits,
-                                   TrajectoryOptions(method="stop", max_step=step))
+                                   TrajectoryOptions(method="stop", max_step=step, speed=1.0))
             row["stop"] = {"duration_s": tr.duration_s}
             tb = time_parameterize(W, r.velocity_limits, r.acceleration_limits,
-                                   TrajectoryOptions(method="blend", max_step=step),
+                                   TrajectoryOptions(method="blend", max_step=step, speed=1.0),
                                    regions=seq)
             ok = verify_path(tb.positions, safe).ok
             row["blend"] = {"duration_s": tb.duration_s if ok else tr.duration_s,

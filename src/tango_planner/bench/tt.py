@@ -32,7 +32,9 @@ RESHAPE_ORDER = ("none", "paper", "binary", "interleaved")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("robot", nargs="?", default="panda4", help="robot name (panda4, planar3)")
+    from tango_planner.bench._robot_arg import add_robot_argument
+
+    add_robot_argument(parser, "robot name (panda4, planar3)", default="panda4")
     parser.add_argument("--trials", type=int, default=15, help="seeds per reshape (Table II: 15)")
     parser.add_argument("--peer-trials", type=int, default=3, help="seeds per peer and reshape")
     parser.add_argument("--rtol", type=float, default=1e-3, help="target relative RMS error")
@@ -58,6 +60,7 @@ def _stats(x: list[float]) -> dict[str, float]:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
+    from tango_planner.bench._robot_arg import robot_name
     from tango_planner.errors import ConvergenceWarning
     from tango_planner.metrics import DensityOptions, make_density
     from tango_planner.robots import default_gamma, get_robot
@@ -73,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     )
     from tango_planner.tt._blas import one_blas_thread
 
-    robot = get_robot(args.robot)
+    robot = get_robot(robot_name(args))
     gamma = args.gamma if args.gamma is not None else default_gamma(robot, "riemannian")
     density = make_density(robot, DensityOptions(metric="riemannian", gamma=gamma))
     rtol = float(args.rtol)

@@ -37,7 +37,7 @@ def register(sub: Any) -> None:
     p.add_argument("--smooth", action="store_true",
                    help="Bézier trajectory through the regions (Drake GcsTrajectoryOptimization)")
     p.add_argument("--blend", action="store_true",
-                   help="blend corners inside the regions instead of stopping at each vertex")
+                   help="deprecated: same as --timing blend (kept working)")
     p.add_argument("--clearance", type=bounded_float(0.0, 1.0, hi_open=True), default=0.5,
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
@@ -51,6 +51,10 @@ def register(sub: Any) -> None:
                         "or move up to bring an endpoint in a pocket to a region (default 0.5; "
                         "0 = never)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--no-samples", action="store_true",
+                   help="with --json: leave the trajectory's times/positions "
+                        "out of the JSON (as the server's trajectory_samples=false; default: "
+                        "every sample, ~200 kB for a 3 s path; --trajectory writes them)")
     p.add_argument("--plot", metavar="PNG", help="write a figure of the trajectory and p(t) "
                    f"({', '.join(PLOT_SUFFIXES)}; written atomically)")
     p.add_argument("-f", "--force", action="store_true",
@@ -101,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
             _plot(args.plot, traj.times, traj.positions, m.density(traj.positions),
                   m.safe_set.tau, m.robot.joint_names, res.waypoints.shape[0])
     if args.json:
-        print_json({**res.to_json(), "written": written})
+        print_json({**res.to_json(trajectory_samples=not args.no_samples), "written": written})
     else:
         _print_result(res, m.safe_set.tau, written)
     return 0 if res.success else 1
@@ -178,8 +182,9 @@ def _print_result(res: Any, tau: float, written: dict[str, Any]) -> None:
         print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
     for what, info in written.items():
         print(f"wrote {what}: {info['file']}")
-    print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
-          f"(attach {res.attached}, {res.n_repairs} repairs)")
+    print(f"plan time {1e3 * res.plan_time_s:.1f} ms ("
+          + "".join(f"{k} {how}, " for k, how in res.attached.items())
+          + f"{res.n_repairs} repair{'' if res.n_repairs == 1 else 's'})")
     for i, w in enumerate(res.waypoints):
         print(f"  q{i}: " + ", ".join(f"{v:.4f}" for v in w))
 

@@ -10,13 +10,17 @@ goal) and writes, by the file's extension (the contract documented in docs/execu
   the speed) the motion respects;
 * ``.yaml`` / ``.yml``: a ROS ``trajectory_msgs/JointTrajectory``-style document
   (``joint_names``; ``points`` with ``positions``, ``velocities``, ``accelerations`` and
-  ``time_from_start: {sec, nanosec}``).
+  ``time_from_start: {sec, nanosec}``);
+* ``.mcap``: ROS 2 messages without ROS (:mod:`tango_planner.io.ros2`): one
+  ``trajectory_msgs/msg/JointTrajectory`` and one ``moveit_msgs/msg/DisplayTrajectory``.
 
 Joints: the real robot's joints in URDF order (:func:`joint_layout`): the planned ones with their
 samples, the locked ones at their locked value with zero velocity and acceleration. The Panda's
 two finger joints belong to the gripper, which has its own controller (``franka_gripper``), and
 are left out unless ``include_gripper=True``. Numbers are written with 17 significant digits (they
-read back bit-exactly), so finite differences of the positions reproduce the motion.
+read back bit-exactly), so finite differences of the positions reproduce the motion. The
+``joint_names`` argument of :func:`write_trajectory` renames joints for the robot's driver (e.g.
+a Franka Research 3's ``fr3_joint1..7``) in every format.
 
 Files are written atomically (temp file in the same folder, then rename).
 """
@@ -27,8 +31,8 @@ import json
 import math
 import os
 import xml.etree.ElementTree as ET
-from collections.abc import Iterator
-from dataclasses import dataclass
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -62,13 +66,13 @@ class Trajectory(Protocol):
             NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 
 __all__ = ["FORMATS", "MAX_RATE_HZ", "MAX_SAMPLES", "SampledTrajectory", "check_rate",
-           "check_sample_count", "export_format", "export_trajectory", "joint_layout",
+           "check_sample_count", "export_format", "export_trajectory", "joint_layout", "renamed",
            "sample_trajectory", "write_trajectory"]
 
 FloatArray = NDArray[np.float64]
 
 #: File extension → format.
-FORMATS = {".csv": "csv", ".json": "json", ".yaml": "yaml", ".yml": "yaml"}
+FORMATS = {".csv": "csv", ".json": "json", ".yaml": "yaml", ".yml": "yaml", ".mcap": "mcap"}
 #: Largest sampling rate accepted (Hz); Franka's control loop runs at 1 kHz.
 MAX_RATE_HZ = 10_000.0
 #: Largest number of samples written (1000 s at 1 kHz: ≈ 0.2 GB of arrays for 7 joints, more as
@@ -93,8 +97,8 @@ def export_format(path: str | os.PathLike[str]) -> str:
     """
     ext = Path(path).suffix.lower()
     if ext not in FORMATS:
-        raise InputError(f"trajectory file {os.fspath(path)!r} must end in .csv, .json, .yaml "
-                         f"or .yml, got {ext or 'no extension'!r}")
+        raise InputError(f"trajectory file {os.fspath(path)!r} must end in .csv, .json, .yaml, "
+                         f".yml or .mcap, got {ext or 'no extension'!r}")
     return FORMATS[ext]
 
 
@@ -302,8 +306,22 @@ def _json_text(st: SampledTrajectory) -> str:
     return json.dumps(obj) + "\n"
 
 
-def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory) -> str:
+def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory, *,
+                     joint_names: Mapping[str, str] | None = None) -> str:
     """Write sampled trajectory ``st`` to ``path`` (format by extension), atomically.
+
+    ``.mcap`` is ROS 2 output (:func:`tango_planner.io.ros2.write_mcap`: a
+    ``trajectory_msgs/JointTrajectory`` and a ``moveit_msgs/DisplayTrajectory``).
+
+    Parameters
+    ----------
+    path : path-like
+        ``.csv``, ``.json``, ``.yaml``/``.yml`` or ``.mcap``.
+    st : SampledTrajectory
+    joint_names : mapping of str to str, optional
+        Renaming of joints for the robot's driver, in every format
+        (:func:`tango_planner.io.ros2.parse_joint_names`), e.g. ``panda_joint1`` →
+        ``fr3_joint1``; joints not in it keep their names.
 
     Returns
     -------
@@ -316,6 +334,13 @@ def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory) -> str
         Unknown extension, missing folder, or the file cannot be written.
     """
     fmt = export_format(path)
+    if joint_names:
+        st = renamed(st, joint_names)
+    if fmt == "mcap":
+        from tango_planner.io.ros2 import write_mcap
+
+        write_mcap(path, st)
+        return fmt
     p = Path(path)
     if not p.parent.is_dir():
         raise InputError(f"folder {p.parent} of trajectory file {p.name} does not exist")
@@ -331,6 +356,24 @@ def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory) -> str
     except OSError as exc:
         raise InputError(f"cannot write trajectory file {p}: {exc.strerror}") from None
     return fmt
+
+
+def renamed(st: SampledTrajectory, joint_names: Mapping[str, str]) -> SampledTrajectory:
+    """``st`` with its joints renamed by ``joint_names`` (old → new; others unchanged).
+
+    Raises
+    ------
+    InputError
+        A name to rename that is not a joint of ``st``, or two joints given one name.
+    """
+    unknown = sorted(set(joint_names) - set(st.joint_names))
+    if unknown:
+        raise InputError(f"joint names to rename {unknown} are not joints of the trajectory "
+                         f"({', '.join(st.joint_names)})")
+    names = tuple(joint_names.get(n, n) for n in st.joint_names)
+    if len(set(names)) < len(names):
+        raise InputError(f"joint names {dict(joint_names)} map two joints to one name")
+    return replace(st, joint_names=names)
 
 
 def export_trajectory(path: str | os.PathLike[str], traj: Trajectory, robot: Robot,

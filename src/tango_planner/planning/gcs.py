@@ -902,7 +902,8 @@ def solve_restriction_search(graph: RegionGraph, s: FloatArray, t: FloatArray, S
     assert best is not None
     seq, res = best
     return PathSolution(success=True, status=PathStatus.SOLVED,
-                        message=f"path through {len(seq)} regions, cost {res.cost:.6g}",
+                        message=f"path through {len(seq)} region{'' if len(seq) == 1 else 's'}, "
+                                f"cost {res.cost:.6g}",
                         waypoints=clean_waypoints(res.points), points=res.points, regions=seq,
                         cost=res.cost, lower_bound=lower,
                         solve_time_s=time.perf_counter() - t0, n_solves=len(cache),

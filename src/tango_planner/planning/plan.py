@@ -683,8 +683,7 @@ class PlanningWorkspace:
                 why = ", ".join(f"{a}–{b}" for a, b in pairs[:3]) or "self-collision"
                 msg = f"{name} configuration is in self-collision ({why})"
             else:
-                msg = (f"{name} configuration is not safe: p = {rep.p[i]:.4g} < τ = "
-                       f"{m.safe_set.tau:.4g} (too close to a singularity)")
+                msg = _below_tau_message(name, float(rep.p[i]), m.safe_set)
             return Stop(PlanStatus(f"{name}_unsafe"), msg)
         return None
 
@@ -996,7 +995,7 @@ def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptio
     for leg in att.connectors.values():
         cost += path_cost(leg, opts.cost)
     status = PlanStatus.SOLVED if timed.ok else PlanStatus.TRAJECTORY_FAILED
-    message = sol.message + timed.message if timed.ok else timed.message
+    message = _path_message(sol, cost) + timed.message if timed.ok else timed.message
     return PlanResult(
         success=timed.ok, status=status, message=message, start=s, goal=g,
         waypoints=vp.waypoints, regions=sol.regions, cost=cost, lower_bound=sol.lower_bound,
@@ -1004,6 +1003,27 @@ def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptio
         pdf_score=timed.pdf_score, plan_time_s=plan_time, timings=timings,
         n_repairs=vp.n_repairs, attached=att.attached, n_verified=vp.check.n_checked,
         smoothed=timed.smoothed, robot=robot)
+
+
+def _below_tau_message(name: str, p: float, safe_set: Any) -> str:
+    """Why a collision-free endpoint is unsafe (``p < τ``), and how to fix it: a map built with a
+    lower ``--tau-quantile`` (MotionBenchMaker grasp goals need 0.05, as ``tango bench mbm``)."""
+    tq = safe_set.tau_quantile
+    built = f" (the {tq:g} quantile)" if tq else ""
+    lower = "0.05" if tq is None or tq > 0.05 else f"{tq / 2:g}"
+    return (f"the {name} is below the map's safety threshold τ (p = {p:.4g} < τ = "
+            f"{safe_set.tau:.4g}{built}: too close to a singularity); build the map with a "
+            f"lower --tau-quantile, e.g. {lower}, for grasp goals")
+
+
+def _path_message(sol: PathSolution, cost: float) -> str:
+    """The message of a solved query, with the cost the result reports (after the clearance
+    re-solve and with the connectors: the solver's own message has the cost before them)."""
+    n = len(sol.regions)
+    text = f"path through {n} region{'' if n == 1 else 's'}, cost {cost:.6g}"
+    if sol.solver == "gcs-relaxation" and sol.lower_bound is not None:
+        text += f" (relaxation lower bound {sol.lower_bound:.6g})"
+    return text
 
 
 def _with_clearance(sol: PathSolution, polys: list[Polytope], s: FloatArray, g: FloatArray,

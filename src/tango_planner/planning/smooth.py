@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -182,7 +182,8 @@ def smooth_trajectory(regions: Sequence[Polytope], sequence: Sequence[int], star
         Joint velocity (rad/s) and acceleration (rad/s²) limits, > 0.
     options : SmoothOptions, optional
     trajectory_options : TrajectoryOptions, optional
-        ``max_step`` and ``n_gridpoints`` of the retiming.
+        ``max_step``, ``n_gridpoints`` and ``speed`` (the fraction of the limits) of the
+        retiming.
 
     Returns
     -------
@@ -228,10 +229,15 @@ def smooth_trajectory(regions: Sequence[Polytope], sequence: Sequence[int], star
     scale = max(chord / len(cps), 1e-9)
     pieces = [_Bezier(P, scale) for P in cps]
     try:
-        trj = _retime([pieces], vel, acc, topts, "smooth")
+        trj = _retime([pieces], vel * topts.speed, acc * topts.speed, topts, "smooth")
+        # ratios relative to the robot's limits, as time_parameterize reports them
+        trj = replace(trj, max_vel_ratio=trj.max_vel_ratio * topts.speed,
+                      max_acc_ratio=trj.max_acc_ratio * topts.speed, speed=topts.speed)
     except (SolverError, ValueError, RuntimeError) as exc:  # TOPPRA numerical failure
         return SmoothResult(False, "solver_failed", f"retiming failed: {exc}", None,
                             tuple(cps), tuple(seq), drake_T, time.perf_counter() - t0)
     return SmoothResult(True, "solved",
-                        f"smooth trajectory through {len(seq)} regions, {trj.duration_s:.3f} s",
+                        f"smooth trajectory through {len(seq)} "
+                        f"region{'' if len(seq) == 1 else 's'}, "
+                        f"{trj.duration_s:.3f} s",
                         trj, tuple(cps), tuple(seq), drake_T, time.perf_counter() - t0)

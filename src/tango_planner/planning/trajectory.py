@@ -31,7 +31,13 @@ uniformly by
 ``max_vel_ratio`` / ``max_acc_ratio`` are the sampled maxima after that scaling (≤ 1 + 1e-9).
 
 Speed: ``TrajectoryOptions.speed`` in (0, 1] multiplies the velocity, acceleration and jerk
-limits together for every method.
+limits together for every method. The default, :data:`DEFAULT_SPEED` = 0.5, is the one place
+every entry point (``plan()``, ``Planner``, ``tango plan``, batches, the server) takes its speed
+from: Franka's published limits (e.g. 15 rad/s² and 7500 rad/s³ on joint 1) are the largest the
+controller accepts, and a motion planned exactly at them faults a real arm on the first tracking
+error, so half of them is the default (MoveIt's default scaling factors are 0.1, its users
+raise them; ``speed=1.0`` is still allowed). The studies that compare timings at the robot's
+limits pass ``speed=1.0`` explicitly.
 
 Samples: the output is sampled in path position with at most ``max_step`` (rad, ∞-norm and
 2-norm) between consecutive positions; each position is exactly on the geometric path.
@@ -53,9 +59,12 @@ from tango_planner.planning.execution import JerkLimitedProfile, jerk_limited_pr
 from tango_planner.planning.verify import PathCheck, verify_path
 from tango_planner.regions.polytope import Polytope
 
-__all__ = ["Trajectory", "TrajectoryOptions", "time_parameterize", "verify_executed"]
+__all__ = ["DEFAULT_SPEED", "Trajectory", "TrajectoryOptions", "time_parameterize",
+           "verify_executed"]
 
 FloatArray = NDArray[np.float64]
+#: Default fraction of the velocity, acceleration and jerk limits (module docstring, "Speed").
+DEFAULT_SPEED = 0.5
 #: Relative tolerance under which a limit counts as respected after the post-check.
 _LIMIT_RTOL = 1e-9
 
@@ -87,7 +96,8 @@ class TrajectoryOptions:
         <tango_planner.planning.plan.PlanOptions.resolved>` (:func:`time_parameterize` itself
         needs them).
     speed : float
-        In (0, 1]: velocity, acceleration and jerk limits are multiplied by it.
+        In (0, 1]: velocity, acceleration and jerk limits are multiplied by it. Default
+        :data:`DEFAULT_SPEED` (0.5: a real arm accepts it; 1.0 runs at the published limits).
     """
 
     method: Literal["stop", "blend", "jerk"] = "stop"
@@ -97,7 +107,7 @@ class TrajectoryOptions:
     min_blend: float = 1e-3
     containment_tol: float = 1e-7
     jerk_limits: tuple[float, ...] | None = None
-    speed: float = 1.0
+    speed: float = DEFAULT_SPEED
 
     def __post_init__(self) -> None:
         if self.method not in ("stop", "blend", "jerk"):

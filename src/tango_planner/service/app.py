@@ -2,7 +2,8 @@
 
 Endpoints (the contract of the README's "Planning service" section):
 
-* ``POST /plan`` — body ``{"start": [...], "goal": [...], "id": optional}``; answers the
+* ``POST /plan`` — body ``{"start": [...], "goal": [...], "id": optional, "timing": optional,
+  "speed": optional}`` (``timing`` and ``speed`` as ``tango plan --timing/--speed``); answers the
   ``tango plan --json`` object (``PlanResult.to_json()``) plus ``id`` with status 200 for
   every *valid* query, solved or not (an unsafe start is ``"status": "start_unsafe"``). Query
   ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
@@ -30,7 +31,7 @@ import json
 import logging
 import socket
 import sys
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from tango_planner.errors import ConfigError, InputError, TangoError
 
@@ -213,6 +214,12 @@ def _models(m: Any) -> tuple[Any, Any, Any]:
                               f"rad ({', '.join(robot.joint_names)})")
         goal: Vector = Field(description="goal configuration (rad)")
         id: str | int | None = Field(default=None, description="echoed back in the result")
+        timing: Literal["jerk", "stop", "blend"] | None = Field(
+            default=None, description="time parameterization, as tango plan --timing "
+            "(default: the server's, jerk-limited)")
+        speed: float | None = Field(default=None, gt=0.0, le=1.0, description=(
+            "fraction in (0, 1] of the velocity, acceleration and jerk limits, as tango plan "
+            "--speed (default: the server's, 0.5)"))
 
     class PlanResponse(BaseModel):
         """The ``tango plan --json`` object plus ``id`` (main fields; all in docs/json.md)."""
@@ -280,6 +287,7 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
     from fastapi.responses import JSONResponse
 
     from tango_planner._format import to_jsonable
+    from tango_planner.service._timing import with_timing
 
     @app.post("/plan", response_model=None, summary="Plan a path",
               responses={200: {"model": PlanResponse}, 413: {"model": ErrorResponse},
@@ -290,8 +298,10 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
         """A verified path from ``start`` to ``goal``: status 200 whatever the planning status
         (``solved``, ``start_unsafe``, ``no_path``, ...); 422 for invalid configurations."""
         try:
+            opts = (None if query.timing is None and query.speed is None
+                    else with_timing(planner.options, planner.map, query.timing, query.speed))
             res = planner.plan(np.asarray(query.start, dtype=np.float64),
-                               np.asarray(query.goal, dtype=np.float64))
+                               np.asarray(query.goal, dtype=np.float64), opts)
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection

@@ -104,7 +104,8 @@ def evaluate_path(waypoints: FloatArray, safe_set: SafeSet, max_step: float = 0.
     robot = safe_set.density.robot
     W = np.asarray(waypoints, dtype=np.float64)
     traj = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
-                             TrajectoryOptions(method="stop", max_step=max_step))
+                             TrajectoryOptions(method="stop", max_step=max_step,
+                                               speed=1.0))
     check = verify_path(traj.positions, safe_set)
     length = float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if W.shape[0] > 1 else 0.0
     return PathEvaluation(traj, float(traj.duration_s), float(check.min_p), bool(check.ok),

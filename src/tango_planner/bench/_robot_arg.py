@@ -1,0 +1,47 @@
+"""The robot argument of ``tango bench tt/build/seeds``: the positional ``ROBOT`` (kept working)
+or ``--robot ROBOT``, as every other command names it."""
+
+from __future__ import annotations
+
+import argparse
+
+from tango_planner.errors import InputError
+
+__all__ = ["add_robot_argument", "robot_name"]
+
+
+def add_robot_argument(p: argparse.ArgumentParser, help_text: str,
+                       default: str | None = None) -> None:
+    """Register ``ROBOT`` (optional positional) and ``--robot ROBOT``, both into ``args.robot``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+    help_text : str
+        What the robot is (e.g. "robot name (panda4, planar3)").
+    default : str, optional
+        The robot when neither is given; None: one of them is required (:func:`robot_name`).
+    """
+    # SUPPRESS: an absent positional leaves args.robot to --robot (or its default)
+    p.add_argument("robot_positional", nargs="?", default=argparse.SUPPRESS, metavar="ROBOT",
+                   help=f"{help_text}; same as --robot")
+    p.add_argument("--robot", default=default, metavar="ROBOT",
+                   help=f"{help_text}" + (f" (default {default})" if default else ""))
+
+
+def robot_name(args: argparse.Namespace) -> str:
+    """The robot given positionally or by ``--robot`` (the positional wins when both are).
+
+    Raises
+    ------
+    InputError
+        Neither was given, or the two disagree.
+    """
+    pos = getattr(args, "robot_positional", None)
+    if pos is not None and args.robot is not None and pos != args.robot:
+        raise InputError(f"robot given twice: {pos!r} and --robot {args.robot!r}")
+    name = pos or args.robot
+    if name is None:
+        raise InputError("give the robot: ROBOT or --robot ROBOT")
+    args.robot = name
+    return str(name)
