@@ -25,8 +25,9 @@ def add_robot_argument(p: argparse.ArgumentParser, help_text: str,
     # SUPPRESS: an absent positional leaves args.robot to --robot (or its default)
     p.add_argument("robot_positional", nargs="?", default=argparse.SUPPRESS, metavar="ROBOT",
                    help=f"{help_text}; same as --robot")
-    p.add_argument("--robot", default=default, metavar="ROBOT",
+    p.add_argument("--robot", default=None, metavar="ROBOT",
                    help=f"{help_text}" + (f" (default {default})" if default else ""))
+    p.set_defaults(robot_default=default)
 
 
 def robot_name(args: argparse.Namespace) -> str:
@@ -40,7 +41,7 @@ def robot_name(args: argparse.Namespace) -> str:
     pos = getattr(args, "robot_positional", None)
     if pos is not None and args.robot is not None and pos != args.robot:
         raise InputError(f"robot given twice: {pos!r} and --robot {args.robot!r}")
-    name = pos or args.robot
+    name = pos or args.robot or getattr(args, "robot_default", None)
     if name is None:
         raise InputError("give the robot: ROBOT or --robot ROBOT")
     args.robot = name
