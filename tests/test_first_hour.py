@@ -237,3 +237,54 @@ def test_bench_robot_positional_or_flag_and_finger_alias():
     iriszo.add_arguments(p)
     assert p.parse_args(["s.yaml", "--fingers", "0.01"]).fingers == 0.01
     assert p.parse_args(["s.yaml", "--finger-opening", "0.02"]).fingers == 0.02
+
+
+# --------------------------------------------------------------------------------- progress
+def test_build_progress_off_a_terminal_is_a_few_informative_lines(tmp_path, capsys):
+    """stderr not a terminal (capsys): a small build writes its first line and the final one,
+    not a bar per update; --quiet writes nothing on stderr."""
+    argv = ["build", "planar3", "--bins", "32", "--n-good", "3000", "--n-bad", "3000",
+            "--n-seeds", "100", "--n-obstacles", "2000", "--max-regions", "10", "--workers", "1"]
+    capsys.readouterr()
+    assert main([*argv, "-o", str(tmp_path / "a.tmap")]) == 0
+    out = capsys.readouterr()
+    lines = out.err.splitlines()
+    assert 2 <= len(lines) <= 4, out.err  # a line a minute: this build takes seconds
+    assert lines[0].startswith("build 1/") and "\r" not in out.err
+    assert re.fullmatch(r"build: done, \d+ stages in \d\d:\d\d", lines[-1]), lines[-1]
+    assert "map written to" in out.out
+    assert main([*argv, "-o", str(tmp_path / "b.tmap"), "--quiet"]) == 0
+    out = capsys.readouterr()
+    assert out.err == "" and "map written to" in out.out
+
+
+def test_build_progress_on_a_terminal_rewrites_one_line():
+    import io
+
+    from tango_planner.mapping._progress import BuildProgress
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+
+    s = Tty()
+    p = BuildProgress(True, 3, stream=s)
+    with p.stage("TT-cross"):
+        c = p.counter("  TT-cross sweeps", 8, "sweep")
+        for _ in range(3):
+            p._last_emit = -1e9  # as if 0.2 s had passed
+            c.update(1)
+            c.set_postfix_str("rank 12", refresh=False)
+    with p.stage("regions"):
+        pass
+    p.close()
+    text = s.getvalue()
+    assert text.count("\n") == 1 and text.endswith("\n")  # one line, ended by the summary
+    assert "\rbuild 1/3 TT-cross [00:00] TT-cross sweeps 3/8" in text
+    assert "build: done, 2 stages in 00:00" in text
+    quiet = Tty()
+    q = BuildProgress(False, 3, stream=quiet)
+    with q.stage("x"):
+        assert q.counter("c", 1, "u") is None
+    q.close()
+    assert quiet.getvalue() == "" and "x" in q.times

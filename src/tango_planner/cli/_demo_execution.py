@@ -9,7 +9,8 @@ built here, it writes into the demo folder:
 * ``trajectory-<robot>.csv``: the controller-ready samples at 1 kHz (as ``tango plan
   --trajectory``);
 
-and appends an "Execution" section to ``report.html`` that shows the plots, the durations and
+and puts an "Execution" section first in ``report.html`` (the Panda plan leads: what a user came
+for, then the paper's study) that shows the plots, the durations and
 links the pages (a 16 MB Panda page is linked, not embedded).
 
 The Panda map is a small build (32 bins, 3000 + 3000 draws, ≤ 16 regions: ≈ 25 s here) so the
@@ -118,7 +119,7 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
                 best = c
             if best is not None and best["result"].waypoints.shape[0] >= 3:
                 break
-        cases.append(best if best is not None else c)
+        cases.insert(0, best if best is not None else c)  # the Panda leads the report
     paths: dict[str, str] = {}
     rows = []
     body = [html_paragraph(
@@ -154,6 +155,8 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
     if not panda:
         body.append(html_paragraph("The Panda part was skipped (--quick or --no-panda); run "
                                    "'tango demo' without them to add it."))
-    append_sections(report, [Section("Execution (jerk-limited, Meshcat)", "".join(body),
-                                     "execution")])
+    title = ("The Panda plan: trajectory, Meshcat view, numbers" if panda
+             else "Execution (jerk-limited, Meshcat)")
+    # what a user came for comes first; the paper's planar3 study follows
+    append_sections(report, [Section(title, "".join(body), "execution")], first=True)
     return paths

@@ -174,7 +174,8 @@ def register(sub: Any) -> None:
                    help="panda4/panda7: lock both fingers at this opening in m, in [0, 0.04] "
                         "(default 0: closed; grasp goals of a scene usually need 0.04)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress line: only the final summary (stdout) and errors")
     p.add_argument("--record-timings", action="store_true",
                    help="store wall-clock timings in the map (equal builds then differ in bytes)")
     add_build_options(p)

@@ -13,11 +13,8 @@ the region stage derives per-seed streams (results do not depend on the worker c
 from __future__ import annotations
 
 import json
-import sys
 import time
-from collections.abc import Iterator
 from concurrent.futures import Executor
-from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from importlib.metadata import PackageNotFoundError, version
 from typing import Any, cast
@@ -30,6 +27,7 @@ from tango_planner._rng import RngLike, as_generator
 from tango_planner.clustering import cluster
 from tango_planner.errors import ConfigError
 from tango_planner.graph.build import build_graph
+from tango_planner.mapping._progress import BuildProgress
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.options import BuildOptions, GrowthOptions
 from tango_planner.mapping.report import (
@@ -82,46 +80,8 @@ def package_versions() -> dict[str, str]:
     return out
 
 
-class _Progress:
-    """One progress bar over the stages (stderr), or nothing when disabled."""
-
-    def __init__(self, enabled: bool) -> None:
-        self.bar: Any = None
-        if enabled:
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=len(STAGES), desc="build", unit="stage", file=sys.stderr,
-                            bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}]")
-        self.times: dict[str, float] = {}
-
-    @contextmanager
-    def stage(self, name: str) -> Iterator[None]:
-        if self.bar is not None:
-            self.bar.set_description_str(f"build: {name}")
-        t0 = time.perf_counter()
-        yield
-        self.times[name] = time.perf_counter() - t0
-        if self.bar is not None:
-            self.bar.update(1)
-
-    def counter(self, desc: str, total: int | None, unit: str) -> Any:
-        """A second bar with counts inside a long stage (None when disabled; ``total`` None:
-        a count without a bar)."""
-        if self.bar is None:
-            return None
-        from tqdm import tqdm
-
-        if total is None:
-            return tqdm(desc=desc, unit=unit, file=sys.stderr, leave=False,
-                        bar_format="{desc:<28}{n_fmt} {unit}s [{elapsed}{postfix}]")
-        return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False,
-                    bar_format="{desc:<28}{bar:30}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}"
-                               "{postfix}]")
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.set_description_str("build: done")
-            self.bar.close()
+#: The build's progress line (stderr): :class:`~tango_planner.mapping._progress.BuildProgress`.
+_Progress = BuildProgress
 
 
 def _in_any(regions: tuple[Any, ...], q: FloatArray) -> NDArray[np.bool_]:
@@ -820,7 +780,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     rng : int, Generator or None
         Build seed (an int is recorded in the map; default 0).
     progress : bool
-        Show a progress bar over the stages on stderr.
+        Say on stderr where the build is: one updating line on a terminal, a line a minute
+        otherwise (:mod:`~tango_planner.mapping._progress`).
     executor : concurrent.futures.Executor, optional
         Runs the parallel stages (classification of the draws, the hull swallowing tests, IRIS
         growth + certification per seed chunk): any ``concurrent.futures``-style executor, e.g.
@@ -855,7 +816,8 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     root, streams = _streams(rng)
     t_total = time.perf_counter()
     own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
-    run = _Run(robot=robot, opts=opts, root=root, streams=streams, prog=_Progress(progress),
+    run = _Run(robot=robot, opts=opts, root=root, streams=streams,
+               prog=_Progress(progress, len(STAGES)),
                pool=executor if executor is not None else own_pool)
     try:
         _threshold_stage(run)

@@ -82,6 +82,7 @@ from tango_planner.viz.planar import (
 from tango_planner.viz.report import (
     Section,
     html_image,
+    html_markdown,
     html_paragraph,
     html_pre,
     html_table,
@@ -966,8 +967,8 @@ def write_report(study: Planar3Study, figures: dict[str, str], out_dir: Path, *,
         Section("Run", html_table(["", ""], _run_rows(study, command, started_at)), "run"),
         _plan_section(study, figures),
         Section("C-space map", "".join([
-            html_table(["", ""], [[k, str(info.get(k))] for k in info_keys]),
-            html_pre(format_summary(m)),
+            html_table(["", ""], [[k, info.get(k)] for k in info_keys]),  # floats: 4 digits
+            html_markdown(format_summary(m)),
         ]), "map"),
         Section("Density and tensor train", "".join([
             html_paragraph(

@@ -19,8 +19,8 @@ from typing import Any
 from tango_planner.errors import InputError
 from tango_planner.io.atomic import write_text
 
-__all__ = ["Section", "append_sections", "html_image", "html_link", "html_paragraph",
-           "html_pre", "html_table", "write_html_report"]
+__all__ = ["Section", "append_sections", "html_image", "html_link", "html_markdown",
+           "html_paragraph", "html_pre", "html_table", "write_html_report"]
 
 _STYLE = """
 body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 2em auto;
@@ -28,7 +28,8 @@ body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; mar
 h1 { border-bottom: 2px solid #345; padding-bottom: .2em; }
 h2 { margin-top: 2em; border-bottom: 1px solid #ccc; padding-bottom: .15em; color: #234; }
 table { border-collapse: collapse; margin: .8em 0; font-size: 0.92em; }
-th, td { border: 1px solid #ccc; padding: .3em .6em; text-align: left; vertical-align: top; }
+th, td { border: 1px solid #ccc; padding: .3em .6em; text-align: left; vertical-align: top;
+         overflow-wrap: anywhere; }
 th { background: #eef2f6; }
 tr:nth-child(even) td { background: #fafbfc; }
 pre { background: #f4f4f4; padding: .8em; overflow-x: auto; font-size: 0.85em; }
@@ -152,6 +153,46 @@ def html_pre(text: str) -> str:
     return f"<pre>{html.escape(text)}</pre>"
 
 
+def html_markdown(text: str) -> str:
+    """Text with Markdown pipe tables (e.g. ``tango info``'s summary) as HTML tables whose cells
+    wrap (a ``<pre>`` of a wide table scrolls sideways); other lines become paragraphs.
+
+    Parameters
+    ----------
+    text : str
+        Lines; a run of lines starting with ``|`` is one table, its first row the header (all
+        empty: a key/value table) and ``|---|`` rows skipped.
+
+    Returns
+    -------
+    str
+        HTML fragment (escaped).
+    """
+    out: list[str] = []
+    rows: list[list[str]] = []
+
+    def flush() -> None:
+        if rows:
+            head, body = rows[0], rows[1:]
+            width = len(head)
+            body = [(r + [""] * width)[:width] for r in body]
+            out.append(html_table(head, body) if body else html_table([""] * width, [head]))
+            rows.clear()
+
+    for line in text.splitlines():
+        t = line.strip()
+        if t.startswith("|"):
+            cells = [c.strip() for c in t.strip("|").split("|")]
+            if not all(set(c) <= set("-: ") for c in cells):
+                rows.append(cells)
+            continue
+        flush()
+        if t:
+            out.append(html_paragraph(t))
+    flush()
+    return "".join(out)
+
+
 def html_paragraph(text: str, *, css_class: str = "") -> str:
     """An escaped paragraph, optionally with a CSS class (``meta`` for small grey text)."""
     cls = f' class="{html.escape(css_class, quote=True)}"' if css_class else ""
@@ -187,7 +228,8 @@ def _write_atomic(p: Path, text: str, what: str = "the report") -> None:
         raise InputError(f"cannot write {what} to {p}: {exc.strerror}") from None
 
 
-def append_sections(path: str | os.PathLike[str], sections: Sequence[Section]) -> str:
+def append_sections(path: str | os.PathLike[str], sections: Sequence[Section], *,
+                    first: bool = False) -> str:
     """Append sections (and their table-of-contents entries) to a report written here.
 
     Parameters
@@ -195,6 +237,8 @@ def append_sections(path: str | os.PathLike[str], sections: Sequence[Section]) -
     path : path-like
         A report written by :func:`write_html_report`.
     sections : sequence of Section
+    first : bool
+        Put them before the report's first section (and first in its contents) instead.
 
     Returns
     -------
@@ -215,10 +259,16 @@ def append_sections(path: str | os.PathLike[str], sections: Sequence[Section]) -
     if end not in text:
         raise InputError(f"{p} is not a report written by write_html_report")
     toc = "".join(_toc_item(s) for s in sections if s.anchor)
-    if toc and "</ul></nav>" in text:
-        text = text.replace("</ul></nav>", toc + "</ul></nav>", 1)
     body = "\n".join(_section_html(s) for s in sections)
-    text = text.replace(end, body + "\n" + end, 1)
+    if first and "<h2" in text:
+        if toc and "<nav><ul>" in text:
+            text = text.replace("<nav><ul>", "<nav><ul>" + toc, 1)
+        i = text.index("<h2")
+        text = text[:i] + body + "\n" + text[i:]
+    else:
+        if toc and "</ul></nav>" in text:
+            text = text.replace("</ul></nav>", toc + "</ul></nav>", 1)
+        text = text.replace(end, body + "\n" + end, 1)
     _write_atomic(p, text)
     return os.fspath(p)
 
