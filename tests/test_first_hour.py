@@ -288,3 +288,25 @@ def test_build_progress_on_a_terminal_rewrites_one_line():
         assert q.counter("c", 1, "u") is None
     q.close()
     assert quiet.getvalue() == "" and "x" in q.times
+
+
+# ----------------------------------------------------------------------------------- report
+def test_report_sections_first_and_markdown_tables(tmp_path):
+    from tango_planner.viz.report import (
+        Section,
+        append_sections,
+        html_markdown,
+        write_html_report,
+    )
+
+    path = tmp_path / "r.html"
+    write_html_report(path, "t", [Section("Study", "<p>s</p>", "study")])
+    append_sections(path, [Section("The Panda plan", "<p>p</p>", "execution")], first=True)
+    append_sections(path, [Section("Appendix", "<p>a</p>", "appendix")])
+    text = path.read_text()
+    assert text.index('id="execution"') < text.index('id="study"') < text.index('id="appendix"')
+    assert text.index('href="#execution"') < text.index('href="#study"')
+    md = "C-space map of x\n| quantity | value |\n|---|---|\n| τ | 0.3890 |\n| regions | a, b |\n"
+    html = html_markdown(md)
+    assert "<pre>" not in html and html.count("<table") == 1 and "<th>quantity</th>" in html
+    assert "<td>τ</td><td>0.3890</td>" in html and "<p>C-space map of x</p>" in html
