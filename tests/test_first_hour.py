@@ -310,3 +310,36 @@ def test_report_sections_first_and_markdown_tables(tmp_path):
     html = html_markdown(md)
     assert "<pre>" not in html and html.count("<table") == 1 and "<th>quantity</th>" in html
     assert "<td>τ</td><td>0.3890</td>" in html and "<p>C-space map of x</p>" in html
+
+
+# ---------------------------------------------------------------------------------- Meshcat
+def test_panda7_scene_page_is_small(tmp_path):
+    """A panda7 page in a MotionBenchMaker scene: < 5 MB (16.4 MB before the meshes were
+    simplified); every simplified link mesh stays within one cell of the original's box."""
+    import os
+
+    from tango_planner.planning.trajectory import TrajectoryOptions, time_parameterize
+    from tango_planner.robots import get_robot
+    from tango_planner.robots.urdf import panda_files
+    from tango_planner.scenes import load_scene
+    from tango_planner.viz.meshcat_view import MESH_CELL, simplified_mesh, write_view
+
+    r0 = get_robot("panda7")
+    robot = r0.with_scene(load_scene("data/mbm/panda/table_pick/scene0001.yaml",
+                                     base_frame=r0.base_frame))
+    s = np.array([0, -0.785, 0, -2.356, 0, 1.571, 0.785])
+    g = np.array([-1.4511, -0.951, 2.419, -1.1391, -2.6474, 2.8246, 0.887])
+    tr = time_parameterize(np.vstack([s, g]), robot.velocity_limits, robot.acceleration_limits,
+                           TrajectoryOptions(method="jerk", jerk_limits=tuple(robot.jerk_limits)))
+    page = write_view(tmp_path / "p7.html", robot, tr)
+    assert os.path.getsize(page) < 5e6
+    import coal
+
+    mesh = str(panda_files()[0].parents[1] / "meshes" / "visual" / "link0.dae")
+    full = coal.MeshLoader().load(mesh, np.ones(3))
+    V0 = np.asarray(full.vertices())
+    V, F = simplified_mesh(mesh, (1.0, 1.0, 1.0), MESH_CELL)
+    assert 0 < F.shape[0] < full.num_tris / 2 and F.max() < V.shape[0]
+    assert np.all(V.min(0) >= V0.min(0) - 1e-12) and np.all(V.max(0) <= V0.max(0) + 1e-12)
+    assert np.all(np.abs(V.min(0) - V0.min(0)) < MESH_CELL)
+    assert np.all(np.abs(V.max(0) - V0.max(0)) < MESH_CELL)

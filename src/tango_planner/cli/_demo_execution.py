@@ -11,7 +11,7 @@ built here, it writes into the demo folder:
 
 and puts an "Execution" section first in ``report.html`` (the Panda plan leads: what a user came
 for, then the paper's study) that shows the plots, the durations and
-links the pages (a 16 MB Panda page is linked, not embedded).
+links the pages (a 3.5 MB Panda page is linked, not embedded).
 
 The Panda map is a small build (32 bins, 3000 + 3000 draws, ≤ 16 regions: ≈ 25 s here) so the
 demo stays reasonable; ``tango build panda4`` makes the full map.

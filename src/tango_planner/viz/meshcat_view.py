@@ -5,13 +5,19 @@ localhost port, started and stopped here) and writes :meth:`Meshcat.StaticHtml`:
 with the viewer's JavaScript and every mesh embedded, which opens in a browser with no network.
 
 * **URDF robots** (the Panda): the URDF's visual meshes (Collada files from
-  ``example-robot-data``) are placed with pinocchio's forward kinematics of the *full* model
-  (locked joints at their locked values), one :class:`~pydrake.geometry.MeshcatAnimation`
-  key frame per frame. (Drake's own parser is not used: it rejects the Panda URDF's ``.stl``
+  ``example-robot-data``, read by coal's mesh loader) are simplified by vertex clustering on a
+  :data:`MESH_CELL` grid and sent as triangle meshes, placed with pinocchio's forward kinematics
+  of the *full* model (locked joints at their locked values), one
+  :class:`~pydrake.geometry.MeshcatAnimation` key frame per frame. The Panda's ten Collada files
+  are 10.5 MB of text (133 k triangles): embedded as they are, they made a 16 MB page that took
+  headless Chromium minutes to draw; at 5 mm they are 48 k triangles (see docs/execution.md for
+  the measured page size). (Drake's own parser is not used: it rejects the Panda URDF's ``.stl``
   collision meshes.)
 * **Planar arms**: links as cylinders, joints as spheres, in the ``z = 0`` plane.
 * The **TCP path** of the whole trajectory is drawn as a line (orange), start and goal as
   small spheres (red, green).
+* The **camera** looks at the robot's base from the distance at which the robot's bounding box
+  over the whole motion fills the view.
 * **Obstacles**: :class:`ViewObstacle` values (boxes, spheres, cylinders with a pose) are drawn
   as they are given, and the robot's scene (:attr:`Robot.scene
   <tango_planner.robots.Robot.scene>`, e.g. the one embedded in a map) is drawn with it: boxes,
@@ -20,6 +26,7 @@ with the viewer's JavaScript and every mesh embedded, which opens in a browser w
 
 from __future__ import annotations
 
+import functools
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -37,7 +44,8 @@ if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
     from tango_planner.scenes.scene import Scene
 
-__all__ = ["ViewObstacle", "scene_obstacles", "view_html", "write_view"]
+__all__ = ["MESH_CELL", "ViewObstacle", "scene_obstacles", "simplified_mesh", "view_html",
+           "write_view"]
 
 #: Colour of scene objects (grey-blue, translucent).
 SCENE_RGBA = (0.45, 0.55, 0.7, 0.55)
@@ -46,6 +54,14 @@ SCENE_RGBA = (0.45, 0.55, 0.7, 0.55)
 VIEW_PRIMITIVES = {"box": 3, "sphere": 1, "cylinder": 2, "capsule": 2, "ellipsoid": 3}
 
 FloatArray = NDArray[np.float64]
+#: Grid spacing (m) of the vertex clustering that simplifies a robot's visual meshes.
+MESH_CELL = 0.005
+#: Vertical field of view of Meshcat's default camera (three.js ``PerspectiveCamera``), degrees.
+_FOV_DEG = 75.0
+#: Fraction of the distance at which a sphere about the base holding the robot's box would touch
+#: the edges of the view: the box is smaller than that sphere, so 0.75 still shows all of the
+#: robot on an 800 × 600 view (checked on panda4, panda7 and planar3 pages in headless Chromium).
+_FILL = 0.75
 
 
 @dataclass(frozen=True)
@@ -166,9 +182,12 @@ class _UrdfScene:
             if not mesh_path or not os.path.exists(mesh_path):
                 continue
             path = f"{prefix}/{k:02d}_{obj.name}"
-            scale = float(np.mean(obj.meshScale)) if obj.meshScale is not None else 1.0
-            meshcat.SetObject(path, geometry.Mesh(mesh_path, scale),
-                              geometry.Rgba(*[float(c) for c in obj.meshColor]))
+            scale = (tuple(float(c) for c in obj.meshScale) if obj.meshScale is not None
+                     else (1.0, 1.0, 1.0))
+            V, F = simplified_mesh(mesh_path, scale, MESH_CELL)
+            meshcat.SetTriangleMesh(path, np.ascontiguousarray(V.T),
+                                    np.ascontiguousarray(F.T),
+                                    geometry.Rgba(*[float(c) for c in obj.meshColor]))
             paths.append(path)
         self._paths = paths
         return paths
@@ -229,6 +248,49 @@ class _PlanarScene:
             X[:2, 3] = pts[k]
             out.append(X)
         return out
+
+
+@functools.lru_cache(maxsize=64)
+def simplified_mesh(path: str, scale: tuple[float, float, float], cell: float
+                    ) -> tuple[FloatArray, NDArray[np.int64]]:
+    """A mesh file's triangles, simplified by vertex clustering (cached per file and scale).
+
+    Vertices in one ``cell``-sized cube of a grid merge into their mean; triangles that lose a
+    corner that way, and repeated ones, are dropped. Surfaces move by at most about one cell.
+
+    Parameters
+    ----------
+    path : str
+        A mesh file coal reads (Collada, STL, OBJ).
+    scale : tuple of float
+        Per-axis scale applied first.
+    cell : float
+        Grid spacing in m, > 0.
+
+    Returns
+    -------
+    vertices : ndarray of shape (V, 3)
+    faces : ndarray of shape (F, 3)
+        Indices into ``vertices``.
+    """
+    import coal
+
+    m = coal.MeshLoader().load(path, np.asarray(scale, dtype=np.float64))
+    V = np.asarray(m.vertices(), dtype=np.float64).reshape(-1, 3)
+    F = np.array([[t[0], t[1], t[2]] for t in (m.tri_indices(i) for i in range(m.num_tris))],
+                 dtype=np.int64).reshape(-1, 3)
+    _, cluster = np.unique(np.floor(V / cell).astype(np.int64), axis=0, return_inverse=True)
+    cluster = cluster.ravel()
+    n = int(cluster.max()) + 1 if cluster.size else 0
+    C = np.zeros((n, 3))
+    np.add.at(C, cluster, V)
+    C /= np.maximum(np.bincount(cluster, minlength=n), 1)[:, None]
+    G = cluster[F]
+    G = G[(G[:, 0] != G[:, 1]) & (G[:, 1] != G[:, 2]) & (G[:, 0] != G[:, 2])]
+    _, first = np.unique(np.sort(G, axis=1), axis=0, return_index=True)
+    G = G[np.sort(first)]  # one of each triangle, its winding kept
+    used, faces = np.unique(G, return_inverse=True)
+    return C[used], faces.reshape(-1, 3).astype(np.int64)
 
 
 def _scene(robot: Robot) -> _UrdfScene | _PlanarScene:
@@ -292,7 +354,7 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
             meshcat.SetObject(path, getattr(geometry, ob.shape.capitalize())(*ob.size),
                               geometry.Rgba(*ob.rgba))
             meshcat.SetTransform(path, dmath.RigidTransform(np.asarray(ob.pose).reshape(4, 4)))
-        _set_camera(meshcat, robot)
+        _set_camera(meshcat, robot, scene, trajectory)
         html: str = meshcat.StaticHtml()
     finally:
         del meshcat
@@ -346,14 +408,29 @@ def _draw_scene_triangles(meshcat: Any, geometry: Any, scene: Scene) -> None:
             geometry.Rgba(*SCENE_RGBA))
 
 
-def _set_camera(meshcat: Any, robot: Robot) -> None:
-    """The camera (StaticHtml keeps scene-tree properties, not SetCameraPose): its position
-    relative to /Cameras/default, in the viewer's y-up frame (x, z, −y)."""
+def _set_camera(meshcat: Any, robot: Robot, scene: _UrdfScene | _PlanarScene,
+                trajectory: Trajectory) -> None:
+    """Place the camera so that the robot's bounding box over the motion fills the view.
+
+    StaticHtml keeps scene-tree properties, not SetCameraPose or SetCameraTarget, so the orbit
+    target stays at the world origin (the robot's base); the camera's position, relative to
+    /Cameras/default in the viewer's y-up frame (x, z, −y), is along a fixed direction at the
+    distance where a sphere about the origin holding the box would fill the vertical field of
+    view, times :data:`_FILL`.
+    """
+    qs = trajectory.sample(np.linspace(0.0, trajectory.duration_s, 12))[0]
+    pts = np.array([X[:3, 3] for q in qs for X in scene.poses(q)])
+    pad = 0.12 if robot.kinematics.n_task != 2 else 0.08  # mesh extent beyond its origin
+    lo, hi = pts.min(axis=0) - pad, pts.max(axis=0) + pad
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])
+    radius = float(np.max(np.linalg.norm(corners, axis=1)))
+    dist = _FILL * radius / np.tan(np.radians(_FOV_DEG) / 2)
     if robot.kinematics.n_task == 2:
-        reach = float(np.sum(robot.kinematics.link_lengths))  # type: ignore[attr-defined]
-        offset = np.array([0.0, -0.35 * reach, 1.6 * reach])
+        direction = np.array([0.0, -0.2, 1.0])  # from above, slightly in front
     else:
-        offset = np.array([1.5, -1.5, 0.45])
+        direction = np.array([1.0, -1.0, 0.45])  # in front, to the right, a bit above
+    offset = dist * direction / np.linalg.norm(direction)
     meshcat.SetProperty("/Cameras/default/rotated/<object>", "position",
                         [float(offset[0]), float(offset[2]), float(-offset[1])])
 
