@@ -218,7 +218,7 @@ def test_bench_robot_positional_or_flag_and_finger_alias():
 
     from tango_planner.bench import build as bench_build
     from tango_planner.bench import iriszo, tt
-    from tango_planner.bench._robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_name
     from tango_planner.errors import InputError
 
     for mod, default in ((tt, "panda4"), (bench_build, None)):

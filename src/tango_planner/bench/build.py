@@ -31,7 +31,7 @@ VARIANTS: dict[str, dict[str, Any]] = {
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    from tango_planner.bench._robot_arg import add_robot_argument
+    from tango_planner.bench.robot_arg import add_robot_argument
 
     add_robot_argument(p, "built-in robot name")
     p.add_argument("--runs", type=int, default=3, help="builds with seeds 0..runs-1 (default 3)")
@@ -77,7 +77,7 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner._format import format_table, to_jsonable
-    from tango_planner.bench._robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_name
     from tango_planner.mapping import BuildOptions
     from tango_planner.mapping.build import STAGES
     from tango_planner.robots import get_robot

@@ -48,7 +48,7 @@ PLAN_FIELDS = (
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    from tango_planner.bench._robot_arg import add_robot_argument
+    from tango_planner.bench.robot_arg import add_robot_argument
 
     add_robot_argument(p, "robot name (planar3, panda4, panda7)")
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2],
@@ -189,7 +189,7 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
 
 
 def run(args: argparse.Namespace) -> int:
-    from tango_planner.bench._robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_name
     from tango_planner.io.atomic import write_text
     from tango_planner.studies.machine import machine_line
 

@@ -32,7 +32,7 @@ RESHAPE_ORDER = ("none", "paper", "binary", "interleaved")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from tango_planner.bench._robot_arg import add_robot_argument
+    from tango_planner.bench.robot_arg import add_robot_argument
 
     add_robot_argument(parser, "robot name (panda4, planar3)", default="panda4")
     parser.add_argument("--trials", type=int, default=15, help="seeds per reshape (Table II: 15)")
@@ -60,7 +60,7 @@ def _stats(x: list[float]) -> dict[str, float]:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from tango_planner.bench._robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_name
     from tango_planner.errors import ConvergenceWarning
     from tango_planner.metrics import DensityOptions, make_density
     from tango_planner.robots import default_gamma, get_robot

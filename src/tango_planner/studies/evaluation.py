@@ -10,8 +10,9 @@ is treated alike:
   number of pairs nor on the other planners (planners of one *family* share a seed).
 * **One time parameterization.** The planner's geometric polyline is time-parameterized by
   :func:`evaluate_path`: ``time_parameterize(W, v_max, a_max, TrajectoryOptions(method="stop",
-  max_step=max_step))`` (rest to rest, exactly along the polyline), so no planner's own
-  trajectory code is measured.
+  max_step=max_step, speed=1.0))`` (rest to rest, exactly along the polyline, at the robot's
+  full limits as in the paper, not the planner's default speed), so no planner's own trajectory
+  code is measured.
 * **Scores.** PDF score = minimum true ``p`` over the trajectory samples (≤ ``max_step`` apart);
   the samples are checked against the safe set (``safe``); path length = joint-space Euclidean
   length of the polyline; waypoints = its vertices, start and goal included. The endpoint bound
