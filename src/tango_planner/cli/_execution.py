@@ -195,7 +195,12 @@ def write_files(args: argparse.Namespace, cspace_map: CSpaceMap, res: PlanResult
             raise InputError(f"the sampled trajectory failed the safety re-check "
                              f"({check.message}); nothing written")
         rename = joint_names_map(args, cspace_map)
-        write_trajectory(args.trajectory, st, joint_names=rename)
+        if export_format(args.trajectory) == "mcap":
+            from tango_planner.io.ros2 import write_mcap
+
+            write_mcap(args.trajectory, st, joint_names=rename)
+        else:
+            write_trajectory(args.trajectory, st, joint_names=rename)
         out["trajectory"] = {"file": str(args.trajectory),
                              "format": export_format(args.trajectory), "rate_hz": st.rate_hz,
                              "n_samples": int(st.times.size),

@@ -310,13 +310,13 @@ def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory, *,
                      joint_names: Mapping[str, str] | None = None) -> str:
     """Write sampled trajectory ``st`` to ``path`` (format by extension), atomically.
 
-    ``.mcap`` is ROS 2 output (:func:`tango_planner.io.ros2.write_mcap`: a
-    ``trajectory_msgs/JointTrajectory`` and a ``moveit_msgs/DisplayTrajectory``).
+    ``.mcap`` (ROS 2 messages) is written by :func:`tango_planner.io.ros2.write_mcap`, which
+    builds on this module (``tango plan --trajectory x.mcap`` dispatches to it).
 
     Parameters
     ----------
     path : path-like
-        ``.csv``, ``.json``, ``.yaml``/``.yml`` or ``.mcap``.
+        ``.csv``, ``.json`` or ``.yaml``/``.yml``.
     st : SampledTrajectory
     joint_names : mapping of str to str, optional
         Renaming of joints for the robot's driver, in every format
@@ -331,16 +331,15 @@ def write_trajectory(path: str | os.PathLike[str], st: SampledTrajectory, *,
     Raises
     ------
     InputError
-        Unknown extension, missing folder, or the file cannot be written.
+        Unknown extension (``.mcap``: use :func:`tango_planner.io.ros2.write_mcap`), missing
+        folder, or the file cannot be written.
     """
     fmt = export_format(path)
+    if fmt == "mcap":
+        raise InputError(f"{os.fspath(path)!r}: MCAP files are written by "
+                         "tango_planner.io.ros2.write_mcap (ROS 2 messages)")
     if joint_names:
         st = renamed(st, joint_names)
-    if fmt == "mcap":
-        from tango_planner.io.ros2 import write_mcap
-
-        write_mcap(path, st)
-        return fmt
     p = Path(path)
     if not p.parent.is_dir():
         raise InputError(f"folder {p.parent} of trajectory file {p.name} does not exist")
