@@ -124,8 +124,9 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
     rows = []
     body = [html_paragraph(
         "Trajectories a controller accepts: along the verified polyline, at rest at each "
-        "vertex, each segment timed by Ruckig's time-optimal jerk-limited profile within the "
-        "robot's velocity, acceleration and jerk limits (Franka's published limits for the "
+        "vertex, each segment timed by Ruckig's time-optimal jerk-limited profile within half "
+        "(the default speed, 0.5) of the robot's velocity, acceleration and jerk limits (dashed "
+        "in the plots: Franka's published limits for the "
         "Panda; for planar3 2.175 rad/s, 10 rad/s², 5000 rad/s³, our choice). The samples sent "
         "to the controller (1 kHz CSV) were re-checked with the true metric and "
         "self-collision.")]
