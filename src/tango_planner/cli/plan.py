@@ -171,7 +171,7 @@ def _print_result(res: Any, tau: float, written: dict[str, Any]) -> None:
     print(f"waypoints {res.waypoints.shape[0]}, path length {res.path_length:.4f} rad, "
           f"cost {res.cost:.4f}"
           + (f" (lower bound {res.lower_bound:.4f})" if res.lower_bound is not None else "")
-          + f", regions {list(res.regions)}")
+          + f", regions {' → '.join(str(k) for k in res.regions) or 'none'}")
     if t is not None:
         print(f"trajectory {t.duration_s:.3f} s ({t.method}, speed {t.speed:g}), PDF "
               f"score {res.pdf_score:.4g} (τ = {tau:.4g}), max |q̇|/v "
