@@ -9,8 +9,9 @@ built here, it writes into the demo folder:
 * ``trajectory-<robot>.csv``: the controller-ready samples at 1 kHz (as ``tango plan
   --trajectory``);
 
-and appends an "Execution" section to ``report.html`` that shows the plots, the durations and
-links the pages (a 16 MB Panda page is linked, not embedded).
+and puts an "Execution" section first in ``report.html`` (the Panda plan leads: what a user came
+for, then the paper's study) that shows the plots, the durations and
+links the pages (a 3.5 MB Panda page is linked, not embedded).
 
 The Panda map is a small build (32 bins, 3000 + 3000 draws, ≤ 16 regions: ≈ 25 s here) so the
 demo stays reasonable; ``tango build panda4`` makes the full map.
@@ -118,13 +119,14 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
                 best = c
             if best is not None and best["result"].waypoints.shape[0] >= 3:
                 break
-        cases.append(best if best is not None else c)
+        cases.insert(0, best if best is not None else c)  # the Panda leads the report
     paths: dict[str, str] = {}
     rows = []
     body = [html_paragraph(
         "Trajectories a controller accepts: along the verified polyline, at rest at each "
-        "vertex, each segment timed by Ruckig's time-optimal jerk-limited profile within the "
-        "robot's velocity, acceleration and jerk limits (Franka's published limits for the "
+        "vertex, each segment timed by Ruckig's time-optimal jerk-limited profile within half "
+        "(the default speed, 0.5) of the robot's velocity, acceleration and jerk limits (dashed "
+        "in the plots: Franka's published limits for the "
         "Panda; for planar3 2.175 rad/s, 10 rad/s², 5000 rad/s³, our choice). The samples sent "
         "to the controller (1 kHz CSV) were re-checked with the true metric and "
         "self-collision.")]
@@ -154,6 +156,8 @@ def write_execution(out_dir: Path, planar_map: CSpaceMap, start: Any, goal: Any,
     if not panda:
         body.append(html_paragraph("The Panda part was skipped (--quick or --no-panda); run "
                                    "'tango demo' without them to add it."))
-    append_sections(report, [Section("Execution (jerk-limited, Meshcat)", "".join(body),
-                                     "execution")])
+    title = ("The Panda plan: trajectory, Meshcat view, numbers" if panda
+             else "Execution (jerk-limited, Meshcat)")
+    # what a user came for comes first; the paper's planar3 study follows
+    append_sections(report, [Section(title, "".join(body), "execution")], first=True)
     return paths

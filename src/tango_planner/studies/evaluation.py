@@ -10,8 +10,9 @@ is treated alike:
   number of pairs nor on the other planners (planners of one *family* share a seed).
 * **One time parameterization.** The planner's geometric polyline is time-parameterized by
   :func:`evaluate_path`: ``time_parameterize(W, v_max, a_max, TrajectoryOptions(method="stop",
-  max_step=max_step))`` (rest to rest, exactly along the polyline), so no planner's own
-  trajectory code is measured.
+  max_step=max_step, speed=1.0))`` (rest to rest, exactly along the polyline, at the robot's
+  full limits as in the paper, not the planner's default speed), so no planner's own trajectory
+  code is measured.
 * **Scores.** PDF score = minimum true ``p`` over the trajectory samples (≤ ``max_step`` apart);
   the samples are checked against the safe set (``safe``); path length = joint-space Euclidean
   length of the polyline; waypoints = its vertices, start and goal included. The endpoint bound
@@ -104,7 +105,8 @@ def evaluate_path(waypoints: FloatArray, safe_set: SafeSet, max_step: float = 0.
     robot = safe_set.density.robot
     W = np.asarray(waypoints, dtype=np.float64)
     traj = time_parameterize(W, robot.velocity_limits, robot.acceleration_limits,
-                             TrajectoryOptions(method="stop", max_step=max_step))
+                             TrajectoryOptions(method="stop", max_step=max_step,
+                                               speed=1.0))
     check = verify_path(traj.positions, safe_set)
     length = float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if W.shape[0] > 1 else 0.0
     return PathEvaluation(traj, float(traj.duration_s), float(check.min_p), bool(check.ok),
