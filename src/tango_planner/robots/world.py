@@ -54,6 +54,10 @@ __all__ = ["WORLD_PREFIX", "WorldCollision", "coal_geometry"]
 FloatArray = NDArray[np.float64]
 #: Prefix of the scene objects' geometry names in the world geometry model.
 WORLD_PREFIX = "world/"
+#: Prefix of the attached shapes' geometry names (``attached/<link>/<shape>``); in the checked
+#: pairs an attached shape appears as ``"<link>:<shape>"`` on the robot side, or as
+#: ``"attached/<link>/<shape>"`` on the object side (against a robot link).
+ATTACHED_PREFIX = "attached/"
 
 
 def coal_geometry(obj: SceneObject) -> Any:
@@ -216,13 +220,16 @@ class WorldCollision(BatchedCollisionCheck):
         for g in movable:
             for w in world:
                 geom.addCollisionPair(pin.CollisionPair(g, w))
+        n_attached = _add_attached(pin, model, geom, scene, world, robot_geoms)
         names = [g.name for g in geom.geometryObjects]
         # (robot geometry name, scene object name) of the checked pairs
-        pairs = tuple((names[p.first], names[p.second].removeprefix(WORLD_PREFIX))
+        pairs = tuple((names[p.first].removeprefix(ATTACHED_PREFIX).replace("/", ":", 1)
+                       if names[p.first].startswith(ATTACHED_PREFIX) else names[p.first],
+                       names[p.second].removeprefix(WORLD_PREFIX))
                       for p in geom.collisionPairs)
         kin = robot_collision.kinematics
         pre_filter: _WorldFilter | None = None
-        if kin is not None:
+        if kin is not None and n_attached == 0:  # attached shapes have no capsule: no filter
             filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
                                 scene, margin)
             pre_filter = filt if filt.ok else None
@@ -255,6 +262,41 @@ class WorldCollision(BatchedCollisionCheck):
     #: ``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape ``(dof,)``
     #: (:meth:`~tango_planner.robots.collision.BatchedCollisionCheck.colliding_pairs`).
     colliding_objects = BatchedCollisionCheck.colliding_pairs
+
+
+def _add_attached(pin: Any, model: Any, geom: Any, scene: Scene, world: list[int],
+                  robot_geoms: list[Any]) -> int:
+    """Add the scene's attached shapes to ``geom``, fixed to their link's frame, with their
+    pairs: every attached shape × every world object, and × every robot geometry whose link
+    is not one of its touch links. Returns the number of attached shapes.
+
+    Raises
+    ------
+    InputError
+        An attached object's link is not a frame of the robot model.
+    """
+    n = 0
+    link_of = [str(model.frames[int(g.parentFrame)].name) for g in robot_geoms]
+    for att in scene.attached:
+        if not model.existFrame(att.link):
+            raise InputError(f"object attached to {att.link!r}: the robot has no link of that "
+                             "name (hint: panda_hand for the Panda's gripper)")
+        fid = int(model.getFrameId(att.link))
+        frame = model.frames[fid]
+        touch = set(att.touch_links or ())
+        for obj in att.objects:
+            local = pin.SE3(obj.pose.rotation, np.asarray(obj.pose.position, dtype=np.float64))
+            go = pin.GeometryObject(f"{ATTACHED_PREFIX}{att.link}/{obj.name}",
+                                    int(frame.parentJoint), fid, frame.placement * local,
+                                    coal_geometry(obj))
+            gid = geom.addGeometryObject(go)
+            for w in world:
+                geom.addCollisionPair(pin.CollisionPair(gid, w))
+            for r, link in enumerate(link_of):  # robot geometries are the first ids
+                if link not in touch:
+                    geom.addCollisionPair(pin.CollisionPair(r, gid))
+            n += 1
+    return n
 
 
 def _transform(placement: Any) -> Any:

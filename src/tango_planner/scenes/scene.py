@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import InputError
+from tango_planner.scenes.attached import AttachedObject, attached_from_dict
 
 __all__ = [
     "MESH_SUFFIXES",
@@ -613,11 +614,16 @@ class Scene:
         unique. May be empty.
     name : str
         A label (e.g. the file it came from); part of the value.
+    attached : tuple of AttachedObject
+        Shapes fixed to robot links (:mod:`tango_planner.scenes.attached`; MoveIt's
+        ``AttachedCollisionObject``); part of the value (the fingerprint covers them). Default
+        none.
 
     Raises
     ------
     InputError
-        (Constructor) an element that is not a scene object, or two objects with one name.
+        (Constructor) an element that is not a scene object, or two objects with one name
+        (world and attached shapes share one name space).
 
     Notes
     -----
@@ -627,13 +633,17 @@ class Scene:
 
     objects: tuple[SceneObject, ...] = ()
     name: str = ""
+    attached: tuple[AttachedObject, ...] = ()
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str):
             raise InputError(f"scene name must be a string, got {self.name!r:.80}")
         objs = tuple(self.objects)
+        att = tuple(self.attached)
+        if any(not isinstance(a, AttachedObject) for a in att):
+            raise InputError(f"scene {self.name!r}: attached must be AttachedObject values")
         seen: set[str] = set()
-        for obj in objs:
+        for obj in (*objs, *(o for a in att for o in a.objects)):
             if not isinstance(obj, SceneObject) or type(obj) not in OBJECT_TYPES.values():
                 kinds = [c.__name__ for c in OBJECT_TYPES.values()]
                 raise InputError(f"scene {self.name!r}: objects must be "
@@ -643,14 +653,16 @@ class Scene:
                 raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
                                  "(names must be unique)")
             seen.add(obj.name)
-        n_v = sum(o.embedded_size[0] for o in objs)
-        n_f = sum(o.embedded_size[1] for o in objs)
+        everything = (*objs, *(o for a in att for o in a.objects))
+        n_v = sum(o.embedded_size[0] for o in everything)
+        n_f = sum(o.embedded_size[1] for o in everything)
         if n_v > MAX_MESH_VERTICES or n_f > MAX_MESH_FACES:
             raise InputError(f"scene {self.name!r}: its meshes have {n_v} vertices and {n_f} "
                              f"triangles in all; at most {MAX_MESH_VERTICES} and "
                              f"{MAX_MESH_FACES} are accepted (a map embeds them; simplify the "
                              "meshes)")
         object.__setattr__(self, "objects", objs)
+        object.__setattr__(self, "attached", att)
 
     def __len__(self) -> int:
         return len(self.objects)
@@ -685,8 +697,16 @@ class Scene:
         return {**self._canonical(), "fingerprint": self.fingerprint()}
 
     def _canonical(self) -> dict[str, Any]:
-        return {"format": SCENE_FORMAT, "version": SCENE_VERSION, "name": self.name,
-                "objects": [o.to_dict() for o in self.objects]}
+        out: dict[str, Any] = {"format": SCENE_FORMAT, "version": SCENE_VERSION,
+                               "name": self.name, "objects": [o.to_dict() for o in self.objects]}
+        if self.attached:  # only when present: scenes without any keep their fingerprint
+            out["attached"] = [a.to_dict() for a in self.attached]
+        return out
+
+    @property
+    def is_empty(self) -> bool:
+        """No world objects and no attached objects."""
+        return not self.objects and not self.attached
 
     @cached_property
     def _fingerprint(self) -> str:
@@ -702,10 +722,17 @@ class Scene:
         """Short JSON-safe description (what ``tango info --json`` shows as ``scene``).
 
         Keys: ``name``, ``n_objects``, ``counts`` (per type), ``objects`` (names),
-        ``sha256`` (the :meth:`fingerprint`).
+        ``sha256`` (the :meth:`fingerprint`); ``attached`` (link, shape names, touch links of
+        each) only when the scene has attached objects.
         """
-        return {"name": self.name, "n_objects": len(self.objects), "counts": self.counts(),
-                "objects": list(self.names), "sha256": self.fingerprint()}
+        out: dict[str, Any] = {"name": self.name, "n_objects": len(self.objects),
+                               "counts": self.counts(), "objects": list(self.names),
+                               "sha256": self.fingerprint()}
+        if self.attached:
+            out["attached"] = [{"link": a.link, "objects": list(a.names),
+                                "touch_links": list(a.touch_links or ())}
+                               for a in self.attached]
+        return out
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Scene) and self.fingerprint() == other.fingerprint()
@@ -736,10 +763,10 @@ class Scene:
         """
         if not isinstance(d, Mapping):
             raise InputError(f"scene must be a mapping, got {type(d).__name__}")
-        unknown = set(d) - {"format", "version", "name", "objects", "fingerprint"}
+        unknown = set(d) - {"format", "version", "name", "objects", "attached", "fingerprint"}
         if unknown:
             raise InputError(f"scene has unknown key(s) {', '.join(sorted(map(str, unknown)))} "
-                             "(expected format, version, name, objects, fingerprint)")
+                             "(expected format, version, name, objects, attached, fingerprint)")
         if d.get("format", SCENE_FORMAT) != SCENE_FORMAT:
             raise InputError(f"scene format must be {SCENE_FORMAT!r}, got {d.get('format')!r:.40}")
         version = d.get("version", SCENE_VERSION)
@@ -753,7 +780,11 @@ class Scene:
         if not isinstance(raw, Sequence) or isinstance(raw, (str, bytes)):
             raise InputError(f"scene {name!r}: 'objects' must be a list")
         objects = tuple(object_from_dict(o, i, base_dir) for i, o in enumerate(raw))
-        scene = cls(objects=objects, name=name)
+        raw_att = d.get("attached", [])
+        if not isinstance(raw_att, Sequence) or isinstance(raw_att, (str, bytes)):
+            raise InputError(f"scene {name!r}: 'attached' must be a list")
+        attached = tuple(attached_from_dict(a, i, base_dir) for i, a in enumerate(raw_att))
+        scene = cls(objects=objects, name=name, attached=attached)
         fp = d.get("fingerprint")
         if fp is not None and fp != scene.fingerprint():
             raise InputError(f"scene {name!r}: fingerprint mismatch (recorded {fp!s:.16}…, "
