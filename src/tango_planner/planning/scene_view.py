@@ -1,0 +1,365 @@
+"""A map seen in a query scene: which regions the scene touches, and what is left of them.
+
+A map's regions, graph and density do not depend on the scene (a robot-only map), or were built
+for one scene (a map built with ``--scene``). A query may name another scene; this module makes
+the *view* of the map in that scene, a value the planner plans on like a map:
+
+1. **Index** (:class:`RegionSamples`, once per map, seeded): ``K`` uniform samples per region
+   (rejection from the region's exact bounding box, :func:`~tango_planner.regions.certify.
+   sample_uniform`).
+2. **Touched regions**: the samples are checked against the scene with the batched world
+   collision of the scene's robot (:meth:`Robot.with_scene <tango_planner.robots.Robot.
+   with_scene>`: world objects and attached shapes). A region with a colliding sample is
+   touched.
+3. **Cut**: each touched region gets the IRIS separating planes of its colliding samples
+   (:func:`~tango_planner.regions.iris.separating_hyperplanes`, closed form: the plane through
+   the nearest colliding sample tangent to the region's ellipsoid level set, repeated until
+   every colliding sample is excluded), so the ellipsoid's centre side is kept; the ellipsoid
+   is scaled down to fit, the seed moves to the centre if it was cut off. A region whose
+   ellipsoid centre collides is dropped (inactive, no edges).
+4. **Edges** of cut regions only: an edge keeps its intersection's Chebyshev ball, shrunk to the
+   new planes, when that ball still has radius ≥ ``min_edge_radius`` (closed form; the radius
+   stored is then a lower bound of the intersection's Chebyshev radius); otherwise its
+   edge is dropped (or, with ``edge_lps=True``, its Chebyshev LP is solved again,
+   :func:`~tango_planner.graph.edges.edges_to`). The closed-form witnesses are the old centre and
+   the free samples of both regions. Cutting only shrinks regions, so no new edge can appear.
+
+**Certificates**: the untouched regions keep their certificate (no sample touched the scene,
+and the scene only adds obstacles); the cut regions are **not certified** for the scene
+(:attr:`SceneView.certified_regions` lists the others): ``K`` samples cannot prove a cut region
+free. The planner therefore verifies every returned path densely against the query scene (as it
+always does), repairs what fails, and the RRT-Connect fallback (with the scene's validity)
+covers the rest.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from dataclasses import replace as dc_replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner._rng import as_generator
+from tango_planner.errors import ConfigError, SolverError
+from tango_planner.graph.edges import edges_to
+from tango_planner.graph.region_graph import RegionGraph
+from tango_planner.mapping.cspace_map import CSpaceMap, _check_options, _check_regions
+from tango_planner.metrics.safety import SafeSet
+from tango_planner.regions.certify import sample_uniform
+from tango_planner.regions.iris import ObstacleData, Region, separating_hyperplanes
+from tango_planner.regions.polytope import Ellipsoid, Polytope
+from tango_planner.robots.robot import Robot
+from tango_planner.scenes.scene import Scene
+
+__all__ = ["DEFAULT_SAMPLES_PER_REGION", "RegionSamples", "SceneMap", "SceneView",
+           "SceneViewCache", "scene_view"]
+
+FloatArray = NDArray[np.float64]
+#: Samples per region of the scene index.
+DEFAULT_SAMPLES_PER_REGION = 32
+#: Views kept per session (least recently used dropped first).
+DEFAULT_VIEW_CACHE = 8
+
+
+@dataclass(frozen=True, eq=False)
+class RegionSamples:
+    """``K`` uniform samples in every region of a map (the scene index; read-only).
+
+    Attributes
+    ----------
+    points : ndarray of shape (n_regions · K, dof)
+        Samples, region by region.
+    owner : ndarray of int64, shape (n_regions · K,)
+        The region of each sample.
+    k : int
+        Samples per region.
+    build_s : float
+        Wall time to draw them, s.
+    """
+
+    points: FloatArray
+    owner: NDArray[np.int64]
+    k: int
+    build_s: float = 0.0
+
+    @classmethod
+    def build(cls, cspace_map: CSpaceMap, k: int = DEFAULT_SAMPLES_PER_REGION,
+              rng: Any = 0) -> RegionSamples:
+        """Draw ``k`` samples in each region (seeded by ``rng``).
+
+        Raises
+        ------
+        ConfigError
+            ``k`` below 1.
+        """
+        if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+            raise ConfigError(f"scene index: samples per region must be an integer >= 1, got "
+                              f"{k!r}")
+        t0 = time.perf_counter()
+        gen = as_generator(rng)
+        dof = cspace_map.robot.dof
+        pts = [sample_uniform(r.polytope, k, gen, box=(r.box_lower, r.box_upper))
+               for r in cspace_map.regions]
+        points = np.vstack(pts) if pts else np.zeros((0, dof))
+        owner = np.repeat(np.arange(len(pts), dtype=np.int64), k)
+        points.setflags(write=False)
+        owner.setflags(write=False)
+        return cls(points, owner, k, time.perf_counter() - t0)
+
+
+@dataclass(frozen=True, eq=False)
+class SceneMap(CSpaceMap):
+    """A :class:`~tango_planner.mapping.cspace_map.CSpaceMap` seen in a query scene (what
+    :func:`scene_view` returns inside its :class:`SceneView`): the scene's robot and safe set,
+    the cut regions and their graph. Unlike a built map its graph may have dropped regions, and
+    its cut regions carry their build certificate, which does not hold for the scene (see
+    :attr:`SceneView.certified_regions`)."""
+
+    def __post_init__(self) -> None:
+        _check_options(self)
+        _check_regions(self)
+        if self.graph.n_regions != len(self.regions):
+            raise ConfigError("scene map: the graph's regions are not the map's")
+
+
+@dataclass(frozen=True, eq=False)
+class SceneView:
+    """The map in one scene.
+
+    Attributes
+    ----------
+    scene : Scene or None
+        The query scene (``None``: no scene).
+    map : CSpaceMap
+        What the planner plans on: the scene's robot and safe set, the cut regions, their graph
+        (the map itself when the scene touches nothing and the robot is the map's).
+    touched : tuple of int
+        Regions with a colliding sample (cut or dropped).
+    dropped : tuple of int
+        Regions whose ellipsoid centre collides (inactive in the view's graph).
+    certified_regions : tuple of int
+        Regions whose build certificate still holds in the scene (the untouched ones).
+    timings : dict of str to float
+        ``robot_s`` (world model), ``check_s`` (samples against the scene), ``cut_s``,
+        ``edges_s``, ``total_s``; as counts ``n_edge_lps`` (edges re-solved by LP),
+        ``n_edge_lps_kept`` (of those, kept) and ``n_edges_dropped``.
+    """
+
+    scene: Scene | None
+    map: CSpaceMap
+    touched: tuple[int, ...]
+    dropped: tuple[int, ...]
+    certified_regions: tuple[int, ...]
+    timings: dict[str, float] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        """``{"sha256", "n_objects", "n_attached", "n_regions", "n_touched", "n_dropped",
+        "n_certified"}`` (``None`` without a scene)."""
+        s = self.scene
+        n = len(self.map.regions)
+        return {"sha256": None if s is None else s.fingerprint(),
+                "n_objects": 0 if s is None else len(s.objects),
+                "n_attached": 0 if s is None else sum(len(a.objects) for a in s.attached),
+                "n_regions": n, "n_touched": len(self.touched), "n_dropped": len(self.dropped),
+                "n_certified": len(self.certified_regions)}
+
+
+def scene_robot(robot: Robot, scene: Scene | None) -> Robot:
+    """The map's robot checked against ``scene`` (an empty scene or ``None``: no scene)."""
+    return robot.with_scene(None if scene is None or scene.is_empty else scene)
+
+
+def _cut_region(reg: Region, bad: FloatArray, lower: FloatArray, upper: FloatArray,
+                margin: float) -> Region | None:
+    """``reg`` cut by the separating planes of the colliding samples ``bad`` (None: the
+    ellipsoid centre is not separable, the region is dropped)."""
+    E = reg.ellipsoid
+    try:
+        A_new, b_new = separating_hyperplanes(E, ObstacleData.build(bad, [], lower, upper),
+                                              margin)
+    except SolverError:
+        return None
+    if A_new.shape[0] == 0:
+        return reg
+    # the ellipsoid fits a·x ≤ b iff a·d + ‖Cᵀa‖ ≤ b: scale it down to fit every new plane
+    slack = b_new - A_new @ E.d
+    reach = np.linalg.norm(A_new @ E.C, axis=1)
+    scale = float(np.min(np.where(reach > 0, slack / np.maximum(reach, 1e-300), np.inf)))
+    if not scale > 1e-9:
+        return None
+    ell = E if scale >= 1.0 else Ellipsoid(E.C * scale, E.d)
+    P = Polytope(np.vstack([reg.polytope.A, A_new]), np.concatenate([reg.polytope.b, b_new]))
+    seed = reg.seed if np.all(A_new @ reg.seed <= b_new) else E.d
+    return dc_replace(reg, polytope=P, ellipsoid=ell, seed=seed)
+
+
+def _inner_radius(P: Polytope, x: FloatArray) -> FloatArray:
+    """Radius of the largest ball around each row of ``x`` ``(k, n)`` inside ``P`` (unit rows;
+    negative outside), shape ``(k,)``."""
+    return np.min(P.b[None, :] - x @ P.A.T, axis=1)
+
+
+def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[FloatArray,
+               FloatArray]], dropped: set[int], free: dict[int, FloatArray], edge_lps: bool
+               ) -> tuple[RegionGraph, int, int]:
+    """The graph of ``polys`` (cut regions' planes in ``new_rows``), edges of cut regions
+    kept in closed form or (``edge_lps``) re-solved, else dropped; returns the graph, the
+    number of LPs solved and of edges they kept.
+
+    Closed form: the best of the old Chebyshev centre and the free samples of both regions
+    (``free``), by the radius of the ball around it inside both polytopes."""
+    E, C, R = np.array(g.edges), np.array(g.centers), np.array(g.radii)
+    keep = np.ones(E.shape[0], dtype=bool)
+    lo, hi = g.lower, g.upper
+    n_lp = n_lp_kept = 0
+    for e in range(E.shape[0]):
+        i, j = int(E[e, 0]), int(E[e, 1])
+        if i in dropped or j in dropped:
+            keep[e] = False
+            continue
+        if i not in new_rows and j not in new_rows:
+            continue
+        cand = np.vstack([C[e][None], free.get(i, C[e][None]), free.get(j, C[e][None])])
+        rad = np.minimum(_inner_radius(polys[i], cand), _inner_radius(polys[j], cand))
+        best = int(np.argmax(rad))
+        if rad[best] >= g.min_radius:
+            C[e], R[e] = cand[best], rad[best]
+            continue
+        if not edge_lps:
+            keep[e] = False
+            continue
+        n_lp += 1
+        nb, cs, rs = edges_to(i, polys, lo, hi, np.array([j], dtype=np.int64), g.min_radius)
+        if nb.size:
+            C[e], R[e] = cs[0], rs[0]
+            n_lp_kept += 1
+        else:
+            keep[e] = False
+    active = np.array(g.is_active)
+    active[list(dropped)] = False
+    graph = RegionGraph(regions=tuple(polys), edges=E[keep], centers=C[keep], radii=R[keep],
+                        box_lower=lo, box_upper=hi, min_radius=g.min_radius, active=active)
+    return graph, n_lp, n_lp_kept
+
+
+def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSamples, *,
+               edge_lps: bool = False) -> SceneView:
+    """The map in ``scene``: its regions checked on ``samples`` and cut (module notes).
+
+    Parameters
+    ----------
+    cspace_map : CSpaceMap
+        Never modified.
+    scene : Scene or None
+        The query scene (replaces the map's own scene, if it has one).
+    samples : RegionSamples
+        The map's scene index (:meth:`RegionSamples.build`).
+    edge_lps : bool
+        Re-solve the Chebyshev LP of an edge of a cut region that no closed-form witness keeps
+        (default False: such an edge is dropped; the fallback covers lost connections).
+
+    Returns
+    -------
+    SceneView
+
+    Raises
+    ------
+    ConfigError
+        The robot has no collision geometry (planar robots) while the scene is not empty, or
+        samples of another map.
+    """
+    t0 = time.perf_counter()
+    m = cspace_map
+    n = len(m.regions)
+    if samples.owner.shape[0] != n * samples.k:
+        raise ConfigError("scene index: the samples belong to another map")
+    robot = scene_robot(m.robot, scene)
+    timings: dict[str, float] = {"robot_s": time.perf_counter() - t0}
+    if robot is m.robot:
+        timings["total_s"] = timings["robot_s"]
+        return SceneView(scene, m, (), (), tuple(range(n)), timings)
+    t1 = time.perf_counter()
+    hit = (robot.world.in_collision(samples.points) if robot.world is not None and n
+           else np.zeros(samples.owner.shape[0], dtype=bool))
+    timings["check_s"] = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    regions = list(m.regions)
+    new_rows: dict[int, tuple[FloatArray, FloatArray]] = {}
+    dropped: set[int] = set()
+    touched = np.unique(samples.owner[hit]).astype(int)
+    lower, upper = m.robot.lower, m.robot.upper
+    for k in touched.tolist():
+        cut = _cut_region(regions[k], samples.points[hit & (samples.owner == k)], lower, upper,
+                          m.options.iris.margin)
+        if cut is None:
+            dropped.add(k)
+            continue
+        old = regions[k].polytope.n_faces
+        new_rows[k] = (cut.polytope.A[old:], cut.polytope.b[old:])
+        regions[k] = cut
+    timings["cut_s"] = time.perf_counter() - t2
+    t3 = time.perf_counter()
+    free = {k: samples.points[~hit & (samples.owner == k)] for k in new_rows}
+    graph, n_lp, n_kept = _cut_edges(m.graph, [r.polytope for r in regions], new_rows, dropped,
+                                     free, edge_lps)
+    timings["edges_s"] = time.perf_counter() - t3
+    timings["n_edge_lps"] = float(n_lp)
+    timings["n_edge_lps_kept"] = float(n_kept)
+    timings["n_edges_dropped"] = float(m.graph.n_edges - graph.n_edges)
+    density = dc_replace(m.density, robot=robot)
+    safe = SafeSet(density=density, tau=m.safe_set.tau, tau_quantile=m.safe_set.tau_quantile)
+    view_map = SceneMap(robot=robot, safe_set=safe, options=m.options, tau_build=m.tau_build,
+                        tt_cores=m.tt_cores, obstacle_points=m.obstacle_points,
+                        obstacle_hulls=m.obstacle_hulls, regions=tuple(regions), graph=graph,
+                        report=m.report, seed=m.seed)
+    certified = tuple(k for k in range(n) if k not in set(touched.tolist()))
+    timings["total_s"] = time.perf_counter() - t0
+    return SceneView(scene, view_map, tuple(touched.tolist()), tuple(sorted(dropped)),
+                     certified, timings)
+
+
+class SceneViewCache:
+    """A bounded, thread-safe least-recently-used cache of values per scene fingerprint
+    (a session keeps its scene views, and the planners on them, here).
+
+    Parameters
+    ----------
+    max_size : int
+        Most entries kept (≥ 1).
+
+    Raises
+    ------
+    ConfigError
+        ``max_size`` below 1.
+    """
+
+    def __init__(self, max_size: int = DEFAULT_VIEW_CACHE) -> None:
+        if isinstance(max_size, bool) or not isinstance(max_size, int) or max_size < 1:
+            raise ConfigError(f"scene view cache: max_size must be an integer >= 1, got "
+                              f"{max_size!r}")
+        self.max_size = max_size
+        self._items: OrderedDict[str, Any] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def get(self, key: str, make: Any) -> Any:
+        """The value for ``key``, made by ``make()`` on a miss (made outside the lock; a race
+        keeps the first value stored)."""
+        with self._lock:
+            if key in self._items:
+                self._items.move_to_end(key)
+                return self._items[key]
+        value = make()
+        with self._lock:
+            value = self._items.setdefault(key, value)
+            self._items.move_to_end(key)
+            while len(self._items) > self.max_size:
+                self._items.popitem(last=False)
+        return value
