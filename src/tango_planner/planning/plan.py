@@ -311,6 +311,12 @@ class PlanResult:
         ``"rrtconnect-bridge"`` or ``"rrtconnect"`` (see :mod:`~tango_planner.planning.session`).
     graph_status : str or None
         The graph planner's status when the fallback ran (e.g. ``"no_path"``), else None.
+    scene : dict or None
+        The scene the answer was planned and verified in (set by the session, see
+        :meth:`SceneView.to_json <tango_planner.planning.scene_view.SceneView.to_json>`):
+        ``sha256`` (its fingerprint), ``n_objects``, ``n_attached``, region counts and
+        ``regions_certified`` (every map region of the path is certified for the scene);
+        ``None``: planned without a scene.
     """
 
     success: bool
@@ -334,6 +340,7 @@ class PlanResult:
     robot: str = ""
     fallback: str | None = None
     graph_status: str | None = None
+    scene: dict[str, Any] | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", PlanStatus(self.status))
@@ -385,6 +392,7 @@ class PlanResult:
             "smoothed": self.smoothed,
             "fallback": self.fallback,
             "graph_status": self.graph_status,
+            "scene": self.scene,
         })
 
 

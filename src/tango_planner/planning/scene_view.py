@@ -157,16 +157,22 @@ class SceneView:
     certified_regions: tuple[int, ...]
     timings: dict[str, float] = field(default_factory=dict)
 
-    def to_json(self) -> dict[str, Any]:
-        """``{"sha256", "n_objects", "n_attached", "n_regions", "n_touched", "n_dropped",
-        "n_certified"}`` (``None`` without a scene)."""
+    def to_json(self, path_regions: tuple[int, ...] = ()) -> dict[str, Any] | None:
+        """The answer's ``scene`` object (``None`` without a scene): ``sha256``, ``n_objects``,
+        ``n_attached``, ``n_regions``, ``n_touched``, ``n_dropped``,
+        ``n_certified_regions`` and ``regions_certified`` (every map region of
+        ``path_regions`` is among :attr:`certified_regions`; query-local regions, index ≥
+        ``n_regions``, are certified when grown)."""
         s = self.scene
+        if s is None:
+            return None
         n = len(self.map.regions)
-        return {"sha256": None if s is None else s.fingerprint(),
-                "n_objects": 0 if s is None else len(s.objects),
-                "n_attached": 0 if s is None else sum(len(a.objects) for a in s.attached),
+        ok = set(self.certified_regions)
+        return {"sha256": s.fingerprint(), "n_objects": len(s.objects),
+                "n_attached": sum(len(a.objects) for a in s.attached),
                 "n_regions": n, "n_touched": len(self.touched), "n_dropped": len(self.dropped),
-                "n_certified": len(self.certified_regions)}
+                "n_certified_regions": len(ok),
+                "regions_certified": all(k in ok or k >= n for k in path_regions)}
 
 
 def scene_robot(robot: Robot, scene: Scene | None) -> Robot:

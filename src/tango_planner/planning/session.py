@@ -41,6 +41,7 @@ import dataclasses
 import os
 import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -57,8 +58,12 @@ from tango_planner.planning.gcs import GcsWorkspace
 from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
+from tango_planner.planning.scene_view import SceneView
+from tango_planner.planning.session_scenes import SessionScenes
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
+from tango_planner.scenes.diff import SceneDiff
+from tango_planner.scenes.scene import Scene
 
 __all__ = ["Planner", "SessionResult", "jsonable", "plan"]
 
@@ -160,6 +165,7 @@ class Planner:
         self._gcs_workspace: GcsWorkspace | None = None
         self._labels: NDArray[np.int64] | None = None
         self._ompl_spaces = OmplSpaceCache(max_size=1)  # the fallback's OMPL space, set up once
+        self._scenes = SessionScenes(cspace_map)  # the session scene and the scene views
         if warm:
             self.warm_up()
 
@@ -246,9 +252,40 @@ class Planner:
                 "n_fallbacks": self._n_fallbacks,
                 "uptime_s": time.time() - self._started}
 
+    # ------------------------------------------------------------------------------ scene
+    @property
+    def scene(self) -> Scene | None:
+        """The session's current scene (initially the map's own scene, if it has one)."""
+        return self._scenes.scene
+
+    def set_scene(self, scene: Scene | None) -> Scene | None:
+        """Replace the session scene (``None``: the map's own scene); returns it.
+
+        Raises
+        ------
+        InputError
+            Not a Scene (or None).
+        """
+        return self._scenes.set(scene)
+
+    def update_scene(self, diff: SceneDiff | Mapping[str, Any]) -> Scene | None:
+        """Apply a planning-scene diff (:class:`~tango_planner.scenes.diff.SceneDiff`, or its
+        mapping / a MoveIt ``PlanningScene`` diff) to the session scene; returns the new scene.
+
+        Raises
+        ------
+        InputError
+            A malformed diff, or one naming objects the scene does not have.
+        """
+        return self._scenes.update(diff)
+
+    def scene_view(self, scene: Scene | None = None) -> SceneView:
+        """The map seen in ``scene`` (default: the session scene), cached per fingerprint."""
+        return self._scenes.view(self._scenes.scene if scene is None else scene)
+
     # ------------------------------------------------------------------------------ queries
-    def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None
-             ) -> PlanResult:
+    def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None, *,
+             scene: Scene | None = None) -> PlanResult:
         """Answer one query: the graph planner, then the fallback if the graph misses it.
 
         Parameters
@@ -258,6 +295,11 @@ class Planner:
         options : PlanOptions, optional
             Defaults to the session's options (resolved for the map's robot; ``fallback``
             included).
+        scene : Scene, optional
+            Plan and verify in this scene (default: the session scene, :attr:`scene`). Another
+            scene than the map's own is planned on the map's view in it
+            (:mod:`~tango_planner.planning.scene_view`, cached per fingerprint); the answer's
+            ``scene`` names it.
 
         Returns
         -------
@@ -272,6 +314,16 @@ class Planner:
         ConfigError
             Invalid options.
         """
+        sc = self._scenes.scene if scene is None else scene
+        if not self._scenes.is_own(sc):
+            view = self._scenes.view(sc)
+            inner: Planner = self._scenes.planner(view, lambda: Planner(
+                view.map, self.options, warm=True))
+            out = inner.plan(start, goal, options)
+            with self._count_lock:
+                self._n_queries += 1
+                self._n_fallbacks += out.fallback is not None
+            return dataclasses.replace(out, scene=view.to_json(tuple(out.regions)))
         opts = self.options if options is None else options.resolved(self.map)
         res = self.workspace().plan(start, goal, opts)
         status = _status(res)
@@ -282,6 +334,8 @@ class Planner:
         with self._count_lock:
             self._n_queries += 1
             self._n_fallbacks += out.fallback is not None
+        if sc is not None:
+            out = dataclasses.replace(out, scene=self._scenes.own_json(sc, tuple(out.regions)))
         return out
 
     # ---------------------------------------------------------------------------- fallback
@@ -488,8 +542,8 @@ class Planner:
 
 
 def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
-         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None
-         ) -> PlanResult:
+         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None,
+         scene: Scene | None = None) -> PlanResult:
     """Plan a verified, time-parameterized path from ``start`` to ``goal`` on a map.
 
     One query of a fresh :class:`Planner`: ``plan(m, s, g, opts)`` is
@@ -509,6 +563,8 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
         <tango_planner.planning.plan.PlanOptions.resolved>`).
     workspace : PlanningWorkspace, optional
         Reuse a planning workspace across queries (one per thread).
+    scene : Scene, optional
+        Plan in this scene (default: the map's own scene, if any; see :meth:`Planner.plan`).
 
     Returns
     -------
@@ -524,4 +580,5 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     ConfigError
         Invalid options, or a workspace of another map.
     """
-    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(start, goal)
+    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(start, goal,
+                                                                           scene=scene)
