@@ -1,7 +1,9 @@
 """``tango plan MAP --queries FILE.jsonl``: many queries in one process, one result per line.
 
 Input: one JSON object per line, ``{"start": [...], "goal": [...], "id": ...}`` (``id`` is
-optional and echoed back; ``start``/``goal`` may also be ``"q1,q2,..."`` strings); blank lines
+optional and echoed back; ``start``/``goal`` may also be ``"q1,q2,..."`` strings; an optional
+``"scene"``, a scene file path or an inline scene object, plans that line in that scene,
+:mod:`tango_planner.cli._scene`); blank lines
 are skipped; ``-`` reads standard input. Output: one compact JSON object per query line, in input
 order, flushed as it is answered: the ``tango plan --json`` object
 (:meth:`PlanResult.to_json <tango_planner.planning.plan.PlanResult.to_json>`) plus ``id`` and
@@ -39,7 +41,7 @@ _INVALID: dict[str, Any] = {
     "goal": None, "waypoints": [], "n_waypoints": 0, "trajectory": None, "pdf_score": None,
     "path_length": None, "cost": None, "lower_bound": None, "plan_time_s": 0.0,
     "timings_s": {}, "regions": [], "n_repairs": 0, "attached": {}, "n_verified_samples": 0,
-    "smoothed": False, "fallback": None, "graph_status": None}
+    "smoothed": False, "fallback": None, "graph_status": None, "scene": None}
 
 
 def _vector(value: Any, what: str) -> np.ndarray:
@@ -75,9 +77,10 @@ def parse_query(line: str) -> tuple[Any, np.ndarray, np.ndarray]:
     qid = obj.get("id")
     if not (qid is None or isinstance(qid, (str, int, float))) or isinstance(qid, bool):
         raise InputError("'id' must be a string or a number")
-    unknown = sorted(set(obj) - {"start", "goal", "id"})
+    unknown = sorted(set(obj) - {"start", "goal", "id", "scene"})
     if unknown:
-        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' and optional 'id'")
+        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' and optional 'id', "
+                         "'scene'")
     for key in ("start", "goal"):
         if key not in obj:
             raise InputError(f"missing '{key}'")
@@ -113,9 +116,11 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
     InputError
         The file cannot be read (before any result is written, if it does not exist).
     """
+    from tango_planner.cli._scene import SceneFiles, line_scene
     from tango_planner.planning.session import jsonable
 
     robot = planner.map.robot.name
+    scenes = SceneFiles(planner.map.robot)  # a line's "scene": a file (read once) or an object
     n = solved = invalid = 0
     lines = _lines(path)
     for i, line in lines:
@@ -124,7 +129,8 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
         t0 = time.perf_counter()
         try:
             qid, s, g = parse_query(line)
-            res = planner.plan(s, g, options)
+            sc = line_scene(line, scenes)
+            res = planner.plan(s, g, options, **({} if sc is None else {"scene": sc}))
             obj = {"id": qid, "line": i, **res.to_json()}
             solved += bool(res.success)
         except (InputError, ConfigError) as exc:

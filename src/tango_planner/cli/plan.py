@@ -59,6 +59,9 @@ def register(sub: Any) -> None:
     from tango_planner.cli import _execution
 
     _execution.add_arguments(p)
+    from tango_planner.cli._scene import add_scene_argument
+
+    add_scene_argument(p)
     p.set_defaults(handler=run)
 
 
@@ -89,6 +92,10 @@ def run(args: argparse.Namespace) -> int:
         goal = parse_vector(args.goal, "goal")
         _execution.validate(args, m, start, goal)
     planner = Planner(m, plan_options(args))
+    if args.scene is not None:
+        from tango_planner.cli._scene import scene_file
+
+        planner.set_scene(scene_file(args.scene, m.robot))
     if args.queries is not None:
         planner.warm_query()
         return _batch(args, planner)

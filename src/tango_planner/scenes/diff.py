@@ -39,7 +39,7 @@ from tango_planner.errors import InputError
 from tango_planner.scenes.attached import AttachedObject, attached_from_dict
 from tango_planner.scenes.scene import Pose, Scene, SceneObject, object_from_dict
 
-__all__ = ["SceneDiff"]
+__all__ = ["SceneDiff", "scene_from_document"]
 
 #: ``moveit_msgs/CollisionObject`` operation constants.
 _OPERATIONS = {0: "add", 1: "remove", 2: "append", 3: "move"}
@@ -307,3 +307,30 @@ def _moveit_move(co: Mapping[str, Any], oid: str) -> list[tuple[str, Pose]]:
         return [(oid, pose)]
     return [(f"{oid}/{k}", outer.compose(_moveit_pose(p, f"object {oid}/{k}")))
             for k, p in enumerate(inner)]
+
+
+def scene_from_document(doc: Any, *, base_dir: str | Path | None = None,
+                        base_frame: str | None = None) -> Scene:
+    """A full scene from a parsed document: the project scene mapping (``objects``, optional
+    ``attached``) or a MoveIt ``PlanningScene`` (``world.collision_objects`` and
+    ``robot_state.attached_collision_objects``; objects marked REMOVE are skipped).
+
+    Raises
+    ------
+    InputError
+        Neither format, or malformed contents (the message names the object).
+    """
+    from tango_planner.scenes.loading import scene_from_moveit
+
+    if not isinstance(doc, Mapping):
+        raise InputError(f"scene must be a mapping (a tango scene with 'objects' or a MoveIt "
+                         f"planning scene with 'world'), got {type(doc).__name__}")
+    if "world" not in doc and "collision_objects" not in doc and "robot_state" not in doc:
+        return Scene.from_dict(doc, base_dir=base_dir)
+    world = scene_from_moveit({k: v for k, v in doc.items() if k != "robot_state"},
+                              base_dir=base_dir or ".", base_frame=base_frame)
+    state = doc.get("robot_state")
+    if not state:
+        return world
+    attached = _from_moveit({"robot_state": state}, base_dir, base_frame).attach
+    return SceneDiff(attach=attached).apply(world)

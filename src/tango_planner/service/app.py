@@ -8,6 +8,9 @@ Endpoints (the contract of the README's "Planning service" section):
   ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
 * ``GET /map`` — the ``tango info --json`` object of the served map.
 * ``GET /health`` — ``{"status": "ok", ...}``: robot, map size, queries answered, uptime.
+* ``GET /scene``, ``PUT /scene``, ``PATCH /scene`` — the session scene, replaced or updated
+  by a planning-scene diff (:mod:`~tango_planner.service.scene_routes`); ``POST /plan`` takes
+  an optional ``"scene"`` of its own.
 * ``GET /docs``, ``GET /openapi.json`` — the generated OpenAPI description. The Swagger UI page
   loads its JavaScript, CSS and icon from this server (``/static/swagger-ui/...``, the files of
   the pinned ``swagger-ui-bundle-v2`` package), not from a CDN, so it works offline (FastAPI's
@@ -33,6 +36,7 @@ import sys
 from typing import Annotated, Any
 
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.service.scene_routes import add_scene_routes, request_scene
 
 __all__ = ["DEFAULT_MAX_BODY_BYTES", "create_app", "is_loopback", "serve"]
 
@@ -191,6 +195,7 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
     _add_local_docs(app)
     _add_error_handlers(app)
     _add_routes(app, planner, *_models(m))
+    add_scene_routes(app, planner)
     app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
     return app
 
@@ -213,6 +218,9 @@ def _models(m: Any) -> tuple[Any, Any, Any]:
                               f"rad ({', '.join(robot.joint_names)})")
         goal: Vector = Field(description="goal configuration (rad)")
         id: str | int | None = Field(default=None, description="echoed back in the result")
+        scene: dict[str, Any] | None = Field(
+            default=None, description="plan in this scene (a tango scene object or a MoveIt "
+            "planning scene) instead of the session scene (PUT/PATCH /scene)")
 
     class PlanResponse(BaseModel):
         """The ``tango plan --json`` object plus ``id`` (main fields; all in docs/json.md)."""
@@ -290,8 +298,10 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
         """A verified path from ``start`` to ``goal``: status 200 whatever the planning status
         (``solved``, ``start_unsafe``, ``no_path``, ...); 422 for invalid configurations."""
         try:
+            sc = None if query.scene is None else request_scene(planner, query.scene)
             res = planner.plan(np.asarray(query.start, dtype=np.float64),
-                               np.asarray(query.goal, dtype=np.float64))
+                               np.asarray(query.goal, dtype=np.float64),
+                               **({} if sc is None else {"scene": sc}))
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection

@@ -1,0 +1,304 @@
+"""A map that serves any scene (issue 23): scenes given with the query, session scenes updated by
+diffs, attached objects.
+
+Ground truth: every returned path is re-checked independently, densely (≤ 0.005 rad) against its
+own scene with ``robot.with_scene(scene)`` (self and world collision, limits, p ≥ τ); attached
+shapes are checked against a brute-force pinocchio + coal loop; diff results against the
+equivalent full scene.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+import pytest
+
+from tango_planner.cli import main
+from tango_planner.errors import InputError
+from tango_planner.mapping import load_map
+from tango_planner.metrics.safety import SafeSet
+from tango_planner.planning import Planner
+from tango_planner.planning.session import plan
+from tango_planner.planning.verify import densify
+from tango_planner.scenes import AttachedObject, Box, Cylinder, Pose, Scene, SceneDiff, Sphere
+
+PANDA4_BUILD = ["--seed", "0", "--quiet", "--n-good", "4000", "--n-bad", "4000", "--n-seeds",
+                "150", "--n-obstacles", "1000", "--max-regions", "15", "--epsilon", "0.05",
+                "--max-failed-seeds", "15", "--workers", "1"]
+TIMINGS = {"plan_time_s", "timings_s"}
+HELD = AttachedObject("panda_hand", (Box("held", [0.1, 0.1, 0.1], Pose([0.0, 0.0, 0.16])),))
+
+
+@pytest.fixture(scope="module")
+def panda4(tmp_path_factory):
+    """(path, map) of a small robot-only panda4 map built here."""
+    path = tmp_path_factory.mktemp("scenes") / "panda4.tmap"
+    assert main(["build", "panda4", "-o", str(path), *PANDA4_BUILD]) == 0
+    return path, load_map(path)
+
+
+def _recheck(m: Any, scene: Scene | None, waypoints: np.ndarray) -> None:
+    """Independent dense re-check of a polyline in ``scene``: limits, p ≥ τ, no collision."""
+    robot = m.robot.with_scene(scene)
+    w = np.asarray(waypoints, dtype=np.float64)
+    parts = [w[:1]]
+    for a, b in zip(w[:-1], w[1:], strict=True):  # Euclidean steps ≤ 0.005 rad
+        k = max(1, math.ceil(np.linalg.norm(b - a) / 0.005))
+        parts.append(a + np.linspace(0.0, 1.0, k + 1)[1:, None] * (b - a))
+    pts = np.vstack(parts)
+    assert np.linalg.norm(np.diff(pts, axis=0), axis=1).max() <= 0.005 + 1e-12
+    assert np.all(robot.within_limits(pts))
+    assert not np.any(robot.in_collision(pts)), "the path collides with its scene"
+    safe = SafeSet(density=replace(m.density, robot=robot), tau=m.safe_set.tau)
+    assert np.all(safe.density(pts) >= m.safe_set.tau)
+
+
+def _blocking_box(m: Any, s: np.ndarray, g: np.ndarray, path: np.ndarray, seed: int,
+                  name: str) -> Scene:
+    """A seeded 10-cm box that the scene-free path passes through, away from start and goal."""
+    rng = np.random.default_rng(seed)
+    dense = densify(path, 0.005)
+    for _ in range(2000):
+        sc = Scene((Box(name, [0.1, 0.1, 0.1], Pose(rng.uniform([-0.6, -0.6, 0.05],
+                                                                 [0.6, 0.6, 0.9]))),))
+        robot = m.robot.with_scene(sc)
+        if not robot.in_collision(np.vstack([s, g])).any() and robot.in_collision(dense).any():
+            return sc
+    raise AssertionError("no blocking box found")
+
+
+def _pair(m: Any) -> tuple[np.ndarray, np.ndarray]:
+    return np.array(m.regions[0].seed), np.array(m.regions[-1].seed)
+
+
+# ------------------------------------------------------------------------------- diffs
+def test_diffs_give_the_fingerprint_of_the_full_scene():
+    a = Box("a", [0.1, 0.2, 0.3], Pose([0.5, 0.0, 0.2]))
+    b = Sphere("b", 0.05, Pose([0.3, 0.3, 0.3]))
+    c = Cylinder("c", 0.04, 0.3, Pose([0.4, -0.3, 0.2]))
+    base = Scene((a, b), name="cell")
+    moved = Pose([0.6, 0.1, 0.2], [0.0, 0.0, 0.38268343, 0.92387953])
+    got = SceneDiff(add=(c,), move=(("a", moved),), remove=("b",), attach=(HELD,)).apply(base)
+    want = Scene((replace(a, pose=moved), c), name="cell", attached=(HELD,))
+    assert got.fingerprint() == want.fingerprint() and got == want
+    # the same diff as a MoveIt PlanningScene diff
+    moveit = {"world": {"collision_objects": [
+        {"id": "b", "operation": "REMOVE"},
+        {"id": "c", "operation": 0, "primitives": [{"type": "cylinder", "dimensions": [0.3, 0.04]}],
+         "primitive_poses": [{"position": [0.4, -0.3, 0.2]}]},
+        {"id": "a", "operation": "MOVE", "pose": {"position": [0.6, 0.1, 0.2],
+                                                  "orientation": [0, 0, 0.38268343, 0.92387953]}}]},
+        "robot_state": {"attached_collision_objects": [{"link_name": "panda_hand", "object": {
+            "id": "held", "primitives": [{"type": "box", "dimensions": [0.1, 0.1, 0.1]}],
+            "primitive_poses": [{"position": [0, 0, 0.16]}]}}]}}
+    assert SceneDiff.from_dict(moveit).apply(base) == want
+    # detach gives back the scene without the attached object; the round trip keeps the value
+    assert SceneDiff(detach=("held",)).apply(want) == Scene(want.objects, name="cell")
+    assert SceneDiff(detach=("panda_hand",)).apply(want) == Scene(want.objects, name="cell")
+    assert Scene.from_dict(json.loads(json.dumps(want.to_dict()))) == want
+    # adding an existing name replaces it in place
+    a2 = Box("a", [0.2, 0.2, 0.2], Pose([0.1, 0.1, 0.1]))
+    assert SceneDiff(add=(a2,)).apply(base).objects == (a2, b)
+    # a scene without attached objects keeps its fingerprint format (no "attached" key)
+    assert "attached" not in base.to_dict()
+    with pytest.raises(InputError, match="no such world object"):
+        SceneDiff(remove=("nope",)).apply(base)
+    with pytest.raises(InputError, match="cannot detach"):
+        SceneDiff(detach=("nope",)).apply(base)
+    with pytest.raises(InputError, match="unknown key"):
+        SceneDiff.from_dict({"ad": []})
+
+
+# ----------------------------------------------------------------------- attached objects
+def _brute_in_collision(robot: Any, scene: Scene, q: np.ndarray) -> bool:
+    """World collision at ``q`` by a plain pinocchio + coal loop over every pair."""
+    import coal
+    import pinocchio as pin
+
+    coll = robot.collision
+    model, gm = coll.model, coll.geom_model
+    data, gd = model.createData(), pin.GeometryData(gm)
+    pin.forwardKinematics(model, data, q)
+    pin.updateFramePlacements(model, data)
+    pin.updateGeometryPlacements(model, data, gm, gd)
+
+    def tf(M: Any) -> Any:
+        return coal.Transform3s(np.asarray(M.rotation), np.asarray(M.translation))
+
+    def hit(g1: Any, M1: Any, g2: Any, M2: Any) -> bool:
+        req = coal.CollisionRequest()  # pinocchio's settings (a touching pair, distance 0,
+        req.enable_contact = False  # is a contact or not depending on them)
+        req.num_max_contacts = 1
+        return coal.collide(g1, tf(M1), g2, tf(M2), req, coal.CollisionResult()) > 0
+
+    world = [(o.coal_geometry(), pin.SE3(o.pose.rotation, o.pose.position))
+             for o in scene.objects]
+    held = []
+    for att in scene.attached:
+        link = data.oMf[model.getFrameId(att.link)]
+        held += [(o.coal_geometry(), link * pin.SE3(o.pose.rotation, o.pose.position),
+                  set(att.touch_links)) for o in att.objects]
+    for g, M, touch in held:
+        if any(hit(g, M, w, Mw) for w, Mw in world):
+            return True
+        for k, go in enumerate(gm.geometryObjects):
+            # robot geometry first, the order of the world model's pairs
+            if model.frames[go.parentFrame].name not in touch and hit(go.geometry, gd.oMg[k],
+                                                                        g, M):
+                return True
+    for k, go in enumerate(gm.geometryObjects):
+        if go.parentJoint != 0 and any(hit(go.geometry, gd.oMg[k], w, Mw) for w, Mw in world):
+            return True
+    return False
+
+
+def test_attached_shapes_collide_as_a_brute_force_check_says():
+    from tango_planner.robots.registry import get_robot
+
+    robot = get_robot("panda7")
+    scene = Scene((Box("table", [0.6, 1.0, 0.04], Pose([0.6, 0.0, 0.1])),
+                   Cylinder("post", 0.04, 0.6, Pose([0.4, 0.3, 0.3]))), attached=(HELD,))
+    checked = robot.with_scene(scene)
+    rng = np.random.default_rng(0)
+    q = rng.uniform(robot.lower, robot.upper, size=(300, robot.dof))
+    want = np.array([_brute_in_collision(robot, scene, x) for x in q])
+    assert 0 < want.sum() < len(q)
+    assert np.array_equal(checked.world.in_collision(q), want)
+    # near contact: bisect free → colliding pairs to 2^-12 of their distance (~2e-3 rad; at
+    # 2^-16, ~1e-4 rad, coal answers differently by call path, for robot-only pairs too)
+    near = []
+    for a, b in zip(q[~want][:40], q[want][:40], strict=False):
+        for _ in range(12):
+            mid = 0.5 * (a + b)
+            a, b = (a, mid) if _brute_in_collision(robot, scene, mid) else (mid, b)
+        near += [a, b]
+    near_q = np.array(near)
+    want_near = np.array([_brute_in_collision(robot, scene, x) for x in near_q])
+    assert np.array_equal(checked.world.in_collision(near_q), want_near)
+    # an attached shape hits the world where the arm alone is free
+    arm_only = robot.with_scene(Scene(scene.objects))
+    assert np.any(checked.world.in_collision(q) & ~arm_only.world.in_collision(q))
+    with pytest.raises(InputError, match="no link"):
+        robot.with_scene(Scene(attached=(AttachedObject("nope", HELD.objects),)))
+
+
+# ------------------------------------------------------------------------- planning
+def test_two_scenes_each_answer_rechecked_in_its_own(panda4):
+    _, m = panda4
+    s, g = _pair(m)
+    free = plan(m, s, g)
+    assert free.success and free.scene is None
+    session = Planner(m)
+    for seed, name in ((1, "box-a"), (2, "box-b")):
+        sc = _blocking_box(m, s, g, free.waypoints, seed, name)
+        res = session.plan(s, g, scene=sc)
+        assert res.success, res.message
+        assert res.scene is not None and res.scene["sha256"] == sc.fingerprint()
+        assert res.scene["n_touched"] > 0 and res.scene["n_certified_regions"] < len(m.regions)
+        _recheck(m, sc, res.waypoints)
+        _recheck(m, sc, res.trajectory.positions)
+        # the session's own scene is unchanged by a query's scene
+        assert session.scene is None
+    # an attached cube in the hand, in a scene with a blocking box
+    sc = replace(_blocking_box(m, s, g, free.waypoints, 3, "box-c"), attached=(HELD,))
+    robot = m.robot.with_scene(sc)
+    if not robot.in_collision(np.vstack([s, g])).any():
+        res = session.plan(s, g, scene=sc)
+        if res.success:
+            _recheck(m, sc, res.waypoints)
+        assert res.scene["n_attached"] == 1
+
+
+def test_an_empty_scene_gives_the_scene_free_answer(panda4):
+    _, m = panda4
+    s, g = _pair(m)
+    a = plan(m, s, g).to_json()
+    b = plan(m, s, g, scene=Scene()).to_json()
+    assert b["scene"]["sha256"] == Scene().fingerprint() and a["scene"] is None
+    strip = TIMINGS | {"scene"}
+    assert {k: v for k, v in a.items() if k not in strip} == \
+        {k: v for k, v in b.items() if k not in strip}
+
+
+def test_session_scene_updates(panda4):
+    _, m = panda4
+    session = Planner(m, warm=False)
+    box = Box("box", [0.1, 0.1, 0.1], Pose([0.5, 0.0, 0.3]))
+    session.update_scene({"add": [box.to_dict()]})
+    assert session.scene == Scene((box,))
+    session.update_scene(SceneDiff(move=(("box", Pose([0.4, 0.1, 0.3])),), attach=(HELD,)))
+    assert session.scene == Scene((replace(box, pose=Pose([0.4, 0.1, 0.3])),), attached=(HELD,))
+    with pytest.raises(InputError):
+        session.update_scene({"remove": ["nope"]})
+    session.update_scene({"remove": ["box"], "detach": ["held"]})
+    assert session.scene == Scene()
+    assert session.set_scene(None) is None
+
+
+def _strip(obj: dict[str, Any], *envelope: str) -> dict[str, Any]:
+    return {k: v for k, v in obj.items() if k not in TIMINGS and k not in envelope}
+
+
+def _same(a: Any, b: Any, where: str) -> None:
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and set(a) == set(b), (where, set(a) ^ set(b))
+        for k in a:
+            _same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), (where, a, b)
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _same(x, y, f"{where}[{i}]")
+    elif isinstance(a, float) and not isinstance(b, bool) and isinstance(b, (int, float)):
+        assert math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12 * max(1.0, abs(a))), (where, a, b)
+    else:
+        assert type(a) is type(b) and a == b, (where, a, b)
+
+
+def test_five_entry_points_agree_in_a_scene(panda4, tmp_path, capsys):
+    from fastapi.testclient import TestClient
+
+    from tango_planner.service.app import create_app
+
+    path, m = panda4
+    s, g = _pair(m)
+    sc = _blocking_box(m, s, g, plan(m, s, g).waypoints, 1, "box-a")
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(json.dumps(sc.to_dict()))
+    ref = plan(m, s, g, scene=sc).to_json()
+    assert ref["success"] and ref["scene"]["sha256"] == sc.fingerprint()
+    answers = {"Planner.plan()": Planner(m).plan(s, g, scene=sc).to_json()}
+    text = [",".join(repr(float(v)) for v in x) for x in (s, g)]
+    capsys.readouterr()
+    main(["plan", str(path), "--start", text[0], "--goal", text[1], "--scene", str(scene_file),
+          "--json"])
+    answers["tango plan --scene"] = json.loads(capsys.readouterr().out)
+    queries, results = tmp_path / "q.jsonl", tmp_path / "r.jsonl"
+    queries.write_text(json.dumps({"id": 0, "start": s.tolist(), "goal": g.tolist(),
+                                   "scene": sc.to_dict()}) + "\n"
+                       + json.dumps({"id": 1, "start": s.tolist(), "goal": g.tolist(),
+                                     "scene": str(scene_file)}) + "\n")
+    main(["plan", str(path), "--queries", str(queries), "--out", str(results), "--force"])
+    inline, by_file = (json.loads(x) for x in results.read_text().splitlines())
+    answers["batch inline scene"], answers["batch scene file"] = inline, by_file
+    with TestClient(create_app(Planner.from_file(path))) as client:
+        r = client.post("/plan", json={"start": s.tolist(), "goal": g.tolist(),
+                                       "scene": sc.to_dict()})
+        assert r.status_code == 200
+        answers["POST /plan scene"] = r.json()
+        assert client.get("/scene").json()["scene"] is None
+        put = client.put("/scene", json=sc.to_dict())
+        assert put.status_code == 200 and put.json()["summary"]["sha256"] == sc.fingerprint()
+        answers["PUT /scene + POST /plan"] = client.post(
+            "/plan", json={"start": s.tolist(), "goal": g.tolist()}).json()
+        patched = client.patch("/scene", json={"remove": ["box-a"]})
+        assert patched.json()["summary"]["sha256"] == Scene().fingerprint()
+        assert client.patch("/scene", json={"remove": ["box-a"]}).status_code == 422
+        bad = client.post("/plan", json={"start": s.tolist(), "goal": g.tolist(),
+                                         "scene": {"objects": [{"name": "x"}]}})
+        assert bad.status_code == 422
+    for name, got in answers.items():
+        _same(_strip(ref), _strip(got, "id", "line", "written"), name)
