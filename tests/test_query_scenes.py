@@ -9,6 +9,7 @@ equivalent full scene.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from dataclasses import replace
@@ -46,7 +47,7 @@ def _recheck(m: Any, scene: Scene | None, waypoints: np.ndarray) -> None:
     robot = m.robot.with_scene(scene)
     w = np.asarray(waypoints, dtype=np.float64)
     parts = [w[:1]]
-    for a, b in zip(w[:-1], w[1:], strict=True):  # Euclidean steps ≤ 0.005 rad
+    for a, b in itertools.pairwise(w):  # Euclidean steps ≤ 0.005 rad
         k = max(1, math.ceil(np.linalg.norm(b - a) / 0.005))
         parts.append(a + np.linspace(0.0, 1.0, k + 1)[1:, None] * (b - a))
     pts = np.vstack(parts)
