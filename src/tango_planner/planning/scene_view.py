@@ -217,19 +217,27 @@ def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[
     kept in closed form or (``edge_lps``) re-solved, else dropped; returns the graph, the
     number of LPs solved and of edges they kept.
 
-    Closed form: the best of the old Chebyshev centre and the free samples of both regions
-    (``free``), by the radius of the ball around it inside both polytopes."""
+    Closed form, vectorised: the old Chebyshev ball shrunk to the new planes (its radius is the
+    smallest slack of the centre); where that is below ``min_radius``, the best of the old
+    centre and the free samples of both regions (``free``) by the radius of the ball around it
+    inside both polytopes."""
     E, C, R = np.array(g.edges), np.array(g.centers), np.array(g.radii)
+    rho = R.copy()
+    touched = np.zeros(E.shape[0], dtype=bool)
+    for k, (A, b) in new_rows.items():
+        sel = np.flatnonzero((E[:, 0] == k) | (E[:, 1] == k))
+        touched[sel] = True
+        if sel.size and A.shape[0]:
+            rho[sel] = np.minimum(rho[sel], np.min(b[None, :] - C[sel] @ A.T, axis=1))
     keep = np.ones(E.shape[0], dtype=bool)
+    if dropped:
+        keep &= ~np.isin(E, list(dropped)).any(axis=1)
+    ok = touched & keep & (rho >= g.min_radius)
+    R[ok] = rho[ok]
     lo, hi = g.lower, g.upper
     n_lp = n_lp_kept = 0
-    for e in range(E.shape[0]):
+    for e in np.flatnonzero(touched & keep & ~ok).tolist():
         i, j = int(E[e, 0]), int(E[e, 1])
-        if i in dropped or j in dropped:
-            keep[e] = False
-            continue
-        if i not in new_rows and j not in new_rows:
-            continue
         cand = np.vstack([C[e][None], free.get(i, C[e][None]), free.get(j, C[e][None])])
         rad = np.minimum(_inner_radius(polys[i], cand), _inner_radius(polys[j], cand))
         best = int(np.argmax(rad))
