@@ -162,7 +162,8 @@ class SceneView:
         ``n_attached``, ``n_regions``, ``n_touched``, ``n_dropped``,
         ``n_certified_regions`` and ``regions_certified`` (every map region of
         ``path_regions`` is among :attr:`certified_regions`; query-local regions, index ≥
-        ``n_regions``, are certified when grown)."""
+        ``n_regions``, are certified when grown; ``None`` for a path through no region, e.g.
+        the direct RRT-Connect fallback's)."""
         s = self.scene
         if s is None:
             return None
@@ -172,7 +173,8 @@ class SceneView:
                 "n_attached": sum(len(a.objects) for a in s.attached),
                 "n_regions": n, "n_touched": len(self.touched), "n_dropped": len(self.dropped),
                 "n_certified_regions": len(ok),
-                "regions_certified": all(k in ok or k >= n for k in path_regions)}
+                "regions_certified": (all(k in ok or k >= n for k in path_regions)
+                                      if path_regions else None)}
 
 
 def scene_robot(robot: Robot, scene: Scene | None) -> Robot:

@@ -112,4 +112,4 @@ class SessionScenes:
         return {"sha256": scene.fingerprint(), "n_objects": len(scene.objects),
                 "n_attached": sum(len(a.objects) for a in scene.attached), "n_regions": n,
                 "n_touched": 0, "n_dropped": 0, "n_certified_regions": n,
-                "regions_certified": True}
+                "regions_certified": True if path_regions else None}
