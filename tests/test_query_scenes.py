@@ -59,13 +59,15 @@ def _recheck(m: Any, scene: Scene | None, waypoints: np.ndarray) -> None:
 
 
 def _blocking_box(m: Any, s: np.ndarray, g: np.ndarray, path: np.ndarray, seed: int,
-                  name: str) -> Scene:
-    """A seeded 10-cm box that the scene-free path passes through, away from start and goal."""
+                  name: str, attached: tuple[AttachedObject, ...] = ()) -> Scene:
+    """A seeded 10-cm box that the scene-free path passes through, away from start and goal
+    (with ``attached`` shapes in the scene)."""
     rng = np.random.default_rng(seed)
     dense = densify(path, 0.005)
     for _ in range(2000):
         sc = Scene((Box(name, [0.1, 0.1, 0.1], Pose(rng.uniform([-0.6, -0.6, 0.05],
-                                                                 [0.6, 0.6, 0.9]))),))
+                                                                 [0.6, 0.6, 0.9]))),),
+                   attached=attached)
         robot = m.robot.with_scene(sc)
         if not robot.in_collision(np.vstack([s, g])).any() and robot.in_collision(dense).any():
             return sc
@@ -205,13 +207,12 @@ def test_two_scenes_each_answer_rechecked_in_its_own(panda4):
         # the session's own scene is unchanged by a query's scene
         assert session.scene is None
     # an attached cube in the hand, in a scene with a blocking box
-    sc = replace(_blocking_box(m, s, g, free.waypoints, 3, "box-c"), attached=(HELD,))
-    robot = m.robot.with_scene(sc)
-    if not robot.in_collision(np.vstack([s, g])).any():
-        res = session.plan(s, g, scene=sc)
-        if res.success:
-            _recheck(m, sc, res.waypoints)
-        assert res.scene["n_attached"] == 1
+    sc = _blocking_box(m, s, g, free.waypoints, 3, "box-c", attached=(HELD,))
+    res = session.plan(s, g, scene=sc)
+    assert res.success, res.message
+    assert res.scene["n_attached"] == 1 and res.scene["sha256"] == sc.fingerprint()
+    _recheck(m, sc, res.waypoints)
+    _recheck(m, sc, res.trajectory.positions)
 
 
 def test_an_empty_scene_gives_the_scene_free_answer(panda4):
