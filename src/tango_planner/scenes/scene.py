@@ -35,9 +35,11 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import InputError
 
 __all__ = [
+    "DEFAULT_TOUCH_LINKS",
     "MESH_SUFFIXES",
     "QUATERNION_TOLERANCE",
     "SCENE_FORMAT",
+    "AttachedObject",
     "Box",
     "Cylinder",
     "Mesh",
@@ -613,11 +615,16 @@ class Scene:
         unique. May be empty.
     name : str
         A label (e.g. the file it came from); part of the value.
+    attached : tuple of AttachedObject
+        Shapes fixed to robot links (:mod:`tango_planner.scenes.attached`; MoveIt's
+        ``AttachedCollisionObject``); part of the value (the fingerprint covers them). Default
+        none.
 
     Raises
     ------
     InputError
-        (Constructor) an element that is not a scene object, or two objects with one name.
+        (Constructor) an element that is not a scene object, or two objects with one name
+        (world and attached shapes share one name space).
 
     Notes
     -----
@@ -627,13 +634,17 @@ class Scene:
 
     objects: tuple[SceneObject, ...] = ()
     name: str = ""
+    attached: tuple[AttachedObject, ...] = ()
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str):
             raise InputError(f"scene name must be a string, got {self.name!r:.80}")
         objs = tuple(self.objects)
+        att = tuple(self.attached)
+        if any(not isinstance(a, AttachedObject) for a in att):
+            raise InputError(f"scene {self.name!r}: attached must be AttachedObject values")
         seen: set[str] = set()
-        for obj in objs:
+        for obj in (*objs, *(o for a in att for o in a.objects)):
             if not isinstance(obj, SceneObject) or type(obj) not in OBJECT_TYPES.values():
                 kinds = [c.__name__ for c in OBJECT_TYPES.values()]
                 raise InputError(f"scene {self.name!r}: objects must be "
@@ -643,14 +654,16 @@ class Scene:
                 raise InputError(f"scene {self.name!r}: two objects are named {obj.name!r} "
                                  "(names must be unique)")
             seen.add(obj.name)
-        n_v = sum(o.embedded_size[0] for o in objs)
-        n_f = sum(o.embedded_size[1] for o in objs)
+        everything = (*objs, *(o for a in att for o in a.objects))
+        n_v = sum(o.embedded_size[0] for o in everything)
+        n_f = sum(o.embedded_size[1] for o in everything)
         if n_v > MAX_MESH_VERTICES or n_f > MAX_MESH_FACES:
             raise InputError(f"scene {self.name!r}: its meshes have {n_v} vertices and {n_f} "
                              f"triangles in all; at most {MAX_MESH_VERTICES} and "
                              f"{MAX_MESH_FACES} are accepted (a map embeds them; simplify the "
                              "meshes)")
         object.__setattr__(self, "objects", objs)
+        object.__setattr__(self, "attached", att)
 
     def __len__(self) -> int:
         return len(self.objects)
@@ -685,8 +698,16 @@ class Scene:
         return {**self._canonical(), "fingerprint": self.fingerprint()}
 
     def _canonical(self) -> dict[str, Any]:
-        return {"format": SCENE_FORMAT, "version": SCENE_VERSION, "name": self.name,
-                "objects": [o.to_dict() for o in self.objects]}
+        out: dict[str, Any] = {"format": SCENE_FORMAT, "version": SCENE_VERSION,
+                               "name": self.name, "objects": [o.to_dict() for o in self.objects]}
+        if self.attached:  # only when present: scenes without any keep their fingerprint
+            out["attached"] = [a.to_dict() for a in self.attached]
+        return out
+
+    @property
+    def is_empty(self) -> bool:
+        """No world objects and no attached objects."""
+        return not self.objects and not self.attached
 
     @cached_property
     def _fingerprint(self) -> str:
@@ -702,10 +723,17 @@ class Scene:
         """Short JSON-safe description (what ``tango info --json`` shows as ``scene``).
 
         Keys: ``name``, ``n_objects``, ``counts`` (per type), ``objects`` (names),
-        ``sha256`` (the :meth:`fingerprint`).
+        ``sha256`` (the :meth:`fingerprint`); ``attached`` (link, shape names, touch links of
+        each) only when the scene has attached objects.
         """
-        return {"name": self.name, "n_objects": len(self.objects), "counts": self.counts(),
-                "objects": list(self.names), "sha256": self.fingerprint()}
+        out: dict[str, Any] = {"name": self.name, "n_objects": len(self.objects),
+                               "counts": self.counts(), "objects": list(self.names),
+                               "sha256": self.fingerprint()}
+        if self.attached:
+            out["attached"] = [{"link": a.link, "objects": list(a.names),
+                                "touch_links": list(a.touch_links or ())}
+                               for a in self.attached]
+        return out
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Scene) and self.fingerprint() == other.fingerprint()
@@ -736,10 +764,10 @@ class Scene:
         """
         if not isinstance(d, Mapping):
             raise InputError(f"scene must be a mapping, got {type(d).__name__}")
-        unknown = set(d) - {"format", "version", "name", "objects", "fingerprint"}
+        unknown = set(d) - {"format", "version", "name", "objects", "attached", "fingerprint"}
         if unknown:
             raise InputError(f"scene has unknown key(s) {', '.join(sorted(map(str, unknown)))} "
-                             "(expected format, version, name, objects, fingerprint)")
+                             "(expected format, version, name, objects, attached, fingerprint)")
         if d.get("format", SCENE_FORMAT) != SCENE_FORMAT:
             raise InputError(f"scene format must be {SCENE_FORMAT!r}, got {d.get('format')!r:.40}")
         version = d.get("version", SCENE_VERSION)
@@ -753,7 +781,11 @@ class Scene:
         if not isinstance(raw, Sequence) or isinstance(raw, (str, bytes)):
             raise InputError(f"scene {name!r}: 'objects' must be a list")
         objects = tuple(object_from_dict(o, i, base_dir) for i, o in enumerate(raw))
-        scene = cls(objects=objects, name=name)
+        raw_att = d.get("attached", [])
+        if not isinstance(raw_att, Sequence) or isinstance(raw_att, (str, bytes)):
+            raise InputError(f"scene {name!r}: 'attached' must be a list")
+        attached = tuple(attached_from_dict(a, i, base_dir) for i, a in enumerate(raw_att))
+        scene = cls(objects=objects, name=name, attached=attached)
         fp = d.get("fingerprint")
         if fp is not None and fp != scene.fingerprint():
             raise InputError(f"scene {name!r}: fingerprint mismatch (recorded {fp!s:.16}…, "
@@ -792,3 +824,105 @@ def object_from_dict(d: Any, index: int, base_dir: str | Path | None = None) -> 
     pose = Pose(d.get("position", [0.0, 0.0, 0.0]), d.get("quaternion", [0.0, 0.0, 0.0, 1.0]),
                 owner=label)
     return cls.from_fields(name, pose, d, base_dir)
+
+
+# ------------------------------------------------------------------------- attached objects
+#: Links an object attached to the key link may touch when ``touch_links`` is not given (the
+#: link itself is always allowed).
+DEFAULT_TOUCH_LINKS: dict[str, tuple[str, ...]] = {
+    "panda_hand": ("panda_hand", "panda_leftfinger", "panda_rightfinger"),
+}
+
+
+@dataclass(frozen=True, eq=False)
+class AttachedObject:
+    """Shapes fixed to a robot link.
+
+    Attributes
+    ----------
+    link : str
+        The link (a frame of the robot model, e.g. ``panda_hand``) the shapes move with.
+    objects : tuple of SceneObject
+        The shapes, their poses in the link's frame (m, quaternion ``(x, y, z, w)``); at
+        least one; names unique within the scene (world and attached together).
+    touch_links : tuple of str or None
+        Robot links the shapes may touch (not checked against them). ``None``: the link
+        itself plus :data:`DEFAULT_TOUCH_LINKS` of the link. Stored sorted, the link included.
+
+    Raises
+    ------
+    InputError
+        (Constructor) an empty link name, no shapes, a shape that is not a scene object, or a
+        touch link that is not a non-empty string.
+    """
+
+    link: str
+    objects: tuple[SceneObject, ...]
+    touch_links: tuple[str, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.link, str) or not self.link:
+            raise InputError(f"attached object: link must be a non-empty string, got "
+                             f"{self.link!r:.80}")
+        objs = tuple(self.objects) if isinstance(self.objects, Sequence) else ()
+        if not objs:
+            raise InputError(f"object attached to {self.link!r}: needs at least one shape")
+        for o in objs:
+            if not isinstance(o, SceneObject) or type(o) not in OBJECT_TYPES.values():
+                raise InputError(f"object attached to {self.link!r}: shapes must be scene "
+                                 f"objects (box, cylinder, sphere, mesh), got "
+                                 f"{type(o).__name__}")
+        touch = self.touch_links
+        if touch is None:
+            touch = DEFAULT_TOUCH_LINKS.get(self.link, ())
+        if isinstance(touch, (str, bytes)) or not isinstance(touch, Sequence) or any(
+                not isinstance(t, str) or not t for t in touch):
+            raise InputError(f"object attached to {self.link!r}: touch_links must be a list of "
+                             f"link names, got {touch!r:.80}")
+        object.__setattr__(self, "objects", objs)
+        object.__setattr__(self, "touch_links", tuple(sorted({self.link, *touch})))
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Names of the shapes, in order."""
+        return tuple(o.name for o in self.objects)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe canonical form ``{"link", "objects", "touch_links"}``."""
+        return {"link": self.link, "objects": [o.to_dict() for o in self.objects],
+                "touch_links": list(self.touch_links or ())}
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, AttachedObject) and self.to_dict() == other.to_dict()
+
+    def __hash__(self) -> int:
+        return hash((self.link, self.names, self.touch_links))
+
+
+def attached_from_dict(d: Any, index: int, base_dir: str | Path | None = None
+                       ) -> AttachedObject:
+    """One attached object from ``{"link", "objects", "touch_links"?}`` (shapes as in
+    :meth:`Scene.from_dict <tango_planner.scenes.scene.Scene.from_dict>`, poses in the link
+    frame).
+
+    Raises
+    ------
+    InputError
+        Not a mapping, unknown keys, or bad fields (the message names the object).
+    """
+    if not isinstance(d, Mapping):
+        raise InputError(f"attached object {index}: must be a mapping, got {type(d).__name__}")
+    unknown = set(d) - {"link", "objects", "touch_links"}
+    if unknown:
+        raise InputError(f"attached object {index}: unknown key(s) "
+                         f"{', '.join(sorted(map(str, unknown)))} (expected link, objects, "
+                         "touch_links)")
+    raw = d.get("objects")
+    if not isinstance(raw, Sequence) or isinstance(raw, (str, bytes)):
+        raise InputError(f"attached object {index}: 'objects' must be a list of shapes")
+    objs = tuple(object_from_dict(o, i, base_dir) for i, o in enumerate(raw))
+    touch = d.get("touch_links")
+    return AttachedObject(link=d.get("link", ""), objects=objs,
+                          touch_links=None if touch is None else tuple(touch)
+                          if isinstance(touch, Sequence) and not isinstance(touch, str)
+                          else touch)

@@ -9,6 +9,9 @@ Endpoints (the contract of the README's "Planning service" section):
   ``?trajectory_samples=false`` leaves the trajectory's ``times``/``positions`` out.
 * ``GET /map`` — the ``tango info --json`` object of the served map.
 * ``GET /health`` — ``{"status": "ok", ...}``: robot, map size, queries answered, uptime.
+* ``GET /scene``, ``PUT /scene``, ``PATCH /scene`` — the session scene, replaced or updated
+  by a planning-scene diff (:mod:`~tango_planner.service.scene_routes`); ``POST /plan`` takes
+  an optional ``"scene"`` of its own.
 * ``GET /docs``, ``GET /openapi.json`` — the generated OpenAPI description. The Swagger UI page
   loads its JavaScript, CSS and icon from this server (``/static/swagger-ui/...``, the files of
   the pinned ``swagger-ui-bundle-v2`` package), not from a CDN, so it works offline (FastAPI's
@@ -34,6 +37,7 @@ import sys
 from typing import Annotated, Any, Literal
 
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.service.scene_routes import add_scene_routes, request_scene
 
 __all__ = ["DEFAULT_MAX_BODY_BYTES", "create_app", "is_loopback", "serve"]
 
@@ -192,6 +196,7 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
     _add_local_docs(app)
     _add_error_handlers(app)
     _add_routes(app, planner, *_models(m))
+    add_scene_routes(app, planner)
     app.add_middleware(BodyLimit, max_bytes=max_body_bytes)
     return app
 
@@ -220,6 +225,9 @@ def _models(m: Any) -> tuple[Any, Any, Any]:
         speed: float | None = Field(default=None, gt=0.0, le=1.0, description=(
             "fraction in (0, 1] of the velocity, acceleration and jerk limits, as tango plan "
             "--speed (default: the server's, 0.5)"))
+        scene: dict[str, Any] | None = Field(
+            default=None, description="plan in this scene (a tango scene object or a MoveIt "
+            "planning scene) instead of the session scene (PUT/PATCH /scene)")
 
     class PlanResponse(BaseModel):
         """The ``tango plan --json`` object plus ``id`` (main fields; all in docs/json.md)."""
@@ -300,8 +308,10 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
         try:
             opts = (None if query.timing is None and query.speed is None
                     else with_timing(planner.options, planner.map, query.timing, query.speed))
+            sc = None if query.scene is None else request_scene(planner, query.scene)
             res = planner.plan(np.asarray(query.start, dtype=np.float64),
-                               np.asarray(query.goal, dtype=np.float64), opts)
+                               np.asarray(query.goal, dtype=np.float64), opts,
+                               **({} if sc is None else {"scene": sc}))
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection
