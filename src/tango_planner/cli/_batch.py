@@ -39,7 +39,8 @@ _INVALID: dict[str, Any] = {
     "goal": None, "waypoints": [], "n_waypoints": 0, "trajectory": None, "pdf_score": None,
     "path_length": None, "cost": None, "lower_bound": None, "plan_time_s": 0.0,
     "timings_s": {}, "regions": [], "n_repairs": 0, "attached": {}, "n_verified_samples": 0,
-    "smoothed": False, "fallback": None, "graph_status": None}
+    "smoothed": False, "fallback": None, "graph_status": None,
+    "goal_pose": None, "goal_set": None, "cartesian": None}
 
 
 def _vector(value: Any, what: str) -> np.ndarray:

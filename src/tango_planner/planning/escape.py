@@ -5,7 +5,9 @@ are convex and the pocket is thin, and a straight joint-space segment to the nea
 sweeps the hand through the shelf board. The way out is the way in, reversed: a straight
 Cartesian motion of the TCP along the tool axis (a *retreat*, as MoveIt's pick pipeline does
 after a grasp), or upwards, with the tool's orientation held. :func:`escape_path` walks such
-motions in small TCP steps, resolved with damped least squares on the 6-D geometric Jacobian
+motions with :func:`cartesian_path` — the planner's one straight Cartesian move, which also
+makes the approach and retreat moves of pose goals — in small TCP steps, resolved with damped
+least squares on the 6-D geometric Jacobian
 (:meth:`~tango_planner.robots.kinematics.SerialChainKinematics.tool_frame`), checks every step
 densely against the true safe set, and at regular distances asks the caller whether the current
 configuration can enter the graph (it is in a region, or a straight connector reaches one).
@@ -25,9 +27,11 @@ from numpy.typing import NDArray
 from tango_planner.metrics.safety import SafeSet
 from tango_planner.planning.verify import densify
 
-__all__ = ["ESCAPE_DIRECTIONS", "escape_directions", "escape_path"]
+__all__ = ["ESCAPE_DIRECTIONS", "cartesian_path", "escape_directions", "escape_path"]
 
 FloatArray = NDArray[np.float64]
+#: ``q → (TCP position (3,), tool axis (3,), Jacobian (6, dof))``.
+ToolFrame = Callable[[FloatArray], tuple[FloatArray, FloatArray, FloatArray]]
 
 #: The directions tried, in this order (see :func:`escape_directions`).
 ESCAPE_DIRECTIONS = ("retreat", "up", "retreat+up")
@@ -78,12 +82,88 @@ def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
     return out
 
 
-def escape_path(x: FloatArray, tool_frame: Callable[[FloatArray], tuple[FloatArray, FloatArray,
-                                                                           FloatArray]],
+def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
+                   distance: float, lower: FloatArray, upper: FloatArray, safe_set: SafeSet, *,
+                   max_step: float, step: float = _STEP_M,
+                   visit: Callable[[int, FloatArray, bool, int], bool] | None = None
+                   ) -> tuple[FloatArray, bool]:
+    """Move the TCP of ``x`` straight along ``direction`` for ``distance`` m, orientation held.
+
+    The one Cartesian move of the planner: escape moves (:func:`escape_path`) and the approach
+    and retreat moves of grasps (:mod:`~tango_planner.planning.goals`), as MoveIt's
+    ``computeCartesianPath``. The TCP is driven through the points ``p0 + k·h·direction``
+    (``h ≤ step``, ``k = 1 … n``, ``n·h = distance``) by damped least squares on the 6-D
+    geometric Jacobian, with the position error to the line point and the rotation accumulated
+    so far fed back at each step (no drift along the line; translation weighted before
+    orientation where the arm cannot hold both); each step is clipped to the joint limits and
+    to 0.1 rad, and checked densely (``max_step`` rad, ∞-norm) against the true safe set.
+
+    Parameters
+    ----------
+    x : ndarray of shape (dof,)
+        A safe configuration.
+    tool_frame : callable
+        ``q → (position (3,), axis (3,), jacobian (6, dof))`` (world frame), as
+        :meth:`~tango_planner.robots.kinematics.SerialChainKinematics.tool_frame`.
+    direction : ndarray of shape (3,)
+        Unit direction (world frame).
+    distance : float
+        TCP travel in m (> 0).
+    lower, upper : ndarray of shape (dof,)
+        Joint limits.
+    safe_set : SafeSet
+    max_step : float
+        Check spacing in rad (> 0).
+    step : float
+        Largest TCP travel per step, m.
+    visit : callable, optional
+        ``visit(k, q, blocked, n_accepted) → stop``, called after step ``k`` (1-based) with the
+        last accepted configuration; a True return ends the walk there (escape moves ask for a
+        way into the graph this way).
+
+    Returns
+    -------
+    (ndarray of shape (m, dof), bool)
+        The polyline from ``x`` (first row) through every accepted step, and whether it went
+        the whole ``distance`` (False: a step left the safe set, or did not move).
+    """
+    n_steps = max(1, int(np.ceil(distance / step - 1e-9)))
+    h = distance / n_steps
+    weights = np.array([1.0, 1.0, 1.0, _ROT_WEIGHT, _ROT_WEIGHT, _ROT_WEIGHT])
+    d = np.asarray(direction, dtype=np.float64)
+    q = np.array(x, dtype=np.float64)
+    p0, _, _ = tool_frame(q)
+    path = [q.copy()]
+    turned = np.zeros(3)  # the tool's rotation so far (first order), corrected each step
+    for k in range(1, n_steps + 1):
+        p, _, jac = tool_frame(q)
+        jw = jac * weights[:, None]
+        twist = np.concatenate([p0 + d * (k * h) - p, -turned]) * weights
+        dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
+        big = float(np.max(np.abs(dq)))
+        if big > _MAX_JOINT_STEP:
+            dq *= _MAX_JOINT_STEP / big
+        qn = np.clip(q + dq, lower, upper)
+        blocked = np.array_equal(qn, q) or not safe_set.all_safe(
+            densify(np.vstack([q, qn]), max_step)[1:])
+        if not blocked:
+            turned = turned + jac[3:] @ (qn - q)
+            q = qn
+            path.append(q.copy())
+        if visit is not None and visit(k, q, blocked, len(path) - 1):
+            return np.vstack(path), False
+        if blocked:
+            return np.vstack(path), False
+    return np.vstack(path), True
+
+
+def escape_path(x: FloatArray, tool_frame: ToolFrame,
                 lower: FloatArray, upper: FloatArray, safe_set: SafeSet,
                 entry: Callable[[FloatArray], FloatArray | None], *, distance: float,
                 max_step: float) -> tuple[FloatArray, str] | None:
     """Walk the TCP out of a pocket until the graph can be entered.
+
+    Each direction of :func:`escape_directions` is walked with :func:`cartesian_path`.
 
     Parameters
     ----------
@@ -113,36 +193,30 @@ def escape_path(x: FloatArray, tool_frame: Callable[[FloatArray], tuple[FloatArr
     """
     _, axis, _ = tool_frame(x)
     n_steps = int(np.floor(distance / _STEP_M + 1e-9))
-    weights = np.array([1.0, 1.0, 1.0, _ROT_WEIGHT, _ROT_WEIGHT, _ROT_WEIGHT])
+    if n_steps < 1:
+        return None
     for name, d in escape_directions(axis):
-        q = np.array(x, dtype=np.float64)
-        path = [q.copy()]
-        turned = np.zeros(3)  # the tool's rotation so far (first order), corrected each step
-        for k in range(1, n_steps + 1):
-            _, _, jac = tool_frame(q)
-            jw = jac * weights[:, None]
-            twist = np.concatenate([d * _STEP_M, -turned]) * weights
-            dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
-            big = float(np.max(np.abs(dq)))
-            if big > _MAX_JOINT_STEP:
-                dq *= _MAX_JOINT_STEP / big
-            qn = np.clip(q + dq, lower, upper)
-            turned = turned + jac[3:] @ (qn - q)
-            blocked = np.array_equal(qn, q) or not safe_set.all_safe(
-                densify(np.vstack([q, qn]), max_step)[1:])
-            if not blocked:
-                q = qn
-                path.append(q.copy())
+        found: list[FloatArray] = []
+
+        def visit(k: int, q: FloatArray, blocked: bool, n_acc: int,
+                  found: list[FloatArray] = found) -> bool:
             # ask at the checkpoints and where the walk ends, never twice for one q
             asked = ((k in _CHECKPOINTS or blocked or k == n_steps)
-                     and len(path) - 1 >= _MIN_ASK_STEPS
+                     and n_acc >= _MIN_ASK_STEPS
                      and not (blocked and k - 1 in _CHECKPOINTS))
-            if asked:
-                e = entry(q)
-                if e is not None:
-                    if not np.array_equal(e, q):
-                        path.append(np.asarray(e, dtype=np.float64))
-                    return np.vstack(path), name
-            if blocked:
-                break
+            if not asked:
+                return False
+            e = entry(q)
+            if e is None:
+                return False
+            found.append(np.asarray(e, dtype=np.float64))
+            return True
+
+        path, _ = cartesian_path(x, tool_frame, d, n_steps * _STEP_M, lower, upper, safe_set,
+                                 max_step=max_step, visit=visit)
+        if found:
+            e = found[0]
+            if not np.array_equal(e, path[-1]):
+                path = np.vstack([path, e])
+            return path, name
     return None

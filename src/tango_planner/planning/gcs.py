@@ -85,6 +85,7 @@ __all__ = [
     "QuerySolver",
     "SolverEntry",
     "clean_waypoints",
+    "goal_set_costs",
     "path_cost",
     "predecessor_chain",
     "prepare_query",
@@ -964,3 +965,53 @@ def solver_entry(name: str) -> SolverEntry:
     except (KeyError, TypeError):
         raise ConfigError(f"solver must be one of {', '.join(repr(k) for k in SOLVERS)}, got "
                           f"{name!r}") from None
+
+
+# ----------------------------------------------------------------------------------------------
+# goal sets
+
+
+def goal_set_costs(ws: GcsWorkspace, start: FloatArray, start_regions: IntArray,
+                   goals: FloatArray, goal_regions: Sequence[IntArray],
+                   cost: CostName = "length") -> FloatArray:
+    """Estimated cost from ``start`` to each of several goals, by one line-graph search.
+
+    The goal set is a goal vertex joined to the line-graph nodes of every candidate's regions
+    (edge weight: the node's distance to that candidate): one Dijkstra from the start gives, for
+    each candidate, the cheapest line-graph route into one of its regions plus the last leg. A
+    candidate sharing a region with the start costs the straight segment.
+
+    Parameters
+    ----------
+    ws : GcsWorkspace
+    start : ndarray of shape (n_dim,)
+    start_regions : ndarray of int
+        Regions containing the start.
+    goals : ndarray of shape (k, n_dim)
+    goal_regions : sequence of k int arrays
+        Regions containing each goal (empty: the goal is in no region, cost ``inf``).
+    cost : {"length", "energy"}
+
+    Returns
+    -------
+    ndarray of shape (k,)
+        ``inf`` where the goal is in no region or not connected to the start.
+    """
+    out = np.full(goals.shape[0], np.inf)
+    if start_regions.size == 0:
+        return out
+    ds, _, _ = _dijkstra_from(ws, np.asarray(start, dtype=np.float64), start_regions, cost)
+    own = {int(r) for r in start_regions}
+    for i, (t, T) in enumerate(zip(goals, goal_regions, strict=True)):
+        if T.size == 0:
+            continue
+        if own & {int(r) for r in T}:
+            d = float(np.linalg.norm(t - start))
+            out[i] = d if cost == "length" else d * d
+            continue
+        nodes = np.unique(np.concatenate([ws.incident[r] for r in T]))
+        if nodes.size == 0:
+            continue
+        dg = np.linalg.norm(ws.graph.centers[nodes] - t, axis=1)
+        out[i] = float(np.min(ds[nodes] + (dg if cost == "length" else dg * dg)))
+    return out

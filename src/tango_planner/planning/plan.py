@@ -111,6 +111,11 @@ class PlanStatus(StrEnum):
     VERIFICATION_FAILED = "verification_failed"
     #: The path was verified but its time-parameterized trajectory left the safe set.
     TRAJECTORY_FAILED = "trajectory_failed"
+    #: A goal pose has no safe IK solution: the message names the cause (unreachable, in
+    #: collision, below τ; see :mod:`~tango_planner.planning.ik`).
+    NO_IK_SOLUTION = "no_ik_solution"
+    #: An approach or retreat move (straight along the tool axis) left the safe set.
+    CARTESIAN_FAILED = "cartesian_failed"
 
 
 @dataclass(frozen=True)
@@ -311,6 +316,9 @@ class PlanResult:
         ``"rrtconnect-bridge"`` or ``"rrtconnect"`` (see :mod:`~tango_planner.planning.session`).
     graph_status : str or None
         The graph planner's status when the fallback ran (e.g. ``"no_path"``), else None.
+    goal_info : dict
+        Pose goals, goal sets and Cartesian moves (:mod:`~tango_planner.planning.goals`): the
+        JSON objects ``goal_pose``, ``goal_set`` and ``cartesian`` (absent keys are null).
     """
 
     success: bool
@@ -334,6 +342,7 @@ class PlanResult:
     robot: str = ""
     fallback: str | None = None
     graph_status: str | None = None
+    goal_info: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", PlanStatus(self.status))
@@ -385,6 +394,9 @@ class PlanResult:
             "smoothed": self.smoothed,
             "fallback": self.fallback,
             "graph_status": self.graph_status,
+            "goal_pose": self.goal_info.get("goal_pose"),
+            "goal_set": self.goal_info.get("goal_set"),
+            "cartesian": self.goal_info.get("cartesian"),
         })
 
 

@@ -49,11 +49,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._format import to_jsonable
-from tango_planner.errors import ConfigError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
+from tango_planner.planning.ik import IKOptions
 from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
@@ -247,42 +248,70 @@ class Planner:
                 "uptime_s": time.time() - self._started}
 
     # ------------------------------------------------------------------------------ queries
-    def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None
+    def plan(self, start: ArrayLike, goal: ArrayLike | None = None,
+             options: PlanOptions | None = None, *, goal_pose: Any = None, goals: Any = None,
+             ik: IKOptions | None = None, approach: float = 0.0, retreat: float = 0.0
              ) -> PlanResult:
         """Answer one query: the graph planner, then the fallback if the graph misses it.
 
         Parameters
         ----------
-        start, goal : array_like of shape (dof,)
-            Joint configurations in rad.
+        start : array_like of shape (dof,)
+            Joint configuration in rad.
+        goal : array_like of shape (dof,), optional
+            Joint goal in rad. Exactly one of ``goal``, ``goal_pose`` and ``goals``.
         options : PlanOptions, optional
             Defaults to the session's options (resolved for the map's robot; ``fallback``
             included).
+        goal_pose : Pose, sequence of 7 floats or mapping, optional
+            TCP pose goal ``x, y, z, qx, qy, qz, qw`` in the base frame, or ``{"position":
+            [...], "orientation": [...]}``; planned to the goal set of its safe IK solutions
+            (:mod:`~tango_planner.planning.goals`).
+        goals : sequence, optional
+            Several joint and/or pose goals: the path goes to the best of them.
+        ik : IKOptions, optional
+            IK tolerances (default 1 mm and 0.5°) and seeds.
+        approach, retreat : float
+            Straight TCP moves along the tool axis (m) at the end / start of the path.
 
         Returns
         -------
         PlanResult
             ``success`` only for a densely verified path (graph or fallback). An unsafe start or
-            goal is a status (``start_unsafe`` / ``goal_unsafe``), never sent to the fallback.
+            goal is a status (``start_unsafe`` / ``goal_unsafe``), never sent to the fallback;
+            a pose without a safe IK solution is ``no_ik_solution``.
 
         Raises
         ------
         InputError
-            Start or goal of the wrong length, not finite, or outside the joint limits.
+            Start or goal of the wrong length, not finite, or outside the joint limits; not
+            exactly one goal; a malformed pose.
         ConfigError
-            Invalid options.
+            Invalid options; a pose goal on a robot without a pinocchio model.
         """
         opts = self.options if options is None else options.resolved(self.map)
-        res = self.workspace().plan(start, goal, opts)
-        status = _status(res)
-        fb = opts.fallback
-        out = res
-        if not (res.success or not fb.enabled or status not in fb.statuses):
-            out = self._fallback(res, status, opts)
+        if goal_pose is None and goals is None and not approach and not retreat:
+            if goal is None:
+                raise InputError("give a goal: goal (joint), goal_pose or goals")
+            out = self._plan_joint(start, goal, opts)
+        else:
+            from tango_planner.planning.goals import plan_goals
+
+            out = plan_goals(self, start, opts, goal=goal, goal_pose=goal_pose, goals=goals,
+                             ik=ik, approach=approach, retreat=retreat)
         with self._count_lock:
             self._n_queries += 1
             self._n_fallbacks += out.fallback is not None
         return out
+
+    def _plan_joint(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
+        """One joint-goal query with resolved options: the graph, then the fallback."""
+        res = self.workspace().plan(start, goal, opts)
+        status = _status(res)
+        fb = opts.fallback
+        if not (res.success or not fb.enabled or status not in fb.statuses):
+            return self._fallback(res, status, opts)
+        return res
 
     # ---------------------------------------------------------------------------- fallback
     def _components(self) -> NDArray[np.int64]:
@@ -487,9 +516,10 @@ class Planner:
             n_verified=check.n_checked, smoothed=False, fallback=name, graph_status=status)
 
 
-def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
-         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None
-         ) -> PlanResult:
+def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike | None = None,
+         options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None,
+         goal_pose: Any = None, goals: Any = None, ik: IKOptions | None = None,
+         approach: float = 0.0, retreat: float = 0.0) -> PlanResult:
     """Plan a verified, time-parameterized path from ``start`` to ``goal`` on a map.
 
     One query of a fresh :class:`Planner`: ``plan(m, s, g, opts)`` is
@@ -503,12 +533,15 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     cspace_map : CSpaceMap
         Read-only; never modified.
     start, goal : array_like of shape (dof,)
-        Joint configurations in rad.
+        Joint configurations in rad (``goal`` optional: exactly one of ``goal``,
+        ``goal_pose`` and ``goals``).
     options : PlanOptions, optional
         Resolved for the map's robot (:meth:`PlanOptions.resolved
         <tango_planner.planning.plan.PlanOptions.resolved>`).
     workspace : PlanningWorkspace, optional
         Reuse a planning workspace across queries (one per thread).
+    goal_pose, goals, ik, approach, retreat
+        Pose goals, goal sets and Cartesian moves, as :meth:`Planner.plan`.
 
     Returns
     -------
@@ -524,4 +557,6 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     ConfigError
         Invalid options, or a workspace of another map.
     """
-    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(start, goal)
+    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(
+        start, goal, goal_pose=goal_pose, goals=goals, ik=ik, approach=approach,
+        retreat=retreat)
