@@ -58,8 +58,10 @@ def _vector(value: Any, what: str) -> np.ndarray:
     return x
 
 
-def parse_query(line: str) -> tuple[Any, np.ndarray, np.ndarray]:
-    """Parse one input line into ``(id, start, goal)``.
+def parse_query(line: str) -> tuple[Any, np.ndarray, Any]:
+    """Parse one input line into ``(id, start, goal)``: ``goal`` is the joint goal (an array),
+    or for ``goal_pose`` / ``goals`` lines the keyword arguments of ``Planner.plan`` (a dict,
+    :func:`~tango_planner.planning.goals.json_goal`).
 
     Raises
     ------
@@ -76,9 +78,16 @@ def parse_query(line: str) -> tuple[Any, np.ndarray, np.ndarray]:
     qid = obj.get("id")
     if not (qid is None or isinstance(qid, (str, int, float))) or isinstance(qid, bool):
         raise InputError("'id' must be a string or a number")
-    unknown = sorted(set(obj) - {"start", "goal", "id"})
+    unknown = sorted(set(obj) - {"start", "goal", "id", "goal_pose", "goals"})
     if unknown:
-        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' and optional 'id'")
+        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' (or 'goal_pose' "
+                         "or 'goals') and optional 'id'")
+    if "goal" not in obj and ("goal_pose" in obj or "goals" in obj):
+        from tango_planner.planning.goals import json_goal
+
+        if "start" not in obj:
+            raise InputError("missing 'start'")
+        return qid, _vector(obj["start"], "start"), json_goal(obj)
     for key in ("start", "goal"):
         if key not in obj:
             raise InputError(f"missing '{key}'")
@@ -102,8 +111,11 @@ def _lines(path: str) -> Iterator[tuple[int, str]]:
             fh.close()
 
 
-def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tuple[int, int, int]:
+def run_batch(planner: Any, path: str, out: IO[str], options: Any = None,
+              goal_options: dict[str, Any] | None = None) -> tuple[int, int, int]:
     """Answer every query of ``path`` with ``planner``, writing one JSON line each to ``out``.
+
+    ``goal_options`` (``ik``, ``approach``, ``retreat``) go to every ``Planner.plan`` call.
 
     Returns
     -------
@@ -125,7 +137,9 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
         t0 = time.perf_counter()
         try:
             qid, s, g = parse_query(line)
-            res = planner.plan(s, g, options)
+            extra = goal_options or {}
+            res = (planner.plan(s, g, options, **extra) if isinstance(g, np.ndarray) else
+                   planner.plan(s, None, options, **g, **extra))
             obj = {"id": qid, "line": i, **res.to_json()}
             solved += bool(res.success)
         except (InputError, ConfigError) as exc:

@@ -20,6 +20,7 @@ def register(sub: Any) -> None:
     p.add_argument("--start", metavar="Q", help="start joint configuration in rad, "
                    "comma-separated, one value per planned joint, e.g. '0.1,-0.5,1.2'")
     p.add_argument("--goal", metavar="Q", help="goal joint configuration in rad (as --start)")
+    _add_pose_arguments(p)
     p.add_argument("--queries", metavar="FILE.jsonl",
                    help="batch: one JSON object per line ({\"start\": [..], \"goal\": [..], "
                         "\"id\": ..}; '-' = stdin), one JSON result per line out")
@@ -62,6 +63,40 @@ def register(sub: Any) -> None:
     p.set_defaults(handler=run)
 
 
+def _add_pose_arguments(p: Any) -> None:
+    """``--goal-pose`` (repeatable: a goal set), its tolerances, ``--approach``/``--retreat``."""
+    from tango_planner.cli._common import bounded_float
+
+    p.add_argument("--goal-pose", metavar="X,Y,Z,QX,QY,QZ,QW", action="append",
+                   help="goal pose of the TCP frame in the robot's base frame (m; quaternion "
+                        "x, y, z, w as MoveIt writes it) instead of --goal; repeat it for a "
+                        "goal set (the path goes to the best reachable one)")
+    p.add_argument("--position-tolerance", metavar="M", type=bounded_float(0.0, 1.0,
+                   lo_open=True), default=1e-3,
+                   help="with --goal-pose: TCP position tolerance in m (default 0.001)")
+    p.add_argument("--orientation-tolerance", metavar="DEG", type=bounded_float(
+                   0.0, 180.0, lo_open=True), default=0.5,
+                   help="with --goal-pose: TCP orientation tolerance in degrees (default 0.5)")
+    p.add_argument("--approach", metavar="D", type=bounded_float(0.0, 1.0), default=0.0,
+                   help="make the last D m a straight TCP move along the tool axis into the "
+                        "goal (as MoveIt's computeCartesianPath for a grasp; default 0)")
+    p.add_argument("--retreat", metavar="D", type=bounded_float(0.0, 1.0), default=0.0,
+                   help="make the first D m a straight TCP move back along the start's tool "
+                        "axis (default 0)")
+
+
+def goal_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The keyword arguments of ``Planner.plan`` the pose flags ask for (``ik``, ``approach``,
+    ``retreat``)."""
+    import math
+
+    from tango_planner.planning.ik import IKOptions
+
+    return {"ik": IKOptions(position_tolerance=args.position_tolerance,
+                            orientation_tolerance=math.radians(args.orientation_tolerance)),
+            "approach": args.approach, "retreat": args.retreat}
+
+
 def _solver_name(text: str) -> str:
     """argparse ``type`` of ``--solver``: a key of the solver table (imported only when the flag
     is given, so that building the parser stays cheap)."""
@@ -84,15 +119,17 @@ def run(args: argparse.Namespace) -> int:
     if args.queries is not None and _outputs(args):
         raise InputError("--trajectory, --plot and --view go with one --start/--goal query, "
                          "not with --queries")
+    goal_kw: dict[str, Any] = {}
     if args.queries is None:
         start = parse_vector(args.start, "start")
-        goal = parse_vector(args.goal, "goal")
+        goal_kw = _goal_kwargs(args)
+        goal = goal_kw.get("goal", start)
         _execution.validate(args, m, start, goal)
     planner = Planner(m, plan_options(args))
     if args.queries is not None:
         planner.warm_query()
         return _batch(args, planner)
-    res = planner.plan(start, goal)
+    res = planner.plan(start, options=None, **goal_kw, **goal_options(args))
     written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
@@ -105,6 +142,17 @@ def run(args: argparse.Namespace) -> int:
     else:
         _print_result(res, m.safe_set.tau, written)
     return 0 if res.success else 1
+
+
+def _goal_kwargs(args: argparse.Namespace) -> dict[str, Any]:
+    """``goal``, ``goal_pose`` or ``goals`` of the one query on the command line."""
+    from tango_planner.cli._common import parse_vector
+    from tango_planner.planning.ik import Pose
+
+    if args.goal is not None:
+        return {"goal": parse_vector(args.goal, "goal")}
+    poses = [Pose.parse(v, "--goal-pose") for v in args.goal_pose]
+    return {"goal_pose": poses[0]} if len(poses) == 1 else {"goals": poses}
 
 
 def plan_options(args: argparse.Namespace) -> Any:
@@ -138,10 +186,13 @@ def _check_arguments(args: argparse.Namespace) -> None:
     from tango_planner.cli._common import check_input_file, check_output_path, clean_stale_outputs
     from tango_planner.io.trajectory_export import FORMATS
 
-    one = args.start is not None or args.goal is not None
+    one = args.start is not None or args.goal is not None or bool(args.goal_pose)
+    if args.goal is not None and args.goal_pose:
+        raise InputError("give --goal or --goal-pose, not both")
     if (args.queries is not None and one) or (args.queries is None and (
-            args.start is None or args.goal is None)):
-        raise InputError("give either --start and --goal, or --queries FILE.jsonl")
+            args.start is None or (args.goal is None and not args.goal_pose))):
+        raise InputError("give either --start and --goal (or --goal-pose), or --queries "
+                         "FILE.jsonl")
     if args.queries is None and args.out:
         raise InputError("--out goes with --queries (use --json and a redirect otherwise)")
     check_input_file(args.map, "map")
@@ -176,6 +227,11 @@ def _print_result(res: Any, tau: float, written: dict[str, Any]) -> None:
                  else f", max |q⃛|/j {t.max_jerk_ratio:.3f}"))
     if res.fallback:
         print(f"fallback: {res.fallback} (the region graph said {res.graph_status})")
+    gp = res.goal_info.get("goal_pose")
+    if gp and gp.get("reached"):
+        print(f"goal pose reached within {1e3 * gp['position_error_m']:.3g} mm and "
+              f"{gp['orientation_error_deg']:.3g}° (IK {1e3 * gp['ik_time_s']:.1f} ms, "
+              f"{gp['n_candidates']} candidates, goal p {gp['goal_p']:.4g})")
     for what, info in written.items():
         print(f"wrote {what}: {info['file']}")
     print(f"plan time {1e3 * res.plan_time_s:.1f} ms "
@@ -203,11 +259,13 @@ def _batch(args: argparse.Namespace, planner: Any) -> int:
                           what="results")
         with atomic_output(args.out) as fh:  # replaced atomically when the batch is done
             text = io.TextIOWrapper(fh, encoding="utf-8", write_through=True)
-            n, solved, invalid = run_batch(planner, args.queries, text)
+            n, solved, invalid = run_batch(planner, args.queries, text,
+                                           goal_options=goal_options(args))
             text.flush()
             text.detach()
     else:
-        n, solved, invalid = run_batch(planner, args.queries, sys.stdout)
+        n, solved, invalid = run_batch(planner, args.queries, sys.stdout,
+                                       goal_options=goal_options(args))
     sys.stderr.write(f"tango plan: {n} queries, {solved} solved ({planner.n_fallbacks} by the "
                      f"fallback), {invalid} invalid\n")
     return 0 if solved == n else 1

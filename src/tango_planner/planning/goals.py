@@ -46,7 +46,8 @@ from tango_planner.planning.verify import densify, verify_path
 if TYPE_CHECKING:
     from tango_planner.planning.session import Planner
 
-__all__ = ["DEFAULT_REFINE", "GoalCandidate", "goal_items", "plan_goals"]
+__all__ = ["DEFAULT_REFINE", "GOAL_KEYS", "GoalCandidate", "goal_items", "json_goal", "plan_goals",
+           "select_goal"]
 
 FloatArray = NDArray[np.float64]
 
@@ -374,3 +375,54 @@ def plan_goals(planner: Planner, start: ArrayLike, opts: PlanOptions, *, goal: A
             res = dataclasses.replace(res, start=s, goal=c.q)
     return dataclasses.replace(res, goal_info=info, timings=timings,
                                plan_time_s=res.plan_time_s + t_ik)
+
+
+#: The goal keys of a JSON query (batch line, ``POST /plan``): exactly one is given.
+GOAL_KEYS = ("goal", "goal_pose", "goals")
+
+
+def json_goal(obj: Mapping[str, Any]) -> dict[str, Any]:
+    """The goal of a JSON query as keyword arguments of :meth:`Planner.plan
+    <tango_planner.planning.session.Planner.plan>`: ``{"goal": [...]}`` (joint, rad),
+    ``{"goal_pose": {"position": [x, y, z], "orientation": [qx, qy, qz, qw]}}`` or
+    ``{"goals": [joint or pose, ...]}``.
+
+    Raises
+    ------
+    InputError
+        Not exactly one goal key, a malformed pose, a joint goal that is not a non-empty list
+        of finite numbers.
+    """
+    given = [k for k in GOAL_KEYS if obj.get(k) is not None]
+    if len(given) != 1:
+        raise InputError(f"give exactly one of 'goal', 'goal_pose' and 'goals', got "
+                         f"{', '.join(repr(k) for k in given) or 'none'}")
+    key = given[0]
+    val = obj[key]
+    if key == "goal":
+        return {"goal": _joint(val, "goal")}
+    if key == "goal_pose":
+        if not isinstance(val, Mapping):
+            raise InputError("goal_pose must be an object {\"position\": [x, y, z], "
+                             "\"orientation\": [qx, qy, qz, qw]}")
+        return {"goal_pose": Pose.parse(val)}
+    if not isinstance(val, list) or not val:
+        raise InputError("goals must be a non-empty list of joint goals and pose objects")
+    return {"goals": [Pose.parse(g, f"goals[{i}]") if isinstance(g, Mapping) else
+                      _joint(g, f"goals[{i}]") for i, g in enumerate(val)]}
+
+
+def _joint(value: Any, what: str) -> FloatArray:
+    if isinstance(value, str):
+        value = [v.strip() for v in value.split(",")]
+        try:
+            value = [float(v) for v in value]
+        except ValueError:
+            raise InputError(f"{what}: expected comma-separated numbers (rad)") from None
+    if not isinstance(value, list) or not value or not all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        raise InputError(f"{what} must be a non-empty list of numbers (rad), got {value!r}"[:200])
+    x = np.array(value, dtype=np.float64)
+    if not np.all(np.isfinite(x)):
+        raise InputError(f"{what} has non-finite values: {value!r}"[:200])
+    return x

@@ -38,7 +38,7 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.robots.robot import Robot
 
 __all__ = ["IK_SOURCES", "IKOptions", "IKResult", "Pose", "PoseKinematics", "pose_kinematics",
-           "solve_ik"]
+           "solve_ik", "warm_ik"]
 
 FloatArray = NDArray[np.float64]
 
@@ -511,3 +511,15 @@ def _ik_result(kept: list[FloatArray], info: list[tuple[str, float, float, float
         position_errors=np.array([i[2] for i in info]),
         orientation_errors=np.array([i[3] for i in info]), n_starts=n_tried,
         n_converged=n_conv, time_s=time_s, counts=counts)
+
+
+def warm_ik(cspace_map: CSpaceMap, options: IKOptions | None = None) -> bool:
+    """Make the map's IK caches (region seeds' TCP poses, the ``p_TT`` pool and its poses) now,
+    so that the first pose query does not pay for them; False for a robot without a pinocchio
+    model (no pose goals)."""
+    try:
+        kin = pose_kinematics(cspace_map.robot)
+    except ConfigError:
+        return False
+    _map_cache(cspace_map, kin, options or IKOptions())
+    return True

@@ -204,12 +204,16 @@ class Planner:
     def warm_query(self) -> float:
         """Answer one throw-away query between two region seeds, and import what growing a
         query-local region needs, so that first-call costs (Clarabel's set-up, SciPy's LP
-        module) are paid before real queries (the service and the batch mode call it). Returns
+        module, the pose goals' IK seed pools) are paid before real queries (the service and
+        the batch mode call it). Returns
         the wall time in s; never raises for a planning failure."""
         t0 = time.perf_counter()
         # growing a query-local region imports SciPy's LP solver on first use (≈0.1–0.3 s)
         import scipy.optimize  # noqa: F401
 
+        from tango_planner.planning.ik import warm_ik
+
+        warm_ik(self.map)  # pose goals: the IK seeds' TCP poses (URDF robots only)
         if self.map.graph.n_regions == 0:
             return time.perf_counter() - t0
         opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)

@@ -28,6 +28,7 @@ planning workspace per thread). ``max_threads`` bounds the pool.
 import ipaddress
 import json
 import logging
+import math
 import socket
 import sys
 from typing import Annotated, Any
@@ -211,7 +212,21 @@ def _models(m: Any) -> tuple[Any, Any, Any]:
             "id": "query-1"}]})
         start: Vector = Field(description=f"start configuration, {robot.dof} joint values in "
                               f"rad ({', '.join(robot.joint_names)})")
-        goal: Vector = Field(description="goal configuration (rad)")
+        goal: Vector | None = Field(default=None, description="goal configuration (rad); "
+                                    "exactly one of goal, goal_pose and goals")
+        goal_pose: dict[str, Any] | None = Field(
+            default=None, description="goal pose of the TCP frame in the base frame: "
+            "{\"position\": [x, y, z] (m), \"orientation\": [qx, qy, qz, qw]}")
+        goals: list[Any] | None = Field(default=None, description="a goal set: joint goals "
+                                        "and/or pose objects; the path goes to the best one")
+        approach: float = Field(default=0.0, ge=0.0, le=1.0, description="last m straight "
+                                "along the tool axis into the goal")
+        retreat: float = Field(default=0.0, ge=0.0, le=1.0, description="first m straight "
+                               "back along the start's tool axis")
+        position_tolerance: float = Field(default=1e-3, gt=0.0, le=1.0,
+                                          description="pose goals: m")
+        orientation_tolerance: float = Field(default=0.5, gt=0.0, le=180.0,
+                                             description="pose goals: degrees")
         id: str | int | None = Field(default=None, description="echoed back in the result")
 
     class PlanResponse(BaseModel):
@@ -290,8 +305,15 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
         """A verified path from ``start`` to ``goal``: status 200 whatever the planning status
         (``solved``, ``start_unsafe``, ``no_path``, ...); 422 for invalid configurations."""
         try:
-            res = planner.plan(np.asarray(query.start, dtype=np.float64),
-                               np.asarray(query.goal, dtype=np.float64))
+            from tango_planner.planning.goals import json_goal
+            from tango_planner.planning.ik import IKOptions
+
+            res = planner.plan(np.asarray(query.start, dtype=np.float64), options=None,
+                               **json_goal(query.model_dump()), approach=query.approach,
+                               retreat=query.retreat, ik=IKOptions(
+                                   position_tolerance=query.position_tolerance,
+                                   orientation_tolerance=math.radians(
+                                       query.orientation_tolerance)))
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection
