@@ -43,6 +43,8 @@ _STEP_M = 0.01
 _DAMPING = 0.02
 _ROT_WEIGHT = 0.5
 _MAX_JOINT_STEP = 0.1
+#: Correction steps per line point when a ``line_tolerance`` is demanded.
+_CORRECTIONS = 3
 #: Ask for an entry after these many steps (cm of travel; the gaps grow, since each ask costs a
 #: connector search), and at the end of the walk.
 _CHECKPOINTS = frozenset((3, 6, 10, 15, 21, 28, 36, 45, 55, 66, 78, 91))
@@ -85,8 +87,8 @@ def escape_directions(axis: FloatArray) -> list[tuple[str, FloatArray]]:
 def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
                    distance: float, lower: FloatArray, upper: FloatArray, safe_set: SafeSet, *,
                    max_step: float, step: float = _STEP_M,
-                   visit: Callable[[int, FloatArray, bool, int], bool] | None = None
-                   ) -> tuple[FloatArray, bool]:
+                   visit: Callable[[int, FloatArray, bool, int], bool] | None = None,
+                   line_tolerance: float | None = None) -> tuple[FloatArray, bool]:
     """Move the TCP of ``x`` straight along ``direction`` for ``distance`` m, orientation held.
 
     The one Cartesian move of the planner: escape moves (:func:`escape_path`) and the approach
@@ -120,12 +122,17 @@ def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
         ``visit(k, q, blocked, n_accepted) → stop``, called after step ``k`` (1-based) with the
         last accepted configuration; a True return ends the walk there (escape moves ask for a
         way into the graph this way).
+    line_tolerance : float, optional
+        Straightness demanded (m): up to three correction steps per line point, and the walk
+        fails where a vertex is farther than this from the line or from its point along it
+        (approach and retreat moves: 0.5 mm; escape moves: None, best effort).
 
     Returns
     -------
     (ndarray of shape (m, dof), bool)
         The polyline from ``x`` (first row) through every accepted step, and whether it went
-        the whole ``distance`` (False: a step left the safe set, or did not move).
+        the whole ``distance`` (False: a step left the safe set or did not move, or a vertex
+        left the ``line_tolerance``; without one, True only says that every step was taken).
     """
     n_steps = max(1, int(np.ceil(distance / step - 1e-9)))
     h = distance / n_steps
@@ -135,26 +142,53 @@ def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
     p0, _, _ = tool_frame(q)
     path = [q.copy()]
     turned = np.zeros(3)  # the tool's rotation so far (first order), corrected each step
+    n_sub = 1 if line_tolerance is None else _CORRECTIONS
     for k in range(1, n_steps + 1):
-        p, _, jac = tool_frame(q)
-        jw = jac * weights[:, None]
-        twist = np.concatenate([p0 + d * (k * h) - p, -turned]) * weights
-        dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
-        big = float(np.max(np.abs(dq)))
-        if big > _MAX_JOINT_STEP:
-            dq *= _MAX_JOINT_STEP / big
-        qn = np.clip(q + dq, lower, upper)
-        blocked = np.array_equal(qn, q) or not safe_set.all_safe(
-            densify(np.vstack([q, qn]), max_step)[1:])
-        if not blocked:
+        target = p0 + d * (k * h)
+        blocked = False
+        n_before = len(path)
+        for sub in range(n_sub):
+            p, _, jac = tool_frame(q)
+            if sub and line_tolerance is not None and \
+                    float(np.linalg.norm(target - p)) <= 0.25 * line_tolerance:
+                break
+            jw = jac * weights[:, None]
+            twist = np.concatenate([target - p, -turned]) * weights
+            dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
+            big = float(np.max(np.abs(dq)))
+            if big > _MAX_JOINT_STEP:
+                dq *= _MAX_JOINT_STEP / big
+            qn = np.clip(q + dq, lower, upper)
+            blocked = np.array_equal(qn, q) or not safe_set.all_safe(
+                densify(np.vstack([q, qn]), max_step)[1:])
+            if blocked:
+                break
             turned = turned + jac[3:] @ (qn - q)
             q = qn
             path.append(q.copy())
+        if line_tolerance is not None and not _on_line(
+                [tool_frame(v)[0] for v in path[n_before:]], p0, d, line_tolerance,
+                (k - 1) * h, k * h, final=not blocked):
+            return np.vstack(path[:n_before]), False  # the arm cannot follow the line here
         if visit is not None and visit(k, q, blocked, len(path) - 1):
             return np.vstack(path), False
         if blocked:
             return np.vstack(path), False
     return np.vstack(path), True
+
+
+def _on_line(points: list[FloatArray], p0: FloatArray, d: FloatArray, tol: float,
+             a: float, b: float, *, final: bool) -> bool:
+    """Whether every TCP position of ``points`` is within ``tol`` of the line ``p0 + t·d``,
+    ``a − tol ≤ t ≤ b + tol``, and (``final``) the last is within ``tol`` of ``t = b``."""
+    for i, p in enumerate(points):
+        off = p - p0
+        t = float(off @ d)
+        if float(np.linalg.norm(off - t * d)) > tol or not a - tol <= t <= b + tol:
+            return False
+        if final and i == len(points) - 1 and abs(t - b) > tol:
+            return False
+    return True
 
 
 def escape_path(x: FloatArray, tool_frame: ToolFrame,

@@ -51,6 +51,9 @@ __all__ = ["DEFAULT_REFINE", "GOAL_KEYS", "GoalCandidate", "goal_items", "json_g
 
 FloatArray = NDArray[np.float64]
 
+#: TCP travel per step (m) and straightness demanded (m) of approach and retreat moves.
+CARTESIAN_STEP = 0.005
+LINE_TOLERANCE = 5e-4
 #: Candidates planned in full (best first by the goal-set search) before the cheapest is taken.
 DEFAULT_REFINE = 3
 
@@ -145,7 +148,8 @@ def _with_approach(planner: Planner, cands: list[GoalCandidate], distance: float
     for c in cands:
         _, axis, _ = kin.tool_frame(c.q)
         path, ok = cartesian_path(c.q, kin.tool_frame, -axis, distance, m.robot.lower,
-                                  m.robot.upper, m.safe_set, max_step=opts.max_step)
+                                  m.robot.upper, m.safe_set, max_step=opts.max_step,
+                                  step=CARTESIAN_STEP, line_tolerance=LINE_TOLERANCE)
         if ok:
             out.append(dataclasses.replace(c, pre=path[-1], approach=path[::-1].copy()))
     return out
@@ -238,7 +242,8 @@ def _retreat(planner: Planner, s: FloatArray, distance: float, opts: PlanOptions
     kin = pose_kinematics(m.robot)
     _, axis, _ = kin.tool_frame(s)
     path, ok = cartesian_path(s, kin.tool_frame, -axis, distance, m.robot.lower,
-                              m.robot.upper, m.safe_set, max_step=opts.max_step)
+                              m.robot.upper, m.safe_set, max_step=opts.max_step,
+                                  step=CARTESIAN_STEP, line_tolerance=LINE_TOLERANCE)
     return path if ok else None
 
 
