@@ -202,7 +202,7 @@ def test_server_plan_map_health(server, tiny_map, pairs, unsafe):
     ('{"start": [9, 0, 0], "goal": [0.1, 0.2, 0.3]}', "outside its limits"),
     ('{"start": [0.1, 0.2, 0.3', "JSON decode error"),
     ('{"start": [NaN, 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "finite number"),
-    ('{"start": [0.1, 0.2, 0.3]}', "Field required"),
+    ('{"start": [0.1, 0.2, 0.3]}', "exactly one of 'goal', 'goal_pose' and 'goals'"),
     ('{"start": ["a", 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "valid number"),
     ('{"start": [0.1, 0.2, 0.3], "goal": [0.1, 0.2, 0.3], "x": 1}', "Extra inputs"),
     ('[1, 2, 3]', "valid dictionary"),

@@ -20,7 +20,7 @@ MAX_FLOAT = 1e9
 
 #: Benchmark modules in ``tango_planner.bench`` (missing ones are skipped).
 BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds",
-           "trajectory", "serve", "study", "mbm", "iriszo")
+           "trajectory", "serve", "study", "mbm", "iriszo", "poses")
 
 
 def register(sub: Any) -> None:

@@ -395,6 +395,12 @@ def _dls(kin: PoseKinematics, q0: FloatArray, target: Pose, lower: FloatArray,
                 it == _GIVE_UP_AT and (ep > _GIVE_UP[0] or er > _GIVE_UP[1])):
             break
         dq = J.T @ np.linalg.solve(J @ J.T + lam2, e)
+        # joints at a limit that the step pushes outwards are frozen and the step solved again
+        # without them (a clipped step would otherwise stall against the limit)
+        out = ((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0))
+        if out.any():
+            J = J * ~out
+            dq = J.T @ np.linalg.solve(J @ J.T + lam2, e)
         big = float(np.max(np.abs(dq)))
         if big > 0.5:
             dq *= 0.5 / big
