@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -165,6 +166,23 @@ def test_a_pose_goal_reports_the_reached_pose(panda7):
     assert gp["n_candidates"] >= 1 and gp["ik_time_s"] > 0
     gs = res.to_json()["goal_set"]
     assert gs["n_candidates"] == gp["n_candidates"] and 0 <= gs["chosen"] < gs["n_candidates"]
+    # docs/pose-goals.md lists exactly these fields
+    doc = _doc_fields()
+    assert {f"goal_pose.{k}" for k in gp} == {f for f in doc if f.startswith("goal_pose.")}
+    assert {f"goal_set.{k}" for k in gs} == {f for f in doc if f.startswith("goal_set.")}
+
+
+def _doc_fields() -> set[str]:
+    """The nested field names of the JSON tables of docs/pose-goals.md."""
+    import re
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "pose-goals.md").read_text()
+    out: set[str] = set()
+    for line in text.splitlines():
+        row = re.match(r"^\| ((?:goal_pose|goal_set)\.[\w., ]+) \|", line)
+        if row:
+            out |= {f.strip() for f in row.group(1).split(",")}
+    return out
 
 
 def test_the_goal_set_picks_the_cheapest_candidate(panda7):

@@ -308,12 +308,15 @@ def _add_routes(app: Any, planner: Any, PlanRequest: Any, PlanResponse: Any,
             from tango_planner.planning.goals import json_goal
             from tango_planner.planning.ik import IKOptions
 
-            res = planner.plan(np.asarray(query.start, dtype=np.float64), options=None,
-                               **json_goal(query.model_dump()), approach=query.approach,
-                               retreat=query.retreat, ik=IKOptions(
-                                   position_tolerance=query.position_tolerance,
-                                   orientation_tolerance=math.radians(
-                                       query.orientation_tolerance)))
+            goal = json_goal(query.model_dump())
+            extra: dict[str, Any] = {k: v for k, v in (("approach", query.approach),
+                                                       ("retreat", query.retreat)) if v}
+            if "goal" not in goal:  # pose goals: the IK tolerances
+                extra["ik"] = IKOptions(
+                    position_tolerance=query.position_tolerance,
+                    orientation_tolerance=math.radians(query.orientation_tolerance))
+            res = planner.plan(np.asarray(query.start, dtype=np.float64),
+                               goal.pop("goal", None), **goal, **extra)
         except (InputError, ConfigError) as exc:
             return JSONResponse(status_code=422, content={"detail": str(exc)})
         except Exception as exc:  # answered here: a re-raised error would drop the connection
