@@ -30,8 +30,8 @@ import numpy as np
 
 DESCRIPTION = "pose goals vs joint goals on the MBM Panda problems (IK, goal sets, RRT-Connect)"
 
-#: Where the MBM Panda problems are looked for, in order (the shared copy, then the repo's).
-DEFAULT_MBM = ("/work/shared/mbm/panda", "data/mbm/panda")
+#: Where the MBM Panda problems are looked for by default (the repository's copy).
+DEFAULT_MBM = ("data/mbm/panda",)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
