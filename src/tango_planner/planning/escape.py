@@ -136,7 +136,6 @@ def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
     """
     n_steps = max(1, int(np.ceil(distance / step - 1e-9)))
     h = distance / n_steps
-    weights = np.array([1.0, 1.0, 1.0, _ROT_WEIGHT, _ROT_WEIGHT, _ROT_WEIGHT])
     d = np.asarray(direction, dtype=np.float64)
     q = np.array(x, dtype=np.float64)
     p0, _, _ = tool_frame(q)
@@ -144,28 +143,9 @@ def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
     turned = np.zeros(3)  # the tool's rotation so far (first order), corrected each step
     n_sub = 1 if line_tolerance is None else _CORRECTIONS
     for k in range(1, n_steps + 1):
-        target = p0 + d * (k * h)
-        blocked = False
         n_before = len(path)
-        for sub in range(n_sub):
-            p, _, jac = tool_frame(q)
-            if sub and line_tolerance is not None and \
-                    float(np.linalg.norm(target - p)) <= 0.25 * line_tolerance:
-                break
-            jw = jac * weights[:, None]
-            twist = np.concatenate([target - p, -turned]) * weights
-            dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
-            big = float(np.max(np.abs(dq)))
-            if big > _MAX_JOINT_STEP:
-                dq *= _MAX_JOINT_STEP / big
-            qn = np.clip(q + dq, lower, upper)
-            blocked = np.array_equal(qn, q) or not safe_set.all_safe(
-                densify(np.vstack([q, qn]), max_step)[1:])
-            if blocked:
-                break
-            turned = turned + jac[3:] @ (qn - q)
-            q = qn
-            path.append(q.copy())
+        q, turned, blocked = _step_to(q, p0 + d * (k * h), turned, tool_frame, lower, upper,
+                                      safe_set, max_step, n_sub, line_tolerance, path)
         if line_tolerance is not None and not _on_line(
                 [tool_frame(v)[0] for v in path[n_before:]], p0, d, line_tolerance,
                 (k - 1) * h, k * h, final=not blocked):
@@ -175,6 +155,35 @@ def cartesian_path(x: FloatArray, tool_frame: ToolFrame, direction: FloatArray,
         if blocked:
             return np.vstack(path), False
     return np.vstack(path), True
+
+
+def _step_to(q: FloatArray, target: FloatArray, turned: FloatArray, tool_frame: ToolFrame,
+             lower: FloatArray, upper: FloatArray, safe_set: SafeSet, max_step: float,
+             n_sub: int, line_tolerance: float | None, path: list[FloatArray]
+             ) -> tuple[FloatArray, FloatArray, bool]:
+    """Up to ``n_sub`` damped least-squares steps of the TCP towards the line point ``target``
+    (each checked densely, appended to ``path``): the last configuration, the rotation turned
+    so far, and whether a step was blocked."""
+    weights = np.array([1.0, 1.0, 1.0, _ROT_WEIGHT, _ROT_WEIGHT, _ROT_WEIGHT])
+    for sub in range(n_sub):
+        p, _, jac = tool_frame(q)
+        if sub and line_tolerance is not None and \
+                float(np.linalg.norm(target - p)) <= 0.25 * line_tolerance:
+            break
+        jw = jac * weights[:, None]
+        twist = np.concatenate([target - p, -turned]) * weights
+        dq = jw.T @ np.linalg.solve(jw @ jw.T + _DAMPING**2 * np.eye(6), twist)
+        big = float(np.max(np.abs(dq)))
+        if big > _MAX_JOINT_STEP:
+            dq *= _MAX_JOINT_STEP / big
+        qn = np.clip(q + dq, lower, upper)
+        if np.array_equal(qn, q) or not safe_set.all_safe(
+                densify(np.vstack([q, qn]), max_step)[1:]):
+            return q, turned, True
+        turned = turned + jac[3:] @ (qn - q)
+        q = qn
+        path.append(q.copy())
+    return q, turned, False
 
 
 def _on_line(points: list[FloatArray], p0: FloatArray, d: FloatArray, tol: float,

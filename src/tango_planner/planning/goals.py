@@ -287,6 +287,32 @@ def _stitch(planner: Planner, res: PlanResult, s: FloatArray, c: GoalCandidate,
         n_verified=check.n_checked, smoothed=False), cart
 
 
+def _check_distances(planner: Planner, approach: float, retreat: float) -> None:
+    """InputError for a negative or non-finite distance; ConfigError (from
+    :class:`~tango_planner.planning.ik.PoseKinematics`) for Cartesian moves on a robot
+    without a pinocchio model."""
+    for name, v in (("approach", approach), ("retreat", retreat)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
+                math.isfinite(v) and v >= 0):
+            raise InputError(f"{name} must be a distance ≥ 0 in m, got {v!r}")
+    if approach or retreat:
+        pose_kinematics(planner.map.robot)
+
+
+def _no_candidates(planner: Planner, s: FloatArray, items: list[Pose | ArrayLike],
+                   iks: list[IKResult | None], iko: IKOptions, opts: PlanOptions,
+                   t0: float) -> PlanResult:
+    """The answer when no goal has a safe candidate: joint goals only → the usual
+    ``goal_unsafe``; else ``no_ik_solution`` with the IK's causes."""
+    if all(r is None for r in iks):
+        first = items[0]
+        assert not isinstance(first, Pose)
+        return planner._plan_joint(s, first, opts)
+    info = {"goal_pose": _pose_json(planner, items, iks, None, iko)}
+    why = "; ".join(r.message for r in iks if r is not None)
+    return _fail(planner, s, PlanStatus.NO_IK_SOLUTION, f"no safe goal: {why}", info, t0)
+
+
 def plan_goals(planner: Planner, start: ArrayLike, opts: PlanOptions, *, goal: Any = None,
                goal_pose: Any = None, goals: Any = None, ik: IKOptions | None = None,
                approach: float = 0.0, retreat: float = 0.0, rng: Any = 0,
@@ -303,13 +329,11 @@ def plan_goals(planner: Planner, start: ArrayLike, opts: PlanOptions, *, goal: A
     goal, goal_pose, goals
         Exactly one: joint goal (dof,); pose (:meth:`Pose.parse` input); list of either.
     ik : IKOptions, optional
-        Tolerances and seeds of the IK.
     approach, retreat : float
         m (≥ 0).
     rng : Generator, int or None
         Of the IK's uniform starts.
     n_refine : int
-        Candidates planned before the cheapest is chosen.
 
     Returns
     -------
@@ -325,12 +349,7 @@ def plan_goals(planner: Planner, start: ArrayLike, opts: PlanOptions, *, goal: A
         or non-finite approach/retreat distance.
     """
     t0 = time.perf_counter()
-    for name, v in (("approach", approach), ("retreat", retreat)):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (
-                math.isfinite(v) and v >= 0):
-            raise InputError(f"{name} must be a distance ≥ 0 in m, got {v!r}")
-    if (approach or retreat) and not hasattr(planner.map.robot.collision, "model"):
-        pose_kinematics(planner.map.robot)  # the ConfigError naming the missing model
+    _check_distances(planner, approach, retreat)
     items = goal_items(goal, goal_pose, goals)
     iko = ik or IKOptions()
     s = planner.map.robot.check_config(start, what="start")
@@ -338,13 +357,7 @@ def plan_goals(planner: Planner, start: ArrayLike, opts: PlanOptions, *, goal: A
     t_ik = time.perf_counter() - t0
     info: dict[str, Any] = {}
     if not cands:
-        info["goal_pose"] = _pose_json(planner, items, iks, None, iko)
-        if all(r is None for r in iks):  # joint goals only, all unsafe: the usual status
-            first = items[0]
-            assert not isinstance(first, Pose)
-            return planner._plan_joint(s, first, opts)
-        why = "; ".join(r.message for r in iks if r is not None)
-        return _fail(planner, s, PlanStatus.NO_IK_SOLUTION, f"no safe goal: {why}", info, t0)
+        return _no_candidates(planner, s, items, iks, iko, opts, t0)
     head = None
     if retreat > 0:
         if not planner.map.safe_set(s[None])[0]:
