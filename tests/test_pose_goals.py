@@ -322,3 +322,30 @@ def test_joint_goals_unchanged_by_the_new_keywords(panda7):
     b = Planner(m).plan(s, goal=g).to_json()
     assert a["goal_pose"] is None and a["goal_set"] is None and a["cartesian"] is None
     assert a["waypoints"] == b["waypoints"] and a["cost"] == b["cost"]
+
+
+def test_in_collision_and_below_tau_poses_name_their_cause(panda7):
+    """Poses of self-colliding and of low-p configurations: where every configuration the IK
+    finds collides (is below τ), the status and the message say so, and the planner answers
+    ``no_ik_solution`` with that message."""
+    _, m = panda7
+    Q = np.random.default_rng(0).uniform(m.robot.lower, m.robot.upper, size=(4000, 7))
+    coll = m.robot.self_collision(Q)
+    low = (m.safe_set.classify(Q).p < m.safe_set.tau) & ~coll
+    pl = Planner(m, warm=False)
+    s = m.regions[0].seed
+    for mask, status, words in ((coll, "in_collision", "in collision"),
+                                (low, "below_tau", "below τ")):
+        seen = 0
+        for q in Q[mask][:15]:
+            target = _pose(m, q)
+            r = solve_ik(m, target)
+            assert r.status in ("solved", status), r.message
+            if r.status == "solved":
+                assert m.safe_set(r.candidates).all()
+                continue
+            seen += 1
+            assert words in r.message and r.candidates.shape[0] == 0
+            res = pl.plan(s, goal_pose=target)
+            assert res.status == "no_ik_solution" and words in res.message
+        assert seen >= 3, status
