@@ -29,7 +29,7 @@ import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -43,9 +43,6 @@ from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import densify, verify_path
 
-if TYPE_CHECKING:
-    from tango_planner.planning.session import Planner
-
 __all__ = ["DEFAULT_REFINE", "GOAL_KEYS", "GoalCandidate", "goal_items", "json_goal", "plan_goals",
            "select_goal"]
 
@@ -56,6 +53,19 @@ CARTESIAN_STEP = 0.005
 LINE_TOLERANCE = 5e-4
 #: Candidates planned in full (best first by the goal-set search) before the cheapest is taken.
 DEFAULT_REFINE = 3
+
+
+class Planner(Protocol):
+    """What this module needs of a :class:`~tango_planner.planning.session.Planner` (not
+    imported: the session imports this module)."""
+
+    @property
+    def map(self) -> Any: ...
+
+    def workspace(self) -> Any: ...
+
+    def _plan_joint(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions
+                    ) -> PlanResult: ...
 
 
 @dataclass(frozen=True, eq=False)
