@@ -14,9 +14,11 @@ from tango_planner.planning.session import plan
 from tango_planner.planning.solution import GcsOptions, PathStatus
 
 PLANNING = Path(__file__).resolve().parents[1] / "src" / "tango_planner" / "planning"
-#: The JSON strings of ``tango plan --json`` before the enum (they must not change).
+#: The JSON strings of ``tango plan --json`` before the enum (they must not change), and the
+#: statuses added since (pose goals and Cartesian moves, issue 24).
 JSON_STATUSES = {"solved", "start_unsafe", "goal_unsafe", "attach_failed", "no_path",
-                 "solver_failed", "timeout", "verification_failed", "trajectory_failed"}
+                 "solver_failed", "timeout", "verification_failed", "trajectory_failed",
+                 "no_ik_solution", "cartesian_failed"}
 
 
 def test_every_status_is_listed_and_documented():

@@ -279,7 +279,9 @@ class PlanResult:
         repair, or the relaxation's rounding found no path); ``solver_failed`` (every convex
         program failed); ``timeout`` (``gcs-relaxation`` hit its time limit);
         ``verification_failed`` (still unsafe after ``max_repairs`` repairs);
-        ``trajectory_failed`` (the verified path's trajectory left the safe set).
+        ``trajectory_failed`` (the verified path's trajectory left the safe set);
+        ``no_ik_solution`` (a goal pose without a safe IK solution); ``cartesian_failed`` (an
+        approach or retreat move left the safe set).
     message : str
         One readable line (for unsafe endpoints: p and τ, or the colliding pair).
     start, goal : ndarray of shape (dof,)

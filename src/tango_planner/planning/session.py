@@ -54,7 +54,8 @@ from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
-from tango_planner.planning.ik import IKOptions
+from tango_planner.planning.goals import plan_goals
+from tango_planner.planning.ik import IKOptions, warm_ik
 from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
@@ -211,8 +212,6 @@ class Planner:
         # growing a query-local region imports SciPy's LP solver on first use (≈0.1–0.3 s)
         import scipy.optimize  # noqa: F401
 
-        from tango_planner.planning.ik import warm_ik
-
         warm_ik(self.map)  # pose goals: the IK seeds' TCP poses (URDF robots only)
         if self.map.graph.n_regions == 0:
             return time.perf_counter() - t0
@@ -299,8 +298,6 @@ class Planner:
                 raise InputError("give a goal: goal (joint), goal_pose or goals")
             out = self._plan_joint(start, goal, opts)
         else:
-            from tango_planner.planning.goals import plan_goals
-
             out = plan_goals(self, start, opts, goal=goal, goal_pose=goal_pose, goals=goals,
                              ik=ik, approach=approach, retreat=retreat)
         with self._count_lock:
