@@ -111,6 +111,11 @@ class PlanStatus(StrEnum):
     VERIFICATION_FAILED = "verification_failed"
     #: The path was verified but its time-parameterized trajectory left the safe set.
     TRAJECTORY_FAILED = "trajectory_failed"
+    #: A goal pose has no safe IK solution: the message names the cause (unreachable, in
+    #: collision, below τ; see :mod:`~tango_planner.planning.ik`).
+    NO_IK_SOLUTION = "no_ik_solution"
+    #: An approach or retreat move (straight along the tool axis) left the safe set.
+    CARTESIAN_FAILED = "cartesian_failed"
 
 
 @dataclass(frozen=True)
@@ -274,7 +279,9 @@ class PlanResult:
         repair, or the relaxation's rounding found no path); ``solver_failed`` (every convex
         program failed); ``timeout`` (``gcs-relaxation`` hit its time limit);
         ``verification_failed`` (still unsafe after ``max_repairs`` repairs);
-        ``trajectory_failed`` (the verified path's trajectory left the safe set).
+        ``trajectory_failed`` (the verified path's trajectory left the safe set);
+        ``no_ik_solution`` (a goal pose without a safe IK solution); ``cartesian_failed`` (an
+        approach or retreat move left the safe set).
     message : str
         One readable line (for unsafe endpoints: p and τ, or the colliding pair).
     start, goal : ndarray of shape (dof,)
@@ -317,6 +324,9 @@ class PlanResult:
         ``sha256`` (its fingerprint), ``n_objects``, ``n_attached``, region counts and
         ``regions_certified`` (every map region of the path is certified for the scene);
         ``None``: planned without a scene.
+    goal_info : dict
+        Pose goals, goal sets and Cartesian moves (:mod:`~tango_planner.planning.goals`): the
+        JSON objects ``goal_pose``, ``goal_set`` and ``cartesian`` (absent keys are null).
     """
 
     success: bool
@@ -341,6 +351,7 @@ class PlanResult:
     fallback: str | None = None
     graph_status: str | None = None
     scene: dict[str, Any] | None = None
+    goal_info: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "status", PlanStatus(self.status))
@@ -393,6 +404,9 @@ class PlanResult:
             "fallback": self.fallback,
             "graph_status": self.graph_status,
             "scene": self.scene,
+            "goal_pose": self.goal_info.get("goal_pose"),
+            "goal_set": self.goal_info.get("goal_set"),
+            "cartesian": self.goal_info.get("cartesian"),
         })
 
 

@@ -50,11 +50,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._format import to_jsonable
-from tango_planner.errors import ConfigError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
 from tango_planner.planning.gcs import GcsWorkspace
+from tango_planner.planning.goals import plan_goals
+from tango_planner.planning.ik import IKOptions, warm_ik
 from tango_planner.planning.ompl_space import OmplSpaceCache
 from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResult, PlanStatus
 from tango_planner.planning.restriction import path_cost
@@ -209,12 +211,14 @@ class Planner:
     def warm_query(self) -> float:
         """Answer one throw-away query between two region seeds, and import what growing a
         query-local region needs, so that first-call costs (Clarabel's set-up, SciPy's LP
-        module) are paid before real queries (the service and the batch mode call it). Returns
+        module, the pose goals' IK seed pools) are paid before real queries (the service and
+        the batch mode call it). Returns
         the wall time in s; never raises for a planning failure."""
         t0 = time.perf_counter()
         # growing a query-local region imports SciPy's LP solver on first use (≈0.1–0.3 s)
         import scipy.optimize  # noqa: F401
 
+        warm_ik(self.map)  # pose goals: the IK seeds' TCP poses (URDF robots only)
         if self.map.graph.n_regions == 0:
             return time.perf_counter() - t0
         opts = dataclasses.replace(self.options, time_parameterize=False, smooth=False)
@@ -284,17 +288,31 @@ class Planner:
         return self._scenes.view(self._scenes.scene if scene is None else scene)
 
     # ------------------------------------------------------------------------------ queries
-    def plan(self, start: ArrayLike, goal: ArrayLike, options: PlanOptions | None = None, *,
+    def plan(self, start: ArrayLike, goal: ArrayLike | None = None,
+             options: PlanOptions | None = None, *, goal_pose: Any = None, goals: Any = None,
+             ik: IKOptions | None = None, approach: float = 0.0, retreat: float = 0.0,
              scene: Scene | None = None) -> PlanResult:
         """Answer one query: the graph planner, then the fallback if the graph misses it.
 
         Parameters
         ----------
-        start, goal : array_like of shape (dof,)
-            Joint configurations in rad.
+        start : array_like of shape (dof,)
+            Joint configuration in rad.
+        goal : array_like of shape (dof,), optional
+            Joint goal in rad. Exactly one of ``goal``, ``goal_pose`` and ``goals``.
         options : PlanOptions, optional
             Defaults to the session's options (resolved for the map's robot; ``fallback``
             included).
+        goal_pose : Pose, sequence of 7 floats or mapping, optional
+            TCP pose goal ``x, y, z, qx, qy, qz, qw`` in the base frame, or ``{"position":
+            [...], "orientation": [...]}``; planned to the goal set of its safe IK solutions
+            (:mod:`~tango_planner.planning.goals`).
+        goals : sequence, optional
+            Several joint and/or pose goals: the path goes to the best of them.
+        ik : IKOptions, optional
+            IK tolerances (default 1 mm and 0.5°) and seeds.
+        approach, retreat : float
+            Straight TCP moves along the tool axis (m) at the end / start of the path.
         scene : Scene, optional
             Plan and verify in this scene (default: the session scene, :attr:`scene`). Another
             scene than the map's own is planned on the map's view in it
@@ -305,38 +323,51 @@ class Planner:
         -------
         PlanResult
             ``success`` only for a densely verified path (graph or fallback). An unsafe start or
-            goal is a status (``start_unsafe`` / ``goal_unsafe``), never sent to the fallback.
+            goal is a status (``start_unsafe`` / ``goal_unsafe``), never sent to the fallback;
+            a pose without a safe IK solution is ``no_ik_solution``.
 
         Raises
         ------
         InputError
-            Start or goal of the wrong length, not finite, or outside the joint limits.
+            Start or goal of the wrong length, not finite, or outside the joint limits; not
+            exactly one goal; a malformed pose.
         ConfigError
-            Invalid options.
+            Invalid options; a pose goal on a robot without a pinocchio model.
         """
         sc = self._scenes.scene if scene is None else scene
         if not self._scenes.is_own(sc):
             view = self._scenes.view(sc)
             inner: Planner = self._scenes.planner(view, lambda: Planner(
                 view.map, self.options, warm=True))
-            out = inner.plan(start, goal, options)
+            out = inner.plan(start, goal, options, goal_pose=goal_pose, goals=goals, ik=ik,
+                             approach=approach, retreat=retreat)
             with self._count_lock:
                 self._n_queries += 1
                 self._n_fallbacks += out.fallback is not None
             return dataclasses.replace(out, scene=view.to_json(tuple(out.regions)))
         opts = self.options if options is None else options.resolved(self.map)
-        res = self.workspace().plan(start, goal, opts)
-        status = _status(res)
-        fb = opts.fallback
-        out = res
-        if not (res.success or not fb.enabled or status not in fb.statuses):
-            out = self._fallback(res, status, opts)
+        if goal_pose is None and goals is None and not approach and not retreat:
+            if goal is None:
+                raise InputError("give a goal: goal (joint), goal_pose or goals")
+            out = self._plan_joint(start, goal, opts)
+        else:
+            out = plan_goals(self, start, opts, goal=goal, goal_pose=goal_pose, goals=goals,
+                             ik=ik, approach=approach, retreat=retreat)
         with self._count_lock:
             self._n_queries += 1
             self._n_fallbacks += out.fallback is not None
         if sc is not None:
             out = dataclasses.replace(out, scene=self._scenes.own_json(sc, tuple(out.regions)))
         return out
+
+    def _plan_joint(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
+        """One joint-goal query with resolved options: the graph, then the fallback."""
+        res = self.workspace().plan(start, goal, opts)
+        status = _status(res)
+        fb = opts.fallback
+        if not (res.success or not fb.enabled or status not in fb.statuses):
+            return self._fallback(res, status, opts)
+        return res
 
     # ---------------------------------------------------------------------------- fallback
     def _components(self) -> NDArray[np.int64]:
@@ -541,9 +572,10 @@ class Planner:
             n_verified=check.n_checked, smoothed=False, fallback=name, graph_status=status)
 
 
-def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
+def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike | None = None,
          options: PlanOptions | None = None, *, workspace: PlanningWorkspace | None = None,
-         scene: Scene | None = None) -> PlanResult:
+         goal_pose: Any = None, goals: Any = None, ik: IKOptions | None = None,
+         approach: float = 0.0, retreat: float = 0.0, scene: Scene | None = None) -> PlanResult:
     """Plan a verified, time-parameterized path from ``start`` to ``goal`` on a map.
 
     One query of a fresh :class:`Planner`: ``plan(m, s, g, opts)`` is
@@ -557,12 +589,15 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     cspace_map : CSpaceMap
         Read-only; never modified.
     start, goal : array_like of shape (dof,)
-        Joint configurations in rad.
+        Joint configurations in rad (``goal`` optional: exactly one of ``goal``,
+        ``goal_pose`` and ``goals``).
     options : PlanOptions, optional
         Resolved for the map's robot (:meth:`PlanOptions.resolved
         <tango_planner.planning.plan.PlanOptions.resolved>`).
     workspace : PlanningWorkspace, optional
         Reuse a planning workspace across queries (one per thread).
+    goal_pose, goals, ik, approach, retreat
+        Pose goals, goal sets and Cartesian moves, as :meth:`Planner.plan`.
     scene : Scene, optional
         Plan in this scene (default: the map's own scene, if any; see :meth:`Planner.plan`).
 
@@ -580,5 +615,6 @@ def plan(cspace_map: CSpaceMap, start: ArrayLike, goal: ArrayLike,
     ConfigError
         Invalid options, or a workspace of another map.
     """
-    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(start, goal,
-                                                                           scene=scene)
+    return Planner(cspace_map, options, warm=False, workspace=workspace).plan(
+        start, goal, goal_pose=goal_pose, goals=goals, ik=ik, approach=approach,
+        retreat=retreat, scene=scene)
