@@ -23,6 +23,10 @@ Protocols
   are valid *in that scene* (objects move between problems, so some endpoints collide there).
 * **single-query**: for the first ``--single`` problems of each scenario, a map built in the
   problem's own scene, then its one query; build time and query time are reported apart.
+* **own-scene** and **cell** (``--protocol own-scene cell``, run apart from the two above):
+  one map of the robot built without a scene, the scene given per query (each problem's own,
+  or a cell with clutter diffs per query), against RRTConnect in the same scenes; see
+  :mod:`tango_planner.bench.scene_protocols`.
 
 Planners: TANGO (the map; attach, GCS shortest path, verification at ``--resolution``), OMPL
 RRTConnect and RRT (stop at the first solution, at most ``--time-limit`` s), and the
@@ -56,6 +60,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.bench.scene_checks import panda7, recheck_path
+from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.io.atomic import write_text
 
@@ -614,11 +619,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="problems per scenario for the multi-query protocol (default 5)")
     parser.add_argument("--single", type=int, default=1,
                         help="problems per scenario for the single-query protocol (default 1)")
-    parser.add_argument("--protocols", nargs="+", choices=("multi", "single"),
-                        default=["multi", "single"], help="protocols to run (default both)")
-    parser.add_argument("--planners", nargs="+", choices=PLANNERS,
-                        default=["tango", "rrtconnect", "rrt", "bitstar"],
-                        help="planners (default tango rrtconnect rrt bitstar)")
+    parser.add_argument("--protocols", "--protocol", nargs="+",
+                        choices=("multi", "single", *SCENE_PROTOCOLS), default=["multi", "single"],
+                        help="protocols to run (default multi single); own-scene and cell "
+                             "(one robot-only map, the scene per query: bench/scene_protocols) "
+                             "run apart from multi/single")
+    parser.add_argument("--planners", nargs="+", choices=PLANNERS, default=None,
+                        help="planners (default tango rrtconnect rrt bitstar; own-scene/cell: "
+                             "tango rrtconnect, the only ones they take)")
+    parser.add_argument("--first", type=int, default=1,
+                        help="own-scene/cell: lowest problem number read (default 1; 11 for "
+                             "the held-out 0011-0020)")
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="own-scene/cell: TANGO runs per query, median times (default 3)")
+    parser.add_argument("--no-simplify", action="store_true",
+                        help="own-scene/cell: RRTConnect without simplifyMax")
     parser.add_argument("--time-limit", type=float, default=5.0,
                         help="RRT/RRTConnect seconds per query (default 5)")
     parser.add_argument("--ao-time", type=float, default=1.0,
@@ -686,9 +701,14 @@ def run(args: argparse.Namespace) -> int:
     from tango_planner._format import to_jsonable
     from tango_planner.studies.machine import machine_line
 
+    if set(args.protocols) & set(SCENE_PROTOCOLS):
+        from tango_planner.bench.scene_protocols import run as run_scenes
+
+        return run_scenes(args)
     opts = BenchMbmOptions(
         scenarios=tuple(args.scenarios) if args.scenarios else None, problems=args.problems,
-        single=args.single, protocols=tuple(args.protocols), planners=tuple(args.planners),
+        single=args.single, protocols=tuple(args.protocols),
+        planners=tuple(args.planners or ("tango", "rrtconnect", "rrt", "bitstar")),
         time_limit=args.time_limit, ao_time=args.ao_time, resolution=args.resolution,
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
         build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
