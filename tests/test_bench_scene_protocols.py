@@ -141,7 +141,7 @@ class _Planted:
 
 
 def test_recheck_catches_a_planted_colliding_path(tiny_map, robot, problems) -> None:
-    from tango_planner.bench.scene_protocols import _measure
+    from tango_planner.bench.scene_protocols import measure_query
 
     pr = problems[0]
     scene = load_scene(pr.scene_file)
@@ -149,7 +149,7 @@ def test_recheck_catches_a_planted_colliding_path(tiny_map, robot, problems) -> 
     rng = np.random.default_rng(0)
     q = rng.uniform(robot.lower, robot.upper, size=(400, robot.dof))
     via = q[in_scene.in_collision(q) & ~robot.in_collision(q)][0]
-    rec = _measure(_Planted(tiny_map, via), "planted", scene, Scene(), pr.start, pr.goal, 0,
+    rec = measure_query(_Planted(tiny_map, via), "planted", scene, Scene(), pr.start, pr.goal, 0,
                    1, 0.01, 0.005, {"protocol": "own-scene", "scenario": "table_pick",
                                     "problem": pr.id, "endpoint_p": 0.5, "diff": {}})
     assert rec.success and rec.collision_free is False and rec.safe is False

@@ -58,8 +58,8 @@ if TYPE_CHECKING:
     from tango_planner.studies.planners import QueryOutcome
 
 __all__ = ["SCENE_PLANNERS", "SCENE_PROTOCOLS", "SceneBenchOptions", "SceneRecord",
-           "SceneTango", "run_queries", "run_scene_protocols", "scene_safe_set", "tango_mode",
-           "to_markdown"]
+           "SceneTango", "measure_query", "run_queries", "run_scene_protocols", "scene_safe_set",
+           "tango_mode", "to_markdown"]
 
 FloatArray = NDArray[np.float64]
 #: The protocols of this module.
@@ -341,12 +341,37 @@ def _timed(fn: Callable[[], Any]) -> tuple[Any, float, float]:
     return out, time.perf_counter() - t0, time.process_time() - c0
 
 
-def _measure(planner: Any, key: str, scene: Scene, before: Scene, start: FloatArray,
-             goal: FloatArray, seed: int, runs: int, resolution: float, recheck: float,
-             common: dict[str, Any]) -> SceneRecord:
-    """Update from ``before`` to ``scene`` and plan, ``runs`` times (the first run's answer
-    is scored and re-checked; each run starts from ``before``, set untimed, so every timed
-    update is the same change)."""
+def measure_query(planner: Any, key: str, scene: Scene, before: Scene, start: FloatArray,
+                  goal: FloatArray, seed: int, runs: int, resolution: float, recheck: float,
+                  common: dict[str, Any]) -> SceneRecord:
+    """Update from ``before`` to ``scene`` and plan, ``runs`` times; score and re-check the
+    first run's answer.
+
+    Parameters
+    ----------
+    planner : object
+        Has ``map`` (the robot-only map), ``mode``, ``update(scene)`` and
+        ``query(start, goal, seed) -> QueryOutcome`` (:class:`SceneTango`, the OMPL one).
+    key : str
+        Planner key of the record.
+    scene, before : Scene
+        The query's scene and the one before the update (set untimed before each run, so
+        every timed update is the same change).
+    start, goal : ndarray of shape (dof,)
+    seed : int
+    runs : int
+        Timed runs (≥ 1); the times are their medians.
+    resolution : float
+        Trajectory sample spacing of the scoring, rad.
+    recheck : float
+        Re-check spacing in ``scene``, rad.
+    common : dict
+        The record's ``protocol``, ``scenario``, ``problem``, ``endpoint_p``, ``diff``.
+
+    Returns
+    -------
+    SceneRecord
+    """
     from tango_planner.studies.evaluation import score_query
 
     robot, safe = scene_safe_set(planner.map.robot, planner.map.safe_set, scene)
@@ -435,7 +460,7 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
         common = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
                   "endpoint_p": pend, "diff": diff}
         for k, pl in planners.items():
-            out.append(_measure(pl, k, scene, before, pr.start, pr.goal,
+            out.append(measure_query(pl, k, scene, before, pr.start, pr.goal,
                                 pair_seed(opts.seed, index0 + j, _FAMILY[k]),
                                 opts.repeats if k == "tango" else 1, opts.resolution,
                                 opts.recheck, common))
