@@ -27,8 +27,11 @@ answer is verified densely (at ``--resolution``) in the scene: a colliding answe
 (status ``scene_collision``). The mode is in every record and in the report's title.
 
 Timing: wall and process-CPU seconds of the update and of the plan, each the median of
-``--repeats`` runs for TANGO (one run for OMPL, whose time is bounded by its limit); the load
-average is recorded at the start and the end.
+``--repeats`` runs for TANGO (one run for OMPL, whose time is bounded by its limit); in library
+mode the update (``set_scene`` and the session's view of the map in the scene, which the
+session caches per scene fingerprint) is the first, cold run's. The scene index a library
+session draws once is built before the first query and reported apart. The load average is
+recorded at the start and the end.
 """
 
 from __future__ import annotations
@@ -58,8 +61,8 @@ if TYPE_CHECKING:
     from tango_planner.studies.planners import QueryOutcome
 
 __all__ = ["SCENE_PLANNERS", "SCENE_PROTOCOLS", "SceneBenchOptions", "SceneRecord",
-           "SceneTango", "measure_query", "run_queries", "run_scene_protocols", "scene_safe_set",
-           "tango_mode", "to_markdown"]
+           "SceneTango", "make_planners", "measure_query", "run_queries", "run_scene_protocols",
+           "scene_safe_set", "tango_mode", "to_markdown"]
 
 FloatArray = NDArray[np.float64]
 #: The protocols of this module.
@@ -176,6 +179,9 @@ class SceneRecord:
         Cell protocol: ``add``/``move``/``remove`` counts of the update (empty otherwise).
     fallback : str or None
         TANGO: the fallback that answered.
+    view : dict or None
+        TANGO library mode: the answer's ``scene`` object (fingerprint, touched / dropped /
+        certified regions).
     """
 
     protocol: str
@@ -201,6 +207,7 @@ class SceneRecord:
     n_objects: int
     diff: dict[str, int] = field(default_factory=dict)
     fallback: str | None = None
+    view: dict[str, Any] | None = None
 
     def to_json(self) -> dict[str, Any]:
         """JSON object of the record."""
@@ -267,13 +274,29 @@ class SceneTango:
         self.mode = tango_mode()
         self._scene: Scene | None = None
         self._safe: SafeSet | None = None
+        #: Library mode: the session caches its view of a scene (by fingerprint), so only the
+        #: first update to a scene is cold; :func:`measure_query` reports that one.
+        self.cached_updates = self.mode == "library"
+        #: Library mode: seconds of the one-off scene index (drawn before the first query).
+        self.index_time_s = 0.0
+        view = getattr(self.planner, "scene_view", None)
+        if self.mode == "library" and callable(view):
+            from tango_planner.scenes import Scene
+
+            t0 = time.perf_counter()
+            view(Scene())  # draws the map's scene index once, outside every query
+            self.index_time_s = time.perf_counter() - t0
 
     def update(self, scene: Scene) -> None:
-        """Make ``scene`` the session's scene (library: ``set_scene``; emulated: its safe set)."""
+        """Make ``scene`` the session's scene (library: ``set_scene`` and the session's view of
+        the map in it; emulated: the scene's safe set)."""
         self._scene = scene
         set_scene = getattr(self.planner, "set_scene", None)
         if self.mode == "library" and callable(set_scene):
             set_scene(scene)
+            view = getattr(self.planner, "scene_view", None)
+            if callable(view):
+                view(scene)
         if self.mode == "emulated":
             m = self.map
             self._safe = scene_safe_set(m.robot, m.safe_set, scene)[1]
@@ -295,7 +318,7 @@ class SceneTango:
         else:
             res = self.planner.plan(start, goal)
         info = {"fallback": res.fallback, "graph_status": res.graph_status,
-                "message": res.message}
+                "message": res.message, "scene": getattr(res, "scene", None)}
         dof = self.map.robot.dof
         if not res.success:
             return QueryOutcome(False, str(getattr(res.status, "value", res.status)),
@@ -387,13 +410,15 @@ def measure_query(planner: Any, key: str, scene: Scene, before: Scene, start: Fl
         cp.append(c)
         outs.append(out)
     first = outs[0]
+    if getattr(planner, "cached_updates", False):
+        tu, cu = tu[:1], cu[:1]  # later runs would hit the session's cached view
     nan = float("nan")
     fields: dict[str, Any] = {
         **common, "planner": key, "mode": planner.mode, "update_time_s": float(np.median(tu)),
         "update_cpu_s": float(np.median(cu)), "plan_time_s": float(np.median(tp)),
         "plan_cpu_s": float(np.median(cp)), "n_runs": runs,
         "scene_sha256": scene.fingerprint(), "n_objects": len(scene),
-        "fallback": first.info.get("fallback")}
+        "fallback": first.info.get("fallback"), "view": first.info.get("scene")}
     ev = None
     if first.success and first.waypoints.shape[0] >= 1:
         sq = score_query(_Replay(first), safe, start, goal, seed, resolution)
@@ -426,9 +451,16 @@ class _Replay:
         return self.outcome
 
 
+def make_planners(cmap: CSpaceMap, opts: SceneBenchOptions) -> dict[str, Any]:
+    """The planners of ``opts.planners`` on the robot-only map ``cmap``, by key."""
+    return {k: SceneTango(cmap, opts.resolution) if k == "tango" else _SceneOmpl(cmap, opts)
+            for k in opts.planners}
+
+
 def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
                 items: Sequence[tuple[MbmProblem, Scene, Scene, dict[str, int]]],
-                opts: SceneBenchOptions, index0: int, bar: Any = None) -> list[SceneRecord]:
+                opts: SceneBenchOptions, index0: int, bar: Any = None,
+                planners: dict[str, Any] | None = None) -> list[SceneRecord]:
     """Every planner on each ``(problem, scene, previous scene, diff counts)``, in order.
 
     Parameters
@@ -443,6 +475,8 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
     index0 : int
         Index of the first item in the planners' seed stream.
     bar : tqdm or None
+    planners : dict, optional
+        From :func:`make_planners` (default: made here).
 
     Returns
     -------
@@ -450,10 +484,7 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
     """
     from tango_planner.studies.evaluation import pair_seed
 
-    planners: dict[str, Any] = {}
-    for k in opts.planners:
-        planners[k] = SceneTango(cmap, opts.resolution) if k == "tango" else \
-            _SceneOmpl(cmap, opts)
+    planners = planners or make_planners(cmap, opts)
     out = []
     for j, (pr, scene, before, diff) in enumerate(items):
         pend = float(np.min(cmap.safe_set.density(np.stack([pr.start, pr.goal]))))
@@ -546,6 +577,9 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
     cmap, bt, cached, bc = cached_map(base, bopts, opts.seed, cache_dir, "panda7-robot",
                                       opts.progress, [])
     maps = {"panda7 (no scene)": _map_facts(cmap, bt, cached, bc)}
+    planners = make_planners(cmap, opts)
+    if "tango" in planners:
+        maps["panda7 (no scene)"]["scene_index_s"] = planners["tango"].index_time_s
     usab: dict[str, Any] = {}
     cells: dict[str, Any] = {}
     records: list[SceneRecord] = []
@@ -581,7 +615,8 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
                 items = _own_scene_items(probs, scenes, [u.usable for u in own])
                 if bar is not None:
                     bar.update(len(probs) - len(items))
-                records += run_queries(cmap, "own-scene", sc, items, opts, 1000 * si, bar)
+                records += run_queries(cmap, "own-scene", sc, items, opts, 1000 * si, bar,
+                                       planners)
             if "cell" in opts.protocols:
                 cell = scenes[0]
                 shared = _usability(probs, base, base.with_scene(cell), cmap.safe_set)
@@ -593,7 +628,8 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
                 cells[sc] = {"scene_file": str(probs[0].scene_file),
                              "n_objects": len(cell), "n_queries": len(items),
                              "n_rejected_placements": rejected}
-                records += run_queries(cmap, "cell", sc, items, opts, 1000 * si + 500, bar)
+                records += run_queries(cmap, "cell", sc, items, opts, 1000 * si + 500, bar,
+                                       planners)
             if on_partial is not None:
                 on_partial(result())
     finally:
