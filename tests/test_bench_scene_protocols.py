@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import warnings
 from pathlib import Path
 
@@ -90,7 +91,13 @@ def test_cell_updates_place_clutter_on_surfaces_clear_of_the_robot(robot, proble
         scene = apply_ops(scene, u.ops)
         assert scene == u.scene
         assert sum(u.counts().values()) == len(u.ops) >= 1
+        assert len({o.name for o in u.ops}) == len(u.ops)  # one op per id (a MoveIt diff)
     assert sum(u.counts()["move"] + u.counts()["remove"] for u in ups[1:]) >= 1
+    # a moved object keeps its shape (MoveIt MOVE)
+    for a, b in itertools.pairwise(ups):
+        for op in b.ops:
+            if op.op == "move":
+                assert op.object.local_box()[1] == pytest.approx(a.scene[op.name].local_box()[1])
     again = cell_updates(cell, queries, robot, 3)
     assert [u.scene.fingerprint() for u in again] == [u.scene.fingerprint() for u in ups]
     other = cell_updates(cell, queries, robot, 4)
@@ -131,7 +138,7 @@ class _Planted:
     def __init__(self, cmap, via: np.ndarray) -> None:
         self.map, self.via = cmap, via
 
-    def update(self, scene) -> None:
+    def update(self, scene, ops=()) -> None:
         pass
 
     def query(self, start, goal, seed):
@@ -189,3 +196,14 @@ def test_harness_end_to_end_on_two_problems(tmp_path) -> None:
     md = to_markdown(res)
     assert "## own-scene: one map per robot" in md and "| all | TANGO |" in md
     assert "## cell:" in md
+
+
+def test_ops_as_the_library_scene_diff(robot, problems) -> None:
+    pytest.importorskip("tango_planner.scenes.diff")
+    from tango_planner.bench.scene_cell import scene_diff
+
+    cell = load_scene(problems[0].scene_file)
+    scene = cell
+    for u in cell_updates(cell, [(p.start, p.goal) for p in problems], robot, 5):
+        scene = scene_diff(u.ops).apply(scene)
+        assert scene == u.scene

@@ -3,7 +3,7 @@
 A *cell* is one MBM scene (its fixed objects: tables, shelves, the objects already on them).
 Per query, 1–5 boxes and cylinders (the *clutter*) are added, moved and removed, as a MoveIt
 planning-scene user would send them: one :class:`CellOp` per object (``add`` a new id, ``move``
-an existing id to a new pose, ``remove`` an id). Every clutter placement
+an existing id to a new pose, its shape kept, ``remove`` an id). Every clutter placement
 
 * stands on a **support surface**: the upward top face of one of the cell's boxes (tables,
   shelf boards; :func:`support_surfaces`), its footprint inside the face, its bottom
@@ -19,10 +19,11 @@ a seed gives the same updates.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -32,7 +33,7 @@ from tango_planner.robots.robot import Robot
 from tango_planner.scenes import Box, Cylinder, Pose, Scene, SceneObject
 
 __all__ = ["LIFT", "CellOp", "CellOptions", "CellUpdate", "Surface", "apply_ops",
-           "cell_updates", "support_surfaces"]
+           "cell_updates", "scene_diff", "support_surfaces"]
 
 FloatArray = NDArray[np.float64]
 #: Gap between a placed object's bottom and its support surface, m.
@@ -153,6 +154,23 @@ def apply_ops(scene: Scene, ops: Sequence[CellOp]) -> Scene:
     return Scene(tuple(objs.values()), name=scene.name)
 
 
+def scene_diff(ops: Sequence[CellOp]) -> Any:
+    """``ops`` as the library's :class:`~tango_planner.scenes.diff.SceneDiff` (add, remove,
+    move by id), or None where the library has none.
+
+    The diff applies its removes, then its adds, then its moves; since one update names each
+    id once, that gives the scene :func:`apply_ops` gives.
+    """
+    try:
+        from tango_planner.scenes.diff import SceneDiff
+    except ImportError:
+        return None
+    return SceneDiff(add=tuple(o.object for o in ops if o.op == "add"),
+                     remove=tuple(o.name for o in ops if o.op == "remove"),
+                     move=tuple((o.name, o.object.pose) for o in ops
+                                if o.op == "move" and o.object is not None))
+
+
 @dataclass(frozen=True)
 class CellOptions:
     """Clutter of the cell protocol.
@@ -195,7 +213,8 @@ class CellUpdate:
     Attributes
     ----------
     ops : tuple of CellOp
-        In order; applied to the previous update's scene (the first: to the cell).
+        In order, at most one per id; applied to the previous update's scene (the first: to
+        the cell).
     scene : Scene
         The cell plus the clutter after ``ops`` (what :func:`apply_ops` gives).
     clutter : tuple of str
@@ -232,12 +251,22 @@ def _overlaps(box: FloatArray, others: FloatArray) -> bool:
     return bool(np.any(np.all((box[0] < others[:, 1]) & (others[:, 0] < box[1]), axis=1)))
 
 
-def _place(name: str, kind: str, surfaces: list[Surface], others: list[SceneObject],
-           ends: FloatArray, robot: Robot, opts: CellOptions, rng: np.random.Generator
-           ) -> tuple[SceneObject | None, int]:
-    """A placement of a new ``kind`` object on one of ``surfaces`` (or None) and the number
-    of rejected draws."""
-    make, radius, height = _shape(name, kind, opts, rng)
+def _same_shape(obj: SceneObject) -> tuple[Callable[[Pose], SceneObject], float, float]:
+    """A maker of ``obj`` at another pose (a MoveIt MOVE keeps the shape), its footprint
+    radius and its height."""
+    _, half = obj.local_box()
+    radius = float(obj.radius) if isinstance(obj, Cylinder) else float(np.hypot(*half[:2]))
+    return (lambda pose: dataclasses.replace(obj, pose=pose)  # type: ignore[type-var]
+            ), radius, float(2 * half[2])
+
+
+def _place(name: str, kind: str | SceneObject, surfaces: list[Surface],
+           others: list[SceneObject], ends: FloatArray, robot: Robot, opts: CellOptions,
+           rng: np.random.Generator) -> tuple[SceneObject | None, int]:
+    """A placement on one of ``surfaces`` of a new ``kind`` object, or of the given object
+    (moved, shape kept), or None; and the number of rejected draws."""
+    make, radius, height = (_shape(name, kind, opts, rng) if isinstance(kind, str) else
+                            _same_shape(kind))
     aabbs = np.stack([o.aabb() for o in others]) if others else np.zeros((0, 2, 3))
     for tries in range(opts.max_tries):
         s = surfaces[int(rng.integers(len(surfaces)))]
@@ -321,7 +350,8 @@ class _Placer:
         """Whether ``obj`` touches the robot at the start or the goal."""
         return bool(np.any(self.robot.with_scene(Scene((obj,))).in_collision(self.ends)))
 
-    def place(self, name: str, kind: str) -> SceneObject:
+    def place(self, name: str, kind: str | SceneObject) -> SceneObject:
+        """A new ``kind`` object, or ``kind`` itself moved, placed clear of the robot."""
         others = [*self.cell.objects, *(o for n, o in self.clutter.items() if n != name)]
         obj, n_bad = _place(name, kind, self.surfaces, others, self.ends, self.robot,
                             self.opts, self.rng)
@@ -348,13 +378,13 @@ def _next_update(cell: Scene, clutter: dict[str, SceneObject], ids: Iterator[int
             del clutter[name]
             ops.append(CellOp("remove", name))
             continue
-        kind = "box" if isinstance(clutter[name], Box) else "cylinder"
-        clutter[name] = placer.place(name, kind)
+        clutter[name] = placer.place(name, clutter[name])
         ops.append(CellOp("move", name, clutter[name]))
     target = int(rng.integers(opts.min_objects, opts.max_objects + 1))
     while len(clutter) > target:
         name = next(reversed(clutter))
         del clutter[name]
+        ops = [o for o in ops if o.name != name]  # one op per id: a moved object leaves
         ops.append(CellOp("remove", name))
     while len(clutter) < target:
         name = f"clutter{next(ids)}"

@@ -19,8 +19,10 @@ same safe set in the same scene (limits, self and world collision, ``p ≥ τ``,
 (:func:`tango_planner.bench.scene_checks.recheck_path`).
 
 **What TANGO is measured as.** When ``Planner.plan`` has a ``scene`` keyword (the scene-aware
-session of issue 23) the harness calls ``set_scene(scene)`` (timed as the update) and then
-``plan(start, goal, scene=scene)``: that is the library's answer. Without it (mode
+session of issue 23) the harness sends the scene (own-scene: ``set_scene(scene)``; cell:
+``update_scene(diff)`` with the clutter's ops as a ``SceneDiff``) and asks for the session's
+view of the map in it (timed together as the update), then ``plan(start, goal, scene=scene)``:
+that is the library's answer. Without it (mode
 ``emulated``) the robot-only map's planner answers as today (regions, repair and fallback all
 blind to the scene), the update is building the scene's collision model and safe set, and the
 answer is verified densely (at ``--resolution``) in the scene: a colliding answer is a failure
@@ -48,9 +50,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.bench.scene_cell import CellOptions, cell_updates
+from tango_planner.bench.scene_cell import CellOp, CellOptions, cell_updates, scene_diff
 from tango_planner.bench.scene_checks import panda7, recheck_path
-from tango_planner.errors import ConfigError
+from tango_planner.errors import ConfigError, SolverError
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem
@@ -287,13 +289,27 @@ class SceneTango:
             view(Scene())  # draws the map's scene index once, outside every query
             self.index_time_s = time.perf_counter() - t0
 
-    def update(self, scene: Scene) -> None:
-        """Make ``scene`` the session's scene (library: ``set_scene`` and the session's view of
-        the map in it; emulated: the scene's safe set)."""
+    def update(self, scene: Scene, ops: Sequence[CellOp] = ()) -> None:
+        """Make ``scene`` the session's scene: library: ``update_scene`` with ``ops`` as a
+        diff (``set_scene`` without ops) and the session's view of the map in it; emulated:
+        the scene's safe set.
+
+        Raises
+        ------
+        SolverError
+            Library mode: the session's scene after the diff is not ``scene``.
+        """
         self._scene = scene
         set_scene = getattr(self.planner, "set_scene", None)
-        if self.mode == "library" and callable(set_scene):
+        update_scene = getattr(self.planner, "update_scene", None)
+        diff = scene_diff(ops) if ops else None
+        if self.mode == "library" and diff is not None and callable(update_scene):
+            got = update_scene(diff)
+            if got != scene:
+                raise SolverError("the session scene after the diff is not the intended scene")
+        elif self.mode == "library" and callable(set_scene):
             set_scene(scene)
+        if self.mode == "library":
             view = getattr(self.planner, "scene_view", None)
             if callable(view):
                 view(scene)
@@ -346,7 +362,7 @@ class _SceneOmpl:
                                    resolution=opts.resolution, simplify=opts.simplify)
         self._adapter: Any = None
 
-    def update(self, scene: Scene) -> None:
+    def update(self, scene: Scene, ops: Sequence[CellOp] = ()) -> None:
         from tango_planner.studies.planners import OmplAdapter
 
         safe = scene_safe_set(self.map.robot, self.map.safe_set, scene)[1]
@@ -366,7 +382,7 @@ def _timed(fn: Callable[[], Any]) -> tuple[Any, float, float]:
 
 def measure_query(planner: Any, key: str, scene: Scene, before: Scene, start: FloatArray,
                   goal: FloatArray, seed: int, runs: int, resolution: float, recheck: float,
-                  common: dict[str, Any]) -> SceneRecord:
+                  common: dict[str, Any], ops: Sequence[CellOp] = ()) -> SceneRecord:
     """Update from ``before`` to ``scene`` and plan, ``runs`` times; score and re-check the
     first run's answer.
 
@@ -390,6 +406,8 @@ def measure_query(planner: Any, key: str, scene: Scene, before: Scene, start: Fl
         Re-check spacing in ``scene``, rad.
     common : dict
         The record's ``protocol``, ``scenario``, ``problem``, ``endpoint_p``, ``diff``.
+    ops : sequence of CellOp
+        The update as a diff from ``before`` (empty: the whole scene is set).
 
     Returns
     -------
@@ -402,7 +420,7 @@ def measure_query(planner: Any, key: str, scene: Scene, before: Scene, start: Fl
     outs: list[QueryOutcome] = []
     for _ in range(runs):
         planner.update(before)
-        _, t, c = _timed(lambda: planner.update(scene))
+        _, t, c = _timed(lambda: planner.update(scene, ops))
         tu.append(t)
         cu.append(c)
         out, t, c = _timed(lambda: planner.query(start, goal, seed))
@@ -458,7 +476,7 @@ def make_planners(cmap: CSpaceMap, opts: SceneBenchOptions) -> dict[str, Any]:
 
 
 def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
-                items: Sequence[tuple[MbmProblem, Scene, Scene, dict[str, int]]],
+                items: Sequence[tuple[MbmProblem, Scene, Scene, tuple[CellOp, ...]]],
                 opts: SceneBenchOptions, index0: int, bar: Any = None,
                 planners: dict[str, Any] | None = None) -> list[SceneRecord]:
     """Every planner on each ``(problem, scene, previous scene, diff counts)``, in order.
@@ -470,7 +488,8 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
     protocol, scenario : str
     items : sequence of tuple
         The problem (its start and goal), the scene it is planned in, the scene before the
-        update (restored before each repeated run) and the update's op counts.
+        update (restored before each repeated run) and the update as ops from it (empty: the
+        scene is set whole).
     opts : SceneBenchOptions
     index0 : int
         Index of the first item in the planners' seed stream.
@@ -486,15 +505,17 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
 
     planners = planners or make_planners(cmap, opts)
     out = []
-    for j, (pr, scene, before, diff) in enumerate(items):
+    for j, (pr, scene, before, ops) in enumerate(items):
         pend = float(np.min(cmap.safe_set.density(np.stack([pr.start, pr.goal]))))
+        diff = {k: sum(1 for o in ops if o.op == k) for k in ("add", "move", "remove")} \
+            if ops else {}
         common = {"protocol": protocol, "scenario": scenario, "problem": pr.id,
                   "endpoint_p": pend, "diff": diff}
         for k, pl in planners.items():
             out.append(measure_query(pl, k, scene, before, pr.start, pr.goal,
                                 pair_seed(opts.seed, index0 + j, _FAMILY[k]),
                                 opts.repeats if k == "tango" else 1, opts.resolution,
-                                opts.recheck, common))
+                                opts.recheck, common, ops))
         if bar is not None:
             bar.update(1)
     return out
@@ -502,29 +523,29 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
 
 def _own_scene_items(problems: Sequence[MbmProblem], scenes: Sequence[Scene],
                      usable: Sequence[bool]) -> list[tuple[MbmProblem, Scene, Scene,
-                                                          dict[str, int]]]:
+                                                          tuple[CellOp, ...]]]:
     """own-scene: each usable problem in its scene, updated from the previous one's."""
     from tango_planner.scenes import Scene
 
-    items: list[tuple[MbmProblem, Scene, Scene, dict[str, int]]] = []
+    items: list[tuple[MbmProblem, Scene, Scene, tuple[CellOp, ...]]] = []
     before = Scene()
     for pr, sc, ok in zip(problems, scenes, usable, strict=True):
         if ok:
-            items.append((pr, sc, before, {}))
+            items.append((pr, sc, before, ()))
             before = sc
     return items
 
 
 def _cell_items(problems: Sequence[MbmProblem], cell: Scene, base: Robot,
                 opts: SceneBenchOptions, rng: int
-                ) -> tuple[list[tuple[MbmProblem, Scene, Scene, dict[str, int]]], int]:
+                ) -> tuple[list[tuple[MbmProblem, Scene, Scene, tuple[CellOp, ...]]], int]:
     """cell: the clutter updates of the problems usable in the cell, and the rejected
     placements."""
     ups = cell_updates(cell, [(p.start, p.goal) for p in problems], base, rng, opts.cell)
     items = []
     before = cell
     for pr, u in zip(problems, ups, strict=True):
-        items.append((pr, u.scene, before, u.counts()))
+        items.append((pr, u.scene, before, u.ops))
         before = u.scene
     return items, sum(u.n_rejected for u in ups)
 
