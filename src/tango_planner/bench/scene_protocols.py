@@ -683,10 +683,10 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
 
     lines = ["", f"## {_TITLES[protocol]}", "",
              "Times: wall ms (process CPU ms in brackets), medians over the queries of each "
-             "query's median run; total = update + plan.", "",
+             "query's median run; total = update + plan (p95: over the queries).", "",
              "| scenario | planner | solved | re-checked free | re-checked safe | update ms "
-             "| plan ms | total ms median | total ms p95 | path length [rad] | PDF score | "
-             "fallback |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| plan ms | total ms median / p95 | total CPU ms median / p95 | path length "
+             "[rad] | PDF score | fallback |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     scen = list(dict.fromkeys(r["scenario"] for r in recs))
     for sc in [*scen, "all"]:
         rs = [r for r in recs if sc in ("all", r["scenario"])]
@@ -694,6 +694,7 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
             q = [r for r in rs if r["planner"] == pl]
             ok = [r for r in q if r["success"]]
             tot = [r["update_time_s"] + r["plan_time_s"] for r in q]
+            cpu = [r["update_cpu_s"] + r["plan_cpu_s"] for r in q]
             upd = (f"{_ms(_stat([r['update_time_s'] for r in q], 0.5))} "
                    f"({_ms(_stat([r['update_cpu_s'] for r in q], 0.5))})")
             pln = (f"{_ms(_stat([r['plan_time_s'] for r in q], 0.5))} "
@@ -703,7 +704,8 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
                 f"| {sc} | {_LABELS.get(pl, pl)} | {len(ok)}/{len(q)} | "
                 f"{sum(1 for r in ok if r['collision_free'])}/{len(ok)} | "
                 f"{sum(1 for r in ok if r['safe'])}/{len(ok)} | {upd} | {pln} | "
-                f"{_ms(_stat(tot, 0.5))} | {_ms(_stat(tot, 0.95))} | "
+                f"{_ms(_stat(tot, 0.5))} / {_ms(_stat(tot, 0.95))} | "
+                f"{_ms(_stat(cpu, 0.5))} / {_ms(_stat(cpu, 0.95))} | "
                 f"{_g(_stat([r['path_length'] for r in ok], 0.5))} | "
                 f"{_g(_stat([r['pdf_score'] for r in ok], 0.5))} | "
                 f"{fb if pl == 'tango' else '–'} |")
