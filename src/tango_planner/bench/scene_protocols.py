@@ -330,7 +330,7 @@ class SceneTango:
         from tango_planner.studies.planners import QueryOutcome
 
         if self.mode == "library":
-            res = self.planner.plan(start, goal, scene=self._scene)  # type: ignore[call-arg]
+            res = self.planner.plan(start, goal, scene=self._scene)
         else:
             res = self.planner.plan(start, goal)
         info = {"fallback": res.fallback, "graph_status": res.graph_status,
