@@ -47,7 +47,6 @@ maps in ``--out``/maps, reused on a rerun with the same scene, options and seed.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import os
 import sys
@@ -59,17 +58,24 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner.bench.mbm_common import (
+    build_options,
+    cached_map,
+    map_facts,
+    parse_build_options,
+    pdf_comparison,
+    usability_of,
+)
 from tango_planner.bench.scene_checks import panda7, recheck_path
 from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
-from tango_planner.errors import ConfigError, InputError
+from tango_planner.errors import ConfigError
 from tango_planner.io.atomic import write_text
 
 if TYPE_CHECKING:
-    from tango_planner.bench.mbm_problems import MbmProblem, ProblemUsability
+    from tango_planner.bench.mbm_problems import MbmProblem
     from tango_planner.mapping.build import PrebuiltTT
     from tango_planner.mapping.cspace_map import CSpaceMap
     from tango_planner.mapping.options import BuildOptions
-    from tango_planner.robots.robot import Robot
 
 __all__ = ["DESCRIPTION", "PLANNERS", "BenchMbmOptions", "QueryRecord", "add_arguments",
            "cached_map", "parse_build_options", "recheck_path", "run", "run_mbm"]
@@ -83,8 +89,6 @@ PLANNERS = ("tango", "rrtconnect", "rrt", "rrtstar", "bitstar")
 LABELS = {"tango": "TANGO", "rrtconnect": "RRTConnect", "rrt": "RRT", "rrtstar": "RRT*",
           "bitstar": "BIT*"}
 _FAMILY = {k: i for i, k in enumerate(PLANNERS)}
-#: Relative tolerance under which two PDF scores tie.
-_TIE_RTOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -207,75 +211,7 @@ class QueryRecord:
 
 
 def _build_options(opts: BenchMbmOptions) -> BuildOptions:
-    from tango_planner.mapping.options import BuildOptions
-
-    try:
-        return BuildOptions(tau_quantile=opts.tau_quantile, **opts.build)
-    except TypeError as exc:
-        raise ConfigError(f"unknown build option: {exc}") from None
-
-
-def cached_map(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | None, tag: str,
-               progress: bool, tt_slot: list[PrebuiltTT]
-               ) -> tuple[CSpaceMap, float, bool, float | None]:
-    """Build (or load from the cache) the map of ``robot``.
-
-    Parameters
-    ----------
-    robot : Robot
-    bopts : BuildOptions
-    seed : int
-        Build seed.
-    cache_dir : str or None
-        Directory of cached maps (keyed by robot spec, options and seed); None: no cache.
-    tag : str
-        File-name prefix of the cached map.
-    progress : bool
-        Stage progress bars on stderr.
-    tt_slot : list of PrebuiltTT
-        Holds the TT-cross of the last map built here (p does not depend on the scene):
-        reused when it fits this build, else replaced; its time counts in the build that ran it.
-
-    Returns
-    -------
-    cspace_map : CSpaceMap
-    build_s : float
-        Wall time of the build (a cached map: its recorded total, or NaN).
-    cached : bool
-    build_cpu_s : float or None
-        User + system CPU s of this process and its reaped workers; None when cached.
-    """
-    from tango_planner.mapping import load_map, save_map
-    from tango_planner.mapping.build import PrebuiltTT, build_map
-
-    key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(), "opts": bopts.to_dict(),
-                                     "seed": seed}, sort_keys=True, default=str).encode()
-                         ).hexdigest()[:12]
-    path = os.path.join(cache_dir, f"{tag}-{key}.tmap") if cache_dir else None
-    if path and os.path.exists(path):
-        m = load_map(path)
-        total = m.report.timings_s.get("total")
-        return m, float(total) if total is not None else float("nan"), True, None
-    t0 = time.perf_counter()
-    c0 = _cpu_s()
-    tt = tt_slot[0] if tt_slot and tt_slot[0].fits(robot, bopts, rng=seed) else None
-    m = build_map(robot, bopts, rng=seed, progress=progress, tt=tt)
-    cpu = _cpu_s() - c0
-    if tt is None:
-        tt_slot[:] = [PrebuiltTT.from_map(m)]
-    dt = time.perf_counter() - t0
-    if path:
-        os.makedirs(cache_dir or ".", exist_ok=True)
-        save_map(m, path, include_timings=True)
-    return m, dt, False, cpu
-
-
-def _cpu_s() -> float:
-    """User + system CPU seconds of this process and its terminated children."""
-    import resource
-
-    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
+    return build_options(opts.tau_quantile, opts.build)
 
 
 def _adapters(cmap: CSpaceMap, opts: BenchMbmOptions) -> dict[str, Any]:
@@ -328,30 +264,6 @@ def _run_queries(protocol: str, scenario: str, problems: list[MbmProblem], cmap:
         if bar is not None:
             bar.update(1)
     return recs
-
-
-def _usability(problems: list[MbmProblem], base: Robot, robot: Robot, safe_set: Any
-               ) -> list[ProblemUsability]:
-    from tango_planner.bench.mbm_problems import usability
-
-    return usability(problems, within_limits=robot.within_limits,
-                     self_collision=base.in_collision, world_collision=robot.world_collision,
-                     density=safe_set.density, tau=safe_set.tau)
-
-
-def _map_facts(m: CSpaceMap, build_s: float, cached: bool, build_cpu_s: float | None
-               ) -> dict[str, Any]:
-    from tango_planner.bench.plan import map_facts
-
-    facts = map_facts(m)
-    facts["build_time_s"] = build_s
-    facts["build_cpu_s"] = build_cpu_s
-    facts["cached"] = cached
-    r = m.report.regions
-    facts["failed_seeds"] = r.n_dropped
-    facts["failed_seed_reasons"] = dict(r.dropped_reasons)
-    facts["region_stop_reason"] = r.stop_reason
-    return facts
 
 
 def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
@@ -430,7 +342,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
             own = []
             for pr in probs:
                 r = base.with_scene(load_scene(pr.scene_file))
-                own.extend(_usability([pr], base, r, safe_base))
+                own.extend(usability_of([pr], base, r, safe_base))
             own_default = [u for u in own if u.reason is None
                            and u.start.p >= tau_default and u.goal.p >= tau_default]
             usab[sc] = {"own_scene": count_reasons(own),
@@ -443,10 +355,10 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                 cmap, bt, cached, bc = cached_map(robot, bopts, opts.seed, cache_dir,
                                                 f"{sc}-{mp[0].number:04d}", opts.progress,
                                                 tt_slot)
-                shared = _usability(mp, base, robot, cmap.safe_set)
+                shared = usability_of(mp, base, robot, cmap.safe_set)
                 usab[sc]["shared_scene"] = count_reasons(shared)
                 usab[sc]["shared_scene_file"] = str(mp[0].scene_file)
-                maps[f"multi/{sc}"] = _map_facts(cmap, bt, cached, bc)
+                maps[f"multi/{sc}"] = map_facts(cmap, bt, cached, bc)
                 ok = [pr for pr, u in zip(mp, shared, strict=True) if u.usable]
                 if bar is not None:
                     bar.update(len(mp) - len(ok))
@@ -464,7 +376,7 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
                     cmap, bt, cached, bc = cached_map(robot, bopts, opts.seed, cache_dir,
                                                     f"{sc}-{pr.number:04d}", opts.progress,
                                                     tt_slot)
-                    maps[f"single/{pr.id}"] = _map_facts(cmap, bt, cached, bc)
+                    maps[f"single/{pr.id}"] = map_facts(cmap, bt, cached, bc)
                     records += _run_queries("single", sc, [pr], cmap, opts,
                                             1000 * si + 500 + j, bar, build_time=bt)
                     if on_partial is not None:
@@ -485,37 +397,6 @@ def _f(v: float | None, nd: int = 3) -> str:
     if v is None or not np.isfinite(v):
         return "–"
     return f"{v:.{nd}g}"
-
-
-def pdf_comparison(records: list[dict[str, Any]], a: str, b: str, protocol: str
-                   ) -> dict[str, int]:
-    """Problems where planner ``a``'s PDF score beats ``b``'s, both solved, ties apart.
-
-    A tie: both scores equal within a relative 1e-9 (typically both at the endpoint bound).
-
-    Returns
-    -------
-    dict
-        ``wins``, ``losses``, ``ties``, ``non_tied`` counts.
-    """
-    by: dict[tuple[str, str], dict[str, Any]] = {(r["problem"], r["planner"]): r
-                                                 for r in records if r["protocol"] == protocol}
-    out = {"wins": 0, "losses": 0, "ties": 0}
-    for (prob, pl), ra in by.items():
-        if pl != a or not ra["success"]:
-            continue
-        rb = by.get((prob, b))
-        if rb is None or not rb["success"]:
-            continue
-        x, y = ra["pdf_score"], rb["pdf_score"]
-        if abs(x - y) <= _TIE_RTOL * max(abs(x), abs(y)):
-            out["ties"] += 1
-        elif x > y:
-            out["wins"] += 1
-        else:
-            out["losses"] += 1
-    out["non_tied"] = out["wins"] + out["losses"]
-    return out
 
 
 def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> str:
@@ -658,40 +539,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="do not reuse or save maps in OUT/maps")
     parser.add_argument("--json", action="store_true", help="print results.json to stdout")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
-
-
-def parse_build_options(items: list[str], max_regions: int | None) -> dict[str, Any]:
-    """``--build-option NAME=VALUE`` items as build keywords (``-`` in NAME read as ``_``).
-
-    Parameters
-    ----------
-    items : list of str
-        ``NAME=VALUE``; VALUE is read as JSON when it parses (numbers, booleans), else as text.
-    max_regions : int or None
-        ``--max-regions``, added as ``max_regions`` when given.
-
-    Returns
-    -------
-    dict
-        Keyword arguments of :class:`~tango_planner.mapping.options.BuildOptions`.
-
-    Raises
-    ------
-    InputError
-        An item without ``=``.
-    """
-    out: dict[str, Any] = {}
-    for it in items:
-        if "=" not in it:
-            raise InputError(f"--build-option expects NAME=VALUE, got {it!r}")
-        k, v = it.split("=", 1)
-        try:
-            out[k.strip().replace("-", "_")] = json.loads(v)
-        except json.JSONDecodeError:
-            out[k.strip().replace("-", "_")] = v
-    if max_regions is not None:
-        out["max_regions"] = int(max_regions)
-    return out
 
 
 def run(args: argparse.Namespace) -> int:

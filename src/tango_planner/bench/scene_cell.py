@@ -165,7 +165,7 @@ def scene_diff(ops: Sequence[CellOp]) -> Any:
         from tango_planner.scenes.diff import SceneDiff
     except ImportError:
         return None
-    return SceneDiff(add=tuple(o.object for o in ops if o.op == "add"),
+    return SceneDiff(add=tuple(o.object for o in ops if o.op == "add" and o.object is not None),
                      remove=tuple(o.name for o in ops if o.op == "remove"),
                      move=tuple((o.name, o.object.pose) for o in ops
                                 if o.op == "move" and o.object is not None))

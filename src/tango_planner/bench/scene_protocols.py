@@ -578,12 +578,11 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
     ConfigError
         Bad build options.
     """
-    from tango_planner.bench.mbm import (
-        BenchMbmOptions,
-        _build_options,
-        _map_facts,
-        _usability,
+    from tango_planner.bench.mbm_common import (
+        build_options,
         cached_map,
+        map_facts,
+        usability_of,
     )
     from tango_planner.bench.mbm_problems import count_reasons, find_problems, scenario_dirs
     from tango_planner.scenes import load_scene
@@ -594,10 +593,10 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
     problems = {sc: list(find_problems(root, [sc], limit=opts.problems, first=opts.first))
                 for sc in names}
     base = panda7(opts.fingers)
-    bopts = _build_options(BenchMbmOptions(tau_quantile=opts.tau_quantile, build=opts.build))
+    bopts = build_options(opts.tau_quantile, opts.build)
     cmap, bt, cached, bc = cached_map(base, bopts, opts.seed, cache_dir, "panda7-robot",
                                       opts.progress, [])
-    maps = {"panda7 (no scene)": _map_facts(cmap, bt, cached, bc)}
+    maps = {"panda7 (no scene)": map_facts(cmap, bt, cached, bc)}
     planners = make_planners(cmap, opts)
     if "tango" in planners:
         maps["panda7 (no scene)"]["scene_index_s"] = planners["tango"].index_time_s
@@ -628,7 +627,7 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
         for si, sc in enumerate(names):
             probs = problems[sc]
             scenes = [load_scene(p.scene_file) for p in probs]
-            own = [_usability([p], base, base.with_scene(s), cmap.safe_set)[0]
+            own = [usability_of([p], base, base.with_scene(s), cmap.safe_set)[0]
                    for p, s in zip(probs, scenes, strict=True)]
             usab[sc] = {"own_scene": count_reasons(own),
                         "problems": [u.to_json() for u in own]}
@@ -640,7 +639,7 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
                                        planners)
             if "cell" in opts.protocols:
                 cell = scenes[0]
-                shared = _usability(probs, base, base.with_scene(cell), cmap.safe_set)
+                shared = usability_of(probs, base, base.with_scene(cell), cmap.safe_set)
                 usab[sc]["cell_scene"] = count_reasons(shared)
                 ok = [p for p, u in zip(probs, shared, strict=True) if u.usable]
                 if bar is not None:
@@ -679,7 +678,7 @@ _TITLES = {"own-scene": "own-scene: one map per robot, every problem in its own 
 
 
 def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
-    from tango_planner.bench.mbm import pdf_comparison
+    from tango_planner.bench.mbm_common import pdf_comparison
 
     lines = ["", f"## {_TITLES[protocol]}", "",
              "Times: wall ms (process CPU ms in brackets), medians over the queries of each "
@@ -784,7 +783,7 @@ def run(args: Any) -> int:
     import shlex
 
     from tango_planner._format import to_jsonable
-    from tango_planner.bench.mbm import parse_build_options
+    from tango_planner.bench.mbm_common import parse_build_options
     from tango_planner.io.atomic import write_text
     from tango_planner.studies.machine import machine_line
 
