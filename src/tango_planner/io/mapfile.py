@@ -63,6 +63,7 @@ __all__ = [
     "MAX_MANIFEST_BYTES",
     "MAX_MAP_BYTES",
     "READ_VERSIONS",
+    "check_manifest_limits",
     "manifest_checksum",
     "read_archive",
     "write_archive",
@@ -148,6 +149,31 @@ def _npy_bytes(arr: NDArray[Any]) -> bytes:
     return buf.getvalue()
 
 
+def check_manifest_limits(raw: bytes, doc: Any) -> None:
+    """Refuse a manifest the reader would refuse: over :data:`MAX_MANIFEST_BYTES` bytes or
+    nested deeper than :data:`MAX_JSON_DEPTH` (the writer calls this before writing anything).
+
+    Parameters
+    ----------
+    raw : bytes
+        The manifest as it would be stored.
+    doc : object
+        The same manifest, parsed.
+
+    Raises
+    ------
+    MapFormatError
+        A limit exceeded (the message says which and by how much).
+    """
+    if len(raw) > MAX_MANIFEST_BYTES:
+        raise MapFormatError(f"the map's manifest would hold {len(raw)} bytes, more than a "
+                             f"reader accepts (MAX_MANIFEST_BYTES = {MAX_MANIFEST_BYTES}); "
+                             "nothing was written (long names or paths in the scene?)")
+    if not _json_depth_ok(doc, MAX_JSON_DEPTH):
+        raise MapFormatError(f"the map's manifest would nest deeper than {MAX_JSON_DEPTH} "
+                             "levels, which a reader refuses; nothing was written")
+
+
 def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
                   arrays: Mapping[str, NDArray[Any]]) -> None:
     """Write ``meta`` (JSON-serialisable) and ``arrays`` to ``path`` atomically.
@@ -203,6 +229,7 @@ def write_archive(path: str | os.PathLike[str], meta: Mapping[str, Any],
         manifest = json.dumps(doc, indent=1, sort_keys=True, allow_nan=False)
     except (TypeError, ValueError, RecursionError) as exc:
         raise MapFormatError(f"map metadata is not JSON-serialisable: {exc}") from None
+    check_manifest_limits(manifest.encode(), doc)
     # temporary file next to the real target (a symlink is followed and kept), fsynced, renamed
     # over the target; removed on every exit path that runs Python (see tango_planner.io.atomic)
     with atomic_output(target, mode=0o644) as fh:  # a map is a shareable artifact

@@ -43,12 +43,25 @@ from typing import Any
 import numpy as np
 
 from tango_planner.errors import InputError
-from tango_planner.scenes.scene import Box, Cylinder, Mesh, Pose, Scene, SceneObject, Sphere
+from tango_planner.scenes._yaml import load_yaml
+from tango_planner.scenes.scene import (
+    MAX_MESH_FACES,
+    MAX_MESH_VERTICES,
+    MAX_PATH_CHARS,
+    MAX_SCENE_OBJECTS,
+    Box,
+    Cylinder,
+    Mesh,
+    Pose,
+    Scene,
+    SceneObject,
+    Sphere,
+)
 
 __all__ = ["MAX_SCENE_FILE_BYTES", "load_scene", "scene_from_moveit"]
 
-#: Largest scene file read (bytes).
-MAX_SCENE_FILE_BYTES = 64 * 1024**2
+#: Largest scene file read (bytes; a 10 000-object MoveIt scene is about 3 MB).
+MAX_SCENE_FILE_BYTES = 16 * 1024**2
 _BASE_FRAMES = frozenset({"", "world", "base", "base_link", "/world"})
 
 
@@ -86,16 +99,7 @@ def load_scene(path: str | os.PathLike[str], *, base_frame: str | None = None) -
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read scene file {str(p)!r}: {exc}") from None
-    import yaml
-
-    try:
-        # libyaml's parser when PyYAML has it (same safe subset, ~10x faster on large scenes)
-        doc = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise InputError(f"scene file {p.name}: YAML syntax error{where}: {problem}") from None
+    doc = load_yaml(text, f"scene file {p.name}")
     if not isinstance(doc, Mapping):
         raise InputError(f"scene file {p.name}: expected a mapping at the top level, got "
                          f"{type(doc).__name__}")
@@ -134,6 +138,8 @@ def _moveit_pose(d: Any, owner: str) -> Pose:
 
 def _check_frame(frame: Any, owner: str, base_frame: str | None) -> None:
     ok = _BASE_FRAMES | ({base_frame} if base_frame else set())
+    if frame is not None and not isinstance(frame, str):
+        raise InputError(f"{owner}: header.frame_id must be a string, got {frame!r:.60}")
     if frame is not None and frame not in ok:
         raise InputError(f"{owner}: header.frame_id {frame!r:.60} is not the robot's base frame "
                          "(poses must be given in the base frame)")
@@ -146,7 +152,10 @@ def _primitive(prim: Any, name: str, pose: Pose) -> SceneObject:
     kind = prim.get("type")
     if isinstance(kind, int):  # shape_msgs/SolidPrimitive constants
         kind = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}.get(kind, kind)
-    kind = kind.lower() if isinstance(kind, str) else kind
+    if not isinstance(kind, str):
+        raise InputError(f"object {name!r}: primitive 'type' must be a string (box, cylinder, "
+                         f"sphere) or a SolidPrimitive constant, got {kind!r:.40}")
+    kind = kind.lower()
     dims = prim.get("dimensions")
     if not isinstance(dims, Sequence) or isinstance(dims, (str, bytes)):
         raise InputError(f"object {name!r}: primitive 'dimensions' must be a list, got "
@@ -172,7 +181,10 @@ def _moveit_mesh(mesh: Any, name: str, pose: Pose, base_dir: Path) -> Mesh:
         raise InputError(f"{owner}: must be a mapping")
     pose = Pose(pose.position, pose.quaternion, owner=owner)
     if "path" in mesh or "resource" in mesh:  # a file reference (not in the ROS message)
-        ref = str(mesh.get("path", mesh.get("resource")))
+        ref = mesh.get("path", mesh.get("resource"))
+        if not isinstance(ref, str) or len(ref) > MAX_PATH_CHARS:
+            raise InputError(f"{owner}: path must be a string of at most {MAX_PATH_CHARS} "
+                             f"characters, got {ref!r:.60}")
         ref = ref.removeprefix("file://")
         full = ref if Path(ref).is_absolute() else str(base_dir / ref)
         return Mesh(name=name, pose=pose, path=full,
@@ -181,6 +193,9 @@ def _moveit_mesh(mesh: Any, name: str, pose: Pose, base_dir: Path) -> Mesh:
     tris = mesh.get("triangles")
     if not isinstance(verts, Sequence) or not isinstance(tris, Sequence):
         raise InputError(f"{owner}: needs 'vertices' and 'triangles' (or a 'path')")
+    if len(verts) > MAX_MESH_VERTICES or len(tris) > MAX_MESH_FACES:
+        raise InputError(f"{owner}: {len(verts)} vertices and {len(tris)} triangles; at most "
+                         f"{MAX_MESH_VERTICES} and {MAX_MESH_FACES} are accepted")
     try:
         v = np.array([_xyz(p, "xyz", f"{owner}: vertex") for p in verts], dtype=np.float64)
         f = np.array([t["vertex_indices"] if isinstance(t, Mapping) else t for t in tris],
@@ -204,8 +219,14 @@ def scene_from_moveit(
         an object in another frame, an unknown primitive type, or bad dimensions/poses (the
         message names the object).
     """
-    for t in doc.get("fixed_frame_transforms") or []:
-        tr = t.get("transform", {}) if isinstance(t, Mapping) else {}
+    fixed = doc.get("fixed_frame_transforms") or []
+    if not isinstance(fixed, Sequence) or isinstance(fixed, (str, bytes)):
+        raise InputError(f"fixed_frame_transforms must be a list, got {fixed!r:.60}")
+    for t in fixed:
+        tr = t.get("transform", {}) if isinstance(t, Mapping) else None
+        if not isinstance(tr, Mapping):
+            raise InputError("fixed_frame_transforms: each entry must be a mapping with a "
+                             f"'transform' mapping, got {t!r:.60}")
         trans = _xyz(tr.get("translation", [0, 0, 0]), "xyz", "fixed_frame_transforms")
         rot = _xyz(tr.get("rotation", [0, 0, 0, 1]), "xyzw", "fixed_frame_transforms")
         try:
@@ -222,6 +243,8 @@ def scene_from_moveit(
         objs = []
     if not isinstance(objs, Sequence) or isinstance(objs, (str, bytes)):
         raise InputError("world.collision_objects must be a list")
+    if len(objs) > MAX_SCENE_OBJECTS:
+        raise InputError(f"{len(objs)} collision objects; at most {MAX_SCENE_OBJECTS} are read")
     out: list[SceneObject] = []
     for i, co in enumerate(objs):
         if not isinstance(co, Mapping):
@@ -233,7 +256,10 @@ def scene_from_moveit(
         if (isinstance(op, str) and op.lower() == "remove") or op == 1:
             continue
         header = co.get("header")
-        _check_frame(header.get("frame_id") if isinstance(header, Mapping) else None,
+        if header is not None and not isinstance(header, Mapping):
+            raise InputError(f"object {oid!r}: header must be a mapping with a frame_id, got "
+                             f"{header!r:.60}")
+        _check_frame(header.get("frame_id") if header is not None else None,
                      f"object {oid!r}", base_frame)
         outer = _moveit_pose(co.get("pose"), f"object {oid!r}")
         shapes: list[tuple[str, Any, Any]] = []
@@ -249,6 +275,9 @@ def scene_from_moveit(
             raise InputError(f"object {oid!r}: planes are not supported (use a thin box)")
         if not shapes:
             raise InputError(f"object {oid!r}: has no primitives or meshes")
+        if len(out) + len(shapes) > MAX_SCENE_OBJECTS:
+            raise InputError(f"more than {MAX_SCENE_OBJECTS} shapes; at most "
+                             f"{MAX_SCENE_OBJECTS} are read")
         for k, (key, item, pose_d) in enumerate(shapes):
             sname = oid if len(shapes) == 1 else f"{oid}/{k}"
             pose = outer.compose(_moveit_pose(pose_d, f"object {sname!r}"))

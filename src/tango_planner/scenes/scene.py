@@ -35,6 +35,9 @@ from numpy.typing import ArrayLike, NDArray
 from tango_planner.errors import InputError
 
 __all__ = [
+    "MAX_EXTENT",
+    "MAX_PATH_CHARS",
+    "MAX_SCENE_OBJECTS",
     "MESH_SUFFIXES",
     "QUATERNION_TOLERANCE",
     "SCENE_FORMAT",
@@ -62,6 +65,13 @@ SCENE_VERSION = 1
 #: JSON manifest, which is capped at 4 MiB.
 MAX_MESH_VERTICES = 20_000
 MAX_MESH_FACES = 40_000
+#: Most objects in one scene.
+MAX_SCENE_OBJECTS = 10_000
+#: Largest coordinate, size, radius or length accepted, in m (a robot's workspace is a few m;
+#: beyond this the geometry's arithmetic loses its precision: a 1e300 box would give NaNs).
+MAX_EXTENT = 1_000.0
+#: Longest mesh path and scene name, in characters.
+MAX_PATH_CHARS = 4096
 
 
 def _coal() -> Any:
@@ -77,8 +87,10 @@ def _readonly(a: ArrayLike, dtype: Any = np.float64) -> NDArray[Any]:
     return arr
 
 
-def _vector(value: Any, n: int, what: str, owner: str) -> FloatArray:
-    """``value`` as ``n`` finite real numbers, else InputError naming ``owner``."""
+def _vector(value: Any, n: int, what: str, owner: str, bound: float = MAX_EXTENT
+            ) -> FloatArray:
+    """``value`` as ``n`` finite real numbers of magnitude at most ``bound``, else InputError
+    naming ``owner``."""
     if isinstance(value, (bool, np.bool_, str, bytes)):
         raise InputError(f"{owner}: {what} must be {n} finite numbers, got {value!r:.80}")
     try:
@@ -94,6 +106,9 @@ def _vector(value: Any, n: int, what: str, owner: str) -> FloatArray:
     arr = np.array([float(x) for x in items], dtype=np.float64)
     if not np.all(np.isfinite(arr)):
         raise InputError(f"{owner}: {what} must be finite, got {arr.tolist()}")
+    if np.any(np.abs(arr) > bound):
+        raise InputError(f"{owner}: {what} must be at most {bound:g} in magnitude, got "
+                         f"{arr.tolist()}")
     return arr
 
 
@@ -105,6 +120,8 @@ def _positive(value: Any, what: str, owner: str) -> float:
     v = float(value)
     if not (math.isfinite(v) and v > 0.0):
         raise InputError(f"{owner}: {what} must be finite and > 0, got {v}")
+    if v > MAX_EXTENT:
+        raise InputError(f"{owner}: {what} must be at most {MAX_EXTENT:g} m, got {v:g}")
     return v
 
 
@@ -429,6 +446,30 @@ class Sphere(SceneObject):
         return {"radius": self.radius}
 
 
+#: Largest mesh file read, in bytes (an ASCII STL of ``MAX_MESH_FACES`` triangles is ~10 MB).
+MAX_MESH_FILE_BYTES = 32 * 1024**2
+
+
+def _check_mesh_file_size(p: Path, owner: str) -> None:
+    """Refuse a mesh file by its size, and a binary STL by the triangle count of its 84-byte
+    header, before reading its body."""
+    try:
+        size = p.stat().st_size
+        with p.open("rb") as fh:
+            head = fh.read(84)
+    except OSError as exc:
+        raise InputError(f"{owner}: cannot read mesh file {str(p)!r}: {exc.strerror}") from None
+    if size > MAX_MESH_FILE_BYTES:
+        raise InputError(f"{owner}: mesh file {str(p)!r} has {size} bytes; at most "
+                         f"{MAX_MESH_FILE_BYTES} are read (simplify the mesh)")
+    if p.suffix.lower() == ".stl" and len(head) == 84:
+        n_tris = int.from_bytes(head[80:84], "little")
+        binary = not head.lstrip().startswith(b"solid") or size == 84 + 50 * n_tris
+        if binary and n_tris > MAX_MESH_FACES:
+            raise InputError(f"{owner}: mesh file {str(p)!r} declares {n_tris} triangles; at "
+                             f"most {MAX_MESH_FACES} are accepted (simplify the mesh)")
+
+
 def read_mesh_file(path: str | Path, owner: str) -> tuple[FloatArray, NDArray[np.int64]]:
     """Vertices ``(k, 3)`` (file units) and triangles ``(f, 3)`` of an STL or OBJ file.
 
@@ -445,6 +486,7 @@ def read_mesh_file(path: str | Path, owner: str) -> tuple[FloatArray, NDArray[np
                          f"({', '.join(MESH_SUFFIXES)}), got suffix {p.suffix!r}")
     if not p.is_file():
         raise InputError(f"{owner}: mesh file not found: {str(p)!r}")
+    _check_mesh_file_size(p, owner)
     import coal
 
     try:
@@ -504,9 +546,10 @@ class Mesh(SceneObject):
 
     def __post_init__(self) -> None:
         self._check_base()
-        if not isinstance(self.path, str):
-            raise InputError(f"{self.label}: path must be a string, got {self.path!r:.80}")
-        scale = _vector(self.scale, 3, "scale", self.label)
+        if not isinstance(self.path, str) or len(self.path) > MAX_PATH_CHARS:
+            raise InputError(f"{self.label}: path must be a string of at most {MAX_PATH_CHARS} "
+                             f"characters, got {self.path!r:.80}")
+        scale = _vector(self.scale, 3, "scale", self.label, bound=1e6)
         if np.any(scale <= 0):
             raise InputError(f"{self.label}: scale must be > 0 on every axis, got "
                              f"{scale.tolist()}")
@@ -539,6 +582,9 @@ class Mesh(SceneObject):
             raise InputError(f"{self.label}: {verts.shape[0]} vertices and {faces.shape[0]} "
                              f"triangles; at most {MAX_MESH_VERTICES} and {MAX_MESH_FACES} are "
                              "accepted (a map embeds them; simplify the mesh)")
+        if np.any(np.abs(verts * scale) > MAX_EXTENT):
+            raise InputError(f"{self.label}: scaled vertices must be at most {MAX_EXTENT:g} m "
+                             "from the mesh's origin")
         object.__setattr__(self, "vertices", _readonly(verts))
         object.__setattr__(self, "faces", _readonly(faces, np.int64))
 
@@ -629,9 +675,13 @@ class Scene:
     name: str = ""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str):
-            raise InputError(f"scene name must be a string, got {self.name!r:.80}")
+        if not isinstance(self.name, str) or len(self.name) > MAX_PATH_CHARS:
+            raise InputError(f"scene name must be a string of at most {MAX_PATH_CHARS} "
+                             f"characters, got {self.name!r:.80}")
         objs = tuple(self.objects)
+        if len(objs) > MAX_SCENE_OBJECTS:
+            raise InputError(f"scene {self.name!r:.80}: {len(objs)} objects; at most "
+                             f"{MAX_SCENE_OBJECTS} are accepted")
         seen: set[str] = set()
         for obj in objs:
             if not isinstance(obj, SceneObject) or type(obj) not in OBJECT_TYPES.values():
@@ -751,7 +801,10 @@ class Scene:
             raise InputError(f"scene name must be a string, got {name!r:.80}")
         raw = d.get("objects", [])
         if not isinstance(raw, Sequence) or isinstance(raw, (str, bytes)):
-            raise InputError(f"scene {name!r}: 'objects' must be a list")
+            raise InputError(f"scene {name!r:.80}: 'objects' must be a list")
+        if len(raw) > MAX_SCENE_OBJECTS:
+            raise InputError(f"scene {name!r:.80}: {len(raw)} objects; at most "
+                             f"{MAX_SCENE_OBJECTS} are accepted")
         objects = tuple(object_from_dict(o, i, base_dir) for i, o in enumerate(raw))
         scene = cls(objects=objects, name=name)
         fp = d.get("fingerprint")
@@ -776,7 +829,7 @@ def object_from_dict(d: Any, index: int, base_dir: str | Path | None = None) -> 
         raise InputError(f"scene object {index}: needs a non-empty string 'name', got "
                          f"{name!r:.80}")
     kind = d.get("type")
-    if kind not in OBJECT_TYPES:
+    if not isinstance(kind, str) or kind not in OBJECT_TYPES:
         raise InputError(f"scene object {name!r}: unknown type {kind!r:.40} (expected one of "
                          f"{', '.join(OBJECT_TYPES)})")
     label = f"{kind} {name!r}"

@@ -1,0 +1,128 @@
+"""Issue 25: hostile scenes, batches and map writes are refused in one line, bounded, losing
+nothing. Every input is generated here (no large files in the repository)."""
+
+from __future__ import annotations
+
+import os
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tango_planner.errors import InputError, MapFormatError
+from tango_planner.scenes.loading import load_scene
+from tango_planner.scenes.scene import MAX_MESH_FACES, MAX_SCENE_OBJECTS, Scene, Sphere
+
+
+def _moveit(obj: str, top: str = "") -> str:
+    return (f"{top}world:\n  collision_objects:\n  - id: a\n{obj}"
+            "    primitives: [{type: box, dimensions: [0.1, 0.1, 0.1]}]\n"
+            "    primitive_poses: [{position: [0.5, 0, 0]}]\n")
+
+
+def _write(tmp_path: Path, text: str, name: str = "s.yaml") -> Path:
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+@pytest.mark.parametrize(("text", "match"), [
+    ("world:\n  collision_objects:\n  - id: a\n    primitives: [{type: [box], dimensions: [1, 1, "
+     "1]}]\n    primitive_poses: [{position: [0, 0, 0]}]\n", "'type' must be a string"),
+    (_moveit("    header: {frame_id: [a, b]}\n"), "frame_id must be a string"),
+    (_moveit("    header: camera_link\n"), "header must be a mapping"),
+    (_moveit("", "fixed_frame_transforms: 5\n"), "fixed_frame_transforms must be a list"),
+    (_moveit("", "fixed_frame_transforms: [abc]\n"), "each entry must be a mapping"),
+    ("objects:\n- {name: a, type: [box], size: [1, 1, 1]}\n", "unknown type"),
+    ("world:\n  collision_objects:\n  - id: a\n    primitives: [{type: box, dimensions: [1e300, "
+     "1, 1]}]\n    primitive_poses: [{position: [0, 0, 0]}]\n", "at most 1000"),
+    ("objects:\n- {name: a, type: sphere, radius: 0.1, position: [1e9, 0, 0]}\n", "at most 1000"),
+    ("objects:\n- {name: a, type: sphere, radius: 2e3}\n", "at most 1000"),
+])
+def test_wrong_types_and_sizes_are_one_line_input_errors(tmp_path: Path, text: str,
+                                                         match: str) -> None:
+    with pytest.raises(InputError, match=match) as info:
+        load_scene(_write(tmp_path, text))
+    assert "\n" not in str(info.value)
+
+
+def test_yaml_1_2_floats_as_moveit_writes_them(tmp_path: Path) -> None:
+    text = ("world:\n  collision_objects:\n  - id: a\n    primitives: [{type: sphere, "
+            "dimensions: [1e-1]}]\n    primitive_poses: [{position: [5e-1, 0, 2E+0]}]\n")
+    (sphere,) = load_scene(_write(tmp_path, text)).objects
+    assert isinstance(sphere, Sphere) and sphere.radius == 0.1
+    assert sphere.pose.position.tolist() == [0.5, 0.0, 2.0]
+    # a quoted value stays a string (and is refused as a radius)
+    with pytest.raises(InputError, match="radius"):
+        load_scene(_write(tmp_path, text.replace("[1e-1]", "['1e-1']")))
+
+
+def test_yaml_alias_bomb_refused_before_expanding(tmp_path: Path) -> None:
+    levels = ['a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    for prev, cur in zip("abcdefgh", "bcdefghi", strict=True):
+        levels.append(f"{cur}: &{cur} [" + ", ".join([f"*{prev}"] * 9) + "]")
+    text = "\n".join(levels) + "\nobjects: []\n"
+    assert len(text) < 500
+    with pytest.raises(InputError, match="YAML nodes"):
+        load_scene(_write(tmp_path, text))
+    with pytest.raises(InputError, match="recursive"):
+        load_scene(_write(tmp_path, "objects: &o [*o]\n"))
+
+
+def test_yaml_depth_capped(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match=r"nests deeper|nesting"):
+        load_scene(_write(tmp_path, "objects: " + "[" * 100 + "]" * 100 + "\n"))
+
+
+def test_object_count_capped_before_objects_are_built(tmp_path: Path) -> None:
+    n = MAX_SCENE_OBJECTS + 1
+    body = "".join(f"- {{name: s{i}, type: sphere, radius: 0.01}}\n" for i in range(n))
+    with pytest.raises(InputError, match=f"{n} objects"):
+        load_scene(_write(tmp_path, "objects:\n" + body))
+
+
+def test_long_names_and_paths_refused(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="name must be a string of at most"):
+        Scene(objects=(), name="x" * 5_000_000)
+    text = ("objects:\n- {name: m, type: mesh, path: " + "p" * 10_000 + ", vertices: [[0, 0, 0], "
+            "[1, 0, 0], [0, 1, 0]], faces: [[0, 1, 2]]}\n")
+    with pytest.raises(InputError, match="path must be a string of at most"):
+        load_scene(_write(tmp_path, text))
+
+
+def test_binary_stl_triangle_count_checked_from_its_header(tmp_path: Path) -> None:
+    # a sparse 200 MB file: only its header is ever read
+    n_tris = 4_000_000
+    p = tmp_path / "big.stl"
+    with p.open("wb") as fh:
+        fh.write(b"\0" * 80 + struct.pack("<I", n_tris))
+        fh.truncate(84 + 50 * n_tris)
+    text = "objects:\n- {name: m, type: mesh, path: big.stl}\n"
+    with pytest.raises(InputError, match=r"bytes; at most|declares 4000000 triangles"):
+        load_scene(_write(tmp_path, text))
+    # within the file-size cap, the header's count alone decides
+    n_tris = MAX_MESH_FACES + 1
+    with p.open("wb") as fh:
+        fh.write(b"\0" * 80 + struct.pack("<I", n_tris))
+        fh.truncate(84 + 50 * n_tris)
+    with pytest.raises(InputError, match=f"declares {n_tris} triangles"):
+        load_scene(_write(tmp_path, text))
+
+
+def test_writer_refuses_a_manifest_the_reader_refuses(tmp_path: Path) -> None:
+    from tango_planner.io.mapfile import MAX_MANIFEST_BYTES, read_archive, write_archive
+
+    target = tmp_path / "m.tmap"
+    write_archive(target, {"ok": 1}, {"a": np.zeros(3)})
+    good = target.read_bytes()
+    with pytest.raises(MapFormatError, match="nothing was written"):
+        write_archive(target, {"big": "x" * (MAX_MANIFEST_BYTES + 1)}, {"a": np.zeros(3)})
+    deep: object = 1
+    for _ in range(100):
+        deep = [deep]
+    with pytest.raises(MapFormatError, match="nothing was written"):
+        write_archive(target, {"deep": deep}, {"a": np.zeros(3)})
+    assert target.read_bytes() == good  # the good map is untouched
+    assert read_archive(target)[0] == {"ok": 1}
+    assert sorted(os.listdir(tmp_path)) == ["m.tmap"]  # no temporary left behind
