@@ -3,6 +3,7 @@ nothing. Every input is generated here (no large files in the repository)."""
 
 from __future__ import annotations
 
+import json
 import os
 import struct
 from pathlib import Path
@@ -126,3 +127,71 @@ def test_writer_refuses_a_manifest_the_reader_refuses(tmp_path: Path) -> None:
     assert target.read_bytes() == good  # the good map is untouched
     assert read_archive(target)[0] == {"ok": 1}
     assert sorted(os.listdir(tmp_path)) == ["m.tmap"]  # no temporary left behind
+
+
+# ------------------------------------------------------------------------------------ batches
+def _run_batch(tiny_map_path: Path, tmp_path: Path, lines: list[bytes],
+               capsys: pytest.CaptureFixture[str]) -> tuple[int, list[dict]]:
+    from tango_planner.cli import main
+
+    queries, results = tmp_path / "q.jsonl", tmp_path / "r.jsonl"
+    queries.write_bytes(b"\n".join(lines) + b"\n")
+    code = main(["plan", str(tiny_map_path), "--queries", str(queries), "--out", str(results)])
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    return code, [json.loads(x) for x in results.read_text().splitlines()]
+
+
+def test_bad_batch_lines_are_answered_and_the_others_go_on(tiny_map_path: Path, tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]
+                                                           ) -> None:
+    good = json.dumps({"id": "ok", "start": [0.1, 0.2, 0.3], "goal": [0.2, 0.1, 0.0]}).encode()
+    bad = [
+        b'{"id": ' + b"9" * 5000 + b', "start": [0, 0, 0], "goal": [0, 0, 0]}',
+        b'{"id": "deep", "start": ' + b"[" * 100_000 + b"]" * 100_000 + b', "goal": [0, 0, 0]}',
+        b'{"id": "latin1", "start": [0, 0, 0], "goal": [0, 0, 0], "x": "\xe9"}',
+        b'{"id": "bools", "start": [true, true, true], "goal": [0, 0, 0]}',
+        b'{"id": "strs", "start": ["0.1", "0.2", "0.3"], "goal": [0, 0, 0]}',
+        b'{"id": 7, "start": [0, 0], "goal": [0, 0, 0]}',
+        b"[" * 100_000,
+    ]
+    code, out = _run_batch(tiny_map_path, tmp_path, [good, *bad, good], capsys)
+    assert code == 1
+    assert [r["line"] for r in out] == list(range(1, len(bad) + 3))
+    assert [r["status"] for r in out[1:-1]] == ["invalid_input"] * len(bad)
+    assert [r["id"] for r in out[1:-1]] == [None, "deep", None, "bools", "strs", 7, None]
+    assert out[0]["id"] == out[-1]["id"] == "ok" and out[0]["status"] != "invalid_input"
+    assert all("\n" not in r["message"] for r in out)
+
+
+def test_overlong_line_skipped_without_holding_it(tmp_path: Path) -> None:
+    from tango_planner.cli._batch import MAX_LINE_BYTES, _lines
+
+    p = tmp_path / "q.jsonl"
+    p.write_bytes(b"x" * (3 * MAX_LINE_BYTES) + b"\n{}\n")
+    got = list(_lines(str(p)))
+    assert isinstance(got[0][1], InputError) and got[1] == (2, "{}\n")
+
+
+@pytest.mark.parametrize("how", ["same", "dot", "dotdot", "symlink", "hardlink"])
+def test_batch_out_never_overwrites_its_input(tiny_map_path: Path, tmp_path: Path, how: str,
+                                              monkeypatch: pytest.MonkeyPatch,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    from tango_planner.cli import main
+
+    sub = tmp_path / "d"
+    sub.mkdir()
+    queries = sub / "q.jsonl"
+    text = json.dumps({"start": [0.1, 0.2, 0.3], "goal": [0.2, 0.1, 0.0]}) + "\n"
+    queries.write_text(text)
+    monkeypatch.chdir(sub)
+    out = {"same": str(queries), "dot": "./q.jsonl", "dotdot": "../d/q.jsonl",
+           "symlink": "link.jsonl", "hardlink": "hard.jsonl"}[how]
+    if how == "symlink":
+        os.symlink(queries, sub / "link.jsonl")
+    if how == "hardlink":
+        os.link(queries, sub / "hard.jsonl")
+    code = main(["plan", str(tiny_map_path), "--queries", "q.jsonl", "--out", out, "--force"])
+    err = capsys.readouterr().err
+    assert code == 2 and "is the input file" in err and len(err.strip().splitlines()) == 1
+    assert queries.read_text() == text

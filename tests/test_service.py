@@ -105,7 +105,7 @@ def test_batch_exit_codes_and_stdout(tmp_path, tiny_map_path, pairs, capsys):
     (["--start", "0,1,0", "--goal", "0,1,0", "--out", "x.jsonl"], "--out goes with --queries"),
     (["--queries", "Q", "--trajectory", "t.csv"], "not with --queries"),
     (["--queries", "Q", "--out", "/nonexistent-dir/out.jsonl"], "does not exist"),
-    (["--queries", "Q", "--out", "Q"], "--force"),
+    (["--queries", "Q", "--out", "Q"], "is the input file"),
     (["--queries", "Q", "--out", "results.csv"], "results"),
 ])
 def test_batch_bad_arguments_exit_2(tmp_path, tiny_map_path, capsys, argv, needle):

@@ -17,8 +17,8 @@ for bad arguments or an unreadable input file.
 
 from __future__ import annotations
 
-import io
 import json
+import re
 import sys
 import time
 from collections.abc import Iterator
@@ -28,7 +28,7 @@ import numpy as np
 
 from tango_planner.errors import ConfigError, InputError, TangoError
 
-__all__ = ["parse_query", "run_batch"]
+__all__ = ["MAX_LINE_BYTES", "QUERY_KEYS", "parse_fields", "parse_query", "run_batch"]
 
 
 #: A result for an invalid line: the keys of ``PlanResult.to_json()`` (a ``tango plan --json``
@@ -57,45 +57,141 @@ def _vector(value: Any, what: str) -> np.ndarray:
     return x
 
 
+#: Most bytes of one input line (a query is ~200 bytes); a longer line is answered
+#: ``invalid_input`` and skipped without being held in memory.
+MAX_LINE_BYTES = 1024**2
+#: Deepest JSON nesting of a line (a query nests 2 deep).
+MAX_LINE_DEPTH = 16
+#: Most digits of an integer in a line (Python's own limit is 4300; a query needs ~20).
+MAX_INT_DIGITS = 100
+#: The keys of a query line: key -> (required, check). ``check(value, key)`` returns the parsed
+#: value or raises InputError. Others add keys here (e.g. a per-query scene).
+QUERY_KEYS: dict[str, tuple[bool, Any]] = {
+    "start": (True, lambda v, k: _vector(v, k)),
+    "goal": (True, lambda v, k: _vector(v, k)),
+    "id": (False, lambda v, k: v),
+}
+_ID_RE = re.compile(r'"id"\s*:\s*("(?:[^"\\]|\\.){0,256}"|-?[0-9]{1,40}(?:\.[0-9]+)?)\s*[,}]')
+
+
+def _bounded_int(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_INT_DIGITS:
+        raise ValueError(f"an integer of {len(text.lstrip('-'))} digits (at most "
+                         f"{MAX_INT_DIGITS})")
+    return int(text)
+
+
+def _depth_ok(line: str) -> bool:
+    """Whether the brackets of ``line`` (outside strings) nest at most MAX_LINE_DEPTH deep."""
+    depth = 0
+    in_str = esc = False
+    for ch in line:
+        if in_str:
+            esc, in_str = (False, True) if esc else (ch == "\\", ch != '"')
+        elif ch == '"':
+            in_str = True
+        elif ch in "[{":
+            depth += 1
+            if depth > MAX_LINE_DEPTH:
+                return False
+        elif ch in "]}":
+            depth -= 1
+    return True
+
+
+def read_query_object(line: str) -> dict[str, Any]:
+    """One line as a JSON object: bounded depth and integer size, else InputError."""
+    if not _depth_ok(line):
+        raise InputError(f"the line nests deeper than {MAX_LINE_DEPTH} levels")
+    try:
+        obj = json.loads(line, parse_int=_bounded_int)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"not valid JSON ({exc.msg} at column {exc.colno})") from None
+    except (ValueError, RecursionError) as exc:
+        raise InputError(f"not a valid query line ({str(exc)[:120]})") from None
+    if not isinstance(obj, dict):
+        raise InputError(f"expected a JSON object with 'start' and 'goal', got "
+                         f"{type(obj).__name__}")
+    return obj
+
+
+def salvage_id(line: str) -> Any:
+    """The ``id`` of a line that cannot be parsed, when it can be read on its own, else None."""
+    m = _ID_RE.search(line[:MAX_LINE_BYTES])
+    if m is None:
+        return None
+    try:
+        qid = json.loads(m.group(1), parse_int=_bounded_int)
+    except (ValueError, RecursionError):
+        return None
+    return qid if isinstance(qid, (str, int, float)) else None
+
+
+def _check_id(qid: Any) -> Any:
+    if not (qid is None or isinstance(qid, (str, int, float))) or isinstance(qid, bool):
+        raise InputError("'id' must be a string or a number")
+    return qid
+
+
 def parse_query(line: str) -> tuple[Any, np.ndarray, np.ndarray]:
     """Parse one input line into ``(id, start, goal)``.
 
     Raises
     ------
     InputError
-        Not JSON, not an object, or missing/invalid ``start``/``goal``.
+        Not JSON, not an object, too deep or with too large integers, or missing/invalid
+        ``start``/``goal``.
     """
-    try:
-        obj = json.loads(line)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"not valid JSON ({exc.msg} at column {exc.colno})") from None
-    if not isinstance(obj, dict):
-        raise InputError(f"expected a JSON object with 'start' and 'goal', got "
-                         f"{type(obj).__name__}")
-    qid = obj.get("id")
-    if not (qid is None or isinstance(qid, (str, int, float))) or isinstance(qid, bool):
-        raise InputError("'id' must be a string or a number")
-    unknown = sorted(set(obj) - {"start", "goal", "id"})
+    fields = parse_fields(read_query_object(line))
+    return fields.get("id"), fields["start"], fields["goal"]
+
+
+def parse_fields(obj: dict[str, Any]) -> dict[str, Any]:
+    """The checked fields of a query object, by :data:`QUERY_KEYS`.
+
+    Raises
+    ------
+    InputError
+        Unknown or missing keys, or a value its check refuses.
+    """
+    _check_id(obj.get("id"))
+    unknown = sorted(set(obj) - set(QUERY_KEYS))
     if unknown:
-        raise InputError(f"unknown keys {unknown}; expected 'start', 'goal' and optional 'id'")
-    for key in ("start", "goal"):
-        if key not in obj:
+        raise InputError(f"unknown keys {unknown}; expected "
+                         f"{', '.join(repr(k) for k in QUERY_KEYS)}")
+    for key, (required, _) in QUERY_KEYS.items():
+        if required and key not in obj:
             raise InputError(f"missing '{key}'")
-    return qid, _vector(obj["start"], "start"), _vector(obj["goal"], "goal")
+    return {key: QUERY_KEYS[key][1](value, key) for key, value in obj.items()}
 
 
-def _lines(path: str) -> Iterator[tuple[int, str]]:
+def _lines(path: str) -> Iterator[tuple[int, str | InputError]]:
+    """(line number, text) of the non-blank lines; an over-long or non-UTF-8 line gives an
+    InputError in place of its text (the others go on)."""
     try:
-        fh: IO[str] = (io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8") if path == "-"
-                       else open(path, encoding="utf-8"))
+        fh: IO[bytes] = sys.stdin.buffer if path == "-" else open(path, "rb")
     except OSError as exc:
         raise InputError(f"cannot read queries file {path!r}: {exc.strerror}") from None
     try:
-        for i, line in enumerate(fh, start=1):
+        i = 0
+        while True:
+            raw = fh.readline(MAX_LINE_BYTES + 1)
+            if not raw:
+                return
+            i += 1
+            if len(raw) > MAX_LINE_BYTES and not raw.endswith(b"\n"):
+                while raw and not raw.endswith(b"\n"):  # skip the rest, a chunk at a time
+                    raw = fh.readline(MAX_LINE_BYTES)
+                yield i, InputError(f"line longer than {MAX_LINE_BYTES} bytes")
+                continue
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                yield i, InputError(f"the line is not UTF-8 text ({exc.reason} at byte "
+                                    f"{exc.start})")
+                continue
             if line.strip():
                 yield i, line
-    except UnicodeDecodeError as exc:
-        raise InputError(f"queries file {path!r} is not UTF-8 text ({exc.reason})") from None
     finally:
         if path != "-":
             fh.close()
@@ -123,8 +219,17 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None) -> tup
         qid: Any = None
         t0 = time.perf_counter()
         try:
-            qid, s, g = parse_query(line)
-            res = planner.plan(s, g, options)
+            if isinstance(line, InputError):
+                raise line
+            try:
+                obj = read_query_object(line)
+            except InputError:
+                qid = salvage_id(line)
+                raise
+            qid = obj.get("id")
+            qid = qid if isinstance(qid, (str, int, float)) and not isinstance(qid, bool) else None
+            fields = parse_fields(obj)
+            res = planner.plan(fields["start"], fields["goal"], options)
             obj = {"id": qid, "line": i, **res.to_json()}
             solved += bool(res.success)
         except (InputError, ConfigError) as exc:

@@ -93,7 +93,8 @@ def check_input_file(path: str, what: str = "map") -> str:
 
 
 def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force: bool = False,
-                      what: str = "output", option: str = "--force") -> Path:
+                      what: str = "output", option: str = "--force",
+                      inputs: Sequence[str] = ()) -> Path:
     """Validate an output path before any work is done; returns the file a write replaces.
 
     Rules (those of careful command-line tools):
@@ -105,7 +106,10 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
       left half-written;
     * a symlink is followed: its target is checked and later replaced atomically, the link is
       kept; a dangling symlink is refused (GNU ``cp``: "not writing through dangling
-      symlink").
+      symlink");
+    * an output that is one of the ``inputs`` is refused even with ``force`` (GNU ``sort -o``
+      and ``cp`` compare files by identity: device and inode, so ``./x``, ``../d/x``, a symlink
+      and a hard link are all the same file).
 
     Parameters
     ----------
@@ -118,6 +122,8 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
         Name used in messages ("map", "trajectory", ...).
     option : str
         The option that allows overwriting, named in the message.
+    inputs : sequence of str
+        Files the command reads (``"-"``: standard input); the output must be none of them.
 
     Returns
     -------
@@ -150,9 +156,30 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
     if target.exists():
         if not stat.S_ISREG(target.stat().st_mode):
             raise InputError(f"{what} {path!r} exists and is not a regular file")
+        same = same_file_as(target, inputs)
+        if same is not None:
+            raise InputError(f"{what} {path!r} is the input file {same!r}; writing there would "
+                             "destroy the input (give another output path)")
         if not force:
             raise InputError(f"{what} {path!r} already exists; pass {option} to replace it")
     return target
+
+
+def same_file_as(target: str | Path, inputs: Sequence[str]) -> str | None:
+    """The first of ``inputs`` that is the same file as ``target`` (by device and inode), else
+    ``None``; ``"-"`` stands for standard input, missing inputs are skipped."""
+    try:
+        st = os.stat(target)
+    except OSError:
+        return None
+    for name in inputs:
+        try:
+            other = os.fstat(sys.stdin.fileno()) if name == "-" else os.stat(name)
+        except (OSError, ValueError, AttributeError):
+            continue
+        if (other.st_dev, other.st_ino) == (st.st_dev, st.st_ino):
+            return name
+    return None
 
 
 def clean_stale_outputs(path: str | Path) -> None:

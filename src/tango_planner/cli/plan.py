@@ -200,7 +200,7 @@ def _batch(args: argparse.Namespace, planner: Any) -> int:
         from tango_planner.io.atomic import atomic_output
 
         check_output_path(args.out, (".jsonl", ".ndjson", ".json"), force=args.force,
-                          what="results")
+                          what="results", inputs=(args.queries,))
         with atomic_output(args.out) as fh:  # replaced atomically when the batch is done
             text = io.TextIOWrapper(fh, encoding="utf-8", write_through=True)
             n, solved, invalid = run_batch(planner, args.queries, text)
