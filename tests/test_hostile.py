@@ -195,3 +195,30 @@ def test_batch_out_never_overwrites_its_input(tiny_map_path: Path, tmp_path: Pat
     err = capsys.readouterr().err
     assert code == 2 and "is the input file" in err and len(err.strip().splitlines()) == 1
     assert queries.read_text() == text
+
+
+# ------------------------------------------------------------------------------------- server
+def test_server_refuses_what_the_batch_refuses_with_422(tiny_map) -> None:  # noqa: ANN001
+    from fastapi.testclient import TestClient
+
+    from tango_planner.planning import Planner
+    from tango_planner.service.app import create_app
+
+    client = TestClient(create_app(Planner(tiny_map, warm=False)))
+    ok = [0.1, 0.2, 0.3]
+    for bad in ([True, True, True], ["0.1", "0.2", "0.3"]):
+        r = client.post("/plan", json={"start": bad, "goal": ok})
+        assert r.status_code == 422, bad
+        assert "only numbers" in json.dumps(r.json()["detail"])
+    head = {"content-type": "application/json"}
+    bodies = {
+        b'{"start": [0.1, 0.2, 0.3], "goal": [0.1, 0.2, 0.3], "id": ' + b"9" * 5000 + b"}":
+            "digits",
+        b'{"start": ' + b"[" * 10_000 + b"]" * 10_000 + b', "goal": [0, 0, 0]}': "nests deeper",
+        b'{"start": [0.1, 0.2, 0.3], "goal": [0.1, 0.2, 0.3], "id": "\xff"}': "not UTF-8",
+    }
+    for body, why in bodies.items():
+        r = client.post("/plan", content=body, headers=head)
+        assert r.status_code == 422, why
+        assert why in r.json()["detail"][0]["msg"]
+    assert client.post("/plan", json={"start": ok, "goal": ok, "id": 3}).status_code == 200

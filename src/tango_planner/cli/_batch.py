@@ -28,7 +28,8 @@ import numpy as np
 
 from tango_planner.errors import ConfigError, InputError, TangoError
 
-__all__ = ["MAX_LINE_BYTES", "QUERY_KEYS", "parse_fields", "parse_query", "run_batch"]
+__all__ = ["MAX_LINE_BYTES", "QUERY_KEYS", "decode_json", "joint_vector", "parse_fields",
+           "parse_query", "run_batch"]
 
 
 #: A result for an invalid line: the keys of ``PlanResult.to_json()`` (a ``tango plan --json``
@@ -40,6 +41,22 @@ _INVALID: dict[str, Any] = {
     "path_length": None, "cost": None, "lower_bound": None, "plan_time_s": 0.0,
     "timings_s": {}, "regions": [], "n_repairs": 0, "attached": {}, "n_verified_samples": 0,
     "smoothed": False, "fallback": None, "graph_status": None}
+
+
+def joint_vector(value: Any, what: str) -> np.ndarray:
+    """A joint vector of a query: a non-empty list of finite numbers (not booleans, not
+    strings) or a ``"q1,q2,..."`` string; the one validator of the batch and the API.
+
+    Returns
+    -------
+    ndarray of shape (n,)
+
+    Raises
+    ------
+    InputError
+        Anything else (the message shows the value, cut to 200 characters).
+    """
+    return _vector(value, what)
 
 
 def _vector(value: Any, what: str) -> np.ndarray:
@@ -99,16 +116,34 @@ def _depth_ok(line: str) -> bool:
     return True
 
 
-def read_query_object(line: str) -> dict[str, Any]:
-    """One line as a JSON object: bounded depth and integer size, else InputError."""
-    if not _depth_ok(line):
-        raise InputError(f"the line nests deeper than {MAX_LINE_DEPTH} levels")
+def decode_json(text: str | bytes) -> Any:
+    """A query's JSON text (a batch line, a request body) parsed with bounded depth and integer
+    size: the one reader of untrusted query JSON.
+
+    Raises
+    ------
+    InputError
+        Not UTF-8, not JSON, nested deeper than :data:`MAX_LINE_DEPTH` or with an integer of
+        more than :data:`MAX_INT_DIGITS` digits (one line saying which).
+    """
+    if isinstance(text, bytes):
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError(f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+    if not _depth_ok(text):
+        raise InputError(f"JSON nests deeper than {MAX_LINE_DEPTH} levels")
     try:
-        obj = json.loads(line, parse_int=_bounded_int)
+        return json.loads(text, parse_int=_bounded_int)
     except json.JSONDecodeError as exc:
         raise InputError(f"not valid JSON ({exc.msg} at column {exc.colno})") from None
     except (ValueError, RecursionError) as exc:
-        raise InputError(f"not a valid query line ({str(exc)[:120]})") from None
+        raise InputError(f"not valid query JSON ({str(exc)[:120]})") from None
+
+
+def read_query_object(line: str) -> dict[str, Any]:
+    """One line as a JSON object: bounded depth and integer size, else InputError."""
+    obj = decode_json(line)
     if not isinstance(obj, dict):
         raise InputError(f"expected a JSON object with 'start' and 'goal', got "
                          f"{type(obj).__name__}")

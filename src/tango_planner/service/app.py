@@ -50,6 +50,28 @@ class _BodyTooLarge(Exception):
     pass
 
 
+def _body_problem(scope: Any, body: bytes) -> str | None:
+    """Why a JSON request body cannot be read (not UTF-8, too deep, a huge integer, not JSON),
+    by the batch's reader of query JSON; ``None`` for a readable or empty body."""
+    if scope.get("method") not in ("POST", "PUT") or not body.strip():
+        return None
+    from tango_planner.cli._batch import decode_json
+
+    try:
+        decode_json(body)
+    except InputError as exc:
+        return str(exc)
+    return None
+
+
+async def _send_json(send: Any, status: int, content: Any) -> None:
+    body = json.dumps(content).encode()
+    await send({"type": "http.response.start", "status": status,
+                "headers": [(b"content-type", b"application/json"),
+                            (b"content-length", str(len(body)).encode())]})
+    await send({"type": "http.response.body", "body": body})
+
+
 class BodyLimit:
     """ASGI middleware: reject request bodies over ``max_bytes`` with 413.
 
@@ -93,6 +115,11 @@ class BodyLimit:
                 return
             chunks.append(body)
             more = bool(message.get("more_body", False))
+        problem = _body_problem(scope, b"".join(chunks))
+        if problem is not None:  # answered here: FastAPI would say 400 "error parsing the body"
+            await _send_json(send, 422, {"detail": [
+                {"type": "json_invalid", "loc": ["body"], "msg": problem}]})
+            return
         done = False
 
         async def replay() -> Any:
@@ -197,10 +224,11 @@ def create_app(planner: Any, *, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
 
 def _models(m: Any) -> tuple[Any, Any, Any]:
     """The request and response models of the map ``m`` (``PlanRequest`` names its joints)."""
-    from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+    from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, FiniteFloat
 
     robot = m.robot
-    Vector = Annotated[list[FiniteFloat], Field(min_length=1, max_length=MAX_DOF)]
+    Vector = Annotated[list[FiniteFloat], Field(min_length=1, max_length=MAX_DOF),
+                       BeforeValidator(_joint_list)]
 
     class PlanRequest(BaseModel):
         """One planning query."""
@@ -240,6 +268,16 @@ def _models(m: Any) -> tuple[Any, Any, Any]:
         detail: Any
 
     return PlanRequest, PlanResponse, ErrorResponse
+
+
+def _joint_list(value: Any) -> Any:
+    """A list's items checked by the batch's joint-vector validator (numbers only: no booleans,
+    no numeric strings); anything else is left to the model's own list check."""
+    if not isinstance(value, list) or not value:
+        return value
+    from tango_planner.cli._batch import joint_vector
+
+    return joint_vector(value, "joint vector").tolist()  # InputError is a ValueError: 422
 
 
 def _internal_error(exc: Exception) -> Any:
