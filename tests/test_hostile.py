@@ -198,7 +198,7 @@ def test_batch_out_never_overwrites_its_input(tiny_map_path: Path, tmp_path: Pat
 
 
 # ------------------------------------------------------------------------------------- server
-def test_server_refuses_what_the_batch_refuses_with_422(tiny_map) -> None:  # noqa: ANN001
+def test_server_refuses_what_the_batch_refuses_with_422(tiny_map) -> None:
     from fastapi.testclient import TestClient
 
     from tango_planner.planning import Planner
