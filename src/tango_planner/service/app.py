@@ -58,6 +58,13 @@ def _body_problem(scope: Any, body: bytes) -> str | None:
     from tango_planner.cli._batch import decode_json
 
     try:
+        json.loads(body)
+        return None
+    except json.JSONDecodeError:
+        return None  # FastAPI's own 422 (json_invalid, with the position)
+    except (ValueError, RecursionError):
+        pass  # what FastAPI answers with 400: read again below for the message
+    try:
         decode_json(body)
     except InputError as exc:
         return str(exc)
