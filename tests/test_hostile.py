@@ -222,3 +222,33 @@ def test_server_refuses_what_the_batch_refuses_with_422(tiny_map) -> None:
         assert r.status_code == 422, why
         assert why in r.json()["detail"][0]["msg"]
     assert client.post("/plan", json={"start": ok, "goal": ok, "id": 3}).status_code == 200
+
+
+# -------------------------------------------------------------------------------- large scenes
+def test_blocked_world_model_equals_one_model(monkeypatch: pytest.MonkeyPatch) -> None:
+    from tango_planner.robots import get_robot
+    from tango_planner.robots import world as world_mod
+    from tango_planner.scenes.scene import Box, Pose
+
+    robot = get_robot("panda4")
+    rng = np.random.default_rng(3)
+    objs = [Sphere(name=f"s{i}", radius=float(rng.uniform(0.03, 0.12)),
+                   pose=Pose(rng.uniform([-0.7, -0.7, -0.1], [0.7, 0.7, 1.0])))
+            for i in range(30)]
+    objs.append(Box(name="floor", size=[2.0, 2.0, 0.02], pose=Pose([0.0, 0.0, -0.011])))
+    scene = Scene(objects=tuple(objs), name="many")
+    one = world_mod.WorldCollision(robot.collision, scene)
+    monkeypatch.setattr(world_mod, "WORLD_BLOCK", 7)
+    blocked = world_mod.WorldCollision(robot.collision, scene)
+    assert len(blocked._parts) == 5 and not one._parts
+    assert sorted(blocked.pairs) == sorted(one.pairs)
+    assert sorted(blocked.base_contacts) == sorted(one.base_contacts)
+    lo, hi = robot.lower, robot.upper
+    q = rng.uniform(lo, hi, size=(400, lo.size))
+    ref = one.in_collision_loop(q)
+    assert 0 < ref.sum() < q.shape[0]  # both answers occur
+    for method in ("in_collision", "in_collision_exact", "in_collision_loop"):
+        np.testing.assert_array_equal(getattr(blocked, method)(q), ref)
+    assert np.all(blocked.maybe_colliding(q)[ref])  # the filter never misses a collision
+    for qi in q[ref][:10]:
+        assert sorted(blocked.colliding_objects(qi)) == sorted(one.colliding_objects(qi))

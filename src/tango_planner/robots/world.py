@@ -49,11 +49,13 @@ if TYPE_CHECKING:
     from tango_planner.robots.collision import PinocchioCollision
     from tango_planner.robots.kinematics import SerialChainKinematics
 
-__all__ = ["WORLD_PREFIX", "WorldCollision", "coal_geometry"]
+__all__ = ["WORLD_BLOCK", "WORLD_PREFIX", "WorldCollision", "coal_geometry"]
 
 FloatArray = NDArray[np.float64]
 #: Prefix of the scene objects' geometry names in the world geometry model.
 WORLD_PREFIX = "world/"
+#: Most scene objects in one pinocchio geometry model (see ``WorldCollision._init_parts``).
+WORLD_BLOCK = 256
 
 
 def coal_geometry(obj: SceneObject) -> Any:
@@ -189,6 +191,11 @@ class WorldCollision(BatchedCollisionCheck):
 
         self._check_batching(n_threads, chunk, margin)
         self.scene = scene
+        self._parts: tuple[WorldCollision, ...] = ()
+        if len(scene.objects) > WORLD_BLOCK:
+            self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
+                             margin=margin, min_filter_batch=min_filter_batch)
+            return
         model = robot_collision.model
         robot_geoms = list(robot_collision.geom_model.geometryObjects)
         geom = pin.GeometryModel()
@@ -229,6 +236,60 @@ class WorldCollision(BatchedCollisionCheck):
         self._init_batching(model, geom, pairs, pre_filter, n_threads=n_threads, chunk=chunk,
                             min_filter_batch=min_filter_batch)
 
+    def _init_parts(self, robot_collision: PinocchioCollision, scene: Scene, **kw: Any) -> None:
+        """A large scene as blocks of :data:`WORLD_BLOCK` objects, one geometry model each.
+
+        pinocchio's ``GeometryModel`` keeps an ``(n, n)`` pair-index matrix, resized on every
+        ``addGeometryObject``: one model of ``n`` objects costs O(n³) time and O(n²) memory
+        (4 000 spheres: 109 s; 10 000: 400 MB). Blocks of a bounded size make both linear in
+        the object count; a configuration collides when it collides in some block.
+        """
+        objs = scene.objects
+        self._parts = tuple(
+            WorldCollision(robot_collision, Scene(objects=objs[s : s + WORLD_BLOCK],
+                                                  name=scene.name), **kw)
+            for s in range(0, len(objs), WORLD_BLOCK))
+        self.base_contacts = tuple(c for p in self._parts for c in p.base_contacts)
+        first = self._parts[0]
+        self._init_batching(first.model, None, tuple(pr for p in self._parts for pr in p.pairs),
+                            None, n_threads=first.n_threads, chunk=first.chunk,
+                            min_filter_batch=first.min_filter_batch)
+
+    def _any_part(self, q: FloatArray, check: str) -> NDArray[np.bool_]:
+        """``check`` of every block on the configurations no earlier block found colliding."""
+        q = self._check(q)
+        out = np.zeros(q.shape[0], dtype=bool)
+        for part in self._parts:
+            todo = np.flatnonzero(~out)
+            if todo.size == 0:
+                break
+            out[todo] = getattr(part, check)(q[todo])
+        return out
+
+    def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Collision flags ``(n,)`` (every block of a large scene; see the base class)."""
+        if self._parts:
+            return self._any_part(q, "in_collision")
+        return super().in_collision(q)
+
+    def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Like :meth:`in_collision` without the pre-filter, shape ``(n,)``."""
+        if self._parts:
+            return self._any_part(q, "in_collision_exact")
+        return super().in_collision_exact(q)
+
+    def in_collision_loop(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Reference loop, shape ``(n,)`` (same answer as :meth:`in_collision`)."""
+        if self._parts:
+            return self._any_part(q, "in_collision_loop")
+        return super().in_collision_loop(q)
+
+    def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
+        """Checked pairs in collision at one ``q`` of shape ``(dof,)``, block by block."""
+        if self._parts:
+            return [pr for part in self._parts for pr in part.colliding_pairs(q)]
+        return super().colliding_pairs(q)
+
     @property
     def n_objects(self) -> int:
         """Number of scene objects."""
@@ -245,6 +306,8 @@ class WorldCollision(BatchedCollisionCheck):
             Wrong shape or non-finite values.
         """
         q = self._check(q)
+        if self._parts:
+            return np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
         if self.filter is None:
             return np.ones(q.shape[0], dtype=bool)
         return np.concatenate([
@@ -252,9 +315,10 @@ class WorldCollision(BatchedCollisionCheck):
             for s in range(0, q.shape[0], self.chunk)
         ] or [np.zeros(0, dtype=bool)])
 
-    #: ``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape ``(dof,)``
-    #: (:meth:`~tango_planner.robots.collision.BatchedCollisionCheck.colliding_pairs`).
-    colliding_objects = BatchedCollisionCheck.colliding_pairs
+    def colliding_objects(self, q: FloatArray) -> list[tuple[str, str]]:
+        """``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape
+        ``(dof,)`` (:meth:`colliding_pairs`)."""
+        return self.colliding_pairs(q)
 
 
 def _transform(placement: Any) -> Any:
