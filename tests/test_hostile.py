@@ -252,3 +252,67 @@ def test_blocked_world_model_equals_one_model(monkeypatch: pytest.MonkeyPatch) -
     assert np.all(blocked.maybe_colliding(q)[ref])  # the filter never misses a collision
     for qi in q[ref][:10]:
         assert sorted(blocked.colliding_objects(qi)) == sorted(one.colliding_objects(qi))
+
+
+# ------------------------------------------------------------------------ dask scheduler checks
+def _server(greeting: bytes | None) -> tuple[object, int]:
+    """A loopback TCP server that accepts and sends ``greeting`` (None: stays silent)."""
+    import socket
+    import threading
+
+    srv = socket.socket()
+    srv.bind(("127.0.0.1", 0))
+    srv.listen(4)
+    held = []
+
+    def serve() -> None:
+        while True:
+            try:
+                conn, _ = srv.accept()
+            except OSError:
+                return
+            held.append(conn)
+            if greeting is not None:
+                conn.sendall(greeting)
+
+    threading.Thread(target=serve, daemon=True).start()
+    return srv, srv.getsockname()[1]
+
+
+def test_scheduler_addresses_fail_fast_in_one_line(tmp_path: Path) -> None:
+    import socket
+    import time
+
+    from tango_planner._parallel import check_scheduler, dask_executor
+    from tango_planner.errors import ConfigError, ExecutorError
+
+    closed = socket.socket()
+    closed.bind(("127.0.0.1", 0))
+    closed_port = closed.getsockname()[1]
+    closed.close()
+    silent, silent_port = _server(None)
+    http, http_port = _server(b"HTTP/1.0 200 OK\r\n\r\nhello world")
+    nofile = tmp_path / "missing.json"
+    noaddr = tmp_path / "noaddr.json"
+    noaddr.write_text("{}")
+    cases = [
+        ("not a url", ConfigError, "not a Dask scheduler address"),
+        (str(nofile), ConfigError, "cannot read the Dask scheduler file"),
+        (str(noaddr), ConfigError, "has no 'address'"),
+        (f"tcp://127.0.0.1:{closed_port}", ExecutorError, "cannot connect"),
+        (f"tcp://127.0.0.1:{silent_port}", ExecutorError, "did not answer within 1 s"),
+        (f"127.0.0.1:{http_port}", ExecutorError, "is not a Dask scheduler"),
+    ]
+    try:
+        for address, exc, match in cases:
+            t0 = time.monotonic()
+            with pytest.raises(exc, match=match) as info:
+                check_scheduler(address, timeout_s=1.0)
+            assert time.monotonic() - t0 < 10.0  # bounded (the limit is generous: CI load)
+            assert "\n" not in str(info.value) and "memory" not in str(info.value)
+        with pytest.raises(ExecutorError, match="is not a Dask scheduler"):  # not MemoryError
+            with dask_executor(f"tcp://127.0.0.1:{http_port}", 1, timeout_s=1.0):
+                pass
+    finally:
+        silent.close()  # type: ignore[attr-defined]
+        http.close()  # type: ignore[attr-defined]

@@ -21,10 +21,14 @@ is fixed by the data (not by the worker count) and collects them in submission o
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import pickle
+import re
 import signal
+import socket
+import struct
 import sys
 import threading
 import time
@@ -334,6 +338,73 @@ def _import_distributed() -> Any:
     return distributed
 
 
+#: Seconds a scheduler address may take to connect and greet before it is refused.
+PROBE_TIMEOUT_S = 5.0
+#: Largest first message accepted from a scheduler's greeting (its handshake is ~1 kB).
+_MAX_GREETING = 64 * 1024**2
+_ADDRESS_RE = re.compile(r"(?:tcp://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):([0-9]{1,5})")
+
+
+def check_scheduler(scheduler: str, *, timeout_s: float = PROBE_TIMEOUT_S) -> str:
+    """The ``tcp://host:port`` address of a Dask scheduler, checked to answer like one.
+
+    A scheduler file (``*.json``) must exist and name an ``address``. The address must be
+    ``tcp://host:port`` (or ``host:port``); something must accept a connection there within
+    ``timeout_s`` and send a Dask greeting (a Dask comm sends its handshake on connecting: a
+    message whose 8-byte little-endian length prefix is plausible). A closed port, a silent
+    server or another protocol fail here, in bounded time, instead of hanging in the client.
+
+    Raises
+    ------
+    ConfigError
+        Not an address, or a scheduler file that is missing, unreadable or without ``address``.
+    ExecutorError
+        Nothing accepts connections there, or what does is not a Dask scheduler.
+    """
+    if scheduler.endswith(".json"):
+        try:
+            with open(scheduler, encoding="utf-8") as fh:
+                info = json.load(fh)
+        except (OSError, UnicodeDecodeError, ValueError) as exc:
+            raise ConfigError(f"cannot read the Dask scheduler file {scheduler!r}: "
+                              f"{getattr(exc, 'strerror', None) or exc}") from None
+        address = info.get("address") if isinstance(info, dict) else None
+        if not isinstance(address, str):
+            raise ConfigError(f"Dask scheduler file {scheduler!r} has no 'address'")
+    else:
+        address = scheduler
+    m = _ADDRESS_RE.fullmatch(address.strip())
+    if m is None or not 0 < int(m.group(2)) < 65536:
+        raise ConfigError(f"--scheduler {address!r:.80} is not a Dask scheduler address; "
+                          "expected tcp://host:port (e.g. tcp://127.0.0.1:8786) or a "
+                          "scheduler file ending in .json")
+    host, port = m.group(1).strip("[]"), int(m.group(2))
+    _probe_greeting(host, port, address, timeout_s)
+    return f"tcp://{m.group(1)}:{port}"
+
+
+def _probe_greeting(host: str, port: int, address: str, timeout_s: float) -> None:
+    """Connect and read the first 8 bytes a Dask comm sends (see :func:`check_scheduler`)."""
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s) as sock:
+            sock.settimeout(timeout_s)
+            head = b""
+            while len(head) < 8:
+                chunk = sock.recv(8 - len(head))
+                if not chunk:
+                    break
+                head += chunk
+    except TimeoutError:
+        raise ExecutorError(f"the Dask scheduler {address!r} did not answer within "
+                            f"{timeout_s:g} s (not a Dask scheduler, or unreachable)") from None
+    except OSError as exc:
+        raise ExecutorError(f"cannot connect to the Dask scheduler {address!r}: "
+                            f"{exc.strerror or exc}") from None
+    size = struct.unpack("<Q", head)[0] if len(head) == 8 else 0
+    if not 0 < size <= _MAX_GREETING:
+        raise ExecutorError(f"{address!r} is not a Dask scheduler (it does not greet like one)")
+
+
 @contextmanager
 def dask_executor(scheduler: str | None, n_workers: int, *,
                   timeout_s: float = 30.0) -> Iterator[Executor]:
@@ -387,12 +458,10 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
                 client = distributed.Client(cluster, timeout=timeout_s)
                 # workers restarted later by their nanny: ignore SIGINT from the plugin
                 client.register_plugin(_quiet_worker_plugin(distributed), name="tango-quiet")
-            elif scheduler.endswith(".json"):
-                distributed = _import_distributed()
-                client = distributed.Client(scheduler_file=scheduler, timeout=timeout_s)
             else:
+                address = check_scheduler(scheduler, timeout_s=min(timeout_s, PROBE_TIMEOUT_S))
                 distributed = _import_distributed()
-                client = distributed.Client(scheduler, timeout=timeout_s)
+                client = distributed.Client(address, timeout=timeout_s)
         except (OSError, TimeoutError) as exc:
             raise ExecutorError(f"cannot connect to the Dask scheduler {scheduler!r}: "
                                 f"{exc}") from None
