@@ -316,3 +316,16 @@ def test_scheduler_addresses_fail_fast_in_one_line(tmp_path: Path) -> None:
     finally:
         silent.close()  # type: ignore[attr-defined]
         http.close()  # type: ignore[attr-defined]
+
+
+@pytest.mark.skipif(not Path("/proc/self").exists(), reason="needs Linux /proc")
+def test_plot_into_an_unwritable_place_is_one_line(tiny_map_path: Path, tiny_map,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    from tango_planner.cli import main
+
+    s, g = tiny_map.regions[0].seed, tiny_map.regions[-1].seed
+    code = main(["plan", str(tiny_map_path), "--start", ",".join(map(str, s)), "--goal",
+                 ",".join(map(str, g)), "--plot", "/proc/x.png"])
+    err = capsys.readouterr().err
+    assert code == 2 and "cannot create a file in directory '/proc'" in err
+    assert len(err.strip().splitlines()) == 1

@@ -153,6 +153,7 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
         raise InputError(f"{what} {path!r}: directory {str(given.parent)!r} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
         raise InputError(f"{what} {path!r}: directory {str(given.parent)!r} is not writable")
+    _probe_writable(parent, path, what)
     if target.exists():
         if not stat.S_ISREG(target.stat().st_mode):
             raise InputError(f"{what} {path!r} exists and is not a regular file")
@@ -163,6 +164,20 @@ def check_output_path(path: str, suffixes: Sequence[str] | None = None, *, force
         if not force:
             raise InputError(f"{what} {path!r} already exists; pass {option} to replace it")
     return target
+
+
+def _probe_writable(parent: Path, path: str, what: str) -> None:
+    """Create and remove a temporary file in ``parent`` (the atomic writer's own step): access
+    bits do not tell, e.g. for root or on /proc, /sys and read-only mounts."""
+    import tempfile
+
+    try:
+        fd, probe = tempfile.mkstemp(dir=parent, prefix=".tango-probe-")
+    except OSError as exc:
+        raise InputError(f"{what} {path!r}: cannot create a file in directory "
+                         f"{str(parent)!r} ({exc.strerror or exc})") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def same_file_as(target: str | Path, inputs: Sequence[str]) -> str | None:
