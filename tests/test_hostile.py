@@ -329,3 +329,30 @@ def test_plot_into_an_unwritable_place_is_one_line(tiny_map_path: Path, tiny_map
     err = capsys.readouterr().err
     assert code == 2 and "cannot create a file in directory '/proc'" in err
     assert len(err.strip().splitlines()) == 1
+
+
+# -------------------------------------------------------------------------------------- noise
+def test_no_nanobind_leak_report_after_the_fallback(tiny_map_path: Path) -> None:
+    import subprocess
+    import sys
+
+    script = (
+        "import sys\n"
+        "import numpy as np\n"
+        "from tango_planner.mapping import load_map\n"
+        "from tango_planner.planning import Planner, PlanOptions\n"
+        "m = load_map(sys.argv[1])\n"
+        "q = np.random.default_rng(3).uniform(m.robot.lower, m.robot.upper, size=(3000, "
+        "m.robot.dof))\n"
+        "q = q[m.safe_set(q)]\n"
+        "inside = np.array([m.graph.containing(x).size > 0 for x in q])\n"
+        "p = Planner(m)\n"
+        "r = p.plan(q[~inside][0], q[inside][0], PlanOptions(attach=False))\n"
+        "print(r.fallback)\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).parents[1] / "src")}
+    proc = subprocess.run([sys.executable, "-c", script, str(tiny_map_path)], env=env,
+                          capture_output=True, text=True, timeout=300, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip() == "rrtconnect-endpoint"  # the fallback (OMPL) answered
+    assert "leaked" not in proc.stderr, proc.stderr[:2000]

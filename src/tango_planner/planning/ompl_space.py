@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import threading
 import time
+import weakref
 from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -70,6 +71,14 @@ def densify_segment_points(a: FloatArray, b: FloatArray, resolution: float) -> F
     return a + t * (b - a)
 
 
+def _alive(ref: weakref.ReferenceType[OmplSafeSpace]) -> OmplSafeSpace:
+    """The space a checker belongs to (alive while OMPL calls its checkers)."""
+    owner = ref()
+    if owner is None:  # pragma: no cover - OMPL outliving its space's Python object
+        raise RuntimeError("OMPL called a checker of a space that no longer exists")
+    return owner
+
+
 class OmplSafeSpace:
     """OMPL space information on a safe set, shared by the baselines and the planning fallback.
 
@@ -123,13 +132,18 @@ class OmplSafeSpace:
         self.si = ob.SpaceInformation(space)
         self.n_state_checks = 0
         self.n_motion_checks = 0
-        owner = self
+        # OMPL's space information holds the checkers (C++ shared pointers to these Python
+        # objects); a strong reference back to this object would close a cycle through C++
+        # that Python's collector cannot see, kept alive to the end (nanobind then reports
+        # "leaked instances" at exit). The checkers reach this object through a weak reference.
+        owner_ref = weakref.ref(self)
 
         class _Validity(ob.StateValidityChecker):
             def __init__(self, si: Any) -> None:
                 super().__init__(si)
 
             def isValid(self, s: Any) -> bool:
+                owner = _alive(owner_ref)
                 owner.n_state_checks += 1
                 return bool(safe_set(owner.vec(s)[None])[0])
 
@@ -138,6 +152,7 @@ class OmplSafeSpace:
                 super().__init__(si)
 
             def checkMotion(self, s1: Any, s2: Any) -> bool:
+                owner = _alive(owner_ref)
                 owner.n_motion_checks += 1
                 pts = densify_segment_points(owner.vec(s1), owner.vec(s2), resolution)[1:]
                 return safe_set.all_safe(pts)
