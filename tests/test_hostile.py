@@ -356,3 +356,28 @@ def test_no_nanobind_leak_report_after_the_fallback(tiny_map_path: Path) -> None
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert proc.stdout.strip() == "rrtconnect-endpoint"  # the fallback (OMPL) answered
     assert "leaked" not in proc.stderr, proc.stderr[:2000]
+
+
+# ------------------------------------------------------------------ silently wrong map values
+@pytest.mark.parametrize("edit", ["delta", "delta_and_test_delta", "epsilon"])
+def test_edited_certificate_options_are_refused(tiny_map_path: Path, tmp_path: Path,
+                                                edit: str) -> None:
+    from tango_planner.io.mapfile import read_archive, write_archive
+    from tango_planner.mapping import load_map
+
+    meta, arrays = read_archive(tiny_map_path)
+    arrays = dict(arrays)
+    cert = meta["options"]["iris"]["certificate"]
+    if edit.startswith("delta"):
+        cert["delta"] = 1e-9
+    else:
+        cert["epsilon"] = 0.5 * cert["epsilon"]
+    if edit == "delta_and_test_delta":  # the per-region levels edited to match as well
+        arrays["cert_test_delta"] = np.full_like(arrays["cert_test_delta"],
+                                                 1e-9 / (cert["max_refinements"] + 1))
+    edited = tmp_path / "edited.tmap"
+    write_archive(edited, meta, arrays)  # every checksum recomputed
+    with pytest.raises(MapFormatError, match="certificate") as info:
+        load_map(edited)
+    assert "\n" not in str(info.value)
+    load_map(tiny_map_path)  # the original loads

@@ -336,9 +336,36 @@ def _check_certificates(m: CSpaceMap, view: SimpleNamespace) -> None:
     if np.any(c.upper_bound < 0) or np.any(c.upper_bound > c.epsilon * (1 + 1e-9)):
         raise _bad("certificate.upper_bound", f"must be in [0, epsilon = {c.epsilon}] for "
                    "certified regions")
+    _check_certificate_claims(m, c)
     if m.seed is not None and not (isinstance(m.seed, int) and not isinstance(m.seed, bool)
                                    and m.seed >= 0):
         raise _bad("seed", f"must be null or an integer >= 0, got {m.seed!r}")
+
+
+def _check_certificate_claims(m: CSpaceMap, c: SimpleNamespace) -> None:
+    """Each region's test matches the recorded certificate options: its per-test error
+    probability is ``δ / (max_refinements + 1)``, its sample count the one those options draw,
+    and its upper bound the Clopper–Pearson bound of its counts. An edited ε or δ (hashes
+    recomputed) would otherwise claim a guarantee the samples never gave."""
+    from tango_planner.regions.certify import clopper_pearson_upper
+
+    copts = m.options.iris.certificate
+    want_delta, want_n = copts.test_delta, copts.samples
+    for k in range(m.graph.n_regions):
+        cert = m.certificate_of(k)
+        if not math.isclose(cert.test_delta, want_delta, rel_tol=1e-9):
+            raise _bad(f"certificate.test_delta[{k}]", f"is {cert.test_delta:g}, but the "
+                       f"recorded options (δ = {copts.delta:g}, max_refinements = "
+                       f"{copts.max_refinements}) give {want_delta:g}: δ was edited")
+        if int(c.n_samples[k]) != want_n:
+            raise _bad(f"certificate.n_samples[{k}]", f"is {int(c.n_samples[k])}, but the "
+                       f"recorded options (ε = {copts.epsilon:g}, δ = {copts.delta:g}) draw "
+                       f"{want_n} per test")
+        bound = clopper_pearson_upper(int(c.n_unsafe[k]), want_n, want_delta)
+        if not math.isclose(float(c.upper_bound[k]), bound, rel_tol=1e-6, abs_tol=1e-12):
+            raise _bad(f"certificate.upper_bound[{k}]", f"is {float(c.upper_bound[k]):g}, but "
+                       f"{int(c.n_unsafe[k])} unsafe of {want_n} samples at level "
+                       f"{want_delta:g} give {bound:g}")
 
 
 def _check_thresholds(m: CSpaceMap) -> None:
