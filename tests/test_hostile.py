@@ -71,6 +71,12 @@ def test_yaml_alias_bomb_refused_before_expanding(tmp_path: Path) -> None:
         load_scene(_write(tmp_path, "objects: &o [*o]\n"))
 
 
+def test_yaml_huge_integer_is_one_line(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="cannot be read"):
+        load_scene(_write(tmp_path, "objects:\n- {name: a, type: sphere, radius: "
+                          + "9" * 5000 + "}\n"))
+
+
 def test_yaml_depth_capped(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"nests deeper|nesting"):
         load_scene(_write(tmp_path, "objects: " + "[" * 100 + "]" * 100 + "\n"))

@@ -106,7 +106,8 @@ def load_yaml(text: str, what: str) -> Any:
     Raises
     ------
     InputError
-        A syntax error (with its line), more than one document, or a cap exceeded.
+        A syntax error (with its line), more than one document, a cap exceeded, or a value
+        that cannot be converted (an integer of more than 4 300 digits).
     """
     loader = SceneLoader(text)
     try:
@@ -115,6 +116,8 @@ def load_yaml(text: str, what: str) -> Any:
             return None
         _check_graph(root, what)
         return loader.construct_document(root)
+    except (ValueError, OverflowError) as exc:  # e.g. an integer of 5 000 digits
+        raise InputError(f"{what}: a YAML value cannot be read ({str(exc)[:100]})") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
