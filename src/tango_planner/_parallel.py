@@ -338,8 +338,9 @@ def _import_distributed() -> Any:
     return distributed
 
 
-#: Seconds a scheduler address may take to connect and greet before it is refused.
-PROBE_TIMEOUT_S = 5.0
+#: Seconds a scheduler address may take to connect and greet before it is refused (a Dask
+#: scheduler greets as it accepts, in well under a millisecond on a LAN).
+PROBE_TIMEOUT_S = 1.0
 #: Largest first message accepted from a scheduler's greeting (its handshake is ~1 kB).
 _MAX_GREETING = 64 * 1024**2
 _ADDRESS_RE = re.compile(r"(?:tcp://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):([0-9]{1,5})")
