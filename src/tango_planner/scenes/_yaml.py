@@ -116,6 +116,8 @@ def load_yaml(text: str, what: str) -> Any:
             return None
         _check_graph(root, what)
         return loader.construct_document(root)
+    except InputError:
+        raise
     except (ValueError, OverflowError) as exc:  # e.g. an integer of 5 000 digits
         raise InputError(f"{what}: a YAML value cannot be read ({str(exc)[:100]})") from None
     except yaml.YAMLError as exc:
