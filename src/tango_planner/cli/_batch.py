@@ -27,6 +27,12 @@ from typing import IO, Any
 import numpy as np
 
 from tango_planner.errors import ConfigError, InputError, TangoError
+from tango_planner.io.query_json import (
+    _bounded_int,
+    _vector,
+    decode_json,
+    joint_vector,
+)
 
 __all__ = ["MAX_LINE_BYTES", "QUERY_KEYS", "decode_json", "joint_vector", "parse_fields",
            "parse_query", "run_batch"]
@@ -43,44 +49,9 @@ _INVALID: dict[str, Any] = {
     "smoothed": False, "fallback": None, "graph_status": None}
 
 
-def joint_vector(value: Any, what: str) -> np.ndarray:
-    """A joint vector of a query: a non-empty list of finite numbers (not booleans, not
-    strings) or a ``"q1,q2,..."`` string; the one validator of the batch and the API.
-
-    Returns
-    -------
-    ndarray of shape (n,)
-
-    Raises
-    ------
-    InputError
-        Anything else (the message shows the value, cut to 200 characters).
-    """
-    return _vector(value, what)
-
-
-def _vector(value: Any, what: str) -> np.ndarray:
-    if isinstance(value, str):
-        from tango_planner.cli._common import parse_vector
-
-        return parse_vector(value, what)
-    if not isinstance(value, list) or not value:
-        raise InputError(f"{what} must be a non-empty list of numbers, got {value!r}"[:200])
-    if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
-        raise InputError(f"{what} must contain only numbers, got {value!r}"[:200])
-    x = np.array(value, dtype=np.float64)
-    if not np.all(np.isfinite(x)):
-        raise InputError(f"{what} has non-finite values: {value!r}"[:200])
-    return x
-
-
 #: Most bytes of one input line (a query is ~200 bytes); a longer line is answered
 #: ``invalid_input`` and skipped without being held in memory.
 MAX_LINE_BYTES = 1024**2
-#: Deepest JSON nesting of a line (a query nests 2 deep).
-MAX_LINE_DEPTH = 16
-#: Most digits of an integer in a line (Python's own limit is 4300; a query needs ~20).
-MAX_INT_DIGITS = 100
 #: The keys of a query line: key -> (required, check). ``check(value, key)`` returns the parsed
 #: value or raises InputError. Others add keys here (e.g. a per-query scene).
 QUERY_KEYS: dict[str, tuple[bool, Any]] = {
@@ -89,56 +60,6 @@ QUERY_KEYS: dict[str, tuple[bool, Any]] = {
     "id": (False, lambda v, k: v),
 }
 _ID_RE = re.compile(r'"id"\s*:\s*("(?:[^"\\]|\\.){0,256}"|-?[0-9]{1,40}(?:\.[0-9]+)?)\s*[,}]')
-
-
-def _bounded_int(text: str) -> int:
-    if len(text.lstrip("-")) > MAX_INT_DIGITS:
-        raise ValueError(f"an integer of {len(text.lstrip('-'))} digits (at most "
-                         f"{MAX_INT_DIGITS})")
-    return int(text)
-
-
-def _depth_ok(line: str) -> bool:
-    """Whether the brackets of ``line`` (outside strings) nest at most MAX_LINE_DEPTH deep."""
-    depth = 0
-    in_str = esc = False
-    for ch in line:
-        if in_str:
-            esc, in_str = (False, True) if esc else (ch == "\\", ch != '"')
-        elif ch == '"':
-            in_str = True
-        elif ch in "[{":
-            depth += 1
-            if depth > MAX_LINE_DEPTH:
-                return False
-        elif ch in "]}":
-            depth -= 1
-    return True
-
-
-def decode_json(text: str | bytes) -> Any:
-    """A query's JSON text (a batch line, a request body) parsed with bounded depth and integer
-    size: the one reader of untrusted query JSON.
-
-    Raises
-    ------
-    InputError
-        Not UTF-8, not JSON, nested deeper than :data:`MAX_LINE_DEPTH` or with an integer of
-        more than :data:`MAX_INT_DIGITS` digits (one line saying which).
-    """
-    if isinstance(text, bytes):
-        try:
-            text = text.decode("utf-8")
-        except UnicodeDecodeError as exc:
-            raise InputError(f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    if not _depth_ok(text):
-        raise InputError(f"JSON nests deeper than {MAX_LINE_DEPTH} levels")
-    try:
-        return json.loads(text, parse_int=_bounded_int)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"not valid JSON ({exc.msg} at column {exc.colno})") from None
-    except (ValueError, RecursionError) as exc:
-        raise InputError(f"not valid query JSON ({str(exc)[:120]})") from None
 
 
 def read_query_object(line: str) -> dict[str, Any]:

@@ -55,7 +55,7 @@ def _body_problem(scope: Any, body: bytes) -> str | None:
     by the batch's reader of query JSON; ``None`` for a readable or empty body."""
     if scope.get("method") not in ("POST", "PUT") or not body.strip():
         return None
-    from tango_planner.cli._batch import decode_json
+    from tango_planner.io.query_json import decode_json
 
     try:
         json.loads(body)
@@ -282,7 +282,7 @@ def _joint_list(value: Any) -> Any:
     no numeric strings); anything else is left to the model's own list check."""
     if not isinstance(value, list) or not value:
         return value
-    from tango_planner.cli._batch import joint_vector
+    from tango_planner.io.query_json import joint_vector
 
     return joint_vector(value, "joint vector").tolist()  # InputError is a ValueError: 422
 
