@@ -105,7 +105,7 @@ def test_batch_exit_codes_and_stdout(tmp_path, tiny_map_path, pairs, capsys):
     (["--start", "0,1,0", "--goal", "0,1,0", "--out", "x.jsonl"], "--out goes with --queries"),
     (["--queries", "Q", "--trajectory", "t.csv"], "not with --queries"),
     (["--queries", "Q", "--out", "/nonexistent-dir/out.jsonl"], "does not exist"),
-    (["--queries", "Q", "--out", "Q"], "--force"),
+    (["--queries", "Q", "--out", "Q"], "is the input file"),
     (["--queries", "Q", "--out", "results.csv"], "results"),
 ])
 def test_batch_bad_arguments_exit_2(tmp_path, tiny_map_path, capsys, argv, needle):
@@ -201,9 +201,9 @@ def test_server_plan_map_health(server, tiny_map, pairs, unsafe):
     ('{"start": [0.1, 0.2], "goal": [0.1, 0.2, 0.3]}', "expected shape (3,)"),
     ('{"start": [9, 0, 0], "goal": [0.1, 0.2, 0.3]}', "outside its limits"),
     ('{"start": [0.1, 0.2, 0.3', "JSON decode error"),
-    ('{"start": [NaN, 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "finite number"),
+    ('{"start": [NaN, 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "non-finite"),
     ('{"start": [0.1, 0.2, 0.3]}', "exactly one of 'goal', 'goal_pose' and 'goals'"),
-    ('{"start": ["a", 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "valid number"),
+    ('{"start": ["a", 0.2, 0.3], "goal": [0.1, 0.2, 0.3]}', "only numbers"),
     ('{"start": [0.1, 0.2, 0.3], "goal": [0.1, 0.2, 0.3], "x": 1}', "Extra inputs"),
     ('[1, 2, 3]', "valid dictionary"),
     ('', "Field required"),
