@@ -292,10 +292,11 @@ def test_scheduler_addresses_fail_fast_in_one_line(tmp_path: Path) -> None:
     from tango_planner._parallel import check_scheduler, dask_executor
     from tango_planner.errors import ConfigError, ExecutorError
 
+    # bound but not listening: connections are refused, and no other socket of this test can
+    # be given the port while it is held (a closed port was once handed to the silent server)
     closed = socket.socket()
     closed.bind(("127.0.0.1", 0))
     closed_port = closed.getsockname()[1]
-    closed.close()
     silent, silent_port = _server(None)
     http, http_port = _server(b"HTTP/1.0 200 OK\r\n\r\nhello world")
     nofile = tmp_path / "missing.json"
@@ -320,6 +321,7 @@ def test_scheduler_addresses_fail_fast_in_one_line(tmp_path: Path) -> None:
             with dask_executor(f"tcp://127.0.0.1:{http_port}", 1, timeout_s=1.0):
                 pass
     finally:
+        closed.close()
         silent.close()  # type: ignore[attr-defined]
         http.close()  # type: ignore[attr-defined]
 
