@@ -128,3 +128,27 @@ def test_maps_of_several_scenes_share_one_tt_cross() -> None:
     assert all(np.allclose(r.polytope.A, s.polytope.A)
                for r, s in zip(mb.regions, ref.regions, strict=True))
     assert not first.fits(b, opts, rng=5)  # another seed: cached_map runs a new TT-cross
+
+
+def test_run_and_report_writes_partial_and_final_results(tmp_path, capsys):
+    """The one run-and-write wrapper of the MBM protocols: results.json / results.md after each
+    partial result and at the end, the report printed, the map cache under --out."""
+    import argparse
+    import json
+
+    from tango_planner.bench.mbm_common import run_and_report
+
+    seen = {}
+
+    def runner(root, *, cache_dir, on_partial):
+        seen.update(root=root, cache_dir=cache_dir)
+        on_partial({"rows": [1]})
+        assert json.loads((tmp_path / "results.json").read_text())["rows"] == [1]
+        return {"rows": [1, 2]}
+
+    args = argparse.Namespace(out=str(tmp_path), no_cache=False, json=False, dir="DIR")
+    assert run_and_report(args, "unused", runner, lambda obj, **kw: f"rows {obj['rows']}") == 0
+    assert seen == {"root": "DIR", "cache_dir": str(tmp_path / "maps")}
+    assert json.loads((tmp_path / "results.json").read_text())["rows"] == [1, 2]
+    assert (tmp_path / "results.md").read_text() == "rows [1, 2]\n"
+    assert "rows [1, 2]" in capsys.readouterr().out

@@ -47,7 +47,6 @@ maps in ``--out``/maps, reused on a rerun with the same scene, options and seed.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -69,7 +68,6 @@ from tango_planner.bench.mbm_common import (
 from tango_planner.bench.scene_checks import panda7, recheck_path
 from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
 from tango_planner.errors import ConfigError
-from tango_planner.io.atomic import write_text
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem
@@ -544,10 +542,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the benchmark; print the Markdown report (or JSON) and write results.json/.md."""
-    import shlex
-
-    from tango_planner._format import to_jsonable
-    from tango_planner.studies.machine import machine_line
+    from tango_planner.bench.mbm_common import run_and_report
 
     if set(args.protocols) & set(SCENE_PROTOCOLS):
         from tango_planner.bench.scene_protocols import run as run_scenes
@@ -561,25 +556,5 @@ def run(args: argparse.Namespace) -> int:
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
         build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
         progress=not args.quiet)
-    out_dir = args.out or os.path.join("bench-out", "mbm-panda7")
-    os.makedirs(out_dir, exist_ok=True)
-    command = "tango bench mbm " + " ".join(map(shlex.quote, sys.argv[3:])) \
-        if sys.argv[1:3] == ["bench", "mbm"] else " ".join(map(shlex.quote, sys.argv))
-    machine = machine_line()
-
-    def write(res: dict[str, Any]) -> tuple[dict[str, Any], str]:
-        obj = to_jsonable({**res, "command": command, "machine": machine})
-        write_text(os.path.join(out_dir, "results.json"), json.dumps(obj, indent=1))
-        md = to_markdown(obj, command=command, machine=machine)
-        write_text(os.path.join(out_dir, "results.md"), md + "\n")
-        return obj, md
-
-    res = run_mbm(args.dir, opts, cache_dir=None if args.no_cache else
-                  os.path.join(out_dir, "maps"), on_partial=write)
-    obj, md = write(res)
-    if args.json:
-        print(json.dumps(obj))
-    else:
-        print(md)
-        print(f"\nwritten: {out_dir}/results.json, results.md")
-    return 0
+    return run_and_report(args, "mbm-panda7", lambda d, **kw: run_mbm(d, opts, **kw),
+                          to_markdown)

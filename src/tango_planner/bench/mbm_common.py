@@ -9,6 +9,7 @@ import hashlib
 import json
 import os
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from tango_planner.errors import ConfigError, InputError
@@ -196,3 +197,47 @@ def parse_build_options(items: list[str], max_regions: int | None) -> dict[str, 
     if max_regions is not None:
         out["max_regions"] = int(max_regions)
     return out
+
+
+def run_and_report(args: Any, out_default: str, runner: Callable[..., dict[str, Any]],
+                   to_markdown: Callable[..., str]) -> int:
+    """Run an MBM protocol and write ``results.json`` / ``results.md`` into ``--out``.
+
+    ``runner(dir, cache_dir=..., on_partial=...)`` runs the protocol (the options are already in
+    it); the files are rewritten after each scenario (``on_partial``) and at the end. Prints the
+    Markdown report, or the JSON with ``--json``.
+
+    Returns
+    -------
+    int
+        0 (the exit code).
+    """
+    import shlex
+    import sys
+
+    from tango_planner._format import to_jsonable
+    from tango_planner.io.atomic import write_text
+    from tango_planner.studies.machine import machine_line
+
+    out_dir = args.out or os.path.join("bench-out", out_default)
+    os.makedirs(out_dir, exist_ok=True)
+    command = "tango bench mbm " + " ".join(map(shlex.quote, sys.argv[3:])) \
+        if sys.argv[1:3] == ["bench", "mbm"] else " ".join(map(shlex.quote, sys.argv))
+    machine = machine_line()
+
+    def write(res: dict[str, Any]) -> tuple[dict[str, Any], str]:
+        obj = to_jsonable({**res, "command": command, "machine": machine})
+        write_text(os.path.join(out_dir, "results.json"), json.dumps(obj, indent=1))
+        md = to_markdown(obj, command=command, machine=machine)
+        write_text(os.path.join(out_dir, "results.md"), md + "\n")
+        return obj, md
+
+    res = runner(args.dir, cache_dir=None if args.no_cache else os.path.join(out_dir, "maps"),
+                 on_partial=write)
+    obj, md = write(res)
+    if args.json:
+        print(json.dumps(obj))
+    else:
+        print(md)
+        print(f"\nwritten: {out_dir}/results.json, results.md")
+    return 0

@@ -779,13 +779,7 @@ def run(args: Any) -> int:
     ConfigError
         Scene protocols mixed with multi/single, or planners they do not take.
     """
-    import json
-    import shlex
-
-    from tango_planner._format import to_jsonable
-    from tango_planner.bench.mbm_common import parse_build_options
-    from tango_planner.io.atomic import write_text
-    from tango_planner.studies.machine import machine_line
+    from tango_planner.bench.mbm_common import parse_build_options, run_and_report
 
     other = [p for p in args.protocols if p not in SCENE_PROTOCOLS]
     if other:
@@ -798,25 +792,5 @@ def run(args: Any) -> int:
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
         build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
         repeats=args.repeats, progress=not args.quiet)
-    out_dir = args.out or os.path.join("bench-out", "mbm-scenes")
-    os.makedirs(out_dir, exist_ok=True)
-    command = "tango bench mbm " + " ".join(map(shlex.quote, sys.argv[3:])) \
-        if sys.argv[1:3] == ["bench", "mbm"] else " ".join(map(shlex.quote, sys.argv))
-    machine = machine_line()
-
-    def write(res: dict[str, Any]) -> tuple[dict[str, Any], str]:
-        obj = to_jsonable({**res, "command": command, "machine": machine})
-        write_text(os.path.join(out_dir, "results.json"), json.dumps(obj, indent=1))
-        md = to_markdown(obj, command=command, machine=machine)
-        write_text(os.path.join(out_dir, "results.md"), md + "\n")
-        return obj, md
-
-    res = run_scene_protocols(args.dir, opts, cache_dir=None if args.no_cache else
-                              os.path.join(out_dir, "maps"), on_partial=write)
-    obj, md = write(res)
-    if args.json:
-        print(json.dumps(obj))
-    else:
-        print(md)
-        print(f"\nwritten: {out_dir}/results.json, results.md")
-    return 0
+    return run_and_report(args, "mbm-scenes",
+                          lambda d, **kw: run_scene_protocols(d, opts, **kw), to_markdown)
