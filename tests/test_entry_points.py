@@ -12,13 +12,13 @@ process (the CLI through :func:`tango_planner.cli.main`, the server through Fast
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
 
+from answers import assert_same, strip_timings
 from tango_planner.cli import main
 from tango_planner.mapping import load_map
 from tango_planner.planning import Planner
@@ -26,7 +26,6 @@ from tango_planner.planning.session import plan
 from tango_planner.studies.pairs import random_pairs
 
 #: Fields that are wall times (they differ between runs of the same query).
-TIMINGS = {"plan_time_s", "timings_s"}
 #: A small panda4 build (a few regions, seconds): enough for solved, attached and fallback
 #: queries.
 PANDA4_BUILD = ["--seed", "0", "--quiet", "--n-good", "4000", "--n-bad", "4000", "--n-seeds",
@@ -66,26 +65,8 @@ def _text(x: np.ndarray) -> str:
     return ",".join(repr(float(v)) for v in x)  # repr: the float round-trips exactly
 
 
-def _same(a: Any, b: Any, where: str) -> None:
-    """``a`` and ``b`` agree: the same keys, strings, bools and None; floats to 1e-12 of their
-    magnitude."""
-    if isinstance(a, dict):
-        assert isinstance(b, dict) and set(a) == set(b), (where, set(a) ^ set(b))
-        for k in a:
-            _same(a[k], b[k], f"{where}.{k}")
-    elif isinstance(a, list):
-        assert isinstance(b, list) and len(a) == len(b), (where, a, b)
-        for i, (x, y) in enumerate(zip(a, b, strict=True)):
-            _same(x, y, f"{where}[{i}]")
-    elif isinstance(a, float) and not isinstance(b, bool) and isinstance(b, (int, float)):
-        scale = max(1.0, abs(a), abs(b))
-        assert math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12 * scale), (where, a, b)
-    else:
-        assert type(a) is type(b) and a == b, (where, a, b)
 
 
-def _strip(obj: dict[str, Any], *envelope: str) -> dict[str, Any]:
-    return {k: v for k, v in obj.items() if k not in TIMINGS and k not in envelope}
 
 
 def _answers(path: Path, m: Any, pairs: list, tmp_path: Path, capsys) -> dict[str, list[dict]]:
@@ -129,7 +110,7 @@ def _answers(path: Path, m: Any, pairs: list, tmp_path: Path, capsys) -> dict[st
 def test_five_entry_points_give_the_same_answer(case, tmp_path, capsys):
     path, m, pairs = case
     answers = _answers(path, m, pairs, tmp_path, capsys)
-    ref = [_strip(a) for a in answers["plan()"]]
+    ref = [strip_timings(a) for a in answers["plan()"]]
     statuses = [a["status"] for a in ref]
     # the cases the pairs are there for
     assert statuses[0] == "solved" and statuses[-1] == "start_unsafe"
@@ -145,15 +126,15 @@ def test_five_entry_points_give_the_same_answer(case, tmp_path, capsys):
     envelopes = {"Planner.plan()": (), "tango plan --json": ("written",),
                  "tango plan --queries": ("id", "line"), "POST /plan": ("id",)}
     for name, envelope in envelopes.items():
-        got = [_strip(a, *envelope) for a in answers[name]]
+        got = [strip_timings(a, *envelope) for a in answers[name]]
         for i, (x, y) in enumerate(zip(ref, got, strict=True)):
-            _same(x, y, f"{name} pair {i}")
+            assert_same(x, y, f"{name} pair {i}")
     # the server's option leaves the samples out, nothing else
-    short = _strip(answers["POST /plan?trajectory_samples=false"][0], "id")
+    short = strip_timings(answers["POST /plan?trajectory_samples=false"][0], "id")
     full = dict(ref[0])
     full["trajectory"] = {k: v for k, v in full["trajectory"].items()
                           if k not in ("times", "positions")}
-    _same(full, short, "trajectory_samples=false")
+    assert_same(full, short, "trajectory_samples=false")
 
 
 def test_an_invalid_batch_line_has_the_fields_of_an_answer(tiny_map, tiny_map_path, tmp_path):

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from answers import strip_timings
 from tango_planner.cli import main
 from tango_planner.errors import InputError
 from tango_planner.mapping import load_map
@@ -32,7 +33,6 @@ PANDA7_BUILD = ["--seed", "0", "--quiet", "--bins", "16", "--tt-max-rank", "8",
                 "--max-regions", "15", "--epsilon", "0.05", "--max-failed-seeds", "15",
                 "--workers", "1"]
 #: Wall times (differ between runs of one query).
-TIMINGS = {"plan_time_s", "timings_s"}
 
 
 @pytest.fixture(scope="module")
@@ -263,11 +263,6 @@ def test_cartesian_path_stops_where_the_safe_set_ends(panda7):
             assert np.all(np.abs(off[:, :2]) <= 5e-4 + 1e-9) and np.all(off[:, 2] <= 1e-9)
 
 
-def _strip(obj: dict[str, Any], *envelope: str) -> dict[str, Any]:
-    out = {k: v for k, v in obj.items() if k not in TIMINGS and k not in envelope}
-    if out.get("goal_pose"):
-        out["goal_pose"] = {k: v for k, v in out["goal_pose"].items() if k != "ik_time_s"}
-    return out
 
 
 def test_entry_points_agree_on_goal_pose(panda7, tmp_path, capsys):
@@ -280,24 +275,24 @@ def test_entry_points_agree_on_goal_pose(panda7, tmp_path, capsys):
     target = _pose(m, g)
     body = target.to_json()
     text = ",".join(map(repr, [*target.position.tolist(), *target.quaternion.tolist()]))
-    ref = _strip(plan(m, s, goal_pose=target).to_json())
-    got = {"Planner.plan": _strip(Planner(m).plan(s, goal_pose=body).to_json())}
+    ref = strip_timings(plan(m, s, goal_pose=target).to_json())
+    got = {"Planner.plan": strip_timings(Planner(m).plan(s, goal_pose=body).to_json())}
     capsys.readouterr()
     main(["plan", str(path), "--start", ",".join(map(repr, s.tolist())), "--goal-pose", text,
           "--json"])
-    got["cli"] = _strip(json.loads(capsys.readouterr().out), "written")
+    got["cli"] = strip_timings(json.loads(capsys.readouterr().out), "written")
     queries, results = tmp_path / "q.jsonl", tmp_path / "r.jsonl"
     queries.write_text(json.dumps({"id": 1, "start": s.tolist(), "goal_pose": body}) + "\n"
                        + json.dumps({"start": s.tolist(), "goal_pose": {"position": [1]}})
                        + "\n")
     main(["plan", str(path), "--queries", str(queries), "--out", str(results), "--force"])
     good, bad = (json.loads(x) for x in results.read_text().splitlines())
-    got["batch"] = _strip(good, "id", "line")
+    got["batch"] = strip_timings(good, "id", "line")
     assert bad["status"] == "invalid_input" and set(bad) == set(good)
     with TestClient(create_app(Planner.from_file(path))) as client:
         r = client.post("/plan", json={"start": s.tolist(), "goal_pose": body})
         assert r.status_code == 200
-        got["server"] = _strip(r.json(), "id")
+        got["server"] = strip_timings(r.json(), "id")
         r = client.post("/plan", json={"start": s.tolist(),
                                        "goal_pose": {**body, "orientation": [0, 0, 0, 0]}})
         assert r.status_code == 422 and "zero norm" in r.json()["detail"]

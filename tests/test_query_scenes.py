@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from answers import TIMINGS, assert_same, strip_timings
 from tango_planner.cli import main
 from tango_planner.errors import InputError
 from tango_planner.mapping import load_map
@@ -30,7 +31,6 @@ from tango_planner.scenes import AttachedObject, Box, Cylinder, Pose, Scene, Sce
 PANDA4_BUILD = ["--seed", "0", "--quiet", "--n-good", "4000", "--n-bad", "4000", "--n-seeds",
                 "150", "--n-obstacles", "1000", "--max-regions", "15", "--epsilon", "0.05",
                 "--max-failed-seeds", "15", "--workers", "1"]
-TIMINGS = {"plan_time_s", "timings_s"}
 HELD = AttachedObject("panda_hand", (Box("held", [0.1, 0.1, 0.1], Pose([0.0, 0.0, 0.16])),))
 
 
@@ -241,23 +241,8 @@ def test_session_scene_updates(panda4):
     assert session.set_scene(None) is None
 
 
-def _strip(obj: dict[str, Any], *envelope: str) -> dict[str, Any]:
-    return {k: v for k, v in obj.items() if k not in TIMINGS and k not in envelope}
 
 
-def _same(a: Any, b: Any, where: str) -> None:
-    if isinstance(a, dict):
-        assert isinstance(b, dict) and set(a) == set(b), (where, set(a) ^ set(b))
-        for k in a:
-            _same(a[k], b[k], f"{where}.{k}")
-    elif isinstance(a, list):
-        assert isinstance(b, list) and len(a) == len(b), (where, a, b)
-        for i, (x, y) in enumerate(zip(a, b, strict=True)):
-            _same(x, y, f"{where}[{i}]")
-    elif isinstance(a, float) and not isinstance(b, bool) and isinstance(b, (int, float)):
-        assert math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-12 * max(1.0, abs(a))), (where, a, b)
-    else:
-        assert type(a) is type(b) and a == b, (where, a, b)
 
 
 def test_five_entry_points_agree_in_a_scene(panda4, tmp_path, capsys):
@@ -303,4 +288,4 @@ def test_five_entry_points_agree_in_a_scene(panda4, tmp_path, capsys):
                                          "scene": {"objects": [{"name": "x"}]}})
         assert bad.status_code == 422
     for name, got in answers.items():
-        _same(_strip(ref), _strip(got, "id", "line", "written"), name)
+        assert_same(strip_timings(ref), strip_timings(got, "id", "line", "written"), name)
