@@ -60,6 +60,7 @@ from numpy.typing import NDArray
 from tango_planner.bench.mbm_common import (
     build_options,
     cached_map,
+    check_run_options,
     map_facts,
     parse_build_options,
     pdf_comparison,
@@ -150,14 +151,7 @@ class BenchMbmOptions:
                               f"{list(self.protocols)}")
         if self.problems < 1 or self.single < 0 or self.seed < 0:
             raise ConfigError("problems must be >= 1, single and seed >= 0")
-        for name in ("time_limit", "ao_time", "resolution"):
-            v = getattr(self, name)
-            if not (np.isfinite(v) and v > 0):
-                raise ConfigError(f"{name} must be > 0, got {v}")
-        if not 0.0 < self.recheck <= 0.005:
-            raise ConfigError(f"recheck must be in (0, 0.005] rad, got {self.recheck}")
-        if not 0.0 < self.tau_quantile < 1.0:
-            raise ConfigError(f"tau_quantile must be in (0, 1), got {self.tau_quantile}")
+        check_run_options(self, ("time_limit", "ao_time", "resolution"))
 
 
 @dataclass(frozen=True)

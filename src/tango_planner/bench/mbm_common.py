@@ -241,3 +241,24 @@ def run_and_report(args: Any, out_default: str, runner: Callable[..., dict[str, 
         print(md)
         print(f"\nwritten: {out_dir}/results.json, results.md")
     return 0
+
+
+def check_run_options(opts: Any, positive: tuple[str, ...]) -> None:
+    """The checks the MBM protocols' options share: ``positive`` fields finite and > 0 (s, rad),
+    ``recheck`` in (0, 0.005] rad, ``tau_quantile`` in (0, 1).
+
+    Raises
+    ------
+    ConfigError
+        The first field out of range, named with its value.
+    """
+    import numpy as np
+
+    for name in positive:
+        v = getattr(opts, name)
+        if not (np.isfinite(v) and v > 0):
+            raise ConfigError(f"{name} must be > 0, got {v}")
+    if not 0.0 < opts.recheck <= 0.005:
+        raise ConfigError(f"recheck must be in (0, 0.005] rad, got {opts.recheck}")
+    if not 0.0 < opts.tau_quantile < 1.0:
+        raise ConfigError(f"tau_quantile must be in (0, 1), got {opts.tau_quantile}")

@@ -50,6 +50,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from tango_planner.bench.mbm_common import check_run_options
 from tango_planner.bench.scene_cell import CellOp, CellOptions, cell_updates, scene_diff
 from tango_planner.bench.scene_checks import panda7, recheck_path
 from tango_planner.errors import ConfigError, SolverError
@@ -140,14 +141,7 @@ class SceneBenchOptions:
                               f"{list(SCENE_PLANNERS)}, got {list(self.planners)}")
         if self.first < 0 or self.problems < 1 or self.seed < 0 or self.repeats < 1:
             raise ConfigError("first and seed must be >= 0, problems and repeats >= 1")
-        for name in ("time_limit", "resolution"):
-            v = getattr(self, name)
-            if not (np.isfinite(v) and v > 0):
-                raise ConfigError(f"{name} must be > 0, got {v}")
-        if not 0.0 < self.recheck <= 0.005:
-            raise ConfigError(f"recheck must be in (0, 0.005] rad, got {self.recheck}")
-        if not 0.0 < self.tau_quantile < 1.0:
-            raise ConfigError(f"tau_quantile must be in (0, 1), got {self.tau_quantile}")
+        check_run_options(self, ("time_limit", "resolution"))
 
 
 @dataclass(frozen=True)
