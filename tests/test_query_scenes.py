@@ -289,3 +289,23 @@ def test_five_entry_points_agree_in_a_scene(panda4, tmp_path, capsys):
         assert bad.status_code == 422
     for name, got in answers.items():
         assert_same(strip_timings(ref), strip_timings(got, "id", "line", "written"), name)
+
+
+def test_batch_scene_files_are_read_once_within_a_bound(monkeypatch):
+    from tango_planner.cli import _scene
+
+    reads: list[str] = []
+
+    def fake(path, robot):
+        reads.append(path)
+        return Scene(name=path)
+
+    monkeypatch.setattr(_scene, "scene_file", fake)
+    files = _scene.SceneFiles(robot=None, max_files=2)
+    for path in ("a", "b", "a", "c", "a", "b"):
+        assert files.get(path).name == path
+    # a and b cached; c evicts b (a was used more recently); b is read again at the end
+    assert reads == ["a", "b", "c", "b"]
+    assert files.get(None) is None
+    with pytest.raises(InputError, match="scene file path or a scene object"):
+        files.get(5)

@@ -58,8 +58,8 @@ _INVALID: dict[str, Any] = {
 MAX_LINE_BYTES = 1024**2
 #: The keys of a query line: key -> (required, check). ``check(value, key)`` returns the parsed
 #: value or raises InputError. The goal is one of ``goal``, ``goal_pose`` and ``goals``
-#: (checked together by :func:`parse_query`); ``scene`` is read by :func:`~tango_planner.cli.
-#: _scene.line_scene`.
+#: (checked together by :func:`parse_query`); ``scene`` is read by
+#: :class:`~tango_planner.cli._scene.SceneFiles`.
 QUERY_KEYS: dict[str, tuple[bool, Any]] = {
     "start": (True, lambda v, k: _vector(v, k)),
     "goal": (False, lambda v, k: _vector(v, k)),
@@ -191,7 +191,7 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None,
     InputError
         The file cannot be read (before any result is written, if it does not exist).
     """
-    from tango_planner.cli._scene import SceneFiles, line_scene
+    from tango_planner.cli._scene import SceneFiles
     from tango_planner.planning.session import jsonable
 
     robot = planner.map.robot.name
@@ -214,7 +214,7 @@ def run_batch(planner: Any, path: str, out: IO[str], options: Any = None,
             qid = qid if isinstance(qid, (str, int, float)) and not isinstance(qid, bool) else None
             fields = parse_fields(obj)
             s, g = fields["start"], _goal(obj, fields)
-            sc = line_scene(line, scenes)
+            sc = scenes.get(obj.get("scene"))  # the line, parsed once above
             extra = dict(goal_options or {}, **({} if sc is None else {"scene": sc}))
             res = (planner.plan(s, g, options, **extra) if isinstance(g, np.ndarray) else
                    planner.plan(s, None, options, **g, **extra))

@@ -11,13 +11,12 @@ scene_from_document`). Files named in a batch are read once per batch.
 from __future__ import annotations
 
 import argparse
-import json
 from typing import Any
 
 from tango_planner.errors import InputError
 from tango_planner.scenes.scene import Scene
 
-__all__ = ["SceneFiles", "add_scene_argument", "line_scene", "scene_file"]
+__all__ = ["SceneFiles", "add_scene_argument", "scene_file"]
 
 
 def add_scene_argument(p: argparse.ArgumentParser) -> None:
@@ -43,11 +42,15 @@ def scene_file(path: str, robot: Any) -> Scene:
 
 
 class SceneFiles:
-    """Scenes of a batch's lines, files read once each."""
+    """Scenes of a batch's lines: each file read once while it is among the ``max_files`` most
+    recently used (a bounded cache: a batch may name many large scene files)."""
 
-    def __init__(self, robot: Any) -> None:
+    def __init__(self, robot: Any, max_files: int = 16) -> None:
+        from collections import OrderedDict
+
         self.robot = robot
-        self._files: dict[str, Scene] = {}
+        self.max_files = max_files
+        self._files: OrderedDict[str, Scene] = OrderedDict()
 
     def get(self, value: Any) -> Scene | None:
         """The scene of a line's ``"scene"`` value (``None``: the line has none).
@@ -62,16 +65,15 @@ class SceneFiles:
         if value is None:
             return None
         if isinstance(value, str):
-            if value not in self._files:
+            if value in self._files:
+                self._files.move_to_end(value)
+            else:
                 self._files[value] = scene_file(value, self.robot)
+                while len(self._files) > self.max_files:
+                    self._files.popitem(last=False)
             return self._files[value]
         if isinstance(value, dict):
             return scene_from_document(value, base_frame=self.robot.base_frame)
         raise InputError(f"'scene' must be a scene file path or a scene object, got "
                          f"{type(value).__name__}")
 
-
-def line_scene(line: str, files: SceneFiles) -> Scene | None:
-    """The ``"scene"`` of one batch line (already known to be a JSON object), or None."""
-    obj = json.loads(line)
-    return files.get(obj.get("scene")) if isinstance(obj, dict) else None
