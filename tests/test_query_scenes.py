@@ -241,10 +241,6 @@ def test_session_scene_updates(panda4):
     assert session.set_scene(None) is None
 
 
-
-
-
-
 def test_five_entry_points_agree_in_a_scene(panda4, tmp_path, capsys):
     from fastapi.testclient import TestClient
 
@@ -309,3 +305,41 @@ def test_batch_scene_files_are_read_once_within_a_bound(monkeypatch):
     assert files.get(None) is None
     with pytest.raises(InputError, match="scene file path or a scene object"):
         files.get(5)
+
+
+
+def test_cli_files_of_a_scene_query_show_and_check_that_scene(panda4, tmp_path, capsys,
+                                                               monkeypatch):
+    """``tango plan --scene`` writes its --view and --trajectory for the query's scene: the view
+    is drawn for the robot in that scene, and the exported samples are re-checked against it."""
+    from tango_planner.planning import trajectory as trajectory_module
+    from tango_planner.viz import meshcat_view
+
+    seen: dict[str, Any] = {}
+    draw, recheck = meshcat_view.write_view, trajectory_module.verify_executed
+
+    def spy_view(path, robot, *args, **kwargs):
+        seen["view"] = robot.scene
+        return draw(path, robot, *args, **kwargs)
+
+    def spy_check(traj, safe_set, *args, **kwargs):
+        seen["check"] = safe_set.density.robot.scene
+        return recheck(traj, safe_set, *args, **kwargs)
+
+    monkeypatch.setattr(meshcat_view, "write_view", spy_view)
+    monkeypatch.setattr(trajectory_module, "verify_executed", spy_check)
+    path, m = panda4
+    s, g = _pair(m)
+    sc = _blocking_box(m, s, g, plan(m, s, g).waypoints, 1, "box-view")
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(json.dumps(sc.to_dict()))
+    text = [",".join(repr(float(v)) for v in x) for x in (s, g)]
+    view, traj = tmp_path / "v.html", tmp_path / "t.csv"
+    capsys.readouterr()
+    assert main(["plan", str(path), "--start", text[0], "--goal", text[1], "--scene",
+                 str(scene_file), "--view", str(view), "--trajectory", str(traj), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["scene"]["sha256"] == sc.fingerprint()
+    assert seen["view"].fingerprint() == sc.fingerprint()
+    assert seen["check"].fingerprint() == sc.fingerprint()
+    assert view.stat().st_size > 0 and out["written"]["trajectory"]["checked"] > 0

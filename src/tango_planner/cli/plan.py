@@ -144,7 +144,10 @@ def run(args: argparse.Namespace) -> int:
     written: dict[str, object] = {}
     if res.success and res.trajectory is not None:
         traj = res.trajectory
-        written = _execution.write_files(args, m, res)
+        # the map in the query's scene (cached by the plan): the exported samples are re-checked
+        # against that scene and the view draws it
+        here = m if args.scene is None else planner.scene_view().map
+        written = _execution.write_files(args, here, res)
         if args.plot:
             _plot(args.plot, traj.times, traj.positions, m.density(traj.positions),
                   m.safe_set.tau, m.robot.joint_names, res.waypoints.shape[0])
