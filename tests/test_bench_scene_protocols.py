@@ -177,13 +177,13 @@ def test_harness_end_to_end_on_two_problems(tmp_path) -> None:
     assert res["maps"]["panda7 (no scene)"]["n_regions"] >= 1
     recs = res["records"]
     assert {r["protocol"] for r in recs} == {"own-scene", "cell"}
-    assert {r["planner"] for r in recs} == {"tango", "rrtconnect"}
+    assert {r["planner"] for r in recs} == {"tango", "rrtconnect", "tango-short"}
     n_own = res["usability"]["table_pick"]["own_scene"]["usable"]
     assert n_own >= 1
-    assert sum(r["protocol"] == "own-scene" for r in recs) == 2 * n_own
+    assert sum(r["protocol"] == "own-scene" for r in recs) == 3 * n_own
     for r in recs:
         assert r["update_time_s"] >= 0 and r["plan_time_s"] >= 0
-        assert r["n_runs"] == (2 if r["planner"] == "tango" else 1)
+        assert r["n_runs"] == (1 if r["planner"] == "rrtconnect" else 2)
         if r["success"]:
             assert r["collision_free"] is not None and np.isfinite(r["pdf_score"])
         if r["planner"] == "tango" and r["mode"] == "emulated" and r["success"]:
@@ -195,6 +195,14 @@ def test_harness_end_to_end_on_two_problems(tmp_path) -> None:
     assert cell and all(sum(r["diff"].values()) >= 1 for r in cell)
     md = to_markdown(res)
     assert "## own-scene: one map per robot" in md and "| all | TANGO |" in md
+    assert "| all | TANGO shortcut 0 |" in md
+    # the length end is never longer than the graph path on the same problem
+    by = {(r["protocol"], r["problem"], r["planner"]): r for r in recs}
+    for (proto, prob, pl), r in by.items():
+        other = by.get((proto, prob, "tango"))
+        if pl == "tango-short" and r["success"] and other and other["success"] \
+                and not r.get("fallback") and not other.get("fallback"):
+            assert r["path_length"] <= other["path_length"] * (1 + 1e-9)
     assert "## cell:" in md
 
 

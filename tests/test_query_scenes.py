@@ -31,6 +31,11 @@ from tango_planner.scenes import AttachedObject, Box, Cylinder, Pose, Scene, Sce
 PANDA4_BUILD = ["--seed", "0", "--quiet", "--n-good", "4000", "--n-bad", "4000", "--n-seeds",
                 "150", "--n-obstacles", "1000", "--max-regions", "15", "--epsilon", "0.05",
                 "--max-failed-seeds", "15", "--workers", "1"]
+#: Fewer, larger regions with many edges (12 regions, 56 edges on seed 0): cut repairs need
+#: a graph with alternatives.
+PANDA4_WIDE_BUILD = ["--seed", "0", "--quiet", "--n-good", "4000", "--n-bad", "4000",
+                     "--n-seeds", "400", "--n-obstacles", "1000", "--max-regions", "60",
+                     "--epsilon", "0.05", "--max-failed-seeds", "30", "--workers", "1"]
 HELD = AttachedObject("panda_hand", (Box("held", [0.1, 0.1, 0.1], Pose([0.0, 0.0, 0.16])),))
 
 
@@ -40,6 +45,16 @@ def panda4(tmp_path_factory):
     path = tmp_path_factory.mktemp("scenes") / "panda4.tmap"
     assert main(["build", "panda4", "-o", str(path), *PANDA4_BUILD]) == 0
     return path, load_map(path)
+
+
+@pytest.fixture(scope="module")
+def panda4_wide(tmp_path_factory):
+    """A robot-only panda4 map with a well-connected graph (PANDA4_WIDE_BUILD)."""
+    path = tmp_path_factory.mktemp("scenes") / "panda4-wide.tmap"
+    assert main(["build", "panda4", "-o", str(path), *PANDA4_WIDE_BUILD]) == 0
+    m = load_map(path)
+    assert m.graph.n_edges >= 2 * len(m.regions)
+    return m
 
 
 def _recheck(m: Any, scene: Scene | None, waypoints: np.ndarray) -> None:
@@ -343,3 +358,75 @@ def test_cli_files_of_a_scene_query_show_and_check_that_scene(panda4, tmp_path, 
     assert seen["view"].fingerprint() == sc.fingerprint()
     assert seen["check"].fingerprint() == sc.fingerprint()
     assert view.stat().st_size > 0 and out["written"]["trajectory"]["checked"] > 0
+
+
+# ------------------------------------------------------------------------- repairs in a scene
+def _blocked_cases(m: Any, n: int) -> list[tuple[np.ndarray, np.ndarray, Scene]]:
+    """``n`` seeded queries whose scene-free answer a 15-cm box blocks (endpoints free)."""
+    from tango_planner.studies import random_pairs
+
+    out = []
+    for k, (s, g) in enumerate(random_pairs(m.safe_set, 4 * n, rng=11)):
+        free = plan(m, s, g)
+        if free.success and len(out) < n:
+            try:
+                out.append((s, g, _blocking_box(m, s, g, free.waypoints, 100 + k, f"b{k}")))
+            except AssertionError:
+                continue
+    assert len(out) == n
+    return out
+
+
+def test_patch_fallback_replaces_only_the_blocked_stretches(panda4):
+    from tango_planner.planning.fallback import FallbackOptions
+    from tango_planner.planning.plan import PlanOptions
+
+    _, m = panda4
+    graph_only = Planner(m, PlanOptions(max_repairs=0, max_cuts=0,
+                                        fallback=FallbackOptions(enabled=False)))
+    patched = Planner(m, PlanOptions(max_repairs=0, max_cuts=0,
+                                     fallback=FallbackOptions(variants=("patch",))))
+    n_patched = 0
+    for s, g, sc in _blocked_cases(m, 6):
+        failed = graph_only.plan(s, g, scene=sc)
+        res = patched.plan(s, g, scene=sc)
+        if failed.status != "verification_failed":
+            continue
+        assert res.graph_status == "verification_failed"
+        if not res.success:
+            continue
+        n_patched += 1
+        assert res.fallback == "rrtconnect-patch"
+        _recheck(m, sc, res.waypoints)
+        _recheck(m, sc, res.trajectory.positions)
+        # the answer starts along the failed graph path: its first stretch is kept
+        dense = densify(failed.waypoints, 0.005)
+        first_bad = int(np.argmax(m.robot.with_scene(sc).in_collision(dense)))
+        assert first_bad > 0
+        head = dense[: max(first_bad - 4, 1)]
+        out = densify(res.waypoints, 0.005)
+        d = np.min(np.linalg.norm(out[:, None, :] - head[None, ::10, :], axis=2), axis=0)
+        assert d.max() <= 0.01
+    assert n_patched >= 1, "no failed graph path was patched: the test shows nothing"
+
+
+def test_cut_repairs_answer_queries_the_graph_alone_could_not(panda4_wide):
+    from tango_planner.planning.fallback import FallbackOptions
+    from tango_planner.planning.plan import PlanOptions
+
+    m = panda4_wide
+    no_fb = FallbackOptions(enabled=False)
+    without = Planner(m, PlanOptions(max_repairs=0, max_cuts=0, fallback=no_fb))
+    with_cuts = Planner(m, PlanOptions(max_repairs=0, max_cuts=12, fallback=no_fb))
+    n_better = 0
+    cases = _blocked_cases(m, 8)
+    for s, g, sc in cases:
+        a, b = without.plan(s, g, scene=sc), with_cuts.plan(s, g, scene=sc)
+        if b.success:
+            _recheck(m, sc, b.waypoints)
+            assert b.fallback is None
+            if not a.success:
+                n_better += 1
+                assert a.status == "verification_failed" and b.n_repairs >= 1
+    # measured: 20 of 30 such queries answered with cuts against 1 without (seed 0)
+    assert n_better >= len(cases) // 4, f"cuts turned only {n_better} failures into answers"

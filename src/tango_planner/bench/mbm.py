@@ -67,7 +67,7 @@ from tango_planner.bench.mbm_common import (
     usability_of,
 )
 from tango_planner.bench.scene_checks import panda7, recheck_path
-from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
+from tango_planner.bench.scene_protocols import SCENE_PLANNERS, SCENE_PROTOCOLS
 from tango_planner.errors import ConfigError
 
 if TYPE_CHECKING:
@@ -497,9 +497,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="protocols to run (default multi single); own-scene and cell "
                              "(one robot-only map, the scene per query: bench/scene_protocols) "
                              "run apart from multi/single")
-    parser.add_argument("--planners", nargs="+", choices=PLANNERS, default=None,
+    parser.add_argument("--planners", nargs="+", default=None,
+                        choices=list(dict.fromkeys((*PLANNERS, *SCENE_PLANNERS))),
                         help="planners (default tango rrtconnect rrt bitstar; own-scene/cell: "
-                             "tango rrtconnect, the only ones they take)")
+                             "tango rrtconnect tango-short, the only ones they take; "
+                             "tango-short: TANGO with --shortcut 0, the length end)")
     parser.add_argument("--first", type=int, default=1,
                         help="own-scene/cell: lowest problem number read (default 1; 11 for "
                              "the held-out 0011-0020)")

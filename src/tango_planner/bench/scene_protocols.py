@@ -71,8 +71,11 @@ FloatArray = NDArray[np.float64]
 #: The protocols of this module.
 SCENE_PROTOCOLS = ("own-scene", "cell")
 #: Planner keys of these protocols, in run order.
-SCENE_PLANNERS = ("tango", "rrtconnect")
-_LABELS = {"tango": "TANGO", "rrtconnect": "RRTConnect"}
+SCENE_PLANNERS = ("tango", "rrtconnect", "tango-short")
+_LABELS = {"tango": "TANGO", "tango-short": "TANGO shortcut 0", "rrtconnect": "RRTConnect"}
+#: The TANGO variants: their ``PlanOptions.shortcut`` (None: the graph path as it is; 0: the
+#: length end of the trade, any valid shortcut; planning/shortcut.py).
+_TANGO_SHORTCUT = {"tango": None, "tango-short": 0.0}
 _FAMILY = {k: i for i, k in enumerate(SCENE_PLANNERS)}
 
 
@@ -259,13 +262,15 @@ class SceneTango:
 
     label = "TANGO"
 
-    def __init__(self, cspace_map: CSpaceMap, resolution: float) -> None:
+    def __init__(self, cspace_map: CSpaceMap, resolution: float,
+                 shortcut: float | None = None) -> None:
         from tango_planner.planning.plan import PlanOptions
         from tango_planner.planning.session import Planner
 
         self.map = cspace_map
         self.planner = Planner(cspace_map, PlanOptions(max_step=resolution, smooth=False,
-                                                       time_parameterize=False))
+                                                       time_parameterize=False,
+                                                       shortcut=shortcut))
         self.resolution = resolution
         self.mode = tango_mode()
         self._scene: Scene | None = None
@@ -465,8 +470,8 @@ class _Replay:
 
 def make_planners(cmap: CSpaceMap, opts: SceneBenchOptions) -> dict[str, Any]:
     """The planners of ``opts.planners`` on the robot-only map ``cmap``, by key."""
-    return {k: SceneTango(cmap, opts.resolution) if k == "tango" else _SceneOmpl(cmap, opts)
-            for k in opts.planners}
+    return {k: SceneTango(cmap, opts.resolution, _TANGO_SHORTCUT[k]) if k in _TANGO_SHORTCUT
+            else _SceneOmpl(cmap, opts) for k in opts.planners}
 
 
 def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
@@ -508,7 +513,7 @@ def run_queries(cmap: CSpaceMap, protocol: str, scenario: str,
         for k, pl in planners.items():
             out.append(measure_query(pl, k, scene, before, pr.start, pr.goal,
                                 pair_seed(opts.seed, index0 + j, _FAMILY[k]),
-                                opts.repeats if k == "tango" else 1, opts.resolution,
+                                opts.repeats if k in _TANGO_SHORTCUT else 1, opts.resolution,
                                 opts.recheck, common, ops))
         if bar is not None:
             bar.update(1)
@@ -701,19 +706,23 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
                 f"{_ms(_stat(cpu, 0.5))} / {_ms(_stat(cpu, 0.95))} | "
                 f"{_g(_stat([r['path_length'] for r in ok], 0.5))} | "
                 f"{_g(_stat([r['pdf_score'] for r in ok], 0.5))} | "
-                f"{fb if pl == 'tango' else '–'} |")
-    failed: dict[str, int] = {}
-    for r in recs:
-        if r["planner"] == "tango" and not r["success"]:
-            failed[r["status"]] = failed.get(r["status"], 0) + 1
-    if failed:
-        lines += ["", "TANGO failures by status: " + ", ".join(f"{k} {n}" for k, n in
-                                                             sorted(failed.items()))]
-    if {"tango", "rrtconnect"} <= {r["planner"] for r in recs}:
-        c = pdf_comparison(recs, "tango", "rrtconnect", protocol)
-        share = f"{100 * c['wins'] / c['non_tied']:.0f} %" if c["non_tied"] else "–"
-        lines += ["", f"PDF score, TANGO vs RRTConnect (both solved): TANGO higher on "
-                  f"{c['wins']} of {c['non_tied']} non-tied ({share}), {c['ties']} ties"]
+                f"{fb if pl in _TANGO_SHORTCUT else '–'} |")
+    for pl in _TANGO_SHORTCUT:
+        failed: dict[str, int] = {}
+        for r in recs:
+            if r["planner"] == pl and not r["success"]:
+                failed[r["status"]] = failed.get(r["status"], 0) + 1
+        if failed:
+            lines += ["", f"{_LABELS[pl]} failures by status: " + ", ".join(
+                f"{k} {n}" for k, n in sorted(failed.items()))]
+    present = {r["planner"] for r in recs}
+    for pl in _TANGO_SHORTCUT:
+        if {pl, "rrtconnect"} <= present:
+            c = pdf_comparison(recs, pl, "rrtconnect", protocol)
+            share = f"{100 * c['wins'] / c['non_tied']:.0f} %" if c["non_tied"] else "–"
+            lines += ["", f"PDF score, {_LABELS[pl]} vs RRTConnect (both solved): "
+                      f"{_LABELS[pl]} higher on {c['wins']} of {c['non_tied']} non-tied "
+                      f"({share}), {c['ties']} ties"]
     return lines
 
 

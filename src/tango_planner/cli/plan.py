@@ -42,6 +42,12 @@ def register(sub: Any) -> None:
     p.add_argument("--clearance", type=bounded_float(0.0, 1.0, hi_open=True), default=0.5,
                    help="keep crossing points this fraction of a region's Chebyshev radius away "
                         "from its faces (0 = exact shortest path; default 0.5)")
+    p.add_argument("--shortcut", type=bounded_float(0.0, 1.0), default=None, metavar="KEEP",
+                   help="length against quality: shortcut the graph path (the direct segment "
+                        "first) where p stays above tau + KEEP*(score - tau), score the graph "
+                        "path's PDF score: 1 = shorter only where the PDF score does not fall, "
+                        "0 = any valid segment, as RRT-Connect + simplify (default: off, the "
+                        "graph path as it is; docs/method.md)")
     p.add_argument("--attach", choices=["connector", "grow"], default="connector",
                    help="an endpoint outside every region: try a verified straight segment to "
                         "the nearest region first (default, ~1 ms), or grow a certified "
@@ -179,6 +185,7 @@ def plan_options(args: argparse.Namespace) -> Any:
 
     return PlanOptions(gcs=GcsOptions(cost=args.cost, solver=args.solver), smooth=args.smooth,
                        clearance=args.clearance, attach_order=args.attach,
+                       shortcut=args.shortcut,
                        escape_distance=args.escape_distance,
                        trajectory=_execution.trajectory_options(args),
                        fallback=FallbackOptions(enabled=not args.no_fallback))

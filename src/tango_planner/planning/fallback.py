@@ -48,7 +48,7 @@ __all__ = ["VARIANTS", "FallbackOptions", "FallbackPath", "rrt_connect"]
 FloatArray = NDArray[np.float64]
 
 #: The fallback variants (:attr:`FallbackOptions.variants`).
-VARIANTS = ("endpoint", "bridge", "direct")
+VARIANTS = ("patch", "endpoint", "bridge", "direct")
 
 #: OMPL's random seed is global to the process: one fallback solve at a time.
 _OMPL_LOCK = threading.Lock()
@@ -78,7 +78,10 @@ class FallbackOptions:
         Base seed; each query's OMPL seed is derived from it and the query's start and goal.
     variants : tuple of str
         Which fallbacks ``Planner`` tries, in this order, each only where it applies (the
-        result's ``fallback`` names the one that answered): ``"endpoint"`` — an endpoint in no
+        result's ``fallback`` names the one that answered): ``"patch"`` — the graph's last
+        path failed the dense verification: each unsafe stretch of it is replaced by an
+        RRT-Connect path between the safe samples just before and after it, the rest of the
+        graph path is kept; ``"endpoint"`` — an endpoint in no
         map region is joined by RRT-Connect to a nearby region's seed, then the graph plans the
         rest; ``"bridge"`` — start and goal lie in different components of the region graph:
         RRT-Connect joins a region of one to a region of the other, the graph plans both ends;
@@ -97,7 +100,7 @@ class FallbackOptions:
     resolution: float = 0.005
     range: float | None = None
     seed: int = 0
-    variants: tuple[str, ...] = ("endpoint", "bridge", "direct")
+    variants: tuple[str, ...] = ("patch", "endpoint", "bridge", "direct")
     max_targets: int = 3
 
     def __post_init__(self) -> None:

@@ -55,18 +55,21 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner._format import to_jsonable
-from tango_planner.errors import ConfigError
+from tango_planner.errors import ConfigError, SolverError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.planning.escape import escape_path
 from tango_planner.planning.fallback import FallbackOptions
 from tango_planner.planning.gcs import GcsWorkspace, solve_shortest_path, solver_entry
 from tango_planner.planning.restriction import path_cost, solve_restriction
+from tango_planner.planning.scene_view import SceneMap, cut_graph
+from tango_planner.planning.shortcut import shortcut_path
 from tango_planner.planning.smooth import SmoothOptions, smooth_trajectory
 from tango_planner.planning.solution import GcsOptions, PathSolution, clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
-from tango_planner.regions.iris import grow_regions
+from tango_planner.regions.certify import sample_uniform
+from tango_planner.regions.iris import Region, grow_regions
 from tango_planner.regions.polytope import Polytope
 
 if TYPE_CHECKING:
@@ -82,6 +85,8 @@ _ATTACH_TOL = 1e-9
 #: 9th to 32nd nearest).
 _CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
+#: Uniform samples of a region cut during repair whose colliding ones join the cut.
+_CUT_SAMPLES = 48
 #: The time parameterization of every entry point unless asked otherwise: jerk-limited (Ruckig),
 #: what a controller can follow (``smooth`` queries default to ``stop``, see
 #: :meth:`PlanOptions.resolved`).
@@ -148,7 +153,12 @@ class PlanOptions:
         default 0.005 is finer because a self-collision sliver about 0.007 rad long was seen to
         slip between 0.01-rad samples on panda4 (``tango bench plan``, pair 40).
     max_repairs : int
-        Re-solves after a failed verification (≥ 0).
+        Re-solves after a failed verification whose repair regrew or dropped a region (≥ 0).
+    max_cuts : int
+        Re-solves after a failed verification whose repair only cut regions (≥ 0): on the map's
+        view in a query scene, a path through regions that the scene's objects block has those
+        regions cut by the separating planes of its colliding samples (closed form, about a
+        millisecond; :mod:`~tango_planner.planning.scene_view`) and is solved again.
     attach : bool
         Attach a safe start/goal outside every map region (by a connector segment or a
         query-local region); False stops such a query with ``attach_failed``.
@@ -172,6 +182,14 @@ class PlanOptions:
         path of the chosen sequence. Default 0.5, measured with ``tango bench plan`` (50 planar3
         pairs: median PDF score 0.0062 → 0.014, duration +7 %; 40 panda4 pairs: 0.333 → 0.42,
         duration +0 %).
+    shortcut : float or None
+        Length against quality (:mod:`~tango_planner.planning.shortcut`): shortcut the verified
+        graph path greedily (the direct start–goal segment first) where every sample of a new
+        segment keeps ``p ≥ τ + shortcut · (score − τ)``, ``score`` being the graph path's PDF
+        score; in [0, 1]. 1 = shorter only where the PDF score does not fall; 0 = any segment
+        in the safe set (the answer of RRT-Connect + simplification, shortest). None (default):
+        the graph path as it is (quality first). Not with ``smooth``. A shortcut path leaves
+        the regions, so the answer names none (``regions`` empty).
     fallback : FallbackOptions
         The verified RRT-Connect fallback for queries the region graph misses
         (:mod:`~tango_planner.planning.session`); ``FallbackOptions(enabled=False)`` answers
@@ -184,10 +202,12 @@ class PlanOptions:
     trajectory: TrajectoryOptions | None = None
     max_step: float = 0.005
     max_repairs: int = 3
+    max_cuts: int = 12
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
     escape_distance: float = 0.5
+    shortcut: float | None = None
     fallback: FallbackOptions = field(default_factory=FallbackOptions)
 
     def __post_init__(self) -> None:
@@ -209,6 +229,12 @@ class PlanOptions:
             raise ConfigError(f"max_step must be > 0, got {self.max_step}")
         if self.max_repairs < 0:
             raise ConfigError(f"max_repairs must be >= 0, got {self.max_repairs}")
+        if self.shortcut is not None and not (
+                isinstance(self.shortcut, (int, float)) and not isinstance(self.shortcut, bool)
+                and 0.0 <= self.shortcut <= 1.0):
+            raise ConfigError(f"shortcut must be None or in [0, 1], got {self.shortcut!r}")
+        if self.max_cuts < 0:
+            raise ConfigError(f"max_cuts must be >= 0, got {self.max_cuts}")
         if not (np.isfinite(self.escape_distance) and self.escape_distance >= 0):
             raise ConfigError(f"escape_distance must be >= 0 (m), got {self.escape_distance}")
 
@@ -475,6 +501,10 @@ class VerifiedPath:
     check : PathCheck
         Its dense verification.
     n_repairs : int
+    shortcut : (float, float) or None
+        When :attr:`PlanOptions.shortcut` shortened the graph path: its length (rad) and PDF
+        score before (``waypoints`` and ``check`` are the shortcut's; it may leave the
+        solution's regions).
     """
 
     solution: PathSolution
@@ -482,6 +512,7 @@ class VerifiedPath:
     waypoints: FloatArray
     check: PathCheck
     n_repairs: int
+    shortcut: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -516,6 +547,8 @@ class _RepairState:
     seeds: tuple[FloatArray, ...]
     extra: dict[int, list[FloatArray]] = field(default_factory=dict)
     regrown: set[int] = field(default_factory=set)
+    #: Map regions cut by scene collisions, as they are now.
+    cut: dict[int, Region] = field(default_factory=dict)
 
 
 class PlanningWorkspace:
@@ -807,14 +840,40 @@ class PlanningWorkspace:
         grown = grow()
         return (None, "grown", grown) if grown is not None else (None, "", None)
 
-    def _repair(self, st: _RepairState, sol: PathSolution, pts: FloatArray,
-                n_repairs: int) -> None:
-        """Regrow each path region that contains an unsafe sample (query-local)."""
-        bad = pts[~self.map.safe_set(pts)]
-        for k in set(sol.regions):
-            hit = bad[st.graph.regions[k].contains(bad, 1e-9)]
-            if hit.shape[0] == 0:
+    def _violations(self, st: _RepairState, sol: PathSolution, pts: FloatArray
+                    ) -> tuple[dict[int, FloatArray], dict[int, FloatArray]]:
+        """The unsafe samples of ``pts`` per path region: ``(cuts, regrows)``.
+
+        A map region whose violating samples all collide with the scene's objects (on the
+        map's view in a query scene, whose regions are not certified for the scene) is to be
+        **cut**; any other region containing an unsafe sample is to be regrown."""
+        m = self.map
+        bad = pts[~m.safe_set(pts)]
+        world = (m.safe_set.classify(bad).world_collides if isinstance(m, SceneMap)
+                 else np.zeros(bad.shape[0], dtype=bool))
+        cuts: dict[int, FloatArray] = {}
+        regrows: dict[int, FloatArray] = {}
+        for k in sorted(set(sol.regions)):
+            inside = st.graph.regions[k].contains(bad, 1e-9)
+            if not inside.any():
                 continue
+            cuttable = k < len(m.regions) and k not in st.regrown
+            (cuts if cuttable and np.all(world[inside]) else regrows)[k] = bad[inside]
+        return cuts, regrows
+
+    def _repair(self, st: _RepairState, cuts: dict[int, FloatArray],
+                regrows: dict[int, FloatArray], n_repairs: int,
+                ends: tuple[FloatArray, FloatArray]) -> None:
+        """Repair the path regions of :meth:`_violations` (query-local).
+
+        A region to cut gets the separating planes of its colliding samples (and of the
+        colliding ones among :data:`_CUT_SAMPLES` samples of it), in closed form
+        (:func:`~tango_planner.planning.scene_view.cut_graph`, the scene view's own cut; a
+        region where the query enters or leaves the graph keeps that point, ``ends``). A
+        region to regrow is grown again with the violating samples as extra obstacles (IRIS and
+        its certificate), and dropped when it was regrown once already or the growth fails."""
+        m = self.map
+        for k, hit in regrows.items():
             st.extra.setdefault(k, []).extend(hit)
             if k in st.regrown or not st.graph.is_active[k]:
                 # regrown once and still crossed by an unsafe stretch: drop it (query-local)
@@ -827,6 +886,34 @@ class PlanningWorkspace:
                 continue
             st.graph = st.graph.replace_region(k, P)
             st.regrown.add(k)
+        if cuts:
+            self._more_colliding(st, cuts, n_repairs)
+            current = {k: st.cut.get(k, m.regions[k]) for k in cuts}
+            # where the query enters a region, the cut keeps it there (planes from that point)
+            keep = {k: e for k in cuts for e in ends
+                    if st.graph.regions[k].contains(e, _ATTACH_TOL)[0]}
+            st.graph, done, _, _, _ = cut_graph(st.graph, current, cuts, m.robot.lower,
+                                                m.robot.upper, m.options.iris.margin,
+                                                keep=keep, edge_lps=True)
+            st.cut.update(done)
+
+    def _more_colliding(self, st: _RepairState, cuts: dict[int, FloatArray], n_repairs: int
+                        ) -> None:
+        """Add to each region's colliding path samples in ``cuts`` the colliding ones of
+        :data:`_CUT_SAMPLES` uniform samples of the region (seeded by the region and the
+        repair round), so that one cut removes more of the obstacle than the path crossed."""
+        m = self.map
+        for k in list(cuts):
+            rng = np.random.default_rng([k, n_repairs])
+            try:
+                extra = sample_uniform(st.graph.regions[k], _CUT_SAMPLES, rng,
+                                       box=(st.graph.lower[k], st.graph.upper[k]),
+                                       max_draws=200 * _CUT_SAMPLES)
+            except SolverError:  # a thin cut region: the path's samples alone
+                continue
+            hit = m.robot.world.in_collision(extra)  # type: ignore[union-attr]
+            if hit.any():
+                cuts[k] = np.vstack([cuts[k], extra[hit]])
 
     def solve_and_repair(self, att: Attachment, opts: PlanOptions,
                          timings: dict[str, float]) -> VerifiedPath | Stop:
@@ -847,7 +934,7 @@ class PlanningWorkspace:
         m = self.map
         st = _RepairState(graph=att.graph, seeds=att.seeds)
         S, T = att.start_regions, att.goal_regions
-        n_repairs = 0
+        n_repairs = n_cuts = 0
         timings["solve"] = 0.0
         timings["verify"] = 0.0
         while True:
@@ -871,12 +958,16 @@ class PlanningWorkspace:
             timings["verify"] += time.perf_counter() - t2
             if check.ok:
                 return VerifiedPath(sol, st.graph, wps, check, n_repairs)
-            if n_repairs >= opts.max_repairs:
+            t3 = time.perf_counter()
+            cuts, regrows = self._violations(st, sol, pts)
+            only_cuts = bool(cuts) and not regrows
+            if (n_cuts >= opts.max_cuts if only_cuts
+                    else n_repairs - n_cuts >= opts.max_repairs):
                 return Stop(PlanStatus.VERIFICATION_FAILED,
                             f"path still unsafe after {n_repairs} repairs: {check.message}",
                             {**info, "waypoints": wps, "regions": sol.regions})
-            t3 = time.perf_counter()
-            self._repair(st, sol, pts, n_repairs)
+            self._repair(st, cuts, regrows, n_repairs, (att.start, att.goal))
+            n_cuts += only_cuts
             S = st.graph.containing(att.start, _ATTACH_TOL)
             T = st.graph.containing(att.goal, _ATTACH_TOL)
             timings["repair"] = timings.get("repair", 0.0) + time.perf_counter() - t3
@@ -913,6 +1004,15 @@ class PlanningWorkspace:
                                                        speed=timing.speed))
             tc = verify_path(traj.positions, safe_set)
         return traj, tc
+
+    def _shortcut(self, vp: VerifiedPath, keep: float, max_step: float) -> VerifiedPath:
+        """``vp`` shortcut with the PDF-score floor ``keep`` (:mod:`~tango_planner.planning.
+        shortcut`); ``vp`` itself when nothing shortens it."""
+        sc = shortcut_path(vp.waypoints, vp.check, self.map.safe_set, keep, max_step)
+        if not sc.changed:
+            return vp
+        return dc_replace(vp, waypoints=sc.waypoints, check=sc.check,
+                          shortcut=(path_cost(vp.waypoints, "length"), vp.check.min_p))
 
     def parameterize(self, vp: VerifiedPath, att: Attachment, opts: PlanOptions) -> TimedPath:
         """Time-parameterize (optionally smooth) and re-check (module docstring, step 3).
@@ -1000,6 +1100,10 @@ class PlanningWorkspace:
         vp = self.solve_and_repair(att, opts, timings)
         if isinstance(vp, Stop):
             return fail(vp)
+        if opts.shortcut is not None and not opts.smooth:
+            t5 = time.perf_counter()
+            vp = self._shortcut(vp, opts.shortcut, opts.max_step)
+            timings["shortcut"] = time.perf_counter() - t5
         plan_time = time.perf_counter() - t0
         t4 = time.perf_counter()
         timed = self.parameterize(vp, att, opts)
@@ -1013,15 +1117,26 @@ def _result(vp: VerifiedPath, att: Attachment, timed: TimedPath, opts: PlanOptio
     """The PlanResult of a verified path."""
     s, g = att.q_start, att.q_goal
     sol = vp.solution
-    cost = sol.cost
-    for leg in att.connectors.values():
-        cost += path_cost(leg, opts.cost)
+    length = path_cost(vp.waypoints, "length")
+    regions = sol.regions
+    if vp.shortcut is None:
+        cost = sol.cost
+        for leg in att.connectors.values():
+            cost += path_cost(leg, opts.cost)
+        text = _path_message(sol, cost)
+    else:
+        # the shortcut leaves the solution's regions: the path claims none of them
+        cost, regions = path_cost(vp.waypoints, opts.cost), ()
+        before_len, before_p = vp.shortcut
+        text = (f"path through {len(sol.regions)} region{'' if len(sol.regions) == 1 else 's'}"
+                f", shortcut (keep {opts.shortcut:g}): length {before_len:.4g} -> {length:.4g}"
+                f" rad, PDF score {before_p:.4g} -> {vp.check.min_p:.4g}, cost {cost:.6g}")
     status = PlanStatus.SOLVED if timed.ok else PlanStatus.TRAJECTORY_FAILED
-    message = _path_message(sol, cost) + timed.message if timed.ok else timed.message
+    message = text + timed.message if timed.ok else timed.message
     return PlanResult(
         success=timed.ok, status=status, message=message, start=s, goal=g,
-        waypoints=vp.waypoints, regions=sol.regions, cost=cost, lower_bound=sol.lower_bound,
-        path_length=path_cost(vp.waypoints, "length"), trajectory=timed.trajectory,
+        waypoints=vp.waypoints, regions=regions, cost=cost, lower_bound=sol.lower_bound,
+        path_length=length, trajectory=timed.trajectory,
         pdf_score=timed.pdf_score, plan_time_s=plan_time, timings=timings,
         n_repairs=vp.n_repairs, attached=att.attached, n_verified=vp.check.n_checked,
         smoothed=timed.smoothed, robot=robot)

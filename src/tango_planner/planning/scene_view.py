@@ -37,6 +37,7 @@ from __future__ import annotations
 import threading
 import time
 from collections import OrderedDict
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from dataclasses import replace as dc_replace
 from typing import Any
@@ -57,7 +58,7 @@ from tango_planner.robots.robot import Robot
 from tango_planner.scenes.scene import Scene
 
 __all__ = ["DEFAULT_SAMPLES_PER_REGION", "RegionSamples", "SceneMap", "SceneView",
-           "SceneViewCache", "scene_view"]
+           "SceneViewCache", "cut_graph", "scene_view"]
 
 FloatArray = NDArray[np.float64]
 #: Samples per region of the scene index.
@@ -145,8 +146,8 @@ class SceneView:
     certified_regions : tuple of int
         Regions whose build certificate still holds in the scene (the untouched ones).
     timings : dict of str to float
-        ``robot_s`` (world model), ``check_s`` (samples against the scene), ``cut_s``,
-        ``edges_s``, ``total_s``; as counts ``n_edge_lps`` (edges re-solved by LP),
+        ``robot_s`` (world model), ``check_s`` (samples against the scene), ``cut_s``
+        (planes and edges), ``total_s``; as counts ``n_edge_lps`` (edges re-solved by LP),
         ``n_edge_lps_kept`` (of those, kept) and ``n_edges_dropped``.
     """
 
@@ -183,26 +184,33 @@ def scene_robot(robot: Robot, scene: Scene | None) -> Robot:
 
 
 def _cut_region(reg: Region, bad: FloatArray, lower: FloatArray, upper: FloatArray,
-                margin: float) -> Region | None:
+                margin: float, keep: FloatArray | None = None) -> Region | None:
     """``reg`` cut by the separating planes of the colliding samples ``bad`` (None: the
-    ellipsoid centre is not separable, the region is dropped)."""
+    ellipsoid centre is not separable, the region is dropped).
+
+    With ``keep`` (a point of the region that must stay in it, e.g. where a query enters it)
+    the planes are those of the region's ellipsoid moved to ``keep``, so ``keep`` stays on the
+    inner side of each (by at least the margin)."""
     E = reg.ellipsoid
+    centre = E if keep is None else Ellipsoid(E.C, np.asarray(keep, dtype=np.float64))
     try:
-        A_new, b_new = separating_hyperplanes(E, ObstacleData.build(bad, [], lower, upper),
+        A_new, b_new = separating_hyperplanes(centre, ObstacleData.build(bad, [], lower, upper),
                                               margin)
     except SolverError:
         return None
     if A_new.shape[0] == 0:
         return reg
     # the ellipsoid fits a·x ≤ b iff a·d + ‖Cᵀa‖ ≤ b: scale it down to fit every new plane
-    slack = b_new - A_new @ E.d
-    reach = np.linalg.norm(A_new @ E.C, axis=1)
+    # (the moved one when the old centre was cut off)
+    ell = E if np.all(A_new @ E.d < b_new) else centre
+    slack = b_new - A_new @ ell.d
+    reach = np.linalg.norm(A_new @ ell.C, axis=1)
     scale = float(np.min(np.where(reach > 0, slack / np.maximum(reach, 1e-300), np.inf)))
     if not scale > 1e-9:
         return None
-    ell = E if scale >= 1.0 else Ellipsoid(E.C * scale, E.d)
+    ell = ell if scale >= 1.0 else Ellipsoid(ell.C * scale, ell.d)
     P = Polytope(np.vstack([reg.polytope.A, A_new]), np.concatenate([reg.polytope.b, b_new]))
-    seed = reg.seed if np.all(A_new @ reg.seed <= b_new) else E.d
+    seed = reg.seed if np.all(A_new @ reg.seed <= b_new) else ell.d
     return dc_replace(reg, polytope=P, ellipsoid=ell, seed=seed)
 
 
@@ -263,6 +271,66 @@ def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[
     return graph, n_lp, n_lp_kept
 
 
+def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
+              bad: Mapping[int, FloatArray], lower: FloatArray, upper: FloatArray,
+              margin: float, *, free: Mapping[int, FloatArray] | None = None,
+              keep: Mapping[int, FloatArray] | None = None, edge_lps: bool = False
+              ) -> tuple[RegionGraph, dict[int, Region], set[int], int, int]:
+    """``graph`` with regions cut by the separating planes of their colliding points.
+
+    The one cut of the scene view (module notes, steps 3–4), also used by the planner's repair
+    of a path that a query scene's objects block (:meth:`PlanningWorkspace.solve_and_repair
+    <tango_planner.planning.plan.PlanningWorkspace.solve_and_repair>`).
+
+    Parameters
+    ----------
+    graph : RegionGraph
+        Never modified.
+    regions : mapping of int to Region
+        The current region (polytope, ellipsoid, seed) of every index in ``bad``; its polytope
+        is the graph's.
+    bad : mapping of int to ndarray of shape (k, dof)
+        Colliding points inside each region to cut.
+    lower, upper : ndarray of shape (dof,)
+        Joint limits.
+    margin : float
+        The IRIS margin: each point ends at least this far beyond its plane.
+    free : mapping of int to ndarray of shape (m, dof), optional
+        Free points of the cut regions, extra witnesses of their edges.
+    keep : mapping of int to ndarray of shape (dof,), optional
+        A point that must stay in the cut region (the planes are taken from the region's
+        ellipsoid moved there), e.g. where a query's start or goal enters it.
+    edge_lps : bool
+        Re-solve the Chebyshev LP of an edge that no closed-form witness keeps.
+
+    Returns
+    -------
+    graph : RegionGraph
+        The graph with the cut polytopes (dropped regions inactive, without edges).
+    cut : dict of int to Region
+        The cut regions (the dropped ones left out).
+    dropped : set of int
+        Regions whose ellipsoid centre could not be separated from a colliding point.
+    n_lp, n_lp_kept : int
+        Edge LPs solved, and the edges they kept.
+    """
+    polys = list(graph.regions)
+    new_rows: dict[int, tuple[FloatArray, FloatArray]] = {}
+    cut: dict[int, Region] = {}
+    dropped: set[int] = set()
+    for k, pts in bad.items():
+        reg = _cut_region(regions[k], pts, lower, upper, margin, (keep or {}).get(k))
+        if reg is None:
+            dropped.add(k)
+            continue
+        old = regions[k].polytope.n_faces
+        new_rows[k] = (reg.polytope.A[old:], reg.polytope.b[old:])
+        cut[k] = reg
+        polys[k] = reg.polytope
+    g, n_lp, n_kept = _cut_edges(graph, polys, new_rows, dropped, dict(free or {}), edge_lps)
+    return g, cut, dropped, n_lp, n_kept
+
+
 def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSamples, *,
                edge_lps: bool = False) -> SceneView:
     """The map in ``scene``: its regions checked on ``samples`` and cut (module notes).
@@ -304,26 +372,14 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
            else np.zeros(samples.owner.shape[0], dtype=bool))
     timings["check_s"] = time.perf_counter() - t1
     t2 = time.perf_counter()
-    regions = list(m.regions)
-    new_rows: dict[int, tuple[FloatArray, FloatArray]] = {}
-    dropped: set[int] = set()
     touched = np.unique(samples.owner[hit]).astype(int)
-    lower, upper = m.robot.lower, m.robot.upper
-    for k in touched.tolist():
-        cut = _cut_region(regions[k], samples.points[hit & (samples.owner == k)], lower, upper,
-                          m.options.iris.margin)
-        if cut is None:
-            dropped.add(k)
-            continue
-        old = regions[k].polytope.n_faces
-        new_rows[k] = (cut.polytope.A[old:], cut.polytope.b[old:])
-        regions[k] = cut
+    bad = {k: samples.points[hit & (samples.owner == k)] for k in touched.tolist()}
+    free = {k: samples.points[~hit & (samples.owner == k)] for k in touched.tolist()}
+    graph, cut, dropped, n_lp, n_kept = cut_graph(
+        m.graph, dict(enumerate(m.regions)), bad, m.robot.lower, m.robot.upper,
+        m.options.iris.margin, free=free, edge_lps=edge_lps)
+    regions = [cut.get(k, r) for k, r in enumerate(m.regions)]
     timings["cut_s"] = time.perf_counter() - t2
-    t3 = time.perf_counter()
-    free = {k: samples.points[~hit & (samples.owner == k)] for k in new_rows}
-    graph, n_lp, n_kept = _cut_edges(m.graph, [r.polytope for r in regions], new_rows, dropped,
-                                     free, edge_lps)
-    timings["edges_s"] = time.perf_counter() - t3
     timings["n_edge_lps"] = float(n_lp)
     timings["n_edge_lps_kept"] = float(n_kept)
     timings["n_edges_dropped"] = float(m.graph.n_edges - graph.n_edges)

@@ -18,17 +18,20 @@ answer:
   shared. Results do not depend on the thread or on the order of queries;
 * a query the region graph misses (``no_path``, ``attach_failed``, ``verification_failed``,
   ``solver_failed``) is answered by a bounded, verified RRT-Connect fallback
-  (:mod:`~tango_planner.planning.fallback`), in up to three variants tried in this order, each
+  (:mod:`~tango_planner.planning.fallback`), in up to four variants tried in this order, each
   only where it applies; the result's ``fallback`` names the one that answered:
 
+  - ``"rrtconnect-patch"``: the graph's last path failed the dense verification (typically a
+    query scene's object across it): each unsafe stretch is replaced by RRT-Connect between
+    the safe samples just before and after it; the rest of the graph path is kept;
   - ``"rrtconnect-endpoint"``: an endpoint lies in no map region; RRT-Connect joins it to the
     seed of a nearby region (regions of the other endpoint's graph component first), and the
     graph plans the rest;
   - ``"rrtconnect-bridge"``: start and goal lie in regions of different components of the
     region graph; RRT-Connect joins the seeds of the nearest region pair of the two components
     and the graph plans start → bridge and bridge → goal;
-  - ``"rrtconnect"``: RRT-Connect start → goal (the last resort, and the only variant for
-    ``verification_failed`` / ``solver_failed``).
+  - ``"rrtconnect"``: RRT-Connect start → goal (the last resort, and with the patch the only
+    variant for ``verification_failed`` / ``solver_failed``).
 
   Every fallback path is the polyline of its pieces, re-verified densely as a whole before it
   is returned; its trajectory stops at each vertex (``stop`` timing at the query's speed).
@@ -62,6 +65,7 @@ from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResu
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.scene_view import SceneView
 from tango_planner.planning.session_scenes import SessionScenes
+from tango_planner.planning.solution import clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
 from tango_planner.scenes.diff import SceneDiff
@@ -70,8 +74,11 @@ from tango_planner.scenes.scene import Scene
 __all__ = ["Planner", "SessionResult", "jsonable", "plan"]
 
 #: ``fallback`` value of each variant in results (``None``: the graph's own answer).
-FALLBACK_NAMES = {"endpoint": "rrtconnect-endpoint", "bridge": "rrtconnect-bridge",
-                  "direct": "rrtconnect"}
+FALLBACK_NAMES = {"patch": "rrtconnect-patch", "endpoint": "rrtconnect-endpoint",
+                  "bridge": "rrtconnect-bridge", "direct": "rrtconnect"}
+#: Safe samples kept between an unsafe stretch of the graph path and the ends of its patch:
+#: stretches closer than twice this are patched as one.
+_PATCH_MARGIN = 3
 #: Name of the direct (start → goal) fallback in results.
 RRTCONNECT = FALLBACK_NAMES["direct"]
 
@@ -503,6 +510,46 @@ class Planner:
         return _Attempt(False, f"no bridge between the graph components ({tried} region "
                         "pairs tried)")
 
+    def _patch(self, res: PlanResult, opts: PlanOptions) -> _Attempt | None:
+        """Variant ``patch``: the unsafe stretches of the graph's failed path (``res``'s
+        waypoints) replaced by RRT-Connect between the safe samples around them (None: no
+        failed path to patch)."""
+        W = np.asarray(res.waypoints, dtype=np.float64)
+        if W.ndim != 2 or W.shape[0] < 2:
+            return None
+        pts = densify(W, opts.max_step)
+        ok = self.map.safe_set(pts)
+        if ok.all() or not (ok[0] and ok[-1]):
+            return None
+        n = pts.shape[0]
+        # unsafe stretches, _PATCH_MARGIN samples wider on each side, moved outwards to safe
+        # samples (the patch's ends), merged where they meet
+        spans: list[list[int]] = []
+        for i in np.flatnonzero(~ok).tolist():
+            lo, hi = max(i - _PATCH_MARGIN, 0), min(i + _PATCH_MARGIN, n - 1)
+            while not ok[lo]:
+                lo -= 1
+            while not ok[hi]:
+                hi += 1
+            if spans and lo <= spans[-1][1]:
+                spans[-1][1] = max(spans[-1][1], hi)
+            else:
+                spans.append([lo, hi])
+        parts: list[NDArray[np.float64]] = []
+        last = 0
+        for lo, hi in spans:
+            path = self._rrt(pts[lo], pts[hi], opts)
+            if not path.success:
+                return _Attempt(False, f"no RRT-Connect patch of samples {lo}–{hi} of the "
+                                f"graph path ({path.message})")
+            parts += [pts[last:lo], path.waypoints[:-1]]
+            last = hi
+        parts.append(pts[last:])
+        wps = clean_waypoints(np.vstack(parts))
+        return _Attempt(True, f"RRT-Connect patched {len(spans)} unsafe stretch"
+                        f"{'es' if len(spans) > 1 else ''} of the graph path", wps,
+                        tuple(res.regions))
+
     def _direct(self, res: PlanResult, opts: PlanOptions) -> _Attempt:
         """Variant ``direct``: RRT-Connect start → goal."""
         path = self._rrt(res.start, res.goal, opts)
@@ -517,9 +564,12 @@ class Planner:
         notes: list[str] = []
         name = RRTCONNECT
         for variant in opts.fallback.variants:
-            if variant != "direct" and status not in ("no_path", "attach_failed"):
-                continue  # repairs or the solver failed: only the direct variant applies
-            att = (self._via_endpoints(res, opts) if variant == "endpoint" else
+            if variant == "patch" and status != "verification_failed":
+                continue
+            if variant in ("endpoint", "bridge") and status not in ("no_path", "attach_failed"):
+                continue  # repairs or the solver failed: the patch and the direct variant
+            att = (self._patch(res, opts) if variant == "patch" else
+                   self._via_endpoints(res, opts) if variant == "endpoint" else
                    self._bridge(res, opts) if variant == "bridge" else self._direct(res, opts))
             if att is None:
                 continue
