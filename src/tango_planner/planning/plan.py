@@ -202,7 +202,7 @@ class PlanOptions:
     trajectory: TrajectoryOptions | None = None
     max_step: float = 0.005
     max_repairs: int = 3
-    max_cuts: int = 12
+    max_cuts: int = 4
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
