@@ -75,6 +75,16 @@ def _shoot(tmp_path, page, timeout_ms=SHOT_TIMEOUTS_MS[0]):
     return proc, shot
 
 
+def _commands(page) -> bytes:
+    """The page's Meshcat commands (base64 msgpack blobs), decoded and concatenated."""
+    import base64
+
+    text = open(page, encoding="utf-8").read()
+    blobs = re.findall(r'data:application/octet-binary;base64,([A-Za-z0-9+/=]+)', text)
+    assert blobs
+    return b"".join(base64.b64decode(b) for b in blobs)
+
+
 def _png(path):
     from PIL import Image
 
@@ -130,3 +140,45 @@ def test_view_errors(tmp_path):
         ViewObstacle("x", "cone", (1.0,))
     with pytest.raises(InputError, match="positive sizes"):
         ViewObstacle("x", "box", (1.0, 1.0))
+
+
+def test_attached_shapes_move_with_their_link(tmp_path):
+    """The view places an attached box at the link's pinocchio placement times its pose, and
+    draws it (its object is in the page)."""
+    import pinocchio as pin
+
+    from tango_planner.robots.urdf import panda_files
+    from tango_planner.scenes import AttachedObject, Box, Pose, Scene
+    from tango_planner.viz.meshcat_view import _UrdfScene, attached_obstacles
+
+    held = AttachedObject("panda_hand", (Box("held part", [0.1, 0.1, 0.1],
+                                             Pose([0.0, 0.0, 0.16], [0.0, 0.0, 0.3826834,
+                                                                     0.9238795])),))
+    robot = get_robot("panda4").with_scene(Scene(attached=(held,)))
+    (ob,) = attached_obstacles(robot.scene)
+    assert ob.name == "attached-held_part" and ob.shape == "box"
+    urdf, _, share = panda_files()
+    view = _UrdfScene(robot, str(urdf), [str(share)])
+    model = pin.buildModelFromUrdf(str(urdf))
+    data = model.createData()
+    rng = np.random.default_rng(4)
+    for _ in range(5):
+        q = rng.uniform(robot.lower, robot.upper)
+        full = pin.neutral(model)
+        for name, v in zip(robot.joint_names, q, strict=True):
+            full[model.joints[model.getJointId(name)].idx_q] = v
+        for name, v in dict(robot.locked).items():
+            if model.existJointName(name):
+                full[model.joints[model.getJointId(name)].idx_q] = v
+        pin.framesForwardKinematics(model, data, full)
+        hand = data.oMf[model.getFrameId("panda_hand")].homogeneous
+        want = hand @ np.asarray(ob.pose).reshape(4, 4)
+        (got,) = view.attached_poses(q, robot.scene)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    traj = _trajectory(robot, [[0.0, -0.5, 0.0, -2.0], [1.0, 0.3, 0.5, -1.2]])
+    page = write_view(tmp_path / "held.html", robot, traj)
+    assert b"/tango/attached/attached-held_part" in _commands(page)
+    bad = Scene(attached=(AttachedObject("no_such_link", (Box("x", [0.1, 0.1, 0.1],
+                                                              Pose([0, 0, 0])),)),))
+    with pytest.raises(InputError):
+        view.attached_poses(np.zeros(4), bad)

@@ -21,7 +21,8 @@ with the viewer's JavaScript and every mesh embedded, which opens in a browser w
 * **Obstacles**: :class:`ViewObstacle` values (boxes, spheres, cylinders with a pose) are drawn
   as they are given, and the robot's scene (:attr:`Robot.scene
   <tango_planner.robots.Robot.scene>`, e.g. the one embedded in a map) is drawn with it: boxes,
-  spheres and cylinders through :func:`scene_obstacles`, meshes as triangle meshes.
+  spheres and cylinders through :func:`scene_obstacles`, meshes as triangle meshes; its
+  attached shapes (primitives; orange) move with their links (:func:`attached_obstacles`).
 """
 
 from __future__ import annotations
@@ -44,9 +45,11 @@ if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
     from tango_planner.scenes.scene import Scene
 
-__all__ = ["MESH_CELL", "ViewObstacle", "scene_obstacles", "simplified_mesh", "view_html",
-           "write_view"]
+__all__ = ["MESH_CELL", "ViewObstacle", "attached_obstacles", "scene_obstacles",
+           "simplified_mesh", "view_html", "write_view"]
 
+#: Colour of attached shapes (orange, translucent).
+ATTACHED_RGBA = (0.95, 0.55, 0.15, 0.8)
 #: Colour of scene objects (grey-blue, translucent).
 SCENE_RGBA = (0.45, 0.55, 0.7, 0.55)
 #: The primitives drawn, with their number of sizes; each is Drake's shape of that name
@@ -132,6 +135,22 @@ def scene_obstacles(scene: Scene) -> list[ViewObstacle]:
     return out
 
 
+def attached_obstacles(scene: Scene) -> list[ViewObstacle]:
+    """The attached shapes of ``scene`` drawn as primitives (poses in their link's frame;
+    :meth:`_UrdfScene.attached_poses` places them), named ``attached-<name>``. Attached meshes
+    are left out of the view (the collision checks still use them)."""
+    out = []
+    for att in scene.attached:
+        for obj in att.objects:
+            prim = obj.primitive()
+            if prim is None:
+                continue
+            flat = tuple(float(v) for v in _pose_matrix(obj.pose).ravel())
+            out.append(ViewObstacle("attached-" + _view_name(obj.name), prim[0], prim[1], flat,
+                                    ATTACHED_RGBA))
+    return out
+
+
 def _drake() -> Any:
     try:
         import pydrake.geometry as geometry
@@ -191,6 +210,28 @@ class _UrdfScene:
             paths.append(path)
         self._paths = paths
         return paths
+
+    def attached_poses(self, q: FloatArray, scene: Scene) -> list[FloatArray]:
+        """Base-frame poses (4×4) of the attached shapes of ``scene`` at ``q``, in the order of
+        :func:`attached_obstacles` (each link's placement times the shape's pose in it).
+
+        Raises
+        ------
+        InputError
+            An attached link is not a frame of the robot's URDF.
+        """
+        full = self.q0.copy()
+        full[self.active_idx] = q
+        self.pin.forwardKinematics(self.model, self.data, full)
+        self.pin.updateFramePlacements(self.model, self.data)
+        out = []
+        for att in scene.attached:
+            if not self.model.existFrame(att.link):
+                raise InputError(f"attached object: link {att.link!r} is not a frame of the "
+                                 "robot's URDF")
+            X = np.asarray(self.data.oMf[self.model.getFrameId(att.link)].homogeneous)
+            out += [X @ _pose_matrix(o.pose) for o in att.objects if o.primitive() is not None]
+        return out
 
     def poses(self, q: FloatArray) -> list[FloatArray]:
         full = self.q0.copy()
@@ -343,7 +384,8 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
     meshcat = geometry.Meshcat()
     try:
         meshcat.Delete()
-        n_frames = _animate_robot(meshcat, geometry, dmath, scene, trajectory, fps)
+        held = robot.scene if robot.scene is not None and robot.scene.attached else None
+        n_frames = _animate_robot(meshcat, geometry, dmath, scene, trajectory, fps, held)
         _draw_tcp_path(meshcat, geometry, dmath, robot, trajectory, n_frames)
         drawn = list(obstacles)
         if robot.scene is not None:
@@ -362,17 +404,29 @@ def view_html(robot: Robot, trajectory: Trajectory, *, fps: float = 30.0,
 
 
 def _animate_robot(meshcat: Any, geometry: Any, dmath: Any, scene: _UrdfScene | _PlanarScene,
-                   trajectory: Trajectory, fps: float) -> int:
-    """The robot's objects and one animation key frame per frame; returns the frame count."""
+                   trajectory: Trajectory, fps: float, held: Scene | None = None) -> int:
+    """The robot's objects (and the attached shapes of ``held``, moving with their links) and
+    one animation key frame per frame; returns the frame count."""
     paths = scene.add_objects(meshcat, geometry, "/tango/robot")
+    poses = scene.poses
+    if held is not None and isinstance(scene, _UrdfScene):
+        for ob in attached_obstacles(held):
+            path = f"/tango/attached/{ob.name}"
+            meshcat.SetObject(path, getattr(geometry, ob.shape.capitalize())(*ob.size),
+                              geometry.Rgba(*ob.rgba))
+            paths.append(path)
+
+        def poses(q: FloatArray) -> list[FloatArray]:
+            return scene.poses(q) + scene.attached_poses(q, held)
+
     n_frames = max(int(np.ceil(trajectory.duration_s * fps)), 0) + 1
     q, _, _ = trajectory.sample(np.arange(n_frames) / fps)
     anim = geometry.MeshcatAnimation(fps)
     for f in range(n_frames):
-        for path, X in zip(paths, scene.poses(q[f]), strict=True):
+        for path, X in zip(paths, poses(q[f]), strict=True):
             anim.SetTransform(f, path, dmath.RigidTransform(X))
     # the first pose as the static state too (seen before the animation starts)
-    for path, X in zip(paths, scene.poses(q[0]), strict=True):
+    for path, X in zip(paths, poses(q[0]), strict=True):
         meshcat.SetTransform(path, dmath.RigidTransform(X))
     anim.set_autoplay(True)
     anim.set_loop_mode(geometry.MeshcatAnimation.LoopMode.kLoopRepeat)
