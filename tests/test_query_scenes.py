@@ -430,3 +430,36 @@ def test_cut_repairs_answer_queries_the_graph_alone_could_not(panda4_wide):
                 assert a.status == "verification_failed" and b.n_repairs >= 1
     # measured: 20 of 30 such queries answered with cuts against 1 without (seed 0)
     assert n_better >= len(cases) // 4, f"cuts turned only {n_better} failures into answers"
+
+
+def test_a_view_derived_from_the_last_equals_the_view_from_scratch(panda4):
+    from tango_planner.planning.scene_view import RegionSamples, scene_view
+
+    _, m = panda4
+    idx = RegionSamples.build(m, 32, 0)
+    a = Box("a", [0.3, 0.3, 0.3], Pose([0.45, 0.0, 0.3]))
+    b = Cylinder("b", 0.08, 0.5, Pose([0.0, 0.45, 0.25]))
+    c = Sphere("c", 0.12, Pose([-0.35, -0.35, 0.5]))
+    scenes = [Scene((a, b)), Scene((a, b, c)),                      # add
+              Scene((replace(a, pose=Pose([0.4, 0.2, 0.35])), b, c)),  # move
+              Scene((b, c)),                                        # remove
+              Scene((b, c), attached=(HELD,)),                      # attach: from scratch
+              Scene()]
+    last = None
+    n_derived = 0
+    for sc in scenes:
+        full = scene_view(m, sc, idx)
+        got = scene_view(m, sc, idx, base=last)
+        n_derived += int(got.timings.get("derived", 0.0))
+        if full.hit is not None:
+            np.testing.assert_array_equal(got.hit, full.hit)
+        assert got.touched == full.touched and got.dropped == full.dropped
+        assert got.certified_regions == full.certified_regions
+        np.testing.assert_array_equal(got.map.graph.edges, full.map.graph.edges)
+        np.testing.assert_allclose(got.map.graph.centers, full.map.graph.centers, rtol=0,
+                                   atol=1e-12)
+        for P, Q in zip(got.map.polytopes, full.map.polytopes, strict=True):
+            np.testing.assert_allclose(P.A, Q.A, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(P.b, Q.b, rtol=0, atol=1e-12)
+        last = got if got.hit is not None else last
+    assert n_derived >= 3, "no view was derived: the test shows nothing"

@@ -148,7 +148,12 @@ class SceneView:
     timings : dict of str to float
         ``robot_s`` (world model), ``check_s`` (samples against the scene), ``cut_s``
         (planes and edges), ``total_s``; as counts ``n_edge_lps`` (edges re-solved by LP),
-        ``n_edge_lps_kept`` (of those, kept) and ``n_edges_dropped``.
+        ``n_edge_lps_kept`` (of those, kept), ``n_edges_dropped``, ``derived`` (1: made from
+        a base view) and ``n_recut`` (regions cut again).
+    hit : ndarray of bool, shape (n_samples,) or None
+        Which index samples collide with the scene (None: no scene check was needed).
+    samples : RegionSamples or None
+        The index the view was made on.
     """
 
     scene: Scene | None
@@ -157,6 +162,8 @@ class SceneView:
     dropped: tuple[int, ...]
     certified_regions: tuple[int, ...]
     timings: dict[str, float] = field(default_factory=dict)
+    hit: NDArray[np.bool_] | None = field(default=None, repr=False)
+    samples: RegionSamples | None = field(default=None, repr=False)
 
     def to_json(self, path_regions: tuple[int, ...] = ()) -> dict[str, Any] | None:
         """The answer's ``scene`` object (``None`` without a scene): ``sha256``, ``n_objects``,
@@ -274,7 +281,8 @@ def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[
 def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
               bad: Mapping[int, FloatArray], lower: FloatArray, upper: FloatArray,
               margin: float, *, free: Mapping[int, FloatArray] | None = None,
-              keep: Mapping[int, FloatArray] | None = None, edge_lps: bool = False
+              keep: Mapping[int, FloatArray] | None = None, edge_lps: bool = False,
+              precut: Mapping[int, Region | None] | None = None
               ) -> tuple[RegionGraph, dict[int, Region], set[int], int, int]:
     """``graph`` with regions cut by the separating planes of their colliding points.
 
@@ -300,6 +308,9 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
     keep : mapping of int to ndarray of shape (dof,), optional
         A point that must stay in the cut region (the planes are taken from the region's
         ellipsoid moved there), e.g. where a query's start or goal enters it.
+    precut : mapping of int to Region or None, optional
+        Regions of ``bad`` whose cut is known already (None: dropped), e.g. from the view of a
+        scene that differs elsewhere: used as they are.
     edge_lps : bool
         Re-solve the Chebyshev LP of an edge that no closed-form witness keeps.
 
@@ -318,8 +329,10 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
     new_rows: dict[int, tuple[FloatArray, FloatArray]] = {}
     cut: dict[int, Region] = {}
     dropped: set[int] = set()
+    known = precut or {}
     for k, pts in bad.items():
-        reg = _cut_region(regions[k], pts, lower, upper, margin, (keep or {}).get(k))
+        reg = (known[k] if k in known
+               else _cut_region(regions[k], pts, lower, upper, margin, (keep or {}).get(k)))
         if reg is None:
             dropped.add(k)
             continue
@@ -332,7 +345,7 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
 
 
 def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSamples, *,
-               edge_lps: bool = False) -> SceneView:
+               edge_lps: bool = False, base: SceneView | None = None) -> SceneView:
     """The map in ``scene``: its regions checked on ``samples`` and cut (module notes).
 
     Parameters
@@ -346,6 +359,11 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     edge_lps : bool
         Re-solve the Chebyshev LP of an edge of a cut region that no closed-form witness keeps
         (default False: such an edge is dropped; the fallback covers lost connections).
+    base : SceneView, optional
+        The view of another scene on the same map and samples (e.g. the session scene before
+        a diff): only what differs is checked again (:func:`_derived_hits`) and only regions
+        whose colliding samples changed are cut again. The view is the one made from scratch
+        (same hits, cuts and graph), cheaper when few objects changed.
 
     Returns
     -------
@@ -368,16 +386,32 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
         timings["total_s"] = timings["robot_s"]
         return SceneView(scene, m, (), (), tuple(range(n)), timings)
     t1 = time.perf_counter()
-    hit = (robot.world.in_collision(samples.points) if robot.world is not None and n
-           else np.zeros(samples.owner.shape[0], dtype=bool))
+    derived = (_derived_hits(m, scene, samples, base) if base is not None and scene is not None
+               and robot.world is not None else None)
+    if derived is not None:
+        hit = derived
+    else:
+        hit = (robot.world.in_collision(samples.points) if robot.world is not None and n
+               else np.zeros(samples.owner.shape[0], dtype=bool))
+    hit.setflags(write=False)
     timings["check_s"] = time.perf_counter() - t1
+    timings["derived"] = float(derived is not None)
     t2 = time.perf_counter()
     touched = np.unique(samples.owner[hit]).astype(int)
     bad = {k: samples.points[hit & (samples.owner == k)] for k in touched.tolist()}
     free = {k: samples.points[~hit & (samples.owner == k)] for k in touched.tolist()}
+    precut: dict[int, Region | None] = {}
+    if derived is not None and base is not None and base.hit is not None:
+        # a region whose samples collide exactly as in the base scene has the base's cut
+        base_dropped = set(base.dropped)
+        for k in touched.tolist():
+            sel = samples.owner == k
+            if np.array_equal(hit[sel], base.hit[sel]):
+                precut[k] = None if k in base_dropped else base.map.regions[k]
     graph, cut, dropped, n_lp, n_kept = cut_graph(
         m.graph, dict(enumerate(m.regions)), bad, m.robot.lower, m.robot.upper,
-        m.options.iris.margin, free=free, edge_lps=edge_lps)
+        m.options.iris.margin, free=free, edge_lps=edge_lps, precut=precut)
+    timings["n_recut"] = float(len(touched) - len(precut))
     regions = [cut.get(k, r) for k, r in enumerate(m.regions)]
     timings["cut_s"] = time.perf_counter() - t2
     timings["n_edge_lps"] = float(n_lp)
@@ -392,7 +426,44 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     certified = tuple(k for k in range(n) if k not in set(touched.tolist()))
     timings["total_s"] = time.perf_counter() - t0
     return SceneView(scene, view_map, tuple(touched.tolist()), tuple(sorted(dropped)),
-                     certified, timings)
+                     certified, timings, hit=hit, samples=samples)
+
+
+def _derived_hits(m: CSpaceMap, scene: Scene, samples: RegionSamples, base: SceneView
+                  ) -> NDArray[np.bool_] | None:
+    """The index samples colliding with ``scene``, from ``base``'s: samples that hit in the
+    base scene are checked again against the objects the two scenes share (when an object was
+    removed or changed), and every sample against the new or changed objects. None when the
+    base cannot serve (other samples or map, other attached shapes, no hits recorded)."""
+    b = base.scene
+    if (b is None or base.hit is None or base.samples is not samples
+            or base.map.graph.n_regions != m.graph.n_regions
+            or tuple(a.to_dict() for a in b.attached)
+            != tuple(a.to_dict() for a in scene.attached)):
+        return None
+    old = {o.name: o for o in b.objects}
+    new = {o.name: o for o in scene.objects}
+
+    def same(a: Any, b: Any) -> bool:
+        return bool(a.to_dict() == b.to_dict())
+
+    kept = [o for o in scene.objects if o.name in old and same(old[o.name], o)]
+    added = [o for o in scene.objects if not (o.name in old and same(old[o.name], o))]
+    gone = any(name not in new or not same(new[name], o) for name, o in old.items())
+
+    def check(objs: list[Any], pts: FloatArray) -> NDArray[np.bool_]:
+        if not objs or pts.shape[0] == 0:
+            return np.zeros(pts.shape[0], dtype=bool)
+        world = m.robot.with_scene(Scene(tuple(objs), attached=scene.attached)).world
+        return np.asarray(world.in_collision(pts), dtype=bool)  # type: ignore[union-attr]
+
+    hit = np.array(base.hit, dtype=bool)
+    if gone:
+        idx = np.flatnonzero(hit)
+        hit[idx] = check(kept, samples.points[idx])
+    if added:
+        hit |= check(added, samples.points)
+    return hit
 
 
 class SceneViewCache:

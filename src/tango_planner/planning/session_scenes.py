@@ -54,6 +54,8 @@ class SessionScenes:
         self._seed = seed
         self._samples: RegionSamples | None = None
         self._views = SceneViewCache(max_views)
+        #: The last view made: the base of the next (only what differs is checked again).
+        self._last: SceneView | None = None
         self._planners = SceneViewCache(max_views)
         self._lock = threading.Lock()
 
@@ -94,10 +96,19 @@ class SessionScenes:
             return self._samples
 
     def view(self, scene: Scene | None) -> SceneView:
-        """The map's view in ``scene``, cached per fingerprint."""
+        """The map's view in ``scene``, cached per fingerprint; a new one is derived from the
+        last view made (``scene_view(..., base=)``: a diff's few objects are checked, not the
+        whole scene)."""
         key = "none" if scene is None else scene.fingerprint()
         idx = self.samples()
-        view: SceneView = self._views.get(key, lambda: scene_view(self.map, scene, idx))
+
+        def make() -> SceneView:
+            v = scene_view(self.map, scene, idx, base=self._last)
+            if v.hit is not None:
+                self._last = v
+            return v
+
+        view: SceneView = self._views.get(key, make)
         return view
 
     def planner(self, view: SceneView, make: Callable[[], Any]) -> Any:
