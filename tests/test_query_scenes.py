@@ -463,3 +463,24 @@ def test_a_view_derived_from_the_last_equals_the_view_from_scratch(panda4):
             np.testing.assert_allclose(P.b, Q.b, rtol=0, atol=1e-12)
         last = got if got.hit is not None else last
     assert n_derived >= 3, "no view was derived: the test shows nothing"
+
+
+def test_fallback_answers_are_shortcut_too(panda4):
+    from tango_planner.planning.fallback import FallbackOptions
+    from tango_planner.planning.plan import PlanOptions
+
+    _, m = panda4
+    fb = FallbackOptions(variants=("patch",))
+    plain = Planner(m, PlanOptions(max_repairs=0, max_cuts=0, fallback=fb))
+    short = Planner(m, PlanOptions(max_repairs=0, max_cuts=0, fallback=fb, shortcut=0.0))
+    n_short = 0
+    for s, g, sc in _blocked_cases(m, 6):
+        a, b = plain.plan(s, g, scene=sc), short.plan(s, g, scene=sc)
+        if not (a.success and b.success and a.fallback == "rrtconnect-patch"):
+            continue
+        _recheck(m, sc, b.waypoints)
+        assert b.path_length <= a.path_length * (1 + 1e-9)
+        if b.path_length < a.path_length * (1 - 1e-6):
+            n_short += 1
+            assert b.regions == () and "shortcut" in b.message
+    assert n_short >= 1, "no fallback answer was shortened: the test shows nothing"

@@ -188,8 +188,10 @@ class PlanOptions:
         segment keeps ``p ≥ τ + shortcut · (score − τ)``, ``score`` being the graph path's PDF
         score; in [0, 1]. 1 = shorter only where the PDF score does not fall; 0 = any segment
         in the safe set (the answer of RRT-Connect + simplification, shortest). None (default):
-        the graph path as it is (quality first). Not with ``smooth``. A shortcut path leaves
-        the regions, so the answer names none (``regions`` empty).
+        the graph path as it is (quality first). Not with ``smooth``. The fallback's paths
+        (:meth:`Planner.plan <tango_planner.planning.session.Planner.plan>`) are shortcut
+        alike, from their own PDF score. A shortcut path leaves the regions, so the answer names
+        none (``regions`` empty).
     fallback : FallbackOptions
         The verified RRT-Connect fallback for queries the region graph misses
         (:mod:`~tango_planner.planning.session`); ``FallbackOptions(enabled=False)`` answers

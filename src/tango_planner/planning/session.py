@@ -65,6 +65,7 @@ from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanResu
 from tango_planner.planning.restriction import path_cost
 from tango_planner.planning.scene_view import SceneView
 from tango_planner.planning.session_scenes import SessionScenes
+from tango_planner.planning.shortcut import shortcut_path
 from tango_planner.planning.solution import clean_waypoints
 from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, time_parameterize
 from tango_planner.planning.verify import PathCheck, densify, verify_path
@@ -597,6 +598,16 @@ class Planner:
                                        plan_time_s=plan_time, fallback=name,
                                        graph_status=status)
         wps = found.waypoints  # start and goal exactly (every piece keeps its ends)
+        regions = found.regions
+        if opts.shortcut is not None:
+            t2 = time.perf_counter()
+            sc = shortcut_path(wps, check, self.map.safe_set, opts.shortcut, opts.max_step)
+            timings["shortcut"] = time.perf_counter() - t2
+            if sc.changed:
+                note += (f"; shortcut (keep {opts.shortcut:g}): length "
+                         f"{path_cost(wps, 'length'):.4g} -> "
+                         f"{path_cost(sc.waypoints, 'length'):.4g} rad")
+                wps, check, regions = sc.waypoints, sc.check, ()
         traj: Trajectory | None = None
         pdf = check.min_p
         new_status, message = "solved", note
@@ -616,7 +627,7 @@ class Planner:
             timings["trajectory"] = time.perf_counter() - t1
         return dataclasses.replace(
             res, success=new_status == "solved", status=PlanStatus(new_status),
-            message=message, waypoints=wps, regions=found.regions,
+            message=message, waypoints=wps, regions=regions,
             cost=path_cost(wps, opts.cost), path_length=path_cost(wps, "length"),
             trajectory=traj, pdf_score=pdf, plan_time_s=plan_time, timings=timings,
             n_verified=check.n_checked, smoothed=False, fallback=name, graph_status=status)
