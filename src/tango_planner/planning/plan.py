@@ -85,6 +85,10 @@ _ATTACH_TOL = 1e-9
 #: 9th to 32nd nearest).
 _CONNECTOR_TRY = 8
 _WIDE_CONNECTOR_TRY = 32
+#: :attr:`PlanOptions.max_cuts` resolved on maps of at most :data:`CUTS_MAX_EDGES` edges (0 on
+#: larger ones, where a cut round's line-graph rebuild costs ~0.5 CPU s; see the option).
+CUTS_SMALL_GRAPH = 12
+CUTS_MAX_EDGES = 4000
 #: Uniform samples of a region cut during repair whose colliding ones join the cut.
 _CUT_SAMPLES = 48
 #: The time parameterization of every entry point unless asked otherwise: jerk-limited (Ruckig),
@@ -154,11 +158,17 @@ class PlanOptions:
         slip between 0.01-rad samples on panda4 (``tango bench plan``, pair 40).
     max_repairs : int
         Re-solves after a failed verification whose repair regrew or dropped a region (≥ 0).
-    max_cuts : int
+    max_cuts : int or None
         Re-solves after a failed verification whose repair only cut regions (≥ 0): on the map's
         view in a query scene, a path through regions that the scene's objects block has those
-        regions cut by the separating planes of its colliding samples (closed form, about a
-        millisecond; :mod:`~tango_planner.planning.scene_view`) and is solved again.
+        regions cut by the separating planes of its colliding samples (closed form;
+        :mod:`~tango_planner.planning.scene_view`) and is solved again. Each round builds the
+        solver's line graph of the cut graph again, which costs about as much as the graph is
+        large. None (default): :meth:`resolved` makes it :data:`CUTS_SMALL_GRAPH` on a map of
+        at most :data:`CUTS_MAX_EDGES` edges and 0 on larger ones — measured on panda4
+        (2 316 edges, 30 queries blocked by a box, graph only: 1 → 20 solved with 12 rounds,
+        0.16 CPU s each) and panda7 (11 219 edges, 11 MotionBenchMaker problems: 9 solved with
+        0 rounds at 2.0 CPU s median, 10 with 4 at 4.8 CPU s, the extra one by the fallback).
     attach : bool
         Attach a safe start/goal outside every map region (by a connector segment or a
         query-local region); False stops such a query with ``attach_failed``.
@@ -204,7 +214,7 @@ class PlanOptions:
     trajectory: TrajectoryOptions | None = None
     max_step: float = 0.005
     max_repairs: int = 3
-    max_cuts: int = 4
+    max_cuts: int | None = None
     attach: bool = True
     attach_order: Literal["connector", "grow"] = "connector"
     clearance: float = 0.5
@@ -235,8 +245,11 @@ class PlanOptions:
                 isinstance(self.shortcut, (int, float)) and not isinstance(self.shortcut, bool)
                 and 0.0 <= self.shortcut <= 1.0):
             raise ConfigError(f"shortcut must be None or in [0, 1], got {self.shortcut!r}")
-        if self.max_cuts < 0:
-            raise ConfigError(f"max_cuts must be >= 0, got {self.max_cuts}")
+        if self.max_cuts is not None and not (
+                isinstance(self.max_cuts, int) and not isinstance(self.max_cuts, bool)
+                and self.max_cuts >= 0):
+            raise ConfigError(f"max_cuts must be None or an integer >= 0, got "
+                              f"{self.max_cuts!r}")
         if not (np.isfinite(self.escape_distance) and self.escape_distance >= 0):
             raise ConfigError(f"escape_distance must be >= 0 (m), got {self.escape_distance}")
 
@@ -268,13 +281,17 @@ class PlanOptions:
         PlanOptions
         """
         robot = robot_or_map.robot if isinstance(robot_or_map, CSpaceMap) else robot_or_map
-        traj = self.trajectory or TrajectoryOptions(
-            method="stop" if self.smooth else DEFAULT_TIMING)
+        out = self
+        if self.max_cuts is None and isinstance(robot_or_map, CSpaceMap):
+            small = robot_or_map.graph.n_edges <= CUTS_MAX_EDGES
+            out = dc_replace(self, max_cuts=CUTS_SMALL_GRAPH if small else 0)
+        traj = out.trajectory or TrajectoryOptions(
+            method="stop" if out.smooth else DEFAULT_TIMING)
         jerk = traj.jerk_limits
         if traj.method == "jerk" and jerk is None:
             jerk = tuple(float(j) for j in robot.jerk_limits)
         traj = dc_replace(traj, jerk_limits=jerk, max_step=self.max_step)
-        return self if traj == self.trajectory else dc_replace(self, trajectory=traj)
+        return out if traj == out.trajectory else dc_replace(out, trajectory=traj)
 
     @property
     def timing(self) -> TrajectoryOptions:
@@ -963,7 +980,7 @@ class PlanningWorkspace:
             t3 = time.perf_counter()
             cuts, regrows = self._violations(st, sol, pts)
             only_cuts = bool(cuts) and not regrows
-            if (n_cuts >= opts.max_cuts if only_cuts
+            if (n_cuts >= (opts.max_cuts or 0) if only_cuts
                     else n_repairs - n_cuts >= opts.max_repairs):
                 return Stop(PlanStatus.VERIFICATION_FAILED,
                             f"path still unsafe after {n_repairs} repairs: {check.message}",
