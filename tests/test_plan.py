@@ -323,7 +323,15 @@ def test_options_resolved_once_for_the_robot(tiny_map):
         method="jerk", jerk_limits=tuple(float(j) for j in robot.jerk_limits), speed=0.5,
         max_step=0.005)
     assert DEFAULT_SPEED == 0.5 and r.trajectory.speed == DEFAULT_SPEED
-    assert r.resolved(robot) is r and PlanOptions().resolved(robot) == r  # idempotent
+    assert r.resolved(robot) is r and r.resolved(tiny_map) is r  # idempotent
+    # cut repairs by the map's graph size (a robot alone leaves them to the map)
+    from dataclasses import replace
+
+    from tango_planner.planning.plan import CUTS_MAX_EDGES, CUTS_SMALL_GRAPH
+
+    assert tiny_map.graph.n_edges <= CUTS_MAX_EDGES and r.max_cuts == CUTS_SMALL_GRAPH
+    assert replace(PlanOptions().resolved(robot), max_cuts=r.max_cuts) == r
+    assert PlanOptions(max_cuts=3).resolved(tiny_map).max_cuts == 3
     assert PlanOptions(smooth=True).resolved(robot).trajectory == TrajectoryOptions(
         method="stop", max_step=0.005)
     blend = PlanOptions(max_step=0.004, trajectory=TrajectoryOptions(method="blend",
