@@ -343,3 +343,14 @@ def test_options_resolved_once_for_the_robot(tiny_map):
         _ = PlanOptions().timing
     with pytest.raises(ConfigError, match="solver must be one of"):
         PlanOptions(gcs=GcsOptions(solver="mip"))
+
+
+def test_cut_rounds_off_on_large_graphs(tiny_map, monkeypatch):
+    import tango_planner.planning.plan as plan_module
+
+    monkeypatch.setattr(plan_module, "CUTS_MAX_EDGES", tiny_map.graph.n_edges - 1)
+    assert PlanOptions().resolved(tiny_map).max_cuts == 0
+    with pytest.raises(ConfigError, match="max_cuts"):
+        PlanOptions(max_cuts=-1)
+    with pytest.raises(ConfigError, match="max_cuts"):
+        PlanOptions(max_cuts=True)
