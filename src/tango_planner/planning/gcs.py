@@ -51,7 +51,7 @@ import itertools
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -155,6 +155,8 @@ class GcsWorkspace:
     #: Made by :meth:`extend` (a query-local graph, used by one query): the point updates then
     #: compute the rows they need instead of :attr:`node_inequalities` for every node.
     _query_local: bool = field(default=False, repr=False, compare=False)
+    #: :attr:`entry_matrix`, built on first use.
+    _entry_matrix: Any = field(default=None, repr=False, compare=False)
 
     @classmethod
     def build(cls, graph: RegionGraph, k_nearest: int = DEFAULT_K_NEAREST) -> GcsWorkspace:
@@ -291,6 +293,21 @@ class GcsWorkspace:
             slack.setflags(write=False)
             cached = (A, slack)
             self._node_ineq = cached
+        return cached
+
+    @property
+    def entry_matrix(self) -> Any:
+        """The line graph as a SciPy CSR matrix whose value at each entry is its index + 1
+        (exact in float64), for selecting sub-graphs; built on first use (idempotent)."""
+        cached = self._entry_matrix
+        if cached is None:
+            from scipy.sparse import csr_matrix
+
+            n = self.n_nodes
+            cached = csr_matrix((np.arange(1, self.lg_indices.size + 1, dtype=np.float64),
+                                 self.lg_indices, self.lg_indptr), shape=(n, n))
+            cached.has_sorted_indices = True
+            self._entry_matrix = cached
         return cached
 
     @property
@@ -438,6 +455,15 @@ def _fail(status: PathStatus, message: str, n: int, t0: float, lower: float | No
 # line-graph search
 
 
+def _attached(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: CostName,
+              centers: FloatArray) -> tuple[IntArray, FloatArray]:
+    """Line-graph nodes of ``regions`` and the weights of their edges from ``x``."""
+    nodes = np.unique(np.concatenate([ws.incident[r] for r in regions])) if regions.size else \
+        np.zeros(0, dtype=np.int64)
+    d = np.linalg.norm(centers[nodes] - x, axis=1)
+    return nodes, (d if cost == "length" else d * d) + EPS_WEIGHT
+
+
 def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: CostName,
                    pos: FloatArray | None = None,
                    data: FloatArray | None = None) -> tuple[FloatArray, IntArray, IntArray]:
@@ -451,17 +477,99 @@ def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: Cos
     from scipy.sparse.csgraph import dijkstra
 
     N = ws.n_nodes
-    nodes = np.unique(np.concatenate([ws.incident[r] for r in regions])) if regions.size else \
-        np.zeros(0, dtype=np.int64)
-    centers = ws.graph.centers if pos is None else pos
-    d = np.linalg.norm(centers[nodes] - x, axis=1)
-    w = (d if cost == "length" else d * d) + EPS_WEIGHT
+    nodes, w = _attached(ws, x, regions, cost, ws.graph.centers if pos is None else pos)
     indptr = np.concatenate([ws.lg_indptr, [ws.lg_indptr[-1] + nodes.size]])
     indices = np.concatenate([ws.lg_indices, nodes])
     vals = np.concatenate([ws.weights(cost) if data is None else data, w])
     mat = csr_matrix((vals, indices, indptr), shape=(N + 1, N + 1))
     dist, pred = dijkstra(mat, directed=True, indices=N, return_predecessors=True)
     return np.asarray(dist), np.asarray(pred, dtype=np.int64), nodes
+
+
+@dataclass(frozen=True, eq=False)
+class _Subgraph:
+    """The line graph restricted to the nodes ``keep`` (sorted global indices), as CSR over
+    local indices ``0..K-1`` (columns in the original order), with the global index of each
+    entry (``entry``), for the searches of one query."""
+
+    keep: IntArray
+    local: IntArray
+    indptr: IntArray
+    indices: IntArray
+    entry: IntArray
+
+
+def _subgraph(ws: GcsWorkspace, keep: IntArray) -> _Subgraph:
+    """The line-graph entries between the nodes ``keep`` (sorted), renumbered."""
+    N, K = ws.n_nodes, keep.size
+    local = np.full(N, -1, dtype=np.int64)
+    local[keep] = np.arange(K, dtype=np.int64)
+    # SciPy's CSR row + column selection (compiled) on a matrix whose values are entry ids
+    sub = ws.entry_matrix[keep][:, keep]
+    return _Subgraph(keep, local, np.asarray(sub.indptr, dtype=np.int64),
+                     np.asarray(sub.indices, dtype=np.int64),
+                     sub.data.astype(np.int64) - 1)
+
+
+def _sub_dijkstra(ws: GcsWorkspace, sub: _Subgraph, data: FloatArray, nodes: IntArray,
+                  w: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Dijkstra on ``sub`` (entry weights ``data``, by local entry) from a source joined to
+    the global nodes ``nodes`` with weights ``w`` (those outside ``sub`` are left out).
+
+    Returns distances and predecessors over the global ``n_nodes + 1`` nodes (the last is the
+    source; nodes outside ``sub`` are unreached), as :func:`_dijkstra_from`.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    N, K = ws.n_nodes, sub.keep.size
+    loc = sub.local[nodes]
+    inside = loc >= 0
+    indptr = np.concatenate([sub.indptr, [sub.indptr[-1] + int(inside.sum())]])
+    indices = np.concatenate([sub.indices, loc[inside]])
+    vals = np.concatenate([data, w[inside]])
+    mat = csr_matrix((vals, indices, indptr), shape=(K + 1, K + 1))
+    dist_l, pred_l = dijkstra(mat, directed=True, indices=K, return_predecessors=True)
+    dist = np.full(N + 1, np.inf)
+    dist[sub.keep] = dist_l[:K]
+    dist[N] = 0.0
+    pred_l = np.asarray(pred_l, dtype=np.int64)
+    glob = np.concatenate([sub.keep, [N]])
+    pred = np.full(N + 1, -9999, dtype=np.int64)
+    pl = pred_l[:K]
+    pred[sub.keep] = np.where(pl >= 0, glob[np.maximum(pl, 0)], -9999)
+    return dist, pred
+
+
+#: Bounds of the restricted line-graph searches (length cost), tried in turn:
+#: ``L = factor·‖t − s‖ + frac·D`` with ``D`` the diagonal of the line-graph nodes' bounding
+#: box, then the whole graph. The candidates (several routes) and the single shortest route
+#: have their own; any bounds give the same answers, these the fastest measured.
+_CANDIDATE_BOUNDS = ((1.25, 0.01), (1.6, 0.05))
+_ROUTE_BOUNDS = ((1.15, 0.01), (1.5, 0.05))
+
+
+def _search_bounds(ws: GcsWorkspace, s: FloatArray, t: FloatArray, cost: CostName,
+                   ladder: tuple[tuple[float, float], ...]) -> list[float]:
+    """The bounds to try in turn (``inf``: the whole line graph; energy has no bound)."""
+    if cost != "length":
+        return [np.inf]
+    c = ws.graph.centers
+    diag = float(np.linalg.norm(c.max(axis=0) - c.min(axis=0))) if c.shape[0] else 0.0
+    d = float(np.linalg.norm(t - s))
+    return [f * d + a * diag for f, a in ladder] + [np.inf]
+
+
+def _ellipse_nodes(pos: FloatArray, s: FloatArray, t: FloatArray, bound: float) -> IntArray:
+    """Nodes ``v`` with ``‖p_v − s‖ + ‖p_v − t‖ ≤ bound`` (with a relative slack of 1e-9).
+
+    Every line-graph path weight is at least the Euclidean length of its polyline (weights
+    are distances plus ``EPS_WEIGHT``), so a node on a start → goal route of cost ``≤ bound``
+    lies in this ellipsoid, and so does every node of the shortest routes to it: the searches
+    of such routes need only these nodes, and find the same distances and predecessors.
+    """
+    e = np.linalg.norm(pos - s, axis=1) + np.linalg.norm(pos - t, axis=1)
+    return np.flatnonzero(e <= bound * (1.0 + 1e-9) + 1e-12).astype(np.int64)
 
 
 def predecessor_chain(pred: IntArray, v: int, root: int) -> list[int]:
@@ -501,34 +609,59 @@ def _sequence_from_nodes(ws: GcsWorkspace, nodes: Sequence[int], start_set: set[
 
 def _candidate_sequences(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntArray,
                          T: IntArray, cost: CostName, k: int) -> list[tuple[int, ...]]:
-    """Up to ``k`` distinct region sequences: shortest line-graph paths through each node."""
+    """Up to ``k`` distinct region sequences: shortest line-graph paths through each node.
+
+    The nodes are taken by increasing cost ``d_s(v) + d_t(v)`` of the shortest start → goal
+    route through them. For the length cost both searches first run on the nodes of the
+    ellipsoid of a bound ``L`` (:func:`_ellipse_nodes`): the routes of cost ``≤ L`` and their
+    costs are those of the whole line graph, so while the nodes taken cost ``≤ L`` the result
+    is the whole graph's; when the sequences are not all found below ``L``, the next bound
+    is tried (:func:`_search_bounds`, the last is the whole graph).
+    """
     start_set = {int(r) for r in S}
     goal_set = {int(r) for r in T}
-    seqs: list[tuple[int, ...]] = []
+    base: list[tuple[int, ...]] = []
     if start_set & goal_set:
-        seqs.append((min(start_set & goal_set),))
+        base.append((min(start_set & goal_set),))
     N = ws.n_nodes
     if N == 0:
-        return seqs
-    ds, ps, _ = _dijkstra_from(ws, s, S, cost)
-    dt, pt, _ = _dijkstra_from(ws, t, T, cost)
-    total = ds[:N] + dt[:N]
-    finite = np.flatnonzero(np.isfinite(total))
-    if finite.size == 0:
-        return seqs
-    order = finite[np.argsort(total[finite], kind="stable")]
-    seen = set(seqs)
-    for v in order[: max(50 * k, 200)].tolist():
-        a = predecessor_chain(ps, v, N)
-        b = predecessor_chain(pt, v, N)
-        b.reverse()  # v → … → goal node, b[0] == v
-        nodes = a + b[1:]
-        seq = _sequence_from_nodes(ws, nodes, start_set, goal_set)
-        if seq is None or seq in seen:
-            continue
-        seen.add(seq)
-        seqs.append(seq)
-        if len(seqs) >= k + (1 if start_set & goal_set else 0):
+        return base
+    centers = ws.graph.centers
+    want = k + (1 if start_set & goal_set else 0)
+    cap = max(50 * k, 200)
+    seqs = base
+    for bound in _search_bounds(ws, s, t, cost, _CANDIDATE_BOUNDS):
+        if np.isfinite(bound):
+            sub = _subgraph(ws, _ellipse_nodes(centers, s, t, bound))
+            data = ws.weights(cost)[sub.entry]
+            ds, ps = _sub_dijkstra(ws, sub, data, *_attached(ws, s, S, cost, centers))
+            dt, pt = _sub_dijkstra(ws, sub, data, *_attached(ws, t, T, cost, centers))
+        else:
+            ds, ps, _ = _dijkstra_from(ws, s, S, cost)
+            dt, pt, _ = _dijkstra_from(ws, t, T, cost)
+        total = ds[:N] + dt[:N]
+        finite = np.flatnonzero(np.isfinite(total))
+        order = finite[np.argsort(total[finite], kind="stable")][:cap]
+        seqs = list(base)
+        seen = set(seqs)
+        complete = order.size == cap or not np.isfinite(bound)
+        for v in order.tolist():
+            if total[v] > bound:  # beyond the bound: the whole graph may order differently
+                complete = False
+                break
+            a = predecessor_chain(ps, v, N)
+            b = predecessor_chain(pt, v, N)
+            b.reverse()  # v → … → goal node, b[0] == v
+            nodes = a + b[1:]
+            seq = _sequence_from_nodes(ws, nodes, start_set, goal_set)
+            if seq is None or seq in seen:
+                continue
+            seen.add(seq)
+            seqs.append(seq)
+            if len(seqs) >= want:
+                complete = True
+                break
+        if complete:
             break
     return seqs
 
@@ -699,20 +832,28 @@ def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
         return pos, near
     d = diff[near, k[near]]  # (M, n)
     counts = ws.node_ptr[near + 1] - ws.node_ptr[near]
-    starts = np.repeat(ws.node_ptr[near], counts)
-    offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-    idx = starts + offs
-    owner = np.repeat(np.arange(near.size), counts)
-    if ws._node_ineq is not None or not ws._query_local:
-        node_A, node_slack = ws.node_inequalities
-        ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
-        slack = node_slack[idx]
-    else:  # a query-local workspace: only the rows of the near nodes (same values)
-        A = ws.A_all[ws.node_rows[idx]]
-        ad = np.einsum("ij,ij->i", A, d[owner])
-        slack = np.maximum(ws.b_all[ws.node_rows[idx]]
-                           - np.einsum("ij,ij->i", A, c[near][owner]), 0.0)
-    ratio = np.where(ad > 1e-15, slack / np.maximum(ad, 1e-300), np.inf)
+    d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
+    if near.size == c.shape[0] and (ws._node_ineq is not None or not ws._query_local):
+        node_A, slack = ws.node_inequalities  # every node is near: all rows, in order
+        ad = np.einsum("ij,ij->i", node_A, d_rows)
+    else:
+        starts = np.repeat(ws.node_ptr[near], counts)
+        offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+        idx = starts + offs
+        if ws._node_ineq is not None or not ws._query_local:
+            node_A, node_slack = ws.node_inequalities
+            ad = np.einsum("ij,ij->i", node_A[idx], d_rows)
+            slack = node_slack[idx]
+        else:  # a query-local workspace: only the rows of the near nodes (same values)
+            A = ws.A_all[ws.node_rows[idx]]
+            ad = np.einsum("ij,ij->i", A, d_rows)
+            slack = np.maximum(ws.b_all[ws.node_rows[idx]]
+                               - np.einsum("ij,ij->i", A, np.repeat(c[near], counts, axis=0)),
+                               0.0)
+    # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = slack / ad
+    ratio[~(ad > 1e-15)] = np.inf
     seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
     lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
     pos[near] = c[near] + (0.999 * lam)[:, None] * d
@@ -724,34 +865,50 @@ def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int6
                        cost: CostName) -> tuple[int, ...] | None:
     """Region sequence of the shortest line-graph path with node positions ``pos``.
 
-    Only the line-graph weights of entries touching ``moved`` nodes are recomputed.
+    Only the line-graph weights of entries touching ``moved`` nodes are recomputed. For the
+    length cost the search first runs on the nodes of the ellipsoid of a bound (as in
+    :func:`_candidate_sequences`); its shortest route is the whole graph's when it costs no
+    more than the bound, otherwise the next bound is tried.
     """
     N = ws.n_nodes
-    data = np.array(ws.weights(cost), dtype=np.float64)
-    if moved.size:
-        # entries in the moved nodes' rows (CSR ranges) and their transposes
-        lo, hi = ws.lg_indptr[moved], ws.lg_indptr[moved + 1]
-        cnt = hi - lo
-        own = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-        in_rows = own + np.arange(int(cnt.sum()))
-        hit = np.zeros(ws.lg_indices.size, dtype=bool)
-        hit[in_rows] = True
-        hit[ws.lg_transpose[in_rows]] = True
-        ent = np.flatnonzero(hit)
-        dv = pos[ws.lg_rows[ent]] - pos[ws.lg_indices[ent]]
-        d2 = np.einsum("ij,ij->i", dv, dv)
-        data[ent] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
-    ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
     goal_nodes = np.unique(np.concatenate([ws.incident[r] for r in T]))
     if goal_nodes.size == 0:
         return None
     dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
-    tot = ds[goal_nodes] + ((dg if cost == "length" else dg * dg) + EPS_WEIGHT)
-    if not np.any(np.isfinite(tot)):
-        return None
-    v = int(goal_nodes[int(np.argmin(tot))])
-    return _sequence_from_nodes(ws, predecessor_chain(ps, v, N), {int(r) for r in S},
-                                {int(r) for r in T})
+    leg = (dg if cost == "length" else dg * dg) + EPS_WEIGHT
+    is_moved = np.zeros(N, dtype=bool)
+    is_moved[moved] = True
+    src_nodes, src_w = _attached(ws, s, S, cost, pos)
+    for bound in _search_bounds(ws, s, t, cost, _ROUTE_BOUNDS):
+        if np.isfinite(bound):
+            sub = _subgraph(ws, _ellipse_nodes(pos, s, t, bound))
+            ent = sub.entry
+            data = np.array(ws.weights(cost)[ent], dtype=np.float64)
+            hit = np.flatnonzero(is_moved[ws.lg_rows[ent]] | is_moved[ws.lg_indices[ent]])
+        else:
+            ent = np.arange(ws.lg_indices.size, dtype=np.int64)
+            data = np.array(ws.weights(cost), dtype=np.float64)
+            hit = np.flatnonzero(is_moved[ws.lg_rows] | is_moved[ws.lg_indices])
+        if hit.size:
+            dv = pos[ws.lg_rows[ent[hit]]] - pos[ws.lg_indices[ent[hit]]]
+            d2 = np.einsum("ij,ij->i", dv, dv)
+            data[hit] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
+        if np.isfinite(bound):
+            ds, ps = _sub_dijkstra(ws, sub, data, src_nodes, src_w)
+        else:
+            ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
+        tot = ds[goal_nodes] + leg
+        if not np.any(np.isfinite(tot)):
+            if np.isfinite(bound):
+                continue
+            return None
+        i = int(np.argmin(tot))
+        if tot[i] > bound:
+            continue
+        v = int(goal_nodes[i])
+        return _sequence_from_nodes(ws, predecessor_chain(ps, v, N), {int(r) for r in S},
+                                    {int(r) for r in T})
+    return None
 
 
 def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult, s: FloatArray,
