@@ -78,6 +78,9 @@ class BuildProgress:
     ----------
     times : dict of str to float
         Wall time of each finished stage, s.
+    cpu_times : dict of str to float
+        CPU time of this process (``time.process_time``, all its threads) in each finished
+        stage, s; worker processes' CPU is not included.
     bar : BuildProgress or None
         Itself when enabled (``bar.set_postfix_str`` sets the stage's details), else None.
     """
@@ -91,6 +94,7 @@ class BuildProgress:
         self.interval_s = interval_s
         self.current: Counter | None = None
         self.times: dict[str, float] = {}
+        self.cpu_times: dict[str, float] = {}
         self.bar: BuildProgress | None = self if enabled else None
         self._t0 = time.perf_counter()
         self._last_emit = -float("inf")
@@ -103,9 +107,10 @@ class BuildProgress:
         self.k += 1
         self.name, self.postfix, self.current = name, "", None
         self.refresh()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         yield
         self.times[name] = time.perf_counter() - t0
+        self.cpu_times[name] = time.process_time() - c0
         self.current = None
 
     def counter(self, desc: str, total: int | None, unit: str) -> Counter | None:

@@ -55,6 +55,7 @@ from tango_planner.tt import (
     inverse_density,
     sample_configs,
 )
+from tango_planner.tt._blas import one_blas_thread
 from tango_planner.tt.grid import ReshapeName
 from tango_planner.tt.structure import cross_approximate_invariant, find_invariant_joints
 
@@ -732,7 +733,7 @@ def _region_stage(run: _Run) -> None:
                            rng=np.random.default_rng(run.streams["cover"]))
 
 
-def _build_report(run: _Run, total_s: float) -> BuildReport:
+def _build_report(run: _Run, total_s: float, cpu_s: float) -> BuildReport:
     """What the build did (recorded in the map)."""
     g, report, pruned = run.growth, run.tt_report, run.pruned
     iris_times = (np.array([r.iris_time_s for r in g.regions]) if g.regions
@@ -760,6 +761,8 @@ def _build_report(run: _Run, total_s: float) -> BuildReport:
         coverage=CoverageSummary(**run.cov),
         versions=package_versions(),
         timings_s={**run.prog.times, "total": total_s,
+                   **{f"cpu:{k}": v for k, v in run.prog.cpu_times.items()},
+                   "cpu:total": cpu_s,
                    "median_iris_region": float(np.median(iris_times)),
                    "median_certify_region": float(np.median(cert_times)),
                    "failed_seeds_worker_s": float(g.failed_seeds_s)},
@@ -814,30 +817,33 @@ def build_map(robot: Robot, options: BuildOptions | None = None, *, rng: RngLike
     opts = (options or BuildOptions()).resolved(robot)
     seed_int = int(rng) if isinstance(rng, (int, np.integer)) else None
     root, streams = _streams(rng)
-    t_total = time.perf_counter()
-    own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
-    run = _Run(robot=robot, opts=opts, root=root, streams=streams,
-               prog=_Progress(progress, len(STAGES)),
-               pool=executor if executor is not None else own_pool)
-    try:
-        _threshold_stage(run)
-        _tt_stage(run, tt)
-        _draw_stage(run)
-        _obstacle_stage(run)
-        _region_stage(run)
-    except BaseException as exc:
-        # Ctrl-C, SIGTERM (the CLI raises on it) or an error: stop the workers now
-        terminate_executor(own_pool)
-        own_pool = None
-        failure = executor_failure(exc)
-        if failure is not None:
-            raise failure from None
-        raise
-    finally:
-        if own_pool is not None:
-            own_pool.shutdown()
-        run.prog.close()
-    build_report = _build_report(run, time.perf_counter() - t_total)
+    t_total, c_total = time.perf_counter(), time.process_time()
+    # one BLAS thread: the build's products are small (points × faces), where OpenBLAS's
+    # threads cost more CPU than they save (the same results; forked workers inherit it)
+    with one_blas_thread():
+        own_pool = local_executor(opts.workers) if executor is None and opts.workers > 1 else None
+        run = _Run(robot=robot, opts=opts, root=root, streams=streams,
+                   prog=_Progress(progress, len(STAGES)),
+                   pool=executor if executor is not None else own_pool)
+        try:
+            _threshold_stage(run)
+            _tt_stage(run, tt)
+            _draw_stage(run)
+            _obstacle_stage(run)
+            _region_stage(run)
+        except BaseException as exc:
+            # Ctrl-C, SIGTERM (the CLI raises on it) or an error: stop the workers now
+            terminate_executor(own_pool)
+            own_pool = None
+            failure = executor_failure(exc)
+            if failure is not None:
+                raise failure from None
+            raise
+        finally:
+            if own_pool is not None:
+                own_pool.shutdown()
+            run.prog.close()
+    build_report = _build_report(run, time.perf_counter() - t_total, time.process_time() - c_total)
     return CSpaceMap(
         robot=robot, safe_set=run.safe_set, options=opts, tau_build=run.build_set.tau,
         tt_cores=tuple(np.array(c) for c in run.train.cores),

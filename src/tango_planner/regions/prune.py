@@ -32,7 +32,7 @@ from tango_planner._rng import RngLike, spawn_seeds
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.certify import sample_uniform
 from tango_planner.regions.iris import Region
-from tango_planner.regions.polytope import drake_hpolyhedron
+from tango_planner.regions.polytope import Polytope, drake_hpolyhedron
 
 __all__ = ["PruneOptions", "PruneResult", "is_contained", "prune_regions"]
 
@@ -104,6 +104,26 @@ class PruneResult:
             getattr(self, name).setflags(write=False)
 
 
+#: A sample outside a region by more than this (in its face units) proves the sampled region is
+#: not contained in it (far above ``is_contained``'s LP tolerance, 1e-9).
+_CONTAINMENT_SKIP = 1e-6
+
+
+def _violations(x: NDArray[np.float64], polys: Sequence[Polytope]) -> tuple[
+        NDArray[np.float64], NDArray[np.bool_]]:
+    """Largest violation of the points ``x`` in each polytope, shape ``(n_polys,)``, and the
+    membership flags ``inside[j, k]`` of point ``k`` in polytope ``j`` (as
+    :meth:`Polytope.contains` with ``tol=0``: the same products, one small one per polytope,
+    which stays on one BLAS thread)."""
+    worst = np.empty(len(polys))
+    inside = np.empty((len(polys), x.shape[0]), dtype=bool)
+    for j, P in enumerate(polys):
+        V = x @ P.A.T
+        inside[j] = np.all(V <= P.b, axis=1)
+        worst[j] = float(np.max(V - P.b))
+    return worst, inside
+
+
 def is_contained(inner: Region, outer: Region, tol: float = 1e-9) -> bool:
     """Exact test ``inner.polytope ⊆ outer.polytope`` (Drake ``HPolyhedron.ContainedIn``, LPs)."""
     if np.any(inner.box_lower < outer.box_lower - tol) or np.any(inner.box_upper >
@@ -160,10 +180,6 @@ def prune_regions(regions: Sequence[Region], options: PruneOptions | None = None
         else:
             cand = np.empty(0, dtype=np.int64)
         if cand.size:
-            if opts.check_containment and any(is_contained(reg, regions[j]) for j in cand):
-                contained.append(i)
-                frac[i] = 1.0
-                continue
             try:
                 x = sample_uniform(reg.polytope, opts.n_samples,
                                    np.random.Generator(np.random.PCG64(seqs[i])),
@@ -171,10 +187,22 @@ def prune_regions(regions: Sequence[Region], options: PruneOptions | None = None
             except SolverError:
                 # too thin to sample within the draw budget: its covered fraction is unknown,
                 # so it is kept (pruning only ever drops what it has shown to be covered)
+                if opts.check_containment and any(is_contained(reg, regions[j]) for j in cand):
+                    contained.append(i)
+                    frac[i] = 1.0
+                    continue
                 frac[i] = np.nan
                 kept.append(i)
                 continue
-            inside = np.stack([regions[j].polytope.contains(x, tol=0.0) for j in cand])
+            worst, inside = _violations(x, [regions[j].polytope for j in cand])
+            if opts.check_containment:
+                # a sample of this region outside a kept region by more than the LP's
+                # tolerance proves it is not contained there: the LPs run only on the others
+                maybe = cand[worst <= _CONTAINMENT_SKIP]
+                if any(is_contained(reg, regions[j]) for j in maybe):
+                    contained.append(i)
+                    frac[i] = 1.0
+                    continue
             if opts.cover_by == "one":
                 frac[i] = float(inside.mean(axis=1).max())
             else:
