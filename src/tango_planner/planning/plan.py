@@ -68,6 +68,7 @@ from tango_planner.planning.trajectory import Trajectory, TrajectoryOptions, tim
 from tango_planner.planning.verify import PathCheck, densify, verify_path
 from tango_planner.regions.iris import grow_regions
 from tango_planner.regions.polytope import Polytope
+from tango_planner.tt._blas import one_blas_thread
 
 if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
@@ -972,7 +973,9 @@ class PlanningWorkspace:
             Invalid options.
         """
         opts = (options or PlanOptions()).resolved(self.map)
-        with self._lock:
+        # one BLAS thread: a query's products are small, where OpenBLAS's threads cost more
+        # CPU than they save (the same results)
+        with self._lock, one_blas_thread():
             return self._plan(start, goal, opts)
 
     def _plan(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
