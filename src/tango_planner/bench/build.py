@@ -1,7 +1,8 @@
 """``tango bench build ROBOT``: the whole map build, stage by stage, with an independent check.
 
 Each run builds the map with the paper's parameters (``BuildOptions`` defaults for the robot) and a
-different seed; the table shows the median over runs of each stage's wall time, the median IRIS
+different seed; the table shows the median over runs of each stage's wall time and CPU time (of
+the building process; the total also with its worker processes), the median IRIS
 time per region, counts, coverage, and an **independent certificate check**: 10⁴ fresh uniform
 points per region (rejection sampling from its exact bounding box), classified with the true
 metric and self-collision at the build threshold, reporting the measured unsafe fraction.
@@ -64,12 +65,24 @@ def independent_check(m: Any, n_points: int, seed: int = 12345) -> dict[str, flo
             "n_above_eps_tau": int(np.sum(ft > eps)), "n_regions": len(fb)}
 
 
+def cpu_seconds() -> float:
+    """User + system CPU seconds of this process and of its waited-for children (the build's
+    worker pools are waited for when the build ends)."""
+    import resource
+
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
     from tango_planner.mapping import build_map
 
+    c0 = cpu_seconds()
     m = build_map(robot, opts, rng=seed)
+    cpu_s = cpu_seconds() - c0
     rep = m.report.to_dict()
-    return {"seed": seed, "timings_s": rep["timings_s"], "regions": rep["regions"],
+    return {"seed": seed, "timings_s": rep["timings_s"], "cpu_s": cpu_s, "regions": rep["regions"],
             "coverage": rep["coverage"], "tt": rep["tt"], "samples": rep["samples"],
             "n_regions": m.graph.n_regions, "n_edges": m.graph.n_edges,
             "check": independent_check(m, n_check)}
@@ -103,21 +116,28 @@ def run(args: argparse.Namespace) -> int:
 
     print(f"tango bench build {args.robot} --runs {args.runs} --workers {args.workers} "
           f"(paper parameters: {base.resolved(robot).to_dict()})")
-    rows = [[st, f"{med(lambda r, s=st: r['timings_s'].get(s, np.nan), runs):.2f}"]
+    rows = [[st, f"{med(lambda r, s=st: r['timings_s'].get(s, np.nan), runs):.2f}",
+             f"{med(lambda r, s=st: r['timings_s'].get('cpu:' + s, np.nan), runs):.2f}"]
             for st in STAGES]
-    rows.append(["total", f"{med(lambda r: r['timings_s']['total'], runs):.2f}"])
+    rows.append(["total", f"{med(lambda r: r['timings_s']['total'], runs):.2f}",
+                 f"{med(lambda r: r['timings_s'].get('cpu:total', np.nan), runs):.2f}"])
+    rows.append(["total with worker processes", "",
+                 f"{med(lambda r: r['cpu_s'], runs):.2f}"])
     rows.append(["median IRIS per region [ms]",
-                 f"{1e3 * med(lambda r: r['timings_s']['median_iris_region'], runs):.1f}"])
-    print(format_table(["stage (median over runs)", "time [s]"], rows))
+                 f"{1e3 * med(lambda r: r['timings_s']['median_iris_region'], runs):.1f}", ""])
+    print(format_table(["stage (median over runs)", "wall [s]", "CPU [s]"], rows))
+    print("CPU: this process's time.process_time per stage (worker processes' CPU only in the "
+          "'with worker processes' total; --workers 1 puts every stage's CPU in its row)")
 
     def facts(r: dict[str, Any]) -> list[Any]:
         c, reg, ck = r["coverage"], r["regions"], r["check"]
-        return [r["timings_s"]["total"], reg["n_grown"], reg["n_dropped"], r["n_regions"],
-                r["n_edges"], f"{c['coverage']:.1%}", f"{c['coverage_best_half']:.1%}",
+        return [r["timings_s"]["total"], r["cpu_s"], reg["n_grown"], reg["n_dropped"],
+                r["n_regions"], r["n_edges"], f"{c['coverage']:.1%}",
+                f"{c['coverage_best_half']:.1%}",
                 f"{ck['max_unsafe_build']:.4f}", ck["n_above_eps_build"],
                 f"{ck['max_unsafe_tau']:.4f}"]
 
-    head = ["build", "total s", "grown", "dropped", "kept", "edges", "coverage",
+    head = ["build", "wall s", "CPU s", "grown", "dropped", "kept", "edges", "coverage",
             "cov. best half", "max unsafe (build τ)", "#>ε", "max unsafe (τ)"]
     table = [[f"seed {r['seed']}", *facts(r)] for r in runs]
     table += [[f"{name} (seed 0)", *facts(r)] for name, r in variants.items()]

@@ -1,8 +1,9 @@
 """``tango bench query MAP --pairs 100``: planning-query speed, success and optimality on a map.
 
 For seeded random safe pairs (the paper's distance rule), each query is timed without time
-parameterization (attach + solve + verify), with ``clearance=0`` so that the solver's shortest
-path is what is compared. Every success is re-checked independently (the
+parameterization (attach + solve + verify) in wall time and in this process's CPU time
+(``time.process_time``, which a loaded machine inflates far less), with ``clearance=0`` so that
+the solver's shortest path is what is compared. Every success is re-checked independently (the
 polyline sampled at 0.002 rad, true metric, self-collision and limits). Costs are compared with
 
 * (b) the exhaustive convex restriction over the 20 shortest region sequences (Yen's algorithm on
@@ -143,9 +144,11 @@ def run_query_benchmark(cspace_map: CSpaceMap, n_pairs: int, seed: int = 0, *,
     warmup_s = time.perf_counter() - t0
     rows: list[dict[str, Any]] = []
     for s, g in tqdm(pairs, desc="queries", unit="pair", disable=not progress):
+        c0 = time.process_time()
         res = plan(m, s, g, solver_only(attach), workspace=ws)
+        cpu_s = time.process_time() - c0
         row: dict[str, Any] = {"success": res.success, "status": res.status,
-                               "time_s": res.plan_time_s, "cost": res.cost,
+                               "time_s": res.plan_time_s, "cpu_s": cpu_s, "cost": res.cost,
                                "lower_bound": res.lower_bound, "attached": res.attached,
                                "n_repairs": res.n_repairs, "n_waypoints": len(res.waypoints),
                                "timings_s": res.timings}
@@ -171,6 +174,7 @@ def _summary(m: CSpaceMap, rows: list[dict[str, Any]], warmup_s: float, *, map_p
     succ = [r for r in rows if r["success"]]
     ratios = [r["cost_ratio"] for r in succ if "cost_ratio" in r]
     times_ms = [1e3 * r["time_s"] for r in rows]
+    cpu_ms = [1e3 * r["cpu_s"] for r in rows]
     return {
         "map": map_path, "robot": m.robot.name, "n_regions": m.graph.n_regions,
         "n_edges": m.graph.n_edges, "pairs": n_pairs, "seed": seed,
@@ -179,6 +183,7 @@ def _summary(m: CSpaceMap, rows: list[dict[str, Any]], warmup_s: float, *, map_p
         "success_rate": len(succ) / len(rows),
         "recheck_pass_rate": (sum(r["recheck_ok"] for r in succ) / len(succ)) if succ else None,
         "query_ms_p10_median_p90_max": _q(times_ms),
+        "query_cpu_ms_p10_median_p90_max": _q(cpu_ms),
         "solve_ms_median": float(np.median([1e3 * r["timings_s"].get("solve", 0.0)
                                             for r in rows])),
         "cost_ratio_vs_exhaustive_p10_median_p90_max": _q(ratios),
@@ -212,6 +217,7 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(to_jsonable(obj), indent=1))
         return 0
     q = summary["query_ms_p10_median_p90_max"]
+    qc = summary["query_cpu_ms_p10_median_p90_max"]
     c = summary["cost_ratio_vs_exhaustive_p10_median_p90_max"]
     print(f"tango bench query {args.map} --pairs {args.pairs} --seed {args.seed} "
           f"--attach {args.attach}  "
@@ -221,8 +227,10 @@ def run(args: argparse.Namespace) -> int:
                     + ", ".join(f"{k}: {n}" for k, n in summary["statuses"].items()) + ")"],
         ["independent re-check of successes",
          "n/a" if summary["recheck_pass_rate"] is None else f"{summary['recheck_pass_rate']:.1%}"],
-        ["query ms (attach+solve+verify) p10 / median / p90 / max",
+        ["query wall ms (attach+solve+verify) p10 / median / p90 / max",
          " / ".join(f"{v:.1f}" for v in q)],
+        ["query CPU ms (process time) p10 / median / p90 / max",
+         " / ".join(f"{v:.1f}" for v in qc)],
         ["median solve ms", f"{summary['solve_ms_median']:.1f}"],
         ["median path cost (length, rad)", "n/a" if summary["cost_median"] is None
          else f"{summary['cost_median']:.4f}"],

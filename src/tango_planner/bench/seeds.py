@@ -110,9 +110,11 @@ def _one_seed(args: argparse.Namespace, seed: int, out: Path) -> dict[str, Any]:
 
     path = out / f"{args.robot}-seed{seed}.tmap"
     opts = BuildOptions(workers=args.workers) if args.workers else BuildOptions()
-    t0 = time.perf_counter()
+    from tango_planner.bench.build import cpu_seconds
+
+    t0, c0 = time.perf_counter(), cpu_seconds()
     m = build_map(get_robot(args.robot), opts, rng=seed)
-    build_s = time.perf_counter() - t0
+    build_s, build_cpu_s = time.perf_counter() - t0, cpu_seconds() - c0
     save_map(m, path)
     info = {"n_regions": int(m.graph.n_regions), "n_edges": int(m.graph.n_edges),
             "coverage": float(m.report.coverage.coverage)}
@@ -127,7 +129,8 @@ def _one_seed(args: argparse.Namespace, seed: int, out: Path) -> dict[str, Any]:
         res = benchmark_map(m, popts, seed=seed, out_dir=os.fspath(plan_dir))
         plan, _ = write_results(res, os.fspath(plan_dir),
                                 f"tango bench plan {path} --pairs {args.pairs} --seed {seed}")
-    return {"seed": seed, "build_wall_s": build_s, "info": info, "query": query, "plan": plan}
+    return {"seed": seed, "build_wall_s": build_s, "build_cpu_s": build_cpu_s, "info": info,
+            "query": query, "plan": plan}
 
 
 def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -> str:
@@ -141,14 +144,22 @@ def report(runs: list[dict[str, Any]], args: argparse.Namespace, machine: str) -
             ["edges", span([r["info"]["n_edges"] for r in runs], "f0")],
             ["coverage of uniform safe configurations",
              span([r["info"]["coverage"] for r in runs], "pct")],
-            ["build wall time [s]", span([r["build_wall_s"] for r in runs], "f1")]]
+            ["build wall time [s]", span([r["build_wall_s"] for r in runs], "f1")],
+            ["build CPU time [s] (with workers)",
+             span([r.get("build_cpu_s", float("nan")) for r in runs], "f1")]]
     lines += [_table(["map", "value"], maps), ""]
     qs = [r["query"]["summary"] for r in runs]
     qrows = [["success", span([q["success_rate"] for q in qs], "pct")],
              ["independent re-check pass", span([q["recheck_pass_rate"] for q in qs], "pct")],
              ["query median [ms]", span([q["query_ms_p10_median_p90_max"][1] for q in qs],
                                          "g3")],
-             ["query p90 [ms]", span([q["query_ms_p10_median_p90_max"][2] for q in qs], "g3")]]
+             ["query p90 [ms]", span([q["query_ms_p10_median_p90_max"][2] for q in qs], "g3")],
+             ["query CPU median [ms]",
+              span([q.get("query_cpu_ms_p10_median_p90_max", [np.nan] * 4)[1] for q in qs],
+                   "g3")],
+             ["query CPU p90 [ms]",
+              span([q.get("query_cpu_ms_p10_median_p90_max", [np.nan] * 4)[2] for q in qs],
+                   "g3")]]
     lines += [f"`tango bench query MAP --pairs {args.pairs}` (clearance 0, no trajectory):", "",
               _table(["query", "value"], qrows), ""]
     plans = [r["plan"] for r in runs if r["plan"] is not None]
