@@ -77,10 +77,14 @@ def test_route_search_equals_the_whole_graph_s(graph, ws, monkeypatch):
     qs = _queries(graph, 12, 3)
     pulled = [gcs._pulled_positions(ws, np.stack([s, t]), 0.3 * float(np.linalg.norm(t - s)))
               for s, t, _S, _T in qs]
-    bounded = [gcs._dijkstra_sequence(ws, pos, moved, s, t, S, T, "length")
+    bounded = [gcs._dijkstra_sequence(ws, (pos, moved), s, t, S, T, "length")
                for (pos, moved), (s, t, S, T) in zip(pulled, qs, strict=True)]
+    lazy = [gcs._dijkstra_sequence(ws, gcs._Pulled(ws, np.stack([s, t]),
+                                                   0.3 * float(np.linalg.norm(t - s))),
+                                   s, t, S, T, "length") for s, t, S, T in qs]
+    assert lazy == bounded  # ray casts on demand: the same routes
     _whole_graph(monkeypatch)
-    whole = [gcs._dijkstra_sequence(ws, pos, moved, s, t, S, T, "length")
+    whole = [gcs._dijkstra_sequence(ws, (pos, moved), s, t, S, T, "length")
              for (pos, moved), (s, t, S, T) in zip(pulled, qs, strict=True)]
     assert bounded == whole and sum(b is not None for b in bounded) >= 6
 
@@ -108,3 +112,18 @@ def test_energy_cost_searches_the_whole_graph(graph, ws):
     b = gcs._search_bounds(ws, s, t, "length", gcs._CANDIDATE_BOUNDS)
     assert len(b) == len(gcs._CANDIDATE_BOUNDS) + 1 and b[-1] == np.inf
     assert all(x < y for x, y in itertools.pairwise(b))
+
+
+def test_positions_on_demand_equal_all_at_once(graph, ws):
+    gen = np.random.default_rng(6)
+    poly = np.stack([graph.regions[i].chebyshev()[0] for i in (0, 5, 9, 17)])
+    pos_all, moved = gcs._pulled_positions(ws, poly, 0.4)
+    lazy = gcs._Pulled(ws, poly, 0.4)
+    assert np.array_equal(lazy.moved, moved) and moved.size
+    for _ in range(3):
+        some = gen.choice(ws.n_nodes, ws.n_nodes // 4, replace=False)
+        got = lazy.positions(some)
+        np.testing.assert_array_equal(got[some], pos_all[some])  # bit for bit
+    np.testing.assert_array_equal(lazy.positions(), pos_all)
+    move = np.linalg.norm(pos_all - graph.centers, axis=1)
+    assert np.all(move <= lazy.move_bound + 1e-12)

@@ -805,6 +805,89 @@ def _solve_and_improve(ws: GcsWorkspace, seq: tuple[int, ...], s: FloatArray, t:
     return cur_seq, cur
 
 
+class _Pulled:
+    """Line-graph node positions pulled towards a polyline (:func:`_pulled_positions`), the
+    ray casts done on demand for the nodes asked for (:meth:`positions`).
+
+    The nearest polyline point of every node is computed at once (cheap); the ray cast of a
+    near node (the costly part: every inequality of its two regions) only when its position
+    is needed. Each node's position is computed by the same arithmetic whichever nodes are
+    asked for together, so the positions do not depend on the order of the requests.
+
+    Attributes
+    ----------
+    moved : ndarray of int64
+        The near nodes (within ``reach`` of the polyline), whose positions may change.
+    move_bound : ndarray of shape (n_nodes,)
+        An upper bound on each node's move ``‖pos − c‖`` (its distance to the polyline if near,
+        else 0).
+    """
+
+    def __init__(self, ws: GcsWorkspace, polyline: FloatArray, reach: float) -> None:
+        c = ws.graph.centers
+        a = polyline[:-1]
+        ab = polyline[1:] - a
+        L2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+        u = np.clip(np.einsum("nkj,kj->nk", c[:, None, :] - a[None], ab) / L2, 0.0, 1.0)
+        proj = a[None] + u[..., None] * ab[None]  # (N, K, n)
+        diff = proj - c[:, None, :]
+        dist2 = np.einsum("nkj,nkj->nk", diff, diff)
+        k = np.argmin(dist2, axis=1)
+        rows = np.arange(c.shape[0])
+        best = dist2[rows, k]
+        near = np.flatnonzero(best <= reach * reach)
+        self.ws = ws
+        self.moved = near
+        self.d = np.zeros_like(c)
+        self.d[near] = diff[near, k[near]]
+        self.move_bound = np.zeros(c.shape[0])
+        self.move_bound[near] = np.sqrt(best[near])
+        self.is_near = np.zeros(c.shape[0], dtype=bool)
+        self.is_near[near] = True
+        self.todo = self.is_near.copy()  # near nodes whose ray cast is not done yet
+        self.pos = np.array(c, dtype=np.float64)
+
+    def positions(self, nodes: NDArray[np.int64] | None = None) -> FloatArray:
+        """The positions array, final for ``nodes`` (default: every node) and for the nodes
+        asked for before; the others hold their centres."""
+        ws = self.ws
+        want = (np.flatnonzero(self.todo) if nodes is None
+                else nodes[self.todo[nodes]])
+        if want.size == 0:
+            return self.pos
+        want = np.unique(want)
+        self.todo[want] = False
+        c = ws.graph.centers
+        d = self.d[want]
+        counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
+        d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
+        shared = ws._node_ineq is not None or not ws._query_local
+        if want.size == c.shape[0] and shared:
+            node_A, slack = ws.node_inequalities  # every node: all rows, in order
+            ad = np.einsum("ij,ij->i", node_A, d_rows)
+        else:
+            starts = np.repeat(ws.node_ptr[want], counts)
+            offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+            idx = starts + offs
+            if shared:
+                node_A, node_slack = ws.node_inequalities
+                ad = np.einsum("ij,ij->i", node_A[idx], d_rows)
+                slack = node_slack[idx]
+            else:  # a query-local workspace: only the rows of these nodes (same values)
+                A = ws.A_all[ws.node_rows[idx]]
+                ad = np.einsum("ij,ij->i", A, d_rows)
+                slack = np.maximum(ws.b_all[ws.node_rows[idx]] - np.einsum(
+                    "ij,ij->i", A, np.repeat(c[want], counts, axis=0)), 0.0)
+        # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = slack / ad
+        ratio[~(ad > 1e-15)] = np.inf
+        seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
+        self.pos[want] = c[want] + (0.999 * lam)[:, None] * d
+        return self.pos
+
+
 def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
                       reach: float) -> tuple[FloatArray, NDArray[np.int64]]:
     """Line-graph node positions pulled towards ``polyline``.
@@ -814,78 +897,58 @@ def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
     allows (an exact ray cast against both regions' inequalities; the result stays inside
     ``P_i ∩ P_j``). Line-graph distances between pulled points estimate the restriction cost
     near that polyline much better than distances between centres; far nodes keep their
-    centres. Returns the positions and the indices of the moved nodes.
+    centres. Returns the positions and the indices of the moved nodes (:class:`_Pulled`
+    computes them on demand).
     """
-    c = ws.graph.centers
-    a = polyline[:-1]
-    ab = polyline[1:] - a
-    L2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    u = np.clip(np.einsum("nkj,kj->nk", c[:, None, :] - a[None], ab) / L2, 0.0, 1.0)
-    proj = a[None] + u[..., None] * ab[None]  # (N, K, n)
-    diff = proj - c[:, None, :]
-    dist2 = np.einsum("nkj,nkj->nk", diff, diff)
-    k = np.argmin(dist2, axis=1)
-    rows = np.arange(c.shape[0])
-    near = np.flatnonzero(dist2[rows, k] <= reach * reach)
-    pos = np.array(c, dtype=np.float64)
-    if near.size == 0:
-        return pos, near
-    d = diff[near, k[near]]  # (M, n)
-    counts = ws.node_ptr[near + 1] - ws.node_ptr[near]
-    d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
-    if near.size == c.shape[0] and (ws._node_ineq is not None or not ws._query_local):
-        node_A, slack = ws.node_inequalities  # every node is near: all rows, in order
-        ad = np.einsum("ij,ij->i", node_A, d_rows)
-    else:
-        starts = np.repeat(ws.node_ptr[near], counts)
-        offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-        idx = starts + offs
-        if ws._node_ineq is not None or not ws._query_local:
-            node_A, node_slack = ws.node_inequalities
-            ad = np.einsum("ij,ij->i", node_A[idx], d_rows)
-            slack = node_slack[idx]
-        else:  # a query-local workspace: only the rows of the near nodes (same values)
-            A = ws.A_all[ws.node_rows[idx]]
-            ad = np.einsum("ij,ij->i", A, d_rows)
-            slack = np.maximum(ws.b_all[ws.node_rows[idx]]
-                               - np.einsum("ij,ij->i", A, np.repeat(c[near], counts, axis=0)),
-                               0.0)
-    # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = slack / ad
-    ratio[~(ad > 1e-15)] = np.inf
-    seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
-    pos[near] = c[near] + (0.999 * lam)[:, None] * d
-    return pos, near
+    pulled = _Pulled(ws, polyline, reach)
+    return pulled.positions(), pulled.moved
 
 
-def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int64],
+def _dijkstra_sequence(ws: GcsWorkspace, pulled: _Pulled | tuple[FloatArray, IntArray],
                        s: FloatArray, t: FloatArray, S: IntArray, T: IntArray,
                        cost: CostName) -> tuple[int, ...] | None:
-    """Region sequence of the shortest line-graph path with node positions ``pos``.
+    """Region sequence of the shortest line-graph path with the pulled node positions.
 
-    Only the line-graph weights of entries touching ``moved`` nodes are recomputed. For the
-    length cost the search first runs on the nodes of the ellipsoid of a bound (as in
-    :func:`_candidate_sequences`); its shortest route is the whole graph's when it costs no
-    more than the bound, otherwise the next bound is tried.
+    ``pulled`` is a :class:`_Pulled` (positions computed on demand) or ``(pos, moved)``. Only
+    the line-graph weights of entries touching moved nodes are recomputed. For the length
+    cost the search first runs on the nodes of the ellipsoid of a bound (as in
+    :func:`_candidate_sequences`; a node outside ``‖c − s‖ + ‖c − t‖ − 2·move ≤ bound`` is
+    outside it wherever it moves, so only the others are ray cast); its shortest route is the
+    whole graph's when it costs no more than the bound, otherwise the next bound is tried.
     """
     N = ws.n_nodes
     goal_nodes = np.unique(np.concatenate([ws.incident[r] for r in T]))
     if goal_nodes.size == 0:
         return None
-    dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
-    leg = (dg if cost == "length" else dg * dg) + EPS_WEIGHT
+    src_nodes = np.unique(np.concatenate([ws.incident[r] for r in S])) if S.size else \
+        np.zeros(0, dtype=np.int64)
+    if isinstance(pulled, tuple):
+        pos_all, moved = pulled
+        lazy = None
+    else:
+        lazy, moved = pulled, pulled.moved
+    c = ws.graph.centers
     is_moved = np.zeros(N, dtype=bool)
     is_moved[moved] = True
-    src_nodes, src_w = _attached(ws, s, S, cost, pos)
+    reach_e = None
     for bound in _search_bounds(ws, s, t, cost, _ROUTE_BOUNDS):
         if np.isfinite(bound):
-            sub = _subgraph(ws, _ellipse_nodes(pos, s, t, bound))
+            if lazy is not None:
+                if reach_e is None:
+                    reach_e = (np.linalg.norm(c - s, axis=1) + np.linalg.norm(c - t, axis=1)
+                               - 2.0 * (lazy.move_bound * (1.0 + 1e-9) + 1e-12))
+                cand = np.flatnonzero(reach_e <= bound * (1.0 + 1e-9) + 1e-12)
+                pos = lazy.positions(np.concatenate([cand, goal_nodes, src_nodes]))
+                keep = cand[_ellipse_nodes(pos[cand], s, t, bound)]
+            else:
+                pos = pos_all
+                keep = _ellipse_nodes(pos, s, t, bound)
+            sub = _subgraph(ws, keep)
             ent = sub.entry
             data = np.array(ws.weights(cost)[ent], dtype=np.float64)
             hit = np.flatnonzero(is_moved[ws.lg_rows[ent]] | is_moved[ws.lg_indices[ent]])
         else:
+            pos = lazy.positions() if lazy is not None else pos_all
             ent = np.arange(ws.lg_indices.size, dtype=np.int64)
             data = np.array(ws.weights(cost), dtype=np.float64)
             hit = np.flatnonzero(is_moved[ws.lg_rows] | is_moved[ws.lg_indices])
@@ -893,8 +956,10 @@ def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int6
             dv = pos[ws.lg_rows[ent[hit]]] - pos[ws.lg_indices[ent[hit]]]
             d2 = np.einsum("ij,ij->i", dv, dv)
             data[hit] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
+        dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
+        leg = (dg if cost == "length" else dg * dg) + EPS_WEIGHT
         if np.isfinite(bound):
-            ds, ps = _sub_dijkstra(ws, sub, data, src_nodes, src_w)
+            ds, ps = _sub_dijkstra(ws, sub, data, *_attached(ws, s, S, cost, pos))
         else:
             ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
         tot = ds[goal_nodes] + leg
@@ -926,8 +991,8 @@ def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult
     for _ in range(options.max_point_updates):
         reach = options.pull_reach * float(np.sum(np.linalg.norm(np.diff(res.points, axis=0),
                                                                   axis=1)))
-        pos, moved = _pulled_positions(ws, res.points, reach)
-        new_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, options.cost)
+        new_seq = _dijkstra_sequence(ws, _Pulled(ws, res.points, reach), s, t, S, T,
+                                     options.cost)
         if new_seq is None or new_seq in cache:
             break
         cand_seq, cand = _solve_and_improve(ws, new_seq, s, t, options, cache)
@@ -943,9 +1008,8 @@ def _initial_candidates(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntAr
     seqs = _candidate_sequences(ws, s, t, S, T, opts.cost, opts.n_candidates)
     if seqs and ws.n_nodes and opts.line_candidate:
         # one more candidate: nodes pulled towards the straight segment start → goal
-        pos, moved = _pulled_positions(ws, np.stack([s, t]),
-                                       opts.pull_reach * float(np.linalg.norm(t - s)))
-        line_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, opts.cost)
+        pulled = _Pulled(ws, np.stack([s, t]), opts.pull_reach * float(np.linalg.norm(t - s)))
+        line_seq = _dijkstra_sequence(ws, pulled, s, t, S, T, opts.cost)
         if line_seq is not None and line_seq not in seqs:
             seqs.append(line_seq)
     return seqs
