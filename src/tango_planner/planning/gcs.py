@@ -155,6 +155,8 @@ class GcsWorkspace:
     #: Made by :meth:`extend` (a query-local graph, used by one query): the point updates then
     #: compute the rows they need instead of :attr:`node_inequalities` for every node.
     _query_local: bool = field(default=False, repr=False, compare=False)
+    #: :attr:`node_row_norms`, computed on first use.
+    _node_row_norms: FloatArray | None = field(default=None, repr=False, compare=False)
     #: :attr:`entry_matrix`, built on first use.
     _entry_matrix: Any = field(default=None, repr=False, compare=False)
 
@@ -293,6 +295,18 @@ class GcsWorkspace:
             slack.setflags(write=False)
             cached = (A, slack)
             self._node_ineq = cached
+        return cached
+
+    @property
+    def node_row_norms(self) -> FloatArray:
+        """Euclidean norm of each row of :attr:`node_inequalities`' ``A``, shape
+        ``(len(node_rows),)``; computed on first use (idempotent)."""
+        cached = self._node_row_norms
+        if cached is None:
+            A, _ = self.node_inequalities
+            cached = np.sqrt(np.einsum("ij,ij->i", A, A))
+            cached.setflags(write=False)
+            self._node_row_norms = cached
         return cached
 
     @property
@@ -860,30 +874,40 @@ class _Pulled:
         c = ws.graph.centers
         d = self.d[want]
         counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
-        d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
         shared = ws._node_ineq is not None or not ws._query_local
-        if want.size == c.shape[0] and shared:
-            node_A, slack = ws.node_inequalities  # every node: all rows, in order
-            ad = np.einsum("ij,ij->i", node_A, d_rows)
-        else:
+        if shared:
+            # a row whose slack exceeds ‖a‖·‖d‖ cannot stop the move before λ = 1 (its ratio
+            # slack / a·d is > 1): only the others are gathered (λ = min(ratios, 1) is the same)
+            node_A, node_slack = ws.node_inequalities
             starts = np.repeat(ws.node_ptr[want], counts)
             offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
             idx = starts + offs
-            if shared:
-                node_A, node_slack = ws.node_inequalities
-                ad = np.einsum("ij,ij->i", node_A[idx], d_rows)
-                slack = node_slack[idx]
-            else:  # a query-local workspace: only the rows of these nodes (same values)
-                A = ws.A_all[ws.node_rows[idx]]
-                ad = np.einsum("ij,ij->i", A, d_rows)
-                slack = np.maximum(ws.b_all[ws.node_rows[idx]] - np.einsum(
-                    "ij,ij->i", A, np.repeat(c[want], counts, axis=0)), 0.0)
+            slack = node_slack[idx]
+            reach = np.repeat(np.sqrt(np.einsum("ij,ij->i", d, d)), counts)
+            live = slack <= reach * ws.node_row_norms[idx] * (1.0 + 1e-9)
+            idx = idx[live]
+            slack = slack[live]
+            owner = np.repeat(np.arange(want.size), counts)[live]
+            ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
+            counts = np.bincount(owner, minlength=want.size)
+        else:  # a query-local workspace: only the rows of these nodes (same values)
+            d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
+            starts = np.repeat(ws.node_ptr[want], counts)
+            offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+            idx = starts + offs
+            A = ws.A_all[ws.node_rows[idx]]
+            ad = np.einsum("ij,ij->i", A, d_rows)
+            slack = np.maximum(ws.b_all[ws.node_rows[idx]] - np.einsum(
+                "ij,ij->i", A, np.repeat(c[want], counts, axis=0)), 0.0)
         # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = slack / ad
         ratio[~(ad > 1e-15)] = np.inf
-        seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
+        lam = np.ones(want.size)
+        has = counts > 0
+        if ratio.size:
+            seg_start = (np.cumsum(counts) - counts)[has]
+            lam[has] = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
         self.pos[want] = c[want] + (0.999 * lam)[:, None] * d
         return self.pos
 
