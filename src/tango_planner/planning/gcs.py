@@ -20,7 +20,12 @@ collections of safe boxes"):
 2. **Candidates**: two Dijkstra runs (from ``s`` and from ``t``); every line-graph node ``v``
    gives the shortest path through ``v``; the ``n_candidates`` cheapest distinct region sequences
    are kept (the first is the Dijkstra shortest path over centres), plus one from the line graph
-   whose nodes are pulled towards the straight segment ``s t``.
+   whose nodes are pulled towards the straight segment ``s t``. For the length cost every
+   search first runs on the nodes of the ellipsoid ``‖c − s‖ + ‖c − t‖ ≤ L`` of a bound ``L``
+   (a few times ``‖t − s‖``): a route of cost ``≤ L`` and every shortest route to its nodes lie
+   in it, so the routes found below ``L`` are the whole graph's, with the same distances; when
+   the answer is not below ``L``, a larger bound and finally the whole graph is searched. The
+   answers are those of the whole-graph search; only the work differs.
 3. **Convex restriction** of each candidate (:func:`~tango_planner.planning.restriction.
    solve_restrictions`, exact SOCP/QP, Clarabel).
 4. **Alternating improvement** of the ``n_improve`` best candidates:
