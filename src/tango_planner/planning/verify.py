@@ -67,12 +67,11 @@ def densify(waypoints: ArrayLike, max_step: float = 0.01,
     D = np.diff(W, axis=0)
     lens = np.max(np.abs(D), axis=1) if norm == "inf" else np.linalg.norm(D, axis=1)
     counts = np.maximum(np.ceil(lens / max_step - 1e-12).astype(np.int64), 1)
-    parts = []
-    for k in range(D.shape[0]):
-        u = np.arange(counts[k]) / counts[k]
-        parts.append(W[k] + u[:, None] * D[k])
-    parts.append(W[-1:])
-    return np.vstack(parts)
+    # all segments at once: sample j of segment k is W[k] + (j / counts[k]) · D[k]
+    seg = np.repeat(np.arange(D.shape[0]), counts)
+    j = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+    u = j / counts[seg]
+    return np.vstack([W[seg] + u[:, None] * D[seg], W[-1:]])
 
 
 @dataclass(frozen=True, eq=False)
