@@ -20,7 +20,12 @@ collections of safe boxes"):
 2. **Candidates**: two Dijkstra runs (from ``s`` and from ``t``); every line-graph node ``v``
    gives the shortest path through ``v``; the ``n_candidates`` cheapest distinct region sequences
    are kept (the first is the Dijkstra shortest path over centres), plus one from the line graph
-   whose nodes are pulled towards the straight segment ``s t``.
+   whose nodes are pulled towards the straight segment ``s t``. For the length cost every
+   search first runs on the nodes of the ellipsoid ``‖c − s‖ + ‖c − t‖ ≤ L`` of a bound ``L``
+   (a few times ``‖t − s‖``): a route of cost ``≤ L`` and every shortest route to its nodes lie
+   in it, so the routes found below ``L`` are the whole graph's, with the same distances; when
+   the answer is not below ``L``, a larger bound and finally the whole graph is searched. The
+   answers are those of the whole-graph search; only the work differs.
 3. **Convex restriction** of each candidate (:func:`~tango_planner.planning.restriction.
    solve_restrictions`, exact SOCP/QP, Clarabel).
 4. **Alternating improvement** of the ``n_improve`` best candidates:
@@ -51,7 +56,7 @@ import itertools
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -155,6 +160,10 @@ class GcsWorkspace:
     #: Made by :meth:`extend` (a query-local graph, used by one query): the point updates then
     #: compute the rows they need instead of :attr:`node_inequalities` for every node.
     _query_local: bool = field(default=False, repr=False, compare=False)
+    #: :attr:`node_row_norms`, computed on first use.
+    _node_row_norms: FloatArray | None = field(default=None, repr=False, compare=False)
+    #: :attr:`entry_matrix`, built on first use.
+    _entry_matrix: Any = field(default=None, repr=False, compare=False)
 
     @classmethod
     def build(cls, graph: RegionGraph, k_nearest: int = DEFAULT_K_NEAREST) -> GcsWorkspace:
@@ -291,6 +300,33 @@ class GcsWorkspace:
             slack.setflags(write=False)
             cached = (A, slack)
             self._node_ineq = cached
+        return cached
+
+    @property
+    def node_row_norms(self) -> FloatArray:
+        """Euclidean norm of each row of :attr:`node_inequalities`' ``A``, shape
+        ``(len(node_rows),)``; computed on first use (idempotent)."""
+        cached = self._node_row_norms
+        if cached is None:
+            A, _ = self.node_inequalities
+            cached = np.sqrt(np.einsum("ij,ij->i", A, A))
+            cached.setflags(write=False)
+            self._node_row_norms = cached
+        return cached
+
+    @property
+    def entry_matrix(self) -> Any:
+        """The line graph as a SciPy CSR matrix whose value at each entry is its index + 1
+        (exact in float64), for selecting sub-graphs; built on first use (idempotent)."""
+        cached = self._entry_matrix
+        if cached is None:
+            from scipy.sparse import csr_matrix
+
+            n = self.n_nodes
+            cached = csr_matrix((np.arange(1, self.lg_indices.size + 1, dtype=np.float64),
+                                 self.lg_indices, self.lg_indptr), shape=(n, n))
+            cached.has_sorted_indices = True
+            self._entry_matrix = cached
         return cached
 
     @property
@@ -438,6 +474,15 @@ def _fail(status: PathStatus, message: str, n: int, t0: float, lower: float | No
 # line-graph search
 
 
+def _attached(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: CostName,
+              centers: FloatArray) -> tuple[IntArray, FloatArray]:
+    """Line-graph nodes of ``regions`` and the weights of their edges from ``x``."""
+    nodes = np.unique(np.concatenate([ws.incident[r] for r in regions])) if regions.size else \
+        np.zeros(0, dtype=np.int64)
+    d = np.linalg.norm(centers[nodes] - x, axis=1)
+    return nodes, (d if cost == "length" else d * d) + EPS_WEIGHT
+
+
 def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: CostName,
                    pos: FloatArray | None = None,
                    data: FloatArray | None = None) -> tuple[FloatArray, IntArray, IntArray]:
@@ -451,17 +496,99 @@ def _dijkstra_from(ws: GcsWorkspace, x: FloatArray, regions: IntArray, cost: Cos
     from scipy.sparse.csgraph import dijkstra
 
     N = ws.n_nodes
-    nodes = np.unique(np.concatenate([ws.incident[r] for r in regions])) if regions.size else \
-        np.zeros(0, dtype=np.int64)
-    centers = ws.graph.centers if pos is None else pos
-    d = np.linalg.norm(centers[nodes] - x, axis=1)
-    w = (d if cost == "length" else d * d) + EPS_WEIGHT
+    nodes, w = _attached(ws, x, regions, cost, ws.graph.centers if pos is None else pos)
     indptr = np.concatenate([ws.lg_indptr, [ws.lg_indptr[-1] + nodes.size]])
     indices = np.concatenate([ws.lg_indices, nodes])
     vals = np.concatenate([ws.weights(cost) if data is None else data, w])
     mat = csr_matrix((vals, indices, indptr), shape=(N + 1, N + 1))
     dist, pred = dijkstra(mat, directed=True, indices=N, return_predecessors=True)
     return np.asarray(dist), np.asarray(pred, dtype=np.int64), nodes
+
+
+@dataclass(frozen=True, eq=False)
+class _Subgraph:
+    """The line graph restricted to the nodes ``keep`` (sorted global indices), as CSR over
+    local indices ``0..K-1`` (columns in the original order), with the global index of each
+    entry (``entry``), for the searches of one query."""
+
+    keep: IntArray
+    local: IntArray
+    indptr: IntArray
+    indices: IntArray
+    entry: IntArray
+
+
+def _subgraph(ws: GcsWorkspace, keep: IntArray) -> _Subgraph:
+    """The line-graph entries between the nodes ``keep`` (sorted), renumbered."""
+    N, K = ws.n_nodes, keep.size
+    local = np.full(N, -1, dtype=np.int64)
+    local[keep] = np.arange(K, dtype=np.int64)
+    # SciPy's CSR row + column selection (compiled) on a matrix whose values are entry ids
+    sub = ws.entry_matrix[keep][:, keep]
+    return _Subgraph(keep, local, np.asarray(sub.indptr, dtype=np.int64),
+                     np.asarray(sub.indices, dtype=np.int64),
+                     sub.data.astype(np.int64) - 1)
+
+
+def _sub_dijkstra(ws: GcsWorkspace, sub: _Subgraph, data: FloatArray, nodes: IntArray,
+                  w: FloatArray) -> tuple[FloatArray, IntArray]:
+    """Dijkstra on ``sub`` (entry weights ``data``, by local entry) from a source joined to
+    the global nodes ``nodes`` with weights ``w`` (those outside ``sub`` are left out).
+
+    Returns distances and predecessors over the global ``n_nodes + 1`` nodes (the last is the
+    source; nodes outside ``sub`` are unreached), as :func:`_dijkstra_from`.
+    """
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    N, K = ws.n_nodes, sub.keep.size
+    loc = sub.local[nodes]
+    inside = loc >= 0
+    indptr = np.concatenate([sub.indptr, [sub.indptr[-1] + int(inside.sum())]])
+    indices = np.concatenate([sub.indices, loc[inside]])
+    vals = np.concatenate([data, w[inside]])
+    mat = csr_matrix((vals, indices, indptr), shape=(K + 1, K + 1))
+    dist_l, pred_l = dijkstra(mat, directed=True, indices=K, return_predecessors=True)
+    dist = np.full(N + 1, np.inf)
+    dist[sub.keep] = dist_l[:K]
+    dist[N] = 0.0
+    pred_l = np.asarray(pred_l, dtype=np.int64)
+    glob = np.concatenate([sub.keep, [N]])
+    pred = np.full(N + 1, -9999, dtype=np.int64)
+    pl = pred_l[:K]
+    pred[sub.keep] = np.where(pl >= 0, glob[np.maximum(pl, 0)], -9999)
+    return dist, pred
+
+
+#: Bounds of the restricted line-graph searches (length cost), tried in turn:
+#: ``L = factor·‖t − s‖ + frac·D`` with ``D`` the diagonal of the line-graph nodes' bounding
+#: box, then the whole graph. The candidates (several routes) and the single shortest route
+#: have their own; any bounds give the same answers, these the fastest measured.
+_CANDIDATE_BOUNDS = ((1.25, 0.01), (1.6, 0.05))
+_ROUTE_BOUNDS = ((1.15, 0.01), (1.5, 0.05))
+
+
+def _search_bounds(ws: GcsWorkspace, s: FloatArray, t: FloatArray, cost: CostName,
+                   ladder: tuple[tuple[float, float], ...]) -> list[float]:
+    """The bounds to try in turn (``inf``: the whole line graph; energy has no bound)."""
+    if cost != "length":
+        return [np.inf]
+    c = ws.graph.centers
+    diag = float(np.linalg.norm(c.max(axis=0) - c.min(axis=0))) if c.shape[0] else 0.0
+    d = float(np.linalg.norm(t - s))
+    return [f * d + a * diag for f, a in ladder] + [np.inf]
+
+
+def _ellipse_nodes(pos: FloatArray, s: FloatArray, t: FloatArray, bound: float) -> IntArray:
+    """Nodes ``v`` with ``‖p_v − s‖ + ‖p_v − t‖ ≤ bound`` (with a relative slack of 1e-9).
+
+    Every line-graph path weight is at least the Euclidean length of its polyline (weights
+    are distances plus ``EPS_WEIGHT``), so a node on a start → goal route of cost ``≤ bound``
+    lies in this ellipsoid, and so does every node of the shortest routes to it: the searches
+    of such routes need only these nodes, and find the same distances and predecessors.
+    """
+    e = np.linalg.norm(pos - s, axis=1) + np.linalg.norm(pos - t, axis=1)
+    return np.flatnonzero(e <= bound * (1.0 + 1e-9) + 1e-12).astype(np.int64)
 
 
 def predecessor_chain(pred: IntArray, v: int, root: int) -> list[int]:
@@ -501,34 +628,59 @@ def _sequence_from_nodes(ws: GcsWorkspace, nodes: Sequence[int], start_set: set[
 
 def _candidate_sequences(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntArray,
                          T: IntArray, cost: CostName, k: int) -> list[tuple[int, ...]]:
-    """Up to ``k`` distinct region sequences: shortest line-graph paths through each node."""
+    """Up to ``k`` distinct region sequences: shortest line-graph paths through each node.
+
+    The nodes are taken by increasing cost ``d_s(v) + d_t(v)`` of the shortest start → goal
+    route through them. For the length cost both searches first run on the nodes of the
+    ellipsoid of a bound ``L`` (:func:`_ellipse_nodes`): the routes of cost ``≤ L`` and their
+    costs are those of the whole line graph, so while the nodes taken cost ``≤ L`` the result
+    is the whole graph's; when the sequences are not all found below ``L``, the next bound
+    is tried (:func:`_search_bounds`, the last is the whole graph).
+    """
     start_set = {int(r) for r in S}
     goal_set = {int(r) for r in T}
-    seqs: list[tuple[int, ...]] = []
+    base: list[tuple[int, ...]] = []
     if start_set & goal_set:
-        seqs.append((min(start_set & goal_set),))
+        base.append((min(start_set & goal_set),))
     N = ws.n_nodes
     if N == 0:
-        return seqs
-    ds, ps, _ = _dijkstra_from(ws, s, S, cost)
-    dt, pt, _ = _dijkstra_from(ws, t, T, cost)
-    total = ds[:N] + dt[:N]
-    finite = np.flatnonzero(np.isfinite(total))
-    if finite.size == 0:
-        return seqs
-    order = finite[np.argsort(total[finite], kind="stable")]
-    seen = set(seqs)
-    for v in order[: max(50 * k, 200)].tolist():
-        a = predecessor_chain(ps, v, N)
-        b = predecessor_chain(pt, v, N)
-        b.reverse()  # v → … → goal node, b[0] == v
-        nodes = a + b[1:]
-        seq = _sequence_from_nodes(ws, nodes, start_set, goal_set)
-        if seq is None or seq in seen:
-            continue
-        seen.add(seq)
-        seqs.append(seq)
-        if len(seqs) >= k + (1 if start_set & goal_set else 0):
+        return base
+    centers = ws.graph.centers
+    want = k + (1 if start_set & goal_set else 0)
+    cap = max(50 * k, 200)
+    seqs = base
+    for bound in _search_bounds(ws, s, t, cost, _CANDIDATE_BOUNDS):
+        if np.isfinite(bound):
+            sub = _subgraph(ws, _ellipse_nodes(centers, s, t, bound))
+            data = ws.weights(cost)[sub.entry]
+            ds, ps = _sub_dijkstra(ws, sub, data, *_attached(ws, s, S, cost, centers))
+            dt, pt = _sub_dijkstra(ws, sub, data, *_attached(ws, t, T, cost, centers))
+        else:
+            ds, ps, _ = _dijkstra_from(ws, s, S, cost)
+            dt, pt, _ = _dijkstra_from(ws, t, T, cost)
+        total = ds[:N] + dt[:N]
+        finite = np.flatnonzero(np.isfinite(total))
+        order = finite[np.argsort(total[finite], kind="stable")][:cap]
+        seqs = list(base)
+        seen = set(seqs)
+        complete = order.size == cap or not np.isfinite(bound)
+        for v in order.tolist():
+            if total[v] > bound:  # beyond the bound: the whole graph may order differently
+                complete = False
+                break
+            a = predecessor_chain(ps, v, N)
+            b = predecessor_chain(pt, v, N)
+            b.reverse()  # v → … → goal node, b[0] == v
+            nodes = a + b[1:]
+            seq = _sequence_from_nodes(ws, nodes, start_set, goal_set)
+            if seq is None or seq in seen:
+                continue
+            seen.add(seq)
+            seqs.append(seq)
+            if len(seqs) >= want:
+                complete = True
+                break
+        if complete:
             break
     return seqs
 
@@ -672,6 +824,99 @@ def _solve_and_improve(ws: GcsWorkspace, seq: tuple[int, ...], s: FloatArray, t:
     return cur_seq, cur
 
 
+class _Pulled:
+    """Line-graph node positions pulled towards a polyline (:func:`_pulled_positions`), the
+    ray casts done on demand for the nodes asked for (:meth:`positions`).
+
+    The nearest polyline point of every node is computed at once (cheap); the ray cast of a
+    near node (the costly part: every inequality of its two regions) only when its position
+    is needed. Each node's position is computed by the same arithmetic whichever nodes are
+    asked for together, so the positions do not depend on the order of the requests.
+
+    Attributes
+    ----------
+    moved : ndarray of int64
+        The near nodes (within ``reach`` of the polyline), whose positions may change.
+    move_bound : ndarray of shape (n_nodes,)
+        An upper bound on each node's move ``‖pos − c‖`` (its distance to the polyline if near,
+        else 0).
+    """
+
+    def __init__(self, ws: GcsWorkspace, polyline: FloatArray, reach: float) -> None:
+        c = ws.graph.centers
+        a = polyline[:-1]
+        ab = polyline[1:] - a
+        L2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+        u = np.clip(np.einsum("nkj,kj->nk", c[:, None, :] - a[None], ab) / L2, 0.0, 1.0)
+        proj = a[None] + u[..., None] * ab[None]  # (N, K, n)
+        diff = proj - c[:, None, :]
+        dist2 = np.einsum("nkj,nkj->nk", diff, diff)
+        k = np.argmin(dist2, axis=1)
+        rows = np.arange(c.shape[0])
+        best = dist2[rows, k]
+        near = np.flatnonzero(best <= reach * reach)
+        self.ws = ws
+        self.moved = near
+        self.d = np.zeros_like(c)
+        self.d[near] = diff[near, k[near]]
+        self.move_bound = np.zeros(c.shape[0])
+        self.move_bound[near] = np.sqrt(best[near])
+        self.is_near = np.zeros(c.shape[0], dtype=bool)
+        self.is_near[near] = True
+        self.todo = self.is_near.copy()  # near nodes whose ray cast is not done yet
+        self.pos = np.array(c, dtype=np.float64)
+
+    def positions(self, nodes: NDArray[np.int64] | None = None) -> FloatArray:
+        """The positions array, final for ``nodes`` (default: every node) and for the nodes
+        asked for before; the others hold their centres."""
+        ws = self.ws
+        want = (np.flatnonzero(self.todo) if nodes is None
+                else nodes[self.todo[nodes]])
+        if want.size == 0:
+            return self.pos
+        want = np.unique(want)
+        self.todo[want] = False
+        c = ws.graph.centers
+        d = self.d[want]
+        counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
+        shared = ws._node_ineq is not None or not ws._query_local
+        if shared:
+            # a row whose slack exceeds ‖a‖·‖d‖ cannot stop the move before λ = 1 (its ratio
+            # slack / a·d is > 1): only the others are gathered (λ = min(ratios, 1) is the same)
+            node_A, node_slack = ws.node_inequalities
+            starts = np.repeat(ws.node_ptr[want], counts)
+            offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+            idx = starts + offs
+            slack = node_slack[idx]
+            reach = np.repeat(np.sqrt(np.einsum("ij,ij->i", d, d)), counts)
+            live = slack <= reach * ws.node_row_norms[idx] * (1.0 + 1e-9)
+            idx = idx[live]
+            slack = slack[live]
+            owner = np.repeat(np.arange(want.size), counts)[live]
+            ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
+            counts = np.bincount(owner, minlength=want.size)
+        else:  # a query-local workspace: only the rows of these nodes (same values)
+            d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
+            starts = np.repeat(ws.node_ptr[want], counts)
+            offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+            idx = starts + offs
+            A = ws.A_all[ws.node_rows[idx]]
+            ad = np.einsum("ij,ij->i", A, d_rows)
+            slack = np.maximum(ws.b_all[ws.node_rows[idx]] - np.einsum(
+                "ij,ij->i", A, np.repeat(c[want], counts, axis=0)), 0.0)
+        # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = slack / ad
+        ratio[~(ad > 1e-15)] = np.inf
+        lam = np.ones(want.size)
+        has = counts > 0
+        if ratio.size:
+            seg_start = (np.cumsum(counts) - counts)[has]
+            lam[has] = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
+        self.pos[want] = c[want] + (0.999 * lam)[:, None] * d
+        return self.pos
+
+
 def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
                       reach: float) -> tuple[FloatArray, NDArray[np.int64]]:
     """Line-graph node positions pulled towards ``polyline``.
@@ -681,77 +926,83 @@ def _pulled_positions(ws: GcsWorkspace, polyline: FloatArray,
     allows (an exact ray cast against both regions' inequalities; the result stays inside
     ``P_i ∩ P_j``). Line-graph distances between pulled points estimate the restriction cost
     near that polyline much better than distances between centres; far nodes keep their
-    centres. Returns the positions and the indices of the moved nodes.
+    centres. Returns the positions and the indices of the moved nodes (:class:`_Pulled`
+    computes them on demand).
     """
-    c = ws.graph.centers
-    a = polyline[:-1]
-    ab = polyline[1:] - a
-    L2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    u = np.clip(np.einsum("nkj,kj->nk", c[:, None, :] - a[None], ab) / L2, 0.0, 1.0)
-    proj = a[None] + u[..., None] * ab[None]  # (N, K, n)
-    diff = proj - c[:, None, :]
-    dist2 = np.einsum("nkj,nkj->nk", diff, diff)
-    k = np.argmin(dist2, axis=1)
-    rows = np.arange(c.shape[0])
-    near = np.flatnonzero(dist2[rows, k] <= reach * reach)
-    pos = np.array(c, dtype=np.float64)
-    if near.size == 0:
-        return pos, near
-    d = diff[near, k[near]]  # (M, n)
-    counts = ws.node_ptr[near + 1] - ws.node_ptr[near]
-    starts = np.repeat(ws.node_ptr[near], counts)
-    offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-    idx = starts + offs
-    owner = np.repeat(np.arange(near.size), counts)
-    if ws._node_ineq is not None or not ws._query_local:
-        node_A, node_slack = ws.node_inequalities
-        ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
-        slack = node_slack[idx]
-    else:  # a query-local workspace: only the rows of the near nodes (same values)
-        A = ws.A_all[ws.node_rows[idx]]
-        ad = np.einsum("ij,ij->i", A, d[owner])
-        slack = np.maximum(ws.b_all[ws.node_rows[idx]]
-                           - np.einsum("ij,ij->i", A, c[near][owner]), 0.0)
-    ratio = np.where(ad > 1e-15, slack / np.maximum(ad, 1e-300), np.inf)
-    seg_start = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    lam = np.minimum(np.minimum.reduceat(ratio, seg_start), 1.0)
-    pos[near] = c[near] + (0.999 * lam)[:, None] * d
-    return pos, near
+    pulled = _Pulled(ws, polyline, reach)
+    return pulled.positions(), pulled.moved
 
 
-def _dijkstra_sequence(ws: GcsWorkspace, pos: FloatArray, moved: NDArray[np.int64],
+def _dijkstra_sequence(ws: GcsWorkspace, pulled: _Pulled | tuple[FloatArray, IntArray],
                        s: FloatArray, t: FloatArray, S: IntArray, T: IntArray,
                        cost: CostName) -> tuple[int, ...] | None:
-    """Region sequence of the shortest line-graph path with node positions ``pos``.
+    """Region sequence of the shortest line-graph path with the pulled node positions.
 
-    Only the line-graph weights of entries touching ``moved`` nodes are recomputed.
+    ``pulled`` is a :class:`_Pulled` (positions computed on demand) or ``(pos, moved)``. Only
+    the line-graph weights of entries touching moved nodes are recomputed. For the length
+    cost the search first runs on the nodes of the ellipsoid of a bound (as in
+    :func:`_candidate_sequences`; a node outside ``‖c − s‖ + ‖c − t‖ − 2·move ≤ bound`` is
+    outside it wherever it moves, so only the others are ray cast); its shortest route is the
+    whole graph's when it costs no more than the bound, otherwise the next bound is tried.
     """
     N = ws.n_nodes
-    data = np.array(ws.weights(cost), dtype=np.float64)
-    if moved.size:
-        # entries in the moved nodes' rows (CSR ranges) and their transposes
-        lo, hi = ws.lg_indptr[moved], ws.lg_indptr[moved + 1]
-        cnt = hi - lo
-        own = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-        in_rows = own + np.arange(int(cnt.sum()))
-        hit = np.zeros(ws.lg_indices.size, dtype=bool)
-        hit[in_rows] = True
-        hit[ws.lg_transpose[in_rows]] = True
-        ent = np.flatnonzero(hit)
-        dv = pos[ws.lg_rows[ent]] - pos[ws.lg_indices[ent]]
-        d2 = np.einsum("ij,ij->i", dv, dv)
-        data[ent] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
-    ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
     goal_nodes = np.unique(np.concatenate([ws.incident[r] for r in T]))
     if goal_nodes.size == 0:
         return None
-    dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
-    tot = ds[goal_nodes] + ((dg if cost == "length" else dg * dg) + EPS_WEIGHT)
-    if not np.any(np.isfinite(tot)):
-        return None
-    v = int(goal_nodes[int(np.argmin(tot))])
-    return _sequence_from_nodes(ws, predecessor_chain(ps, v, N), {int(r) for r in S},
-                                {int(r) for r in T})
+    src_nodes = np.unique(np.concatenate([ws.incident[r] for r in S])) if S.size else \
+        np.zeros(0, dtype=np.int64)
+    if isinstance(pulled, tuple):
+        pos_all, moved = pulled
+        lazy = None
+    else:
+        lazy, moved = pulled, pulled.moved
+    c = ws.graph.centers
+    is_moved = np.zeros(N, dtype=bool)
+    is_moved[moved] = True
+    reach_e = None
+    for bound in _search_bounds(ws, s, t, cost, _ROUTE_BOUNDS):
+        if np.isfinite(bound):
+            if lazy is not None:
+                if reach_e is None:
+                    reach_e = (np.linalg.norm(c - s, axis=1) + np.linalg.norm(c - t, axis=1)
+                               - 2.0 * (lazy.move_bound * (1.0 + 1e-9) + 1e-12))
+                cand = np.flatnonzero(reach_e <= bound * (1.0 + 1e-9) + 1e-12)
+                pos = lazy.positions(np.concatenate([cand, goal_nodes, src_nodes]))
+                keep = cand[_ellipse_nodes(pos[cand], s, t, bound)]
+            else:
+                pos = pos_all
+                keep = _ellipse_nodes(pos, s, t, bound)
+            sub = _subgraph(ws, keep)
+            ent = sub.entry
+            data = np.array(ws.weights(cost)[ent], dtype=np.float64)
+            hit = np.flatnonzero(is_moved[ws.lg_rows[ent]] | is_moved[ws.lg_indices[ent]])
+        else:
+            pos = lazy.positions() if lazy is not None else pos_all
+            ent = np.arange(ws.lg_indices.size, dtype=np.int64)
+            data = np.array(ws.weights(cost), dtype=np.float64)
+            hit = np.flatnonzero(is_moved[ws.lg_rows] | is_moved[ws.lg_indices])
+        if hit.size:
+            dv = pos[ws.lg_rows[ent[hit]]] - pos[ws.lg_indices[ent[hit]]]
+            d2 = np.einsum("ij,ij->i", dv, dv)
+            data[hit] = (np.sqrt(d2) if cost == "length" else d2) + EPS_WEIGHT
+        dg = np.linalg.norm(pos[goal_nodes] - t, axis=1)
+        leg = (dg if cost == "length" else dg * dg) + EPS_WEIGHT
+        if np.isfinite(bound):
+            ds, ps = _sub_dijkstra(ws, sub, data, *_attached(ws, s, S, cost, pos))
+        else:
+            ds, ps, _ = _dijkstra_from(ws, s, S, cost, pos, data)
+        tot = ds[goal_nodes] + leg
+        if not np.any(np.isfinite(tot)):
+            if np.isfinite(bound):
+                continue
+            return None
+        i = int(np.argmin(tot))
+        if tot[i] > bound:
+            continue
+        v = int(goal_nodes[i])
+        return _sequence_from_nodes(ws, predecessor_chain(ps, v, N), {int(r) for r in S},
+                                    {int(r) for r in T})
+    return None
 
 
 def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult, s: FloatArray,
@@ -769,8 +1020,8 @@ def _point_update(ws: GcsWorkspace, seq: tuple[int, ...], res: RestrictionResult
     for _ in range(options.max_point_updates):
         reach = options.pull_reach * float(np.sum(np.linalg.norm(np.diff(res.points, axis=0),
                                                                   axis=1)))
-        pos, moved = _pulled_positions(ws, res.points, reach)
-        new_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, options.cost)
+        new_seq = _dijkstra_sequence(ws, _Pulled(ws, res.points, reach), s, t, S, T,
+                                     options.cost)
         if new_seq is None or new_seq in cache:
             break
         cand_seq, cand = _solve_and_improve(ws, new_seq, s, t, options, cache)
@@ -786,9 +1037,8 @@ def _initial_candidates(ws: GcsWorkspace, s: FloatArray, t: FloatArray, S: IntAr
     seqs = _candidate_sequences(ws, s, t, S, T, opts.cost, opts.n_candidates)
     if seqs and ws.n_nodes and opts.line_candidate:
         # one more candidate: nodes pulled towards the straight segment start → goal
-        pos, moved = _pulled_positions(ws, np.stack([s, t]),
-                                       opts.pull_reach * float(np.linalg.norm(t - s)))
-        line_seq = _dijkstra_sequence(ws, pos, moved, s, t, S, T, opts.cost)
+        pulled = _Pulled(ws, np.stack([s, t]), opts.pull_reach * float(np.linalg.norm(t - s)))
+        line_seq = _dijkstra_sequence(ws, pulled, s, t, S, T, opts.cost)
         if line_seq is not None and line_seq not in seqs:
             seqs.append(line_seq)
     return seqs
