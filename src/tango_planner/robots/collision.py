@@ -334,7 +334,6 @@ class ChainCapsules:
         if n_geoms == 0 or n == 0:
             return start, direction
         frames = self.kinematics.frames(np.ascontiguousarray(q.T))
-        rot_t = np.empty((3, 3, n))  # rot_t[c, r] = R[r][c]
         for f, sl, local in self._groups:
             k = sl.stop - sl.start
             if f == 0:  # fixed base: constant
@@ -342,16 +341,28 @@ class ChainCapsules:
                 direction[sl] = local[k:, :, None]
                 continue
             fr, fo = frames[f - 1]
+            # rows R[r] · local by broadcasting, not a BLAS product: OpenBLAS threads spin on
+            # such thin products and burn ~20x the CPU time of the work itself
             for r in range(3):
-                for c in range(3):
-                    rot_t[c, r] = fr[r][c]
-            # one gemm places all capsules of this frame: (2 G_f, 3) @ (3, 3 n)
-            placed = (local @ rot_t.reshape(3, 3 * n)).reshape(2 * k, 3, n)
-            start[sl] = placed[:k]
-            for r in range(3):
+                placed = _rotate_row(local, fr[r], n)
+                start[sl, r] = placed[:k]
                 start[sl, r] += fo[r]
-            direction[sl] = placed[k:]
+                direction[sl, r] = placed[k:]
         return start, direction
+
+
+def _rotate_row(local: FloatArray, row: Sequence[Any], n: int) -> FloatArray:
+    """``local @ row`` for the rows ``local`` ``(k, 3)`` and one rotation row ``row`` (three
+    entries, each ``(n,)`` or a constant): shape ``(k, n)``."""
+    out = np.zeros((local.shape[0], n))
+    for c in range(3):
+        coef = row[c]
+        if isinstance(coef, float):
+            if coef != 0.0:
+                out += local[:, c, None] * coef
+        else:
+            out += local[:, c, None] * coef[None, :]
+    return out
 
 
 class CapsuleFilter:
@@ -392,7 +403,10 @@ class CapsuleFilter:
         pos = caps.position
         self.unfiltered_pairs = [k for k, ids in enumerate(pair_ids)
                                  if any(g not in pos for g in ids)]
-        pairs = [ids for ids in pair_ids if all(g in pos for g in ids)]
+        kept = [k for k, ids in enumerate(pair_ids) if all(g in pos for g in ids)]
+        pairs = [pair_ids[k] for k in kept]
+        #: index in ``geom_model.collisionPairs`` of each filtered pair
+        self._p_index = np.array(kept, dtype=np.intp)
         self._n_pairs = len(pairs)
         self._p_first = np.array([pos[a] for a, _ in pairs], dtype=np.intp)
         self._p_second = np.array([pos[b] for _, b in pairs], dtype=np.intp)
@@ -413,8 +427,34 @@ class CapsuleFilter:
         if self.unfiltered_pairs:
             return np.ones(n, dtype=bool)
         out = np.zeros(n, dtype=bool)
+        rows, _ = self._near(q)
+        out[rows] = True
+        return out
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None:
+        """The (configuration, pair) entries whose capsules may touch, for one chunk.
+
+        Returns
+        -------
+        sure : ndarray of bool of shape (n,)
+            All ``False`` (capsules prove nothing in collision).
+        rows, pairs : ndarray of int of shape (m,)
+            Configuration row and index in ``geom_model.collisionPairs`` of every entry; every
+            pair in contact at a configuration is among its entries. ``None`` when some pair
+            has no capsule (then every pair of every configuration is a candidate).
+        """
+        if self.unfiltered_pairs:
+            return None
+        rows, kk = self._near(q)
+        return np.zeros(q.shape[0], dtype=bool), rows, self._p_index[kk]
+
+    def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """Rows and filtered-pair indices of the entries whose capsules may touch."""
+        n = q.shape[0]
+        empty = np.zeros(0, dtype=np.intp)
         if n == 0 or not self._n_pairs:
-            return out
+            return empty, empty
         start, direction = self.capsules.place(q)
         centre = start + 0.5 * direction
         # cheap cull on the capsules' bounding spheres, all pairs and configurations at once
@@ -424,15 +464,15 @@ class CapsuleFilter:
         dist2 += (centre[p1, 2] - centre[p2, 2]) ** 2
         kk, bb = np.nonzero(dist2 <= self._p_sphere2[:, None])
         if kk.size == 0:
-            return out
+            return empty, empty
         g1, g2 = p1[kk], p2[kk]
         len2 = self.capsules.len2
         d2 = _segment_d2_lower(  # rows (m, 3) of the near (pair, configuration) entries
             start[g1, :, bb], direction[g1, :, bb], len2[g1],
             start[g2, :, bb], direction[g2, :, bb], len2[g2],
         )
-        out[bb[d2 <= self._p_reach2[kk]]] = True
-        return out
+        near = d2 <= self._p_reach2[kk]
+        return bb[near], kk[near]
 
 
 def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
@@ -467,7 +507,12 @@ def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
 
 
 class _PreFilter(Protocol):
-    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's box filter)."""
+    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's filters).
+
+    A filter may also have ``classify(q) -> (maybe, sure)`` (the world's sphere filter,
+    :class:`~tango_planner.robots.spheres.SphereWorldFilter`): ``sure`` flags configurations it
+    proves in collision; they are answered without the exact check.
+    """
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``: ``False`` only where
@@ -611,15 +656,63 @@ class BatchedCollisionCheck:
             return out
         if self.filter is None or n < self.min_filter_batch:
             return self._exact_chunks(q, out)
-        todo = np.concatenate([
-            s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
-            for s in range(0, n, self.chunk)
-        ])
+        candidates = getattr(self.filter, "pair_candidates", None)
+        if candidates is not None and self.n_threads == 1:
+            if self._in_collision_pairs(q, out, candidates):
+                return out
+        classify = getattr(self.filter, "classify", None)
+        parts = []
+        for s in range(0, n, self.chunk):
+            if classify is None:
+                maybe = self.filter.maybe_colliding(q[s : s + self.chunk])
+            else:  # a three-way filter also proves some configurations in collision
+                maybe, sure = classify(q[s : s + self.chunk])
+                out[s : s + self.chunk] = sure
+                maybe = maybe & ~sure
+            parts.append(s + np.flatnonzero(maybe))
+        todo = np.concatenate(parts)
         # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
         for s in range(0, todo.size, self.chunk):
             idx = todo[s : s + self.chunk]
             out[idx] = self._exact(q[idx])
         return out
+
+    def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
+                            candidates: Callable[[FloatArray], Any]) -> bool:
+        """``out[:] =`` the flags of ``q``, the filter naming the candidate pairs of each
+        configuration and only those going to coal (one ``computeCollision`` per pair, on the
+        placements of ``updateGeometryPlacements``: the narrow phase and request of the full
+        check, on a subset of pairs that contains every pair in contact). Returns ``False``
+        (``out`` untouched) when the filter cannot name pairs for this batch."""
+        pin = self._pin
+        sc = self._scratch()
+        model, geom, data, gdata = self.model, self.geom_model, sc.data, sc.gdata
+        update, collide = pin.updateGeometryPlacements, pin.computeCollision
+        for s in range(0, q.shape[0], self.chunk):
+            qc = q[s : s + self.chunk]
+            got = candidates(qc)
+            if got is None:
+                return False
+            sure, rows, pairs = got
+            hit = out[s : s + self.chunk]
+            hit[:] = sure
+            if rows.size == 0:
+                continue
+            order = np.lexsort((pairs, rows))
+            rows, pairs = rows[order], pairs[order]
+            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
+            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
+            row_list, pair_list = rows.tolist(), pairs.tolist()
+            for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+                r = row_list[a]
+                if hit[r]:
+                    continue
+                update(model, data, geom, gdata, qc[r])
+                for k in pair_list[a:b]:
+                    if collide(geom, gdata, k):
+                        hit[r] = True
+                        break
+        return True
 
     def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
         """Like :meth:`in_collision` but without the pre-filter (every configuration in C++).

@@ -43,6 +43,7 @@ from tango_planner.robots.collision import (
     BatchedCollisionCheck,
     ChainCapsules,
 )
+from tango_planner.robots.spheres import SphereFirstFilter, SphereWorldFilter, movable_spheres
 from tango_planner.scenes.scene import Scene, SceneObject
 
 if TYPE_CHECKING:
@@ -60,6 +61,8 @@ WORLD_PREFIX = "world/"
 ATTACHED_PREFIX = "attached/"
 #: Most scene objects in one pinocchio geometry model (see ``WorldCollision._init_parts``).
 WORLD_BLOCK = 256
+#: Whether the capsule/box filter runs on what the sphere test leaves undecided.
+CAPSULES_AFTER_SPHERES = True
 
 
 def coal_geometry(obj: SceneObject) -> Any:
@@ -86,6 +89,8 @@ class _WorldFilter:
     def __init__(self, kinematics: SerialChainKinematics, model: Any, geoms: list[Any],
                  scene: Scene, margin: float) -> None:
         self.capsules = ChainCapsules(kinematics, model, list(enumerate(geoms)))
+        # capsule row -> index of its geometry among the movable ones
+        self._keys = np.array(self.capsules.keys, dtype=np.intp)
         # every movable geometry needs a capsule on the chain, else there is no filter
         self.ok = not (self.capsules.missing or self.capsules.off_chain)
         centres, rots, halves = [], [], []
@@ -103,25 +108,43 @@ class _WorldFilter:
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)``: ``False`` only where no capsule can touch any object's box."""
+        out = np.zeros(q.shape[0], dtype=bool)
+        out[self._near(q)[0]] = True
+        return out
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]]:
+        """``(sure, rows, pairs)`` of one chunk: no configuration proven in collision, and the
+        (configuration, pair) entries whose capsule meets the object's inflated box (pair
+        index ``geometry * n_objects + object`` of the world geometry model)."""
+        rows, gg, ww = self._near(q)
+        return (np.zeros(q.shape[0], dtype=bool), rows,
+                self._keys[gg] * self._w_centre.shape[0] + ww)
+
+    def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp],
+                                             NDArray[np.intp]]:
+        """Configuration rows, capsule rows and objects of the entries that may touch."""
         n = q.shape[0]
         n_w = self._w_centre.shape[0]
         n_g = len(self.capsules)
-        out = np.zeros(n, dtype=bool)
+        empty = np.zeros(0, dtype=np.intp)
         if n == 0 or n_w == 0 or n_g == 0:
-            return out
+            return empty, empty, empty
         start, direction = self.capsules.place(q)
         centre = (start + 0.5 * direction).transpose(0, 2, 1).reshape(n_g * n, 3)  # (G n, 3)
-        # bounding-sphere cull over (geometry, configuration, object): |c - w|² expanded into
-        # one matrix product; the expansion's round-off (~1e-15 m²) is covered by the 1e-9 slack
+        # bounding-sphere cull over (geometry, configuration, object); the 1e-9 slack covers
+        # round-off
         wc = self._w_centre
-        dist2 = (np.einsum("ij,ij->i", centre, centre)[:, None] - 2.0 * (centre @ wc.T)
-                 + np.einsum("ij,ij->i", wc, wc)[None, :]).reshape(n_g, n, n_w)
+        dist2 = np.zeros((n_g * n, n_w))
+        for a in range(3):  # broadcast, not a BLAS product (see ChainCapsules.place)
+            dist2 += (centre[:, a, None] - wc[None, :, a]) ** 2
+        dist2 = dist2.reshape(n_g, n, n_w)
         reach = self.capsules.bound[:, None] + self._w_bound[None, :] + self.margin
         gg, bb, ww = np.nonzero(dist2 <= (reach * reach + 1e-9)[:, None, :])
         if gg.size == 0:
-            return out
-        out[bb[self._segment_meets_box(start[gg, :, bb], direction[gg, :, bb], gg, ww)]] = True
-        return out
+            return empty, empty, empty
+        hit = self._segment_meets_box(start[gg, :, bb], direction[gg, :, bb], gg, ww)
+        return bb[hit], gg[hit], ww[hit]
 
     def _segment_meets_box(self, p0: FloatArray, d0: FloatArray, gg: NDArray[np.intp],
                            ww: NDArray[np.intp]) -> NDArray[np.bool_]:
@@ -189,6 +212,7 @@ class WorldCollision(BatchedCollisionCheck):
         chunk: int = DEFAULT_COLLISION_CHUNK,
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+        sphere_first: bool = True,
     ) -> None:
         import coal
         import pinocchio as pin
@@ -196,6 +220,11 @@ class WorldCollision(BatchedCollisionCheck):
         self._check_batching(n_threads, chunk, margin)
         self.scene = scene
         self._parts: tuple[WorldCollision, ...] = ()
+        self.sphere_filter: SphereWorldFilter | None = None
+        if sphere_first and scene.objects and not scene.attached:
+            spheres = movable_spheres(robot_collision)
+            if spheres is not None:
+                self.sphere_filter = SphereWorldFilter(spheres, scene, margin=margin)
         if len(scene.objects) > WORLD_BLOCK:
             self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
                              margin=margin, min_filter_batch=min_filter_batch)
@@ -240,6 +269,9 @@ class WorldCollision(BatchedCollisionCheck):
             filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
                                 scene, margin)
             pre_filter = filt if filt.ok else None
+        if self.sphere_filter is not None:
+            pre_filter = SphereFirstFilter(self.sphere_filter,
+                                           pre_filter if CAPSULES_AFTER_SPHERES else None)
         self._init_batching(model, geom, pairs, pre_filter, n_threads=n_threads, chunk=chunk,
                             min_filter_batch=min_filter_batch)
 
@@ -255,10 +287,11 @@ class WorldCollision(BatchedCollisionCheck):
         # every block carries the attached shapes (they must meet each block's objects; their
         # pairs with the robot's links are then checked once per block, which is redundant but
         # exact)
+        # the sphere test runs once on the whole scene (self.sphere_filter), not per block
         self._parts = tuple(
             WorldCollision(robot_collision, Scene(objects=objs[s : s + WORLD_BLOCK],
                                                   name=scene.name, attached=scene.attached),
-                           **kw)
+                           sphere_first=False, **kw)
             for s in range(0, len(objs), WORLD_BLOCK))
         self.base_contacts = tuple(c for p in self._parts for c in p.base_contacts)
         first = self._parts[0]
@@ -267,11 +300,25 @@ class WorldCollision(BatchedCollisionCheck):
                             min_filter_batch=first.min_filter_batch)
 
     def _any_part(self, q: FloatArray, check: str) -> NDArray[np.bool_]:
-        """``check`` of every block on the configurations no earlier block found colliding."""
+        """``check`` of every block on the configurations no earlier block found colliding
+        (after the whole scene's sphere test for ``in_collision``)."""
         q = self._check(q)
         out = np.zeros(q.shape[0], dtype=bool)
+        todo_first = None
+        if (check == "in_collision" and self.sphere_filter is not None
+                and q.shape[0] >= self.min_filter_batch):
+            for s in range(0, q.shape[0], self.chunk):
+                maybe, sure = self.sphere_filter.classify(q[s : s + self.chunk])
+                out[s : s + self.chunk] = sure
+                maybe &= ~sure
+                if todo_first is None:
+                    todo_first = [s + np.flatnonzero(maybe)]
+                else:
+                    todo_first.append(s + np.flatnonzero(maybe))
+        undecided = (np.concatenate(todo_first) if todo_first is not None
+                     else np.arange(q.shape[0]))
         for part in self._parts:
-            todo = np.flatnonzero(~out)
+            todo = undecided[~out[undecided]]
             if todo.size == 0:
                 break
             out[todo] = getattr(part, check)(q[todo])
@@ -318,7 +365,12 @@ class WorldCollision(BatchedCollisionCheck):
         """
         q = self._check(q)
         if self._parts:
-            return np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
+            maybe = np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
+            if self.sphere_filter is not None:
+                maybe &= np.concatenate([self.sphere_filter.classify(q[s : s + self.chunk])[0]
+                                         for s in range(0, q.shape[0], self.chunk)]
+                                        or [np.zeros(0, dtype=bool)])
+            return maybe
         if self.filter is None:
             return np.ones(q.shape[0], dtype=bool)
         return np.concatenate([

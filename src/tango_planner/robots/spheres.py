@@ -1,0 +1,666 @@
+"""Sphere-first world collision: a conservative sphere cover of the robot against a distance grid.
+
+The first test of :class:`~tango_planner.robots.world.WorldCollision`, before the capsule/box
+pre-filter and the exact coal narrow phase. It decides a configuration in both directions, and
+only where that is certain; the rest goes on to the exact check, so the answer is the exact
+checker's.
+
+Robot side (computed once per robot from its collision geometry, cached):
+
+* **Outer cover**: each movable collision geometry is covered by a few spheres in its joint's
+  frame. For a triangle mesh (coal ``BVHModel``, a surface) every triangle is assigned to one
+  sphere and the sphere's radius is the largest distance of the assigned triangles' vertices to
+  its centre: a ball is convex, so it contains each of its triangles, and the union contains the
+  whole surface *by construction* (no sampling, no trust in an external cover such as VAMP's
+  spherized URDFs, whose spheres do not all contain the meshes). Centres are spread along the
+  mesh's principal axis and refined by a few Lloyd steps on the triangle centroids; the count
+  (1 to ``max_spheres``) is the one of least total volume. A solid primitive (the Panda's finger
+  boxes) is covered through its bounding capsule: ``k`` spheres on the capsule's segment, each of
+  radius ``r + L / (2 k)``, contain the capsule and so the solid.
+* **Inner points**: up to ``max_points`` vertices of each mesh (farthest-point sampled) and the
+  corners of each box geometry. They lie on the robot's collision surface, so one of them strictly
+  inside a solid scene primitive means that the triangle (or the box) meets the primitive: coal
+  reports a collision.
+
+Scene side (computed once per scene, lazily): a regular grid of cells of side ``h`` over the
+region where the robot's spheres can be, storing per cell
+
+* ``lower``: a lower bound, valid at every point of the cell, of the distance to the nearest
+  obstacle: ``min_i sd_i(c) - h √3 / 2`` with ``c`` the cell centre and ``sd_i`` the signed
+  distance of a box, sphere or cylinder (exact formulas), or, for a mesh (a surface), the signed
+  distance of its bounding box (a lower bound of the distance to its triangles). A signed distance
+  is 1-Lipschitz, so ``sd(x) ≥ sd(c) - |x - c|``. Values are capped at ``d_max`` (cells farther
+  than ``d_max`` from every object's bounding box are never evaluated), which is still a lower
+  bound. Every sphere centre the robot can reach lies inside the grid (a bound on the chain's
+  reach), and the grid extends ``d_max`` beyond every object, so points that fall outside (a
+  prismatic chain) land in a border layer of value ``d_max``, a valid bound there.
+* ``upper``: an upper bound of the signed distance to the union of the *solid* primitives
+  (meshes excluded: they are surfaces), ``min_i sd_i(c) + h √3 / 2``.
+
+A configuration is **free** when every outer sphere ``(x, r)`` has ``lower(x) > r + margin``
+(the ball, hence the geometry it covers, is apart from every obstacle), and **in collision** when
+some inner point ``p`` has ``upper(p) < -margin`` (``p`` lies inside a solid primitive by more
+than the margin). Neither the float32 storage of the grid (errors ~1e-7 m, covered by an extra
+1e-6 m of slack) nor the round-off of the batched kinematics (~1e-15 m) comes near the 1 mm
+margin. Otherwise it is undecided and goes to the next stage.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from tango_planner.errors import ConfigError
+from tango_planner.robots.collision import _fit_capsule, _rotate_row, bounding_capsule
+from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
+
+if TYPE_CHECKING:
+    from tango_planner.robots.kinematics import SerialChainKinematics
+
+__all__ = [
+    "DEFAULT_CELL",
+    "DistanceGrid",
+    "RobotSpheres",
+    "SphereCover",
+    "SphereWorldFilter",
+    "cover_geometry",
+    "movable_spheres",
+    "signed_distance",
+]
+
+FloatArray = NDArray[np.float64]
+#: Side of a distance-grid cell in m.
+DEFAULT_CELL = 0.02
+#: Most cells of one distance grid (the cell side grows beyond it: coarser, still conservative).
+MAX_CELLS = 4_000_000
+#: Slack added to the grid's bounds in m (float32 storage, cell-assignment round-off).
+_GRID_SLACK = 1e-6
+#: Lloyd refinements of a mesh's sphere centres.
+_LLOYD_STEPS = 8
+
+
+@dataclass(frozen=True)
+class SphereCover:
+    """Spheres containing one collision geometry, and points on its surface (joint frame, m).
+
+    Attributes
+    ----------
+    centres : ndarray of shape (k, 3)
+        Sphere centres in the parent joint's frame.
+    radii : ndarray of shape (k,)
+        Radii in m; the union of the balls contains the geometry.
+    points : ndarray of shape (p, 3)
+        Points on the geometry's collision surface (may be empty).
+    """
+
+    centres: FloatArray
+    radii: FloatArray
+    points: FloatArray
+
+
+def _mesh_arrays(g: Any) -> tuple[FloatArray, NDArray[np.intp]]:
+    verts = np.asarray(g.vertices(), dtype=np.float64).reshape(-1, 3)
+    tris = np.array([[t[0], t[1], t[2]] for t in (g.tri_indices(i) for i in range(g.num_tris))],
+                    dtype=np.intp).reshape(-1, 3)
+    return verts, tris
+
+
+def _subdivide(tri_v: FloatArray, max_edge: float) -> FloatArray:
+    """Triangles ``(t, 3, 3)`` split at their longest edge's midpoint until every edge is at most
+    ``max_edge`` long (the same surface, as smaller triangles)."""
+    done = []
+    todo = tri_v
+    for _ in range(40):
+        e = np.linalg.norm(todo - np.roll(todo, -1, axis=1), axis=2)  # edge k: vertex k -> k+1
+        long = e.max(axis=1) > max_edge
+        done.append(todo[~long])
+        todo = todo[long]
+        if not len(todo):
+            break
+        k = np.argmax(e[long], axis=1)
+        a = todo[np.arange(len(todo)), k]
+        b = todo[np.arange(len(todo)), (k + 1) % 3]
+        c = todo[np.arange(len(todo)), (k + 2) % 3]
+        m = 0.5 * (a + b)
+        todo = np.concatenate([np.stack([a, m, c], axis=1), np.stack([m, b, c], axis=1)])
+    done.append(todo)
+    return np.concatenate(done)
+
+
+def _farthest_points(points: FloatArray, k: int) -> FloatArray:
+    """Up to ``k`` of ``points`` spread by farthest-point sampling (deterministic)."""
+    if len(points) <= k:
+        return points.copy()
+    chosen = [int(np.argmax(np.linalg.norm(points - points.mean(axis=0), axis=1)))]
+    d = np.linalg.norm(points - points[chosen[0]], axis=1)
+    for _ in range(k - 1):
+        i = int(np.argmax(d))
+        chosen.append(i)
+        d = np.minimum(d, np.linalg.norm(points - points[i], axis=1))
+    return points[chosen]
+
+
+def _triangle_cover(tri_v: FloatArray, axis_a: FloatArray, axis_b: FloatArray, k: int
+                    ) -> tuple[FloatArray, FloatArray]:
+    """At most ``k`` balls whose union contains every triangle of ``tri_v`` ``(t, 3, 3)``: each
+    triangle lies in one ball (a ball is convex, so it holds a triangle with its vertices)."""
+    used = tri_v.reshape(-1, 3)
+    cent = tri_v.mean(axis=1)
+    if k == 1:
+        centres = 0.5 * (used.min(axis=0) + used.max(axis=0))[None, :]
+    else:
+        s = (np.arange(k) + 0.5) / k
+        centres = axis_a[None, :] + s[:, None] * (axis_b - axis_a)[None, :]
+        for _ in range(_LLOYD_STEPS):
+            lab = np.argmin(np.linalg.norm(cent[:, None, :] - centres[None], axis=2), axis=1)
+            for j in range(k):
+                mine = tri_v[lab == j].reshape(-1, 3)
+                if len(mine):
+                    centres[j] = 0.5 * (mine.min(axis=0) + mine.max(axis=0))
+    # each triangle goes to the ball needing the least radius for it; radius = max over them
+    need = np.linalg.norm(tri_v[:, :, None, :] - centres[None, None], axis=3).max(axis=1)
+    lab = np.argmin(need, axis=1)
+    radii = np.zeros(len(centres))
+    np.maximum.at(radii, lab, need[np.arange(len(lab)), lab])
+    keep = np.bincount(lab, minlength=len(centres)) > 0
+    return centres[keep], radii[keep]
+
+
+def _capsule_spheres(a: FloatArray, b: FloatArray, r: float, k: int
+                     ) -> tuple[FloatArray, FloatArray]:
+    """``k`` balls on the segment ``a``–``b`` containing the capsule of radius ``r``."""
+    s = (np.arange(k) + 0.5) / k
+    centres = a[None, :] + s[:, None] * (b - a)[None, :]
+    return centres, np.full(k, r + 0.5 * float(np.linalg.norm(b - a)) / k)
+
+
+def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: int = 12
+                   ) -> SphereCover | None:
+    """The conservative :class:`SphereCover` of a pinocchio ``GeometryObject``.
+
+    Parameters
+    ----------
+    geometry_object : pinocchio.GeometryObject
+        A triangle mesh (``BVHModel*``) or a primitive with a bounding capsule.
+    max_spheres : int
+        Most spheres of the cover (≥ 1); the count of least total volume is kept.
+    max_points : int
+        Most surface points of a mesh (its vertices, farthest-point sampled).
+
+    Returns
+    -------
+    SphereCover or None
+        In the parent joint's frame; ``None`` for a geometry without a bounding capsule.
+
+    Raises
+    ------
+    ConfigError
+        ``max_spheres`` below 1.
+    """
+    import coal
+
+    if max_spheres < 1:
+        raise ConfigError(f"max_spheres must be >= 1, got {max_spheres}")
+    g = geometry_object.geometry
+    placement = geometry_object.placement
+    rot = np.asarray(placement.rotation, dtype=np.float64)
+    trans = np.asarray(placement.translation, dtype=np.float64)
+    best: tuple[float, FloatArray, FloatArray] | None = None
+    points = np.zeros((0, 3))
+    if isinstance(g, coal.BVHModelBase) and g.num_tris > 0:
+        verts, tris = _mesh_arrays(g)
+        verts = verts @ rot.T + trans
+        cap = _fit_capsule(verts[np.unique(tris)])
+        tri_v = verts[tris]
+        extent = float(np.linalg.norm(cap.b - cap.a)) + 2.0 * cap.radius
+        # long triangles split (same surface) so that small balls can each hold some
+        tri_v = _subdivide(tri_v, max(extent / (2.0 * max_spheres), 1e-3))
+        for k in range(1, max_spheres + 1):
+            c, r = _triangle_cover(tri_v, cap.a, cap.b, k)
+            vol = float(np.sum(r**3))
+            if best is None or vol < 0.85 * best[0]:  # one more sphere must pay for itself
+                best = (vol, c, r)
+        points = _farthest_points(np.unique(tri_v.reshape(-1, 3), axis=0), max_points)
+    else:
+        cap = bounding_capsule(geometry_object)
+        if cap is None:
+            return None
+        for k in range(1, max_spheres + 1):
+            c, r = _capsule_spheres(cap.a, cap.b, cap.radius, k)
+            vol = float(np.sum(r**3))
+            if best is None or vol < 0.85 * best[0]:
+                best = (vol, c, r)
+        if isinstance(g, coal.Box):
+            h = np.asarray(g.halfSide, dtype=np.float64)
+            corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
+            points = corners @ rot.T + trans
+    assert best is not None
+    return SphereCover(best[1], best[2], points)
+
+
+class _ChainPoints:
+    """Points fixed in the chain's joint frames, placed for batches of configurations."""
+
+    def __init__(self, kinematics: SerialChainKinematics, frame: NDArray[np.intp],
+                 local: FloatArray) -> None:
+        # rows grouped by frame (the caller sorts them); local points in the rotated frame F_i
+        self.kinematics = kinematics
+        self.n = len(frame)
+        self._groups: list[tuple[int, slice, FloatArray]] = []
+        for f in sorted(set(frame.tolist())):
+            idx = np.flatnonzero(frame == f)
+            self._groups.append((int(f), slice(int(idx[0]), int(idx[-1]) + 1), local[idx]))
+
+    def place(self, frames: list[Any], n: int) -> FloatArray:
+        """World positions ``(P, 3, n)`` from the chain's frames of one chunk."""
+        out = np.empty((self.n, 3, n))
+        for f, sl, local in self._groups:
+            if f == 0:
+                out[sl] = local[:, :, None]
+                continue
+            fr, fo = frames[f - 1]
+            for r in range(3):  # no BLAS product (see ChainCapsules.place)
+                out[sl, r] = _rotate_row(local, fr[r], n)
+                out[sl, r] += fo[r]
+        return out
+
+
+class RobotSpheres:
+    """The sphere covers and surface points of a robot's movable geometries, on its chain.
+
+    Parameters
+    ----------
+    kinematics : SerialChainKinematics
+        Chain of the reduced model.
+    model : pinocchio.Model
+        Reduced model (joint names).
+    geometry_objects : sequence of pinocchio.GeometryObject
+        The movable collision geometries.
+    max_spheres, max_points : int
+        See :func:`cover_geometry`.
+
+    Attributes
+    ----------
+    ok : bool
+        Whether every geometry has a cover on the chain (otherwise the filter is not used).
+    radii : ndarray of shape (S,)
+        Outer sphere radii in m.
+    reach : float
+        Upper bound of the distance of any sphere centre to the base origin, in m (``inf``
+        with a prismatic joint).
+    """
+
+    def __init__(self, kinematics: SerialChainKinematics, model: Any,
+                 geometry_objects: Sequence[Any], *, max_spheres: int = 6,
+                 max_points: int = 12) -> None:
+        self.kinematics = kinematics
+        chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
+        self.ok = True
+        s_frame: list[int] = []
+        s_local: list[FloatArray] = []
+        s_rad: list[float] = []
+        s_geom: list[int] = []
+        p_frame: list[int] = []
+        p_local: list[FloatArray] = []
+        for gi, obj in enumerate(geometry_objects):
+            joint = int(obj.parentJoint)
+            cover = cover_geometry(obj, max_spheres=max_spheres, max_points=max_points)
+            if cover is None or (joint != 0 and model.names[joint] not in chain_index):
+                self.ok = False
+                continue
+            if joint == 0:
+                f, r0 = 0, np.eye(3)
+            else:
+                ci = chain_index[model.names[joint]]
+                f = ci + 1
+                axis = kinematics.joints[ci].axis_frame
+                r0 = np.eye(3) if axis is None else axis
+            for c, r in zip(cover.centres, cover.radii, strict=True):
+                s_frame.append(f)
+                s_local.append(r0.T @ c)
+                s_rad.append(float(r))
+                s_geom.append(gi)
+            for p in cover.points:
+                p_frame.append(f)
+                p_local.append(r0.T @ p)
+        so = np.argsort(np.array(s_frame, dtype=np.intp), kind="stable")
+        po = np.argsort(np.array(p_frame, dtype=np.intp), kind="stable")
+        sf = np.array(s_frame, dtype=np.intp)[so]
+        self.local = np.array(s_local).reshape(-1, 3)[so]
+        self.radii = np.array(s_rad, dtype=np.float64)[so]
+        self.geometry = np.array(s_geom, dtype=np.intp)[so]
+        pf = np.array(p_frame, dtype=np.intp)[po]
+        self.points_local = np.array(p_local).reshape(-1, 3)[po]
+        self.n_geometries = len(geometry_objects)
+        #: rows of each geometry's spheres
+        self.spheres_of = [np.flatnonzero(self.geometry == g) for g in range(self.n_geometries)]
+        self._spheres = _ChainPoints(kinematics, sf, self.local)
+        self._points = _ChainPoints(kinematics, pf, self.points_local)
+        # reach: |F_i origin| <= sum of |C_j translation| for revolute chains
+        if any(j.kind != "revolute" for j in kinematics.joints):
+            self.reach = float("inf")
+        else:
+            acc = np.concatenate([[0.0], np.cumsum([np.linalg.norm(j.translation)
+                                                    for j in kinematics.joints])])
+            ext = acc[sf] + np.linalg.norm(self.local, axis=1) + self.radii
+            pext = acc[pf] + np.linalg.norm(self.points_local, axis=1)
+            self.reach = float(max(ext.max(initial=0.0), pext.max(initial=0.0)))
+
+    @property
+    def n_spheres(self) -> int:
+        """Number of outer spheres."""
+        return len(self.radii)
+
+    @property
+    def n_points(self) -> int:
+        """Number of inner (surface) points."""
+        return len(self.points_local)
+
+    def place(self, q: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Sphere centres ``(S, 3, n)`` and surface points ``(P, 3, n)`` in the base frame."""
+        n = q.shape[0]
+        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
+        return self._spheres.place(frames, n), self._points.place(frames, n)
+
+    def place_spheres(self, q: FloatArray) -> FloatArray:
+        """Sphere centres ``(S, 3, n)`` in the base frame."""
+        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
+        return self._spheres.place(frames, q.shape[0])
+
+    def place_points(self, q: FloatArray) -> FloatArray:
+        """Surface points ``(P, 3, n)`` in the base frame."""
+        frames = self.kinematics.frames(np.ascontiguousarray(q.T))
+        return self._points.place(frames, q.shape[0])
+
+
+def movable_spheres(robot_collision: Any) -> RobotSpheres | None:
+    """The :class:`RobotSpheres` of a robot's movable geometries, computed once per collision
+    model (cached on it); ``None`` without a kinematic chain or when a geometry has no cover."""
+    cached = getattr(robot_collision, "_movable_spheres", False)
+    if cached is not False:
+        return cached  # type: ignore[no-any-return]
+    kin = robot_collision.kinematics
+    out: RobotSpheres | None = None
+    if kin is not None:
+        geoms = [g for g in robot_collision.geom_model.geometryObjects if int(g.parentJoint) != 0]
+        spheres = RobotSpheres(kin, robot_collision.model, geoms)
+        out = spheres if spheres.ok and spheres.n_spheres else None
+    robot_collision._movable_spheres = out
+    return out
+
+
+def signed_distance(obj: SceneObject, points: FloatArray) -> tuple[FloatArray, bool]:
+    """Signed distance (or a lower bound of it) of base-frame ``points`` ``(m, 3)`` to ``obj``.
+
+    Returns
+    -------
+    distance : ndarray of shape (m,)
+        Exact signed distance of a solid box, sphere or cylinder (negative inside); for a mesh,
+        the signed distance of its bounding box (≤ the distance to its triangles).
+    solid : bool
+        Whether the value is the exact signed distance of a solid (usable as an upper bound).
+
+    Raises
+    ------
+    ConfigError
+        An object type without a distance here.
+    """
+    local = (points - obj.pose.position) @ obj.pose.rotation  # R^T (p - t), row-wise
+    if isinstance(obj, Sphere):
+        return np.linalg.norm(local, axis=1) - obj.radius, True
+    if isinstance(obj, Cylinder):
+        dr = np.hypot(local[:, 0], local[:, 1]) - obj.radius
+        dz = np.abs(local[:, 2]) - 0.5 * obj.length
+        return (np.minimum(np.maximum(dr, dz), 0.0)
+                + np.hypot(np.maximum(dr, 0.0), np.maximum(dz, 0.0))), True
+    if isinstance(obj, (Box, Mesh)):
+        centre, half = obj.local_box()
+        d = np.abs(local - centre) - half
+        out = np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+        return out, isinstance(obj, Box)
+    raise ConfigError(f"{obj.label}: no signed distance for {type(obj).__name__}")
+
+
+class DistanceGrid:
+    """Cell-wise bounds of the distance to a scene's obstacles (see the module notes).
+
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles (base frame).
+    reach : float
+        Radius about the base origin that contains every query point (``inf``: no bound).
+    d_max : float
+        Cap of the stored distances in m (> 0): the largest lower bound the grid can certify.
+    cell : float
+        Side of a cell in m (> 0); grown when the grid would exceed :data:`MAX_CELLS`.
+
+    Attributes
+    ----------
+    lower : ndarray of float32 of shape (nx + 2, ny + 2, nz + 2)
+        Lower bounds of the distance to the obstacles over each cell (border layer included).
+    upper : ndarray of float32, same shape, or None
+        Upper bounds of the signed distance to the solid primitives (``None``: no solid).
+    """
+
+    def __init__(self, scene: Scene, *, reach: float, d_max: float,
+                 cell: float = DEFAULT_CELL) -> None:
+        if not (d_max > 0.0 and cell > 0.0):
+            raise ConfigError(f"d_max and cell must be > 0, got {d_max}, {cell}")
+        boxes = np.array([o.aabb() for o in scene.objects]).reshape(-1, 2, 3)
+        lo = boxes[:, 0].min(axis=0) - d_max - cell
+        hi = boxes[:, 1].max(axis=0) + d_max + cell
+        if np.isfinite(reach):
+            lo = np.maximum(lo, -reach - cell)
+            hi = np.minimum(hi, reach + cell)
+        hi = np.maximum(hi, lo + cell)
+        ext = hi - lo
+        if float(np.prod(np.ceil(ext / cell))) > MAX_CELLS:
+            cell = float((np.prod(ext) / MAX_CELLS) ** (1.0 / 3.0)) * 1.01
+        dims = np.maximum(np.ceil(ext / cell).astype(np.intp), 1)
+        self.cell = float(cell)
+        self.origin = lo
+        self.dims = dims
+        self.d_max = float(d_max)
+        half_diag = 0.5 * np.sqrt(3.0) * self.cell
+        # distances at the cell centres, capped at d_max (cells beyond every object's box + d_max
+        # keep the cap, a valid lower bound there)
+        dist = np.full(tuple(dims), self.d_max)
+        solid = np.full(tuple(dims), np.inf)
+        any_solid = False
+        axes = [lo[a] + (np.arange(dims[a]) + 0.5) * self.cell for a in range(3)]
+        for obj, bb in zip(scene.objects, boxes, strict=True):
+            i0 = np.clip(np.floor((bb[0] - d_max - lo) / self.cell).astype(np.intp), 0, dims)
+            i1 = np.clip(np.ceil((bb[1] + d_max - lo) / self.cell).astype(np.intp) + 1, 0, dims)
+            if np.any(i1 <= i0):
+                continue
+            sub = [axes[a][i0[a]:i1[a]] for a in range(3)]
+            pts = np.stack(np.meshgrid(*sub, indexing="ij"), axis=-1).reshape(-1, 3)
+            d, is_solid = signed_distance(obj, pts)
+            d = d.reshape(tuple(i1 - i0))
+            sl = tuple(slice(int(i0[a]), int(i1[a])) for a in range(3))
+            np.minimum(dist[sl], d, out=dist[sl])
+            if is_solid:
+                any_solid = True
+                np.minimum(solid[sl], d, out=solid[sl])
+        shape = tuple(dims + 2)
+        self.lower = np.full(shape, self.d_max, dtype=np.float32)  # border: beyond every box
+        self.lower[1:-1, 1:-1, 1:-1] = dist - half_diag - _GRID_SLACK
+        self.upper: NDArray[np.float32] | None = None
+        if any_solid:
+            self.upper = np.full(shape, np.inf, dtype=np.float32)
+            self.upper[1:-1, 1:-1, 1:-1] = solid + half_diag + _GRID_SLACK
+        self._strides = np.array([shape[1] * shape[2], shape[2], 1], dtype=np.intp)
+        self._inv = 1.0 / self.cell
+        self._shift = 1.0 - self.origin * self._inv  # index = floor(x / h - lo / h + 1)
+        self._top = (dims + 1).astype(np.float64)
+
+    @property
+    def nbytes(self) -> int:
+        """Memory of the grids in bytes."""
+        return int(self.lower.nbytes + (0 if self.upper is None else self.upper.nbytes))
+
+    def _flat(self, x: FloatArray) -> NDArray[np.intp]:
+        """Flat cell indices of points ``x`` ``(P, 3, n)`` (clipped into the border)."""
+        idx = np.zeros((x.shape[0], x.shape[2]), dtype=np.intp)
+        for a in range(3):
+            f = x[:, a] * self._inv
+            f += self._shift[a]
+            np.clip(f, 0.0, self._top[a], out=f)
+            ia = f.astype(np.intp)
+            if self._strides[a] != 1:
+                ia *= self._strides[a]
+            idx += ia
+        return idx
+
+    def lower_bound(self, x: FloatArray) -> NDArray[np.float32]:
+        """Lower bounds ``(P, n)`` of the distance to the obstacles at points ``(P, 3, n)``."""
+        return self.lower.ravel()[self._flat(x)]
+
+    def upper_bound(self, x: FloatArray) -> NDArray[np.float32]:
+        """Upper bounds ``(P, n)`` of the signed distance to the solids (``inf``: none)."""
+        if self.upper is None:
+            return np.full((x.shape[0], x.shape[2]), np.inf, dtype=np.float32)
+        return self.upper.ravel()[self._flat(x)]
+
+
+class SphereWorldFilter:
+    """Three-way sphere test of configurations against a scene (see the module notes).
+
+    Parameters
+    ----------
+    spheres : RobotSpheres
+        The robot's movable covers (``spheres.ok`` must hold).
+    scene : Scene
+        The obstacles (base frame); every object type needs a :func:`signed_distance`.
+    margin : float
+        Clearance in m (≥ 0) both tests keep from the bounds.
+    cell : float
+        Grid cell side in m.
+
+    The grid is built on the first call (a scene that is never checked costs nothing).
+    """
+
+    def __init__(self, spheres: RobotSpheres, scene: Scene, *, margin: float,
+                 cell: float = DEFAULT_CELL) -> None:
+        for obj in scene.objects:
+            if not isinstance(obj, (Box, Sphere, Cylinder, Mesh)):
+                raise ConfigError(f"{obj.label}: no signed distance for {type(obj).__name__}")
+        self.spheres = spheres
+        self.scene = scene
+        self.margin = float(margin)
+        self.cell = float(cell)
+        self._need = (spheres.radii + self.margin).astype(np.float32)[:, None]
+        self._grid: DistanceGrid | None = None
+
+    @property
+    def grid(self) -> DistanceGrid:
+        """The scene's distance grid (built on first use)."""
+        if self._grid is None:
+            d_max = float(self.spheres.radii.max(initial=0.0)) + self.margin + 2.0 * self.cell
+            self._grid = DistanceGrid(self.scene, reach=self.spheres.reach, d_max=d_max,
+                                      cell=self.cell)
+        return self._grid
+
+    def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+        """``(maybe, sure)`` flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``.
+
+        ``maybe`` is ``False`` only where the configuration is certainly free; ``sure`` is
+        ``True`` only where it is certainly in collision (``sure`` implies ``maybe``).
+        """
+        n = q.shape[0]
+        sure = np.zeros(n, dtype=bool)
+        if n == 0 or not self.scene.objects:
+            return np.zeros(n, dtype=bool), sure
+        grid = self.grid
+        x = self.spheres.place_spheres(q)
+        maybe: NDArray[np.bool_] = np.any(grid.lower_bound(x) <= self._need, axis=0)
+        if grid.upper is not None and self.spheres.n_points and maybe.any():
+            idx = np.flatnonzero(maybe)
+            p = self.spheres.place_points(q[idx])
+            sure[idx] = np.any(grid.upper_bound(p) < -self.margin, axis=0)
+        return maybe, sure
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)``: ``False`` only where certainly free."""
+        return self.classify(q)[0]
+
+    def classify_geometries(self, q: FloatArray
+                            ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+        """``(near, sure)``: ``near[g, i]`` is ``False`` only where movable geometry ``g``
+        (in the order given to :class:`RobotSpheres`) is certainly apart from every object at
+        configuration ``i``, shape ``(G, n)``; ``sure`` as in :meth:`classify`."""
+        n = q.shape[0]
+        sp = self.spheres
+        near_s = np.zeros((sp.n_spheres, n), dtype=bool)
+        sure = np.zeros(n, dtype=bool)
+        if n and self.scene.objects:
+            grid = self.grid
+            near_s = grid.lower_bound(sp.place_spheres(q)) <= self._need
+            maybe = near_s.any(axis=0)
+            if grid.upper is not None and sp.n_points and maybe.any():
+                idx = np.flatnonzero(maybe)
+                p = sp.place_points(q[idx])
+                sure[idx] = np.any(grid.upper_bound(p) < -self.margin, axis=0)
+        near = np.zeros((sp.n_geometries, n), dtype=bool)
+        for g, rows in enumerate(sp.spheres_of):
+            if rows.size:
+                near[g] = near_s[rows].any(axis=0)
+        return near, sure
+
+
+class SphereFirstFilter:
+    """The sphere test, then an optional conservative filter on what it leaves undecided.
+
+    Parameters
+    ----------
+    spheres : SphereWorldFilter
+        The first, three-way test.
+    then : object with ``maybe_colliding(q)``, optional
+        A second conservative filter (the world's capsule/box filter), run only on the
+        configurations the spheres leave undecided.
+    """
+
+    def __init__(self, spheres: SphereWorldFilter, then: Any = None) -> None:
+        self.spheres = spheres
+        self.then = then
+
+    def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+        """``(maybe, sure)`` flags ``(n,)`` (see :meth:`SphereWorldFilter.classify`)."""
+        maybe, sure = self.spheres.classify(q)
+        if self.then is not None:
+            idx = np.flatnonzero(maybe & ~sure)
+            if idx.size:
+                maybe[idx] = self.then.maybe_colliding(q[idx])
+        return maybe, sure
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)``: ``False`` only where certainly free."""
+        maybe, sure = self.classify(q)
+        return maybe | sure
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None:
+        """``(sure, rows, pairs)`` of one chunk: the configurations the spheres prove in
+        collision, and for the undecided ones the (configuration, pair) entries of the second
+        filter whose robot geometry the spheres do not prove apart (``None`` without a second
+        filter that names pairs)."""
+        names = getattr(self.then, "pair_candidates", None)
+        if names is None:
+            return None
+        near, sure = self.spheres.classify_geometries(q)
+        idx = np.flatnonzero(near.any(axis=0) & ~sure)
+        empty = np.zeros(0, dtype=np.intp)
+        if idx.size == 0:
+            return sure, empty, empty
+        got = names(q[idx])
+        if got is None:
+            return None
+        _, rows, pairs = got
+        n_w = len(self.spheres.scene.objects)
+        keep = near[pairs // n_w, idx[rows]]
+        return sure, idx[rows[keep]], pairs[keep]
