@@ -44,6 +44,7 @@ default ``margin`` of 1 mm, which also absorbs the narrow phase's tolerances.
 
 from __future__ import annotations
 
+import itertools
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -703,7 +704,7 @@ class BatchedCollisionCheck:
             cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
             bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
             row_list, pair_list = rows.tolist(), pairs.tolist()
-            for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+            for a, b in itertools.pairwise(bounds):
                 r = row_list[a]
                 if hit[r]:
                     continue

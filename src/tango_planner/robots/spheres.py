@@ -226,11 +226,11 @@ def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: in
                 best = (vol, c, r)
         points = _farthest_points(np.unique(tri_v.reshape(-1, 3), axis=0), max_points)
     else:
-        cap = bounding_capsule(geometry_object)
-        if cap is None:
+        bound = bounding_capsule(geometry_object)
+        if bound is None:
             return None
         for k in range(1, max_spheres + 1):
-            c, r = _capsule_spheres(cap.a, cap.b, cap.radius, k)
+            c, r = _capsule_spheres(bound.a, bound.b, bound.radius, k)
             vol = float(np.sum(r**3))
             if best is None or vol < 0.85 * best[0]:
                 best = (vol, c, r)
@@ -380,9 +380,9 @@ class RobotSpheres:
 def movable_spheres(robot_collision: Any) -> RobotSpheres | None:
     """The :class:`RobotSpheres` of a robot's movable geometries, computed once per collision
     model (cached on it); ``None`` without a kinematic chain or when a geometry has no cover."""
-    cached = getattr(robot_collision, "_movable_spheres", False)
-    if cached is not False:
-        return cached  # type: ignore[no-any-return]
+    if hasattr(robot_collision, "_movable_spheres"):
+        cached: RobotSpheres | None = robot_collision._movable_spheres
+        return cached
     kin = robot_collision.kinematics
     out: RobotSpheres | None = None
     if kin is not None:

@@ -264,7 +264,7 @@ class WorldCollision(BatchedCollisionCheck):
                        names[p.second].removeprefix(WORLD_PREFIX))
                       for p in geom.collisionPairs)
         kin = robot_collision.kinematics
-        pre_filter: _WorldFilter | None = None
+        pre_filter: _WorldFilter | SphereFirstFilter | None = None
         if kin is not None and n_attached == 0:  # attached shapes have no capsule: no filter
             filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
                                 scene, margin)
