@@ -46,6 +46,7 @@ from __future__ import annotations
 
 import itertools
 import threading
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
@@ -521,6 +522,21 @@ class _PreFilter(Protocol):
         ...
 
 
+def _no_cached_guess(gdata: Any) -> None:
+    """Make every collision request of ``gdata`` start GJK from coal's default guess.
+
+    pinocchio's ``GeometryData`` enables coal's cached GJK guess: each pair's narrow phase
+    starts from the previous call's result, so the answer at a contact within a few µm
+    (a penetration of 1.7 µm, seen) depended on which configurations that scratch had checked
+    before. Without the cache the answer is a function of the configuration alone (equal for
+    the pool, the loop and the per-pair path, whatever the batch, chunk or thread count).
+    """
+    with warnings.catch_warnings():  # the flag is deprecated in coal 3, and still read
+        warnings.simplefilter("ignore", DeprecationWarning)
+        for req in gdata.collisionRequests:
+            req.enable_cached_gjk_guess = False
+
+
 @dataclass
 class _Scratch:
     """One thread's pinocchio scratch: the pool of the parallel check, Data and GeometryData."""
@@ -592,6 +608,8 @@ class BatchedCollisionCheck:
             scratch = _Scratch(pool=pin.GeometryPool(self.model, self.geom_model, self.n_threads),
                                data=self.model.createData(),
                                gdata=pin.GeometryData(self.geom_model))
+            for gdata in [scratch.gdata, *scratch.pool.getGeometryDatas()]:
+                _no_cached_guess(gdata)
             self._local.scratch = scratch
         return scratch
 

@@ -74,13 +74,17 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 #: Side of a distance-grid cell in m.
-DEFAULT_CELL = 0.02
+DEFAULT_CELL = 0.015
 #: Most cells of one distance grid (the cell side grows beyond it: coarser, still conservative).
 MAX_CELLS = 4_000_000
 #: Slack added to the grid's bounds in m (float32 storage, cell-assignment round-off).
 _GRID_SLACK = 1e-6
 #: Lloyd refinements of a mesh's sphere centres.
-_LLOYD_STEPS = 8
+_LLOYD_STEPS = 12
+#: The cover kept is the smallest whose union's volume is within this fraction of the least.
+VOLUME_GAIN = 0.8
+#: Lattice points per axis counting a cover's union volume.
+_VOLUME_LATTICE = 24
 
 
 @dataclass(frozen=True)
@@ -144,8 +148,7 @@ def _farthest_points(points: FloatArray, k: int) -> FloatArray:
     return points[chosen]
 
 
-def _triangle_cover(tri_v: FloatArray, axis_a: FloatArray, axis_b: FloatArray, k: int
-                    ) -> tuple[FloatArray, FloatArray]:
+def _triangle_cover(tri_v: FloatArray, k: int) -> tuple[FloatArray, FloatArray]:
     """At most ``k`` balls whose union contains every triangle of ``tri_v`` ``(t, 3, 3)``: each
     triangle lies in one ball (a ball is convex, so it holds a triangle with its vertices)."""
     used = tri_v.reshape(-1, 3)
@@ -153,8 +156,9 @@ def _triangle_cover(tri_v: FloatArray, axis_a: FloatArray, axis_b: FloatArray, k
     if k == 1:
         centres = 0.5 * (used.min(axis=0) + used.max(axis=0))[None, :]
     else:
-        s = (np.arange(k) + 0.5) / k
-        centres = axis_a[None, :] + s[:, None] * (axis_b - axis_a)[None, :]
+        # k-means-like on the triangle centroids (farthest-point start), centres moved to the
+        # middle of their triangles' bounding box (a small enclosing ball's centre)
+        centres = _farthest_points(cent, k)
         for _ in range(_LLOYD_STEPS):
             lab = np.argmin(np.linalg.norm(cent[:, None, :] - centres[None], axis=2), axis=1)
             for j in range(k):
@@ -178,7 +182,7 @@ def _capsule_spheres(a: FloatArray, b: FloatArray, r: float, k: int
     return centres, np.full(k, r + 0.5 * float(np.linalg.norm(b - a)) / k)
 
 
-def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: int = 12
+def cover_geometry(geometry_object: Any, *, max_spheres: int = 8, max_points: int = 12
                    ) -> SphereCover | None:
     """The conservative :class:`SphereCover` of a pinocchio ``GeometryObject``.
 
@@ -209,7 +213,7 @@ def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: in
     placement = geometry_object.placement
     rot = np.asarray(placement.rotation, dtype=np.float64)
     trans = np.asarray(placement.translation, dtype=np.float64)
-    best: tuple[float, FloatArray, FloatArray] | None = None
+    covers: list[tuple[FloatArray, FloatArray]] = []
     points = np.zeros((0, 3))
     if isinstance(g, coal.BVHModelBase) and g.num_tris > 0:
         verts, tris = _mesh_arrays(g)
@@ -219,27 +223,38 @@ def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: in
         extent = float(np.linalg.norm(cap.b - cap.a)) + 2.0 * cap.radius
         # long triangles split (same surface) so that small balls can each hold some
         tri_v = _subdivide(tri_v, max(extent / (2.0 * max_spheres), 1e-3))
-        for k in range(1, max_spheres + 1):
-            c, r = _triangle_cover(tri_v, cap.a, cap.b, k)
-            vol = float(np.sum(r**3))
-            if best is None or vol < 0.85 * best[0]:  # one more sphere must pay for itself
-                best = (vol, c, r)
+        covers = [_triangle_cover(tri_v, k) for k in range(1, max_spheres + 1)]
         points = _farthest_points(np.unique(tri_v.reshape(-1, 3), axis=0), max_points)
     else:
         bound = bounding_capsule(geometry_object)
         if bound is None:
             return None
-        for k in range(1, max_spheres + 1):
-            c, r = _capsule_spheres(bound.a, bound.b, bound.radius, k)
-            vol = float(np.sum(r**3))
-            if best is None or vol < 0.85 * best[0]:
-                best = (vol, c, r)
+        covers = [_capsule_spheres(bound.a, bound.b, bound.radius, k)
+                  for k in range(1, max_spheres + 1)]
         if isinstance(g, coal.Box):
             h = np.asarray(g.halfSide, dtype=np.float64)
             corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
             points = corners @ rot.T + trans
-    assert best is not None
-    return SphereCover(best[1], best[2], points)
+    best = _least_cover(covers)
+    return SphereCover(best[0], best[1], points)
+
+
+def _least_cover(covers: Sequence[tuple[FloatArray, FloatArray]]
+                 ) -> tuple[FloatArray, FloatArray]:
+    """The cover with the fewest spheres whose union's volume is within
+    :data:`VOLUME_GAIN` of the least (volumes counted on one lattice of points)."""
+    lo = np.min([(c - r[:, None]).min(axis=0) for c, r in covers], axis=0)
+    hi = np.max([(c + r[:, None]).max(axis=0) for c, r in covers], axis=0)
+    axes = [np.linspace(lo[a], hi[a], _VOLUME_LATTICE) for a in range(3)]
+    pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    vols = []
+    for c, r in covers:
+        inside = np.zeros(len(pts), dtype=bool)
+        for ci, ri in zip(c, r, strict=True):
+            inside |= np.sum((pts - ci) ** 2, axis=1) <= ri * ri
+        vols.append(int(inside.sum()))
+    least = min(vols)
+    return next(cv for cv, v in zip(covers, vols, strict=True) if v <= least / VOLUME_GAIN)
 
 
 class _ChainPoints:
@@ -295,7 +310,7 @@ class RobotSpheres:
     """
 
     def __init__(self, kinematics: SerialChainKinematics, model: Any,
-                 geometry_objects: Sequence[Any], *, max_spheres: int = 6,
+                 geometry_objects: Sequence[Any], *, max_spheres: int = 8,
                  max_points: int = 12) -> None:
         self.kinematics = kinematics
         chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}

@@ -1,0 +1,262 @@
+"""Sphere-first world collision: the covers contain the geometry, the grid bounds hold, and the
+answers equal the exact coal checker's on random and near-contact configurations."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tango_planner.robots import get_robot
+from tango_planner.robots.spheres import (
+    DistanceGrid,
+    RobotSpheres,
+    SphereWorldFilter,
+    cover_geometry,
+    movable_spheres,
+    signed_distance,
+)
+from tango_planner.scenes import (
+    AttachedObject,
+    Box,
+    Cylinder,
+    Mesh,
+    Pose,
+    Scene,
+    Sphere,
+    load_scene,
+)
+
+MBM = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
+TETRA_V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+Q45Y = [0.0, 0.3826834323650898, 0.0, 0.9238795325112867]
+
+
+@pytest.fixture(scope="module")
+def panda7():
+    return get_robot("panda7")
+
+
+def _mixed() -> Scene:
+    return Scene((
+        Box("block", pose=Pose([0.5, 0.0, 0.3], Q45Y), size=[0.1, 0.4, 0.2]),
+        Box("plate", pose=Pose([0.0, -0.45, 0.5]), size=[0.6, 0.02, 0.6]),  # thin
+        Cylinder("post", pose=Pose([0.0, 0.5, 0.4], [0.7071067811865476, 0, 0,
+                                                     0.7071067811865476]),
+                 radius=0.05, length=0.5),
+        Sphere("ball", pose=Pose([-0.4, -0.3, 0.6]), radius=0.12),
+        Mesh("tetra", pose=Pose([0.3, -0.5, 0.2]), vertices=TETRA_V, faces=TETRA_F,
+             scale=[0.3, 0.3, 0.3]),
+    ), name="mixed")
+
+
+def _surface_samples(geometry_object, rng, per_triangle=6):
+    """Points on a geometry in its joint frame: random points of every triangle of a mesh, or
+    random points of a box's solid (and its corners)."""
+    import coal
+
+    g = geometry_object.geometry
+    rot = np.asarray(geometry_object.placement.rotation)
+    trans = np.asarray(geometry_object.placement.translation)
+    if isinstance(g, coal.BVHModelBase):
+        v = np.asarray(g.vertices())
+        t = np.array([[g.tri_indices(i)[j] for j in range(3)] for i in range(g.num_tris)])
+        w = rng.dirichlet(np.ones(3), size=(len(t), per_triangle))  # (t, k, 3)
+        pts = np.einsum("tkj,tjc->tkc", w, v[t]).reshape(-1, 3)
+        pts = np.vstack([pts, v])
+    else:
+        h = np.asarray(g.halfSide)
+        corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
+        pts = np.vstack([corners, rng.uniform(-h, h, size=(200, 3))])
+    return pts @ rot.T + trans
+
+
+def test_covers_contain_every_link(panda7):
+    """Each sphere cover holds the whole collision surface (triangles sampled inside, corners)."""
+    import coal
+
+    rng = np.random.default_rng(0)
+    probe = coal.Sphere(1e-9)
+    n_mesh = 0
+    for go in panda7.collision.geom_model.geometryObjects:
+        cover = cover_geometry(go)
+        assert cover is not None
+        pts = _surface_samples(go, rng)
+        d = np.linalg.norm(pts[:, None, :] - cover.centres[None], axis=2) - cover.radii[None]
+        assert np.all(d.min(axis=1) <= 1e-12), go.name
+        # and it is a real cover, not one huge ball: every sphere is smaller than the link
+        extent = np.linalg.norm(pts.max(axis=0) - pts.min(axis=0))
+        assert cover.radii.max() <= 0.75 * extent, go.name
+        # the inner points are on the collision surface (coal's distance to it is ~0)
+        assert len(cover.points) > 0
+        place = coal.Transform3s(np.asarray(go.placement.rotation),
+                                 np.asarray(go.placement.translation))
+        for p in cover.points:
+            res = coal.DistanceResult()
+            d = coal.distance(probe, coal.Transform3s(np.eye(3), p), go.geometry, place,
+                              coal.DistanceRequest(), res)
+            assert abs(d) < 1e-7, go.name
+        if len(cover.radii) > 1:
+            n_mesh += 1
+    assert n_mesh >= 5  # the link meshes get several spheres
+
+
+def test_signed_distances_against_coal():
+    import coal
+
+    rng = np.random.default_rng(1)
+    objs = _mixed().objects
+    probe = coal.Sphere(1e-9)
+    pts = rng.uniform([-0.8, -0.8, -0.2], [0.8, 0.8, 1.0], size=(400, 3))
+    for obj in objs:
+        sd, solid = signed_distance(obj, pts)
+        tf = coal.Transform3s(obj.pose.rotation, np.asarray(obj.pose.position))
+        g = obj.coal_geometry()
+        for p, d in zip(pts[:80], sd[:80], strict=True):
+            req, res = coal.DistanceRequest(), coal.DistanceResult()
+            true = coal.distance(probe, coal.Transform3s(np.eye(3), p), g, tf, req, res)
+            if solid and true > 1e-6:
+                assert d == pytest.approx(true, rel=1e-6, abs=1e-6), obj.name
+            elif solid:
+                assert d <= 1e-9, obj.name  # inside or on: not positive
+            else:  # a mesh: the bounding box gives a lower bound of the surface distance
+                assert d <= true + 1e-8, obj.name  # (coal subtracts the probe radius)
+        assert solid == (not isinstance(obj, Mesh))
+
+
+def test_grid_bounds_hold_at_random_points():
+    scene = _mixed()
+    rng = np.random.default_rng(2)
+    grid = DistanceGrid(scene, reach=1.5, d_max=0.2, cell=0.02)
+    pts = rng.uniform([-1.0, -1.0, -0.4], [1.0, 1.0, 1.2], size=(20_000, 3))
+    true = np.min([signed_distance(o, pts)[0] for o in scene.objects], axis=0)
+    solid = np.min([signed_distance(o, pts)[0] for o in scene.objects
+                    if not isinstance(o, Mesh)], axis=0)
+    x = pts.T[None]  # (1, 3, n)
+    lower = grid.lower_bound(x)[0].astype(np.float64)
+    upper = grid.upper_bound(x)[0].astype(np.float64)
+    assert np.all(lower <= true + 1e-9)
+    assert np.all(upper >= solid - 1e-9)
+    near = true < 0.15
+    assert np.median(true[near] - lower[near]) < 0.03  # and tight: about a cell
+    # points far outside the grid land on the border (value d_max, still a lower bound)
+    far = np.array([[[5.0], [5.0], [5.0]]])
+    assert grid.lower_bound(far)[0, 0] == pytest.approx(0.2)
+
+
+def _near_contact(world, lo, hi, rng, n_pairs=80, iters=16):
+    """Configurations within ~5e-5 rad of a contact (bisection between free and colliding)."""
+    q = rng.uniform(lo, hi, size=(1500, lo.size))
+    hit = world.in_collision_exact(q)
+    a = q[~hit][rng.integers(0, int((~hit).sum()), n_pairs)]
+    b = q[hit][rng.integers(0, int(hit.sum()), n_pairs)]
+    for _ in range(iters):
+        m = 0.5 * (a + b)
+        c = world.in_collision_exact(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    return np.vstack([a, b])
+
+
+@pytest.mark.parametrize("name", ["mixed", "bookshelf_small", "cage", "table_pick"])
+def test_sphere_first_equals_the_exact_check(panda7, name):
+    scene = _mixed() if name == "mixed" else load_scene(MBM / name / "scene0001.yaml")
+    world = panda7.with_scene(scene).world
+    assert world.sphere_filter is not None
+    rng = np.random.default_rng(3)
+    q_rand = rng.uniform(panda7.lower, panda7.upper, size=(3000, 7))
+    q_near = _near_contact(world, panda7.lower, panda7.upper, rng)
+    for q in (q_rand, q_near):
+        exact = world.in_collision_exact(q)
+        assert exact.any() and (~exact).any()
+        maybe, sure = world.sphere_filter.classify(q)
+        assert not np.any(exact & ~maybe), "the spheres hid a collision"
+        assert not np.any(sure & ~exact), "the spheres invented a collision"
+        np.testing.assert_array_equal(world.in_collision(q), exact)
+    np.testing.assert_array_equal(world.in_collision_loop(q_near[:120]),
+                                  world.in_collision_exact(q_near[:120]))
+    # the spheres decide most random configurations alone
+    maybe, sure = world.sphere_filter.classify(q_rand)
+    assert np.mean(~maybe | sure) > 0.5
+
+
+def test_sure_collisions_are_found_on_deep_contacts(panda7):
+    """A link deep inside a large box: the surface points prove it without coal."""
+    scene = Scene((Box("slab", pose=Pose([0.0, 0.0, 0.9]), size=[1.2, 1.2, 0.3]),))
+    world = panda7.with_scene(scene).world
+    q = np.random.default_rng(4).uniform(panda7.lower, panda7.upper, size=(2000, 7))
+    exact = world.in_collision_exact(q)
+    _, sure = world.sphere_filter.classify(q)
+    assert sure.sum() > 0.3 * exact.sum() and not np.any(sure & ~exact)
+
+
+def test_large_scene_sphere_test_and_blocks_agree(panda7):
+    """More objects than one geometry block: one grid for the whole scene, blocks exact."""
+    from tango_planner.robots.world import WORLD_BLOCK
+
+    rng = np.random.default_rng(6)
+    centres = rng.uniform([-0.8, -0.8, 0.0], [0.8, 0.8, 1.0], size=(WORLD_BLOCK + 40, 3))
+    scene = Scene(tuple(Sphere(f"s{i}", pose=Pose(c), radius=0.03)
+                        for i, c in enumerate(centres)))
+    world = panda7.with_scene(scene).world
+    assert world._parts and world.sphere_filter is not None
+    q = rng.uniform(panda7.lower, panda7.upper, size=(400, 7))
+    exact = world.in_collision_exact(q)
+    assert exact.any() and (~exact).any()
+    np.testing.assert_array_equal(world.in_collision(q), exact)
+    assert not np.any(exact & ~world.maybe_colliding(q))
+
+
+def test_self_collision_pair_path_equals_the_pool(panda7):
+    """One thread: only the capsules' candidate pairs go to coal; same answer as the pool."""
+    from tango_planner.robots.collision import PinocchioCollision
+
+    coll = panda7.collision
+    rng = np.random.default_rng(7)
+    q = rng.uniform(panda7.lower, panda7.upper, size=(3000, 7))
+    pool = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                              n_threads=2)
+    exact = coll.in_collision_exact(q)
+    a, b = q[~exact][:60], q[exact][:60]
+    for _ in range(16):  # near-contact self configurations
+        m = 0.5 * (a + b)
+        c = coll.in_collision_exact(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    q = np.vstack([q, a, b])
+    exact = coll.in_collision_exact(q)
+    assert coll.n_threads == 1
+    np.testing.assert_array_equal(coll.in_collision(q), exact)
+    np.testing.assert_array_equal(pool.in_collision(q), exact)
+    np.testing.assert_array_equal(coll.in_collision_loop(q[-120:]), exact[-120:])
+
+
+def test_spheres_are_cached_and_off_with_attached_objects(panda7):
+    coll = panda7.collision
+    assert movable_spheres(coll) is movable_spheres(coll)
+    rs = movable_spheres(coll)
+    assert isinstance(rs, RobotSpheres) and rs.n_spheres >= 16 and np.isfinite(rs.reach)
+    att = AttachedObject(link="panda_hand", objects=(Box("cup", size=[0.05, 0.05, 0.1],
+                                                         pose=Pose([0, 0, 0.1])),),
+                         touch_links=("panda_hand", "panda_leftfinger", "panda_rightfinger"))
+    scene = Scene((Box("block", pose=Pose([0.5, 0.0, 0.3]), size=[0.1, 0.4, 0.2]),),
+                  attached=(att,))
+    world = panda7.with_scene(scene).world
+    assert world.sphere_filter is None  # the spheres do not cover attached shapes
+    q = np.random.default_rng(8).uniform(panda7.lower, panda7.upper, size=(300, 7))
+    np.testing.assert_array_equal(world.in_collision(q), world.in_collision_exact(q))
+
+
+def test_filter_of_an_empty_scene_and_bad_input(panda7):
+    from tango_planner.errors import ConfigError
+
+    rs = movable_spheres(panda7.collision)
+    f = SphereWorldFilter(rs, Scene(), margin=1e-3)
+    maybe, sure = f.classify(np.zeros((4, 7)))
+    assert not maybe.any() and not sure.any()
+    with pytest.raises(ConfigError, match="d_max"):
+        DistanceGrid(_mixed(), reach=1.0, d_max=0.0)
+    with pytest.raises(ConfigError, match="max_spheres"):
+        cover_geometry(panda7.collision.geom_model.geometryObjects[1], max_spheres=0)
