@@ -1,57 +1,135 @@
-"""CPU-time rates of world collision for panda7 in MotionBenchMaker scenes (one thread).
+"""CPU-time rates of world (+ self) collision in MotionBenchMaker scenes, one thread, side by side.
 
-Usage: PYTHONPATH=src python tools/measure_world_collision.py [MBM_DIR] [N]
-(MBM_DIR defaults to data/mbm/panda of the repository.)
+Usage::
 
-Process CPU time (not wall time), so the figures hold on a shared, loaded machine: world check
-(pre-filter + exact), exact pool without the filter, the per-configuration computeCollisions
-loop, self-collision, and any collision (self, then world), on N uniform samples (seed 0); and
-that the three world checks agree exactly.
+    PYTHONPATH=src python tools/measure_world_collision.py [--robot panda7] [--n 20000]
+        [--near 400] [--runs 3] [SCENE_YAML ...]
+
+(default scenes: problem 0001 of every scenario in data/mbm/panda of the repository.)
+
+Process CPU time (``time.process_time``: all threads of the process, so the figures hold on a
+shared, loaded machine and count what a core spends), medians of ``--runs`` interleaved runs
+after one warm-up, the robot's collision model on one C++ thread. For each scene, on ``--n``
+uniform samples (seed 0) and on near-contact configurations (bisection between free and
+colliding samples to ~1e-5 rad, ``--near`` of them), the configurations per second of
+
+* ``exact``: the coal narrow phase on every pair of every configuration (C++ pool);
+* ``capsules+pool``: the capsule/box pre-filter, then the pool on every pair of what it cannot
+  prove free (the world check as it was before the sphere test);
+* ``spheres``: the default world check: the sphere test, the capsule filter on what it leaves
+  undecided, and coal on the remaining candidate pairs only;
+* ``any (self+world)``: ``robot.in_collision`` (self-collision, then the world on the
+  self-free ones), now and as before (capsule filters + pool for both);
+
+with the collisions each one misses and invents against ``exact`` (must be 0), the fraction of
+configurations in collision, and the fraction the spheres decide alone (free or surely in
+collision, no coal).
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
+import statistics
 import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from tango_planner.robots import get_robot
+from tango_planner.robots.collision import PinocchioCollision
+from tango_planner.robots.world import WorldCollision
 from tango_planner.scenes import load_scene
 
+MBM = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
 
-def _rate(fn, n: int) -> float:
-    t = time.process_time()
-    fn()
-    return n / max(time.process_time() - t, 1e-9)
+
+def _cpu_rates(fns: list[Callable[[], Any]], n: int, runs: int) -> list[float]:
+    """Configurations per CPU second of each function (median of interleaved runs)."""
+    for fn in fns:
+        fn()
+    times: list[list[float]] = [[] for _ in fns]
+    for _ in range(runs):
+        for k, fn in enumerate(fns):
+            t0 = time.process_time()
+            fn()
+            times[k].append(time.process_time() - t0)
+    return [n / max(statistics.median(t), 1e-9) for t in times]
+
+
+def _near_contact(check: Callable[[np.ndarray], np.ndarray], q: np.ndarray, n: int,
+                  rng: np.random.Generator, iters: int = 17) -> np.ndarray:
+    """``n`` configurations next to a contact (half free, half colliding) by bisection."""
+    hit = check(q)
+    if hit.all() or not hit.any():
+        return q[:0]
+    a = q[~hit][rng.integers(0, int((~hit).sum()), n // 2)]
+    b = q[hit][rng.integers(0, int(hit.sum()), n // 2)]
+    for _ in range(iters):
+        m = 0.5 * (a + b)
+        c = check(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    return np.vstack([a, b])
 
 
 def main() -> None:
-    default = Path(__file__).resolve().parents[1] / "data" / "mbm" / "panda"
-    mbm = Path(sys.argv[1]) if len(sys.argv) > 1 else default
-    n = int(sys.argv[2]) if len(sys.argv) > 2 else 20000
-    base = get_robot("panda7")
-    q = np.random.default_rng(0).uniform(base.lower, base.upper, size=(n, 7))
-    n_ex, n_loop = min(n, 5000), min(n, 2000)
-    print("| scene | objects | world (filter + exact) /s | exact pool /s | loop /s | self /s "
-          "| any /s | colliding | sent to coal | agree |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for sc in ("table_pick", "bookshelf_tall", "cage", "box"):
-        robot = base.with_scene(load_scene(mbm / sc / "scene0001.yaml"))
-        w = robot.world
-        w.in_collision(q[:100])  # warm-up
-        r_f = _rate(lambda: w.in_collision(q), n)  # noqa: B023
-        r_e = _rate(lambda: w.in_collision_exact(q[:n_ex]), n_ex)  # noqa: B023
-        r_l = _rate(lambda: w.in_collision_loop(q[:n_loop]), n_loop)  # noqa: B023
-        r_s = _rate(lambda: robot.self_collision(q), n)  # noqa: B023
-        r_a = _rate(lambda: robot.in_collision(q), n)  # noqa: B023
-        flags = w.in_collision(q)
-        agree = (np.array_equal(flags[:n_ex], w.in_collision_exact(q[:n_ex]))
-                 and np.array_equal(flags[:n_loop], w.in_collision_loop(q[:n_loop])))
-        print(f"| {sc} 0001 | {len(w.scene)} | {r_f:,.0f} | {r_e:,.0f} | {r_l:,.0f} | {r_s:,.0f} "
-              f"| {r_a:,.0f} | {flags.mean():.1%} | {w.maybe_colliding(q).mean():.1%} "
-              f"| {agree} |")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenes", nargs="*", help="scene YAML files")
+    parser.add_argument("--robot", default="panda7")
+    parser.add_argument("--n", type=int, default=20000, help="uniform samples per scene")
+    parser.add_argument("--near", type=int, default=400, help="near-contact configurations")
+    parser.add_argument("--runs", type=int, default=3)
+    args = parser.parse_args()
+    scenes = [Path(s) for s in args.scenes] or sorted(MBM.glob("*/scene0001.yaml"))
+    base = get_robot(args.robot)
+    coll = base.collision
+    assert isinstance(coll, PinocchioCollision) and coll.n_threads == 1
+    old_self = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics)
+    old_self.per_pair = False
+    rng = np.random.default_rng(0)
+    q_rand = rng.uniform(base.lower, base.upper, size=(args.n, base.dof))
+    print("| scene | objects | configs | exact /s | capsules+pool /s | spheres /s | "
+          "any (self+world) now /s | any before /s | in collision | spheres decide | "
+          "missed / invented (capsules, spheres, any) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for path in scenes:
+        scene = load_scene(path, base_frame=base.base_frame)
+        robot = base.with_scene(scene)
+        world = robot.world
+        assert isinstance(world, WorldCollision) and world.sphere_filter is not None
+        old = WorldCollision(coll, scene, sphere_first=False)
+        old.per_pair = False
+        world.in_collision(q_rand[:64])  # builds the grid (once per scene)
+        q_near = _near_contact(world.in_collision_exact, q_rand[:4000], args.near, rng)
+        for label, q in (("uniform", q_rand), ("near contact", q_near)):
+            if len(q) == 0:
+                continue
+            n = len(q)
+
+            def any_before(q: np.ndarray = q, old: WorldCollision = old) -> np.ndarray:
+                out = old_self.in_collision(q)
+                free = np.flatnonzero(~out)
+                out[free] = old.in_collision(q[free])
+                return out
+
+            fns = [lambda q=q: world.in_collision_exact(q), lambda q=q: old.in_collision(q),
+                   lambda q=q: world.in_collision(q), lambda q=q: robot.in_collision(q),
+                   any_before]
+            r_exact, r_old, r_sph, r_any, r_any_old = _cpu_rates(fns, n, args.runs)
+            exact = world.in_collision_exact(q)
+            exact_any = coll.in_collision_exact(q) | exact
+            maybe, sure = world.sphere_filter.classify(q)
+
+            def miss(flags: np.ndarray, ref: np.ndarray) -> str:
+                return f"{int(np.sum(ref & ~flags))}/{int(np.sum(flags & ~ref))}"
+
+            print(f"| {path.parent.name} {path.stem[-4:]} | {len(scene)} | {label} {n} "
+                  f"| {r_exact:,.0f} | {r_old:,.0f} | {r_sph:,.0f} | {r_any:,.0f} "
+                  f"| {r_any_old:,.0f} | {exact.mean():.1%} | {np.mean(~maybe | sure):.1%} "
+                  f"| {miss(old.in_collision(q), exact)}, {miss(world.in_collision(q), exact)}, "
+                  f"{miss(robot.in_collision(q), exact_any)} |")
 
 
 if __name__ == "__main__":

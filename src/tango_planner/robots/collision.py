@@ -539,7 +539,8 @@ def _no_cached_guess(gdata: Any) -> None:
 
 @dataclass
 class _Scratch:
-    """One thread's pinocchio scratch: the pool of the parallel check, Data and GeometryData."""
+    """One thread's pinocchio scratch: the pool of the parallel check (lazy), Data and
+    GeometryData."""
 
     pool: Any
     data: Any
@@ -568,6 +569,9 @@ class BatchedCollisionCheck:
     min_filter_batch: int
     filter: _PreFilter | None
     _pairs: tuple[tuple[str, str], ...]
+    #: With one thread, send only the filter's candidate pairs to coal (``False``: every pair
+    #: of the configurations the filter cannot decide, in the C++ pool; same answers).
+    per_pair: bool = True
 
     @staticmethod
     def _check_batching(n_threads: int, chunk: int, margin: float) -> None:
@@ -605,13 +609,21 @@ class BatchedCollisionCheck:
         scratch: _Scratch | None = getattr(self._local, "scratch", None)
         if scratch is None:
             pin = self._pin
-            scratch = _Scratch(pool=pin.GeometryPool(self.model, self.geom_model, self.n_threads),
-                               data=self.model.createData(),
+            scratch = _Scratch(pool=None, data=self.model.createData(),
                                gdata=pin.GeometryData(self.geom_model))
-            for gdata in [scratch.gdata, *scratch.pool.getGeometryDatas()]:
-                _no_cached_guess(gdata)
+            _no_cached_guess(scratch.gdata)
             self._local.scratch = scratch
         return scratch
+
+    def _pool(self) -> Any:
+        """This thread's ``GeometryPool`` (made on its first exact batch: it copies the models
+        and holds one ``GeometryData`` per thread, so paths that do not need it never pay)."""
+        scratch = self._scratch()
+        if scratch.pool is None:
+            scratch.pool = self._pin.GeometryPool(self.model, self.geom_model, self.n_threads)
+            for gdata in scratch.pool.getGeometryDatas():
+                _no_cached_guess(gdata)
+        return scratch.pool
 
     @property
     def n_pairs(self) -> int:
@@ -635,7 +647,7 @@ class BatchedCollisionCheck:
 
     def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
         res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._scratch().pool, np.asfortranarray(block.T), True, False
+            self.n_threads, self._pool(), np.asfortranarray(block.T), True, False
         )
         return np.asarray(res, dtype=bool)
 
@@ -676,7 +688,7 @@ class BatchedCollisionCheck:
         if self.filter is None or n < self.min_filter_batch:
             return self._exact_chunks(q, out)
         candidates = getattr(self.filter, "pair_candidates", None)
-        if candidates is not None and self.n_threads == 1:
+        if candidates is not None and self.n_threads == 1 and self.per_pair:
             if self._in_collision_pairs(q, out, candidates):
                 return out
         classify = getattr(self.filter, "classify", None)

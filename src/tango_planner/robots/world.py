@@ -30,6 +30,7 @@ a closed scene mesh, touching none of its triangles, is not reported.
 
 from __future__ import annotations
 
+import itertools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -42,6 +43,7 @@ from tango_planner.robots.collision import (
     DEFAULT_MIN_FILTER_BATCH,
     BatchedCollisionCheck,
     ChainCapsules,
+    _no_cached_guess,
 )
 from tango_planner.robots.spheres import SphereFirstFilter, SphereWorldFilter, movable_spheres
 from tango_planner.scenes.scene import Scene, SceneObject
@@ -263,6 +265,16 @@ class WorldCollision(BatchedCollisionCheck):
                        if names[p.first].startswith(ATTACHED_PREFIX) else names[p.first],
                        names[p.second].removeprefix(WORLD_PREFIX))
                       for p in geom.collisionPairs)
+        # the per-pair exact path works on the robot's own geometry model (placements of the
+        # movable geometries) and the objects' coal shapes at fixed transforms: no GeometryData
+        # over the (robot geometry, object) pairs, whose per-pair requests, results and solver
+        # functors cost ~5 kB each (10 000 objects: 160 000 pairs)
+        self._robot_model = model
+        self._robot_geom = robot_collision.geom_model
+        self._movable = movable
+        self._object_shapes = [(geom.geometryObjects[w].geometry,
+                                _transform(geom.geometryObjects[w].placement)) for w in world]
+        self._robot_shapes = [robot_geoms[g].geometry for g in movable]
         kin = robot_collision.kinematics
         pre_filter: _WorldFilter | SphereFirstFilter | None = None
         if kin is not None and n_attached == 0:  # attached shapes have no capsule: no filter
@@ -323,6 +335,71 @@ class WorldCollision(BatchedCollisionCheck):
                 break
             out[todo] = getattr(part, check)(q[todo])
         return out
+
+    def _request(self, gdata: Any) -> Any:
+        """The collision request of pinocchio's ``GeometryData`` ``gdata`` (coal's own default
+        differs: ``enable_contact``), without the cached GJK guess (``_no_cached_guess``)."""
+        import coal
+
+        if gdata.collisionRequests:
+            _no_cached_guess(gdata)
+            return gdata.collisionRequests[0]  # kept alive by the scratch that holds gdata
+        req = coal.CollisionRequest()
+        req.enable_contact = False
+        return req
+
+    def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
+                            candidates: Any) -> bool:
+        """The base class's per-pair exact path, with coal called on the robot geometry's
+        placement (``updateGeometryPlacements`` of the robot's own model) and the object's
+        shape: the same narrow phase and default request as pinocchio's pair check, with one
+        shared request instead of a ``GeometryData`` over all pairs."""
+        import coal
+
+        scratch = getattr(self._local, "robot_scratch", None)
+        if scratch is None:
+            gd = self._pin.GeometryData(self._robot_geom)
+            scratch = (self._robot_model.createData(), gd, self._request(gd))
+            self._local.robot_scratch = scratch
+        data, gdata, req = scratch
+        pin = self._pin
+        update = pin.updateGeometryPlacements
+        model, rgeom = self._robot_model, self._robot_geom
+        collide, result, tf3 = coal.collide, coal.CollisionResult, coal.Transform3s
+        movable, shapes, objects = self._movable, self._robot_shapes, self._object_shapes
+        n_w = len(objects)
+        for s in range(0, q.shape[0], self.chunk):
+            qc = q[s : s + self.chunk]
+            got = candidates(qc)
+            if got is None:
+                return False
+            sure, rows, pairs = got
+            hit = out[s : s + self.chunk]
+            hit[:] = sure
+            if rows.size == 0:
+                continue
+            order = np.lexsort((pairs, rows))
+            rows, pairs = rows[order], pairs[order]
+            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
+            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
+            row_list, pair_list = rows.tolist(), pairs.tolist()
+            for a, b in itertools.pairwise(bounds):
+                r = row_list[a]
+                if hit[r]:
+                    continue
+                update(model, data, rgeom, gdata, qc[r])
+                placed: dict[int, Any] = {}
+                for k in pair_list[a:b]:
+                    g, w = divmod(k, n_w)
+                    tf = placed.get(g)
+                    if tf is None:
+                        m = gdata.oMg[movable[g]]
+                        tf = placed[g] = tf3(m.rotation, m.translation)
+                    shape, tf_w = objects[w]
+                    if collide(shapes[g], tf, shape, tf_w, req, result()):
+                        hit[r] = True
+                        break
+        return True
 
     def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
         """Collision flags ``(n,)`` (every block of a large scene; see the base class)."""
