@@ -260,3 +260,18 @@ def test_filter_of_an_empty_scene_and_bad_input(panda7):
         DistanceGrid(_mixed(), reach=1.0, d_max=0.0)
     with pytest.raises(ConfigError, match="max_spheres"):
         cover_geometry(panda7.collision.geom_model.geometryObjects[1], max_spheres=0)
+
+
+def test_colliding_pairs_from_the_candidates_equal_the_full_check(panda7):
+    """colliding_pairs through the filter's candidates names what the full pinocchio check
+    names (on random colliding configurations of a mixed scene)."""
+    from tango_planner.robots.collision import BatchedCollisionCheck
+
+    world = panda7.with_scene(_mixed()).world
+    q = np.random.default_rng(9).uniform(panda7.lower, panda7.upper, size=(400, 7))
+    hit = world.in_collision(q)
+    assert hit.sum() >= 20
+    for qi in q[hit][:40]:
+        got = world.colliding_pairs(qi)
+        assert got and got == BatchedCollisionCheck.colliding_pairs(world, qi)
+    assert world.colliding_pairs(q[~hit][0]) == []

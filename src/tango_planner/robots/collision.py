@@ -81,6 +81,10 @@ DEFAULT_MARGIN = 1e-3
 #: Batches smaller than this go straight to the exact check (the filter has a fixed cost of
 #: about five exact checks; the certificate's bisection steps classify batches of 5-30).
 DEFAULT_MIN_FILTER_BATCH = 8
+#: Models with more pairs than this use the pre-filter on every batch, however small (the
+#: exact check of one configuration of a 256-object world block, 4 096 pairs, costs more than
+#: the filter's fixed cost).
+SMALL_BATCH_MAX_PAIRS = 512
 #: Capsule half-lengths tried per geometry, as fractions of its half-extent along its main axis.
 _N_HALF_LENGTHS = 25
 #: Segments are treated as parallel below this ``sin² θ``.
@@ -685,7 +689,8 @@ class BatchedCollisionCheck:
         out = np.zeros(n, dtype=bool)
         if self.n_pairs == 0 or n == 0:
             return out
-        if self.filter is None or n < self.min_filter_batch:
+        if self.filter is None or (n < self.min_filter_batch
+                                   and self.n_pairs <= SMALL_BATCH_MAX_PAIRS):
             return self._exact_chunks(q, out)
         candidates = getattr(self.filter, "pair_candidates", None)
         if candidates is not None and self.n_threads == 1 and self.per_pair:

@@ -483,9 +483,13 @@ class DistanceGrid:
         self.d_max = float(d_max)
         half_diag = 0.5 * np.sqrt(3.0) * self.cell
         # distances at the cell centres, capped at d_max (cells beyond every object's box + d_max
-        # keep the cap, a valid lower bound there)
-        dist = np.full(tuple(dims), self.d_max)
-        solid = np.full(tuple(dims), np.inf)
+        # keep the cap, a valid lower bound there), accumulated in float32 inside the border
+        # layer (the rounding, < 1e-7 m, is covered by the slack)
+        shape = tuple(dims + 2)
+        self.lower = np.full(shape, self.d_max, dtype=np.float32)  # border: beyond every box
+        solid = np.full(shape, np.inf, dtype=np.float32)
+        inner_lower = self.lower[1:-1, 1:-1, 1:-1]
+        inner_solid = solid[1:-1, 1:-1, 1:-1]
         any_solid = False
         axes = [lo[a] + (np.arange(dims[a]) + 0.5) * self.cell for a in range(3)]
         for obj, bb in zip(scene.objects, boxes, strict=True):
@@ -496,19 +500,17 @@ class DistanceGrid:
             sub = [axes[a][i0[a]:i1[a]] for a in range(3)]
             pts = np.stack(np.meshgrid(*sub, indexing="ij"), axis=-1).reshape(-1, 3)
             d, is_solid = signed_distance(obj, pts)
-            d = d.reshape(tuple(i1 - i0))
+            d32 = d.reshape(tuple(i1 - i0)).astype(np.float32)
             sl = tuple(slice(int(i0[a]), int(i1[a])) for a in range(3))
-            np.minimum(dist[sl], d, out=dist[sl])
+            np.minimum(inner_lower[sl], d32, out=inner_lower[sl])
             if is_solid:
                 any_solid = True
-                np.minimum(solid[sl], d, out=solid[sl])
-        shape = tuple(dims + 2)
-        self.lower = np.full(shape, self.d_max, dtype=np.float32)  # border: beyond every box
-        self.lower[1:-1, 1:-1, 1:-1] = dist - half_diag - _GRID_SLACK
+                np.minimum(inner_solid[sl], d32, out=inner_solid[sl])
+        inner_lower -= np.float32(half_diag + _GRID_SLACK)
         self.upper: NDArray[np.float32] | None = None
         if any_solid:
-            self.upper = np.full(shape, np.inf, dtype=np.float32)
-            self.upper[1:-1, 1:-1, 1:-1] = solid + half_diag + _GRID_SLACK
+            inner_solid += np.float32(half_diag + _GRID_SLACK)
+            self.upper = solid
         self._strides = np.array([shape[1] * shape[2], shape[2], 1], dtype=np.intp)
         self._inv = 1.0 / self.cell
         self._shift = 1.0 - self.origin * self._inv  # index = floor(x / h - lo / h + 1)

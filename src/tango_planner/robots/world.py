@@ -63,6 +63,9 @@ WORLD_PREFIX = "world/"
 ATTACHED_PREFIX = "attached/"
 #: Most scene objects in one pinocchio geometry model (see ``WorldCollision._init_parts``).
 WORLD_BLOCK = 256
+#: Most (geometry, configuration, object) entries of one pass of the capsule/box cull (16 M:
+#: 128 MB of float64 for a 256-object block and 4 096 configurations; 2 M: 16 MB).
+FILTER_CELLS = 1 << 21
 #: Whether the capsule/box filter runs on what the sphere test leaves undecided.
 CAPSULES_AFTER_SPHERES = True
 
@@ -125,13 +128,22 @@ class _WorldFilter:
 
     def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp],
                                              NDArray[np.intp]]:
-        """Configuration rows, capsule rows and objects of the entries that may touch."""
+        """Configuration rows, capsule rows and objects of the entries that may touch (in
+        slices of configurations: the cull's (geometry, configuration, object) array stays
+        below :data:`FILTER_CELLS` entries)."""
         n = q.shape[0]
         n_w = self._w_centre.shape[0]
         n_g = len(self.capsules)
         empty = np.zeros(0, dtype=np.intp)
         if n == 0 or n_w == 0 or n_g == 0:
             return empty, empty, empty
+        step = max(1, FILTER_CELLS // (n_g * n_w))
+        if n > step:
+            parts = [self._near(q[s : s + step]) for s in range(0, n, step)]
+            return (np.concatenate([p[0] + s for p, s in zip(parts, range(0, n, step),
+                                                               strict=True)]),
+                    np.concatenate([p[1] for p in parts]),
+                    np.concatenate([p[2] for p in parts]))
         start, direction = self.capsules.place(q)
         centre = (start + 0.5 * direction).transpose(0, 2, 1).reshape(n_g * n, 3)  # (G n, 3)
         # bounding-sphere cull over (geometry, configuration, object); the 1e-9 slack covers
@@ -348,6 +360,15 @@ class WorldCollision(BatchedCollisionCheck):
         req.enable_contact = False
         return req
 
+    def _robot_scratch(self) -> tuple[Any, Any, Any]:
+        """This thread's (Data, GeometryData of the robot's own model, request)."""
+        scratch: tuple[Any, Any, Any] | None = getattr(self._local, "robot_scratch", None)
+        if scratch is None:
+            gd = self._pin.GeometryData(self._robot_geom)
+            scratch = (self._robot_model.createData(), gd, self._request(gd))
+            self._local.robot_scratch = scratch
+        return scratch
+
     def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
                             candidates: Any) -> bool:
         """The base class's per-pair exact path, with coal called on the robot geometry's
@@ -356,12 +377,7 @@ class WorldCollision(BatchedCollisionCheck):
         shared request instead of a ``GeometryData`` over all pairs."""
         import coal
 
-        scratch = getattr(self._local, "robot_scratch", None)
-        if scratch is None:
-            gd = self._pin.GeometryData(self._robot_geom)
-            scratch = (self._robot_model.createData(), gd, self._request(gd))
-            self._local.robot_scratch = scratch
-        data, gdata, req = scratch
+        data, gdata, req = self._robot_scratch()
         pin = self._pin
         update = pin.updateGeometryPlacements
         model, rgeom = self._robot_model, self._robot_geom
@@ -420,10 +436,33 @@ class WorldCollision(BatchedCollisionCheck):
         return super().in_collision_loop(q)
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
-        """Checked pairs in collision at one ``q`` of shape ``(dof,)``, block by block."""
+        """Checked pairs in collision at one ``q`` of shape ``(dof,)``, block by block.
+
+        Only the capsule/box filter's candidate pairs (a superset of the pairs in contact) go
+        to coal, as in :meth:`in_collision`, so no ``GeometryData`` over all pairs is made.
+        """
         if self._parts:
             return [pr for part in self._parts for pr in part.colliding_pairs(q)]
-        return super().colliding_pairs(q)
+        boxes = self.filter.then if isinstance(self.filter, SphereFirstFilter) else self.filter
+        if not isinstance(boxes, _WorldFilter):
+            return super().colliding_pairs(q)
+        import coal
+
+        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        _, _, pairs = boxes.pair_candidates(q2)
+        data, gdata, req = self._robot_scratch()
+        self._pin.updateGeometryPlacements(self._robot_model, data, self._robot_geom, gdata,
+                                           q2[0])
+        n_w = len(self._object_shapes)
+        hits = []
+        for k in sorted(pairs.tolist()):
+            g, w = divmod(k, n_w)
+            m = gdata.oMg[self._movable[g]]
+            shape, tf_w = self._object_shapes[w]
+            if coal.collide(self._robot_shapes[g], coal.Transform3s(m.rotation, m.translation),
+                            shape, tf_w, req, coal.CollisionResult()):
+                hits.append(self._pairs[k])
+        return hits
 
     @property
     def n_objects(self) -> int:
