@@ -360,15 +360,18 @@ class ChainCapsules:
 def _rotate_row(local: FloatArray, row: Sequence[Any], n: int) -> FloatArray:
     """``local @ row`` for the rows ``local`` ``(k, 3)`` and one rotation row ``row`` (three
     entries, each ``(n,)`` or a constant): shape ``(k, n)``."""
-    out = np.zeros((local.shape[0], n))
+    out: FloatArray | None = None
     for c in range(3):
         coef = row[c]
-        if isinstance(coef, float):
-            if coef != 0.0:
-                out += local[:, c, None] * coef
+        if isinstance(coef, float) and coef == 0.0:
+            continue
+        term = local[:, c, None] * (coef if isinstance(coef, float) else coef[None, :])
+        if out is None:
+            out = np.broadcast_to(term, (local.shape[0], n)).copy() if term.shape[1] != n \
+                else term
         else:
-            out += local[:, c, None] * coef[None, :]
-    return out
+            out += term
+    return np.zeros((local.shape[0], n)) if out is None else out
 
 
 class CapsuleFilter:

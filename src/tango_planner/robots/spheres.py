@@ -242,7 +242,12 @@ def cover_geometry(geometry_object: Any, *, max_spheres: int = 8, max_points: in
 def _least_cover(covers: Sequence[tuple[FloatArray, FloatArray]]
                  ) -> tuple[FloatArray, FloatArray]:
     """The cover with the fewest spheres whose union's volume is within
-    :data:`VOLUME_GAIN` of the least (volumes counted on one lattice of points)."""
+    :data:`VOLUME_GAIN` of the least (volumes counted on one lattice of points, each radius
+    grown by the default grid cell's half-diagonal: what the grid test effectively sees, so
+    that balls far below the grid's resolution do not pay for themselves)."""
+    grow = 0.5 * np.sqrt(3.0) * DEFAULT_CELL
+    covers_in = covers
+    covers = [(c, r + grow) for c, r in covers]
     lo = np.min([(c - r[:, None]).min(axis=0) for c, r in covers], axis=0)
     hi = np.max([(c + r[:, None]).max(axis=0) for c, r in covers], axis=0)
     axes = [np.linspace(lo[a], hi[a], _VOLUME_LATTICE) for a in range(3)]
@@ -254,7 +259,7 @@ def _least_cover(covers: Sequence[tuple[FloatArray, FloatArray]]
             inside |= np.sum((pts - ci) ** 2, axis=1) <= ri * ri
         vols.append(int(inside.sum()))
     least = min(vols)
-    return next(cv for cv, v in zip(covers, vols, strict=True) if v <= least / VOLUME_GAIN)
+    return next(cv for cv, v in zip(covers_in, vols, strict=True) if v <= least / VOLUME_GAIN)
 
 
 class _ChainPoints:
@@ -607,27 +612,33 @@ class SphereWorldFilter:
         return self.classify(q)[0]
 
     def classify_geometries(self, q: FloatArray
-                            ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
-        """``(near, sure)``: ``near[g, i]`` is ``False`` only where movable geometry ``g``
-        (in the order given to :class:`RobotSpheres`) is certainly apart from every object at
-        configuration ``i``, shape ``(G, n)``; ``sure`` as in :meth:`classify`."""
+                            ) -> tuple[NDArray[np.intp], NDArray[np.bool_], NDArray[np.bool_]]:
+        """``(undecided, near, sure)`` of one chunk ``q`` ``(n, dof)``.
+
+        ``sure`` ``(n,)`` as in :meth:`classify`; ``undecided`` the rows neither proven free nor
+        proven in collision, and ``near[g, j]`` ``(G, len(undecided))`` is ``False`` only where
+        movable geometry ``g`` (in the order given to :class:`RobotSpheres`) is certainly apart
+        from every object at configuration ``undecided[j]``.
+        """
         n = q.shape[0]
         sp = self.spheres
-        near_s = np.zeros((sp.n_spheres, n), dtype=bool)
         sure = np.zeros(n, dtype=bool)
-        if n and self.scene.objects:
-            grid = self.grid
-            near_s = grid.lower_bound(sp.place_spheres(q)) <= self._need
-            maybe = near_s.any(axis=0)
-            if grid.upper is not None and sp.n_points and maybe.any():
-                idx = np.flatnonzero(maybe)
-                p = sp.place_points(q[idx])
-                sure[idx] = np.any(grid.upper_bound(p) < -self.margin, axis=0)
-        near = np.zeros((sp.n_geometries, n), dtype=bool)
+        if n == 0 or not self.scene.objects:
+            return np.zeros(0, dtype=np.intp), np.zeros((sp.n_geometries, 0), dtype=bool), sure
+        grid = self.grid
+        near_s = grid.lower_bound(sp.place_spheres(q)) <= self._need
+        idx = np.flatnonzero(near_s.any(axis=0))
+        if grid.upper is not None and sp.n_points and idx.size:
+            p = sp.place_points(q[idx])
+            hit = np.any(grid.upper_bound(p) < -self.margin, axis=0)
+            sure[idx[hit]] = True
+            idx = idx[~hit]
+        sub = near_s[:, idx]
+        near = np.zeros((sp.n_geometries, idx.size), dtype=bool)
         for g, rows in enumerate(sp.spheres_of):
             if rows.size:
-                near[g] = near_s[rows].any(axis=0)
-        return near, sure
+                np.any(sub[rows], axis=0, out=near[g])
+        return idx, near, sure
 
 
 class SphereFirstFilter:
@@ -669,8 +680,7 @@ class SphereFirstFilter:
         names = getattr(self.then, "pair_candidates", None)
         if names is None:
             return None
-        near, sure = self.spheres.classify_geometries(q)
-        idx = np.flatnonzero(near.any(axis=0) & ~sure)
+        idx, near, sure = self.spheres.classify_geometries(q)
         empty = np.zeros(0, dtype=np.intp)
         if idx.size == 0:
             return sure, empty, empty
@@ -679,5 +689,5 @@ class SphereFirstFilter:
             return None
         _, rows, pairs = got
         n_w = len(self.spheres.scene.objects)
-        keep = near[pairs // n_w, idx[rows]]
+        keep = near[pairs // n_w, rows]
         return sure, idx[rows[keep]], pairs[keep]
