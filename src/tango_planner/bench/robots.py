@@ -11,11 +11,13 @@ For each robot it times, in the same process and on the same uniform samples (fi
 
 * **world-collision checks/s** (with ``--scene FILE``, robots with a collision model): the
   robot's geometry against the scene's objects (:meth:`Robot.with_scene
-  <tango_planner.robots.Robot.with_scene>`), exact pool vs conservative pre-filter + pool, vs
-  a Python loop of ``pinocchio.computeCollisions`` over the same (robot, object) pairs;
+  <tango_planner.robots.Robot.with_scene>`), exact pool vs the capsule/box pre-filter + pool
+  vs the default sphere-first check (:mod:`tango_planner.robots.spheres`), vs a Python loop of
+  ``pinocchio.computeCollisions`` over the same (robot, object) pairs, with the fraction the
+  spheres decide alone;
 
-and reports medians over ``--runs`` runs (after one warm-up), the largest disagreement between the
-two sides (they must agree), the fraction of uniform samples in self-collision and σ auto.
+and reports medians over ``--runs`` runs (after one warm-up; process CPU time), the largest
+disagreement between the two sides (they must agree), the fraction of uniform samples in self-collision and σ auto.
 Per-configuration loops run on a subset (``--loop-n``) because they are slow; rates are
 per configuration either way. The planar arm has no pinocchio model of its own, so one is built
 here with the same link lengths (unit links along ``x``, revolute ``z`` joints).
@@ -58,18 +60,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _interleaved(fns: list[Callable[[], Any]], runs: int) -> list[list[float]]:
-    """Wall times of ``runs`` rounds, each round timing every function once in turn.
+    """Process CPU times of ``runs`` rounds, each round timing every function once in turn.
 
-    Interleaving makes a load change on a shared machine hit all sides alike (one warm-up each).
+    CPU time (``time.process_time``, every thread of the process) holds on a shared, loaded
+    machine and counts what the cores spend (a 2-thread check is charged both threads);
+    interleaving makes the remaining effects of load (caches) hit all sides alike (one warm-up
+    each).
     """
     for fn in fns:
         fn()
     times: list[list[float]] = [[] for _ in fns]
     for _ in range(runs):
         for k, fn in enumerate(fns):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             fn()
-            times[k].append(time.perf_counter() - t0)
+            times[k].append(max(time.process_time() - t0, 1e-9))
     return times
 
 
@@ -195,8 +200,8 @@ def _bench_robot(name: str, args: argparse.Namespace) -> dict[str, Any]:
             filter_pass = float(passed)
         variants: list[tuple[str, Any, int]] = [("exact pool, no pre-filter, 1 thread", None, 1)]
         variants += [
-            (f"capsule pre-filter + pool, {nt} thread{'s' if nt > 1 else ''}",
-             coll.kinematics, nt)
+            (f"capsule pre-filter + pool, {nt} threads" if nt > 1 else
+             "capsule pre-filter + coal on candidate pairs, 1 thread", coll.kinematics, nt)
             for nt in [int(t) for t in args.threads.split(",") if t.strip()]
         ]
         models = [
@@ -252,19 +257,30 @@ def _bench_world(robot: Any, q: Any, args: argparse.Namespace,
     maybe = world.maybe_colliding(qc)
     hidden = int(np.sum(exact_all & ~maybe))
     threads = [int(t) for t in args.threads.split(",") if t.strip()]
-    variants = [("exact pool, no pre-filter, 1 thread", 1, False)]
-    variants += [(f"pre-filter + pool, {nt} thread{'s' if nt > 1 else ''}", nt, True)
-                 for nt in threads]
+    # (label, threads, filter: "none" | "capsules" | "spheres")
+    variants = [("exact pool, no pre-filter, 1 thread", 1, "none")]
+    variants += [(f"capsule/box pre-filter + pool, {nt} thread{'s' if nt > 1 else ''}", nt,
+                  "capsules") for nt in threads]
+    variants.append(("sphere-first + capsules + coal on candidate pairs, 1 thread (default)",
+                     1, "spheres"))
     from tango_planner.robots.collision import PinocchioCollision
 
     coll = robot.collision
     assert isinstance(coll, PinocchioCollision)
     models = []
     for _, nt, filt in variants:
-        m = WorldCollision(coll, scene, n_threads=nt)
-        if not filt:
+        m = WorldCollision(coll, scene, n_threads=nt, sphere_first=filt == "spheres")
+        if filt == "none":
             m.filter = None
+        if filt == "capsules":
+            m.per_pair = False  # the check as it was before the sphere test
         models.append(m)
+    decided = None
+    if world.sphere_filter is not None:
+        s_maybe, s_sure = world.sphere_filter.classify(qc)
+        hidden_spheres = int(np.sum(exact_all & ~s_maybe)) + int(np.sum(s_sure & ~exact_all))
+        decided = float(np.mean(~s_maybe | s_sure))
+        hidden += hidden_spheres
     checks: list[Callable[[], Any]] = [lambda: world.in_collision_loop(q_cl)]
     checks += [functools.partial(m_.in_collision, qc) for m_ in models]
     checks.append(functools.partial(ws.in_collision, qc))
@@ -290,6 +306,7 @@ def _bench_world(robot: Any, q: Any, args: argparse.Namespace,
         "world_collision_fraction": float(exact_all.mean()),
         "prefilter_pass_fraction": float(maybe.mean()),
         "prefilter_hidden": hidden,
+        "spheres_decided_fraction": decided,
         "rows": rows,
     }
 
@@ -333,13 +350,16 @@ def run(args: argparse.Namespace) -> int:
                   f"{w['world_pairs']} robot-object pairs): world collision in "
                   f"{100 * w['world_collision_fraction']:.2f} % of {res['collision_n']} uniform "
                   f"samples; the pre-filter passes {100 * w['prefilter_pass_fraction']:.2f} % "
-                  f"to coal and hides {w['prefilter_hidden']} collisions (exact: 0)")
+                  f"to coal and hides or invents {w['prefilter_hidden']} collisions (exact: 0)"
+                  + ("" if w["spheres_decided_fraction"] is None else
+                     f"; the spheres alone decide {100 * w['spheres_decided_fraction']:.1f} %"))
         if res["prefilter_pass_fraction"] is not None:
             print(f"configurations the capsule pre-filter cannot prove free (sent to coal): "
                   f"{100 * res['prefilter_pass_fraction']:.2f} %; batched collision n = "
                   f"{res['collision_n']}; mismatches = vs the loop on its subset + vs the "
                   "unfiltered pool on all")
-        print(f"medians of {res['runs']} interleaved runs (after one warm-up); batched n = "
+        print(f"rates per process CPU second, medians of {res['runs']} interleaved runs (after "
+              f"one warm-up); batched n = "
               f"{res['n']}, per-config loops n = {res['loop_n']}")
         print()
     print(machine_line())
