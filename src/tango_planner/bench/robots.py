@@ -19,8 +19,9 @@ For each robot it times, in the same process and on the same uniform samples (fi
 and reports medians over ``--runs`` runs (after one warm-up; process CPU time), the largest
 disagreement between the two sides (they must agree), the fraction of uniform samples in
 self-collision and σ auto. Per-configuration loops run on a subset (``--loop-n``) because
-they are slow; rates are per configuration either way. The planar arm has no pinocchio model of its own, so one is built
-here with the same link lengths (unit links along ``x``, revolute ``z`` joints).
+they are slow; rates are per configuration either way. The planar arm has no pinocchio model
+of its own, so one is built here with the same link lengths (unit links along ``x``, revolute
+``z`` joints).
 """
 
 from __future__ import annotations
