@@ -275,3 +275,18 @@ def test_colliding_pairs_from_the_candidates_equal_the_full_check(panda7):
         got = world.colliding_pairs(qi)
         assert got and got == BatchedCollisionCheck.colliding_pairs(world, qi)
     assert world.colliding_pairs(q[~hit][0]) == []
+
+
+def test_the_grid_is_built_once_enough_configurations_were_checked(panda7):
+    """Before ``grid_after`` configurations the capsule filter answers alone (a short query
+    does not pay for the grid); after, the spheres; the same answers throughout."""
+    world = panda7.with_scene(_mixed()).world
+    filt = world.filter
+    filt.grid_after = 2500
+    q = np.random.default_rng(10).uniform(panda7.lower, panda7.upper, size=(2000, 7))
+    exact = world.in_collision_exact(q)
+    np.testing.assert_array_equal(world.in_collision(q), exact)
+    assert not world.sphere_filter.has_grid
+    np.testing.assert_array_equal(world.in_collision(q), exact)  # 4000 seen: grid now
+    assert world.sphere_filter.has_grid
+    np.testing.assert_array_equal(world.in_collision(q), exact)

@@ -101,7 +101,9 @@ def main() -> None:
         assert isinstance(world, WorldCollision) and world.sphere_filter is not None
         old = WorldCollision(coll, scene, sphere_first=False)
         old.per_pair = False
-        world.in_collision(q_rand[:64])  # builds the grid (once per scene)
+        t0 = time.process_time()
+        grid = world.sphere_filter.grid  # built once per scene (else after GRID_AFTER checks)
+        t_grid = time.process_time() - t0
         q_near = _near_contact(world.in_collision_exact, q_rand[:4000], args.near, rng)
         for label, q in (("uniform", q_rand), ("near contact", q_near)):
             if len(q) == 0:
@@ -125,11 +127,15 @@ def main() -> None:
             def miss(flags: np.ndarray, ref: np.ndarray) -> str:
                 return f"{int(np.sum(ref & ~flags))}/{int(np.sum(flags & ~ref))}"
 
-            print(f"| {path.parent.name} {path.stem[-4:]} | {len(scene)} | {label} {n} "
+            print(f"| {path.parent.name} {path.stem[-4:]} | {len(scene)} "
+                  f"| {label} {n} "
                   f"| {r_exact:,.0f} | {r_old:,.0f} | {r_sph:,.0f} | {r_any:,.0f} "
                   f"| {r_any_old:,.0f} | {exact.mean():.1%} | {np.mean(~maybe | sure):.1%} "
                   f"| {miss(old.in_collision(q), exact)}, {miss(world.in_collision(q), exact)}, "
                   f"{miss(robot.in_collision(q), exact_any)} |")
+        print(f"|  | grid {'×'.join(str(d) for d in grid.dims)} cells of {grid.cell * 100:.1f} cm, "
+              f"{grid.nbytes / 2**20:.1f} MiB, built in {t_grid:.3f} CPU s |  |  |  |  |  |  |  "
+              "|  |  |")
 
 
 if __name__ == "__main__":

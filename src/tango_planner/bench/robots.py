@@ -275,6 +275,8 @@ def _bench_world(robot: Any, q: Any, args: argparse.Namespace,
             m.filter = None
         if filt == "capsules":
             m.per_pair = False  # the check as it was before the sphere test
+        if m.sphere_filter is not None:
+            m.sphere_filter.grid  # noqa: B018  (built now: a steady-state rate, not a cold one)
         models.append(m)
     decided = None
     if world.sphere_filter is not None:

@@ -75,6 +75,10 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 #: Side of a distance-grid cell in m.
 DEFAULT_CELL = 0.015
+#: Configurations a world check answers with the capsule/box filter alone before it builds the
+#: scene's grid (0.1–0.15 CPU s for a MotionBenchMaker scene; it pays for itself after some
+#: 30 000 configurations).
+GRID_AFTER = 20_000
 #: Most cells of one distance grid (the cell side grows beyond it: coarser, still conservative).
 MAX_CELLS = 4_000_000
 #: Slack added to the grid's bounds in m (float32 storage, cell-assignment round-off).
@@ -429,9 +433,14 @@ def signed_distance(obj: SceneObject, points: FloatArray) -> tuple[FloatArray, b
     ConfigError
         An object type without a distance here.
     """
-    local = (points - obj.pose.position) @ obj.pose.rotation  # R^T (p - t), row-wise
+    d = points - obj.pose.position
+    rot = obj.pose.rotation
+    # R^T (p - t) row-wise, by broadcasting (a BLAS product would spin OpenBLAS threads)
+    local = d[:, 0, None] * rot[0][None, :]
+    local += d[:, 1, None] * rot[1][None, :]
+    local += d[:, 2, None] * rot[2][None, :]
     if isinstance(obj, Sphere):
-        return np.linalg.norm(local, axis=1) - obj.radius, True
+        return np.sqrt(np.einsum("ij,ij->i", local, local)) - obj.radius, True
     if isinstance(obj, Cylinder):
         dr = np.hypot(local[:, 0], local[:, 1]) - obj.radius
         dz = np.abs(local[:, 2]) - 0.5 * obj.length
@@ -439,8 +448,9 @@ def signed_distance(obj: SceneObject, points: FloatArray) -> tuple[FloatArray, b
                 + np.hypot(np.maximum(dr, 0.0), np.maximum(dz, 0.0))), True
     if isinstance(obj, (Box, Mesh)):
         centre, half = obj.local_box()
-        d = np.abs(local - centre) - half
-        out = np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+        e = np.abs(local - centre) - half
+        out = np.sqrt(np.einsum("ij,ij->i", pos := np.maximum(e, 0.0), pos))
+        out += np.minimum(e.max(axis=1), 0.0)
         return out, isinstance(obj, Box)
     raise ConfigError(f"{obj.label}: no signed distance for {type(obj).__name__}")
 
@@ -580,6 +590,11 @@ class SphereWorldFilter:
         self._grid: DistanceGrid | None = None
 
     @property
+    def has_grid(self) -> bool:
+        """Whether the scene's grid has been built."""
+        return self._grid is not None
+
+    @property
     def grid(self) -> DistanceGrid:
         """The scene's distance grid (built on first use)."""
         if self._grid is None:
@@ -653,12 +668,27 @@ class SphereFirstFilter:
         configurations the spheres leave undecided.
     """
 
-    def __init__(self, spheres: SphereWorldFilter, then: Any = None) -> None:
+    def __init__(self, spheres: SphereWorldFilter, then: Any = None, *,
+                 grid_after: int = GRID_AFTER) -> None:
         self.spheres = spheres
         self.then = then
+        self.grid_after = int(grid_after)
+        self._seen = 0
+
+    def _spheres_due(self, n: int) -> bool:
+        """Whether the sphere test runs on this chunk of ``n`` configurations: once the grid
+        exists, or once :attr:`grid_after` configurations have been checked (before that the
+        second filter alone answers: a query that checks a few thousand configurations does
+        not pay for the scene's grid)."""
+        if self.then is None or self.spheres.has_grid:
+            return True
+        self._seen += n
+        return self._seen > self.grid_after
 
     def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
         """``(maybe, sure)`` flags ``(n,)`` (see :meth:`SphereWorldFilter.classify`)."""
+        if not self._spheres_due(q.shape[0]):
+            return self.then.maybe_colliding(q), np.zeros(q.shape[0], dtype=bool)
         maybe, sure = self.spheres.classify(q)
         if self.then is not None:
             idx = np.flatnonzero(maybe & ~sure)
@@ -680,6 +710,9 @@ class SphereFirstFilter:
         names = getattr(self.then, "pair_candidates", None)
         if names is None:
             return None
+        if not self._spheres_due(q.shape[0]):
+            got: tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None = names(q)
+            return got
         idx, near, sure = self.spheres.classify_geometries(q)
         empty = np.zeros(0, dtype=np.intp)
         if idx.size == 0:
