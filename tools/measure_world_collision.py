@@ -116,8 +116,8 @@ def main() -> None:
                 out[free] = old.in_collision(q[free])
                 return out
 
-            fns = [lambda q=q: world.in_collision_exact(q), lambda q=q: old.in_collision(q),
-                   lambda q=q: world.in_collision(q), lambda q=q: robot.in_collision(q),
+            fns = [lambda q=q: world.in_collision_exact(q), lambda q=q: old.in_collision(q),  # noqa: B023
+                   lambda q=q: world.in_collision(q), lambda q=q: robot.in_collision(q),  # noqa: B023
                    any_before]
             r_exact, r_old, r_sph, r_any, r_any_old = _cpu_rates(fns, n, args.runs)
             exact = world.in_collision_exact(q)
