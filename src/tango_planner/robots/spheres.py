@@ -503,11 +503,15 @@ class DistanceGrid:
         shape = tuple(dims + 2)
         self.lower = np.full(shape, self.d_max, dtype=np.float32)  # border: beyond every box
         solid = np.full(shape, np.inf, dtype=np.float32)
+        # per cell, the solid primitive of least signed distance at its centre (-1: none)
+        index_type = np.int16 if len(scene.objects) < 2**15 else np.int32
+        nearest = np.full(shape, -1, dtype=index_type)
         inner_lower = self.lower[1:-1, 1:-1, 1:-1]
         inner_solid = solid[1:-1, 1:-1, 1:-1]
+        inner_nearest = nearest[1:-1, 1:-1, 1:-1]
         any_solid = False
         axes = [lo[a] + (np.arange(dims[a]) + 0.5) * self.cell for a in range(3)]
-        for obj, bb in zip(scene.objects, boxes, strict=True):
+        for k, (obj, bb) in enumerate(zip(scene.objects, boxes, strict=True)):
             i0 = np.clip(np.floor((bb[0] - d_max - lo) / self.cell).astype(np.intp), 0, dims)
             i1 = np.clip(np.ceil((bb[1] + d_max - lo) / self.cell).astype(np.intp) + 1, 0, dims)
             if np.any(i1 <= i0):
@@ -520,12 +524,19 @@ class DistanceGrid:
             np.minimum(inner_lower[sl], d32, out=inner_lower[sl])
             if is_solid:
                 any_solid = True
-                np.minimum(inner_solid[sl], d32, out=inner_solid[sl])
+                view, nview = inner_solid[sl], inner_nearest[sl]
+                closer = d32 < view
+                view[closer] = d32[closer]
+                nview[closer] = k
         inner_lower -= np.float32(half_diag + _GRID_SLACK)
         self.upper: NDArray[np.float32] | None = None
+        self.nearest: NDArray[np.integer[Any]] | None = None
         if any_solid:
             inner_solid += np.float32(half_diag + _GRID_SLACK)
             self.upper = solid
+            self.nearest = nearest
+        self.objects = scene.objects
+        self.half_diag = half_diag
         self._strides = np.array([shape[1] * shape[2], shape[2], 1], dtype=np.intp)
         self._inv = 1.0 / self.cell
         self._shift = 1.0 - self.origin * self._inv  # index = floor(x / h - lo / h + 1)
@@ -534,7 +545,37 @@ class DistanceGrid:
     @property
     def nbytes(self) -> int:
         """Memory of the grids in bytes."""
-        return int(self.lower.nbytes + (0 if self.upper is None else self.upper.nbytes))
+        return int(self.lower.nbytes + sum(0 if a is None else a.nbytes
+                                           for a in (self.upper, self.nearest)))
+
+    def inside(self, x: FloatArray, margin: float) -> NDArray[np.bool_]:
+        """Flags ``(P, n)``: ``True`` only where point ``x[i, :, j]`` of ``x`` ``(P, 3, n)``
+        lies more than ``margin`` inside a solid primitive.
+
+        Proven either by the cell's upper bound, or by the exact signed distance to the cell's
+        nearest solid (points whose cell cannot hold an inside point are not evaluated).
+        """
+        out = np.zeros((x.shape[0], x.shape[2]), dtype=bool)
+        if self.upper is None or self.nearest is None or out.size == 0:
+            return out
+        flat = self._flat(x)
+        up = self.upper.ravel()[flat]
+        out = up < -margin
+        # a point inside a solid has sd < 0, so its cell centre sd < half_diag: upper < 2 hd
+        maybe = ~out & (up < 2.0 * self.half_diag + 2.0 * _GRID_SLACK)
+        ii, jj = np.nonzero(maybe)
+        if ii.size == 0:
+            return out
+        obj = self.nearest.ravel()[flat[ii, jj]].astype(np.intp)
+        pts = x[ii, :, jj]  # (m, 3)
+        sd = np.full(ii.size, np.inf)
+        for k in np.unique(obj).tolist():
+            if k < 0:
+                continue
+            sel = obj == k
+            sd[sel] = signed_distance(self.objects[k], pts[sel])[0]
+        out[ii[sd < -margin], jj[sd < -margin]] = True
+        return out
 
     def _flat(self, x: FloatArray) -> NDArray[np.intp]:
         """Flat cell indices of points ``x`` ``(P, 3, n)`` (clipped into the border)."""
@@ -619,7 +660,7 @@ class SphereWorldFilter:
         if grid.upper is not None and self.spheres.n_points and maybe.any():
             idx = np.flatnonzero(maybe)
             p = self.spheres.place_points(q[idx])
-            sure[idx] = np.any(grid.upper_bound(p) < -self.margin, axis=0)
+            sure[idx] = np.any(grid.inside(p, self.margin), axis=0)
         return maybe, sure
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
@@ -645,7 +686,7 @@ class SphereWorldFilter:
         idx = np.flatnonzero(near_s.any(axis=0))
         if grid.upper is not None and sp.n_points and idx.size:
             p = sp.place_points(q[idx])
-            hit = np.any(grid.upper_bound(p) < -self.margin, axis=0)
+            hit = np.any(grid.inside(p, self.margin), axis=0)
             sure[idx[hit]] = True
             idx = idx[~hit]
         sub = near_s[:, idx]
