@@ -50,7 +50,6 @@ from tango_planner.scenes.scene import Scene, SceneObject
 
 if TYPE_CHECKING:
     from tango_planner.robots.collision import PinocchioCollision
-    from tango_planner.robots.kinematics import SerialChainKinematics
 
 __all__ = ["WORLD_BLOCK", "WORLD_PREFIX", "WorldCollision", "coal_geometry"]
 
@@ -91,9 +90,8 @@ def coal_geometry(obj: SceneObject) -> Any:
 class _WorldFilter:
     """Capsules of the movable robot geometries against the scene objects' inflated boxes."""
 
-    def __init__(self, kinematics: SerialChainKinematics, model: Any, geoms: list[Any],
-                 scene: Scene, margin: float) -> None:
-        self.capsules = ChainCapsules(kinematics, model, list(enumerate(geoms)))
+    def __init__(self, capsules: ChainCapsules, scene: Scene, margin: float) -> None:
+        self.capsules = capsules
         # capsule row -> index of its geometry among the movable ones
         self._keys = np.array(self.capsules.keys, dtype=np.intp)
         # every movable geometry needs a capsule on the chain, else there is no filter
@@ -290,8 +288,7 @@ class WorldCollision(BatchedCollisionCheck):
         kin = robot_collision.kinematics
         pre_filter: _WorldFilter | SphereFirstFilter | None = None
         if kin is not None and n_attached == 0:  # attached shapes have no capsule: no filter
-            filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
-                                scene, margin)
+            filt = _WorldFilter(_movable_capsules(robot_collision), scene, margin)
             pre_filter = filt if filt.ok else None
         if self.sphere_filter is not None:
             pre_filter = SphereFirstFilter(self.sphere_filter,
@@ -498,6 +495,20 @@ class WorldCollision(BatchedCollisionCheck):
         """``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape
         ``(dof,)`` (:meth:`colliding_pairs`)."""
         return self.colliding_pairs(q)
+
+
+def _movable_capsules(robot_collision: PinocchioCollision) -> ChainCapsules:
+    """The capsules of the robot's movable geometries (in geometry-model order), fitted once
+    per collision model and cached on it: they do not depend on the scene, and a large scene's
+    blocks or a session's scenes would otherwise refit them (16 fits, ~50 ms, for panda7)."""
+    cached: ChainCapsules | None = getattr(robot_collision, "_movable_capsules", None)
+    if cached is None:
+        kin = robot_collision.kinematics
+        assert kin is not None
+        geoms = [g for g in robot_collision.geom_model.geometryObjects if int(g.parentJoint) != 0]
+        cached = ChainCapsules(kin, robot_collision.model, list(enumerate(geoms)))
+        setattr(robot_collision, "_movable_capsules", cached)  # noqa: B010
+    return cached
 
 
 def _add_attached(pin: Any, model: Any, geom: Any, scene: Scene, world: list[int],
