@@ -275,11 +275,11 @@ def _bench_world(robot: Any, q: Any, args: argparse.Namespace,
             m.filter = None
         if filt == "capsules":
             m.per_pair = False  # the check as it was before the sphere test
-        if m.sphere_filter is not None:
+        if m.sphere_filter is not None and m.sphere_filter.available:
             m.sphere_filter.grid  # noqa: B018  (built now: a steady-state rate, not a cold one)
         models.append(m)
     decided = None
-    if world.sphere_filter is not None:
+    if world.sphere_filter is not None and world.sphere_filter.available:
         s_maybe, s_sure = world.sphere_filter.classify(qc)
         hidden_spheres = int(np.sum(exact_all & ~s_maybe)) + int(np.sum(s_sure & ~exact_all))
         decided = float(np.mean(~s_maybe | s_sure))

@@ -47,7 +47,7 @@ margin. Otherwise it is undecided and goes to the next stage.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -84,7 +84,7 @@ MAX_CELLS = 4_000_000
 #: Slack added to the grid's bounds in m (float32 storage, cell-assignment round-off).
 _GRID_SLACK = 1e-6
 #: Lloyd refinements of a mesh's sphere centres.
-_LLOYD_STEPS = 12
+_LLOYD_STEPS = 8
 #: The cover kept is the smallest whose union's volume is within this fraction of the least.
 VOLUME_GAIN = 0.8
 #: Lattice points per axis counting a cover's union volume.
@@ -163,14 +163,26 @@ def _triangle_cover(tri_v: FloatArray, k: int) -> tuple[FloatArray, FloatArray]:
         # k-means-like on the triangle centroids (farthest-point start), centres moved to the
         # middle of their triangles' bounding box (a small enclosing ball's centre)
         centres = _farthest_points(cent, k)
+        flat = tri_v.reshape(-1, 3)
         for _ in range(_LLOYD_STEPS):
-            lab = np.argmin(np.linalg.norm(cent[:, None, :] - centres[None], axis=2), axis=1)
-            for j in range(k):
-                mine = tri_v[lab == j].reshape(-1, 3)
-                if len(mine):
-                    centres[j] = 0.5 * (mine.min(axis=0) + mine.max(axis=0))
+            d2 = np.zeros((len(cent), len(centres)))
+            for a in range(3):
+                d2 += (cent[:, a, None] - centres[None, :, a]) ** 2
+            lab = np.repeat(np.argmin(d2, axis=1), 3)  # the label of each triangle's vertices
+            order = np.argsort(lab, kind="stable")
+            used_lab, start = np.unique(lab[order], return_index=True)
+            srt = flat[order]
+            lo = np.minimum.reduceat(srt, start, axis=0)
+            hi = np.maximum.reduceat(srt, start, axis=0)
+            centres[used_lab] = 0.5 * (lo + hi)
     # each triangle goes to the ball needing the least radius for it; radius = max over them
-    need = np.linalg.norm(tri_v[:, :, None, :] - centres[None, None], axis=3).max(axis=1)
+    need = np.zeros((len(tri_v), len(centres)))
+    for v in range(3):  # largest distance of a triangle's vertices to each centre
+        d2 = np.zeros((len(tri_v), len(centres)))
+        for a in range(3):
+            d2 += (tri_v[:, v, a, None] - centres[None, :, a]) ** 2
+        np.maximum(need, d2, out=need)
+    np.sqrt(need, out=need)
     lab = np.argmin(need, axis=1)
     radii = np.zeros(len(centres))
     np.maximum.at(radii, lab, need[np.arange(len(lab)), lab])
@@ -186,7 +198,7 @@ def _capsule_spheres(a: FloatArray, b: FloatArray, r: float, k: int
     return centres, np.full(k, r + 0.5 * float(np.linalg.norm(b - a)) / k)
 
 
-def cover_geometry(geometry_object: Any, *, max_spheres: int = 8, max_points: int = 12
+def cover_geometry(geometry_object: Any, *, max_spheres: int = 6, max_points: int = 12
                    ) -> SphereCover | None:
     """The conservative :class:`SphereCover` of a pinocchio ``GeometryObject``.
 
@@ -319,7 +331,7 @@ class RobotSpheres:
     """
 
     def __init__(self, kinematics: SerialChainKinematics, model: Any,
-                 geometry_objects: Sequence[Any], *, max_spheres: int = 8,
+                 geometry_objects: Sequence[Any], *, max_spheres: int = 6,
                  max_points: int = 12) -> None:
         self.kinematics = kinematics
         chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
@@ -606,8 +618,10 @@ class SphereWorldFilter:
 
     Parameters
     ----------
-    spheres : RobotSpheres
-        The robot's movable covers (``spheres.ok`` must hold).
+    spheres : RobotSpheres or callable returning RobotSpheres or None
+        The robot's movable covers, or a function computing them (called once, on first use:
+        :func:`movable_spheres` costs ~1 CPU s for panda7, which a short query should not pay).
+        ``None`` from it: no sphere test (:attr:`available` is ``False``).
     scene : Scene
         The obstacles (base frame); every object type needs a :func:`signed_distance`.
     margin : float
@@ -618,17 +632,46 @@ class SphereWorldFilter:
     The grid is built on the first call (a scene that is never checked costs nothing).
     """
 
-    def __init__(self, spheres: RobotSpheres, scene: Scene, *, margin: float,
-                 cell: float = DEFAULT_CELL) -> None:
+    def __init__(self, spheres: RobotSpheres | Callable[[], RobotSpheres | None], scene: Scene,
+                 *, margin: float, cell: float = DEFAULT_CELL) -> None:
         for obj in scene.objects:
             if not isinstance(obj, (Box, Sphere, Cylinder, Mesh)):
                 raise ConfigError(f"{obj.label}: no signed distance for {type(obj).__name__}")
-        self.spheres = spheres
+        self._provider = spheres
+        self._spheres: RobotSpheres | None = None
+        self._resolved = False
         self.scene = scene
         self.margin = float(margin)
         self.cell = float(cell)
-        self._need = (spheres.radii + self.margin).astype(np.float32)[:, None]
         self._grid: DistanceGrid | None = None
+
+    @property
+    def available(self) -> bool:
+        """Whether the robot has a sphere cover (computes it on first use)."""
+        return self._cover() is not None
+
+    def _cover(self) -> RobotSpheres | None:
+        if not self._resolved:
+            prov = self._provider
+            self._spheres = prov if isinstance(prov, RobotSpheres) else prov()
+            if self._spheres is not None:
+                self._need = (self._spheres.radii + self.margin).astype(np.float32)[:, None]
+            self._resolved = True
+        return self._spheres
+
+    @property
+    def spheres(self) -> RobotSpheres:
+        """The robot's movable covers.
+
+        Raises
+        ------
+        ConfigError
+            The robot has none (see :attr:`available`).
+        """
+        cover = self._cover()
+        if cover is None:
+            raise ConfigError("this robot has no sphere cover (a geometry without one)")
+        return cover
 
     @property
     def has_grid(self) -> bool:
@@ -654,6 +697,8 @@ class SphereWorldFilter:
         sure = np.zeros(n, dtype=bool)
         if n == 0 or not self.scene.objects:
             return np.zeros(n, dtype=bool), sure
+        if not self.available:
+            return np.ones(n, dtype=bool), sure
         grid = self.grid
         x = self.spheres.place_spheres(q)
         maybe: NDArray[np.bool_] = np.any(grid.lower_bound(x) <= self._need, axis=0)
@@ -721,10 +766,13 @@ class SphereFirstFilter:
         exists, or once :attr:`grid_after` configurations have been checked (before that the
         second filter alone answers: a query that checks a few thousand configurations does
         not pay for the scene's grid)."""
-        if self.then is None or self.spheres.has_grid:
+        if self.then is None:
             return True
-        self._seen += n
-        return self._seen > self.grid_after
+        if not self.spheres.has_grid:
+            self._seen += n
+            if self._seen <= self.grid_after:
+                return False
+        return self.spheres.available
 
     def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
         """``(maybe, sure)`` flags ``(n,)`` (see :meth:`SphereWorldFilter.classify`)."""

@@ -233,10 +233,11 @@ class WorldCollision(BatchedCollisionCheck):
         self.scene = scene
         self._parts: tuple[WorldCollision, ...] = ()
         self.sphere_filter: SphereWorldFilter | None = None
-        if sphere_first and scene.objects and not scene.attached:
-            spheres = movable_spheres(robot_collision)
-            if spheres is not None:
-                self.sphere_filter = SphereWorldFilter(spheres, scene, margin=margin)
+        if (sphere_first and scene.objects and not scene.attached
+                and robot_collision.kinematics is not None):
+            # the robot's cover is computed when the grid is due (see SphereFirstFilter)
+            self.sphere_filter = SphereWorldFilter(lambda: movable_spheres(robot_collision),
+                                                   scene, margin=margin)
         if len(scene.objects) > WORLD_BLOCK:
             self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
                              margin=margin, min_filter_batch=min_filter_batch)
@@ -327,7 +328,7 @@ class WorldCollision(BatchedCollisionCheck):
         out = np.zeros(q.shape[0], dtype=bool)
         todo_first = None
         if (check == "in_collision" and self.sphere_filter is not None
-                and q.shape[0] >= self.min_filter_batch):
+                and q.shape[0] >= self.min_filter_batch and self.sphere_filter.available):
             for s in range(0, q.shape[0], self.chunk):
                 maybe, sure = self.sphere_filter.classify(q[s : s + self.chunk])
                 out[s : s + self.chunk] = sure
@@ -479,7 +480,7 @@ class WorldCollision(BatchedCollisionCheck):
         q = self._check(q)
         if self._parts:
             maybe = np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
-            if self.sphere_filter is not None:
+            if self.sphere_filter is not None and self.sphere_filter.available:
                 maybe &= np.concatenate([self.sphere_filter.classify(q[s : s + self.chunk])[0]
                                          for s in range(0, q.shape[0], self.chunk)]
                                         or [np.zeros(0, dtype=bool)])
