@@ -101,6 +101,7 @@ def main() -> None:
         assert isinstance(world, WorldCollision) and world.sphere_filter is not None
         old = WorldCollision(coll, scene, sphere_first=False)
         old.per_pair = False
+        assert world.sphere_filter.available  # the robot's cover (once per process)
         t0 = time.process_time()
         grid = world.sphere_filter.grid  # built once per scene (else after GRID_AFTER checks)
         t_grid = time.process_time() - t0
