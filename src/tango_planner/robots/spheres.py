@@ -76,8 +76,8 @@ FloatArray = NDArray[np.float64]
 #: Side of a distance-grid cell in m.
 DEFAULT_CELL = 0.015
 #: Configurations a world check answers with the capsule/box filter alone before it builds the
-#: scene's grid (0.1–0.15 CPU s for a MotionBenchMaker scene; it pays for itself after some
-#: 30 000 configurations).
+#: scene's grid (0.1–0.4 CPU s for a MotionBenchMaker scene, plus the robot's cover once per
+#: process, 0.4 CPU s for panda7; the sphere test saves ~5–30 µs per configuration).
 GRID_AFTER = 20_000
 #: Most cells of one distance grid (the cell side grows beyond it: coarser, still conservative).
 MAX_CELLS = 4_000_000
