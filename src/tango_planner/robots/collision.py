@@ -25,9 +25,11 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
    uniform ``panda4`` samples about 10 % of configurations pass on (about 5 % collide). The
    filter costs about 2–3 µs per configuration plus about 0.7 ms per call, the exact check about
    0.15 ms per configuration (panda4), so batches below ``min_filter_batch`` (8) skip it.
-2. **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool``
-   (stopping at the first colliding pair of each configuration): no Python call per
-   configuration.
+2. **Exact check**: with one thread, ``pinocchio.computeCollision`` on the filter's candidate
+   pairs of each configuration only (after ``updateGeometryPlacements``; the pairs the capsules
+   prove apart are skipped), stopping at the first contact; with more threads, pinocchio's C++
+   ``computeCollisionsInParallel`` over a ``GeometryPool`` on every pair of the configurations
+   the filter passes on.
 
 Each configuration is decided independently, exactly by the coal narrow phase (the filter only
 skips configurations it proves free), so the answer equals a plain per-configuration

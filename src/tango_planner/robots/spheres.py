@@ -22,8 +22,9 @@ Robot side (computed once per robot from its collision geometry, cached):
   inside a solid scene primitive means that the triangle (or the box) meets the primitive: coal
   reports a collision.
 
-Scene side (computed once per scene, lazily): a regular grid of cells of side ``h`` over the
-region where the robot's spheres can be, storing per cell
+Scene side (computed once per scene, lazily: :class:`SphereFirstFilter` builds it, and the
+robot's cover, once a scene has been checked on :data:`GRID_AFTER` configurations): a grid
+of cells of side ``h`` over the region where the robot's spheres can be, storing per cell
 
 * ``lower``: a lower bound, valid at every point of the cell, of the distance to the nearest
   obstacle: ``min_i sd_i(c) - h √3 / 2`` with ``c`` the cell centre and ``sd_i`` the signed
@@ -37,12 +38,15 @@ region where the robot's spheres can be, storing per cell
 * ``upper``: an upper bound of the signed distance to the union of the *solid* primitives
   (meshes excluded: they are surfaces), ``min_i sd_i(c) + h √3 / 2``.
 
+* ``nearest``: per cell, the solid primitive of least signed distance at the cell centre.
+
 A configuration is **free** when every outer sphere ``(x, r)`` has ``lower(x) > r + margin``
 (the ball, hence the geometry it covers, is apart from every obstacle), and **in collision** when
-some inner point ``p`` has ``upper(p) < -margin`` (``p`` lies inside a solid primitive by more
-than the margin). Neither the float32 storage of the grid (errors ~1e-7 m, covered by an extra
-1e-6 m of slack) nor the round-off of the batched kinematics (~1e-15 m) comes near the 1 mm
-margin. Otherwise it is undecided and goes to the next stage.
+some inner point ``p`` has ``upper(p) < -margin`` or an exact signed distance below ``-margin``
+to its cell's ``nearest`` solid (``p`` lies inside a solid primitive by more than the margin;
+the exact distance catches points inside boards thinner than the cell). Neither the float32
+storage of the grid (errors ~1e-7 m, covered by an extra 1e-6 m of slack) nor the round-off of
+the batched kinematics (~1e-15 m) comes near the 1 mm margin. Otherwise it is undecided and goes to the next stage.
 """
 
 from __future__ import annotations

@@ -11,16 +11,23 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   configuration: they are not checked (what a MoveIt allowed-collision entry for the base does;
   a table the robot stands on touches its base). The contacts found there at construction are
   recorded in :attr:`WorldCollision.base_contacts`.
-* **Conservative pre-filter** (numpy, batched): each movable robot geometry is enclosed in the
-  same capsule as for self-collision (:func:`~tango_planner.robots.collision.bounding_capsule`),
-  each scene object in its oriented bounding box (exact for a box; the enclosing box of a
-  cylinder, sphere or mesh). A capsule of radius ``r`` can touch the box only if its segment
-  meets the box inflated by ``r + margin`` on every side (this inflated box contains every point
-  within ``r`` of the box), tested by the slab method in the object's frame, after a cull on
-  bounding spheres. Configurations where no capsule meets any inflated box are certainly free;
-  the rest go to the exact check.
-* **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool`` of
-  that geometry model (coal narrow phase, stopping at the first colliding pair).
+* **Sphere test** (:mod:`tango_planner.robots.spheres`, numpy, batched): a conservative sphere
+  cover of the movable geometries against a distance grid of the scene proves most
+  configurations free or surely in collision (three-way; built once the scene has been checked
+  on ``GRID_AFTER`` configurations).
+* **Conservative pre-filter** (numpy, batched), on what the spheres leave undecided: each
+  movable robot geometry is enclosed in the same capsule as for self-collision
+  (:func:`~tango_planner.robots.collision.bounding_capsule`), each scene object in its oriented
+  bounding box (exact for a box; the enclosing box of a cylinder, sphere or mesh). A capsule of
+  radius ``r`` can touch the box only if its segment meets the box inflated by ``r + margin``
+  on every side (this inflated box contains every point within ``r`` of the box), tested by the
+  slab method in the object's frame, after a cull on bounding spheres. It names the (geometry,
+  object) pairs that may touch; the others certainly do not.
+* **Exact check** of the candidate pairs only (one thread): coal's narrow phase on the robot
+  geometry's pinocchio placement and the object's shape, with pinocchio's collision request,
+  stopping at the first contact. With more threads, or in :meth:`in_collision_exact`,
+  pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool`` of the geometry model
+  checks every pair of the undecided configurations.
 
 The answer of :meth:`WorldCollision.in_collision` therefore equals a per-configuration
 ``computeCollisions`` loop over the same pairs (:meth:`WorldCollision.in_collision_loop`), for
