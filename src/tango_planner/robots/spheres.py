@@ -46,7 +46,8 @@ some inner point ``p`` has ``upper(p) < -margin`` or an exact signed distance be
 to its cell's ``nearest`` solid (``p`` lies inside a solid primitive by more than the margin;
 the exact distance catches points inside boards thinner than the cell). Neither the float32
 storage of the grid (errors ~1e-7 m, covered by an extra 1e-6 m of slack) nor the round-off of
-the batched kinematics (~1e-15 m) comes near the 1 mm margin. Otherwise it is undecided and goes to the next stage.
+the batched kinematics (~1e-15 m) comes near the 1 mm margin. Otherwise it is undecided and
+goes to the next stage.
 """
 
 from __future__ import annotations
