@@ -25,9 +25,11 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
    uniform ``panda4`` samples about 10 % of configurations pass on (about 5 % collide). The
    filter costs about 2–3 µs per configuration plus about 0.7 ms per call, the exact check about
    0.15 ms per configuration (panda4), so batches below ``min_filter_batch`` (8) skip it.
-2. **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool``
-   (stopping at the first colliding pair of each configuration): no Python call per
-   configuration.
+2. **Exact check**: with one thread, ``pinocchio.computeCollision`` on the filter's candidate
+   pairs of each configuration only (after ``updateGeometryPlacements``; the pairs the capsules
+   prove apart are skipped), stopping at the first contact; with more threads, pinocchio's C++
+   ``computeCollisionsInParallel`` over a ``GeometryPool`` on every pair of the configurations
+   the filter passes on.
 
 Each configuration is decided independently, exactly by the coal narrow phase (the filter only
 skips configurations it proves free), so the answer equals a plain per-configuration
@@ -44,7 +46,9 @@ default ``margin`` of 1 mm, which also absorbs the narrow phase's tolerances.
 
 from __future__ import annotations
 
+import itertools
 import threading
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
@@ -79,6 +83,10 @@ DEFAULT_MARGIN = 1e-3
 #: Batches smaller than this go straight to the exact check (the filter has a fixed cost of
 #: about five exact checks; the certificate's bisection steps classify batches of 5-30).
 DEFAULT_MIN_FILTER_BATCH = 8
+#: Models with more pairs than this use the pre-filter on every batch, however small (the
+#: exact check of one configuration of a 256-object world block, 4 096 pairs, costs more than
+#: the filter's fixed cost).
+SMALL_BATCH_MAX_PAIRS = 512
 #: Capsule half-lengths tried per geometry, as fractions of its half-extent along its main axis.
 _N_HALF_LENGTHS = 25
 #: Segments are treated as parallel below this ``sin² θ``.
@@ -334,7 +342,6 @@ class ChainCapsules:
         if n_geoms == 0 or n == 0:
             return start, direction
         frames = self.kinematics.frames(np.ascontiguousarray(q.T))
-        rot_t = np.empty((3, 3, n))  # rot_t[c, r] = R[r][c]
         for f, sl, local in self._groups:
             k = sl.stop - sl.start
             if f == 0:  # fixed base: constant
@@ -342,16 +349,31 @@ class ChainCapsules:
                 direction[sl] = local[k:, :, None]
                 continue
             fr, fo = frames[f - 1]
+            # rows R[r] · local by broadcasting, not a BLAS product: OpenBLAS threads spin on
+            # such thin products and burn ~20x the CPU time of the work itself
             for r in range(3):
-                for c in range(3):
-                    rot_t[c, r] = fr[r][c]
-            # one gemm places all capsules of this frame: (2 G_f, 3) @ (3, 3 n)
-            placed = (local @ rot_t.reshape(3, 3 * n)).reshape(2 * k, 3, n)
-            start[sl] = placed[:k]
-            for r in range(3):
+                placed = _rotate_row(local, fr[r], n)
+                start[sl, r] = placed[:k]
                 start[sl, r] += fo[r]
-            direction[sl] = placed[k:]
+                direction[sl, r] = placed[k:]
         return start, direction
+
+
+def _rotate_row(local: FloatArray, row: Sequence[Any], n: int) -> FloatArray:
+    """``local @ row`` for the rows ``local`` ``(k, 3)`` and one rotation row ``row`` (three
+    entries, each ``(n,)`` or a constant): shape ``(k, n)``."""
+    out: FloatArray | None = None
+    for c in range(3):
+        coef = row[c]
+        if isinstance(coef, float) and coef == 0.0:
+            continue
+        term = local[:, c, None] * (coef if isinstance(coef, float) else coef[None, :])
+        if out is None:
+            out = np.broadcast_to(term, (local.shape[0], n)).copy() if term.shape[1] != n \
+                else term
+        else:
+            out += term
+    return np.zeros((local.shape[0], n)) if out is None else out
 
 
 class CapsuleFilter:
@@ -392,7 +414,10 @@ class CapsuleFilter:
         pos = caps.position
         self.unfiltered_pairs = [k for k, ids in enumerate(pair_ids)
                                  if any(g not in pos for g in ids)]
-        pairs = [ids for ids in pair_ids if all(g in pos for g in ids)]
+        kept = [k for k, ids in enumerate(pair_ids) if all(g in pos for g in ids)]
+        pairs = [pair_ids[k] for k in kept]
+        #: index in ``geom_model.collisionPairs`` of each filtered pair
+        self._p_index = np.array(kept, dtype=np.intp)
         self._n_pairs = len(pairs)
         self._p_first = np.array([pos[a] for a, _ in pairs], dtype=np.intp)
         self._p_second = np.array([pos[b] for _, b in pairs], dtype=np.intp)
@@ -413,8 +438,34 @@ class CapsuleFilter:
         if self.unfiltered_pairs:
             return np.ones(n, dtype=bool)
         out = np.zeros(n, dtype=bool)
+        rows, _ = self._near(q)
+        out[rows] = True
+        return out
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None:
+        """The (configuration, pair) entries whose capsules may touch, for one chunk.
+
+        Returns
+        -------
+        sure : ndarray of bool of shape (n,)
+            All ``False`` (capsules prove nothing in collision).
+        rows, pairs : ndarray of int of shape (m,)
+            Configuration row and index in ``geom_model.collisionPairs`` of every entry; every
+            pair in contact at a configuration is among its entries. ``None`` when some pair
+            has no capsule (then every pair of every configuration is a candidate).
+        """
+        if self.unfiltered_pairs:
+            return None
+        rows, kk = self._near(q)
+        return np.zeros(q.shape[0], dtype=bool), rows, self._p_index[kk]
+
+    def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+        """Rows and filtered-pair indices of the entries whose capsules may touch."""
+        n = q.shape[0]
+        empty = np.zeros(0, dtype=np.intp)
         if n == 0 or not self._n_pairs:
-            return out
+            return empty, empty
         start, direction = self.capsules.place(q)
         centre = start + 0.5 * direction
         # cheap cull on the capsules' bounding spheres, all pairs and configurations at once
@@ -424,15 +475,15 @@ class CapsuleFilter:
         dist2 += (centre[p1, 2] - centre[p2, 2]) ** 2
         kk, bb = np.nonzero(dist2 <= self._p_sphere2[:, None])
         if kk.size == 0:
-            return out
+            return empty, empty
         g1, g2 = p1[kk], p2[kk]
         len2 = self.capsules.len2
         d2 = _segment_d2_lower(  # rows (m, 3) of the near (pair, configuration) entries
             start[g1, :, bb], direction[g1, :, bb], len2[g1],
             start[g2, :, bb], direction[g2, :, bb], len2[g2],
         )
-        out[bb[d2 <= self._p_reach2[kk]]] = True
-        return out
+        near = d2 <= self._p_reach2[kk]
+        return bb[near], kk[near]
 
 
 def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
@@ -467,7 +518,12 @@ def select_collision_pairs(reduced_model: Any, geom_model: Any) -> int:
 
 
 class _PreFilter(Protocol):
-    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's box filter)."""
+    """A conservative batched pre-filter (:class:`CapsuleFilter`, the world's filters).
+
+    A filter may also have ``classify(q) -> (maybe, sure)`` (the world's sphere filter,
+    :class:`~tango_planner.robots.spheres.SphereWorldFilter`): ``sure`` flags configurations it
+    proves in collision; they are answered without the exact check.
+    """
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``: ``False`` only where
@@ -475,9 +531,25 @@ class _PreFilter(Protocol):
         ...
 
 
+def _no_cached_guess(gdata: Any) -> None:
+    """Make every collision request of ``gdata`` start GJK from coal's default guess.
+
+    pinocchio's ``GeometryData`` enables coal's cached GJK guess: each pair's narrow phase
+    starts from the previous call's result, so the answer at a contact within a few µm
+    (a penetration of 1.7 µm, seen) depended on which configurations that scratch had checked
+    before. Without the cache the answer is a function of the configuration alone (equal for
+    the pool, the loop and the per-pair path, whatever the batch, chunk or thread count).
+    """
+    with warnings.catch_warnings():  # the flag is deprecated in coal 3, and still read
+        warnings.simplefilter("ignore", DeprecationWarning)
+        for req in gdata.collisionRequests:
+            req.enable_cached_gjk_guess = False
+
+
 @dataclass
 class _Scratch:
-    """One thread's pinocchio scratch: the pool of the parallel check, Data and GeometryData."""
+    """One thread's pinocchio scratch: the pool of the parallel check (lazy), Data and
+    GeometryData."""
 
     pool: Any
     data: Any
@@ -506,6 +578,9 @@ class BatchedCollisionCheck:
     min_filter_batch: int
     filter: _PreFilter | None
     _pairs: tuple[tuple[str, str], ...]
+    #: With one thread, send only the filter's candidate pairs to coal (``False``: every pair
+    #: of the configurations the filter cannot decide, in the C++ pool; same answers).
+    per_pair: bool = True
 
     @staticmethod
     def _check_batching(n_threads: int, chunk: int, margin: float) -> None:
@@ -543,11 +618,21 @@ class BatchedCollisionCheck:
         scratch: _Scratch | None = getattr(self._local, "scratch", None)
         if scratch is None:
             pin = self._pin
-            scratch = _Scratch(pool=pin.GeometryPool(self.model, self.geom_model, self.n_threads),
-                               data=self.model.createData(),
+            scratch = _Scratch(pool=None, data=self.model.createData(),
                                gdata=pin.GeometryData(self.geom_model))
+            _no_cached_guess(scratch.gdata)
             self._local.scratch = scratch
         return scratch
+
+    def _pool(self) -> Any:
+        """This thread's ``GeometryPool`` (made on its first exact batch: it copies the models
+        and holds one ``GeometryData`` per thread, so paths that do not need it never pay)."""
+        scratch = self._scratch()
+        if scratch.pool is None:
+            scratch.pool = self._pin.GeometryPool(self.model, self.geom_model, self.n_threads)
+            for gdata in scratch.pool.getGeometryDatas():
+                _no_cached_guess(gdata)
+        return scratch.pool
 
     @property
     def n_pairs(self) -> int:
@@ -571,7 +656,7 @@ class BatchedCollisionCheck:
 
     def _exact(self, block: FloatArray) -> NDArray[np.bool_]:
         res = self._pin.computeCollisionsInParallel(
-            self.n_threads, self._scratch().pool, np.asfortranarray(block.T), True, False
+            self.n_threads, self._pool(), np.asfortranarray(block.T), True, False
         )
         return np.asarray(res, dtype=bool)
 
@@ -609,17 +694,66 @@ class BatchedCollisionCheck:
         out = np.zeros(n, dtype=bool)
         if self.n_pairs == 0 or n == 0:
             return out
-        if self.filter is None or n < self.min_filter_batch:
+        if self.filter is None or (n < self.min_filter_batch
+                                   and self.n_pairs <= SMALL_BATCH_MAX_PAIRS):
             return self._exact_chunks(q, out)
-        todo = np.concatenate([
-            s + np.flatnonzero(self.filter.maybe_colliding(q[s : s + self.chunk]))
-            for s in range(0, n, self.chunk)
-        ])
+        candidates = getattr(self.filter, "pair_candidates", None)
+        if candidates is not None and self.n_threads == 1 and self.per_pair:
+            if self._in_collision_pairs(q, out, candidates):
+                return out
+        classify = getattr(self.filter, "classify", None)
+        parts = []
+        for s in range(0, n, self.chunk):
+            if classify is None:
+                maybe = self.filter.maybe_colliding(q[s : s + self.chunk])
+            else:  # a three-way filter also proves some configurations in collision
+                maybe, sure = classify(q[s : s + self.chunk])
+                out[s : s + self.chunk] = sure
+                maybe = maybe & ~sure
+            parts.append(s + np.flatnonzero(maybe))
+        todo = np.concatenate(parts)
         # the undecided configurations go to C++ in full chunks (fewer thread start-ups)
         for s in range(0, todo.size, self.chunk):
             idx = todo[s : s + self.chunk]
             out[idx] = self._exact(q[idx])
         return out
+
+    def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
+                            candidates: Callable[[FloatArray], Any]) -> bool:
+        """``out[:] =`` the flags of ``q``, the filter naming the candidate pairs of each
+        configuration and only those going to coal (one ``computeCollision`` per pair, on the
+        placements of ``updateGeometryPlacements``: the narrow phase and request of the full
+        check, on a subset of pairs that contains every pair in contact). Returns ``False``
+        (``out`` untouched) when the filter cannot name pairs for this batch."""
+        pin = self._pin
+        sc = self._scratch()
+        model, geom, data, gdata = self.model, self.geom_model, sc.data, sc.gdata
+        update, collide = pin.updateGeometryPlacements, pin.computeCollision
+        for s in range(0, q.shape[0], self.chunk):
+            qc = q[s : s + self.chunk]
+            got = candidates(qc)
+            if got is None:
+                return False
+            sure, rows, pairs = got
+            hit = out[s : s + self.chunk]
+            hit[:] = sure
+            if rows.size == 0:
+                continue
+            order = np.lexsort((pairs, rows))
+            rows, pairs = rows[order], pairs[order]
+            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
+            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
+            row_list, pair_list = rows.tolist(), pairs.tolist()
+            for a, b in itertools.pairwise(bounds):
+                r = row_list[a]
+                if hit[r]:
+                    continue
+                update(model, data, geom, gdata, qc[r])
+                for k in pair_list[a:b]:
+                    if collide(geom, gdata, k):
+                        hit[r] = True
+                        break
+        return True
 
     def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
         """Like :meth:`in_collision` but without the pre-filter (every configuration in C++).

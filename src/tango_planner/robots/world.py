@@ -11,16 +11,23 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   configuration: they are not checked (what a MoveIt allowed-collision entry for the base does;
   a table the robot stands on touches its base). The contacts found there at construction are
   recorded in :attr:`WorldCollision.base_contacts`.
-* **Conservative pre-filter** (numpy, batched): each movable robot geometry is enclosed in the
-  same capsule as for self-collision (:func:`~tango_planner.robots.collision.bounding_capsule`),
-  each scene object in its oriented bounding box (exact for a box; the enclosing box of a
-  cylinder, sphere or mesh). A capsule of radius ``r`` can touch the box only if its segment
-  meets the box inflated by ``r + margin`` on every side (this inflated box contains every point
-  within ``r`` of the box), tested by the slab method in the object's frame, after a cull on
-  bounding spheres. Configurations where no capsule meets any inflated box are certainly free;
-  the rest go to the exact check.
-* **Exact check**: pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool`` of
-  that geometry model (coal narrow phase, stopping at the first colliding pair).
+* **Sphere test** (:mod:`tango_planner.robots.spheres`, numpy, batched): a conservative sphere
+  cover of the movable geometries against a distance grid of the scene proves most
+  configurations free or surely in collision (three-way; built once the scene has been checked
+  on ``GRID_AFTER`` configurations).
+* **Conservative pre-filter** (numpy, batched), on what the spheres leave undecided: each
+  movable robot geometry is enclosed in the same capsule as for self-collision
+  (:func:`~tango_planner.robots.collision.bounding_capsule`), each scene object in its oriented
+  bounding box (exact for a box; the enclosing box of a cylinder, sphere or mesh). A capsule of
+  radius ``r`` can touch the box only if its segment meets the box inflated by ``r + margin``
+  on every side (this inflated box contains every point within ``r`` of the box), tested by the
+  slab method in the object's frame, after a cull on bounding spheres. It names the (geometry,
+  object) pairs that may touch; the others certainly do not.
+* **Exact check** of the candidate pairs only (one thread): coal's narrow phase on the robot
+  geometry's pinocchio placement and the object's shape, with pinocchio's collision request,
+  stopping at the first contact. With more threads, or in :meth:`in_collision_exact`,
+  pinocchio's C++ ``computeCollisionsInParallel`` over a ``GeometryPool`` of the geometry model
+  checks every pair of the undecided configurations.
 
 The answer of :meth:`WorldCollision.in_collision` therefore equals a per-configuration
 ``computeCollisions`` loop over the same pairs (:meth:`WorldCollision.in_collision_loop`), for
@@ -30,6 +37,7 @@ a closed scene mesh, touching none of its triangles, is not reported.
 
 from __future__ import annotations
 
+import itertools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -42,12 +50,13 @@ from tango_planner.robots.collision import (
     DEFAULT_MIN_FILTER_BATCH,
     BatchedCollisionCheck,
     ChainCapsules,
+    _no_cached_guess,
 )
+from tango_planner.robots.spheres import SphereFirstFilter, SphereWorldFilter, movable_spheres
 from tango_planner.scenes.scene import Scene, SceneObject
 
 if TYPE_CHECKING:
     from tango_planner.robots.collision import PinocchioCollision
-    from tango_planner.robots.kinematics import SerialChainKinematics
 
 __all__ = ["WORLD_BLOCK", "WORLD_PREFIX", "WorldCollision", "coal_geometry"]
 
@@ -60,6 +69,11 @@ WORLD_PREFIX = "world/"
 ATTACHED_PREFIX = "attached/"
 #: Most scene objects in one pinocchio geometry model (see ``WorldCollision._init_parts``).
 WORLD_BLOCK = 256
+#: Most (geometry, configuration, object) entries of one pass of the capsule/box cull (16 M:
+#: 128 MB of float64 for a 256-object block and 4 096 configurations; 2 M: 16 MB).
+FILTER_CELLS = 1 << 21
+#: Whether the capsule/box filter runs on what the sphere test leaves undecided.
+CAPSULES_AFTER_SPHERES = True
 
 
 def coal_geometry(obj: SceneObject) -> Any:
@@ -83,9 +97,10 @@ def coal_geometry(obj: SceneObject) -> Any:
 class _WorldFilter:
     """Capsules of the movable robot geometries against the scene objects' inflated boxes."""
 
-    def __init__(self, kinematics: SerialChainKinematics, model: Any, geoms: list[Any],
-                 scene: Scene, margin: float) -> None:
-        self.capsules = ChainCapsules(kinematics, model, list(enumerate(geoms)))
+    def __init__(self, capsules: ChainCapsules, scene: Scene, margin: float) -> None:
+        self.capsules = capsules
+        # capsule row -> index of its geometry among the movable ones
+        self._keys = np.array(self.capsules.keys, dtype=np.intp)
         # every movable geometry needs a capsule on the chain, else there is no filter
         self.ok = not (self.capsules.missing or self.capsules.off_chain)
         centres, rots, halves = [], [], []
@@ -103,25 +118,52 @@ class _WorldFilter:
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)``: ``False`` only where no capsule can touch any object's box."""
+        out = np.zeros(q.shape[0], dtype=bool)
+        out[self._near(q)[0]] = True
+        return out
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]]:
+        """``(sure, rows, pairs)`` of one chunk: no configuration proven in collision, and the
+        (configuration, pair) entries whose capsule meets the object's inflated box (pair
+        index ``geometry * n_objects + object`` of the world geometry model)."""
+        rows, gg, ww = self._near(q)
+        return (np.zeros(q.shape[0], dtype=bool), rows,
+                self._keys[gg] * self._w_centre.shape[0] + ww)
+
+    def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp],
+                                             NDArray[np.intp]]:
+        """Configuration rows, capsule rows and objects of the entries that may touch (in
+        slices of configurations: the cull's (geometry, configuration, object) array stays
+        below :data:`FILTER_CELLS` entries)."""
         n = q.shape[0]
         n_w = self._w_centre.shape[0]
         n_g = len(self.capsules)
-        out = np.zeros(n, dtype=bool)
+        empty = np.zeros(0, dtype=np.intp)
         if n == 0 or n_w == 0 or n_g == 0:
-            return out
+            return empty, empty, empty
+        step = max(1, FILTER_CELLS // (n_g * n_w))
+        if n > step:
+            parts = [self._near(q[s : s + step]) for s in range(0, n, step)]
+            return (np.concatenate([p[0] + s for p, s in zip(parts, range(0, n, step),
+                                                               strict=True)]),
+                    np.concatenate([p[1] for p in parts]),
+                    np.concatenate([p[2] for p in parts]))
         start, direction = self.capsules.place(q)
         centre = (start + 0.5 * direction).transpose(0, 2, 1).reshape(n_g * n, 3)  # (G n, 3)
-        # bounding-sphere cull over (geometry, configuration, object): |c - w|² expanded into
-        # one matrix product; the expansion's round-off (~1e-15 m²) is covered by the 1e-9 slack
+        # bounding-sphere cull over (geometry, configuration, object); the 1e-9 slack covers
+        # round-off
         wc = self._w_centre
-        dist2 = (np.einsum("ij,ij->i", centre, centre)[:, None] - 2.0 * (centre @ wc.T)
-                 + np.einsum("ij,ij->i", wc, wc)[None, :]).reshape(n_g, n, n_w)
+        dist2 = np.zeros((n_g * n, n_w))
+        for a in range(3):  # broadcast, not a BLAS product (see ChainCapsules.place)
+            dist2 += (centre[:, a, None] - wc[None, :, a]) ** 2
+        dist2 = dist2.reshape(n_g, n, n_w)
         reach = self.capsules.bound[:, None] + self._w_bound[None, :] + self.margin
         gg, bb, ww = np.nonzero(dist2 <= (reach * reach + 1e-9)[:, None, :])
         if gg.size == 0:
-            return out
-        out[bb[self._segment_meets_box(start[gg, :, bb], direction[gg, :, bb], gg, ww)]] = True
-        return out
+            return empty, empty, empty
+        hit = self._segment_meets_box(start[gg, :, bb], direction[gg, :, bb], gg, ww)
+        return bb[hit], gg[hit], ww[hit]
 
     def _segment_meets_box(self, p0: FloatArray, d0: FloatArray, gg: NDArray[np.intp],
                            ww: NDArray[np.intp]) -> NDArray[np.bool_]:
@@ -189,6 +231,7 @@ class WorldCollision(BatchedCollisionCheck):
         chunk: int = DEFAULT_COLLISION_CHUNK,
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+        sphere_first: bool = True,
     ) -> None:
         import coal
         import pinocchio as pin
@@ -196,6 +239,12 @@ class WorldCollision(BatchedCollisionCheck):
         self._check_batching(n_threads, chunk, margin)
         self.scene = scene
         self._parts: tuple[WorldCollision, ...] = ()
+        self.sphere_filter: SphereWorldFilter | None = None
+        if (sphere_first and scene.objects and not scene.attached
+                and robot_collision.kinematics is not None):
+            # the robot's cover is computed when the grid is due (see SphereFirstFilter)
+            self.sphere_filter = SphereWorldFilter(lambda: movable_spheres(robot_collision),
+                                                   scene, margin=margin)
         if len(scene.objects) > WORLD_BLOCK:
             self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
                              margin=margin, min_filter_batch=min_filter_batch)
@@ -234,12 +283,24 @@ class WorldCollision(BatchedCollisionCheck):
                        if names[p.first].startswith(ATTACHED_PREFIX) else names[p.first],
                        names[p.second].removeprefix(WORLD_PREFIX))
                       for p in geom.collisionPairs)
+        # the per-pair exact path works on the robot's own geometry model (placements of the
+        # movable geometries) and the objects' coal shapes at fixed transforms: no GeometryData
+        # over the (robot geometry, object) pairs, whose per-pair requests, results and solver
+        # functors cost ~5 kB each (10 000 objects: 160 000 pairs)
+        self._robot_model = model
+        self._robot_geom = robot_collision.geom_model
+        self._movable = movable
+        self._object_shapes = [(geom.geometryObjects[w].geometry,
+                                _transform(geom.geometryObjects[w].placement)) for w in world]
+        self._robot_shapes = [robot_geoms[g].geometry for g in movable]
         kin = robot_collision.kinematics
-        pre_filter: _WorldFilter | None = None
+        pre_filter: _WorldFilter | SphereFirstFilter | None = None
         if kin is not None and n_attached == 0:  # attached shapes have no capsule: no filter
-            filt = _WorldFilter(kin, model, [geom.geometryObjects[g] for g in movable],
-                                scene, margin)
+            filt = _WorldFilter(_movable_capsules(robot_collision), scene, margin)
             pre_filter = filt if filt.ok else None
+        if self.sphere_filter is not None:
+            pre_filter = SphereFirstFilter(self.sphere_filter,
+                                           pre_filter if CAPSULES_AFTER_SPHERES else None)
         self._init_batching(model, geom, pairs, pre_filter, n_threads=n_threads, chunk=chunk,
                             min_filter_batch=min_filter_batch)
 
@@ -255,10 +316,11 @@ class WorldCollision(BatchedCollisionCheck):
         # every block carries the attached shapes (they must meet each block's objects; their
         # pairs with the robot's links are then checked once per block, which is redundant but
         # exact)
+        # the sphere test runs once on the whole scene (self.sphere_filter), not per block
         self._parts = tuple(
             WorldCollision(robot_collision, Scene(objects=objs[s : s + WORLD_BLOCK],
                                                   name=scene.name, attached=scene.attached),
-                           **kw)
+                           sphere_first=False, **kw)
             for s in range(0, len(objs), WORLD_BLOCK))
         self.base_contacts = tuple(c for p in self._parts for c in p.base_contacts)
         first = self._parts[0]
@@ -267,15 +329,98 @@ class WorldCollision(BatchedCollisionCheck):
                             min_filter_batch=first.min_filter_batch)
 
     def _any_part(self, q: FloatArray, check: str) -> NDArray[np.bool_]:
-        """``check`` of every block on the configurations no earlier block found colliding."""
+        """``check`` of every block on the configurations no earlier block found colliding
+        (after the whole scene's sphere test for ``in_collision``)."""
         q = self._check(q)
         out = np.zeros(q.shape[0], dtype=bool)
+        todo_first = None
+        if (check == "in_collision" and self.sphere_filter is not None
+                and q.shape[0] >= self.min_filter_batch and self.sphere_filter.available):
+            for s in range(0, q.shape[0], self.chunk):
+                maybe, sure = self.sphere_filter.classify(q[s : s + self.chunk])
+                out[s : s + self.chunk] = sure
+                maybe &= ~sure
+                if todo_first is None:
+                    todo_first = [s + np.flatnonzero(maybe)]
+                else:
+                    todo_first.append(s + np.flatnonzero(maybe))
+        undecided = (np.concatenate(todo_first) if todo_first is not None
+                     else np.arange(q.shape[0]))
         for part in self._parts:
-            todo = np.flatnonzero(~out)
+            todo = undecided[~out[undecided]]
             if todo.size == 0:
                 break
             out[todo] = getattr(part, check)(q[todo])
         return out
+
+    def _request(self, gdata: Any) -> Any:
+        """The collision request of pinocchio's ``GeometryData`` ``gdata`` (coal's own default
+        differs: ``enable_contact``), without the cached GJK guess (``_no_cached_guess``)."""
+        import coal
+
+        if gdata.collisionRequests:
+            _no_cached_guess(gdata)
+            return gdata.collisionRequests[0]  # kept alive by the scratch that holds gdata
+        req = coal.CollisionRequest()
+        req.enable_contact = False
+        return req
+
+    def _robot_scratch(self) -> tuple[Any, Any, Any]:
+        """This thread's (Data, GeometryData of the robot's own model, request)."""
+        scratch: tuple[Any, Any, Any] | None = getattr(self._local, "robot_scratch", None)
+        if scratch is None:
+            gd = self._pin.GeometryData(self._robot_geom)
+            scratch = (self._robot_model.createData(), gd, self._request(gd))
+            self._local.robot_scratch = scratch
+        return scratch
+
+    def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
+                            candidates: Any) -> bool:
+        """The base class's per-pair exact path, with coal called on the robot geometry's
+        placement (``updateGeometryPlacements`` of the robot's own model) and the object's
+        shape: the same narrow phase and default request as pinocchio's pair check, with one
+        shared request instead of a ``GeometryData`` over all pairs."""
+        import coal
+
+        data, gdata, req = self._robot_scratch()
+        pin = self._pin
+        update = pin.updateGeometryPlacements
+        model, rgeom = self._robot_model, self._robot_geom
+        collide, result, tf3 = coal.collide, coal.CollisionResult, coal.Transform3s
+        movable, shapes, objects = self._movable, self._robot_shapes, self._object_shapes
+        n_w = len(objects)
+        for s in range(0, q.shape[0], self.chunk):
+            qc = q[s : s + self.chunk]
+            got = candidates(qc)
+            if got is None:
+                return False
+            sure, rows, pairs = got
+            hit = out[s : s + self.chunk]
+            hit[:] = sure
+            if rows.size == 0:
+                continue
+            order = np.lexsort((pairs, rows))
+            rows, pairs = rows[order], pairs[order]
+            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
+            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
+            row_list, pair_list = rows.tolist(), pairs.tolist()
+            for a, b in itertools.pairwise(bounds):
+                r = row_list[a]
+                if hit[r]:
+                    continue
+                update(model, data, rgeom, gdata, qc[r])
+                placed: dict[int, Any] = {}
+                for k in pair_list[a:b]:
+                    g, w = divmod(k, n_w)
+                    tf = placed.get(g)
+                    if tf is None:
+                        m = gdata.oMg[movable[g]]
+                        tf = placed[g] = tf3(m.rotation, m.translation)
+                    shape, tf_w = objects[w]
+                    if collide(shapes[g], tf, shape, tf_w, req, result()):
+                        hit[r] = True
+                        break
+        return True
 
     def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
         """Collision flags ``(n,)`` (every block of a large scene; see the base class)."""
@@ -296,10 +441,33 @@ class WorldCollision(BatchedCollisionCheck):
         return super().in_collision_loop(q)
 
     def colliding_pairs(self, q: FloatArray) -> list[tuple[str, str]]:
-        """Checked pairs in collision at one ``q`` of shape ``(dof,)``, block by block."""
+        """Checked pairs in collision at one ``q`` of shape ``(dof,)``, block by block.
+
+        Only the capsule/box filter's candidate pairs (a superset of the pairs in contact) go
+        to coal, as in :meth:`in_collision`, so no ``GeometryData`` over all pairs is made.
+        """
         if self._parts:
             return [pr for part in self._parts for pr in part.colliding_pairs(q)]
-        return super().colliding_pairs(q)
+        boxes = self.filter.then if isinstance(self.filter, SphereFirstFilter) else self.filter
+        if not isinstance(boxes, _WorldFilter):
+            return super().colliding_pairs(q)
+        import coal
+
+        q2 = self._check(np.asarray(q, dtype=np.float64).reshape(1, -1))
+        _, _, pairs = boxes.pair_candidates(q2)
+        data, gdata, req = self._robot_scratch()
+        self._pin.updateGeometryPlacements(self._robot_model, data, self._robot_geom, gdata,
+                                           q2[0])
+        n_w = len(self._object_shapes)
+        hits = []
+        for k in sorted(pairs.tolist()):
+            g, w = divmod(k, n_w)
+            m = gdata.oMg[self._movable[g]]
+            shape, tf_w = self._object_shapes[w]
+            if coal.collide(self._robot_shapes[g], coal.Transform3s(m.rotation, m.translation),
+                            shape, tf_w, req, coal.CollisionResult()):
+                hits.append(self._pairs[k])
+        return hits
 
     @property
     def n_objects(self) -> int:
@@ -318,7 +486,12 @@ class WorldCollision(BatchedCollisionCheck):
         """
         q = self._check(q)
         if self._parts:
-            return np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
+            maybe = np.any([p.maybe_colliding(q) for p in self._parts], axis=0)
+            if self.sphere_filter is not None and self.sphere_filter.available:
+                maybe &= np.concatenate([self.sphere_filter.classify(q[s : s + self.chunk])[0]
+                                         for s in range(0, q.shape[0], self.chunk)]
+                                        or [np.zeros(0, dtype=bool)])
+            return maybe
         if self.filter is None:
             return np.ones(q.shape[0], dtype=bool)
         return np.concatenate([
@@ -330,6 +503,20 @@ class WorldCollision(BatchedCollisionCheck):
         """``(robot geometry, scene object)`` pairs in collision at one ``q`` of shape
         ``(dof,)`` (:meth:`colliding_pairs`)."""
         return self.colliding_pairs(q)
+
+
+def _movable_capsules(robot_collision: PinocchioCollision) -> ChainCapsules:
+    """The capsules of the robot's movable geometries (in geometry-model order), fitted once
+    per collision model and cached on it: they do not depend on the scene, and a large scene's
+    blocks or a session's scenes would otherwise refit them (16 fits, ~50 ms, for panda7)."""
+    cached: ChainCapsules | None = getattr(robot_collision, "_movable_capsules", None)
+    if cached is None:
+        kin = robot_collision.kinematics
+        assert kin is not None
+        geoms = [g for g in robot_collision.geom_model.geometryObjects if int(g.parentJoint) != 0]
+        cached = ChainCapsules(kin, robot_collision.model, list(enumerate(geoms)))
+        setattr(robot_collision, "_movable_capsules", cached)  # noqa: B010
+    return cached
 
 
 def _add_attached(pin: Any, model: Any, geom: Any, scene: Scene, world: list[int],
