@@ -104,6 +104,21 @@ def test_cell_updates_place_clutter_on_surfaces_clear_of_the_robot(robot, proble
     assert [u.scene.fingerprint() for u in other] != [u.scene.fingerprint() for u in ups]
 
 
+def test_an_object_without_room_is_left_out_not_an_error(robot, problems) -> None:
+    """A cell whose queries leave too little room (here: one draw per placement) gives updates
+    with fewer objects, each still the scene its ops make (held-out box 0011 raised before)."""
+    cell = load_scene(problems[0].scene_file)
+    queries = [(p.start, p.goal) for p in problems]
+    ups = cell_updates(cell, queries, robot, 0, CellOptions(min_objects=5, max_objects=5,
+                                                           max_tries=1))
+    assert sum(u.n_unplaced for u in ups) >= 1
+    scene = cell
+    for u in ups:
+        scene = apply_ops(scene, u.ops)
+        assert scene == u.scene and len(u.clutter) <= 5
+        assert len(u.clutter) == 5 or u.n_unplaced >= 1
+
+
 def test_cell_errors(robot, problems) -> None:
     box = Box("b", size=np.array([0.1, 0.1, 0.1]))
     sc = Scene((box,))

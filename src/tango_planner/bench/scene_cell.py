@@ -28,7 +28,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from tango_planner.errors import ConfigError, InputError, SolverError
+from tango_planner.errors import ConfigError, InputError
 from tango_planner.robots.robot import Robot
 from tango_planner.scenes import Box, Cylinder, Pose, Scene, SceneObject
 
@@ -221,12 +221,16 @@ class CellUpdate:
         Names of the clutter objects in ``scene``.
     n_rejected : int
         Placements drawn and rejected (off the surface, overlapping, or hitting the robot).
+    n_unplaced : int
+        Objects with no valid place within ``max_tries`` draws (a move became a removal, an
+        addition was left out: the update has fewer objects than drawn).
     """
 
     ops: tuple[CellOp, ...]
     scene: Scene
     clutter: tuple[str, ...]
     n_rejected: int
+    n_unplaced: int = 0
 
     def counts(self) -> dict[str, int]:
         """``add``, ``move``, ``remove`` counts of :attr:`ops`."""
@@ -317,9 +321,10 @@ def cell_updates(cell: Scene, queries: Sequence[tuple[FloatArray, FloatArray]], 
     ------
     InputError
         The cell has no support surface.
-    SolverError
-        No valid placement for an object within ``max_tries`` draws (a query whose endpoints
-        leave no room).
+    Notes
+    -----
+    An object with no valid placement within ``max_tries`` draws (a query whose endpoints leave
+    no room) is removed (a move) or left out (an addition): :attr:`CellUpdate.n_unplaced`.
     """
     opts = options or CellOptions()
     gen = np.random.default_rng(rng)
@@ -345,20 +350,20 @@ class _Placer:
         self.cell, self.clutter, self.ends = cell, clutter, ends
         self.surfaces, self.robot, self.opts, self.rng = surfaces, robot, opts, rng
         self.rejected = 0
+        self.unplaced = 0
 
     def hits_robot(self, obj: SceneObject) -> bool:
         """Whether ``obj`` touches the robot at the start or the goal."""
         return bool(np.any(self.robot.with_scene(Scene((obj,))).in_collision(self.ends)))
 
-    def place(self, name: str, kind: str | SceneObject) -> SceneObject:
-        """A new ``kind`` object, or ``kind`` itself moved, placed clear of the robot."""
+    def place(self, name: str, kind: str | SceneObject) -> SceneObject | None:
+        """A new ``kind`` object, or ``kind`` itself moved, placed clear of the robot (None: no
+        free place within ``max_tries`` draws, counted in :attr:`unplaced`)."""
         others = [*self.cell.objects, *(o for n, o in self.clutter.items() if n != name)]
         obj, n_bad = _place(name, kind, self.surfaces, others, self.ends, self.robot,
                             self.opts, self.rng)
         self.rejected += n_bad
-        if obj is None:
-            raise SolverError(f"cell {self.cell.name!r}: no free place for {name} in "
-                              f"{self.opts.max_tries} draws")
+        self.unplaced += obj is None
         return obj
 
 
@@ -378,8 +383,13 @@ def _next_update(cell: Scene, clutter: dict[str, SceneObject], ids: Iterator[int
             del clutter[name]
             ops.append(CellOp("remove", name))
             continue
-        clutter[name] = placer.place(name, clutter[name])
-        ops.append(CellOp("move", name, clutter[name]))
+        moved = placer.place(name, clutter[name])
+        if moved is None:  # nowhere to go at this query: it leaves
+            del clutter[name]
+            ops.append(CellOp("remove", name))
+            continue
+        clutter[name] = moved
+        ops.append(CellOp("move", name, moved))
     target = int(rng.integers(opts.min_objects, opts.max_objects + 1))
     while len(clutter) > target:
         name = next(reversed(clutter))
@@ -390,8 +400,11 @@ def _next_update(cell: Scene, clutter: dict[str, SceneObject], ids: Iterator[int
         name = f"clutter{next(ids)}"
         if name in cell.names:
             raise InputError(f"cell {cell.name!r} already has an object named {name!r}")
-        clutter[name] = placer.place(name, "box" if rng.random() < 0.5 else "cylinder")
-        ops.append(CellOp("add", name, clutter[name]))
+        new = placer.place(name, "box" if rng.random() < 0.5 else "cylinder")
+        if new is None:  # no room left around this query's endpoints
+            break
+        clutter[name] = new
+        ops.append(CellOp("add", name, new))
     scene = Scene((*cell.objects, *clutter.values()), name=cell.name)
-    return CellUpdate(tuple(ops), scene, tuple(clutter), placer.rejected)
+    return CellUpdate(tuple(ops), scene, tuple(clutter), placer.rejected, placer.unplaced)
 

@@ -537,16 +537,16 @@ def _own_scene_items(problems: Sequence[MbmProblem], scenes: Sequence[Scene],
 
 def _cell_items(problems: Sequence[MbmProblem], cell: Scene, base: Robot,
                 opts: SceneBenchOptions, rng: int
-                ) -> tuple[list[tuple[MbmProblem, Scene, Scene, tuple[CellOp, ...]]], int]:
-    """cell: the clutter updates of the problems usable in the cell, and the rejected
-    placements."""
+                ) -> tuple[list[tuple[MbmProblem, Scene, Scene, tuple[CellOp, ...]]], int, int]:
+    """cell: the clutter updates of the problems usable in the cell, the rejected placements
+    and the objects left unplaced."""
     ups = cell_updates(cell, [(p.start, p.goal) for p in problems], base, rng, opts.cell)
     items = []
     before = cell
     for pr, u in zip(problems, ups, strict=True):
         items.append((pr, u.scene, before, u.ops))
         before = u.scene
-    return items, sum(u.n_rejected for u in ups)
+    return items, sum(u.n_rejected for u in ups), sum(u.n_unplaced for u in ups)
 
 
 def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | None = None,
@@ -643,10 +643,10 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
                 ok = [p for p, u in zip(probs, shared, strict=True) if u.usable]
                 if bar is not None:
                     bar.update(len(probs) - len(ok))
-                items, rejected = _cell_items(ok, cell, base, opts, opts.seed + si)
+                items, rejected, unplaced = _cell_items(ok, cell, base, opts, opts.seed + si)
                 cells[sc] = {"scene_file": str(probs[0].scene_file),
                              "n_objects": len(cell), "n_queries": len(items),
-                             "n_rejected_placements": rejected}
+                             "n_rejected_placements": rejected, "n_unplaced": unplaced}
                 records += run_queries(cmap, "cell", sc, items, opts, 1000 * si + 500, bar,
                                        planners)
             if on_partial is not None:
@@ -753,7 +753,8 @@ def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> st
     if res.get("cells"):
         lines += ["", "Cells: " + "; ".join(
             f"{sc}: {c['n_objects']} objects, {c['n_queries']} queries, "
-            f"{c['n_rejected_placements']} placements rejected" for sc, c in
+            f"{c['n_rejected_placements']} placements rejected, {c.get('n_unplaced', 0)} "
+            f"objects unplaced" for sc, c in
             res["cells"].items())]
     lines += ["", "## Map", "", "| map | regions | edges | coverage | τ | build wall [s] | "
               "build CPU [s] | cached |", "|---|---|---|---|---|---|---|---|"]
