@@ -12,6 +12,17 @@ TINY_OPTIONS = BuildOptions(bins=32, n_good=3000, n_bad=3000, n_seeds=100, n_obs
                             max_regions=40, workers=1)
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _private_verdict_cache(tmp_path_factory):
+    """Map verdicts of the test session go to a fresh directory, never to the user's cache
+    (subprocesses inherit it through the environment)."""
+    from tango_planner.mapping.verified import ENV_VAR
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(ENV_VAR, str(tmp_path_factory.mktemp("verified")))
+        yield
+
+
 @pytest.fixture(scope="session")
 def tiny_map_path(tmp_path_factory):
     path = tmp_path_factory.mktemp("maps") / "tiny_planar3.tmap"

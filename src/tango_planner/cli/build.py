@@ -220,12 +220,20 @@ def run(args: argparse.Namespace) -> int:
     else:
         m = build_map(robot, options, rng=args.seed, progress=not args.quiet)
     digest = save_map(m, args.output, include_timings=args.record_timings)
+    # the file as written passes the full check once (`tango check`), and the verdict is
+    # remembered, so loading it later checks its integrity only (docs/map-file.md)
+    from tango_planner.mapping.loading import check_map_file
+
+    checked = check_map_file(args.output)
     if args.json:
         out = m.info()
         out["file"] = args.output
         out["sha256"] = digest
+        out["content_sha256"] = checked.content_sha256
+        out["verified"] = True
         print_json(out)
     else:
         print(format_summary(m))
-        print(f"map written to {args.output} (sha256 {digest[:16]}…)")
+        print(f"map written to {args.output} (sha256 {digest[:16]}…), checked in full "
+              f"({checked.integrity_cpu_s + checked.derived_cpu_s:.2f} CPU s)")
     return 0

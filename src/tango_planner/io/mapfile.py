@@ -46,7 +46,7 @@ import warnings
 import zipfile
 from collections.abc import Mapping
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, NamedTuple
 
 import numpy as np
 import numpy.lib.format as npy_format
@@ -63,9 +63,11 @@ __all__ = [
     "MAX_MANIFEST_BYTES",
     "MAX_MAP_BYTES",
     "READ_VERSIONS",
+    "ArchiveContent",
     "check_manifest_limits",
     "manifest_checksum",
     "read_archive",
+    "read_archive_content",
     "write_archive",
 ]
 
@@ -433,9 +435,9 @@ def _check_members(infos: list[zipfile.ZipInfo]) -> dict[str, zipfile.ZipInfo]:
     return {info.filename: info for info in infos}
 
 
-def _check_manifest(manifest: Any) -> tuple[dict[str, Any], dict[str, Any]]:
-    """(meta, array index) of a parsed manifest: format name, a readable version, checksum,
-    known top-level keys."""
+def _check_manifest(manifest: Any) -> tuple[dict[str, Any], dict[str, Any], str]:
+    """(meta, array index, manifest checksum) of a parsed manifest: format name, a readable
+    version, checksum, known top-level keys."""
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT_NAME:
         found = manifest.get("format") if isinstance(manifest, dict) else "?"
         raise _Bad(f"not a tango map (format {_one_line(repr(found), 40)})")
@@ -454,7 +456,7 @@ def _check_manifest(manifest: Any) -> tuple[dict[str, Any], dict[str, Any]]:
     meta = manifest.get("meta")
     if not isinstance(meta, dict):
         raise _Bad("manifest has no metadata object ('meta')")
-    return meta, _check_index(manifest.get("arrays"))
+    return meta, _check_index(manifest.get("arrays")), stored
 
 
 def _check_sizes(index: dict[str, Any], by_name: dict[str, zipfile.ZipInfo],
@@ -493,7 +495,7 @@ def _check_sizes(index: dict[str, Any], by_name: dict[str, zipfile.ZipInfo],
     return sizes
 
 
-def _read(p: Path, max_bytes: int) -> tuple[dict[str, Any], dict[str, NDArray[Any]]]:
+def _read(p: Path, max_bytes: int) -> ArchiveContent:
     try:
         zf = zipfile.ZipFile(p, "r")
     except zipfile.BadZipFile as exc:
@@ -506,11 +508,32 @@ def _read(p: Path, max_bytes: int) -> tuple[dict[str, Any], dict[str, NDArray[An
         if minfo.file_size > MAX_MANIFEST_BYTES:
             raise _Bad(f"manifest.json declares {minfo.file_size} bytes (at most "
                        f"{MAX_MANIFEST_BYTES})")
-        meta, index = _check_manifest(_parse_manifest(_read_exact(zf, minfo, minfo.file_size)))
+        meta, index, digest = _check_manifest(
+            _parse_manifest(_read_exact(zf, minfo, minfo.file_size)))
         sizes = _check_sizes(index, by_name, max_bytes)
         arrays = {name: _read_npy(zf, by_name[index[name]["file"]], name, index[name],
                                   sizes[name]) for name in sorted(index)}
-    return meta, arrays
+    return ArchiveContent(meta=meta, arrays=arrays, content_sha256=digest)
+
+
+class ArchiveContent(NamedTuple):
+    """What :func:`read_archive_content` read and verified.
+
+    Attributes
+    ----------
+    meta : dict
+        The manifest's ``meta`` object.
+    arrays : dict of str to ndarray
+        Every array, read-only, its SHA-256 checked against the manifest.
+    content_sha256 : str
+        The manifest's ``manifest_sha256`` (64 hex digits), checked: a digest of the whole
+        content (the manifest lists every array's SHA-256), so two files with equal digests hold
+        equal meta and arrays, however their zip containers differ.
+    """
+
+    meta: dict[str, Any]
+    arrays: dict[str, NDArray[Any]]
+    content_sha256: str
 
 
 def read_archive(path: str | os.PathLike[str], *, max_bytes: int = MAX_MAP_BYTES
@@ -536,6 +559,30 @@ def read_archive(path: str | os.PathLike[str], *, max_bytes: int = MAX_MAP_BYTES
         an oversized, too deeply nested or invalid manifest, wrong format name or version,
         manifest or array checksum mismatch, members or ``.npy`` headers that disagree with the
         manifest, sizes over the caps, a decompression bomb, truncation or corruption.
+    """
+    content = read_archive_content(path, max_bytes=max_bytes)
+    return content.meta, content.arrays
+
+
+def read_archive_content(path: str | os.PathLike[str], *, max_bytes: int = MAX_MAP_BYTES
+                         ) -> ArchiveContent:
+    """:func:`read_archive`, also returning the verified content digest.
+
+    Parameters
+    ----------
+    path : path-like
+    max_bytes : int
+        As for :func:`read_archive`.
+
+    Returns
+    -------
+    ArchiveContent
+        ``(meta, arrays, content_sha256)``.
+
+    Raises
+    ------
+    MapFormatError
+        As :func:`read_archive`.
     """
     p = Path(path)
     where = repr(str(p))

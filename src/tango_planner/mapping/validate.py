@@ -1,7 +1,9 @@
 """Consistency checks of a loaded :class:`~tango_planner.mapping.cspace_map.CSpaceMap`.
 
 The map file's checksums detect accidental damage only: whoever can edit a file can recompute
-them. :func:`load_map` therefore also runs :func:`check_map`, which refuses content that no build
+them. Loading therefore validates content in two levels (the trust model: docs/map-file.md):
+
+:func:`check_integrity` (every load, milliseconds) refuses content whose *structure* no build
 can produce:
 
 * **regions**: bounded polytopes (Stiemke's lemma, one small LP each unless the joint-box faces
@@ -12,22 +14,29 @@ can produce:
   of joints; the TT cores are 3-D with chained ranks starting and ending at 1 and mode sizes whose
   product is ``bins ** dof``; certificate arrays have one entry per region;
 * **values**: everything finite, boxes ordered, edge indices in range, 0 ≤ n_unsafe ≤ n_samples,
-  upper bounds in [0, ε], ε and δ in (0, 1), ``bins ≥ 2``, a known reshape, τ ≤ τ_build ≤ 1
-  and τ_build = min(1, tau_margin·τ) when the options are recorded (the scalar ranges of γ, σ
-  and τ are checked by the :class:`Density` and :class:`SafeSet` constructors themselves);
-* **recomputable definitions**: σ ``"auto"`` and a quantile τ are deterministic functions of the
-  robot and the density (fixed seeds), so they are recomputed and compared; the density must make
-  every seed safe at τ_build and every collision-free point obstacle and hull vertex unsafe at
-  τ_build, as the build made them. An edited γ or σ moves the boundary obstacles (which lie just
-  below τ_build) or the seeds across τ_build, so it is refused;
+  upper bounds in [0, ε] and equal to the Clopper–Pearson bound of the counts at the recorded
+  test level, ε and δ in (0, 1), ``bins ≥ 2``, a known reshape, τ ≤ τ_build ≤ 1 and
+  τ_build = min(1, tau_margin·τ) when the options are recorded (the scalar ranges of γ, σ and τ
+  are checked by the :class:`Density` and :class:`SafeSet` constructors themselves);
 * **query options**: the recorded build options must be valid :class:`BuildOptions`, and those
   that queries use (:data:`QUERY_OPTIONS`) within bounds;
 * **describable**: :meth:`CSpaceMap.info` and the ``tango info`` summary must be computable from
   the free-form provenance (wrong types there would otherwise fail only when printed).
 
-Recomputations are memoised per (robot, density) in an explicit bounded
-:class:`RecomputeCache` (:data:`RECOMPUTED` by default), so loading many maps of the same robot
-pays them once (about 0.15 s for planar3, 0.4 s for panda7).
+:func:`check_derived` (``tango check``, the first load of a file's content, after a build)
+re-derives what only the robot and the density determine, and so catches a map edited
+*consistently* (values in range, checksums recomputed):
+
+* σ ``"auto"`` and a quantile τ are deterministic functions of the robot and the density (fixed
+  seeds), so they are recomputed and compared;
+* the density must make every seed safe at τ_build and every collision-free point obstacle and
+  hull vertex unsafe at τ_build, as the build made them. An edited γ or σ moves the boundary
+  obstacles (which lie just below τ_build) or the seeds across τ_build, so it is refused.
+
+:func:`check_map` runs both. Recomputations are memoised per (robot, density) in an explicit
+bounded :class:`RecomputeCache` (:data:`RECOMPUTED` by default), so loading many maps of the same
+robot in one process pays them once (about 0.15 s for planar3, 0.4 s for panda7); across
+processes, :mod:`tango_planner.mapping.verified` remembers which contents passed.
 """
 
 from __future__ import annotations
@@ -51,7 +60,12 @@ from tango_planner.tt.grid import RESHAPES
 if TYPE_CHECKING:
     from tango_planner.mapping.cspace_map import CSpaceMap
 
-__all__ = ["RECOMPUTED", "RecomputeCache", "check_map"]
+__all__ = ["CHECKS_VERSION", "RECOMPUTED", "RecomputeCache", "check_derived", "check_integrity",
+           "check_map"]
+
+#: Version of the checks below: a verdict recorded by other checks is not reused (bump it when
+#: a check is added or made stricter; :mod:`tango_planner.mapping.verified`).
+CHECKS_VERSION = 1
 
 #: Relative tolerance of recomputed σ auto and quantile τ (they differ only in the last bits
 #: between CPUs).
@@ -182,14 +196,12 @@ def _box_faces_within(A: NDArray[np.float64], b: NDArray[np.float64], lower: NDA
     norms = np.linalg.norm(A, axis=1)
     if not np.all(norms > 0):
         return True
-    An, bn = A / norms[:, None], b / norms
-    for i in range(A.shape[1]):
-        up, lo = An[:, i] > 1 - 1e-12, An[:, i] < -1 + 1e-12
-        if up.any() and bn[up].min() > upper[i] + tol:
-            return False
-        if lo.any() and -bn[lo].min() < lower[i] - tol:
-            return False
-    return True
+    An, bn = A / norms[:, None], (b / norms)[:, None]
+    up, lo = An > 1 - 1e-12, An < -1 + 1e-12  # face i of row k is +e_i / -e_i
+    top = np.where(up, bn, np.inf).min(axis=0)  # the tightest +e_i face per joint (inf: none)
+    bottom = np.where(lo, bn, np.inf).min(axis=0)
+    has_up, has_lo = up.any(axis=0), lo.any(axis=0)
+    return not (np.any(has_up & (top > upper + tol)) or np.any(has_lo & (-bottom < lower - tol)))
 
 
 def _view(m: CSpaceMap) -> SimpleNamespace:
@@ -246,13 +258,38 @@ def _check_regions(m: CSpaceMap, view: SimpleNamespace, dof: int) -> None:
                 raise _bad(f"ellipsoids[{i}]", "is larger than the joint box")
     g = m.graph
     if g.edges.ndim == 2 and g.edges.shape[1] == 2 and g.centers.shape == (len(g.edges), dof):
-        for k, ((i, j), c) in enumerate(zip(g.edges.tolist(), g.centers, strict=True)):
-            if not (0 <= i < len(regions) and 0 <= j < len(regions)):
-                raise _bad("edges", f"edge {k} has a region index out of range")
-            for r in (i, j):
-                P = regions[r]
-                if np.any(P.A @ c - P.b > tol * (1.0 + np.abs(P.b))):
-                    raise _bad("edge_centers", f"centre of edge {k} is not inside region {r}")
+        _check_edge_centres(regions, g.edges, g.centers, tol)
+
+
+def _check_edge_centres(regions: tuple[Any, ...], edges: NDArray[Any],
+                        centers: NDArray[np.float64], tol: float) -> None:
+    """Every edge's centre lies in both of its regions (one product per region over the centres
+    of its edges; the first bad edge in edge order is named)."""
+    n = len(regions)
+    if edges.size == 0:
+        return
+    bad_index = (edges < 0) | (edges >= n)
+    if bad_index.any():
+        k = int(np.flatnonzero(bad_index.any(axis=1))[0])
+        raise _bad("edges", f"edge {k} has a region index out of range")
+    ends = edges.astype(np.int64).ravel()  # edge k's ends at 2k (i) and 2k + 1 (j)
+    order = np.argsort(ends, kind="stable")
+    starts = np.searchsorted(ends[order], np.arange(n + 1))
+    worst: tuple[int, int] | None = None  # (2k + side, region) of the first violation
+    for r in range(n):
+        slots = order[starts[r] : starts[r + 1]]
+        if slots.size == 0:
+            continue
+        P = regions[r]
+        C = centers[slots // 2]
+        viol = (C @ P.A.T - P.b > tol * (1.0 + np.abs(P.b))).any(axis=1)
+        if viol.any():
+            first = int(slots[np.flatnonzero(viol)].min())
+            if worst is None or first < worst[0]:
+                worst = (first, r)
+    if worst is not None:
+        raise _bad("edge_centers", f"centre of edge {worst[0] // 2} is not inside region "
+                   f"{worst[1]}")
 
 
 def _check_arrays(m: CSpaceMap, view: SimpleNamespace) -> None:
@@ -415,14 +452,14 @@ def _check_density(m: CSpaceMap, view: SimpleNamespace, cache: RecomputeCache) -
                        f"{want!r} for this density")
 
 
-def check_map(m: CSpaceMap, *, cache: RecomputeCache | None = None) -> None:
-    """Refuse a map whose content is inconsistent (see the module notes for the checks).
+def check_integrity(m: CSpaceMap) -> None:
+    """Refuse a map whose structure is inconsistent: shapes, values, ranges, region geometry,
+    certificates, thresholds and options (see the module notes). Milliseconds; runs on every
+    load.
 
     Parameters
     ----------
     m : CSpaceMap
-    cache : RecomputeCache, optional
-        Memo of the recomputed σ auto and quantile τ (default :data:`RECOMPUTED`).
 
     Raises
     ------
@@ -438,10 +475,48 @@ def check_map(m: CSpaceMap, *, cache: RecomputeCache | None = None) -> None:
     _check_tt(m, m.robot.dof)
     _check_certificates(m, view)
     _check_thresholds(m)
-    _check_density(m, view, RECOMPUTED if cache is None else cache)
     # what `tango info` prints must be computable from the (free-form) provenance
     try:
         m.info()
         m.summary()
     except (TypeError, ValueError, KeyError, AttributeError, IndexError) as exc:
         raise _bad("report", f"cannot be summarised ({type(exc).__name__}: {exc})") from None
+
+
+def check_derived(m: CSpaceMap, *, cache: RecomputeCache | None = None) -> None:
+    """Refuse a map whose density does not re-derive: σ ``"auto"`` and a quantile τ recomputed,
+    seeds safe and collision-free obstacles unsafe at τ_build (see the module notes). Call it on
+    a map that passed :func:`check_integrity`; about 0.5–2 CPU s (density and collision checks of
+    every seed and obstacle point).
+
+    Parameters
+    ----------
+    m : CSpaceMap
+    cache : RecomputeCache, optional
+        Memo of the recomputed σ auto and quantile τ (default :data:`RECOMPUTED`).
+
+    Raises
+    ------
+    MapFormatError
+        The first inconsistency found, naming the field.
+    """
+    _check_density(m, _view(m), RECOMPUTED if cache is None else cache)
+
+
+def check_map(m: CSpaceMap, *, cache: RecomputeCache | None = None) -> None:
+    """Refuse a map whose content is inconsistent: :func:`check_integrity`, then
+    :func:`check_derived`.
+
+    Parameters
+    ----------
+    m : CSpaceMap
+    cache : RecomputeCache, optional
+        Memo of the recomputed σ auto and quantile τ (default :data:`RECOMPUTED`).
+
+    Raises
+    ------
+    MapFormatError
+        The first inconsistency found, naming the field.
+    """
+    check_integrity(m)
+    check_derived(m, cache=cache)
