@@ -21,26 +21,22 @@ is fixed by the data (not by the worker count) and collects them in submission o
 
 from __future__ import annotations
 
-import json
-import logging
 import os
 import pickle
 import re
 import signal
-import socket
-import struct
 import sys
 import threading
 import time
-import uuid
 import weakref
 from collections.abc import Iterator, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
-from concurrent.futures import process as _cf_process
 from contextlib import contextmanager
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeGuard, TypeVar
 
 from tango_planner.errors import ConfigError, DependencyMissingError, ExecutorError
+
+if TYPE_CHECKING:  # concurrent.futures.process imports multiprocessing: only a build needs it
+    from concurrent.futures import Executor, ProcessPoolExecutor
 
 __all__ = [
     "PARENT_POLL_S",
@@ -61,6 +57,18 @@ PARENT_POLL_S = 0.5
 #: Seconds to wait for terminated local workers to exit before giving up on them.
 _JOIN_TIMEOUT_S = 5.0
 _PR_SET_PDEATHSIG = 1
+
+
+def _loaded(module: str, name: str) -> Any:
+    """``module.name`` if ``module`` was imported, else None: an object of a class of a module
+    nobody imported cannot exist, so the isinstance checks below need not import it."""
+    mod = sys.modules.get(module)
+    return None if mod is None else getattr(mod, name, None)
+
+
+def _is_process_pool(executor: object) -> TypeGuard[ProcessPoolExecutor]:
+    pool = _loaded("concurrent.futures.process", "ProcessPoolExecutor")
+    return pool is not None and isinstance(executor, pool)
 
 
 def group_by_size(items: Sequence[T], sizes: Sequence[int], target: int) -> list[list[T]]:
@@ -158,6 +166,7 @@ def local_executor(n_workers: int) -> ProcessPoolExecutor:
     if n_workers < 1:
         raise ConfigError(f"workers must be >= 1, got {n_workers}")
     import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
 
     ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
     ex = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_worker_init,
@@ -213,7 +222,7 @@ def terminate_executor(executor: Executor | None) -> None:
     """
     if executor is None:
         return
-    if isinstance(executor, ProcessPoolExecutor):
+    if _is_process_pool(executor):
         manager = getattr(executor, "_executor_manager_thread", None)
         _silence(manager)
         procs = list((getattr(executor, "_processes", None) or {}).values())
@@ -272,9 +281,10 @@ def map_tasks(executor: Executor, fn: Any, *iterables: Sequence[Any]) -> Iterato
     BrokenProcessPool
         A local worker died while tasks were pending.
     """
-    if not isinstance(executor, ProcessPoolExecutor):
+    if not _is_process_pool(executor):
         yield from executor.map(fn, *iterables)
         return
+    from concurrent.futures.process import BrokenProcessPool
     futures = [executor.submit(fn, *args) for args in zip(*iterables, strict=True)]
     try:
         for fut in futures:
@@ -283,7 +293,7 @@ def map_tasks(executor: Executor, fn: Any, *iterables: Sequence[Any]) -> Iterato
                     res = fut.result(timeout=PARENT_POLL_S)
                 except TimeoutError:
                     if _worker_died(executor):
-                        raise _cf_process.BrokenProcessPool(
+                        raise BrokenProcessPool(
                             "a worker process exited while tasks were running (killed?)"
                         ) from None
                     continue
@@ -308,12 +318,14 @@ def owned(executor: Executor | None) -> Iterator[Executor | None]:
 
 def needs_pickling(executor: Executor | None) -> bool:
     """Whether tasks sent to ``executor`` are pickled (anything but inline or threads)."""
-    return executor is not None and not isinstance(executor, ThreadPoolExecutor)
+    threads = _loaded("concurrent.futures.thread", "ThreadPoolExecutor")
+    return executor is not None and not (threads is not None and isinstance(executor, threads))
 
 
 def executor_failure(exc: BaseException) -> ExecutorError | None:
     """The :class:`ExecutorError` for a lost worker or cluster, or None for other errors."""
-    if isinstance(exc, _cf_process.BrokenProcessPool):
+    broken = _loaded("concurrent.futures.process", "BrokenProcessPool")
+    if broken is not None and isinstance(exc, broken):
         return ExecutorError(f"a worker process died during the build ({exc}); the build was "
                              "stopped and no map was written; hint: check memory (the kernel's "
                              "OOM killer) or run with --workers 1")
@@ -363,6 +375,8 @@ def check_scheduler(scheduler: str, *, timeout_s: float = PROBE_TIMEOUT_S) -> st
         Nothing accepts connections there, or what does is not a Dask scheduler.
     """
     if scheduler.endswith(".json"):
+        import json
+
         try:
             with open(scheduler, encoding="utf-8") as fh:
                 info = json.load(fh)
@@ -386,6 +400,9 @@ def check_scheduler(scheduler: str, *, timeout_s: float = PROBE_TIMEOUT_S) -> st
 
 def _probe_greeting(host: str, port: int, address: str, timeout_s: float) -> None:
     """Connect and read the first 8 bytes a Dask comm sends (see :func:`check_scheduler`)."""
+    import socket
+    import struct
+
     try:
         with socket.create_connection((host, port), timeout=timeout_s) as sock:
             sock.settimeout(timeout_s)
@@ -445,6 +462,7 @@ def dask_executor(scheduler: str | None, n_workers: int, *,
                 # closes the cluster (a Ctrl-C meanwhile is delivered when the block ends).
                 # The resource tracker is started first: starting it later from distributed's
                 # thread would unblock SIGINT there (multiprocessing.resource_tracker does)
+                import logging
                 from multiprocessing import resource_tracker
 
                 resource_tracker.ensure_running()
@@ -546,6 +564,8 @@ class SharedPayload:
     """
 
     def __init__(self, payload: Any) -> None:
+        import uuid
+
         self.token = uuid.uuid4().hex
         self._payload = payload
         self._owner = threading.get_ident()

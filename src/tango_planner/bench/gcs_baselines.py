@@ -15,8 +15,6 @@ from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.region_graph import RegionGraph
@@ -106,6 +104,9 @@ def k_shortest_sequences(graph: RegionGraph, start: ArrayLike, goal: ArrayLike, 
         if removed_edges:
             re_ = np.array(sorted(removed_edges), dtype=np.int64)
             mask &= ~np.isin(R * n_states + C, re_[:, 0] * n_states + re_[:, 1])
+        from scipy.sparse import csr_matrix  # loads when a baseline runs, not on import
+        from scipy.sparse.csgraph import dijkstra
+
         mat = csr_matrix((D[mask], (R[mask], C[mask])), shape=(n_states, n_states))
         dist, pred = dijkstra(mat, directed=True, indices=root, return_predecessors=True)
         if not np.isfinite(dist[dst]):

@@ -14,14 +14,43 @@ import sys
 import threading
 from collections.abc import Sequence
 from types import FrameType
+from typing import Any
 
-from tango_planner import __version__
 from tango_planner.errors import TangoError
 
 __all__ = ["build_parser", "main"]
 
 #: Sub-command modules, in the order ``tango --help`` lists them.
-COMMANDS = ("robots", "density", "build", "info", "plan", "serve", "demo", "bench")
+COMMANDS = ("robots", "density", "build", "check", "info", "plan", "serve", "demo", "bench")
+#: The one-line help of each sub-command, as its module registers it: ``tango --help`` lists
+#: these without importing any sub-command (tests/test_cli_help.py checks that they match).
+SUMMARIES = {
+    "robots": "list the built-in robots (dof, limits, locked joints, TCP)",
+    "density": "print ξ or w and p = exp(−γ C) for one configuration",
+    "build": "build a C-space map (TT, samples, obstacles, regions, graph)",
+    "check": "check a map file in full (integrity, re-derived density); exit 1 if it is refused",
+    "info": "describe a map file",
+    "plan": "plan a verified, time-parameterized path on a map",
+    "serve": "serve a map over HTTP (POST /plan, GET /map, GET /health)",
+    "demo": "run the whole pipeline on planar3 and write an HTML report",
+    "bench": "run a benchmark and print its table",
+}
+
+
+class _VersionAction(argparse.Action):
+    """``--version``: print the installed version and exit (read only when asked for)."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str = argparse.SUPPRESS,
+                 default: str = argparse.SUPPRESS, help: str | None = None) -> None:
+        super().__init__(option_strings=option_strings, dest=dest, default=default, nargs=0,
+                         help=help or "show program's version number and exit")
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        from tango_planner import __version__
+
+        sys.stdout.write(f"tango-planner {__version__}\n")
+        parser.exit()
 
 
 class _Parser(argparse.ArgumentParser):
@@ -31,20 +60,27 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+def build_parser(only: str | None = None, *, summaries: bool = False
+                 ) -> argparse.ArgumentParser:
     """The argument parser with every available sub-command registered (or just ``only``).
 
     ``main`` registers only the sub-command it runs: each ``register`` imports its module's
     option types (``build`` the build options and the tensor-train code, ``bench`` every
-    benchmark module), which a ``tango plan`` would otherwise pay for on every call.
+    benchmark module), which a ``tango plan`` would otherwise pay for on every call. With
+    ``summaries``, the sub-commands are listed by their :data:`SUMMARIES` only (no module
+    imported, no options): what ``tango --help`` prints.
     """
     parser = _Parser(
         prog="tango",
         description="TANGO: singularity-aware motion planning with tensor trains and graphs of "
         "convex sets.",
     )
-    parser.add_argument("--version", action="version", version=f"tango-planner {__version__}")
+    parser.add_argument("--version", action=_VersionAction)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    if summaries:
+        for name in COMMANDS:
+            sub.add_parser(name, help=SUMMARIES[name])
+        return parser
     for name in COMMANDS if only is None else (only,):
         try:
             module = importlib.import_module(f"tango_planner.cli.{name}")
@@ -108,8 +144,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     exit 143).
     """
     argv = list(sys.argv[1:] if argv is None else argv)
-    # `tango COMMAND ...`: register that sub-command only (`tango --help` lists them all)
-    parser = build_parser(argv[0] if argv and argv[0] in COMMANDS else None)
+    # `tango COMMAND ...`: register that sub-command only; without a command (`tango --help`,
+    # `tango --version`, a mistyped command) the sub-commands are listed, not imported
+    command = argv[0] if argv and argv[0] in COMMANDS else None
+    parser = build_parser(command, summaries=command is None)
     args = parser.parse_args(_join_vector_values(argv))
     if getattr(args, "handler", None) is None:
         parser.print_help()

@@ -46,9 +46,6 @@ from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from tango_planner.errors import ConfigError, InputError
 
@@ -268,6 +265,8 @@ def k_nearest_neighbours(points: ArrayLike, k: int) -> tuple[IntArray, FloatArra
     pts = _check_points(points, int(k))
     n = pts.shape[0]
     k = int(k)
+    from scipy.spatial import cKDTree  # scipy loads when clustering runs, not on import
+
     dist, idx = cKDTree(pts).query(pts, k=k + 1, workers=1)
     idx = np.asarray(idx, dtype=np.int64).reshape(n, k + 1)
     dist = np.asarray(dist, dtype=np.float64).reshape(n, k + 1)
@@ -297,6 +296,9 @@ def _labels_from_graph(
     pos = np.full(n, -1, dtype=np.int64)
     pos[core_ids] = np.arange(n_core)
     cc = core[src] & core[dst]
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
     graph = coo_matrix(
         (np.ones(np.count_nonzero(cc)), (pos[src[cc]], pos[dst[cc]])), shape=(n_core, n_core)
     ).tocsr()

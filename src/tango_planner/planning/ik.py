@@ -34,7 +34,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import ConfigError, InputError
-from tango_planner.mapping.build import _grid_of
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.robots.robot import Robot
 from tango_planner.tt.sampling import sample_configs
@@ -341,6 +340,8 @@ def _map_cache(m: CSpaceMap, kin: PoseKinematics, opts: IKOptions) -> dict[Any, 
         c["seeds"] = (seeds, *kin.poses(seeds))
     key = ("tt", opts.tt_pool, opts.pool_seed)
     if "tt" in opts.sources and key not in c:
+        from tango_planner.mapping.build import _grid_of  # the build pipeline, on first use
+
         grid = _grid_of(m.robot, m.options.resolved(m.robot))
         pool = sample_configs(TensorTrain(m.tt_cores), grid, opts.tt_pool,
                               np.random.default_rng(opts.pool_seed))

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg.lapack import dgesv as _dgesv
 
 from tango_planner.errors import InputError
 
@@ -23,7 +22,9 @@ _ZERO = np.zeros(1)
 
 def _gesv(K: FloatArray, rhs: FloatArray) -> tuple[FloatArray, int]:
     """``K⁻¹ rhs`` by LAPACK ``dgesv`` (LU with partial pivoting); ``info != 0``: singular."""
-    _, _, sol, info = _dgesv(K, rhs)
+    from scipy.linalg.lapack import dgesv  # loads with the first IRIS step, not on import
+
+    _, _, sol, info = dgesv(K, rhs)
     return sol, int(info)
 
 

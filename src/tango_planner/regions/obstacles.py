@@ -74,7 +74,6 @@ from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
-from scipy.spatial import ConvexHull, QhullError
 
 from tango_planner._parallel import SharedPayload, group_by_size, map_tasks
 from tango_planner.errors import ConfigError, InputError, SolverError
@@ -536,8 +535,10 @@ class _Hull:
     hi: FloatArray
 
 
-def _qhull(u: FloatArray) -> tuple[ConvexHull, bool]:
+def _qhull(u: FloatArray) -> tuple[Any, bool]:
     """qhull of ``u``; retried with joggle ('QJ') on precision errors. Returns (hull, joggled)."""
+    from scipy.spatial import ConvexHull, QhullError  # loads when hulls are built
+
     try:
         return ConvexHull(u), False
     except QhullError:
@@ -547,7 +548,7 @@ def _qhull(u: FloatArray) -> tuple[ConvexHull, bool]:
             raise SolverError(f"qhull failed on a cluster of {u.shape[0]} points: {exc}") from exc
 
 
-def _boundary_points(hull: ConvexHull) -> IntArray:
+def _boundary_points(hull: Any) -> IntArray:
     """Vertices plus the points qhull reports coplanar with a facet ('Qc')."""
     cop = np.asarray(hull.coplanar, dtype=np.int64).reshape(-1, 3)[:, 0]
     return np.union1d(np.asarray(hull.vertices, dtype=np.int64), cop)

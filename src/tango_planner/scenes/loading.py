@@ -43,7 +43,6 @@ from typing import Any
 import numpy as np
 
 from tango_planner.errors import InputError
-from tango_planner.scenes._yaml import load_yaml
 from tango_planner.scenes.scene import (
     MAX_MESH_FACES,
     MAX_MESH_VERTICES,
@@ -99,6 +98,8 @@ def load_scene(path: str | os.PathLike[str], *, base_frame: str | None = None) -
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read scene file {str(p)!r}: {exc}") from None
+    from tango_planner.scenes._yaml import load_yaml  # PyYAML loads with the first scene file
+
     doc = load_yaml(text, f"scene file {p.name}")
     if not isinstance(doc, Mapping):
         raise InputError(f"scene file {p.name}: expected a mapping at the top level, got "

@@ -14,7 +14,6 @@ coefficients ``C = A A[rows]^+`` are updated in ``O(m k)`` per added row (Sherma
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import NDArray
 
 __all__ = ["maxvol", "rect_maxvol"]
@@ -44,6 +43,8 @@ def maxvol(a: FloatArray, tol: float = 1.05, max_iters: int = 100) -> tuple[IntA
     m, r = a.shape
     if r == 0:
         return np.zeros(0, dtype=np.int64), np.zeros((m, 0))
+    import scipy.linalg  # loads with the first cross, not with the package
+
     # initial rows: LU with partial pivoting picks a well-conditioned square block
     _, piv = scipy.linalg.lu_factor(a, check_finite=False)
     perm = np.arange(m, dtype=np.int64)

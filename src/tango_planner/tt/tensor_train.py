@@ -21,7 +21,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from tango_planner.errors import ConfigError, InputError
@@ -45,6 +44,8 @@ def _readonly(a: FloatArray) -> FloatArray:
 
 def _svd(mat: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Thin SVD; falls back to the slower but more robust ``gesvd`` if ``gesdd`` fails."""
+    import scipy.linalg  # loads with the first rounding, not with the package
+
     try:
         return scipy.linalg.svd(mat, full_matrices=False, check_finite=False,
                                 lapack_driver="gesdd")
