@@ -19,7 +19,7 @@ MAX_INT = 10**9
 MAX_FLOAT = 1e9
 
 #: Benchmark modules in ``tango_planner.bench`` (missing ones are skipped).
-BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds",
+BENCHES = ("robots", "tt", "iris", "build", "gcs", "query", "plan", "cold", "planar3", "seeds",
            "trajectory", "serve", "study", "mbm", "iriszo", "poses")
 
 
