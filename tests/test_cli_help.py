@@ -102,12 +102,23 @@ def help_problems(parser: argparse.ArgumentParser) -> list[str]:
 
 def test_walk_reaches_every_subcommand_and_bench_benchmark():
     paths = {path for path, _ in walk(build_parser())}
-    for command in ("robots", "density", "build", "info", "plan", "serve", "demo", "bench"):
+    for command in ("robots", "density", "build", "check", "info", "plan", "serve", "demo",
+                    "bench"):
         assert ("tango", command) in paths, command
     bench = {p[2] for p in paths if len(p) >= 3 and p[1] == "bench"}
     assert {"robots", "tt", "iris", "build", "gcs", "query", "plan", "planar3", "seeds",
             "trajectory", "serve", "study", "mbm", "iriszo"} <= bench
     assert ("tango", "bench", "study", "q1") in paths  # nested sub-commands too
+
+
+def test_top_level_help_lists_the_registered_summaries():
+    """`tango --help` is built from SUMMARIES without importing the sub-commands: it must print
+    what the full parser prints."""
+    from tango_planner.cli import COMMANDS, SUMMARIES
+
+    assert tuple(SUMMARIES) == COMMANDS
+    assert subcommand_helps(build_parser()) == SUMMARIES
+    assert build_parser(summaries=True).format_help() == build_parser().format_help()
 
 
 def test_checks_catch_each_kind_of_problem():

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from concurrent.futures import Executor
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,6 +19,9 @@ from tango_planner.errors import ConfigError, InputError
 from tango_planner.graph.edges import candidate_pairs, edges_to
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.regions.polytope import Polytope, bounding_box
+
+if TYPE_CHECKING:  # annotations only: concurrent.futures loads with an executor
+    from concurrent.futures import Executor
 
 __all__ = ["build_graph", "candidate_pairs"]
 

@@ -25,7 +25,7 @@ from tango_planner.io.mapfile import read_archive_content
 from tango_planner.mapping.cspace_map import CSpaceMap, map_from_payload
 from tango_planner.mapping.validate import RecomputeCache, check_derived, check_integrity
 
-__all__ = ["MapCheck", "check_map_file", "load_map"]
+__all__ = ["MapCheck", "check_map_file", "file_sha256", "load_map", "load_map_checked"]
 
 #: How :func:`load_map` verifies: ``"auto"`` re-derives only content not verified before,
 #: ``"full"`` always re-derives.
@@ -63,8 +63,31 @@ class MapCheck:
     verdict_file: str | None
 
 
-def _load(path: str | os.PathLike[str], cache: RecomputeCache | None, verify: str,
-          record: bool) -> MapCheck:
+def load_map_checked(path: str | os.PathLike[str], *, cache: RecomputeCache | None = None,
+                     verify: Literal["auto", "full"] = "auto", record: bool = True) -> MapCheck:
+    """:func:`load_map`, returning what was checked and what it cost.
+
+    Parameters
+    ----------
+    path : path-like
+    cache : RecomputeCache, optional
+        As for :func:`load_map`.
+    verify : {"auto", "full"}
+        As for :func:`load_map`.
+    record : bool
+        Remember the verdict when the re-derivation ran and passed.
+
+    Returns
+    -------
+    MapCheck
+
+    Raises
+    ------
+    MapFormatError
+        As :func:`load_map`.
+    ConfigError
+        An unknown ``verify``.
+    """
     from tango_planner.mapping import verified
 
     if verify not in VERIFY_MODES:
@@ -131,7 +154,7 @@ def load_map(path: str | os.PathLike[str], *, cache: RecomputeCache | None = Non
     ConfigError
         An unknown ``verify``.
     """
-    return _load(path, cache, verify, record=True).map
+    return load_map_checked(path, cache=cache, verify=verify).map
 
 
 def check_map_file(path: str | os.PathLike[str], *, cache: RecomputeCache | None = None,
@@ -157,7 +180,7 @@ def check_map_file(path: str | os.PathLike[str], *, cache: RecomputeCache | None
     MapFormatError
         As :func:`load_map`.
     """
-    return _load(path, cache, "full", record=record)
+    return load_map_checked(path, cache=cache, verify="full", record=record)
 
 
 def file_sha256(path: str | os.PathLike[str]) -> str:

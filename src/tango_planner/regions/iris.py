@@ -43,9 +43,8 @@ import math
 import pickle
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import Executor
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -70,6 +69,9 @@ from tango_planner.regions.certify import (
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.mvie import MvieMethod, mvie
 from tango_planner.regions.polytope import Ellipsoid, Polytope, bounding_box
+
+if TYPE_CHECKING:  # annotations only: concurrent.futures loads with an executor
+    from concurrent.futures import Executor
 
 __all__ = [
     "DroppedSeed",

@@ -68,9 +68,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
@@ -79,6 +78,9 @@ from tango_planner._parallel import SharedPayload, group_by_size, map_tasks
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.polytope import Polytope
+
+if TYPE_CHECKING:  # annotations only: concurrent.futures loads with an executor
+    from concurrent.futures import Executor
 
 __all__ = [
     "ConvexObstacle",

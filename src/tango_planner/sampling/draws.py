@@ -22,9 +22,8 @@ Stage (paper Alg. 1, lines 3–6):
 from __future__ import annotations
 
 import time
-from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,6 +32,9 @@ from tango_planner._parallel import SharedPayload, map_tasks
 from tango_planner._rng import RngLike, as_generator
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.metrics.safety import SafeSet, SafetyReport
+
+if TYPE_CHECKING:  # annotations only: concurrent.futures loads with an executor
+    from concurrent.futures import Executor
 
 __all__ = ["DrawOptions", "SampleSet", "add_uniform_draws", "classify_draws"]
 
