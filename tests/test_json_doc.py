@@ -55,7 +55,7 @@ def test_reader_finds_sections_and_rows():
     assert documented_fields(text) == {"plan": {"a", "b.c"}, "info": {"d"}}
     with pytest.raises(AssertionError, match="twice"):
         documented_fields("## `tango plan`\n| `a` | x |\n| `a` | y |\n")
-    assert set(DOCUMENTED) == {"plan", "info", "density"}
+    assert set(DOCUMENTED) == {"plan", "info", "density", "check"}
 
 
 def test_plan_fields_match_the_doc(tiny_map, tiny_map_path, capsys):
@@ -108,4 +108,14 @@ def test_density_fields_match_the_doc(capsys):
         assert set(d) <= DOCUMENTED["density"], set(d) - DOCUMENTED["density"]
         seen |= set(d)
     assert seen == DOCUMENTED["density"]
+
+
+def test_check_fields_match_the_doc(tiny_map_path, tmp_path, capsys):
+    code, out = _run_json(["check", str(tiny_map_path), "--json"], capsys)
+    assert code == 0 and out["ok"] is True
+    assert fields_of(out, ("cpu_s",)) == DOCUMENTED["check"]
+    bad = tmp_path / "bad.tmap"
+    bad.write_bytes(b"not a map")
+    code, out = _run_json(["check", str(bad), "--json"], capsys)
+    assert code == 1 and set(out) == {"file", "sha256", "ok", "error"} <= DOCUMENTED["check"]
 
