@@ -175,14 +175,14 @@ def bench_map(path: str, n_pairs: int, seed: int, *, first_load: bool = True,
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner._format import format_table, print_json
-    from tango_planner.cli._common import check_input_file
     from tango_planner.errors import InputError
     from tango_planner.studies.machine import machine_info, machine_line
 
     if args.pairs < 1:
         raise InputError(f"--pairs must be >= 1, got {args.pairs}")
     for path in args.maps:
-        check_input_file(path, "map")
+        if not os.path.isfile(path):
+            raise InputError(f"map file {path!r} does not exist or is not a regular file")
     load_before = _loadavg()
     help_cpu = [_child([sys.executable, "-m", "tango_planner.cli", "--help"])[0]
                 for _ in range(args.help_runs)]
