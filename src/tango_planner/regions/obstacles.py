@@ -537,9 +537,30 @@ class _Hull:
     hi: FloatArray
 
 
+#: scipy.spatial's names this module uses, loaded when hulls are first built (not on import:
+#: loading a map imports this module for its options).
+_SCIPY_SPATIAL = ("ConvexHull", "QhullError")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _SCIPY_SPATIAL:
+        import scipy.spatial
+
+        value = getattr(scipy.spatial, name)
+        globals()[name] = value  # later lookups (and monkeypatching) see a plain global
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _spatial(name: str) -> Any:
+    """``ConvexHull`` / ``QhullError``: the module global if set (first use loads it)."""
+    value = globals().get(name)
+    return __getattr__(name) if value is None else value
+
+
 def _qhull(u: FloatArray) -> tuple[Any, bool]:
     """qhull of ``u``; retried with joggle ('QJ') on precision errors. Returns (hull, joggled)."""
-    from scipy.spatial import ConvexHull, QhullError  # loads when hulls are built
+    ConvexHull, QhullError = _spatial("ConvexHull"), _spatial("QhullError")
 
     try:
         return ConvexHull(u), False
