@@ -28,7 +28,7 @@ import time
 import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 from tango_planner.errors import ConfigError, InputError
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.robots.robot import Robot
+from tango_planner.tt.grid import JointGrid, ReshapeName
 from tango_planner.tt.sampling import sample_configs
 from tango_planner.tt.tensor_train import TensorTrain
 
@@ -340,9 +341,9 @@ def _map_cache(m: CSpaceMap, kin: PoseKinematics, opts: IKOptions) -> dict[Any, 
         c["seeds"] = (seeds, *kin.poses(seeds))
     key = ("tt", opts.tt_pool, opts.pool_seed)
     if "tt" in opts.sources and key not in c:
-        from tango_planner.mapping.build import _grid_of  # the build pipeline, on first use
-
-        grid = _grid_of(m.robot, m.options.resolved(m.robot))
+        # the map's grid (its options are resolved and its reshape checked on load)
+        grid = JointGrid(m.robot.lower, m.robot.upper, bins=m.bins,
+                         reshape=cast(ReshapeName, m.reshape))
         pool = sample_configs(TensorTrain(m.tt_cores), grid, opts.tt_pool,
                               np.random.default_rng(opts.pool_seed))
         c[key] = (pool, *kin.poses(pool))
