@@ -68,18 +68,19 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from concurrent.futures import Executor
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
-from scipy.spatial import ConvexHull, QhullError
 
 from tango_planner._parallel import SharedPayload, group_by_size, map_tasks
 from tango_planner.errors import ConfigError, InputError, SolverError
 from tango_planner.regions.minnorm import min_norm_point
 from tango_planner.regions.polytope import Polytope
+
+if TYPE_CHECKING:  # annotations only: concurrent.futures loads with an executor
+    from concurrent.futures import Executor
 
 __all__ = [
     "ConvexObstacle",
@@ -536,8 +537,31 @@ class _Hull:
     hi: FloatArray
 
 
-def _qhull(u: FloatArray) -> tuple[ConvexHull, bool]:
+#: scipy.spatial's names this module uses, loaded when hulls are first built (not on import:
+#: loading a map imports this module for its options).
+_SCIPY_SPATIAL = ("ConvexHull", "QhullError")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _SCIPY_SPATIAL:
+        import scipy.spatial
+
+        value = getattr(scipy.spatial, name)
+        globals()[name] = value  # later lookups (and monkeypatching) see a plain global
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _spatial(name: str) -> Any:
+    """``ConvexHull`` / ``QhullError``: the module global if set (first use loads it)."""
+    value = globals().get(name)
+    return __getattr__(name) if value is None else value
+
+
+def _qhull(u: FloatArray) -> tuple[Any, bool]:
     """qhull of ``u``; retried with joggle ('QJ') on precision errors. Returns (hull, joggled)."""
+    ConvexHull, QhullError = _spatial("ConvexHull"), _spatial("QhullError")
+
     try:
         return ConvexHull(u), False
     except QhullError:
@@ -547,7 +571,7 @@ def _qhull(u: FloatArray) -> tuple[ConvexHull, bool]:
             raise SolverError(f"qhull failed on a cluster of {u.shape[0]} points: {exc}") from exc
 
 
-def _boundary_points(hull: ConvexHull) -> IntArray:
+def _boundary_points(hull: Any) -> IntArray:
     """Vertices plus the points qhull reports coplanar with a facet ('Qc')."""
     cop = np.asarray(hull.coplanar, dtype=np.int64).reshape(-1, 3)[:, 0]
     return np.union1d(np.asarray(hull.vertices, dtype=np.int64), cop)
