@@ -400,14 +400,7 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     touched = np.unique(samples.owner[hit]).astype(int)
     bad = {k: samples.points[hit & (samples.owner == k)] for k in touched.tolist()}
     free = {k: samples.points[~hit & (samples.owner == k)] for k in touched.tolist()}
-    precut: dict[int, Region | None] = {}
-    if derived is not None and base is not None and base.hit is not None:
-        # a region whose samples collide exactly as in the base scene has the base's cut
-        base_dropped = set(base.dropped)
-        for k in touched.tolist():
-            sel = samples.owner == k
-            if np.array_equal(hit[sel], base.hit[sel]):
-                precut[k] = None if k in base_dropped else base.map.regions[k]
+    precut = _known_cuts(touched, hit, samples, base) if derived is not None else {}
     graph, cut, dropped, n_lp, n_kept = cut_graph(
         m.graph, dict(enumerate(m.regions)), bad, m.robot.lower, m.robot.upper,
         m.options.iris.margin, free=free, edge_lps=edge_lps, precut=precut)
@@ -427,6 +420,21 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     timings["total_s"] = time.perf_counter() - t0
     return SceneView(scene, view_map, tuple(touched.tolist()), tuple(sorted(dropped)),
                      certified, timings, hit=hit, samples=samples)
+
+
+def _known_cuts(touched: NDArray[np.int64], hit: NDArray[np.bool_], samples: RegionSamples,
+                base: SceneView | None) -> dict[int, Region | None]:
+    """The base view's cut of each touched region whose samples collide exactly as in the
+    base scene (None: dropped there)."""
+    out: dict[int, Region | None] = {}
+    if base is None or base.hit is None:
+        return out
+    base_dropped = set(base.dropped)
+    for k in touched.tolist():
+        sel = samples.owner == k
+        if np.array_equal(hit[sel], base.hit[sel]):
+            out[k] = None if k in base_dropped else base.map.regions[k]
+    return out
 
 
 def _derived_hits(m: CSpaceMap, scene: Scene, samples: RegionSamples, base: SceneView
