@@ -1,4 +1,5 @@
-"""Per-robot defaults: one γ rule (per robot and metric), no silent Panda defaults for others."""
+"""Per-robot defaults: the paper's tables for planar3/panda4/panda7, one documented rule for
+every other robot, which reproduces the Panda tables."""
 
 from __future__ import annotations
 
@@ -42,7 +43,8 @@ def test_the_papers_gamma_per_robot_and_metric():
     assert robot_defaults(get_robot("planar3")) is PLANAR_DEFAULTS
     assert robot_defaults("panda4") is PANDA_DEFAULTS
     assert {k: e.defaults for k, e in BUILTIN_ROBOTS.items()} == {
-        "planar3": PLANAR_DEFAULTS, "panda4": PANDA_DEFAULTS, "panda7": PANDA7_DEFAULTS}
+        "planar3": PLANAR_DEFAULTS, "panda4": PANDA_DEFAULTS, "panda7": PANDA7_DEFAULTS,
+        "ur5": None}
     # any planar arm gets the planar study's values, whatever its name
     arm = make_planar(4, name="snake4")
     assert robot_defaults(arm) is PLANAR_DEFAULTS and default_gamma(arm, "riemannian") == 1.0
@@ -66,31 +68,74 @@ def test_resolved_fills_from_the_robot_and_the_metric():
     assert paper_defaults("planar3", "yoshikawa")["gamma"] == 0.1
 
 
-def test_a_urdf_robot_does_not_silently_get_panda_defaults():
-    robot = _urdf_like_robot()
-    assert robot_defaults(robot) is None and robot_defaults(URDF_SPEC) is None
-    with pytest.raises(ConfigError, match=r"'myarm' has no paper defaults.*gamma, n_good, "
-                                          r"n_bad, n_seeds, n_obstacles"):
-        BuildOptions().resolved(robot)
-    with pytest.raises(ConfigError, match="no default γ"):
-        default_gamma(robot, "riemannian")
-    with pytest.raises(ConfigError, match="no paper defaults"):
-        paper_defaults(robot)
-    # given explicitly (here: the documented generic starting point) it resolves, and
-    # max_regions falls back to n_seeds when not given
+def _same_but_source(a: RobotDefaults, b: RobotDefaults, *skip: str) -> bool:
+    da, db = dataclasses.asdict(a), dataclasses.asdict(b)
+    return all(da[k] == db[k] for k in da if k not in ("source", *skip))
+
+
+def test_the_rule_reproduces_the_panda_tables_and_says_what_it_gives_for_planar3():
+    from tango_planner.robots.defaults import derive_defaults
+
+    assert _same_but_source(derive_defaults(get_robot("panda4")), PANDA_DEFAULTS)
+    assert _same_but_source(derive_defaults(get_robot("panda7")), PANDA7_DEFAULTS)
+    planar = derive_defaults(get_robot("planar3"))
+    # the one difference, documented: the paper's planar study used γ = 1.0
+    assert _same_but_source(planar, PLANAR_DEFAULTS, "gamma_riemannian")
+    assert planar.gamma_riemannian == 0.1 and PLANAR_DEFAULTS.gamma_riemannian == 1.0
+    ur5 = robot_defaults("ur5")  # no table: the rule
+    assert _same_but_source(ur5, PANDA7_DEFAULTS) and ur5.source.startswith("rule")
+    assert robot_defaults(get_robot("ur5")) is ur5  # computed once
+
+
+def test_the_rules_median_cost_is_the_density_definition():
+    """median_costs (robots layer) computes ξ as metrics.density does, σ from the same
+    samples: the two agree to rounding."""
+    import numpy as np
+
+    from tango_planner.metrics import DensityOptions, make_density
+    from tango_planner.robots.defaults import RULE_SAMPLES, RULE_SEED, median_costs
+
+    for name in ("planar3", "panda4"):
+        robot = get_robot(name)
+        q = np.random.default_rng(RULE_SEED).uniform(robot.lower, robot.upper,
+                                                     size=(RULE_SAMPLES, robot.dof))
+        lam = np.linalg.eigvalsh(np.einsum("nij,nkj->nik", robot.jacobian(q),
+                                           robot.jacobian(q)))
+        sigma = float(np.exp(0.5 * np.mean(np.log(np.maximum(lam, 1e-12)))))
+        d = make_density(robot, DensityOptions(gamma=1.0, sigma=sigma))
+        xi = d.evaluate(q).cost
+        assert median_costs(robot)[0] == pytest.approx(float(np.median(xi)), rel=1e-9)
+
+
+def test_decade_gamma():
+    import math
+
+    from tango_planner.robots.defaults import decade_gamma
+
+    assert decade_gamma(math.log(2) / 0.1) == pytest.approx(0.1)
+    assert decade_gamma(math.log(2) / 0.3) == pytest.approx(0.1)  # log10 0.3 = -0.52
+    assert decade_gamma(math.log(2) / 0.35) == pytest.approx(1.0)
+    with pytest.raises(ConfigError, match="finite median cost"):
+        decade_gamma(0.0)
+
+
+def test_a_urdf_robot_gets_the_rules_defaults():
+    robot = _urdf_like_robot()  # planar back ends: the planar family of the rule
+    d = robot_defaults(robot)
+    assert d.source.startswith("rule") and d.n_good == PLANAR_DEFAULTS.n_good
+    assert BuildOptions().resolved(robot).gamma == d.gamma_riemannian == 0.1
+    assert default_gamma(robot, "yoshikawa") == 0.1
+    assert paper_defaults(robot)["n_seeds"] == PLANAR_DEFAULTS.n_seeds
+    # given explicitly (here: the documented generic starting point), the values win; what
+    # is not given comes from the rule's row
     fields = GENERIC_DEFAULTS.build_fields("riemannian")
     full = BuildOptions(**fields).resolved(robot)
-    assert full.gamma == 0.1 and full.max_regions == 180
+    assert full.gamma == 0.1 and full.max_regions == 180 and full.n_good == 50_000
     assert (full.reshape, full.tt_max_rank, full.max_refinements) == ("paper", 64, 1)
-    # given only the density and draw fields, the TT and certificate settings fall back to
-    # robot-independent values
     core = {k: fields[k] for k in ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles")}
     bare = BuildOptions(**core).resolved(robot)
-    assert (bare.reshape, bare.tt_max_rank, bare.max_refinements, bare.refine_samples,
-            bare.tt_drop_joints, bare.tau_margin, bare.refinement_points) == (
-        "paper", 64, 3, 0, "none", 1.5, "own")
-    fields.pop("max_regions")
-    assert BuildOptions(**fields).resolved(robot).max_regions == fields["n_seeds"]
+    assert (bare.max_regions, bare.max_refinements, bare.tau_margin) == (
+        PLANAR_DEFAULTS.max_regions, PLANAR_DEFAULTS.max_refinements, PLANAR_DEFAULTS.tau_margin)
 
 
 def test_errors():
@@ -140,6 +185,5 @@ def test_density_options_take_the_robots_gamma():
     assert make_density(planar3).gamma == 1.0
     assert make_density(planar3, DensityOptions(metric="yoshikawa")).gamma == 0.1
     assert make_density(planar3, DensityOptions(gamma=0.5)).gamma == 0.5
-    with pytest.raises(ConfigError, match="no default γ"):
-        make_density(_urdf_like_robot())
+    assert make_density(_urdf_like_robot()).gamma == 0.1  # the rule's
     assert make_density(_urdf_like_robot(), DensityOptions(gamma=0.2)).gamma == 0.2

@@ -1,7 +1,11 @@
-"""``tango bench mbm DIR --robot panda7``: TANGO and OMPL on MotionBenchMaker problems.
+"""``tango bench mbm DIR --robot panda7|ur5``: TANGO and OMPL on MotionBenchMaker problems.
 
-Problems: the MBM Panda problems in DIR (:mod:`tango_planner.bench.mbm_problems`: per scenario
-``sceneNNNN.yaml`` + ``requestNNNN.yaml``; start and goal of ``panda_joint1..7`` by name).
+Problems: the MBM problems in DIR (:mod:`tango_planner.bench.mbm_problems`: per scenario
+``sceneNNNN.yaml`` + ``requestNNNN.yaml``; start and goal of the robot's joints by name:
+``panda_joint1..7``, or the UR5's ``shoulder_pan_joint`` … ``wrist_3_joint``).
+
+Robot ``ur5``: the built-in UR5 with its Robotiq 2F-85 (fixed in its URDF; ``--fingers`` does
+not apply), same protocols, same validity, same re-check.
 
 Robot: ``panda7`` (all seven arm joints) with each finger locked at ``--finger-opening`` m (default
 0.04, the URDF's upper limit; MBM's start states say 0.065, beyond it). With the fingers closed
@@ -66,7 +70,8 @@ from tango_planner.bench.mbm_common import (
     pdf_comparison,
     usability_of,
 )
-from tango_planner.bench.scene_checks import panda7, recheck_path
+from tango_planner.bench.mbm_problems import bench_robot
+from tango_planner.bench.scene_checks import recheck_path
 from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
 from tango_planner.errors import ConfigError
 
@@ -117,7 +122,9 @@ class BenchMbmOptions:
     tau_quantile : float
         τ as this quantile of p over uniform samples, in (0, 1).
     fingers : float
-        Finger opening in m, in [0, 0.04].
+        Finger opening in m, in [0, 0.04] (panda7 only).
+    robot : str
+        ``"panda7"`` or ``"ur5"``.
     build : dict
         Extra :class:`~tango_planner.mapping.options.BuildOptions` fields for every map.
     seed : int
@@ -140,8 +147,13 @@ class BenchMbmOptions:
     build: dict[str, Any] = field(default_factory=dict)
     seed: int = 0
     progress: bool = False
+    robot: str = "panda7"
 
     def __post_init__(self) -> None:
+        from tango_planner.bench.mbm_problems import BENCH_ROBOTS
+
+        if self.robot not in BENCH_ROBOTS:
+            raise ConfigError(f"robot must be one of {list(BENCH_ROBOTS)}, got {self.robot!r}")
         bad = [p for p in self.planners if p not in PLANNERS]
         if bad or not self.planners or len(set(self.planners)) != len(self.planners):
             raise ConfigError(f"planners must be distinct names from {list(PLANNERS)}, got "
@@ -295,8 +307,9 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     names = list(opts.scenarios) if opts.scenarios else list(scenario_dirs(root))
     n_read = max(opts.problems if "multi" in opts.protocols else 0,
                  opts.single if "single" in opts.protocols else 0)
-    problems = {sc: list(find_problems(root, [sc], limit=max(1, n_read))) for sc in names}
-    base = panda7(opts.fingers)
+    base = bench_robot(opts.robot, opts.fingers)
+    problems = {sc: list(find_problems(root, [sc], limit=max(1, n_read),
+                                       joints=base.joint_names)) for sc in names}
     bopts = _build_options(opts)
     gamma = bopts.resolved(base).gamma
     density = make_density(base, DensityOptions(metric=bopts.metric, gamma=float(gamma or 0.1),
@@ -309,8 +322,9 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
     tt_slot: list[PrebuiltTT] = []  # the TT-cross shared by the maps of every scene
 
     def result() -> dict[str, Any]:
-        return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
-                          "fingers_m": opts.fingers, "tau": safe_base.tau,
+        return {"setup": {"root": os.path.abspath(root), "robot": opts.robot,
+                          "fingers_m": opts.fingers if opts.robot == "panda7" else None,
+                          "tau": safe_base.tau,
                           "tau_quantile": opts.tau_quantile, "tau_at_quantile_0.2": tau_default,
                           "options": {k: (list(v) if isinstance(v, tuple) else v)
                                       for k, v in opts.__dict__.items()},
@@ -380,6 +394,13 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
 
 
 # ------------------------------------------------------------------------------- reporting
+def robot_title(setup: dict[str, Any]) -> str:
+    """``"panda7, fingers 0.04 m"`` or ``"ur5"`` for a report title (older results: panda7)."""
+    robot = setup.get("robot", "panda7")
+    fingers = setup.get("fingers_m")
+    return f"{robot}, fingers {fingers} m" if fingers is not None else str(robot)
+
+
 def _med(v: list[float]) -> float:
     a = np.array([x for x in v if x is not None and np.isfinite(x)], dtype=float)
     return float(np.median(a)) if a.size else float("nan")
@@ -394,7 +415,7 @@ def _f(v: float | None, nd: int = 3) -> str:
 def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> str:
     """Markdown report of :func:`run_mbm`'s result."""
     s = res["setup"]
-    lines = [f"# tango bench mbm: panda7, fingers {s['fingers_m']} m, τ = {s['tau']:.4g} "
+    lines = [f"# tango bench mbm: {robot_title(s)}, τ = {s['tau']:.4g} "
              f"(quantile {s['tau_quantile']} of p; the build default 0.2 gives "
              f"{s['tau_at_quantile_0.2']:.4g})", ""]
     if command:
@@ -476,7 +497,8 @@ def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> st
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Command-line arguments of ``tango bench mbm``."""
     parser.description = (
-        "MotionBenchMaker Panda problems (DIR/<scenario>/sceneNNNN.yaml + requestNNNN.yaml). "
+        "MotionBenchMaker problems of the Panda or the UR5 (DIR/<scenario>/sceneNNNN.yaml + "
+        "requestNNNN.yaml). "
         "multi-query: per scenario one scene (its first problem's), one TANGO map, the "
         "scenario's valid starts/goals as queries; single-query: a map per problem's own "
         "scene, build and query time apart. Baselines (OMPL) plan on the same safe set (limits, "
@@ -484,8 +506,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "re-checked at --recheck rad. Problems left out are counted by reason (outside the "
         "URDF limits, self/world collision, p < tau). Maps are cached in OUT/maps.")
     parser.add_argument("dir", help="MotionBenchMaker folder (e.g. data/mbm)")
-    parser.add_argument("--robot", choices=("panda7",), default="panda7",
-                        help="robot (MBM problems are for the 7-joint Panda)")
+    parser.add_argument("--robot", choices=("panda7", "ur5"), default="panda7",
+                        help="robot the problems are for: panda7 (default; fingers at "
+                             "--finger-opening) or ur5 (its gripper fixed in its URDF)")
     parser.add_argument("--scenarios", nargs="+", default=None,
                         help="scenario names (default: all in DIR)")
     parser.add_argument("--problems", type=int, default=5,
@@ -520,14 +543,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "the module notes for why not 0.2)")
     parser.add_argument("--finger-opening", "--fingers", dest="fingers", type=float,
                         default=0.04, metavar="M",
-                        help="finger opening in m (default 0.04)")
+                        help="panda7: finger opening in m (default 0.04)")
     parser.add_argument("--max-regions", type=int, default=None,
-                        help="map build: regions grown at most (default: panda7's)")
+                        help="map build: regions grown at most (default: the robot's)")
     parser.add_argument("--build-option", action="append", default=[], metavar="NAME=VALUE",
                         help="any other build option (tango build --help), repeatable; VALUE is "
                              "JSON or a string")
     parser.add_argument("--seed", type=int, default=0, help="build and planner seed")
-    parser.add_argument("--out", default=None, help="output folder (default bench-out/mbm-panda7)")
+    parser.add_argument("--out", default=None,
+                        help="output folder (default bench-out/mbm-ROBOT)")
     parser.add_argument("--no-cache", action="store_true",
                         help="do not reuse or save maps in OUT/maps")
     parser.add_argument("--json", action="store_true", help="print results.json to stdout")
@@ -549,6 +573,6 @@ def run(args: argparse.Namespace) -> int:
         time_limit=args.time_limit, ao_time=args.ao_time, resolution=args.resolution,
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
         build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
-        progress=not args.quiet)
-    return run_and_report(args, "mbm-panda7", lambda d, **kw: run_mbm(d, opts, **kw),
+        progress=not args.quiet, robot=args.robot)
+    return run_and_report(args, f"mbm-{args.robot}", lambda d, **kw: run_mbm(d, opts, **kw),
                           to_markdown)

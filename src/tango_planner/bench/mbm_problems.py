@@ -1,12 +1,15 @@
-"""MotionBenchMaker (MBM) Panda problems: reading them, and which ones a benchmark can use.
+"""MotionBenchMaker (MBM) problems (Panda, UR5): reading them, and which ones a benchmark can use.
 
 The dataset (Chamzas et al., RA-L 2022; the Panda subset as redistributed by VAMP) has one folder
 per scenario (``bookshelf_small``, ``cage``, ``table_pick``, ...) with two MoveIt YAML files per
 problem: ``sceneNNNN.yaml`` (the planning scene, read by :func:`tango_planner.scenes.load_scene`)
 and ``requestNNNN.yaml`` (the motion plan request). From the request this module takes
 
-* **start**: ``start_state.joint_state``, the arm joints ``panda_joint1..7`` *by name* (the two
-  finger joints come last in the files; their values are kept in :attr:`MbmProblem.fingers`);
+* **start**: ``start_state.joint_state``, the arm joints *by name* (``panda_joint1..7`` by
+  default, :data:`ARM_JOINTS`; any robot's joints with ``joints=``, e.g. the UR5's
+  ``shoulder_pan_joint`` … ``wrist_3_joint``: :func:`bench_robot`); the other joints of the
+  file (the Panda's fingers come last) are kept in :attr:`MbmProblem.fingers` when their name
+  says ``finger``;
 * **goal**: ``goal_constraints[0].joint_constraints``, one ``joint_name``/``position`` pair per
   arm joint in any order.
 
@@ -41,10 +44,12 @@ from tango_planner.errors import InputError
 
 __all__ = [
     "ARM_JOINTS",
+    "BENCH_ROBOTS",
     "REASONS",
     "EndpointStatus",
     "MbmProblem",
     "ProblemUsability",
+    "bench_robot",
     "classify_endpoints",
     "count_reasons",
     "find_problems",
@@ -58,6 +63,8 @@ BoolArray = NDArray[np.bool_]
 
 #: The Panda arm joints, in the order of a panda7 configuration.
 ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
+#: Robots the MBM benchmarks run on (the dataset has problems for these).
+BENCH_ROBOTS = ("panda7", "ur5")
 #: Reasons a problem is not usable, in the order they are checked.
 REASONS = ("outside_limits", "self_collision", "world_collision", "low_density")
 _REQUEST = re.compile(r"^request(\d+)\.yaml$")
@@ -117,19 +124,42 @@ def _number(v: Any, what: str, path: Path) -> float:
     return float(v)
 
 
-def read_request(path: str | os.PathLike[str]) -> tuple[FloatArray, FloatArray, tuple[float, ...]]:
+def bench_robot(name: str, fingers: float = 0.04) -> Any:
+    """The robot of an MBM benchmark: ``panda7`` with both fingers at ``fingers`` m, or the
+    built-in ``ur5`` (its Robotiq gripper is fixed in its URDF: ``fingers`` does not apply).
+
+    Raises
+    ------
+    InputError
+        A robot the benchmark has no problems for.
+    """
+    if name == "panda7":
+        from tango_planner.bench.scene_checks import panda7
+
+        return panda7(fingers)
+    if name == "ur5":
+        from tango_planner.robots import get_robot
+
+        return get_robot("ur5")
+    raise InputError(f"MBM benchmarks run on {', '.join(BENCH_ROBOTS)}, not {name!r}")
+
+
+def read_request(path: str | os.PathLike[str], joints: Sequence[str] = ARM_JOINTS
+                 ) -> tuple[FloatArray, FloatArray, tuple[float, ...]]:
     """Start, goal and finger positions of a MoveIt motion plan request (MBM ``requestNNNN.yaml``).
 
     Parameters
     ----------
     path : path
+    joints : sequence of str
+        The arm joints, in ``q`` order (default the Panda's).
 
     Returns
     -------
-    start : ndarray of shape (7,)
-        ``panda_joint1..7`` of ``start_state.joint_state``, taken by name.
-    goal : ndarray of shape (7,)
-        ``panda_joint1..7`` of ``goal_constraints[0].joint_constraints``, taken by name.
+    start : ndarray of shape (len(joints),)
+        ``joints`` of ``start_state.joint_state``, taken by name.
+    goal : ndarray of shape (len(joints),)
+        ``joints`` of ``goal_constraints[0].joint_constraints``, taken by name.
     fingers : tuple of float
         The start state's ``panda_finger_joint*`` positions, in file order (may be empty).
 
@@ -167,11 +197,11 @@ def read_request(path: str | os.PathLike[str]) -> tuple[FloatArray, FloatArray, 
             raise InputError(f"{p}: joint {n!r} is constrained twice in the goal")
         goal_map[n] = _number(c["position"], f"goal position of {n}", p)
     for what, m in (("start_state", start_map), ("goal_constraints", goal_map)):
-        missing = [j for j in ARM_JOINTS if j not in m]
+        missing = [j for j in joints if j not in m]
         if missing:
             raise InputError(f"{p}: {what} lacks {', '.join(missing)}")
-    start = np.array([start_map[j] for j in ARM_JOINTS])
-    goal = np.array([goal_map[j] for j in ARM_JOINTS])
+    start = np.array([start_map[j] for j in joints])
+    goal = np.array([goal_map[j] for j in joints])
     fingers = tuple(v for n, v in start_map.items() if "finger" in n)
     return start, goal, fingers
 
@@ -205,7 +235,8 @@ def scenario_dirs(root: str | os.PathLike[str]) -> dict[str, Path]:
 
 
 def find_problems(root: str | os.PathLike[str], scenarios: Sequence[str] | None = None, *,
-                  limit: int | None = None, first: int = 1) -> tuple[MbmProblem, ...]:
+                  limit: int | None = None, first: int = 1,
+                  joints: Sequence[str] = ARM_JOINTS) -> tuple[MbmProblem, ...]:
     """Read the problems of the MBM folder ``root``.
 
     Parameters
@@ -218,6 +249,8 @@ def find_problems(root: str | os.PathLike[str], scenarios: Sequence[str] | None 
         At most this many problems per scenario (≥ 1), lowest numbers first.
     first : int
         Skip problems numbered below this (≥ 0).
+    joints : sequence of str
+        The robot's arm joints in ``q`` order (default the Panda's; ``robot.joint_names``).
 
     Returns
     -------
@@ -249,7 +282,7 @@ def find_problems(root: str | os.PathLike[str], scenarios: Sequence[str] | None 
             scene = f.with_name(f.name.replace("request", "scene", 1))
             if not scene.is_file():
                 raise InputError(f"{f}: its scene file {scene.name} is missing")
-            start, goal, fingers = read_request(f)
+            start, goal, fingers = read_request(f, joints)
             out.append(MbmProblem(name, n, scene, f, start, goal, fingers))
     return tuple(out)
 

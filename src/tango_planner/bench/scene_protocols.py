@@ -1,7 +1,8 @@
 """``tango bench mbm DIR --protocol own-scene | cell``: one map per robot, the scene per query.
 
 Both protocols plan with **one** TANGO map of the robot built without a scene (``panda7``,
-fingers at ``--fingers`` m, τ from ``--tau-quantile``), the scene given with each query:
+fingers at ``--fingers`` m, or ``ur5``: ``--robot``; τ from ``--tau-quantile``), the scene
+given with each query:
 
 * **own-scene**: every MBM problem in its own scene (``sceneNNNN.yaml``): per problem the scene
   update (``Planner.set_scene``), then the plan;
@@ -52,7 +53,7 @@ from numpy.typing import NDArray
 
 from tango_planner.bench.mbm_common import check_run_options
 from tango_planner.bench.scene_cell import CellOp, CellOptions, cell_updates, scene_diff
-from tango_planner.bench.scene_checks import panda7, recheck_path
+from tango_planner.bench.scene_checks import recheck_path
 from tango_planner.errors import ConfigError, SolverError
 
 if TYPE_CHECKING:
@@ -103,7 +104,9 @@ class SceneBenchOptions:
     tau_quantile : float
         τ as this quantile of p over uniform samples, in (0, 1).
     fingers : float
-        Finger opening, m.
+        Finger opening, m (panda7 only).
+    robot : str
+        ``"panda7"`` or ``"ur5"`` (:func:`~tango_planner.bench.mbm_problems.bench_robot`).
     build : dict
         Extra build options of the robot's map.
     seed : int
@@ -130,6 +133,7 @@ class SceneBenchOptions:
     repeats: int = 3
     cell: CellOptions = field(default_factory=CellOptions)
     progress: bool = False
+    robot: str = "panda7"
 
     def __post_init__(self) -> None:
         if not self.protocols or any(p not in SCENE_PROTOCOLS for p in self.protocols):
@@ -578,29 +582,37 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
         map_facts,
         usability_of,
     )
-    from tango_planner.bench.mbm_problems import count_reasons, find_problems, scenario_dirs
+    from tango_planner.bench.mbm_problems import (
+        bench_robot,
+        count_reasons,
+        find_problems,
+        scenario_dirs,
+    )
     from tango_planner.scenes import load_scene
 
     t_start = time.perf_counter()
     load0 = os.getloadavg()
+    base = bench_robot(opts.robot, opts.fingers)
     names = list(opts.scenarios) if opts.scenarios else list(scenario_dirs(root))
-    problems = {sc: list(find_problems(root, [sc], limit=opts.problems, first=opts.first))
+    problems = {sc: list(find_problems(root, [sc], limit=opts.problems, first=opts.first,
+                                       joints=base.joint_names))
                 for sc in names}
-    base = panda7(opts.fingers)
     bopts = build_options(opts.tau_quantile, opts.build)
-    cmap, bt, cached, bc = cached_map(base, bopts, opts.seed, cache_dir, "panda7-robot",
+    cmap, bt, cached, bc = cached_map(base, bopts, opts.seed, cache_dir, f"{opts.robot}-robot",
                                       opts.progress, [])
-    maps = {"panda7 (no scene)": map_facts(cmap, bt, cached, bc)}
+    map_key = f"{opts.robot} (no scene)"
+    maps = {map_key: map_facts(cmap, bt, cached, bc)}
     planners = make_planners(cmap, opts)
     if "tango" in planners:
-        maps["panda7 (no scene)"]["scene_index_s"] = planners["tango"].index_time_s
+        maps[map_key]["scene_index_s"] = planners["tango"].index_time_s
     usab: dict[str, Any] = {}
     cells: dict[str, Any] = {}
     records: list[SceneRecord] = []
 
     def result() -> dict[str, Any]:
-        return {"setup": {"root": os.path.abspath(root), "robot": "panda7",
-                          "fingers_m": opts.fingers, "tau": cmap.safe_set.tau,
+        return {"setup": {"root": os.path.abspath(root), "robot": opts.robot,
+                          "fingers_m": opts.fingers if opts.robot == "panda7" else None,
+                          "tau": cmap.safe_set.tau,
                           "tau_quantile": opts.tau_quantile,
                           "options": {k: (list(v) if isinstance(v, tuple) else v)
                                       for k, v in dataclasses.asdict(opts).items()},
@@ -720,7 +732,9 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
 def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> str:
     """Markdown report of :func:`run_scene_protocols`'s result."""
     s = res["setup"]
-    lines = [f"# tango bench mbm, scene protocols: panda7, fingers {s['fingers_m']} m, "
+    from tango_planner.bench.mbm import robot_title
+
+    lines = [f"# tango bench mbm, scene protocols: {robot_title(s)}, "
              f"τ = {s['tau']:.4g} (quantile {s['tau_quantile']}), TANGO mode "
              f"{s.get('tango_mode')}", ""]
     if command:
@@ -785,6 +799,7 @@ def run(args: Any) -> int:
         time_limit=args.time_limit, simplify=not args.no_simplify, resolution=args.resolution,
         recheck=args.recheck, tau_quantile=args.tau_quantile, fingers=args.fingers,
         build=parse_build_options(args.build_option, args.max_regions), seed=args.seed,
-        repeats=args.repeats, progress=not args.quiet)
-    return run_and_report(args, "mbm-scenes",
+        repeats=args.repeats, progress=not args.quiet, robot=args.robot)
+    out = "mbm-scenes" if args.robot == "panda7" else f"mbm-scenes-{args.robot}"
+    return run_and_report(args, out,
                           lambda d, **kw: run_scene_protocols(d, opts, **kw), to_markdown)

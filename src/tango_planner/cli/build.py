@@ -1,4 +1,9 @@
-"""``tango build ROBOT -o MAP``: build and save a C-space map (one option per build field)."""
+"""``tango build ROBOT -o MAP``: build and save a C-space map (one option per build field).
+
+ROBOT is a built-in name or a robot file (``--robot-file FILE`` says the same); a robot can
+also be given inline with ``--urdf FILE --srdf FILE --tcp FRAME [--package-dir DIR]
+[--lock JOINT=VALUE ...] [--joints J1,J2,...]`` (:mod:`tango_planner.cli.robots`).
+"""
 
 from __future__ import annotations
 
@@ -150,7 +155,9 @@ def register(sub: Any) -> None:
         "replaced). Temporary files left by a killed earlier run are removed. Parallel stages "
         "run on local worker processes (--executor local) or on Dask (--executor dask); the "
         "map bytes do not depend on the executor or the worker count.")
-    p.add_argument("robot", help="built-in robot name (see 'tango robots')")
+    p.add_argument("robot", nargs="?", default=None,
+                   help="built-in robot name (see 'tango robots') or a robot file (.yaml, "
+                        "docs/robots.md); or give --robot-file or --urdf")
     p.add_argument("-o", "--output", required=True,
                    help="map file to write (.tmap; written atomically)")
     p.add_argument("-f", "--force", action="store_true",
@@ -171,8 +178,12 @@ def register(sub: Any) -> None:
                         "tango scene YAML; embedded in the map, and part of the safe set "
                         "(robots with collision geometry only: panda4, panda7)")
     p.add_argument("--finger-opening", metavar="M", type=float, default=None,
-                   help="panda4/panda7: lock both fingers at this opening in m, in [0, 0.04] "
-                        "(default 0: closed; grasp goals of a scene usually need 0.04)")
+                   help="built-in robots with a finger_opening parameter (panda4, panda7): "
+                        "lock both fingers at this opening in m, in [0, 0.04] (default 0: "
+                        "closed; grasp goals of a scene usually need 0.04)")
+    from tango_planner.cli.robots import add_robot_source_arguments
+
+    add_robot_source_arguments(p)
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--quiet", action="store_true",
                    help="no progress line: only the final summary (stdout) and errors")
@@ -189,15 +200,16 @@ def run(args: argparse.Namespace) -> int:
         clean_stale_outputs,
         print_json,
     )
+    from tango_planner.cli.robots import robot_from_args
     from tango_planner.mapping.build import build_map, format_summary
     from tango_planner.mapping.cspace_map import save_map
-    from tango_planner.robots import get_robot
+    from tango_planner.robots.registry import builtin_params
 
-    robot = get_robot(args.robot)
+    robot = robot_from_args(args)
     if args.finger_opening is not None:
-        if robot.spec.kind != "builtin" or robot.name not in ("panda4", "panda7"):
-            raise ConfigError(f"--finger-opening applies to panda4 and panda7, not "
-                              f"{args.robot!r}")
+        if "finger_opening" not in builtin_params(robot):
+            raise ConfigError(f"--finger-opening applies to built-in robots with fingers "
+                              f"(the Pandas), not {robot.name!r}")
         from tango_planner.robots import RobotSpec, load_robot
 
         robot = load_robot(RobotSpec(name=robot.name,

@@ -21,22 +21,46 @@ safe at τ are safe at the build threshold (an upper bound on coverage), against
 and its regions share the unsafe points their refinements found with later rounds (the
 measurements are in docs/results.md §11).
 
-A robot loaded from a URDF has no paper parameters: :func:`robot_defaults` returns ``None`` for
-it, and the map build then asks for every such parameter explicitly (or for
-:data:`GENERIC_DEFAULTS`, the Panda's values offered as a documented starting point for a
-spatial arm).
+Any other robot (the built-in ``ur5``, a robot from a URDF or a robot file) gets its defaults
+from **one rule** (:func:`derive_defaults`), which reproduces the Panda rows above exactly:
+
+* **γ** (Riemannian): the power of ten nearest (in log scale) to ``ln 2 / median ξ``, the median
+  over :data:`RULE_SAMPLES` uniform joint samples (seed :data:`RULE_SEED`): the decade of γ at
+  which the median configuration of the joint box has p = 1/2. Panda: ln 2 / 7.7 (panda4) and
+  ln 2 / 4.9 (panda7) both round to 0.1. **γ** (Yoshikawa): 0.1 for every robot, the paper's
+  value in all its Yoshikawa experiments (the same p = 1/2 rule would give 1.0 on every
+  built-in: the paper's Yoshikawa density is deliberately flat, so it is not derived).
+* **σ** stays ``auto`` (the geometric mean of the TCP singular values over uniform samples of
+  the joint ranges) and **τ** the 0.2 quantile of p over uniform samples: both are already
+  properties of the robot's joint box, computed at build time.
+* **draw counts, region budget, certificate and TT settings** by dimension: a planar arm (two
+  task rows) takes the planar study's counts (§VII-A), a spatial arm of ≤ 4 joints panda4's,
+  one of ≥ 5 joints panda7's (rank-128 TT over the joints the density depends on, found by
+  probing; 8 certificate refinements; build threshold 1.2 τ; shared refinement points).
+
+What the rule gives for each built-in (docs/robots.md has the table): panda4 and panda7 exactly
+their rows; planar3 its row but γ = 0.1 with the Riemannian metric, where the paper's planar
+study used 1.0 (kept: the table wins for a built-in); ur5 panda7's row (γ 0.1, 6 joints).
+:data:`GENERIC_DEFAULTS` (the Panda's values) stays as a documented starting point.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+import math
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
 
 from tango_planner.errors import ConfigError
 
+if TYPE_CHECKING:
+    from tango_planner.robots.robot import Robot
+
 __all__ = [
     "GENERIC_DEFAULTS", "METRICS", "PANDA7_DEFAULTS", "PANDA_DEFAULTS", "PLANAR_DEFAULTS",
-    "RobotDefaults", "per_robot_text",
+    "RULE_SAMPLES", "RULE_SEED", "RobotDefaults", "decade_gamma", "derive_defaults",
+    "median_costs", "per_robot_text",
 ]
 
 #: Density metrics the defaults are given for.
@@ -174,6 +198,91 @@ GENERIC_DEFAULTS = RobotDefaults(
     gamma_riemannian=0.1, gamma_yoshikawa=0.1, n_good=50_000, n_bad=50_000, n_seeds=1000,
     n_obstacles=10_000, max_regions=180, max_refinements=1,
     source="generic (the Panda's values as a starting point for a spatial arm)")
+
+
+#: Uniform joint samples and seed of the γ rule (fixed: part of the rule's definition).
+RULE_SAMPLES = 20_000
+RULE_SEED = 20260313
+#: γ of the Yoshikawa density for every robot of the rule (the paper's value, not derived).
+YOSHIKAWA_GAMMA = 0.1
+#: Eigenvalues of J Jᵀ are floored here (as the density does) so that ln is finite.
+_LAMBDA_FLOOR = 1e-12
+
+
+def median_costs(robot: Robot, n_samples: int = RULE_SAMPLES,
+                 seed: int = RULE_SEED) -> tuple[float, float]:
+    """Median Riemannian index ξ and median Yoshikawa cost −ln(w/w_max) over uniform samples.
+
+    σ is the geometric mean of the TCP singular values over the same samples (what σ ``auto``
+    computes over more) and ``w_max`` their largest w; the definitions are those of
+    :mod:`tango_planner.metrics.density` (a test checks that the two agree).
+
+    Parameters
+    ----------
+    robot : Robot
+    n_samples : int
+        Uniform samples in the joint box (≥ 1).
+    seed : int
+
+    Returns
+    -------
+    (float, float)
+        ``(median ξ, median C_Y)``.
+    """
+    q = np.random.default_rng(seed).uniform(robot.lower, robot.upper,
+                                            size=(n_samples, robot.dof))
+    lam = np.empty((n_samples, robot.kinematics.n_task))
+    for s in range(0, n_samples, 4096):
+        jac = robot.jacobian(q[s:s + 4096])
+        lam[s:s + 4096] = np.linalg.eigvalsh(np.einsum("nij,nkj->nik", jac, jac))
+    log_lam = np.log(np.maximum(lam, _LAMBDA_FLOOR))
+    log_sigma2 = float(np.mean(log_lam))  # ln σ² with σ the geometric mean of the √λ
+    xi = np.sum((log_lam - log_sigma2) ** 2, axis=1)
+    log_w = 0.5 * np.sum(log_lam, axis=1)
+    return float(np.median(xi)), float(np.median(log_w.max() - log_w))
+
+
+def decade_gamma(median_cost: float) -> float:
+    """γ of the rule: the power of ten nearest (in log scale) to ``ln 2 / median_cost``.
+
+    Raises
+    ------
+    ConfigError
+        ``median_cost`` not finite and > 0.
+    """
+    if not (math.isfinite(median_cost) and median_cost > 0):
+        raise ConfigError(f"the γ rule needs a finite median cost > 0, got {median_cost}")
+    return float(10.0 ** round(math.log10(math.log(2.0) / median_cost)))
+
+
+def derive_defaults(robot: Robot) -> RobotDefaults:
+    """The defaults the rule of this module gives for ``robot`` (see the module notes).
+
+    Parameters
+    ----------
+    robot : Robot
+
+    Returns
+    -------
+    RobotDefaults
+        γ per metric from the density's quantiles, the rest by dimension; ``source`` says so.
+
+    Raises
+    ------
+    ConfigError
+        A robot whose costs are degenerate (e.g. a Jacobian that is zero everywhere).
+    """
+    xi, _ = median_costs(robot)
+    if robot.kinematics.n_task == 2:
+        base, family = PLANAR_DEFAULTS, "planar arm: the planar study's counts"
+    elif robot.dof <= 4:
+        base, family = PANDA_DEFAULTS, "spatial arm of <= 4 joints: panda4's settings"
+    else:
+        base, family = PANDA7_DEFAULTS, "spatial arm of >= 5 joints: panda7's settings"
+    g_r = decade_gamma(xi)
+    return replace(base, gamma_riemannian=g_r, gamma_yoshikawa=YOSHIKAWA_GAMMA,
+                   source=f"rule (docs/robots.md): γ = decade of ln 2 / median ξ (median ξ "
+                          f"{xi:.3g} → {g_r:g}; Yoshikawa {YOSHIKAWA_GAMMA:g}); {family}")
 
 
 def per_robot_text(name: str) -> str:

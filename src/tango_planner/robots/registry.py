@@ -27,12 +27,14 @@ from tango_planner.robots.defaults import (
     PANDA_DEFAULTS,
     PLANAR_DEFAULTS,
     RobotDefaults,
+    derive_defaults,
 )
 from tango_planner.robots.planar import make_planar
 from tango_planner.robots.robot import Robot, RobotSpec
 
 __all__ = ["BUILTIN_ROBOTS", "DEFAULT_CACHE_SIZE", "ROBOT_CACHE", "BuiltinRobot", "RobotCache",
-           "builtin_names", "default_gamma", "get_robot", "load_robot", "robot_defaults"]
+           "builtin_names", "builtin_params", "default_gamma", "get_robot", "load_robot",
+           "robot_defaults"]
 
 #: Robots kept by :data:`ROBOT_CACHE` (a robot with a scene holds its own collision pool).
 DEFAULT_CACHE_SIZE = 32
@@ -52,6 +54,12 @@ def _panda7(finger_opening: float = 0.0) -> Robot:
     return make_panda(n_active=7, finger_opening=finger_opening)
 
 
+def _ur5() -> Robot:
+    from tango_planner.robots.urdf import make_ur5
+
+    return make_ur5()
+
+
 @dataclass(frozen=True)
 class BuiltinRobot:
     """A built-in robot: how to make it, a one-line description and its paper defaults.
@@ -62,14 +70,42 @@ class BuiltinRobot:
         Builds the robot (no arguments).
     description : str
         One line for ``tango robots``.
-    defaults : RobotDefaults
-        γ per metric and the draw/seed counts of the paper for this robot.
+    defaults : RobotDefaults or None
+        γ per metric and the draw/seed counts of the paper for this robot; ``None``: the
+        rule of :func:`~tango_planner.robots.defaults.derive_defaults` (the ``ur5``).
+    params : tuple of str
+        Spec parameters the robot takes (the Pandas: ``finger_opening``, the opening in m
+        passed to the factory).
+    limit_sources : tuple of (str, str)
+        Where the joint limits come from (``position``, ``velocity``, ...), when cited.
     """
 
-    factory: Callable[[], Robot]
+    factory: Callable[..., Robot]
     description: str
-    defaults: RobotDefaults
+    defaults: RobotDefaults | None
+    params: tuple[str, ...] = ()
+    limit_sources: tuple[tuple[str, str], ...] = ()
 
+
+_PANDA_SOURCES = (
+    ("position", "example-robot-data panda.urdf"),
+    ("velocity", "Franka's published limits (equal to the URDF's)"),
+    ("acceleration", "Franka's published limits (the URDF has none)"),
+    ("jerk", "Franka's published limits"),
+)
+#: Where the UR5's limits come from (:data:`tango_planner.robots.urdf.UR5_LIMIT_SOURCES`,
+#: repeated here so that listing robots does not import pinocchio).
+_UR5_SOURCES = (
+    ("position", "ur5.urdf (±π on every joint; the UR5 CB3 datasheet allows ±360°, and every "
+                 "MotionBenchMaker UR5 problem fits ±π)"),
+    ("velocity", "UR5 (CB3) technical specifications: 180°/s on every joint (the URDF's 0.5 "
+                 "rad/s is not used)"),
+    ("acceleration", "UR publishes no joint acceleration limit; 5 rad/s², the value of UR's "
+                     "own MoveIt configuration (Universal_Robots_ROS2_Driver, ur_moveit_config/"
+                     "config/joint_limits.yaml, 'chosen conservatively')"),
+    ("jerk", "UR publishes none; 500 s⁻¹ × acceleration (the project's default ratio, "
+             "Franka's published Panda ratio)"),
+)
 
 BUILTIN_ROBOTS: dict[str, BuiltinRobot] = {
     "planar3": BuiltinRobot(lambda: make_planar(3),
@@ -77,8 +113,11 @@ BUILTIN_ROBOTS: dict[str, BuiltinRobot] = {
                             PLANAR_DEFAULTS),
     "panda4": BuiltinRobot(_panda4,
                            "Franka Panda, joints 5-7 locked at the SRDF default (0, π/2, π/4)",
-                           PANDA_DEFAULTS),
-    "panda7": BuiltinRobot(_panda7, "Franka Panda, all seven joints", PANDA7_DEFAULTS),
+                           PANDA_DEFAULTS, ("finger_opening",), _PANDA_SOURCES),
+    "panda7": BuiltinRobot(_panda7, "Franka Panda, all seven joints", PANDA7_DEFAULTS,
+                           ("finger_opening",), _PANDA_SOURCES),
+    "ur5": BuiltinRobot(_ur5, "UR5 + Robotiq 2F-85 + FT-300 (the MotionBenchMaker UR5), six "
+                        "joints, datasheet velocity limits", None, (), _UR5_SOURCES),
 }
 
 
@@ -154,6 +193,14 @@ class RobotCache:
 ROBOT_CACHE = RobotCache()
 
 
+def builtin_params(robot: Robot | RobotSpec) -> tuple[str, ...]:
+    """Spec parameters a robot takes: its built-in entry's (the Pandas: ``finger_opening``);
+    ``()`` for every other robot."""
+    spec = robot.spec if isinstance(robot, Robot) else robot
+    entry = BUILTIN_ROBOTS.get(spec.name) if spec.kind == "builtin" else None
+    return entry.params if entry is not None else ()
+
+
 def builtin_names() -> list[str]:
     """Names of the built-in robots."""
     return list(BUILTIN_ROBOTS)
@@ -175,8 +222,12 @@ def get_robot(name: str) -> Robot:
     return load_robot(RobotSpec(name=name))
 
 
-def robot_defaults(robot: Robot | RobotSpec | str) -> RobotDefaults | None:
-    """The paper's defaults (γ per metric, draw and seed counts) for a robot, if it has any.
+_DERIVED: OrderedDict[RobotSpec, RobotDefaults] = OrderedDict()
+_DERIVED_LOCK = threading.Lock()
+
+
+def robot_defaults(robot: Robot | RobotSpec | str) -> RobotDefaults:
+    """The defaults (γ per metric, draw and seed counts, ...) of a robot.
 
     Parameters
     ----------
@@ -185,28 +236,41 @@ def robot_defaults(robot: Robot | RobotSpec | str) -> RobotDefaults | None:
 
     Returns
     -------
-    RobotDefaults or None
-        The built-in entry's defaults; :data:`~tango_planner.robots.defaults.PLANAR_DEFAULTS`
-        for any planar arm made by :func:`make_planar`; ``None`` for a URDF robot (the paper has
-        no parameters for it: give them explicitly, or start from
-        :data:`~tango_planner.robots.defaults.GENERIC_DEFAULTS`).
+    RobotDefaults
+        The built-in entry's table (the paper's values: planar3, panda4, panda7);
+        :data:`~tango_planner.robots.defaults.PLANAR_DEFAULTS` for any planar arm made by
+        :func:`make_planar`; for every other robot (``ur5``, a URDF robot, a robot file) what
+        the rule of :func:`~tango_planner.robots.defaults.derive_defaults` gives (computed
+        once per robot, ≈ 0.1 s, then kept; a spec is loaded to compute it).
 
     Raises
     ------
     ConfigError
-        A name that is not a built-in robot.
+        A name that is not a built-in robot, or a spec that cannot be loaded.
     """
     spec = robot.spec if isinstance(robot, Robot) else robot
     if isinstance(spec, str):
         if spec not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown robot {spec!r}; built-in robots are "
                               f"{', '.join(BUILTIN_ROBOTS)}")
-        return BUILTIN_ROBOTS[spec].defaults
+        spec = RobotSpec(name=spec)
     if spec.kind == "planar":
         return PLANAR_DEFAULTS
     if spec.kind == "builtin" and spec.name in BUILTIN_ROBOTS:
-        return BUILTIN_ROBOTS[spec.name].defaults
-    return None
+        table = BUILTIN_ROBOTS[spec.name].defaults
+        if table is not None:
+            return table
+    key = spec.without_scene.unchecked
+    with _DERIVED_LOCK:
+        held = _DERIVED.get(key)
+    if held is not None:
+        return held
+    derived = derive_defaults(robot if isinstance(robot, Robot) else load_robot(spec))
+    with _DERIVED_LOCK:
+        _DERIVED[key] = derived
+        while len(_DERIVED) > DEFAULT_CACHE_SIZE:
+            _DERIVED.popitem(last=False)
+    return derived
 
 
 def default_gamma(robot: Robot | RobotSpec | str, metric: str) -> float:
@@ -215,15 +279,9 @@ def default_gamma(robot: Robot | RobotSpec | str, metric: str) -> float:
     Raises
     ------
     ConfigError
-        The robot has no defaults (a URDF robot: give γ explicitly), an unknown built-in name,
-        or an unknown metric.
+        An unknown built-in name or an unknown metric.
     """
-    defaults = robot_defaults(robot)
-    if defaults is None:
-        name = robot if isinstance(robot, str) else robot.name
-        raise ConfigError(f"robot {name!r} has no default γ (it is not a built-in or planar "
-                          f"arm): give γ explicitly")
-    return defaults.gamma(metric)
+    return robot_defaults(robot).gamma(metric)
 
 
 def load_robot(spec: RobotSpec, *, require_fingerprints: bool = False) -> Robot:
@@ -277,13 +335,15 @@ def _construct(spec: RobotSpec) -> Robot:
         if spec.name not in BUILTIN_ROBOTS:
             raise ConfigError(f"unknown built-in robot {spec.name!r}")
         params = dict(spec.params)
+        entry = BUILTIN_ROBOTS[spec.name]
         if not params:
-            robot = BUILTIN_ROBOTS[spec.name].factory()
-        elif spec.name in ("panda4", "panda7") and set(params) == {"finger_opening"}:
-            robot = (_panda4 if spec.name == "panda4" else _panda7)(params["finger_opening"])
+            robot = entry.factory()
+        elif set(params) <= set(entry.params):
+            robot = entry.factory(**params)
         else:
+            takes = ", ".join(entry.params) or "none"
             raise ConfigError(f"built-in robot {spec.name!r}: unknown parameter(s) "
-                              f"{', '.join(sorted(params))} (the Pandas take finger_opening)")
+                              f"{', '.join(sorted(params))} (it takes: {takes})")
     elif spec.kind == "planar":
         p = dict(spec.params)
         try:

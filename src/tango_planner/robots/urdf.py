@@ -1,4 +1,4 @@
-"""Robots from URDF + SRDF files (pinocchio) and the built-in Franka Panda (``panda4``/``panda7``).
+"""Robots from URDF + SRDF files (pinocchio) and the built-in arms (``panda4``/``panda7``, ``ur5``).
 
 :func:`load_urdf_robot` parses a URDF with pinocchio, locks the joints you name (at values you give
 or at the SRDF's default pose), reduces the model with ``buildReducedModel`` and builds
@@ -13,6 +13,15 @@ rad/s (joints 1–4) and 2.61 rad/s (5–7), equal to the URDF's; acceleration 1
 20, 20 rad/s² (the URDF has none); jerk 7500, 3750, 5000, 6250, 7500, 10000, 10000 rad/s³.
 ``panda4`` locks joints 5–7 at the SRDF ``default`` group state
 (0, 1.5707, 0.785398 — the SRDF's rounded π/2 and π/4) and both fingers at 0 m.
+
+The ``ur5`` is the MotionBenchMaker UR5 (a UR5 with a Robotiq 2F-85 gripper and an FT-300
+sensor, the gripper joints fixed in its URDF), shipped in ``robots/data/ur5`` (from the VAMP
+repository, Apache-2.0): joint ranges of its URDF (±π, which every MBM UR5 problem fits; the
+datasheet allows ±360°), velocity 180°/s on every joint (UR5 CB3 technical specifications; the
+URDF says 0.5 rad/s), acceleration 5 rad/s² (UR's own MoveIt configuration, ``ur_moveit_config``
+``joint_limits.yaml`` of Universal_Robots_ROS2_Driver: the arm publishes none), jerk 500 s⁻¹ ×
+acceleration (the project's default ratio: UR publishes none); TCP ``ee_link`` (the SRDF's
+end-effector parent link).
 
 Every robot built from files records the SHA-256 of its URDF, SRDF and collision meshes in its
 spec (:attr:`RobotSpec.fingerprints`, also for the built-in Pandas); :func:`load_robot` refuses a
@@ -46,13 +55,22 @@ __all__ = [
     "PANDA_JERK_LIMITS",
     "PANDA_TCP_FRAME",
     "PANDA_VELOCITY_LIMITS",
+    "UR5_ACCELERATION_LIMITS",
+    "UR5_JERK_LIMITS",
+    "UR5_LIMIT_SOURCES",
+    "UR5_TCP_FRAME",
+    "UR5_VELOCITY_LIMITS",
+    "builtin_files",
+    "check_srdf_links",
     "example_robot_data_share",
     "file_sha256",
     "load_urdf_robot",
     "make_panda",
+    "make_ur5",
     "panda_files",
     "read_srdf_state",
     "robot_from_spec",
+    "ur5_files",
     "verify_fingerprints",
 ]
 
@@ -68,6 +86,32 @@ PANDA_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 PANDA_FINGERS = ("panda_finger_joint1", "panda_finger_joint2")
 #: Acceleration limit in rad/s² used for every joint when the caller gives none (URDFs have none).
 DEFAULT_ACCELERATION_LIMIT = 10.0
+#: UR5 joints in ``q`` order (the URDF's chain order).
+UR5_JOINTS = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+              "wrist_2_joint", "wrist_3_joint")
+#: UR5 joint velocity limits in rad/s: 180°/s on every joint (UR5 CB3 technical specifications).
+UR5_VELOCITY_LIMITS = (np.pi,) * 6
+#: UR5 joint acceleration limits in rad/s² (UR publishes none; UR's MoveIt configuration).
+UR5_ACCELERATION_LIMITS = (5.0,) * 6
+#: UR5 joint jerk limits in rad/s³ (UR publishes none; 500 s⁻¹ × acceleration, the default ratio).
+UR5_JERK_LIMITS = tuple(500.0 * a for a in UR5_ACCELERATION_LIMITS)
+#: Where each of the UR5's limits comes from (shown by ``tango robots --json`` and docs/robots.md).
+UR5_LIMIT_SOURCES = {
+    "position": "ur5.urdf (±π on every joint; the UR5 CB3 datasheet allows ±360°, and every "
+                "MotionBenchMaker UR5 problem fits ±π)",
+    "velocity": "UR5 (CB3) technical specifications: 180°/s on every joint (the URDF's 0.5 "
+                "rad/s is not used)",
+    "acceleration": "UR publishes no joint acceleration limit; 5 rad/s², the value of UR's own "
+                    "MoveIt configuration (Universal_Robots_ROS2_Driver, ur_moveit_config/"
+                    "config/joint_limits.yaml, 'chosen conservatively')",
+    "jerk": "UR publishes none; 500 s⁻¹ × acceleration (the project's default ratio, Franka's "
+            "published Panda ratio)",
+}
+#: TCP frame of the UR5: the SRDF's end-effector parent link (the flange, 82.3 mm beyond wrist 3).
+UR5_TCP_FRAME = "ee_link"
+#: SRDF group state the UR5's locked joints would take (the SRDF has no ``default`` state).
+UR5_SRDF_STATE = "home"
+_PARAM_JERK = "jerk_limit:"
 _PARAM_VEL = "velocity_limit:"
 _PARAM_ACC = "acceleration_limit:"
 _PARAM_PKG = "package_dir:"
@@ -119,6 +163,38 @@ def panda_files() -> tuple[Path, Path, Path]:
     share = example_robot_data_share()
     base = share / "example-robot-data" / "robots" / "panda_description"
     return base / "urdf" / "panda.urdf", base / "srdf" / "panda.srdf", share
+
+
+def ur5_files() -> tuple[Path, Path, Path]:
+    """Paths of the UR5 URDF, SRDF and its package directory (shipped in ``robots/data/ur5``).
+
+    Raises
+    ------
+    DependencyMissingError
+        The files are missing from the installed package.
+    """
+    base = Path(__file__).resolve().parent / "data" / "ur5"
+    urdf, srdf = base / "ur5.urdf", base / "ur5.srdf"
+    if not (urdf.is_file() and srdf.is_file()):
+        raise DependencyMissingError(f"the UR5 model files are missing from {base} (a broken "
+                                     "installation: reinstall tango-planner)")
+    return urdf, srdf, base
+
+
+def builtin_files(name: str) -> tuple[Path, Path, Path] | None:
+    """URDF, SRDF and package directory of a built-in robot made from files (``None``: the
+    planar arms, which have none).
+
+    Raises
+    ------
+    DependencyMissingError
+        The robot's files are missing.
+    """
+    if name in ("panda4", "panda7"):
+        return panda_files()
+    if name == "ur5":
+        return ur5_files()
+    return None
 
 
 def read_srdf_state(srdf: str | os.PathLike[str], state: str = "default") -> dict[str, float]:
@@ -239,11 +315,11 @@ def verify_fingerprints(spec: RobotSpec, robot: Robot) -> None:
             f"robot {spec.name!r}: the recorded file fingerprints ({', '.join(sorted(recorded))})"
             f" do not match the files the robot is built from ({', '.join(sorted(built))})"
         )
-    if spec.kind == "urdf":
+    builtin = None if spec.kind == "urdf" else builtin_files(spec.name)
+    if builtin is None:
         files = {"urdf": spec.urdf, "srdf": spec.srdf}
     else:
-        urdf, srdf, _ = panda_files()
-        files = {"urdf": str(urdf), "srdf": str(srdf)}
+        files = {"urdf": str(builtin[0]), "srdf": str(builtin[1])}
     for role in sorted(recorded):
         if role == "collision_meshes":
             coll = robot.collision
@@ -335,6 +411,7 @@ def load_urdf_robot(
     package_dirs: Sequence[str | os.PathLike[str]] | None = None,
     velocity_limits: ArrayLike | Mapping[str, float] | None = None,
     acceleration_limits: ArrayLike | Mapping[str, float] | None = None,
+    jerk_limits: ArrayLike | Mapping[str, float] | None = None,
     collision: bool = True,
     srdf_state: str = "default",
     collision_threads: int = 1,
@@ -363,6 +440,9 @@ def load_urdf_robot(
         Limits in rad/s and rad/s² per active joint (a mapping overrides single joints). Default:
         the URDF's ``velocity`` attributes, and ``DEFAULT_ACCELERATION_LIMIT`` for every joint
         (URDFs carry no acceleration limits).
+    jerk_limits : array_like of shape (dof,), scalar or mapping, optional
+        Jerk limits in rad/s³ per active joint. Default: 500 s⁻¹ × the acceleration limits
+        (:class:`~tango_planner.robots.robot.Robot`'s default).
     collision : bool
         Build the self-collision model (needs collision geometry in the URDF). Without an SRDF
         every pair of geometries on different joints is checked, adjacent links included.
@@ -389,21 +469,25 @@ def load_urdf_robot(
     """
     urdf_path, srdf_path = _existing_files(urdf, srdf)
     model = _parse_urdf(urdf_path, tcp_frame)
+    if srdf_path is not None:
+        check_srdf_links(model, urdf_path, srdf_path)
     locked_items = _resolve_locked(model, locked, urdf_path, srdf_path, srdf_state)
     reduced, rgeom = _reduce(model, urdf_path, srdf_path, locked_items,
                              _package_dirs(urdf_path, package_dirs) if collision else None)
     kin = SerialChainKinematics.from_pinocchio(reduced, tcp_frame)
     active, lower, upper, vel, acc = _active_limits(reduced, kin, name, velocity_limits,
                                                     acceleration_limits)
+    jerk = None if jerk_limits is None else _limits(jerk_limits, active, 500.0 * acc,
+                                                    "jerk_limits")
     coll = (PinocchioCollision(reduced, rgeom, kinematics=kin, n_threads=collision_threads)
             if rgeom is not None and len(rgeom.collisionPairs) > 0 else None)
-    params = _spec_params(collision, collision_threads, active, vel, acc, package_dirs)
+    params = _spec_params(collision, collision_threads, active, vel, acc, package_dirs, jerk)
     spec = _urdf_spec(name, urdf_path, srdf_path, tcp_frame, locked_items, params,
                       rgeom if coll is not None else None)
     return Robot(
         name=name, joint_names=tuple(active), lower=lower, upper=upper, velocity_limits=vel,
         acceleration_limits=acc, locked=locked_items, tcp_frame=tcp_frame, kinematics=kin,
-        collision=coll, spec=spec,
+        collision=coll, spec=spec, jerk_limits=jerk,  # type: ignore[arg-type]
     )
 
 
@@ -440,6 +524,56 @@ def _parse_urdf(urdf_path: Path, tcp_frame: str) -> Any:
     return model
 
 
+def check_srdf_links(model: Any, urdf_path: Path, srdf_path: Path) -> None:
+    """Check that every link and joint the SRDF names exists in the URDF's model.
+
+    The SRDF's ``disable_collisions`` pairs, group links, chains, end effectors and group-state
+    joints are looked up; a name the URDF does not have is almost always an SRDF written for
+    another URDF (pinocchio would ignore the pair silently and check a pair the author meant to
+    disable, or leave out one meant to be checked).
+
+    Raises
+    ------
+    ConfigError
+        The SRDF is not valid XML, or it names links or joints the URDF lacks (the message
+        lists up to five of each).
+    """
+    pin = _pin()
+    try:
+        root = ET.parse(srdf_path).getroot()
+    except ET.ParseError as exc:
+        raise ConfigError(f"SRDF file {srdf_path} is not valid XML: {exc}") from None
+    links = {f.name for f in model.frames if f.type == pin.FrameType.BODY}
+    joints = {model.names[i] for i in range(1, model.njoints)}
+    joints |= {f.name for f in model.frames if f.type == pin.FrameType.FIXED_JOINT}
+    named_links: list[str] = []
+    for e in root.iter("disable_collisions"):
+        named_links += [str(e.get("link1")), str(e.get("link2"))]
+    for e in root.iter("link"):
+        if e.get("name"):
+            named_links.append(str(e.get("name")))
+    for e in root.iter("chain"):
+        named_links += [str(e.get("base_link")), str(e.get("tip_link"))]
+    for e in root.iter("end_effector"):
+        if e.get("parent_link"):
+            named_links.append(str(e.get("parent_link")))
+    named_joints = [str(e.get("name")) for gs in root.iter("group_state")
+                    for e in gs.iter("joint")]
+    named_joints += [str(e.get("name")) for e in root.iter("passive_joint")]
+    bad_links = sorted({n for n in named_links if n not in links})
+    bad_joints = sorted({n for n in named_joints if n not in joints})
+    if bad_links or bad_joints:
+        parts = []
+        if bad_links:
+            parts.append(f"link(s) {', '.join(bad_links[:5])}"
+                         + (f" and {len(bad_links) - 5} more" if len(bad_links) > 5 else ""))
+        if bad_joints:
+            parts.append(f"joint(s) {', '.join(bad_joints[:5])}"
+                         + (f" and {len(bad_joints) - 5} more" if len(bad_joints) > 5 else ""))
+        raise ConfigError(f"SRDF {srdf_path.name} names {' and '.join(parts)} that "
+                          f"{urdf_path.name} does not have (an SRDF written for another URDF?)")
+
+
 def _active_limits(
     reduced: Any, kin: SerialChainKinematics, name: str,
     velocity_limits: ArrayLike | Mapping[str, float] | None,
@@ -470,14 +604,16 @@ def _active_limits(
 
 def _spec_params(collision: bool, collision_threads: int, active: Sequence[str],
                  vel: np.ndarray, acc: np.ndarray,
-                 package_dirs: Sequence[str | os.PathLike[str]] | None
-                 ) -> tuple[tuple[str, float], ...]:
+                 package_dirs: Sequence[str | os.PathLike[str]] | None,
+                 jerk: np.ndarray | None = None) -> tuple[tuple[str, float], ...]:
     """The spec's ``params``, sorted by name: they record every choice of the load, so that
     :func:`robot_from_spec` (and so ``load_robot(spec)``) rebuilds the same robot."""
     params: list[tuple[str, float]] = [(_PARAM_COLLISION, 1.0 if collision else 0.0)]
     params += [(_PARAM_THREADS, float(collision_threads))]
     params += [(_PARAM_VEL + j, float(v)) for j, v in zip(active, vel, strict=True)]
     params += [(_PARAM_ACC + j, float(a)) for j, a in zip(active, acc, strict=True)]
+    if jerk is not None:
+        params += [(_PARAM_JERK + j, float(a)) for j, a in zip(active, jerk, strict=True)]
     params += [
         (_PARAM_PKG + str(Path(d).resolve()), float(i))
         for i, d in enumerate(package_dirs or [])
@@ -623,6 +759,7 @@ def robot_from_spec(spec: RobotSpec) -> Robot:
     params = dict(spec.params)
     vel = {k[len(_PARAM_VEL):]: v for k, v in params.items() if k.startswith(_PARAM_VEL)}
     acc = {k[len(_PARAM_ACC):]: v for k, v in params.items() if k.startswith(_PARAM_ACC)}
+    jerk = {k[len(_PARAM_JERK):]: v for k, v in params.items() if k.startswith(_PARAM_JERK)}
     pkgs = sorted(
         ((v, k[len(_PARAM_PKG):]) for k, v in params.items() if k.startswith(_PARAM_PKG)),
     )
@@ -635,6 +772,7 @@ def robot_from_spec(spec: RobotSpec) -> Robot:
         package_dirs=[p for _, p in pkgs] or None,
         velocity_limits=vel or None,
         acceleration_limits=acc or None,
+        jerk_limits=jerk or None,
         collision=bool(params.get(_PARAM_COLLISION, 1.0)),
         collision_threads=int(params.get(_PARAM_THREADS, 1.0)),
     )
@@ -705,3 +843,32 @@ def make_panda(n_active: int = 4, *, finger_opening: float = 0.0) -> Robot:
         robot, spec=RobotSpec(name=name, params=params, fingerprints=robot.spec.fingerprints),
         jerk_limits=np.array(PANDA_JERK_LIMITS[:n_active]))
 
+
+
+def make_ur5() -> Robot:
+    """The built-in ``ur5``: the MotionBenchMaker UR5 (+ Robotiq 2F-85, FT-300), six joints.
+
+    Joint ranges from its URDF (±π), velocity, acceleration and jerk limits as
+    :data:`UR5_LIMIT_SOURCES` says, TCP :data:`UR5_TCP_FRAME`, self-collision over the URDF's
+    collision meshes with the SRDF's disabled pairs removed.
+
+    Returns
+    -------
+    Robot
+        With spec ``RobotSpec(name="ur5")`` (kind ``"builtin"``) carrying the fingerprints of
+        the shipped URDF, SRDF and collision meshes.
+
+    Raises
+    ------
+    DependencyMissingError
+        pinocchio or the shipped files are missing.
+    """
+    urdf, srdf, base = ur5_files()
+    robot = load_urdf_robot(
+        urdf, srdf, tcp_frame=UR5_TCP_FRAME, name="ur5", package_dirs=[base],
+        velocity_limits=UR5_VELOCITY_LIMITS, acceleration_limits=UR5_ACCELERATION_LIMITS,
+        jerk_limits=UR5_JERK_LIMITS, srdf_state=UR5_SRDF_STATE)
+    if robot.joint_names != UR5_JOINTS:  # pragma: no cover - the shipped file is fixed
+        raise ConfigError(f"ur5: unexpected joints {robot.joint_names}")
+    return dataclasses.replace(
+        robot, spec=RobotSpec(name="ur5", fingerprints=robot.spec.fingerprints))
