@@ -74,6 +74,7 @@ from tango_planner.bench.mbm_problems import bench_robot
 from tango_planner.bench.scene_checks import recheck_path
 from tango_planner.bench.scene_protocols import SCENE_PROTOCOLS
 from tango_planner.errors import ConfigError
+from tango_planner.robots.registry import builtin_params
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem
@@ -323,7 +324,8 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
 
     def result() -> dict[str, Any]:
         return {"setup": {"root": os.path.abspath(root), "robot": opts.robot,
-                          "fingers_m": opts.fingers if opts.robot == "panda7" else None,
+                          "fingers_m": opts.fingers if "finger_opening" in builtin_params(base)
+                          else None,
                           "tau": safe_base.tau,
                           "tau_quantile": opts.tau_quantile, "tau_at_quantile_0.2": tau_default,
                           "options": {k: (list(v) if isinstance(v, tuple) else v)

@@ -140,7 +140,7 @@ def run_pose_benchmark(map_path: str, mbm: str | None = None, *, limit: int | No
     Raises
     ------
     InputError
-        No MBM folder, or a map that is not of panda7.
+        No MBM folder, or a map of a robot without MBM problems (panda7, ur5).
     """
     from tango_planner.bench.mbm_problems import find_problems
     from tango_planner.errors import InputError
@@ -148,11 +148,14 @@ def run_pose_benchmark(map_path: str, mbm: str | None = None, *, limit: int | No
 
     planner = Planner.from_file(map_path)
     m = planner.map
-    if m.robot.name != "panda7":
-        raise InputError(f"tango bench poses needs a panda7 map, got {m.robot.name}")
+    from tango_planner.bench.mbm_problems import BENCH_ROBOTS
+
+    if m.robot.name not in BENCH_ROBOTS:  # the robots MotionBenchMaker has problems for
+        raise InputError(f"tango bench poses needs a map of a robot with MBM problems "
+                         f"({', '.join(BENCH_ROBOTS)}), got {m.robot.name}")
     planner.warm_query()
     root = _mbm_root(mbm)
-    probs = find_problems(root, limit=limit)
+    probs = find_problems(root, limit=limit, joints=m.robot.joint_names)
     usable = [p for p in probs if m.safe_set(np.vstack([p.start, p.goal])).all()]
     rows = []
     c0, t0 = time.process_time(), time.perf_counter()

@@ -55,6 +55,7 @@ from tango_planner.bench.mbm_common import check_run_options
 from tango_planner.bench.scene_cell import CellOp, CellOptions, cell_updates, scene_diff
 from tango_planner.bench.scene_checks import recheck_path
 from tango_planner.errors import ConfigError, SolverError
+from tango_planner.robots.registry import builtin_params
 
 if TYPE_CHECKING:
     from tango_planner.bench.mbm_problems import MbmProblem
@@ -611,7 +612,8 @@ def run_scene_protocols(root: str, opts: SceneBenchOptions, *, cache_dir: str | 
 
     def result() -> dict[str, Any]:
         return {"setup": {"root": os.path.abspath(root), "robot": opts.robot,
-                          "fingers_m": opts.fingers if opts.robot == "panda7" else None,
+                          "fingers_m": opts.fingers if "finger_opening" in builtin_params(base)
+                          else None,
                           "tau": cmap.safe_set.tau,
                           "tau_quantile": opts.tau_quantile,
                           "options": {k: (list(v) if isinstance(v, tuple) else v)

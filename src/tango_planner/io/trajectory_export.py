@@ -78,8 +78,6 @@ MAX_RATE_HZ = 10_000.0
 #: Largest number of samples written (1000 s at 1 kHz: ≈ 0.2 GB of arrays for 7 joints, more as
 #: text); beyond it the file would not fit a controller's buffer or a reader's memory.
 MAX_SAMPLES = 1_000_000
-#: Joints of a gripper with its own controller, left out of the arm's trajectory by default.
-GRIPPER_JOINTS = ("panda_finger_joint1", "panda_finger_joint2")
 
 
 def export_format(path: str | os.PathLike[str]) -> str:
@@ -132,13 +130,12 @@ def check_sample_count(duration_s: float, rate: float) -> int:
 
 
 def _urdf_joint_order(robot: Robot) -> list[str] | None:
-    urdf = robot.spec.urdf
-    if urdf is None and robot.name in ("panda4", "panda7"):
-        from tango_planner.robots.urdf import panda_files
+    from tango_planner.robots.urdf import robot_urdf
 
-        urdf = str(panda_files()[0])
-    if urdf is None:
+    found = robot_urdf(robot)
+    if found is None:
         return None
+    urdf = found[0]
     try:
         root = ET.parse(urdf).getroot()
     except (OSError, ET.ParseError):
@@ -155,7 +152,9 @@ def joint_layout(robot: Robot, *, include_gripper: bool = False
     ----------
     robot : Robot
     include_gripper : bool
-        Keep the gripper's finger joints (:data:`GRIPPER_JOINTS`).
+        Keep the gripper's joints: the locked joints off the chain from the base to the TCP
+        (:func:`~tango_planner.robots.urdf.gripper_joints`, e.g. the Panda's fingers), which
+        have their own controller and are left out by default.
 
     Returns
     -------
@@ -168,7 +167,10 @@ def joint_layout(robot: Robot, *, include_gripper: bool = False
     """
     locked = dict(robot.locked)
     if not include_gripper:
-        locked = {k: v for k, v in locked.items() if k not in GRIPPER_JOINTS}
+        from tango_planner.robots.urdf import gripper_joints
+
+        gripper = set(gripper_joints(robot))
+        locked = {k: v for k, v in locked.items() if k not in gripper}
     known = set(robot.joint_names) | set(locked)
     order = _urdf_joint_order(robot)
     if order is None or not known <= set(order):

@@ -163,8 +163,9 @@ class PoseKinematics:
         if model is None or not hasattr(model, "existFrame") or \
                 not model.existFrame(robot.tcp_frame) or int(model.nq) != robot.dof:
             raise ConfigError(f"robot {robot.name!r} has no pinocchio model with the TCP frame "
-                              f"{robot.tcp_frame!r}; pose goals need a URDF robot (panda4, "
-                              "panda7, tango robots) — give a joint goal instead")
+                              f"{robot.tcp_frame!r}; pose goals need a robot built from a URDF "
+                              "(not the planar arms; see tango robots) — give a joint goal "
+                              "instead")
         import pinocchio as pin
 
         self._pin = pin

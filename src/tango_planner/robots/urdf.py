@@ -64,12 +64,15 @@ __all__ = [
     "check_srdf_links",
     "example_robot_data_share",
     "file_sha256",
+    "gripper_joints",
     "load_urdf_robot",
     "make_panda",
     "make_ur5",
     "panda_files",
     "read_srdf_state",
     "robot_from_spec",
+    "robot_urdf",
+    "tcp_chain_joints",
     "ur5_files",
     "verify_fingerprints",
 ]
@@ -872,3 +875,71 @@ def make_ur5() -> Robot:
         raise ConfigError(f"ur5: unexpected joints {robot.joint_names}")
     return dataclasses.replace(
         robot, spec=RobotSpec(name="ur5", fingerprints=robot.spec.fingerprints))
+
+
+def robot_urdf(robot: Robot) -> tuple[str, list[str]] | None:
+    """The URDF a robot is built from and the folders resolving its ``package://`` URIs
+    (``None``: a robot without a URDF, the planar arms).
+
+    Raises
+    ------
+    DependencyMissingError
+        A built-in robot's files are missing.
+    """
+    spec = robot.spec
+    if spec.kind == "urdf" and spec.urdf:
+        pkgs = [k[len(_PARAM_PKG):] for k, _ in spec.params if k.startswith(_PARAM_PKG)]
+        return spec.urdf, pkgs or [str(Path(spec.urdf).parent)]
+    files = builtin_files(spec.name) if spec.kind == "builtin" else None
+    if files is None:
+        return None
+    return str(files[0]), [str(files[2])]
+
+
+def tcp_chain_joints(urdf: str | os.PathLike[str], tcp_frame: str) -> set[str]:
+    """Names of the joints on the URDF's chain from the root to the TCP frame (a link, or a
+    joint whose child link is taken).
+
+    Raises
+    ------
+    ConfigError
+        The URDF cannot be parsed, or the frame is neither a link nor a joint of it.
+    """
+    try:
+        root = ET.parse(urdf).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise ConfigError(f"cannot read URDF {urdf}: {exc}") from None
+    parent_joint: dict[str, tuple[str, str]] = {}  # child link -> (joint, parent link)
+    joint_child: dict[str, str] = {}
+    for j in root.iter("joint"):
+        p, c = j.find("parent"), j.find("child")
+        if p is None or c is None:
+            continue
+        parent_joint[str(c.get("link"))] = (str(j.get("name")), str(p.get("link")))
+        joint_child[str(j.get("name"))] = str(c.get("link"))
+    links = {str(e.get("name")) for e in root.iter("link")}
+    link = joint_child.get(tcp_frame, tcp_frame)
+    if link not in links:
+        raise ConfigError(f"{tcp_frame!r} is neither a link nor a joint of {urdf}")
+    out: set[str] = set()
+    while link in parent_joint and len(out) <= len(parent_joint):
+        jn, link = parent_joint[link]
+        out.add(jn)
+    return out
+
+
+def gripper_joints(robot: Robot) -> tuple[str, ...]:
+    """The robot's locked joints that are off the chain from the base to the TCP (a gripper's
+    fingers: they never move the TCP frame), in ``robot.locked`` order; ``()`` for a robot
+    without a URDF.
+
+    Raises
+    ------
+    ConfigError
+        The robot's URDF cannot be read.
+    """
+    found = robot_urdf(robot)
+    if found is None or not robot.locked:
+        return ()
+    chain = tcp_chain_joints(found[0], robot.tcp_frame)
+    return tuple(j for j, _ in robot.locked if j not in chain)

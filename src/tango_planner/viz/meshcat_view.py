@@ -143,15 +143,10 @@ def _drake() -> Any:
 
 
 def _urdf_path(robot: Robot) -> tuple[str, list[str]] | None:
-    if robot.spec.urdf:
-        pkgs = [k.split(":", 1)[1] for k, _ in robot.spec.params if k.startswith("package_dir:")]
-        return robot.spec.urdf, pkgs or [str(Path(robot.spec.urdf).parent)]
-    if robot.name in ("panda4", "panda7"):
-        from tango_planner.robots.urdf import panda_files
+    """The robot's URDF and package folders (any robot built from a URDF), or None."""
+    from tango_planner.robots.urdf import robot_urdf
 
-        urdf, _, share = panda_files()
-        return str(urdf), [str(share)]
-    return None
+    return robot_urdf(robot)
 
 
 class _UrdfScene:
