@@ -180,3 +180,30 @@ def test_write_obj_and_drake_urdf(tmp_path: Path) -> None:
     assert np.allclose(xyz, [0, 0.03, 0.0584], rtol=0, atol=1e-12)
     with pytest.raises(InputError):
         write_drake_panda_urdf(tmp_path, fingers=0.1)
+
+
+UR5_ARM = ("shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+           "wrist_2_joint", "wrist_3_joint")
+
+
+def test_ur5_requests_are_read_by_the_robots_joint_names(tmp_path: Path) -> None:
+    """A UR5 request (its arm joints first, then six gripper joints) read with the ur5's
+    joint names; the Panda's names are missing from it."""
+    from tango_planner.bench.mbm_problems import BENCH_ROBOTS, bench_robot
+
+    robot = bench_robot("ur5")
+    assert robot.joint_names == UR5_ARM and "ur5" in BENCH_ROBOTS
+    goal = {j: -0.1 * (i + 1) for i, j in reversed(list(enumerate(UR5_ARM)))}
+    names = [*UR5_ARM, *(f"robotiq_85_{k}_joint" for k in ("a", "b", "c", "d", "e", "f"))]
+    d = tmp_path / "box"
+    d.mkdir()
+    _write_request(d, goal, names, [1.57, -1.5707, 0, -1.5707, -1.57, 3.14, 0, 0, 0, 0, 0, 0])
+    (d / "scene0001.yaml").write_text("world: {collision_objects: []}\n")
+    (pr,) = find_problems(tmp_path, joints=robot.joint_names)
+    assert np.allclose(pr.goal, -0.1 * np.arange(1, 7), rtol=0, atol=1e-12)
+    assert np.allclose(pr.start, [1.57, -1.5707, 0, -1.5707, -1.57, 3.14], rtol=0, atol=1e-12)
+    assert robot.within_limits(np.stack([pr.start, pr.goal])).all()
+    with pytest.raises(InputError, match="lacks panda_joint1"):
+        find_problems(tmp_path)
+    with pytest.raises(InputError, match="MBM benchmarks run on panda7, ur5"):
+        bench_robot("planar3")
