@@ -77,13 +77,12 @@ def _one(robot: Any, opts: Any, seed: int, n_check: int) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner._format import format_table, to_jsonable
-    from tango_planner.bench.robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_from_arg
     from tango_planner.mapping import BuildOptions
     from tango_planner.mapping.build import STAGES
-    from tango_planner.robots import get_robot
     from tango_planner.studies.machine import machine_info, machine_line
 
-    robot = get_robot(robot_name(args))
+    robot = robot_from_arg(args)
     base = BuildOptions(workers=args.workers)
     runs = [_one(robot, base, seed, args.check_points) for seed in range(args.runs)]
     variants = {}

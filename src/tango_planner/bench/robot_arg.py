@@ -1,13 +1,14 @@
 """The robot argument of ``tango bench tt/build/seeds``: the positional ``ROBOT`` (kept working)
-or ``--robot ROBOT``, as every other command names it."""
+or ``--robot ROBOT``, as every other command names it; a built-in name or a robot file."""
 
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from tango_planner.errors import InputError
 
-__all__ = ["add_robot_argument", "robot_name"]
+__all__ = ["add_robot_argument", "robot_from_arg", "robot_name"]
 
 
 def add_robot_argument(p: argparse.ArgumentParser, help_text: str,
@@ -46,3 +47,19 @@ def robot_name(args: argparse.Namespace) -> str:
         raise InputError("give the robot: ROBOT or --robot ROBOT")
     args.robot = name
     return str(name)
+
+
+def robot_from_arg(args: argparse.Namespace) -> Any:
+    """The robot :func:`robot_name` names: a built-in robot or a robot file
+    (:func:`~tango_planner.robots.robot_file.resolve_robot`).
+
+    Raises
+    ------
+    InputError
+        As :func:`robot_name`.
+    ConfigError
+        Neither a built-in name nor a robot file, or the file's robot cannot be loaded.
+    """
+    from tango_planner.robots.robot_file import resolve_robot
+
+    return resolve_robot(robot_name(args))

@@ -60,10 +60,10 @@ def _stats(x: list[float]) -> dict[str, float]:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from tango_planner.bench.robot_arg import robot_name
+    from tango_planner.bench.robot_arg import robot_from_arg
     from tango_planner.errors import ConvergenceWarning
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import default_gamma, get_robot
+    from tango_planner.robots import default_gamma
     from tango_planner.studies.machine import machine_info, machine_line
     from tango_planner.tt import (
         CrossOptions,
@@ -76,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     )
     from tango_planner.tt._blas import one_blas_thread
 
-    robot = get_robot(robot_name(args))
+    robot = robot_from_arg(args)
     gamma = args.gamma if args.gamma is not None else default_gamma(robot, "riemannian")
     density = make_density(robot, DensityOptions(metric="riemannian", gamma=gamma))
     rtol = float(args.rtol)

@@ -13,7 +13,8 @@ _sigma = bounded_float(0.0, 1e3, lo_open=True, allow=("auto",))
 
 def register(sub: Any) -> None:
     p = sub.add_parser("density", help="print ξ or w and p = exp(−γ C) for one configuration")
-    p.add_argument("robot", help="built-in robot name (see 'tango robots')")
+    p.add_argument("robot", help="built-in robot name (see 'tango robots') or a robot file "
+                                 "(.yaml, docs/robots.md)")
     p.add_argument("--q", required=True, help="configuration in rad, e.g. '0.1,-0.5,1.2'")
     p.add_argument("--metric", choices=["riemannian", "yoshikawa"], default="riemannian",
                    help="density metric: Riemannian singularity index ξ or Yoshikawa "
@@ -34,9 +35,10 @@ def register(sub: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from tango_planner.metrics import DensityOptions, make_density
-    from tango_planner.robots import default_gamma, get_robot
+    from tango_planner.robots import default_gamma
+    from tango_planner.robots.robot_file import resolve_robot
 
-    robot = get_robot(args.robot)
+    robot = resolve_robot(args.robot)
     q = robot.check_configs(parse_vector(args.q))
     gamma = args.gamma if args.gamma is not None else default_gamma(robot, args.metric)
     density = make_density(robot, DensityOptions(metric=args.metric, gamma=gamma, sigma=args.sigma))
