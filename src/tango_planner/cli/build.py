@@ -176,7 +176,7 @@ def register(sub: Any) -> None:
                    help="obstacles in the robot's workspace (base frame): a MoveIt "
                         "planning-scene YAML (e.g. MotionBenchMaker's sceneNNNN.yaml) or a "
                         "tango scene YAML; embedded in the map, and part of the safe set "
-                        "(robots with collision geometry only: panda4, panda7)")
+                        "(robots with collision geometry: every robot but the planar arms)")
     p.add_argument("--finger-opening", metavar="M", type=float, default=None,
                    help="built-in robots with a finger_opening parameter (panda4, panda7): "
                         "lock both fingers at this opening in m, in [0, 0.04] (default 0: "
