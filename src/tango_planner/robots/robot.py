@@ -552,8 +552,8 @@ class Robot:
         if not isinstance(coll, PinocchioCollision):
             raise ConfigError(
                 f"robot {self.name!r} has no collision geometry, so it cannot be checked "
-                "against a scene; scenes need a robot with collision meshes (panda4, panda7, ur5 or "
-                "a URDF robot)"
+                "against a scene; scenes need a robot with collision meshes (panda4, panda7, "
+                "ur5 or a URDF robot)"
             )
         world = WorldCollision(coll, scene, n_threads=coll.n_threads)
         return replace(self, world=world, spec=replace(self.spec, scene=scene))
