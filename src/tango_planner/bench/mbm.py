@@ -68,6 +68,7 @@ from tango_planner.bench.mbm_common import (
     map_facts,
     parse_build_options,
     pdf_comparison,
+    robot_title,
     usability_of,
 )
 from tango_planner.bench.mbm_problems import bench_robot
@@ -396,13 +397,6 @@ def run_mbm(root: str, opts: BenchMbmOptions, *, cache_dir: str | None = None,
 
 
 # ------------------------------------------------------------------------------- reporting
-def robot_title(setup: dict[str, Any]) -> str:
-    """``"panda7, fingers 0.04 m"`` or ``"ur5"`` for a report title (older results: panda7)."""
-    robot = setup.get("robot", "panda7")
-    fingers = setup.get("fingers_m")
-    return f"{robot}, fingers {fingers} m" if fingers is not None else str(robot)
-
-
 def _med(v: list[float]) -> float:
     a = np.array([x for x in v if x is not None and np.isfinite(x)], dtype=float)
     return float(np.median(a)) if a.size else float("nan")

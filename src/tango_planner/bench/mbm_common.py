@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from tango_planner.robots.robot import Robot
 
 __all__ = ["build_options", "cached_map", "cpu_s", "map_facts", "parse_build_options",
-           "pdf_comparison", "usability_of"]
+           "pdf_comparison", "robot_title", "usability_of"]
 
 #: Relative tolerance under which two PDF scores tie.
 _TIE_RTOL = 1e-9
@@ -262,3 +262,10 @@ def check_run_options(opts: Any, positive: tuple[str, ...]) -> None:
         raise ConfigError(f"recheck must be in (0, 0.005] rad, got {opts.recheck}")
     if not 0.0 < opts.tau_quantile < 1.0:
         raise ConfigError(f"tau_quantile must be in (0, 1), got {opts.tau_quantile}")
+
+
+def robot_title(setup: dict[str, Any]) -> str:
+    """``"panda7, fingers 0.04 m"`` or ``"ur5"`` for a report title (older results: panda7)."""
+    robot = setup.get("robot", "panda7")
+    fingers = setup.get("fingers_m")
+    return f"{robot}, fingers {fingers} m" if fingers is not None else str(robot)

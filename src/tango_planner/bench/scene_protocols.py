@@ -734,7 +734,7 @@ def _protocol_lines(recs: list[dict[str, Any]], protocol: str) -> list[str]:
 def to_markdown(res: dict[str, Any], command: str = "", machine: str = "") -> str:
     """Markdown report of :func:`run_scene_protocols`'s result."""
     s = res["setup"]
-    from tango_planner.bench.mbm import robot_title
+    from tango_planner.bench.mbm_common import robot_title
 
     lines = [f"# tango bench mbm, scene protocols: {robot_title(s)}, "
              f"τ = {s['tau']:.4g} (quantile {s['tau_quantile']}), TANGO mode "
