@@ -49,7 +49,7 @@ def test_spec_round_trip_and_pickle():
 
 def test_registry_errors():
     with pytest.raises(ConfigError, match="unknown robot"):
-        get_robot("ur5")
+        get_robot("ur6")
     with pytest.raises(ConfigError):
         make_planar(1)
     with pytest.raises(ConfigError):
