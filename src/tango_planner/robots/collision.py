@@ -739,17 +739,11 @@ class BatchedCollisionCheck:
             hit[:] = sure
             if rows.size == 0:
                 continue
-            order = np.lexsort((pairs, rows))
-            rows, pairs = rows[order], pairs[order]
-            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
-            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
-            row_list, pair_list = rows.tolist(), pairs.tolist()
-            for a, b in itertools.pairwise(bounds):
-                r = row_list[a]
+            for r, ks in candidate_groups(rows, pairs):
                 if hit[r]:
                     continue
                 update(model, data, geom, gdata, qc[r])
-                for k in pair_list[a:b]:
+                for k in ks:
                     if collide(geom, gdata, k):
                         hit[r] = True
                         break
@@ -866,3 +860,16 @@ class PinocchioCollision(BatchedCollisionCheck):
             if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
                 return str(f.name)
         return None
+
+
+def candidate_groups(rows: NDArray[np.int64], pairs: NDArray[np.int64]
+                     ) -> list[tuple[int, list[int]]]:
+    """The candidate pairs of a filter grouped by configuration: ``(row, [pair, ...])`` in
+    increasing row order, each row's pairs sorted (the exact stages of the self and the world
+    checks walk them so, one placement update per row)."""
+    order = np.lexsort((pairs, rows))
+    rows, pairs = rows[order], pairs[order]
+    cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
+    bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
+    row_list, pair_list = rows.tolist(), pairs.tolist()
+    return [(row_list[a], pair_list[a:b]) for a, b in itertools.pairwise(bounds)]

@@ -37,7 +37,6 @@ a closed scene mesh, touching none of its triangles, is not reported.
 
 from __future__ import annotations
 
-import itertools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -51,6 +50,7 @@ from tango_planner.robots.collision import (
     BatchedCollisionCheck,
     ChainCapsules,
     _no_cached_guess,
+    candidate_groups,
 )
 from tango_planner.robots.spheres import SphereFirstFilter, SphereWorldFilter, movable_spheres
 from tango_planner.scenes.scene import Scene, SceneObject
@@ -399,18 +399,12 @@ class WorldCollision(BatchedCollisionCheck):
             hit[:] = sure
             if rows.size == 0:
                 continue
-            order = np.lexsort((pairs, rows))
-            rows, pairs = rows[order], pairs[order]
-            cut = np.flatnonzero(rows[1:] != rows[:-1]) + 1
-            bounds = np.concatenate([[0], cut, [rows.size]]).tolist()
-            row_list, pair_list = rows.tolist(), pairs.tolist()
-            for a, b in itertools.pairwise(bounds):
-                r = row_list[a]
+            for r, ks in candidate_groups(rows, pairs):
                 if hit[r]:
                     continue
                 update(model, data, rgeom, gdata, qc[r])
                 placed: dict[int, Any] = {}
-                for k in pair_list[a:b]:
+                for k in ks:
                     g, w = divmod(k, n_w)
                     tf = placed.get(g)
                     if tf is None:

@@ -116,6 +116,19 @@ def _pose_matrix(pose: Any) -> FloatArray:
     return out
 
 
+def _primitives(objects: Sequence[Any], prefix: str, rgba: tuple[float, float, float, float]
+                ) -> list[ViewObstacle]:
+    """``objects`` with a primitive as :class:`ViewObstacle` values named ``prefix`` + name."""
+    out = []
+    for obj in objects:
+        prim = obj.primitive()
+        if prim is None:
+            continue
+        flat = tuple(float(v) for v in _pose_matrix(obj.pose).ravel())
+        out.append(ViewObstacle(prefix + _view_name(obj.name), prim[0], prim[1], flat, rgba))
+    return out
+
+
 def scene_obstacles(scene: Scene) -> list[ViewObstacle]:
     """The objects of ``scene`` drawn as primitives, as :class:`ViewObstacle` values.
 
@@ -124,31 +137,15 @@ def scene_obstacles(scene: Scene) -> list[ViewObstacle]:
     are left out (:func:`view_html` draws their triangles). Names are made of letters, digits,
     ``_`` and ``-`` (other characters become ``_``), prefixed ``scene-``.
     """
-    out = []
-    for obj in scene.objects:
-        prim = obj.primitive()
-        if prim is None:
-            continue
-        flat = tuple(float(v) for v in _pose_matrix(obj.pose).ravel())
-        out.append(ViewObstacle("scene-" + _view_name(obj.name), prim[0], prim[1], flat,
-                                SCENE_RGBA))
-    return out
+    return _primitives(scene.objects, "scene-", SCENE_RGBA)
 
 
 def attached_obstacles(scene: Scene) -> list[ViewObstacle]:
     """The attached shapes of ``scene`` drawn as primitives (poses in their link's frame;
     :meth:`_UrdfScene.attached_poses` places them), named ``attached-<name>``. Attached meshes
     are left out of the view (the collision checks still use them)."""
-    out = []
-    for att in scene.attached:
-        for obj in att.objects:
-            prim = obj.primitive()
-            if prim is None:
-                continue
-            flat = tuple(float(v) for v in _pose_matrix(obj.pose).ravel())
-            out.append(ViewObstacle("attached-" + _view_name(obj.name), prim[0], prim[1], flat,
-                                    ATTACHED_RGBA))
-    return out
+    return _primitives([o for a in scene.attached for o in a.objects], "attached-",
+                       ATTACHED_RGBA)
 
 
 def _drake() -> Any:
