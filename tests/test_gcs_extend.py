@@ -97,3 +97,58 @@ def test_extend_rejects_other_graphs(tiny_map):
                                 centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0)))
     with pytest.raises(InputError):  # an old edge dropped
         base.extend(m.graph.drop_region(int(m.graph.edges[0, 0])))
+
+
+def _cut_graph(m, rng: int = 3):
+    """The map graph with a few regions cut by random colliding points, one dropped."""
+    from tango_planner.planning.scene_view import cut_graph
+    from tango_planner.regions.certify import sample_uniform
+
+    g = m.graph
+    gen = np.random.default_rng(rng)
+    busy = np.argsort(np.bincount(g.edges.reshape(-1), minlength=g.n_regions))[::-1]
+    bad = {}
+    for k in busy[:3].tolist():
+        pts = sample_uniform(m.regions[k].polytope, 40, gen, box=(g.lower[k], g.upper[k]))
+        far = np.argsort(-np.linalg.norm(pts - m.regions[k].ellipsoid.d, axis=1))[:3]
+        bad[k] = pts[far]
+    cg, cut, dropped, _, _ = cut_graph(g, dict(enumerate(m.regions)), bad, m.robot.lower,
+                                       m.robot.upper, m.options.iris.margin)
+    assert cut and cg.n_edges <= g.n_edges
+    return cg.drop_region(int(busy[3])), set(cut)
+
+
+@pytest.mark.parametrize("k_nearest", [12, 2, 0])
+def test_derived_workspace_equals_a_rebuild(tiny_map, k_nearest):
+    """A graph with regions cut, dropped and appended gets the rebuild's workspace from
+    ``derive``, and the solver the same answers on both."""
+    m = tiny_map
+    base = GcsWorkspace.build(m.graph, k_nearest)
+    cg, cut = _cut_graph(m)
+    assert not np.array_equal(cg.edges, m.graph.edges) or any(
+        a is not b for a, b in zip(cg.regions, m.graph.regions, strict=True))
+    der = base.derive(cg)
+    assert der.graph is cg
+    _assert_same(der, GcsWorkspace.build(cg, k_nearest))
+    grown, seeds = _grown(m, 1, rng=11)
+    g2 = cg.add_region(grown.regions[-1])
+    _assert_same(der.derive(g2), GcsWorkspace.build(g2, k_nearest))
+    _assert_same(base, GcsWorkspace.build(m.graph, k_nearest))  # never modified
+    opts = GcsOptions(k_nearest=k_nearest)
+    active = np.flatnonzero(cg.is_active)
+    for s, t in ((seeds[0], m.regions[int(active[0])].seed),
+                 (m.regions[int(active[1])].seed, m.regions[int(active[-1])].seed)):
+        a = solve_shortest_path(g2, s, t, options=opts, workspace=der.derive(g2))
+        b = solve_shortest_path(g2, s, t, options=opts)
+        assert a.status == b.status
+        if a.success:
+            assert a.regions == b.regions
+            np.testing.assert_allclose(a.cost, b.cost, rtol=1e-9)
+
+
+def test_derive_rejects_fewer_regions(tiny_map):
+    m = tiny_map
+    base = GcsWorkspace.build(m.graph)
+    with pytest.raises(InputError, match="fewer regions"):
+        base.derive(RegionGraph(regions=m.graph.regions[:2], edges=np.zeros((0, 2), np.int64),
+                                centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0)))

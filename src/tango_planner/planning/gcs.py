@@ -227,16 +227,64 @@ class GcsWorkspace:
                 or not np.array_equal(graph.is_active[:n0], old.is_active)):
             raise InputError("extend: the graph's edges between the old regions differ from "
                              "this workspace's (not a graph with regions appended)")
-        incident = _incidence(graph)
-        added = np.ones(graph.n_edges, dtype=bool)
-        added[perm] = False
+        return self.derive(graph)
+
+    def derive(self, graph: RegionGraph) -> GcsWorkspace:
+        """The workspace of ``graph``, any graph made from this one's: regions cut, replaced,
+        dropped or appended, edges dropped, moved or added (a scene view's cut graph, a
+        repair's).
+
+        ``graph`` must keep this workspace's region slots (as many regions or more). The
+        line-graph entries of every region whose crossings are unchanged (the same edges, with
+        the same Chebyshev centres) are carried over, renumbered; only the others are
+        recomputed, so the result equals :meth:`build` on ``graph`` (same arrays) at the cost of
+        the changed regions. Falls back to :meth:`build` when the edges are not sorted by
+        ``(i, j)`` (never the case for graphs made by this package). The result is
+        query-local (the point updates gather only the rows they need) and a new object.
+
+        Parameters
+        ----------
+        graph : RegionGraph
+
+        Returns
+        -------
+        GcsWorkspace
+
+        Raises
+        ------
+        InputError
+            ``graph`` has fewer regions than this workspace's, or none.
+        """
+        old = self.graph
+        n0 = old.n_regions
+        if graph.n_regions < n0:
+            raise InputError("derive: the graph has fewer regions than this workspace's")
+        nr = max(graph.n_regions, 1)
+        E = graph.edges
+        key_new = E[:, 0] * nr + E[:, 1]
+        if key_new.size > 1 and np.any(key_new[1:] <= key_new[:-1]):
+            ws = type(self).build(graph, self.k_nearest)
+            ws._query_local = True
+            return ws
+        key_old = old.edges[:, 0] * nr + old.edges[:, 1]
+        pos = np.minimum(np.searchsorted(key_new, key_old), max(key_new.size - 1, 0))
+        same = np.zeros(key_old.size, dtype=bool)
+        if key_new.size:
+            same = key_new[pos] == key_old
+            same[same] = np.all(graph.centers[pos[same]] == old.centers[same], axis=1)
+        perm = np.where(same, pos, -1).astype(np.int64)
+        carried = np.zeros(graph.n_edges, dtype=bool)
+        carried[pos[same]] = True
         changed = np.zeros(graph.n_regions, dtype=bool)
-        changed[E[added].reshape(-1)] = True
+        changed[old.edges[~same].reshape(-1)] = True
+        changed[E[~carried].reshape(-1)] = True
+        changed[n0:] = True
+        incident = _incidence(graph)
         old_pairs = self._pairs if self._pairs is not None else [
             _region_pairs(old, inc, self.k_nearest) for inc in self.incident]
         pairs: list[tuple[IntArray, IntArray]] = []
         for r, inc in enumerate(incident):
-            if changed[r] or r >= n0:
+            if changed[r]:
                 pairs.append(_region_pairs(graph, inc, self.k_nearest))
             else:  # the same crossings, renumbered (perm keeps their order)
                 a, b = old_pairs[r]

@@ -569,6 +569,8 @@ class _RepairState:
     regrown: set[int] = field(default_factory=set)
     #: Map regions cut by scene collisions, as they are now.
     cut: dict[int, Region] = field(default_factory=dict)
+    #: The solver workspace of the last repaired graph (derived from the one before).
+    workspace: GcsWorkspace | None = None
 
 
 class PlanningWorkspace:
@@ -634,6 +636,20 @@ class PlanningWorkspace:
         if graph is self.map.graph:
             return self.gcs_workspace(opts.gcs.k_nearest)
         return att.solver_workspace if graph is att.graph else None
+
+    def _repaired_workspace(self, st: _RepairState, att: Attachment, opts: PlanOptions
+                            ) -> GcsWorkspace | None:
+        """The solver workspace of the repair state's graph: the known one, else derived
+        (:meth:`GcsWorkspace.derive`) from the workspace of the graph it was repaired from, so
+        a repair round recomputes the line graph of the changed regions only."""
+        ws = self._solver_workspace(st.graph, att, opts)
+        if ws is not None or not solver_entry(opts.solver).uses_workspace:
+            return ws
+        if st.workspace is not None and st.workspace.graph is st.graph:
+            return st.workspace
+        base = st.workspace or att.solver_workspace or self.gcs_workspace(opts.gcs.k_nearest)
+        st.workspace = base.derive(st.graph)
+        return st.workspace
 
     # ------------------------------------------------------------------------- helpers
     def _grow(self, seed: FloatArray, extra: FloatArray, rng: int) -> Polytope | None:
@@ -963,7 +979,7 @@ class PlanningWorkspace:
                 return Stop(PlanStatus.NO_PATH, "an endpoint lost its region during repair", info)
             t1 = time.perf_counter()
             sol = solve_shortest_path(st.graph, att.start, att.goal, S, T, opts.gcs,
-                                      workspace=self._solver_workspace(st.graph, att, opts))
+                                      workspace=self._repaired_workspace(st, att, opts))
             timings["solve"] += time.perf_counter() - t1
             if not sol.success:
                 return Stop(PlanStatus(sol.status.value), sol.message,

@@ -57,7 +57,7 @@ from tango_planner.errors import ConfigError, InputError
 from tango_planner.mapping.cspace_map import CSpaceMap
 from tango_planner.mapping.loading import load_map
 from tango_planner.planning.fallback import FallbackOptions, FallbackPath, rrt_connect
-from tango_planner.planning.gcs import GcsWorkspace
+from tango_planner.planning.gcs import GcsWorkspace, solver_entry
 from tango_planner.planning.goals import plan_goals
 from tango_planner.planning.ik import IKOptions, warm_ik
 from tango_planner.planning.ompl_space import OmplSpaceCache
@@ -127,6 +127,10 @@ class Planner:
     workspace : PlanningWorkspace, optional
         The calling thread's planning workspace, reused (what :func:`plan` passes on); it must
         belong to ``cspace_map``.
+    gcs_workspace : GcsWorkspace, optional
+        The solver workspace of the map's graph, when it is known already (a scene view's,
+        derived from its map's: :meth:`GcsWorkspace.derive`); it must belong to the map's
+        graph.
 
     Attributes
     ----------
@@ -152,12 +156,15 @@ class Planner:
 
     def __init__(self, cspace_map: CSpaceMap, options: PlanOptions | None = None,
                  fallback: FallbackOptions | None = None, *, warm: bool = True,
-                 workspace: PlanningWorkspace | None = None) -> None:
+                 workspace: PlanningWorkspace | None = None,
+                 gcs_workspace: GcsWorkspace | None = None) -> None:
         if not isinstance(cspace_map, CSpaceMap):
             raise ConfigError(f"Planner needs a CSpaceMap, got {type(cspace_map).__name__}; "
                               "hint: Planner.from_file(path) loads one")
         if workspace is not None and workspace.map is not cspace_map:
             raise ConfigError("the workspace belongs to another map")
+        if gcs_workspace is not None and gcs_workspace.graph is not cspace_map.graph:
+            raise ConfigError("gcs_workspace belongs to another region graph than the map's")
         self.map = cspace_map
         opts = options or PlanOptions()
         if fallback is not None:
@@ -172,7 +179,7 @@ class Planner:
         self._n_fallbacks = 0
         self._started = time.time()
         #: The map graph's solver workspace, shared by the threads' planning workspaces.
-        self._gcs_workspace: GcsWorkspace | None = None
+        self._gcs_workspace: GcsWorkspace | None = gcs_workspace
         self._labels: NDArray[np.int64] | None = None
         self._ompl_spaces = OmplSpaceCache(max_size=1)  # the fallback's OMPL space, set up once
         self._scenes = SessionScenes(cspace_map)  # the session scene and the scene views
@@ -346,7 +353,7 @@ class Planner:
         if not self._scenes.is_own(sc):
             view = self._scenes.view(sc)
             inner: Planner = self._scenes.planner(view, lambda: Planner(
-                view.map, self.options, warm=True))
+                view.map, self.options, warm=True, gcs_workspace=self._view_workspace(view)))
             out = inner.plan(start, goal, options, goal_pose=goal_pose, goals=goals, ik=ik,
                              approach=approach, retreat=retreat)
             with self._count_lock:
@@ -367,6 +374,15 @@ class Planner:
         if sc is not None:
             out = dataclasses.replace(out, scene=self._scenes.own_json(sc, tuple(out.regions)))
         return out
+
+    def _view_workspace(self, view: SceneView) -> GcsWorkspace | None:
+        """The solver workspace of ``view``'s graph, derived from the map graph's (only the
+        line graph of the regions the scene cut is recomputed)."""
+        if view.map.graph.n_regions == 0 or not solver_entry(self.options.solver).uses_workspace:
+            return None
+        self.warm_up()
+        base = self._gcs_workspace
+        return None if base is None else base.derive(view.map.graph)
 
     def _plan_joint(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
         """One joint-goal query with resolved options: the graph, then the fallback."""
