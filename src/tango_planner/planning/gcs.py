@@ -128,15 +128,17 @@ class GcsWorkspace:
     lg_length, lg_energy : ndarray of float64
         Line-graph weights: centre distance and its square.
     lg_rows, lg_transpose : ndarray of int64
-        Row of each line-graph entry, and the index of its transposed entry.
+        Row of each line-graph entry, and the index of its transposed entry (computed on
+        first use).
     node_rows, node_ptr : ndarray of int64
         Rows of ``A_all`` (``graph.stacked.A``) of both regions of each line-graph node
         (CSR-like: node ``e`` owns
-        ``node_rows[node_ptr[e]:node_ptr[e+1]]``).
+        ``node_rows[node_ptr[e]:node_ptr[e+1]]``; computed on first use, a query-local
+        workspace gathers the rows of the nodes it needs, :meth:`rows_of`).
     adjacency : ndarray of bool, shape (n_regions, n_regions)
         Symmetric adjacency matrix of the region graph.
     edge_index : dict
-        ``(i, j) → e`` for every region-graph edge (``i < j``).
+        ``(i, j) → e`` for every region-graph edge (``i < j``; computed on first use).
     """
 
     graph: RegionGraph
@@ -146,12 +148,15 @@ class GcsWorkspace:
     lg_length: FloatArray
     lg_energy: FloatArray
     lg_rows: IntArray
-    lg_transpose: IntArray
-    node_rows: IntArray
-    node_ptr: IntArray
     adjacency: NDArray[np.bool_]
     k_nearest: int
-    edge_index: dict[tuple[int, int], int] = field(default_factory=dict, repr=False)
+    #: :attr:`node_rows` and :attr:`node_ptr`, computed on first use.
+    _node_rows: tuple[IntArray, IntArray] | None = field(default=None, repr=False,
+                                                         compare=False)
+    #: :attr:`lg_transpose` and :attr:`edge_index`, computed on first use.
+    _transpose: IntArray | None = field(default=None, repr=False, compare=False)
+    _edge_index: dict[tuple[int, int], int] | None = field(default=None, repr=False,
+                                                            compare=False)
     #: Per-region line-graph pairs (what :meth:`extend` carries over); None = recompute.
     _pairs: list[tuple[IntArray, IntArray]] | None = field(default=None, repr=False,
                                                           compare=False)
@@ -303,24 +308,63 @@ class GcsWorkspace:
         indptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=ne))]).astype(
             np.int64)
         d = np.linalg.norm(graph.centers[rows] - graph.centers[cols], axis=1)
-        node_rows, node_ptr = _node_rows(graph)
         adjacency = np.zeros((nr, nr), dtype=bool)
         adjacency[edges[:, 0], edges[:, 1]] = True
         adjacency[edges[:, 1], edges[:, 0]] = True
-        # the entries sorted by (col, row) are the transposes of the entries sorted by
-        # (row, col) (the pattern is symmetric); cols is sorted inside each row, so a stable
-        # sort by col gives that order
-        transpose = np.argsort(cols, kind="stable").astype(np.int64)
         ws = cls(graph=graph, incident=incident, lg_indptr=indptr, lg_indices=cols,
                  lg_length=d + EPS_WEIGHT, lg_energy=d * d + EPS_WEIGHT, lg_rows=rows,
-                 lg_transpose=transpose, node_rows=node_rows, node_ptr=node_ptr,
-                 adjacency=adjacency, k_nearest=int(k_nearest),
-                 edge_index={(int(i), int(j)): e for e, (i, j) in enumerate(edges.tolist())})
+                 adjacency=adjacency, k_nearest=int(k_nearest))
         ws._pairs = pairs
-        for arr in (indptr, cols, ws.lg_length, ws.lg_energy, rows, transpose, node_rows,
-                    node_ptr, adjacency):
+        for arr in (indptr, cols, ws.lg_length, ws.lg_energy, rows, adjacency):
             arr.setflags(write=False)
         return ws
+
+    @property
+    def node_rows(self) -> IntArray:
+        """Stacked-inequality rows of every line-graph node (class notes; first use)."""
+        return self._rows()[0]
+
+    @property
+    def node_ptr(self) -> IntArray:
+        """CSR pointer of :attr:`node_rows`, shape ``(n_nodes + 1,)`` (first use)."""
+        return self._rows()[1]
+
+    def _rows(self) -> tuple[IntArray, IntArray]:
+        cached = self._node_rows
+        if cached is None:
+            cached = _node_rows(self.graph)
+            for arr in cached:
+                arr.setflags(write=False)
+            self._node_rows = cached
+        return cached
+
+    def rows_of(self, nodes: IntArray) -> tuple[IntArray, IntArray]:
+        """The :attr:`node_rows` of ``nodes`` only: ``(rows, counts)``, the rows of each node
+        in turn (its first region's, then its second's) and how many each has; the same values
+        as slicing :attr:`node_rows`, without computing them for every node."""
+        return _node_rows(self.graph, nodes)
+
+    @property
+    def lg_transpose(self) -> IntArray:
+        """Index of the transposed entry of each line-graph entry (computed on first use)."""
+        cached = self._transpose
+        if cached is None:
+            # the entries sorted by (col, row) are the transposes of the entries sorted by
+            # (row, col) (the pattern is symmetric); cols is sorted inside each row, so a
+            # stable sort by col gives that order
+            cached = np.argsort(self.lg_indices, kind="stable").astype(np.int64)
+            cached.setflags(write=False)
+            self._transpose = cached
+        return cached
+
+    @property
+    def edge_index(self) -> dict[tuple[int, int], int]:
+        """``(i, j) → e`` for every region-graph edge, ``i < j`` (computed on first use)."""
+        cached = self._edge_index
+        if cached is None:
+            cached = {(int(i), int(j)): e for e, (i, j) in enumerate(self.graph.edges.tolist())}
+            self._edge_index = cached
+        return cached
 
     @property
     def n_nodes(self) -> int:
@@ -463,19 +507,24 @@ def _symmetric_entries(pairs: Sequence[tuple[IntArray, IntArray]],
     return rows[order], cols[order]
 
 
-def _node_rows(graph: RegionGraph) -> tuple[IntArray, IntArray]:
+def _node_rows(graph: RegionGraph, nodes: IntArray | None = None) -> tuple[IntArray, IntArray]:
     """Rows of the stacked inequalities of both regions of each line-graph node (CSR-like).
 
-    Node ``e = (i, j)`` owns the rows of region ``i`` followed by those of region ``j``.
+    Node ``e = (i, j)`` owns the rows of region ``i`` followed by those of region ``j``. With
+    ``nodes``: the rows of those nodes and their counts ``(rows, counts)`` instead of
+    ``(node_rows, node_ptr)``.
     """
     st = graph.stacked
-    ends = graph.edges.reshape(-1)  # i_0, j_0, i_1, j_1, ...: one block of rows per end
+    edges = graph.edges if nodes is None else graph.edges[nodes]
+    ends = edges.reshape(-1)  # i_0, j_0, i_1, j_1, ...: one block of rows per end
     counts = st.n_faces[ends]
     total = int(counts.sum())
     block_start = np.repeat(st.row_start[ends], counts)
     offset = np.arange(total, dtype=np.int64) - np.repeat(np.cumsum(counts) - counts, counts)
     node_rows = (block_start + offset).astype(np.int64)
     per_node = counts.reshape(-1, 2).sum(axis=1) if ends.size else np.zeros(0, dtype=np.int64)
+    if nodes is not None:
+        return node_rows, per_node.astype(np.int64)
     node_ptr = np.concatenate([[0], np.cumsum(per_node)]).astype(np.int64)
     return node_rows, node_ptr
 
@@ -926,9 +975,9 @@ class _Pulled:
         self.todo[want] = False
         c = ws.graph.centers
         d = self.d[want]
-        counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
         shared = ws._node_ineq is not None or not ws._query_local
         if shared:
+            counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
             # a row whose slack exceeds ‖a‖·‖d‖ cannot stop the move before λ = 1 (its ratio
             # slack / a·d is > 1): only the others are gathered (λ = min(ratios, 1) is the same)
             node_A, node_slack = ws.node_inequalities
@@ -944,13 +993,11 @@ class _Pulled:
             ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
             counts = np.bincount(owner, minlength=want.size)
         else:  # a query-local workspace: only the rows of these nodes (same values)
+            rows, counts = ws.rows_of(want)
             d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
-            starts = np.repeat(ws.node_ptr[want], counts)
-            offs = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-            idx = starts + offs
-            A = ws.A_all[ws.node_rows[idx]]
+            A = ws.A_all[rows]
             ad = np.einsum("ij,ij->i", A, d_rows)
-            slack = np.maximum(ws.b_all[ws.node_rows[idx]] - np.einsum(
+            slack = np.maximum(ws.b_all[rows] - np.einsum(
                 "ij,ij->i", A, np.repeat(c[want], counts, axis=0)), 0.0)
         # slack / ad where the row limits the move (ad > 1e-15), inf elsewhere
         with np.errstate(divide="ignore", invalid="ignore"):

@@ -180,6 +180,8 @@ class Planner:
         self._started = time.time()
         #: The map graph's solver workspace, shared by the threads' planning workspaces.
         self._gcs_workspace: GcsWorkspace | None = gcs_workspace
+        #: The solver workspace of the last scene view planned on (the base of the next).
+        self._last_view_workspace: GcsWorkspace | None = None
         self._labels: NDArray[np.int64] | None = None
         self._ompl_spaces = OmplSpaceCache(max_size=1)  # the fallback's OMPL space, set up once
         self._scenes = SessionScenes(cspace_map)  # the session scene and the scene views
@@ -381,8 +383,16 @@ class Planner:
         if view.map.graph.n_regions == 0 or not solver_entry(self.options.solver).uses_workspace:
             return None
         self.warm_up()
-        base = self._gcs_workspace
-        return None if base is None else base.derive(view.map.graph)
+        # the last view's workspace differs from this view's in the regions a scene diff
+        # touched only (the map's: in every region either view cut)
+        last = self._last_view_workspace
+        base = last if last is not None and last.k_nearest == self.options.gcs.k_nearest \
+            else self._gcs_workspace
+        if base is None:
+            return None
+        ws = base.derive(view.map.graph)
+        self._last_view_workspace = ws
+        return ws
 
     def _plan_joint(self, start: ArrayLike, goal: ArrayLike, opts: PlanOptions) -> PlanResult:
         """One joint-goal query with resolved options: the graph, then the fallback."""
