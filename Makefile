@@ -15,6 +15,9 @@ $(BIN)/python:
 
 $(STAMP): $(BIN)/python pyproject.toml requirements.lock
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e '.[dev]'
+	@# bytecode of the editable sources, also where PYTHONDONTWRITEBYTECODE is set (a cold
+	@# `tango plan` otherwise compiles ~80 modules, ~0.2 CPU s, on every run)
+	$(BIN)/python -m compileall -q src
 	@touch $(STAMP)
 
 install: $(STAMP)

@@ -138,7 +138,9 @@ def run(args: argparse.Namespace) -> int:
         goal_kw = _goal_kwargs(args)
         goal = goal_kw.get("goal", start)
         _execution.validate(args, m, start, goal)
-    planner = Planner(m, plan_options(args))
+    # one query: no warm-up (the solver workspace is built by the query, and the point updates
+    # gather only the rows they need); a batch warms up once for its many queries
+    planner = Planner(m, plan_options(args), warm=args.queries is not None)
     if args.scene is not None:
         from tango_planner.cli._scene import scene_file
 

@@ -112,11 +112,14 @@ class GcsWorkspace:
     """Per-graph scratch of the planner: the line graph (the stacked region inequalities are
     the graph's own, :attr:`RegionGraph.stacked`).
 
-    Built once per :class:`RegionGraph` (:meth:`build`, or :meth:`extend` of the workspace of
-    the graph it was made from) and held by whoever plans on that graph (the
+    Built once per :class:`RegionGraph` (:meth:`build`, or :meth:`derive` / :meth:`extend` from
+    the workspace of the graph it was made from) and held by whoever plans on that graph (the
     :class:`~tango_planner.planning.plan.PlanningWorkspace`; a session shares the map graph's
     between its threads): never attached to the graph, which stays immutable. Read-only after
-    construction (:attr:`node_inequalities` is computed once, on first use).
+    construction; the derived arrays are computed once, on first use. The point updates read
+    :attr:`node_inequalities` once it was computed (a warm session computes it for its many
+    queries) and otherwise gather the rows of the nodes they move (one query, a scene view:
+    the same values, without the ~0.3 s of every node's rows on panda7).
 
     Attributes
     ----------
@@ -133,8 +136,8 @@ class GcsWorkspace:
     node_rows, node_ptr : ndarray of int64
         Rows of ``A_all`` (``graph.stacked.A``) of both regions of each line-graph node
         (CSR-like: node ``e`` owns
-        ``node_rows[node_ptr[e]:node_ptr[e+1]]``; computed on first use, a query-local
-        workspace gathers the rows of the nodes it needs, :meth:`rows_of`).
+        ``node_rows[node_ptr[e]:node_ptr[e+1]]``; computed on first use; :meth:`rows_of`
+        gathers those of a few nodes).
     adjacency : ndarray of bool, shape (n_regions, n_regions)
         Symmetric adjacency matrix of the region graph.
     edge_index : dict
@@ -162,9 +165,6 @@ class GcsWorkspace:
                                                           compare=False)
     _node_ineq: tuple[FloatArray, FloatArray] | None = field(default=None, repr=False,
                                                              compare=False)
-    #: Made by :meth:`extend` (a query-local graph, used by one query): the point updates then
-    #: compute the rows they need instead of :attr:`node_inequalities` for every node.
-    _query_local: bool = field(default=False, repr=False, compare=False)
     #: :attr:`node_row_norms`, computed on first use.
     _node_row_norms: FloatArray | None = field(default=None, repr=False, compare=False)
     #: :attr:`entry_matrix`, built on first use.
@@ -245,7 +245,7 @@ class GcsWorkspace:
         recomputed, so the result equals :meth:`build` on ``graph`` (same arrays) at the cost of
         the changed regions. Falls back to :meth:`build` when the edges are not sorted by
         ``(i, j)`` (never the case for graphs made by this package). The result is
-        query-local (the point updates gather only the rows they need) and a new object.
+        a new object.
 
         Parameters
         ----------
@@ -268,9 +268,7 @@ class GcsWorkspace:
         E = graph.edges
         key_new = E[:, 0] * nr + E[:, 1]
         if key_new.size > 1 and np.any(key_new[1:] <= key_new[:-1]):
-            ws = type(self).build(graph, self.k_nearest)
-            ws._query_local = True
-            return ws
+            return type(self).build(graph, self.k_nearest)
         key_old = old.edges[:, 0] * nr + old.edges[:, 1]
         pos = np.minimum(np.searchsorted(key_new, key_old), max(key_new.size - 1, 0))
         same = np.zeros(key_old.size, dtype=bool)
@@ -295,9 +293,7 @@ class GcsWorkspace:
                 a, b = old_pairs[r]
                 pairs.append((perm[a], perm[b]))
         rows, cols = _symmetric_entries(pairs, graph.n_edges)
-        ws = type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
-        ws._query_local = True
-        return ws
+        return type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
 
     @classmethod
     def _assemble(cls, graph: RegionGraph, incident: tuple[IntArray, ...], rows: IntArray,
@@ -975,7 +971,8 @@ class _Pulled:
         self.todo[want] = False
         c = ws.graph.centers
         d = self.d[want]
-        shared = ws._node_ineq is not None or not ws._query_local
+        # the node inequalities once computed (a warm session's), else only these nodes' rows
+        shared = ws._node_ineq is not None
         if shared:
             counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
             # a row whose slack exceeds ‖a‖·‖d‖ cannot stop the move before λ = 1 (its ratio
@@ -992,7 +989,7 @@ class _Pulled:
             owner = np.repeat(np.arange(want.size), counts)[live]
             ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
             counts = np.bincount(owner, minlength=want.size)
-        else:  # a query-local workspace: only the rows of these nodes (same values)
+        else:  # only the rows of these nodes (the same values)
             rows, counts = ws.rows_of(want)
             d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
             A = ws.A_all[rows]
