@@ -152,3 +152,37 @@ def test_derive_rejects_fewer_regions(tiny_map):
     with pytest.raises(InputError, match="fewer regions"):
         base.derive(RegionGraph(regions=m.graph.regions[:2], edges=np.zeros((0, 2), np.int64),
                                 centers=np.zeros((0, m.robot.dof)), radii=np.zeros(0)))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_derived_nearest_crossings_equal_a_recomputation(seed):
+    """Row-wise derivation of a region's k nearest crossings (crossings dropped, moved and
+    added) against computing them all again, on random centres."""
+    from tango_planner.planning.gcs import _derived_knn, _region_knn
+
+    rng = np.random.default_rng(seed)
+    k, m, dim = 4, 40, 5
+    old_centers = rng.normal(size=(m, dim))
+    old_inc = np.arange(m, dtype=np.int64)
+    old = _region_knn(old_centers, old_inc, k)
+    assert old is not None
+    # drop a few crossings, move a few (new centre: not carried), add new ones at the end
+    dropped = rng.choice(m, 5, replace=False)
+    moved = rng.choice(np.setdiff1d(np.arange(m), dropped), 3, replace=False)
+    keep = np.setdiff1d(np.arange(m), dropped)
+    new_ids = np.full(m, -1, dtype=np.int64)
+    new_ids[keep] = np.arange(keep.size)
+    centers = np.vstack([old_centers[keep], rng.normal(size=(4, dim))])
+    centers[new_ids[moved]] += rng.normal(scale=0.3, size=(3, dim))
+    perm = new_ids.copy()
+    perm[moved] = -1  # a moved crossing is not carried
+    inc = np.arange(centers.shape[0], dtype=np.int64)
+    got = _derived_knn(centers, inc, old_inc, old, perm, k)
+    ref = _region_knn(centers, inc, k)
+    assert got is not None and ref is not None
+    np.testing.assert_array_equal(np.sort(got[0], axis=1), np.sort(ref[0], axis=1))
+    np.testing.assert_array_equal(got[1], ref[1])
+    # and with nothing changed every row is carried
+    same = _derived_knn(old_centers, old_inc, old_inc, old, np.arange(m, dtype=np.int64), k)
+    assert same is not None
+    np.testing.assert_array_equal(same[0], old[0])

@@ -160,9 +160,8 @@ class GcsWorkspace:
     _transpose: IntArray | None = field(default=None, repr=False, compare=False)
     _edge_index: dict[tuple[int, int], int] | None = field(default=None, repr=False,
                                                             compare=False)
-    #: Per-region line-graph pairs (what :meth:`extend` carries over); None = recompute.
-    _pairs: list[tuple[IntArray, IntArray]] | None = field(default=None, repr=False,
-                                                          compare=False)
+    #: Per-region k-nearest crossings (what :meth:`derive` carries over); None = recompute.
+    _knn: list[_Knn] | None = field(default=None, repr=False, compare=False)
     _node_ineq: tuple[FloatArray, FloatArray] | None = field(default=None, repr=False,
                                                              compare=False)
     #: :attr:`node_row_norms`, computed on first use.
@@ -189,9 +188,10 @@ class GcsWorkspace:
         if graph.n_regions == 0:
             raise InputError("region graph has no regions; hint: build the map first")
         incident = _incidence(graph)
-        pairs = [_region_pairs(graph, inc, k_nearest) for inc in incident]
-        rows, cols = _symmetric_entries(pairs, graph.n_edges)
-        return cls._assemble(graph, incident, rows, cols, k_nearest, pairs)
+        knn = [_region_knn(graph.centers, inc, k_nearest) for inc in incident]
+        rows, cols = _symmetric_entries([_knn_pairs(inc, kn) for inc, kn in
+                                         zip(incident, knn, strict=True)], graph.n_edges)
+        return cls._assemble(graph, incident, rows, cols, k_nearest, knn)
 
     def extend(self, graph: RegionGraph) -> GcsWorkspace:
         """The workspace of ``graph``, a graph made from this one by appending regions.
@@ -241,11 +241,13 @@ class GcsWorkspace:
 
         ``graph`` must keep this workspace's region slots (as many regions or more). The
         line-graph entries of every region whose crossings are unchanged (the same edges, with
-        the same Chebyshev centres) are carried over, renumbered; only the others are
-        recomputed, so the result equals :meth:`build` on ``graph`` (same arrays) at the cost of
-        the changed regions. Falls back to :meth:`build` when the edges are not sorted by
-        ``(i, j)`` (never the case for graphs made by this package). The result is
-        a new object.
+        the same Chebyshev centres) are carried over, renumbered; in the others only the
+        crossings whose ``k_nearest`` nearest may differ (new or moved crossings, those that
+        lost one of theirs, those a new crossing comes closer to than their farthest) are
+        computed again, so the result equals :meth:`build` on ``graph`` (same arrays, up to
+        the choice among exactly equidistant crossings) at the cost of what changed. Falls back
+        to :meth:`build` when the edges are not sorted by ``(i, j)`` (never the case for
+        graphs made by this package). The result is a new object.
 
         Parameters
         ----------
@@ -258,7 +260,7 @@ class GcsWorkspace:
         Raises
         ------
         InputError
-            ``graph`` has fewer regions than this workspace's, or none.
+            ``graph`` has fewer regions than this workspace's.
         """
         old = self.graph
         n0 = old.n_regions
@@ -283,22 +285,26 @@ class GcsWorkspace:
         changed[E[~carried].reshape(-1)] = True
         changed[n0:] = True
         incident = _incidence(graph)
-        old_pairs = self._pairs if self._pairs is not None else [
-            _region_pairs(old, inc, self.k_nearest) for inc in self.incident]
-        pairs: list[tuple[IntArray, IntArray]] = []
+        k = self.k_nearest
+        old_knn = self._knn if self._knn is not None else [
+            _region_knn(old.centers, inc, k) for inc in self.incident]
+        knn: list[_Knn] = []
         for r, inc in enumerate(incident):
-            if changed[r]:
-                pairs.append(_region_pairs(graph, inc, self.k_nearest))
+            if r >= n0:
+                knn.append(_region_knn(graph.centers, inc, k))
+            elif changed[r]:  # rows whose k nearest may differ are computed again
+                knn.append(_derived_knn(graph.centers, inc, self.incident[r], old_knn[r],
+                                        perm, k))
             else:  # the same crossings, renumbered (perm keeps their order)
-                a, b = old_pairs[r]
-                pairs.append((perm[a], perm[b]))
-        rows, cols = _symmetric_entries(pairs, graph.n_edges)
-        return type(self)._assemble(graph, incident, rows, cols, self.k_nearest, pairs)
+                kn = old_knn[r]
+                knn.append(None if kn is None else (perm[kn[0]], kn[1]))
+        rows, cols = _symmetric_entries([_knn_pairs(inc, kn) for inc, kn in
+                                         zip(incident, knn, strict=True)], graph.n_edges)
+        return type(self)._assemble(graph, incident, rows, cols, k, knn)
 
     @classmethod
     def _assemble(cls, graph: RegionGraph, incident: tuple[IntArray, ...], rows: IntArray,
-                  cols: IntArray, k_nearest: int,
-                  pairs: list[tuple[IntArray, IntArray]] | None) -> GcsWorkspace:
+                  cols: IntArray, k_nearest: int, knn: list[_Knn] | None) -> GcsWorkspace:
         """The workspace from its line-graph entries (sorted by row, then column)."""
         nr, ne, edges = graph.n_regions, graph.n_edges, graph.edges
         indptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=ne))]).astype(
@@ -310,7 +316,7 @@ class GcsWorkspace:
         ws = cls(graph=graph, incident=incident, lg_indptr=indptr, lg_indices=cols,
                  lg_length=d + EPS_WEIGHT, lg_energy=d * d + EPS_WEIGHT, lg_rows=rows,
                  adjacency=adjacency, k_nearest=int(k_nearest))
-        ws._pairs = pairs
+        ws._knn = knn
         for arr in (indptr, cols, ws.lg_length, ws.lg_energy, rows, adjacency):
             arr.setflags(write=False)
         return ws
@@ -436,19 +442,6 @@ class GcsWorkspace:
         return self.lg_length if cost == "length" else self.lg_energy
 
 
-def _pairwise_distances(points: FloatArray) -> FloatArray:
-    """Euclidean distance matrix of ``points`` (shape ``(m, n)`` → ``(m, m)``).
-
-    Summed coordinate by coordinate, in the order ``np.linalg.norm(x[:, None] - x[None],
-    axis=2)`` sums (so the values are the same), without the ``(m, m, n)`` temporary.
-    """
-    D2 = np.zeros((points.shape[0], points.shape[0]))
-    for k in range(points.shape[1]):
-        dk = points[:, k, None] - points[None, :, k]
-        D2 += dk * dk
-    return np.sqrt(D2)
-
-
 def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
     """``incident[r]`` = indices of the region-graph edges touching region ``r``."""
     ne = graph.n_edges
@@ -461,26 +454,106 @@ def _incidence(graph: RegionGraph) -> tuple[IntArray, ...]:
     return tuple(np.split(by_region, np.cumsum(counts)[:-1]))
 
 
-def _region_pairs(graph: RegionGraph, inc: IntArray,
-                  k_nearest: int) -> tuple[IntArray, IntArray]:
-    """Line-graph pairs ``(a, b)``, ``a < b``, of the crossings ``inc`` of one region.
+#: A region's k nearest crossings: ``(nn, kth)``, the edge ids of each crossing's nearest
+#: (shape ``(deg, k)``, in the order of ``incident[r]``) and the distance of its farthest one;
+#: None when every pair of the region's crossings is joined (``deg <= k + 1`` or ``k <= 0``).
+_Knn = tuple[IntArray, FloatArray] | None
 
-    Each crossing is joined to its ``k_nearest`` nearest crossings of the region (all of them
-    when ``k_nearest <= 0`` or the region has at most ``k_nearest + 1``); may hold duplicates.
+
+def _row_distances(C: FloatArray, rows: IntArray) -> FloatArray:
+    """Distances from ``C[rows]`` to every point of ``C`` ``(m, n)``, shape ``(len(rows), m)``,
+    the point itself at ∞.
+
+    Summed coordinate by coordinate, in the order ``np.linalg.norm(x[:, None] - x[None],
+    axis=2)`` sums, without the ``(r, m, n)`` temporary; a row has the same values whichever
+    rows are computed with it (so a crossing's nearest do not depend on that).
     """
+    D2 = np.zeros((rows.size, C.shape[0]))
+    for j in range(C.shape[1]):
+        dk = C[rows, j, None] - C[None, :, j]
+        D2 += dk * dk
+    D = np.sqrt(D2)
+    D[np.arange(rows.size), rows] = np.inf
+    return D
+
+
+def _nearest_rows(C: FloatArray, rows: IntArray, k: int) -> tuple[IntArray, FloatArray]:
+    """Local indices of the ``k`` nearest points of ``C`` to each of ``C[rows]`` (itself
+    excluded), shape ``(len(rows), k)``, and the distance of the farthest of them."""
+    D = _row_distances(C, rows)
+    nn = np.argpartition(D, k, axis=1)[:, :k]
+    return nn, D[np.arange(rows.size)[:, None], nn].max(axis=1)
+
+
+def _region_knn(centers: FloatArray, inc: IntArray, k: int) -> _Knn:
+    """The k nearest crossings of each crossing ``inc`` of one region (:data:`_Knn`)."""
+    if k <= 0 or inc.size <= k + 1:
+        return None
+    nn, kth = _nearest_rows(centers[inc], np.arange(inc.size), k)
+    return inc[nn], kth
+
+
+def _derived_knn(centers: FloatArray, inc: IntArray, old_inc: IntArray, old: _Knn,
+                 perm: IntArray, k: int) -> _Knn:
+    """:func:`_region_knn` of a region whose crossings changed (now ``inc``), from its old one
+    (``old`` of the crossings ``old_inc``, in old edge ids; ``perm`` maps an old edge id to
+    its new one, or −1 when the edge was dropped or its centre moved): a kept crossing keeps
+    its nearest unless one of them is gone or a new crossing is at most as far as its
+    farthest; the other rows are computed again
+    (each row's values as :func:`_region_knn` computes them)."""
+    if k <= 0 or inc.size <= k + 1:
+        return None
+    C = centers[inc]
+    if old is None:
+        return _region_knn(centers, inc, k)
+    nn_old, kth_old = old
+    # where each old row's crossing is now (its new local index, or -1)
+    rows_old_new = perm[old_inc]
+    loc = np.full(rows_old_new.size, -1, dtype=np.int64)
+    alive = rows_old_new >= 0
+    if alive.any():
+        p = np.searchsorted(inc, rows_old_new[alive])
+        hit = (p < inc.size) & (inc[np.minimum(p, inc.size - 1)] == rows_old_new[alive])
+        loc[np.flatnonzero(alive)[hit]] = p[hit]
+    keep = (loc >= 0) & np.all(perm[nn_old] >= 0, axis=1)
+    fresh = np.ones(inc.size, dtype=bool)
+    fresh[loc[loc >= 0]] = False
+    if keep.any() and fresh.any():  # a new crossing as near as a row's farthest: recompute
+        F = C[fresh]
+        X = C[loc[keep]]
+        dmin = np.sqrt(np.min(np.sum((X[:, None, :] - F[None]) ** 2, axis=2), axis=1))
+        idx = np.flatnonzero(keep)
+        keep[idx[~(dmin > kth_old[keep])]] = False
+    nn = np.empty((inc.size, k), dtype=np.int64)
+    kth = np.empty(inc.size)
+    filled = np.zeros(inc.size, dtype=bool)
+    src = np.flatnonzero(keep)
+    dst = loc[src]
+    nn[dst] = perm[nn_old[src]]
+    kth[dst] = kth_old[src]
+    filled[dst] = True
+    todo = np.flatnonzero(~filled)
+    if todo.size:
+        nl, kt = _nearest_rows(C, todo, k)
+        nn[todo] = inc[nl]
+        kth[todo] = kt
+    return nn, kth
+
+
+def _knn_pairs(inc: IntArray, knn: _Knn) -> tuple[IntArray, IntArray]:
+    """Line-graph pairs ``(a, b)``, ``a < b`` (edge ids), of the crossings ``inc`` of one
+    region: each joined to its k nearest (every pair when ``knn`` is None); may hold
+    duplicates."""
     if inc.size < 2:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty
-    if k_nearest <= 0 or inc.size <= k_nearest + 1:
+    if knn is None:
         iu, ju = np.triu_indices(inc.size, 1)
-    else:  # each crossing joined to its k nearest crossings of the same region
-        D = _pairwise_distances(graph.centers[inc])
-        np.fill_diagonal(D, np.inf)
-        nn = np.argpartition(D, k_nearest, axis=1)[:, :k_nearest]
-        a = np.repeat(np.arange(inc.size), k_nearest)
-        b = nn.reshape(-1)
-        iu, ju = np.minimum(a, b), np.maximum(a, b)
-    return inc[iu], inc[ju]
+        return inc[iu], inc[ju]
+    nn = knn[0]
+    a = np.repeat(inc, nn.shape[1])
+    b = nn.reshape(-1)
+    return np.minimum(a, b), np.maximum(a, b)
 
 
 def _symmetric_entries(pairs: Sequence[tuple[IntArray, IntArray]],
