@@ -92,6 +92,12 @@ CUTS_SMALL_GRAPH = 12
 CUTS_MAX_EDGES = 4000
 #: Uniform samples of a region cut during repair whose colliding ones join the cut.
 _CUT_SAMPLES = 48
+#: Refinements of a region grown during a query (an endpoint's, a repair's) at most: the build
+#: may refine more (panda7: 8), but a query pays for each in latency (a refinement adds the
+#: unsafe samples and grows again; in a 10 000-object scene one grow with 8 refinements took
+#: ~86 CPU s). The certificate keeps its ε and δ (its per-test δ is δ / (refinements + 1), so
+#: each test needs fewer samples); a region that does not certify within them is not used.
+QUERY_MAX_REFINEMENTS = 2
 #: The time parameterization of every entry point unless asked otherwise: jerk-limited (Ruckig),
 #: what a controller can follow (``smooth`` queries default to ``stop``, see
 #: :meth:`PlanOptions.resolved`).
@@ -599,8 +605,12 @@ class PlanningWorkspace:
                  gcs_workspace: GcsWorkspace | None = None) -> None:
         self.map = cspace_map
         self._lock = threading.Lock()
-        # certified as in the build: the map's own resolved IRIS options, grown inline
-        self.iris_options = dc_replace(cspace_map.options.iris, n_workers=1)
+        # certified as in the build (the map's own resolved IRIS options, the same ε and δ),
+        # grown inline, with at most QUERY_MAX_REFINEMENTS refinements
+        iris = cspace_map.options.iris
+        cert = dc_replace(iris.certificate, max_refinements=min(
+            iris.certificate.max_refinements, QUERY_MAX_REFINEMENTS))
+        self.iris_options = dc_replace(iris, n_workers=1, certificate=cert)
         self._hulls = list(cspace_map.obstacle_hulls)
         # all regions' faces stacked, for the connector's distance lower bounds
         polys = cspace_map.polytopes
