@@ -446,7 +446,7 @@ def test_a_view_derived_from_the_last_equals_the_view_from_scratch(panda4):
               Scene((b, c), attached=(HELD,)),                      # attach: from scratch
               Scene()]
     last = None
-    n_derived = 0
+    n_derived = n_reused = 0
     for sc in scenes:
         full = scene_view(m, sc, idx)
         got = scene_view(m, sc, idx, base=last)
@@ -458,11 +458,16 @@ def test_a_view_derived_from_the_last_equals_the_view_from_scratch(panda4):
         np.testing.assert_array_equal(got.map.graph.edges, full.map.graph.edges)
         np.testing.assert_allclose(got.map.graph.centers, full.map.graph.centers, rtol=0,
                                    atol=1e-12)
+        np.testing.assert_allclose(got.map.graph.radii, full.map.graph.radii, rtol=0,
+                                   atol=1e-12)
+        n_reused += int(got.timings.get("reused", 0.0) and 0 < got.timings["n_recut"]
+                        < len(got.touched))
         for P, Q in zip(got.map.polytopes, full.map.polytopes, strict=True):
             np.testing.assert_allclose(P.A, Q.A, rtol=0, atol=1e-12)
             np.testing.assert_allclose(P.b, Q.b, rtol=0, atol=1e-12)
         last = got if got.hit is not None else last
     assert n_derived >= 3, "no view was derived: the test shows nothing"
+    assert n_reused >= 1, "no derived view reused its base's edges: the test shows nothing"
 
 
 def test_fallback_answers_are_shortcut_too(panda4):

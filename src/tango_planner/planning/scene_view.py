@@ -228,11 +228,17 @@ def _inner_radius(P: Polytope, x: FloatArray) -> FloatArray:
 
 
 def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[FloatArray,
-               FloatArray]], dropped: set[int], free: dict[int, FloatArray], edge_lps: bool
+               FloatArray]], dropped: set[int], free: dict[int, FloatArray], edge_lps: bool,
+               reuse: tuple[RegionGraph, NDArray[np.bool_]] | None = None
                ) -> tuple[RegionGraph, int, int]:
     """The graph of ``polys`` (cut regions' planes in ``new_rows``), edges of cut regions
     kept in closed form or (``edge_lps``) re-solved, else dropped; returns the graph, the
     number of LPs solved and of edges they kept.
+
+    ``reuse = (graph, same)``: a cut graph of ``g`` in which every region with ``same[k]``
+    has the polytope it has here, made by this function with the same inputs for those regions
+    (a derived scene view's base): an edge between two such regions is taken from it (kept
+    with its centre and radius, or dropped) instead of being computed again.
 
     Closed form, vectorised: the old Chebyshev ball shrunk to the new planes (its radius is the
     smallest slack of the centre); where that is below ``min_radius``, the best of the old
@@ -241,12 +247,33 @@ def _cut_edges(g: RegionGraph, polys: list[Polytope], new_rows: dict[int, tuple[
     E, C, R = np.array(g.edges), np.array(g.centers), np.array(g.radii)
     rho = R.copy()
     touched = np.zeros(E.shape[0], dtype=bool)
+    cut = np.zeros(g.n_regions, dtype=bool)
+    cut[list(new_rows)] = True
+    touched[cut[E[:, 0]] | cut[E[:, 1]]] = True
+    keep = np.ones(E.shape[0], dtype=bool)
+    if reuse is not None:  # edges between regions cut as in the base: the base's values
+        base, same = reuse
+        copied = touched & same[E[:, 0]] & same[E[:, 1]]
+        nr = max(g.n_regions, 1)
+        bkey = base.edges[:, 0] * nr + base.edges[:, 1]
+        idx = np.flatnonzero(copied)
+        key = E[idx, 0] * nr + E[idx, 1]
+        pos = np.minimum(np.searchsorted(bkey, key), max(bkey.size - 1, 0))
+        found = bkey[pos] == key if bkey.size else np.zeros(idx.size, dtype=bool)
+        keep[idx[~found]] = False
+        C[idx[found]] = base.centers[pos[found]]
+        R[idx[found]] = base.radii[pos[found]]
+        touched &= ~copied
+    # the edges of each region (one sort instead of a scan of every edge per cut region)
+    ends = E.T.reshape(-1)
+    order = np.argsort(ends, kind="stable")
+    by_region = np.tile(np.arange(E.shape[0]), 2)[order]
+    start = np.searchsorted(ends[order], np.arange(g.n_regions + 1))
     for k, (A, b) in new_rows.items():
-        sel = np.flatnonzero((E[:, 0] == k) | (E[:, 1] == k))
-        touched[sel] = True
+        sel = by_region[start[k]:start[k + 1]]
+        sel = sel[touched[sel]]
         if sel.size and A.shape[0]:
             rho[sel] = np.minimum(rho[sel], np.min(b[None, :] - C[sel] @ A.T, axis=1))
-    keep = np.ones(E.shape[0], dtype=bool)
     if dropped:
         keep &= ~np.isin(E, list(dropped)).any(axis=1)
     ok = touched & keep & (rho >= g.min_radius)
@@ -282,7 +309,8 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
               bad: Mapping[int, FloatArray], lower: FloatArray, upper: FloatArray,
               margin: float, *, free: Mapping[int, FloatArray] | None = None,
               keep: Mapping[int, FloatArray] | None = None, edge_lps: bool = False,
-              precut: Mapping[int, Region | None] | None = None
+              precut: Mapping[int, Region | None] | None = None,
+              reuse: tuple[RegionGraph, NDArray[np.bool_]] | None = None
               ) -> tuple[RegionGraph, dict[int, Region], set[int], int, int]:
     """``graph`` with regions cut by the separating planes of their colliding points.
 
@@ -313,6 +341,11 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
         scene that differs elsewhere: used as they are.
     edge_lps : bool
         Re-solve the Chebyshev LP of an edge that no closed-form witness keeps.
+    reuse : tuple of RegionGraph and ndarray of bool, optional
+        ``(base, same)``: a graph this function made from ``graph`` with the same ``edge_lps``,
+        and the regions (shape ``(n_regions,)``) whose polytope, colliding and free points are
+        the same there (e.g. the base of a derived scene view): the edges between two such
+        regions are taken from ``base``.
 
     Returns
     -------
@@ -340,7 +373,8 @@ def cut_graph(graph: RegionGraph, regions: Mapping[int, Region],
         new_rows[k] = (reg.polytope.A[old:], reg.polytope.b[old:])
         cut[k] = reg
         polys[k] = reg.polytope
-    g, n_lp, n_kept = _cut_edges(graph, polys, new_rows, dropped, dict(free or {}), edge_lps)
+    g, n_lp, n_kept = _cut_edges(graph, polys, new_rows, dropped, dict(free or {}), edge_lps,
+                                 reuse)
     return g, cut, dropped, n_lp, n_kept
 
 
@@ -398,12 +432,19 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     timings["derived"] = float(derived is not None)
     t2 = time.perf_counter()
     touched = np.unique(samples.owner[hit]).astype(int)
-    bad = {k: samples.points[hit & (samples.owner == k)] for k in touched.tolist()}
-    free = {k: samples.points[~hit & (samples.owner == k)] for k in touched.tolist()}
+    K = samples.k  # the samples are stored region by region, K each
+    blocks = {k: (samples.points[k * K:(k + 1) * K], hit[k * K:(k + 1) * K])
+              for k in touched.tolist()}
+    bad = {k: P[h] for k, (P, h) in blocks.items()}
+    free = {k: P[~h] for k, (P, h) in blocks.items()}
     precut = _known_cuts(touched, hit, samples, base) if derived is not None else {}
+    reuse = (_reusable(base, touched, precut, n) if derived is not None and base is not None
+             and not edge_lps and not base.timings.get("edge_lps") else None)
     graph, cut, dropped, n_lp, n_kept = cut_graph(
         m.graph, dict(enumerate(m.regions)), bad, m.robot.lower, m.robot.upper,
-        m.options.iris.margin, free=free, edge_lps=edge_lps, precut=precut)
+        m.options.iris.margin, free=free, edge_lps=edge_lps, precut=precut, reuse=reuse)
+    timings["edge_lps"] = float(edge_lps)
+    timings["reused"] = float(reuse is not None)  # edges between unchanged regions: the base's
     timings["n_recut"] = float(len(touched) - len(precut))
     regions = [cut.get(k, r) for k, r in enumerate(m.regions)]
     timings["cut_s"] = time.perf_counter() - t2
@@ -420,6 +461,17 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     timings["total_s"] = time.perf_counter() - t0
     return SceneView(scene, view_map, tuple(touched.tolist()), tuple(sorted(dropped)),
                      certified, timings, hit=hit, samples=samples)
+
+
+def _reusable(base: SceneView, touched: NDArray[np.int64], precut: Mapping[int, Region | None],
+              n: int) -> tuple[RegionGraph, NDArray[np.bool_]]:
+    """``(base graph, same)`` for :func:`cut_graph`'s ``reuse``: a region is the same in both
+    views when neither touches it or its cut is known from the base (``precut``)."""
+    same = np.ones(n, dtype=bool)
+    same[list(base.touched)] = False
+    same[touched] = False
+    same[list(precut)] = True
+    return base.map.graph, same
 
 
 def _known_cuts(touched: NDArray[np.int64], hit: NDArray[np.bool_], samples: RegionSamples,
