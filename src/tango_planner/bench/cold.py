@@ -42,6 +42,18 @@ DESCRIPTION = "CPU seconds of one cold 'tango plan --json' process (load vs plan
 _LOAD_CODE = "import sys; from tango_planner.mapping import load_map; load_map(sys.argv[1])"
 
 
+
+def _has_bytecode() -> bool:
+    """Whether this package's own modules have compiled bytecode next to them."""
+    import importlib.util
+    from pathlib import Path
+
+    import tango_planner
+
+    root = Path(tango_planner.__file__).parent
+    src = root / "planning" / "gcs.py"
+    return Path(importlib.util.cache_from_source(str(src))).exists()
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("maps", nargs="+", metavar="MAP", help="map files (e.g. seeds 0-2 of a robot)")
     p.add_argument("--pairs", type=int, default=10,
@@ -193,7 +205,9 @@ def run(args: argparse.Namespace) -> int:
     rows = [bench_map(path, args.pairs, args.seed, first_load=not args.no_first_load,
                       against=args.against) for path in args.maps]
     load_after = _loadavg()
-    dont_write = bool(os.environ.get("PYTHONDONTWRITEBYTECODE"))
+    # imports compile on every run only where the package has no bytecode and none is written
+    # (make install compiles it: python -m compileall src)
+    dont_write = bool(os.environ.get("PYTHONDONTWRITEBYTECODE")) and not _has_bytecode()
     if args.json:
         print_json({"rows": rows, "help_cpu_s": _stats(help_cpu), "machine": machine_info(),
                     "loadavg_before": load_before, "loadavg_after": load_after,
@@ -230,7 +244,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"tango --help: {h['median']:.3f} CPU s median of {args.help_runs}")
     print(f"CPU s = user + system of the child process; load average {load_before} before, "
           f"{load_after} after; {args.pairs} pairs per map, seed {args.seed}"
-          + ("; PYTHONDONTWRITEBYTECODE is set (no bytecode caches: imports compile)"
+          + ("; PYTHONDONTWRITEBYTECODE is set and the package has no bytecode (imports "
+             "compile: python -m compileall src)"
              if dont_write else ""))
     print(machine_line())
     return 0
