@@ -173,9 +173,19 @@ def test_recompute_cache_is_bounded_and_least_recently_used():
 def test_query_local_regions_use_the_maps_iris_options(tiny_map):
     from tango_planner.planning.plan import PlanningWorkspace
 
+    from tango_planner.planning.plan import QUERY_MAX_REFINEMENTS
+
     ws = PlanningWorkspace(tiny_map)
-    assert ws.iris_options == replace(tiny_map.options.iris, n_workers=1)
-    assert ws.iris_options.certificate == tiny_map.options.iris.certificate
+    iris = tiny_map.options.iris
+    cert = iris.certificate
+    # the map's options, one worker, and at most QUERY_MAX_REFINEMENTS refinements at the same
+    # epsilon and delta
+    want = replace(cert, max_refinements=min(cert.max_refinements, QUERY_MAX_REFINEMENTS))
+    assert ws.iris_options == replace(iris, n_workers=1, certificate=want)
+    got = ws.iris_options.certificate
+    assert (got.epsilon, got.delta) == (cert.epsilon, cert.delta)
+    assert got.max_refinements <= QUERY_MAX_REFINEMENTS
+    assert got.test_delta == pytest.approx(cert.delta / (got.max_refinements + 1), rel=1e-12)
 
 
 def test_format_2_map_of_the_previous_commit_loads_and_plans_as_its_format_3_copy(tmp_path):
