@@ -432,11 +432,7 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     timings["derived"] = float(derived is not None)
     t2 = time.perf_counter()
     touched = np.unique(samples.owner[hit]).astype(int)
-    K = samples.k  # the samples are stored region by region, K each
-    blocks = {k: (samples.points[k * K:(k + 1) * K], hit[k * K:(k + 1) * K])
-              for k in touched.tolist()}
-    bad = {k: P[h] for k, (P, h) in blocks.items()}
-    free = {k: P[~h] for k, (P, h) in blocks.items()}
+    bad, free = _split_samples(samples, hit, touched)
     precut = _known_cuts(touched, hit, samples, base) if derived is not None else {}
     reuse = (_reusable(base, touched, precut, n) if derived is not None and base is not None
              and not edge_lps and not base.timings.get("edge_lps") else None)
@@ -461,6 +457,17 @@ def scene_view(cspace_map: CSpaceMap, scene: Scene | None, samples: RegionSample
     timings["total_s"] = time.perf_counter() - t0
     return SceneView(scene, view_map, tuple(touched.tolist()), tuple(sorted(dropped)),
                      certified, timings, hit=hit, samples=samples)
+
+
+def _split_samples(samples: RegionSamples, hit: NDArray[np.bool_], touched: NDArray[np.int64]
+                   ) -> tuple[dict[int, FloatArray], dict[int, FloatArray]]:
+    """The colliding and the free samples of each touched region (the samples are stored
+    region by region, ``K`` each)."""
+    K = samples.k
+    blocks = {k: (samples.points[k * K:(k + 1) * K], hit[k * K:(k + 1) * K])
+              for k in touched.tolist()}
+    return ({k: P[h] for k, (P, h) in blocks.items()},
+            {k: P[~h] for k, (P, h) in blocks.items()})
 
 
 def _reusable(base: SceneView, touched: NDArray[np.int64], precut: Mapping[int, Region | None],
