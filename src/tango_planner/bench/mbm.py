@@ -1,4 +1,4 @@
-"""``tango bench mbm DIR --robot panda7|ur5``: TANGO and OMPL on MotionBenchMaker problems.
+"""``tango bench mbm DIR --robot panda7|ur5|fetch``: TANGO and OMPL on MotionBenchMaker problems.
 
 Problems: the MBM problems in DIR (:mod:`tango_planner.bench.mbm_problems`: per scenario
 ``sceneNNNN.yaml`` + ``requestNNNN.yaml``; start and goal of the robot's joints by name:
@@ -502,9 +502,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "re-checked at --recheck rad. Problems left out are counted by reason (outside the "
         "URDF limits, self/world collision, p < tau). Maps are cached in OUT/maps.")
     parser.add_argument("dir", help="MotionBenchMaker folder (e.g. data/mbm)")
-    parser.add_argument("--robot", choices=("panda7", "ur5"), default="panda7",
+    parser.add_argument("--robot", choices=("panda7", "ur5", "fetch"), default="panda7",
                         help="robot the problems are for: panda7 (default; fingers at "
-                             "--finger-opening) or ur5 (its gripper fixed in its URDF)")
+                             "--finger-opening), ur5 (its gripper fixed in its URDF) or fetch "
+                             "(torso + arm, robots/data/fetch/fetch.yaml; data/mbm/fetch)")
     parser.add_argument("--scenarios", nargs="+", default=None,
                         help="scenario names (default: all in DIR)")
     parser.add_argument("--problems", type=int, default=5,

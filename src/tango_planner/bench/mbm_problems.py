@@ -64,7 +64,9 @@ BoolArray = NDArray[np.bool_]
 #: The Panda arm joints, in the order of a panda7 configuration.
 ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 #: Robots the MBM benchmarks run on (the dataset has problems for these).
-BENCH_ROBOTS = ("panda7", "ur5")
+BENCH_ROBOTS = ("panda7", "ur5", "fetch")
+#: The Fetch's robot file (torso + arm, VAMP's model; robots/data/fetch/README.md).
+FETCH_ROBOT_FILE = Path(__file__).resolve().parents[1] / "robots" / "data" / "fetch" / "fetch.yaml"
 #: Reasons a problem is not usable, in the order they are checked.
 REASONS = ("outside_limits", "self_collision", "world_collision", "low_density")
 _REQUEST = re.compile(r"^request(\d+)\.yaml$")
@@ -125,8 +127,10 @@ def _number(v: Any, what: str, path: Path) -> float:
 
 
 def bench_robot(name: str, fingers: float = 0.04) -> Any:
-    """The robot of an MBM benchmark: ``panda7`` with both fingers at ``fingers`` m, or the
-    built-in ``ur5`` (its Robotiq gripper is fixed in its URDF: ``fingers`` does not apply).
+    """The robot of an MBM benchmark: ``panda7`` with both fingers at ``fingers`` m, the
+    built-in ``ur5`` (its Robotiq gripper is fixed in its URDF: ``fingers`` does not apply), or
+    ``fetch``, from its shipped robot file (:data:`FETCH_ROBOT_FILE`; torso + arm, eight
+    joints; its fingers are fixed in VAMP's URDF).
 
     Raises
     ------
@@ -141,6 +145,10 @@ def bench_robot(name: str, fingers: float = 0.04) -> Any:
         from tango_planner.robots import get_robot
 
         return get_robot("ur5")
+    if name == "fetch":
+        from tango_planner.robots.robot_file import load_robot_file
+
+        return load_robot_file(FETCH_ROBOT_FILE)
     raise InputError(f"MBM benchmarks run on {', '.join(BENCH_ROBOTS)}, not {name!r}")
 
 

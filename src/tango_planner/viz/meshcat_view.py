@@ -173,7 +173,14 @@ class _UrdfScene:
 
         self.pin = pin
         self.model = pin.buildModelFromUrdf(urdf)
-        self.geom = pin.buildGeomFromUrdf(self.model, urdf, pin.VISUAL, package_dirs=package_dirs)
+        try:
+            self.geom = pin.buildGeomFromUrdf(self.model, urdf, pin.VISUAL,
+                                              package_dirs=package_dirs)
+        except (ValueError, RuntimeError, OSError):
+            # visual meshes missing (a URDF shipped with its collision meshes only, e.g. the
+            # Fetch of robots/data/fetch): draw the collision geometry instead
+            self.geom = pin.buildGeomFromUrdf(self.model, urdf, pin.COLLISION,
+                                              package_dirs=package_dirs)
         self.data = self.model.createData()
         self.gdata = pin.GeometryData(self.geom)
         q0 = pin.neutral(self.model)

@@ -1,0 +1,35 @@
+max_acceleration_scaling_factor: 0
+group_name: arm_with_torso
+workspace_parameters:
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+goal_constraints:
+  - joint_constraints:
+      - position: 0.2392186544093372
+        joint_name: torso_lift_joint
+      - joint_name: shoulder_pan_joint
+        position: 0.4652810867449835
+      - position: 0.9378169984782124
+        joint_name: shoulder_lift_joint
+      - joint_name: upperarm_roll_joint
+        position: -0.8223172583269425
+      - position: -1.213026138685867
+        joint_name: elbow_flex_joint
+      - position: -0.3816483413174234
+        joint_name: forearm_roll_joint
+      - joint_name: wrist_flex_joint
+        position: 0.1447646716973727
+      - position: 0.8199052259066905
+        joint_name: wrist_roll_joint
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    header:
+      frame_id: base_link
+num_planning_attempts: 2

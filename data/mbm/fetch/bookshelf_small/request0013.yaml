@@ -1,0 +1,35 @@
+group_name: arm_with_torso
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - joint_name: torso_lift_joint
+        position: 0.38615
+      - position: -1.605489161134512
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -0.7012301220395734
+      - joint_name: upperarm_roll_joint
+        position: -2.372802242622836
+      - joint_name: elbow_flex_joint
+        position: -0.9660177334403373
+      - position: 1.526753134329117
+        joint_name: forearm_roll_joint
+      - joint_name: wrist_flex_joint
+        position: -0.1755595685779358
+      - position: 1.036864635978114
+        joint_name: wrist_roll_joint
+start_state:
+  joint_state:
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    header:
+      frame_id: base_link
+max_velocity_scaling_factor: 0

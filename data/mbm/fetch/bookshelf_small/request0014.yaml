@@ -1,0 +1,35 @@
+allowed_planning_time: 60
+num_planning_attempts: 2
+start_state:
+  joint_state:
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    header:
+      frame_id: base_link
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0
+group_name: arm_with_torso
+goal_constraints:
+  - joint_constraints:
+      - position: 0.38615
+        joint_name: torso_lift_joint
+      - position: 0.7763130645797225
+        joint_name: shoulder_pan_joint
+      - position: -0.9076136576293582
+        joint_name: shoulder_lift_joint
+      - position: -2.353905331880757
+        joint_name: upperarm_roll_joint
+      - position: -0.7770067209561292
+        joint_name: elbow_flex_joint
+      - position: -0.475097007473793
+        joint_name: forearm_roll_joint
+      - joint_name: wrist_flex_joint
+        position: -0.2542608573090031
+      - joint_name: wrist_roll_joint
+        position: -3.141592653589793
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+planner_id: BKPIECEGood

@@ -1,0 +1,35 @@
+group_name: arm_with_torso
+planner_id: BKPIECE_BOOKSHELF_SMALL
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+max_acceleration_scaling_factor: 0
+max_velocity_scaling_factor: 0
+start_state:
+  joint_state:
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    header:
+      frame_id: base_link
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+allowed_planning_time: 60
+num_planning_attempts: 2
+goal_constraints:
+  - joint_constraints:
+      - joint_name: torso_lift_joint
+        position: 0.3255176297629151
+      - joint_name: shoulder_pan_joint
+        position: -0.1256236426111973
+      - joint_name: shoulder_lift_joint
+        position: -1.055559235762188
+      - joint_name: upperarm_roll_joint
+        position: -0.5103782073375897
+      - position: 1.079712211440015
+        joint_name: elbow_flex_joint
+      - joint_name: forearm_roll_joint
+        position: -1.353170978263139
+      - position: -0.6374272683932418
+        joint_name: wrist_flex_joint
+      - position: 1.613511900489732
+        joint_name: wrist_roll_joint

@@ -1,0 +1,35 @@
+num_planning_attempts: 2
+max_acceleration_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: 0.3859430122308131
+        joint_name: torso_lift_joint
+      - position: 1.557720251432588
+        joint_name: shoulder_pan_joint
+      - position: 0.5566467145924943
+        joint_name: shoulder_lift_joint
+      - joint_name: upperarm_roll_joint
+        position: 0.1034213251456072
+      - position: -0.5825984207006641
+        joint_name: elbow_flex_joint
+      - joint_name: forearm_roll_joint
+        position: 1.53772975633994
+      - position: -0.2897028146770766
+        joint_name: wrist_flex_joint
+      - position: -1.623986973525536
+        joint_name: wrist_roll_joint
+group_name: arm_with_torso
+allowed_planning_time: 60
+start_state:
+  joint_state:
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    header:
+      frame_id: base_link
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood

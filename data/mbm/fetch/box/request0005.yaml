@@ -1,0 +1,35 @@
+num_planning_attempts: 2
+start_state:
+  joint_state:
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    header:
+      frame_id: base_link
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+allowed_planning_time: 60
+max_acceleration_scaling_factor: 0
+group_name: arm_with_torso
+max_velocity_scaling_factor: 0
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+planner_id: BKPIECEGood
+goal_constraints:
+  - joint_constraints:
+      - position: 0.331770611734805
+        joint_name: torso_lift_joint
+      - position: -0.3313034928109896
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: -0.1496714573499948
+      - position: 3.141592643397671
+        joint_name: upperarm_roll_joint
+      - joint_name: elbow_flex_joint
+        position: -0.648335662450263
+      - position: -3.135501669016254
+        joint_name: forearm_roll_joint
+      - position: 1.072155279901553
+        joint_name: wrist_flex_joint
+      - joint_name: wrist_roll_joint
+        position: -0.03843148464695041

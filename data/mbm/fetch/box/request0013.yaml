@@ -1,0 +1,35 @@
+group_name: arm_with_torso
+max_acceleration_scaling_factor: 0
+goal_constraints:
+  - joint_constraints:
+      - position: 0.2800340495033889
+        joint_name: torso_lift_joint
+      - joint_name: shoulder_pan_joint
+        position: -0.05770642026454546
+      - joint_name: shoulder_lift_joint
+        position: -0.04923805406812992
+      - position: -0.3153571582959768
+        joint_name: upperarm_roll_joint
+      - joint_name: elbow_flex_joint
+        position: 0.5522261729703187
+      - joint_name: forearm_roll_joint
+        position: 0.3500679342815319
+      - joint_name: wrist_flex_joint
+        position: 1.10419359450842
+      - joint_name: wrist_roll_joint
+        position: -0.3787454324110404
+allowed_planning_time: 60
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  header:
+    frame_id: ""
+  max_corner: [1, 1, 1]
+start_state:
+  joint_state:
+    header:
+      frame_id: base_link
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+num_planning_attempts: 2

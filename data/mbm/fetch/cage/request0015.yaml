@@ -1,0 +1,35 @@
+num_planning_attempts: 2
+start_state:
+  joint_state:
+    header:
+      frame_id: base_link
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+goal_constraints:
+  - joint_constraints:
+      - position: 0.005761669815558044
+        joint_name: torso_lift_joint
+      - position: 0.3189722212529424
+        joint_name: shoulder_pan_joint
+      - joint_name: shoulder_lift_joint
+        position: 0.03921340703064231
+      - position: 0.5559027257910971
+        joint_name: upperarm_roll_joint
+      - joint_name: elbow_flex_joint
+        position: -0.6300110256001222
+      - joint_name: forearm_roll_joint
+        position: 2.506511578678661
+      - joint_name: wrist_flex_joint
+        position: -2.060341831944643
+      - joint_name: wrist_roll_joint
+        position: 3.033698922054474
+group_name: arm_with_torso
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+planner_id: BKPIECEGood
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+max_acceleration_scaling_factor: 0
