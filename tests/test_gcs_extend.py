@@ -112,10 +112,10 @@ def _cut_graph(m, rng: int = 3):
         pts = sample_uniform(m.regions[k].polytope, 40, gen, box=(g.lower[k], g.upper[k]))
         far = np.argsort(-np.linalg.norm(pts - m.regions[k].ellipsoid.d, axis=1))[:3]
         bad[k] = pts[far]
-    cg, cut, dropped, _, _ = cut_graph(g, dict(enumerate(m.regions)), bad, m.robot.lower,
-                                       m.robot.upper, m.options.iris.margin)
+    cg, cut, _, _, _ = cut_graph(g, dict(enumerate(m.regions)), bad, m.robot.lower,
+                                 m.robot.upper, m.options.iris.margin)
     assert cut and cg.n_edges <= g.n_edges
-    return cg.drop_region(int(busy[3])), set(cut)
+    return cg.drop_region(int(busy[3]))
 
 
 @pytest.mark.parametrize("k_nearest", [12, 2, 0])
@@ -124,7 +124,7 @@ def test_derived_workspace_equals_a_rebuild(tiny_map, k_nearest):
     ``derive``, and the solver the same answers on both."""
     m = tiny_map
     base = GcsWorkspace.build(m.graph, k_nearest)
-    cg, cut = _cut_graph(m)
+    cg = _cut_graph(m)
     assert not np.array_equal(cg.edges, m.graph.edges) or any(
         a is not b for a, b in zip(cg.regions, m.graph.regions, strict=True))
     der = base.derive(cg)

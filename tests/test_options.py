@@ -171,9 +171,7 @@ def test_recompute_cache_is_bounded_and_least_recently_used():
 
 
 def test_query_local_regions_use_the_maps_iris_options(tiny_map):
-    from tango_planner.planning.plan import PlanningWorkspace
-
-    from tango_planner.planning.plan import QUERY_MAX_REFINEMENTS
+    from tango_planner.planning.plan import QUERY_MAX_REFINEMENTS, PlanningWorkspace
 
     ws = PlanningWorkspace(tiny_map)
     iris = tiny_map.options.iris
