@@ -182,3 +182,20 @@ def test_attached_shapes_move_with_their_link(tmp_path):
                                                               Pose([0, 0, 0])),)),))
     with pytest.raises(InputError):
         view.attached_poses(np.zeros(4), bad)
+
+
+def test_a_urdf_without_its_visual_meshes_is_drawn_with_its_collision_meshes(tmp_path):
+    """The shipped Fetch has its collision meshes only (its URDF names .dae visuals that are
+    not there): the page still draws the robot, from the collision geometry."""
+    from tango_planner.bench.mbm_problems import FETCH_ROBOT_FILE
+    from tango_planner.robots.robot_file import load_robot_file
+
+    fetch = load_robot_file(FETCH_ROBOT_FILE)
+    assert not list(FETCH_ROBOT_FILE.parent.glob("meshes/*.dae"))
+    mid = 0.5 * (fetch.lower + fetch.upper)
+    path = write_view(tmp_path / "fetch.html", fetch,
+                      _trajectory(fetch, [mid, mid + 0.2 * (fetch.upper - mid)]))
+    # one object per collision geometry: the base, the torso, every arm link, the fingers
+    drawn = set(re.findall(rb"/tango/robot/\d+_([A-Za-z_]+?)_\d+", _commands(path)))
+    assert {b"base_link", b"torso_lift_link", b"shoulder_pan_link", b"wrist_roll_link",
+            b"gripper_link", b"l_gripper_finger_link"} <= drawn
