@@ -582,3 +582,73 @@ def test_growth_marks_later_seeds_inside_new_regions() -> None:
     res = g.result(obs, IrisOptions(), 0.5)
     assert res.n_seeds == 4 and len(res.regions) == 1 and res.n_dropped == 1
     np.testing.assert_array_equal(res.unsafe_points, np.ones((1, 2)))
+
+
+def test_point_faces_names_the_points_the_region_has_a_face_at() -> None:
+    """point_faces finds, for a region grown from point obstacles, one point per separating
+    plane (the box faces name none), and each named point lies on its plane's margin."""
+    from tango_planner.regions.iris import point_faces
+
+    rng = np.random.default_rng(3)
+    for n in (2, 4, 6):
+        lo, hi = _box(n)
+        pts = rng.uniform(lo, hi, size=(400, n))
+        pts = pts[np.linalg.norm(pts, axis=1) > 0.5]
+        P, _, _ = inflate_region(np.zeros(n), ObstacleData.build(pts, [], lo, hi),
+                                 IrisOptions(n_workers=1))
+        f = point_faces(P, pts, 1e-6)
+        n_planes = P.A.shape[0] - 2 * n
+        assert f.size == n_planes > 0
+        gaps = pts[f] @ P.A[2 * n:].T - 1e-6 - P.b[2 * n:]
+        assert np.all(np.min(np.abs(gaps), axis=1) <= 1e-12)
+        assert point_faces(P, np.empty((0, n)), 1e-6).shape == (0,)
+
+
+def test_faces_bisection_refines_the_points_the_regrown_region_has_faces_at() -> None:
+    """bisection_points = faces: every point takes ⌈steps/2⌉ steps, the points the regrown
+    region has a face at the rest; the points stay verified unsafe and on their segments, fewer
+    oracle calls are spent than bisecting all, and the region handed back is the growth with
+    exactly these points; grown regions are still certified."""
+    from tango_planner.regions.iris import _bisect_faces, point_faces
+
+    calls = [0]
+
+    def oracle(q: np.ndarray) -> np.ndarray:
+        calls[0] += q.shape[0]
+        return q[:, 0] < 0.3  # unsafe: x ≥ 0.3
+
+    rng = np.random.default_rng(0)
+    unsafe = np.column_stack([rng.uniform(0.4, 1.0, 200), rng.uniform(-0.5, 0.5, 200)])
+    lo, hi = _box(2)
+    obs = ObstacleData.build(None, [], lo, hi)
+    opts = IrisOptions(n_workers=1)
+    seed = np.array([-0.5, 0.0])
+    out, grown = _bisect_faces(oracle, seed, unsafe, 8, obs, opts)
+    assert not np.any(oracle(out))
+    t = (out - seed)[:, 0] / (unsafe - seed)[:, 0]  # on the segment seed → point
+    np.testing.assert_allclose(out, seed + t[:, None] * (unsafe - seed), atol=1e-12)
+    seg = (unsafe - seed)[:, 0]
+    assert np.all(out[:, 0] - 0.3 <= seg / 16 + 1e-12)  # 4 coarse steps for all
+    assert grown is not None
+    P, _, _ = inflate_region(seed, obs.with_points(out), opts)
+    np.testing.assert_array_equal(grown[0].A, P.A)
+    np.testing.assert_array_equal(grown[0].b, P.b)
+    f = point_faces(P, out, opts.margin)
+    assert f.size >= 1 and np.all(out[f, 0] - 0.3 <= seg[f] / 256 + 1e-12)  # 8 for faces
+    assert calls[0] < 0.7 * 8 * unsafe.shape[0]  # all: 8 per point
+    same, none = _bisect_faces(oracle, seed, unsafe, 0, obs, opts)
+    np.testing.assert_array_equal(same, unsafe)
+    assert none is None
+
+    safe = BallsUnsafe(np.array([[1.5, 0.0], [-1.5, 1.5]]), np.array([0.8, 0.6]))
+    faces = IrisOptions(n_workers=1, certificate=CertificateOptions(
+        max_refinements=5, refine_samples=1000, bisection_points="faces"))
+    rs = grow_regions(np.array([[-1.0, 0.0], [0.5, 2.0]]), None, [], lo, hi, faces,
+                      safe_set=safe, rng=1)
+    assert len(rs.regions) == 2 and all(r.certificate.certified for r in rs.regions)
+    assert max(r.certificate.n_refinements for r in rs.regions) >= 1  # the faces path ran
+    assert not np.any(safe(rs.unsafe_points))
+    for r in rs.regions:
+        assert r.polytope.contains(r.seed[None, :])[0]
+    with pytest.raises(ConfigError, match="bisection_points"):
+        CertificateOptions(bisection_points="some")

@@ -105,6 +105,11 @@ def test_stored_nested_form_reads_back_equal_and_so_does_the_flat_form():
     # a field missing in a stage reads as that struct's default (the rule for added fields)
     del nested["iris"]["certificate"]["bisection_steps"]
     assert _load_options(nested) == r
+    # bisection_points was added later: a map without it was built with "all"
+    del nested["iris"]["certificate"]["bisection_points"]
+    assert _load_options(nested) == r and r.bisection_points == "all"
+    del flat["bisection_points"]
+    assert _load_options(flat) == r
     nested["prune"]["n_sample"] = 3
     with pytest.raises(MapFormatError, match=r"prune with unknown keys \['n_sample'\]"):
         _load_options(nested)

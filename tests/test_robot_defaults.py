@@ -1,5 +1,5 @@
 """Per-robot defaults: the paper's tables for planar3/panda4/panda7, one documented rule for
-every other robot, which reproduces the Panda tables."""
+every other robot, which reproduces the Panda tables but for panda7's bisection."""
 
 from __future__ import annotations
 
@@ -73,17 +73,27 @@ def _same_but_source(a: RobotDefaults, b: RobotDefaults, *skip: str) -> bool:
     return all(da[k] == db[k] for k in da if k not in ("source", *skip))
 
 
-def test_the_rule_reproduces_the_panda_tables_and_says_what_it_gives_for_planar3():
+def test_the_rule_reproduces_the_panda_tables_and_says_where_it_differs():
     from tango_planner.robots.defaults import derive_defaults
 
     assert _same_but_source(derive_defaults(get_robot("panda4")), PANDA_DEFAULTS)
-    assert _same_but_source(derive_defaults(get_robot("panda7")), PANDA7_DEFAULTS)
+    # the rule's >= 5-joint row is panda7's with the faces bisection (measured on the UR5);
+    # panda7's table keeps the bisection of every unsafe point it was measured with
+    p7 = derive_defaults(get_robot("panda7"))
+    assert _same_but_source(p7, PANDA7_DEFAULTS, "bisection_points")
+    assert p7.bisection_points == "faces" and PANDA7_DEFAULTS.bisection_points == "all"
+    assert robot_defaults("panda7") is PANDA7_DEFAULTS
     planar = derive_defaults(get_robot("planar3"))
     # the one difference, documented: the paper's planar study used γ = 1.0
     assert _same_but_source(planar, PLANAR_DEFAULTS, "gamma_riemannian")
     assert planar.gamma_riemannian == 0.1 and PLANAR_DEFAULTS.gamma_riemannian == 1.0
     ur5 = robot_defaults("ur5")  # no table: the rule
-    assert _same_but_source(ur5, PANDA7_DEFAULTS) and ur5.source.startswith("rule")
+    assert _same_but_source(ur5, PANDA7_DEFAULTS, "bisection_points")
+    assert ur5.bisection_points == "faces" and ur5.source.startswith("rule")
+    assert "faces bisection" in ur5.source
+    assert BuildOptions().resolved("ur5").iris.certificate.bisection_points == "faces"
+    for name in ("planar3", "panda4", "panda7"):  # the tables' maps do not change
+        assert BuildOptions().resolved(name).iris.certificate.bisection_points == "all"
     assert robot_defaults(get_robot("ur5")) is ur5  # computed once
 
 
@@ -161,6 +171,10 @@ def test_errors():
         BuildOptions(refinement_points="all")
     with pytest.raises(ConfigError, match="tau_margin must be"):
         BuildOptions(tau_margin=0.5)
+    with pytest.raises(ConfigError, match="bisection_points must be 'all' or 'faces'"):
+        dataclasses.replace(PLANAR_DEFAULTS, bisection_points="some")
+    with pytest.raises(ConfigError, match="bisection_points must be 'all' or 'faces'"):
+        BuildOptions(bisection_points="some")
 
 
 def test_robot_pickles_as_its_spec_in_a_fresh_interpreter(tmp_path):

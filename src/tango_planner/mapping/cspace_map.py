@@ -53,7 +53,7 @@ _VOLATILE_PATHS = (("workers",), ("iris", "n_workers"))
 #: Options the resolved BuildOptions of a map must have filled in.
 _RESOLVED = ("gamma", "reshape", "tt_max_rank", "tt_drop_joints", "n_good", "n_bad", "n_seeds",
              "n_obstacles", "max_regions", "max_refinements", "refine_samples", "tau_margin",
-             "refinement_points", "max_failed_seeds")
+             "refinement_points", "bisection_points", "max_failed_seeds")
 #: Build summary wording of :attr:`~tango_planner.mapping.report.RegionSummary.stop_reason`.
 _STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed seeds reached",
           "coverage_stall": "coverage stalled", "candidates": "no candidate seed left",
@@ -63,7 +63,8 @@ _STOPS = {"max_regions": "max_regions grown", "max_failed_seeds": "cap on failed
 #: nested by stage; a missing field there reads as the stage struct's default (a field is only
 #: ever added with the default that reproduces the maps written before it).
 ADDED_OPTIONS: dict[str, Any] = {"refinement_points": "own", "world_draws": 0, "tt_world": "off",
-                                 "max_failed_seeds": 0, "obstacle_safe_samples": 0}
+                                 "max_failed_seeds": 0, "obstacle_safe_samples": 0,
+                                 "bisection_points": "all"}
 
 
 @dataclass(frozen=True, eq=False)

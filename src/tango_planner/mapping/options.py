@@ -81,7 +81,7 @@ MAX_CERTIFICATE_SAMPLES = 1_000_000
 #: Flat names with a per-robot default (the keys of ``RobotDefaults.build_fields``).
 ROBOT_FIELDS = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions",
                 "max_refinements", "refine_samples", "reshape", "tt_max_rank", "tt_drop_joints",
-                "tau_margin", "refinement_points")
+                "tau_margin", "refinement_points", "bisection_points")
 #: The ones every robot needs from its defaults or the caller (no robot-independent fallback).
 _CORE = ("gamma", "n_good", "n_bad", "n_seeds", "n_obstacles", "max_regions")
 #: Robot-independent fallback of the others (a URDF robot without defaults gets these): the
@@ -254,6 +254,7 @@ FLAT: dict[str, str] = {
     "max_refinements": "iris.certificate.max_refinements",
     "refine_samples": "iris.certificate.refine_samples",
     "refinement_points": "growth.refinement_points",
+    "bisection_points": "iris.certificate.bisection_points",
     "prune_covered_fraction": "prune.max_covered_fraction",
     "min_edge_radius": "graph.min_edge_radius", "workers": "workers",
 }

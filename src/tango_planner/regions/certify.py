@@ -132,6 +132,14 @@ class CertificateOptions:
         points for the regrowth (IrisZo-style particles; in 7-D the test's few unsafe samples
         cut too little per refinement). They shape the next region only; every test draws
         fresh samples, so the certificate's meaning is unchanged.
+    bisection_points : {"all", "faces"}
+        Which unsafe points get every bisection step before a regrowth: ``all``, or
+        ``faces``: every point takes the first ``⌈bisection_steps/2⌉`` steps, the region is
+        regrown with them, and the points it draws a face at take the rest (regrown again
+        until no unrefined point gives a face, at most 8 rounds; the last regrowth is the next
+        region tested). The others stay within ``2^-⌈steps/2⌉`` of their segment's
+        transition. Both add only verified-unsafe points and shape the next region only: the
+        certificate's meaning is the same.
     """
 
     epsilon: float = field(default=0.01, metadata={
@@ -149,6 +157,9 @@ class CertificateOptions:
     refine_samples: int = field(default=0, metadata={
         "help": "extra uniform samples drawn in a region that failed its test, to find "
                 "unsafe points for the regrowth (≥ 0)"})
+    bisection_points: str = field(default="all", metadata={
+        "help": "unsafe points given every bisection step before a regrowth: all, or faces "
+                "(half the steps for all, the rest for those the regrown region has a face at)"})
 
     def __post_init__(self) -> None:
         if self.refine_samples < 0:
@@ -165,6 +176,9 @@ class CertificateOptions:
                               f"{self.bisection_steps}")
         if self.max_draws < 1:
             raise ConfigError(f"certificate: max_draws must be >= 1, got {self.max_draws}")
+        if self.bisection_points not in ("all", "faces"):
+            raise ConfigError(f"certificate: bisection_points must be 'all' or 'faces', got "
+                              f"{self.bisection_points!r}")
 
     @property
     def test_delta(self) -> float:

@@ -82,6 +82,7 @@ __all__ = [
     "grow_regions",
     "inflate_region",
     "min_norm_point",
+    "point_faces",
     "separating_hyperplanes",
 ]
 
@@ -693,6 +694,72 @@ def _grow_certified(seed: FloatArray, index: int, obstacles: ObstacleData,
     return res, pts
 
 
+#: Regrowths of one refinement's ``faces`` bisection at most (each refines the new face points).
+MAX_FACE_ROUNDS = 8
+
+
+def point_faces(polytope: Polytope, points: FloatArray, margin: float) -> NDArray[np.intp]:
+    """The points a face of ``polytope`` was drawn at: ``a·x − margin = b`` for some row (the
+    plane :func:`separating_hyperplanes` draws at a point obstacle), to round-off.
+
+    Parameters
+    ----------
+    polytope : Polytope
+    points : ndarray of shape (k, n)
+    margin : float
+        The IRIS margin the polytope was grown with.
+
+    Returns
+    -------
+    ndarray of int, shape (f,)
+        Indices into ``points``, ascending.
+    """
+    A, b = np.asarray(polytope.A), np.asarray(polytope.b)
+    gap = points @ A.T - margin - b[None, :]
+    return np.flatnonzero(np.any(np.abs(gap) <= 1e-9 * (1.0 + np.abs(b))[None, :], axis=1))
+
+
+_Grown = tuple[Polytope, Ellipsoid, int, float]
+
+
+def _bisect_faces(safe_set: SafetyOracle, seed: FloatArray, unsafe: FloatArray, steps: int,
+                  obs: ObstacleData, options: IrisOptions) -> tuple[FloatArray, _Grown | None]:
+    """Bisect the unsafe points towards ``seed`` coarsely, and finely only those the regrown
+    region draws a face at (see
+    :attr:`~tango_planner.regions.certify.CertificateOptions.bisection_points`).
+
+    Every point takes ``⌈steps/2⌉`` steps; then the region is regrown with the points added
+    and the points it draws faces at that were not refined yet take the other ``⌊steps/2⌋``
+    steps (on the segment from the seed to their coarse point), up to :data:`MAX_FACE_ROUNDS`
+    times, until no unrefined point gives a face.
+
+    Returns
+    -------
+    points : ndarray of shape (k, n)
+        Each verified unsafe (or an input point).
+    grown : (Polytope, Ellipsoid, int, float) or None
+        The region regrown from ``obs`` with exactly these points and its growth time (s), to be
+        tested next; None when the last round changed the points (or a growth failed).
+    """
+    coarse = (steps + 1) // 2
+    pts = bisect_to_boundary(safe_set, seed, unsafe, coarse)
+    done = np.zeros(pts.shape[0], dtype=bool)
+    for _ in range(MAX_FACE_ROUNDS if steps > coarse and pts.shape[0] else 0):
+        t0 = time.perf_counter()
+        try:
+            P, E, n_it = inflate_region(seed, obs.with_points(pts), options)
+        except (SolverError, InputError):
+            return pts, None  # the caller's own growth meets the same error and drops the seed
+        grown = (P, E, n_it, time.perf_counter() - t0)
+        faces = point_faces(P, pts, options.margin)
+        new = faces[~done[faces]]
+        if new.size == 0:
+            return pts, grown
+        pts[new] = bisect_to_boundary(safe_set, seed, pts[new], steps - coarse)
+        done[new] = True
+    return pts, None
+
+
 def _grow_certified_inner(seed: FloatArray, index: int, obstacles: ObstacleData,
                           options: IrisOptions, safe_set: SafetyOracle | None,
                           seq: np.random.SeedSequence
@@ -707,14 +774,16 @@ def _grow_certified_inner(seed: FloatArray, index: int, obstacles: ObstacleData,
     added = 0
     t_cert = 0.0
     cert: Certificate | None = None
+    grown: _Grown | None = None  # the next region, when the faces bisection grew it already
     for refinement in range(copts.max_refinements + 1):
         t0 = time.perf_counter()
         try:
-            P, E, n_it = inflate_region(seed, obs, options)
+            P, E, n_it, t_grow = grown if grown is not None else (
+                *inflate_region(seed, obs, options), 0.0)
             lo, hi = bounding_box(P.A, P.b)
         except (SolverError, InputError) as exc:
             return DroppedSeed(index, "failed", refinement, message=str(exc)), obs.points[n0:]
-        t_iris = time.perf_counter() - t0
+        t_iris = time.perf_counter() - t0 + t_grow
         if safe_set is None:
             return Region(P, E, seed, index, n_it, lo, hi, None, t_iris, 0.0), obs.points[n0:]
         t0 = time.perf_counter()
@@ -738,7 +807,11 @@ def _grow_certified_inner(seed: FloatArray, index: int, obstacles: ObstacleData,
             if extra.shape[0]:
                 bad = ~np.asarray(safe_set(extra), dtype=bool)
                 unsafe = np.concatenate([unsafe, extra[bad]])
-        if copts.bisection_steps:
+        grown = None
+        if copts.bisection_steps and copts.bisection_points == "faces":
+            unsafe, grown = _bisect_faces(safe_set, seed, unsafe, copts.bisection_steps, obs,
+                                          options)
+        elif copts.bisection_steps:
             unsafe = bisect_to_boundary(safe_set, seed, unsafe, copts.bisection_steps)
         obs = obs.with_points(unsafe)
         added += unsafe.shape[0]

@@ -22,7 +22,8 @@ and its regions share the unsafe points their refinements found with later round
 measurements are in docs/results.md §11).
 
 Any other robot (the built-in ``ur5``, a robot from a URDF or a robot file) gets its defaults
-from **one rule** (:func:`derive_defaults`), which reproduces the Panda rows above exactly:
+from **one rule** (:func:`derive_defaults`), which reproduces the Panda rows above but for
+panda7's bisection:
 
 * **γ** (Riemannian): the power of ten nearest (in log scale) to ``ln 2 / median ξ``, the median
   over :data:`RULE_SAMPLES` uniform joint samples (seed :data:`RULE_SEED`): the decade of γ at
@@ -36,11 +37,16 @@ from **one rule** (:func:`derive_defaults`), which reproduces the Panda rows abo
 * **draw counts, region budget, certificate and TT settings** by dimension: a planar arm (two
   task rows) takes the planar study's counts (§VII-A), a spatial arm of ≤ 4 joints panda4's,
   one of ≥ 5 joints panda7's (rank-128 TT over the joints the density depends on, found by
-  probing; 8 certificate refinements; build threshold 1.2 τ; shared refinement points).
+  probing; 8 certificate refinements; build threshold 1.2 τ; shared refinement points) with
+  the certificate's ``faces`` bisection (half the steps for every unsafe point, the rest for
+  the points the regrown region has a face at: on the UR5 16 % less build CPU at the same
+  coverage, docs/results.md §16).
 
-What the rule gives for each built-in (docs/robots.md has the table): panda4 and panda7 exactly
-their rows; planar3 its row but γ = 0.1 with the Riemannian metric, where the paper's planar
-study used 1.0 (kept: the table wins for a built-in); ur5 panda7's row (γ 0.1, 6 joints).
+What the rule gives for each built-in (docs/robots.md has the table): panda4 exactly its row;
+panda7 its row but the ``faces`` bisection, where its table keeps ``all`` (what its
+measurements were made with); planar3 its row but γ = 0.1 with the Riemannian metric, where
+the paper's planar study used 1.0 (kept: the table wins for a built-in); ur5 panda7's row
+with the ``faces`` bisection (γ 0.1, 6 joints).
 :data:`GENERIC_DEFAULTS` (the Panda's values) stays as a documented starting point.
 """
 
@@ -105,6 +111,9 @@ class RobotDefaults:
     refinement_points : str
         ``own`` or ``shared``: whether the unsafe points a region's certificate refinements
         found also become obstacles of the regions grown in later rounds.
+    bisection_points : str
+        ``all`` or ``faces``: which unsafe points a refinement bisects towards the seed
+        (:class:`~tango_planner.regions.certify.CertificateOptions`).
     """
 
     gamma_riemannian: float
@@ -122,6 +131,7 @@ class RobotDefaults:
     tt_drop_joints: str = "none"
     tau_margin: float = 1.5
     refinement_points: str = "own"
+    bisection_points: str = "all"
 
     def __post_init__(self) -> None:
         if not (self.gamma_riemannian > 0 and self.gamma_yoshikawa > 0):
@@ -135,6 +145,9 @@ class RobotDefaults:
         if not self.tau_margin >= 1.0 or self.refinement_points not in ("own", "shared"):
             raise ConfigError(f"tau_margin must be >= 1 and refinement_points 'own' or "
                               f"'shared', got {self.tau_margin}, {self.refinement_points!r}")
+        if self.bisection_points not in ("all", "faces"):
+            raise ConfigError(f"bisection_points must be 'all' or 'faces', got "
+                              f"{self.bisection_points!r}")
         if min(self.max_refinements, self.refine_samples) < 0:
             raise ConfigError(f"max_refinements and refine_samples must be >= 0, got "
                               f"{self.max_refinements}, {self.refine_samples}")
@@ -167,7 +180,8 @@ class RobotDefaults:
                 "max_regions": self.max_regions, "max_refinements": self.max_refinements,
                 "refine_samples": self.refine_samples, "reshape": self.reshape,
                 "tt_max_rank": self.tt_max_rank, "tt_drop_joints": self.tt_drop_joints,
-                "tau_margin": self.tau_margin, "refinement_points": self.refinement_points}
+                "tau_margin": self.tau_margin, "refinement_points": self.refinement_points,
+                "bisection_points": self.bisection_points}
 
 
 #: Planar arms: the paper's planar 3R study (§VII-A).
@@ -278,7 +292,10 @@ def derive_defaults(robot: Robot) -> RobotDefaults:
     elif robot.dof <= 4:
         base, family = PANDA_DEFAULTS, "spatial arm of <= 4 joints: panda4's settings"
     else:
-        base, family = PANDA7_DEFAULTS, "spatial arm of >= 5 joints: panda7's settings"
+        # the certificate's faces bisection: on the UR5 16 % less build CPU at the same
+        # coverage (docs/results.md §16); panda7's table keeps what was measured there
+        base = replace(PANDA7_DEFAULTS, bisection_points="faces")
+        family = "spatial arm of >= 5 joints: panda7's settings, faces bisection"
     g_r = decade_gamma(xi)
     return replace(base, gamma_riemannian=g_r, gamma_yoshikawa=YOSHIKAWA_GAMMA,
                    source=f"rule (docs/robots.md): γ = decade of ln 2 / median ξ (median ξ "
