@@ -60,6 +60,7 @@ from tango_planner.errors import ConfigError, InputError
 
 if TYPE_CHECKING:
     from tango_planner.robots.kinematics import SerialChainKinematics
+    from tango_planner.robots.spheres import SphereSelfFilter
 
 __all__ = [
     "CAPSULE_FITS",
@@ -418,6 +419,9 @@ class CapsuleFilter:
         pairs = [pair_ids[k] for k in kept]
         #: index in ``geom_model.collisionPairs`` of each filtered pair
         self._p_index = np.array(kept, dtype=np.intp)
+        #: filtered index of each pair of ``geom_model.collisionPairs`` (-1: unfiltered)
+        self._filtered_of = np.full(len(pair_ids), -1, dtype=np.intp)
+        self._filtered_of[self._p_index] = np.arange(len(kept))
         self._n_pairs = len(pairs)
         self._p_first = np.array([pos[a] for a, _ in pairs], dtype=np.intp)
         self._p_second = np.array([pos[b] for _, b in pairs], dtype=np.intp)
@@ -459,6 +463,36 @@ class CapsuleFilter:
             return None
         rows, kk = self._near(q)
         return np.zeros(q.shape[0], dtype=bool), rows, self._p_index[kk]
+
+    def entries_near(self, q: FloatArray, rows: NDArray[np.intp], pairs: NDArray[np.intp]
+                     ) -> NDArray[np.bool_]:
+        """Flags ``(m,)`` of given entries: ``False`` only where the capsules of pair
+        ``pairs[e]`` (index in ``geom_model.collisionPairs``) are certainly apart at
+        configuration ``q[rows[e]]`` (the segment test, without the bounding-sphere cull).
+
+        Parameters
+        ----------
+        q : ndarray of shape (n, dof)
+            One chunk of configurations.
+        rows, pairs : ndarray of int of shape (m,)
+            The entries.
+        """
+        out = np.ones(rows.size, dtype=bool)
+        kk = self._filtered_of[pairs]  # -1: a pair without capsules stays near
+        sel = np.flatnonzero(kk >= 0)
+        if sel.size == 0:
+            return out
+        kk = kk[sel]
+        used, bb = np.unique(rows[sel], return_inverse=True)
+        start, direction = self.capsules.place(q[used])
+        g1, g2 = self._p_first[kk], self._p_second[kk]
+        len2 = self.capsules.len2
+        d2 = _segment_d2_lower(
+            start[g1, :, bb], direction[g1, :, bb], len2[g1],
+            start[g2, :, bb], direction[g2, :, bb], len2[g2],
+        )
+        out[sel] = d2 <= self._p_reach2[kk]
+        return out
 
     def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
         """Rows and filtered-pair indices of the entries whose capsules may touch."""
@@ -697,7 +731,7 @@ class BatchedCollisionCheck:
         if self.filter is None or (n < self.min_filter_batch
                                    and self.n_pairs <= SMALL_BATCH_MAX_PAIRS):
             return self._exact_chunks(q, out)
-        candidates = getattr(self.filter, "pair_candidates", None)
+        candidates = self._pair_source()
         if candidates is not None and self.n_threads == 1 and self.per_pair:
             if self._in_collision_pairs(q, out, candidates):
                 return out
@@ -717,6 +751,12 @@ class BatchedCollisionCheck:
             idx = todo[s : s + self.chunk]
             out[idx] = self._exact(q[idx])
         return out
+
+    def _pair_source(self) -> Callable[[FloatArray], Any] | None:
+        """The function naming each chunk's candidate pairs for the per-pair exact path
+        (``None``: the filter names none)."""
+        got: Callable[[FloatArray], Any] | None = getattr(self.filter, "pair_candidates", None)
+        return got
 
     def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
                             candidates: Callable[[FloatArray], Any]) -> bool:
@@ -816,12 +856,24 @@ class PinocchioCollision(BatchedCollisionCheck):
     min_filter_batch : int
         Batches smaller than this skip the pre-filter (its fixed cost, about 0.7 ms per call,
         exceeds the exact check of a few configurations).
+    sphere_first : bool
+        With one thread, test the pairs' sphere covers before their capsules
+        (:class:`~tango_planner.robots.spheres.SphereSelfFilter`, from the
+        ``spheres_after``-th checked configuration on; same answers, faster). ``False``: the
+        capsules alone.
+    spheres_after : int
+        Configurations checked with the capsules alone before the covers are computed.
 
     Raises
     ------
     ConfigError
         ``n_threads`` or ``chunk`` below 1, negative ``margin``, or a model with ``nq != nv``
         (continuous joints).
+
+    Attributes
+    ----------
+    sphere_filter : SphereSelfFilter or None
+        The sphere-first test in front of :attr:`filter` (``None``: off, or no chain).
     """
 
     filter: CapsuleFilter | None
@@ -836,6 +888,8 @@ class PinocchioCollision(BatchedCollisionCheck):
         chunk: int = DEFAULT_COLLISION_CHUNK,
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+        sphere_first: bool = True,
+        spheres_after: int | None = None,
     ) -> None:
         self._check_batching(n_threads, chunk, margin)
         if model.nq != model.nv:
@@ -851,6 +905,19 @@ class PinocchioCollision(BatchedCollisionCheck):
         )
         self._init_batching(model, geom_model, pairs, pre_filter, n_threads=n_threads,
                             chunk=chunk, min_filter_batch=min_filter_batch)
+        self.sphere_filter: SphereSelfFilter | None = None
+        if sphere_first and pre_filter is not None and pairs:
+            from tango_planner.robots.spheres import GRID_AFTER, SphereSelfFilter
+
+            self.sphere_filter = SphereSelfFilter(
+                self, pre_filter, margin=margin,
+                spheres_after=GRID_AFTER if spheres_after is None else spheres_after)
+
+    def _pair_source(self) -> Callable[[FloatArray], Any] | None:
+        """The sphere test's candidate pairs when it is on, else the capsules'."""
+        if self.sphere_filter is not None:
+            return self.sphere_filter.pair_candidates
+        return super()._pair_source()
 
     @property
     def base_frame(self) -> str | None:

@@ -71,8 +71,10 @@ __all__ = [
     "DistanceGrid",
     "RobotSpheres",
     "SphereCover",
+    "SphereSelfFilter",
     "SphereWorldFilter",
     "cover_geometry",
+    "geometry_covers",
     "movable_spheres",
     "signed_distance",
 ]
@@ -323,6 +325,9 @@ class RobotSpheres:
         The movable collision geometries.
     max_spheres, max_points : int
         See :func:`cover_geometry`.
+    covers : sequence of SphereCover or None, optional
+        The geometries' covers, already computed (:func:`geometry_covers`); otherwise they are
+        computed here with ``max_spheres`` and ``max_points``.
 
     Attributes
     ----------
@@ -337,7 +342,8 @@ class RobotSpheres:
 
     def __init__(self, kinematics: SerialChainKinematics, model: Any,
                  geometry_objects: Sequence[Any], *, max_spheres: int = 6,
-                 max_points: int = 12) -> None:
+                 max_points: int = 12, covers: Sequence[SphereCover | None] | None = None
+                 ) -> None:
         self.kinematics = kinematics
         chain_index = {j.name: i for i, j in enumerate(kinematics.joints)}
         self.ok = True
@@ -347,9 +353,11 @@ class RobotSpheres:
         s_geom: list[int] = []
         p_frame: list[int] = []
         p_local: list[FloatArray] = []
-        for gi, obj in enumerate(geometry_objects):
+        if covers is None:
+            covers = [cover_geometry(obj, max_spheres=max_spheres, max_points=max_points)
+                      for obj in geometry_objects]
+        for gi, (obj, cover) in enumerate(zip(geometry_objects, covers, strict=True)):
             joint = int(obj.parentJoint)
-            cover = cover_geometry(obj, max_spheres=max_spheres, max_points=max_points)
             if cover is None or (joint != 0 and model.names[joint] not in chain_index):
                 self.ok = False
                 continue
@@ -379,6 +387,9 @@ class RobotSpheres:
         self.n_geometries = len(geometry_objects)
         #: rows of each geometry's spheres
         self.spheres_of = [np.flatnonzero(self.geometry == g) for g in range(self.n_geometries)]
+        #: frame of each sphere and of each surface point (0: base, i + 1: chain joint i)
+        self.frame = sf
+        self.points_frame = pf
         self._spheres = _ChainPoints(kinematics, sf, self.local)
         self._points = _ChainPoints(kinematics, pf, self.points_local)
         # reach: |F_i origin| <= sum of |C_j translation| for revolute chains
@@ -401,6 +412,16 @@ class RobotSpheres:
         """Number of inner (surface) points."""
         return len(self.points_local)
 
+    @property
+    def chain_arrays(self) -> tuple[FloatArray, FloatArray, NDArray[np.bool_], NDArray[np.intp]]:
+        """The chain's constants for the compiled kernels: ``C_i`` rotations ``(J, 3, 3)``,
+        translations ``(J, 3)``, revolute flags ``(J,)`` and configuration columns ``(J,)``."""
+        joints = self.kinematics.joints
+        return (np.ascontiguousarray([j.rotation for j in joints], dtype=np.float64),
+                np.ascontiguousarray([j.translation for j in joints], dtype=np.float64),
+                np.array([j.kind == "revolute" for j in joints], dtype=np.bool_),
+                np.array([j.q_index for j in joints], dtype=np.intp))
+
     def place(self, q: FloatArray) -> tuple[FloatArray, FloatArray]:
         """Sphere centres ``(S, 3, n)`` and surface points ``(P, 3, n)`` in the base frame."""
         n = q.shape[0]
@@ -418,18 +439,62 @@ class RobotSpheres:
         return self._points.place(frames, q.shape[0])
 
 
+#: Whether the sphere tests run in the compiled kernels when numba is importable (``False``:
+#: the numpy path; same answers).
+USE_KERNELS = True
+
+
+def sphere_kernels() -> Any:
+    """The compiled kernels (:mod:`tango_planner.robots._sphere_kernels`, numba imported on
+    this first call), or ``None`` when :data:`USE_KERNELS` is off or numba is missing."""
+    if not USE_KERNELS:
+        return None
+    try:
+        from tango_planner.robots import _sphere_kernels
+    except ImportError:
+        return None
+    return _sphere_kernels
+
+
+def _trig(q: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """``q`` ``(n, dof)`` C-contiguous with its cosines and sines (the kernels' inputs)."""
+    qc = np.ascontiguousarray(q, dtype=np.float64)
+    return qc, np.cos(qc), np.sin(qc)
+
+
+def geometry_covers(robot_collision: Any) -> list[SphereCover | None]:
+    """The default :func:`cover_geometry` of every geometry of a collision model's
+    ``geom_model`` (in its order), computed once per model and cached on it (shared by the
+    world's and the self-collision sphere tests: ~0.4 CPU s for panda7)."""
+    cached: list[SphereCover | None] | None = getattr(robot_collision, "_geometry_covers", None)
+    if cached is None:
+        cached = [cover_geometry(g) for g in robot_collision.geom_model.geometryObjects]
+        robot_collision._geometry_covers = cached
+    return cached
+
+
+def _chain_spheres(robot_collision: Any, ids: Sequence[int]) -> RobotSpheres | None:
+    """The :class:`RobotSpheres` of geometries ``ids`` of a collision model (``None`` without
+    a chain, or when one of them has no cover on it)."""
+    kin = robot_collision.kinematics
+    if kin is None:
+        return None
+    objs = robot_collision.geom_model.geometryObjects
+    covers = geometry_covers(robot_collision)
+    spheres = RobotSpheres(kin, robot_collision.model, [objs[i] for i in ids],
+                           covers=[covers[i] for i in ids])
+    return spheres if spheres.ok and spheres.n_spheres else None
+
+
 def movable_spheres(robot_collision: Any) -> RobotSpheres | None:
     """The :class:`RobotSpheres` of a robot's movable geometries, computed once per collision
     model (cached on it); ``None`` without a kinematic chain or when a geometry has no cover."""
     if hasattr(robot_collision, "_movable_spheres"):
         cached: RobotSpheres | None = robot_collision._movable_spheres
         return cached
-    kin = robot_collision.kinematics
-    out: RobotSpheres | None = None
-    if kin is not None:
-        geoms = [g for g in robot_collision.geom_model.geometryObjects if int(g.parentJoint) != 0]
-        spheres = RobotSpheres(kin, robot_collision.model, geoms)
-        out = spheres if spheres.ok and spheres.n_spheres else None
+    ids = [i for i, g in enumerate(robot_collision.geom_model.geometryObjects)
+           if int(g.parentJoint) != 0]
+    out = _chain_spheres(robot_collision, ids)
     robot_collision._movable_spheres = out
     return out
 
@@ -692,6 +757,57 @@ class SphereWorldFilter:
                                       cell=self.cell)
         return self._grid
 
+    def _kernel_args(self) -> tuple[Any, ...] | None:
+        """The compiled world kernel and its arguments after ``q`` (``None``: no kernel)."""
+        if not hasattr(self, "_kargs"):
+            kern = sphere_kernels()
+            self._kargs: tuple[Any, ...] | None = None
+            if kern is not None:
+                sp, grid = self.spheres, self.grid
+                kinds, rots, poss, pars = [], [], [], []
+                for obj in self.scene.objects:
+                    par = np.zeros(6)
+                    if isinstance(obj, Sphere):
+                        kind = kern.KIND_SPHERE
+                        par[0] = obj.radius
+                    elif isinstance(obj, Cylinder):
+                        kind = kern.KIND_CYLINDER
+                        par[:2] = obj.radius, 0.5 * obj.length
+                    else:  # a box (a mesh is never a cell's nearest solid)
+                        kind = kern.KIND_BOX
+                        centre, half = obj.local_box()
+                        par[:3], par[3:] = centre, half
+                    kinds.append(kind)
+                    rots.append(obj.pose.rotation)
+                    poss.append(obj.pose.position)
+                    pars.append(par)
+                no_upper = grid.upper is None or grid.nearest is None
+                f32, i16 = np.zeros(0, dtype=np.float32), np.zeros(0, dtype=np.int16)
+                self._kargs = (
+                    kern.world_classify, *sp.chain_arrays, sp.frame,
+                    np.ascontiguousarray(sp.local), sp.radii + self.margin, sp.geometry,
+                    sp.points_frame, np.ascontiguousarray(sp.points_local).reshape(-1, 3),
+                    grid.lower.ravel(), f32 if no_upper else grid.upper.ravel(),  # type: ignore[union-attr]
+                    i16 if no_upper else grid.nearest.ravel(),  # type: ignore[union-attr]
+                    grid._inv, grid._shift, grid._top, grid._strides, self.margin,
+                    2.0 * grid.half_diag + 2.0 * _GRID_SLACK,
+                    np.array(kinds, dtype=np.intp),
+                    np.ascontiguousarray(np.array(rots, dtype=np.float64).reshape(-1, 3, 3)),
+                    np.ascontiguousarray(np.array(poss, dtype=np.float64).reshape(-1, 3)),
+                    np.array(pars, dtype=np.float64).reshape(-1, 6))
+        return self._kargs
+
+    def _kernel_classify(self, q: FloatArray) -> tuple[NDArray[np.int8], NDArray[np.bool_]
+                                                       ] | None:
+        """Codes ``(n,)`` (0 free, 1 surely colliding, 2 undecided) and per-geometry near
+        flags ``(n, G)`` from the compiled kernel (``None``: no kernel)."""
+        args = self._kernel_args()
+        if args is None:
+            return None
+        near = np.zeros((q.shape[0], self.spheres.n_geometries), dtype=np.bool_)
+        code = args[0](*_trig(q), *args[1:], near)
+        return code, near
+
     def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
         """``(maybe, sure)`` flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``.
 
@@ -704,6 +820,9 @@ class SphereWorldFilter:
             return np.zeros(n, dtype=bool), sure
         if not self.available:
             return np.ones(n, dtype=bool), sure
+        got = self._kernel_classify(q)
+        if got is not None:
+            return got[0] != 0, got[0] == 1
         grid = self.grid
         x = self.spheres.place_spheres(q)
         maybe: NDArray[np.bool_] = np.any(grid.lower_bound(x) <= self._need, axis=0)
@@ -731,6 +850,11 @@ class SphereWorldFilter:
         sure = np.zeros(n, dtype=bool)
         if n == 0 or not self.scene.objects:
             return np.zeros(0, dtype=np.intp), np.zeros((sp.n_geometries, 0), dtype=bool), sure
+        got = self._kernel_classify(q)
+        if got is not None:
+            code, near_k = got
+            idx = np.flatnonzero(code == 2)
+            return idx, np.ascontiguousarray(near_k[idx].T), code == 1
         grid = self.grid
         near_s = grid.lower_bound(sp.place_spheres(q)) <= self._need
         idx = np.flatnonzero(near_s.any(axis=0))
@@ -818,3 +942,183 @@ class SphereFirstFilter:
         n_w = len(self.spheres.scene.objects)
         keep = near[pairs // n_w, rows]
         return sure, idx[rows[keep]], pairs[keep]
+
+
+class SphereSelfFilter:
+    """Sphere-first self-collision: the outer covers of each checked pair, then its capsules.
+
+    For every checked pair ``(a, b)`` of a collision model, pair ``k`` is *apart* at a
+    configuration when every sphere ``(x_i, r_i)`` of ``a``'s cover and ``(x_j, r_j)`` of
+    ``b``'s satisfy ``|x_i - x_j| > r_i + r_j + margin`` (the unions, hence the geometries they
+    contain, are apart). The pairs the spheres leave near go on to the capsule filter's segment
+    test (:meth:`~tango_planner.robots.collision.CapsuleFilter.entries_near`), and the
+    remaining (configuration, pair) entries to coal; a pair in contact is never dropped, so the
+    answer is the exact checker's.
+
+    Parameters
+    ----------
+    robot_collision : PinocchioCollision
+        The self-collision model (its chain, geometry and pairs); its covers are computed on
+        the first sphere test (:func:`geometry_covers`, cached on it).
+    then : CapsuleFilter or None
+        The capsule filter: answers alone until :attr:`spheres_after` configurations have been
+        checked, then tests the entries the spheres leave near.
+    margin : float
+        Clearance in m (≥ 0).
+    spheres_after : int
+        Configurations answered by ``then`` alone before the covers are computed (a short
+        query does not pay ~0.4 CPU s for them); 0: from the first call.
+    """
+
+    def __init__(self, robot_collision: Any, then: Any, *, margin: float,
+                 spheres_after: int = GRID_AFTER) -> None:
+        self._collision = robot_collision
+        self.then = then
+        self.margin = float(margin)
+        self.spheres_after = int(spheres_after)
+        self._seen = 0
+        self._resolved = False
+        self._spheres: RobotSpheres | None = None
+        self._pair_ids = [(int(p.first), int(p.second))
+                          for p in robot_collision.geom_model.collisionPairs]
+        self._ids = list(dict.fromkeys(g for ids in self._pair_ids for g in ids))
+        self.n_pairs = len(self._pair_ids)
+
+    def _cover(self) -> RobotSpheres | None:
+        """The covers of the paired geometries and the sphere-pair tables (once)."""
+        if not self._resolved:
+            self._resolved = True
+            sp = _chain_spheres(self._collision, self._ids)
+            if sp is not None:
+                pos = {g: i for i, g in enumerate(self._ids)}
+                si, sj, kk = [], [], []
+                for k, (a, b) in enumerate(self._pair_ids):
+                    for i in sp.spheres_of[pos[a]].tolist():
+                        for j in sp.spheres_of[pos[b]].tolist():
+                            si.append(i)
+                            sj.append(j)
+                            kk.append(k)
+                #: sphere rows of each sphere pair, and its checked pair (sorted by pair)
+                self.sphere_i = np.array(si, dtype=np.intp)
+                self.sphere_j = np.array(sj, dtype=np.intp)
+                self.sphere_pair = np.array(kk, dtype=np.intp)
+                need = sp.radii[self.sphere_i] + sp.radii[self.sphere_j] + self.margin
+                self._need2 = need * need
+                self._starts = np.flatnonzero(np.r_[True, self.sphere_pair[1:]
+                                                    != self.sphere_pair[:-1]])
+                # every pair has spheres on both sides (covers are non-empty)
+                self._spheres = sp
+                self._kargs = self._kernel_args(sp, pos)
+        return self._spheres
+
+    def _kernel_args(self, sp: RobotSpheres, pos: dict[int, int]) -> tuple[Any, ...] | None:
+        """The compiled self kernel and its arguments after ``q`` (``None``: no kernel): per
+        geometry a ball about the midpoint of its spheres' centres containing them all (a
+        cull before the pair's sphere pairs)."""
+        kern = sphere_kernels()
+        if kern is None:
+            return None
+        n_g = sp.n_geometries
+        b_frame = np.zeros(n_g, dtype=np.intp)
+        b_local = np.zeros((n_g, 3))
+        b_radius = np.zeros(n_g)
+        for g, rows in enumerate(sp.spheres_of):
+            c = sp.local[rows]
+            mid = 0.5 * (c.min(axis=0) + c.max(axis=0))
+            b_frame[g] = sp.frame[rows[0]]  # one geometry: one frame
+            b_local[g] = mid
+            b_radius[g] = float(np.max(np.linalg.norm(c - mid, axis=1) + sp.radii[rows]))
+        pair_a = np.array([pos[a] for a, _ in self._pair_ids], dtype=np.intp)
+        pair_b = np.array([pos[b] for _, b in self._pair_ids], dtype=np.intp)
+        bound = b_radius[pair_a] + b_radius[pair_b] + self.margin
+        start = np.r_[self._starts, self.sphere_pair.size].astype(np.intp)
+        return (kern.self_near, *sp.chain_arrays, sp.frame, np.ascontiguousarray(sp.local),
+                b_frame, b_local, pair_a, pair_b, bound * bound, start,
+                self.sphere_i, self.sphere_j, self._need2)
+
+    def _kernel_near(self, q: FloatArray) -> NDArray[np.bool_] | None:
+        """Near flags ``(n, n_pairs)`` from the compiled kernel (``None``: no kernel)."""
+        args = getattr(self, "_kargs", None)
+        if args is None:
+            return None
+        near = np.empty((q.shape[0], self.n_pairs), dtype=np.bool_)
+        args[0](*_trig(q), *args[1:], near)
+        return near
+
+    @property
+    def available(self) -> bool:
+        """Whether every paired geometry has a cover (computes them on first use)."""
+        return self._cover() is not None
+
+    @property
+    def spheres(self) -> RobotSpheres:
+        """The covers of the paired geometries (in order of first appearance in the pairs).
+
+        Raises
+        ------
+        ConfigError
+            Some geometry has none (see :attr:`available`).
+        """
+        cover = self._cover()
+        if cover is None:
+            raise ConfigError("this robot has no sphere cover (a geometry without one)")
+        return cover
+
+    def _due(self, n: int) -> bool:
+        if not self._resolved and self.then is not None:
+            self._seen += n
+            if self._seen <= self.spheres_after:
+                return False
+        return self.available
+
+    def near_pairs(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n_pairs, n)``: ``False`` only where pair ``k`` is certainly apart at
+        configuration ``q[j]`` by the spheres (``q`` of shape ``(n, dof)``).
+
+        Raises
+        ------
+        ConfigError
+            No cover (see :attr:`available`).
+        """
+        sp = self.spheres
+        near_k = self._kernel_near(q)
+        if near_k is not None:
+            return near_k.T
+        x = sp.place_spheres(q)
+        xi, xj = x[self.sphere_i], x[self.sphere_j]
+        d2 = (xi[:, 0] - xj[:, 0]) ** 2
+        d2 += (xi[:, 1] - xj[:, 1]) ** 2
+        d2 += (xi[:, 2] - xj[:, 2]) ** 2
+        near = d2 <= self._need2[:, None]
+        out: NDArray[np.bool_] = np.logical_or.reduceat(near, self._starts, axis=0)
+        return out
+
+    def pair_candidates(self, q: FloatArray
+                        ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None:
+        """``(sure, rows, pairs)`` of one chunk ``q`` ``(n, dof)``: nothing proven in
+        collision, and the (configuration, pair index in ``geom_model.collisionPairs``) entries
+        that neither the spheres nor the capsules prove apart (``None``: no filter can name
+        pairs for this batch)."""
+        n = q.shape[0]
+        if not self._due(n):
+            got: tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None = (
+                None if self.then is None else self.then.pair_candidates(q))
+            return got
+        near_k = self._kernel_near(q)
+        if near_k is not None:
+            bb, kk = np.nonzero(near_k)
+        else:
+            kk, bb = np.nonzero(self.near_pairs(q))
+        if self.then is not None and kk.size:
+            keep = self.then.entries_near(q, bb, kk)
+            kk, bb = kk[keep], bb[keep]
+        return np.zeros(n, dtype=bool), bb, kk
+
+    def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
+        """Flags ``(n,)``: ``False`` only where every checked pair is certainly apart."""
+        got = self.pair_candidates(q)
+        if got is None:
+            return np.ones(q.shape[0], dtype=bool)
+        out = np.zeros(q.shape[0], dtype=bool)
+        out[got[1]] = True
+        return out
