@@ -236,6 +236,7 @@ def _modules_after(code: str, env_extra: dict[str, str]) -> set[str]:
 #: imports scipy.sparse for the line-graph Dijkstra, which pulls numpy.testing, hence
 #: importlib.metadata and socket, along.
 HEAVY = ("matplotlib", "toppra", "ompl", "dask", "distributed", "meshcat", "yaml", "httpx",
+         "numba", "llvmlite",
          "scipy.optimize", "scipy.spatial", "scipy.special", "scipy.stats", "scipy.interpolate",
          "multiprocessing", "concurrent.futures.process")
 

@@ -290,3 +290,117 @@ def test_the_grid_is_built_once_enough_configurations_were_checked(panda7):
     np.testing.assert_array_equal(world.in_collision(q), exact)  # 4000 seen: grid now
     assert world.sphere_filter.has_grid
     np.testing.assert_array_equal(world.in_collision(q), exact)
+
+
+def _self_near_contact(coll, lo, hi, rng, n=3000, n_pairs=60, iters=16):
+    """Random configurations and self-collision near-contact ones (bisection to ~5e-5 rad)."""
+    q = rng.uniform(lo, hi, size=(n, lo.size))
+    hit = coll.in_collision_exact(q)
+    a = q[~hit][rng.integers(0, int((~hit).sum()), n_pairs)]
+    b = q[hit][rng.integers(0, int(hit.sum()), n_pairs)]
+    for _ in range(iters):
+        m = 0.5 * (a + b)
+        c = coll.in_collision_exact(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    return q, np.vstack([a, b])
+
+
+def _sphere_self(coll, **kw):
+    """A self-collision model with the sphere test from the first call (covers shared)."""
+    from tango_planner.robots.collision import PinocchioCollision
+    from tango_planner.robots.spheres import geometry_covers
+
+    new = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                             spheres_after=0, **kw)
+    new._geometry_covers = geometry_covers(coll)
+    return new
+
+
+@pytest.mark.parametrize("name", ["panda4", "panda7", "ur5"])
+def test_self_spheres_never_hide_a_contact(name):
+    """Every pair coal finds in contact is near by the spheres, and the sphere-first self
+    check equals the exact one, on random and near-contact configurations."""
+    robot = get_robot(name)
+    coll = robot.collision
+    new = _sphere_self(coll)
+    assert new.sphere_filter is not None and new.sphere_filter.available
+    rng = np.random.default_rng(11)
+    q_rand, q_near = _self_near_contact(coll, robot.lower, robot.upper, rng)
+    for q in (q_rand, q_near):
+        exact = coll.in_collision_exact(q)
+        assert exact.any() and (~exact).any()
+        near = new.sphere_filter.near_pairs(q)  # (pairs, n)
+        for j in np.flatnonzero(exact)[:150]:
+            touching = [coll.pairs.index(p) for p in coll.colliding_pairs(q[j])]
+            assert touching and near[touching, j].all(), "the spheres hid a contact"
+        np.testing.assert_array_equal(new.in_collision(q), exact)
+    # and they prove most (configuration, pair) entries apart (panda7 ~2 %, ur5 ~10 %: 29 % of
+    # its uniform configurations collide)
+    assert new.sphere_filter.near_pairs(q_rand).mean() < 0.2
+
+
+def test_kernels_equal_the_numpy_path(panda7, monkeypatch):
+    """The compiled kernels and the numpy path give the same flags (self and world, a scene
+    with solids and one with only a mesh), and the same sphere placements."""
+    import tango_planner.robots.spheres as spheres_mod
+
+    kern = spheres_mod.sphere_kernels()
+    assert kern is not None
+    coll = panda7.collision
+    rng = np.random.default_rng(12)
+    q_rand, q_near = _self_near_contact(coll, panda7.lower, panda7.upper, rng, n_pairs=40)
+    q = np.vstack([q_rand, q_near])
+    fast = _sphere_self(coll)
+    assert fast.sphere_filter.available  # covers and kernel arguments made now
+    monkeypatch.setattr(spheres_mod, "USE_KERNELS", False)
+    slow = _sphere_self(coll)
+    np.testing.assert_array_equal(slow.sphere_filter.near_pairs(q),
+                                  fast.sphere_filter.near_pairs(q))
+    assert slow.sphere_filter._kargs is None and fast.sphere_filter._kargs is not None
+    mesh_only = Scene((Mesh("tetra", pose=Pose([0.3, -0.3, 0.3]), vertices=TETRA_V,
+                            faces=TETRA_F, scale=[0.4, 0.4, 0.4]),))
+    for scene in (_mixed(), mesh_only):
+        monkeypatch.setattr(spheres_mod, "USE_KERNELS", True)
+        wf = SphereWorldFilter(movable_spheres(coll), scene, margin=1e-3)
+        maybe_k, sure_k = wf.classify(q)
+        idx_k, near_k, _ = wf.classify_geometries(q)
+        monkeypatch.setattr(spheres_mod, "USE_KERNELS", False)
+        wn = SphereWorldFilter(movable_spheres(coll), scene, margin=1e-3)
+        maybe_n, sure_n = wn.classify(q)
+        idx_n, near_n, _ = wn.classify_geometries(q)
+        assert wf._kargs is not None and wn._kargs is None
+        assert maybe_n.any() and (~maybe_n).any()
+        np.testing.assert_array_equal(maybe_k, maybe_n)
+        np.testing.assert_array_equal(sure_k, sure_n)
+        np.testing.assert_array_equal(idx_k, idx_n)
+        np.testing.assert_array_equal(near_k, near_n)
+    assert sure_n.sum() == 0  # a mesh is a surface: the spheres never prove a collision
+    sp = movable_spheres(coll)
+    placed = kern.place_spheres(q, np.cos(q), np.sin(q), *sp.chain_arrays, sp.frame,
+                                np.ascontiguousarray(sp.local))
+    np.testing.assert_allclose(placed, sp.place_spheres(q).transpose(2, 0, 1), atol=1e-12)
+
+
+def test_self_sphere_switch_and_threshold(panda7):
+    """``sphere_first=False`` turns the self sphere test off; by default it starts once
+    ``spheres_after`` configurations have been checked; the answers never change."""
+    from tango_planner.robots.collision import PinocchioCollision
+
+    coll = panda7.collision
+    assert coll.sphere_filter is not None  # on by default
+    off = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                             sphere_first=False)
+    assert off.sphere_filter is None
+    late = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                              spheres_after=2500)
+    pool = _sphere_self(coll, n_threads=2)  # the C++ pool path: capsules, every pair
+    q = np.random.default_rng(13).uniform(panda7.lower, panda7.upper, size=(2000, 7))
+    exact = coll.in_collision_exact(q)
+    np.testing.assert_array_equal(off.in_collision(q), exact)
+    np.testing.assert_array_equal(late.in_collision(q), exact)
+    assert not late.sphere_filter._resolved  # covers not computed yet
+    np.testing.assert_array_equal(late.in_collision(q), exact)  # 4000 seen: spheres now
+    assert late.sphere_filter._resolved and late.sphere_filter.available
+    np.testing.assert_array_equal(late.in_collision(q), exact)
+    np.testing.assert_array_equal(pool.in_collision(q), exact)
