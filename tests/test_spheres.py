@@ -341,8 +341,8 @@ def test_self_spheres_never_hide_a_contact(name):
 
 
 def test_kernels_equal_the_numpy_path(panda7, monkeypatch):
-    """The compiled kernels and the numpy path give the same flags (self and world, a scene
-    with solids and one with only a mesh), and the same sphere placements."""
+    """The compiled kernels and the numpy path give the same world flags (a scene with solids
+    and one with only a mesh) and sphere placements; the self kernel is tighter."""
     import tango_planner.robots.spheres as spheres_mod
 
     kern = spheres_mod.sphere_kernels()
@@ -355,8 +355,10 @@ def test_kernels_equal_the_numpy_path(panda7, monkeypatch):
     assert fast.sphere_filter.available  # covers and kernel arguments made now
     monkeypatch.setattr(spheres_mod, "USE_KERNELS", False)
     slow = _sphere_self(coll)
-    np.testing.assert_array_equal(slow.sphere_filter.near_pairs(q),
-                                  fast.sphere_filter.near_pairs(q))
+    # the kernel adds separating planes after the spheres: near only where numpy is near
+    near_slow, near_fast = slow.sphere_filter.near_pairs(q), fast.sphere_filter.near_pairs(q)
+    assert not np.any(near_fast & ~near_slow)
+    assert near_fast.sum() < 0.6 * near_slow.sum()
     assert slow.sphere_filter._kargs is None and fast.sphere_filter._kargs is not None
     mesh_only = Scene((Mesh("tetra", pose=Pose([0.3, -0.3, 0.3]), vertices=TETRA_V,
                             faces=TETRA_F, scale=[0.4, 0.4, 0.4]),))

@@ -93,14 +93,19 @@ def place_spheres(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revo
 def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute: Any,
               q_index: Any, s_frame: Any, s_local: Any, b_frame: Any, b_local: Any, pair_a: Any,
               pair_b: Any, pair_bound2: Any, sp_start: Any, sp_i: Any, sp_j: Any,
-              sp_need2: Any, near: Any) -> Any:  # pragma: no cover - compiled
+              sp_need2: Any, seg_start: Any, seg_dir: Any, v_start: Any, v_local: Any,
+              margin: float, near: Any) -> Any:  # pragma: no cover - compiled
     """Self-collision sphere test of configurations ``q (n, dof)``.
 
     ``near[j, k]`` is set ``False`` only where pair ``k`` is certainly apart at ``q[j]``:
     the bounding balls of its two covers (centres ``b_local`` in frames ``b_frame``, per
     geometry) are apart by more than ``sqrt(pair_bound2[k])``, or every sphere pair
     ``sp_start[k] <= e < sp_start[k + 1]`` (rows ``sp_i[e]``, ``sp_j[e]``) is farther than
-    ``sqrt(sp_need2[e])``. Returns the rows with some near pair, ``(n,)`` bool.
+    ``sqrt(sp_need2[e])``, or (:func:`_separated`) a plane separates the two geometries'
+    vertex sets (``v_local[v_start[g]:v_start[g + 1]]``, empty: no such test) by more than
+    ``margin``, its normal the direction between the closest points of their capsule
+    segments (``seg_start + t seg_dir``). Returns the rows with some near pair, ``(n,)``
+    bool.
     """
     n_j = c_rot.shape[0]
     rot = np.empty((n_j + 1, 3, 3))
@@ -108,6 +113,7 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
     scratch = np.empty((3, 3))
     x = np.empty((s_local.shape[0], 3))
     bc = np.empty((b_local.shape[0], 3))
+    d = np.empty(3)
     placed = np.zeros(s_local.shape[0], dtype=np.bool_)
     out = np.zeros(q.shape[0], dtype=np.bool_)
     for j in range(q.shape[0]):
@@ -136,10 +142,101 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
                     if d2 <= sp_need2[e]:
                         hit = True
                         break
+            if hit and v_start[a + 1] > v_start[a] and v_start[b + 1] > v_start[b]:
+                _segment_direction(rot, org, b_frame[a], b_frame[b], seg_start[a],
+                                   seg_dir[a], seg_start[b], seg_dir[b], d)
+                if _separated(rot, org, b_frame[a], b_frame[b],
+                              v_local[v_start[a]:v_start[a + 1]],
+                              v_local[v_start[b]:v_start[b + 1]], d, margin):
+                    hit = False
             near[j, k] = hit
             if hit:
                 out[j] = True
     return out
+
+
+@nb.njit(cache=True, nogil=True)
+def _clamp01(v: float) -> float:  # pragma: no cover - compiled
+    return 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+
+
+@nb.njit(cache=True, nogil=True)
+def _segment_direction(rot: Any, org: Any, fa: int, fb: int, pa: Any, da: Any, pb: Any,
+                       db: Any, out: Any) -> None:  # pragma: no cover - compiled
+    """``out`` = the vector from segment ``a`` to segment ``b`` between (approximately) their
+    closest points (Ericson's clamped solution; only a direction to try, never a bound)."""
+    p1 = np.empty(3)
+    d1 = np.empty(3)
+    p2 = np.empty(3)
+    d2 = np.empty(3)
+    for r in range(3):
+        p1[r] = org[fa, r] + rot[fa, r, 0] * pa[0] + rot[fa, r, 1] * pa[1] + rot[fa, r, 2] * pa[2]
+        d1[r] = rot[fa, r, 0] * da[0] + rot[fa, r, 1] * da[1] + rot[fa, r, 2] * da[2]
+        p2[r] = org[fb, r] + rot[fb, r, 0] * pb[0] + rot[fb, r, 1] * pb[1] + rot[fb, r, 2] * pb[2]
+        d2[r] = rot[fb, r, 0] * db[0] + rot[fb, r, 1] * db[1] + rot[fb, r, 2] * db[2]
+    a = e = f = c = b = 0.0
+    for r in range(3):
+        w = p1[r] - p2[r]
+        a += d1[r] * d1[r]
+        e += d2[r] * d2[r]
+        f += d2[r] * w
+        c += d1[r] * w
+        b += d1[r] * d2[r]
+    s = 0.0
+    t = 0.0
+    eps = 1e-18
+    if a > eps or e > eps:
+        if a <= eps:
+            t = _clamp01(f / e)
+        elif e <= eps:
+            s = _clamp01(-c / a)
+        else:
+            den = a * e - b * b
+            if den > 0.0:
+                s = _clamp01((b * f - c * e) / den)
+            t = (b * s + f) / e
+            if t < 0.0:
+                t = 0.0
+                s = _clamp01(-c / a)
+            elif t > 1.0:
+                t = 1.0
+                s = _clamp01((b - c) / a)
+    for r in range(3):
+        out[r] = (p2[r] + t * d2[r]) - (p1[r] + s * d1[r])
+
+
+@nb.njit(cache=True, nogil=True)
+def _separated(rot: Any, org: Any, fa: int, fb: int, va: Any, vb: Any, d: Any,
+               margin: float) -> bool:  # pragma: no cover - compiled
+    """Whether the plane of normal ``d`` separates the points ``va`` (frame ``fa``) from
+    ``vb`` (frame ``fb``) by more than ``margin``: ``min_b d·b - max_a d·a > margin |d|``.
+
+    A certificate for any ``d``: the convex hulls of the two sets, hence the geometries they
+    contain, are then more than ``margin`` apart.
+    """
+    norm = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    if not norm > 1e-9:
+        return False
+    # d in each frame: w = R_f^T d; then d·(R p + o) = w·p + d·o
+    wa0 = rot[fa, 0, 0] * d[0] + rot[fa, 1, 0] * d[1] + rot[fa, 2, 0] * d[2]
+    wa1 = rot[fa, 0, 1] * d[0] + rot[fa, 1, 1] * d[1] + rot[fa, 2, 1] * d[2]
+    wa2 = rot[fa, 0, 2] * d[0] + rot[fa, 1, 2] * d[1] + rot[fa, 2, 2] * d[2]
+    wb0 = rot[fb, 0, 0] * d[0] + rot[fb, 1, 0] * d[1] + rot[fb, 2, 0] * d[2]
+    wb1 = rot[fb, 0, 1] * d[0] + rot[fb, 1, 1] * d[1] + rot[fb, 2, 1] * d[2]
+    wb2 = rot[fb, 0, 2] * d[0] + rot[fb, 1, 2] * d[1] + rot[fb, 2, 2] * d[2]
+    hi_a = -np.inf
+    for i in range(va.shape[0]):
+        v = wa0 * va[i, 0] + wa1 * va[i, 1] + wa2 * va[i, 2]
+        if v > hi_a:
+            hi_a = v
+    hi_a += d[0] * org[fa, 0] + d[1] * org[fa, 1] + d[2] * org[fa, 2]
+    lo_b = np.inf
+    for i in range(vb.shape[0]):
+        v = wb0 * vb[i, 0] + wb1 * vb[i, 1] + wb2 * vb[i, 2]
+        if v < lo_b:
+            lo_b = v
+    lo_b += d[0] * org[fb, 0] + d[1] * org[fb, 1] + d[2] * org[fb, 2]
+    return lo_b - hi_a > margin * norm
 
 
 @nb.njit(cache=True, nogil=True)

@@ -439,6 +439,8 @@ class RobotSpheres:
         return self._points.place(frames, q.shape[0])
 
 
+#: Most vertices of a mesh used for the self test's separating planes (larger meshes: none).
+MAX_SUPPORT_POINTS = 512
 #: Whether the sphere tests run in the compiled kernels when numba is importable (``False``:
 #: the numpy path; same answers).
 USE_KERNELS = True
@@ -1032,9 +1034,49 @@ class SphereSelfFilter:
         pair_b = np.array([pos[b] for _, b in self._pair_ids], dtype=np.intp)
         bound = b_radius[pair_a] + b_radius[pair_b] + self.margin
         start = np.r_[self._starts, self.sphere_pair.size].astype(np.intp)
+        seg_start, seg_dir, v_start, v_local = self._support_sets(b_frame)
         return (kern.self_near, *sp.chain_arrays, sp.frame, np.ascontiguousarray(sp.local),
                 b_frame, b_local, pair_a, pair_b, bound * bound, start,
-                self.sphere_i, self.sphere_j, self._need2)
+                self.sphere_i, self.sphere_j, self._need2, seg_start, seg_dir, v_start,
+                v_local, self.margin)
+
+    def _support_sets(self, frame: NDArray[np.intp]
+                      ) -> tuple[FloatArray, FloatArray, NDArray[np.intp], FloatArray]:
+        """Per paired geometry (in the frames ``frame`` of the chain): its bounding capsule's
+        segment (start, direction), and the points whose convex hull contains it (a mesh's
+        vertices when at most :data:`MAX_SUPPORT_POINTS`, a box's corners; none otherwise),
+        stacked with offsets ``v_start`` ``(G + 1,)``."""
+        import coal
+
+        objs = self._collision.geom_model.geometryObjects
+        joints = self._collision.kinematics.joints
+        seg_start = np.zeros((len(self._ids), 3))
+        seg_dir = np.zeros((len(self._ids), 3))
+        points: list[FloatArray] = []
+        for g, gid in enumerate(self._ids):
+            obj = objs[gid]
+            f = int(frame[g])
+            axis = None if f == 0 else joints[f - 1].axis_frame
+            r0 = np.eye(3) if axis is None else np.asarray(axis)
+            cap = bounding_capsule(obj)
+            if cap is not None:
+                seg_start[g] = r0.T @ cap.a
+                seg_dir[g] = r0.T @ (cap.b - cap.a)
+            geo = obj.geometry
+            pts = np.zeros((0, 3))
+            if isinstance(geo, coal.BVHModelBase) and 0 < geo.num_vertices <= MAX_SUPPORT_POINTS:
+                pts = np.asarray(geo.vertices(), dtype=np.float64).reshape(-1, 3)
+            elif isinstance(geo, coal.Box):
+                h = np.asarray(geo.halfSide, dtype=np.float64)
+                pts = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1)
+                                for z in (-1, 1)]) * h
+            if cap is None:
+                pts = np.zeros((0, 3))  # no direction to try
+            rot = np.asarray(obj.placement.rotation, dtype=np.float64)
+            trans = np.asarray(obj.placement.translation, dtype=np.float64)
+            points.append((pts @ rot.T + trans) @ r0)  # rows r0^T (R p + t)
+        v_start = np.r_[0, np.cumsum([len(p) for p in points])].astype(np.intp)
+        return seg_start, seg_dir, v_start, np.ascontiguousarray(np.vstack(points))
 
     def _kernel_near(self, q: FloatArray) -> NDArray[np.bool_] | None:
         """Near flags ``(n, n_pairs)`` from the compiled kernel (``None``: no kernel)."""
