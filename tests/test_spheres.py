@@ -406,3 +406,35 @@ def test_self_sphere_switch_and_threshold(panda7):
     assert late.sphere_filter._resolved and late.sphere_filter.available
     np.testing.assert_array_equal(late.in_collision(q), exact)
     np.testing.assert_array_equal(pool.in_collision(q), exact)
+
+
+@pytest.mark.parametrize("name", ["mixed", "cage", "bookshelf_thin"])
+def test_world_pair_kernel_never_hides_a_contact(panda7, name):
+    """The (geometry, object) pass of the world kernel keeps near every pair coal finds in
+    contact (random and near-contact configurations), and proves undecided rows free."""
+    scene = _mixed() if name == "mixed" else load_scene(MBM / name / "scene0001.yaml")
+    world = panda7.with_scene(scene).world
+    sf = world.sphere_filter
+    n_w = len(scene.objects)
+    rng = np.random.default_rng(14)
+    q_rand = rng.uniform(panda7.lower, panda7.upper, size=(3000, 7))
+    q_near = _near_contact(world, panda7.lower, panda7.upper, rng)
+    for q in (q_rand, q_near):
+        idx, _, pair_near, sure = sf.classify_entries(q)
+        assert pair_near is not None and pair_near.shape == (idx.size, sf.spheres.n_geometries,
+                                                              n_w)
+        exact = world.in_collision_exact(q)
+        assert not np.any(sure & ~exact)
+        todo = np.flatnonzero(exact & ~sure)
+        assert np.isin(todo, idx).all(), "a colliding configuration was declared free"
+        row = {int(j): i for i, j in enumerate(idx)}
+        for j in todo[:100]:
+            hits = world.colliding_pairs(q[j])
+            assert hits
+            for pair in hits:
+                g, w = divmod(world.pairs.index(pair), n_w)
+                assert pair_near[row[int(j)], g, w], "the pair test hid a contact"
+        np.testing.assert_array_equal(world.in_collision(q), exact)
+    # without the collision model (no pair pass) more rows stay undecided
+    plain = SphereWorldFilter(movable_spheres(panda7.collision), scene, margin=1e-3)
+    assert plain.classify(q_rand)[0].sum() > sf.classify(q_rand)[0].sum()

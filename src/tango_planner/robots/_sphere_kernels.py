@@ -334,3 +334,138 @@ def world_classify(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, rev
                     code[j] = 1
                     break
     return code
+
+
+@nb.njit(cache=True, nogil=True)
+def _project(k: int, p: Any, obj_kind: Any, obj_rot: Any, obj_pos: Any, obj_par: Any,
+             out: Any) -> None:  # pragma: no cover - compiled
+    """``out`` = the point of solid object ``k`` nearest to ``p`` (a mesh: of its box)."""
+    loc = np.empty(3)
+    for c in range(3):
+        loc[c] = ((p[0] - obj_pos[k, 0]) * obj_rot[k, 0, c]
+                  + (p[1] - obj_pos[k, 1]) * obj_rot[k, 1, c]
+                  + (p[2] - obj_pos[k, 2]) * obj_rot[k, 2, c])
+    kind = obj_kind[k]
+    if kind == KIND_SPHERE:
+        nrm = math.sqrt(loc[0] ** 2 + loc[1] ** 2 + loc[2] ** 2)
+        if nrm > obj_par[k, 0]:
+            for c in range(3):
+                loc[c] *= obj_par[k, 0] / nrm
+    elif kind == KIND_CYLINDER:
+        rad = math.hypot(loc[0], loc[1])
+        if rad > obj_par[k, 0]:
+            loc[0] *= obj_par[k, 0] / rad
+            loc[1] *= obj_par[k, 0] / rad
+        loc[2] = min(max(loc[2], -obj_par[k, 1]), obj_par[k, 1])
+    else:
+        for c in range(3):
+            loc[c] = min(max(loc[c], obj_par[k, c] - obj_par[k, 3 + c]),
+                         obj_par[k, c] + obj_par[k, 3 + c])
+    for r in range(3):
+        out[r] = (obj_pos[k, r] + obj_rot[k, r, 0] * loc[0] + obj_rot[k, r, 1] * loc[1]
+                  + obj_rot[k, r, 2] * loc[2])
+
+
+@nb.njit(cache=True, nogil=True)
+def _object_min(k: int, d: Any, obj_kind: Any, obj_rot: Any, obj_pos: Any,
+                obj_par: Any) -> float:  # pragma: no cover - compiled
+    """``min d·x`` over solid object ``k`` (a mesh: over its box, a lower bound)."""
+    u = np.empty(3)  # d in the object's frame
+    for c in range(3):
+        u[c] = d[0] * obj_rot[k, 0, c] + d[1] * obj_rot[k, 1, c] + d[2] * obj_rot[k, 2, c]
+    base = d[0] * obj_pos[k, 0] + d[1] * obj_pos[k, 1] + d[2] * obj_pos[k, 2]
+    kind = obj_kind[k]
+    if kind == KIND_SPHERE:
+        return base - obj_par[k, 0] * math.sqrt(u[0] ** 2 + u[1] ** 2 + u[2] ** 2)
+    if kind == KIND_CYLINDER:
+        return (base - obj_par[k, 0] * math.hypot(u[0], u[1])
+                - obj_par[k, 1] * abs(u[2]))
+    out = base
+    for c in range(3):
+        out += u[c] * obj_par[k, c] - obj_par[k, 3 + c] * abs(u[c])
+    return out
+
+
+@nb.njit(cache=True, nogil=True)
+def world_pairs(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute: Any,
+                q_index: Any, b_frame: Any, b_local: Any, b_radius: Any, seg_start: Any,
+                seg_dir: Any, v_start: Any, v_local: Any, margin: float, obj_kind: Any,
+                obj_rot: Any, obj_pos: Any, obj_par: Any, near_geom: Any,
+                pair_near: Any) -> Any:  # pragma: no cover - compiled
+    """(Geometry, object) test of the undecided configurations ``q (m, dof)``.
+
+    For each geometry ``g`` with ``near_geom[j, g]``, ``pair_near[j, g, w]`` is set
+    ``False`` only where geometry ``g`` is certainly apart from object ``w``: the ball
+    containing its spheres (``b_local`` in frame ``b_frame``, ``b_radius``) is farther than
+    ``margin`` from the object (its exact signed distance; a mesh's box: a lower bound), or
+    a plane separates the geometry's vertex set from the object by more than ``margin``
+    (normal: from the capsule segment to the object, by three alternating projections).
+    Returns the rows with some near pair, ``(m,)`` bool.
+    """
+    n_j = c_rot.shape[0]
+    rot = np.empty((n_j + 1, 3, 3))
+    org = np.empty((n_j + 1, 3))
+    scratch = np.empty((3, 3))
+    n_g, n_w = pair_near.shape[1], pair_near.shape[2]
+    centre = np.empty(3)
+    p1 = np.empty(3)
+    d1 = np.empty(3)
+    m = np.empty(3)
+    x = np.empty(3)
+    d = np.empty(3)
+    out = np.zeros(q.shape[0], dtype=np.bool_)
+    for j in range(q.shape[0]):
+        _frames(q[j], cos_q[j], sin_q[j], c_rot, c_trans, revolute, q_index, rot, org,
+                scratch)
+        for g in range(n_g):
+            if not near_geom[j, g]:
+                for w in range(n_w):
+                    pair_near[j, g, w] = False
+                continue
+            f = b_frame[g]
+            for r in range(3):
+                centre[r] = (org[f, r] + rot[f, r, 0] * b_local[g, 0]
+                             + rot[f, r, 1] * b_local[g, 1] + rot[f, r, 2] * b_local[g, 2])
+                p1[r] = (org[f, r] + rot[f, r, 0] * seg_start[g, 0]
+                         + rot[f, r, 1] * seg_start[g, 1] + rot[f, r, 2] * seg_start[g, 2])
+                d1[r] = (rot[f, r, 0] * seg_dir[g, 0] + rot[f, r, 1] * seg_dir[g, 1]
+                         + rot[f, r, 2] * seg_dir[g, 2])
+            len2 = d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]
+            has_points = v_start[g + 1] > v_start[g]
+            for w in range(n_w):
+                hit = _object_sd(w, centre, obj_kind, obj_rot, obj_pos, obj_par) \
+                    <= b_radius[g] + margin
+                if hit and has_points:
+                    for r in range(3):
+                        m[r] = p1[r] + 0.5 * d1[r]
+                    for _ in range(3):
+                        _project(w, m, obj_kind, obj_rot, obj_pos, obj_par, x)
+                        t = 0.0
+                        if len2 > 0.0:
+                            t = ((x[0] - p1[0]) * d1[0] + (x[1] - p1[1]) * d1[1]
+                                 + (x[2] - p1[2]) * d1[2]) / len2
+                            t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+                        for r in range(3):
+                            m[r] = p1[r] + t * d1[r]
+                    _project(w, m, obj_kind, obj_rot, obj_pos, obj_par, x)
+                    for r in range(3):
+                        d[r] = x[r] - m[r]
+                    norm = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+                    if norm > 1e-9:
+                        # the geometry's vertices' largest d·v (frame f) against the object
+                        w0 = rot[f, 0, 0] * d[0] + rot[f, 1, 0] * d[1] + rot[f, 2, 0] * d[2]
+                        w1 = rot[f, 0, 1] * d[0] + rot[f, 1, 1] * d[1] + rot[f, 2, 1] * d[2]
+                        w2 = rot[f, 0, 2] * d[0] + rot[f, 1, 2] * d[1] + rot[f, 2, 2] * d[2]
+                        hi = -np.inf
+                        for i in range(v_start[g], v_start[g + 1]):
+                            v = w0 * v_local[i, 0] + w1 * v_local[i, 1] + w2 * v_local[i, 2]
+                            if v > hi:
+                                hi = v
+                        hi += d[0] * org[f, 0] + d[1] * org[f, 1] + d[2] * org[f, 2]
+                        lo = _object_min(w, d, obj_kind, obj_rot, obj_pos, obj_par)
+                        if lo - hi > margin * norm:
+                            hit = False
+                pair_near[j, g, w] = hit
+                if hit:
+                    out[j] = True
+    return out

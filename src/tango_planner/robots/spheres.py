@@ -441,6 +441,8 @@ class RobotSpheres:
 
 #: Most vertices of a mesh used for the self test's separating planes (larger meshes: none).
 MAX_SUPPORT_POINTS = 512
+#: Most (configuration, geometry, object) flags of one (geometry, object) kernel pass.
+MAX_PAIR_CELLS = 1 << 24
 #: Whether the sphere tests run in the compiled kernels when numba is importable (``False``:
 #: the numpy path; same answers).
 USE_KERNELS = True
@@ -499,6 +501,64 @@ def movable_spheres(robot_collision: Any) -> RobotSpheres | None:
     out = _chain_spheres(robot_collision, ids)
     robot_collision._movable_spheres = out
     return out
+
+
+def support_sets(robot_collision: Any, ids: Sequence[int], frame: NDArray[np.intp]
+                 ) -> tuple[FloatArray, FloatArray, NDArray[np.intp], FloatArray]:
+    """Per geometry ``ids[g]`` of a collision model, hung on chain frame ``frame[g]`` (0: the
+    base, ``i + 1``: chain joint ``i``), in that frame: its bounding capsule's segment (start,
+    direction; zero without a capsule) and points whose convex hull contains the geometry (a
+    mesh's vertices when at most :data:`MAX_SUPPORT_POINTS`, a box's corners; none otherwise,
+    and none without a capsule), stacked with offsets ``v_start`` ``(G + 1,)``. The kernels'
+    separating-plane tests use them."""
+    import coal
+
+    objs = robot_collision.geom_model.geometryObjects
+    joints = robot_collision.kinematics.joints
+    seg_start = np.zeros((len(ids), 3))
+    seg_dir = np.zeros((len(ids), 3))
+    points: list[FloatArray] = []
+    for g, gid in enumerate(ids):
+        obj = objs[gid]
+        f = int(frame[g])
+        axis = None if f == 0 else joints[f - 1].axis_frame
+        r0 = np.eye(3) if axis is None else np.asarray(axis)
+        cap = bounding_capsule(obj)
+        if cap is not None:
+            seg_start[g] = r0.T @ cap.a
+            seg_dir[g] = r0.T @ (cap.b - cap.a)
+        geo = obj.geometry
+        pts = np.zeros((0, 3))
+        if isinstance(geo, coal.BVHModelBase) and 0 < geo.num_vertices <= MAX_SUPPORT_POINTS:
+            pts = np.asarray(geo.vertices(), dtype=np.float64).reshape(-1, 3)
+        elif isinstance(geo, coal.Box):
+            h = np.asarray(geo.halfSide, dtype=np.float64)
+            pts = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
+        if cap is None:
+            pts = np.zeros((0, 3))  # no direction to try
+        rot = np.asarray(obj.placement.rotation, dtype=np.float64)
+        trans = np.asarray(obj.placement.translation, dtype=np.float64)
+        points.append((pts @ rot.T + trans) @ r0)  # rows r0^T (R p + t)
+    v_start = np.r_[0, np.cumsum([len(p) for p in points])].astype(np.intp)
+    return seg_start, seg_dir, v_start, np.ascontiguousarray(np.vstack(points))
+
+
+def geometry_balls(spheres: RobotSpheres) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
+    """Per geometry of ``spheres``: its frame, and a ball (centre in that frame, radius) about
+    the midpoint of its spheres' centres containing them all."""
+    n_g = spheres.n_geometries
+    b_frame = np.zeros(n_g, dtype=np.intp)
+    b_local = np.zeros((n_g, 3))
+    b_radius = np.zeros(n_g)
+    for g, rows in enumerate(spheres.spheres_of):
+        if not rows.size:
+            continue
+        c = spheres.local[rows]
+        mid = 0.5 * (c.min(axis=0) + c.max(axis=0))
+        b_frame[g] = spheres.frame[rows[0]]  # one geometry: one frame
+        b_local[g] = mid
+        b_radius[g] = float(np.max(np.linalg.norm(c - mid, axis=1) + spheres.radii[rows]))
+    return b_frame, b_local, b_radius
 
 
 def signed_distance(obj: SceneObject, points: FloatArray) -> tuple[FloatArray, bool]:
@@ -700,12 +760,17 @@ class SphereWorldFilter:
         Clearance in m (≥ 0) both tests keep from the bounds.
     cell : float
         Grid cell side in m.
+    robot_collision : PinocchioCollision, optional
+        The collision model the covers are of (movable geometries, in order): with the
+        compiled kernels, the undecided configurations get a (geometry, object) test
+        (balls, separating planes) that can prove them free.
 
     The grid is built on the first call (a scene that is never checked costs nothing).
     """
 
     def __init__(self, spheres: RobotSpheres | Callable[[], RobotSpheres | None], scene: Scene,
-                 *, margin: float, cell: float = DEFAULT_CELL) -> None:
+                 *, margin: float, cell: float = DEFAULT_CELL,
+                 robot_collision: Any = None) -> None:
         for obj in scene.objects:
             if not isinstance(obj, (Box, Sphere, Cylinder, Mesh)):
                 raise ConfigError(f"{obj.label}: no signed distance for {type(obj).__name__}")
@@ -716,6 +781,7 @@ class SphereWorldFilter:
         self.margin = float(margin)
         self.cell = float(cell)
         self._grid: DistanceGrid | None = None
+        self._collision = robot_collision
 
     @property
     def available(self) -> bool:
@@ -799,16 +865,47 @@ class SphereWorldFilter:
                     np.array(pars, dtype=np.float64).reshape(-1, 6))
         return self._kargs
 
-    def _kernel_classify(self, q: FloatArray) -> tuple[NDArray[np.int8], NDArray[np.bool_]
-                                                       ] | None:
-        """Codes ``(n,)`` (0 free, 1 surely colliding, 2 undecided) and per-geometry near
-        flags ``(n, G)`` from the compiled kernel (``None``: no kernel)."""
+    def _pair_kernel_args(self) -> tuple[Any, ...]:
+        """The compiled (geometry, object) kernel and its arguments (after the grid's)."""
+        if not hasattr(self, "_pkargs"):
+            kern = sphere_kernels()
+            sp = self.spheres
+            collision = self._collision
+            assert kern is not None and collision is not None
+            b_frame, b_local, b_radius = geometry_balls(sp)
+            ids = [i for i, g in enumerate(collision.geom_model.geometryObjects)
+                   if int(g.parentJoint) != 0]
+            args = self._kernel_args()
+            assert args is not None
+            self._pkargs = (kern.world_pairs, *sp.chain_arrays, b_frame, b_local, b_radius,
+                            *support_sets(collision, ids, b_frame), self.margin, *args[-4:])
+        return self._pkargs
+
+    def _kernel_classify(self, q: FloatArray) -> tuple[NDArray[np.int8], NDArray[np.bool_],
+                                                       NDArray[np.bool_] | None] | None:
+        """From the compiled kernels (``None``: no kernel): codes ``(n,)`` (0 free, 1 surely
+        colliding, 2 undecided), per-geometry near flags ``(n, G)``, and for the undecided
+        rows (in order) the (geometry, object) near flags ``(m, G, W)`` (``None``: not
+        computed, too large or no robot collision model given); an undecided row whose every
+        (geometry, object) pair is proven apart is free (code 0)."""
         args = self._kernel_args()
         if args is None:
             return None
+        qc, cq, sq = _trig(q)
         near = np.zeros((q.shape[0], self.spheres.n_geometries), dtype=np.bool_)
-        code = args[0](*_trig(q), *args[1:], near)
-        return code, near
+        code = args[0](qc, cq, sq, *args[1:], near)
+        if self._collision is None:
+            return code, near, None
+        idx = np.flatnonzero(code == 2)
+        n_w = len(self.scene.objects)
+        if idx.size * near.shape[1] * n_w > MAX_PAIR_CELLS:
+            return code, near, None
+        pargs = self._pair_kernel_args()
+        pair_near = np.empty((idx.size, near.shape[1], n_w), dtype=np.bool_)
+        some = pargs[0](qc[idx], cq[idx], sq[idx], *pargs[1:], np.ascontiguousarray(near[idx]),
+                        pair_near)
+        code[idx[~some]] = 0
+        return code, near, pair_near[some]
 
     def classify(self, q: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
         """``(maybe, sure)`` flags ``(n,)`` for one chunk ``q`` of shape ``(n, dof)``.
@@ -854,9 +951,34 @@ class SphereWorldFilter:
             return np.zeros(0, dtype=np.intp), np.zeros((sp.n_geometries, 0), dtype=bool), sure
         got = self._kernel_classify(q)
         if got is not None:
-            code, near_k = got
+            code, near_k, _ = got
             idx = np.flatnonzero(code == 2)
             return idx, np.ascontiguousarray(near_k[idx].T), code == 1
+        return self._numpy_geometries(q)
+
+    def classify_entries(self, q: FloatArray
+                         ) -> tuple[NDArray[np.intp], NDArray[np.bool_], NDArray[np.bool_] | None,
+                                    NDArray[np.bool_]]:
+        """``(undecided, near, pair_near, sure)``: :meth:`classify_geometries`, and when the
+        compiled kernels run, ``pair_near[j, g, w]`` ``(len(undecided), G, W)``, ``False``
+        only where geometry ``g`` is certainly apart from object ``w`` at configuration
+        ``undecided[j]`` (``None`` otherwise)."""
+        n = q.shape[0]
+        if n and self.scene.objects and self.available:
+            got = self._kernel_classify(q)
+            if got is not None:
+                code, near_k, pair_near = got
+                idx = np.flatnonzero(code == 2)
+                return idx, np.ascontiguousarray(near_k[idx].T), pair_near, code == 1
+        idx, near, sure = self.classify_geometries(q)
+        return idx, near, None, sure
+
+    def _numpy_geometries(self, q: FloatArray
+                          ) -> tuple[NDArray[np.intp], NDArray[np.bool_], NDArray[np.bool_]]:
+        """:meth:`classify_geometries` by numpy."""
+        n = q.shape[0]
+        sp = self.spheres
+        sure = np.zeros(n, dtype=bool)
         grid = self.grid
         near_s = grid.lower_bound(sp.place_spheres(q)) <= self._need
         idx = np.flatnonzero(near_s.any(axis=0))
@@ -933,7 +1055,7 @@ class SphereFirstFilter:
         if not self._spheres_due(q.shape[0]):
             got: tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None = names(q)
             return got
-        idx, near, sure = self.spheres.classify_geometries(q)
+        idx, near, pair_near, sure = self.spheres.classify_entries(q)
         empty = np.zeros(0, dtype=np.intp)
         if idx.size == 0:
             return sure, empty, empty
@@ -942,7 +1064,10 @@ class SphereFirstFilter:
             return None
         _, rows, pairs = got
         n_w = len(self.spheres.scene.objects)
-        keep = near[pairs // n_w, rows]
+        if pair_near is None:
+            keep = near[pairs // n_w, rows]
+        else:
+            keep = pair_near[rows, pairs // n_w, pairs % n_w]
         return sure, idx[rows[keep]], pairs[keep]
 
 
@@ -1020,63 +1145,17 @@ class SphereSelfFilter:
         kern = sphere_kernels()
         if kern is None:
             return None
-        n_g = sp.n_geometries
-        b_frame = np.zeros(n_g, dtype=np.intp)
-        b_local = np.zeros((n_g, 3))
-        b_radius = np.zeros(n_g)
-        for g, rows in enumerate(sp.spheres_of):
-            c = sp.local[rows]
-            mid = 0.5 * (c.min(axis=0) + c.max(axis=0))
-            b_frame[g] = sp.frame[rows[0]]  # one geometry: one frame
-            b_local[g] = mid
-            b_radius[g] = float(np.max(np.linalg.norm(c - mid, axis=1) + sp.radii[rows]))
+        b_frame, b_local, b_radius = geometry_balls(sp)
         pair_a = np.array([pos[a] for a, _ in self._pair_ids], dtype=np.intp)
         pair_b = np.array([pos[b] for _, b in self._pair_ids], dtype=np.intp)
         bound = b_radius[pair_a] + b_radius[pair_b] + self.margin
         start = np.r_[self._starts, self.sphere_pair.size].astype(np.intp)
-        seg_start, seg_dir, v_start, v_local = self._support_sets(b_frame)
+        seg_start, seg_dir, v_start, v_local = support_sets(self._collision, self._ids,
+                                                            b_frame)
         return (kern.self_near, *sp.chain_arrays, sp.frame, np.ascontiguousarray(sp.local),
                 b_frame, b_local, pair_a, pair_b, bound * bound, start,
                 self.sphere_i, self.sphere_j, self._need2, seg_start, seg_dir, v_start,
                 v_local, self.margin)
-
-    def _support_sets(self, frame: NDArray[np.intp]
-                      ) -> tuple[FloatArray, FloatArray, NDArray[np.intp], FloatArray]:
-        """Per paired geometry (in the frames ``frame`` of the chain): its bounding capsule's
-        segment (start, direction), and the points whose convex hull contains it (a mesh's
-        vertices when at most :data:`MAX_SUPPORT_POINTS`, a box's corners; none otherwise),
-        stacked with offsets ``v_start`` ``(G + 1,)``."""
-        import coal
-
-        objs = self._collision.geom_model.geometryObjects
-        joints = self._collision.kinematics.joints
-        seg_start = np.zeros((len(self._ids), 3))
-        seg_dir = np.zeros((len(self._ids), 3))
-        points: list[FloatArray] = []
-        for g, gid in enumerate(self._ids):
-            obj = objs[gid]
-            f = int(frame[g])
-            axis = None if f == 0 else joints[f - 1].axis_frame
-            r0 = np.eye(3) if axis is None else np.asarray(axis)
-            cap = bounding_capsule(obj)
-            if cap is not None:
-                seg_start[g] = r0.T @ cap.a
-                seg_dir[g] = r0.T @ (cap.b - cap.a)
-            geo = obj.geometry
-            pts = np.zeros((0, 3))
-            if isinstance(geo, coal.BVHModelBase) and 0 < geo.num_vertices <= MAX_SUPPORT_POINTS:
-                pts = np.asarray(geo.vertices(), dtype=np.float64).reshape(-1, 3)
-            elif isinstance(geo, coal.Box):
-                h = np.asarray(geo.halfSide, dtype=np.float64)
-                pts = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1)
-                                for z in (-1, 1)]) * h
-            if cap is None:
-                pts = np.zeros((0, 3))  # no direction to try
-            rot = np.asarray(obj.placement.rotation, dtype=np.float64)
-            trans = np.asarray(obj.placement.translation, dtype=np.float64)
-            points.append((pts @ rot.T + trans) @ r0)  # rows r0^T (R p + t)
-        v_start = np.r_[0, np.cumsum([len(p) for p in points])].astype(np.intp)
-        return seg_start, seg_dir, v_start, np.ascontiguousarray(np.vstack(points))
 
     def _kernel_near(self, q: FloatArray) -> NDArray[np.bool_] | None:
         """Near flags ``(n, n_pairs)`` from the compiled kernel (``None``: no kernel)."""

@@ -244,7 +244,8 @@ class WorldCollision(BatchedCollisionCheck):
                 and robot_collision.kinematics is not None):
             # the robot's cover is computed when the grid is due (see SphereFirstFilter)
             self.sphere_filter = SphereWorldFilter(lambda: movable_spheres(robot_collision),
-                                                   scene, margin=margin)
+                                                   scene, margin=margin,
+                                                   robot_collision=robot_collision)
         if len(scene.objects) > WORLD_BLOCK:
             self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
                              margin=margin, min_filter_batch=min_filter_batch)
