@@ -13,22 +13,28 @@ after one warm-up, the robot's collision model on one C++ thread. For each scene
 uniform samples (seed 0) and on near-contact configurations (bisection between free and
 colliding samples to ~1e-5 rad, ``--near`` of them), the configurations per second of
 
-* ``exact``: the coal narrow phase on every pair of every configuration (C++ pool);
-* ``capsules+pool``: the capsule/box pre-filter, then the pool on every pair of what it cannot
-  prove free (the world check as it was before the sphere test);
-* ``spheres``: the default world check: the sphere test, the capsule filter on what it leaves
-  undecided, and coal on the remaining candidate pairs only;
-* ``any (self+world)``: ``robot.in_collision`` (self-collision, then the world on the
-  self-free ones), now and as before (capsule filters + pool for both);
+* ``exact``: the world's coal narrow phase on every pair of every configuration (C++ pool);
+* ``world: capsules+pool``: the capsule/box pre-filter, then the pool on every pair of what it
+  cannot prove free (the world check before any sphere test);
+* ``world: main``: the world check of main at d000738 (the numpy sphere test, the capsule
+  filter on what it leaves undecided, coal on the remaining candidate pairs);
+* ``world: now``: the default world check (the compiled sphere kernels with their
+  (geometry, object) pass, then the same capsule filter and coal);
+* ``self: main``: self-collision as on main (capsules, coal on their candidate pairs);
+* ``self: now``: the default self check (the compiled sphere kernel with its separating
+  planes, then capsules, then coal), from the first call (``spheres_after = 0``);
+* ``any``: self-collision, then the world on the self-free ones (``robot.in_collision``), as on
+  main and now;
 
-with the collisions each one misses and invents against ``exact`` (must be 0), the fraction of
-configurations in collision, and the fraction the spheres decide alone (free or surely in
-collision, no coal).
+with the collisions each one misses and invents against the exact checks (must be 0), the
+fraction of configurations in any collision, and the fractions the world and self sphere
+tests decide without coal.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 from collections.abc import Callable
@@ -83,17 +89,21 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3)
     args = parser.parse_args()
     scenes = [Path(s) for s in args.scenes] or sorted(MBM.glob("*/scene0001.yaml"))
+    print(f"load average at start: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     base = get_robot(args.robot)
     coll = base.collision
     assert isinstance(coll, PinocchioCollision) and coll.n_threads == 1
-    old_self = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics)
-    old_self.per_pair = False
+    assert coll.sphere_filter is not None
+    coll.sphere_filter.spheres_after = 0  # the spheres from the first call (as after 20 000)
+    # main (d000738): capsules, then coal on their candidate pairs
+    main_self = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                                   sphere_first=False)
     rng = np.random.default_rng(0)
     q_rand = rng.uniform(base.lower, base.upper, size=(args.n, base.dof))
-    print("| scene | objects | configs | exact /s | capsules+pool /s | spheres /s | "
-          "any (self+world) now /s | any before /s | in collision | spheres decide | "
-          "missed / invented (capsules, spheres, any) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| scene | objects | configs | exact /s | world: capsules+pool /s | world: main /s "
+          "| world: now /s | self: main /s | self: now /s | any: main /s | any: now /s "
+          "| in collision | no coal (world, self) | missed / invented (world, self, any) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in scenes:
         scene = load_scene(path, base_frame=base.base_frame)
         robot = base.with_scene(scene)
@@ -101,42 +111,56 @@ def main() -> None:
         assert isinstance(world, WorldCollision) and world.sphere_filter is not None
         old = WorldCollision(coll, scene, sphere_first=False)
         old.per_pair = False
+        # main (d000738): the numpy sphere test (no kernels, no (geometry, object) pass)
+        main_world = WorldCollision(coll, scene)
+        assert main_world.sphere_filter is not None
+        main_world.sphere_filter._kargs = None  # numpy path
+        main_world.sphere_filter._collision = None
         assert world.sphere_filter.available  # the robot's cover (once per process)
         t0 = time.process_time()
         grid = world.sphere_filter.grid  # built once per scene (else after GRID_AFTER checks)
         t_grid = time.process_time() - t0
+        main_world.sphere_filter._grid = grid
         q_near = _near_contact(world.in_collision_exact, q_rand[:4000], args.near, rng)
         for label, q in (("uniform", q_rand), ("near contact", q_near)):
             if len(q) == 0:
                 continue
             n = len(q)
 
-            def any_before(q: np.ndarray = q, old: WorldCollision = old) -> np.ndarray:
-                out = old_self.in_collision(q)
+            def any_main(q: np.ndarray = q, w: WorldCollision = main_world) -> np.ndarray:
+                out = main_self.in_collision(q)
                 free = np.flatnonzero(~out)
-                out[free] = old.in_collision(q[free])
+                out[free] = w.in_collision(q[free])
                 return out
 
-            fns = [lambda q=q: world.in_collision_exact(q), lambda q=q: old.in_collision(q),  # noqa: B023
-                   lambda q=q: world.in_collision(q), lambda q=q: robot.in_collision(q),  # noqa: B023
-                   any_before]
-            r_exact, r_old, r_sph, r_any, r_any_old = _cpu_rates(fns, n, args.runs)
+            fns = [lambda q=q: world.in_collision_exact(q),  # noqa: B023
+                   lambda q=q: old.in_collision(q),  # noqa: B023
+                   lambda q=q: main_world.in_collision(q),  # noqa: B023
+                   lambda q=q: world.in_collision(q),  # noqa: B023
+                   lambda q=q: main_self.in_collision(q),
+                   lambda q=q: coll.in_collision(q),
+                   any_main,
+                   lambda q=q: robot.in_collision(q)]  # noqa: B023
+            rates = _cpu_rates(fns, n, args.runs)
             exact = world.in_collision_exact(q)
-            exact_any = coll.in_collision_exact(q) | exact
+            exact_self = coll.in_collision_exact(q)
+            exact_any = exact_self | exact
             maybe, sure = world.sphere_filter.classify(q)
+            self_near = coll.sphere_filter.near_pairs(q).any(axis=0)
 
             def miss(flags: np.ndarray, ref: np.ndarray) -> str:
                 return f"{int(np.sum(ref & ~flags))}/{int(np.sum(flags & ~ref))}"
 
-            print(f"| {path.parent.name} {path.stem[-4:]} | {len(scene)} "
-                  f"| {label} {n} "
-                  f"| {r_exact:,.0f} | {r_old:,.0f} | {r_sph:,.0f} | {r_any:,.0f} "
-                  f"| {r_any_old:,.0f} | {exact.mean():.1%} | {np.mean(~maybe | sure):.1%} "
-                  f"| {miss(old.in_collision(q), exact)}, {miss(world.in_collision(q), exact)}, "
+            print(f"| {path.parent.name} {path.stem[-4:]} | {len(scene)} | {label} {n} | "
+                  + " | ".join(f"{r:,.0f}" for r in rates)
+                  + f" | {exact_any.mean():.1%} | {np.mean(~maybe | sure):.1%}, "
+                  f"{np.mean(~self_near):.1%} | {miss(world.in_collision(q), exact)}, "
+                  f"{miss(coll.in_collision(q), exact_self)}, "
                   f"{miss(robot.in_collision(q), exact_any)} |")
         print(f"|  | grid {'×'.join(str(d) for d in grid.dims)} cells of {grid.cell * 100:.1f} cm, "
-              f"{grid.nbytes / 2**20:.1f} MiB, built in {t_grid:.3f} CPU s |  |  |  |  |  |  |  "
-              "|  |  |")
+              f"{grid.nbytes / 2**20:.1f} MiB, built in {t_grid:.3f} CPU s "
+              + "|  " * 12 + "|")
+    print(f"load average at end: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
 if __name__ == "__main__":
