@@ -327,17 +327,23 @@ def test_self_spheres_never_hide_a_contact(name):
     assert new.sphere_filter is not None and new.sphere_filter.available
     rng = np.random.default_rng(11)
     q_rand, q_near = _self_near_contact(coll, robot.lower, robot.upper, rng)
+    exact_rand = coll.in_collision_exact(q_rand)
     for q in (q_rand, q_near):
         exact = coll.in_collision_exact(q)
         assert exact.any() and (~exact).any()
         near = new.sphere_filter.near_pairs(q)  # (pairs, n)
-        for j in np.flatnonzero(exact)[:150]:
+        sure = new.sphere_filter.pair_candidates(q)[0]
+        assert not np.any(sure & ~exact), "the self test invented a collision"
+        for j in np.flatnonzero(exact & ~sure)[:150]:
             touching = [coll.pairs.index(p) for p in coll.colliding_pairs(q[j])]
             assert touching and near[touching, j].all(), "the spheres hid a contact"
         np.testing.assert_array_equal(new.in_collision(q), exact)
     # and they prove most (configuration, pair) entries apart (panda7 ~2 %, ur5 ~10 %: 29 % of
-    # its uniform configurations collide)
+    # its uniform configurations collide), and the Pandas' collisions mostly without coal (~80 %;
+    # the UR5's meshes are not closed surfaces in one piece: no proof)
     assert new.sphere_filter.near_pairs(q_rand).mean() < 0.2
+    proven = new.sphere_filter.pair_candidates(q_rand)[0].sum()
+    assert proven > 0.6 * exact_rand.sum() if name != "ur5" else proven == 0
 
 
 def test_kernels_equal_the_numpy_path(panda7, monkeypatch):
@@ -438,3 +444,28 @@ def test_world_pair_kernel_never_hides_a_contact(panda7, name):
     # without the collision model (no pair pass) more rows stay undecided
     plain = SphereWorldFilter(movable_spheres(panda7.collision), scene, margin=1e-3)
     assert plain.classify(q_rand)[0].sum() > sf.classify(q_rand)[0].sum()
+
+
+def test_kernel_planes_of_closed_meshes_only():
+    """The face planes of a closed, oriented, one-piece mesh bound points inside its solid;
+    an open, inconsistently wound or two-piece mesh has none."""
+    from tango_planner.robots.spheres import _kernel_planes
+
+    planes = _kernel_planes(TETRA_V, TETRA_F)
+    assert planes is not None and planes.shape == (4, 4)
+    rng = np.random.default_rng(15)
+    w = rng.dirichlet(np.ones(4), size=500)
+    inside = w @ TETRA_V  # convex combinations: in the solid
+    outside = inside + np.array([1.0, 1.0, 1.0])  # beyond the face x + y + z = 1
+    margin = planes[:, :3] @ inside.T - planes[:, 3:]
+    assert np.all(margin <= 1e-12)
+    assert np.all((planes[:, :3] @ outside.T - planes[:, 3:]).max(axis=0) > 0.0)
+    assert np.allclose(np.linalg.norm(planes[:, :3], axis=1), 1.0)
+    assert _kernel_planes(TETRA_V, TETRA_F[:3]) is None  # open
+    flipped = TETRA_F.copy()
+    flipped[0] = flipped[0, ::-1]
+    assert _kernel_planes(TETRA_V, flipped) is None  # inconsistent winding
+    two = np.vstack([TETRA_V, TETRA_V + 5.0])
+    assert _kernel_planes(two, np.vstack([TETRA_F, TETRA_F + 4])) is None  # two pieces
+    inward = _kernel_planes(TETRA_V, TETRA_F[:, ::-1])  # wound inwards: normals still out
+    assert inward is not None and np.allclose(np.sort(inward[:, 3]), np.sort(planes[:, 3]))

@@ -94,7 +94,9 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
               q_index: Any, s_frame: Any, s_local: Any, b_frame: Any, b_local: Any, pair_a: Any,
               pair_b: Any, pair_bound2: Any, sp_start: Any, sp_i: Any, sp_j: Any,
               sp_need2: Any, seg_start: Any, seg_dir: Any, v_start: Any, v_local: Any,
-              margin: float, near: Any) -> Any:  # pragma: no cover - compiled
+              margin: float, b_radius: Any, h_start: Any, h_plane: Any, solid: Any,
+              one_piece: Any, p_start: Any, p_local: Any, near: Any,
+              sure: Any) -> Any:  # pragma: no cover - compiled
     """Self-collision sphere test of configurations ``q (n, dof)``.
 
     ``near[j, k]`` is set ``False`` only where pair ``k`` is certainly apart at ``q[j]``:
@@ -106,6 +108,9 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
     ``margin``, its normal the direction between the closest points of their capsule
     segments (``seg_start + t seg_dir``). Returns the rows with some near pair, ``(n,)``
     bool.
+
+    ``sure[j]`` is set ``True`` only where some near pair is certainly in contact
+    (:func:`_contains`); the rest of that row's ``near`` is then ``False``.
     """
     n_j = c_rot.shape[0]
     rot = np.empty((n_j + 1, 3, 3))
@@ -152,7 +157,76 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
             near[j, k] = hit
             if hit:
                 out[j] = True
+                if (_contains(rot, org, a, b, b_frame, b_local, b_radius, h_start, h_plane,
+                              solid, one_piece, p_start, p_local, v_start, v_local, margin)
+                        or _contains(rot, org, b, a, b_frame, b_local, b_radius, h_start,
+                                     h_plane, solid, one_piece, p_start, p_local, v_start,
+                                     v_local, margin)):
+                    sure[j] = True
+                    for k2 in range(k, pair_a.shape[0]):
+                        near[j, k2] = False
+                    break
     return out
+
+
+@nb.njit(cache=True, nogil=True)
+def _contains(rot: Any, org: Any, a: int, b: int, b_frame: Any, b_local: Any, b_radius: Any,
+              h_start: Any, h_plane: Any, solid: Any, one_piece: Any, p_start: Any,
+              p_local: Any, v_start: Any, v_local: Any,
+              margin: float) -> bool:  # pragma: no cover - compiled
+    """Whether geometries ``a`` and ``b`` are certainly in contact (coal's answer) because
+    of ``b``'s surface points (``p_local[p_start[b]:p_start[b + 1]]``, frame ``b_frame[b]``):
+
+    * one is inside ``a``'s solid by more than ``margin`` (every plane of ``a``,
+      ``n·x < o - margin``: the planes' half-spaces meet inside the solid) and ``a`` is a
+      solid for coal (a box): ``b``'s surface meets it;
+    * or ``b``'s surface is one piece, one of its points is inside ``a`` by more than
+      ``margin`` and another is outside ``a`` by more than ``margin`` (outside the ball
+      containing ``a``'s cover, or beyond a plane bounding ``a``'s vertices): a path on
+      ``b``'s surface between them crosses ``a``'s surface, so triangles of the two meet.
+    """
+    ha0, ha1 = h_start[a], h_start[a + 1]
+    pb0, pb1 = p_start[b], p_start[b + 1]
+    if ha1 == ha0 or pb1 == pb0 or not (solid[a] or one_piece[b]):
+        return False
+    fa, fb = b_frame[a], b_frame[b]
+    found_in = False
+    found_out = bool(solid[a])
+    x = np.empty(3)
+    y = np.empty(3)
+    for i in range(pb0, pb1):
+        for r in range(3):
+            x[r] = (org[fb, r] + rot[fb, r, 0] * p_local[i, 0] + rot[fb, r, 1] * p_local[i, 1]
+                    + rot[fb, r, 2] * p_local[i, 2])
+        for c in range(3):  # into a's frame: R_a^T (x - o_a)
+            y[c] = ((x[0] - org[fa, 0]) * rot[fa, 0, c] + (x[1] - org[fa, 1]) * rot[fa, 1, c]
+                    + (x[2] - org[fa, 2]) * rot[fa, 2, c])
+        inside = True
+        for h in range(ha0, ha1):
+            if (h_plane[h, 0] * y[0] + h_plane[h, 1] * y[1] + h_plane[h, 2] * y[2]
+                    >= h_plane[h, 3] - margin):
+                inside = False
+                break
+        if inside:
+            found_in = True
+        elif not found_out:
+            d0 = y[0] - b_local[a, 0]
+            d1 = y[1] - b_local[a, 1]
+            d2 = y[2] - b_local[a, 2]
+            norm = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+            if norm > b_radius[a] + margin:
+                found_out = True
+            elif norm > 1e-9 and v_start[a + 1] > v_start[a]:
+                hi = -np.inf
+                for v in range(v_start[a], v_start[a + 1]):
+                    t = d0 * v_local[v, 0] + d1 * v_local[v, 1] + d2 * v_local[v, 2]
+                    if t > hi:
+                        hi = t
+                if d0 * y[0] + d1 * y[1] + d2 * y[2] - hi > margin * norm:
+                    found_out = True
+        if found_in and found_out:
+            return True
+    return False
 
 
 @nb.njit(cache=True, nogil=True)

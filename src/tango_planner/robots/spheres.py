@@ -543,6 +543,103 @@ def support_sets(robot_collision: Any, ids: Sequence[int], frame: NDArray[np.int
     return seg_start, seg_dir, v_start, np.ascontiguousarray(np.vstack(points))
 
 
+def _connected(n_vertices: int, tris: NDArray[np.intp]) -> bool:
+    """Whether the triangles form one piece (union-find over shared vertices)."""
+    parent = np.arange(n_vertices)
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = int(parent[i])
+        return i
+
+    for a, b, c in tris.tolist():
+        ra, rb, rc = find(a), find(b), find(c)
+        parent[rb] = ra
+        parent[find(rc)] = ra
+    return len({find(int(v)) for v in np.unique(tris)}) == 1
+
+
+def _kernel_planes(verts: FloatArray, tris: NDArray[np.intp]) -> FloatArray | None:
+    """Outward face planes ``(F, 4)`` (unit normal ``n``, offset ``o``) of a closed, consistently
+    oriented, one-piece triangle mesh, or ``None`` when it is not one (or has a degenerate
+    face).
+
+    Their half-spaces ``n·x <= o`` meet in the mesh's *kernel*, which lies inside the solid
+    the mesh bounds (the nearest surface point ``y`` of an outside point ``x`` has ``x - y``
+    in the cone of the outward normals there, so some face sees ``x`` on its outer side): a
+    point with ``n·x < o - m`` for every face is inside the solid by more than ``m``. The mesh
+    need not be convex (a concave one only has a smaller kernel)."""
+    if len(tris) < 4:
+        return None
+    directed = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
+    _, dcounts = np.unique(directed, axis=0, return_counts=True)
+    _, ucounts = np.unique(np.sort(directed, axis=1), axis=0, return_counts=True)
+    if np.any(dcounts != 1) or np.any(ucounts != 2) or not _connected(len(verts), tris):
+        return None
+    v = verts[tris]
+    normal = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    length = np.linalg.norm(normal, axis=1)
+    if np.any(length < 1e-12):
+        return None
+    volume = float(np.einsum("ij,ij->", v[:, 0], normal)) / 6.0  # > 0: outward winding
+    if abs(volume) < 1e-15:
+        return None
+    normal /= (length * np.sign(volume))[:, None]
+    return np.column_stack([normal, np.einsum("ij,ij->i", normal, v[:, 0])])
+
+
+def containment_sets(robot_collision: Any, ids: Sequence[int], frame: NDArray[np.intp],
+                     covers: Sequence[SphereCover | None]
+                     ) -> tuple[NDArray[np.intp], FloatArray, NDArray[np.bool_],
+                                NDArray[np.bool_], NDArray[np.intp], FloatArray]:
+    """What the self kernel's collision proof needs, per geometry ``ids[g]`` in chain frame
+    ``frame[g]``: face planes ``(n, o)`` whose half-spaces meet inside its solid (a closed
+    oriented mesh: its triangles' planes, :func:`_kernel_planes`; a box: its six faces; none
+    otherwise), whether that solid is coal's (a box: a point strictly inside is a contact)
+    or only bounded by triangles (a mesh), whether its surface is one piece, and points on
+    its surface (its cover's), stacked with offsets ``h_start``, ``p_start``."""
+    import coal
+
+    objs = robot_collision.geom_model.geometryObjects
+    joints = robot_collision.kinematics.joints
+    planes: list[FloatArray] = []
+    points: list[FloatArray] = []
+    solid = np.zeros(len(ids), dtype=np.bool_)
+    one_piece = np.zeros(len(ids), dtype=np.bool_)
+    for g, gid in enumerate(ids):
+        obj = objs[gid]
+        f = int(frame[g])
+        axis = None if f == 0 else joints[f - 1].axis_frame
+        r0 = np.eye(3) if axis is None else np.asarray(axis)
+        rot = np.asarray(obj.placement.rotation, dtype=np.float64)
+        trans = np.asarray(obj.placement.translation, dtype=np.float64)
+        geo = obj.geometry
+        pl: FloatArray | None = None
+        if isinstance(geo, coal.BVHModelBase) and geo.num_tris > 0:
+            verts, tris = _mesh_arrays(geo)
+            pl = _kernel_planes(verts, tris)
+            one_piece[g] = _connected(len(verts), tris)
+        elif isinstance(geo, coal.Box):
+            h = np.asarray(geo.halfSide, dtype=np.float64)
+            eye = np.eye(3)
+            pl = np.vstack([np.column_stack([eye, h]), np.column_stack([-eye, h])])
+            solid[g] = one_piece[g] = True
+        if pl is None:
+            planes.append(np.zeros((0, 4)))
+        else:  # to the chain frame: n' = r0^T R n, o' = o + n·(R^T t)
+            n_f = pl[:, :3] @ rot.T @ r0
+            o_f = pl[:, 3] + pl[:, :3] @ (rot.T @ trans)
+            planes.append(np.column_stack([n_f, o_f]))
+        cover = covers[gid]
+        pts = np.zeros((0, 3)) if cover is None else cover.points
+        points.append(pts @ r0)  # cover points are in the joint frame: rows r0^T p
+    h_start = np.r_[0, np.cumsum([len(p) for p in planes])].astype(np.intp)
+    p_start = np.r_[0, np.cumsum([len(p) for p in points])].astype(np.intp)
+    return (h_start, np.ascontiguousarray(np.vstack(planes)), solid, one_piece, p_start,
+            np.ascontiguousarray(np.vstack(points)))
+
+
 def geometry_balls(spheres: RobotSpheres) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
     """Per geometry of ``spheres``: its frame, and a ball (centre in that frame, radius) about
     the midpoint of its spheres' centres containing them all."""
@@ -1152,19 +1249,30 @@ class SphereSelfFilter:
         start = np.r_[self._starts, self.sphere_pair.size].astype(np.intp)
         seg_start, seg_dir, v_start, v_local = support_sets(self._collision, self._ids,
                                                             b_frame)
+        contain = containment_sets(self._collision, self._ids, b_frame,
+                                   geometry_covers(self._collision))
         return (kern.self_near, *sp.chain_arrays, sp.frame, np.ascontiguousarray(sp.local),
                 b_frame, b_local, pair_a, pair_b, bound * bound, start,
                 self.sphere_i, self.sphere_j, self._need2, seg_start, seg_dir, v_start,
-                v_local, self.margin)
+                v_local, self.margin, b_radius, *contain)
 
     def _kernel_near(self, q: FloatArray) -> NDArray[np.bool_] | None:
         """Near flags ``(n, n_pairs)`` from the compiled kernel (``None``: no kernel)."""
+        got = self._kernel_classify(q)
+        return None if got is None else got[0]
+
+    def _kernel_classify(self, q: FloatArray
+                         ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]] | None:
+        """Near flags ``(n, n_pairs)`` and surely-colliding rows ``(n,)`` from the compiled
+        kernel (``None``: no kernel); a sure row's flags are all ``False``."""
         args = getattr(self, "_kargs", None)
         if args is None:
             return None
         near = np.empty((q.shape[0], self.n_pairs), dtype=np.bool_)
-        args[0](*_trig(q), *args[1:], near)
-        return near
+        sure = np.zeros(q.shape[0], dtype=np.bool_)
+        args[0](*_trig(q), *args[1:], near, sure)
+        return near, sure
+
 
     @property
     def available(self) -> bool:
@@ -1216,24 +1324,27 @@ class SphereSelfFilter:
 
     def pair_candidates(self, q: FloatArray
                         ) -> tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None:
-        """``(sure, rows, pairs)`` of one chunk ``q`` ``(n, dof)``: nothing proven in
-        collision, and the (configuration, pair index in ``geom_model.collisionPairs``) entries
-        that neither the spheres nor the capsules prove apart (``None``: no filter can name
-        pairs for this batch)."""
+        """``(sure, rows, pairs)`` of one chunk ``q`` ``(n, dof)``: the configurations proven
+        in collision (by the compiled kernel's surface points; none on the numpy path), and the
+        (configuration, pair index in ``geom_model.collisionPairs``) entries that neither the
+        spheres, the separating planes nor the capsules prove apart (``None``: no filter can
+        name pairs for this batch)."""
         n = q.shape[0]
         if not self._due(n):
             got: tuple[NDArray[np.bool_], NDArray[np.intp], NDArray[np.intp]] | None = (
                 None if self.then is None else self.then.pair_candidates(q))
             return got
-        near_k = self._kernel_near(q)
-        if near_k is not None:
-            bb, kk = np.nonzero(near_k)
+        got_k = self._kernel_classify(q)
+        if got_k is not None:
+            bb, kk = np.nonzero(got_k[0])
+            sure = got_k[1]
         else:
             kk, bb = np.nonzero(self.near_pairs(q))
+            sure = np.zeros(n, dtype=bool)
         if self.then is not None and kk.size:
             keep = self.then.entries_near(q, bb, kk)
             kk, bb = kk[keep], bb[keep]
-        return np.zeros(n, dtype=bool), bb, kk
+        return sure, bb, kk
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)``: ``False`` only where every checked pair is certainly apart."""
