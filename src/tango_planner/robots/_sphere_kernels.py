@@ -110,7 +110,9 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
     bool.
 
     ``sure[j]`` is set ``True`` only where some near pair is certainly in contact
-    (:func:`_contains`); the rest of that row's ``near`` is then ``False``.
+    (:func:`_contains`); the rest of that row's ``near`` is then ``False``. ``(3,)`` and
+    ``(4, 3)`` scratch arrays are made once per call (an allocation per pair would cost more
+    than the tests).
     """
     n_j = c_rot.shape[0]
     rot = np.empty((n_j + 1, 3, 3))
@@ -119,6 +121,7 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
     x = np.empty((s_local.shape[0], 3))
     bc = np.empty((b_local.shape[0], 3))
     d = np.empty(3)
+    tmp = np.empty((4, 3))
     placed = np.zeros(s_local.shape[0], dtype=np.bool_)
     out = np.zeros(q.shape[0], dtype=np.bool_)
     for j in range(q.shape[0]):
@@ -149,7 +152,7 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
                         break
             if hit and v_start[a + 1] > v_start[a] and v_start[b + 1] > v_start[b]:
                 _segment_direction(rot, org, b_frame[a], b_frame[b], seg_start[a],
-                                   seg_dir[a], seg_start[b], seg_dir[b], d)
+                                   seg_dir[a], seg_start[b], seg_dir[b], d, tmp)
                 if _separated(rot, org, b_frame[a], b_frame[b],
                               v_local[v_start[a]:v_start[a + 1]],
                               v_local[v_start[b]:v_start[b + 1]], d, margin):
@@ -158,10 +161,11 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
             if hit:
                 out[j] = True
                 if (_contains(rot, org, a, b, b_frame, b_local, b_radius, h_start, h_plane,
-                              solid, one_piece, p_start, p_local, v_start, v_local, margin)
+                              solid, one_piece, p_start, p_local, v_start, v_local, margin,
+                              tmp)
                         or _contains(rot, org, b, a, b_frame, b_local, b_radius, h_start,
                                      h_plane, solid, one_piece, p_start, p_local, v_start,
-                                     v_local, margin)):
+                                     v_local, margin, tmp)):
                     sure[j] = True
                     for k2 in range(k, pair_a.shape[0]):
                         near[j, k2] = False
@@ -172,8 +176,8 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
 @nb.njit(cache=True, nogil=True)
 def _contains(rot: Any, org: Any, a: int, b: int, b_frame: Any, b_local: Any, b_radius: Any,
               h_start: Any, h_plane: Any, solid: Any, one_piece: Any, p_start: Any,
-              p_local: Any, v_start: Any, v_local: Any,
-              margin: float) -> bool:  # pragma: no cover - compiled
+              p_local: Any, v_start: Any, v_local: Any, margin: float,
+              tmp: Any) -> bool:  # pragma: no cover - compiled
     """Whether geometries ``a`` and ``b`` are certainly in contact (coal's answer) because
     of ``b``'s surface points (``p_local[p_start[b]:p_start[b + 1]]``, frame ``b_frame[b]``):
 
@@ -192,8 +196,7 @@ def _contains(rot: Any, org: Any, a: int, b: int, b_frame: Any, b_local: Any, b_
     fa, fb = b_frame[a], b_frame[b]
     found_in = False
     found_out = bool(solid[a])
-    x = np.empty(3)
-    y = np.empty(3)
+    x, y = tmp[0], tmp[1]
     for i in range(pb0, pb1):
         for r in range(3):
             x[r] = (org[fb, r] + rot[fb, r, 0] * p_local[i, 0] + rot[fb, r, 1] * p_local[i, 1]
@@ -236,13 +239,11 @@ def _clamp01(v: float) -> float:  # pragma: no cover - compiled
 
 @nb.njit(cache=True, nogil=True)
 def _segment_direction(rot: Any, org: Any, fa: int, fb: int, pa: Any, da: Any, pb: Any,
-                       db: Any, out: Any) -> None:  # pragma: no cover - compiled
+                       db: Any, out: Any, tmp: Any) -> None:  # pragma: no cover - compiled
     """``out`` = the vector from segment ``a`` to segment ``b`` between (approximately) their
-    closest points (Ericson's clamped solution; only a direction to try, never a bound)."""
-    p1 = np.empty(3)
-    d1 = np.empty(3)
-    p2 = np.empty(3)
-    d2 = np.empty(3)
+    closest points (Ericson's clamped solution; only a direction to try, never a bound);
+    ``tmp``: a ``(4, 3)`` scratch."""
+    p1, d1, p2, d2 = tmp[0], tmp[1], tmp[2], tmp[3]
     for r in range(3):
         p1[r] = org[fa, r] + rot[fa, r, 0] * pa[0] + rot[fa, r, 1] * pa[1] + rot[fa, r, 2] * pa[2]
         d1[r] = rot[fa, r, 0] * da[0] + rot[fa, r, 1] * da[1] + rot[fa, r, 2] * da[2]
@@ -328,14 +329,20 @@ def _cell(p: Any, inv: float, shift: Any, top: Any, strides: Any) -> int:  # pra
 
 
 @nb.njit(cache=True, nogil=True)
+def _to_local(k: int, p: Any, obj_rot: Any, obj_pos: Any
+              ) -> tuple[float, float, float]:  # pragma: no cover - compiled
+    """``R_kᵀ (p - t_k)``: point ``p`` in object ``k``'s frame (a tuple: no allocation)."""
+    x, y, z = p[0] - obj_pos[k, 0], p[1] - obj_pos[k, 1], p[2] - obj_pos[k, 2]
+    return (x * obj_rot[k, 0, 0] + y * obj_rot[k, 1, 0] + z * obj_rot[k, 2, 0],
+            x * obj_rot[k, 0, 1] + y * obj_rot[k, 1, 1] + z * obj_rot[k, 2, 1],
+            x * obj_rot[k, 0, 2] + y * obj_rot[k, 1, 2] + z * obj_rot[k, 2, 2])
+
+
+@nb.njit(cache=True, nogil=True)
 def _object_sd(k: int, p: Any, obj_kind: Any, obj_rot: Any, obj_pos: Any,
                obj_par: Any) -> float:  # pragma: no cover - compiled
     """Exact signed distance of point ``p`` to solid object ``k`` (box, sphere, cylinder)."""
-    loc = np.empty(3)
-    for c in range(3):
-        loc[c] = ((p[0] - obj_pos[k, 0]) * obj_rot[k, 0, c]
-                  + (p[1] - obj_pos[k, 1]) * obj_rot[k, 1, c]
-                  + (p[2] - obj_pos[k, 2]) * obj_rot[k, 2, c])
+    loc = _to_local(k, p, obj_rot, obj_pos)
     kind = obj_kind[k]
     if kind == KIND_SPHERE:
         return math.sqrt(loc[0] ** 2 + loc[1] ** 2 + loc[2] ** 2) - obj_par[k, 0]
@@ -414,39 +421,35 @@ def world_classify(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, rev
 def _project(k: int, p: Any, obj_kind: Any, obj_rot: Any, obj_pos: Any, obj_par: Any,
              out: Any) -> None:  # pragma: no cover - compiled
     """``out`` = the point of solid object ``k`` nearest to ``p`` (a mesh: of its box)."""
-    loc = np.empty(3)
-    for c in range(3):
-        loc[c] = ((p[0] - obj_pos[k, 0]) * obj_rot[k, 0, c]
-                  + (p[1] - obj_pos[k, 1]) * obj_rot[k, 1, c]
-                  + (p[2] - obj_pos[k, 2]) * obj_rot[k, 2, c])
+    l0, l1, l2 = _to_local(k, p, obj_rot, obj_pos)
     kind = obj_kind[k]
     if kind == KIND_SPHERE:
-        nrm = math.sqrt(loc[0] ** 2 + loc[1] ** 2 + loc[2] ** 2)
+        nrm = math.sqrt(l0 * l0 + l1 * l1 + l2 * l2)
         if nrm > obj_par[k, 0]:
-            for c in range(3):
-                loc[c] *= obj_par[k, 0] / nrm
+            f = obj_par[k, 0] / nrm
+            l0, l1, l2 = l0 * f, l1 * f, l2 * f
     elif kind == KIND_CYLINDER:
-        rad = math.hypot(loc[0], loc[1])
+        rad = math.hypot(l0, l1)
         if rad > obj_par[k, 0]:
-            loc[0] *= obj_par[k, 0] / rad
-            loc[1] *= obj_par[k, 0] / rad
-        loc[2] = min(max(loc[2], -obj_par[k, 1]), obj_par[k, 1])
+            f = obj_par[k, 0] / rad
+            l0, l1 = l0 * f, l1 * f
+        l2 = min(max(l2, -obj_par[k, 1]), obj_par[k, 1])
     else:
-        for c in range(3):
-            loc[c] = min(max(loc[c], obj_par[k, c] - obj_par[k, 3 + c]),
-                         obj_par[k, c] + obj_par[k, 3 + c])
+        l0 = min(max(l0, obj_par[k, 0] - obj_par[k, 3]), obj_par[k, 0] + obj_par[k, 3])
+        l1 = min(max(l1, obj_par[k, 1] - obj_par[k, 4]), obj_par[k, 1] + obj_par[k, 4])
+        l2 = min(max(l2, obj_par[k, 2] - obj_par[k, 5]), obj_par[k, 2] + obj_par[k, 5])
     for r in range(3):
-        out[r] = (obj_pos[k, r] + obj_rot[k, r, 0] * loc[0] + obj_rot[k, r, 1] * loc[1]
-                  + obj_rot[k, r, 2] * loc[2])
+        out[r] = (obj_pos[k, r] + obj_rot[k, r, 0] * l0 + obj_rot[k, r, 1] * l1
+                  + obj_rot[k, r, 2] * l2)
 
 
 @nb.njit(cache=True, nogil=True)
 def _object_min(k: int, d: Any, obj_kind: Any, obj_rot: Any, obj_pos: Any,
                 obj_par: Any) -> float:  # pragma: no cover - compiled
     """``min d·x`` over solid object ``k`` (a mesh: over its box, a lower bound)."""
-    u = np.empty(3)  # d in the object's frame
-    for c in range(3):
-        u[c] = d[0] * obj_rot[k, 0, c] + d[1] * obj_rot[k, 1, c] + d[2] * obj_rot[k, 2, c]
+    u = (d[0] * obj_rot[k, 0, 0] + d[1] * obj_rot[k, 1, 0] + d[2] * obj_rot[k, 2, 0],
+         d[0] * obj_rot[k, 0, 1] + d[1] * obj_rot[k, 1, 1] + d[2] * obj_rot[k, 2, 1],
+         d[0] * obj_rot[k, 0, 2] + d[1] * obj_rot[k, 1, 2] + d[2] * obj_rot[k, 2, 2])
     base = d[0] * obj_pos[k, 0] + d[1] * obj_pos[k, 1] + d[2] * obj_pos[k, 2]
     kind = obj_kind[k]
     if kind == KIND_SPHERE:
