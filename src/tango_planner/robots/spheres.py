@@ -1,9 +1,10 @@
-"""Sphere-first world collision: a conservative sphere cover of the robot against a distance grid.
+"""Sphere-first collision: conservative sphere covers of the robot against a distance grid of
+the scene (world) and against each other (self).
 
-The first test of :class:`~tango_planner.robots.world.WorldCollision`, before the capsule/box
-pre-filter and the exact coal narrow phase. It decides a configuration in both directions, and
-only where that is certain; the rest goes on to the exact check, so the answer is the exact
-checker's.
+The first test of :class:`~tango_planner.robots.world.WorldCollision` and of the self check
+of :class:`~tango_planner.robots.collision.PinocchioCollision`, before the capsule pre-filters
+and the exact coal narrow phase. It decides a configuration in both directions, and only where
+that is certain; the rest goes on to the exact check, so the answer is the exact checker's.
 
 Robot side (computed once per robot from its collision geometry, cached):
 
@@ -48,6 +49,38 @@ the exact distance catches points inside boards thinner than the cell). Neither 
 storage of the grid (errors ~1e-7 m, covered by an extra 1e-6 m of slack) nor the round-off of
 the batched kinematics (~1e-15 m) comes near the 1 mm margin. Otherwise it is undecided and
 goes to the next stage.
+
+With the compiled kernels (below), an undecided configuration gets a (geometry, object) pass:
+geometry ``g`` is apart from object ``w`` when the ball containing ``g``'s spheres is farther
+than its radius + margin from ``w`` (exact signed distance; a mesh object: its box), or when a
+plane separates ``g``'s vertices (their hull contains ``g``) from ``w`` (support function of the
+box, sphere or cylinder; a mesh: of its box) by more than the margin, its normal found by three
+alternating projections between ``g``'s capsule segment and ``w``. A configuration whose every
+pair is apart is free; the others' near pairs are the candidates for coal.
+
+Self-collision (:class:`SphereSelfFilter`), for each checked pair ``(a, b)`` (SRDF-disabled and
+rigid pairs are not checked), in order:
+
+* **apart** when every sphere of ``a``'s cover is farther than ``r_i + r_j + margin`` from every
+  sphere of ``b``'s (after a cull on the balls containing each cover);
+* (kernels) **apart** when a plane separates the two geometries' vertex sets by more than the
+  margin (normal: between the closest points of their capsule segments; any normal gives a
+  certificate);
+* (kernels) **in contact** when a surface point of ``b`` (its cover's points) lies inside
+  ``a``'s solid by more than the margin: every face plane of ``a`` (a closed, consistently
+  oriented, one-piece mesh, whose face half-spaces meet inside the solid; a box's six faces)
+  has it on its inner side by the margin; ``a`` a box (solid for coal): that is a contact; ``a``
+  a mesh (a surface): another point of ``b``, whose surface is one piece, must lie outside
+  ``a`` (outside the ball containing ``a``'s cover, or beyond a plane bounding ``a``'s
+  vertices), so ``b``'s surface crosses ``a``'s: two triangles meet;
+* otherwise the pair's capsules decide (:meth:`CapsuleFilter.entries_near
+  <tango_planner.robots.collision.CapsuleFilter.entries_near>`), and coal on what is left.
+
+**Compiled kernels** (:mod:`tango_planner.robots._sphere_kernels`, numba, imported lazily when
+a cover is built; :data:`USE_KERNELS`): per configuration, the chain's forward kinematics, the
+sphere placements and the tests above with early exits, nothing of size ``(spheres, n)``
+materialised. Without numba the numpy path runs (spheres and grid only: no separating planes,
+no self contacts, no (geometry, object) pass); same answers, slower.
 """
 
 from __future__ import annotations
@@ -1174,10 +1207,12 @@ class SphereSelfFilter:
     For every checked pair ``(a, b)`` of a collision model, pair ``k`` is *apart* at a
     configuration when every sphere ``(x_i, r_i)`` of ``a``'s cover and ``(x_j, r_j)`` of
     ``b``'s satisfy ``|x_i - x_j| > r_i + r_j + margin`` (the unions, hence the geometries they
-    contain, are apart). The pairs the spheres leave near go on to the capsule filter's segment
-    test (:meth:`~tango_planner.robots.collision.CapsuleFilter.entries_near`), and the
-    remaining (configuration, pair) entries to coal; a pair in contact is never dropped, so the
-    answer is the exact checker's.
+    contain, are apart). With the compiled kernel, separating planes then prove more pairs
+    apart and surface points prove configurations in contact (see the module notes). The pairs
+    left near go on to the capsule filter's segment test
+    (:meth:`~tango_planner.robots.collision.CapsuleFilter.entries_near`), and the remaining
+    (configuration, pair) entries to coal; a pair in contact is never dropped and a contact is
+    never invented, so the answer is the exact checker's.
 
     Parameters
     ----------

@@ -11,10 +11,11 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   configuration: they are not checked (what a MoveIt allowed-collision entry for the base does;
   a table the robot stands on touches its base). The contacts found there at construction are
   recorded in :attr:`WorldCollision.base_contacts`.
-* **Sphere test** (:mod:`tango_planner.robots.spheres`, numpy, batched): a conservative sphere
-  cover of the movable geometries against a distance grid of the scene proves most
-  configurations free or surely in collision (three-way; built once the scene has been checked
-  on ``GRID_AFTER`` configurations).
+* **Sphere test** (:mod:`tango_planner.robots.spheres`, compiled kernels, numpy without numba):
+  a conservative sphere cover of the movable geometries against a distance grid of the scene
+  proves most configurations free or surely in collision (three-way; built once the scene has
+  been checked on ``GRID_AFTER`` configurations); on the undecided ones a (geometry, object)
+  pass (balls, separating planes) proves more free and names the pairs left.
 * **Conservative pre-filter** (numpy, batched), on what the spheres leave undecided: each
   movable robot geometry is enclosed in the same capsule as for self-collision
   (:func:`~tango_planner.robots.collision.bounding_capsule`), each scene object in its oriented
@@ -22,7 +23,8 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   radius ``r`` can touch the box only if its segment meets the box inflated by ``r + margin``
   on every side (this inflated box contains every point within ``r`` of the box), tested by the
   slab method in the object's frame, after a cull on bounding spheres. It names the (geometry,
-  object) pairs that may touch; the others certainly do not.
+  object) pairs that may touch; the others certainly do not (the candidates are those both it
+  and the sphere test's pair pass leave near).
 * **Exact check** of the candidate pairs only (one thread): coal's narrow phase on the robot
   geometry's pinocchio placement and the object's shape, with pinocchio's collision request,
   stopping at the first contact. With more threads, or in :meth:`in_collision_exact`,
