@@ -93,7 +93,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import ConfigError
-from tango_planner.robots.collision import _fit_capsule, _rotate_row, bounding_capsule
+from tango_planner.robots.capsules import _fit_capsule, _rotate_row, bounding_capsule
 from tango_planner.scenes.scene import Box, Cylinder, Mesh, Scene, SceneObject, Sphere
 
 if TYPE_CHECKING:
