@@ -1189,15 +1189,15 @@ class SphereFirstFilter:
         empty = np.zeros(0, dtype=np.intp)
         if idx.size == 0:
             return sure, empty, empty
+        n_w = len(self.spheres.scene.objects)
+        if pair_near is not None:  # the kernels' pairs (the capsules prune nothing after them)
+            jj, gg, ww = np.nonzero(pair_near)
+            return sure, idx[jj], gg * n_w + ww
         got = names(q[idx])
         if got is None:
             return None
         _, rows, pairs = got
-        n_w = len(self.spheres.scene.objects)
-        if pair_near is None:
-            keep = near[pairs // n_w, rows]
-        else:
-            keep = pair_near[rows, pairs // n_w, pairs % n_w]
+        keep = near[pairs // n_w, rows]
         return sure, idx[rows[keep]], pairs[keep]
 
 
@@ -1370,16 +1370,14 @@ class SphereSelfFilter:
                 None if self.then is None else self.then.pair_candidates(q))
             return got
         got_k = self._kernel_classify(q)
-        if got_k is not None:
+        if got_k is not None:  # the capsules prune nothing after the separating planes
             bb, kk = np.nonzero(got_k[0])
-            sure = got_k[1]
-        else:
-            kk, bb = np.nonzero(self.near_pairs(q))
-            sure = np.zeros(n, dtype=bool)
+            return got_k[1], bb, kk
+        kk, bb = np.nonzero(self.near_pairs(q))
         if self.then is not None and kk.size:
             keep = self.then.entries_near(q, bb, kk)
             kk, bb = kk[keep], bb[keep]
-        return sure, bb, kk
+        return np.zeros(n, dtype=bool), bb, kk
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
         """Flags ``(n,)``: ``False`` only where every checked pair is certainly apart."""
