@@ -17,9 +17,9 @@ Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
 0. **Sphere-first test** (one thread, once ``spheres_after`` configurations have been checked;
    :class:`~tango_planner.robots.spheres.SphereSelfFilter`): per pair, the links' sphere covers,
    separating planes and surface points (compiled kernel) prove most (configuration, pair)
-   entries apart and most colliding configurations in contact; the capsules of step 1 then test
-   only the entries left, and coal (step 2) only theirs (panda7, uniform samples: 2 % of
-   configurations reach coal, 3.9 % collide).
+   entries apart and most colliding configurations in contact; coal (step 2) checks only the
+   entries left (panda7, uniform samples: 2 % of configurations reach coal, 3.9 % collide).
+   Without numba the numpy sphere test runs, then the capsules of step 1 on what it leaves.
 1. **Conservative capsule pre-filter** (numpy, batched; optional). Every collision geometry is
    enclosed in a capsule fitted once to its vertices (box corners, mesh vertices; a capsule is
    convex, so it contains the hull of the points it contains), inflated by ``margin``. The

@@ -56,7 +56,8 @@ than its radius + margin from ``w`` (exact signed distance; a mesh object: its b
 plane separates ``g``'s vertices (their hull contains ``g``) from ``w`` (support function of the
 box, sphere or cylinder; a mesh: of its box) by more than the margin, its normal found by three
 alternating projections between ``g``'s capsule segment and ``w``. A configuration whose every
-pair is apart is free; the others' near pairs are the candidates for coal.
+pair is apart is free; the others' near pairs are the candidates for coal (the capsule/box
+filter is then skipped: it pruned none of them in the MotionBenchMaker scenes).
 
 Self-collision (:class:`SphereSelfFilter`), for each checked pair ``(a, b)`` (SRDF-disabled and
 rigid pairs are not checked), in order:
@@ -73,8 +74,10 @@ rigid pairs are not checked), in order:
   a mesh (a surface): another point of ``b``, whose surface is one piece, must lie outside
   ``a`` (outside the ball containing ``a``'s cover, or beyond a plane bounding ``a``'s
   vertices), so ``b``'s surface crosses ``a``'s: two triangles meet;
-* otherwise the pair's capsules decide (:meth:`CapsuleFilter.entries_near
-  <tango_planner.robots.collision.CapsuleFilter.entries_near>`), and coal on what is left.
+* otherwise coal decides (on the numpy path, after the pair's capsules,
+  :meth:`CapsuleFilter.entries_near
+  <tango_planner.robots.collision.CapsuleFilter.entries_near>`; after the kernels' planes the
+  capsules pruned no entry on panda7, so they are skipped).
 
 **Compiled kernels** (:mod:`tango_planner.robots._sphere_kernels`, numba, imported lazily when
 a cover is built; :data:`USE_KERNELS`): per configuration, the chain's forward kinematics, the
@@ -1208,11 +1211,11 @@ class SphereSelfFilter:
     configuration when every sphere ``(x_i, r_i)`` of ``a``'s cover and ``(x_j, r_j)`` of
     ``b``'s satisfy ``|x_i - x_j| > r_i + r_j + margin`` (the unions, hence the geometries they
     contain, are apart). With the compiled kernel, separating planes then prove more pairs
-    apart and surface points prove configurations in contact (see the module notes). The pairs
-    left near go on to the capsule filter's segment test
-    (:meth:`~tango_planner.robots.collision.CapsuleFilter.entries_near`), and the remaining
-    (configuration, pair) entries to coal; a pair in contact is never dropped and a contact is
-    never invented, so the answer is the exact checker's.
+    apart and surface points prove configurations in contact (see the module notes). The
+    (configuration, pair) entries left near go to coal (on the numpy path after the capsule
+    filter's segment test, :meth:`~tango_planner.robots.collision.CapsuleFilter.entries_near`);
+    a pair in contact is never dropped and a contact is never invented, so the answer is the
+    exact checker's.
 
     Parameters
     ----------

@@ -23,8 +23,8 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   radius ``r`` can touch the box only if its segment meets the box inflated by ``r + margin``
   on every side (this inflated box contains every point within ``r`` of the box), tested by the
   slab method in the object's frame, after a cull on bounding spheres. It names the (geometry,
-  object) pairs that may touch; the others certainly do not (the candidates are those both it
-  and the sphere test's pair pass leave near).
+  object) pairs that may touch; the others certainly do not. Skipped after the compiled
+  sphere test, whose pair pass names the candidates (the capsules pruned none of them).
 * **Exact check** of the candidate pairs only (one thread): coal's narrow phase on the robot
   geometry's pinocchio placement and the object's shape, with pinocchio's collision request,
   stopping at the first contact. With more threads, or in :meth:`in_collision_exact`,
