@@ -5,7 +5,8 @@ Usage::
     PYTHONPATH=src python tools/measure_world_collision.py [--robot panda7] [--n 20000]
         [--near 400] [--runs 3] [SCENE_YAML ...]
 
-(default scenes: problem 0001 of every scenario in data/mbm/panda of the repository.)
+(default scenes: problem 0001 of every scenario in data/mbm/panda of the repository; then a
+table of self-collision alone, on uniform and on self-near-contact configurations.)
 
 Process CPU time (``time.process_time``: all threads of the process, so the figures hold on a
 shared, loaded machine and count what a core spends), medians of ``--runs`` interleaved runs
@@ -80,6 +81,32 @@ def _near_contact(check: Callable[[np.ndarray], np.ndarray], q: np.ndarray, n: i
     return np.vstack([a, b])
 
 
+def _self_rows(coll: PinocchioCollision, main_self: PinocchioCollision, q_rand: np.ndarray,
+               args: argparse.Namespace, rng: np.random.Generator) -> None:
+    """Self-collision alone (no scene) on uniform and self-near-contact configurations: the
+    exact pool, main's capsules + coal on their pairs, and the sphere-first check now."""
+    print("| self-collision | configs | exact /s | main /s | now /s | in collision "
+          "| no coal | missed / invented (main, now) |")
+    print("|---|---|---|---|---|---|---|---|")
+    q_near = _near_contact(coll.in_collision_exact, q_rand[:4000], args.near, rng)
+    for label, q in (("uniform", q_rand), ("near self-contact", q_near)):
+        rates = _cpu_rates([lambda q=q: coll.in_collision_exact(q),
+                            lambda q=q: main_self.in_collision(q),
+                            lambda q=q: coll.in_collision(q)], len(q), args.runs)
+        exact = coll.in_collision_exact(q)
+        assert coll.sphere_filter is not None
+        sure, rows, _ = coll.sphere_filter.pair_candidates(q)
+        coal = np.zeros(len(q), dtype=bool)
+        coal[rows] = True
+        coal &= ~sure
+        m_main = f"{int(np.sum(exact & ~main_self.in_collision(q)))}/" \
+                 f"{int(np.sum(main_self.in_collision(q) & ~exact))}"
+        now = coll.in_collision(q)
+        print(f"| {label} | {len(q)} | " + " | ".join(f"{r:,.0f}" for r in rates)
+              + f" | {exact.mean():.1%} | {np.mean(~coal):.1%} | {m_main}, "
+              f"{int(np.sum(exact & ~now))}/{int(np.sum(now & ~exact))} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenes", nargs="*", help="scene YAML files")
@@ -87,6 +114,8 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=20000, help="uniform samples per scene")
     parser.add_argument("--near", type=int, default=400, help="near-contact configurations")
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--self-only", action="store_true",
+                        help="only the self-collision rows (no scene)")
     args = parser.parse_args()
     scenes = [Path(s) for s in args.scenes] or sorted(MBM.glob("*/scene0001.yaml"))
     print(f"load average at start: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
@@ -100,10 +129,13 @@ def main() -> None:
                                    sphere_first=False)
     rng = np.random.default_rng(0)
     q_rand = rng.uniform(base.lower, base.upper, size=(args.n, base.dof))
-    print("| scene | objects | configs | exact /s | world: capsules+pool /s | world: main /s "
-          "| world: now /s | self: main /s | self: now /s | any: main /s | any: now /s "
-          "| in collision | no coal (world, self) | missed / invented (world, self, any) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    if args.self_only:
+        scenes = []
+    else:
+        print("| scene | objects | configs | exact /s | world: capsules+pool /s | world: main /s "
+              "| world: now /s | self: main /s | self: now /s | any: main /s | any: now /s "
+              "| in collision | no coal (world, self) | missed / invented (world, self, any) |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in scenes:
         scene = load_scene(path, base_frame=base.base_frame)
         robot = base.with_scene(scene)
@@ -160,6 +192,9 @@ def main() -> None:
         print(f"|  | grid {'×'.join(str(d) for d in grid.dims)} cells of {grid.cell * 100:.1f} cm, "
               f"{grid.nbytes / 2**20:.1f} MiB, built in {t_grid:.3f} CPU s "
               + "|  " * 12 + "|")
+    # after the scenes: the same allocator state as their rows (glibc's dynamic mmap threshold,
+    # raised once the grids were freed, makes numpy's large temporaries ~20 % cheaper)
+    _self_rows(coll, main_self, q_rand, args, rng)
     print(f"load average at end: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
