@@ -338,6 +338,7 @@ def test_self_spheres_never_hide_a_contact(name):
             touching = [coll.pairs.index(p) for p in coll.colliding_pairs(q[j])]
             assert touching and near[touching, j].all(), "the spheres hid a contact"
         np.testing.assert_array_equal(new.in_collision(q), exact)
+        assert not np.any(exact & ~new.sphere_filter.maybe_colliding(q))
     # and they prove most (configuration, pair) entries apart (panda7 ~2 %, ur5 ~10 %: 29 % of
     # its uniform configurations collide), and the Pandas' collisions mostly without coal (~80 %;
     # the UR5's meshes are not closed surfaces in one piece: no proof)

@@ -110,7 +110,7 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
     bool.
 
     ``sure[j]`` is set ``True`` only where some near pair is certainly in contact
-    (:func:`_contains`); the rest of that row's ``near`` is then ``False``. ``(3,)`` and
+    (:func:`_contains`); that row's ``near`` flags are then all ``False`` (decided). ``(3,)`` and
     ``(4, 3)`` scratch arrays are made once per call (an allocation per pair would cost more
     than the tests).
     """
@@ -167,8 +167,9 @@ def self_near(q: Any, cos_q: Any, sin_q: Any, c_rot: Any, c_trans: Any, revolute
                                      h_plane, solid, one_piece, p_start, p_local, v_start,
                                      v_local, margin, tmp)):
                     sure[j] = True
-                    for k2 in range(k, pair_a.shape[0]):
+                    for k2 in range(pair_a.shape[0]):
                         near[j, k2] = False
+                    out[j] = False
                     break
     return out
 

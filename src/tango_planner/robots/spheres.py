@@ -1383,10 +1383,11 @@ class SphereSelfFilter:
         return np.zeros(n, dtype=bool), bb, kk
 
     def maybe_colliding(self, q: FloatArray) -> NDArray[np.bool_]:
-        """Flags ``(n,)``: ``False`` only where every checked pair is certainly apart."""
+        """Flags ``(n,)``: ``False`` only where every checked pair is certainly apart (a
+        configuration proven in collision is ``True``)."""
         got = self.pair_candidates(q)
         if got is None:
             return np.ones(q.shape[0], dtype=bool)
-        out = np.zeros(q.shape[0], dtype=bool)
+        out = got[0].copy()
         out[got[1]] = True
         return out
