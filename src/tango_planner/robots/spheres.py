@@ -497,8 +497,11 @@ def sphere_kernels() -> Any:
 
 
 def _trig(q: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """``q`` ``(n, dof)`` C-contiguous with its cosines and sines (the kernels' inputs)."""
+    """``q`` ``(n, dof)`` C-contiguous and writable with its cosines and sines (the kernels'
+    inputs: a read-only array would be another numba signature, compiled once more)."""
     qc = np.ascontiguousarray(q, dtype=np.float64)
+    if not qc.flags.writeable:
+        qc = qc.copy()
     return qc, np.cos(qc), np.sin(qc)
 
 
