@@ -1208,7 +1208,8 @@ class SphereFirstFilter:
 
 
 class SphereSelfFilter:
-    """Sphere-first self-collision: the outer covers of each checked pair, then its capsules.
+    """Sphere-first self-collision: the checked pairs' sphere covers (then, compiled, planes and
+    contact proofs) before coal.
 
     For every checked pair ``(a, b)`` of a collision model, pair ``k`` is *apart* at a
     configuration when every sphere ``(x_i, r_i)`` of ``a``'s cover and ``(x_j, r_j)`` of
