@@ -290,3 +290,183 @@ def test_the_grid_is_built_once_enough_configurations_were_checked(panda7):
     np.testing.assert_array_equal(world.in_collision(q), exact)  # 4000 seen: grid now
     assert world.sphere_filter.has_grid
     np.testing.assert_array_equal(world.in_collision(q), exact)
+
+
+def _self_near_contact(coll, lo, hi, rng, n=3000, n_pairs=60, iters=16):
+    """Random configurations and self-collision near-contact ones (bisection to ~5e-5 rad)."""
+    q = rng.uniform(lo, hi, size=(n, lo.size))
+    hit = coll.in_collision_exact(q)
+    a = q[~hit][rng.integers(0, int((~hit).sum()), n_pairs)]
+    b = q[hit][rng.integers(0, int(hit.sum()), n_pairs)]
+    for _ in range(iters):
+        m = 0.5 * (a + b)
+        c = coll.in_collision_exact(m)
+        a = np.where(c[:, None], a, m)
+        b = np.where(c[:, None], m, b)
+    return q, np.vstack([a, b])
+
+
+def _sphere_self(coll, **kw):
+    """A self-collision model with the sphere test from the first call (covers shared)."""
+    from tango_planner.robots.collision import PinocchioCollision
+    from tango_planner.robots.spheres import geometry_covers
+
+    new = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                             spheres_after=0, **kw)
+    new._geometry_covers = geometry_covers(coll)
+    return new
+
+
+@pytest.mark.parametrize("name", ["panda4", "panda7", "ur5"])
+def test_self_spheres_never_hide_a_contact(name):
+    """Every pair coal finds in contact is near by the spheres, and the sphere-first self
+    check equals the exact one, on random and near-contact configurations."""
+    robot = get_robot(name)
+    coll = robot.collision
+    new = _sphere_self(coll)
+    assert new.sphere_filter is not None and new.sphere_filter.available
+    rng = np.random.default_rng(11)
+    q_rand, q_near = _self_near_contact(coll, robot.lower, robot.upper, rng)
+    exact_rand = coll.in_collision_exact(q_rand)
+    for q in (q_rand, q_near):
+        exact = coll.in_collision_exact(q)
+        assert exact.any() and (~exact).any()
+        near = new.sphere_filter.near_pairs(q)  # (pairs, n)
+        sure = new.sphere_filter.pair_candidates(q)[0]
+        assert not np.any(sure & ~exact), "the self test invented a collision"
+        for j in np.flatnonzero(exact & ~sure)[:150]:
+            touching = [coll.pairs.index(p) for p in coll.colliding_pairs(q[j])]
+            assert touching and near[touching, j].all(), "the spheres hid a contact"
+        np.testing.assert_array_equal(new.in_collision(q), exact)
+        assert not np.any(exact & ~new.sphere_filter.maybe_colliding(q))
+    # and they prove most (configuration, pair) entries apart (panda7 ~2 %, ur5 ~10 %: 29 % of
+    # its uniform configurations collide), and the Pandas' collisions mostly without coal (~80 %;
+    # the UR5's meshes are not closed surfaces in one piece: no proof)
+    assert new.sphere_filter.near_pairs(q_rand).mean() < 0.2
+    proven = new.sphere_filter.pair_candidates(q_rand)[0].sum()
+    assert proven > 0.6 * exact_rand.sum() if name != "ur5" else proven == 0
+
+
+def test_kernels_equal_the_numpy_path(panda7, monkeypatch):
+    """The compiled kernels and the numpy path give the same world flags (a scene with solids
+    and one with only a mesh) and sphere placements; the self kernel is tighter."""
+    import tango_planner.robots.spheres as spheres_mod
+
+    kern = spheres_mod.sphere_kernels()
+    assert kern is not None
+    coll = panda7.collision
+    rng = np.random.default_rng(12)
+    q_rand, q_near = _self_near_contact(coll, panda7.lower, panda7.upper, rng, n_pairs=40)
+    q = np.vstack([q_rand, q_near])
+    fast = _sphere_self(coll)
+    assert fast.sphere_filter.available  # covers and kernel arguments made now
+    monkeypatch.setattr(spheres_mod, "USE_KERNELS", False)
+    slow = _sphere_self(coll)
+    # the kernel adds separating planes after the spheres: near only where numpy is near
+    near_slow, near_fast = slow.sphere_filter.near_pairs(q), fast.sphere_filter.near_pairs(q)
+    assert not np.any(near_fast & ~near_slow)
+    assert near_fast.sum() < 0.6 * near_slow.sum()
+    assert slow.sphere_filter._kargs is None and fast.sphere_filter._kargs is not None
+    mesh_only = Scene((Mesh("tetra", pose=Pose([0.3, -0.3, 0.3]), vertices=TETRA_V,
+                            faces=TETRA_F, scale=[0.4, 0.4, 0.4]),))
+    for scene in (_mixed(), mesh_only):
+        monkeypatch.setattr(spheres_mod, "USE_KERNELS", True)
+        wf = SphereWorldFilter(movable_spheres(coll), scene, margin=1e-3)
+        maybe_k, sure_k = wf.classify(q)
+        idx_k, near_k, _ = wf.classify_geometries(q)
+        monkeypatch.setattr(spheres_mod, "USE_KERNELS", False)
+        wn = SphereWorldFilter(movable_spheres(coll), scene, margin=1e-3)
+        maybe_n, sure_n = wn.classify(q)
+        idx_n, near_n, _ = wn.classify_geometries(q)
+        assert wf._kargs is not None and wn._kargs is None
+        assert maybe_n.any() and (~maybe_n).any()
+        np.testing.assert_array_equal(maybe_k, maybe_n)
+        np.testing.assert_array_equal(sure_k, sure_n)
+        np.testing.assert_array_equal(idx_k, idx_n)
+        np.testing.assert_array_equal(near_k, near_n)
+    assert sure_n.sum() == 0  # a mesh is a surface: the spheres never prove a collision
+    sp = movable_spheres(coll)
+    placed = kern.place_spheres(q, np.cos(q), np.sin(q), *sp.chain_arrays, sp.frame,
+                                np.ascontiguousarray(sp.local))
+    np.testing.assert_allclose(placed, sp.place_spheres(q).transpose(2, 0, 1), atol=1e-12)
+
+
+def test_self_sphere_switch_and_threshold(panda7):
+    """``sphere_first=False`` turns the self sphere test off; by default it starts once
+    ``spheres_after`` configurations have been checked; the answers never change."""
+    from tango_planner.robots.collision import PinocchioCollision
+
+    coll = panda7.collision
+    assert coll.sphere_filter is not None  # on by default
+    off = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                             sphere_first=False)
+    assert off.sphere_filter is None
+    late = PinocchioCollision(coll.model, coll.geom_model, kinematics=coll.kinematics,
+                              spheres_after=2500)
+    pool = _sphere_self(coll, n_threads=2)  # the C++ pool path: capsules, every pair
+    q = np.random.default_rng(13).uniform(panda7.lower, panda7.upper, size=(2000, 7))
+    exact = coll.in_collision_exact(q)
+    np.testing.assert_array_equal(off.in_collision(q), exact)
+    np.testing.assert_array_equal(late.in_collision(q), exact)
+    assert not late.sphere_filter._resolved  # covers not computed yet
+    np.testing.assert_array_equal(late.in_collision(q), exact)  # 4000 seen: spheres now
+    assert late.sphere_filter._resolved and late.sphere_filter.available
+    np.testing.assert_array_equal(late.in_collision(q), exact)
+    np.testing.assert_array_equal(pool.in_collision(q), exact)
+
+
+@pytest.mark.parametrize("name", ["mixed", "cage", "bookshelf_thin"])
+def test_world_pair_kernel_never_hides_a_contact(panda7, name):
+    """The (geometry, object) pass of the world kernel keeps near every pair coal finds in
+    contact (random and near-contact configurations), and proves undecided rows free."""
+    scene = _mixed() if name == "mixed" else load_scene(MBM / name / "scene0001.yaml")
+    world = panda7.with_scene(scene).world
+    sf = world.sphere_filter
+    n_w = len(scene.objects)
+    rng = np.random.default_rng(14)
+    q_rand = rng.uniform(panda7.lower, panda7.upper, size=(3000, 7))
+    q_near = _near_contact(world, panda7.lower, panda7.upper, rng)
+    for q in (q_rand, q_near):
+        idx, _, pair_near, sure = sf.classify_entries(q)
+        assert pair_near is not None and pair_near.shape == (idx.size, sf.spheres.n_geometries,
+                                                              n_w)
+        exact = world.in_collision_exact(q)
+        assert not np.any(sure & ~exact)
+        todo = np.flatnonzero(exact & ~sure)
+        assert np.isin(todo, idx).all(), "a colliding configuration was declared free"
+        row = {int(j): i for i, j in enumerate(idx)}
+        for j in todo[:100]:
+            hits = world.colliding_pairs(q[j])
+            assert hits
+            for pair in hits:
+                g, w = divmod(world.pairs.index(pair), n_w)
+                assert pair_near[row[int(j)], g, w], "the pair test hid a contact"
+        np.testing.assert_array_equal(world.in_collision(q), exact)
+    # without the collision model (no pair pass) more rows stay undecided
+    plain = SphereWorldFilter(movable_spheres(panda7.collision), scene, margin=1e-3)
+    assert plain.classify(q_rand)[0].sum() > sf.classify(q_rand)[0].sum()
+
+
+def test_kernel_planes_of_closed_meshes_only():
+    """The face planes of a closed, oriented, one-piece mesh bound points inside its solid;
+    an open, inconsistently wound or two-piece mesh has none."""
+    from tango_planner.robots.spheres import _kernel_planes
+
+    planes = _kernel_planes(TETRA_V, TETRA_F)
+    assert planes is not None and planes.shape == (4, 4)
+    rng = np.random.default_rng(15)
+    w = rng.dirichlet(np.ones(4), size=500)
+    inside = w @ TETRA_V  # convex combinations: in the solid
+    outside = inside + np.array([1.0, 1.0, 1.0])  # beyond the face x + y + z = 1
+    margin = planes[:, :3] @ inside.T - planes[:, 3:]
+    assert np.all(margin <= 1e-12)
+    assert np.all((planes[:, :3] @ outside.T - planes[:, 3:]).max(axis=0) > 0.0)
+    assert np.allclose(np.linalg.norm(planes[:, :3], axis=1), 1.0)
+    assert _kernel_planes(TETRA_V, TETRA_F[:3]) is None  # open
+    flipped = TETRA_F.copy()
+    flipped[0] = flipped[0, ::-1]
+    assert _kernel_planes(TETRA_V, flipped) is None  # inconsistent winding
+    two = np.vstack([TETRA_V, TETRA_V + 5.0])
+    assert _kernel_planes(two, np.vstack([TETRA_F, TETRA_F + 4])) is None  # two pieces
+    inward = _kernel_planes(TETRA_V, TETRA_F[:, ::-1])  # wound inwards: normals still out
+    assert inward is not None and np.allclose(np.sort(inward[:, 3]), np.sort(planes[:, 3]))

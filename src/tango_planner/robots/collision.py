@@ -14,6 +14,12 @@ SRDF, 123 before).
 
 Checking (:meth:`PinocchioCollision.in_collision`), per chunk of configurations:
 
+0. **Sphere-first test** (one thread, once ``spheres_after`` configurations have been checked;
+   :class:`~tango_planner.robots.spheres.SphereSelfFilter`): per pair, the links' sphere covers,
+   separating planes and surface points (compiled kernel) prove most (configuration, pair)
+   entries apart and most colliding configurations in contact; coal (step 2) checks only the
+   entries left (panda7, uniform samples: 2 % of configurations reach coal, 3.9 % collide).
+   Without numba the numpy sphere test runs, then the capsules of step 1 on what it leaves.
 1. **Conservative capsule pre-filter** (numpy, batched; optional). Every collision geometry is
    enclosed in a capsule fitted once to its vertices (box corners, mesh vertices; a capsule is
    convex, so it contains the hull of the points it contains), inflated by ``margin``. The
@@ -57,9 +63,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from tango_planner.errors import ConfigError, InputError
+from tango_planner.robots.capsules import CAPSULE_FITS, Capsule, _rotate_row, bounding_capsule
 
 if TYPE_CHECKING:
     from tango_planner.robots.kinematics import SerialChainKinematics
+    from tango_planner.robots.spheres import SphereSelfFilter
 
 __all__ = [
     "CAPSULE_FITS",
@@ -87,119 +95,8 @@ DEFAULT_MIN_FILTER_BATCH = 8
 #: exact check of one configuration of a 256-object world block, 4 096 pairs, costs more than
 #: the filter's fixed cost).
 SMALL_BATCH_MAX_PAIRS = 512
-#: Capsule half-lengths tried per geometry, as fractions of its half-extent along its main axis.
-_N_HALF_LENGTHS = 25
 #: Segments are treated as parallel below this ``sin² θ``.
 _PARALLEL_SIN2 = 1e-10
-
-
-@dataclass(frozen=True)
-class Capsule:
-    """A capsule: points within ``radius`` of the segment ``a``–``b`` (m, in a joint frame).
-
-    Attributes
-    ----------
-    a, b : ndarray of shape (3,)
-        Segment end points (``a == b`` for a sphere).
-    radius : float
-        Radius in m (≥ 0).
-    """
-
-    a: FloatArray
-    b: FloatArray
-    radius: float
-
-
-def _point_segment_radius(points: FloatArray, a: FloatArray, b: FloatArray) -> float:
-    d = b - a
-    length2 = float(d @ d)
-    w = points - a
-    t = np.clip(w @ d / length2, 0.0, 1.0) if length2 > 0 else np.zeros(len(points))
-    return float(np.sqrt(np.max(np.sum((w - t[:, None] * d) ** 2, axis=1))))
-
-
-def _fit_capsule(points: FloatArray) -> Capsule:
-    """Small-volume capsule containing ``points`` (axis: principal axis; grid over half-length).
-
-    The radius is the exact maximum distance of the points to the chosen segment, so the capsule
-    contains every point whatever the quality of the fit.
-    """
-    lo, hi = points.min(axis=0), points.max(axis=0)
-    centre = 0.5 * (lo + hi)
-    if len(points) < 2 or np.allclose(lo, hi):
-        return Capsule(centre, centre.copy(), _point_segment_radius(points, centre, centre))
-    _, _, vt = np.linalg.svd(points - points.mean(axis=0), full_matrices=False)
-    u = vt[0]
-    s = (points - centre) @ u
-    centre = centre + 0.5 * (s.max() + s.min()) * u
-    half_extent = 0.5 * float(s.max() - s.min())
-    best: tuple[float, Capsule] | None = None
-    for h in np.linspace(0.0, half_extent, _N_HALF_LENGTHS):
-        a, b = centre - h * u, centre + h * u
-        r = _point_segment_radius(points, a, b)
-        volume = np.pi * r * r * 2.0 * h + 4.0 / 3.0 * np.pi * r**3
-        if best is None or volume < best[0]:
-            best = (volume, Capsule(a, b, r))
-    assert best is not None
-    return best[1]
-
-
-def _points_capsule(points: Any) -> Capsule | None:
-    pts = np.asarray(points, dtype=np.float64)
-    return _fit_capsule(pts.reshape(-1, 3)) if pts.size else None
-
-
-def _box_capsule(g: Any) -> Capsule:
-    h = np.asarray(g.halfSide, dtype=np.float64)
-    return _fit_capsule(np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
-                        * h)
-
-
-def _axis_capsule(g: Any) -> Capsule:
-    # a cylinder / cone of radius r lies inside the capsule of radius r on its axis segment
-    e = np.array([0.0, 0.0, float(g.halfLength)])
-    return Capsule(-e, e, float(g.radius))
-
-
-def _ball_capsule(radius: float) -> Capsule:
-    return Capsule(np.zeros(3), np.zeros(3), float(radius))
-
-
-#: How each coal geometry kind is enclosed, in its own frame: (coal class name, fit), tried in
-#: order (the first base class that matches wins); the one dispatch on coal geometry types.
-CAPSULE_FITS: tuple[tuple[str, Callable[[Any], Capsule | None]], ...] = (
-    ("BVHModelBase", lambda g: _points_capsule(g.vertices())),
-    ("ConvexBase", lambda g: _points_capsule(g.points())),
-    ("Box", _box_capsule),
-    ("Sphere", lambda g: _ball_capsule(g.radius)),
-    ("Capsule", _axis_capsule),
-    ("Cylinder", _axis_capsule),
-    ("Cone", _axis_capsule),
-    ("Ellipsoid", lambda g: _ball_capsule(float(np.max(g.radii)))),
-)
-
-
-def bounding_capsule(geometry_object: Any) -> Capsule | None:
-    """A capsule containing a pinocchio ``GeometryObject``, in its parent joint's frame.
-
-    Supports the coal geometry kinds of :data:`CAPSULE_FITS` (meshes ``BVHModel*``, convex
-    meshes, boxes, spheres, capsules, cylinders, cones and ellipsoids); returns ``None`` for
-    anything else (such pairs are never skipped).
-    """
-    import coal
-
-    g = geometry_object.geometry
-    local: Capsule | None = None
-    for kind, fit in CAPSULE_FITS:
-        if isinstance(g, getattr(coal, kind)):
-            local = fit(g)
-            break
-    if local is None:
-        return None
-    placement = geometry_object.placement
-    rot = np.asarray(placement.rotation)
-    trans = np.asarray(placement.translation)
-    return Capsule(rot @ local.a + trans, rot @ local.b + trans, local.radius)
 
 
 def _dot(u: FloatArray, v: FloatArray) -> FloatArray:
@@ -359,23 +256,6 @@ class ChainCapsules:
         return start, direction
 
 
-def _rotate_row(local: FloatArray, row: Sequence[Any], n: int) -> FloatArray:
-    """``local @ row`` for the rows ``local`` ``(k, 3)`` and one rotation row ``row`` (three
-    entries, each ``(n,)`` or a constant): shape ``(k, n)``."""
-    out: FloatArray | None = None
-    for c in range(3):
-        coef = row[c]
-        if isinstance(coef, float) and coef == 0.0:
-            continue
-        term = local[:, c, None] * (coef if isinstance(coef, float) else coef[None, :])
-        if out is None:
-            out = np.broadcast_to(term, (local.shape[0], n)).copy() if term.shape[1] != n \
-                else term
-        else:
-            out += term
-    return np.zeros((local.shape[0], n)) if out is None else out
-
-
 class CapsuleFilter:
     """Conservative batched pre-filter: flags configurations whose capsules may touch.
 
@@ -418,6 +298,9 @@ class CapsuleFilter:
         pairs = [pair_ids[k] for k in kept]
         #: index in ``geom_model.collisionPairs`` of each filtered pair
         self._p_index = np.array(kept, dtype=np.intp)
+        #: filtered index of each pair of ``geom_model.collisionPairs`` (-1: unfiltered)
+        self._filtered_of = np.full(len(pair_ids), -1, dtype=np.intp)
+        self._filtered_of[self._p_index] = np.arange(len(kept))
         self._n_pairs = len(pairs)
         self._p_first = np.array([pos[a] for a, _ in pairs], dtype=np.intp)
         self._p_second = np.array([pos[b] for _, b in pairs], dtype=np.intp)
@@ -459,6 +342,36 @@ class CapsuleFilter:
             return None
         rows, kk = self._near(q)
         return np.zeros(q.shape[0], dtype=bool), rows, self._p_index[kk]
+
+    def entries_near(self, q: FloatArray, rows: NDArray[np.intp], pairs: NDArray[np.intp]
+                     ) -> NDArray[np.bool_]:
+        """Flags ``(m,)`` of given entries: ``False`` only where the capsules of pair
+        ``pairs[e]`` (index in ``geom_model.collisionPairs``) are certainly apart at
+        configuration ``q[rows[e]]`` (the segment test, without the bounding-sphere cull).
+
+        Parameters
+        ----------
+        q : ndarray of shape (n, dof)
+            One chunk of configurations.
+        rows, pairs : ndarray of int of shape (m,)
+            The entries.
+        """
+        out = np.ones(rows.size, dtype=bool)
+        kk = self._filtered_of[pairs]  # -1: a pair without capsules stays near
+        sel = np.flatnonzero(kk >= 0)
+        if sel.size == 0:
+            return out
+        kk = kk[sel]
+        used, bb = np.unique(rows[sel], return_inverse=True)
+        start, direction = self.capsules.place(q[used])
+        g1, g2 = self._p_first[kk], self._p_second[kk]
+        len2 = self.capsules.len2
+        d2 = _segment_d2_lower(
+            start[g1, :, bb], direction[g1, :, bb], len2[g1],
+            start[g2, :, bb], direction[g2, :, bb], len2[g2],
+        )
+        out[sel] = d2 <= self._p_reach2[kk]
+        return out
 
     def _near(self, q: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
         """Rows and filtered-pair indices of the entries whose capsules may touch."""
@@ -697,7 +610,7 @@ class BatchedCollisionCheck:
         if self.filter is None or (n < self.min_filter_batch
                                    and self.n_pairs <= SMALL_BATCH_MAX_PAIRS):
             return self._exact_chunks(q, out)
-        candidates = getattr(self.filter, "pair_candidates", None)
+        candidates = self._pair_source()
         if candidates is not None and self.n_threads == 1 and self.per_pair:
             if self._in_collision_pairs(q, out, candidates):
                 return out
@@ -717,6 +630,12 @@ class BatchedCollisionCheck:
             idx = todo[s : s + self.chunk]
             out[idx] = self._exact(q[idx])
         return out
+
+    def _pair_source(self) -> Callable[[FloatArray], Any] | None:
+        """The function naming each chunk's candidate pairs for the per-pair exact path
+        (``None``: the filter names none)."""
+        got: Callable[[FloatArray], Any] | None = getattr(self.filter, "pair_candidates", None)
+        return got
 
     def _in_collision_pairs(self, q: FloatArray, out: NDArray[np.bool_],
                             candidates: Callable[[FloatArray], Any]) -> bool:
@@ -816,12 +735,24 @@ class PinocchioCollision(BatchedCollisionCheck):
     min_filter_batch : int
         Batches smaller than this skip the pre-filter (its fixed cost, about 0.7 ms per call,
         exceeds the exact check of a few configurations).
+    sphere_first : bool
+        With one thread, test the pairs' sphere covers before their capsules
+        (:class:`~tango_planner.robots.spheres.SphereSelfFilter`, from the
+        ``spheres_after``-th checked configuration on; same answers, faster). ``False``: the
+        capsules alone.
+    spheres_after : int
+        Configurations checked with the capsules alone before the covers are computed.
 
     Raises
     ------
     ConfigError
         ``n_threads`` or ``chunk`` below 1, negative ``margin``, or a model with ``nq != nv``
         (continuous joints).
+
+    Attributes
+    ----------
+    sphere_filter : SphereSelfFilter or None
+        The sphere-first test in front of :attr:`filter` (``None``: off, or no chain).
     """
 
     filter: CapsuleFilter | None
@@ -836,6 +767,8 @@ class PinocchioCollision(BatchedCollisionCheck):
         chunk: int = DEFAULT_COLLISION_CHUNK,
         margin: float = DEFAULT_MARGIN,
         min_filter_batch: int = DEFAULT_MIN_FILTER_BATCH,
+        sphere_first: bool = True,
+        spheres_after: int | None = None,
     ) -> None:
         self._check_batching(n_threads, chunk, margin)
         if model.nq != model.nv:
@@ -851,6 +784,19 @@ class PinocchioCollision(BatchedCollisionCheck):
         )
         self._init_batching(model, geom_model, pairs, pre_filter, n_threads=n_threads,
                             chunk=chunk, min_filter_batch=min_filter_batch)
+        self.sphere_filter: SphereSelfFilter | None = None
+        if sphere_first and pre_filter is not None and pairs:
+            from tango_planner.robots.spheres import GRID_AFTER, SphereSelfFilter
+
+            self.sphere_filter = SphereSelfFilter(
+                self, pre_filter, margin=margin,
+                spheres_after=GRID_AFTER if spheres_after is None else spheres_after)
+
+    def _pair_source(self) -> Callable[[FloatArray], Any] | None:
+        """The sphere test's candidate pairs when it is on, else the capsules'."""
+        if self.sphere_filter is not None:
+            return self.sphere_filter.pair_candidates
+        return super()._pair_source()
 
     @property
     def base_frame(self) -> str | None:

@@ -11,10 +11,11 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   configuration: they are not checked (what a MoveIt allowed-collision entry for the base does;
   a table the robot stands on touches its base). The contacts found there at construction are
   recorded in :attr:`WorldCollision.base_contacts`.
-* **Sphere test** (:mod:`tango_planner.robots.spheres`, numpy, batched): a conservative sphere
-  cover of the movable geometries against a distance grid of the scene proves most
-  configurations free or surely in collision (three-way; built once the scene has been checked
-  on ``GRID_AFTER`` configurations).
+* **Sphere test** (:mod:`tango_planner.robots.spheres`, compiled kernels, numpy without numba):
+  a conservative sphere cover of the movable geometries against a distance grid of the scene
+  proves most configurations free or surely in collision (three-way; built once the scene has
+  been checked on ``GRID_AFTER`` configurations); on the undecided ones a (geometry, object)
+  pass (balls, separating planes) proves more free and names the pairs left.
 * **Conservative pre-filter** (numpy, batched), on what the spheres leave undecided: each
   movable robot geometry is enclosed in the same capsule as for self-collision
   (:func:`~tango_planner.robots.collision.bounding_capsule`), each scene object in its oriented
@@ -22,7 +23,8 @@ The check is built like the self-collision check of :mod:`tango_planner.robots.c
   radius ``r`` can touch the box only if its segment meets the box inflated by ``r + margin``
   on every side (this inflated box contains every point within ``r`` of the box), tested by the
   slab method in the object's frame, after a cull on bounding spheres. It names the (geometry,
-  object) pairs that may touch; the others certainly do not.
+  object) pairs that may touch; the others certainly do not. Skipped after the compiled
+  sphere test, whose pair pass names the candidates (the capsules pruned none of them).
 * **Exact check** of the candidate pairs only (one thread): coal's narrow phase on the robot
   geometry's pinocchio placement and the object's shape, with pinocchio's collision request,
   stopping at the first contact. With more threads, or in :meth:`in_collision_exact`,
@@ -244,7 +246,8 @@ class WorldCollision(BatchedCollisionCheck):
                 and robot_collision.kinematics is not None):
             # the robot's cover is computed when the grid is due (see SphereFirstFilter)
             self.sphere_filter = SphereWorldFilter(lambda: movable_spheres(robot_collision),
-                                                   scene, margin=margin)
+                                                   scene, margin=margin,
+                                                   robot_collision=robot_collision)
         if len(scene.objects) > WORLD_BLOCK:
             self._init_parts(robot_collision, scene, n_threads=n_threads, chunk=chunk,
                              margin=margin, min_filter_batch=min_filter_batch)
