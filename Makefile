@@ -18,6 +18,8 @@ $(STAMP): $(BIN)/python pyproject.toml requirements.lock
 	@# bytecode of the editable sources, also where PYTHONDONTWRITEBYTECODE is set (a cold
 	@# `tango plan` otherwise compiles ~80 modules, ~0.2 CPU s, on every run)
 	$(BIN)/python -m compileall -q src
+	@# the collision kernels compiled once (numba's cache, ~12 CPU s), not by the first query
+	$(BIN)/python tools/warm_kernels.py
 	@touch $(STAMP)
 
 install: $(STAMP)
