@@ -14,7 +14,7 @@ from tango_planner.errors import ConfigError, InputError, MapFormatError
 from tango_planner.graph.region_graph import RegionGraph
 from tango_planner.planning import FallbackOptions, Planner, SessionResult, rrt_connect
 from tango_planner.planning.fallback import query_seed
-from tango_planner.planning.plan import PlanningWorkspace, PlanOptions
+from tango_planner.planning.plan import PlanningWorkspace, PlanOptions, PlanStatus
 from tango_planner.planning.session import plan
 from tango_planner.studies.pairs import random_pairs
 
@@ -268,7 +268,8 @@ def test_rrt_connect_is_seeded_and_bounded(tiny_map, outside):
                                 {"simplify_time_s": -1.0}, {"range": 0.0}, {"seed": -1},
                                 {"variants": ()}, {"variants": ("direct", "direct")},
                                 {"variants": ("nearest",)}, {"max_targets": 0},
-                                {"max_targets": 1.5}])
+                                {"max_targets": 1.5}, {"direct_time_limit_s": 0.0},
+                                {"direct_time_limit_s": float("inf")}])
 def test_fallback_option_errors(kw):
     with pytest.raises(ConfigError):
         FallbackOptions(**kw)
@@ -311,3 +312,27 @@ def test_solver_workspace_is_the_sessions_not_the_maps(tiny_map):
     other = RegionGraph(regions=g.regions, edges=g.edges, centers=g.centers, radii=g.radii)
     with pytest.raises(ConfigError, match="another region graph"):
         PlanningWorkspace(tiny_map, gcs_workspace=GcsWorkspace.build(other))
+
+
+def test_the_last_resort_gets_its_own_time_budget(tiny_map, monkeypatch):
+    """The direct variant (RRT-Connect start -> goal) runs with direct_time_limit_s, the other
+    variants with time_limit_s."""
+    import tango_planner.planning.session as session_mod
+    from tango_planner.planning.plan import PlanResult
+
+    seen: list[tuple[float, float]] = []
+    real = session_mod.rrt_connect
+
+    def spy(safe_set, a, b, options=None, **kw):
+        seen.append((float(options.time_limit_s), float(options.direct_time_limit_s)))
+        return real(safe_set, a, b, options, **kw)
+
+    monkeypatch.setattr(session_mod, "rrt_connect", spy)
+    fb = FallbackOptions(time_limit_s=0.5, direct_time_limit_s=1.5, variants=("direct",))
+    p = Planner(tiny_map, PlanOptions(time_parameterize=False, fallback=fb), warm=False)
+    s, g = random_pairs(tiny_map.safe_set, 1, rng=5)[0]
+    res = p.plan(s, g)
+    fake = dataclasses.replace(res, success=False, status=PlanStatus.NO_PATH)
+    assert isinstance(fake, PlanResult)
+    p._fallback(fake, "no_path", p.options)
+    assert seen and seen[-1] == (1.5, 1.5)

@@ -78,9 +78,11 @@ def cached_map(robot: Robot, bopts: BuildOptions, seed: int, cache_dir: str | No
     from tango_planner.mapping import load_map, save_map
     from tango_planner.mapping.build import PrebuiltTT, build_map
 
-    key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(), "opts": bopts.to_dict(),
-                                     "seed": seed}, sort_keys=True, default=str).encode()
-                         ).hexdigest()[:12]
+    # keyed by the options as the build resolves them for this robot, so that a change of the
+    # defaults rule (or of a robot's table) is a new map, never a stale cached one
+    key = hashlib.sha256(json.dumps({"spec": robot.spec.to_dict(),
+                                     "opts": bopts.resolved(robot).to_dict(), "seed": seed},
+                                    sort_keys=True, default=str).encode()).hexdigest()[:12]
     path = os.path.join(cache_dir, f"{tag}-{key}.tmap") if cache_dir else None
     if path and os.path.exists(path):
         m = load_map(path)

@@ -67,6 +67,11 @@ class FallbackOptions:
         never do (they have no valid path).
     time_limit_s : float
         Seconds for the OMPL solve, > 0 (it stops earlier at the first exact solution).
+    direct_time_limit_s : float
+        Seconds for the last resort, RRT-Connect start → goal (``"direct"``), > 0; default 5,
+        the budget of the RRT-Connect baseline of the benchmarks (on held-out UR5
+        MotionBenchMaker problems a 5-s last resort solved 20 of 30 hard queries where 2 s
+        solved 15; docs/results.md §16).
     simplify_time_s : float
         Seconds for OMPL's path simplification, ≥ 0 (0 = no simplification).
     resolution : float
@@ -96,6 +101,7 @@ class FallbackOptions:
     statuses: tuple[str, ...] = ("no_path", "attach_failed", "verification_failed",
                                  "solver_failed")
     time_limit_s: float = 2.0
+    direct_time_limit_s: float = 5.0
     simplify_time_s: float = 0.5
     resolution: float = 0.005
     range: float | None = None
@@ -113,6 +119,9 @@ class FallbackOptions:
                               f"{self.max_targets!r}")
         if not (np.isfinite(self.time_limit_s) and self.time_limit_s > 0):
             raise ConfigError(f"fallback time_limit_s must be > 0, got {self.time_limit_s}")
+        if not (np.isfinite(self.direct_time_limit_s) and self.direct_time_limit_s > 0):
+            raise ConfigError(f"fallback direct_time_limit_s must be > 0, got "
+                              f"{self.direct_time_limit_s}")
         if not (np.isfinite(self.simplify_time_s) and self.simplify_time_s >= 0):
             raise ConfigError(f"fallback simplify_time_s must be >= 0, got "
                               f"{self.simplify_time_s}")

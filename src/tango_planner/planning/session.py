@@ -578,8 +578,12 @@ class Planner:
                         tuple(res.regions))
 
     def _direct(self, res: PlanResult, opts: PlanOptions) -> _Attempt:
-        """Variant ``direct``: RRT-Connect start → goal."""
-        path = self._rrt(res.start, res.goal, opts)
+        """Variant ``direct``: RRT-Connect start → goal, with the last resort's budget
+        (``FallbackOptions.direct_time_limit_s``)."""
+        fb = opts.fallback
+        last = dataclasses.replace(opts, fallback=dataclasses.replace(
+            fb, time_limit_s=fb.direct_time_limit_s))
+        path = self._rrt(res.start, res.goal, last)
         return _Attempt(path.success, path.message,
                         path.waypoints if path.success else None)
 
