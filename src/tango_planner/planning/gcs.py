@@ -103,6 +103,9 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 #: Small positive weight added to line-graph edges so that coincident centres remain edges.
 EPS_WEIGHT = 1e-12
+#: Point updates a workspace serves by gathering rows before it computes every node's rows
+#: (:meth:`GcsWorkspace.shared_rows`; a query makes ~2–3).
+SHARED_ROWS_AFTER = 8
 #: Relative cost difference under which two solutions tie (the solver is accurate to ~1e-8).
 _TIE_RTOL = 1e-7
 
@@ -118,8 +121,9 @@ class GcsWorkspace:
     between its threads): never attached to the graph, which stays immutable. Read-only after
     construction; the derived arrays are computed once, on first use. The point updates read
     :attr:`node_inequalities` once it was computed (a warm session computes it for its many
-    queries) and otherwise gather the rows of the nodes they move (one query, a scene view:
-    the same values, without the ~0.3 s of every node's rows on panda7).
+    queries, or the workspace itself after a few queries) and otherwise gather the rows of the
+    nodes they move (one query, a scene view: the same values up to rounding, without the
+    ~0.3 s of every node's rows on panda7).
 
     Attributes
     ----------
@@ -168,6 +172,8 @@ class GcsWorkspace:
     _node_row_norms: FloatArray | None = field(default=None, repr=False, compare=False)
     #: :attr:`entry_matrix`, built on first use.
     _entry_matrix: Any = field(default=None, repr=False, compare=False)
+    #: Point updates served without :attr:`node_inequalities` so far (see :meth:`shared_rows`).
+    _n_pulls: int = field(default=0, repr=False, compare=False)
 
     @classmethod
     def build(cls, graph: RegionGraph, k_nearest: int = DEFAULT_K_NEAREST) -> GcsWorkspace:
@@ -395,6 +401,21 @@ class GcsWorkspace:
             cached = (A, slack)
             self._node_ineq = cached
         return cached
+
+    def shared_rows(self) -> bool:
+        """Whether a point update reads :attr:`node_inequalities` (every node's rows, computed
+        once: ~0.3 s on panda7) rather than gathering the rows of the nodes it moves: once they
+        are computed (a warm session computes them), or from the
+        :data:`SHARED_ROWS_AFTER`-th update on (a workspace that serves many queries); a one-off
+        query or a scene view's few never pay for them. Both give the same positions up to
+        rounding (the same products, gathered differently)."""
+        if self._node_ineq is not None:
+            return True
+        self._n_pulls += 1  # a race only moves the switch by a call
+        if self._n_pulls > SHARED_ROWS_AFTER:
+            self.node_inequalities  # noqa: B018
+            return True
+        return False
 
     @property
     def node_row_norms(self) -> FloatArray:
@@ -1044,8 +1065,7 @@ class _Pulled:
         self.todo[want] = False
         c = ws.graph.centers
         d = self.d[want]
-        # the node inequalities once computed (a warm session's), else only these nodes' rows
-        shared = ws._node_ineq is not None
+        shared = ws.shared_rows()
         if shared:
             counts = ws.node_ptr[want + 1] - ws.node_ptr[want]
             # a row whose slack exceeds ‖a‖·‖d‖ cannot stop the move before λ = 1 (its ratio
@@ -1062,7 +1082,7 @@ class _Pulled:
             owner = np.repeat(np.arange(want.size), counts)[live]
             ad = np.einsum("ij,ij->i", node_A[idx], d[owner])
             counts = np.bincount(owner, minlength=want.size)
-        else:  # only the rows of these nodes (the same values)
+        else:  # only the rows of these nodes (the same values up to rounding)
             rows, counts = ws.rows_of(want)
             d_rows = np.repeat(d, counts, axis=0)  # d of each row's node
             A = ws.A_all[rows]
