@@ -648,25 +648,12 @@ class BatchedCollisionCheck:
         sc = self._scratch()
         model, geom, data, gdata = self.model, self.geom_model, sc.data, sc.gdata
         update, collide = pin.updateGeometryPlacements, pin.computeCollision
-        for s in range(0, q.shape[0], self.chunk):
-            qc = q[s : s + self.chunk]
-            got = candidates(qc)
-            if got is None:
-                return False
-            sure, rows, pairs = got
-            hit = out[s : s + self.chunk]
-            hit[:] = sure
-            if rows.size == 0:
-                continue
-            for r, ks in candidate_groups(rows, pairs):
-                if hit[r]:
-                    continue
-                update(model, data, geom, gdata, qc[r])
-                for k in ks:
-                    if collide(geom, gdata, k):
-                        hit[r] = True
-                        break
-        return True
+
+        def row_collides(qr: FloatArray, ks: list[int]) -> bool:
+            update(model, data, geom, gdata, qr)
+            return any(collide(geom, gdata, k) for k in ks)
+
+        return check_candidates(q, out, self.chunk, candidates, row_collides)
 
     def in_collision_exact(self, q: FloatArray) -> NDArray[np.bool_]:
         """Like :meth:`in_collision` but without the pre-filter (every configuration in C++).
@@ -806,6 +793,30 @@ class PinocchioCollision(BatchedCollisionCheck):
             if f.type == pin.FrameType.BODY and int(f.parentJoint) == 0:
                 return str(f.name)
         return None
+
+
+def check_candidates(q: FloatArray, out: NDArray[np.bool_], chunk: int,
+                     candidates: Callable[[FloatArray], Any],
+                     row_collides: Callable[[FloatArray, list[int]], bool]) -> bool:
+    """The exact stage behind a filter, shared by the self and the world checks: ``out[:] =``
+    the flags of ``q`` ``(n, dof)``, chunk by chunk; a configuration the filter proves in
+    collision is set, and each one it cannot decide is set by ``row_collides(q_row, pairs)``
+    on its candidate pairs (sorted, :func:`candidate_groups`). Returns ``False`` (``out``
+    partly written, to be overwritten) when the filter cannot name pairs for a chunk."""
+    for s in range(0, q.shape[0], chunk):
+        qc = q[s : s + chunk]
+        got = candidates(qc)
+        if got is None:
+            return False
+        sure, rows, pairs = got
+        hit = out[s : s + chunk]
+        hit[:] = sure
+        if rows.size == 0:
+            continue
+        for r, ks in candidate_groups(rows, pairs):
+            if not hit[r] and row_collides(qc[r], ks):
+                hit[r] = True
+    return True
 
 
 def candidate_groups(rows: NDArray[np.int64], pairs: NDArray[np.int64]

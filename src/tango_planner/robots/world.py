@@ -52,7 +52,7 @@ from tango_planner.robots.collision import (
     BatchedCollisionCheck,
     ChainCapsules,
     _no_cached_guess,
-    candidate_groups,
+    check_candidates,
 )
 from tango_planner.robots.spheres import SphereFirstFilter, SphereWorldFilter, movable_spheres
 from tango_planner.scenes.scene import Scene, SceneObject
@@ -392,32 +392,22 @@ class WorldCollision(BatchedCollisionCheck):
         collide, result, tf3 = coal.collide, coal.CollisionResult, coal.Transform3s
         movable, shapes, objects = self._movable, self._robot_shapes, self._object_shapes
         n_w = len(objects)
-        for s in range(0, q.shape[0], self.chunk):
-            qc = q[s : s + self.chunk]
-            got = candidates(qc)
-            if got is None:
-                return False
-            sure, rows, pairs = got
-            hit = out[s : s + self.chunk]
-            hit[:] = sure
-            if rows.size == 0:
-                continue
-            for r, ks in candidate_groups(rows, pairs):
-                if hit[r]:
-                    continue
-                update(model, data, rgeom, gdata, qc[r])
-                placed: dict[int, Any] = {}
-                for k in ks:
-                    g, w = divmod(k, n_w)
-                    tf = placed.get(g)
-                    if tf is None:
-                        m = gdata.oMg[movable[g]]
-                        tf = placed[g] = tf3(m.rotation, m.translation)
-                    shape, tf_w = objects[w]
-                    if collide(shapes[g], tf, shape, tf_w, req, result()):
-                        hit[r] = True
-                        break
-        return True
+
+        def row_collides(qr: FloatArray, ks: list[int]) -> bool:
+            update(model, data, rgeom, gdata, qr)
+            placed: dict[int, Any] = {}
+            for k in ks:
+                g, w = divmod(k, n_w)
+                tf = placed.get(g)
+                if tf is None:
+                    m = gdata.oMg[movable[g]]
+                    tf = placed[g] = tf3(m.rotation, m.translation)
+                shape, tf_w = objects[w]
+                if collide(shapes[g], tf, shape, tf_w, req, result()):
+                    return True
+            return False
+
+        return check_candidates(q, out, self.chunk, candidates, row_collides)
 
     def in_collision(self, q: FloatArray) -> NDArray[np.bool_]:
         """Collision flags ``(n,)`` (every block of a large scene; see the base class)."""
