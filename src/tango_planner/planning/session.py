@@ -382,14 +382,14 @@ class Planner:
         line graph of the regions the scene cut is recomputed)."""
         if view.map.graph.n_regions == 0 or not solver_entry(self.options.solver).uses_workspace:
             return None
-        self.warm_up()
         # the last view's workspace differs from this view's in the regions a scene diff
-        # touched only (the map's: in every region either view cut)
+        # touched only (the map's: in every region either view cut); the map's own is the
+        # warm session's, or built here without a warm-up's every-node rows (a one-off query)
+        k = self.options.gcs.k_nearest
         last = self._last_view_workspace
-        base = last if last is not None and last.k_nearest == self.options.gcs.k_nearest \
-            else self._gcs_workspace
-        if base is None:
-            return None
+        base = last if last is not None and last.k_nearest == k else (
+            self._gcs_workspace if self._gcs_workspace is not None
+            and self._gcs_workspace.k_nearest == k else self.workspace().gcs_workspace(k))
         ws = base.derive(view.map.graph)
         self._last_view_workspace = ws
         return ws
